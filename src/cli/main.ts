@@ -1,0 +1,47 @@
+import { SplineError } from '../spline/index.ts';
+import { integerFlag, parseFlags, UsageError } from './args.ts';
+import { type Format, formatTable, tableData } from './table.ts';
+
+const USAGE = `usage: knotshift table --curve open|closed --n N --k K [--format md|csv|json]
+  Prints Tables 1 (multipliers m_i) and 2 (segment differences D_i) of Yamasaki & Aizawa (1987)
+  for a move of knot k: exact values, the paper's corrected closed forms, and the print where it exists.`;
+
+/** Runs the CLI; returns the exit status. Output goes through the given writers (testable). */
+export function run(argv: string[], out: (s: string) => void, err: (s: string) => void): number {
+  try {
+    const [command, ...rest] = argv;
+    if (command === undefined || command === '--help' || command === '-h' || command === 'help') {
+      out(`${USAGE}\n`);
+      return command === undefined ? 2 : 0;
+    }
+    if (command !== 'table')
+      throw new UsageError(`unknown command ${JSON.stringify(command)} (try: table)`);
+    const flags = parseFlags(rest, ['curve', 'n', 'k', 'format']);
+    const curve = flags.get('curve') ?? 'open';
+    if (curve !== 'open' && curve !== 'closed') {
+      throw new UsageError(`--curve must be open or closed (got ${JSON.stringify(curve)})`);
+    }
+    const format = (flags.get('format') ?? 'md') as Format;
+    if (!['md', 'csv', 'json'].includes(format)) {
+      throw new UsageError(`--format must be md, csv or json (got ${JSON.stringify(format)})`);
+    }
+    const n = integerFlag(flags, 'n');
+    if (n > 1_000_000) throw new UsageError(`--n must be at most 1000000 (got ${n})`);
+    out(formatTable(tableData(curve, n, integerFlag(flags, 'k')), format));
+    return 0;
+  } catch (e) {
+    if (e instanceof UsageError || e instanceof SplineError) {
+      err(`knotshift: ${e.message.replace(/\s+/g, ' ')}\n`);
+      return 2;
+    }
+    throw e;
+  }
+}
+
+if (import.meta.url === `file://${process.argv[1]}`) {
+  process.exitCode = run(
+    process.argv.slice(2),
+    (s) => process.stdout.write(s),
+    (s) => process.stderr.write(s),
+  );
+}

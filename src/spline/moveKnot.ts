@@ -1,0 +1,70 @@
+import { WINDOW } from './constants.ts';
+import { SplineError, showValue } from './errors.ts';
+import { assertBuffer, assertCurve, assertK, type Curve } from './indexing.ts';
+import { closedAt, openCentre, openRatio } from './multipliers.ts';
+
+/** Which control points a move changed: paper indices `(from + j) mod (n + 1)` for `j < count`. */
+export interface MoveResult {
+  /** First changed control point (paper index). */
+  from: number;
+  /** How many consecutive control points changed (wrapping around for a closed curve). */
+  count: number;
+}
+
+/**
+ * The exact incremental update when knot k moves by (dx, dy): adds `m_i (dx, dy)` to each control
+ * point within WINDOW of k, **in place** in `control` (`Q_0 … Q_n`, as from `controlFromKnots`).
+ * The multipliers come from their closed forms (see multipliers.ts; the open curve's end
+ * reflections are in them), so the work is O(1) whatever n is; control points farther than WINDOW
+ * would change by under 1e-18 |ΔP| and are left alone. The caller moves its own knot.
+ */
+export function moveKnot(
+  control: Float64Array,
+  curve: Curve,
+  k: number,
+  dx: number,
+  dy: number,
+): MoveResult {
+  assertCurve(curve);
+  assertBuffer(control, 'control', curve === 'open' ? 4 : 3);
+  const count = control.length / 2;
+  const n = count - 1;
+  assertK(k, n, curve);
+  if (typeof dx !== 'number' || !Number.isFinite(dx))
+    throw new SplineError('dx', 'a finite number', showValue(dx));
+  if (typeof dy !== 'number' || !Number.isFinite(dy))
+    throw new SplineError('dy', 'a finite number', showValue(dy));
+  if (curve === 'open') {
+    const from = Math.max(0, k - WINDOW);
+    const to = Math.min(n, k + WINDOW);
+    const mk = openCentre(n, k);
+    for (let i = from; i <= to; i++) {
+      const m = mk * openRatio(n, k, i);
+      control[2 * i] = control[2 * i]! + m * dx;
+      control[2 * i + 1] = control[2 * i + 1]! + m * dy;
+    }
+    return { from, count: to - from + 1 };
+  }
+  if (count <= 2 * WINDOW + 1) {
+    for (let i = 0; i < count; i++) addClosed(control, count, i, (i - k + count) % count, dx, dy);
+    return { from: 0, count };
+  }
+  for (let j = -WINDOW; j <= WINDOW; j++) {
+    const i = (k + j + count) % count;
+    addClosed(control, count, i, j < 0 ? count + j : j, dx, dy);
+  }
+  return { from: (k - WINDOW + count) % count, count: 2 * WINDOW + 1 };
+}
+
+function addClosed(
+  control: Float64Array,
+  count: number,
+  i: number,
+  d: number,
+  dx: number,
+  dy: number,
+): void {
+  const m = closedAt(count, d);
+  control[2 * i] = control[2 * i]! + m * dx;
+  control[2 * i + 1] = control[2 * i + 1]! + m * dy;
+}

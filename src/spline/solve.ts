@@ -1,0 +1,160 @@
+import { R, rpow } from './constants.ts';
+import { assertCurve, assertPoints, type Curve, minKnots } from './indexing.ts';
+
+/**
+ * Inverse pivots of the open system (1): `1/a'_jj` after forward elimination, `a'_11 = 5`,
+ * `a'_jj = 4 − 1/a'_{j−1,j−1}` (App. 1; the paper's b_i ratios). The recurrence reaches its
+ * floating-point fixed point (≈ 1/(2+√3)) long before row PIVOTS, so rows past it share the last
+ * entry and the solve is bit-for-bit the plain Thomas algorithm.
+ */
+const PIVOTS = 48;
+const INV_PIVOT: Float64Array = (() => {
+  const w = new Float64Array(PIVOTS);
+  let d = 5;
+  for (let j = 0; j < PIVOTS; j++) {
+    w[j] = 1 / d;
+    d = 4 - w[j]!;
+  }
+  return w;
+})();
+const INV_PIVOT_LIMIT = INV_PIVOT[PIVOTS - 1]!;
+
+/**
+ * Terms of the cyclic warm-up sums: `|r|^40 < 1e-22`, far below one ulp of the sum.
+ * Shorter loops sum over the whole cycle instead.
+ */
+const WARMUP = 40;
+
+/**
+ * The inverse transform, knots → control points (Sec. 3.1 for open, 3.2 for closed curves).
+ * Open: knots `P_1 … P_{n−1}` give `Q_0 … Q_n` with `Q_0 = Q_1`, `Q_n = Q_{n−1}`; closed: knots
+ * `P_0 … P_n` give `Q_0 … Q_n` of the cyclic system. O(n), no allocation when `out` is given.
+ */
+export function controlFromKnots(
+  knots: ArrayLike<number>,
+  curve: Curve,
+  out?: Float64Array,
+): Float64Array {
+  assertCurve(curve);
+  assertPoints(
+    knots,
+    'knots',
+    minKnots(curve),
+    `the fewest for ${curve === 'open' ? 'an open' : 'a closed'} curve`,
+  );
+  const count = knots.length / 2;
+  const size = curve === 'open' ? 2 * (count + 2) : 2 * count;
+  const q = out ?? new Float64Array(size);
+  if (q.length !== size) {
+    throw new RangeError(
+      `out must hold ${size / 2} control points (${size} numbers), not ${q.length}`,
+    );
+  }
+  if (curve === 'open') solveOpen(knots, count, q);
+  else solveClosed(knots, count, q);
+  return q;
+}
+
+/** Thomas algorithm on the matrix of eq. (1): 4 on the diagonal, 1 off it, 5 in the two corners. */
+function solveOpen(p: ArrayLike<number>, m: number, q: Float64Array): void {
+  // Q_j sits at q[2j], j = 1..m (m = n − 1 unknowns); forward sweep writes g_j there.
+  let gx = 6 * p[0]!;
+  let gy = 6 * p[1]!;
+  q[2] = gx;
+  q[3] = gy;
+  const warm = Math.min(m - 1, PIVOTS);
+  let j = 2;
+  for (; j <= warm; j++) {
+    const w = INV_PIVOT[j - 2]!;
+    gx = 6 * p[2 * j - 2]! - w * gx;
+    gy = 6 * p[2 * j - 1]! - w * gy;
+    q[2 * j] = gx;
+    q[2 * j + 1] = gy;
+  }
+  for (; j < m; j++) {
+    gx = 6 * p[2 * j - 2]! - INV_PIVOT_LIMIT * gx;
+    gy = 6 * p[2 * j - 1]! - INV_PIVOT_LIMIT * gy;
+    q[2 * j] = gx;
+    q[2 * j + 1] = gy;
+  }
+  // Last row: 1 · Q_{m−1} + 5 · Q_m.
+  const wPrev = invPivot(m - 1);
+  const wLast = 1 / (5 - wPrev);
+  let qx = (6 * p[2 * m - 2]! - wPrev * gx) * wLast;
+  let qy = (6 * p[2 * m - 1]! - wPrev * gy) * wLast;
+  q[2 * m] = qx;
+  q[2 * m + 1] = qy;
+  // Back substitution Q_j = (g_j − Q_{j+1}) / a'_jj.
+  j = m - 1;
+  for (; j > PIVOTS; j--) {
+    qx = (q[2 * j]! - qx) * INV_PIVOT_LIMIT;
+    qy = (q[2 * j + 1]! - qy) * INV_PIVOT_LIMIT;
+    q[2 * j] = qx;
+    q[2 * j + 1] = qy;
+  }
+  for (; j >= 1; j--) {
+    const w = INV_PIVOT[j - 1]!;
+    qx = (q[2 * j]! - qx) * w;
+    qy = (q[2 * j + 1]! - qy) * w;
+    q[2 * j] = qx;
+    q[2 * j + 1] = qy;
+  }
+  // End conditions Q_0 = Q_1, Q_n = Q_{n−1}.
+  q[0] = q[2];
+  q[1] = q[3];
+  q[2 * m + 2] = q[2 * m];
+  q[2 * m + 3] = q[2 * m + 1];
+}
+
+/** `1/a'_jj` for row `j` (1-based) of the open system, before its last row. */
+function invPivot(j: number): number {
+  return j <= PIVOTS ? INV_PIVOT[j - 1]! : INV_PIVOT_LIMIT;
+}
+
+/**
+ * Exact cyclic solve of eq. (35). The matrix factors as `A = −(1/r)(I − rS)(I − rS⁻¹)` with `S`
+ * the cyclic shift and `r = √3 − 2` (since `r + 1/r = −4`), so two first-order cyclic recurrences
+ * solve it; each needs one starting value, a geometric sum over the cycle that converges in
+ * WARMUP terms. No padding at the seam, no pivoting, both sweeps stable since |r| < 1.
+ */
+function solveClosed(p: ArrayLike<number>, count: number, q: Float64Array): void {
+  const c = -6 * R; // right-hand side −6r·P
+  const scale = 1 / (1 - rpow(count)); // exact 1/(1 − r^N) of the geometric series around the loop
+  const terms = Math.min(count, WARMUP);
+  // Forward: z_i − r z_{i−1} = c P_i, cyclic. Start z_0 = Σ_j r^j c P_{−j} / (1 − r^N).
+  let zx = 0;
+  let zy = 0;
+  for (let j = terms - 1; j >= 0; j--) {
+    const i = j === 0 ? 0 : count - j;
+    zx = zx * R + c * p[2 * i]!;
+    zy = zy * R + c * p[2 * i + 1]!;
+  }
+  zx *= scale;
+  zy *= scale;
+  q[0] = zx;
+  q[1] = zy;
+  for (let i = 1; i < count; i++) {
+    zx = c * p[2 * i]! + R * zx;
+    zy = c * p[2 * i + 1]! + R * zy;
+    q[2 * i] = zx;
+    q[2 * i + 1] = zy;
+  }
+  // Backward: Q_i − r Q_{i+1} = z_i, cyclic. Start Q_{N−1} = Σ_j r^j z_{N−1+j} / (1 − r^N).
+  let qx = 0;
+  let qy = 0;
+  for (let j = terms - 1; j >= 0; j--) {
+    const i = (count - 1 + j) % count;
+    qx = qx * R + q[2 * i]!;
+    qy = qy * R + q[2 * i + 1]!;
+  }
+  qx *= scale;
+  qy *= scale;
+  q[2 * count - 2] = qx;
+  q[2 * count - 1] = qy;
+  for (let i = count - 2; i >= 0; i--) {
+    qx = q[2 * i]! + R * qx;
+    qy = q[2 * i + 1]! + R * qy;
+    q[2 * i] = qx;
+    q[2 * i + 1] = qy;
+  }
+}

@@ -1,0 +1,128 @@
+import { spawnSync } from 'node:child_process';
+import { csvParseRows } from 'd3-dsv';
+import { describe, expect, it } from 'vitest';
+import { run } from '../../src/cli/main.ts';
+import type { TableData } from '../../src/cli/table.ts';
+import { shiftMultipliers } from '../../src/spline/index.ts';
+import { expectClose } from '../helpers.ts';
+import { exact, printed } from '../spline/tables.ts';
+
+function cli(...argv: string[]) {
+  let stdout = '';
+  let stderr = '';
+  const status = run(
+    argv,
+    (s) => {
+      stdout += s;
+    },
+    (s) => {
+      stderr += s;
+    },
+  );
+  return { status, stdout, stderr };
+}
+
+describe('knotshift table', () => {
+  it('prints Tables 1 and 2 as JSON with full precision, exact and paper values', () => {
+    const r = cli('table', '--curve', 'open', '--n', '12', '--k', '6', '--format', 'json');
+    expect(r.status).toBe(0);
+    const t = JSON.parse(r.stdout) as TableData;
+    expect([t.curve, t.n, t.k]).toEqual(['open', 12, 6]);
+    expect(t.multipliers.map((x) => x.i)).toEqual([0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]);
+    expectClose(
+      t.multipliers.map((x) => x.exact),
+      exact.mOpen,
+      1e-6,
+    );
+    expectClose(
+      t.multipliers.slice(1, 12).map((x) => x.paper!),
+      printed.t1a,
+      2.1e-4,
+    );
+    expect(t.segments.map((x) => x.i)).toEqual([1, 2, 3, 4, 5, 6, 7, 8, 9, 10]);
+    expectClose(
+      t.segments.map((x) => x.exact),
+      exact.dOpen,
+      1e-6,
+    );
+    expect(t.multipliers[4]!.exact).toBe(shiftMultipliers(12, 6, 'open')[4]); // not rounded
+  });
+
+  it('indexes closed segments 0…n and reproduces Table 2(b)', () => {
+    const t = JSON.parse(
+      cli('table', '--curve=closed', '--n=11', '--k=6', '--format=json').stdout,
+    ) as TableData;
+    expect(t.segments.map((x) => x.i)).toEqual([0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]);
+    expectClose(
+      t.segments.map((x) => x.exact),
+      exact.dClosed,
+      1e-6,
+    );
+  });
+
+  it('gives null for the paper column where the paper has no formula', () => {
+    const t = JSON.parse(
+      cli('table', '--n', '4', '--k', '2', '--format', 'json').stdout,
+    ) as TableData;
+    expect(t.multipliers.every((x) => x.paper === null)).toBe(true);
+  });
+
+  it('prints CSV that parses back to the same numbers, with the printed column', () => {
+    const r = cli('table', '--n', '12', '--k', '6', '--format', 'csv');
+    const rows = csvParseRows(r.stdout.trim());
+    expect(rows[0]).toEqual(['table', 'i', 'exact', 'paper', 'printed']);
+    const m6 = rows.find((x) => x[0] === 'm' && x[1] === '6')!;
+    expect(Number(m6[2])).toBeCloseTo(1.732049, 6);
+    expect(m6[4]).toBe('1.7321');
+    expect(rows.filter((x) => x[0] === 'D')).toHaveLength(10);
+  });
+
+  it('prints Markdown by default', () => {
+    const r = cli('table', '--n', '12', '--k', '6');
+    expect(r.stdout).toMatch(/^Table 1/);
+    expect(r.stdout).toContain('| 6 | 1.732049 | 1.732050 | 1.7321 |');
+  });
+
+  const bad: [string[], RegExp][] = [
+    [['table', '--n', '12', '--k', '13'], /k must be an integer from 1 to 11/],
+    [['table', '--n', 'twelve', '--k', '6'], /--n must be an integer \(got "twelve"\)/],
+    [['table', '--n', '1e3', '--k', '6'], /--n must be an integer/],
+    [['table', '--n', '12'], /--k is required/],
+    [['table', '--n', '12', '--k', '6', '--format', 'xml'], /--format must be md, csv or json/],
+    [['table', '--curve', 'spiral', '--n', '12', '--k', '6'], /--curve must be open or closed/],
+    [['table', '--n', '12', '--k', '6', '--colour', 'red'], /unknown option --colour/],
+    [['table', '--n', '2', '--k', '1'], /n must be an integer from 3/],
+    [['table', '--n', '99999999', '--k', '1'], /--n must be at most 1000000/],
+    [['table', '--n'], /--n needs a value/],
+    [['figure'], /unknown command "figure"/],
+    [['table', 'extra'], /unexpected argument "extra"/],
+  ];
+  for (const [argv, message] of bad) {
+    it(`rejects ${argv.join(' ')} with one line on stderr and status 2`, () => {
+      const r = cli(...argv);
+      expect(r.status).toBe(2);
+      expect(r.stdout).toBe('');
+      expect(r.stderr).toMatch(message);
+      expect(r.stderr.trim().split('\n')).toHaveLength(1);
+    });
+  }
+
+  it('runs as `npm run --silent knotshift -- table …` with the right exit status', () => {
+    const ok = spawnSync(
+      'npm',
+      ['run', '--silent', 'knotshift', '--', 'table', '--n', '12', '--k', '6', '--format', 'json'],
+      {
+        encoding: 'utf8',
+      },
+    );
+    expect(ok.status).toBe(0);
+    expect(JSON.parse(ok.stdout).n).toBe(12);
+    const bad = spawnSync(
+      'npm',
+      ['run', '--silent', 'knotshift', '--', 'table', '--n', '12', '--k', '0'],
+      { encoding: 'utf8' },
+    );
+    expect(bad.status).toBe(2);
+    expect(bad.stderr.trim()).toMatch(/^knotshift: k must be/);
+  }, 30_000);
+});

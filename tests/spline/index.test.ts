@@ -1,0 +1,49 @@
+import { expect, it } from 'vitest';
+import * as spline from '../../src/spline/index.ts';
+
+it('exports exactly the documented API', () => {
+  expect(Object.keys(spline).sort()).toEqual(
+    [
+      'SplineError',
+      'basisWeights',
+      'controlFromKnots',
+      'differencesFromMultipliers',
+      'errata',
+      'evaluate',
+      'firstIndex',
+      'fromTuples',
+      'knotCount',
+      'knotRange',
+      'knotsFromControl',
+      'maxAbsCubic',
+      'minKnots',
+      'moveKnot',
+      'nFromKnotCount',
+      'openCentreLimit',
+      'paperMultipliers',
+      'paperSegmentDifferences',
+      'powerCoefficients',
+      'printedTable',
+      'sampleCurve',
+      'segmentControlIndices',
+      'segmentCount',
+      'segmentDifferences',
+      'shiftMultipliers',
+      'toTuples',
+    ].sort(),
+  );
+});
+
+it('round-trips tuples', () => {
+  expect(
+    spline.toTuples(
+      spline.fromTuples([
+        [1, 2],
+        [3, 4],
+      ]),
+    ),
+  ).toEqual([
+    [1, 2],
+    [3, 4],
+  ]);
+});

@@ -1,0 +1,104 @@
+import { describe, expect, it } from 'vitest';
+import {
+  errata,
+  paperMultipliers,
+  paperSegmentDifferences,
+  printedTable,
+  segmentDifferences,
+  shiftMultipliers,
+} from '../../src/spline/index.ts';
+import { expectClose } from '../helpers.ts';
+import { printed } from './tables.ts';
+
+describe('paperMultipliers (the paper’s closed forms, errata corrected)', () => {
+  it('reproduces Table 1 as printed from eqs. (7)–(11) and (37)–(39), within the print’s own slips', () => {
+    const open = paperMultipliers(12, 6, 'open')!;
+    expectClose(open.slice(1, 12), printed.t1a, 2.1e-4); // printed m_5 = −0.4643, the formula gives −0.46410
+    const closed = paperMultipliers(11, 6, 'closed')!;
+    expectClose(closed.slice(0, 7), printed.t1b, 1e-4);
+  });
+
+  it('equals the exact solve for the closed curve (eqs. (37)–(40) are exact once the factor 3 is in)', () => {
+    for (let n = 2; n <= 60; n++) {
+      for (let k = 0; k <= n; k++)
+        expectClose(paperMultipliers(n, k, 'closed')!, shiftMultipliers(n, k, 'closed'), 1e-13);
+    }
+  });
+
+  it('stays finite past the point where (2 + √3)^n overflows', () => {
+    expectClose(paperMultipliers(2000, 7, 'closed')!, shiftMultipliers(2000, 7, 'closed'), 1e-13);
+  });
+
+  it('approximates the exact open-curve solve for every k, near both ends too', () => {
+    for (let n = 8; n <= 60; n++) {
+      for (let k = 1; k <= n - 1; k++) {
+        const p = paperMultipliers(n, k, 'open')!;
+        const e = shiftMultipliers(n, k, 'open');
+        // The paper's approximation (pivots taken as 2 + √3 from row 4 on) errs by at most ~2e-4.
+        expectClose(p, e, 2e-4);
+        expect(Math.sign(p[k]!)).toBe(1);
+      }
+    }
+  });
+
+  it('is null where the paper gives no formula (open curves with n < 5)', () => {
+    expect(paperMultipliers(4, 2, 'open')).toBeNull();
+    expect(paperMultipliers(3, 1, 'open')).toBeNull();
+    expect(paperSegmentDifferences(4, 2, 'open')).toBeNull();
+    expect(paperMultipliers(5, 2, 'open')).not.toBeNull();
+  });
+
+  it('gives D_i of Table 2 from the formula’s m_i', () => {
+    const d = paperSegmentDifferences(12, 6, 'open')!;
+    expectClose(d, segmentDifferences(12, 6, 'open'), 1e-4);
+    expectClose(d, printed.t2a, 2e-4);
+  });
+});
+
+describe('errata', () => {
+  it('lists each erratum once, with the printed and the corrected form', () => {
+    const ids = errata.map((e) => e.id);
+    expect(new Set(ids).size).toBe(ids.length);
+    expect(ids).toEqual(
+      expect.arrayContaining([
+        'abstract-symmetry',
+        'eq7-exponent',
+        'forward-elimination-sign',
+        'eq19-factor',
+        'c4-square',
+        'eq31-exponent',
+        'eq37-38-factor',
+        'appendix1-braces',
+      ]),
+    );
+    for (const e of errata) {
+      expect(e.printed).not.toBe(e.corrected);
+      expect(e.note.length).toBeGreaterThan(10);
+    }
+  });
+
+  for (const e of errata) {
+    it(`${e.where}: the correction matches the exact solve and the print does not`, () => {
+      const c = e.check();
+      expect(c.correctedError).toBeLessThan(c.printedError / 10);
+      expect(c.printedError).toBeGreaterThan(1e-4);
+      if (e.kind === 'misprint' && e.id !== 'eq31-exponent')
+        expect(c.correctedError).toBeLessThan(2e-4);
+    });
+  }
+});
+
+describe('printedTable', () => {
+  it('holds the paper’s tables exactly as printed, for its two examples only', () => {
+    const a = printedTable(12, 6, 'open')!;
+    expect(a.multipliers.slice(1, 12)).toEqual(printed.t1a);
+    expect([a.multipliers[0], a.multipliers[12]]).toEqual([null, null]);
+    expect(a.segments).toEqual(printed.t2a);
+    const b = printedTable(11, 6, 'closed')!;
+    expect(b.multipliers.slice(0, 7)).toEqual(printed.t1b);
+    expect(b.segments.slice(0, 6)).toEqual(printed.t2b);
+    expect(b.segments[6]).toBeNull();
+    expect(printedTable(12, 5, 'open')).toBeNull();
+    expect(printedTable(12, 6, 'closed')).toBeNull();
+  });
+});
