@@ -1,5 +1,13 @@
 import { R, rpow } from './constants.ts';
-import { assertCurve, assertPoints, type Curve, minKnots } from './indexing.ts';
+import { SplineError } from './errors.ts';
+import {
+  article,
+  assertBuffer,
+  assertCurve,
+  assertPoints,
+  type Curve,
+  minKnots,
+} from './indexing.ts';
 
 /**
  * Inverse pivots of the open system (1): `1/a'_jj` after forward elimination, `a'_11 = 5`,
@@ -29,6 +37,9 @@ const WARMUP = 40;
  * The inverse transform, knots → control points (Sec. 3.1 for open, 3.2 for closed curves).
  * Open: knots `P_1 … P_{n−1}` give `Q_0 … Q_n` with `Q_0 = Q_1`, `Q_n = Q_{n−1}`; closed: knots
  * `P_0 … P_n` give `Q_0 … Q_n` of the cyclic system. O(n), no allocation when `out` is given.
+ * A NaN or infinite coordinate throws a SplineError naming it; for a Float64Array input that is
+ * detected after the sweep (a non-finite value never leaves the recurrences), so `out` may then
+ * have been partly written.
  */
 export function controlFromKnots(
   knots: ArrayLike<number>,
@@ -36,12 +47,12 @@ export function controlFromKnots(
   out?: Float64Array,
 ): Float64Array {
   assertCurve(curve);
-  assertPoints(
-    knots,
-    'knots',
-    minKnots(curve),
-    `the fewest for ${curve === 'open' ? 'an open' : 'a closed'} curve`,
-  );
+  const min = minKnots(curve);
+  const why = `the fewest for ${article(curve)} curve`;
+  // A Float64Array holds only numbers: check its shape now and its values by the sweep's result,
+  // which saves a whole pass over the input. Other arrays are scanned first.
+  if (knots instanceof Float64Array) assertBuffer(knots, 'knots', min);
+  else assertPoints(knots, 'knots', min, why);
   const count = knots.length / 2;
   const size = curve === 'open' ? 2 * (count + 2) : 2 * count;
   const q = out ?? new Float64Array(size);
@@ -50,19 +61,30 @@ export function controlFromKnots(
       `out must hold ${size / 2} control points (${size} numbers), not ${q.length}`,
     );
   }
-  if (curve === 'open') solveOpen(knots, count, q);
-  else solveClosed(knots, count, q);
+  const check = curve === 'open' ? solveOpen(knots, count, q) : solveClosed(knots, count, q);
+  if (check !== 0) {
+    assertPoints(knots, 'knots', min, why); // names the bad coordinate
+    throw new SplineError(
+      'knots',
+      'coordinates small enough to solve without overflow (|x| < 1e300)',
+      'an overflow',
+    );
+  }
   return q;
 }
 
-/** Thomas algorithm on the matrix of eq. (1): 4 on the diagonal, 1 off it, 5 in the two corners. */
-function solveOpen(p: ArrayLike<number>, m: number, q: Float64Array): void {
+/**
+ * Thomas algorithm on the matrix of eq. (1): 4 on the diagonal, 1 off it, 5 in the two corners.
+ * Returns 0, or NaN if a non-finite value entered the forward sweep.
+ */
+function solveOpen(p: ArrayLike<number>, m: number, q: Float64Array): number {
   // Q_j sits at q[2j], j = 1..m (m = n − 1 unknowns); forward sweep writes g_j there.
   let gx = 6 * p[0]!;
   let gy = 6 * p[1]!;
   q[2] = gx;
   q[3] = gy;
   const warm = Math.min(m - 1, PIVOTS);
+  const w0 = INV_PIVOT_LIMIT; // a local, so the hot loops need no context-slot load
   let j = 2;
   for (; j <= warm; j++) {
     const w = INV_PIVOT[j - 2]!;
@@ -72,8 +94,8 @@ function solveOpen(p: ArrayLike<number>, m: number, q: Float64Array): void {
     q[2 * j + 1] = gy;
   }
   for (; j < m; j++) {
-    gx = 6 * p[2 * j - 2]! - INV_PIVOT_LIMIT * gx;
-    gy = 6 * p[2 * j - 1]! - INV_PIVOT_LIMIT * gy;
+    gx = 6 * p[2 * j - 2]! - w0 * gx;
+    gy = 6 * p[2 * j - 1]! - w0 * gy;
     q[2 * j] = gx;
     q[2 * j + 1] = gy;
   }
@@ -84,11 +106,12 @@ function solveOpen(p: ArrayLike<number>, m: number, q: Float64Array): void {
   let qy = (6 * p[2 * m - 1]! - wPrev * gy) * wLast;
   q[2 * m] = qx;
   q[2 * m + 1] = qy;
+  const check = qx * 0 + qy * 0; // NaN iff the sweep met a NaN or an infinity
   // Back substitution Q_j = (g_j − Q_{j+1}) / a'_jj.
   j = m - 1;
   for (; j > PIVOTS; j--) {
-    qx = (q[2 * j]! - qx) * INV_PIVOT_LIMIT;
-    qy = (q[2 * j + 1]! - qy) * INV_PIVOT_LIMIT;
+    qx = (q[2 * j]! - qx) * w0;
+    qy = (q[2 * j + 1]! - qy) * w0;
     q[2 * j] = qx;
     q[2 * j + 1] = qy;
   }
@@ -104,6 +127,7 @@ function solveOpen(p: ArrayLike<number>, m: number, q: Float64Array): void {
   q[1] = q[3];
   q[2 * m + 2] = q[2 * m];
   q[2 * m + 3] = q[2 * m + 1];
+  return check;
 }
 
 /** `1/a'_jj` for row `j` (1-based) of the open system, before its last row. */
@@ -116,9 +140,11 @@ function invPivot(j: number): number {
  * the cyclic shift and `r = √3 − 2` (since `r + 1/r = −4`), so two first-order cyclic recurrences
  * solve it; each needs one starting value, a geometric sum over the cycle that converges in
  * WARMUP terms. No padding at the seam, no pivoting, both sweeps stable since |r| < 1.
+ * Returns 0, or NaN if a non-finite value entered the forward sweep.
  */
-function solveClosed(p: ArrayLike<number>, count: number, q: Float64Array): void {
-  const c = -6 * R; // right-hand side −6r·P
+function solveClosed(p: ArrayLike<number>, count: number, q: Float64Array): number {
+  const r = R; // a local, so the hot loops need no module-binding load
+  const c = -6 * r; // right-hand side −6r·P
   const scale = 1 / (1 - rpow(count)); // exact 1/(1 − r^N) of the geometric series around the loop
   const terms = Math.min(count, WARMUP);
   // Forward: z_i − r z_{i−1} = c P_i, cyclic. Start z_0 = Σ_j r^j c P_{−j} / (1 − r^N).
@@ -126,35 +152,37 @@ function solveClosed(p: ArrayLike<number>, count: number, q: Float64Array): void
   let zy = 0;
   for (let j = terms - 1; j >= 0; j--) {
     const i = j === 0 ? 0 : count - j;
-    zx = zx * R + c * p[2 * i]!;
-    zy = zy * R + c * p[2 * i + 1]!;
+    zx = zx * r + c * p[2 * i]!;
+    zy = zy * r + c * p[2 * i + 1]!;
   }
   zx *= scale;
   zy *= scale;
   q[0] = zx;
   q[1] = zy;
   for (let i = 1; i < count; i++) {
-    zx = c * p[2 * i]! + R * zx;
-    zy = c * p[2 * i + 1]! + R * zy;
+    zx = c * p[2 * i]! + r * zx;
+    zy = c * p[2 * i + 1]! + r * zy;
     q[2 * i] = zx;
     q[2 * i + 1] = zy;
   }
+  const check = zx * 0 + zy * 0; // NaN iff the sweep met a NaN or an infinity
   // Backward: Q_i − r Q_{i+1} = z_i, cyclic. Start Q_{N−1} = Σ_j r^j z_{N−1+j} / (1 − r^N).
   let qx = 0;
   let qy = 0;
   for (let j = terms - 1; j >= 0; j--) {
     const i = (count - 1 + j) % count;
-    qx = qx * R + q[2 * i]!;
-    qy = qy * R + q[2 * i + 1]!;
+    qx = qx * r + q[2 * i]!;
+    qy = qy * r + q[2 * i + 1]!;
   }
   qx *= scale;
   qy *= scale;
   q[2 * count - 2] = qx;
   q[2 * count - 1] = qy;
   for (let i = count - 2; i >= 0; i--) {
-    qx = q[2 * i]! + R * qx;
-    qy = q[2 * i + 1]! + R * qy;
+    qx = q[2 * i]! + r * qx;
+    qy = q[2 * i + 1]! + r * qy;
     q[2 * i] = qx;
     q[2 * i + 1] = qy;
   }
+  return check;
 }

@@ -13,6 +13,24 @@ import {
 type Case = [string, () => unknown, string, RegExp];
 
 const cases: Case[] = [
+  [
+    'NaN in a Float64Array (found by the sweep)',
+    () => controlFromKnots(new Float64Array([0, 0, 1, 1, 2, Number.NaN, 3, 3]), 'open'),
+    'knots',
+    /NaN at coordinate 5 \(point 2, y\)/,
+  ],
+  [
+    'infinity in a closed Float64Array',
+    () => controlFromKnots(new Float64Array([Number.NEGATIVE_INFINITY, 0, 1, 1, 2, 2]), 'closed'),
+    'knots',
+    /-Infinity at coordinate 0/,
+  ],
+  [
+    'overflowing magnitudes',
+    () => controlFromKnots(new Float64Array([1e308, 0, -1e308, 0, 1e308, 0]), 'open'),
+    'knots',
+    /without overflow/,
+  ],
   ['too few knots, open', () => controlFromKnots([1, 2], 'open'), 'knots', /at least 2 points/],
   [
     'too few knots, closed',
