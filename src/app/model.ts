@@ -3,11 +3,13 @@ import {
   controlFromKnots,
   differencesFromMultipliers,
   firstIndex,
+  maxAbsCubic,
   moveKnot,
   nFromKnotCount,
   type PrintedTable,
   paperMultipliers,
   paperSegmentDifferences,
+  powerCoefficients,
   printedTable,
   shiftMultipliers,
 } from '../spline/index.ts';
@@ -135,4 +137,14 @@ export function measuredMultipliers(model: Model): Float64Array | null {
 export function measuredDifferences(model: Model): Float64Array | null {
   const mu = measuredMultipliers(model);
   return mu && differencesFromMultipliers(mu, model.curve);
+}
+
+/** Measured D of one segment (array index j) from the figure's control points; null with no move. */
+export function measuredDifference(model: Model, j: number): number | null {
+  if (model.k === null || (model.d[0] === 0 && model.d[1] === 0)) return null;
+  const count = model.n + 1;
+  const i = j + model.first;
+  const mu = [i - 1, i, i + 1, i + 2].map((c) => measuredMultiplier(model, (c + count) % count)!);
+  const [c0, c1, c2, c3] = powerCoefficients(mu[0]!, mu[1]!, mu[2]!, mu[3]!);
+  return maxAbsCubic(c0, c1, c2, c3);
 }

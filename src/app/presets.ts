@@ -1,4 +1,5 @@
 import type { Curve } from '../spline/index.ts';
+import type { AppState } from './state.ts';
 
 /** A named starting figure: knots in paper order (open P_1…P_{n−1}, closed P_0…P_n) and a move. */
 export interface Preset {
@@ -6,11 +7,12 @@ export interface Preset {
   label: string;
   curve: Curve;
   knots: Float64Array;
-  /** The knot the paper moves, and by how much (model units). */
+  /** The knot the example moves (paper index), and by how much (model units, y up). */
   k: number;
   d: [number, number];
 }
 
+/** Knots from a function of the knot's array index, rounded to 0.01 so links stay short. */
 function build(count: number, f: (j: number) => [number, number]): Float64Array {
   const a = new Float64Array(2 * count);
   for (let j = 0; j < count; j++) {
@@ -20,6 +22,9 @@ function build(count: number, f: (j: number) => [number, number]): Float64Array 
   }
   return a;
 }
+
+/** Knots from a list of points. */
+const points = (p: [number, number][]) => Float64Array.from(p.flat());
 
 /** The paper's Fig. 2: an open curve, n = 12 (11 knots), knot 6 moved. */
 export const fig2: Preset = {
@@ -44,3 +49,71 @@ export const fig3: Preset = {
   k: 6,
   d: [-12, 6],
 };
+
+/** Every preset the page offers, in menu order. */
+export const presets: readonly Preset[] = [
+  fig2,
+  fig3,
+  {
+    id: 'circle',
+    label: 'Circle (closed, 8 knots)',
+    curve: 'closed',
+    knots: build(8, (j) => [
+      50 + 35 * Math.cos((Math.PI * j) / 4),
+      50 + 35 * Math.sin((Math.PI * j) / 4),
+    ]),
+    k: 2,
+    d: [0, 12],
+  },
+  {
+    id: 'zigzag',
+    label: 'Zig-zag (open, 9 knots)',
+    curve: 'open',
+    knots: build(9, (j) => [10 + 10 * j, j % 2 === 0 ? 35 : 65]),
+    k: 5,
+    d: [0, -15],
+  },
+  {
+    id: 'letter-s',
+    label: 'Letter S stroke (open, 9 knots)',
+    curve: 'open',
+    knots: points([
+      [72, 84],
+      [52, 90],
+      [32, 80],
+      [34, 62],
+      [52, 52],
+      [70, 42],
+      [70, 22],
+      [48, 12],
+      [26, 18],
+    ]),
+    k: 5,
+    d: [10, 6],
+  },
+  {
+    id: 'letter-d',
+    label: 'Letter D outline (closed, 10 knots)',
+    curve: 'closed',
+    knots: points([
+      [25, 10],
+      [25, 35],
+      [25, 65],
+      [25, 90],
+      [50, 88],
+      [72, 75],
+      [80, 50],
+      [72, 25],
+      [50, 12],
+      [36, 10],
+    ]),
+    k: 6,
+    d: [12, 0],
+  },
+];
+
+/** The state a preset starts in (a copy), or null for an unknown id. */
+export function presetState(id: string): AppState | null {
+  const p = presets.find((x) => x.id === id);
+  return p ? { curve: p.curve, knots: p.knots.slice(), k: p.k, d: [p.d[0], p.d[1]] } : null;
+}

@@ -1,0 +1,57 @@
+import { expect, type Page } from '@playwright/test';
+
+export type Pt = [number, number];
+
+/** data-x / data-y of every element whose test id starts with `prefix`, keyed by the rest of the id. */
+export async function points(page: Page, prefix: string): Promise<Map<number, Pt>> {
+  const rows = await page.evaluate((p) => {
+    return [...document.querySelectorAll(`[data-testid^="${p}"]`)].map((el) => [
+      el.getAttribute('data-testid')!.slice(p.length),
+      Number(el.getAttribute('data-x')),
+      Number(el.getAttribute('data-y')),
+    ]);
+  }, prefix);
+  return new Map(rows.map(([id, x, y]) => [Number(id), [x as number, y as number]]));
+}
+
+/** One knot's model position from its test hooks. */
+export async function knotAt(page: Page, k: number): Promise<Pt> {
+  const el = page.getByTestId(`knot-${k}`);
+  return [Number(await el.getAttribute('data-x')), Number(await el.getAttribute('data-y'))];
+}
+
+/** The knot's dot centre on screen, in CSS px. */
+export async function screenOf(page: Page, k: number): Promise<Pt> {
+  const box = (await page.getByTestId(`knot-${k}`).locator('.ks-knot-dot').boundingBox())!;
+  return [box.x + box.width / 2, box.y + box.height / 2];
+}
+
+/** Drags knot k by (dx, dy) screen px with the mouse, in steps, as a person would. */
+export async function mouseDrag(
+  page: Page,
+  k: number,
+  dx: number,
+  dy: number,
+  steps = 12,
+): Promise<void> {
+  const [x, y] = await screenOf(page, k);
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x + dx, y + dy, { steps });
+  await page.mouse.up();
+}
+
+/** Waits until the figure has drawn a frame after the last input (drag steps draw on animation frames). */
+export async function settle(page: Page): Promise<void> {
+  await page.evaluate(
+    () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))),
+  );
+}
+
+/** Expects two numbers to agree within a relative tolerance (of the larger magnitude, at least 1). */
+export function expectRel(actual: number, expected: number, rel: number, what: string): void {
+  const scale = Math.max(1, Math.abs(actual), Math.abs(expected));
+  expect(Math.abs(actual - expected), `${what}: ${actual} vs ${expected}`).toBeLessThanOrEqual(
+    rel * scale,
+  );
+}

@@ -1,0 +1,259 @@
+import { type Curve, knotRange, minKnots } from '../spline/index.ts';
+import { insertAfter, insertAtStart, removeAt, resample } from './edit.ts';
+import { History } from './history.ts';
+import { MAX_KNOTS } from './limits.ts';
+import { buildModel, drag, type Model, resolveAfter, setMovedKnot } from './model.ts';
+import { presetState } from './presets.ts';
+import { type AppState, cloneState, knotSlot, knotsAfter, sameState } from './state.ts';
+
+/** What changed, so the view can redraw only that: everything, or a drag step's control points. */
+export type Change = { kind: 'full' } | { kind: 'drag'; from: number; count: number };
+
+/** A message for the person: an error (role="alert") or a quiet status. */
+export interface Notice {
+  kind: 'error' | 'status';
+  text: string;
+}
+
+/**
+ * The page's state machine: one move at a time (the paper's setting), with undo and redo.
+ * "Before" is the state when the move began; dragging the same knot again continues the move;
+ * starting on another knot first commits the move in progress.
+ */
+export class Controller {
+  state: AppState;
+  model: Model;
+  /** The knot the person last touched or focused (paper index), for add / remove. */
+  selected: number | null;
+  private readonly history = new History();
+  private gestureStart: AppState | null = null;
+  private readonly listeners = new Set<(c: Change) => void>();
+  private readonly noticeListeners = new Set<(n: Notice) => void>();
+
+  constructor(initial: AppState) {
+    this.state = cloneState(initial);
+    this.model = buildModel(this.state);
+    this.selected = this.state.k;
+  }
+
+  /** Calls `fn` after every change. */
+  onChange(fn: (c: Change) => void): void {
+    this.listeners.add(fn);
+  }
+
+  /** Calls `fn` with every message for the person. */
+  onNotice(fn: (n: Notice) => void): void {
+    this.noticeListeners.add(fn);
+  }
+
+  get canUndo(): boolean {
+    return this.history.canUndo;
+  }
+
+  get canRedo(): boolean {
+    return this.history.canRedo;
+  }
+
+  get dragging(): boolean {
+    return this.gestureStart !== null;
+  }
+
+  private emit(c: Change): void {
+    for (const fn of this.listeners) fn(c);
+  }
+
+  /** Tells the person something; returns false so a failed action can `return this.notify(…)`. */
+  notify(kind: Notice['kind'], text: string): false {
+    for (const fn of this.noticeListeners) fn({ kind, text });
+    return false;
+  }
+
+  /** Replaces the state (already valid) and redraws; records the old one for undo. */
+  private replace(next: AppState, record = true): void {
+    if (record && !sameState(next, this.state)) this.history.push(this.state);
+    this.state = next;
+    this.model = buildModel(next);
+    if (this.selected !== null) {
+      const [lo, hi] = knotRange(this.model.n, next.curve);
+      if (this.selected < lo || this.selected > hi) this.selected = next.k;
+    }
+    this.emit({ kind: 'full' });
+  }
+
+  /** Sets a whole new state from outside (a link, a file); says why and changes nothing if invalid. */
+  setState(next: AppState, record = true): boolean {
+    try {
+      buildModel(next);
+    } catch (e) {
+      this.notify('error', (e as Error).message);
+      return false;
+    }
+    this.endGesture();
+    this.selected = next.k;
+    this.replace(cloneState(next), record);
+    return true;
+  }
+
+  /** Starts a drag (or a key move) of knot k, committing another knot's move first. */
+  beginGesture(k: number): void {
+    if (this.gestureStart) this.endGesture();
+    if (this.state.k !== null && this.state.k !== k) this.commit();
+    this.gestureStart = cloneState(this.state);
+    this.selected = k;
+    if (this.state.k !== k) {
+      this.state.k = k;
+      this.state.d = [0, 0];
+      setMovedKnot(this.model, k);
+      this.model.d = [0, 0];
+      this.emit({ kind: 'full' });
+    }
+  }
+
+  /** Moves the knot of the gesture in progress by (dx, dy) model units: O(1) with moveKnot. */
+  dragBy(dx: number, dy: number): void {
+    if (!this.gestureStart || this.state.k === null) return;
+    if (!Number.isFinite(dx) || !Number.isFinite(dy)) return;
+    const range = drag(this.model, dx, dy);
+    this.state.d = [this.model.d[0], this.model.d[1]];
+    this.emit({ kind: 'drag', ...range });
+  }
+
+  /** Ends the gesture: re-solves the after-curve exactly (no drift) and records it for undo. */
+  endGesture(): void {
+    const start = this.gestureStart;
+    if (!start) return;
+    this.gestureStart = null;
+    resolveAfter(this.model);
+    if (!sameState(start, this.state)) this.history.push(start);
+    this.emit({ kind: 'full' });
+  }
+
+  /** A keyboard move: one whole gesture. */
+  nudge(k: number, dx: number, dy: number): void {
+    this.beginGesture(k);
+    this.dragBy(dx, dy);
+    this.endGesture();
+  }
+
+  /** Makes the moved curve the new "before" (no move in progress). */
+  commit(): void {
+    if (this.state.k === null) return;
+    this.replace({ curve: this.state.curve, knots: knotsAfter(this.state), k: null, d: [0, 0] });
+  }
+
+  /** Back to "before": the move is undone, the knot stays selected. */
+  reset(): void {
+    if (this.state.k === null) return;
+    this.endGesture();
+    this.replace({ ...cloneState(this.state), d: [0, 0] });
+  }
+
+  undo(): void {
+    this.endGesture();
+    const s = this.history.undo(this.state);
+    if (s) this.replace(s, false);
+  }
+
+  redo(): void {
+    this.endGesture();
+    const s = this.history.redo(this.state);
+    if (s) this.replace(s, false);
+  }
+
+  /** Loads a preset by id; an unknown id is reported and changes nothing. */
+  loadPreset(id: string): boolean {
+    const s = presetState(id);
+    if (!s) return this.notify('error', `Unknown preset "${id}".`);
+    return this.setState(s);
+  }
+
+  /** The visible curve (after the move) as the new base, with no move: for edits that renumber knots. */
+  private committedKnots(): Float64Array {
+    return knotsAfter(this.state);
+  }
+
+  /** Switches open / closed with the same knots. */
+  setCurve(curve: Curve): boolean {
+    if (curve === this.state.curve) return false;
+    const knots = this.committedKnots();
+    if (knots.length / 2 < minKnots(curve)) {
+      return this.notify(
+        'error',
+        `A closed curve needs at least ${minKnots(curve)} knots; add a knot first.`,
+      );
+    }
+    this.endGesture();
+    this.replace({ curve, knots, k: null, d: [0, 0] });
+    return true;
+  }
+
+  /** Resamples the visible curve with `count` knots. */
+  setKnotCount(count: number): boolean {
+    const min = minKnots(this.state.curve);
+    if (!Number.isInteger(count) || count < min || count > MAX_KNOTS) {
+      return this.notify(
+        'error',
+        `The number of knots must be a whole number from ${min} to ${MAX_KNOTS}.`,
+      );
+    }
+    if (count === this.state.knots.length / 2) return false;
+    this.endGesture();
+    this.replace({
+      curve: this.state.curve,
+      knots: resample(this.committedKnots(), this.state.curve, count),
+      k: null,
+      d: [0, 0],
+    });
+    return true;
+  }
+
+  /** Adds a knot on the segment after the selected knot (or at the end of an open curve). */
+  addKnot(where: 'after-selected' | 'start' | 'end' = 'after-selected'): boolean {
+    const knots = this.committedKnots();
+    const count = knots.length / 2;
+    if (count >= MAX_KNOTS) return this.notify('error', `At most ${MAX_KNOTS} knots.`);
+    const { curve } = this.state;
+    let next: Float64Array;
+    let added: number;
+    if (where === 'start' && curve === 'open') {
+      next = insertAtStart(knots);
+      added = 1;
+    } else {
+      const slot =
+        where === 'end' || this.selected === null ? count - 1 : knotSlot(curve, this.selected);
+      next = insertAfter(knots, curve, slot);
+      added = slot + 1 + (curve === 'open' ? 1 : 0);
+    }
+    this.endGesture();
+    this.selected = added;
+    this.replace({ curve, knots: next, k: null, d: [0, 0] });
+    this.notify('status', `Added knot ${added}.`);
+    return true;
+  }
+
+  /** Inserts a knot on segment `segment` (paper index) at parameter t, e.g. from a double click. */
+  insertOnSegment(segment: number, t: number): void {
+    const knots = this.committedKnots();
+    const { curve } = this.state;
+    const slot = curve === 'open' ? segment - 1 : segment;
+    this.endGesture();
+    this.selected = slot + 1 + (curve === 'open' ? 1 : 0);
+    this.replace({ curve, knots: insertAfter(knots, curve, slot, t), k: null, d: [0, 0] });
+    this.notify('status', `Added knot ${this.selected} on segment ${segment}.`);
+  }
+
+  /** Removes the selected knot, keeping the fewest a curve needs. */
+  removeSelected(): boolean {
+    if (this.selected === null)
+      return this.notify('error', 'Select a knot first (click it or Tab to it).');
+    const { curve } = this.state;
+    const result = removeAt(this.committedKnots(), curve, knotSlot(curve, this.selected));
+    if (typeof result === 'string') return this.notify('error', result);
+    const removed = this.selected;
+    this.endGesture();
+    this.selected = null;
+    this.replace({ curve, knots: result, k: null, d: [0, 0] });
+    this.notify('status', `Removed knot ${removed}.`);
+    return true;
+  }
+}

@@ -1,0 +1,106 @@
+import { describe, expect, it } from 'vitest';
+import { describeMove } from '../../src/app/announce.ts';
+import { Controller } from '../../src/app/controller.ts';
+import { presetState } from '../../src/app/presets.ts';
+import { controlFromKnots, shiftMultipliers } from '../../src/spline/index.ts';
+import { expectClose } from '../helpers.ts';
+
+const fig2 = () => presetState('fig2')!;
+
+describe('Controller', () => {
+  it('builds the Fig. 2 move: after = before + m ΔP', () => {
+    const c = new Controller(fig2());
+    const m = shiftMultipliers(12, 6, 'open');
+    const want = c.model.controlBefore.map((v, j) => v + m[j >> 1]! * (j % 2 === 0 ? 0 : 14));
+    expectClose(c.model.controlAfter, want, 1e-12);
+  });
+
+  it('continues a move on the same knot and commits it when another knot is dragged', () => {
+    const c = new Controller(fig2());
+    const base = c.state.knots.slice();
+    c.beginGesture(6);
+    c.dragBy(1, 0);
+    c.endGesture();
+    expect(c.state.d).toEqual([1, 14]);
+    expect(Array.from(c.state.knots)).toEqual(Array.from(base)); // "before" unchanged
+    c.beginGesture(3);
+    expect(c.state.k).toBe(3);
+    expect(c.state.knots[2 * 5 + 1]).toBe(base[2 * 5 + 1]! + 14); // knot 6 committed
+    c.dragBy(0, 2);
+    c.endGesture();
+    expectClose(c.model.controlAfter, controlFromKnots(c.model.knotsAfter, 'open'), 1e-12);
+  });
+
+  it('undoes and redoes gestures, commits and resets', () => {
+    const c = new Controller(fig2());
+    const s0 = JSON.stringify([...c.state.knots, c.state.k, ...c.state.d]);
+    c.nudge(6, 0, 5);
+    expect(c.state.d).toEqual([0, 19]);
+    c.reset();
+    expect(c.state.d).toEqual([0, 0]);
+    c.undo();
+    expect(c.state.d).toEqual([0, 19]);
+    c.undo();
+    expect(JSON.stringify([...c.state.knots, c.state.k, ...c.state.d])).toBe(s0);
+    expect(c.canUndo).toBe(false);
+    c.redo();
+    c.redo();
+    expect(c.state.d).toEqual([0, 0]);
+    c.commit();
+    expect(c.state.k).toBeNull();
+  });
+
+  it('adds, removes and resamples knots, enforcing the minimum with a message', () => {
+    const c = new Controller(fig2());
+    const notes: string[] = [];
+    c.onNotice((n) => notes.push(n.text));
+    c.selected = 3;
+    c.addKnot();
+    expect(c.state.knots.length / 2).toBe(12);
+    expect(c.selected).toBe(4);
+    c.removeSelected();
+    expect(c.state.knots.length / 2).toBe(11);
+    c.setKnotCount(2);
+    c.selected = 1;
+    expect(c.removeSelected()).toBe(false);
+    expect(notes.at(-1)).toMatch(/at least 2 knots/);
+    expect(c.setCurve('closed')).toBe(false);
+    expect(notes.at(-1)).toMatch(/closed curve needs at least 3 knots/);
+    expect(c.setKnotCount(1.5)).toBe(false);
+  });
+
+  it('switches open and closed with the same knots', () => {
+    const c = new Controller(fig2());
+    c.setCurve('closed');
+    expect(c.state.curve).toBe('closed');
+    expect(c.model.n).toBe(10);
+    expect(c.state.k).toBeNull();
+  });
+
+  it('rejects an invalid state and keeps the current one', () => {
+    const c = new Controller(fig2());
+    const before = c.state;
+    const notes: string[] = [];
+    c.onNotice((n) => notes.push(n.text));
+    expect(
+      c.setState({
+        curve: 'open',
+        knots: Float64Array.from([0, Number.NaN, 1, 1]),
+        k: null,
+        d: [0, 0],
+      }),
+    ).toBe(false);
+    expect(c.state).toBe(before);
+    expect(notes[0]).toMatch(/finite numbers/);
+  });
+
+  it('describes the move in words and numbers', () => {
+    const c = new Controller(fig2());
+    expect(describeMove(c.model)).toMatch(
+      /^Knot 6 moved 14\.00 units; its control point moved 24\.25 units, about √3 times \(1\.732\)\. Neighbours: −0\.464, \+0\.124, −0\.033/,
+    );
+    expect(describeMove(c.model)).toMatch(
+      /third segment away \(segment 8\) the curve moved at most 3\.7%/,
+    );
+  });
+});
