@@ -77,7 +77,7 @@ test('touch drag moves the knot and does not scroll the page', async ({ browser 
   const p0 = await knotAt(page, 6);
   const [x, y] = await screenOf(page, 6);
   const cdp = await context.newCDPSession(page);
-  const touch = (type: string, tx: number, ty: number) =>
+  const touch = (type: 'touchStart' | 'touchMove' | 'touchEnd', tx: number, ty: number) =>
     cdp.send('Input.dispatchTouchEvent', {
       type,
       touchPoints:
