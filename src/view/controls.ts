@@ -97,7 +97,7 @@ export class Controls {
       .attr('type', 'number')
       .attr('inputmode', 'numeric')
       .attr('step', 1)
-      .attr('data-testid', 'knot-count')
+      .attr('data-testid', 'count-knots')
       .on('change', (e: Event) => h.knotCount(Number((e.target as HTMLInputElement).value)));
     const g2 = group('ks-group-edit');
     this.button(g2, 'add-knot', S.add, S.addHelp, () => h.addKnot());
@@ -140,7 +140,7 @@ export class Controls {
     r.selectAll<HTMLInputElement, unknown>('.ks-curve input').property('checked', function () {
       return this.value === s.curve;
     });
-    r.select('[data-testid="knot-count"]')
+    r.select('[data-testid="count-knots"]')
       .attr('min', s.minKnots)
       .attr('max', s.maxKnots)
       .property('value', s.knotCount);
