@@ -14,6 +14,8 @@ import { type AppState, cloneState, sameState } from './state.ts';
 export interface MountOptions {
   /** Called after every completed change with the new state (the page writes it to the URL). */
   onState?(state: AppState): void;
+  /** Also take Ctrl+Z / Ctrl+Shift+Z when nothing is focused (the page, not an embedded widget). */
+  pageShortcuts?: boolean;
   /** The preset the state came from, if any (shown in the menu until the first edit). */
   preset?: string | null;
 }
@@ -208,16 +210,23 @@ export function mountApp(
   }
 
   // Undo / redo anywhere in the widget, except where a text field has its own undo.
-  root.addEventListener('keydown', (event) => {
+  function onShortcut(event: KeyboardEvent): void {
     const target = event.target as HTMLElement;
-    if (target.closest('input, select, textarea')) return;
+    if (target.closest?.('input, select, textarea')) return;
     if (!(event.ctrlKey || event.metaKey) || event.altKey) return;
     const key = event.key.toLowerCase();
     if (key === 'z' && !event.shiftKey) controller.undo();
     else if ((key === 'z' && event.shiftKey) || key === 'y') controller.redo();
     else return;
     event.preventDefault();
-  });
+  }
+  root.addEventListener('keydown', onShortcut);
+  // On the teaching page the widget is the page: shortcuts also work with nothing focused.
+  if (options.pageShortcuts) {
+    doc.addEventListener('keydown', (event) => {
+      if (event.target === doc.body || event.target === doc.documentElement) onShortcut(event);
+    });
+  }
 
   // A drag must end cleanly however the pointer goes away.
   figure.element.addEventListener('pointercancel', () => figure.cancelDrag());

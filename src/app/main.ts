@@ -10,6 +10,7 @@ const first = location.hash.length > 1 ? parseLink(location.hash) : null;
 const initial = first?.ok ? first.state : fallback();
 const app = mountApp(root, initial, {
   preset: first ? (first.ok ? first.preset : 'fig2') : 'fig2',
+  pageShortcuts: true,
   onState: (s) => history.replaceState(null, '', `#${formatLink(s)}`),
 });
 if (first && !first.ok)
