@@ -1,12 +1,19 @@
+import '../view/style.css';
 import { minKnots } from '../spline/index.ts';
 import { Controls } from '../view/controls.ts';
+import { createDecayPlot } from '../view/decayPlot.ts';
+import { createDifferencesPlot } from '../view/differencesPlot.ts';
+import { createErrataPanel } from '../view/errataPanel.ts';
 import { Figure } from '../view/figure.ts';
+import { createFindingsPanel } from '../view/findingsPanel.ts';
 import { Legend } from '../view/legend.ts';
+import { focusOverflowingMath } from '../view/math.ts';
 import { Tables } from '../view/tables.ts';
 import { describeMove } from './announce.ts';
 import { type Change, Controller } from './controller.ts';
 import { formatLink } from './hash.ts';
 import { MAX_KNOTS } from './limits.ts';
+import { measuredDifferences, measuredMultipliers } from './model.ts';
 import { presets } from './presets.ts';
 import { type AppState, cloneState, sameState } from './state.ts';
 
@@ -73,7 +80,14 @@ export function mountApp(
   const t2 = doc.createElement('div');
   tablesPanel.append(t1, t2);
   main.append(figurePanel, tablesPanel);
-  root.append(toolbar, alertBox, status, main);
+  const lower = doc.createElement('div');
+  lower.className = 'ks-lower';
+  const plotsBox = doc.createElement('section');
+  plotsBox.className = 'ks-plots';
+  const findingsBox = doc.createElement('section');
+  const errataBox = doc.createElement('section');
+  lower.append(plotsBox, findingsBox, errataBox);
+  root.append(toolbar, alertBox, status, main, lower);
 
   const figure = new Figure(figureBox, {
     dragStart: (k) => {
@@ -96,6 +110,13 @@ export function mountApp(
   });
   new Legend(legendBox);
   const tables = new Tables(t1, t2);
+  const decayBox = doc.createElement('div');
+  const differencesBox = doc.createElement('div');
+  plotsBox.append(decayBox, differencesBox);
+  const decayPlot = createDecayPlot(decayBox);
+  const differencesPlot = createDifferencesPlot(differencesBox);
+  const findingsPanel = createFindingsPanel(findingsBox);
+  createErrataPanel(errataBox);
   const controls = new Controls(toolbar, presets, {
     preset: (id) => {
       loadingPreset = true;
@@ -118,6 +139,29 @@ export function mountApp(
     },
   });
 
+  /** The decay and difference plots; cheap when only the measured values changed (a drag frame). */
+  function drawPlots(): void {
+    const m = controller.model;
+    if (m.k === null || !m.exact) {
+      decayPlot.update(null);
+      differencesPlot.update(null);
+      return;
+    }
+    const base = { curve: m.curve, n: m.n, k: m.k };
+    decayPlot.update({
+      ...base,
+      exact: m.exact.m,
+      paper: m.paper?.m ?? null,
+      measured: measuredMultipliers(m),
+    });
+    differencesPlot.update({
+      ...base,
+      first: m.first,
+      exact: m.exact.D,
+      measured: measuredDifferences(m),
+    });
+  }
+
   function clearAlert(): void {
     alertBox.textContent = '';
   }
@@ -126,6 +170,9 @@ export function mountApp(
     const m = controller.model;
     figure.render(m, controller.selected, { arrows, labels: true });
     tables.render(m);
+    drawPlots();
+    findingsPanel.update(m.curve, m.n, m.k);
+    focusOverflowingMath(lower);
     live.textContent = describeMove(m);
     controls.update(
       {
@@ -170,6 +217,7 @@ export function mountApp(
         if (!pending) return;
         figure.update(controller.model, pending.from, pending.count);
         tables.updateMeasured(controller.model);
+        drawPlots();
         live.textContent = describeMove(controller.model);
         pending = null;
       });
@@ -237,6 +285,7 @@ export function mountApp(
 
   const resize = () => figure.resize(figureBox.clientWidth || 600);
   new ResizeObserver(resize).observe(figureBox);
+  new ResizeObserver(() => focusOverflowingMath(lower)).observe(lower);
   resize();
   render();
 

@@ -1,4 +1,3 @@
-import '../view/style.css';
 import { mountApp } from './app.ts';
 import { formatLink, parseLink } from './hash.ts';
 import { presetState } from './presets.ts';

@@ -80,7 +80,7 @@ function forwardSign(): ErratumCheck {
     }
   }
   return {
-    measure: "ΔP'_i / ΔP_k after forward elimination, n = 12, k = 6, i = 6…11",
+    measure: 'ΔP′ᵢ / ΔPₖ after forward elimination, n = 12, k = 6, i = 6…11',
     printedError,
     correctedError,
   };
@@ -99,10 +99,10 @@ function bSequence(): ErratumCheck {
     printedError = Math.max(printedError, Math.abs(printed - b));
     correctedError = Math.max(correctedError, Math.abs(corrected - b));
   }
-  return { measure: 'b_i against 1, 5, 19, 71, 265, …, i = 1…10', printedError, correctedError };
+  return { measure: 'bᵢ against 1, 5, 19, 71, 265, …, i = 1…10', printedError, correctedError };
 }
 
-/** Asymmetry max |m_{k−i} − m_{k+i}|: the closed curve (n = 11, k = 6) against an open one off-centre (n = 12, k = 4). */
+/** Asymmetry max |m(k−i) − m(k+i)|: the closed curve (n = 11, k = 6) against an open one off-centre (n = 12, k = 4). */
 function symmetry(): ErratumCheck {
   const asym = (n: number, k: number, curve: Curve) => {
     const m = shiftMultipliers(n, k, curve);
@@ -113,7 +113,7 @@ function symmetry(): ErratumCheck {
   };
   return {
     measure:
-      'max |m_{k−i} − m_{k+i}|: "exactly symmetric" is closed (n = 11, k = 6) as printed for open (n = 12, k = 4)',
+      'max |m(k−i) − m(k+i)|: "exactly symmetric" is closed (n = 11, k = 6) as printed for open (n = 12, k = 4)',
     printedError: asym(12, 4, 'open'),
     correctedError: asym(11, 6, 'closed'),
   };
@@ -121,7 +121,7 @@ function symmetry(): ErratumCheck {
 
 function endValue(k: 1 | 2, approx: number): () => ErratumCheck {
   return () => ({
-    measure: `m_${k} of an open curve with n = 200 against ${k === 1 ? '90/71' : '120/71'} and against √3 − (2√3 − 3)(2 − √3)^{2(k−1)}`,
+    measure: `m${k === 1 ? '₁' : '₂'} of an open curve with n = 200 against ${k === 1 ? '90/71' : '120/71'} and against √3 − (2√3 − 3)(2 − √3)${k === 1 ? '⁰' : '²'}`,
     printedError: Math.abs(approx - shiftMultipliers(200, k, 'open')[k]!),
     correctedError: Math.abs(
       S - (2 * S - 3) * (2 - S) ** (2 * (k - 1)) - shiftMultipliers(200, k, 'open')[k]!,
@@ -169,7 +169,7 @@ export const errata: readonly Erratum[] = [
     kind: 'misprint',
     printed: '(-1/17)',
     corrected: '(-1/71)',
-    note: 'The leading factor is −1/71 (b_4 = 71), not −1/17.',
+    note: 'The leading factor is −1/71 (b₄ = 71), not −1/17.',
     check: formulaCheck('m_i, open, n = 8…30, k = 1', 'open', () => [1], 'eq19Factor'),
   },
   {
@@ -187,7 +187,7 @@ export const errata: readonly Erratum[] = [
     kind: 'misprint',
     printed: '(7\\sqrt{3}-12)(\\sqrt{3}-2)^{2(i-1)}',
     corrected: '(7\\sqrt{3}-12)(\\sqrt{3}-2)^{2(i-2)}',
-    note: 'Found by knotshift, not in NOTES.md: the exponent is 2(i − 2), as in its twins (19) and (25); as printed m_{n−2} is 1.8% off.',
+    note: 'Found by knotshift, not in NOTES.md: the exponent is 2(i − 2), as in its twins (19) and (25); as printed, m at i = n − 2 is 1.8% off.',
     check: formulaCheck('m_i, open, n = 8…30, k = 3', 'open', () => [3], 'eq31Exponent'),
   },
   {

@@ -77,7 +77,7 @@ export class Controls {
     sel.append('option').attr('value', '').text(S.custom).property('disabled', true);
     for (const p of presets) sel.append('option').attr('value', p.id).text(p.label);
     sel.on('change', (e: Event) => h.preset((e.target as HTMLSelectElement).value));
-    const fs = g1.append('fieldset').attr('class', 'ks-curve');
+    const fs = g1.append('fieldset').attr('class', 'ks-curve-kind');
     fs.append('legend').text(S.curve);
     const name = uniqueId('ks-curve');
     for (const c of ['open', 'closed'] as const) {
@@ -137,7 +137,7 @@ export class Controls {
   update(s: ControlState, presetId: string | null): void {
     const r = select(this.root);
     r.select<HTMLSelectElement>('[data-testid="preset"]').property('value', presetId ?? '');
-    r.selectAll<HTMLInputElement, unknown>('.ks-curve input').property('checked', function () {
+    r.selectAll<HTMLInputElement, unknown>('.ks-curve-kind input').property('checked', function () {
       return this.value === s.curve;
     });
     r.select('[data-testid="count-knots"]')

@@ -19,7 +19,7 @@ export class Legend {
     const S = STRINGS;
     const ul = select(container)
       .append('ul')
-      .attr('class', 'ks-legend')
+      .attr('class', 'ks-figure-legend')
       .attr('data-testid', 'legend');
     const item = (
       draw: (svg: ReturnType<typeof select<SVGSVGElement, unknown>>) => void,

@@ -1,0 +1,82 @@
+import katex from 'katex';
+import type { Plugin } from 'vite';
+import { TEX_SOURCES } from '../src/view/formulas.ts';
+
+/** The id the page imports the MathML table from: `import mathml from 'virtual:knotshift-math'`. */
+export const MATH_MODULE_ID = 'virtual:knotshift-math';
+
+// The `\0` prefix is Rollup's convention for virtual modules: no other plugin tries to read it.
+const RESOLVED_ID = `\0${MATH_MODULE_ID}`;
+
+// KaTeX wraps its MathML in <span class="katex">; the page wants the bare <math> element.
+const WRAPPED = /^<span class="katex">(<math[\s\S]*<\/math>)<\/span>$/;
+
+// A minus right after an operator or an opening fence, as in `(-1/17)` or `\approx -0.268`.
+const MINUS_AFTER_MO = /(<mo(?: [^>]*)?>([^<]*)<\/mo>)<mo>−<\/mo>/g;
+const CLOSING = new Set([')', ']', '}', '|', '‖', '⟩']);
+
+/**
+ * Marks unary minus signs `form="prefix"`. KaTeX leaves them as plain `<mo>`, and MathML Core
+ * spaces an `<mo>` that is not first in its row as a binary operator: "( − 1/17)". After a
+ * closing fence the minus is binary, `(1 − t)` stays as it is.
+ */
+export function markPrefixMinus(mathml: string): string {
+  return mathml.replace(MINUS_AFTER_MO, (all, previous: string, op: string) =>
+    CLOSING.has(op) ? all : `${previous}<mo form="prefix">−</mo>`,
+  );
+}
+
+/**
+ * One TeX string as a bare MathML `<math>` element, rendered by KaTeX; throws naming the TeX if
+ * KaTeX cannot parse it. Inline `style` attributes are dropped so the page runs under a strict CSP.
+ */
+export function renderMathML(tex: string): string {
+  let html: string;
+  try {
+    html = katex.renderToString(tex, { output: 'mathml', throwOnError: true, strict: 'error' });
+  } catch (error) {
+    const why = error instanceof Error ? error.message : String(error);
+    throw new Error(`KaTeX cannot render ${JSON.stringify(tex)}: ${why}`, { cause: error });
+  }
+  const math = WRAPPED.exec(html)?.[1];
+  if (math === undefined) {
+    throw new Error(`KaTeX output for ${JSON.stringify(tex)} is not a single <math> element`);
+  }
+  // KaTeX escapes `"` in attribute values, so a style value never contains one.
+  return markPrefixMinus(math.replace(/\sstyle="[^"]*"/g, ''));
+}
+
+/** The table the virtual module exports: each TeX string mapped to its MathML. */
+export function renderTable(sources: readonly string[]): Record<string, string> {
+  const table: Record<string, string> = {};
+  for (const tex of sources) table[tex] = renderMathML(tex);
+  return table;
+}
+
+/** Options of `knotshiftMath`. */
+export interface KnotshiftMathOptions {
+  /** The TeX strings to render; defaults to `TEX_SOURCES` (page formulas and errata). */
+  sources?: readonly string[];
+}
+
+/**
+ * Vite plugin serving `virtual:knotshift-math`, a TeX → MathML table rendered at build time, so
+ * KaTeX runs in Node only and never reaches the browser bundle. Editing `src/view/formulas.ts`
+ * restarts the dev server (it is a dependency of the config), which re-renders the table.
+ */
+export function knotshiftMath(options: KnotshiftMathOptions = {}): Plugin {
+  const sources = options.sources ?? TEX_SOURCES;
+  let code: string | undefined;
+  return {
+    name: 'knotshift-math',
+    resolveId(id) {
+      return id === MATH_MODULE_ID ? RESOLVED_ID : null;
+    },
+    load(id) {
+      if (id !== RESOLVED_ID) return null;
+      // Rendered once per build or server start; a bad formula fails the build here.
+      code ??= `export const mathml = ${JSON.stringify(renderTable(sources), null, 1)};\nexport default mathml;\n`;
+      return code;
+    },
+  };
+}

@@ -1,0 +1,163 @@
+import { format } from 'd3-format';
+import { type Finding, findings } from '../app/findings.ts';
+import type { Curve } from '../spline/index.ts';
+import { FORMULAS } from './formulas.ts';
+import { mathNode } from './math.ts';
+import './panels.css';
+
+/** Every user-visible string of the findings panel (English), for a later i18n pass. */
+export const STRINGS = {
+  heading: 'What the paper found — with this curve’s numbers',
+  prompt: 'Drag a knot to see the paper’s four findings stated with the numbers of this curve.',
+  listSeparator: ', ',
+  emptyList: '—',
+  erratumLink: 'See the erratum.',
+} as const;
+
+/** The findings panel: call `update` whenever the curve, n or the moved knot changes. */
+export interface FindingsPanel {
+  /** The panel's root element, inside the container. */
+  readonly element: HTMLElement;
+  /** Shows the findings for moving knot k (paper indexing), or the prompt when k is null. */
+  update(curve: Curve, n: number, k: number | null): void;
+}
+
+const fixed = format('.4r');
+const scientific = format('.2e');
+
+/** A number for people: 4 significant digits, scientific below 0.001 (d3-format's minus sign). */
+export function formatNumber(x: number): string {
+  if (x === 0) return '0';
+  const a = Math.abs(x);
+  return a < 1e-3 || a >= 1e4 ? scientific(x) : fixed(x);
+}
+
+// `{name}` is a number; `_{…}` a subscript that may hold `{name}`s (see findings.ts STRINGS).
+const TOKEN = /_\{((?:[^{}]|\{\w+\})*)\}|\{(\w+)\}/g;
+
+function valueText(finding: Finding, name: string): string {
+  if (name in finding.indices) return String(finding.indices[name]);
+  const v = finding.values[name];
+  if (v === undefined) throw new Error(`finding ${finding.id}: no number for {${name}}`);
+  if (typeof v === 'number') return formatNumber(v);
+  return v.length ? v.map(formatNumber).join(STRINGS.listSeparator) : STRINGS.emptyList;
+}
+
+/** Appends a filled-in sentence template to `parent`: text, number spans and subscripts. */
+function fill(parent: Element, template: string, finding: Finding): void {
+  const doc = parent.ownerDocument;
+  let last = 0;
+  for (const match of template.matchAll(TOKEN)) {
+    parent.append(template.slice(last, match.index));
+    last = match.index + match[0].length;
+    if (match[2] !== undefined) {
+      const span = doc.createElement('span');
+      span.className = 'ks-value';
+      span.textContent = valueText(finding, match[2]);
+      parent.append(span);
+    } else {
+      const sub = doc.createElement('sub');
+      sub.textContent = match[1]!.replace(/\{(\w+)\}/g, (_, name: string) =>
+        valueText(finding, name),
+      );
+      parent.append(sub);
+    }
+  }
+  parent.append(template.slice(last));
+}
+
+/** A full-precision attribute value: lists joined by commas. */
+function raw(v: number | readonly number[]): string {
+  return typeof v === 'number' ? String(v) : v.join(',');
+}
+
+/** `belowLeft` → `below-left`, for data attribute names. */
+function kebab(name: string): string {
+  return name.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`);
+}
+
+function renderItem(li: HTMLElement, finding: Finding): void {
+  const doc = li.ownerDocument;
+  li.className = finding.applies ? 'ks-finding' : 'ks-finding ks-finding--na';
+  // Test hooks: data-value is the main number, data-value-<name> every number, data-<flag> yes/no.
+  for (const attr of li.getAttributeNames()) {
+    if (attr.startsWith('data-') && attr !== 'data-testid') li.removeAttribute(attr);
+  }
+  const main = finding.main.map((name) => finding.values[name]!).find((v) => raw(v) !== '');
+  if (main !== undefined) li.dataset.value = String(typeof main === 'number' ? main : main[0]);
+  for (const [name, v] of Object.entries(finding.values)) {
+    li.setAttribute(`data-value-${kebab(name)}`, raw(v));
+  }
+  for (const [name, on] of Object.entries(finding.flags))
+    li.setAttribute(`data-${kebab(name)}`, String(on));
+
+  const text = doc.createElement('p');
+  text.className = 'ks-finding-text';
+  for (const sentence of finding.sentences) {
+    if (text.childNodes.length) text.append(' ');
+    fill(text, sentence, finding);
+  }
+  if (finding.erratum) {
+    const a = doc.createElement('a');
+    a.className = 'ks-erratum-link';
+    a.href = `#erratum-${finding.erratum}`;
+    a.textContent = STRINGS.erratumLink;
+    text.append(' ', a);
+  }
+  // Formulas change only with the kind of case (end or interior knot), not on every drag step.
+  const key = finding.formulas.join(' ');
+  let formulas = li.querySelector<HTMLElement>(':scope > .ks-finding-formulas');
+  if (!formulas || formulas.dataset.formulas !== key) {
+    formulas?.remove();
+    formulas = doc.createElement('div');
+    formulas.className = 'ks-finding-formulas';
+    formulas.dataset.formulas = key;
+    for (const name of finding.formulas) {
+      const span = doc.createElement('span');
+      span.className = 'ks-math';
+      span.append(mathNode(FORMULAS[name], { doc }));
+      formulas.append(span);
+    }
+  }
+  li.querySelector(':scope > .ks-finding-text')?.remove();
+  li.prepend(text);
+  li.append(formulas);
+}
+
+/** Builds the findings panel in `container` (its four findings as a list, or a prompt). */
+export function createFindingsPanel(container: Element): FindingsPanel {
+  const doc = container.ownerDocument;
+  const element = doc.createElement('section');
+  element.className = 'ks-panel ks-findings';
+  element.dataset.testid = 'findings-panel';
+  const heading = doc.createElement('h2');
+  heading.className = 'ks-panel-heading';
+  heading.textContent = STRINGS.heading;
+  const prompt = doc.createElement('p');
+  prompt.className = 'ks-findings-prompt';
+  prompt.textContent = STRINGS.prompt;
+  const list = doc.createElement('ol');
+  list.className = 'ks-findings-list';
+  element.append(heading, prompt, list);
+  container.append(element);
+
+  const items = new Map<string, HTMLElement>();
+  return {
+    element,
+    update(curve, n, k) {
+      prompt.hidden = k !== null;
+      list.hidden = k === null;
+      if (k === null) return;
+      for (const finding of findings(curve, n, k)) {
+        let li = items.get(finding.id);
+        if (!li) {
+          li = doc.createElement('li');
+          li.dataset.testid = `finding-${finding.id}`;
+          items.set(finding.id, li);
+          list.append(li);
+        }
+        renderItem(li, finding);
+      }
+    },
+  };
+}

@@ -1,0 +1,65 @@
+import mathml from 'virtual:knotshift-math';
+
+const MATHML_NS = 'http://www.w3.org/1998/Math/MathML';
+
+// Parsed once per TeX string; callers get deep clones, so a redraw never re-parses.
+const parsed = new Map<string, Element>();
+
+/** Whether the build-time table holds MathML for this TeX string. */
+export function hasMath(tex: string): boolean {
+  return Object.hasOwn(mathml, tex);
+}
+
+function parse(tex: string): Element {
+  const cached = parsed.get(tex);
+  if (cached) return cached;
+  if (!hasMath(tex)) {
+    throw new Error(
+      `No MathML for TeX ${JSON.stringify(tex)}: add it to FORMULAS in src/view/formulas.ts ` +
+        '(the build renders only the listed formulas and the errata).',
+    );
+  }
+  // An XML parse keeps the MathML namespace without innerHTML and without an HTML sink.
+  const doc = new DOMParser().parseFromString(mathml[tex]!, 'application/xml');
+  const root = doc.documentElement;
+  if (
+    doc.getElementsByTagName('parsererror').length > 0 ||
+    root.namespaceURI !== MATHML_NS ||
+    root.localName !== 'math'
+  ) {
+    throw new Error(`The MathML for TeX ${JSON.stringify(tex)} does not parse as one <math>`);
+  }
+  // The plugin strips them already; this keeps a strict CSP (no inline styles) whatever the table.
+  for (const el of root.querySelectorAll('[style]')) el.removeAttribute('style');
+  parsed.set(tex, root);
+  return root;
+}
+
+/** A new MathML `<math>` node for a TeX string from the build-time table; throws naming the TeX if absent. */
+export function mathNode(
+  tex: string,
+  options: { display?: boolean; doc?: Document } = {},
+): Element {
+  const doc = options.doc ?? document;
+  const node = doc.importNode(parse(tex), true);
+  if (options.display) node.setAttribute('display', 'block');
+  return node;
+}
+
+/** Replaces the children of `target` with the formula for `tex`, and returns the `<math>` node. */
+export function renderMath(target: Element, tex: string, display = false): Element {
+  const node = mathNode(tex, { display, doc: target.ownerDocument });
+  target.replaceChildren(node);
+  return node;
+}
+
+/**
+ * Formulas too wide for their column scroll sideways; a scrollable region must be reachable by
+ * keyboard, so those (and only those) get a tab stop. Call after layout changes.
+ */
+export function focusOverflowingMath(root: ParentNode): void {
+  for (const el of root.querySelectorAll<HTMLElement>('.ks-math')) {
+    if (el.scrollWidth > el.clientWidth + 1) el.setAttribute('tabindex', '0');
+    else el.removeAttribute('tabindex');
+  }
+}
