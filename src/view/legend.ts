@@ -10,7 +10,7 @@ export const STRINGS = {
   ctrlAfter: 'control point after',
   knot: 'knot (drag me)',
   ghost: 'moved knot’s old place, ΔP',
-  influence: 'how far it moved, per unit ΔP (|m_i| for control points, D_i for segments)',
+  influence: 'how far it moved per unit ΔP: |mᵢ| for control points (+), Dᵢ for segments (band)',
 };
 
 /** The figure's key: line styles, the paper's marks, and the influence colour ramp. */

@@ -3,11 +3,11 @@ import { type Model, measuredDifference, measuredMultiplier } from '../app/model
 
 /** Visible strings of the tables (English; the i18n pass swaps this object). */
 export const STRINGS = {
-  caption1: (m: Model) => `Table 1 — ΔQ_i = m_i ΔP_k (${m.curve}, n = ${m.n}, k = ${m.k})`,
-  caption2: (m: Model) => `Table 2 — segment differences D_i (${m.curve}, n = ${m.n}, k = ${m.k})`,
+  caption1: (m: Model) => `Table 1 — ΔQᵢ = mᵢ ΔPₖ (${m.curve}, n = ${m.n}, k = ${m.k})`,
+  caption2: (m: Model) => `Table 2 — segment differences Dᵢ (${m.curve}, n = ${m.n}, k = ${m.k})`,
   empty: 'Drag a knot (or Tab to one and press an arrow key) to fill the tables.',
-  head1: ['i', 'exact m_i', 'printed', 'paper formula', 'measured'],
-  head2: ['i', 'exact D_i', 'printed', 'paper formula', 'measured'],
+  head1: ['i', 'exact mᵢ', 'printed', 'paper formula', 'measured'],
+  head2: ['i', 'exact Dᵢ', 'printed', 'paper formula', 'measured'],
   more: (count: number, bound: string) => `… ${count} more rows, all below ${bound}`,
   differs: (printed: string, exact: string, formula: string | null, slip: boolean) =>
     slip
