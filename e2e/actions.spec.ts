@@ -1,6 +1,6 @@
 import { expect, test } from '@playwright/test';
 import { controlFromKnots } from '../src/spline/index.ts';
-import { expectRel, knotAt, mouseDrag, points, settle } from './helpers.ts';
+import { expectRel, knotAt, mouseDrag, points, screenOf, settle } from './helpers.ts';
 
 /** The drawn knots (current positions) as a flat array in paper order. */
 async function drawnKnots(page: import('@playwright/test').Page): Promise<number[]> {
@@ -122,4 +122,45 @@ test('an invalid link shows a clear alert and falls back to Fig. 2', async ({ pa
   await expect(page.getByTestId('alert')).toContainText('closed curve needs at least 3 knots');
   expect(await drawnKnots(page)).toEqual(knots);
   expect(errors).toEqual([]);
+});
+
+test('open curves extend at either end; closed curves hide those buttons', async ({ page }) => {
+  await page.goto('/#curve=open&knots=0,0;10,10;20,0');
+  await page.getByTestId('add-start').click();
+  await page.getByTestId('add-end').click();
+  expect(await drawnKnots(page)).toEqual([-5, -5, 0, 0, 10, 10, 20, 0, 25, -5]);
+  await page.getByTestId('curve-closed').check();
+  await expect(page.getByTestId('add-start')).toBeHidden();
+  await expect(page.getByTestId('add-end')).toBeHidden();
+});
+
+test('a drag ends cleanly when the mouse is released outside the window or the window loses focus', async ({
+  page,
+}) => {
+  await page.goto('/#preset=fig2');
+  await page.getByTestId('reset').click();
+  const [x, y] = await screenOf(page, 6);
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x + 20, y - 20, { steps: 4 });
+  await page.mouse.move(-30, -30, { steps: 4 }); // out of the window
+  await page.mouse.up();
+  await settle(page);
+  const p1 = await knotAt(page, 6);
+  await page.mouse.move(x + 100, y + 100, { steps: 3 }); // no button: must not drag
+  await settle(page);
+  expect(await knotAt(page, 6)).toEqual(p1);
+  // Blur in the middle of a drag ends it; the move so far is kept and undo-able.
+  const [x2, y2] = await screenOf(page, 6);
+  await page.mouse.move(x2, y2);
+  await page.mouse.down();
+  await page.mouse.move(x2 + 10, y2, { steps: 3 });
+  await settle(page);
+  await page.evaluate(() => window.dispatchEvent(new Event('blur')));
+  const p2 = await knotAt(page, 6);
+  await page.mouse.move(x2 + 60, y2 + 40, { steps: 3 });
+  await page.mouse.up();
+  await settle(page);
+  expect(await knotAt(page, 6)).toEqual(p2);
+  await expect(page.getByTestId('undo')).toBeEnabled();
 });

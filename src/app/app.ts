@@ -126,7 +126,7 @@ export function mountApp(
     },
     curve: (c) => controller.setCurve(c),
     knotCount: (n) => controller.setKnotCount(n),
-    addKnot: () => controller.addKnot(),
+    addKnot: (where) => controller.addKnot(where),
     removeKnot: () => controller.removeSelected(),
     commit: () => controller.commit(),
     reset: () => controller.reset(),

@@ -7,7 +7,7 @@ export interface ControlHandlers {
   preset(id: string): void;
   curve(curve: Curve): void;
   knotCount(count: number): void;
-  addKnot(): void;
+  addKnot(where: 'after-selected' | 'start' | 'end'): void;
   removeKnot(): void;
   commit(): void;
   reset(): void;
@@ -39,6 +39,10 @@ export const STRINGS = {
   closed: 'closed',
   knots: 'Knots',
   add: 'Add knot',
+  addStart: 'Add at start',
+  addStartHelp: 'Extends the open curve before its first knot.',
+  addEnd: 'Add at end',
+  addEndHelp: 'Extends the open curve after its last knot.',
   addHelp:
     'Adds a knot on the segment after the selected knot (double-click the curve to add one there).',
   remove: 'Remove knot',
@@ -100,7 +104,9 @@ export class Controls {
       .attr('data-testid', 'count-knots')
       .on('change', (e: Event) => h.knotCount(Number((e.target as HTMLInputElement).value)));
     const g2 = group('ks-group-edit');
-    this.button(g2, 'add-knot', S.add, S.addHelp, () => h.addKnot());
+    this.button(g2, 'add-knot', S.add, S.addHelp, () => h.addKnot('after-selected'));
+    this.button(g2, 'add-start', S.addStart, S.addStartHelp, () => h.addKnot('start'));
+    this.button(g2, 'add-end', S.addEnd, S.addEndHelp, () => h.addKnot('end'));
     this.button(g2, 'remove-knot', S.remove, '', () => h.removeKnot());
     const g3 = group('ks-group-move');
     this.button(g3, 'commit', S.commit, S.commitHelp, () => h.commit());
@@ -144,6 +150,10 @@ export class Controls {
       .attr('min', s.minKnots)
       .attr('max', s.maxKnots)
       .property('value', s.knotCount);
+    r.selectAll('[data-testid="add-start"], [data-testid="add-end"]').property(
+      'hidden',
+      s.curve !== 'open',
+    );
     r.select('[data-testid="commit"]').property('disabled', !s.hasMove);
     r.select('[data-testid="reset"]').property('disabled', !s.hasMove);
     r.select('[data-testid="undo"]').property('disabled', !s.canUndo);
