@@ -6,3 +6,9 @@ declare module 'virtual:knotshift-math' {
   const table: Readonly<Record<string, string>>;
   export default table;
 }
+
+/** Vite's `?inline` CSS imports: the stylesheet as text (adopted as a constructable stylesheet). */
+declare module '*.css?inline' {
+  const css: string;
+  export default css;
+}

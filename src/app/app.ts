@@ -1,4 +1,3 @@
-import '../view/style.css';
 import { minKnots } from '../spline/index.ts';
 import { Controls } from '../view/controls.ts';
 import { createDecayPlot } from '../view/decayPlot.ts';
@@ -12,8 +11,11 @@ import { Tables } from '../view/tables.ts';
 import { describeMove } from './announce.ts';
 import { type Change, Controller } from './controller.ts';
 import { formatLink } from './hash.ts';
+import { knotKeyHandler, shortcutHandler } from './keys.ts';
+import { buildLayout } from './layout.ts';
 import { MAX_KNOTS } from './limits.ts';
 import { measuredDifferences, measuredMultipliers } from './model.ts';
+import { ALL_PANELS, type Panel } from './panels.ts';
 import { presets } from './presets.ts';
 import { type AppState, cloneState, sameState } from './state.ts';
 
@@ -25,19 +27,22 @@ export interface MountOptions {
   pageShortcuts?: boolean;
   /** The preset the state came from, if any (shown in the menu until the first edit). */
   preset?: string | null;
+  /** Which parts to show (default: all). */
+  panels?: ReadonlySet<Panel>;
+  /** Show the state only: no dragging, no keys, no toolbar. */
+  readonly?: boolean;
 }
 
 /** A mounted knotshift widget: the figure, its toolbar and its live tables. */
 export interface Mounted {
   controller: Controller;
-  /** Shows an error in the widget's alert region. */
+  /** Shows an error in the widget's alert region (empty text clears it). */
   alert(text: string): void;
   /** The current state as a link (without '#'). */
   link(): string;
+  /** Removes the widget and every listener it added outside its root. */
+  destroy(): void;
 }
-
-const STEP = 1;
-const BIG_STEP = 10;
 
 /** Builds the widget into `root` and wires pointer, keyboard and toolbar to one Controller. */
 export function mountApp(
@@ -46,115 +51,90 @@ export function mountApp(
   options: MountOptions = {},
 ): Mounted {
   const controller = new Controller(initial);
+  const readonly = options.readonly ?? false;
+  const L = buildLayout(root, options.panels ?? new Set(ALL_PANELS), !readonly);
+  const doc = root.ownerDocument;
+  const win = doc.defaultView ?? window;
+  const cleanup: (() => void)[] = [];
+  const listen = <K extends string>(target: EventTarget, type: K, fn: (e: Event) => void) => {
+    target.addEventListener(type, fn);
+    cleanup.push(() => target.removeEventListener(type, fn));
+  };
   let presetId = options.preset ?? null;
   let arrows = false;
   let loadingPreset = false;
   let lastState = cloneState(controller.state);
-  const doc = root.ownerDocument;
 
-  root.classList.add('ks-app');
-  const toolbar = doc.createElement('div');
-  const alertBox = doc.createElement('div');
-  alertBox.className = 'ks-alert';
-  alertBox.setAttribute('role', 'alert');
-  alertBox.setAttribute('data-testid', 'alert');
-  const main = doc.createElement('div');
-  main.className = 'ks-main';
-  const figurePanel = doc.createElement('section');
-  figurePanel.className = 'ks-figure-panel';
-  const figureBox = doc.createElement('div');
-  figureBox.className = 'ks-figure-box';
-  const live = doc.createElement('p');
-  live.className = 'ks-live';
-  live.setAttribute('aria-live', 'polite');
-  live.setAttribute('data-testid', 'announce');
-  const status = doc.createElement('p');
-  status.className = 'ks-status';
-  status.setAttribute('role', 'status');
-  status.setAttribute('data-testid', 'status');
-  const legendBox = doc.createElement('div');
-  figurePanel.append(figureBox, live, legendBox);
-  const tablesPanel = doc.createElement('section');
-  tablesPanel.className = 'ks-tables';
-  const t1 = doc.createElement('div');
-  const t2 = doc.createElement('div');
-  tablesPanel.append(t1, t2);
-  main.append(figurePanel, tablesPanel);
-  const lower = doc.createElement('div');
-  lower.className = 'ks-lower';
-  const plotsBox = doc.createElement('section');
-  plotsBox.className = 'ks-plots';
-  const findingsBox = doc.createElement('section');
-  const errataBox = doc.createElement('section');
-  lower.append(plotsBox, findingsBox, errataBox);
-  root.append(toolbar, alertBox, status, main, lower);
-
-  const figure = new Figure(figureBox, {
-    dragStart: (k) => {
-      clearAlert();
-      controller.beginGesture(k);
-    },
-    dragMove: (k, dx, dy) => {
-      if (controller.state.k === k) controller.dragBy(dx, dy);
-    },
-    dragEnd: () => controller.endGesture(),
-    focusKnot: (k) => {
-      if (controller.selected !== k) {
-        controller.selected = k;
-        render();
-        figure.focusKnot(k);
-      }
-    },
-    keydown: (k, event) => onKnotKey(k, event),
-    insert: (segment, t) => controller.insertOnSegment(segment, t),
-  });
-  new Legend(legendBox);
-  const tables = new Tables(t1, t2);
-  const decayBox = doc.createElement('div');
-  const differencesBox = doc.createElement('div');
-  plotsBox.append(decayBox, differencesBox);
-  const decayPlot = createDecayPlot(decayBox);
-  const differencesPlot = createDifferencesPlot(differencesBox);
-  const findingsPanel = createFindingsPanel(findingsBox);
-  createErrataPanel(errataBox);
-  const controls = new Controls(toolbar, presets, {
-    preset: (id) => {
-      loadingPreset = true;
-      if (controller.loadPreset(id)) presetId = id;
-      loadingPreset = false;
-      render();
-    },
-    curve: (c) => controller.setCurve(c),
-    knotCount: (n) => controller.setKnotCount(n),
-    addKnot: (where) => controller.addKnot(where),
-    removeKnot: () => controller.removeSelected(),
-    commit: () => controller.commit(),
-    reset: () => controller.reset(),
-    undo: () => controller.undo(),
-    redo: () => controller.redo(),
-    copyLink: () => copyLink(),
-    arrows: (on) => {
-      arrows = on;
-      render();
-    },
-  });
+  const clearAlert = () => {
+    L.alert.textContent = '';
+  };
+  const figure = L.figure
+    ? new Figure(L.figure, {
+        dragStart: (k) => {
+          clearAlert();
+          controller.beginGesture(k);
+        },
+        dragMove: (k, dx, dy) => {
+          if (controller.state.k === k) controller.dragBy(dx, dy);
+        },
+        dragEnd: () => controller.endGesture(),
+        focusKnot: (k) => {
+          if (controller.selected !== k) {
+            controller.selected = k;
+            render();
+            figure?.focusKnot(k);
+          }
+        },
+        keydown: (k, event) => onKnotKey(k, event),
+        insert: (segment, t) => controller.insertOnSegment(segment, t),
+      })
+    : null;
+  if (L.legend) new Legend(L.legend);
+  const tables = L.table1 || L.table2 ? new Tables(L.table1, L.table2) : null;
+  const decayPlot = L.decay ? createDecayPlot(L.decay) : null;
+  const differencesPlot = L.differences ? createDifferencesPlot(L.differences) : null;
+  const findingsPanel = L.findings ? createFindingsPanel(L.findings) : null;
+  if (L.errata) createErrataPanel(L.errata);
+  const controls = L.toolbar
+    ? new Controls(L.toolbar, presets, {
+        preset: (id) => {
+          loadingPreset = true;
+          if (controller.loadPreset(id)) presetId = id;
+          loadingPreset = false;
+          render();
+        },
+        curve: (c) => controller.setCurve(c),
+        knotCount: (n) => controller.setKnotCount(n),
+        addKnot: (where) => controller.addKnot(where),
+        removeKnot: () => controller.removeSelected(),
+        commit: () => controller.commit(),
+        reset: () => controller.reset(),
+        undo: () => controller.undo(),
+        redo: () => controller.redo(),
+        copyLink: () => void copyLink(),
+        arrows: (on) => {
+          arrows = on;
+          render();
+        },
+      })
+    : null;
 
   /** The decay and difference plots; cheap when only the measured values changed (a drag frame). */
   function drawPlots(): void {
     const m = controller.model;
     if (m.k === null || !m.exact) {
-      decayPlot.update(null);
-      differencesPlot.update(null);
+      decayPlot?.update(null);
+      differencesPlot?.update(null);
       return;
     }
     const base = { curve: m.curve, n: m.n, k: m.k };
-    decayPlot.update({
+    decayPlot?.update({
       ...base,
       exact: m.exact.m,
       paper: m.paper?.m ?? null,
       measured: measuredMultipliers(m),
     });
-    differencesPlot.update({
+    differencesPlot?.update({
       ...base,
       first: m.first,
       exact: m.exact.D,
@@ -162,19 +142,15 @@ export function mountApp(
     });
   }
 
-  function clearAlert(): void {
-    alertBox.textContent = '';
-  }
-
   function render(): void {
     const m = controller.model;
-    figure.render(m, controller.selected, { arrows, labels: true });
-    tables.render(m);
+    figure?.render(m, controller.selected, { arrows, labels: true, readonly });
+    tables?.render(m);
     drawPlots();
-    findingsPanel.update(m.curve, m.n, m.k);
-    focusOverflowingMath(lower);
-    live.textContent = describeMove(m);
-    controls.update(
+    findingsPanel?.update(m.curve, m.n, m.k);
+    focusOverflowingMath(L.lower);
+    L.live.textContent = describeMove(m);
+    controls?.update(
       {
         curve: m.curve,
         knotCount: m.knotsBefore.length / 2,
@@ -192,7 +168,6 @@ export function mountApp(
   // Drag steps arrive faster than frames: apply them to the model at once (O(1) each), draw once a frame.
   let pending: { from: number; count: number } | null = null;
   let frame = 0;
-  const win = doc.defaultView ?? window;
   function onChange(c: Change): void {
     if (c.kind === 'full') {
       if (frame) win.cancelAnimationFrame(frame);
@@ -207,86 +182,65 @@ export function mountApp(
       }
       return;
     }
+    const whole = { from: 0, count: controller.model.n + 1 };
     pending =
       pending && (pending.from !== c.from || pending.count !== c.count)
-        ? { from: 0, count: controller.model.n + 1 }
+        ? whole
         : { from: c.from, count: c.count };
     if (!frame) {
       frame = win.requestAnimationFrame(() => {
         frame = 0;
         if (!pending) return;
-        figure.update(controller.model, pending.from, pending.count);
-        tables.updateMeasured(controller.model);
+        figure?.update(controller.model, pending.from, pending.count);
+        tables?.updateMeasured(controller.model);
         drawPlots();
-        live.textContent = describeMove(controller.model);
+        L.live.textContent = describeMove(controller.model);
         pending = null;
       });
     }
   }
   controller.onChange(onChange);
   controller.onNotice((n) => {
-    if (n.kind === 'error') alertBox.textContent = n.text;
+    if (n.kind === 'error') L.alert.textContent = n.text;
     else {
       clearAlert();
-      status.textContent = n.text;
+      L.status.textContent = n.text;
     }
   });
 
-  function onKnotKey(k: number, event: KeyboardEvent): void {
-    const step = event.shiftKey ? BIG_STEP : STEP;
-    const moves: Record<string, [number, number]> = {
-      ArrowLeft: [-step, 0],
-      ArrowRight: [step, 0],
-      ArrowUp: [0, step],
-      ArrowDown: [0, -step],
-    };
-    const mv = moves[event.key];
-    if (mv && !event.ctrlKey && !event.metaKey && !event.altKey) {
-      event.preventDefault();
-      clearAlert();
-      controller.nudge(k, mv[0], mv[1]);
-      figure.focusKnot(k);
-    } else if (event.key === 'Enter') {
-      event.preventDefault();
-      controller.commit();
-      figure.focusKnot(k);
-    } else if (event.key === 'Escape') {
-      event.preventDefault();
-      controller.reset();
-      figure.focusKnot(k);
+  const onKnotKey = knotKeyHandler(controller, (k) => figure?.focusKnot(k), clearAlert);
+  const onShortcut = shortcutHandler(controller);
+  if (!readonly) {
+    listen(root, 'keydown', (e) => onShortcut(e as KeyboardEvent));
+    // On the teaching page the widget is the page: shortcuts also work with nothing focused.
+    if (options.pageShortcuts) {
+      listen(doc, 'keydown', (e) => {
+        if (e.target === doc.body || e.target === doc.documentElement)
+          onShortcut(e as KeyboardEvent);
+      });
     }
-  }
-
-  // Undo / redo anywhere in the widget, except where a text field has its own undo.
-  function onShortcut(event: KeyboardEvent): void {
-    const target = event.target as HTMLElement;
-    if (target.closest?.('input, select, textarea')) return;
-    if (!(event.ctrlKey || event.metaKey) || event.altKey) return;
-    const key = event.key.toLowerCase();
-    if (key === 'z' && !event.shiftKey) controller.undo();
-    else if ((key === 'z' && event.shiftKey) || key === 'y') controller.redo();
-    else return;
-    event.preventDefault();
-  }
-  root.addEventListener('keydown', onShortcut);
-  // On the teaching page the widget is the page: shortcuts also work with nothing focused.
-  if (options.pageShortcuts) {
-    doc.addEventListener('keydown', (event) => {
-      if (event.target === doc.body || event.target === doc.documentElement) onShortcut(event);
-    });
   }
 
   // A drag must end cleanly however the pointer goes away.
-  figure.element.addEventListener('pointercancel', () => figure.cancelDrag());
-  win.addEventListener('blur', () => figure.cancelDrag());
-  doc.addEventListener('visibilitychange', () => {
-    if (doc.visibilityState === 'hidden') figure.cancelDrag();
-  });
-
-  const resize = () => figure.resize(figureBox.clientWidth || 600);
-  new ResizeObserver(resize).observe(figureBox);
-  new ResizeObserver(() => focusOverflowingMath(lower)).observe(lower);
-  resize();
+  if (figure) {
+    listen(figure.element, 'pointercancel', () => figure.cancelDrag());
+    listen(win, 'blur', () => figure.cancelDrag());
+    listen(doc, 'visibilitychange', () => {
+      if (doc.visibilityState === 'hidden') figure.cancelDrag();
+    });
+  }
+  const observers: ResizeObserver[] = [];
+  if (figure && L.figure) {
+    const box = L.figure;
+    const resize = () => figure.resize(box.clientWidth || 600);
+    const ro = new ResizeObserver(resize);
+    ro.observe(box);
+    observers.push(ro);
+    resize();
+  }
+  const lowerObserver = new ResizeObserver(() => focusOverflowingMath(L.lower));
+  lowerObserver.observe(L.lower);
+  observers.push(lowerObserver);
   render();
 
   async function copyLink(): Promise<void> {
@@ -302,8 +256,14 @@ export function mountApp(
   return {
     controller,
     alert: (text) => {
-      alertBox.textContent = text;
+      L.alert.textContent = text;
     },
     link: () => formatLink(controller.state),
+    destroy: () => {
+      for (const fn of cleanup) fn();
+      for (const ro of observers) ro.disconnect();
+      if (frame) win.cancelAnimationFrame(frame);
+      root.replaceChildren();
+    },
   };
 }

@@ -1,8 +1,10 @@
+import { adoptStyles } from '../view/styles.ts';
 import { mountApp } from './app.ts';
 import { formatLink, parseLink } from './hash.ts';
 import { presetState } from './presets.ts';
 
 // The teaching page: the widget, its state in the URL hash (a link reproduces the figure).
+adoptStyles(document);
 const root = document.getElementById('app')!;
 const fallback = () => presetState('fig2')!;
 const first = location.hash.length > 1 ? parseLink(location.hash) : null;

@@ -1,4 +1,3 @@
-import './plots.css';
 import {
   line,
   type SymbolType,

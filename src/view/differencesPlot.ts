@@ -1,4 +1,3 @@
-import './plots.css';
 import { symbol, symbolDiamond } from 'd3-shape';
 import type { Curve } from '../spline/index.ts';
 import {

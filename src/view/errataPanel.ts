@@ -1,7 +1,6 @@
 import { format } from 'd3-format';
 import { type Erratum, type ErratumCheck, errata } from '../spline/index.ts';
 import { mathNode } from './math.ts';
-import './panels.css';
 
 /** Every user-visible string of the errata panel (English), for a later i18n pass. */
 export const STRINGS = {

@@ -21,6 +21,8 @@ export interface FigureHandlers {
 export interface FigureOptions {
   arrows: boolean;
   labels: boolean;
+  /** No dragging, no keyboard focus, no double-click insert: the state is only shown. */
+  readonly?: boolean;
 }
 
 /** Visible strings of the figure (English; the i18n pass swaps this object). */
@@ -377,15 +379,12 @@ export class Figure {
         this.activeDrag = null;
         h.dragEnd(k);
       });
+    const interactive = !this.options.readonly;
     const knots = this.layers.knots
       .selectAll<SVGGElement, number>('g.ks-knot')
       .data(ids, (k) => k)
       .join((enter) => {
-        const g = enter
-          .append('g')
-          .attr('class', 'ks-knot')
-          .attr('tabindex', 0)
-          .attr('role', 'button');
+        const g = enter.append('g').attr('class', 'ks-knot');
         g.append('circle').attr('class', 'ks-knot-hit').attr('r', TOUCH_RADIUS);
         g.append('circle').attr('class', 'ks-knot-ring').attr('r', 11);
         g.append('circle').attr('class', 'ks-knot-dot').attr('r', 5.5);
@@ -396,13 +395,16 @@ export class Figure {
         return g;
       })
       .attr('data-testid', (k) => `knot-${k}`)
-      .attr('aria-roledescription', STRINGS.knotRole)
-      .attr('aria-describedby', this.helpId)
+      .attr('tabindex', interactive ? 0 : null)
+      .attr('role', interactive ? 'button' : 'img')
+      .attr('aria-roledescription', interactive ? STRINGS.knotRole : null)
+      .attr('aria-describedby', interactive ? this.helpId : null)
       .classed('ks-moved', (k) => k === model.k)
       .classed('ks-selected', (k) => k === this.selected)
       .on('focus', (_, k) => h.focusKnot(k))
-      .on('keydown', (event: KeyboardEvent, k) => h.keydown(k, event))
-      .call(behaviour);
+      .on('keydown', (event: KeyboardEvent, k) => interactive && h.keydown(k, event));
+    if (interactive) knots.call(behaviour);
+    else knots.on('.drag', null);
     knots.select('text').text((k) => (this.options.labels && count <= 40 ? `P${k}` : ''));
     for (const k of ids) this.placeKnot(model, k);
   }
@@ -432,7 +434,7 @@ export class Figure {
   /** A double click on the curve inserts a knot there: the nearest segment and parameter, found by sampling. */
   private onDoubleClick(event: MouseEvent): void {
     const model = this.model;
-    if (!model || (event.target as Element).closest('.ks-knot')) return;
+    if (!model || this.options.readonly || (event.target as Element).closest('.ks-knot')) return;
     const rect = this.element.getBoundingClientRect();
     const px = ((event.clientX - rect.left) * this.width) / rect.width;
     const py = ((event.clientY - rect.top) * this.height) / rect.height;

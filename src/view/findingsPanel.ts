@@ -3,7 +3,6 @@ import { type Finding, findings } from '../app/findings.ts';
 import type { Curve } from '../spline/index.ts';
 import { FORMULAS } from './formulas.ts';
 import { mathNode } from './math.ts';
-import './panels.css';
 
 /** Every user-visible string of the findings panel (English), for a later i18n pass. */
 export const STRINGS = {

@@ -37,10 +37,14 @@ export class Tables {
   private rows1: Row[] = [];
   private rows2: Row[] = [];
 
-  constructor(
-    private readonly table1: HTMLElement,
-    private readonly table2: HTMLElement,
-  ) {}
+  private readonly table1: HTMLElement;
+  private readonly table2: HTMLElement;
+
+  /** Either table may be left out (null): it is then built into a detached element. */
+  constructor(table1: HTMLElement | null, table2: HTMLElement | null) {
+    this.table1 = table1 ?? document.createElement('div');
+    this.table2 = table2 ?? document.createElement('div');
+  }
 
   /** Rebuilds both tables from the model. */
   render(model: Model): void {

@@ -1,0 +1,48 @@
+import type { Controller } from './controller.ts';
+
+/** Arrow keys move a focused knot this far (model units); with Shift ten times as far. */
+export const STEP = 1;
+export const BIG_STEP = 10;
+
+/**
+ * Keys on a focused knot: arrows move it (one whole move each), Enter commits, Escape resets.
+ * `refocus` puts the focus back on the knot after the redraw.
+ */
+export function knotKeyHandler(
+  controller: Controller,
+  refocus: (k: number) => void,
+  clearAlert: () => void,
+): (k: number, event: KeyboardEvent) => void {
+  return (k, event) => {
+    const step = event.shiftKey ? BIG_STEP : STEP;
+    const moves: Record<string, [number, number]> = {
+      ArrowLeft: [-step, 0],
+      ArrowRight: [step, 0],
+      ArrowUp: [0, step],
+      ArrowDown: [0, -step],
+    };
+    const mv = moves[event.key];
+    if (mv && !event.ctrlKey && !event.metaKey && !event.altKey) {
+      clearAlert();
+      controller.nudge(k, mv[0], mv[1]);
+    } else if (event.key === 'Enter') controller.commit();
+    else if (event.key === 'Escape') controller.reset();
+    else return;
+    event.preventDefault();
+    refocus(k);
+  };
+}
+
+/** Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y (⌘ on macOS), except in text fields, which have their own undo. */
+export function shortcutHandler(controller: Controller): (event: KeyboardEvent) => void {
+  return (event) => {
+    const target = event.target as HTMLElement;
+    if (target.closest?.('input, select, textarea')) return;
+    if (!(event.ctrlKey || event.metaKey) || event.altKey) return;
+    const key = event.key.toLowerCase();
+    if (key === 'z' && !event.shiftKey) controller.undo();
+    else if ((key === 'z' && event.shiftKey) || key === 'y') controller.redo();
+    else return;
+    event.preventDefault();
+  };
+}
