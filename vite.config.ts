@@ -1,10 +1,38 @@
-import { defineConfig } from 'vite';
+import { defineConfig, type Plugin } from 'vite';
 import { knotshiftMath } from './scripts/vite-katex.ts';
+
+/**
+ * In development, serve the two bundles that public/course.html and public/embed.html load
+ * (`npm run build` writes the real ones into dist/): the element as a module, the iframe page's
+ * script as a classic script that imports the sources.
+ */
+function devBundles(): Plugin {
+  return {
+    name: 'knotshift-dev-bundles',
+    apply: 'serve',
+    configureServer(server) {
+      server.middlewares.use((req, res, next) => {
+        const path = req.url?.split('?')[0];
+        const body =
+          path === '/knotshift-embed.js'
+            ? "export * from '/src/embed/index.ts';\n"
+            : path === '/knotshift-frame.js'
+              ? "import('/src/embed/frame.ts');\n"
+              : null;
+        if (body === null) return next();
+        res.setHeader('Content-Type', 'text/javascript');
+        res.end(body);
+      });
+    },
+  };
+}
 
 export default defineConfig({
   // TeX → MathML at build time (virtual:knotshift-math), so KaTeX never reaches the browser.
-  plugins: [knotshiftMath()],
-  server: { host: '127.0.0.1', port: 5173, strictPort: false },
+  plugins: [knotshiftMath(), devBundles()],
+  // The sandboxed iframe of embed.html has an opaque origin; in development its module imports
+  // are cross-origin requests (the built page uses a classic script and needs no CORS).
+  server: { host: '127.0.0.1', port: 5173, strictPort: false, cors: { origin: '*' } },
   preview: { host: '127.0.0.1', port: 4173 },
   build: { target: 'es2022' },
 });

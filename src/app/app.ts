@@ -31,6 +31,8 @@ export interface MountOptions {
   panels?: ReadonlySet<Panel>;
   /** Show the state only: no dragging, no keys, no toolbar. */
   readonly?: boolean;
+  /** Offer "Copy link" (the page, whose URL holds the state; default true). */
+  copyLink?: boolean;
 }
 
 /** A mounted knotshift widget: the figure, its toolbar and its live tables. */
@@ -118,6 +120,8 @@ export function mountApp(
         },
       })
     : null;
+
+  if (options.copyLink === false) controls?.hide('copy-link');
 
   /** The decay and difference plots; cheap when only the measured values changed (a drag frame). */
   function drawPlots(): void {

@@ -139,6 +139,11 @@ export class Controls {
       .on('click', onClick);
   }
 
+  /** Hides a control for good (e.g. "Copy link" inside an embedded widget, which has no URL of its own). */
+  hide(testId: string): void {
+    select(this.root).select(`[data-testid="${testId}"]`).property('hidden', true);
+  }
+
   /** Shows the current state: enabled buttons, curve kind, count, preset. */
   update(s: ControlState, presetId: string | null): void {
     const r = select(this.root);

@@ -1,0 +1,188 @@
+import { expect, type Page, test } from '@playwright/test';
+import { PREVIEW_PORT } from '../playwright.config.ts';
+import { shiftMultipliers } from '../src/spline/index.ts';
+import { expectRel } from './helpers.ts';
+
+const BASE = `http://127.0.0.1:${PREVIEW_PORT}`;
+
+/** Opens the built course page, recording CSP violations, console errors and off-origin requests. */
+async function openCourse(page: Page) {
+  const problems: string[] = [];
+  page.on('console', (m) => m.type() === 'error' && problems.push(`console: ${m.text()}`));
+  page.on('pageerror', (e) => problems.push(`error: ${e.message}`));
+  page.on('request', (r) => {
+    const url = new URL(r.url());
+    if (url.protocol !== 'data:' && url.protocol !== 'blob:' && url.origin !== BASE)
+      problems.push(`request: ${r.url()}`);
+  });
+  await page.addInitScript(() => {
+    document.addEventListener('securitypolicyviolation', (e) => {
+      (window as unknown as { cspViolations: string[] }).cspViolations ??= [];
+      (window as unknown as { cspViolations: string[] }).cspViolations.push(
+        `${e.violatedDirective} ${e.blockedURI}`,
+      );
+    });
+  });
+  await page.goto(`${BASE}/course.html`);
+  await expect(page.locator('#demo-en').getByTestId('curve-after')).toHaveAttribute('d', /^M/);
+  await expect(page.locator('#demo-ja').getByTestId('curve-after')).toHaveAttribute('d', /^M/);
+  await expect(page.frameLocator('#demo-frame').getByTestId('curve-after')).toHaveAttribute(
+    'd',
+    /^M/,
+  );
+  return problems;
+}
+
+async function knotOf(page: Page, host: string, k: number): Promise<[number, number]> {
+  const el = page.locator(host).getByTestId(`knot-${k}`);
+  return [Number(await el.getAttribute('data-x')), Number(await el.getAttribute('data-y'))];
+}
+
+test('the course page runs under default-src self: no CSP violation, no console error, no request off the origin', async ({
+  page,
+}) => {
+  const problems = await openCourse(page);
+  // Work the widgets a little so lazily run code runs too.
+  await page.locator('#demo-en').getByTestId('knot-6').focus();
+  await page.keyboard.press('ArrowUp');
+  await page.locator('#demo-ja').getByTestId('knot-6').focus();
+  await page.keyboard.press('ArrowLeft');
+  await page.waitForTimeout(200);
+  expect(
+    await page.evaluate(
+      () => (window as unknown as { cspViolations?: string[] }).cspViolations ?? [],
+    ),
+  ).toEqual([]);
+  expect(problems).toEqual([]);
+});
+
+test('two elements on one page are independent: state, undo and focus', async ({ page }) => {
+  await openCourse(page);
+  const ja0 = await knotOf(page, '#demo-ja', 6);
+  const box = (await page
+    .locator('#demo-en')
+    .getByTestId('knot-6')
+    .locator('.ks-knot-dot')
+    .boundingBox())!;
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + 30, box.y - 30, { steps: 8 });
+  await page.mouse.up();
+  expect(await knotOf(page, '#demo-ja', 6)).toEqual(ja0);
+  await expect(page.locator('#demo-en').getByTestId('undo')).toBeEnabled();
+  await expect(page.locator('#demo-ja').getByTestId('undo')).toBeDisabled();
+  await page.locator('#demo-en').getByTestId('knot-6').focus();
+  await page.keyboard.press('Control+z');
+  await expect(page.locator('#demo-en').getByTestId('undo')).toBeDisabled();
+  expect(await knotOf(page, '#demo-ja', 6)).toEqual(ja0);
+});
+
+test('knotshift-change fires with the new state and control points; attributes re-render; bad ones keep the state', async ({
+  page,
+}) => {
+  await openCourse(page);
+  const events = page.evaluate(
+    () =>
+      new Promise<unknown>((resolve) => {
+        document
+          .getElementById('demo-en')!
+          .addEventListener('knotshift-change', (e) => resolve((e as CustomEvent).detail), {
+            once: true,
+          });
+      }),
+  );
+  await page.evaluate(() =>
+    (
+      document.getElementById('demo-en') as unknown as {
+        moveKnot(k: number, dx: number, dy: number): void;
+      }
+    ).moveKnot(6, 3, 4),
+  );
+  const detail = (await events) as {
+    state: { curve: string; k: number; d: [number, number] };
+    controlBefore: [number, number][];
+    controlAfter: [number, number][];
+  };
+  expect(detail.state.k).toBe(6);
+  expect(detail.state.d).toEqual([3, 18]); // the preset's [0, 14] plus [3, 4]
+  const m = shiftMultipliers(12, 6, 'open');
+  detail.controlAfter.forEach(([x, y], i) => {
+    expectRel(x, detail.controlBefore[i]![0] + m[i]! * 3, 1e-9, `x${i}`);
+    expectRel(y, detail.controlBefore[i]![1] + m[i]! * 18, 1e-9, `y${i}`);
+  });
+  // An attribute change re-renders.
+  await page.evaluate(() =>
+    document.getElementById('demo-en')!.setAttribute('knots', '0,0;10,20;20,0;30,20'),
+  );
+  await page.evaluate(() => document.getElementById('demo-en')!.removeAttribute('preset'));
+  await expect(page.locator('#demo-en').locator('g.ks-knot')).toHaveCount(4);
+  // An invalid one shows a message inside the element and keeps the last good state.
+  await page.evaluate(() => document.getElementById('demo-en')!.setAttribute('k', '99'));
+  await expect(page.locator('#demo-en').getByTestId('alert')).toContainText(
+    'k must be a whole number from 1 to 4',
+  );
+  await expect(page.locator('#demo-en').locator('g.ks-knot')).toHaveCount(4);
+  // The state setter validates too.
+  const message = await page.evaluate(() => {
+    try {
+      (document.getElementById('demo-en') as unknown as { state: unknown }).state = {
+        curve: 'open',
+        knots: [[0, 0]],
+      };
+      return 'accepted';
+    } catch (e) {
+      return (e as Error).message;
+    }
+  });
+  expect(message).toMatch(/at least 2 knots/);
+});
+
+test('the iframe reports its height and answers knotshift:set', async ({ page }) => {
+  await openCourse(page);
+  await expect
+    .poll(async () => (await page.locator('#demo-frame').boundingBox())!.height)
+    .toBeGreaterThan(500);
+  const frame = page.frameLocator('#demo-frame');
+  await page.evaluate(() => {
+    const f = document.getElementById('demo-frame') as HTMLIFrameElement;
+    f.contentWindow!.postMessage(
+      {
+        type: 'knotshift:set',
+        state: {
+          curve: 'closed',
+          knots: [
+            [0, 0],
+            [10, 0],
+            [10, 10],
+            [0, 10],
+          ],
+          k: 1,
+          d: [1, 2],
+        },
+      },
+      '*',
+    );
+  });
+  await expect(frame.locator('g.ks-knot')).toHaveCount(4);
+  await expect(frame.getByTestId('knot-1')).toHaveAttribute('data-x', '11');
+  // A malformed message is ignored; a bad state is answered with an error and changes nothing.
+  const reply = await page.evaluate(
+    () =>
+      new Promise<unknown>((resolve) => {
+        window.addEventListener('message', (e) => {
+          if ((e.data as { type?: string }).type === 'knotshift:error') resolve(e.data);
+        });
+        const f = document.getElementById('demo-frame') as HTMLIFrameElement;
+        f.contentWindow!.postMessage('hello', '*');
+        f.contentWindow!.postMessage(
+          { type: 'knotshift:set', state: { curve: 'open', knots: 'nope' } },
+          '*',
+        );
+      }),
+  );
+  expect(reply).toEqual({
+    type: 'knotshift:error',
+    error: expect.stringMatching(/knots must be an array/),
+  });
+  await expect(frame.locator('g.ks-knot')).toHaveCount(4);
+});

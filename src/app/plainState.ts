@@ -1,0 +1,77 @@
+import { type Curve, knotRange, minKnots, nFromKnotCount } from '../spline/index.ts';
+import { MAX_KNOTS } from './limits.ts';
+import type { AppState } from './state.ts';
+
+/** The state as plain data for a host page: JSON-friendly, knots as [x, y] pairs in paper order. */
+export interface PlainState {
+  curve: Curve;
+  knots: [number, number][];
+  k: number | null;
+  d: [number, number];
+}
+
+const KEYS = new Set(['curve', 'knots', 'k', 'd']);
+
+/** The state as plain data (a copy). */
+export function toPlain(s: AppState): PlainState {
+  const knots: [number, number][] = [];
+  for (let i = 0; i < s.knots.length; i += 2) knots.push([s.knots[i]!, s.knots[i + 1]!]);
+  return { curve: s.curve, knots, k: s.k, d: [s.d[0], s.d[1]] };
+}
+
+const finite = (v: unknown): v is number => typeof v === 'number' && Number.isFinite(v);
+
+/**
+ * Validates a state given as data (the element's `state` setter, postMessage, a JSON file):
+ * `{curve, knots, k?, d?}` with knots as [x, y] pairs or a flat [x0, y0, …] array. Returns the
+ * state, or one sentence saying what is wrong; never throws and never touches the input.
+ */
+export function fromPlain(value: unknown, extraKeys: readonly string[] = []): AppState | string {
+  if (typeof value !== 'object' || value === null || Array.isArray(value)) {
+    return 'A state must be an object {curve, knots, k, d}.';
+  }
+  for (const key of Object.keys(value)) {
+    if (!KEYS.has(key) && !extraKeys.includes(key)) {
+      return `Unknown key "${key.length > 30 ? `${key.slice(0, 30)}…` : key}" in the state (known: curve, knots, k, d).`;
+    }
+  }
+  const v = value as Record<string, unknown>;
+  const curve = v.curve;
+  if (curve !== 'open' && curve !== 'closed') return 'curve must be "open" or "closed".';
+  const raw = v.knots;
+  if (!Array.isArray(raw) && !(raw instanceof Float64Array))
+    return 'knots must be an array of [x, y] pairs.';
+  const pairs = raw.length > 0 && Array.isArray(raw[0]);
+  const count = pairs ? raw.length : raw.length / 2;
+  if (!pairs && raw.length % 2 !== 0)
+    return `knots must hold whole points: ${raw.length} numbers is odd.`;
+  if (count > MAX_KNOTS) return `Too many knots: ${count} (at most ${MAX_KNOTS}).`;
+  if (count < minKnots(curve)) {
+    return `${curve === 'open' ? 'An open' : 'A closed'} curve needs at least ${minKnots(curve)} knots (got ${count}).`;
+  }
+  const knots = new Float64Array(2 * count);
+  for (let j = 0; j < count; j++) {
+    const p = pairs ? (raw as unknown[])[j] : [raw[2 * j], raw[2 * j + 1]];
+    if (!Array.isArray(p) || p.length !== 2 || !finite(p[0]) || !finite(p[1])) {
+      return `Knot ${j + (curve === 'open' ? 1 : 0)} must be two finite numbers [x, y].`;
+    }
+    knots[2 * j] = p[0];
+    knots[2 * j + 1] = p[1];
+  }
+  const n = nFromKnotCount(count, curve);
+  const [lo, hi] = knotRange(n, curve);
+  const k = v.k ?? null;
+  if (k !== null && (!Number.isInteger(k) || (k as number) < lo || (k as number) > hi)) {
+    return `k must be null or a whole number from ${lo} to ${hi} for this curve.`;
+  }
+  let d: [number, number] = [0, 0];
+  if (v.d !== undefined) {
+    const dv = v.d;
+    if (!Array.isArray(dv) || dv.length !== 2 || !finite(dv[0]) || !finite(dv[1])) {
+      return 'd must be two finite numbers [dx, dy].';
+    }
+    d = [dv[0], dv[1]];
+    if (k === null && (d[0] !== 0 || d[1] !== 0)) return 'd (the move) needs k (the moved knot).';
+  }
+  return { curve, knots, k: k as number | null, d };
+}

@@ -1,0 +1,162 @@
+import { type Mounted, mountApp } from '../app/app.ts';
+import { parseLink } from '../app/hash.ts';
+import { ALL_PANELS, type Panel, parsePanels } from '../app/panels.ts';
+import { fromPlain, type PlainState, toPlain } from '../app/plainState.ts';
+import { presetState } from '../app/presets.ts';
+import type { AppState } from '../app/state.ts';
+import { knotRange } from '../spline/index.ts';
+import { adoptStyles } from '../view/styles.ts';
+
+/** The attributes that describe the figure; same names and syntax as the page's URL hash. */
+const STATE_ATTRIBUTES = ['preset', 'curve', 'knots', 'k', 'd'] as const;
+
+/** The element's own box: a block that sizes itself from its container's width. */
+const HOST_CSS = `:host { display: block; container-type: inline-size; }
+:host([hidden]) { display: none; }`;
+
+/** What `knotshift-change` carries: the new state and both sets of control points Q_0…Q_n. */
+export interface KnotShiftChangeDetail {
+  state: PlainState;
+  controlBefore: [number, number][];
+  controlAfter: [number, number][];
+}
+
+const pairs = (a: Float64Array) => toPlain({ curve: 'open', knots: a, k: null, d: [0, 0] }).knots;
+
+/**
+ * `<knot-shift-demo>`: the teaching widget as a custom element with an open shadow root, for
+ * course pages. Attributes `curve`, `knots`, `k`, `d`, `preset` (as in the URL hash), `panels`
+ * (comma list), `readonly`, `lang`. Invalid attributes show a message inside and keep the last
+ * good state. Each element has its own state, undo history and keyboard focus.
+ */
+export class KnotShiftDemo extends HTMLElement {
+  static readonly observedAttributes = [...STATE_ATTRIBUTES, 'panels', 'readonly', 'lang'];
+  private app: Mounted | null = null;
+  private lastGood: AppState | null = null;
+  private readonly root: ShadowRoot;
+
+  constructor() {
+    super();
+    this.root = this.attachShadow({ mode: 'open' });
+    adoptStyles(this.root, HOST_CSS);
+  }
+
+  connectedCallback(): void {
+    if (!this.app) this.mount();
+  }
+
+  disconnectedCallback(): void {
+    if (this.app) this.lastGood = this.app.controller.state;
+    this.app?.destroy();
+    this.app = null;
+  }
+
+  attributeChangedCallback(name: string, old: string | null, value: string | null): void {
+    if (!this.app || old === value) return;
+    if ((STATE_ATTRIBUTES as readonly string[]).includes(name)) this.applyStateAttributes();
+    else this.remount();
+  }
+
+  /** The current state as plain data (a copy). */
+  get state(): PlainState {
+    return toPlain(this.app?.controller.state ?? this.lastGood ?? this.attributeState().state);
+  }
+
+  /** Replaces the state; throws a TypeError saying what is wrong and keeps the old one. */
+  set state(value: unknown) {
+    const s = fromPlain(value);
+    if (typeof s === 'string') throw new TypeError(s);
+    if (this.app) {
+      if (!this.app.controller.setState(s))
+        throw new TypeError('The state was rejected; see the message in the element.');
+    } else this.lastGood = s;
+  }
+
+  /** Back to the state before the move in progress. */
+  reset(): void {
+    this.app?.controller.reset();
+  }
+
+  /** Makes the moved curve the new "before". */
+  commit(): void {
+    this.app?.controller.commit();
+  }
+
+  /** Moves knot k (paper index) by (dx, dy) model units, as one move; throws a RangeError for a bad k or d. */
+  moveKnot(k: number, dx: number, dy: number): void {
+    const c = this.app?.controller;
+    if (!c) throw new Error('moveKnot needs the element to be in a document');
+    const [lo, hi] = knotRange(c.model.n, c.state.curve);
+    if (!Number.isInteger(k) || k < lo || k > hi)
+      throw new RangeError(`k must be a whole number from ${lo} to ${hi}`);
+    if (!Number.isFinite(dx) || !Number.isFinite(dy))
+      throw new RangeError('dx and dy must be finite numbers');
+    c.nudge(k, dx, dy);
+  }
+
+  /** The state the attributes describe, or the default (Fig. 2) with a message. */
+  private attributeState(): { state: AppState; preset: string | null; error: string | null } {
+    const parts: string[] = [];
+    for (const name of STATE_ATTRIBUTES) {
+      const v = this.getAttribute(name);
+      if (v !== null) parts.push(`${name}=${encodeURIComponent(v)}`);
+    }
+    if (parts.length === 0) return { state: presetState('fig2')!, preset: 'fig2', error: null };
+    const r = parseLink(parts.join('&'));
+    if (r.ok) return { state: r.state, preset: r.preset, error: null };
+    return { state: this.lastGood ?? presetState('fig2')!, preset: null, error: r.error };
+  }
+
+  private panels(): { panels: Set<Panel>; error: string | null } {
+    const text = this.getAttribute('panels');
+    if (text === null) return { panels: new Set(ALL_PANELS), error: null };
+    const r = parsePanels(text);
+    return r.ok
+      ? { panels: r.panels, error: null }
+      : { panels: new Set(ALL_PANELS), error: r.error };
+  }
+
+  private mount(state?: AppState): void {
+    const attr = this.attributeState();
+    const { panels, error } = this.panels();
+    const container = document.createElement('div');
+    this.root.append(container);
+    this.app = mountApp(container, state ?? this.lastGood ?? attr.state, {
+      preset: state ? null : attr.preset,
+      panels,
+      readonly: this.hasAttribute('readonly'),
+      copyLink: false,
+      onState: (s) => this.changed(s),
+    });
+    const problem = error ?? (state ? null : attr.error);
+    if (problem) this.app.alert(problem);
+    this.lastGood = this.app.controller.state;
+  }
+
+  private remount(): void {
+    const state = this.app?.controller.state;
+    this.app?.destroy();
+    this.root.replaceChildren();
+    this.app = null;
+    this.mount(state);
+  }
+
+  private applyStateAttributes(): void {
+    const attr = this.attributeState();
+    if (attr.error) this.app?.alert(`${attr.error} The figure is unchanged.`);
+    else if (this.app?.controller.setState(attr.state)) this.app.alert('');
+  }
+
+  private changed(s: AppState): void {
+    this.lastGood = s;
+    const m = this.app?.controller.model;
+    const detail: KnotShiftChangeDetail = {
+      state: toPlain(s),
+      controlBefore: m ? pairs(m.controlBefore) : [],
+      controlAfter: m ? pairs(m.controlAfter) : [],
+    };
+    this.dispatchEvent(
+      new CustomEvent('knotshift-change', { detail, bubbles: true, composed: true }),
+    );
+  }
+}

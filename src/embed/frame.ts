@@ -1,0 +1,47 @@
+import type { KnotShiftChangeDetail } from './KnotShiftDemo.ts';
+import './index.ts';
+
+/**
+ * embed.html: the widget alone for an <iframe>, configured by its query string (the same keys as
+ * the page's hash, plus lang, panels and readonly). It posts its height and every change to the
+ * parent and accepts {type: "knotshift:set", state}. It works in <iframe sandbox="allow-scripts">
+ * without same-origin: it touches no storage and no cookies.
+ */
+const query = new URLSearchParams(location.search);
+const el = document.createElement('knot-shift-demo') as HTMLElement & { state: unknown };
+for (const name of ['preset', 'curve', 'knots', 'k', 'd', 'lang', 'panels', 'readonly']) {
+  const v = query.get(name);
+  if (v !== null) el.setAttribute(name, v);
+}
+document.body.append(el);
+
+const parentWindow = window.parent !== window ? window.parent : null;
+const post = (message: unknown) => parentWindow?.postMessage(message, '*');
+
+let lastHeight = -1;
+function postHeight(): void {
+  const height = Math.ceil(document.documentElement.getBoundingClientRect().height);
+  if (height !== lastHeight) {
+    lastHeight = height;
+    post({ type: 'knotshift:resize', height });
+  }
+}
+new ResizeObserver(postHeight).observe(document.documentElement);
+postHeight();
+
+el.addEventListener('knotshift-change', (e) => {
+  post({ type: 'knotshift:change', state: (e as CustomEvent<KnotShiftChangeDetail>).detail.state });
+});
+
+window.addEventListener('message', (event: MessageEvent) => {
+  // Only the embedding page may drive the widget, and only with a message of the known shape.
+  if (parentWindow === null || event.source !== parentWindow) return;
+  const data = event.data as { type?: unknown; state?: unknown } | null;
+  if (typeof data !== 'object' || data === null || data.type !== 'knotshift:set') return;
+  try {
+    el.state = data.state;
+    post({ type: 'knotshift:changed', ok: true });
+  } catch (e) {
+    post({ type: 'knotshift:error', error: (e as Error).message });
+  }
+});

@@ -1,0 +1,8 @@
+import { KnotShiftDemo } from './KnotShiftDemo.ts';
+
+// The one place that defines the element (importing this module registers it, once).
+if (!customElements.get('knot-shift-demo')) customElements.define('knot-shift-demo', KnotShiftDemo);
+
+export type { PlainState } from '../app/plainState.ts';
+export type { KnotShiftChangeDetail } from './KnotShiftDemo.ts';
+export { KnotShiftDemo };

@@ -1,0 +1,44 @@
+import { defineConfig, mergeConfig } from 'vite';
+import base from './vite.config.ts';
+
+/**
+ * Library bundles, one per mode (`vite build -c vite.lib.config.ts --mode embed|frame|spline`):
+ * - embed:  dist/knotshift-embed.js, the <knot-shift-demo> element, one ES module with d3 inside;
+ * - frame:  dist/knotshift-frame.js, embed.html's classic script (the element plus postMessage);
+ * - spline: dist/spline/index.js, the math alone (no d3, no DOM).
+ */
+export default defineConfig(({ mode }) => {
+  const lib = {
+    embed: {
+      entry: 'src/embed/index.ts',
+      formats: ['es' as const],
+      fileName: () => 'knotshift-embed.js',
+    },
+    frame: {
+      entry: 'src/embed/frame.ts',
+      formats: ['iife' as const],
+      name: 'knotshiftFrame',
+      fileName: () => 'knotshift-frame.js',
+    },
+    spline: {
+      entry: 'src/spline/index.ts',
+      formats: ['es' as const],
+      fileName: () => 'spline/index.js',
+    },
+  }[mode];
+  if (!lib)
+    throw new Error(`vite.lib.config.ts: --mode must be embed, frame or spline (got ${mode})`);
+  return mergeConfig(base, {
+    publicDir: false,
+    build: {
+      lib,
+      outDir: 'dist',
+      emptyOutDir: false,
+      sourcemap: false,
+      minify: true,
+      // Vite keeps whitespace in ES library builds (for the consumer's tree shaking); these
+      // bundles are shipped as they are, so minify them fully.
+      rolldownOptions: { output: { minify: true } },
+    },
+  });
+});
