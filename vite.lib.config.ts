@@ -5,7 +5,8 @@ import base from './vite.config.ts';
  * Library bundles, one per mode (`vite build -c vite.lib.config.ts --mode embed|frame|spline`):
  * - embed:  dist/knotshift-embed.js, the <knot-shift-demo> element, one ES module with d3 inside;
  * - frame:  dist/knotshift-frame.js, embed.html's classic script (the element plus postMessage);
- * - spline: dist/spline/index.js, the math alone (no d3, no DOM).
+ * - spline: dist/spline/index.js, the math alone (no d3, no DOM), and dist/spline/paper.js,
+ *   the paper's printed tables and errata (sharing a chunk with the math).
  */
 export default defineConfig(({ mode }) => {
   const lib = {
@@ -21,9 +22,9 @@ export default defineConfig(({ mode }) => {
       fileName: () => 'knotshift-frame.js',
     },
     spline: {
-      entry: 'src/spline/index.ts',
+      entry: { index: 'src/spline/math.ts', paper: 'src/spline/paper-content.ts' },
       formats: ['es' as const],
-      fileName: () => 'spline/index.js',
+      fileName: (_format: string, name: string) => `spline/${name}.js`,
     },
   }[mode];
   if (!lib)
@@ -38,7 +39,12 @@ export default defineConfig(({ mode }) => {
       minify: true,
       // Vite keeps whitespace in ES library builds (for the consumer's tree shaking); these
       // bundles are shipped as they are, so minify them fully.
-      rolldownOptions: { output: { minify: true } },
+      rolldownOptions: {
+        output: {
+          minify: true,
+          chunkFileNames: mode === 'spline' ? 'spline/[name]-[hash].js' : '[name]-[hash].js',
+        },
+      },
     },
   });
 });

@@ -1,0 +1,6 @@
+/**
+ * knotshift/spline/paper — what the paper printed, as data: Tables 1 and 2 as printed and the
+ * errata, each with a check against the exact solve (the package's `./spline/paper` entry).
+ */
+export { type Erratum, type ErratumCheck, errata } from './errata.ts';
+export { type PrintedTable, printedTable } from './printed.ts';
