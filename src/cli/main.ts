@@ -1,10 +1,12 @@
 import { SplineError } from '../spline/index.ts';
 import { integerFlag, parseFlags, UsageError } from './args.ts';
+import { FIGURE_USAGE, figureCommand } from './figure.ts';
 import { type Format, formatTable, tableData } from './table.ts';
 
 const USAGE = `usage: knotshift table --curve open|closed --n N --k K [--format md|csv|json]
   Prints Tables 1 (multipliers m_i) and 2 (segment differences D_i) of Yamasaki & Aizawa (1987)
-  for a move of knot k: exact values, the paper's corrected closed forms, and the print where it exists.`;
+  for a move of knot k: exact values, the paper's corrected closed forms, and the print where it exists.
+${FIGURE_USAGE}`;
 
 /** Runs the CLI; returns the exit status. Output goes through the given writers (testable). */
 export function run(argv: string[], out: (s: string) => void, err: (s: string) => void): number {
@@ -14,8 +16,12 @@ export function run(argv: string[], out: (s: string) => void, err: (s: string) =
       out(`${USAGE}\n`);
       return command === undefined ? 2 : 0;
     }
+    if (command === 'figure') {
+      out(figureCommand(rest));
+      return 0;
+    }
     if (command !== 'table')
-      throw new UsageError(`unknown command ${JSON.stringify(command)} (try: table)`);
+      throw new UsageError(`unknown command ${JSON.stringify(command)} (try: table, figure)`);
     const flags = parseFlags(rest, ['curve', 'n', 'k', 'format']);
     const curve = flags.get('curve') ?? 'open';
     if (curve !== 'open' && curve !== 'closed') {

@@ -94,7 +94,7 @@ describe('knotshift table', () => {
     [['table', '--n', '2', '--k', '1'], /n must be an integer from 3/],
     [['table', '--n', '99999999', '--k', '1'], /--n must be at most 1000000/],
     [['table', '--n'], /--n needs a value/],
-    [['figure'], /unknown command "figure"/],
+    [['plot'], /unknown command "plot" \(try: table, figure\)/],
     [['table', 'extra'], /unexpected argument "extra"/],
   ];
   for (const [argv, message] of bad) {

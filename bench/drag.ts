@@ -1,0 +1,124 @@
+// npm run bench:drag — headless Chromium drags one knot with 300 pointermoves on curves of 100,
+// 1,000 and 10,000 knots and prints the median and p95 time from each pointermove to the next
+// painted frame; then the same drag on a JSXGraph board with as many points and its spline.
+// A program, not a test: the machine is shared and noisy, so compare the ratio of one run.
+import { chromium, type Page } from '@playwright/test';
+import { createServer } from 'vite';
+import { chromiumPath } from '../playwright.config.ts';
+import { median, percentile } from './measure.ts';
+
+const MOVES = 300;
+const SIZES = [100, 1000, 10000];
+
+/** Records, for every pointermove, the time until the frame after it has been painted. */
+async function instrument(page: Page): Promise<void> {
+  await page.evaluate(() => {
+    const w = window as unknown as { latencies: number[] };
+    w.latencies = [];
+    document.addEventListener(
+      'pointermove',
+      (e) => {
+        const t0 = e.timeStamp;
+        // rAF runs before the paint; a task queued from it runs after that paint.
+        requestAnimationFrame(() => setTimeout(() => w.latencies.push(performance.now() - t0), 0));
+      },
+      { capture: true },
+    );
+  });
+}
+
+async function drag(page: Page, x: number, y: number): Promise<number[]> {
+  await instrument(page);
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  for (let s = 1; s <= MOVES; s++) await page.mouse.move(x + (s % 60) * 0.5, y - s * 0.3);
+  await page.mouse.up();
+  await page.waitForTimeout(100);
+  return page.evaluate(() => (window as unknown as { latencies: number[] }).latencies.slice(1));
+}
+
+function knotsLink(count: number): string {
+  const pts: string[] = [];
+  for (let j = 0; j < count; j++) {
+    const x = (100 * j) / (count - 1);
+    pts.push(`${x.toFixed(4)},${(50 + 18 * Math.sin(x / 8)).toFixed(4)}`);
+  }
+  return `curve=open&knots=${pts.join(';')}&k=${count >> 1}`;
+}
+
+// No HMR and every dependency bundled up front, so nothing reloads a page in the middle of a drag.
+const server = await createServer({
+  server: { host: '127.0.0.1', port: 0, hmr: false },
+  optimizeDeps: {
+    include: [
+      'jsxgraph',
+      'd3-selection',
+      'd3-drag',
+      'd3-shape',
+      'd3-scale',
+      'd3-axis',
+      'd3-format',
+    ],
+  },
+  logLevel: 'error',
+});
+await server.listen();
+const address = server.httpServer!.address() as { port: number };
+const base = `http://127.0.0.1:${address.port}`;
+const browser = await chromium.launch({
+  executablePath: chromiumPath(),
+  // Frames as fast as the work allows, so the figure measures the page's work, not vsync waits.
+  args: [
+    '--no-sandbox',
+    '--disable-gpu',
+    '--disable-background-networking',
+    '--disable-component-update',
+    '--disable-sync',
+    '--no-first-run',
+    '--disable-frame-rate-limit',
+    '--disable-gpu-vsync',
+  ],
+});
+const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+const results: Record<string, Record<number, { median: number; p95: number }>> = {
+  knotshift: {},
+  jsxgraph: {},
+};
+const row = (who: string, n: number, lat: number[]) => {
+  const r = { median: median(lat), p95: percentile(lat, 95) };
+  results[who]![n] = r;
+  console.log(
+    `${who.padEnd(10)} ${String(n).padStart(6)} knots  median ${r.median.toFixed(2).padStart(7)} ms  p95 ${r.p95.toFixed(2).padStart(7)} ms  (${lat.length} frames)`,
+  );
+};
+
+// Warm up: Vite optimises dependencies on the first visit and may reload the page once.
+for (const url of [`${base}/#${knotsLink(100)}`, `${base}/bench/jsxgraph.html?n=10`]) {
+  await page.goto(url);
+  await page.waitForTimeout(3000);
+}
+console.log(`pointermove → next painted frame, ${MOVES} moves per drag`);
+for (const n of SIZES) {
+  await page.goto(`${base}/?n=${n}#${knotsLink(n)}`); // the query forces a fresh document
+  const dot = page.getByTestId(`knot-${n >> 1}`).locator('.ks-knot-dot');
+  await dot.waitFor();
+  const box = (await dot.boundingBox())!;
+  row('knotshift', n, await drag(page, box.x + box.width / 2, box.y + box.height / 2));
+}
+for (const n of SIZES) {
+  await page.goto(`${base}/bench/jsxgraph.html?n=${n}`);
+  await page.waitForFunction(() => 'benchTarget' in window, undefined, { timeout: 120_000 });
+  const [x, y] = await page.evaluate(
+    () => (window as unknown as { benchTarget: [number, number] }).benchTarget,
+  );
+  row('jsxgraph', n, await drag(page, x, y));
+}
+for (const n of SIZES) {
+  const k = results.knotshift![n]!;
+  const j = results.jsxgraph![n]!;
+  console.log(
+    `n = ${String(n).padStart(5)}: knotshift is ${(j.median / k.median).toFixed(1)}× faster by median, ${(j.p95 / k.p95).toFixed(1)}× by p95`,
+  );
+}
+await browser.close();
+await server.close();

@@ -1,0 +1,88 @@
+import { Window } from 'happy-dom';
+import { stateToJson, tablesCsv } from '../app/exportData.ts';
+import { parseLink } from '../app/hash.ts';
+import { buildModel } from '../app/model.ts';
+import type { AppState } from '../app/state.ts';
+import { exportSvg } from '../view/exportSvg.ts';
+import { Figure, type FigureHandlers } from '../view/figure.ts';
+import { integerFlag, parseFlags, UsageError } from './args.ts';
+
+/** The usage lines of the figure command. */
+export const FIGURE_USAGE = `usage: knotshift figure --preset NAME | --link LINK | --curve open|closed --knots 'x,y;…'
+                [--k K] [--d dx,dy] [--width PX] [--format svg|csv|json]
+  Writes the figure as the page's "Save SVG" does (csv: Tables 1 and 2; json: the state file).`;
+
+/** The figure's width when none is given, in px (the page's is its column's width). */
+export const DEFAULT_WIDTH = 720;
+
+const FLAGS = ['preset', 'link', 'curve', 'knots', 'k', 'd', 'width', 'format'];
+const FORMATS = ['svg', 'csv', 'json'];
+const ignore = () => {};
+const HANDLERS: FigureHandlers = {
+  dragStart: ignore,
+  dragMove: ignore,
+  dragEnd: ignore,
+  focusKnot: ignore,
+  keydown: ignore,
+  insert: ignore,
+};
+
+/**
+ * Draws a state with the page's own Figure inside a happy-dom Window and exports it as the page
+ * does, styled from FIGURE_STYLE (happy-dom has no layout, hence the fixed width).
+ */
+export function figureSvg(state: AppState, width = DEFAULT_WIDTH): string {
+  const win = new Window({ width: width + 40, height: 800 });
+  const g = globalThis as { document?: unknown };
+  const previous = g.document;
+  // figure.ts creates its marks with the global document; give it this window's for the draw.
+  g.document = win.document;
+  try {
+    const box = win.document.createElement('div');
+    win.document.body.append(box);
+    const figure = new Figure(box as unknown as HTMLElement, HANDLERS);
+    figure.resize(width);
+    figure.render(buildModel(state), null, { arrows: false, labels: true });
+    return exportSvg(figure.element, state, { styles: 'table' });
+  } finally {
+    g.document = previous;
+    void win.happyDOM.close();
+  }
+}
+
+/** The state the flags describe, read by the page's own link parser (same rules, same messages). */
+export function stateFromFlags(flags: Map<string, string>): AppState {
+  const link = flags.get('link');
+  const own = ['preset', 'curve', 'knots', 'k', 'd'].filter((f) => flags.has(f));
+  if (link !== undefined && own.length)
+    throw new UsageError(`--link already holds the state; drop --${own[0]}`);
+  if (link === undefined) {
+    if (!flags.has('preset') && !flags.has('knots'))
+      throw new UsageError('figure needs --preset NAME, --link LINK or --curve and --knots');
+    if (flags.has('preset') && (flags.has('curve') || flags.has('knots')))
+      throw new UsageError('give either --preset or --curve and --knots, not both');
+  }
+  const text = link ?? own.map((f) => `${f}=${encodeURIComponent(flags.get(f)!.trim())}`).join('&');
+  const parsed = parseLink(text.trim());
+  if (!parsed.ok) throw new UsageError(parsed.error);
+  return parsed.state;
+}
+
+/** Runs `knotshift figure …`: returns the file's text, or throws a UsageError. */
+export function figureCommand(argv: string[]): string {
+  const flags = parseFlags(argv, FLAGS);
+  const format = flags.get('format') ?? 'svg';
+  if (!FORMATS.includes(format)) {
+    const hint = format === 'png' ? '; PNG needs a browser: use the page' : '';
+    throw new UsageError(
+      `--format must be svg, csv or json (got ${JSON.stringify(format)})${hint}`,
+    );
+  }
+  const width = flags.has('width') ? integerFlag(flags, 'width') : DEFAULT_WIDTH;
+  if (width < 240 || width > 4000)
+    throw new UsageError(`--width must be from 240 to 4000 px (got ${width})`);
+  const state = stateFromFlags(flags);
+  if (format === 'json') return stateToJson(state);
+  if (format === 'csv') return tablesCsv(buildModel(state));
+  return figureSvg(state, width);
+}

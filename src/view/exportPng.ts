@@ -1,0 +1,53 @@
+/** The scale of the exported PNG: twice the figure's size, sharp on dense screens and slides. */
+export const PNG_SCALE = 2;
+
+/** The width and height (px) of an SVG document's root element, from its attributes. */
+export function svgSize(svgText: string): { width: number; height: number } {
+  const tag = /<svg\b[^>]*>/.exec(svgText)?.[0] ?? '';
+  const read = (name: string) => Number(new RegExp(`\\s${name}="([\\d.]+)`).exec(tag)?.[1]);
+  const width = read('width');
+  const height = read('height');
+  if (!(width > 0 && height > 0)) throw new Error('The SVG has no width and height in px.');
+  return { width, height };
+}
+
+/** Rasterises a standalone SVG (exportSvg's) to a PNG Blob at `scale` times its size. */
+export async function exportPng(
+  svgText: string,
+  scale = PNG_SCALE,
+  doc: Document = document,
+): Promise<Blob> {
+  const { width, height } = svgSize(svgText);
+  const w = Math.round(width * scale);
+  const h = Math.round(height * scale);
+  // Enlarge the SVG's own width and height (the viewBox keeps the drawing), so the browser draws
+  // vectors at full size instead of scaling up a small bitmap. A blob: URL: no network, no eval
+  // (a strict CSP needs `img-src blob:` for it).
+  const big = svgText.replace(/<svg\b[^>]*>/, (tag) =>
+    tag.replace(/\swidth="[^"]*"/, ` width="${w}"`).replace(/\sheight="[^"]*"/, ` height="${h}"`),
+  );
+  const win = doc.defaultView ?? window;
+  const url = win.URL.createObjectURL(new Blob([big], { type: 'image/svg+xml' }));
+  try {
+    const image = new win.Image(w, h);
+    await new Promise<void>((resolve, reject) => {
+      image.onload = () => resolve();
+      image.onerror = () => reject(new Error('The browser could not draw the SVG as an image.'));
+      image.src = url;
+    });
+    const canvas = doc.createElement('canvas');
+    canvas.width = w;
+    canvas.height = h;
+    const context = canvas.getContext('2d');
+    if (!context) throw new Error('This browser has no 2D canvas.');
+    context.drawImage(image, 0, 0, w, h);
+    return await new Promise<Blob>((resolve, reject) =>
+      canvas.toBlob(
+        (blob) => (blob ? resolve(blob) : reject(new Error('The canvas gave no PNG.'))),
+        'image/png',
+      ),
+    );
+  } finally {
+    win.URL.revokeObjectURL(url);
+  }
+}
