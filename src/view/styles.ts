@@ -1,9 +1,10 @@
 import panels from './panels.css?inline';
 import plots from './plots.css?inline';
+import print from './print.css?inline';
 import base from './style.css?inline';
 
 /** Every stylesheet of the widget, as text: the page and each element adopt the same rules. */
-export const WIDGET_CSS = [base, plots, panels].join('\n');
+export const WIDGET_CSS = [base, plots, panels, print].join('\n');
 
 let shared: CSSStyleSheet | null = null;
 
