@@ -1,6 +1,7 @@
+import { joinSentences } from './i18n.ts';
 import type { Model } from './model.ts';
 
-/** Visible strings of the announcements (English; the i18n pass swaps this object). */
+/** Visible strings of the announcements (English; `announce.ja.ts` holds the Japanese twin). */
 export const STRINGS = {
   none: 'No move yet: drag a knot, or Tab to one and press an arrow key.',
   zero: (k: number) => `Knot ${k} is selected and has not moved.`,
@@ -18,11 +19,12 @@ const signed = (v: number) => `${v >= 0 ? '+' : '−'}${Math.abs(v).toFixed(3)}`
  * figure: "Knot 6 moved 14.00 units; its control point moved 24.25 units, about √3 times (1.732)…".
  * Numbers come from the figure's before and after control points (the measured values).
  */
-export function describeMove(model: Model): string {
-  if (model.k === null || !model.exact) return STRINGS.none;
+export function describeMove(model: Model, strings: typeof STRINGS = STRINGS): string {
+  const S = strings;
+  if (model.k === null || !model.exact) return S.none;
   const [dx, dy] = model.d;
   const dist = Math.hypot(dx, dy);
-  if (dist === 0) return STRINGS.zero(model.k);
+  if (dist === 0) return S.zero(model.k);
   const k = model.k;
   const count = model.n + 1;
   const dq = (i: number) => {
@@ -31,9 +33,7 @@ export function describeMove(model: Model): string {
     return (qx * dx + qy * dy) / (dist * dist);
   };
   const mk = dq(k);
-  const parts = [
-    STRINGS.moved(k, dist.toFixed(2), (Math.abs(mk) * dist).toFixed(2), mk.toFixed(3)),
-  ];
+  const parts = [S.moved(k, dist.toFixed(2), (Math.abs(mk) * dist).toFixed(2), mk.toFixed(3))];
   const side = model.curve === 'closed' || k + 3 <= model.n - 1 ? 1 : -1;
   const list: string[] = [];
   for (let step = 1; step <= 3; step++) {
@@ -42,13 +42,13 @@ export function describeMove(model: Model): string {
     if (wrapped < 0 || wrapped > model.n) break;
     list.push(signed(dq(wrapped)));
   }
-  if (list.length > 0) parts.push(STRINGS.neighbours(list.join(', ')));
+  if (list.length > 0) parts.push(S.neighbours(list.join(', ')));
   const segs = model.exact.D.length;
   // Counting from the moved knot, the third segment after it is k+2 and before it k−3 (Sec. 4).
   const far = side > 0 ? k + 2 : k - 3;
   const j =
     model.curve === 'closed' ? (((far - model.first) % segs) + segs) % segs : far - model.first;
   if (j >= 0 && j < segs)
-    parts.push(STRINGS.far(String(j + model.first), `${(model.exact.D[j]! * 100).toFixed(1)}%`));
-  return parts.join(' ');
+    parts.push(S.far(String(j + model.first), `${(model.exact.D[j]! * 100).toFixed(1)}%`));
+  return joinSentences(parts);
 }

@@ -3,21 +3,32 @@ import { Controls } from '../view/controls.ts';
 import { createDecayPlot } from '../view/decayPlot.ts';
 import { createDifferencesPlot } from '../view/differencesPlot.ts';
 import { createErrataPanel } from '../view/errataPanel.ts';
+import { createExportMenu } from '../view/exportMenu.ts';
 import { Figure } from '../view/figure.ts';
 import { createFindingsPanel } from '../view/findingsPanel.ts';
 import { Legend } from '../view/legend.ts';
 import { focusOverflowingMath } from '../view/math.ts';
 import { Tables } from '../view/tables.ts';
 import { describeMove } from './announce.ts';
+import { STRINGS_JA } from './app.ja.ts';
 import { type Change, Controller } from './controller.ts';
+import { dictionary } from './dictionary.ts';
+import { exportHandlers } from './exportHandlers.ts';
 import { formatLink } from './hash.ts';
+import type { Lang } from './i18n.ts';
 import { knotKeyHandler, shortcutHandler } from './keys.ts';
 import { buildLayout } from './layout.ts';
 import { MAX_KNOTS } from './limits.ts';
 import { measuredDifferences, measuredMultipliers } from './model.ts';
 import { ALL_PANELS, type Panel } from './panels.ts';
-import { presets } from './presets.ts';
+import { type PresetId, presets } from './presets.ts';
 import { type AppState, cloneState, sameState } from './state.ts';
+
+/** The widget's own messages (English; `app.ja.ts` holds the Japanese twin). */
+export const STRINGS = {
+  copied: 'Link copied.',
+  copyThis: (href: string) => `Copy this link: ${href}`,
+};
 
 /** Options of a mounted widget. */
 export interface MountOptions {
@@ -33,6 +44,8 @@ export interface MountOptions {
   readonly?: boolean;
   /** Offer "Copy link" (the page, whose URL holds the state; default true). */
   copyLink?: boolean;
+  /** The language of every string, label and announcement (default English). */
+  lang?: Lang;
 }
 
 /** A mounted knotshift widget: the figure, its toolbar and its live tables. */
@@ -52,9 +65,14 @@ export function mountApp(
   initial: AppState,
   options: MountOptions = {},
 ): Mounted {
-  const controller = new Controller(initial);
+  const lang = options.lang ?? 'en';
+  const D = dictionary(lang);
+  const own = lang === 'ja' ? STRINGS_JA : STRINGS;
+  const controller = new Controller(initial, D.controller);
   const readonly = options.readonly ?? false;
   const L = buildLayout(root, options.panels ?? new Set(ALL_PANELS), !readonly);
+  // Screen readers and the :lang() rules pick the voice and the line breaking from this.
+  root.lang = lang;
   const doc = root.ownerDocument;
   const win = doc.defaultView ?? window;
   const cleanup: (() => void)[] = [];
@@ -71,57 +89,85 @@ export function mountApp(
     L.alert.textContent = '';
   };
   const figure = L.figure
-    ? new Figure(L.figure, {
-        dragStart: (k) => {
-          clearAlert();
-          controller.beginGesture(k);
+    ? new Figure(
+        L.figure,
+        {
+          dragStart: (k) => {
+            clearAlert();
+            controller.beginGesture(k);
+          },
+          dragMove: (k, dx, dy) => {
+            if (controller.state.k === k) controller.dragBy(dx, dy);
+          },
+          dragEnd: () => controller.endGesture(),
+          focusKnot: (k) => {
+            if (controller.selected !== k) {
+              controller.selected = k;
+              render();
+              figure?.focusKnot(k);
+            }
+          },
+          keydown: (k, event) => onKnotKey(k, event),
+          insert: (segment, t) => controller.insertOnSegment(segment, t),
         },
-        dragMove: (k, dx, dy) => {
-          if (controller.state.k === k) controller.dragBy(dx, dy);
-        },
-        dragEnd: () => controller.endGesture(),
-        focusKnot: (k) => {
-          if (controller.selected !== k) {
-            controller.selected = k;
-            render();
-            figure?.focusKnot(k);
-          }
-        },
-        keydown: (k, event) => onKnotKey(k, event),
-        insert: (segment, t) => controller.insertOnSegment(segment, t),
-      })
+        D.figure,
+      )
     : null;
-  if (L.legend) new Legend(L.legend);
-  const tables = L.table1 || L.table2 ? new Tables(L.table1, L.table2) : null;
-  const decayPlot = L.decay ? createDecayPlot(L.decay) : null;
-  const differencesPlot = L.differences ? createDifferencesPlot(L.differences) : null;
-  const findingsPanel = L.findings ? createFindingsPanel(L.findings) : null;
-  if (L.errata) createErrataPanel(L.errata);
+  if (L.legend) new Legend(L.legend, D.legend);
+  const tables = L.table1 || L.table2 ? new Tables(L.table1, L.table2, D.tables) : null;
+  const decayPlot = L.decay ? createDecayPlot(L.decay, D.decayPlot) : null;
+  const differencesPlot = L.differences
+    ? createDifferencesPlot(L.differences, D.differencesPlot)
+    : null;
+  const findingsPanel = L.findings
+    ? createFindingsPanel(L.findings, D.findingsPanel, D.findings)
+    : null;
+  if (L.errata) createErrataPanel(L.errata, D.errataPanel);
+  const labelled = presets.map((p) => ({
+    id: p.id,
+    label: D.presets[p.id as PresetId] ?? p.label,
+  }));
   const controls = L.toolbar
-    ? new Controls(L.toolbar, presets, {
-        preset: (id) => {
-          loadingPreset = true;
-          if (controller.loadPreset(id)) presetId = id;
-          loadingPreset = false;
-          render();
+    ? new Controls(
+        L.toolbar,
+        labelled,
+        {
+          preset: (id) => {
+            loadingPreset = true;
+            if (controller.loadPreset(id)) presetId = id;
+            loadingPreset = false;
+            render();
+          },
+          curve: (c) => controller.setCurve(c),
+          knotCount: (n) => controller.setKnotCount(n),
+          addKnot: (where) => controller.addKnot(where),
+          removeKnot: () => controller.removeSelected(),
+          commit: () => controller.commit(),
+          reset: () => controller.reset(),
+          undo: () => controller.undo(),
+          redo: () => controller.redo(),
+          copyLink: () => void copyLink(),
+          arrows: (on) => {
+            arrows = on;
+            render();
+          },
         },
-        curve: (c) => controller.setCurve(c),
-        knotCount: (n) => controller.setKnotCount(n),
-        addKnot: (where) => controller.addKnot(where),
-        removeKnot: () => controller.removeSelected(),
-        commit: () => controller.commit(),
-        reset: () => controller.reset(),
-        undo: () => controller.undo(),
-        redo: () => controller.redo(),
-        copyLink: () => void copyLink(),
-        arrows: (on) => {
-          arrows = on;
-          render();
-        },
-      })
+        D.controls,
+      )
     : null;
 
   if (options.copyLink === false) controls?.hide('copy-link');
+  if (L.toolbar && figure) {
+    const bar = L.toolbar.querySelector<HTMLElement>('.ks-toolbar') ?? L.toolbar;
+    const alert = (text: string) => {
+      L.alert.textContent = text;
+    };
+    createExportMenu(
+      bar,
+      exportHandlers(controller, figure, alert, { menu: D.exportMenu, svg: D.exportSvg }),
+      D.exportMenu,
+    );
+  }
 
   /** The decay and difference plots; cheap when only the measured values changed (a drag frame). */
   function drawPlots(): void {
@@ -153,7 +199,7 @@ export function mountApp(
     drawPlots();
     findingsPanel?.update(m.curve, m.n, m.k);
     focusOverflowingMath(L.lower);
-    L.live.textContent = describeMove(m);
+    L.live.textContent = describeMove(m, D.announce);
     controls?.update(
       {
         curve: m.curve,
@@ -198,7 +244,7 @@ export function mountApp(
         figure?.update(controller.model, pending.from, pending.count);
         tables?.updateMeasured(controller.model);
         drawPlots();
-        L.live.textContent = describeMove(controller.model);
+        L.live.textContent = describeMove(controller.model, D.announce);
         pending = null;
       });
     }
@@ -251,9 +297,9 @@ export function mountApp(
     const href = `${win.location.href.split('#')[0]}#${formatLink(controller.state)}`;
     try {
       await win.navigator.clipboard.writeText(href);
-      controller.notify('status', 'Link copied.');
+      controller.notify('status', own.copied);
     } catch {
-      controller.notify('status', `Copy this link: ${href}`);
+      controller.notify('status', own.copyThis(href));
     }
   }
 

@@ -9,6 +9,23 @@ import { type AppState, cloneState, knotSlot, knotsAfter, sameState } from './st
 /** What changed, so the view can redraw only that: everything, or a drag step's control points. */
 export type Change = { kind: 'full' } | { kind: 'drag'; from: number; count: number };
 
+/** The controller's messages (English; `controller.ja.ts` holds the Japanese twin). */
+export const STRINGS = {
+  /** A state the library rejected: `detail` is its SplineError message, which stays English. */
+  invalid: (detail: string) => detail,
+  unknownPreset: (id: string) => `Unknown preset "${id}".`,
+  closedNeeds: (min: number) => `A closed curve needs at least ${min} knots; add a knot first.`,
+  countRange: (min: number, max: number) =>
+    `The number of knots must be a whole number from ${min} to ${max}.`,
+  atMost: (max: number) => `At most ${max} knots.`,
+  added: (k: number) => `Added knot ${k}.`,
+  addedOnSegment: (k: number, segment: number) => `Added knot ${k} on segment ${segment}.`,
+  selectFirst: 'Select a knot first (click it or Tab to it).',
+  cannotRemove: (curve: Curve, min: number) =>
+    `${curve === 'open' ? 'An open' : 'A closed'} curve needs at least ${min} knots, so this one cannot lose another.`,
+  removed: (k: number) => `Removed knot ${k}.`,
+};
+
 /** A message for the person: an error (role="alert") or a quiet status. */
 export interface Notice {
   kind: 'error' | 'status';
@@ -30,7 +47,11 @@ export class Controller {
   private readonly listeners = new Set<(c: Change) => void>();
   private readonly noticeListeners = new Set<(n: Notice) => void>();
 
-  constructor(initial: AppState) {
+  /** `strings` are the messages of `notify`, in the widget's language (English by default). */
+  constructor(
+    initial: AppState,
+    private readonly strings: typeof STRINGS = STRINGS,
+  ) {
     this.state = cloneState(initial);
     this.model = buildModel(this.state);
     this.selected = this.state.k;
@@ -85,7 +106,7 @@ export class Controller {
     try {
       buildModel(next);
     } catch (e) {
-      this.notify('error', (e as Error).message);
+      this.notify('error', this.strings.invalid((e as Error).message));
       return false;
     }
     this.endGesture();
@@ -163,7 +184,7 @@ export class Controller {
   /** Loads a preset by id; an unknown id is reported and changes nothing. */
   loadPreset(id: string): boolean {
     const s = presetState(id);
-    if (!s) return this.notify('error', `Unknown preset "${id}".`);
+    if (!s) return this.notify('error', this.strings.unknownPreset(id));
     return this.setState(s);
   }
 
@@ -177,10 +198,7 @@ export class Controller {
     if (curve === this.state.curve) return false;
     const knots = this.committedKnots();
     if (knots.length / 2 < minKnots(curve)) {
-      return this.notify(
-        'error',
-        `A closed curve needs at least ${minKnots(curve)} knots; add a knot first.`,
-      );
+      return this.notify('error', this.strings.closedNeeds(minKnots(curve)));
     }
     this.endGesture();
     this.replace({ curve, knots, k: null, d: [0, 0] });
@@ -191,10 +209,7 @@ export class Controller {
   setKnotCount(count: number): boolean {
     const min = minKnots(this.state.curve);
     if (!Number.isInteger(count) || count < min || count > MAX_KNOTS) {
-      return this.notify(
-        'error',
-        `The number of knots must be a whole number from ${min} to ${MAX_KNOTS}.`,
-      );
+      return this.notify('error', this.strings.countRange(min, MAX_KNOTS));
     }
     if (count === this.state.knots.length / 2) return false;
     this.endGesture();
@@ -211,7 +226,7 @@ export class Controller {
   addKnot(where: 'after-selected' | 'start' | 'end' = 'after-selected'): boolean {
     const knots = this.committedKnots();
     const count = knots.length / 2;
-    if (count >= MAX_KNOTS) return this.notify('error', `At most ${MAX_KNOTS} knots.`);
+    if (count >= MAX_KNOTS) return this.notify('error', this.strings.atMost(MAX_KNOTS));
     const { curve } = this.state;
     let next: Float64Array;
     let added: number;
@@ -227,7 +242,7 @@ export class Controller {
     this.endGesture();
     this.selected = added;
     this.replace({ curve, knots: next, k: null, d: [0, 0] });
-    this.notify('status', `Added knot ${added}.`);
+    this.notify('status', this.strings.added(added));
     return true;
   }
 
@@ -239,21 +254,24 @@ export class Controller {
     this.endGesture();
     this.selected = slot + 1 + (curve === 'open' ? 1 : 0);
     this.replace({ curve, knots: insertAfter(knots, curve, slot, t), k: null, d: [0, 0] });
-    this.notify('status', `Added knot ${this.selected} on segment ${segment}.`);
+    this.notify('status', this.strings.addedOnSegment(this.selected, segment));
   }
 
   /** Removes the selected knot, keeping the fewest a curve needs. */
   removeSelected(): boolean {
-    if (this.selected === null)
-      return this.notify('error', 'Select a knot first (click it or Tab to it).');
+    if (this.selected === null) return this.notify('error', this.strings.selectFirst);
     const { curve } = this.state;
-    const result = removeAt(this.committedKnots(), curve, knotSlot(curve, this.selected));
+    const knots = this.committedKnots();
+    // Checked here, not left to removeAt's English sentence, so the message is in the widget's language.
+    if (knots.length / 2 <= minKnots(curve))
+      return this.notify('error', this.strings.cannotRemove(curve, minKnots(curve)));
+    const result = removeAt(knots, curve, knotSlot(curve, this.selected));
     if (typeof result === 'string') return this.notify('error', result);
     const removed = this.selected;
     this.endGesture();
     this.selected = null;
     this.replace({ curve, knots: result, k: null, d: [0, 0] });
-    this.notify('status', `Removed knot ${removed}.`);
+    this.notify('status', this.strings.removed(removed));
     return true;
   }
 }

@@ -9,8 +9,8 @@ import {
 import type { FormulaName } from '../view/formulas.ts';
 
 /**
- * Sentence templates of the findings (English). `{name}` is a number from the finding, `_{…}` a
- * subscript; the panel fills them in, so an i18n pass only has to swap this object.
+ * Sentence templates of the findings (English; `findings.ja.ts` holds the Japanese twin). `{name}`
+ * is a number from the finding, `_{…}` a subscript; the panel fills them in.
  */
 export const STRINGS = {
   centre: {
@@ -48,7 +48,10 @@ export const STRINGS = {
     overshoot:
       'D_{{smax}} = 1 + {overshoot} exceeds 1: the segment from P_{{smax}} to P_{{snext}} moves farther than the knot itself — the curve overshoots.',
   },
-} as const;
+};
+
+/** The sentence templates of one language: `STRINGS` or its twin. */
+export type FindingStrings = typeof STRINGS;
 
 /** Which of the paper's four findings (NOTES.md, "Findings to demonstrate"). */
 export type FindingId = 'centre' | 'symmetry' | 'ratio' | 'falloff';
@@ -91,18 +94,23 @@ function make(id: FindingId, k: number, parts: Parts): Finding {
 }
 
 /** The paper's four findings for moving knot k of a curve with the paper's n, with live numbers. */
-export function findings(curve: Curve, n: number, k: number): Finding[] {
+export function findings(
+  curve: Curve,
+  n: number,
+  k: number,
+  strings: FindingStrings = STRINGS,
+): Finding[] {
   const m = shiftMultipliers(n, k, curve); // validates curve, n and k
   const d = differencesFromMultipliers(m, curve);
   return [
-    centre(curve, n, k, m),
-    symmetry(curve, n, k, m),
-    ratio(curve, n, k, m),
-    falloff(curve, n, k, d),
+    centre(curve, n, k, m, strings),
+    symmetry(curve, n, k, m, strings),
+    ratio(curve, n, k, m, strings),
+    falloff(curve, n, k, d, strings),
   ];
 }
 
-function centre(curve: Curve, n: number, k: number, m: Float64Array): Finding {
+function centre(curve: Curve, n: number, k: number, m: Float64Array, S: FindingStrings): Finding {
   const mk = m[k]!;
   const flags = { sameWay: mk > 0 };
   // Distance from the nearer open end: k counts from P_1, its mirror n − k from P_{n−1}.
@@ -110,7 +118,7 @@ function centre(curve: Curve, n: number, k: number, m: Float64Array): Finding {
   if (j > 3) {
     const values = { mk, sqrt3: SQRT3 };
     return make('centre', k, {
-      sentences: [STRINGS.centre.interior],
+      sentences: [S.centre.interior],
       values,
       flags,
       main: ['mk'],
@@ -118,7 +126,7 @@ function centre(curve: Curve, n: number, k: number, m: Float64Array): Finding {
     });
   }
   return make('centre', k, {
-    sentences: [k === j ? STRINGS.centre.endStart : STRINGS.centre.endMirror],
+    sentences: [k === j ? S.centre.endStart : S.centre.endMirror],
     values: { mk, printed: END_PRINTED[j - 1]!, limit: openCentreLimit(j), sqrt3: SQRT3 },
     indices: { k, j },
     flags,
@@ -128,7 +136,7 @@ function centre(curve: Curve, n: number, k: number, m: Float64Array): Finding {
   });
 }
 
-function symmetry(curve: Curve, n: number, k: number, m: Float64Array): Finding {
+function symmetry(curve: Curve, n: number, k: number, m: Float64Array, S: FindingStrings): Finding {
   const count = n + 1;
   // Closed: cyclic, every Q has a partner across k. Open: Q_1 … Q_{n−1}, as Q_0 and Q_n are copies.
   const at = (i: number) => m[curve === 'closed' ? (i + count) % count : i]!;
@@ -137,7 +145,7 @@ function symmetry(curve: Curve, n: number, k: number, m: Float64Array): Finding 
   for (let i = 1; i <= reach; i++) asym = Math.max(asym, Math.abs(at(k - i) - at(k + i)));
   const middle = curve === 'open' && 2 * k === n;
   const exact = curve === 'closed' || middle;
-  const s = STRINGS.symmetry;
+  const s = S.symmetry;
   const sentence = curve === 'closed' ? s.closed : middle ? s.middle : reach > 0 ? s.open : s.end;
   return make('symmetry', k, {
     applies: reach > 0,
@@ -150,7 +158,7 @@ function symmetry(curve: Curve, n: number, k: number, m: Float64Array): Finding 
   });
 }
 
-function ratio(curve: Curve, n: number, k: number, m: Float64Array): Finding {
+function ratio(curve: Curve, n: number, k: number, m: Float64Array, S: FindingStrings): Finding {
   const count = n + 1;
   // Open: Q_1 … Q_{n−1} (Q_0, Q_n are copies, their ratio is 1). Closed: up to half the loop.
   const at = (i: number) => m[curve === 'closed' ? (i + count) % count : i]!;
@@ -162,7 +170,7 @@ function ratio(curve: Curve, n: number, k: number, m: Float64Array): Finding {
     if (curve === 'closed' || k - s >= 1) left.push(at(k - s) / at(k - s + 1));
   }
   const worst = Math.max(0, ...[...right, ...left].map((x) => Math.abs(x - RATIO)));
-  const s = STRINGS.ratio;
+  const s = S.ratio;
   const sentence =
     right.length && left.length ? s.both : right.length ? s.right : left.length ? s.left : s.none;
   return make('ratio', k, {
@@ -174,7 +182,7 @@ function ratio(curve: Curve, n: number, k: number, m: Float64Array): Finding {
   });
 }
 
-function falloff(curve: Curve, n: number, k: number, d: Float64Array): Finding {
+function falloff(curve: Curve, n: number, k: number, d: Float64Array, S: FindingStrings): Finding {
   const count = d.length; // segments: open 1 … n−2, closed 0 … n
   const first = firstIndex(curve);
   // The third segment on each side of knot k: segments k−1, k−2, k−3 end left of it, k, k+1, k+2
@@ -203,7 +211,7 @@ function falloff(curve: Curve, n: number, k: number, d: Float64Array): Finding {
     flags[`below${name === 'left' ? 'Left' : 'Right'}`] = d[s - first]! < 0.04;
     main.push(`d${name}`);
   }
-  const f = STRINGS.falloff;
+  const f = S.falloff;
   const sentences: string[] = [];
   if (sleft !== null || sright !== null) {
     sentences.push(sleft !== null && sright !== null ? f.both : sleft !== null ? f.left : f.right);

@@ -9,6 +9,33 @@ export type Parsed =
 
 const KEYS = ['curve', 'knots', 'k', 'd', 'preset'];
 
+/** The link's error sentences (English; `hash.ja.ts` holds the Japanese twin). */
+export const STRINGS = {
+  tooLong: (length: number, max: number) =>
+    `The link is too long (${length} characters; at most ${max}).`,
+  badEscape: (part: string) => `The link has a malformed %-escape in "${part}".`,
+  unknownKey: (key: string, known: string) => `Unknown key "${key}" in the link (known: ${known}).`,
+  twice: (key: string) => `The key "${key}" appears twice in the link.`,
+  presetAndKnots: 'A link gives either preset= or curve= and knots=, not both.',
+  unknownPreset: (name: string, known: string) => `Unknown preset "${name}" (known: ${known}).`,
+  badCurve: (curve: string) => `curve must be "open" or "closed" (got "${curve}").`,
+  noKnots: 'The link has no knots (knots=x,y;x,y;…).',
+  tooMany: (count: number, max: number) => `Too many knots: ${count} (at most ${max}).`,
+  tooFew: (curve: Curve, min: number, count: number) =>
+    `${curve === 'open' ? 'An open' : 'A closed'} curve needs at least ${min} knots (the link has ${count}).`,
+  /** What a bad pair is called in the next two sentences: a knot, or `d`. */
+  knot: (j: number) => `Knot ${j}`,
+  notPair: (what: string, text: string) => `${what} must be two numbers "x,y" (got "${text}").`,
+  notFinite: (what: string, text: string) =>
+    `${what} must be two finite numbers "x,y" (got "${text}").`,
+  badK: (lo: number, hi: number, text: string) =>
+    `k must be a whole number from ${lo} to ${hi} for this curve (got "${text}").`,
+  dNeedsK: 'd (the move) needs k (the moved knot).',
+};
+
+/** The link's error sentences of one language: `STRINGS` or its twin. */
+export type LinkStrings = typeof STRINGS;
+
 /** A finite number from text, or null (rejects '', ' ', '0x10', '1e999', 'NaN', 'Infinity'). */
 function num(text: string): number | null {
   const t = text.trim();
@@ -17,14 +44,13 @@ function num(text: string): number | null {
   return Number.isFinite(v) ? v : null;
 }
 
-/** Parses `x,y` into two finite numbers, or says which part is wrong. */
-function pair(text: string, what: string): [number, number] | string {
+/** Parses `x,y` into two finite numbers, or says in one sentence which part is wrong. */
+function pair(text: string, what: string, S: LinkStrings): [number, number] | string {
   const parts = text.split(',');
-  if (parts.length !== 2) return `${what} must be two numbers "x,y" (got "${clip(text)}")`;
+  if (parts.length !== 2) return S.notPair(what, clip(text));
   const x = num(parts[0]!);
   const y = num(parts[1]!);
-  if (x === null || y === null)
-    return `${what} must be two finite numbers "x,y" (got "${clip(text)}")`;
+  if (x === null || y === null) return S.notFinite(what, clip(text));
   return [x, y];
 }
 
@@ -33,14 +59,12 @@ const clip = (s: string) => (s.length > 30 ? `${s.slice(0, 30)}…` : s);
 /**
  * Parses the page's link syntax (URL hash without '#', or a query string):
  * `curve=open|closed&knots=x,y;x,y;…&k=K&d=dx,dy`, or `preset=NAME` (optionally with k and d).
- * Knots are in paper order (open P_1…P_{n−1}, closed P_0…P_n), model units.
+ * Knots are in paper order (open P_1…P_{n−1}, closed P_0…P_n), model units. Errors are in the
+ * language of `strings` (English by default).
  */
-export function parseLink(text: string): Parsed {
-  if (text.length > MAX_TEXT)
-    return {
-      ok: false,
-      error: `The link is too long (${text.length} characters; at most ${MAX_TEXT}).`,
-    };
+export function parseLink(text: string, strings: LinkStrings = STRINGS): Parsed {
+  const S = strings;
+  if (text.length > MAX_TEXT) return { ok: false, error: S.tooLong(text.length, MAX_TEXT) };
   const params = new Map<string, string>();
   for (const part of text.replace(/^[#?]/, '').split('&')) {
     if (part === '') continue;
@@ -51,49 +75,38 @@ export function parseLink(text: string): Parsed {
       key = decodeURIComponent(eq < 0 ? part : part.slice(0, eq));
       value = decodeURIComponent(eq < 0 ? '' : part.slice(eq + 1));
     } catch {
-      return { ok: false, error: `The link has a malformed %-escape in "${clip(part)}".` };
+      return { ok: false, error: S.badEscape(clip(part)) };
     }
-    if (!KEYS.includes(key))
-      return {
-        ok: false,
-        error: `Unknown key "${clip(key)}" in the link (known: ${KEYS.join(', ')}).`,
-      };
-    if (params.has(key)) return { ok: false, error: `The key "${key}" appears twice in the link.` };
+    if (!KEYS.includes(key)) return { ok: false, error: S.unknownKey(clip(key), KEYS.join(', ')) };
+    if (params.has(key)) return { ok: false, error: S.twice(key) };
     params.set(key, value);
   }
   let state: AppState;
   const presetName = params.get('preset') ?? null;
   if (presetName !== null) {
     if (params.has('curve') || params.has('knots')) {
-      return { ok: false, error: 'A link gives either preset= or curve= and knots=, not both.' };
+      return { ok: false, error: S.presetAndKnots };
     }
     const p = presetState(presetName);
-    if (!p)
-      return {
-        ok: false,
-        error: `Unknown preset "${clip(presetName)}" (known: ${presets.map((x) => x.id).join(', ')}).`,
-      };
+    if (!p) {
+      const known = presets.map((x) => x.id).join(', ');
+      return { ok: false, error: S.unknownPreset(clip(presetName), known) };
+    }
     state = p;
   } else {
     const curve = params.get('curve') ?? 'open';
     if (curve !== 'open' && curve !== 'closed')
-      return { ok: false, error: `curve must be "open" or "closed" (got "${clip(curve)}").` };
+      return { ok: false, error: S.badCurve(clip(curve)) };
     const knotsText = params.get('knots');
-    if (knotsText === undefined || knotsText.trim() === '')
-      return { ok: false, error: 'The link has no knots (knots=x,y;x,y;…).' };
+    if (knotsText === undefined || knotsText.trim() === '') return { ok: false, error: S.noKnots };
     const parts = knotsText.split(';').filter((s, i, a) => !(s === '' && i === a.length - 1));
-    if (parts.length > MAX_KNOTS)
-      return { ok: false, error: `Too many knots: ${parts.length} (at most ${MAX_KNOTS}).` };
-    if (parts.length < minKnots(curve)) {
-      return {
-        ok: false,
-        error: `${cap(article(curve))} curve needs at least ${minKnots(curve)} knots (the link has ${parts.length}).`,
-      };
-    }
+    if (parts.length > MAX_KNOTS) return { ok: false, error: S.tooMany(parts.length, MAX_KNOTS) };
+    if (parts.length < minKnots(curve))
+      return { ok: false, error: S.tooFew(curve, minKnots(curve), parts.length) };
     const knots = new Float64Array(2 * parts.length);
     for (let j = 0; j < parts.length; j++) {
-      const p = pair(parts[j]!, `Knot ${j + (curve === 'open' ? 1 : 0)}`);
-      if (typeof p === 'string') return { ok: false, error: `${p}.` };
+      const p = pair(parts[j]!, S.knot(j + (curve === 'open' ? 1 : 0)), S);
+      if (typeof p === 'string') return { ok: false, error: p };
       knots[2 * j] = p[0];
       knots[2 * j + 1] = p[1];
     }
@@ -106,30 +119,24 @@ export function parseLink(text: string): Parsed {
     const [lo, hi] = knotRange(n, state.curve);
     const k = num(kText);
     if (k === null || !Number.isInteger(k) || k < lo || k > hi) {
-      return {
-        ok: false,
-        error: `k must be a whole number from ${lo} to ${hi} for this curve (got "${clip(kText)}").`,
-      };
+      return { ok: false, error: S.badK(lo, hi, clip(kText)) };
     }
     state.k = k;
     state.d = [0, 0];
     if (dText !== undefined) {
-      const d = pair(dText, 'd');
-      if (typeof d === 'string') return { ok: false, error: `${d}.` };
+      const d = pair(dText, 'd', S);
+      if (typeof d === 'string') return { ok: false, error: d };
       state.d = d;
     }
   } else if (dText !== undefined) {
     // d alone moves a preset's own knot; a plain link must say which knot.
-    if (state.k === null) return { ok: false, error: 'd (the move) needs k (the moved knot).' };
-    const d = pair(dText, 'd');
-    if (typeof d === 'string') return { ok: false, error: `${d}.` };
+    if (state.k === null) return { ok: false, error: S.dNeedsK };
+    const d = pair(dText, 'd', S);
+    if (typeof d === 'string') return { ok: false, error: d };
     state.d = d;
   }
   return { ok: true, state, preset: presetName };
 }
-
-const article = (c: Curve) => (c === 'open' ? 'an open' : 'a closed');
-const cap = (s: string) => s[0]!.toUpperCase() + s.slice(1);
 
 /** Formats a state as a link (without '#'), full precision so a reload restores it exactly. */
 export function formatLink(s: AppState): string {

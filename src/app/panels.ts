@@ -12,21 +12,27 @@ export const ALL_PANELS = [
 /** One choosable part of the widget. */
 export type Panel = (typeof ALL_PANELS)[number];
 
-/** Parses a comma list of panels; unknown or empty lists give one clear sentence. */
+/** The `panels=` error sentences (English; `panels.ja.ts` holds the Japanese twin). */
+export const STRINGS = {
+  none: (known: string) => `panels must list at least one of ${known}.`,
+  unknown: (name: string, known: string) => `Unknown panel "${name}" (known: ${known}).`,
+};
+
+/** Parses a comma list of panels; unknown or empty lists give one clear sentence in `strings`' language. */
 export function parsePanels(
   text: string,
+  strings: typeof STRINGS = STRINGS,
 ): { ok: true; panels: Set<Panel> } | { ok: false; error: string } {
   const names = text
     .split(',')
     .map((s) => s.trim())
     .filter((s) => s !== '');
-  if (names.length === 0)
-    return { ok: false, error: `panels must list at least one of ${ALL_PANELS.join(', ')}.` };
+  if (names.length === 0) return { ok: false, error: strings.none(ALL_PANELS.join(', ')) };
   const out = new Set<Panel>();
   for (const name of names) {
     if (!(ALL_PANELS as readonly string[]).includes(name)) {
       const shown = name.length > 30 ? `${name.slice(0, 30)}…` : name;
-      return { ok: false, error: `Unknown panel "${shown}" (known: ${ALL_PANELS.join(', ')}).` };
+      return { ok: false, error: strings.unknown(shown, ALL_PANELS.join(', ')) };
     }
     out.add(name as Panel);
   }

@@ -12,6 +12,23 @@ export interface PlainState {
 
 const KEYS = new Set(['curve', 'knots', 'k', 'd']);
 
+/** The validation sentences (English; `plainState.ja.ts` holds the Japanese twin). */
+export const STRINGS = {
+  notObject: 'A state must be an object {curve, knots, k, d}.',
+  unknownKey: (key: string) => `Unknown key "${key}" in the state (known: curve, knots, k, d).`,
+  badCurve: 'curve must be "open" or "closed".',
+  knotsArray: 'knots must be an array of [x, y] pairs.',
+  odd: (count: number) => `knots must hold whole points: ${count} numbers is odd.`,
+  tooMany: (count: number, max: number) => `Too many knots: ${count} (at most ${max}).`,
+  tooFew: (curve: Curve, min: number, count: number) =>
+    `${curve === 'open' ? 'An open' : 'A closed'} curve needs at least ${min} knots (got ${count}).`,
+  badKnot: (j: number) => `Knot ${j} must be two finite numbers [x, y].`,
+  badK: (lo: number, hi: number) =>
+    `k must be null or a whole number from ${lo} to ${hi} for this curve.`,
+  badD: 'd must be two finite numbers [dx, dy].',
+  dNeedsK: 'd (the move) needs k (the moved knot).',
+};
+
 /** The state as plain data (a copy). */
 export function toPlain(s: AppState): PlainState {
   const knots: [number, number][] = [];
@@ -24,36 +41,35 @@ const finite = (v: unknown): v is number => typeof v === 'number' && Number.isFi
 /**
  * Validates a state given as data (the element's `state` setter, postMessage, a JSON file):
  * `{curve, knots, k?, d?}` with knots as [x, y] pairs or a flat [x0, y0, …] array. Returns the
- * state, or one sentence saying what is wrong; never throws and never touches the input.
+ * state, or one sentence (in the language of `strings`) saying what is wrong; never throws and
+ * never touches the input.
  */
-export function fromPlain(value: unknown, extraKeys: readonly string[] = []): AppState | string {
-  if (typeof value !== 'object' || value === null || Array.isArray(value)) {
-    return 'A state must be an object {curve, knots, k, d}.';
-  }
+export function fromPlain(
+  value: unknown,
+  extraKeys: readonly string[] = [],
+  strings: typeof STRINGS = STRINGS,
+): AppState | string {
+  const S = strings;
+  if (typeof value !== 'object' || value === null || Array.isArray(value)) return S.notObject;
   for (const key of Object.keys(value)) {
-    if (!KEYS.has(key) && !extraKeys.includes(key)) {
-      return `Unknown key "${key.length > 30 ? `${key.slice(0, 30)}…` : key}" in the state (known: curve, knots, k, d).`;
-    }
+    if (!KEYS.has(key) && !extraKeys.includes(key))
+      return S.unknownKey(key.length > 30 ? `${key.slice(0, 30)}…` : key);
   }
   const v = value as Record<string, unknown>;
   const curve = v.curve;
-  if (curve !== 'open' && curve !== 'closed') return 'curve must be "open" or "closed".';
+  if (curve !== 'open' && curve !== 'closed') return S.badCurve;
   const raw = v.knots;
-  if (!Array.isArray(raw) && !(raw instanceof Float64Array))
-    return 'knots must be an array of [x, y] pairs.';
+  if (!Array.isArray(raw) && !(raw instanceof Float64Array)) return S.knotsArray;
   const pairs = raw.length > 0 && Array.isArray(raw[0]);
   const count = pairs ? raw.length : raw.length / 2;
-  if (!pairs && raw.length % 2 !== 0)
-    return `knots must hold whole points: ${raw.length} numbers is odd.`;
-  if (count > MAX_KNOTS) return `Too many knots: ${count} (at most ${MAX_KNOTS}).`;
-  if (count < minKnots(curve)) {
-    return `${curve === 'open' ? 'An open' : 'A closed'} curve needs at least ${minKnots(curve)} knots (got ${count}).`;
-  }
+  if (!pairs && raw.length % 2 !== 0) return S.odd(raw.length);
+  if (count > MAX_KNOTS) return S.tooMany(count, MAX_KNOTS);
+  if (count < minKnots(curve)) return S.tooFew(curve, minKnots(curve), count);
   const knots = new Float64Array(2 * count);
   for (let j = 0; j < count; j++) {
     const p = pairs ? (raw as unknown[])[j] : [raw[2 * j], raw[2 * j + 1]];
     if (!Array.isArray(p) || p.length !== 2 || !finite(p[0]) || !finite(p[1])) {
-      return `Knot ${j + (curve === 'open' ? 1 : 0)} must be two finite numbers [x, y].`;
+      return S.badKnot(j + (curve === 'open' ? 1 : 0));
     }
     knots[2 * j] = p[0];
     knots[2 * j + 1] = p[1];
@@ -62,16 +78,16 @@ export function fromPlain(value: unknown, extraKeys: readonly string[] = []): Ap
   const [lo, hi] = knotRange(n, curve);
   const k = v.k ?? null;
   if (k !== null && (!Number.isInteger(k) || (k as number) < lo || (k as number) > hi)) {
-    return `k must be null or a whole number from ${lo} to ${hi} for this curve.`;
+    return S.badK(lo, hi);
   }
   let d: [number, number] = [0, 0];
   if (v.d !== undefined) {
     const dv = v.d;
     if (!Array.isArray(dv) || dv.length !== 2 || !finite(dv[0]) || !finite(dv[1])) {
-      return 'd must be two finite numbers [dx, dy].';
+      return S.badD;
     }
     d = [dv[0], dv[1]];
-    if (k === null && (d[0] !== 0 || d[1] !== 0)) return 'd (the move) needs k (the moved knot).';
+    if (k === null && (d[0] !== 0 || d[1] !== 0)) return S.dNeedsK;
   }
   return { curve, knots, k: k as number | null, d };
 }

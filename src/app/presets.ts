@@ -12,6 +12,19 @@ export interface Preset {
   d: [number, number];
 }
 
+/** The presets' menu labels by id (English; `presets.ja.ts` holds the Japanese twin). */
+export const STRINGS = {
+  fig2: 'Fig. 2 (open, n = 12, k = 6)',
+  fig3: 'Fig. 3 (closed, n = 11, k = 6)',
+  circle: 'Circle (closed, 8 knots)',
+  zigzag: 'Zig-zag (open, 9 knots)',
+  'letter-s': 'Letter S stroke (open, 9 knots)',
+  'letter-d': 'Letter D outline (closed, 10 knots)',
+};
+
+/** The id of a preset the page offers, a key of `STRINGS`. */
+export type PresetId = keyof typeof STRINGS;
+
 /** Knots from a function of the knot's array index, rounded to 0.01 so links stay short. */
 function build(count: number, f: (j: number) => [number, number]): Float64Array {
   const a = new Float64Array(2 * count);
@@ -29,7 +42,7 @@ const points = (p: [number, number][]) => Float64Array.from(p.flat());
 /** The paper's Fig. 2: an open curve, n = 12 (11 knots), knot 6 moved. */
 export const fig2: Preset = {
   id: 'fig2',
-  label: 'Fig. 2 (open, n = 12, k = 6)',
+  label: STRINGS.fig2,
   curve: 'open',
   knots: build(11, (j) => [10 + 8 * j, 50 + 18 * Math.sin(0.62 * j + 0.3)]),
   k: 6,
@@ -39,7 +52,7 @@ export const fig2: Preset = {
 /** The paper's Fig. 3: a closed curve, n = 11 (12 knots), knot 6 moved. */
 export const fig3: Preset = {
   id: 'fig3',
-  label: 'Fig. 3 (closed, n = 11, k = 6)',
+  label: STRINGS.fig3,
   curve: 'closed',
   knots: build(12, (j) => {
     const a = (2 * Math.PI * j) / 12;
@@ -56,7 +69,7 @@ export const presets: readonly Preset[] = [
   fig3,
   {
     id: 'circle',
-    label: 'Circle (closed, 8 knots)',
+    label: STRINGS.circle,
     curve: 'closed',
     knots: build(8, (j) => [
       50 + 35 * Math.cos((Math.PI * j) / 4),
@@ -67,7 +80,7 @@ export const presets: readonly Preset[] = [
   },
   {
     id: 'zigzag',
-    label: 'Zig-zag (open, 9 knots)',
+    label: STRINGS.zigzag,
     curve: 'open',
     knots: build(9, (j) => [10 + 10 * j, j % 2 === 0 ? 35 : 65]),
     k: 5,
@@ -75,7 +88,7 @@ export const presets: readonly Preset[] = [
   },
   {
     id: 'letter-s',
-    label: 'Letter S stroke (open, 9 knots)',
+    label: STRINGS['letter-s'],
     curve: 'open',
     knots: points([
       [72, 84],
@@ -93,7 +106,7 @@ export const presets: readonly Preset[] = [
   },
   {
     id: 'letter-d',
-    label: 'Letter D outline (closed, 10 knots)',
+    label: STRINGS['letter-d'],
     curve: 'closed',
     knots: points([
       [25, 10],

@@ -1,11 +1,19 @@
 import { type Mounted, mountApp } from '../app/app.ts';
+import { type Dictionary, dictionary } from '../app/dictionary.ts';
 import { parseLink } from '../app/hash.ts';
+import { type Lang, pickLang } from '../app/i18n.ts';
 import { ALL_PANELS, type Panel, parsePanels } from '../app/panels.ts';
 import { fromPlain, type PlainState, toPlain } from '../app/plainState.ts';
 import { presetState } from '../app/presets.ts';
 import type { AppState } from '../app/state.ts';
 import { knotRange } from '../spline/index.ts';
 import { adoptStyles } from '../view/styles.ts';
+import { STRINGS_JA } from './KnotShiftDemo.ja.ts';
+
+/** The element's own message (English; `KnotShiftDemo.ja.ts` holds the Japanese twin). */
+export const STRINGS = {
+  unchanged: (error: string) => `${error} The figure is unchanged.`,
+};
 
 /** The attributes that describe the figure; same names and syntax as the page's URL hash. */
 const STATE_ATTRIBUTES = ['preset', 'curve', 'knots', 'k', 'd'] as const;
@@ -27,7 +35,9 @@ const pairs = (a: Float64Array) => toPlain({ curve: 'open', knots: a, k: null, d
  * `<knot-shift-demo>`: the teaching widget as a custom element with an open shadow root, for
  * course pages. Attributes `curve`, `knots`, `k`, `d`, `preset` (as in the URL hash), `panels`
  * (comma list), `readonly`, `lang`. Invalid attributes show a message inside and keep the last
- * good state. Each element has its own state, undo history and keyboard focus.
+ * good state. Each element has its own state, undo history, keyboard focus and language (`lang`,
+ * else the nearest ancestor's or the document's, else the browser's). Errors thrown by its
+ * JavaScript API stay English: they are for the host page's developer, not for the reader.
  */
 export class KnotShiftDemo extends HTMLElement {
   static readonly observedAttributes = [...STATE_ATTRIBUTES, 'panels', 'readonly', 'lang'];
@@ -94,6 +104,16 @@ export class KnotShiftDemo extends HTMLElement {
     c.nudge(k, dx, dy);
   }
 
+  /** The widget's language: its own `lang`, else the nearest ancestor's, else the document's. */
+  private widgetLang(): Lang {
+    return pickLang(this.closest('[lang]')?.getAttribute('lang') ?? null, document);
+  }
+
+  /** The strings of the widget's language. */
+  private strings(): Dictionary {
+    return dictionary(this.widgetLang());
+  }
+
   /** The state the attributes describe, or the default (Fig. 2) with a message. */
   private attributeState(): { state: AppState; preset: string | null; error: string | null } {
     const parts: string[] = [];
@@ -102,7 +122,7 @@ export class KnotShiftDemo extends HTMLElement {
       if (v !== null) parts.push(`${name}=${encodeURIComponent(v)}`);
     }
     if (parts.length === 0) return { state: presetState('fig2')!, preset: 'fig2', error: null };
-    const r = parseLink(parts.join('&'));
+    const r = parseLink(parts.join('&'), this.strings().hash);
     if (r.ok) return { state: r.state, preset: r.preset, error: null };
     return { state: this.lastGood ?? presetState('fig2')!, preset: null, error: r.error };
   }
@@ -110,7 +130,7 @@ export class KnotShiftDemo extends HTMLElement {
   private panels(): { panels: Set<Panel>; error: string | null } {
     const text = this.getAttribute('panels');
     if (text === null) return { panels: new Set(ALL_PANELS), error: null };
-    const r = parsePanels(text);
+    const r = parsePanels(text, this.strings().panels);
     return r.ok
       ? { panels: r.panels, error: null }
       : { panels: new Set(ALL_PANELS), error: r.error };
@@ -126,6 +146,7 @@ export class KnotShiftDemo extends HTMLElement {
       panels,
       readonly: this.hasAttribute('readonly'),
       copyLink: false,
+      lang: this.widgetLang(),
       onState: (s) => this.changed(s),
     });
     const problem = error ?? (state ? null : attr.error);
@@ -143,7 +164,8 @@ export class KnotShiftDemo extends HTMLElement {
 
   private applyStateAttributes(): void {
     const attr = this.attributeState();
-    if (attr.error) this.app?.alert(`${attr.error} The figure is unchanged.`);
+    const own = this.widgetLang() === 'ja' ? STRINGS_JA : STRINGS;
+    if (attr.error) this.app?.alert(own.unchanged(attr.error));
     else if (this.app?.controller.setState(attr.state)) this.app.alert('');
   }
 

@@ -29,7 +29,7 @@ export interface ControlState {
   selected: number | null;
 }
 
-/** Visible strings of the toolbar (English; the i18n pass swaps this object). */
+/** Visible strings of the toolbar (English; `controls.ja.ts` holds the Japanese twin). */
 export const STRINGS = {
   toolbar: 'Figure controls',
   example: 'Example',
@@ -61,12 +61,14 @@ export const STRINGS = {
 export class Controls {
   private readonly root: HTMLElement;
 
+  /** `presets` come with their labels, `strings` are the toolbar's own, in the widget's language. */
   constructor(
     container: HTMLElement,
     presets: readonly { id: string; label: string }[],
     h: ControlHandlers,
+    private readonly strings: typeof STRINGS = STRINGS,
   ) {
-    const S = STRINGS;
+    const S = strings;
     const bar = select(container)
       .append('div')
       .attr('class', 'ks-toolbar')
@@ -163,6 +165,6 @@ export class Controls {
     r.select('[data-testid="reset"]').property('disabled', !s.hasMove);
     r.select('[data-testid="undo"]').property('disabled', !s.canUndo);
     r.select('[data-testid="redo"]').property('disabled', !s.canRedo);
-    r.select('[data-testid="remove-knot"]').attr('title', STRINGS.removeHelp(s.selected));
+    r.select('[data-testid="remove-knot"]').attr('title', this.strings.removeHelp(s.selected));
   }
 }

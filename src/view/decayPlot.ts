@@ -30,7 +30,7 @@ import {
   yOf,
 } from './plotFrame.ts';
 
-/** Every user-visible string of the decay plot, in one place for a later translation. */
+/** Every user-visible string of the decay plot (English; `decayPlot.ja.ts` holds the Japanese twin). */
 export const STRINGS = {
   xTitle: 'control point i',
   yTitle: '|mᵢ|',
@@ -92,16 +92,19 @@ const triangleDown: SymbolType = {
   },
 };
 
-const LEGEND: LegendEntry[] = [
-  { cls: 'ks-exact', d: symbol(symbolTriangle, 48)()!, label: STRINGS.exact },
-  { cls: 'ks-measured', d: symbol(symbolCircle, 60)()!, label: STRINGS.measured },
-  { cls: 'ks-ref', d: 'M-6,0H6', label: STRINGS.reference, sup: STRINGS.referenceExp },
-];
-const PAPER: LegendEntry = { cls: 'ks-paper', d: 'M-5,0H5', label: STRINGS.paper };
-
-/** Creates the plot of |m_i| on a log axis, marker shape for the sign, in `container`. */
-export function createDecayPlot(container: HTMLElement): DecayPlot {
-  const frame = createFrame(container, 'decay-plot', [STRINGS.xTitle, STRINGS.yTitle]);
+/** Creates the plot of |m_i| on a log axis, marker shape for the sign, in `container`, worded by `strings`. */
+export function createDecayPlot(
+  container: HTMLElement,
+  strings: typeof STRINGS = STRINGS,
+): DecayPlot {
+  const S = strings;
+  const legend: LegendEntry[] = [
+    { cls: 'ks-exact', d: symbol(symbolTriangle, 48)()!, label: S.exact },
+    { cls: 'ks-measured', d: symbol(symbolCircle, 60)()!, label: S.measured },
+    { cls: 'ks-ref', d: 'M-6,0H6', label: S.reference, sup: S.referenceExp },
+  ];
+  const paperEntry: LegendEntry = { cls: 'ks-paper', d: 'M-5,0H5', label: S.paper };
+  const frame = createFrame(container, 'decay-plot', [S.xTitle, S.yTitle]);
   const band = el(frame.clipped, 'rect', { class: 'ks-k-band', height: PLOT.h });
   const ref = el(frame.clipped, 'path', { class: 'ks-ref' });
   const kLabel = el(frame.marks, 'text', { class: 'ks-k-label', y: -8, 'text-anchor': 'middle' });
@@ -130,7 +133,7 @@ export function createDecayPlot(container: HTMLElement): DecayPlot {
     const shapes = [triangleDown, symbolDiamond, symbolTriangle].map((t) => symbol(t, area)()!);
     const sk = idx.indexOf(d.k);
     band.attr('x', r2(x(sk) - slotW / 2)).attr('width', r2(slotW));
-    kLabel.attr('x', r2(x(sk))).text(STRINGS.k(d.k));
+    kLabel.attr('x', r2(x(sk))).text(S.k(d.k));
     // dist(i, k) is cyclic on a closed curve: the loop has no ends (eq. (41)).
     const dist = (i: number) => {
       const a = Math.abs(i - d.k);
@@ -149,13 +152,13 @@ export function createDecayPlot(container: HTMLElement): DecayPlot {
       .attr('class', (p) => cls('ks-paper', p))
       .attr('x1', r2(-side * 0.75))
       .attr('x2', r2(side * 0.75));
-    const lines = [STRINGS.curve(d.curve, d.n, d.k)];
-    if (d.curve === 'closed') lines.push(STRINGS.cyclic);
-    if (idx.length < count) lines.push(STRINGS.window(idx[0]!, idx.at(-1)!, d.n));
+    const lines = [S.curve(d.curve, d.n, d.k)];
+    if (d.curve === 'closed') lines.push(S.cyclic);
+    if (idx.length < count) lines.push(S.window(idx[0]!, idx.at(-1)!, d.n));
     const clipped = pts.filter((p) => isClipped(y, p.v)).length;
-    if (clipped > 0) lines.push(STRINGS.clipped(clipped, tickLabel(lo)));
-    drawLegendAndCaption(frame, d.paper ? [...LEGEND, PAPER] : LEGEND, lines);
-    frame.svg.attr('aria-label', ariaLabel(d));
+    if (clipped > 0) lines.push(S.clipped(clipped, tickLabel(lo)));
+    drawLegendAndCaption(frame, d.paper ? [...legend, paperEntry] : legend, lines);
+    frame.svg.attr('aria-label', ariaLabel(d, S));
   }
 
   function drawMeasured(m: Float64Array | null): void {
@@ -167,7 +170,7 @@ export function createDecayPlot(container: HTMLElement): DecayPlot {
   }
 
   function update(d: DecayPlotData | null): void {
-    setEmpty(frame, d ? null : STRINGS.empty);
+    setEmpty(frame, d ? null : S.empty);
     if (!d) for (const g of [paperG, exactG, measuredG]) g.selectAll('*').remove();
     // While a knot is dragged only `measured` changes: the static layers are kept then.
     if (d && !sameModel(last, d)) drawStatic(d);
@@ -175,12 +178,12 @@ export function createDecayPlot(container: HTMLElement): DecayPlot {
     last = d;
   }
 
-  setEmpty(frame, STRINGS.empty);
+  setEmpty(frame, S.empty);
   return { update, element: frame.svg.node()! };
 }
 
 /** The accessible summary: the peak, its next two neighbours and their ratio, from exact values. */
-function ariaLabel(d: DecayPlotData): string {
+function ariaLabel(d: DecayPlotData, S: typeof STRINGS): string {
   const count = d.n + 1;
   const step = d.curve === 'closed' || d.n - d.k >= d.k ? 1 : -1; // the longer side
   const wrap = (i: number) => (d.curve === 'closed' ? (i + count) % count : i);
@@ -192,7 +195,7 @@ function ariaLabel(d: DecayPlotData): string {
   const ratio = values.length === 2 ? fmtValue(Math.abs(values[1]! / values[0]!)) : null;
   const signs = [d.exact[d.k]!, ...values].map(Math.sign);
   const flips = signs.length > 1 && signs.every((s, j) => j === 0 || s === -signs[j - 1]!);
-  const [head, peak] = [STRINGS.head(d.curve, d.n, d.k), fmtValue(d.exact[d.k]!, 4)];
+  const [head, peak] = [S.head(d.curve, d.n, d.k), fmtValue(d.exact[d.k]!, 4)];
   const near2 = values.map((v) => fmtValue(v));
-  return STRINGS.aria(head, d.k, peak, near2, ratio, flips);
+  return S.aria(head, d.k, peak, near2, ratio, flips);
 }

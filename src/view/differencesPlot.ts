@@ -23,7 +23,7 @@ import {
   yOf,
 } from './plotFrame.ts';
 
-/** Every user-visible string of the differences plot, in one place for a later translation. */
+/** Every user-visible string of the differences plot (English; `differencesPlot.ja.ts` holds the Japanese twin). */
 export const STRINGS = {
   xTitle: 'segment i',
   yTitle: 'Dᵢ',
@@ -47,6 +47,8 @@ export const STRINGS = {
     `Segment differences D_i on a log scale, ${head}: ${adjacent.join(' and ')} next to knot ${k}` +
     (then.length ? `; then ${then.join(', ')} …` : '') +
     (away ? `; below 4% from ${away} segments away.` : '.'),
+  /** The summary with the overshoot note appended as one more sentence. */
+  ariaOver: (aria: string, note: string) => `${aria} ${note}.`,
 };
 
 /** What the differences plot shows: `D_i` by segment, array slot j holding segment `j + first`. */
@@ -68,9 +70,13 @@ export interface DifferencesPlot {
 const OVER = 1 + 1e-9; // D = 1 next to k up to rounding; the overshoot is visibly larger
 const r2 = (v: number) => Math.round(v * 100) / 100;
 
-/** Creates the bar chart of D_i on a log axis, with the paper's 4% line, in `container`. */
-export function createDifferencesPlot(container: HTMLElement): DifferencesPlot {
-  const frame = createFrame(container, 'differences-plot', [STRINGS.xTitle, STRINGS.yTitle]);
+/** Creates the bar chart of D_i on a log axis, with the paper's 4% line, in `container`, worded by `strings`. */
+export function createDifferencesPlot(
+  container: HTMLElement,
+  strings: typeof STRINGS = STRINGS,
+): DifferencesPlot {
+  const S = strings;
+  const frame = createFrame(container, 'differences-plot', [S.xTitle, S.yTitle]);
   const hatch = `${frame.id}-hatch`;
   const pattern = el(frame.defs, 'pattern', { id: hatch, width: 4, height: 4 });
   pattern.attr('patternUnits', 'userSpaceOnUse').attr('patternTransform', 'rotate(45)');
@@ -82,16 +88,16 @@ export function createDifferencesPlot(container: HTMLElement): DifferencesPlot {
     const g = el(frame.marks, 'g', { class: `ks-rule ${v < 1 ? 'ks-rule-4' : 'ks-rule-1'}` });
     g.attr('data-testid', v < 1 ? 'D-rule-4' : 'D-rule-1').attr('data-value', v);
     el(g, 'line', { x2: PLOT.w });
-    el(g, 'text', { x: PLOT.w + 4, dy: '0.35em' }).text(v < 1 ? STRINGS.fourPercent : STRINGS.one);
+    el(g, 'text', { x: PLOT.w + 4, dy: '0.35em' }).text(v < 1 ? S.fourPercent : S.one);
     return { v, g };
   });
   const kLabel = el(frame.marks, 'text', { class: 'ks-k-label', y: -8, 'text-anchor': 'middle' });
   const measuredG = el(frame.marks, 'g');
   const legend: LegendEntry[] = [
-    { cls: 'ks-bar', d: 'M-5,-5h10v10h-10Z', label: STRINGS.exact },
-    { cls: 'ks-bar ks-bar-k', d: 'M-5,-5h10v10h-10Z', label: STRINGS.adjacent },
-    { cls: 'ks-bar-hatch', d: 'M-5,-5h10v10h-10Z', label: STRINGS.over, fill: `url(#${hatch})` },
-    { cls: 'ks-measured', d: symbol(symbolDiamond, 50)()!, label: STRINGS.measured },
+    { cls: 'ks-bar', d: 'M-5,-5h10v10h-10Z', label: S.exact },
+    { cls: 'ks-bar ks-bar-k', d: 'M-5,-5h10v10h-10Z', label: S.adjacent },
+    { cls: 'ks-bar-hatch', d: 'M-5,-5h10v10h-10Z', label: S.over, fill: `url(#${hatch})` },
+    { cls: 'ks-measured', d: symbol(symbolDiamond, 50)()!, label: S.measured },
   ];
   let last: DifferencesPlotData | null = null;
   let idx: number[] = [];
@@ -133,16 +139,17 @@ export function createDifferencesPlot(container: HTMLElement): DifferencesPlot {
     const sk = idx.indexOf(d.k);
     const kx = sk >= 0 ? x(sk) - slotW / 2 : x(idx.indexOf(d.k - 1)) + slotW / 2;
     knotLine.attr('x1', r2(kx)).attr('x2', r2(kx));
-    kLabel.attr('x', r2(kx)).text(STRINGS.knot(d.k));
-    const lines = [STRINGS.curve(d.curve, d.n, d.k)];
-    if (idx.length < count) lines.push(STRINGS.window(idx[0]!, idx.at(-1)!, d.first, lastSeg));
+    kLabel.attr('x', r2(kx)).text(S.knot(d.k));
+    const lines = [S.curve(d.curve, d.n, d.k)];
+    if (idx.length < count) lines.push(S.window(idx[0]!, idx.at(-1)!, d.first, lastSeg));
     const clipped = pts.filter((p) => isClipped(y, p.v)).length;
-    if (clipped > 0) lines.push(STRINGS.clipped(clipped, tickLabel(y.domain()[0]!)));
+    if (clipped > 0) lines.push(S.clipped(clipped, tickLabel(y.domain()[0]!)));
     const overAll = Array.from(d.exact, (v, j) => ({ i: j + first, v })).filter((p) => p.v > OVER);
-    const list = overAll.slice(0, 3).map((p) => STRINGS.overItem(p.i, fmtValue(p.v, 6)));
-    if (list.length) lines.push(STRINGS.overNote(list.join(', ')));
+    const list = overAll.slice(0, 3).map((p) => S.overItem(p.i, fmtValue(p.v, 6)));
+    if (list.length) lines.push(S.overNote(list.join(', ')));
     drawLegendAndCaption(frame, legend, lines);
-    frame.svg.attr('aria-label', `${ariaLabel(d)}${list.length ? ` ${lines.at(-1)}.` : ''}`);
+    const aria = ariaLabel(d, S);
+    frame.svg.attr('aria-label', list.length ? S.ariaOver(aria, lines.at(-1)!) : aria);
   }
 
   function drawMeasured(m: Float64Array | null): void {
@@ -154,7 +161,7 @@ export function createDifferencesPlot(container: HTMLElement): DifferencesPlot {
   }
 
   function update(d: DifferencesPlotData | null): void {
-    setEmpty(frame, d ? null : STRINGS.empty);
+    setEmpty(frame, d ? null : S.empty);
     if (!d) for (const g of [barG, overG, measuredG]) g.selectAll('*').remove();
     // While a knot is dragged only `measured` changes: the static layers are kept then.
     if (d && !sameModel(last, d)) drawStatic(d);
@@ -162,12 +169,12 @@ export function createDifferencesPlot(container: HTMLElement): DifferencesPlot {
     last = d;
   }
 
-  setEmpty(frame, STRINGS.empty);
+  setEmpty(frame, S.empty);
   return { update, element: frame.svg.node()! };
 }
 
 /** The accessible summary: the two segments at k, the next three outward, where D drops below 4%. */
-function ariaLabel(d: DifferencesPlotData): string {
+function ariaLabel(d: DifferencesPlotData, S: typeof STRINGS): string {
   const count = d.exact.length;
   const closed = d.curve === 'closed';
   const at = (i: number) => d.exact[(closed ? (i + count) % count : i) - d.first];
@@ -192,5 +199,5 @@ function ariaLabel(d: DifferencesPlotData): string {
     const j = (closed ? (from + step * t + count) % count : from + step * t) - d.first;
     return j >= 0 && j < count && dist(j) === t + 2 ? [fmtValue(d.exact[j]!)] : [];
   });
-  return STRINGS.aria(STRINGS.head(d.curve, d.n, d.k), adj, d.k, then, away);
+  return S.aria(S.head(d.curve, d.n, d.k), adj, d.k, then, away);
 }

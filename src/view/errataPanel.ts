@@ -2,7 +2,10 @@ import { format } from 'd3-format';
 import { type Erratum, type ErratumCheck, errata } from '../spline/index.ts';
 import { mathNode } from './math.ts';
 
-/** Every user-visible string of the errata panel (English), for a later i18n pass. */
+/**
+ * Every user-visible string of the errata panel (English; `errataPanel.ja.ts` holds the Japanese
+ * twin). The errata's own texts come from src/spline in English, so here they pass through.
+ */
 export const STRINGS = {
   heading: 'Errata: each printed formula checked against an exact solve',
   intro:
@@ -15,7 +18,16 @@ export const STRINGS = {
   approximate: ' (the paper’s own approximation)',
   exact: ' (exact up to rounding)',
   failed: 'The check failed: {message}',
-} as const;
+  /** The check line: what was compared, then the result. */
+  checkLine: (measure: string, result: string) => `${measure}: ${result}`,
+  where: (e: Erratum) => e.where,
+  note: (e: Erratum) => e.note,
+  /** What the check compared; `measure` is the library's English wording. */
+  measure: (_e: Erratum, measure: string) => measure,
+  /** The TeX of the printed and the corrected form (a translation must be in TEX_SOURCES). */
+  printedTex: (e: Erratum) => e.printed,
+  correctedTex: (e: Erratum) => e.corrected,
+};
 
 /** The errata panel; its checks run the first time it is shown (or on `runChecks`). */
 export interface ErrataPanel {
@@ -36,11 +48,11 @@ export function formatError(x: number): string {
 }
 
 /** The check result in words: "printed off by 4.3e-1, corrected off by 1.7e-4 (the paper's own approximation)". */
-export function describeCheck(check: ErratumCheck): string {
-  const text = STRINGS.result
+export function describeCheck(check: ErratumCheck, strings: typeof STRINGS = STRINGS): string {
+  const text = strings.result
     .replace('{printed}', formatError(check.printedError))
     .replace('{corrected}', formatError(check.correctedError));
-  return text + (check.correctedError < ROUNDING ? STRINGS.exact : STRINGS.approximate);
+  return text + (check.correctedError < ROUNDING ? strings.exact : strings.approximate);
 }
 
 function el<K extends keyof HTMLElementTagNameMap>(
@@ -55,56 +67,59 @@ function el<K extends keyof HTMLElementTagNameMap>(
   return node;
 }
 
-function renderErratum(doc: Document, erratum: Erratum): HTMLElement {
+function renderErratum(doc: Document, erratum: Erratum, S: typeof STRINGS): HTMLElement {
   const li = el(doc, 'li', `ks-erratum ks-erratum--${erratum.kind}`);
   li.id = `erratum-${erratum.id}`;
   li.dataset.testid = `erratum-${erratum.id}`;
   const head = el(doc, 'p', 'ks-erratum-head');
   head.append(
-    el(doc, 'span', 'ks-erratum-where', erratum.where),
+    el(doc, 'span', 'ks-erratum-where', S.where(erratum)),
     ' ',
-    el(doc, 'span', `ks-erratum-kind ks-erratum-kind--${erratum.kind}`, STRINGS.kind[erratum.kind]),
+    el(doc, 'span', `ks-erratum-kind ks-erratum-kind--${erratum.kind}`, S.kind[erratum.kind]),
   );
   const forms = el(doc, 'dl', 'ks-erratum-forms');
   for (const [label, tex, cls] of [
-    [STRINGS.printed, erratum.printed, 'ks-erratum-printed'],
-    [STRINGS.corrected, erratum.corrected, 'ks-erratum-corrected'],
+    [S.printed, S.printedTex(erratum), 'ks-erratum-printed'],
+    [S.corrected, S.correctedTex(erratum), 'ks-erratum-corrected'],
   ] as const) {
     const dd = el(doc, 'dd', `ks-math ${cls}`);
     dd.append(mathNode(tex, { doc }));
     forms.append(el(doc, 'dt', cls, label), dd);
   }
-  const check = el(doc, 'p', 'ks-erratum-check ks-erratum-check--pending', STRINGS.pending);
-  li.append(head, forms, el(doc, 'p', 'ks-erratum-note', erratum.note), check);
+  const check = el(doc, 'p', 'ks-erratum-check ks-erratum-check--pending', S.pending);
+  li.append(head, forms, el(doc, 'p', 'ks-erratum-note', S.note(erratum)), check);
   return li;
 }
 
-function showCheck(li: HTMLElement, erratum: Erratum): void {
+function showCheck(li: HTMLElement, erratum: Erratum, S: typeof STRINGS): void {
   const out = li.querySelector<HTMLElement>('.ks-erratum-check')!;
   out.classList.remove('ks-erratum-check--pending');
   try {
     const result = erratum.check();
-    out.textContent = `${result.measure}: ${describeCheck(result)}`;
+    out.textContent = S.checkLine(S.measure(erratum, result.measure), describeCheck(result, S));
     li.dataset.printedError = String(result.printedError);
     li.dataset.correctedError = String(result.correctedError);
   } catch (error) {
     // One broken check should not hide the others' results.
-    out.textContent = STRINGS.failed.replace('{message}', String(error));
+    out.textContent = S.failed.replace('{message}', String(error));
     out.classList.add('ks-erratum-check--failed');
   }
 }
 
-/** Builds the errata panel in `container`: every erratum with its printed and corrected form. */
-export function createErrataPanel(container: Element): ErrataPanel {
+/** Builds the errata panel in `container`: every erratum with its printed and corrected form, worded by `strings`. */
+export function createErrataPanel(
+  container: Element,
+  strings: typeof STRINGS = STRINGS,
+): ErrataPanel {
   const doc = container.ownerDocument;
   const element = el(doc, 'section', 'ks-panel ks-errata');
   element.dataset.testid = 'errata-panel';
   const list = el(doc, 'ol', 'ks-errata-list');
-  const items = errata.map((erratum) => [renderErratum(doc, erratum), erratum] as const);
+  const items = errata.map((erratum) => [renderErratum(doc, erratum, strings), erratum] as const);
   for (const [li] of items) list.append(li);
   element.append(
-    el(doc, 'h2', 'ks-panel-heading', STRINGS.heading),
-    el(doc, 'p', 'ks-errata-intro', STRINGS.intro),
+    el(doc, 'h2', 'ks-panel-heading', strings.heading),
+    el(doc, 'p', 'ks-errata-intro', strings.intro),
     list,
   );
   container.append(element);
@@ -116,7 +131,7 @@ export function createErrataPanel(container: Element): ErrataPanel {
     done = true;
     observer?.disconnect();
     view?.removeEventListener('beforeprint', runChecks);
-    for (const [li, erratum] of items) showCheck(li, erratum);
+    for (const [li, erratum] of items) showCheck(li, erratum, strings);
   };
   // The checks take ~100 ms together, so they wait until the panel scrolls into view (or the page
   // is printed); without IntersectionObserver they run at once.

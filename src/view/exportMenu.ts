@@ -27,6 +27,7 @@ export const STRINGS = {
   loadHelp: 'Opens a state file saved with “Save state”.',
   pngFailed: (why: string) => `The PNG could not be made: ${why}`,
   readFailed: 'The file could not be read.',
+  loadFailed: (why: string) => `This file could not be loaded: ${why} The figure is unchanged.`,
 };
 
 /** The names of the downloaded files (not translated: they are the files' identity). */

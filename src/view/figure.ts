@@ -25,7 +25,7 @@ export interface FigureOptions {
   readonly?: boolean;
 }
 
-/** Visible strings of the figure (English; the i18n pass swaps this object). */
+/** Visible strings of the figure (English; `figure.ja.ts` holds the Japanese twin). */
 export const STRINGS = {
   title: 'Curve before (solid) and after (dashed) the move of one knot',
   knot: (i: number, x: string, y: string) => `Knot P${i}, x ${x}, y ${y}`,
@@ -58,16 +58,18 @@ export class Figure {
   private activeDrag: number | null = null;
   private fittedWidth = 0;
 
+  /** `strings` are its labels and help text, in the widget's language (English by default). */
   constructor(
     container: HTMLElement,
     private readonly handlers: FigureHandlers,
+    private readonly strings: typeof STRINGS = STRINGS,
   ) {
     this.root = select(container)
       .append('svg')
       .attr('class', 'ks-figure')
       .attr('data-testid', 'figure')
       .attr('role', 'group')
-      .attr('aria-label', STRINGS.title);
+      .attr('aria-label', strings.title);
     this.element = this.root.node()!;
     const defs = this.root.append('defs');
     defs
@@ -82,7 +84,7 @@ export class Figure {
       .append('path')
       .attr('class', 'ks-arrowhead')
       .attr('d', 'M0,0L10,5L0,10z');
-    this.root.append('desc').attr('id', this.helpId).text(STRINGS.knotHelp);
+    this.root.append('desc').attr('id', this.helpId).text(strings.knotHelp);
     const layer = (name: string) => this.root.append('g').attr('class', `ks-${name}`);
     this.layers = {
       bands: layer('bands'),
@@ -397,7 +399,7 @@ export class Figure {
       .attr('data-testid', (k) => `knot-${k}`)
       .attr('tabindex', interactive ? 0 : null)
       .attr('role', interactive ? 'button' : 'img')
-      .attr('aria-roledescription', interactive ? STRINGS.knotRole : null)
+      .attr('aria-roledescription', interactive ? this.strings.knotRole : null)
       .attr('aria-describedby', interactive ? this.helpId : null)
       .classed('ks-moved', (k) => k === model.k)
       .classed('ks-selected', (k) => k === this.selected)
@@ -428,7 +430,7 @@ export class Figure {
     g.setAttribute('transform', `translate(${this.sx(x)},${this.sy(y)})`);
     g.setAttribute('data-x', String(x));
     g.setAttribute('data-y', String(y));
-    g.setAttribute('aria-label', STRINGS.knot(k, fmt(x), fmt(y)));
+    g.setAttribute('aria-label', this.strings.knot(k, fmt(x), fmt(y)));
   }
 
   /** A double click on the curve inserts a knot there: the nearest segment and parameter, found by sampling. */

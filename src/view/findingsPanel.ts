@@ -1,17 +1,23 @@
 import { format } from 'd3-format';
-import { type Finding, findings } from '../app/findings.ts';
+import {
+  STRINGS as FINDING_STRINGS,
+  type Finding,
+  type FindingStrings,
+  findings,
+} from '../app/findings.ts';
+import { sentenceGap } from '../app/i18n.ts';
 import type { Curve } from '../spline/index.ts';
 import { FORMULAS } from './formulas.ts';
 import { mathNode } from './math.ts';
 
-/** Every user-visible string of the findings panel (English), for a later i18n pass. */
+/** Every user-visible string of the findings panel (English; `findingsPanel.ja.ts` holds the Japanese twin). */
 export const STRINGS = {
   heading: 'What the paper found — with this curve’s numbers',
   prompt: 'Drag a knot to see the paper’s four findings stated with the numbers of this curve.',
   listSeparator: ', ',
   emptyList: '—',
   erratumLink: 'See the erratum.',
-} as const;
+};
 
 /** The findings panel: call `update` whenever the curve, n or the moved knot changes. */
 export interface FindingsPanel {
@@ -34,16 +40,16 @@ export function formatNumber(x: number): string {
 // `{name}` is a number; `_{…}` a subscript that may hold `{name}`s (see findings.ts STRINGS).
 const TOKEN = /_\{((?:[^{}]|\{\w+\})*)\}|\{(\w+)\}/g;
 
-function valueText(finding: Finding, name: string): string {
+function valueText(finding: Finding, name: string, S: typeof STRINGS): string {
   if (name in finding.indices) return String(finding.indices[name]);
   const v = finding.values[name];
   if (v === undefined) throw new Error(`finding ${finding.id}: no number for {${name}}`);
   if (typeof v === 'number') return formatNumber(v);
-  return v.length ? v.map(formatNumber).join(STRINGS.listSeparator) : STRINGS.emptyList;
+  return v.length ? v.map(formatNumber).join(S.listSeparator) : S.emptyList;
 }
 
 /** Appends a filled-in sentence template to `parent`: text, number spans and subscripts. */
-function fill(parent: Element, template: string, finding: Finding): void {
+function fill(parent: Element, template: string, finding: Finding, S: typeof STRINGS): void {
   const doc = parent.ownerDocument;
   let last = 0;
   for (const match of template.matchAll(TOKEN)) {
@@ -52,12 +58,12 @@ function fill(parent: Element, template: string, finding: Finding): void {
     if (match[2] !== undefined) {
       const span = doc.createElement('span');
       span.className = 'ks-value';
-      span.textContent = valueText(finding, match[2]);
+      span.textContent = valueText(finding, match[2], S);
       parent.append(span);
     } else {
       const sub = doc.createElement('sub');
       sub.textContent = match[1]!.replace(/\{(\w+)\}/g, (_, name: string) =>
-        valueText(finding, name),
+        valueText(finding, name, S),
       );
       parent.append(sub);
     }
@@ -75,7 +81,7 @@ function kebab(name: string): string {
   return name.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`);
 }
 
-function renderItem(li: HTMLElement, finding: Finding): void {
+function renderItem(li: HTMLElement, finding: Finding, S: typeof STRINGS): void {
   const doc = li.ownerDocument;
   li.className = finding.applies ? 'ks-finding' : 'ks-finding ks-finding--na';
   // Test hooks: data-value is the main number, data-value-<name> every number, data-<flag> yes/no.
@@ -93,15 +99,15 @@ function renderItem(li: HTMLElement, finding: Finding): void {
   const text = doc.createElement('p');
   text.className = 'ks-finding-text';
   for (const sentence of finding.sentences) {
-    if (text.childNodes.length) text.append(' ');
-    fill(text, sentence, finding);
+    if (text.childNodes.length) text.append(sentenceGap(text.textContent ?? ''));
+    fill(text, sentence, finding, S);
   }
   if (finding.erratum) {
     const a = doc.createElement('a');
     a.className = 'ks-erratum-link';
     a.href = `#erratum-${finding.erratum}`;
-    a.textContent = STRINGS.erratumLink;
-    text.append(' ', a);
+    a.textContent = S.erratumLink;
+    text.append(sentenceGap(text.textContent ?? ''), a);
   }
   // Formulas change only with the kind of case (end or interior knot), not on every drag step.
   const key = finding.formulas.join(' ');
@@ -123,18 +129,25 @@ function renderItem(li: HTMLElement, finding: Finding): void {
   li.append(formulas);
 }
 
-/** Builds the findings panel in `container` (its four findings as a list, or a prompt). */
-export function createFindingsPanel(container: Element): FindingsPanel {
+/**
+ * Builds the findings panel in `container` (its four findings as a list, or a prompt), worded by
+ * `strings` and the findings' sentence templates `sentences` (English by default).
+ */
+export function createFindingsPanel(
+  container: Element,
+  strings: typeof STRINGS = STRINGS,
+  sentences: FindingStrings = FINDING_STRINGS,
+): FindingsPanel {
   const doc = container.ownerDocument;
   const element = doc.createElement('section');
   element.className = 'ks-panel ks-findings';
   element.dataset.testid = 'findings-panel';
   const heading = doc.createElement('h2');
   heading.className = 'ks-panel-heading';
-  heading.textContent = STRINGS.heading;
+  heading.textContent = strings.heading;
   const prompt = doc.createElement('p');
   prompt.className = 'ks-findings-prompt';
-  prompt.textContent = STRINGS.prompt;
+  prompt.textContent = strings.prompt;
   const list = doc.createElement('ol');
   list.className = 'ks-findings-list';
   element.append(heading, prompt, list);
@@ -147,7 +160,7 @@ export function createFindingsPanel(container: Element): FindingsPanel {
       prompt.hidden = k !== null;
       list.hidden = k === null;
       if (k === null) return;
-      for (const finding of findings(curve, n, k)) {
+      for (const finding of findings(curve, n, k, sentences)) {
         let li = items.get(finding.id);
         if (!li) {
           li = doc.createElement('li');
@@ -155,7 +168,7 @@ export function createFindingsPanel(container: Element): FindingsPanel {
           items.set(finding.id, li);
           list.append(li);
         }
-        renderItem(li, finding);
+        renderItem(li, finding, strings);
       }
     },
   };

@@ -1,4 +1,5 @@
 import { errata } from '../spline/index.ts';
+import { ERRATA_JA } from './errataPanel.ja.ts';
 
 /**
  * The page's formulas as TeX, by name. Pure data: the Vite plugin `scripts/vite-katex.ts` renders
@@ -38,10 +39,14 @@ export const FORMULAS = {
 /** The name of one page formula, a key of `FORMULAS`. */
 export type FormulaName = keyof typeof FORMULAS;
 
-/** Every TeX string the build renders: the page formulas, then each erratum's printed and corrected form. */
+/**
+ * Every TeX string the build renders: the page formulas, each erratum's printed and corrected
+ * form, and the Japanese forms of the errata whose TeX is prose (`\text{…}`).
+ */
 export const TEX_SOURCES: readonly string[] = [
   ...new Set([
     ...Object.values(FORMULAS),
     ...errata.flatMap((erratum) => [erratum.printed, erratum.corrected]),
+    ...Object.values(ERRATA_JA).flatMap((t) => [t.printed ?? [], t.corrected ?? []].flat()),
   ]),
 ];

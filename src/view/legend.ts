@@ -2,7 +2,7 @@ import { select } from 'd3-selection';
 import { CROSS, PLUS } from './marks.ts';
 import { influenceColour } from './scale.ts';
 
-/** Visible strings of the legend (English; the i18n pass swaps this object). */
+/** Visible strings of the legend (English; `legend.ja.ts` holds the Japanese twin). */
 export const STRINGS = {
   before: 'before the move',
   after: 'after the move',
@@ -29,8 +29,9 @@ function swatch(tag: 'path' | 'circle', attrs: Record<string, string | number>):
 
 /** The figure's key: line styles, the paper's marks, and the influence colour ramp. */
 export class Legend {
-  constructor(container: HTMLElement) {
-    const S = STRINGS;
+  /** Builds the key into `container`, its words from `strings` (English by default). */
+  constructor(container: HTMLElement, strings: typeof STRINGS = STRINGS) {
+    const S = strings;
     const ul = select(container)
       .append('ul')
       .attr('class', 'ks-figure-legend')

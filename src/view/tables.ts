@@ -1,7 +1,7 @@
 import { select } from 'd3-selection';
 import { type Model, measuredDifference, measuredMultiplier } from '../app/model.ts';
 
-/** Visible strings of the tables (English; the i18n pass swaps this object). */
+/** Visible strings of the tables (English; `tables.ja.ts` holds the Japanese twin). */
 export const STRINGS = {
   caption1: (m: Model) => `Table 1 — ΔQᵢ = mᵢ ΔPₖ (${m.curve}, n = ${m.n}, k = ${m.k})`,
   caption2: (m: Model) => `Table 2 — segment differences Dᵢ (${m.curve}, n = ${m.n}, k = ${m.k})`,
@@ -41,7 +41,11 @@ export class Tables {
   private readonly table2: HTMLElement;
 
   /** Either table may be left out (null): it is then built into a detached element. */
-  constructor(table1: HTMLElement | null, table2: HTMLElement | null) {
+  constructor(
+    table1: HTMLElement | null,
+    table2: HTMLElement | null,
+    private readonly strings: typeof STRINGS = STRINGS,
+  ) {
     this.table1 = table1 ?? document.createElement('div');
     this.table2 = table2 ?? document.createElement('div');
   }
@@ -52,7 +56,7 @@ export class Tables {
     if (model.k === null || !model.exact) {
       for (const el of [this.table1, this.table2]) {
         el.replaceChildren();
-        select(el).append('p').attr('class', 'ks-empty').text(STRINGS.empty);
+        select(el).append('p').attr('class', 'ks-empty').text(this.strings.empty);
       }
       this.rows1 = [];
       this.rows2 = [];
@@ -62,8 +66,9 @@ export class Tables {
     this.rows1 = windowRows(model.n + 1, model.k, 0, cyclic);
     const segs = model.exact.D.length;
     this.rows2 = windowRows(segs, model.k - model.first, model.first, cyclic, -0.5);
-    this.build(this.table1, STRINGS.caption1(model), STRINGS.head1, this.rows1, 'm', model.n + 1);
-    this.build(this.table2, STRINGS.caption2(model), STRINGS.head2, this.rows2, 'D', segs);
+    const S = this.strings;
+    this.build(this.table1, S.caption1(model), S.head1, this.rows1, 'm', model.n + 1);
+    this.build(this.table2, S.caption2(model), S.head2, this.rows2, 'D', segs);
     this.updateMeasured(model);
   }
 
@@ -128,7 +133,7 @@ export class Tables {
       const cell = tr.append('td').text(f4(pr));
       if (pr !== null && round4(e) !== pr) {
         const slip = p !== null && round4(p) !== pr;
-        const reason = STRINGS.differs(f4(pr), f6(e), p === null ? null : f6(p), slip);
+        const reason = this.strings.differs(f4(pr), f6(e), p === null ? null : f6(p), slip);
         cell
           .classed('ks-differs', true)
           .attr('tabindex', 0)
@@ -137,7 +142,7 @@ export class Tables {
       }
       tr.append('td')
         .text(paper ? f6(p) : '—')
-        .attr('title', paper ? null : STRINGS.noPaper);
+        .attr('title', paper ? null : this.strings.noPaper);
       tr.append('td').text('—');
     }
     const hidden = total - rows.length;
@@ -148,7 +153,7 @@ export class Tables {
         .attr('class', 'ks-more')
         .append('td')
         .attr('colspan', 5)
-        .text(STRINGS.more(hidden, outside.toExponential(1)));
+        .text(this.strings.more(hidden, outside.toExponential(1)));
     }
   }
 }
