@@ -92,7 +92,7 @@ export class Figure {
       curves: layer('curves'),
       arrows: layer('dq-arrows'),
       marks: layer('marks'),
-      ghost: layer('ghost'),
+      ghost: layer('ghost-layer'), // not 'ks-ghost': that class styles the ghost circle itself
       knots: layer('knots'),
     };
     this.layers.curves
