@@ -36,6 +36,16 @@ function knots(count: number): Float64Array {
   return p;
 }
 
+// Warm-up over every size first, so the JIT has settled before the first figure is taken.
+for (const curve of ['open', 'closed'] as Curve[]) {
+  for (const count of [1e3, 1e5]) {
+    const p = knots(count);
+    const q = new Float64Array(curve === 'open' ? 2 * (count + 2) : 2 * count);
+    for (let r = 0; r < Math.round(4e6 / count); r++) controlFromKnots(p, curve, q);
+    sink += q[3]!;
+  }
+}
+
 console.log('controlFromKnots: ns per knot, median of 21 interleaved samples');
 console.log('curve   n          solve   two-pass  ratio');
 for (const curve of ['open', 'closed'] as Curve[]) {

@@ -114,6 +114,12 @@ test('an invalid link shows a clear alert and falls back to Fig. 2', async ({ pa
   await expect(page.getByTestId('alert')).toContainText('Knot 2 must be two finite numbers');
   await expect(page.getByTestId('alert')).toContainText('Showing Fig. 2');
   await expect(page.locator('g.ks-knot')).toHaveCount(11);
+  expect(page.url()).not.toContain('nope'); // the URL now says what is shown
+  // Readable but unsolvable (the solve would overflow): also an alert, not a blank page.
+  await page.goto('/#preset=fig2&d=1e308,0');
+  await page.reload();
+  await expect(page.getByTestId('alert')).toContainText('cannot be drawn');
+  await expect(page.locator('g.ks-knot')).toHaveCount(11);
   // A bad hash typed later keeps the current figure.
   const knots = await drawnKnots(page);
   await page.evaluate(() => {

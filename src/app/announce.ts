@@ -5,9 +5,10 @@ import type { Model } from './model.ts';
 export const STRINGS = {
   none: 'No move yet: drag a knot, or Tab to one and press an arrow key.',
   zero: (k: number) => `Knot ${k} is selected and has not moved.`,
-  moved: (k: number, dist: string, qdist: string, ratio: string) =>
-    `Knot ${k} moved ${dist} units; its control point moved ${qdist} units, about √3 times (${ratio}).`,
-  neighbours: (list: string) => `Neighbours: ${list} — each about −0.27 times the last.`,
+  moved: (k: number, dist: string, qdist: string, ratio: string, nearSqrt3: boolean) =>
+    `Knot ${k} moved ${dist} units; its control point moved ${qdist} units, ${nearSqrt3 ? `about √3 times (${ratio})` : `${ratio} times as far`}.`,
+  neighbours: (list: string, ratio: string) =>
+    `Neighbours: ${list} — each about ${ratio} times the last.`,
   far: (seg: string, d: string) =>
     `In the third segment away (segment ${seg}) the curve moved at most ${d} of that.`,
 };
@@ -17,7 +18,8 @@ const signed = (v: number) => `${v >= 0 ? '+' : '−'}${Math.abs(v).toFixed(3)}`
 /**
  * The effect of the move in words and numbers, for the aria-live region and the caption under the
  * figure: "Knot 6 moved 14.00 units; its control point moved 24.25 units, about √3 times (1.732)…".
- * Numbers come from the figure's before and after control points (the measured values).
+ * Every number is measured from the figure's before and after control points; a claim ("about
+ * √3", the ratio, the third segment) is made only where this curve has it.
  */
 export function describeMove(model: Model, strings: typeof STRINGS = STRINGS): string {
   const S = strings;
@@ -28,27 +30,38 @@ export function describeMove(model: Model, strings: typeof STRINGS = STRINGS): s
   const k = model.k;
   const count = model.n + 1;
   const dq = (i: number) => {
-    const qx = model.controlAfter[2 * i]! - model.controlBefore[2 * i]!;
-    const qy = model.controlAfter[2 * i + 1]! - model.controlBefore[2 * i + 1]!;
+    const j = ((i % count) + count) % count;
+    const qx = model.controlAfter[2 * j]! - model.controlBefore[2 * j]!;
+    const qy = model.controlAfter[2 * j + 1]! - model.controlBefore[2 * j + 1]!;
     return (qx * dx + qy * dy) / (dist * dist);
   };
   const mk = dq(k);
-  const parts = [S.moved(k, dist.toFixed(2), (Math.abs(mk) * dist).toFixed(2), mk.toFixed(3))];
-  const side = model.curve === 'closed' || k + 3 <= model.n - 1 ? 1 : -1;
-  const list: string[] = [];
-  for (let step = 1; step <= 3; step++) {
-    const i = k + side * step;
-    const wrapped = model.curve === 'closed' ? (i + count) % count : i;
-    if (wrapped < 0 || wrapped > model.n) break;
-    list.push(signed(dq(wrapped)));
+  const near = Math.abs(mk - Math.sqrt(3)) < 0.01;
+  const parts = [
+    S.moved(k, dist.toFixed(2), (Math.abs(mk) * dist).toFixed(2), mk.toFixed(3), near),
+  ];
+  // Walk away from k on the side with more room: an open curve's own control points are Q_1…Q_{n−1}
+  // (Q_0 and Q_n only copy their neighbours); a closed one stops before the walk meets itself.
+  const room = (side: number) =>
+    model.curve === 'closed' ? Math.floor((count - 1) / 2) : side > 0 ? model.n - 1 - k : k - 1;
+  const side = room(1) >= room(-1) ? 1 : -1;
+  const steps = Math.min(3, room(side));
+  if (steps > 0) {
+    const values = Array.from({ length: steps + 1 }, (_, s) => dq(k + side * s));
+    const ratios = values.slice(1).map((v, s) => v / values[s]!);
+    const mean = ratios.reduce((a, b) => a + b, 0) / ratios.length;
+    parts.push(
+      S.neighbours(values.slice(1).map(signed).join(', '), mean.toFixed(3).replace('-', '−')),
+    );
   }
-  if (list.length > 0) parts.push(S.neighbours(list.join(', ')));
+  // Counting from the moved knot, the third segment after it is k+2 and before it k−3 (Sec. 4);
+  // a closed loop needs more than 6 segments for it to be distinct from the others.
   const segs = model.exact.D.length;
-  // Counting from the moved knot, the third segment after it is k+2 and before it k−3 (Sec. 4).
   const far = side > 0 ? k + 2 : k - 3;
   const j =
     model.curve === 'closed' ? (((far - model.first) % segs) + segs) % segs : far - model.first;
-  if (j >= 0 && j < segs)
+  const exists = model.curve === 'closed' ? segs > 6 : j >= 0 && j < segs;
+  if (exists)
     parts.push(S.far(String(j + model.first), `${(model.exact.D[j]! * 100).toFixed(1)}%`));
   return joinSentences(parts);
 }

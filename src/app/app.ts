@@ -244,7 +244,7 @@ export function mountApp(
         figure?.update(controller.model, pending.from, pending.count);
         tables?.updateMeasured(controller.model);
         drawPlots();
-        L.live.textContent = describeMove(controller.model, D.announce);
+        // The live region speaks when the gesture ends (render), not on every frame.
         pending = null;
       });
     }

@@ -158,7 +158,8 @@ export class Controller {
 
   /** Makes the moved curve the new "before" (no move in progress). */
   commit(): void {
-    if (this.state.k === null) return;
+    // Nothing moved: nothing to commit (and no empty step in the undo history).
+    if (this.state.k === null || (this.state.d[0] === 0 && this.state.d[1] === 0)) return;
     this.replace({ curve: this.state.curve, knots: knotsAfter(this.state), k: null, d: [0, 0] });
   }
 

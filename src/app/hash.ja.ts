@@ -24,4 +24,5 @@ export const STRINGS_JA: LinkStrings = {
   badK: (lo, hi, text) =>
     `k はこの曲線では ${lo} から ${hi} までの整数で指定してください（指定値は "${text}"）。`,
   dNeedsK: 'd（移動量）を指定するには k（移動節点）も必要です。',
+  unsolvable: (detail: string) => `この曲線は描けません（${detail}）。`,
 };

@@ -1,5 +1,6 @@
 import { type Curve, knotRange, minKnots, nFromKnotCount } from '../spline/index.ts';
 import { MAX_KNOTS, MAX_TEXT } from './limits.ts';
+import { unsolvable } from './model.ts';
 import { presetState, presets } from './presets.ts';
 import type { AppState } from './state.ts';
 
@@ -31,6 +32,8 @@ export const STRINGS = {
   badK: (lo: number, hi: number, text: string) =>
     `k must be a whole number from ${lo} to ${hi} for this curve (got "${text}").`,
   dNeedsK: 'd (the move) needs k (the moved knot).',
+  /** A readable state the solver cannot draw (e.g. coordinates near 1e308); `detail` stays English. */
+  unsolvable: (detail: string) => `The curve cannot be drawn: ${detail}.`,
 };
 
 /** The link's error sentences of one language: `STRINGS` or its twin. */
@@ -135,6 +138,9 @@ export function parseLink(text: string, strings: LinkStrings = STRINGS): Parsed 
     if (typeof d === 'string') return { ok: false, error: d };
     state.d = d;
   }
+  // Readable is not enough: the figure must also solve (huge magnitudes overflow).
+  const problem = unsolvable(state);
+  if (problem) return { ok: false, error: S.unsolvable(problem) };
   return { ok: true, state, preset: presetName };
 }
 

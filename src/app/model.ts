@@ -148,3 +148,13 @@ export function measuredDifference(model: Model, j: number): number | null {
   const [c0, c1, c2, c3] = powerCoefficients(mu[0]!, mu[1]!, mu[2]!, mu[3]!);
   return maxAbsCubic(c0, c1, c2, c3);
 }
+
+/** Why a state cannot be drawn (the solver's SplineError message), or null when it can. */
+export function unsolvable(s: AppState): string | null {
+  try {
+    buildModel(s);
+    return null;
+  } catch (e) {
+    return (e as Error).message;
+  }
+}

@@ -61,7 +61,11 @@ export function startPage(doc: Document): void {
     first?.ok ? first.state : fallback(),
     first ? (first.ok ? first.preset : 'fig2') : 'fig2',
   );
-  if (first && !first.ok) app.alert((lang === 'ja' ? STRINGS_JA : STRINGS).fallback(first.error));
+  if (first && !first.ok) {
+    app.alert((lang === 'ja' ? STRINGS_JA : STRINGS).fallback(first.error));
+    // The URL now says what is shown, so a reload does not repeat the error.
+    win.history.replaceState(null, '', `#${app.link()}`);
+  }
 
   for (const b of doc.querySelectorAll<HTMLButtonElement>('.lang-switch [data-lang]')) {
     b.addEventListener('click', () => {

@@ -13,8 +13,13 @@ export function run(argv: string[], out: (s: string) => void, err: (s: string) =
   try {
     const [command, ...rest] = argv;
     if (command === undefined || command === '--help' || command === '-h' || command === 'help') {
+      // Asked for help: usage on stdout, status 0. No command at all: a usage error, on stderr.
+      if (command === undefined) {
+        err(`${USAGE}\n`);
+        return 2;
+      }
       out(`${USAGE}\n`);
-      return command === undefined ? 2 : 0;
+      return 0;
     }
     if (command === 'figure') {
       out(figureCommand(rest));

@@ -187,7 +187,7 @@ export const errata: readonly Erratum[] = [
     kind: 'misprint',
     printed: '(7\\sqrt{3}-12)(\\sqrt{3}-2)^{2(i-1)}',
     corrected: '(7\\sqrt{3}-12)(\\sqrt{3}-2)^{2(i-2)}',
-    note: 'Found by knotshift, not in NOTES.md: the exponent is 2(i − 2), as in its twins (19) and (25); as printed, m at i = n − 2 is 1.8% off.',
+    note: 'Found by checking the print against the exact solve: the exponent is 2(i − 2), as in its twins (19) and (25); as printed, m at i = n − 2 is 1.8% off.',
     check: formulaCheck('m_i, open, n = 8…30, k = 3', 'open', () => [3], 'eq31Exponent'),
   },
   {

@@ -5,7 +5,8 @@ import { assertCurve, assertK, assertN, type Curve } from './indexing.ts';
 /**
  * The paper's own closed forms for the multipliers, errata corrected (see errata.ts), so that the
  * page can set "what the paper's formula gives" beside the exact solve. They are approximations:
- * the paper treats the eliminated diagonal as 2 + √3 from row 4 on.
+ * the paper treats the eliminated diagonal as 2 + √3 from row 4 on — within 2e-4 of the exact
+ * values for n ≥ 8, but up to 3% off for the smallest open curves it covers (n = 5…7).
  */
 
 /** Switches that put a printed (uncorrected) formula back, for the errata checks. */

@@ -45,7 +45,7 @@ export const ERRATA_JA: Readonly<Record<string, ErratumTextJa>> = {
   },
   'eq31-exponent': {
     where: '式(31)、k = 3',
-    note: 'knotshift で見つかったもので、NOTES.md にはありません。指数は、対になる式(19)、(25)と同じく 2(i − 2) です。印刷どおりでは i = n − 2 の m が 1.8% ずれます。',
+    note: '印刷された式を厳密解と照合して見つかったものです。指数は、対になる式(19)、(25)と同じく 2(i − 2) です。印刷どおりでは i = n − 2 の m が 1.8% ずれます。',
     measure: 'm_i（開曲線、n = 8…30, k = 3）',
   },
   'eq37-38-factor': {

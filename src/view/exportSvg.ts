@@ -49,7 +49,16 @@ export const FIGURE_STYLE: readonly (readonly [selector: string, style: Style])[
     '.ks-knot-label',
     { 'font-size': '12', 'font-family': MATH_FONT, 'font-weight': '400', 'font-style': 'normal' },
   ],
-  ['.ks-knot-label', { fill: MUTED }],
+  [
+    '.ks-knot-label',
+    {
+      fill: MUTED,
+      stroke: PAPER,
+      'stroke-width': '3',
+      'stroke-linejoin': 'round',
+      'paint-order': 'stroke',
+    },
+  ],
   ['.ks-knot.ks-moved .ks-knot-dot', { fill: MOVED }],
   ['.ks-knot.ks-moved .ks-knot-label', { fill: MOVED, 'font-weight': '600' }],
 ];
@@ -64,6 +73,7 @@ const INHERITED: Style = {
   'stroke-linecap': 'butt',
   'stroke-linejoin': 'miter',
   'stroke-opacity': '1',
+  'paint-order': 'normal',
   'font-family': '',
   'font-size': '16',
   'font-style': 'normal',

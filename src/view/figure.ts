@@ -282,7 +282,7 @@ export class Figure {
     const rows: { i: number; d: number }[] = [];
     if (D && model.k !== null) {
       for (let j = 0; j < D.length; j++)
-        if (D[j]! > 1e-4) rows.push({ i: j + model.first, d: D[j]! });
+        if (D[j]! > 2e-3) rows.push({ i: j + model.first, d: D[j]! });
     }
     const count = model.n + 1;
     this.layers.bands

@@ -40,10 +40,15 @@ export function formatNumber(x: number): string {
 // `{name}` is a number; `_{…}` a subscript that may hold `{name}`s (see findings.ts STRINGS).
 const TOKEN = /_\{((?:[^{}]|\{\w+\})*)\}|\{(\w+)\}/g;
 
+const precise = format('.7r');
+
 function valueText(finding: Finding, name: string, S: typeof STRINGS): string {
   if (name in finding.indices) return String(finding.indices[name]);
   const v = finding.values[name];
   if (v === undefined) throw new Error(`finding ${finding.id}: no number for {${name}}`);
+  // The end cases differ from the print in the 4th decimal (90/71 = 1.267606 against 3 − √3 =
+  // 1.267949): four significant digits would show them equal, hiding the very point.
+  if (typeof v === 'number' && finding.id === 'centre' && Math.abs(v) >= 1e-3) return precise(v);
   if (typeof v === 'number') return formatNumber(v);
   return v.length ? v.map(formatNumber).join(S.listSeparator) : S.emptyList;
 }

@@ -13,9 +13,9 @@ export const STRINGS_JA: typeof STRINGS = {
   head1: ['i', '厳密値 mᵢ', '印刷値', '論文の式', '実測値'],
   head2: ['i', '厳密値 Dᵢ', '印刷値', '論文の式', '実測値'],
   more: (count, bound) => `… ほか ${count} 行（いずれも ${bound} 未満）`,
-  differs: (printed, exact, formula, slip) =>
+  differs: (printed, exact, formula, slip, rounded = '—', sqrt3 = false) =>
     slip
-      ? `印刷値 ${printed}、厳密値 ${exact}。論文自身の式では ${formula ?? '—'} となるので、ここは印刷の誤りです。`
+      ? `印刷値 ${printed}、厳密値 ${exact}。論文自身の式では ${formula ?? '—'}（四捨五入で ${rounded}）となり、印刷値はこの式からは出てきません${sqrt3 ? '（1.7321 は √3 そのものを丸めた値です）' : ''}。`
       : `印刷値 ${printed}、厳密値 ${exact}。論文は表の値を近似的な閉じた式（前進消去後の対角項を第4行以降 2 + √3 とみなしたもの）から計算しており、その式では ${formula ?? '—'} となります。`,
   noPaper: 'この節点数では、論文に式がありません。',
 };

@@ -9,9 +9,16 @@ export const STRINGS = {
   head1: ['i', 'exact mᵢ', 'printed', 'paper formula', 'measured'],
   head2: ['i', 'exact Dᵢ', 'printed', 'paper formula', 'measured'],
   more: (count: number, bound: string) => `… ${count} more rows, all below ${bound}`,
-  differs: (printed: string, exact: string, formula: string | null, slip: boolean) =>
+  differs: (
+    printed: string,
+    exact: string,
+    formula: string | null,
+    slip: boolean,
+    rounded = '—',
+    sqrt3 = false,
+  ) =>
     slip
-      ? `Printed ${printed}, exact ${exact}. The paper's own formula gives ${formula ?? '—'}: the print slipped here.`
+      ? `Printed ${printed}, exact ${exact}. The paper's own formula gives ${formula ?? '—'}, which rounds to ${rounded}: the print does not follow from it here${sqrt3 ? ' (1.7321 is √3 itself, rounded)' : ''}.`
       : `Printed ${printed}, exact ${exact}. The paper computed its tables from approximate closed forms (the eliminated diagonal taken as 2 + √3 from row 4 on), which give ${formula ?? '—'}.`,
   noPaper: 'The paper gives no formula for so few knots.',
 };
@@ -133,7 +140,16 @@ export class Tables {
       const cell = tr.append('td').text(f4(pr));
       if (pr !== null && round4(e) !== pr) {
         const slip = p !== null && round4(p) !== pr;
-        const reason = this.strings.differs(f4(pr), f6(e), p === null ? null : f6(p), slip);
+        // Seven decimals: the print, the exact value and the formula differ in the 4th–7th.
+        const f7 = (v: number) => v.toFixed(7);
+        const reason = this.strings.differs(
+          f4(pr),
+          f7(e),
+          p === null ? null : f7(p),
+          slip,
+          p === null ? '—' : f4(round4(p)),
+          Math.abs(pr - 1.7321) < 1e-9,
+        );
         cell
           .classed('ks-differs', true)
           .attr('tabindex', 0)

@@ -46,6 +46,9 @@ describe('Controller', () => {
     c.redo();
     c.redo();
     expect(c.state.d).toEqual([0, 0]);
+    c.commit(); // nothing moved: no commit, no empty undo step
+    expect(c.state.k).toBe(6);
+    c.nudge(6, 1, 0);
     c.commit();
     expect(c.state.k).toBeNull();
   });
@@ -94,10 +97,33 @@ describe('Controller', () => {
     expect(notes[0]).toMatch(/finite numbers/);
   });
 
+  it('claims only what this curve shows: no √3 at an end, no wrap, no missing third segment', () => {
+    const end = new Controller({
+      curve: 'open',
+      knots: Float64Array.from([0, 0, 10, 5, 20, 0]),
+      k: 1,
+      d: [0, 10],
+    });
+    const text = describeMove(end.model);
+    expect(text).not.toContain('√3');
+    expect(text).toMatch(/1\.2\d\d times as far/);
+    expect(text).not.toMatch(/\+1\.2/); // Q_0 only copies Q_1: not a neighbour
+    expect(text).not.toContain('third segment');
+    const tri = new Controller({
+      curve: 'closed',
+      knots: Float64Array.from([0, 0, 10, 0, 5, 8]),
+      k: 0,
+      d: [1, 0],
+    });
+    const t = describeMove(tri.model);
+    expect(t).toMatch(/Neighbours: −0\.333 —/); // one step: the loop meets itself after that
+    expect(t).not.toContain('third segment');
+  });
+
   it('describes the move in words and numbers', () => {
     const c = new Controller(fig2());
     expect(describeMove(c.model)).toMatch(
-      /^Knot 6 moved 14\.00 units; its control point moved 24\.25 units, about √3 times \(1\.732\)\. Neighbours: −0\.464, \+0\.124, −0\.033/,
+      /^Knot 6 moved 14\.00 units; its control point moved 24\.25 units, about √3 times \(1\.732\)\. Neighbours: −0\.464, \+0\.124, −0\.033 — each about −0\.268 times the last\./,
     );
     expect(describeMove(c.model)).toMatch(
       /third segment away \(segment 8\) the curve moved at most 3\.7%/,

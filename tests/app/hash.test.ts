@@ -59,6 +59,8 @@ describe('parseLink / formatLink', () => {
     ['preset=fig2&knots=0,0;1,1', /either preset= or curve=/],
     ['curve=open&knots=%E0%A4%A', /malformed %-escape/],
     ['__proto__=1', /Unknown key "__proto__"/],
+    ['preset=fig2&d=1e308,0', /cannot be drawn: .*overflow/],
+    ['curve=open&knots=1e308,0;-1e308,0;1e308,0', /cannot be drawn/],
   ];
   for (const [link, message] of bad) {
     it(`rejects "${link}" with one clear sentence`, () => {

@@ -41,6 +41,17 @@ describe('paperMultipliers (the paper’s closed forms, errata corrected)', () =
     }
   });
 
+  it('stays within 3.5% for the smallest curves it covers (n = 5…7), where its approximation is coarsest', () => {
+    for (let n = 5; n <= 7; n++) {
+      for (let k = 1; k <= n - 1; k++)
+        expectClose(paperMultipliers(n, k, 'open')!, shiftMultipliers(n, k, 'open'), 0.035);
+    }
+    // The worst case: n = 5, k = 3 (eqs. (30)–(34) print 1.7273 where the exact value is 1.6964).
+    expect(
+      paperMultipliers(5, 3, 'open')![3]! - shiftMultipliers(5, 3, 'open')[3]!,
+    ).toBeGreaterThan(0.03);
+  });
+
   it('is null where the paper gives no formula (open curves with n < 5)', () => {
     expect(paperMultipliers(4, 2, 'open')).toBeNull();
     expect(paperMultipliers(3, 1, 'open')).toBeNull();

@@ -11,7 +11,7 @@ describe('controlFromKnots', () => {
         const q = controlFromKnots(p, curve);
         expect(q.length).toBe(curve === 'open' ? 2 * (count + 2) : 2 * count);
         expectClose(q, denseControl(p, curve), 1e-12 * maxAbs(p));
-        expect(residual(p, q, curve)).toBeLessThanOrEqual(1e-14 * maxAbs(p) * 6);
+        expect(residual(p, q, curve)).toBeLessThanOrEqual(1e-14 * maxAbs(p));
       }
     });
 

@@ -125,3 +125,16 @@ describe('mathNode', () => {
     expect(a.hasAttribute('display')).toBe(false);
   });
 });
+
+describe('end cases near an open end', () => {
+  it('shows the print, this n and the limit apart (90/71 = 1.267606 against 3 − √3 = 1.267949)', () => {
+    const host = document.createElement('div');
+    const panel = createFindingsPanel(host);
+    panel.update('open', 200, 1);
+    const text = host.querySelector('[data-testid="finding-centre"]')!.textContent!;
+    expect(text).toContain('1.267606');
+    expect(text).toContain('1.267949');
+    panel.update('open', 12, 6);
+    expect(host.querySelector('[data-testid="finding-centre"]')!.textContent).toContain('1.732049');
+  });
+});
