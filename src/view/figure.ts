@@ -153,7 +153,7 @@ export class Figure {
   /** Redraws what a drag step changed: control points `from…from+count−1` (cyclic), the curves, the knot. */
   update(model: Model, from: number, count: number): void {
     this.model = model;
-    this.drawCurves(model);
+    this.drawCurves(model, true);
     const total = model.n + 1;
     if (from + count <= total) this.drawMarks(model, 'after', from, count);
     else {
@@ -230,18 +230,21 @@ export class Figure {
     );
   }
 
-  private drawCurves(model: Model): void {
+  /** The two curves and control polygons; during a drag only "after" changes, so only it is redrawn. */
+  private drawCurves(model: Model, afterOnly = false): void {
     const [before, after] = [
       this.layers.curves.select('.ks-curve-before'),
       this.layers.curves.select('.ks-curve-after'),
     ];
-    before.attr('d', this.path(model.controlBefore, model.curve, true));
+    if (!afterOnly) {
+      before.attr('d', this.path(model.controlBefore, model.curve, true));
+      this.layers.polygons
+        .select('.ks-polygon-before')
+        .attr('d', this.path(model.controlBefore, model.curve, false));
+    }
     after
       .attr('d', this.path(model.controlAfter, model.curve, true))
       .attr('visibility', model.k === null ? 'hidden' : null);
-    this.layers.polygons
-      .select('.ks-polygon-before')
-      .attr('d', this.path(model.controlBefore, model.curve, false));
     this.layers.polygons
       .select('.ks-polygon-after')
       .attr('d', this.path(model.controlAfter, model.curve, false))
