@@ -8,6 +8,16 @@ export function chromiumPath(): string | undefined {
   return undefined;
 }
 
+/** Chromium flags for this machine's closed network and headless rendering (also used by bench/drag.ts). */
+export const CHROMIUM_ARGS = [
+  '--no-sandbox',
+  '--disable-gpu',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--no-first-run',
+];
+
 const PORT = Number(process.env.E2E_PORT ?? 5174);
 /** The built site (dist/, as a teacher would host it), for the embedding tests. */
 export const PREVIEW_PORT = Number(process.env.E2E_PREVIEW_PORT ?? 4174);
@@ -24,14 +34,7 @@ export default defineConfig({
     trace: 'off',
     launchOptions: {
       executablePath: chromiumPath(),
-      args: [
-        '--no-sandbox',
-        '--disable-gpu',
-        '--disable-background-networking',
-        '--disable-component-update',
-        '--disable-sync',
-        '--no-first-run',
-      ],
+      args: CHROMIUM_ARGS,
     },
   },
   projects: [{ name: 'chromium', use: { ...devices['Desktop Chrome'] } }],

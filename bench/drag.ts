@@ -4,7 +4,7 @@
 // A program, not a test: the machine is shared and noisy, so compare the ratio of one run.
 import { chromium, type Page } from '@playwright/test';
 import { createServer } from 'vite';
-import { chromiumPath } from '../playwright.config.ts';
+import { CHROMIUM_ARGS, chromiumPath } from '../playwright.config.ts';
 import { median, percentile } from './measure.ts';
 
 const MOVES = 300;
@@ -68,16 +68,7 @@ const base = `http://127.0.0.1:${address.port}`;
 const browser = await chromium.launch({
   executablePath: chromiumPath(),
   // Frames as fast as the work allows, so the figure measures the page's work, not vsync waits.
-  args: [
-    '--no-sandbox',
-    '--disable-gpu',
-    '--disable-background-networking',
-    '--disable-component-update',
-    '--disable-sync',
-    '--no-first-run',
-    '--disable-frame-rate-limit',
-    '--disable-gpu-vsync',
-  ],
+  args: [...CHROMIUM_ARGS, '--disable-frame-rate-limit', '--disable-gpu-vsync'],
 });
 const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
 const results: Record<string, Record<number, { median: number; p95: number }>> = {

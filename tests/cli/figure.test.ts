@@ -5,23 +5,8 @@ import { parseStateJson, tablesCsv } from '../../src/app/exportData.ts';
 import { formatLink, parseLink } from '../../src/app/hash.ts';
 import { buildModel } from '../../src/app/model.ts';
 import { presetState } from '../../src/app/presets.ts';
-import { run } from '../../src/cli/main.ts';
 import { CROSS, PLUS } from '../../src/view/marks.ts';
-
-function cli(...argv: string[]) {
-  let stdout = '';
-  let stderr = '';
-  const status = run(
-    argv,
-    (s) => {
-      stdout += s;
-    },
-    (s) => {
-      stderr += s;
-    },
-  );
-  return { status, stdout, stderr };
-}
+import { cli } from './run.ts';
 
 /** The SVG text parsed by happy-dom's DOMParser (the test runs in Node). */
 function parse(text: string) {

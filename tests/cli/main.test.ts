@@ -1,26 +1,11 @@
 import { spawnSync } from 'node:child_process';
 import { csvParseRows } from 'd3-dsv';
 import { describe, expect, it } from 'vitest';
-import { run } from '../../src/cli/main.ts';
 import type { TableData } from '../../src/cli/table.ts';
 import { shiftMultipliers } from '../../src/spline/index.ts';
 import { expectClose } from '../helpers.ts';
 import { exact, printed } from '../spline/tables.ts';
-
-function cli(...argv: string[]) {
-  let stdout = '';
-  let stderr = '';
-  const status = run(
-    argv,
-    (s) => {
-      stdout += s;
-    },
-    (s) => {
-      stderr += s;
-    },
-  );
-  return { status, stdout, stderr };
-}
+import { cli } from './run.ts';
 
 describe('knotshift table', () => {
   it('prints Tables 1 and 2 as JSON with full precision, exact and paper values', () => {
