@@ -170,3 +170,22 @@ test('a drag ends cleanly when the mouse is released outside the window or the w
   expect(await knotAt(page, 6)).toEqual(p2);
   await expect(page.getByTestId('undo')).toBeEnabled();
 });
+
+test('a pointercancel in the middle of a drag ends it, keeping the move so far', async ({
+  page,
+}) => {
+  await page.goto('/#preset=fig2');
+  await page.getByTestId('reset').click();
+  const [x, y] = await screenOf(page, 6);
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x + 12, y - 12, { steps: 3 });
+  await settle(page);
+  await page.getByTestId('knot-6').dispatchEvent('pointercancel', { bubbles: true });
+  const p = await knotAt(page, 6);
+  await page.mouse.move(x + 80, y - 80, { steps: 3 });
+  await page.mouse.up();
+  await settle(page);
+  expect(await knotAt(page, 6)).toEqual(p);
+  await expect(page.getByTestId('announce')).toContainText('Knot 6 moved');
+});

@@ -408,8 +408,14 @@ export class Figure {
       .classed('ks-selected', (k) => k === this.selected)
       .on('focus', (_, k) => h.focusKnot(k))
       .on('keydown', (event: KeyboardEvent, k) => interactive && h.keydown(k, event));
-    if (interactive) knots.call(behaviour);
-    else knots.on('.drag', null);
+    if (interactive) {
+      knots.call(behaviour);
+      // d3-drag follows mouse and touch events on the window; capturing the pointer as well keeps
+      // pen and mouse events on the knot and makes the browser's pointercancel arrive here.
+      knots.on('pointerdown.capture', (event: PointerEvent) => {
+        (event.currentTarget as Element).setPointerCapture?.(event.pointerId);
+      });
+    } else knots.on('.drag', null).on('pointerdown.capture', null);
     knots.select('text').text((k) => (this.options.labels && count <= 40 ? `P${k}` : ''));
     for (const k of ids) this.placeKnot(model, k);
   }
