@@ -42,6 +42,7 @@ const fmt = (v: number) => v.toFixed(2);
 export class Figure {
   readonly element: SVGSVGElement;
   private readonly root: Selection<SVGSVGElement, unknown, null, undefined>;
+  private readonly overlay: Selection<SVGSVGElement, unknown, null, undefined>;
   private readonly layers: Record<
     'bands' | 'polygons' | 'curves' | 'arrows' | 'marks' | 'ghost' | 'knots',
     G
@@ -71,6 +72,15 @@ export class Figure {
       .attr('role', 'group')
       .attr('aria-label', strings.title);
     this.element = this.root.node()!;
+    // During a drag the after-curve and its polygon change across the whole width every frame; drawn
+    // in a separate, composited SVG on top, only that layer is repainted, not every knot and mark.
+    this.overlay = select(container)
+      .append('svg')
+      .attr('class', 'ks-figure-overlay')
+      .attr('aria-hidden', 'true')
+      .attr('visibility', 'hidden');
+    this.overlay.append('path').attr('class', 'ks-polygon ks-polygon-after');
+    this.overlay.append('path').attr('class', 'ks-curve ks-curve-after');
     const defs = this.root.append('defs');
     defs
       .append('marker')
@@ -138,6 +148,10 @@ export class Figure {
     this.options = options;
     if (!this.dragging && this.needsFit(model)) this.fit(model);
     this.root
+      .attr('viewBox', `0 0 ${this.width} ${this.height}`)
+      .attr('width', this.width)
+      .attr('height', this.height);
+    this.overlay
       .attr('viewBox', `0 0 ${this.width} ${this.height}`)
       .attr('width', this.width)
       .attr('height', this.height);
@@ -242,13 +256,18 @@ export class Figure {
         .select('.ks-polygon-before')
         .attr('d', this.path(model.controlBefore, model.curve, false));
     }
-    after
-      .attr('d', this.path(model.controlAfter, model.curve, true))
-      .attr('visibility', model.k === null ? 'hidden' : null);
-    this.layers.polygons
-      .select('.ks-polygon-after')
-      .attr('d', this.path(model.controlAfter, model.curve, false))
-      .attr('visibility', model.k === null ? 'hidden' : null);
+    const curveD = this.path(model.controlAfter, model.curve, true);
+    const polygonD = this.path(model.controlAfter, model.curve, false);
+    // The figure's own paths stay current (test hooks, export); while dragging they are hidden and
+    // the overlay shows them, so their repaint does not spread over the whole figure.
+    const shown = model.k === null ? 'hidden' : afterOnly ? 'hidden' : null;
+    after.attr('d', curveD).attr('visibility', shown);
+    this.layers.polygons.select('.ks-polygon-after').attr('d', polygonD).attr('visibility', shown);
+    this.overlay.attr('visibility', afterOnly && model.k !== null ? 'visible' : 'hidden');
+    if (afterOnly) {
+      this.overlay.select('.ks-curve-after').attr('d', curveD);
+      this.overlay.select('.ks-polygon-after').attr('d', polygonD);
+    }
   }
 
   /** × (before) or + (after) marks for control points from…from+count−1, with their test hooks. */
