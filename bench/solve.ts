@@ -36,38 +36,37 @@ function knots(count: number): Float64Array {
   return p;
 }
 
-// Warm-up over every size first, so the JIT has settled before the first figure is taken.
-for (const curve of ['open', 'closed'] as Curve[]) {
-  for (const count of [1e3, 1e5]) {
-    const p = knots(count);
-    const q = new Float64Array(curve === 'open' ? 2 * (count + 2) : 2 * count);
-    for (let r = 0; r < Math.round(4e6 / count); r++) controlFromKnots(p, curve, q);
-    sink += q[3]!;
+/**
+ * The solve table. Run twice, printing the second: the first pass tiers up the JIT for every
+ * configuration (measured first, n = 1e3 came out 1.5-1.8x slower than the same case later).
+ */
+function solveTable(print: boolean): void {
+  const log = print ? console.log : () => {};
+  log('controlFromKnots: ns per knot, median of 21 interleaved samples');
+  log('curve   n          solve   two-pass  ratio');
+  for (const curve of ['open', 'closed'] as Curve[]) {
+    for (const count of [1e3, 1e5, 1e6]) {
+      const p = knots(count);
+      const q = new Float64Array(curve === 'open' ? 2 * (count + 2) : 2 * count);
+      const scratch = new Float64Array(2 * count);
+      const q2 = new Float64Array(2 * count);
+      const reps = Math.max(1, Math.round(2e6 / count));
+      const [solve, base] = interleaved(
+        [() => controlFromKnots(p, curve, q), () => twoPass(p, scratch, q2)],
+        21,
+        reps,
+      );
+      sink += q[7]! + q2[7]!;
+      const s = median(solve!) / count;
+      const b = median(base!) / count;
+      log(
+        `${curve.padEnd(7)} ${String(count).padEnd(10)} ${s.toFixed(2).padStart(6)}  ${b.toFixed(2).padStart(8)}  ${(s / b).toFixed(2).padStart(5)}`,
+      );
+    }
   }
 }
-
-console.log('controlFromKnots: ns per knot, median of 21 interleaved samples');
-console.log('curve   n          solve   two-pass  ratio');
-for (const curve of ['open', 'closed'] as Curve[]) {
-  for (const count of [1e3, 1e5, 1e6]) {
-    const p = knots(count);
-    const q = new Float64Array(curve === 'open' ? 2 * (count + 2) : 2 * count);
-    const scratch = new Float64Array(2 * count);
-    const q2 = new Float64Array(2 * count);
-    const reps = Math.max(1, Math.round(2e6 / count));
-    const [solve, base] = interleaved(
-      [() => controlFromKnots(p, curve, q), () => twoPass(p, scratch, q2)],
-      21,
-      reps,
-    );
-    sink += q[7]! + q2[7]!;
-    const s = median(solve!) / count;
-    const b = median(base!) / count;
-    console.log(
-      `${curve.padEnd(7)} ${String(count).padEnd(10)} ${s.toFixed(2).padStart(6)}  ${b.toFixed(2).padStart(8)}  ${(s / b).toFixed(2).padStart(5)}`,
-    );
-  }
-}
+solveTable(false);
+solveTable(true);
 
 console.log('\nmoveKnot: ns per call (middle knot), median of 15 samples of 100000 calls');
 console.log('curve   n          ns/call');
