@@ -140,9 +140,7 @@ test('open curves extend at either end; closed curves hide those buttons', async
   await expect(page.getByTestId('add-end')).toBeHidden();
 });
 
-test('a drag ends cleanly when the mouse is released outside the window or the window loses focus', async ({
-  page,
-}) => {
+test('a drag ends cleanly when the mouse is released outside the window', async ({ page }) => {
   await page.goto('/#preset=fig2');
   await page.getByTestId('reset').click();
   const [x, y] = await screenOf(page, 6);
@@ -156,36 +154,34 @@ test('a drag ends cleanly when the mouse is released outside the window or the w
   await page.mouse.move(x + 100, y + 100, { steps: 3 }); // no button: must not drag
   await settle(page);
   expect(await knotAt(page, 6)).toEqual(p1);
-  // Blur in the middle of a drag ends it; the move so far is kept and undo-able.
-  const [x2, y2] = await screenOf(page, 6);
-  await page.mouse.move(x2, y2);
-  await page.mouse.down();
-  await page.mouse.move(x2 + 10, y2, { steps: 3 });
-  await settle(page);
-  await page.evaluate(() => window.dispatchEvent(new Event('blur')));
-  const p2 = await knotAt(page, 6);
-  await page.mouse.move(x2 + 60, y2 + 40, { steps: 3 });
-  await page.mouse.up();
-  await settle(page);
-  expect(await knotAt(page, 6)).toEqual(p2);
-  await expect(page.getByTestId('undo')).toBeEnabled();
 });
 
-test('a pointercancel in the middle of a drag ends it, keeping the move so far', async ({
-  page,
-}) => {
-  await page.goto('/#preset=fig2');
-  await page.getByTestId('reset').click();
-  const [x, y] = await screenOf(page, 6);
-  await page.mouse.move(x, y);
-  await page.mouse.down();
-  await page.mouse.move(x + 12, y - 12, { steps: 3 });
-  await settle(page);
-  await page.getByTestId('knot-6').dispatchEvent('pointercancel', { bubbles: true });
-  const p = await knotAt(page, 6);
-  await page.mouse.move(x + 80, y - 80, { steps: 3 });
-  await page.mouse.up();
-  await settle(page);
-  expect(await knotAt(page, 6)).toEqual(p);
-  await expect(page.getByTestId('announce')).toContainText('Knot 6 moved');
-});
+const interruptions: [string, (page: import('@playwright/test').Page) => Promise<unknown>][] = [
+  [
+    'the window loses focus',
+    (page) => page.evaluate(() => window.dispatchEvent(new Event('blur'))),
+  ],
+  [
+    'the browser sends pointercancel',
+    (page) => page.getByTestId('knot-6').dispatchEvent('pointercancel', { bubbles: true }),
+  ],
+];
+for (const [what, interrupt] of interruptions) {
+  test(`a drag ends when ${what}, keeping the move so far (undo-able)`, async ({ page }) => {
+    await page.goto('/#preset=fig2');
+    await page.getByTestId('reset').click();
+    const [x, y] = await screenOf(page, 6);
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    await page.mouse.move(x + 12, y - 12, { steps: 3 });
+    await settle(page);
+    await interrupt(page);
+    const p = await knotAt(page, 6);
+    await page.mouse.move(x + 80, y - 80, { steps: 3 });
+    await page.mouse.up();
+    await settle(page);
+    expect(await knotAt(page, 6)).toEqual(p);
+    await expect(page.getByTestId('undo')).toBeEnabled();
+    await expect(page.getByTestId('announce')).toContainText('Knot 6 moved');
+  });
+}
