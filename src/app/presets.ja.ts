@@ -8,4 +8,6 @@ export const STRINGS_JA: typeof STRINGS = {
   zigzag: 'ジグザグ（開曲線、節点 9 個）',
   'letter-s': '文字 S の筆跡（開曲線、節点 9 個）',
   'letter-d': '文字 D の輪郭（閉曲線、節点 10 個）',
+  'wave-1000': '長い波（開曲線、節点 1,000 個）',
+  'loop-10000': '大きな閉曲線（閉曲線、節点 10,000 個）',
 };

@@ -20,6 +20,8 @@ export const STRINGS = {
   zigzag: 'Zig-zag (open, 9 knots)',
   'letter-s': 'Letter S stroke (open, 9 knots)',
   'letter-d': 'Letter D outline (closed, 10 knots)',
+  'wave-1000': 'Long wave (open, 1,000 knots)',
+  'loop-10000': 'Big loop (closed, 10,000 knots)',
 };
 
 /** The id of a preset the page offers, a key of `STRINGS`. */
@@ -32,6 +34,17 @@ function build(count: number, f: (j: number) => [number, number]): Float64Array 
     const [x, y] = f(j);
     a[2 * j] = Math.round(x * 100) / 100;
     a[2 * j + 1] = Math.round(y * 100) / 100;
+  }
+  return a;
+}
+
+/** Many knots from a function of t ∈ [0, 1) (closed) or [0, 1] (open), kept at full precision. */
+function dense(count: number, f: (t: number) => [number, number]): Float64Array {
+  const a = new Float64Array(2 * count);
+  for (let j = 0; j < count; j++) {
+    const [x, y] = f(j / count);
+    a[2 * j] = x;
+    a[2 * j + 1] = y;
   }
   return a;
 }
@@ -122,6 +135,27 @@ export const presets: readonly Preset[] = [
     ]),
     k: 6,
     d: [12, 0],
+  },
+  // Long curves: the tables and plots show a window around k; the drag stays O(1) in the model.
+  {
+    id: 'wave-1000',
+    label: STRINGS['wave-1000'],
+    curve: 'open',
+    knots: dense(1000, (t) => [100 * t, 50 + 18 * Math.sin(40 * t) * Math.cos(3 * t)]),
+    k: 500,
+    d: [0, 6],
+  },
+  {
+    id: 'loop-10000',
+    label: STRINGS['loop-10000'],
+    curve: 'closed',
+    knots: dense(10000, (t) => {
+      const a = 2 * Math.PI * t;
+      const r = 38 + 4 * Math.sin(7 * a);
+      return [50 + r * Math.cos(a), 50 + r * Math.sin(a)];
+    }),
+    k: 2500,
+    d: [4, 4],
   },
 ];
 

@@ -379,26 +379,33 @@ export class Figure {
     const count = model.knotsAfter.length / 2;
     const ids = Array.from({ length: count }, (_, j) => j + model.first);
     const h = this.handlers;
-    const behaviour = drag<SVGGElement, number>()
+    const place = (k: number) => ({
+      k,
+      x: this.sx(model.knotsAfter[2 * (k - model.first)]!),
+      y: this.sy(model.knotsAfter[2 * (k - model.first) + 1]!),
+    });
+    const behaviour = drag<SVGGElement, number, { k: number; x: number; y: number }>()
       .container(this.element)
       .touchable(() => true)
       .filter((event: MouseEvent) => this.activeDrag === null && !event.button && !event.ctrlKey)
-      .subject((_, k) => ({
-        x: this.sx(model.knotsAfter[2 * (k - model.first)]!),
-        y: this.sy(model.knotsAfter[2 * (k - model.first) + 1]!),
-      }))
-      .on('start', (_, k) => {
+      // On a dense curve the 44 px targets overlap and the topmost is not the one meant: the drag
+      // takes the knot nearest to the pointer, as d3's own examples do for crowded points.
+      .subject((event, k) => place(this.nearestKnot(model, event.x, event.y) ?? k))
+      .on('start', (event) => {
+        const k = event.subject.k;
         this.activeDrag = k;
         // Focus follows the finger or mouse, so the arrow keys continue the same move.
         this.knotNode(model, k)?.focus({ preventScroll: true });
         h.dragStart(k);
       })
-      .on('drag', (event, k) => {
+      .on('drag', (event) => {
+        const k = event.subject.k;
         if (this.activeDrag !== k) return;
         const s = this.sx(1) - this.sx(0);
         h.dragMove(k, event.dx / s, -event.dy / s);
       })
-      .on('end', (_, k) => {
+      .on('end', (event) => {
+        const k = event.subject.k;
         if (this.activeDrag !== k) return;
         this.activeDrag = null;
         h.dragEnd(k);
@@ -437,6 +444,23 @@ export class Figure {
     } else knots.on('.drag', null).on('pointerdown.capture', null);
     knots.select('text').text((k) => (this.options.labels && count <= 40 ? `P${k}` : ''));
     for (const k of ids) this.placeKnot(model, k);
+  }
+
+  /** The knot (paper index) nearest to the point (px), if one is within the touch radius. */
+  private nearestKnot(model: Model, px: number, py: number): number | null {
+    let best: number | null = null;
+    let bestD = TOUCH_RADIUS * TOUCH_RADIUS;
+    const a = model.knotsAfter;
+    for (let j = 0; j < a.length / 2; j++) {
+      const dx = this.sx(a[2 * j]!) - px;
+      const dy = this.sy(a[2 * j + 1]!) - py;
+      const d = dx * dx + dy * dy;
+      if (d <= bestD) {
+        bestD = d;
+        best = j + model.first;
+      }
+    }
+    return best;
   }
 
   private knotNode(model: Model, k: number): SVGGElement | undefined {
