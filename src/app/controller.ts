@@ -263,11 +263,9 @@ export class Controller {
     if (this.selected === null) return this.notify('error', this.strings.selectFirst);
     const { curve } = this.state;
     const knots = this.committedKnots();
-    // Checked here, not left to removeAt's English sentence, so the message is in the widget's language.
     if (knots.length / 2 <= minKnots(curve))
       return this.notify('error', this.strings.cannotRemove(curve, minKnots(curve)));
-    const result = removeAt(knots, curve, knotSlot(curve, this.selected));
-    if (typeof result === 'string') return this.notify('error', result);
+    const result = removeAt(knots, knotSlot(curve, this.selected));
     const removed = this.selected;
     this.endGesture();
     this.selected = null;

@@ -1,4 +1,4 @@
-import { type Curve, controlFromKnots, evaluate, minKnots, segmentCount } from '../spline/index.ts';
+import { type Curve, controlFromKnots, evaluate, segmentCount } from '../spline/index.ts';
 
 /**
  * Edits of the knot list that the page offers: resample to a count, insert, remove. Knots are in
@@ -64,12 +64,8 @@ export function insertAtStart(knots: Float64Array): Float64Array {
   return out;
 }
 
-/** Removes the knot at array slot `slot`, or returns a sentence saying why it cannot. */
-export function removeAt(knots: Float64Array, curve: Curve, slot: number): Float64Array | string {
-  const count = knots.length / 2;
-  if (count <= minKnots(curve)) {
-    return `${curve === 'open' ? 'An open' : 'A closed'} curve needs at least ${minKnots(curve)} knots, so this one cannot lose another.`;
-  }
+/** Removes the knot at array slot `slot`; the caller keeps the count at least `minKnots(curve)`. */
+export function removeAt(knots: Float64Array, slot: number): Float64Array {
   const out = new Float64Array(knots.length - 2);
   out.set(knots.subarray(0, 2 * slot));
   out.set(knots.subarray(2 * slot + 2), 2 * slot);

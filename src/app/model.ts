@@ -11,6 +11,7 @@ import {
   paperSegmentDifferences,
   powerCoefficients,
   printedTable,
+  segmentControlIndices,
   shiftMultipliers,
 } from '../spline/index.ts';
 import { type AppState, knotSlot } from './state.ts';
@@ -144,7 +145,7 @@ export function measuredDifference(model: Model, j: number): number | null {
   if (model.k === null || (model.d[0] === 0 && model.d[1] === 0)) return null;
   const count = model.n + 1;
   const i = j + model.first;
-  const mu = [i - 1, i, i + 1, i + 2].map((c) => measuredMultiplier(model, (c + count) % count)!);
+  const mu = segmentControlIndices(count, model.curve, i).map((c) => measuredMultiplier(model, c)!);
   const [c0, c1, c2, c3] = powerCoefficients(mu[0]!, mu[1]!, mu[2]!, mu[3]!);
   return maxAbsCubic(c0, c1, c2, c3);
 }

@@ -3,7 +3,7 @@ import { scaleLinear } from 'd3-scale';
 import { type Selection, select } from 'd3-selection';
 import { curveBasisClosed, curveBasisOpen, curveLinear, curveLinearClosed, line } from 'd3-shape';
 import type { Model } from '../app/model.ts';
-import { basisWeights } from '../spline/index.ts';
+import { basisWeights, segmentControlIndices } from '../spline/index.ts';
 import { CROSS, PLUS, uniqueId } from './marks.ts';
 import { influenceColour } from './scale.ts';
 
@@ -316,11 +316,10 @@ export class Figure {
       .attr('d', (r) => {
         // One segment alone: curveBasisOpen on its four control points draws exactly P_i(t).
         const q = new Float64Array(8);
-        for (let c = 0; c < 4; c++) {
-          const j = (r.i - 1 + c + count) % count;
+        segmentControlIndices(count, model.curve, r.i).forEach((j, c) => {
           q[2 * c] = model.controlAfter[2 * j]!;
           q[2 * c + 1] = model.controlAfter[2 * j + 1]!;
-        }
+        });
         return this.path(q, 'open', true);
       });
   }
@@ -499,7 +498,7 @@ export class Figure {
     const w = new Float64Array(4);
     for (let s = 0; s < segments; s++) {
       const i = s + model.first;
-      const c = [i - 1, i, i + 1, i + 2].map((j) => (j + count) % count);
+      const c = segmentControlIndices(count, model.curve, i);
       for (let step = 1; step < 20; step++) {
         const t = step / 20;
         basisWeights(t, w);
