@@ -2,6 +2,12 @@
 // 1,000 and 10,000 knots and prints the median and p95 time from each pointermove to the next
 // painted frame; then the same drag on a JSXGraph board with as many points and its spline.
 // A program, not a test: the machine is shared and noisy, so compare the ratio of one run.
+//
+// Two clocks. "dispatch": from the page receiving the pointermove (its first listener) to the
+// frame painted after it — the page's own work, which the targets are about. "event": from the
+// event's timeStamp, which adds the browser's wait to dispatch it: Chromium delivers mousemoves
+// aligned to the next frame, so this includes up to a frame of waiting that no page can shorten.
+// An empty page measured in the same run gives the floor of both.
 import { chromium, type Page } from '@playwright/test';
 import { createServer } from 'vite';
 import { CHROMIUM_ARGS, chromiumPath } from '../playwright.config.ts';
@@ -10,31 +16,46 @@ import { median, percentile } from './measure.ts';
 const MOVES = 300;
 const SIZES = [100, 1000, 10000];
 
+interface Latencies {
+  dispatch: number[];
+  event: number[];
+}
+
 /** Records, for every pointermove, the time until the frame after it has been painted. */
 async function instrument(page: Page): Promise<void> {
   await page.evaluate(() => {
-    const w = window as unknown as { latencies: number[] };
-    w.latencies = [];
-    document.addEventListener(
+    const w = window as unknown as { latencies: Latencies };
+    w.latencies = { dispatch: [], event: [] };
+    // On window, capturing: the first listener of all, before d3-drag's and the page's own.
+    window.addEventListener(
       'pointermove',
       (e) => {
-        const t0 = e.timeStamp;
+        const [dispatched, created] = [performance.now(), e.timeStamp];
         // rAF runs before the paint; a task queued from it runs after that paint.
-        requestAnimationFrame(() => setTimeout(() => w.latencies.push(performance.now() - t0), 0));
+        requestAnimationFrame(() =>
+          setTimeout(() => {
+            const now = performance.now();
+            w.latencies.dispatch.push(now - dispatched);
+            w.latencies.event.push(now - created);
+          }, 0),
+        );
       },
       { capture: true },
     );
   });
 }
 
-async function drag(page: Page, x: number, y: number): Promise<number[]> {
+async function drag(page: Page, x: number, y: number): Promise<Latencies> {
   await instrument(page);
   await page.mouse.move(x, y);
   await page.mouse.down();
   for (let s = 1; s <= MOVES; s++) await page.mouse.move(x + (s % 60) * 0.5, y - s * 0.3);
   await page.mouse.up();
   await page.waitForTimeout(100);
-  return page.evaluate(() => (window as unknown as { latencies: number[] }).latencies.slice(1));
+  return page.evaluate(() => {
+    const l = (window as unknown as { latencies: Latencies }).latencies;
+    return { dispatch: l.dispatch.slice(1), event: l.event.slice(1) };
+  });
 }
 
 function knotsLink(count: number): string {
@@ -71,15 +92,20 @@ const browser = await chromium.launch({
   args: [...CHROMIUM_ARGS, '--disable-frame-rate-limit', '--disable-gpu-vsync'],
 });
 const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
-const results: Record<string, Record<number, { median: number; p95: number }>> = {
-  knotshift: {},
-  jsxgraph: {},
-};
-const row = (who: string, n: number, lat: number[]) => {
-  const r = { median: median(lat), p95: percentile(lat, 95) };
-  results[who]![n] = r;
+type Row = { median: number; p95: number; eventMedian: number; eventP95: number };
+const results: Record<string, Record<number, Row>> = { knotshift: {}, jsxgraph: {} };
+const ms = (v: number) => v.toFixed(2).padStart(7);
+const row = (who: string, n: number, lat: Latencies) => {
+  const r = {
+    median: median(lat.dispatch),
+    p95: percentile(lat.dispatch, 95),
+    eventMedian: median(lat.event),
+    eventP95: percentile(lat.event, 95),
+  };
+  if (who !== 'empty page') results[who]![n] = r;
+  const what = who === 'empty page' ? '' : `${String(n).padStart(6)} knots`;
   console.log(
-    `${who.padEnd(10)} ${String(n).padStart(6)} knots  median ${r.median.toFixed(2).padStart(7)} ms  p95 ${r.p95.toFixed(2).padStart(7)} ms  (${lat.length} frames)`,
+    `${who.padEnd(10)} ${what.padEnd(12)}  dispatch: median ${ms(r.median)} ms  p95 ${ms(r.p95)} ms   event: median ${ms(r.eventMedian)} ms  p95 ${ms(r.eventP95)} ms  (${lat.dispatch.length} frames)`,
   );
 };
 
@@ -89,6 +115,9 @@ for (const url of [`${base}/#${knotsLink(100)}`, `${base}/bench/jsxgraph.html?n=
   await page.waitForTimeout(3000);
 }
 console.log(`pointermove → next painted frame, ${MOVES} moves per drag`);
+// The floor: the same drag over a page that only moves a box.
+await page.goto(`${base}/bench/empty.html`);
+row('empty page', 0, await drag(page, 60, 300));
 for (const n of SIZES) {
   await page.goto(`${base}/?n=${n}#${knotsLink(n)}`); // the query forces a fresh document
   const dot = page.getByTestId(`knot-${n >> 1}`).locator('.ks-knot-dot');
@@ -108,7 +137,7 @@ for (const n of SIZES) {
   const k = results.knotshift![n]!;
   const j = results.jsxgraph![n]!;
   console.log(
-    `n = ${String(n).padStart(5)}: knotshift is ${(j.median / k.median).toFixed(1)}× faster by median, ${(j.p95 / k.p95).toFixed(1)}× by p95`,
+    `n = ${String(n).padStart(5)}: knotshift is ${(j.median / k.median).toFixed(1)}× faster by median, ${(j.p95 / k.p95).toFixed(1)}× by p95 (dispatch); ${(j.eventMedian / k.eventMedian).toFixed(1)}× and ${(j.eventP95 / k.eventP95).toFixed(1)}× (event)`,
   );
 }
 await browser.close();

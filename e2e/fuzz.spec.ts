@@ -55,11 +55,23 @@ test(`a seeded random walk of ${STEPS} steps keeps the page consistent (FUZZ_SEE
   const random = rng(SEED);
   let inputs = 0; // pointer and keyboard actions sent, to show the walk is long enough
   const mouse = {
-    move: (x: number, y: number, o?: { steps?: number }) => (inputs++, page.mouse.move(x, y, o)),
-    down: () => (inputs++, page.mouse.down()),
-    up: () => (inputs++, page.mouse.up()),
+    move: (x: number, y: number, o?: { steps?: number }) => {
+      inputs++;
+      return page.mouse.move(x, y, o);
+    },
+    down: () => {
+      inputs++;
+      return page.mouse.down();
+    },
+    up: () => {
+      inputs++;
+      return page.mouse.up();
+    },
   };
-  const press = (key: string) => (inputs++, page.keyboard.press(key));
+  const press = (key: string) => {
+    inputs++;
+    return page.keyboard.press(key);
+  };
   const pick = <T>(a: readonly T[]): T => a[Math.floor(random() * a.length)]!;
   await page.goto('/#preset=fig2');
   const knotIds = async () => [...(await points(page, 'knot-')).keys()].filter(Number.isInteger);

@@ -8,6 +8,7 @@ import { Figure } from '../view/figure.ts';
 import { createFindingsPanel } from '../view/findingsPanel.ts';
 import { Legend } from '../view/legend.ts';
 import { focusOverflowingMath } from '../view/math.ts';
+import { decayIndices, differencesIndices } from '../view/plotFrame.ts';
 import { Tables } from '../view/tables.ts';
 import { describeMove } from './announce.ts';
 import { STRINGS_JA } from './app.ja.ts';
@@ -178,17 +179,18 @@ export function mountApp(
       return;
     }
     const base = { curve: m.curve, n: m.n, k: m.k };
+    // Measured values only where the plots show them (an O(n) pass would dominate a drag frame).
     decayPlot?.update({
       ...base,
       exact: m.exact.m,
       paper: m.paper?.m ?? null,
-      measured: measuredMultipliers(m),
+      measured: measuredMultipliers(m, decayIndices(m.curve, m.n, m.k)),
     });
     differencesPlot?.update({
       ...base,
       first: m.first,
       exact: m.exact.D,
-      measured: measuredDifferences(m),
+      measured: measuredDifferences(m, differencesIndices(m.curve, m.first, m.exact.D.length, m.k)),
     });
   }
 

@@ -126,18 +126,35 @@ export function measuredMultiplier(model: Model, i: number): number | null {
   return (qx * dx + qy * dy) / d2;
 }
 
-/** Measured multipliers for every control point (O(n)); null with no or a zero move. */
-export function measuredMultipliers(model: Model): Float64Array | null {
+/**
+ * Measured multipliers for every control point (O(n)), or only for the indices `only` (NaN
+ * elsewhere: what a drag frame's plot shows); null with no or a zero move.
+ */
+export function measuredMultipliers(model: Model, only?: readonly number[]): Float64Array | null {
   if (model.k === null || (model.d[0] === 0 && model.d[1] === 0)) return null;
+  if (only) {
+    const out = new Float64Array(model.n + 1).fill(Number.NaN);
+    for (const i of only) out[i] = measuredMultiplier(model, i)!;
+    return out;
+  }
   const out = new Float64Array(model.n + 1);
   for (let i = 0; i <= model.n; i++) out[i] = measuredMultiplier(model, i)!;
   return out;
 }
 
-/** Measured D_i from the figure: the max of |Σ x_j(t) μ_j| with the measured μ (segment array index). */
-export function measuredDifferences(model: Model): Float64Array | null {
-  const mu = measuredMultipliers(model);
-  return mu && differencesFromMultipliers(mu, model.curve);
+/**
+ * Measured D_i from the figure: the max of |Σ x_j(t) μ_j| with the measured μ (segment array
+ * index j); with `only` (paper segment indices), just those, NaN elsewhere.
+ */
+export function measuredDifferences(model: Model, only?: readonly number[]): Float64Array | null {
+  if (!only) {
+    const mu = measuredMultipliers(model);
+    return mu && differencesFromMultipliers(mu, model.curve);
+  }
+  if (model.k === null || (model.d[0] === 0 && model.d[1] === 0)) return null;
+  const out = new Float64Array(model.exact?.D.length ?? 0).fill(Number.NaN);
+  for (const i of only) out[i - model.first] = measuredDifference(model, i - model.first)!;
+  return out;
 }
 
 /** Measured D of one segment (array index j) from the figure's control points; null with no move. */

@@ -9,11 +9,11 @@ import {
 import type { Curve } from '../spline/index.ts';
 import {
   createFrame,
+  decayIndices,
   drawAxes,
   drawLegendAndCaption,
   el,
   fmtValue,
-  HALF,
   isClipped,
   joinMarks,
   type LegendEntry,
@@ -22,10 +22,10 @@ import {
   type Pt,
   points,
   sameModel,
+  setChanged,
   setEmpty,
   slotScale,
   tickLabel,
-  windowOf,
   type Y,
   yOf,
 } from './plotFrame.ts';
@@ -121,7 +121,7 @@ export function createDecayPlot(
 
   function drawStatic(d: DecayPlotData): void {
     const count = d.n + 1;
-    idx = windowOf(0, d.n, d.k - HALF, d.k + HALF, d.curve === 'closed');
+    idx = decayIndices(d.curve, d.n, d.k);
     x = slotScale(idx.length);
     const values = idx.flatMap((i) => [Math.abs(d.exact[i]!), Math.abs(d.paper?.[i] ?? 0)]);
     y = logScale(values, 1.6);
@@ -163,10 +163,10 @@ export function createDecayPlot(
 
   function drawMeasured(m: Float64Array | null): void {
     const ring = symbol(symbolCircle, side * side * 0.9)()!;
-    joinMarks(measuredG, 'path', points(m, idx), 'decay-measured')
-      .attr('transform', at)
-      .attr('class', (p) => cls('ks-measured', p))
-      .attr('d', ring);
+    const marks = joinMarks(measuredG, 'path', points(m, idx), 'decay-measured');
+    setChanged(marks, 'transform', at);
+    setChanged(marks, 'class', (p) => cls('ks-measured', p));
+    setChanged(marks, 'd', () => ring);
   }
 
   function update(d: DecayPlotData | null): void {

@@ -2,11 +2,11 @@ import { symbol, symbolDiamond } from 'd3-shape';
 import type { Curve } from '../spline/index.ts';
 import {
   createFrame,
+  differencesIndices,
   drawAxes,
   drawLegendAndCaption,
   el,
   fmtValue,
-  HALF,
   isClipped,
   joinMarks,
   type LegendEntry,
@@ -15,10 +15,10 @@ import {
   type Pt,
   points,
   sameModel,
+  setChanged,
   setEmpty,
   slotScale,
   tickLabel,
-  windowOf,
   type Y,
   yOf,
 } from './plotFrame.ts';
@@ -112,7 +112,7 @@ export function createDifferencesPlot(
     const count = d.exact.length;
     const lastSeg = d.first + count - 1;
     first = d.first;
-    idx = windowOf(d.first, lastSeg, d.k - HALF, d.k + HALF - 1, d.curve === 'closed');
+    idx = differencesIndices(d.curve, d.first, count, d.k);
     x = slotScale(idx.length);
     slotW = PLOT.w / idx.length;
     // 0.04 joins the domain so the paper's 4% line is always on the axis.
@@ -154,10 +154,11 @@ export function createDifferencesPlot(
 
   function drawMeasured(m: Float64Array | null): void {
     const pts = points(m, idx, (i) => i - first);
-    joinMarks(measuredG, 'path', pts, 'D-measured')
-      .attr('class', (p) => barCls('ks-measured', p))
-      .attr('d', symbol(symbolDiamond, Math.min(50, slotW * slotW * 0.5))()!)
-      .attr('transform', (p) => `translate(${r2(x(p.s))},${r2(yOf(y, p.v))})`);
+    const marks = joinMarks(measuredG, 'path', pts, 'D-measured');
+    const diamond = symbol(symbolDiamond, Math.min(50, slotW * slotW * 0.5))()!;
+    setChanged(marks, 'class', (p) => barCls('ks-measured', p));
+    setChanged(marks, 'd', () => diamond);
+    setChanged(marks, 'transform', (p) => `translate(${r2(x(p.s))},${r2(yOf(y, p.v))})`);
   }
 
   function update(d: DifferencesPlotData | null): void {

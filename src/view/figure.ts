@@ -1,10 +1,19 @@
 import { drag } from 'd3-drag';
 import { scaleLinear } from 'd3-scale';
 import { type Selection, select } from 'd3-selection';
-import { curveBasisClosed, curveBasisOpen, curveLinear, curveLinearClosed, line } from 'd3-shape';
+import {
+  type CurveFactory,
+  curveBasisClosed,
+  curveBasisOpen,
+  curveLinear,
+  curveLinearClosed,
+  line,
+} from 'd3-shape';
 import type { Model } from '../app/model.ts';
 import { basisWeights, segmentControlIndices } from '../spline/index.ts';
-import { CROSS, PLUS, uniqueId } from './marks.ts';
+import { crossAt, plusAt, uniqueId } from './marks.ts';
+import { dragPieces, type Pieces } from './pieces.ts';
+import { setChanged } from './plotFrame.ts';
 import { influenceColour } from './scale.ts';
 
 /** What the figure asks of the page: the gestures it saw, in model units (y up). */
@@ -42,7 +51,20 @@ const fmt = (v: number) => v.toFixed(2);
 export class Figure {
   readonly element: SVGSVGElement;
   private readonly root: Selection<SVGSVGElement, unknown, null, undefined>;
+  /** The drag's own layers (see lift): the bands under the figure, the rest over it. */
+  private readonly underlay: Selection<SVGSVGElement, unknown, null, undefined>;
   private readonly overlay: Selection<SVGSVGElement, unknown, null, undefined>;
+  private readonly over: Record<
+    'bands' | 'polygon' | 'curve' | 'arrows' | 'marks' | 'ghost' | 'knots',
+    G
+  >;
+  private readonly rest: Record<'curve' | 'polygon', SVGPathElement>;
+  /** The drag window drawn in the overlays, or null when the figure shows the whole model. */
+  private bandRows: { of: Float64Array | undefined; rows: { i: number; d: number }[] } = {
+    of: undefined,
+    rows: [],
+  };
+  private lifted: { from: number; count: number; window: number[]; pieces: Pieces } | null = null;
   private readonly layers: Record<
     'bands' | 'polygons' | 'curves' | 'arrows' | 'marks' | 'ghost' | 'knots',
     G
@@ -72,15 +94,32 @@ export class Figure {
       .attr('role', 'group')
       .attr('aria-label', strings.title);
     this.element = this.root.node()!;
-    // During a drag the after-curve and its polygon change across the whole width every frame; drawn
-    // in a separate, composited SVG on top, only that layer is repainted, not every knot and mark.
-    this.overlay = select(container)
-      .append('svg')
-      .attr('class', 'ks-figure-overlay')
-      .attr('aria-hidden', 'true')
-      .attr('visibility', 'hidden');
-    this.overlay.append('path').attr('class', 'ks-polygon ks-polygon-after');
-    this.overlay.append('path').attr('class', 'ks-curve ks-curve-after');
+    // A drag changes only moveKnot's window of control points, so only the segments, marks and
+    // knots near it. Those are drawn, every frame, in two small composited SVGs over and under the
+    // figure, which itself then stays untouched: the browser repaints a few dozen elements, not
+    // every knot and mark (see `npm run bench:profile`).
+    const layerSvg = (cls: string) =>
+      (cls === 'ks-figure-underlay'
+        ? select(container).insert('svg', '.ks-figure')
+        : select(container).append('svg')
+      )
+        .attr('class', cls)
+        .attr('aria-hidden', 'true')
+        .attr('visibility', 'hidden');
+    this.underlay = layerSvg('ks-figure-underlay');
+    this.overlay = layerSvg('ks-figure-overlay');
+    const overLayer = (name: string) => this.overlay.append('g').attr('class', `ks-${name}`);
+    this.over = {
+      bands: this.underlay.append('g').attr('class', 'ks-bands'),
+      polygon: overLayer('polygons'),
+      curve: overLayer('curves'),
+      arrows: overLayer('dq-arrows'),
+      marks: overLayer('marks'),
+      ghost: overLayer('ghost-layer'),
+      knots: overLayer('knots'),
+    };
+    this.over.polygon.append('path').attr('class', 'ks-polygon ks-polygon-after');
+    this.over.curve.append('path').attr('class', 'ks-curve ks-curve-after');
     const defs = this.root.append('defs');
     defs
       .append('marker')
@@ -115,12 +154,25 @@ export class Figure {
       .attr('data-testid', 'curve-after');
     this.layers.polygons.append('path').attr('class', 'ks-polygon ks-polygon-before');
     this.layers.polygons.append('path').attr('class', 'ks-polygon ks-polygon-after');
-    this.layers.ghost
-      .append('line')
-      .attr('class', 'ks-dp-arrow')
-      .attr('marker-end', `url(#${this.markerId})`);
-    this.layers.ghost.append('circle').attr('class', 'ks-ghost').attr('r', 6);
+    const restPath = (layer: G, cls: string) =>
+      layer.append('path').attr('class', `${cls} ks-rest`).attr('visibility', 'hidden').node()!;
+    this.rest = {
+      polygon: restPath(this.layers.polygons, 'ks-polygon ks-polygon-after'),
+      curve: restPath(this.layers.curves, 'ks-curve ks-curve-after'),
+    };
+    for (const ghost of [this.layers.ghost, this.over.ghost]) {
+      ghost
+        .append('line')
+        .attr('class', 'ks-dp-arrow')
+        .attr('marker-end', `url(#${this.markerId})`);
+      ghost.append('circle').attr('class', 'ks-ghost').attr('r', 6);
+    }
+    this.layers.ghost.select('.ks-ghost').attr('data-testid', 'ghost');
     this.root.on('dblclick', (event: MouseEvent) => this.onDoubleClick(event));
+    // A drag focuses the knot it takes (the nearest); the browser's own focus on mousedown would
+    // then move to the topmost knot under the pointer, a neighbour on a dense curve. Captured,
+    // since d3-drag stops the event at the knot.
+    this.layers.knots.on('mousedown.focus', (event: MouseEvent) => event.preventDefault(), true);
   }
 
   /** Sets the pixel size (from the container's width) and redraws. */
@@ -147,37 +199,127 @@ export class Figure {
     this.selected = selected;
     this.options = options;
     if (!this.dragging && this.needsFit(model)) this.fit(model);
-    this.root
-      .attr('viewBox', `0 0 ${this.width} ${this.height}`)
-      .attr('width', this.width)
-      .attr('height', this.height);
-    this.overlay
-      .attr('viewBox', `0 0 ${this.width} ${this.height}`)
-      .attr('width', this.width)
-      .attr('height', this.height);
+    for (const svg of [this.root, this.underlay, this.overlay])
+      svg
+        .attr('viewBox', `0 0 ${this.width} ${this.height}`)
+        .attr('width', this.width)
+        .attr('height', this.height);
+    this.lower();
     this.drawCurves(model);
     this.drawMarks(model, 'before', 0, model.n + 1);
     this.drawMarks(model, 'after', 0, model.n + 1);
-    this.drawBands(model);
-    this.drawArrows(model);
-    this.drawGhost(model);
+    this.drawBands(model, this.layers.bands);
+    this.drawArrows(model, this.layers.arrows);
+    this.drawGhost(model, this.layers.ghost);
     this.drawKnots(model);
   }
 
-  /** Redraws what a drag step changed: control points `from…from+count−1` (cyclic), the curves, the knot. */
+  /**
+   * Redraws a drag step: control points `from…from+count−1` (cyclic) changed, and knot k moved.
+   * The first step of a window lifts it into the overlays; each step then redraws only them.
+   * The moved knot's test hooks (data-x, data-y) follow; the control points' are written when the
+   * gesture ends (render), which keeps a frame's work to what the person sees.
+   */
   update(model: Model, from: number, count: number): void {
     this.model = model;
-    this.drawCurves(model, true);
+    if (model.k === null) return;
+    const l = this.lifted;
+    const lifted = l && l.from === from && l.count === count ? l : this.lift(model, from, count);
+    const q = model.controlAfter;
+    const piece = (p: number[] | 'closed', spline: boolean) =>
+      p === 'closed'
+        ? this.wholePath(q, 'closed', spline)
+        : this.path(q, p, spline ? curveBasisOpen : curveLinear);
+    this.over.curve.select('path').attr('d', piece(lifted.pieces.localCurve, true));
+    this.over.polygon.select('path').attr('d', piece(lifted.pieces.localPolygon, false));
+    const marks = this.over.marks.node()!.children;
+    lifted.window.forEach((i, c) => {
+      marks[c]!.setAttribute('d', plusAt(this.sx(q[2 * i]!), this.sy(q[2 * i + 1]!)));
+    });
+    this.drawBands(model, this.over.bands);
+    this.drawArrows(model, this.over.arrows, lifted.window);
+    this.drawGhost(model, this.over.ghost);
+    const j = model.k - model.first;
+    const [kx, ky] = [model.knotsAfter[2 * j]!, model.knotsAfter[2 * j + 1]!];
+    const knot = this.knotNode(model, model.k);
+    knot?.setAttribute('data-x', String(kx));
+    knot?.setAttribute('data-y', String(ky));
+    const copy = this.over.knots.select<SVGGElement>('.ks-moved').node();
+    if (copy) placeAt(copy, this.sx(kx), this.sy(ky));
+  }
+
+  /**
+   * Starts drawing a drag window in the overlays: the figure's after-curve and polygon become
+   * their static rest (segments that the window does not touch), and what the window changes
+   * (its marks, bands, arrows, the ghost, the moved knot and its neighbours) moves to the overlays.
+   */
+  private lift(model: Model, from: number, count: number): NonNullable<Figure['lifted']> {
     const total = model.n + 1;
-    if (from + count <= total) this.drawMarks(model, 'after', from, count);
-    else {
-      this.drawMarks(model, 'after', from, total - from);
-      this.drawMarks(model, 'after', 0, from + count - total);
+    const pieces = dragPieces(total, model.curve, from, count);
+    const window = Array.from({ length: count }, (_, c) => (from + c) % total);
+    const q = model.controlAfter;
+    this.rest.curve.setAttribute(
+      'd',
+      pieces.restCurve.map((r) => this.path(q, r, curveBasisOpen)).join(''),
+    );
+    this.rest.polygon.setAttribute(
+      'd',
+      pieces.restPolygon.map((r) => this.path(q, r, curveLinear)).join(''),
+    );
+    for (const el of [this.rest.curve, this.rest.polygon]) el.setAttribute('visibility', 'visible');
+    for (const hook of ['.ks-curve-after', '.ks-polygon-after'] as const)
+      this.root.select(`${hook}:not(.ks-rest)`).attr('visibility', 'hidden');
+    const inWindow = new Set(window);
+    const hooks = this.layers.marks.select<SVGGElement>('.ks-marks-after').node()!.children;
+    for (const i of window) hooks[i]!.setAttribute('visibility', 'hidden');
+    this.layers.arrows
+      .selectAll<SVGLineElement, number>('line')
+      .attr('visibility', (i) => (inWindow.has(i) ? 'hidden' : null));
+    this.layers.bands.attr('visibility', 'hidden');
+    this.layers.ghost.attr('visibility', 'hidden');
+    // The overlay's marks: one + per window control point, in its influence colour.
+    const m = model.exact?.m;
+    this.over.marks
+      .selectAll('path')
+      .data(window)
+      .join('path')
+      .attr('class', 'ks-ctrl ks-ctrl-after')
+      .attr('stroke', (i) => (m ? influenceColour(m[i]!) : null));
+    // The knots the local curve passes, copied so it stays under them; the moved one follows the drag.
+    const knots = this.over.knots.node()!;
+    knots.replaceChildren();
+    const count0 = model.knotsAfter.length / 2;
+    for (let i = from - 1; i <= from + count; i++) {
+      const j =
+        model.curve === 'closed'
+          ? (((i - model.first) % count0) + count0) % count0
+          : i - model.first;
+      const g = this.layers.knots.node()!.children[j];
+      if (j < 0 || j >= count0 || !g) continue;
+      const copy = g.cloneNode(true) as SVGGElement;
+      for (const a of [...copy.attributes]) if (a.name !== 'class') copy.removeAttribute(a.name);
+      copy.querySelector('.ks-knot-hit')?.remove();
+      if (j + model.first === model.k && g.matches(':focus-visible'))
+        copy.classList.add('ks-focus');
+      knots.append(copy);
     }
-    this.drawBands(model);
-    this.drawArrows(model);
-    this.drawGhost(model);
-    if (model.k !== null) this.placeKnot(model, model.k);
+    this.knotNode(model, model.k!)?.classList.add('ks-lifted');
+    this.underlay.attr('visibility', 'visible');
+    this.overlay.attr('visibility', 'visible');
+    this.lifted = { from, count, window, pieces };
+    return this.lifted;
+  }
+
+  /** Ends a lift (render draws the whole model again in the figure). */
+  private lower(): void {
+    if (!this.lifted) return;
+    this.lifted = null;
+    this.underlay.attr('visibility', 'hidden');
+    this.overlay.attr('visibility', 'hidden');
+    for (const el of [this.rest.curve, this.rest.polygon]) el.setAttribute('visibility', 'hidden');
+    this.layers.bands.attr('visibility', null);
+    this.layers.arrows.selectAll('line').attr('visibility', null);
+    this.layers.knots.selectAll('.ks-lifted').classed('ks-lifted', false);
   }
 
   /**
@@ -219,15 +361,8 @@ export class Figure {
   }
 
   /** d3-shape draws the B-spline itself: basis curves on Q_0…Q_n are exactly the paper's curve. */
-  private path(
-    q: Float64Array,
-    curve: 'open' | 'closed',
-    spline: boolean,
-    from = 0,
-    to = q.length / 2 - 1,
-  ): string {
-    const idx: number[] = [];
-    for (let i = from; i <= to; i++) idx.push(i);
+  private wholePath(q: Float64Array, curve: 'open' | 'closed', spline: boolean): string {
+    const idx = Array.from({ length: q.length / 2 }, (_, i) => i);
     const closed = curve === 'closed';
     const shape = spline
       ? closed
@@ -236,6 +371,11 @@ export class Figure {
       : closed
         ? curveLinearClosed
         : curveLinear;
+    return this.path(q, idx, shape);
+  }
+
+  /** The path through control points `idx` (indices into q) with a d3-shape curve. */
+  private path(q: Float64Array, idx: number[], shape: CurveFactory): string {
     return (
       line<number>()
         .x((i) => this.sx(q[2 * i]!))
@@ -244,30 +384,18 @@ export class Figure {
     );
   }
 
-  /** The two curves and control polygons; during a drag only "after" changes, so only it is redrawn. */
-  private drawCurves(model: Model, afterOnly = false): void {
-    const [before, after] = [
-      this.layers.curves.select('.ks-curve-before'),
-      this.layers.curves.select('.ks-curve-after'),
-    ];
-    if (!afterOnly) {
-      before.attr('d', this.path(model.controlBefore, model.curve, true));
-      this.layers.polygons
-        .select('.ks-polygon-before')
-        .attr('d', this.path(model.controlBefore, model.curve, false));
-    }
-    const curveD = this.path(model.controlAfter, model.curve, true);
-    const polygonD = this.path(model.controlAfter, model.curve, false);
-    // The figure's own paths stay current (test hooks, export); while dragging they are hidden and
-    // the overlay shows them, so their repaint does not spread over the whole figure.
-    const shown = model.k === null ? 'hidden' : afterOnly ? 'hidden' : null;
-    after.attr('d', curveD).attr('visibility', shown);
-    this.layers.polygons.select('.ks-polygon-after').attr('d', polygonD).attr('visibility', shown);
-    this.overlay.attr('visibility', afterOnly && model.k !== null ? 'visible' : 'hidden');
-    if (afterOnly) {
-      this.overlay.select('.ks-curve-after').attr('d', curveD);
-      this.overlay.select('.ks-polygon-after').attr('d', polygonD);
-    }
+  /** The two curves and control polygons (the after pair hidden with no move). */
+  private drawCurves(model: Model): void {
+    const shown = model.k === null ? 'hidden' : null;
+    const draw = (layer: G, cls: string, q: Float64Array, spline: boolean, vis?: string | null) =>
+      layer
+        .select(`.${cls}:not(.ks-rest)`)
+        .attr('d', this.wholePath(q, model.curve, spline))
+        .attr('visibility', vis === undefined ? null : vis);
+    draw(this.layers.curves, 'ks-curve-before', model.controlBefore, true);
+    draw(this.layers.polygons, 'ks-polygon-before', model.controlBefore, false);
+    draw(this.layers.curves, 'ks-curve-after', model.controlAfter, true, shown);
+    draw(this.layers.polygons, 'ks-polygon-after', model.controlAfter, false, shown);
   }
 
   /** × (before) or + (after) marks for control points from…from+count−1, with their test hooks. */
@@ -281,7 +409,6 @@ export class Figure {
     while (nodes.length < total) {
       const p = document.createElementNS(NS, 'path');
       p.setAttribute('class', `ks-ctrl ks-ctrl-${which}`);
-      p.setAttribute('d', which === 'before' ? CROSS : PLUS);
       group.node()!.append(p);
     }
     const m = model.exact?.m;
@@ -290,7 +417,8 @@ export class Figure {
       el.setAttribute('data-testid', `ctrl-${which}-${i}`);
       el.setAttribute('data-x', String(q[2 * i]));
       el.setAttribute('data-y', String(q[2 * i + 1]));
-      el.setAttribute('transform', `translate(${this.sx(q[2 * i]!)},${this.sy(q[2 * i + 1]!)})`);
+      const at = which === 'before' ? crossAt : plusAt;
+      el.setAttribute('d', at(this.sx(q[2 * i]!), this.sy(q[2 * i + 1]!)));
       if (which === 'after') {
         el.setAttribute('visibility', model.k === null ? 'hidden' : 'visible');
         if (m) el.setAttribute('stroke', influenceColour(m[i]!));
@@ -299,36 +427,34 @@ export class Figure {
   }
 
   /** Under the after-curve, each segment that moved noticeably, coloured by its D_i. */
-  private drawBands(model: Model): void {
-    const D = model.exact?.D;
-    const rows: { i: number; d: number }[] = [];
-    if (D && model.k !== null) {
-      for (let j = 0; j < D.length; j++)
-        if (D[j]! > 2e-3) rows.push({ i: j + model.first, d: D[j]! });
+  private drawBands(model: Model, layer: G): void {
+    const D = model.k !== null ? model.exact?.D : undefined;
+    // The segments that move noticeably depend on k alone: found once per move, not per frame.
+    if (this.bandRows.of !== D) {
+      const rows: { i: number; d: number }[] = [];
+      if (D)
+        for (let j = 0; j < D.length; j++)
+          if (D[j]! > 2e-3) rows.push({ i: j + model.first, d: D[j]! });
+      this.bandRows = { of: D, rows };
     }
     const count = model.n + 1;
-    this.layers.bands
+    const bands = layer
       .selectAll<SVGPathElement, { i: number; d: number }>('path')
-      .data(rows, (r) => r.i)
-      .join('path')
-      .attr('class', 'ks-band')
-      .attr('stroke', (r) => influenceColour(r.d))
-      .attr('d', (r) => {
-        // One segment alone: curveBasisOpen on its four control points draws exactly P_i(t).
-        const q = new Float64Array(8);
-        segmentControlIndices(count, model.curve, r.i).forEach((j, c) => {
-          q[2 * c] = model.controlAfter[2 * j]!;
-          q[2 * c + 1] = model.controlAfter[2 * j + 1]!;
-        });
-        return this.path(q, 'open', true);
-      });
+      .data(this.bandRows.rows, (r) => r.i)
+      .join('path');
+    setChanged(bands, 'class', () => 'ks-band');
+    setChanged(bands, 'stroke', (r) => influenceColour(r.d));
+    // One segment alone: curveBasisOpen on its four control points draws exactly P_i(t).
+    bands.attr('d', (r) =>
+      this.path(model.controlAfter, segmentControlIndices(count, model.curve, r.i), curveBasisOpen),
+    );
   }
 
   /** Optional ΔQ arrows from each control point's old to its new place (only those longer than 1 px). */
-  private drawArrows(model: Model): void {
+  private drawArrows(model: Model, layer: G, only?: number[]): void {
     const rows: number[] = [];
     if (this.options.arrows && model.k !== null) {
-      for (let i = 0; i <= model.n; i++) {
+      for (const i of only ?? Array.from({ length: model.n + 1 }, (_, i) => i)) {
         const dx = this.sx(model.controlAfter[2 * i]!) - this.sx(model.controlBefore[2 * i]!);
         const dy =
           this.sy(model.controlAfter[2 * i + 1]!) - this.sy(model.controlBefore[2 * i + 1]!);
@@ -337,7 +463,7 @@ export class Figure {
     }
     const b = model.controlBefore;
     const a = model.controlAfter;
-    this.layers.arrows
+    layer
       .selectAll<SVGLineElement, number>('line')
       .data(rows, (i) => i)
       .join('line')
@@ -350,23 +476,20 @@ export class Figure {
   }
 
   /** The moved knot's original place (a ghost) and the ΔP arrow to where it is now. */
-  private drawGhost(model: Model): void {
+  private drawGhost(model: Model, layer: G): void {
     const show = model.k !== null && (model.d[0] !== 0 || model.d[1] !== 0);
-    this.layers.ghost.attr('visibility', show ? 'visible' : 'hidden');
+    const visibility = show ? 'visible' : 'hidden';
+    if (layer.attr('visibility') !== visibility) layer.attr('visibility', visibility);
     if (!show || model.k === null) return;
     const j = model.k - model.first;
     const x0 = this.sx(model.knotsBefore[2 * j]!);
     const y0 = this.sy(model.knotsBefore[2 * j + 1]!);
     const x1 = this.sx(model.knotsAfter[2 * j]!);
     const y1 = this.sy(model.knotsAfter[2 * j + 1]!);
-    this.layers.ghost
-      .select('.ks-ghost')
-      .attr('cx', x0)
-      .attr('cy', y0)
-      .attr('data-testid', 'ghost');
+    layer.select('.ks-ghost').attr('cx', x0).attr('cy', y0);
     const len = Math.hypot(x1 - x0, y1 - y0);
     const back = Math.min(len, 9) / Math.max(len, 1e-9); // stop short of the knot's dot
-    this.layers.ghost
+    layer
       .select('.ks-dp-arrow')
       .attr('x1', x0)
       .attr('y1', y0)
@@ -478,7 +601,7 @@ export class Figure {
     const y = model.knotsAfter[2 * j + 1]!;
     const g = this.knotNode(model, k);
     if (!g) return;
-    g.setAttribute('transform', `translate(${this.sx(x)},${this.sy(y)})`);
+    placeAt(g, this.sx(x), this.sy(y));
     g.setAttribute('data-x', String(x));
     g.setAttribute('data-y', String(y));
     g.setAttribute('aria-label', this.strings.knot(k, fmt(x), fmt(y)));
@@ -513,6 +636,18 @@ export class Figure {
       }
     }
     if (best.d <= TOUCH_RADIUS) this.handlers.insert(best.i, best.t);
+  }
+}
+
+/**
+ * Puts a knot's circles and label at (x, y) px. Absolute coordinates, no transform: a transform
+ * per knot gives the browser a paint chunk and a property node per knot to re-layerize each frame.
+ */
+function placeAt(g: Element, x: number, y: number): void {
+  const [px, py] = [String(x), String(y)];
+  for (const c of g.children) {
+    c.setAttribute(c.localName === 'text' ? 'x' : 'cx', px);
+    c.setAttribute(c.localName === 'text' ? 'y' : 'cy', py);
   }
 }
 

@@ -90,6 +90,21 @@ export function windowOf(lo: number, hi: number, from: number, to: number, wrap:
   return Array.from({ length: len }, (_, s) => lo + ((((start + s - lo) % count) + count) % count));
 }
 
+/** The control points (paper i) the decay plot shows for a move of knot k: k ± HALF. */
+export function decayIndices(curve: 'open' | 'closed', n: number, k: number): number[] {
+  return windowOf(0, n, k - HALF, k + HALF, curve === 'closed');
+}
+
+/** The segments (paper i) the differences plot shows: 2·HALF of them around knot k. */
+export function differencesIndices(
+  curve: 'open' | 'closed',
+  first: number,
+  count: number,
+  k: number,
+): number[] {
+  return windowOf(first, first + count - 1, k - HALF, k + HALF - 1, curve === 'closed');
+}
+
 /** A scale from display slot (0 … len−1) to x, one slot per index, slot centres inside the plot. */
 export function slotScale(len: number): X {
   return scaleLinear([-0.5, len - 0.5], [0, PLOT.w]);
@@ -125,12 +140,30 @@ export function points(values: ArrayLike<number> | null, idx: number[], at = (i:
 
 /** Keyed join of one mark per index with the test hooks `data-testid="{id}-{i}"`, `data-value`. */
 export function joinMarks(g: Sel, tag: string, pts: Pt[], id: string) {
-  return g
+  const marks = g
     .selectAll<SVGElement, Pt>(tag)
     .data(pts, (p) => p.i)
-    .join(tag)
-    .attr('data-testid', (p) => `${id}-${p.i}`)
-    .attr('data-value', (p) => String(p.v));
+    .join(tag);
+  setChanged(marks, 'data-testid', (p) => `${id}-${p.i}`);
+  setChanged(marks, 'data-value', (p) => String(p.v));
+  return marks;
+}
+
+/**
+ * Sets an attribute on each element of a selection only where its value changes. A drag frame
+ * redraws the measured marks, which keep their places: unchanged attributes then cost nothing
+ * (no style, layout or paint invalidation).
+ */
+export function setChanged<E extends BaseType, T>(
+  sel: Selection<E, T, SVGGElement, unknown>,
+  name: string,
+  value: (d: T) => string,
+): void {
+  sel.each(function (d) {
+    const el = this as Element;
+    const v = value(d);
+    if (el.getAttribute(name) !== v) el.setAttribute(name, v);
+  });
 }
 
 /** Tick label of a power of ten: plain for 0.01 … 100, else "1e−6" with a true minus sign. */

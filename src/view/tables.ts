@@ -43,6 +43,11 @@ export class Tables {
   private model: Model | null = null;
   private rows1: Row[] = [];
   private rows2: Row[] = [];
+  /** The drawn rows by kind and paper index, so a drag frame finds them without a query. */
+  private readonly rowEls = {
+    m: new Map<number, HTMLTableRowElement>(),
+    D: new Map<number, HTMLTableRowElement>(),
+  };
 
   private readonly table1: HTMLElement;
   private readonly table2: HTMLElement;
@@ -67,6 +72,8 @@ export class Tables {
       }
       this.rows1 = [];
       this.rows2 = [];
+      this.rowEls.m.clear();
+      this.rowEls.D.clear();
       return;
     }
     const cyclic = model.curve === 'closed';
@@ -82,17 +89,23 @@ export class Tables {
   /** Refreshes only the measured column (cheap: the visible rows), e.g. on each drag frame. */
   updateMeasured(model: Model): void {
     this.model = model;
-    for (const r of this.rows1)
-      this.setMeasured(this.table1, 'm', r.i, measuredMultiplier(model, r.j));
-    for (const r of this.rows2)
-      this.setMeasured(this.table2, 'D', r.i, measuredDifference(model, r.j));
+    for (const r of this.rows1) this.setMeasured('m', r.i, measuredMultiplier(model, r.j));
+    for (const r of this.rows2) this.setMeasured('D', r.i, measuredDifference(model, r.j));
   }
 
-  private setMeasured(table: HTMLElement, kind: 'm' | 'D', i: number, v: number | null): void {
-    const tr = table.querySelector<HTMLTableRowElement>(`tr[data-testid="${kind}-${i}"]`);
+  /**
+   * Writes a measured cell only when its text changes. During a drag the measured values stay
+   * what they are to rounding (the change is linear in ΔP), so a drag frame costs no layout;
+   * the gesture's end rebuilds the tables with every digit.
+   */
+  private setMeasured(kind: 'm' | 'D', i: number, v: number | null): void {
+    const tr = this.rowEls[kind].get(i);
     if (!tr) return;
+    const cell = tr.cells[4]!;
+    const text = f6(v);
+    if (cell.textContent === text) return;
     tr.setAttribute('data-measured', attr(v));
-    tr.cells[4]!.textContent = f6(v);
+    cell.textContent = text;
   }
 
   private build(
@@ -112,6 +125,8 @@ export class Tables {
         : model.printed.segments
       : null;
     el.replaceChildren();
+    const rowEls = this.rowEls[kind];
+    rowEls.clear();
     const table = select(el).append('table').attr('class', 'ks-table');
     table.append('caption').text(caption);
     table
@@ -135,6 +150,7 @@ export class Tables {
         .attr('data-paper', attr(p))
         .attr('data-printed', attr(pr))
         .classed('ks-moved', r.i === movedIndex || (kind === 'D' && isNextToK(model, r.i)));
+      rowEls.set(r.i, tr.node()!);
       tr.append('th').attr('scope', 'row').text(r.i);
       tr.append('td').text(f6(e));
       const cell = tr.append('td').text(f4(pr));

@@ -5,7 +5,7 @@ import { parseStateJson, tablesCsv } from '../../src/app/exportData.ts';
 import { formatLink, parseLink } from '../../src/app/hash.ts';
 import { buildModel } from '../../src/app/model.ts';
 import { presetState } from '../../src/app/presets.ts';
-import { CROSS, PLUS } from '../../src/view/marks.ts';
+import { isCross, isPlus } from '../marks.ts';
 import { cli } from './run.ts';
 
 /** The SVG text parsed by happy-dom's DOMParser (the test runs in Node). */
@@ -15,7 +15,8 @@ function parse(text: string) {
   return {
     doc,
     root: doc.documentElement,
-    count: (d: string) => doc.querySelectorAll(`path[d="${d}"]`).length,
+    count: (shape: (d: string | null) => boolean) =>
+      [...doc.querySelectorAll('path')].filter((p) => shape(p.getAttribute('d'))).length,
   };
 }
 
@@ -33,7 +34,7 @@ describe('knotshift figure', () => {
       expect(root.getAttribute('width')).toBe('720');
       expect(root.getAttribute('viewBox')).toBe(`0 0 720 ${root.getAttribute('height')}`);
       expect(doc.querySelectorAll('circle')).toHaveLength(knots + 1); // dots and the ghost
-      expect([count(CROSS), count(PLUS)]).toEqual([n + 1, n + 1]);
+      expect([count(isCross), count(isPlus)]).toEqual([n + 1, n + 1]);
       expect(doc.querySelectorAll('path[stroke-dasharray="7 5"]')).toHaveLength(1);
       expect(r.stdout).not.toMatch(/class=|data-|var\(/);
       const desc = doc.querySelector('desc')!.textContent!;

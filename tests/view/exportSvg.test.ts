@@ -6,7 +6,7 @@ import { presetState } from '../../src/app/presets.ts';
 import type { AppState } from '../../src/app/state.ts';
 import { exportSvg, normalise, round3 } from '../../src/view/exportSvg.ts';
 import { Figure } from '../../src/view/figure.ts';
-import { CROSS, PLUS } from '../../src/view/marks.ts';
+import { isCross, isPlus } from '../marks.ts';
 
 const noop = () => {};
 const HANDLERS = {
@@ -33,8 +33,10 @@ function exported(state: AppState, arrows = true) {
 const fig2 = () => presetState('fig2')!;
 /** A presentation attribute's value as the element gets it: its own or its nearest ancestor's. */
 const inherited = (el: Element, name: string) => el.closest(`[${name}]`)?.getAttribute(name);
-const paths = (root: Element, d: string) =>
-  [...root.querySelectorAll('path')].filter((p) => p.getAttribute('d') === d);
+const paths = (root: Element, d: string | ((d: string | null) => boolean)) =>
+  [...root.querySelectorAll('path')].filter((p) =>
+    typeof d === 'string' ? p.getAttribute('d') === d : d(p.getAttribute('d')),
+  );
 
 describe('exportSvg', () => {
   for (const id of ['fig2', 'fig3']) {
@@ -59,20 +61,16 @@ describe('exportSvg', () => {
 
   it('keeps every mark where the live figure has it (rounded to 3 decimals)', () => {
     const { live, root } = exported(fig2());
-    const placed = (svg: Element, d: string) =>
-      [...svg.querySelectorAll('path')]
-        .filter((p) => p.getAttribute('d') === d)
-        .map((p) => round3(p.getAttribute('transform')!));
-    expect(placed(root, CROSS)).toEqual(placed(live, CROSS));
-    expect(placed(root, PLUS)).toEqual(placed(live, PLUS));
-    expect(placed(root, PLUS)).toHaveLength(13);
-    const knots = (svg: Element) =>
-      [...svg.querySelectorAll('g')]
-        .filter((g) => /^translate/.test(g.getAttribute('transform') ?? ''))
-        .map((g) => round3(g.getAttribute('transform')!));
-    expect(knots(root)).toEqual(
-      [...live.querySelectorAll('.ks-knot')].map((g) => round3(g.getAttribute('transform')!)),
-    );
+    const placed = (svg: Element, shape: (d: string | null) => boolean) =>
+      paths(svg, shape).map((p) => round3(p.getAttribute('d')!));
+    expect(placed(root, isCross)).toEqual(placed(live, isCross));
+    expect(placed(root, isPlus)).toEqual(placed(live, isPlus));
+    expect(placed(root, isPlus)).toHaveLength(13);
+    const at = (c: Element) => round3(`${c.getAttribute('cx')},${c.getAttribute('cy')}`);
+    const dots = [...live.querySelectorAll('.ks-knot-dot')];
+    expect(dots).toHaveLength(11);
+    const exportedAt = new Set([...root.querySelectorAll('circle')].map(at));
+    for (const dot of dots) expect(exportedAt.has(at(dot)), at(dot)).toBe(true);
   });
 
   it('inlines the styles: no classes, custom properties, test hooks or <style> left', () => {
@@ -86,7 +84,7 @@ describe('exportSvg', () => {
     expect(curve(null)[0]!.getAttribute('stroke')).toBe('#1d1d1f'); // before: solid ink
     expect(curve('7 5')[0]!.getAttribute('stroke')).toBe('#0a5bb5'); // after: dashed blue
     // CSS beats the presentation attribute: the + marks are the after-colour, not the band's.
-    const plus = paths(root, PLUS);
+    const plus = paths(root, isPlus);
     expect(new Set(plus.map((p) => p.getAttribute('stroke')))).toEqual(new Set(['#0a5bb5']));
     const bands = [...root.querySelectorAll('path')].filter(
       (p) => p.getAttribute('opacity') === '0.4',
@@ -116,7 +114,7 @@ describe('exportSvg', () => {
     const { live, root } = exported(still, false);
     expect(live.querySelectorAll('.ks-knot-hit')).toHaveLength(11);
     expect(root.querySelectorAll('circle')).toHaveLength(11); // the knots' dots only
-    expect(paths(root, PLUS)).toHaveLength(0); // after-marks are hidden with no move
+    expect(paths(root, isPlus)).toHaveLength(0); // after-marks are hidden with no move
     // With no move the after-curve (hidden) has the before-curve's d: only one is drawn.
     const d = live.querySelector('[data-testid=curve-after]')!.getAttribute('d')!;
     expect(paths(root, d)).toHaveLength(1);

@@ -1,0 +1,75 @@
+import { expect, type Page, test } from '@playwright/test';
+import { screenOf, settle } from './helpers.ts';
+
+/**
+ * The share of pixels (0…1) that differ by more than `tolerance` in any channel between two PNG
+ * screenshots of the same size, decoded and compared by the browser's own canvas.
+ */
+async function differingShare(page: Page, a: Buffer, b: Buffer, tolerance = 48): Promise<number> {
+  return page.evaluate(
+    async ([a, b, tolerance]) => {
+      const pixels = async (b64: string) => {
+        const img = new Image();
+        img.src = `data:image/png;base64,${b64}`;
+        await img.decode();
+        const c = document.createElement('canvas');
+        [c.width, c.height] = [img.width, img.height];
+        const g = c.getContext('2d')!;
+        g.drawImage(img, 0, 0);
+        return g.getImageData(0, 0, c.width, c.height).data;
+      };
+      const [p, q] = [await pixels(a as string), await pixels(b as string)];
+      if (p.length !== q.length) return 1;
+      let differ = 0;
+      for (let i = 0; i < p.length; i += 4) {
+        const d = Math.max(
+          Math.abs(p[i]! - q[i]!),
+          Math.abs(p[i + 1]! - q[i + 1]!),
+          Math.abs(p[i + 2]! - q[i + 2]!),
+        );
+        if (d > (tolerance as number)) differ++;
+      }
+      return differ / (p.length / 4);
+    },
+    [a.toString('base64'), b.toString('base64'), tolerance] as const,
+  );
+}
+
+// A drag frame is drawn in overlays (only moveKnot's window of the after-curve, its marks and
+// knots); the figure the gesture's end draws must look the same.
+// Fig. 2 and 3 are short enough that the window is the whole curve; the long presets have a
+// static rest on both sides (or around) the window.
+for (const [name, preset, k] of [
+  ['Fig. 2 (open)', 'fig2', 6],
+  ['Fig. 3 (closed)', 'fig3', 6],
+  ['1,000 knots (open)', 'wave-1000', 500],
+  ['10,000 knots (closed)', 'loop-10000', 2500],
+] as const) {
+  test(`${name}: a drag frame looks like the figure the gesture's end draws`, async ({ page }) => {
+    test.setTimeout(60_000);
+    await page.goto(`/#preset=${preset}`);
+    await page.getByTestId('reset').click();
+    const [x, y] = await screenOf(page, k);
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    await page.mouse.move(x + 30, y - 24, { steps: 8 });
+    await settle(page);
+    const box = page.locator('.ks-figure-box');
+    await expect(page.locator('.ks-figure-overlay')).toBeVisible();
+    const during = await box.screenshot({ path: `e2e/screenshots/drag-frame-${k}-during.png` });
+    await page.mouse.up();
+    await settle(page);
+    await expect(page.locator('.ks-figure-overlay')).toBeHidden();
+    const after = await box.screenshot({ path: `e2e/screenshots/drag-frame-${k}-after.png` });
+    // The knot dragged (the nearest to the pointer) is the one selected and focused: on a dense
+    // curve, not the neighbour whose touch target is on top.
+    const moved = page.locator('.ks-figure .ks-knot.ks-moved');
+    await expect(moved).toHaveClass(/ks-selected/);
+    await expect(moved).toBeFocused();
+    const id = Number((await moved.getAttribute('data-testid'))!.slice('knot-'.length));
+    expect(Math.abs(id - k)).toBeLessThanOrEqual(k > 1000 ? 5 : 0);
+    const share = await differingShare(page, during, after);
+    console.log(`${name}: ${(100 * share).toFixed(3)}% of the figure's pixels differ`);
+    expect(share).toBeLessThan(0.004);
+  });
+}
