@@ -185,3 +185,33 @@ for (const [what, interrupt] of interruptions) {
     await expect(page.getByTestId('announce')).toContainText('Knot 6 moved');
   });
 }
+
+test('a visit without a link continues the last figure, saved in local storage', async ({
+  page,
+}) => {
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+  await page.goto('/#preset=fig3');
+  await mouseDrag(page, 6, 13, 7);
+  await settle(page);
+  const knots = await drawnKnots(page);
+  const after = await points(page, 'ctrl-after-');
+  // No link: the saved figure, said so, and written into the URL.
+  await page.goto('/');
+  await expect(page.getByTestId('status')).toContainText('Your last figure, kept in this browser');
+  expect(await drawnKnots(page)).toEqual(knots);
+  expect(await points(page, 'ctrl-after-')).toEqual(after);
+  expect(page.url()).toContain('#curve=closed&knots=');
+  // A bad link (opened afresh, not a hash change) falls back to it too, and says so.
+  await page.goto('/?fresh#curve=open&knots=1,2;3,nope');
+  await expect(page.getByTestId('alert')).toContainText('Showing your last figure instead');
+  expect(await drawnKnots(page)).toEqual(knots);
+  // What is stored is untrusted: garbage there gives Fig. 2, quietly, and is dropped.
+  await page.evaluate(() => localStorage.setItem('knotshift:state', '{"__proto__":1}'));
+  await page.goto('/?again');
+  await expect(page.locator('g.ks-knot')).toHaveCount(11);
+  await expect(page.getByTestId('status')).toHaveText('');
+  expect(await page.evaluate(() => localStorage.getItem('knotshift:state'))).toBeNull();
+  expect(errors).toEqual([]);
+});

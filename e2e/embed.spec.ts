@@ -165,24 +165,34 @@ test('the iframe reports its height and answers knotshift:set', async ({ page })
   });
   await expect(frame.locator('g.ks-knot')).toHaveCount(4);
   await expect(frame.getByTestId('knot-1')).toHaveAttribute('data-x', '11');
-  // A malformed message is ignored; a bad state is answered with an error and changes nothing.
-  const reply = await page.evaluate(
+  // Another protocol's message is ignored; a malformed one, an unknown knotshift type and a bad
+  // state are each answered with an error, and change nothing.
+  const replies = await page.evaluate(
     () =>
-      new Promise<unknown>((resolve) => {
+      new Promise<unknown[]>((resolve) => {
+        const got: unknown[] = [];
         window.addEventListener('message', (e) => {
-          if ((e.data as { type?: string }).type === 'knotshift:error') resolve(e.data);
+          if ((e.data as { type?: string }).type !== 'knotshift:error') return;
+          got.push(e.data);
+          if (got.length === 3) resolve(got);
         });
         const f = document.getElementById('demo-frame') as HTMLIFrameElement;
+        f.contentWindow!.postMessage({ type: 'other-library:ping' }, '*');
         f.contentWindow!.postMessage('hello', '*');
+        f.contentWindow!.postMessage({ type: 'knotshift:sett', state: {} }, '*');
         f.contentWindow!.postMessage(
           { type: 'knotshift:set', state: { curve: 'open', knots: 'nope' } },
           '*',
         );
       }),
   );
-  expect(reply).toEqual({
-    type: 'knotshift:error',
-    error: expect.stringMatching(/knots must be an array/),
-  });
+  expect(replies).toEqual([
+    { type: 'knotshift:error', error: expect.stringMatching(/must be an object/) },
+    {
+      type: 'knotshift:error',
+      error: expect.stringMatching(/Unknown message type "knotshift:sett"/),
+    },
+    { type: 'knotshift:error', error: expect.stringMatching(/knots must be an array/) },
+  ]);
   await expect(frame.locator('g.ks-knot')).toHaveCount(4);
 });

@@ -6,6 +6,7 @@ import { type Lang, langOf, pickLang } from './i18n.ts';
 import { STRINGS_JA } from './page.ja.ts';
 import { presetState, presets } from './presets.ts';
 import { type AppState, sameState } from './state.ts';
+import { loadState, saveState } from './storage.ts';
 
 /** The teaching page's own strings (English; `page.ja.ts` holds the Japanese twin). */
 export const STRINGS = {
@@ -14,6 +15,9 @@ export const STRINGS = {
     'Move one knot of a uniform cubic B-spline and watch every control point respond — Yamasaki & Aizawa (1987). The moved knot’s control point moves about √3 times as far; each step away multiplies the change by about −(2 − √3) ≈ −1/4.',
   languages: 'Language',
   fallback: (error: string) => `This link could not be read: ${error} Showing Fig. 2 instead.`,
+  fallbackSaved: (error: string) =>
+    `This link could not be read: ${error} Showing your last figure instead.`,
+  restored: 'Your last figure, kept in this browser. Choose Fig. 2 under Example to start over.',
   unchanged: (error: string) => `This link could not be read: ${error} The figure is unchanged.`,
 };
 
@@ -23,7 +27,8 @@ function presetOf(state: AppState): string | null {
 }
 
 /**
- * The teaching page: the widget, its state in the URL hash (a link reproduces the figure) and a
+ * The teaching page: the widget, its state in the URL hash (a link reproduces the figure) and
+ * in local storage where allowed (a visit without a link continues the last figure), and a
  * language switch. The language comes from `?lang=`, else `<html lang>`; switching sets both and
  * mounts the widget again in the other language with the same figure.
  */
@@ -50,22 +55,25 @@ export function startPage(doc: Document): void {
       preset,
       pageShortcuts: true,
       lang,
-      onState: (s) => win.history.replaceState(null, '', `#${formatLink(s)}`),
+      onState: (s) => {
+        win.history.replaceState(null, '', `#${formatLink(s)}`);
+        saveState(win, s);
+      },
     });
   };
 
   const D = dictionary(lang);
+  const S = lang === 'ja' ? STRINGS_JA : STRINGS;
+  // A link wins; without one (or with a bad one) the last figure saved here, else Fig. 2.
   const first = win.location.hash.length > 1 ? parseLink(win.location.hash, D.hash) : null;
-  const fallback = () => presetState('fig2')!;
-  app = show(
-    first?.ok ? first.state : fallback(),
-    first ? (first.ok ? first.preset : 'fig2') : 'fig2',
-  );
-  if (first && !first.ok) {
-    app.alert((lang === 'ja' ? STRINGS_JA : STRINGS).fallback(first.error));
-    // The URL now says what is shown, so a reload does not repeat the error.
-    win.history.replaceState(null, '', `#${app.link()}`);
-  }
+  const saved = first?.ok ? null : loadState(win);
+  if (first?.ok) app = show(first.state, first.preset);
+  else if (saved) app = show(saved, presetOf(saved));
+  else app = show(presetState('fig2')!, 'fig2');
+  if (first && !first.ok) app.alert(saved ? S.fallbackSaved(first.error) : S.fallback(first.error));
+  else if (saved) app.controller.notify('status', S.restored);
+  // The URL now says what is shown, so a reload does not repeat the error.
+  if ((first && !first.ok) || saved) win.history.replaceState(null, '', `#${app.link()}`);
 
   for (const b of doc.querySelectorAll<HTMLButtonElement>('.lang-switch [data-lang]')) {
     b.addEventListener('click', () => {

@@ -2,6 +2,7 @@ import { type Mounted, mountApp } from '../app/app.ts';
 import { type Dictionary, dictionary } from '../app/dictionary.ts';
 import { parseLink } from '../app/hash.ts';
 import { type Lang, pickLang } from '../app/i18n.ts';
+import { unsolvable } from '../app/model.ts';
 import { ALL_PANELS, type Panel, parsePanels } from '../app/panels.ts';
 import { fromPlain, type PlainState, toPlain } from '../app/plainState.ts';
 import { presetState } from '../app/presets.ts';
@@ -76,10 +77,11 @@ export class KnotShiftDemo extends HTMLElement {
   set state(value: unknown) {
     const s = fromPlain(value);
     if (typeof s === 'string') throw new TypeError(s);
-    if (this.app) {
-      if (!this.app.controller.setState(s))
-        throw new TypeError('The state was rejected; see the message in the element.');
-    } else this.lastGood = s;
+    // Readable is not enough: the curve must also solve (huge magnitudes overflow).
+    const problem = unsolvable(s);
+    if (problem) throw new TypeError(this.strings().hash.unsolvable(problem));
+    if (this.app) this.app.controller.setState(s);
+    else this.lastGood = s;
   }
 
   /** Back to the state before the move in progress. */

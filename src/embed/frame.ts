@@ -1,5 +1,6 @@
 import type { KnotShiftChangeDetail } from './KnotShiftDemo.ts';
 import './index.ts';
+import { readMessage } from './messages.ts';
 
 /**
  * embed.html: the widget alone for an <iframe>, configured by its query string (the same keys as
@@ -36,10 +37,14 @@ el.addEventListener('knotshift-change', (e) => {
 window.addEventListener('message', (event: MessageEvent) => {
   // Only the embedding page may drive the widget, and only with a message of the known shape.
   if (parentWindow === null || event.source !== parentWindow) return;
-  const data = event.data as { type?: unknown; state?: unknown } | null;
-  if (typeof data !== 'object' || data === null || data.type !== 'knotshift:set') return;
+  const request = readMessage(event.data);
+  if (request === null) return; // another protocol's message
+  if ('error' in request) {
+    post({ type: 'knotshift:error', error: request.error });
+    return;
+  }
   try {
-    el.state = data.state;
+    el.state = request.set;
     post({ type: 'knotshift:changed', ok: true });
   } catch (e) {
     post({ type: 'knotshift:error', error: (e as Error).message });

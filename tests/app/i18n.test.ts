@@ -134,6 +134,7 @@ const SAMPLES: Record<string, unknown[][]> = {
   'panels.unknown': [['plot', 'figure, table1']],
   'app.copyThis': [['http://127.0.0.1/#preset=fig2']],
   'page.fallback': [['The link has no knots.']],
+  'page.fallbackSaved': [['The link has no knots.']],
   'page.unchanged': [['The link has no knots.']],
   'element.unchanged': [['The link has no knots.']],
 };

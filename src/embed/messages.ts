@@ -1,0 +1,27 @@
+/**
+ * The postMessage protocol of embed.html, read from untrusted data: what the embedding page asks
+ * for, or one sentence on what is wrong with its message. Messages of other protocols (a `type`
+ * not starting with "knotshift:") are not ours and are ignored.
+ */
+export type FrameRequest = { set: unknown } | { error: string } | null;
+
+/** The message types embed.html accepts. */
+export const ACCEPTED = ['knotshift:set'] as const;
+
+/** Reads one message from the parent page. */
+export function readMessage(data: unknown): FrameRequest {
+  if (typeof data !== 'object' || data === null || Array.isArray(data)) {
+    return { error: 'A message must be an object {type: "knotshift:set", state}.' };
+  }
+  const { type } = data as { type?: unknown };
+  if (typeof type !== 'string')
+    return { error: 'A message needs a string type, e.g. {type: "knotshift:set", state}.' };
+  if (!type.startsWith('knotshift:')) return null;
+  if (!(ACCEPTED as readonly string[]).includes(type)) {
+    const shown = type.length > 40 ? `${type.slice(0, 40)}…` : type;
+    return { error: `Unknown message type "${shown}" (accepted: ${ACCEPTED.join(', ')}).` };
+  }
+  if (!Object.hasOwn(data, 'state'))
+    return { error: 'A knotshift:set message needs a state: {type: "knotshift:set", state}.' };
+  return { set: (data as { state: unknown }).state };
+}
