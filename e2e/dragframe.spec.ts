@@ -57,9 +57,24 @@ for (const [name, preset, k] of [
     const box = page.locator('.ks-figure-box');
     await expect(page.locator('.ks-figure-overlay')).toBeVisible();
     const during = await box.screenshot({ path: `e2e/screenshots/drag-frame-${k}-during.png` });
+    // The figure's own moved knot shows nothing while its copy follows the pointer (no ring left
+    // behind), and the overlay holds each knot once.
+    const lifted = page.locator('.ks-figure .ks-knot.ks-lifted > *');
+    for (const el of await lifted.all()) await expect(el).toHaveCSS('visibility', 'hidden');
+    await expect(page.locator('.ks-figure-overlay .ks-knot.ks-moved')).toHaveCount(1);
     await page.mouse.up();
     await settle(page);
     await expect(page.locator('.ks-figure-overlay')).toBeHidden();
+    // Nothing of the drag stays drawn: no overlay element is visible (a child with its own
+    // visibility="visible" would show inside the hidden overlay).
+    const shown = () =>
+      page.evaluate(
+        () =>
+          [...document.querySelectorAll('.ks-figure-overlay *, .ks-figure-underlay *')].filter(
+            (e) => getComputedStyle(e).visibility === 'visible',
+          ).length,
+      );
+    expect(await shown()).toBe(0);
     const after = await box.screenshot({ path: `e2e/screenshots/drag-frame-${k}-after.png` });
     // The knot dragged (the nearest to the pointer) is the one selected and focused: on a dense
     // curve, not the neighbour whose touch target is on top.
@@ -68,6 +83,8 @@ for (const [name, preset, k] of [
     await expect(moved).toBeFocused();
     const id = Number((await moved.getAttribute('data-testid'))!.slice('knot-'.length));
     expect(Math.abs(id - k)).toBeLessThanOrEqual(k > 1000 ? 5 : 0);
+    await page.keyboard.press('Escape'); // reset: still nothing of the drag left
+    expect(await shown()).toBe(0);
     const share = await differingShare(page, during, after);
     console.log(`${name}: ${(100 * share).toFixed(3)}% of the figure's pixels differ`);
     expect(share).toBeLessThan(0.004);

@@ -165,8 +165,8 @@ test('the iframe reports its height and answers knotshift:set', async ({ page })
   });
   await expect(frame.locator('g.ks-knot')).toHaveCount(4);
   await expect(frame.getByTestId('knot-1')).toHaveAttribute('data-x', '11');
-  // Another protocol's message is ignored; a malformed one, an unknown knotshift type and a bad
-  // state are each answered with an error, and change nothing.
+  // Other protocols' messages are ignored; an unknown knotshift type, a set without a state and
+  // a bad state are each answered with an error, and change nothing.
   const replies = await page.evaluate(
     () =>
       new Promise<unknown[]>((resolve) => {
@@ -180,6 +180,7 @@ test('the iframe reports its height and answers knotshift:set', async ({ page })
         f.contentWindow!.postMessage({ type: 'other-library:ping' }, '*');
         f.contentWindow!.postMessage('hello', '*');
         f.contentWindow!.postMessage({ type: 'knotshift:sett', state: {} }, '*');
+        f.contentWindow!.postMessage({ type: 'knotshift:set' }, '*');
         f.contentWindow!.postMessage(
           { type: 'knotshift:set', state: { curve: 'open', knots: 'nope' } },
           '*',
@@ -187,11 +188,11 @@ test('the iframe reports its height and answers knotshift:set', async ({ page })
       }),
   );
   expect(replies).toEqual([
-    { type: 'knotshift:error', error: expect.stringMatching(/must be an object/) },
     {
       type: 'knotshift:error',
       error: expect.stringMatching(/Unknown message type "knotshift:sett"/),
     },
+    { type: 'knotshift:error', error: expect.stringMatching(/needs a state/) },
     { type: 'knotshift:error', error: expect.stringMatching(/knots must be an array/) },
   ]);
   await expect(frame.locator('g.ks-knot')).toHaveCount(4);

@@ -306,13 +306,6 @@ const cases: Case[] = [
   // embed.html's postMessage envelope (readMessage)
   [
     'message',
-    'a string',
-    () => entry.message('hello'),
-    /^A message must be an object \{type: "knotshift:set", state\}\.$/,
-  ],
-  ['message', 'no type', () => entry.message({ state: {} }), /^A message needs a string type/],
-  [
-    'message',
     'an unknown knotshift type',
     () => entry.message({ type: 'knotshift:reset' }),
     /^Unknown message type "knotshift:reset" \(accepted: knotshift:set\)\.$/,
@@ -325,9 +318,9 @@ const cases: Case[] = [
   ],
   [
     'message',
-    'state only inherited',
-    () => entry.message(Object.create({ type: 'knotshift:set', state: {} })),
-    /^A message needs a string type|needs a state/,
+    'an empty knotshift type',
+    () => entry.message({ type: 'knotshift:', state: {} }),
+    /^Unknown message type "knotshift:" \(accepted: knotshift:set\)\.$/,
   ],
   // JSON import (parseStateJson)
   ['json', 'not JSON', () => entry.json('{curve: open}'), /^The file is not valid JSON\.$/],
@@ -360,8 +353,8 @@ const cases: Case[] = [
   [
     'json',
     '__proto__ nested',
-    () => entry.json(json({ knots: [{ __proto__: 1 }] }).replace('{}', '{"__proto__":1}')),
-    /forbidden key "__proto__"|must be a pair/,
+    () => entry.json(`${json({}).slice(0, -1)},"k":{"__proto__":1}}`),
+    /^The file contains the forbidden key "__proto__"\.$/,
   ],
   [
     'json',
@@ -515,7 +508,7 @@ const cases: Case[] = [
 ];
 
 describe(`bad input at every entry point (${cases.length} cases)`, () => {
-  it('covers at least 40 cases across all seven entry points', () => {
+  it('covers at least 40 cases across the six readers behind the entry points', () => {
     expect(cases.length).toBeGreaterThanOrEqual(40);
     expect(new Set(cases.map((c) => c[0]))).toEqual(
       new Set(['link', 'state', 'message', 'json', 'cli', 'spline']),
@@ -556,8 +549,10 @@ describe('what still works, and what a rejection leaves', () => {
     }
   });
 
-  it('an unknown message of another protocol is not answered', () => {
-    expect(readMessage({ type: 'other-library:ping' })).toBeNull();
+  it('messages of other protocols are not ours: ignored, not answered', () => {
+    for (const m of ['hello', null, [1], { state: {} }, { type: 7 }, { type: 'other:ping' }])
+      expect(readMessage(m), JSON.stringify(m)).toBeNull();
+    expect(readMessage({ type: 'knotshift:set', state: { a: 1 } })).toEqual({ set: { a: 1 } });
   });
 
   it('the controller keeps its state, history and selection when a state is rejected', () => {

@@ -56,8 +56,8 @@ export function startPage(doc: Document): void {
       pageShortcuts: true,
       lang,
       onState: (s) => {
-        win.history.replaceState(null, '', `#${formatLink(s)}`);
         saveState(win, s);
+        win.history.replaceState(null, '', `#${formatLink(s)}`);
       },
     });
   };

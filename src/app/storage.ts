@@ -40,7 +40,8 @@ export function saveState(win: Window, state: AppState): boolean {
 
 /**
  * The saved state, or null when there is none, storage is not allowed, or what is stored is not a
- * valid, drawable state (it is untrusted input too: it is checked like a state file, and dropped).
+ * valid, drawable state (it is untrusted input too: it is checked like a state file). What cannot
+ * be read is left alone (a newer version's file, say) until the next save replaces it.
  */
 export function loadState(win: Window): AppState | null {
   const s = storage(win);
@@ -53,11 +54,5 @@ export function loadState(win: Window): AppState | null {
   }
   if (text === null) return null;
   const parsed = parseStateJson(text);
-  if (parsed.ok && unsolvable(parsed.state) === null) return parsed.state;
-  try {
-    s.removeItem(STORAGE_KEY);
-  } catch {
-    // Storage refuses: the bad value stays, and is refused again next time.
-  }
-  return null;
+  return parsed.ok && unsolvable(parsed.state) === null ? parsed.state : null;
 }

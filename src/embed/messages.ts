@@ -1,7 +1,8 @@
 /**
  * The postMessage protocol of embed.html, read from untrusted data: what the embedding page asks
- * for, or one sentence on what is wrong with its message. Messages of other protocols (a `type`
- * not starting with "knotshift:") are not ours and are ignored.
+ * for, or one sentence on what is wrong with its message. Messages of other protocols (anything
+ * but an object whose `type` starts with "knotshift:") are not ours and are ignored (null): a
+ * host page's other scripts may post to every frame.
  */
 export type FrameRequest = { set: unknown } | { error: string } | null;
 
@@ -10,13 +11,9 @@ export const ACCEPTED = ['knotshift:set'] as const;
 
 /** Reads one message from the parent page. */
 export function readMessage(data: unknown): FrameRequest {
-  if (typeof data !== 'object' || data === null || Array.isArray(data)) {
-    return { error: 'A message must be an object {type: "knotshift:set", state}.' };
-  }
+  if (typeof data !== 'object' || data === null || !Object.hasOwn(data, 'type')) return null;
   const { type } = data as { type?: unknown };
-  if (typeof type !== 'string')
-    return { error: 'A message needs a string type, e.g. {type: "knotshift:set", state}.' };
-  if (!type.startsWith('knotshift:')) return null;
+  if (typeof type !== 'string' || !type.startsWith('knotshift:')) return null;
   if (!(ACCEPTED as readonly string[]).includes(type)) {
     const shown = type.length > 40 ? `${type.slice(0, 40)}…` : type;
     return { error: `Unknown message type "${shown}" (accepted: ${ACCEPTED.join(', ')}).` };

@@ -289,13 +289,17 @@ export class Figure {
     const knots = this.over.knots.node()!;
     knots.replaceChildren();
     const count0 = model.knotsAfter.length / 2;
-    for (let i = from - 1; i <= from + count; i++) {
+    // The local curve reaches three control points past the window on each side; so do the copies
+    // (each knot once, also when the window wraps around a whole closed curve).
+    const copied = new Set<number>();
+    for (let i = from - 3; i <= from + count + 2; i++) {
       const j =
         model.curve === 'closed'
           ? (((i - model.first) % count0) + count0) % count0
           : i - model.first;
       const g = this.layers.knots.node()!.children[j];
-      if (j < 0 || j >= count0 || !g) continue;
+      if (j < 0 || j >= count0 || !g || copied.has(j)) continue;
+      copied.add(j);
       const copy = g.cloneNode(true) as SVGGElement;
       for (const a of [...copy.attributes]) if (a.name !== 'class') copy.removeAttribute(a.name);
       copy.querySelector('.ks-knot-hit')?.remove();
@@ -316,6 +320,12 @@ export class Figure {
     this.lifted = null;
     this.underlay.attr('visibility', 'hidden');
     this.overlay.attr('visibility', 'hidden');
+    // Empty the overlays too: a child with visibility="visible" (the ghost, a selected knot's
+    // ring) would still show inside a hidden <svg>.
+    for (const layer of [this.over.bands, this.over.arrows, this.over.marks, this.over.knots])
+      layer.selectAll('*').remove();
+    this.over.ghost.attr('visibility', 'hidden');
+    for (const layer of [this.over.curve, this.over.polygon]) layer.select('path').attr('d', null);
     for (const el of [this.rest.curve, this.rest.polygon]) el.setAttribute('visibility', 'hidden');
     this.layers.bands.attr('visibility', null);
     this.layers.arrows.selectAll('line').attr('visibility', null);

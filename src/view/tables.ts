@@ -103,7 +103,7 @@ export class Tables {
     if (!tr) return;
     const cell = tr.cells[4]!;
     const text = f6(v);
-    if (cell.textContent === text) return;
+    if (cell.textContent === text && tr.hasAttribute('data-measured')) return;
     tr.setAttribute('data-measured', attr(v));
     cell.textContent = text;
   }

@@ -49,7 +49,7 @@ describe('the page’s saved state', () => {
     expect(full.data.has(STORAGE_KEY)).toBe(false);
   });
 
-  it('drops what is stored when it is not a valid, drawable state', () => {
+  it('ignores what is stored when it is not a valid, drawable state, and leaves it', () => {
     const huge = {
       ...presetState('fig2')!,
       knots: presetState('fig2')!.knots.map((v) => v * 1e306),
@@ -63,7 +63,9 @@ describe('the page’s saved state', () => {
       const { win, data } = fakeWindow();
       data.set(STORAGE_KEY, bad);
       expect(loadState(win), bad.slice(0, 40)).toBeNull();
-      expect(data.has(STORAGE_KEY)).toBe(false);
+      expect(data.get(STORAGE_KEY)).toBe(bad);
+      saveState(win, presetState('fig2')!); // the next save replaces it
+      expect(loadState(win)).toEqual(presetState('fig2'));
     }
   });
 });
