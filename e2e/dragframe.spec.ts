@@ -39,16 +39,21 @@ async function differingShare(page: Page, a: Buffer, b: Buffer, tolerance = 48):
 // knots); the figure the gesture's end draws must look the same.
 // Fig. 2 and 3 are short enough that the window is the whole curve; the long presets have a
 // static rest on both sides (or around) the window.
-for (const [name, preset, k] of [
-  ['Fig. 2 (open)', 'fig2', 6],
-  ['Fig. 3 (closed)', 'fig3', 6],
-  ['1,000 knots (open)', 'wave-1000', 500],
-  ['10,000 knots (closed)', 'loop-10000', 2500],
+// On a phone the figure is scaled down to the column (max-width: 100%): the overlays must scale
+// with it.
+for (const [name, preset, k, phone] of [
+  ['Fig. 2 (open)', 'fig2', 6, false],
+  ['Fig. 3 (closed)', 'fig3', 6, false],
+  ['Fig. 3 (closed) on a phone', 'fig3', 6, true],
+  ['1,000 knots (open)', 'wave-1000', 500, false],
+  ['10,000 knots (closed)', 'loop-10000', 2500, false],
 ] as const) {
   test(`${name}: a drag frame looks like the figure the gesture's end draws`, async ({ page }) => {
     test.setTimeout(60_000);
+    if (phone) await page.setViewportSize({ width: 390, height: 844 });
     await page.goto(`/#preset=${preset}`);
-    await page.getByTestId('reset').click();
+    await page.getByTestId('reset').click(); // on a phone the toolbar is below the figure
+    await page.locator('.ks-figure').scrollIntoViewIfNeeded();
     const [x, y] = await screenOf(page, k);
     await page.mouse.move(x, y);
     await page.mouse.down();
@@ -56,7 +61,8 @@ for (const [name, preset, k] of [
     await settle(page);
     const box = page.locator('.ks-figure-box');
     await expect(page.locator('.ks-figure-overlay')).toBeVisible();
-    const during = await box.screenshot({ path: `e2e/screenshots/drag-frame-${k}-during.png` });
+    const shot = `e2e/screenshots/drag-frame-${preset}${phone ? '-phone' : ''}`;
+    const during = await box.screenshot({ path: `${shot}-during.png` });
     // The figure's own moved knot shows nothing while its copy follows the pointer (no ring left
     // behind), and the overlay holds each knot once.
     const lifted = page.locator('.ks-figure .ks-knot.ks-lifted > *');
@@ -75,7 +81,7 @@ for (const [name, preset, k] of [
           ).length,
       );
     expect(await shown()).toBe(0);
-    const after = await box.screenshot({ path: `e2e/screenshots/drag-frame-${k}-after.png` });
+    const after = await box.screenshot({ path: `${shot}-after.png` });
     // The knot dragged (the nearest to the pointer) is the one selected and focused: on a dense
     // curve, not the neighbour whose touch target is on top.
     const moved = page.locator('.ks-figure .ks-knot.ks-moved');
