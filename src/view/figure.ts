@@ -254,6 +254,7 @@ export class Figure {
    * (its marks, bands, arrows, the ghost, the moved knot and its neighbours) moves to the overlays.
    */
   private lift(model: Model, from: number, count: number): NonNullable<Figure['lifted']> {
+    this.lower(); // another window of the same gesture: start from the figure as drawn
     const total = model.n + 1;
     const pieces = dragPieces(total, model.curve, from, count);
     const window = Array.from({ length: count }, (_, c) => (from + c) % total);
@@ -316,8 +317,11 @@ export class Figure {
 
   /** Ends a lift (render draws the whole model again in the figure). */
   private lower(): void {
-    if (!this.lifted) return;
+    const lifted = this.lifted;
+    if (!lifted) return;
     this.lifted = null;
+    const hooks = this.layers.marks.select<SVGGElement>('.ks-marks-after').node()!.children;
+    for (const i of lifted.window) hooks[i]?.setAttribute('visibility', 'visible');
     this.underlay.attr('visibility', 'hidden');
     this.overlay.attr('visibility', 'hidden');
     // Empty the overlays too: a child with visibility="visible" (the ghost, a selected knot's
