@@ -113,6 +113,11 @@ export function resolveAfter(model: Model): void {
   controlFromKnots(model.knotsAfter, model.curve, model.controlAfter);
 }
 
+/** Is there a move to measure: a moved knot and a non-zero ΔP? */
+function moving(model: Model): boolean {
+  return model.k !== null && (model.d[0] !== 0 || model.d[1] !== 0);
+}
+
 /**
  * The measured multiplier of control point i: the signed ratio ΔQ_i·ΔP_k / |ΔP_k|² from the
  * figure's before and after control points; null with no move or a zero move.
@@ -131,7 +136,7 @@ export function measuredMultiplier(model: Model, i: number): number | null {
  * elsewhere: what a drag frame's plot shows); null with no or a zero move.
  */
 export function measuredMultipliers(model: Model, only?: readonly number[]): Float64Array | null {
-  if (model.k === null || (model.d[0] === 0 && model.d[1] === 0)) return null;
+  if (!moving(model)) return null;
   if (only) {
     const out = new Float64Array(model.n + 1).fill(Number.NaN);
     for (const i of only) out[i] = measuredMultiplier(model, i)!;
@@ -151,7 +156,7 @@ export function measuredDifferences(model: Model, only?: readonly number[]): Flo
     const mu = measuredMultipliers(model);
     return mu && differencesFromMultipliers(mu, model.curve);
   }
-  if (model.k === null || (model.d[0] === 0 && model.d[1] === 0)) return null;
+  if (!moving(model)) return null;
   const out = new Float64Array(model.exact?.D.length ?? 0).fill(Number.NaN);
   for (const i of only) out[i - model.first] = measuredDifference(model, i - model.first)!;
   return out;
@@ -159,7 +164,7 @@ export function measuredDifferences(model: Model, only?: readonly number[]): Flo
 
 /** Measured D of one segment (array index j) from the figure's control points; null with no move. */
 export function measuredDifference(model: Model, j: number): number | null {
-  if (model.k === null || (model.d[0] === 0 && model.d[1] === 0)) return null;
+  if (!moving(model)) return null;
   const count = model.n + 1;
   const i = j + model.first;
   const mu = segmentControlIndices(count, model.curve, i).map((c) => measuredMultiplier(model, c)!);

@@ -271,7 +271,7 @@ export class Figure {
     for (const hook of ['.ks-curve-after', '.ks-polygon-after'] as const)
       this.root.select(`${hook}:not(.ks-rest)`).attr('visibility', 'hidden');
     const inWindow = new Set(window);
-    const hooks = this.layers.marks.select<SVGGElement>('.ks-marks-after').node()!.children;
+    const hooks = this.afterMarks();
     for (const i of window) hooks[i]!.setAttribute('visibility', 'hidden');
     this.layers.arrows
       .selectAll<SVGLineElement, number>('line')
@@ -315,12 +315,17 @@ export class Figure {
     return this.lifted;
   }
 
+  /** The figure's + marks (test hooks `ctrl-after-i`), index i = control point i. */
+  private afterMarks(): HTMLCollection {
+    return this.layers.marks.select<SVGGElement>('.ks-marks-after').node()!.children;
+  }
+
   /** Ends a lift (render draws the whole model again in the figure). */
   private lower(): void {
     const lifted = this.lifted;
     if (!lifted) return;
     this.lifted = null;
-    const hooks = this.layers.marks.select<SVGGElement>('.ks-marks-after').node()!.children;
+    const hooks = this.afterMarks();
     for (const i of lifted.window) hooks[i]?.setAttribute('visibility', 'visible');
     this.underlay.attr('visibility', 'hidden');
     this.overlay.attr('visibility', 'hidden');

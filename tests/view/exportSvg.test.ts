@@ -7,22 +7,13 @@ import type { AppState } from '../../src/app/state.ts';
 import { exportSvg, normalise, round3 } from '../../src/view/exportSvg.ts';
 import { Figure } from '../../src/view/figure.ts';
 import { isCross, isPlus } from '../marks.ts';
-
-const noop = () => {};
-const HANDLERS = {
-  dragStart: noop,
-  dragMove: noop,
-  dragEnd: noop,
-  focusKnot: noop,
-  keydown: noop,
-  insert: noop,
-};
+import { NO_HANDLERS } from './handlers.ts';
 
 /** A live figure of a state (720 px wide) and its export, parsed back by DOMParser. */
 function exported(state: AppState, arrows = true) {
   const box = document.createElement('div');
   document.body.append(box);
-  const figure = new Figure(box, HANDLERS);
+  const figure = new Figure(box, NO_HANDLERS);
   figure.resize(720);
   figure.render(buildModel(state), state.k, { arrows, labels: true });
   const text = exportSvg(figure.element, state);

@@ -3,16 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { parseLink } from '../../src/app/hash.ts';
 import { buildModel, drag } from '../../src/app/model.ts';
 import { Figure } from '../../src/view/figure.ts';
-
-const noop = () => {};
-const HANDLERS = {
-  dragStart: noop,
-  dragMove: noop,
-  dragEnd: noop,
-  focusKnot: noop,
-  keydown: noop,
-  insert: noop,
-};
+import { NO_HANDLERS } from './handlers.ts';
 
 /** A 200-knot open curve with knot 100 moved, drawn by a Figure 720 px wide. */
 function setup() {
@@ -22,7 +13,7 @@ function setup() {
   const model = buildModel(r.state);
   const box = document.createElement('div');
   document.body.append(box);
-  const figure = new Figure(box, HANDLERS);
+  const figure = new Figure(box, NO_HANDLERS);
   figure.resize(720);
   figure.render(model, 100, { arrows: true, labels: true });
   const q = (sel: string) => [...box.querySelectorAll(sel)];

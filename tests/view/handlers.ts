@@ -1,0 +1,13 @@
+import type { FigureHandlers } from '../../src/view/figure.ts';
+
+const noop = () => {};
+
+/** Figure handlers that ignore every gesture: for tests that only look at what is drawn. */
+export const NO_HANDLERS: FigureHandlers = {
+  dragStart: noop,
+  dragMove: noop,
+  dragEnd: noop,
+  focusKnot: noop,
+  keydown: noop,
+  insert: noop,
+};
