@@ -1,11 +1,10 @@
 import AxeBuilder from '@axe-core/playwright';
 import { expect, type Locator, type Page, test } from '@playwright/test';
 import { PREVIEW_PORT } from '../playwright.config.ts';
-import { STRINGS as CONTROLS } from '../src/view/controls.ts';
-import { STRINGS as DECAY } from '../src/view/decayPlot.ts';
-import { STRINGS as FIGURE } from '../src/view/figure.ts';
-import { STRINGS as LEGEND } from '../src/view/legend.ts';
-import { STRINGS as TABLES } from '../src/view/tables.ts';
+import { en } from '../src/i18n/en.ts';
+
+const { controls: CONTROLS, decayPlot: DECAY, figure: FIGURE, legend: LEGEND, tables: TABLES } = en;
+
 import { points } from './helpers.ts';
 
 const JAPANESE = /[\u3000-\u30ff\u3400-\u9fff\uff01-\uff5e]/;

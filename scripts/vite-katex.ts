@@ -1,6 +1,6 @@
 import katex from 'katex';
 import type { Plugin } from 'vite';
-import { TEX_SOURCES } from '../src/view/formulas.ts';
+import { TEX_SOURCES } from '../src/model/formulas.ts';
 
 /** The id the page imports the MathML table from: `import mathml from 'virtual:knotshift-math'`. */
 export const MATH_MODULE_ID = 'virtual:knotshift-math';
@@ -61,7 +61,7 @@ export interface KnotshiftMathOptions {
 
 /**
  * Vite plugin serving `virtual:knotshift-math`, a TeX → MathML table rendered at build time, so
- * KaTeX runs in Node only and never reaches the browser bundle. Editing `src/view/formulas.ts`
+ * KaTeX runs in Node only and never reaches the browser bundle. Editing `src/model/formulas.ts`
  * restarts the dev server (it is a dependency of the config), which re-renders the table.
  */
 export function knotshiftMath(options: KnotshiftMathOptions = {}): Plugin {

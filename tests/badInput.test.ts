@@ -5,14 +5,14 @@
 // After the table, the controller shows that a rejected state leaves the current one as it was.
 import { describe, expect, it } from 'vitest';
 import { Controller } from '../src/app/controller.ts';
-import { parseStateJson, stateToJson } from '../src/app/exportData.ts';
-import { parseLink } from '../src/app/hash.ts';
-import { MAX_KNOTS } from '../src/app/limits.ts';
-import { fromPlain } from '../src/app/plainState.ts';
-import { presetState } from '../src/app/presets.ts';
-import { cloneState } from '../src/app/state.ts';
 import { run } from '../src/cli/main.ts';
 import { readMessage } from '../src/embed/messages.ts';
+import { parseLink } from '../src/formats/link.ts';
+import { fromPlain } from '../src/formats/plainState.ts';
+import { parseStateJson, stateToJson } from '../src/formats/stateFile.ts';
+import { MAX_KNOTS } from '../src/model/limits.ts';
+import { presetState } from '../src/model/presets.ts';
+import { cloneState } from '../src/model/state.ts';
 import {
   controlFromKnots,
   evaluate,

@@ -1,35 +1,28 @@
+import { formatLink } from '../formats/link.ts';
+import { ALL_PANELS, type Panel } from '../formats/panels.ts';
+import { messages } from '../i18n/index.ts';
+import type { Lang } from '../i18n/lang.ts';
+import { describeMove } from '../model/announce.ts';
+import { MAX_KNOTS } from '../model/limits.ts';
+import { measuredDifferences, measuredMultipliers } from '../model/model.ts';
+import { type PresetId, presets } from '../model/presets.ts';
+import { type AppState, cloneState, sameState } from '../model/state.ts';
 import { minKnots } from '../spline/index.ts';
-import { Controls } from '../view/controls.ts';
-import { createDecayPlot } from '../view/decayPlot.ts';
-import { createDifferencesPlot } from '../view/differencesPlot.ts';
-import { createErrataPanel } from '../view/errataPanel.ts';
-import { createExportMenu } from '../view/exportMenu.ts';
-import { Figure } from '../view/figure.ts';
-import { createFindingsPanel } from '../view/findingsPanel.ts';
-import { Legend } from '../view/legend.ts';
+import { createExportMenu } from '../view/export/menu.ts';
+import { Figure } from '../view/figure/figure.ts';
+import { buildLayout } from '../view/layout.ts';
 import { focusOverflowingMath } from '../view/math.ts';
-import { decayIndices, differencesIndices } from '../view/plotFrame.ts';
-import { Tables } from '../view/tables.ts';
-import { describeMove } from './announce.ts';
-import { STRINGS_JA } from './app.ja.ts';
+import { createErrataPanel } from '../view/panels/errataPanel.ts';
+import { createFindingsPanel } from '../view/panels/findingsPanel.ts';
+import { Legend } from '../view/panels/legend.ts';
+import { Tables } from '../view/panels/tables.ts';
+import { createDecayPlot } from '../view/plots/decayPlot.ts';
+import { createDifferencesPlot } from '../view/plots/differencesPlot.ts';
+import { decayIndices, differencesIndices } from '../view/plots/plotFrame.ts';
+import { Controls } from '../view/toolbar/controls.ts';
 import { type Change, Controller } from './controller.ts';
-import { dictionary } from './dictionary.ts';
 import { exportHandlers } from './exportHandlers.ts';
-import { formatLink } from './hash.ts';
-import type { Lang } from './i18n.ts';
 import { knotKeyHandler, shortcutHandler } from './keys.ts';
-import { buildLayout } from './layout.ts';
-import { MAX_KNOTS } from './limits.ts';
-import { measuredDifferences, measuredMultipliers } from './model.ts';
-import { ALL_PANELS, type Panel } from './panels.ts';
-import { type PresetId, presets } from './presets.ts';
-import { type AppState, cloneState, sameState } from './state.ts';
-
-/** The widget's own messages (English; `app.ja.ts` holds the Japanese twin). */
-export const STRINGS = {
-  copied: 'Link copied.',
-  copyThis: (href: string) => `Copy this link: ${href}`,
-};
 
 /** Options of a mounted widget. */
 export interface MountOptions {
@@ -67,8 +60,7 @@ export function mountApp(
   options: MountOptions = {},
 ): Mounted {
   const lang = options.lang ?? 'en';
-  const D = dictionary(lang);
-  const own = lang === 'ja' ? STRINGS_JA : STRINGS;
+  const D = messages(lang);
   const controller = new Controller(initial, D.controller);
   const readonly = options.readonly ?? false;
   const L = buildLayout(root, options.panels ?? new Set(ALL_PANELS), !readonly);
@@ -163,11 +155,7 @@ export function mountApp(
     const alert = (text: string) => {
       L.alert.textContent = text;
     };
-    createExportMenu(
-      bar,
-      exportHandlers(controller, figure, alert, { menu: D.exportMenu, svg: D.exportSvg }),
-      D.exportMenu,
-    );
+    createExportMenu(bar, exportHandlers(controller, figure, alert, D), D.exportMenu);
   }
 
   /** The decay and difference plots; cheap when only the measured values changed (a drag frame). */
@@ -299,9 +287,9 @@ export function mountApp(
     const href = `${win.location.href.split('#')[0]}#${formatLink(controller.state)}`;
     try {
       await win.navigator.clipboard.writeText(href);
-      controller.notify('status', own.copied);
+      controller.notify('status', D.app.copied);
     } catch {
-      controller.notify('status', own.copyThis(href));
+      controller.notify('status', D.app.copyThis(href));
     }
   }
 

@@ -1,30 +1,14 @@
+import { en, type Messages } from '../i18n/index.ts';
+import { insertAfter, insertAtStart, removeAt, resample } from '../model/edit.ts';
+import { History } from '../model/history.ts';
+import { MAX_KNOTS } from '../model/limits.ts';
+import { buildModel, drag, type Model, resolveAfter, setMovedKnot } from '../model/model.ts';
+import { presetState } from '../model/presets.ts';
+import { type AppState, cloneState, knotSlot, knotsAfter, sameState } from '../model/state.ts';
 import { type Curve, knotRange, minKnots } from '../spline/index.ts';
-import { insertAfter, insertAtStart, removeAt, resample } from './edit.ts';
-import { History } from './history.ts';
-import { MAX_KNOTS } from './limits.ts';
-import { buildModel, drag, type Model, resolveAfter, setMovedKnot } from './model.ts';
-import { presetState } from './presets.ts';
-import { type AppState, cloneState, knotSlot, knotsAfter, sameState } from './state.ts';
 
 /** What changed, so the view can redraw only that: everything, or a drag step's control points. */
 export type Change = { kind: 'full' } | { kind: 'drag'; from: number; count: number };
-
-/** The controller's messages (English; `controller.ja.ts` holds the Japanese twin). */
-export const STRINGS = {
-  /** A state the library rejected: `detail` is its SplineError message, which stays English. */
-  invalid: (detail: string) => detail,
-  unknownPreset: (id: string) => `Unknown preset "${id}".`,
-  closedNeeds: (min: number) => `A closed curve needs at least ${min} knots; add a knot first.`,
-  countRange: (min: number, max: number) =>
-    `The number of knots must be a whole number from ${min} to ${max}.`,
-  atMost: (max: number) => `At most ${max} knots.`,
-  added: (k: number) => `Added knot ${k}.`,
-  addedOnSegment: (k: number, segment: number) => `Added knot ${k} on segment ${segment}.`,
-  selectFirst: 'Select a knot first (click it or Tab to it).',
-  cannotRemove: (curve: Curve, min: number) =>
-    `${curve === 'open' ? 'An open' : 'A closed'} curve needs at least ${min} knots, so this one cannot lose another.`,
-  removed: (k: number) => `Removed knot ${k}.`,
-};
 
 /** A message for the person: an error (role="alert") or a quiet status. */
 export interface Notice {
@@ -50,7 +34,7 @@ export class Controller {
   /** `strings` are the messages of `notify`, in the widget's language (English by default). */
   constructor(
     initial: AppState,
-    private readonly strings: typeof STRINGS = STRINGS,
+    private readonly strings: Messages['controller'] = en.controller,
   ) {
     this.state = cloneState(initial);
     this.model = buildModel(this.state);

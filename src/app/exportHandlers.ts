@@ -1,9 +1,10 @@
-import type { ExportHandlers, STRINGS as MENU } from '../view/exportMenu.ts';
-import { exportPng } from '../view/exportPng.ts';
-import { exportSvg, type STRINGS as SVG } from '../view/exportSvg.ts';
-import type { Figure } from '../view/figure.ts';
+import { parseStateJson, stateToJson, tablesCsv } from '../formats/stateFile.ts';
+import type { Messages } from '../i18n/index.ts';
+import type { ExportHandlers } from '../view/export/menu.ts';
+import { exportPng } from '../view/export/png.ts';
+import { exportSvg } from '../view/export/svg.ts';
+import type { Figure } from '../view/figure/figure.ts';
 import type { Controller } from './controller.ts';
-import { parseStateJson, stateToJson, tablesCsv } from './exportData.ts';
 
 /**
  * What the export menu does in a mounted widget: the figure as SVG or PNG, the tables as CSV, the
@@ -13,9 +14,9 @@ export function exportHandlers(
   controller: Controller,
   figure: Figure,
   alert: (text: string) => void,
-  strings: { menu: typeof MENU; svg: typeof SVG },
+  strings: Messages,
 ): ExportHandlers {
-  const svg = () => exportSvg(figure.element, controller.state, { strings: strings.svg });
+  const svg = () => exportSvg(figure.element, controller.state, { strings: strings.exportSvg });
   return {
     svg,
     png: () => exportPng(svg()),
@@ -24,7 +25,7 @@ export function exportHandlers(
     load: (text) => {
       const parsed = parseStateJson(text);
       if (!parsed.ok) {
-        alert(strings.menu.loadFailed(parsed.error));
+        alert(strings.exportMenu.loadFailed(parsed.error));
         return false;
       }
       alert('');

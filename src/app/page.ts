@@ -1,25 +1,11 @@
-import { adoptStyles } from '../view/styles.ts';
+import { formatLink, parseLink } from '../formats/link.ts';
+import { type Lang, langOf, messages } from '../i18n/index.ts';
+import { presetState, presets } from '../model/presets.ts';
+import { type AppState, sameState } from '../model/state.ts';
+import { adoptStyles } from '../view/styles/index.ts';
 import { type Mounted, mountApp } from './app.ts';
-import { dictionary } from './dictionary.ts';
-import { formatLink, parseLink } from './hash.ts';
-import { type Lang, langOf, pickLang } from './i18n.ts';
-import { STRINGS_JA } from './page.ja.ts';
-import { presetState, presets } from './presets.ts';
-import { type AppState, sameState } from './state.ts';
+import { pickLang } from './lang.ts';
 import { loadState, saveState } from './storage.ts';
-
-/** The teaching page's own strings (English; `page.ja.ts` holds the Japanese twin). */
-export const STRINGS = {
-  title: 'knotshift — moving one knot of a uniform cubic B-spline',
-  intro:
-    'Move one knot of a uniform cubic B-spline and watch every control point respond — Yamasaki & Aizawa (1987). The moved knot’s control point moves about √3 times as far; each step away multiplies the change by about −(2 − √3) ≈ −1/4.',
-  languages: 'Language',
-  fallback: (error: string) => `This link could not be read: ${error} Showing Fig. 2 instead.`,
-  fallbackSaved: (error: string) =>
-    `This link could not be read: ${error} Showing your last figure instead.`,
-  restored: 'Your last figure, kept in this browser. Choose Fig. 2 under Example to start over.',
-  unchanged: (error: string) => `This link could not be read: ${error} The figure is unchanged.`,
-};
 
 /** The preset a state still is (unedited), so a language switch keeps the menu's choice. */
 function presetOf(state: AppState): string | null {
@@ -41,7 +27,7 @@ export function startPage(doc: Document): void {
   let app: Mounted | null = null;
 
   const show = (state: AppState, preset: string | null): Mounted => {
-    const S = lang === 'ja' ? STRINGS_JA : STRINGS;
+    const S = messages(lang).page;
     doc.documentElement.lang = lang;
     doc.title = S.title;
     const intro = doc.getElementById('page-intro');
@@ -62,10 +48,10 @@ export function startPage(doc: Document): void {
     });
   };
 
-  const D = dictionary(lang);
-  const S = lang === 'ja' ? STRINGS_JA : STRINGS;
+  const D = messages(lang);
+  const S = D.page;
   // A link wins; without one (or with a bad one) the last figure saved here, else Fig. 2.
-  const first = win.location.hash.length > 1 ? parseLink(win.location.hash, D.hash) : null;
+  const first = win.location.hash.length > 1 ? parseLink(win.location.hash, D.link) : null;
   const saved = first?.ok ? null : loadState(win);
   if (first?.ok) app = show(first.state, first.preset);
   else if (saved) app = show(saved, presetOf(saved));
@@ -91,8 +77,8 @@ export function startPage(doc: Document): void {
 
   win.addEventListener('hashchange', () => {
     if (!app || win.location.hash.slice(1) === app.link()) return;
-    const parsed = parseLink(win.location.hash, dictionary(lang).hash);
+    const parsed = parseLink(win.location.hash, messages(lang).link);
     if (parsed.ok) app.controller.setState(parsed.state);
-    else app.alert((lang === 'ja' ? STRINGS_JA : STRINGS).unchanged(parsed.error));
+    else app.alert(messages(lang).page.unchanged(parsed.error));
   });
 }

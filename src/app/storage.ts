@@ -1,6 +1,6 @@
-import { parseStateJson, stateToJson } from './exportData.ts';
-import { unsolvable } from './model.ts';
-import type { AppState } from './state.ts';
+import { parseStateJson, stateToJson } from '../formats/stateFile.ts';
+import { unsolvable } from '../model/model.ts';
+import type { AppState } from '../model/state.ts';
 
 /** The local-storage key of the teaching page's last figure. */
 export const STORAGE_KEY = 'knotshift:state';

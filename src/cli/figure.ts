@@ -1,10 +1,10 @@
 import { Window } from 'happy-dom';
-import { stateToJson, tablesCsv } from '../app/exportData.ts';
-import { parseLink } from '../app/hash.ts';
-import { buildModel } from '../app/model.ts';
-import type { AppState } from '../app/state.ts';
-import { exportSvg } from '../view/exportSvg.ts';
-import { Figure, type FigureHandlers } from '../view/figure.ts';
+import { parseLink } from '../formats/link.ts';
+import { stateToJson, tablesCsv } from '../formats/stateFile.ts';
+import { buildModel } from '../model/model.ts';
+import type { AppState } from '../model/state.ts';
+import { exportSvg } from '../view/export/svg.ts';
+import { Figure, type FigureHandlers } from '../view/figure/figure.ts';
 import { integerFlag, parseFlags, UsageError } from './args.ts';
 
 /** The usage lines of the figure command. */

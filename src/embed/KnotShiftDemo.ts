@@ -1,20 +1,15 @@
 import { type Mounted, mountApp } from '../app/app.ts';
-import { type Dictionary, dictionary } from '../app/dictionary.ts';
-import { parseLink } from '../app/hash.ts';
-import { type Lang, pickLang } from '../app/i18n.ts';
-import { unsolvable } from '../app/model.ts';
-import { ALL_PANELS, type Panel, parsePanels } from '../app/panels.ts';
-import { fromPlain, type PlainState, toPlain } from '../app/plainState.ts';
-import { presetState } from '../app/presets.ts';
-import type { AppState } from '../app/state.ts';
+import { pickLang } from '../app/lang.ts';
+import { parseLink } from '../formats/link.ts';
+import { ALL_PANELS, type Panel, parsePanels } from '../formats/panels.ts';
+import { fromPlain, type PlainState, toPlain } from '../formats/plainState.ts';
+import type { Lang } from '../i18n/index.ts';
+import { type Messages, messages } from '../i18n/index.ts';
+import { unsolvable } from '../model/model.ts';
+import { presetState } from '../model/presets.ts';
+import type { AppState } from '../model/state.ts';
 import { knotRange } from '../spline/index.ts';
-import { adoptStyles } from '../view/styles.ts';
-import { STRINGS_JA } from './KnotShiftDemo.ja.ts';
-
-/** The element's own message (English; `KnotShiftDemo.ja.ts` holds the Japanese twin). */
-export const STRINGS = {
-  unchanged: (error: string) => `${error} The figure is unchanged.`,
-};
+import { adoptStyles } from '../view/styles/index.ts';
 
 /** The attributes that describe the figure; same names and syntax as the page's URL hash. */
 const STATE_ATTRIBUTES = ['preset', 'curve', 'knots', 'k', 'd'] as const;
@@ -79,7 +74,7 @@ export class KnotShiftDemo extends HTMLElement {
     if (typeof s === 'string') throw new TypeError(s);
     // Readable is not enough: the curve must also solve (huge magnitudes overflow).
     const problem = unsolvable(s);
-    if (problem) throw new TypeError(this.strings().hash.unsolvable(problem));
+    if (problem) throw new TypeError(this.strings().link.unsolvable(problem));
     if (this.app) this.app.controller.setState(s);
     else this.lastGood = s;
   }
@@ -112,8 +107,8 @@ export class KnotShiftDemo extends HTMLElement {
   }
 
   /** The strings of the widget's language. */
-  private strings(): Dictionary {
-    return dictionary(this.widgetLang());
+  private strings(): Messages {
+    return messages(this.widgetLang());
   }
 
   /** The state the attributes describe, or the default (Fig. 2) with a message. */
@@ -124,7 +119,7 @@ export class KnotShiftDemo extends HTMLElement {
       if (v !== null) parts.push(`${name}=${encodeURIComponent(v)}`);
     }
     if (parts.length === 0) return { state: presetState('fig2')!, preset: 'fig2', error: null };
-    const r = parseLink(parts.join('&'), this.strings().hash);
+    const r = parseLink(parts.join('&'), this.strings().link);
     if (r.ok) return { state: r.state, preset: r.preset, error: null };
     return { state: this.lastGood ?? presetState('fig2')!, preset: null, error: r.error };
   }
@@ -166,8 +161,7 @@ export class KnotShiftDemo extends HTMLElement {
 
   private applyStateAttributes(): void {
     const attr = this.attributeState();
-    const own = this.widgetLang() === 'ja' ? STRINGS_JA : STRINGS;
-    if (attr.error) this.app?.alert(own.unchanged(attr.error));
+    if (attr.error) this.app?.alert(this.strings().element.unchanged(attr.error));
     else if (this.app?.controller.setState(attr.state)) this.app.alert('');
   }
 

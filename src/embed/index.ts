@@ -3,6 +3,6 @@ import { KnotShiftDemo } from './KnotShiftDemo.ts';
 // The one place that defines the element (importing this module registers it, once).
 if (!customElements.get('knot-shift-demo')) customElements.define('knot-shift-demo', KnotShiftDemo);
 
-export type { PlainState } from '../app/plainState.ts';
+export type { PlainState } from '../formats/plainState.ts';
 export type { KnotShiftChangeDetail } from './KnotShiftDemo.ts';
 export { KnotShiftDemo };

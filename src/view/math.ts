@@ -15,7 +15,7 @@ function parse(tex: string): Element {
   if (cached) return cached;
   if (!hasMath(tex)) {
     throw new Error(
-      `No MathML for TeX ${JSON.stringify(tex)}: add it to FORMULAS in src/view/formulas.ts ` +
+      `No MathML for TeX ${JSON.stringify(tex)}: add it to FORMULAS in src/model/formulas.ts ` +
         '(the build renders only the listed formulas and the errata).',
     );
   }

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { describeMove } from '../../src/app/announce.ts';
 import { Controller } from '../../src/app/controller.ts';
-import { presetState } from '../../src/app/presets.ts';
+import { describeMove } from '../../src/model/announce.ts';
+import { presetState } from '../../src/model/presets.ts';
 import { controlFromKnots, shiftMultipliers } from '../../src/spline/index.ts';
 import { expectClose } from '../helpers.ts';
 

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { stateToJson } from '../../src/app/exportData.ts';
-import { presetState } from '../../src/app/presets.ts';
 import { loadState, STORAGE_KEY, saveState } from '../../src/app/storage.ts';
+import { stateToJson } from '../../src/formats/stateFile.ts';
+import { presetState } from '../../src/model/presets.ts';
 
 /** A window with an in-memory localStorage; `fail` makes one of its operations throw. */
 function fakeWindow(fail: 'none' | 'access' | 'set' | 'all' = 'none') {

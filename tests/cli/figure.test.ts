@@ -1,10 +1,10 @@
 import { spawnSync } from 'node:child_process';
 import { Window } from 'happy-dom';
 import { describe, expect, it } from 'vitest';
-import { parseStateJson, tablesCsv } from '../../src/app/exportData.ts';
-import { formatLink, parseLink } from '../../src/app/hash.ts';
-import { buildModel } from '../../src/app/model.ts';
-import { presetState } from '../../src/app/presets.ts';
+import { formatLink, parseLink } from '../../src/formats/link.ts';
+import { parseStateJson, tablesCsv } from '../../src/formats/stateFile.ts';
+import { buildModel } from '../../src/model/model.ts';
+import { presetState } from '../../src/model/presets.ts';
 import { isCross, isPlus } from '../marks.ts';
 import { cli } from './run.ts';
 

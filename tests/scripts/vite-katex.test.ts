@@ -8,8 +8,8 @@ import {
   renderMathML,
   renderTable,
 } from '../../scripts/vite-katex.ts';
+import { FORMULAS, TEX_SOURCES } from '../../src/model/formulas.ts';
 import { errata } from '../../src/spline/index.ts';
-import { FORMULAS, TEX_SOURCES } from '../../src/view/formulas.ts';
 
 const MATHML_NS = 'http://www.w3.org/1998/Math/MathML';
 const parser = new new Window().DOMParser();
@@ -103,7 +103,7 @@ describe('the plugin', () => {
       build: {
         write: false,
         lib: {
-          entry: ['src/view/findingsPanel.ts', 'src/view/errataPanel.ts'],
+          entry: ['src/view/panels/findingsPanel.ts', 'src/view/panels/errataPanel.ts'],
           formats: ['es'],
         },
       },

@@ -1,4 +1,4 @@
-import type { FigureHandlers } from '../../src/view/figure.ts';
+import type { FigureHandlers } from '../../src/view/figure/figure.ts';
 
 const noop = () => {};
 

@@ -1,0 +1,129 @@
+import { en, type Messages } from '../i18n/index.ts';
+import { MAX_KNOTS, MAX_TEXT } from '../model/limits.ts';
+import { unsolvable } from '../model/model.ts';
+import { presetState, presets } from '../model/presets.ts';
+import type { AppState } from '../model/state.ts';
+import { knotRange, minKnots, nFromKnotCount } from '../spline/index.ts';
+
+/** The result of parsing a link: a state, or one clear sentence on what is wrong. */
+export type Parsed =
+  { ok: true; state: AppState; preset: string | null } | { ok: false; error: string };
+
+const KEYS = ['curve', 'knots', 'k', 'd', 'preset'];
+
+/** The link's error sentences of one language: `en.link` or its twin. */
+export type LinkStrings = Messages['link'];
+
+/** A finite number from text, or null (rejects '', ' ', '0x10', '1e999', 'NaN', 'Infinity'). */
+function num(text: string): number | null {
+  const t = text.trim();
+  if (!/^[-+]?(\d+\.?\d*|\.\d+)(e[-+]?\d+)?$/i.test(t)) return null;
+  const v = Number(t);
+  return Number.isFinite(v) ? v : null;
+}
+
+/** Parses `x,y` into two finite numbers, or says in one sentence which part is wrong. */
+function pair(text: string, what: string, S: LinkStrings): [number, number] | string {
+  const parts = text.split(',');
+  if (parts.length !== 2) return S.notPair(what, clip(text));
+  const x = num(parts[0]!);
+  const y = num(parts[1]!);
+  if (x === null || y === null) return S.notFinite(what, clip(text));
+  return [x, y];
+}
+
+const clip = (s: string) => (s.length > 30 ? `${s.slice(0, 30)}…` : s);
+
+/**
+ * Parses the page's link syntax (URL hash without '#', or a query string):
+ * `curve=open|closed&knots=x,y;x,y;…&k=K&d=dx,dy`, or `preset=NAME` (optionally with k and d).
+ * Knots are in paper order (open P_1…P_{n−1}, closed P_0…P_n), model units. Errors are in the
+ * language of `strings` (English by default).
+ */
+export function parseLink(text: string, strings: LinkStrings = en.link): Parsed {
+  const S = strings;
+  if (text.length > MAX_TEXT) return { ok: false, error: S.tooLong(text.length, MAX_TEXT) };
+  const params = new Map<string, string>();
+  for (const part of text.replace(/^[#?]/, '').split('&')) {
+    if (part === '') continue;
+    const eq = part.indexOf('=');
+    let key: string;
+    let value: string;
+    try {
+      key = decodeURIComponent(eq < 0 ? part : part.slice(0, eq));
+      value = decodeURIComponent(eq < 0 ? '' : part.slice(eq + 1));
+    } catch {
+      return { ok: false, error: S.badEscape(clip(part)) };
+    }
+    if (!KEYS.includes(key)) return { ok: false, error: S.unknownKey(clip(key), KEYS.join(', ')) };
+    if (params.has(key)) return { ok: false, error: S.twice(key) };
+    params.set(key, value);
+  }
+  let state: AppState;
+  const presetName = params.get('preset') ?? null;
+  if (presetName !== null) {
+    if (params.has('curve') || params.has('knots')) {
+      return { ok: false, error: S.presetAndKnots };
+    }
+    const p = presetState(presetName);
+    if (!p) {
+      const known = presets.map((x) => x.id).join(', ');
+      return { ok: false, error: S.unknownPreset(clip(presetName), known) };
+    }
+    state = p;
+  } else {
+    const curve = params.get('curve') ?? 'open';
+    if (curve !== 'open' && curve !== 'closed')
+      return { ok: false, error: S.badCurve(clip(curve)) };
+    const knotsText = params.get('knots');
+    if (knotsText === undefined || knotsText.trim() === '') return { ok: false, error: S.noKnots };
+    const parts = knotsText.split(';').filter((s, i, a) => !(s === '' && i === a.length - 1));
+    if (parts.length > MAX_KNOTS) return { ok: false, error: S.tooMany(parts.length, MAX_KNOTS) };
+    if (parts.length < minKnots(curve))
+      return { ok: false, error: S.tooFew(curve, minKnots(curve), parts.length) };
+    const knots = new Float64Array(2 * parts.length);
+    for (let j = 0; j < parts.length; j++) {
+      const p = pair(parts[j]!, S.knot(j + (curve === 'open' ? 1 : 0)), S);
+      if (typeof p === 'string') return { ok: false, error: p };
+      knots[2 * j] = p[0];
+      knots[2 * j + 1] = p[1];
+    }
+    state = { curve, knots, k: null, d: [0, 0] };
+  }
+  const kText = params.get('k');
+  const dText = params.get('d');
+  if (kText !== undefined) {
+    const n = nFromKnotCount(state.knots.length / 2, state.curve);
+    const [lo, hi] = knotRange(n, state.curve);
+    const k = num(kText);
+    if (k === null || !Number.isInteger(k) || k < lo || k > hi) {
+      return { ok: false, error: S.badK(lo, hi, clip(kText)) };
+    }
+    state.k = k;
+    state.d = [0, 0];
+    if (dText !== undefined) {
+      const d = pair(dText, 'd', S);
+      if (typeof d === 'string') return { ok: false, error: d };
+      state.d = d;
+    }
+  } else if (dText !== undefined) {
+    // d alone moves a preset's own knot; a plain link must say which knot.
+    if (state.k === null) return { ok: false, error: S.dNeedsK };
+    const d = pair(dText, 'd', S);
+    if (typeof d === 'string') return { ok: false, error: d };
+    state.d = d;
+  }
+  // Readable is not enough: the figure must also solve (huge magnitudes overflow).
+  const problem = unsolvable(state);
+  if (problem) return { ok: false, error: S.unsolvable(problem) };
+  return { ok: true, state, preset: presetName };
+}
+
+/** Formats a state as a link (without '#'), full precision so a reload restores it exactly. */
+export function formatLink(s: AppState): string {
+  const pts: string[] = [];
+  for (let j = 0; j < s.knots.length; j += 2) pts.push(`${s.knots[j]},${s.knots[j + 1]}`);
+  let text = `curve=${s.curve}&knots=${pts.join(';')}`;
+  if (s.k !== null) text += `&k=${s.k}&d=${s.d[0]},${s.d[1]}`;
+  return text;
+}

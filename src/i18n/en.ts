@@ -1,0 +1,347 @@
+import type { Curve, Erratum } from '../spline/index.ts';
+
+/**
+ * Every sentence, label and message the widget, the page and the element show, in English: one
+ * object per part (the figure, each panel, the formats' error sentences …). `ja.ts` has the same
+ * shape, so TypeScript refuses a missing or an extra key there; a part takes its own slice
+ * (`messages(lang).figure`). Library errors (SplineError) and the CLI stay English.
+ */
+/** The curve and the moved knot a sentence speaks of (a state's or a model's fields). */
+export interface Setting {
+  curve: Curve;
+  k: number | null;
+}
+
+export const en = {
+  /** Visible strings of the figure. */
+  figure: {
+    title: 'Curve before (solid) and after (dashed) the move of one knot',
+    knot: (i: number, x: string, y: string) => `Knot P${i}, x ${x}, y ${y}`,
+    knotRole: 'draggable knot',
+    knotHelp: 'Drag, or use the arrow keys (Shift for 10 units); Enter commits, Escape resets.',
+  },
+  /** Visible strings of the tables. */
+  tables: {
+    caption1: (m: Setting & { n: number }) =>
+      `Table 1 — ΔQᵢ = mᵢ ΔPₖ (${m.curve}, n = ${m.n}, k = ${m.k})`,
+    caption2: (m: Setting & { n: number }) =>
+      `Table 2 — segment differences Dᵢ (${m.curve}, n = ${m.n}, k = ${m.k})`,
+    empty: 'Drag a knot (or Tab to one and press an arrow key) to fill the tables.',
+    head1: ['i', 'exact mᵢ', 'printed', 'paper formula', 'measured'],
+    head2: ['i', 'exact Dᵢ', 'printed', 'paper formula', 'measured'],
+    more: (count: number, bound: string) => `… ${count} more rows, all below ${bound}`,
+    differs: (
+      printed: string,
+      exact: string,
+      formula: string | null,
+      slip: boolean,
+      rounded = '—',
+      sqrt3 = false,
+    ) =>
+      slip
+        ? `Printed ${printed}, exact ${exact}. The paper's own formula gives ${formula ?? '—'}, which rounds to ${rounded}: the print does not follow from it here${sqrt3 ? ' (1.7321 is √3 itself, rounded)' : ''}.`
+        : `Printed ${printed}, exact ${exact}. The paper computed its tables from approximate closed forms (the eliminated diagonal taken as 2 + √3 from row 4 on), which give ${formula ?? '—'}.`,
+    noPaper: 'The paper gives no formula for so few knots.',
+  },
+  /** Visible strings of the toolbar. */
+  controls: {
+    toolbar: 'Figure controls',
+    example: 'Example',
+    custom: 'Your curve',
+    curve: 'Curve',
+    open: 'open',
+    closed: 'closed',
+    knots: 'Knots',
+    add: 'Add knot',
+    addStart: 'Add at start',
+    addStartHelp: 'Extends the open curve before its first knot.',
+    addEnd: 'Add at end',
+    addEndHelp: 'Extends the open curve after its last knot.',
+    addHelp:
+      'Adds a knot on the segment after the selected knot (double-click the curve to add one there).',
+    remove: 'Remove knot',
+    removeHelp: (k: number | null) => (k === null ? 'Select a knot first.' : `Removes knot P${k}.`),
+    commit: 'Commit move',
+    commitHelp: 'Makes the moved curve the new “before” (Enter on a knot).',
+    reset: 'Reset',
+    resetHelp: 'Back to “before” (Escape on a knot).',
+    undo: 'Undo',
+    redo: 'Redo',
+    copy: 'Copy link',
+    arrows: 'ΔQ arrows',
+  },
+  /** Visible strings of the legend. */
+  legend: {
+    before: 'before the move',
+    after: 'after the move',
+    ctrlBefore: 'control point before',
+    ctrlAfter: 'control point after',
+    knot: 'knot (drag me)',
+    ghost: 'moved knot’s old place, ΔP',
+    influence: 'how far it moved per unit ΔP: |mᵢ| for control points (+), Dᵢ for segments (band)',
+  },
+  /** Every user-visible string of the decay plot. */
+  decayPlot: {
+    xTitle: 'control point i',
+    yTitle: '|mᵢ|',
+    exact: 'exact mᵢ (▲ > 0, ▼ < 0)',
+    measured: 'measured',
+    reference: '√3 (2−√3)',
+    referenceExp: '|i−k|',
+    paper: 'paper’s formula',
+    k: (k: number) => `k = ${k}`,
+    curve: (curve: Curve, n: number, k: number) =>
+      `${curve === 'open' ? 'Open' : 'Closed'} curve, n = ${n}, k = ${k}`,
+    cyclic: '|i−k| is counted around the loop',
+    window: (a: number, b: number, n: number) => `i = ${a} … ${b} of 0 … ${n}`,
+    clipped: (count: number, lo: string) => `${count} values below ${lo} sit on the bottom edge`,
+    empty: 'Move a knot to see the multipliers mᵢ.',
+    head: (curve: Curve, n: number, k: number) => `${curve} curve, n = ${n}, k = ${k}`,
+    aria: (
+      head: string,
+      k: number,
+      mk: string,
+      near: string[],
+      ratio: string | null,
+      flips: boolean,
+    ) =>
+      `Multipliers |m_i| on a log scale, ${head}: m_${k} = ${mk}` +
+      (near.length ? `; neighbours ${near.join(', ')} …` : '') +
+      (ratio ? `, each about ${ratio} times the last` : '') +
+      (flips ? ', alternating in sign.' : '.'),
+  },
+  /** Every user-visible string of the differences plot. */
+  differencesPlot: {
+    xTitle: 'segment i',
+    yTitle: 'Dᵢ',
+    exact: 'exact Dᵢ',
+    adjacent: 'ends at knot k',
+    over: 'Dᵢ > 1 (overshoot)',
+    measured: 'measured',
+    fourPercent: '4%',
+    one: '100%',
+    knot: (k: number) => `knot ${k}`,
+    curve: (curve: Curve, n: number, k: number) =>
+      `${curve === 'open' ? 'Open' : 'Closed'} curve, n = ${n}, k = ${k}`,
+    window: (a: number, b: number, first: number, last: number) =>
+      `segments i = ${a} … ${b} of ${first} … ${last}`,
+    clipped: (count: number, lo: string) => `${count} values below ${lo} sit on the bottom edge`,
+    overNote: (list: string) => `Moves more than the knot: ${list}`,
+    overItem: (i: number, d: string) => `segment ${i} (D = ${d})`,
+    empty: 'Move a knot to see the segment differences Dᵢ.',
+    head: (curve: Curve, n: number, k: number) => `${curve} curve, n = ${n}, k = ${k}`,
+    aria: (head: string, adjacent: string[], k: number, then: string[], away: number | null) =>
+      `Segment differences D_i on a log scale, ${head}: ${adjacent.join(' and ')} next to knot ${k}` +
+      (then.length ? `; then ${then.join(', ')} …` : '') +
+      (away ? `; below 4% from ${away} segments away.` : '.'),
+    /** The summary with the overshoot note appended as one more sentence. */
+    ariaOver: (aria: string, note: string) => `${aria} ${note}.`,
+  },
+  /** Every user-visible string of the findings panel. */
+  findingsPanel: {
+    heading: 'What the paper found — with this curve’s numbers',
+    prompt: 'Drag a knot to see the paper’s four findings stated with the numbers of this curve.',
+    listSeparator: ', ',
+    emptyList: '—',
+    erratumLink: 'See the erratum.',
+  },
+  /** The errata panel. The errata's own texts come from src/spline in English: here they pass through. */
+  errataPanel: {
+    heading: 'Errata: each printed formula checked against an exact solve',
+    intro:
+      'Each check recomputes the printed and the corrected form against the exact solution of the linear system.',
+    printed: 'Printed',
+    corrected: 'Corrected',
+    kind: { misprint: 'misprint', approximation: 'approximation' },
+    pending: 'Checking against the exact solve…',
+    result: 'printed off by {printed}, corrected off by {corrected}',
+    approximate: ' (the paper’s own approximation)',
+    exact: ' (exact up to rounding)',
+    failed: 'The check failed: {message}',
+    /** The check line: what was compared, then the result. */
+    checkLine: (measure: string, result: string) => `${measure}: ${result}`,
+    where: (e: Erratum) => e.where,
+    note: (e: Erratum) => e.note,
+    /** What the check compared; `measure` is the library's English wording. */
+    measure: (_e: Erratum, measure: string) => measure,
+    /** The TeX of the printed and the corrected form (a translation must be in TEX_SOURCES). */
+    printedTex: (e: Erratum) => e.printed,
+    correctedTex: (e: Erratum) => e.corrected,
+  },
+  /** Visible strings of the export menu. */
+  exportMenu: {
+    group: 'Export and import',
+    svg: 'Save SVG',
+    svgHelp: 'The figure as a standalone SVG file (opens in a browser or Inkscape).',
+    png: 'Save PNG',
+    pngHelp: 'The figure as a PNG image at twice its size.',
+    csv: 'Save tables',
+    csvHelp: 'Tables 1 and 2 as CSV, every row, full precision.',
+    json: 'Save state',
+    jsonHelp: 'The curve, its knots and the move as a JSON file you can load again.',
+    load: 'Load state…',
+    loadHelp: 'Opens a state file saved with “Save state”.',
+    pngFailed: (why: string) => `The PNG could not be made: ${why}`,
+    readFailed: 'The file could not be read.',
+    loadFailed: (why: string) => `This file could not be loaded: ${why} The figure is unchanged.`,
+  },
+  /** Visible strings of an exported figure. */
+  exportSvg: {
+    title: (s: Setting & { d: readonly [number, number] }, n: number) =>
+      `knotshift — ${s.curve} curve, n = ${n}` +
+      (s.k === null ? '' : `, knot P${s.k} moved by (${s.d[0]}, ${s.d[1]})`),
+    desc: (link: string) =>
+      'A uniform cubic B-spline before (solid) and after (dashed) moving one knot, control points ' +
+      `before × and after + (Yamasaki & Aizawa, 1987). The state as a knotshift link: #${link}`,
+  },
+  /** Visible strings of the announcements. */
+  announce: {
+    none: 'No move yet: drag a knot, or Tab to one and press an arrow key.',
+    zero: (k: number) => `Knot ${k} is selected and has not moved.`,
+    moved: (k: number, dist: string, qdist: string, ratio: string, nearSqrt3: boolean) =>
+      `Knot ${k} moved ${dist} units; its control point moved ${qdist} units, ${nearSqrt3 ? `about √3 times (${ratio})` : `${ratio} times as far`}.`,
+    neighbours: (list: string, ratio: string) =>
+      `Neighbours: ${list} — each about ${ratio} times the last.`,
+    far: (seg: string, d: string) =>
+      `In the third segment away (segment ${seg}) the curve moved at most ${d} of that.`,
+  },
+  /**
+   * Sentence templates of the findings. `{name}`
+   * is a number from the finding, `_{…}` a subscript; the panel fills them in.
+   */
+  findings: {
+    centre: {
+      interior:
+        'Q_{{k}} moves the same way as P_{{k}}, m_{{k}} = {mk} times as far — about √3 = {sqrt3}.',
+      endStart:
+        'Q_{{k}} moves the same way as P_{{k}}, but near the open end only m_{{k}} = {mk} times as far. The paper prints {printed} for k = {j}; for large n the exact value is {limit}.',
+      endMirror:
+        'Q_{{k}} moves the same way as P_{{k}}, but near the open end only m_{{k}} = {mk} times as far. k = {k} mirrors k = {j}, for which the paper prints {printed}; for large n the exact value is {limit}.',
+    },
+    symmetry: {
+      closed:
+        'A closed curve changes exactly symmetrically about k: the largest |m_{k−i} − m_{k+i}| is {asym}.',
+      middle:
+        'k = {k} is the middle knot of this open curve, so the change is exactly symmetric: the largest |m_{k−i} − m_{k+i}| is {asym}.',
+      open: 'An open curve changes nearly symmetrically about k: the largest |m_{k−i} − m_{k+i}| is {asym} (exactly 0 only for the middle knot).',
+      end: 'k = {k} is an end knot of this open curve: no control point beyond it to compare with.',
+      erratum: 'The abstract swaps “open” and “closed” here; the body has it right.',
+    },
+    ratio: {
+      both: 'Each step away multiplies by about −(2 − √3) = {expected}, flipping the sign: going right {right}, going left {left}.',
+      right:
+        'Each step away multiplies by about −(2 − √3) = {expected}, flipping the sign: going right {right} (k is at the left end).',
+      left: 'Each step away multiplies by about −(2 − √3) = {expected}, flipping the sign: going left {left} (k is at the right end).',
+      none: 'The curve is too short for a step away from k.',
+    },
+    falloff: {
+      both: 'D_{i} falls off exponentially: three segments away, D_{{sleft}} = {dleft} and D_{{sright}} = {dright}.',
+      left: 'D_{i} falls off exponentially: three segments away, D_{{sleft}} = {dleft} (none on the right).',
+      right:
+        'D_{i} falls off exponentially: three segments away, D_{{sright}} = {dright} (none on the left).',
+      below: 'That is below 4%, as the paper says.',
+      notBelow: 'That is not below 4% here.',
+      none: 'The curve is too short to have a segment three segments away from k.',
+      overshoot:
+        'D_{{smax}} = 1 + {overshoot} exceeds 1: the segment from P_{{smax}} to P_{{snext}} moves farther than the knot itself — the curve overshoots.',
+    },
+  },
+  /** The presets' menu labels by id. */
+  presets: {
+    fig2: 'Fig. 2 (open, n = 12, k = 6)',
+    fig3: 'Fig. 3 (closed, n = 11, k = 6)',
+    circle: 'Circle (closed, 8 knots)',
+    zigzag: 'Zig-zag (open, 9 knots)',
+    'letter-s': 'Letter S stroke (open, 9 knots)',
+    'letter-d': 'Letter D outline (closed, 10 knots)',
+    'wave-1000': 'Long wave (open, 1,000 knots)',
+    'loop-10000': 'Big loop (closed, 10,000 knots)',
+  },
+  /** The controller's messages. */
+  controller: {
+    /** A state the library rejected: `detail` is its SplineError message, which stays English. */
+    invalid: (detail: string) => detail,
+    unknownPreset: (id: string) => `Unknown preset "${id}".`,
+    closedNeeds: (min: number) => `A closed curve needs at least ${min} knots; add a knot first.`,
+    countRange: (min: number, max: number) =>
+      `The number of knots must be a whole number from ${min} to ${max}.`,
+    atMost: (max: number) => `At most ${max} knots.`,
+    added: (k: number) => `Added knot ${k}.`,
+    addedOnSegment: (k: number, segment: number) => `Added knot ${k} on segment ${segment}.`,
+    selectFirst: 'Select a knot first (click it or Tab to it).',
+    cannotRemove: (curve: Curve, min: number) =>
+      `${curve === 'open' ? 'An open' : 'A closed'} curve needs at least ${min} knots, so this one cannot lose another.`,
+    removed: (k: number) => `Removed knot ${k}.`,
+  },
+  /** The widget's own messages. */
+  app: {
+    copied: 'Link copied.',
+    copyThis: (href: string) => `Copy this link: ${href}`,
+  },
+  /** The teaching page's own strings. */
+  page: {
+    title: 'knotshift — moving one knot of a uniform cubic B-spline',
+    intro:
+      'Move one knot of a uniform cubic B-spline and watch every control point respond — Yamasaki & Aizawa (1987). The moved knot’s control point moves about √3 times as far; each step away multiplies the change by about −(2 − √3) ≈ −1/4.',
+    languages: 'Language',
+    fallback: (error: string) => `This link could not be read: ${error} Showing Fig. 2 instead.`,
+    fallbackSaved: (error: string) =>
+      `This link could not be read: ${error} Showing your last figure instead.`,
+    restored: 'Your last figure, kept in this browser. Choose Fig. 2 under Example to start over.',
+    unchanged: (error: string) => `This link could not be read: ${error} The figure is unchanged.`,
+  },
+  /** The link's error sentences. */
+  link: {
+    tooLong: (length: number, max: number) =>
+      `The link is too long (${length} characters; at most ${max}).`,
+    badEscape: (part: string) => `The link has a malformed %-escape in "${part}".`,
+    unknownKey: (key: string, known: string) =>
+      `Unknown key "${key}" in the link (known: ${known}).`,
+    twice: (key: string) => `The key "${key}" appears twice in the link.`,
+    presetAndKnots: 'A link gives either preset= or curve= and knots=, not both.',
+    unknownPreset: (name: string, known: string) => `Unknown preset "${name}" (known: ${known}).`,
+    badCurve: (curve: string) => `curve must be "open" or "closed" (got "${curve}").`,
+    noKnots: 'The link has no knots (knots=x,y;x,y;…).',
+    tooMany: (count: number, max: number) => `Too many knots: ${count} (at most ${max}).`,
+    tooFew: (curve: Curve, min: number, count: number) =>
+      `${curve === 'open' ? 'An open' : 'A closed'} curve needs at least ${min} knots (the link has ${count}).`,
+    /** What a bad pair is called in the next two sentences: a knot, or `d`. */
+    knot: (j: number) => `Knot ${j}`,
+    notPair: (what: string, text: string) => `${what} must be two numbers "x,y" (got "${text}").`,
+    notFinite: (what: string, text: string) =>
+      `${what} must be two finite numbers "x,y" (got "${text}").`,
+    badK: (lo: number, hi: number, text: string) =>
+      `k must be a whole number from ${lo} to ${hi} for this curve (got "${text}").`,
+    dNeedsK: 'd (the move) needs k (the moved knot).',
+    /** A readable state the solver cannot draw (e.g. coordinates near 1e308); `detail` stays English. */
+    unsolvable: (detail: string) => `The curve cannot be drawn: ${detail}.`,
+  },
+  /** The validation sentences. */
+  plainState: {
+    notObject: 'A state must be an object {curve, knots, k, d}.',
+    unknownKey: (key: string) => `Unknown key "${key}" in the state (known: curve, knots, k, d).`,
+    badCurve: 'curve must be "open" or "closed".',
+    knotsArray: 'knots must be an array of [x, y] pairs.',
+    odd: (count: number) => `knots must hold whole points: ${count} numbers is odd.`,
+    tooMany: (count: number, max: number) => `Too many knots: ${count} (at most ${max}).`,
+    tooFew: (curve: Curve, min: number, count: number) =>
+      `${curve === 'open' ? 'An open' : 'A closed'} curve needs at least ${min} knots (got ${count}).`,
+    badKnot: (j: number) => `Knot ${j} must be two finite numbers [x, y].`,
+    badK: (lo: number, hi: number) =>
+      `k must be null or a whole number from ${lo} to ${hi} for this curve.`,
+    badD: 'd must be two finite numbers [dx, dy].',
+    dNeedsK: 'd (the move) needs k (the moved knot).',
+  },
+  /** The `panels=` error sentences. */
+  panels: {
+    none: (known: string) => `panels must list at least one of ${known}.`,
+    unknown: (name: string, known: string) => `Unknown panel "${name}" (known: ${known}).`,
+  },
+  /** The element's own message. */
+  element: {
+    unchanged: (error: string) => `${error} The figure is unchanged.`,
+  },
+};
+
+/** The shape of every language's catalogue: the English one's. */
+export type Messages = typeof en;

@@ -1,0 +1,372 @@
+import type { Curve, Erratum } from '../spline/index.ts';
+import type { Messages, Setting } from './en.ts';
+
+/*
+ * The Japanese catalogue: the same keys as en.ts (TypeScript checks every one), in the paper's own
+ * terms (節点, 制御点, 曲線セグメント, 相違量, 開曲線, 閉曲線). Numbers and formulas stay as in English.
+ */
+
+const curveName = (curve: Curve) => (curve === 'open' ? '開曲線' : '閉曲線');
+
+// No-break spaces keep "k = 6" on one line: Japanese text may otherwise break anywhere.
+const setting = (m: Setting & { n: number }) =>
+  `（${curveName(m.curve)}、n\u00a0=\u00a0${m.n}, k\u00a0=\u00a0${m.k}）`;
+
+/** One erratum's texts in Japanese; `printed` / `corrected` replace a TeX form that is prose. */
+export interface ErratumTextJa {
+  where: string;
+  note: string;
+  measure: string;
+  printed?: string;
+  corrected?: string;
+}
+
+/**
+ * The errata's texts in Japanese, by erratum id (src/spline keeps its English ones). Every id of
+ * `errata` needs an entry (tests/i18n/i18n.test.ts); TeX here is rendered through TEX_SOURCES.
+ */
+export const ERRATA_JA: Readonly<Record<string, ErratumTextJa>> = {
+  'abstract-symmetry': {
+    where: '概要、結論 ii)',
+    note: '「開曲線」と「閉曲線」が入れ替わっています。本文（式(41)）とあとがきは正しく書かれています。',
+    measure:
+      '「対称」なのは閉曲線（n = 11, k = 6）か、印刷どおり開曲線（n = 12, k = 4）かを max |m(k−i) − m(k+i)| で比較',
+    printed: '\\text{閉曲線：ほぼ対称，開曲線：対称}',
+    corrected: '\\text{開曲線：ほぼ対称，閉曲線：対称}',
+  },
+  'forward-elimination-sign': {
+    where: '3.1節と付録2、前進消去',
+    note: '前進消去の各段で −1/a′ ≈ −(2 − √3) が掛かりますが、印刷では符号が落ちています。',
+    measure: '前進消去後の ΔP′ᵢ / ΔPₖ（n = 12, k = 6, i = 6…11）',
+  },
+  'eq7-exponent': {
+    where: '式(7)',
+    note: '中括弧の中の指数は、付録の式(A.3)と同じく 2(i − 1) です。',
+    measure: 'm_i（開曲線、n = 8…30, k = 4…n−1）',
+  },
+  'eq19-factor': {
+    where: '式(19)、k = 1',
+    note: '先頭の係数は −1/17 ではなく −1/71（b₄ = 71）です。',
+    measure: 'm_i（開曲線、n = 8…30, k = 1）',
+  },
+  'c4-square': {
+    where: 'c₄（k = 2）、式(28)の後',
+    note: '2乗されるのは 71 だけです。',
+    measure: 'm_i（開曲線、n = 8…30, k = 2）',
+  },
+  'eq31-exponent': {
+    where: '式(31)、k = 3',
+    note: '印刷された式を厳密解と照合して見つかったものです。指数は、対になる式(19)、(25)と同じく 2(i − 2) です。印刷どおりでは i = n − 2 の m が 1.8% ずれます。',
+    measure: 'm_i（開曲線、n = 8…30, k = 3）',
+  },
+  'eq37-38-factor': {
+    where: '式(37)、(38)、閉曲線',
+    note: 'どちらも式(39)にある係数 3 が抜けています。これを補うと厳密解と一致します。',
+    measure: 'm_i（閉曲線、n = 8…30、すべての k）',
+  },
+  'appendix1-braces': {
+    where: '付録1、b_i の一般項',
+    note: '括弧の位置が誤っています。本文の式(4)の下にある形が正しい形です。',
+    measure: 'bᵢ と 1, 5, 19, 71, 265, … の比較（i = 1…10）',
+  },
+  'k1-limit': {
+    where: '3.1節 2)、k = 1',
+    note: '90/71 は c₃ を省いた値です。n が大きいときの厳密値は 3 − √3 です。',
+    measure: 'n = 200 の開曲線の m₁ と、90/71 および √3 − (2√3 − 3)(2 − √3)⁰ との比較',
+  },
+  'k2-limit': {
+    where: '3.1節 3)、k = 2',
+    note: '120/71 は c₄ を省いた値です。n が大きいときの厳密値は √3 − (2√3 − 3)(2 − √3)² です。',
+    measure: 'n = 200 の開曲線の m₂ と、120/71 および √3 − (2√3 − 3)(2 − √3)² との比較',
+  },
+};
+
+// An erratum added to the library before its translation is shown in English rather than not at all.
+const erratum = (e: Erratum): Partial<ErratumTextJa> => ERRATA_JA[e.id] ?? {};
+
+/** The Japanese catalogue. */
+export const ja: Messages = {
+  figure: {
+    title: '一つの節点を移動する前（実線）と後（破線）の曲線',
+    knot: (i, x, y) => `節点 P${i}、x ${x}、y ${y}`,
+    knotRole: 'ドラッグできる節点',
+    knotHelp:
+      'ドラッグするか、矢印キーで動かします（Shift キーで 10 単位）。Enter キーで確定、Escape キーでリセットします。',
+  },
+  tables: {
+    caption1: (m) => `表1 — ΔQᵢ = mᵢ ΔPₖ${setting(m)}`,
+    caption2: (m) => `表2 — 曲線セグメントの相違量 Dᵢ${setting(m)}`,
+    empty:
+      '節点をドラッグする（または Tab キーで節点を選んで矢印キーを押す）と、表に値が入ります。',
+    head1: ['i', '厳密値 mᵢ', '印刷値', '論文の式', '実測値'],
+    head2: ['i', '厳密値 Dᵢ', '印刷値', '論文の式', '実測値'],
+    more: (count, bound) => `… ほか ${count} 行（いずれも ${bound} 未満）`,
+    differs: (printed, exact, formula, slip, rounded = '—', sqrt3 = false) =>
+      slip
+        ? `印刷値 ${printed}、厳密値 ${exact}。論文自身の式では ${formula ?? '—'}（四捨五入で ${rounded}）となり、印刷値はこの式からは出てきません${sqrt3 ? '（1.7321 は √3 そのものを丸めた値です）' : ''}。`
+        : `印刷値 ${printed}、厳密値 ${exact}。論文は表の値を近似的な閉じた式（前進消去後の対角項を第4行以降 2 + √3 とみなしたもの）から計算しており、その式では ${formula ?? '—'} となります。`,
+    noPaper: 'この節点数では、論文に式がありません。',
+  },
+  controls: {
+    toolbar: '図の操作',
+    example: '例題',
+    custom: '編集した曲線',
+    curve: '曲線',
+    open: '開曲線',
+    closed: '閉曲線',
+    knots: '節点数',
+    add: '節点を追加',
+    addStart: '先頭に追加',
+    addStartHelp: '開曲線の最初の節点の前に節点を追加します。',
+    addEnd: '末尾に追加',
+    addEndHelp: '開曲線の最後の節点の後に節点を追加します。',
+    addHelp:
+      '選択した節点の次の曲線セグメント上に節点を追加します（曲線をダブルクリックすると、その位置に追加します）。',
+    remove: '節点を削除',
+    removeHelp: (k) => (k === null ? '先に節点を選択してください。' : `節点 P${k} を削除します。`),
+    commit: '確定',
+    commitHelp: '移動後の曲線を新しい「移動前」にします（節点上で Enter キー）。',
+    reset: 'リセット',
+    resetHelp: '「移動前」に戻します（節点上で Escape キー）。',
+    undo: '元に戻す',
+    redo: 'やり直し',
+    copy: 'リンクをコピー',
+    arrows: 'ΔQ の矢印',
+  },
+  legend: {
+    before: '移動前の曲線',
+    after: '移動後の曲線',
+    ctrlBefore: '移動前の制御点',
+    ctrlAfter: '移動後の制御点',
+    knot: '節点（ドラッグできます）',
+    ghost: '移動節点の元の位置、ΔP',
+    influence: 'ΔP の単位量あたりの移動量：制御点（+）は |mᵢ|、曲線セグメント（帯）は Dᵢ',
+  },
+  decayPlot: {
+    xTitle: '制御点 i',
+    yTitle: '|mᵢ|',
+    exact: '厳密値 mᵢ（▲ > 0、▼ < 0）',
+    measured: '実測値',
+    reference: '√3 (2−√3)',
+    referenceExp: '|i−k|',
+    paper: '論文の式',
+    k: (k) => `k = ${k}`,
+    curve: (curve, n, k) => `${curveName(curve)}、n = ${n}, k = ${k}`,
+    cyclic: '|i−k| は閉曲線を一周する向きに数えています',
+    window: (a, b, n) => `i = ${a} … ${b}（全体は 0 … ${n}）`,
+    clipped: (count, lo) => `${lo} 未満の ${count} 個の値は下端に描いています`,
+    empty: '節点を動かすと、係数 mᵢ が表示されます。',
+    head: (curve, n, k) => `${curveName(curve)}、n = ${n}, k = ${k}`,
+    aria: (head, k, mk, near, ratio, flips) =>
+      `対数目盛で表した係数 |m_i|（${head}）：m_${k} = ${mk}` +
+      (near.length ? `、その隣は ${near.join(', ')} …` : '') +
+      (ratio ? `、一つ離れるごとに約 ${ratio} 倍` : '') +
+      (flips ? 'で、符号は交互に変わります。' : '。'),
+  },
+  differencesPlot: {
+    xTitle: '曲線セグメント i',
+    yTitle: 'Dᵢ',
+    exact: '厳密値 Dᵢ',
+    adjacent: '節点 k に接する',
+    over: 'Dᵢ > 1（行き過ぎ）',
+    measured: '実測値',
+    fourPercent: '4%',
+    one: '100%',
+    knot: (k) => `節点 ${k}`,
+    curve: (curve, n, k) => `${curveName(curve)}、n = ${n}, k = ${k}`,
+    window: (a, b, first, last) => `曲線セグメント i = ${a} … ${b}（全体は ${first} … ${last}）`,
+    clipped: (count, lo) => `${lo} 未満の ${count} 個の値は下端に描いています`,
+    overNote: (list) => `節点より大きく動くもの：${list}`,
+    overItem: (i, d) => `セグメント ${i}（D = ${d}）`,
+    empty: '節点を動かすと、曲線セグメントの相違量 Dᵢ が表示されます。',
+    head: (curve, n, k) => `${curveName(curve)}、n = ${n}, k = ${k}`,
+    aria: (head, adjacent, k, then, away) =>
+      `対数目盛で表した曲線セグメントの相違量 D_i（${head}）：節点 ${k} の両側は ${adjacent.join(' と ')}` +
+      (then.length ? `、続いて ${then.join(', ')} …` : '') +
+      (away ? `。${away} セグメント離れると 4% 未満です。` : '。'),
+    ariaOver: (aria, note) => `${aria}${note}。`,
+  },
+  findingsPanel: {
+    heading: '論文の結論（この曲線の数値で）',
+    prompt: '節点をドラッグすると、論文の四つの結論をこの曲線の数値で示します。',
+    // Lists of numbers keep the comma: numbers look the same in both languages.
+    listSeparator: ', ',
+    emptyList: '—',
+    erratumLink: '正誤表を参照してください。',
+  },
+  errataPanel: {
+    heading: '正誤表：印刷された式を一つずつ厳密解と照合',
+    intro: '各検算では、印刷された式と訂正した式を、連立一次方程式の厳密解と比べて計算し直します。',
+    printed: '印刷',
+    corrected: '訂正',
+    kind: { misprint: '誤植', approximation: '近似' },
+    pending: '厳密解と照合しています…',
+    result: '印刷の誤差 {printed}、訂正後の誤差 {corrected}',
+    approximate: '（論文自身の近似による誤差）',
+    exact: '（丸め誤差の範囲で厳密）',
+    failed: '検算に失敗しました：{message}',
+    checkLine: (measure, result) => `${measure}：${result}`,
+    where: (e) => erratum(e).where ?? e.where,
+    note: (e) => erratum(e).note ?? e.note,
+    measure: (e, measure) => erratum(e).measure ?? measure,
+    printedTex: (e) => erratum(e).printed ?? e.printed,
+    correctedTex: (e) => erratum(e).corrected ?? e.corrected,
+  },
+  exportMenu: {
+    group: '書き出しと読み込み',
+    svg: 'SVG で保存',
+    svgHelp: '図を単独の SVG ファイルとして保存します（ブラウザーや Inkscape で開けます）。',
+    png: 'PNG で保存',
+    pngHelp: '図を 2 倍の大きさの PNG 画像として保存します。',
+    csv: '表を保存',
+    csvHelp: '表 1 と表 2 を CSV で保存します（全行、全桁）。',
+    json: '状態を保存',
+    jsonHelp: '曲線、節点と移動を JSON ファイルに保存します。あとで読み込めます。',
+    load: '状態を読み込む…',
+    loadHelp: '「状態を保存」で保存したファイルを開きます。',
+    pngFailed: (why: string) => `PNG を作れませんでした: ${why}`,
+    readFailed: 'ファイルを読めませんでした。',
+    loadFailed: (why: string) => `このファイルは読み込めません: ${why} 図は変わっていません。`,
+  },
+  exportSvg: {
+    title: (s, n) =>
+      `knotshift — ${curveName(s.curve)}, n = ${n}` +
+      (s.k === null ? '' : `, 節点 P${s.k} を (${s.d[0]}, ${s.d[1]}) 移動`),
+    desc: (link: string) =>
+      'ユニフォームな 3 次 B スプライン：節点を一つ動かす前（実線）と後（破線）、制御点は移動前 ×、移動後 +' +
+      `（山崎・相澤, 1987）。状態の knotshift リンク: #${link}`,
+  },
+  announce: {
+    none: 'まだ移動していません。節点をドラッグするか、Tab キーで節点を選んで矢印キーを押してください。',
+    zero: (k) => `節点 ${k} を選択中です。まだ移動していません。`,
+    moved: (k, dist, qdist, ratio, nearSqrt3) =>
+      `節点 ${k} が ${dist} 単位移動し、対応する制御点は ${qdist} 単位、${nearSqrt3 ? `ほぼ √3 倍（${ratio}）` : `${ratio} 倍`}移動しました。`,
+    neighbours: (list, ratio) => `隣の制御点：${list}。一つ離れるごとに約 ${ratio} 倍になります。`,
+    far: (seg, d) =>
+      `三つ目の曲線セグメント（セグメント ${seg}）では、曲線の移動量は最大でもその ${d} です。`,
+  },
+  // The same `{name}` and `_{…}` placeholders as in English (tests/i18n/i18n.test.ts checks them).
+  findings: {
+    centre: {
+      interior:
+        'Q_{{k}} は P_{{k}} と同じ向きに m_{{k}} = {mk} 倍動きます。ほぼ √3 = {sqrt3} 倍です。',
+      endStart:
+        'Q_{{k}} は P_{{k}} と同じ向きに動きますが、開曲線の端に近いため m_{{k}} = {mk} 倍にとどまります。論文は k = {j} の値を {printed} と印刷していますが、n が大きいときの厳密値は {limit} です。',
+      endMirror:
+        'Q_{{k}} は P_{{k}} と同じ向きに動きますが、開曲線の端に近いため m_{{k}} = {mk} 倍にとどまります。k = {k} は k = {j} と左右対称の位置にあり、論文はその値を {printed} と印刷していますが、n が大きいときの厳密値は {limit} です。',
+    },
+    symmetry: {
+      closed:
+        '閉曲線の変化は k に関して厳密に対称です。|m_{k−i} − m_{k+i}| の最大値は {asym} です。',
+      middle:
+        'k = {k} はこの開曲線の中央の節点なので、変化は厳密に対称です。|m_{k−i} − m_{k+i}| の最大値は {asym} です。',
+      open: '開曲線の変化は k に関してほぼ対称です。|m_{k−i} − m_{k+i}| の最大値は {asym} です（厳密に 0 になるのは中央の節点だけです）。',
+      end: 'k = {k} はこの開曲線の端の節点なので、反対側に比べる制御点がありません。',
+      erratum:
+        '論文の概要ではここの「開曲線」と「閉曲線」が入れ替わっています。本文は正しく書かれています。',
+    },
+    ratio: {
+      both: '一つ離れるごとに約 −(2 − √3) = {expected} 倍になり、向きが反転します。右側は {right}、左側は {left} です。',
+      right:
+        '一つ離れるごとに約 −(2 − √3) = {expected} 倍になり、向きが反転します。右側は {right} です（k は左端にあります）。',
+      left: '一つ離れるごとに約 −(2 − √3) = {expected} 倍になり、向きが反転します。左側は {left} です（k は右端にあります）。',
+      none: '曲線が短すぎて、k から一つ離れた制御点がありません。',
+    },
+    falloff: {
+      both: 'D_{i} は指数関数的に小さくなります。三つ目の曲線セグメントでは D_{{sleft}} = {dleft}、D_{{sright}} = {dright} です。',
+      left: 'D_{i} は指数関数的に小さくなります。三つ目の曲線セグメントでは D_{{sleft}} = {dleft} です（右側にはありません）。',
+      right:
+        'D_{i} は指数関数的に小さくなります。三つ目の曲線セグメントでは D_{{sright}} = {dright} です（左側にはありません）。',
+      below: '論文のとおり 4% 未満です。',
+      notBelow: 'ここでは 4% 未満になっていません。',
+      none: '曲線が短すぎて、k から三つ目の曲線セグメントがありません。',
+      overshoot:
+        'D_{{smax}} = 1 + {overshoot} は 1 を超えています。P_{{smax}} から P_{{snext}} までの曲線セグメントが節点そのものより大きく動き、曲線が行き過ぎています（オーバーシュート）。',
+    },
+  },
+  presets: {
+    fig2: '図2（開曲線、n = 12, k = 6）',
+    fig3: '図3（閉曲線、n = 11, k = 6）',
+    circle: '円（閉曲線、節点 8 個）',
+    zigzag: 'ジグザグ（開曲線、節点 9 個）',
+    'letter-s': '文字 S の筆跡（開曲線、節点 9 個）',
+    'letter-d': '文字 D の輪郭（閉曲線、節点 10 個）',
+    'wave-1000': '長い波（開曲線、節点 1,000 個）',
+    'loop-10000': '大きな閉曲線（閉曲線、節点 10,000 個）',
+  },
+  controller: {
+    // The library's SplineError stays English (it is a library); the person gets a Japanese sentence.
+    invalid: (detail) => `この状態は表示できません（${detail}）。`,
+    unknownPreset: (id) => `例題「${id}」はありません。`,
+    closedNeeds: (min) =>
+      `閉曲線には少なくとも ${min} 個の節点が必要です。先に節点を追加してください。`,
+    countRange: (min, max) => `節点数は ${min} から ${max} までの整数で指定してください。`,
+    atMost: (max) => `節点は ${max} 個までです。`,
+    added: (k) => `節点 ${k} を追加しました。`,
+    addedOnSegment: (k, segment) => `曲線セグメント ${segment} 上に節点 ${k} を追加しました。`,
+    selectFirst: '先に節点を選択してください（クリックするか、Tab キーで移動します）。',
+    cannotRemove: (curve, min) =>
+      `${curveName(curve)}には少なくとも ${min} 個の節点が必要なので、これ以上削除できません。`,
+    removed: (k) => `節点 ${k} を削除しました。`,
+  },
+  app: {
+    copied: 'リンクをコピーしました。',
+    copyThis: (href) => `このリンクをコピーしてください：${href}`,
+  },
+  page: {
+    title: 'knotshift — ユニフォームな3次式Bスプラインの節点を一つ動かす',
+    intro:
+      'ユニフォームな3次式Bスプラインの節点を一つ動かして、すべての制御点がどう変わるかを見てみましょう（山崎・相澤、1987）。移動した節点に対応する制御点はほぼ √3 倍動き、一つ離れるごとに変動はほぼ −(2 − √3) ≈ −1/4 倍になります。',
+    languages: '言語',
+    fallback: (error) => `このリンクは読み込めませんでした：${error}代わりに図2を表示します。`,
+    fallbackSaved: (error) =>
+      `このリンクは読み込めませんでした：${error}代わりに前回の図を表示します。`,
+    restored:
+      'このブラウザに保存された前回の図です。最初からやり直すには「例題」で図2を選んでください。',
+    unchanged: (error) => `このリンクは読み込めませんでした：${error}図はそのままです。`,
+  },
+  link: {
+    tooLong: (length, max) => `リンクが長すぎます（${length} 文字。上限は ${max} 文字です）。`,
+    badEscape: (part) => `リンクの「${part}」に不正な %-エスケープがあります。`,
+    unknownKey: (key, known) => `リンクに不明なキー「${key}」があります（使えるキー：${known}）。`,
+    twice: (key) => `リンクにキー「${key}」が2回出てきます。`,
+    presetAndKnots:
+      'リンクには preset= か、curve= と knots= の組か、どちらか一方だけを書いてください。',
+    unknownPreset: (name, known) => `例題「${name}」はありません（使える例題：${known}）。`,
+    badCurve: (curve) => `curve は "open" か "closed" で指定してください（指定値は "${curve}"）。`,
+    noKnots: 'リンクに節点がありません（knots=x,y;x,y;…）。',
+    tooMany: (count, max) => `節点が多すぎます：${count} 個（上限は ${max} 個）。`,
+    tooFew: (curve, min, count) =>
+      `${curveName(curve)}には少なくとも ${min} 個の節点が必要です（リンクには ${count} 個）。`,
+    knot: (j) => `節点 ${j}`,
+    notPair: (what, text) =>
+      `${what} は "x,y" の形の2つの数で指定してください（指定値は "${text}"）。`,
+    notFinite: (what, text) =>
+      `${what} は "x,y" の形の2つの有限な数で指定してください（指定値は "${text}"）。`,
+    badK: (lo, hi, text) =>
+      `k はこの曲線では ${lo} から ${hi} までの整数で指定してください（指定値は "${text}"）。`,
+    dNeedsK: 'd（移動量）を指定するには k（移動節点）も必要です。',
+    unsolvable: (detail: string) => `この曲線は描けません（${detail}）。`,
+  },
+  plainState: {
+    notObject: '状態はオブジェクト {curve, knots, k, d} で指定してください。',
+    unknownKey: (key) => `状態に不明なキー「${key}」があります（使えるキー：curve, knots, k, d）。`,
+    badCurve: 'curve は "open" か "closed" で指定してください。',
+    knotsArray: 'knots は [x, y] の組の配列で指定してください。',
+    odd: (count) => `knots の数の個数が ${count} 個で奇数のため、点の組になりません。`,
+    tooMany: (count, max) => `節点が多すぎます：${count} 個（上限は ${max} 個）。`,
+    tooFew: (curve, min, count) =>
+      `${curveName(curve)}には少なくとも ${min} 個の節点が必要です（指定は ${count} 個）。`,
+    badKnot: (j) => `節点 ${j} は2つの有限な数 [x, y] で指定してください。`,
+    badK: (lo, hi) => `k は null か、この曲線では ${lo} から ${hi} までの整数で指定してください。`,
+    badD: 'd は2つの有限な数 [dx, dy] で指定してください。',
+    dNeedsK: 'd（移動量）を指定するには k（移動節点）も必要です。',
+  },
+  panels: {
+    none: (known) => `panels には ${known} のうち少なくとも1つを指定してください。`,
+    unknown: (name, known) => `パネル「${name}」はありません（使えるパネル：${known}）。`,
+  },
+  element: {
+    unchanged: (error) => `${error}図はそのままです。`,
+  },
+};

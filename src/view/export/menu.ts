@@ -1,0 +1,122 @@
+import { MAX_STATE_TEXT } from '../../formats/stateFile.ts';
+import { en, type Messages } from '../../i18n/index.ts';
+
+/** What the export menu asks of the page; each returns the file's content, built on demand. */
+export interface ExportHandlers {
+  svg(): string;
+  png(): Promise<Blob>;
+  csv(): string;
+  json(): string;
+  /** Loads a state file's text; false when it was rejected (the page shows why). */
+  load(text: string): boolean;
+  /** Shows a failure the menu met itself (a PNG the browser could not draw, an unreadable file). */
+  error?(message: string): void;
+}
+
+/** The names of the downloaded files (not translated: they are the files' identity). */
+export const FILENAMES = {
+  svg: 'knotshift-figure.svg',
+  png: 'knotshift-figure.png',
+  csv: 'knotshift-tables.csv',
+  json: 'knotshift-state.json',
+} as const;
+
+/** The longest file read, in bytes: a larger one is cut, and the parser rejects it as too long. */
+export const MAX_FILE_BYTES = MAX_STATE_TEXT + 1;
+
+/** How long a download's blob: URL lives; some browsers fetch it after the click returns. */
+const REVOKE_AFTER_MS = 10_000;
+
+/** The menu's root element, and its file input (for tests and for focus). */
+export interface ExportMenu {
+  element: HTMLElement;
+  input: HTMLInputElement;
+}
+
+/** Saves a Blob as a file through a temporary <a download>, then frees its URL. */
+export function download(doc: Document, blob: Blob, filename: string): void {
+  const win = doc.defaultView ?? window;
+  const url = win.URL.createObjectURL(blob);
+  const a = doc.createElement('a');
+  a.href = url;
+  a.download = filename;
+  a.hidden = true;
+  doc.body.append(a);
+  a.click();
+  a.remove();
+  win.setTimeout(() => win.URL.revokeObjectURL(url), REVOKE_AFTER_MS);
+}
+
+/**
+ * Builds the export group into `container` (Save SVG, PNG, tables, state; Load state through a
+ * hidden file input), styled by the toolbar's button rules, which make it 44 px tall.
+ */
+export function createExportMenu(
+  container: HTMLElement,
+  handlers: ExportHandlers,
+  strings: Messages['exportMenu'] = en.exportMenu,
+): ExportMenu {
+  const doc = container.ownerDocument;
+  const element = doc.createElement('div');
+  element.className = 'ks-group ks-group-export';
+  element.setAttribute('role', 'group');
+  element.setAttribute('aria-label', strings.group);
+  const fail = (message: string) => handlers.error?.(message);
+  const save = (text: string, type: string, name: string) =>
+    download(doc, new Blob([text], { type }), name);
+
+  const button = (id: string, text: string, help: string, onClick: () => void) => {
+    const b = doc.createElement('button');
+    b.type = 'button';
+    b.textContent = text;
+    b.title = help;
+    b.setAttribute('data-testid', id);
+    b.addEventListener('click', onClick);
+    element.append(b);
+    return b;
+  };
+  button('export-svg', strings.svg, strings.svgHelp, () =>
+    save(handlers.svg(), 'image/svg+xml', FILENAMES.svg),
+  );
+  const png = button('export-png', strings.png, strings.pngHelp, async () => {
+    png.disabled = true; // one PNG at a time: drawing a large figure takes a moment
+    png.setAttribute('aria-busy', 'true');
+    try {
+      download(doc, await handlers.png(), FILENAMES.png);
+    } catch (e) {
+      fail(strings.pngFailed((e as Error).message));
+    } finally {
+      png.disabled = false;
+      png.removeAttribute('aria-busy');
+    }
+  });
+  button('export-csv', strings.csv, strings.csvHelp, () =>
+    save(handlers.csv(), 'text/csv', FILENAMES.csv),
+  );
+  button('export-json', strings.json, strings.jsonHelp, () =>
+    save(handlers.json(), 'application/json', FILENAMES.json),
+  );
+
+  const input = doc.createElement('input');
+  input.type = 'file';
+  input.accept = '.json,application/json';
+  input.hidden = true;
+  input.setAttribute('data-testid', 'import-json-file');
+  input.addEventListener('change', async () => {
+    const file = input.files?.[0];
+    input.value = ''; // choosing the same file again must fire change again
+    if (!file) return;
+    let text: string;
+    try {
+      text = await file.slice(0, MAX_FILE_BYTES).text();
+    } catch {
+      fail(strings.readFailed);
+      return;
+    }
+    handlers.load(text);
+  });
+  button('import-json', strings.load, strings.loadHelp, () => input.click());
+  element.append(input);
+  container.append(element);
+  return { element, input };
+}

@@ -1,0 +1,64 @@
+import type { Curve } from '../../spline/index.ts';
+
+/**
+ * How a drag splits the after-curve for drawing. A drag of knot k changes only the control points
+ * of moveKnot's window (`from`, `count`, cyclic on a closed curve); so only the segments and
+ * polygon edges that touch the window change. They are drawn, every frame, as the `local` pieces;
+ * the rest (`restCurve`, `restPolygon`) is drawn once when the drag starts.
+ *
+ * Each piece is a list of control-point indices: a curve piece is drawn with d3's curveBasisOpen
+ * (a segment for every four consecutive indices), a polygon piece with curveLinear; `'closed'`
+ * means the whole closed curve (or polygon), when the window leaves nothing else.
+ */
+export interface Pieces {
+  localCurve: number[] | 'closed';
+  localPolygon: number[] | 'closed';
+  restCurve: number[][];
+  restPolygon: number[][];
+}
+
+/** Indices lo…hi, taken modulo `total` (a cyclic run), or clamped to 0…total−1 when open. */
+function run(lo: number, hi: number, total: number, cyclic: boolean): number[] {
+  const out: number[] = [];
+  for (let i = lo; i <= hi; i++) out.push(cyclic ? ((i % total) + total) % total : i);
+  return out;
+}
+
+/**
+ * The pieces for control points 0…total−1 and a changed window `from…from+count−1`. A curve
+ * segment uses 4 consecutive control points, a polygon edge 2: `reach` is 3 or 1.
+ */
+function split(
+  total: number,
+  closed: boolean,
+  from: number,
+  count: number,
+  reach: number,
+): { local: number[] | 'closed'; rest: number[][] } {
+  const to = from + count - 1;
+  if (closed) {
+    // Segments s…s+reach (cyclic) touching the window: s from from−reach to `to`.
+    const touching = count + reach;
+    if (touching >= total) return { local: 'closed', rest: [] };
+    return {
+      local: run(from - reach, to + reach, total, true),
+      rest: [run(to + 1, from - 1 + total, total, true)],
+    };
+  }
+  const last = total - 1 - reach; // the last segment's first index
+  const lo = Math.max(0, from - reach);
+  const hi = Math.min(last, to);
+  if (lo > hi) return { local: [], rest: last >= 0 ? [run(0, total - 1, total, false)] : [] };
+  const rest: number[][] = [];
+  if (lo > 0) rest.push(run(0, lo - 1 + reach, total, false));
+  if (hi < last) rest.push(run(hi + 1, total - 1, total, false));
+  return { local: run(lo, hi + reach, total, false), rest };
+}
+
+/** The local and static pieces of the after-curve and its control polygon for a drag window. */
+export function dragPieces(total: number, curve: Curve, from: number, count: number): Pieces {
+  const closed = curve === 'closed';
+  const c = split(total, closed, from, count, 3);
+  const p = split(total, closed, from, count, 1);
+  return { localCurve: c.local, localPolygon: p.local, restCurve: c.rest, restPolygon: p.rest };
+}

@@ -1,0 +1,96 @@
+import type { Panel } from '../formats/panels.ts';
+
+/** The widget's containers; those of panels not chosen are null. */
+export interface Layout {
+  toolbar: HTMLElement | null;
+  alert: HTMLElement;
+  status: HTMLElement;
+  figure: HTMLElement | null;
+  live: HTMLElement;
+  legend: HTMLElement | null;
+  table1: HTMLElement | null;
+  table2: HTMLElement | null;
+  decay: HTMLElement | null;
+  differences: HTMLElement | null;
+  findings: HTMLElement | null;
+  errata: HTMLElement | null;
+  lower: HTMLElement;
+}
+
+/**
+ * Builds the widget's skeleton into `root`: toolbar, messages, figure and tables side by side,
+ * plots, findings and errata below. Each part carries a `part` name so a host page can style it
+ * through `::part()` when the widget lives in a shadow root.
+ */
+export function buildLayout(
+  root: HTMLElement,
+  panels: ReadonlySet<Panel>,
+  toolbar: boolean,
+): Layout {
+  const doc = root.ownerDocument;
+  const el = (tag: string, cls: string, part?: string) => {
+    const e = doc.createElement(tag);
+    e.className = cls;
+    if (part) e.setAttribute('part', part);
+    return e;
+  };
+  const has = (p: Panel) => panels.has(p);
+  root.classList.add('ks-app');
+  const bar = toolbar && has('figure') ? el('div', 'ks-toolbar-box', 'toolbar') : null;
+  const alert = el('div', 'ks-alert', 'alert');
+  alert.setAttribute('role', 'alert');
+  alert.setAttribute('data-testid', 'alert');
+  const status = el('p', 'ks-status');
+  status.setAttribute('role', 'status');
+  status.setAttribute('data-testid', 'status');
+  const main = el('div', 'ks-main');
+  const live = el('p', 'ks-live');
+  live.setAttribute('aria-live', 'polite');
+  live.setAttribute('data-testid', 'announce');
+  let figure: HTMLElement | null = null;
+  let legend: HTMLElement | null = null;
+  if (has('figure')) {
+    const panel = el('section', 'ks-figure-panel', 'figure');
+    figure = el('div', 'ks-figure-box');
+    legend = el('div', 'ks-legend-box', 'legend');
+    panel.append(figure, live, legend);
+    main.append(panel);
+  }
+  const table1 = has('table1') ? el('div', 'ks-table-box', 'table1') : null;
+  const table2 = has('table2') ? el('div', 'ks-table-box', 'table2') : null;
+  if (table1 || table2) {
+    const tables = el('section', 'ks-tables');
+    tables.append(...[table1, table2].filter((t): t is HTMLElement => t !== null));
+    main.append(tables);
+  }
+  if (!figure) main.classList.add('ks-main-single');
+  const lower = el('div', 'ks-lower');
+  const decay = has('decay') ? el('div', 'ks-plot-slot', 'decay') : null;
+  const differences = has('differences') ? el('div', 'ks-plot-slot', 'differences') : null;
+  if (decay || differences) {
+    const plots = el('section', 'ks-plots');
+    plots.append(...[decay, differences].filter((t): t is HTMLElement => t !== null));
+    lower.append(plots);
+  }
+  const findings = has('findings') ? el('section', 'ks-findings-slot', 'findings') : null;
+  const errata = has('errata') ? el('section', 'ks-errata-slot', 'errata') : null;
+  lower.append(...[findings, errata].filter((t): t is HTMLElement => t !== null));
+  root.append(...[bar, alert, status, main, lower].filter((t): t is HTMLElement => t !== null));
+  // Without the figure the live description still tells what the numbers are about.
+  if (!figure) main.prepend(live);
+  return {
+    toolbar: bar,
+    alert,
+    status,
+    figure,
+    live,
+    legend,
+    table1,
+    table2,
+    decay,
+    differences,
+    findings,
+    errata,
+    lower,
+  };
+}

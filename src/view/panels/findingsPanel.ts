@@ -1,0 +1,172 @@
+import { format } from 'd3-format';
+import { en, type Messages } from '../../i18n/index.ts';
+import { sentenceGap } from '../../i18n/lang.ts';
+import { type Finding, findings } from '../../model/findings.ts';
+import { FORMULAS } from '../../model/formulas.ts';
+import type { Curve } from '../../spline/index.ts';
+import { mathNode } from '../math.ts';
+
+/** The findings panel: call `update` whenever the curve, n or the moved knot changes. */
+export interface FindingsPanel {
+  /** The panel's root element, inside the container. */
+  readonly element: HTMLElement;
+  /** Shows the findings for moving knot k (paper indexing), or the prompt when k is null. */
+  update(curve: Curve, n: number, k: number | null): void;
+}
+
+const fixed = format('.4r');
+const scientific = format('.2e');
+
+/** A number for people: 4 significant digits, scientific below 0.001 (d3-format's minus sign). */
+export function formatNumber(x: number): string {
+  if (x === 0) return '0';
+  const a = Math.abs(x);
+  return a < 1e-3 || a >= 1e4 ? scientific(x) : fixed(x);
+}
+
+// `{name}` is a number; `_{…}` a subscript that may hold `{name}`s (see findings.ts en.findingsPanel).
+const TOKEN = /_\{((?:[^{}]|\{\w+\})*)\}|\{(\w+)\}/g;
+
+const precise = format('.7r');
+
+function valueText(finding: Finding, name: string, S: Messages['findingsPanel']): string {
+  if (name in finding.indices) return String(finding.indices[name]);
+  const v = finding.values[name];
+  if (v === undefined) throw new Error(`finding ${finding.id}: no number for {${name}}`);
+  // The end cases differ from the print in the 4th decimal (90/71 = 1.267606 against 3 − √3 =
+  // 1.267949): four significant digits would show them equal, hiding the very point.
+  if (typeof v === 'number' && finding.id === 'centre' && Math.abs(v) >= 1e-3) return precise(v);
+  if (typeof v === 'number') return formatNumber(v);
+  return v.length ? v.map(formatNumber).join(S.listSeparator) : S.emptyList;
+}
+
+/** Appends a filled-in sentence template to `parent`: text, number spans and subscripts. */
+function fill(
+  parent: Element,
+  template: string,
+  finding: Finding,
+  S: Messages['findingsPanel'],
+): void {
+  const doc = parent.ownerDocument;
+  let last = 0;
+  for (const match of template.matchAll(TOKEN)) {
+    parent.append(template.slice(last, match.index));
+    last = match.index + match[0].length;
+    if (match[2] !== undefined) {
+      const span = doc.createElement('span');
+      span.className = 'ks-value';
+      span.textContent = valueText(finding, match[2], S);
+      parent.append(span);
+    } else {
+      const sub = doc.createElement('sub');
+      sub.textContent = match[1]!.replace(/\{(\w+)\}/g, (_, name: string) =>
+        valueText(finding, name, S),
+      );
+      parent.append(sub);
+    }
+  }
+  parent.append(template.slice(last));
+}
+
+/** A full-precision attribute value: lists joined by commas. */
+function raw(v: number | readonly number[]): string {
+  return typeof v === 'number' ? String(v) : v.join(',');
+}
+
+/** `belowLeft` → `below-left`, for data attribute names. */
+function kebab(name: string): string {
+  return name.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`);
+}
+
+function renderItem(li: HTMLElement, finding: Finding, S: Messages['findingsPanel']): void {
+  const doc = li.ownerDocument;
+  li.className = finding.applies ? 'ks-finding' : 'ks-finding ks-finding--na';
+  // Test hooks: data-value is the main number, data-value-<name> every number, data-<flag> yes/no.
+  for (const attr of li.getAttributeNames()) {
+    if (attr.startsWith('data-') && attr !== 'data-testid') li.removeAttribute(attr);
+  }
+  const main = finding.main.map((name) => finding.values[name]!).find((v) => raw(v) !== '');
+  if (main !== undefined) li.dataset.value = String(typeof main === 'number' ? main : main[0]);
+  for (const [name, v] of Object.entries(finding.values)) {
+    li.setAttribute(`data-value-${kebab(name)}`, raw(v));
+  }
+  for (const [name, on] of Object.entries(finding.flags))
+    li.setAttribute(`data-${kebab(name)}`, String(on));
+
+  const text = doc.createElement('p');
+  text.className = 'ks-finding-text';
+  for (const sentence of finding.sentences) {
+    if (text.childNodes.length) text.append(sentenceGap(text.textContent ?? ''));
+    fill(text, sentence, finding, S);
+  }
+  if (finding.erratum) {
+    const a = doc.createElement('a');
+    a.className = 'ks-erratum-link';
+    a.href = `#erratum-${finding.erratum}`;
+    a.textContent = S.erratumLink;
+    text.append(sentenceGap(text.textContent ?? ''), a);
+  }
+  // Formulas change only with the kind of case (end or interior knot), not on every drag step.
+  const key = finding.formulas.join(' ');
+  let formulas = li.querySelector<HTMLElement>(':scope > .ks-finding-formulas');
+  if (!formulas || formulas.dataset.formulas !== key) {
+    formulas?.remove();
+    formulas = doc.createElement('div');
+    formulas.className = 'ks-finding-formulas';
+    formulas.dataset.formulas = key;
+    for (const name of finding.formulas) {
+      const span = doc.createElement('span');
+      span.className = 'ks-math';
+      span.append(mathNode(FORMULAS[name], { doc }));
+      formulas.append(span);
+    }
+  }
+  li.querySelector(':scope > .ks-finding-text')?.remove();
+  li.prepend(text);
+  li.append(formulas);
+}
+
+/**
+ * Builds the findings panel in `container` (its four findings as a list, or a prompt), worded by
+ * `strings` and the findings' sentence templates `sentences` (English by default).
+ */
+export function createFindingsPanel(
+  container: Element,
+  strings: Messages['findingsPanel'] = en.findingsPanel,
+  sentences: Messages['findings'] = en.findings,
+): FindingsPanel {
+  const doc = container.ownerDocument;
+  const element = doc.createElement('section');
+  element.className = 'ks-panel ks-findings';
+  element.dataset.testid = 'findings-panel';
+  const heading = doc.createElement('h2');
+  heading.className = 'ks-panel-heading';
+  heading.textContent = strings.heading;
+  const prompt = doc.createElement('p');
+  prompt.className = 'ks-findings-prompt';
+  prompt.textContent = strings.prompt;
+  const list = doc.createElement('ol');
+  list.className = 'ks-findings-list';
+  element.append(heading, prompt, list);
+  container.append(element);
+
+  const items = new Map<string, HTMLElement>();
+  return {
+    element,
+    update(curve, n, k) {
+      prompt.hidden = k !== null;
+      list.hidden = k === null;
+      if (k === null) return;
+      for (const finding of findings(curve, n, k, sentences)) {
+        let li = items.get(finding.id);
+        if (!li) {
+          li = doc.createElement('li');
+          li.dataset.testid = `finding-${finding.id}`;
+          items.set(finding.id, li);
+          list.append(li);
+        }
+        renderItem(li, finding, strings);
+      }
+    },
+  };
+}

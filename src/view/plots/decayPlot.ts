@@ -1,0 +1,170 @@
+import {
+  line,
+  type SymbolType,
+  symbol,
+  symbolCircle,
+  symbolDiamond,
+  symbolTriangle,
+} from 'd3-shape';
+import { en, type Messages } from '../../i18n/index.ts';
+import {
+  createFrame,
+  decayIndices,
+  drawAxes,
+  drawLegendAndCaption,
+  el,
+  fmtValue,
+  isClipped,
+  joinMarks,
+  type LegendEntry,
+  logScale,
+  PLOT,
+  type Pt,
+  points,
+  sameModel,
+  setChanged,
+  setEmpty,
+  slotScale,
+  tickLabel,
+  type Y,
+  yOf,
+} from './plotFrame.ts';
+
+/** What the decay plot shows: multipliers `m_i`, `i = 0 … n` (paper indexing), for one moved knot. */
+export interface DecayPlotData {
+  curve: 'open' | 'closed';
+  n: number;
+  k: number;
+  exact: Float64Array;
+  paper: Float64Array | null;
+  measured: Float64Array | null;
+}
+
+/** The live decay plot's handle: redraw with `update`, or place `element` elsewhere. */
+export interface DecayPlot {
+  update(data: DecayPlotData | null): void;
+  element: SVGSVGElement;
+}
+
+const SQRT3 = Math.sqrt(3);
+const r2 = (v: number) => Math.round(v * 100) / 100;
+
+/** d3's triangle mirrored in y: the drawing sink flips, so ▼ is exactly ▲ upside down. */
+const triangleDown: SymbolType = {
+  draw(ctx, size) {
+    const flip = {
+      moveTo: (x: number, y: number) => ctx.moveTo(x, -y),
+      lineTo: (x: number, y: number) => ctx.lineTo(x, -y),
+      closePath: () => ctx.closePath(),
+    };
+    symbolTriangle.draw(flip as unknown as typeof ctx, size);
+  },
+};
+
+/** Creates the plot of |m_i| on a log axis, marker shape for the sign, in `container`, worded by `strings`. */
+export function createDecayPlot(
+  container: HTMLElement,
+  strings: Messages['decayPlot'] = en.decayPlot,
+): DecayPlot {
+  const S = strings;
+  const legend: LegendEntry[] = [
+    { cls: 'ks-exact', d: symbol(symbolTriangle, 48)()!, label: S.exact },
+    { cls: 'ks-measured', d: symbol(symbolCircle, 60)()!, label: S.measured },
+    { cls: 'ks-ref', d: 'M-6,0H6', label: S.reference, sup: S.referenceExp },
+  ];
+  const paperEntry: LegendEntry = { cls: 'ks-paper', d: 'M-5,0H5', label: S.paper };
+  const frame = createFrame(container, 'decay-plot', [S.xTitle, S.yTitle]);
+  const band = el(frame.clipped, 'rect', { class: 'ks-k-band', height: PLOT.h });
+  const ref = el(frame.clipped, 'path', { class: 'ks-ref' });
+  const kLabel = el(frame.marks, 'text', { class: 'ks-k-label', y: -8, 'text-anchor': 'middle' });
+  const paperG = el(frame.marks, 'g');
+  const exactG = el(frame.marks, 'g');
+  const measuredG = el(frame.marks, 'g');
+  let last: DecayPlotData | null = null;
+  let idx: number[] = [];
+  let x = slotScale(1);
+  let y: Y = logScale([], 1);
+  let side = 12; // marker size: shrinks with the slot so neighbours never overlap
+  const at = (p: Pt) => `translate(${r2(x(p.s))},${r2(yOf(y, p.v))})`;
+  const cls = (base: string, p: Pt) => (isClipped(y, p.v) ? `${base} ks-clipped` : base);
+
+  function drawStatic(d: DecayPlotData): void {
+    const count = d.n + 1;
+    idx = decayIndices(d.curve, d.n, d.k);
+    x = slotScale(idx.length);
+    const values = idx.flatMap((i) => [Math.abs(d.exact[i]!), Math.abs(d.paper?.[i] ?? 0)]);
+    y = logScale(values, 1.6);
+    const lo = y.domain()[0]!;
+    drawAxes(frame, idx, x, y);
+    const slotW = PLOT.w / idx.length;
+    side = Math.min(12, slotW * 0.95);
+    const area = (side * side * SQRT3) / 4;
+    const shapes = [triangleDown, symbolDiamond, symbolTriangle].map((t) => symbol(t, area)()!);
+    const sk = idx.indexOf(d.k);
+    band.attr('x', r2(x(sk) - slotW / 2)).attr('width', r2(slotW));
+    kLabel.attr('x', r2(x(sk))).text(S.k(d.k));
+    // dist(i, k) is cyclic on a closed curve: the loop has no ends (eq. (41)).
+    const dist = (i: number) => {
+      const a = Math.abs(i - d.k);
+      return d.curve === 'closed' ? Math.min(a, count - a) : a;
+    };
+    const free = y.copy().clamp(false); // the clip path, not the clamp, cuts the line at the edge
+    const refY = (i: number) => free(Math.max(SQRT3 * (2 - SQRT3) ** dist(i), lo * 1e-3));
+    ref.attr('d', line<number>((_, s) => x(s), refY).digits(2)(idx));
+    const pts = points(d.exact, idx);
+    joinMarks(exactG, 'path', pts, 'decay-point')
+      .attr('transform', at)
+      .attr('class', (p) => cls(p.i === d.k ? 'ks-exact ks-at-k' : 'ks-exact', p))
+      .attr('d', (p) => shapes[Math.sign(p.v) + 1]!);
+    joinMarks(paperG, 'line', points(d.paper, idx), 'decay-paper')
+      .attr('transform', at)
+      .attr('class', (p) => cls('ks-paper', p))
+      .attr('x1', r2(-side * 0.75))
+      .attr('x2', r2(side * 0.75));
+    const lines = [S.curve(d.curve, d.n, d.k)];
+    if (d.curve === 'closed') lines.push(S.cyclic);
+    if (idx.length < count) lines.push(S.window(idx[0]!, idx.at(-1)!, d.n));
+    const clipped = pts.filter((p) => isClipped(y, p.v)).length;
+    if (clipped > 0) lines.push(S.clipped(clipped, tickLabel(lo)));
+    drawLegendAndCaption(frame, d.paper ? [...legend, paperEntry] : legend, lines);
+    frame.svg.attr('aria-label', ariaLabel(d, S));
+  }
+
+  function drawMeasured(m: Float64Array | null): void {
+    const ring = symbol(symbolCircle, side * side * 0.9)()!;
+    const marks = joinMarks(measuredG, 'path', points(m, idx), 'decay-measured');
+    setChanged(marks, 'transform', at);
+    setChanged(marks, 'class', (p) => cls('ks-measured', p));
+    setChanged(marks, 'd', () => ring);
+  }
+
+  function update(d: DecayPlotData | null): void {
+    setEmpty(frame, d ? null : S.empty);
+    if (!d) for (const g of [paperG, exactG, measuredG]) g.selectAll('*').remove();
+    // While a knot is dragged only `measured` changes: the static layers are kept then.
+    if (d && !sameModel(last, d)) drawStatic(d);
+    if (d) drawMeasured(d.measured);
+    last = d;
+  }
+
+  setEmpty(frame, S.empty);
+  return { update, element: frame.svg.node()! };
+}
+
+/** The accessible summary: the peak, its next two neighbours and their ratio, from exact values. */
+function ariaLabel(d: DecayPlotData, S: Messages['decayPlot']): string {
+  const count = d.n + 1;
+  const step = d.curve === 'closed' || d.n - d.k >= d.k ? 1 : -1; // the longer side
+  const wrap = (i: number) => (d.curve === 'closed' ? (i + count) % count : i);
+  // On a closed curve distance 2 exists only with 5 or more control points.
+  const near = [wrap(d.k + step), wrap(d.k + 2 * step)].filter(
+    (i, j) => i >= 0 && i <= d.n && (d.curve === 'open' || count > 2 * (j + 1)),
+  );
+  const values = near.map((i) => d.exact[i]!);
+  const ratio = values.length === 2 ? fmtValue(Math.abs(values[1]! / values[0]!)) : null;
+  const signs = [d.exact[d.k]!, ...values].map(Math.sign);
+  const flips = signs.length > 1 && signs.every((s, j) => j === 0 || s === -signs[j - 1]!);
+  const [head, peak] = [S.head(d.curve, d.n, d.k), fmtValue(d.exact[d.k]!, 4)];
+  const near2 = values.map((v) => fmtValue(v));
+  return S.aria(head, d.k, peak, near2, ratio, flips);
+}

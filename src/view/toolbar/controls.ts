@@ -1,0 +1,143 @@
+import { select } from 'd3-selection';
+import { en, type Messages } from '../../i18n/index.ts';
+import type { Curve } from '../../spline/index.ts';
+import { uniqueId } from '../marks.ts';
+
+/** What the toolbar asks of the page. */
+export interface ControlHandlers {
+  preset(id: string): void;
+  curve(curve: Curve): void;
+  knotCount(count: number): void;
+  addKnot(where: 'after-selected' | 'start' | 'end'): void;
+  removeKnot(): void;
+  commit(): void;
+  reset(): void;
+  undo(): void;
+  redo(): void;
+  copyLink(): void;
+  arrows(on: boolean): void;
+}
+
+/** What the toolbar shows. */
+export interface ControlState {
+  curve: Curve;
+  knotCount: number;
+  minKnots: number;
+  maxKnots: number;
+  hasMove: boolean;
+  canUndo: boolean;
+  canRedo: boolean;
+  selected: number | null;
+}
+
+/** The toolbar above the figure: presets, curve kind, knot count, edits, move and history buttons. */
+export class Controls {
+  private readonly root: HTMLElement;
+
+  /** `presets` come with their labels, `strings` are the toolbar's own, in the widget's language. */
+  constructor(
+    container: HTMLElement,
+    presets: readonly { id: string; label: string }[],
+    h: ControlHandlers,
+    private readonly strings: Messages['controls'] = en.controls,
+  ) {
+    const S = strings;
+    const bar = select(container)
+      .append('div')
+      .attr('class', 'ks-toolbar')
+      .attr('role', 'toolbar')
+      .attr('aria-label', S.toolbar);
+    this.root = bar.node()!;
+    const group = (cls: string) => bar.append('div').attr('class', `ks-group ${cls}`);
+    const g1 = group('ks-group-shape');
+    const presetLabel = g1.append('label');
+    presetLabel.append('span').text(S.example);
+    const sel = presetLabel.append('select').attr('data-testid', 'preset');
+    sel.append('option').attr('value', '').text(S.custom).property('disabled', true);
+    for (const p of presets) sel.append('option').attr('value', p.id).text(p.label);
+    sel.on('change', (e: Event) => h.preset((e.target as HTMLSelectElement).value));
+    const fs = g1.append('fieldset').attr('class', 'ks-curve-kind');
+    fs.append('legend').text(S.curve);
+    const name = uniqueId('ks-curve');
+    for (const c of ['open', 'closed'] as const) {
+      const l = fs.append('label');
+      l.append('input')
+        .attr('type', 'radio')
+        .attr('name', name)
+        .attr('value', c)
+        .attr('data-testid', `curve-${c}`)
+        .on('change', () => h.curve(c));
+      l.append('span').text(S[c]);
+    }
+    const countLabel = g1.append('label');
+    countLabel.append('span').text(S.knots);
+    countLabel
+      .append('input')
+      .attr('type', 'number')
+      .attr('inputmode', 'numeric')
+      .attr('step', 1)
+      .attr('data-testid', 'count-knots')
+      .on('change', (e: Event) => h.knotCount(Number((e.target as HTMLInputElement).value)));
+    const g2 = group('ks-group-edit');
+    this.button(g2, 'add-knot', S.add, S.addHelp, () => h.addKnot('after-selected'));
+    this.button(g2, 'add-start', S.addStart, S.addStartHelp, () => h.addKnot('start'));
+    this.button(g2, 'add-end', S.addEnd, S.addEndHelp, () => h.addKnot('end'));
+    this.button(g2, 'remove-knot', S.remove, '', () => h.removeKnot());
+    const g3 = group('ks-group-move');
+    this.button(g3, 'commit', S.commit, S.commitHelp, () => h.commit());
+    this.button(g3, 'reset', S.reset, S.resetHelp, () => h.reset());
+    this.button(g3, 'undo', S.undo, 'Ctrl+Z / ⌘Z', () => h.undo());
+    this.button(g3, 'redo', S.redo, 'Ctrl+Shift+Z / ⌘⇧Z', () => h.redo());
+    const g4 = group('ks-group-view');
+    this.button(g4, 'copy-link', S.copy, '', () => h.copyLink());
+    const al = g4.append('label').attr('class', 'ks-check');
+    al.append('input')
+      .attr('type', 'checkbox')
+      .attr('data-testid', 'show-arrows')
+      .on('change', (e: Event) => h.arrows((e.target as HTMLInputElement).checked));
+    al.append('span').text(S.arrows);
+  }
+
+  private button(
+    parent: ReturnType<typeof select<HTMLDivElement, unknown>>,
+    id: string,
+    text: string,
+    help: string,
+    onClick: () => void,
+  ): void {
+    parent
+      .append('button')
+      .attr('type', 'button')
+      .attr('data-testid', id)
+      .attr('title', help || null)
+      .text(text)
+      .on('click', onClick);
+  }
+
+  /** Hides a control for good (e.g. "Copy link" inside an embedded widget, which has no URL of its own). */
+  hide(testId: string): void {
+    select(this.root).select(`[data-testid="${testId}"]`).property('hidden', true);
+  }
+
+  /** Shows the current state: enabled buttons, curve kind, count, preset. */
+  update(s: ControlState, presetId: string | null): void {
+    const r = select(this.root);
+    r.select<HTMLSelectElement>('[data-testid="preset"]').property('value', presetId ?? '');
+    r.selectAll<HTMLInputElement, unknown>('.ks-curve-kind input').property('checked', function () {
+      return this.value === s.curve;
+    });
+    r.select('[data-testid="count-knots"]')
+      .attr('min', s.minKnots)
+      .attr('max', s.maxKnots)
+      .property('value', s.knotCount);
+    r.selectAll('[data-testid="add-start"], [data-testid="add-end"]').property(
+      'hidden',
+      s.curve !== 'open',
+    );
+    r.select('[data-testid="commit"]').property('disabled', !s.hasMove);
+    r.select('[data-testid="reset"]').property('disabled', !s.hasMove);
+    r.select('[data-testid="undo"]').property('disabled', !s.canUndo);
+    r.select('[data-testid="redo"]').property('disabled', !s.canRedo);
+    r.select('[data-testid="remove-knot"]').attr('title', this.strings.removeHelp(s.selected));
+  }
+}

@@ -1,0 +1,244 @@
+import { csvParse } from 'd3-dsv';
+import { describe, expect, it } from 'vitest';
+import {
+  CSV_COLUMNS,
+  MAX_STATE_TEXT,
+  parseStateJson,
+  stateToJson,
+  tablesCsv,
+} from '../../src/formats/stateFile.ts';
+import { MAX_KNOTS } from '../../src/model/limits.ts';
+import { buildModel, measuredDifferences, measuredMultipliers } from '../../src/model/model.ts';
+import { presetState, presets } from '../../src/model/presets.ts';
+import type { AppState } from '../../src/model/state.ts';
+import { segmentDifferences, shiftMultipliers } from '../../src/spline/index.ts';
+import { expectClose, rng } from '../helpers.ts';
+import { exact, printed } from '../spline/tables.ts';
+
+const cell = (v: string) => (v === '' ? null : Number(v));
+
+describe('tablesCsv', () => {
+  for (const [id, curve, n, first] of [
+    ['fig2', 'open', 12, 1],
+    ['fig3', 'closed', 11, 0],
+  ] as const) {
+    it(`${id}: parses back to the model's numbers, to full precision`, () => {
+      const model = buildModel(presetState(id)!);
+      const rows = csvParse(tablesCsv(model));
+      expect(rows.columns).toEqual([...CSV_COLUMNS]);
+      const m = rows.filter((r) => r.table === 'm');
+      const D = rows.filter((r) => r.table === 'D');
+      expect(m.map((r) => Number(r.i))).toEqual(Array.from({ length: n + 1 }, (_, i) => i));
+      expect(D.map((r) => Number(r.i))).toEqual(Array.from(model.exact!.D, (_, j) => j + first));
+      const mm = measuredMultipliers(model)!;
+      const md = measuredDifferences(model)!;
+      m.forEach((r, i) => {
+        expect(Number(r.exact)).toBe(model.exact!.m[i]); // bit for bit, not to 6 decimals
+        expect(cell(r.paper!)).toBe(model.paper!.m[i]);
+        expect(cell(r.printed!)).toBe(model.printed!.multipliers[i] ?? null);
+        expect(Number(r.measured)).toBe(mm[i]);
+      });
+      D.forEach((r, j) => {
+        expect(Number(r.exact)).toBe(model.exact!.D[j]);
+        expect(cell(r.paper!)).toBe(model.paper!.D[j]);
+        expect(cell(r.printed!)).toBe(model.printed!.segments[j] ?? null);
+        expect(Number(r.measured)).toBe(md[j]);
+      });
+      // Oracles beyond the model: the spline module and the paper's own tables.
+      expectClose(
+        m.map((r) => Number(r.exact)),
+        shiftMultipliers(n, 6, curve),
+        0,
+      );
+      expectClose(
+        D.map((r) => Number(r.exact)),
+        segmentDifferences(n, 6, curve),
+        1e-15,
+      );
+      expectClose(
+        m.map((r) => Number(r.exact)),
+        curve === 'open' ? exact.mOpen : exact.mClosed,
+        1e-6,
+      );
+      const t1 = curve === 'open' ? printed.t1a : printed.t1b;
+      expect(m.slice(first, first + t1.length).map((r) => Number(r.printed))).toEqual(t1);
+    });
+  }
+
+  it('leaves printed empty beyond the paper’s examples, and writes a bare header with no move', () => {
+    const other = csvParse(tablesCsv(buildModel(presetState('zigzag')!)));
+    expect(other.length).toBeGreaterThan(5);
+    expect(other.every((r) => r.printed === '')).toBe(true);
+    const still = buildModel({ ...presetState('fig2')!, k: null, d: [0, 0] });
+    expect(tablesCsv(still)).toBe('table,i,exact,printed,paper,measured\n');
+  });
+});
+
+/** Expects two states to be the same, every number bit for bit (−0 included). */
+function expectSame(a: AppState, b: AppState): void {
+  expect([a.curve, a.k]).toEqual([b.curve, b.k]);
+  expect(a.knots).toBeInstanceOf(Float64Array);
+  expect(a.knots.length).toBe(b.knots.length);
+  for (let i = 0; i < b.knots.length; i++)
+    expect(Object.is(a.knots[i], b.knots[i]), `knot ${i}`).toBe(true);
+  expect(Object.is(a.d[0], b.d[0]) && Object.is(a.d[1], b.d[1])).toBe(true);
+}
+
+const read = (text: string) => {
+  const r = parseStateJson(text);
+  if (!r.ok) throw new Error(r.error);
+  return r.state;
+};
+
+describe('stateToJson / parseStateJson', () => {
+  it('round-trips every preset exactly, as pretty JSON in paper order', () => {
+    for (const p of presets) {
+      const s = presetState(p.id)!;
+      const text = stateToJson(s);
+      const data = JSON.parse(text);
+      expect(data).toMatchObject({ format: 'knotshift-state', version: 1, curve: s.curve, k: s.k });
+      expect(data.knots[0]).toEqual([s.knots[0], s.knots[1]]);
+      // One knot per line.
+      expect(text.split('\n')[5]).toMatch(/^ {4}\[-?[\d.e+-]+, -?[\d.e+-]+\],$/);
+      expectSame(read(text), s);
+    }
+  });
+
+  it('round-trips awkward doubles bit for bit, and a state with no move', () => {
+    const random = rng(7);
+    const odd = [-0, 5e-324, 1.7976931348623157e308, 0.1 + 0.2, -1e-300, 2 ** 53 + 2];
+    const knots = Float64Array.from(
+      { length: 40 },
+      (_, i) => odd[i] ?? (random() - 0.5) * 10 ** (20 * random() - 10),
+    );
+    const moved: AppState = { curve: 'closed', knots, k: 3, d: [-0, 1 / 3] };
+    expectSame(read(stateToJson(moved)), moved);
+    const still: AppState = { curve: 'open', knots: knots.slice(0, 4), k: null, d: [0, 0] };
+    expectSame(read(stateToJson(still)), still);
+  });
+
+  it(`accepts ${MAX_KNOTS} full-precision knots within the size limit`, () => {
+    const random = rng(11);
+    const knots = Float64Array.from({ length: 2 * MAX_KNOTS }, () => random() * 1000 - 500);
+    const text = stateToJson({ curve: 'open', knots, k: 50_000, d: [1, 2] });
+    expect(text.length).toBeLessThan(MAX_STATE_TEXT);
+    expect(read(text).knots).toEqual(knots);
+  });
+
+  // A valid file plus `more` (JSON members): a repeated key overrides (JSON.parse keeps the last).
+  const file = (more: string) =>
+    `{"format": "knotshift-state", "version": 1, "curve": "open", ` +
+    `"knots": [[0, 0], [10, 5], [20, 0]], ${more}}`;
+  const many = (count: number) => JSON.stringify(Array.from({ length: count }, (_, i) => [i, 0]));
+  const rejects: [string, string, RegExp][] = [
+    ['not JSON', '{"format": "knotshift-state",', /^The file is not valid JSON\.$/],
+    ['empty text', '', /not valid JSON/],
+    ['an array', '[1, 2]', /must hold one JSON object/],
+    ['null', 'null', /must hold one JSON object/],
+    [
+      'wrong format',
+      file('"format": "svg"'),
+      /not a knotshift state file \(format must be "knotshift-state"\)/,
+    ],
+    ['no format', '{"version": 1, "curve": "open", "knots": []}', /not a knotshift state file/],
+    ['wrong version', file('"version": 2'), /version 2; this page reads version 1/],
+    ['version as text', file('"version": "1"'), /version "1"/],
+    [
+      'unknown key',
+      file('"colour": "red"'),
+      /Unknown key "colour" in the file \(known: format, version, curve, knots, k, d\)/,
+    ],
+    ['__proto__ at the top', '{"__proto__": {"polluted": 1}}', /forbidden key "__proto__"/],
+    [
+      'constructor nested',
+      file('"knots": [{"constructor": 1}, [1, 2]]'),
+      /forbidden key "constructor"/,
+    ],
+    ['prototype deep', file('"d": {"a": {"prototype": []}}'), /forbidden key "prototype"/],
+    ['bad curve', file('"curve": "spiral"'), /curve must be "open" or "closed" \(got "spiral"\)/],
+    ['knots not an array', file('"knots": "0,0;1,1"'), /knots must be an array of \[x, y\] pairs/],
+    [
+      'a knot of three numbers',
+      file('"knots": [[0, 0], [1, 2, 3]]'),
+      /Knot 2 must be a pair \[x, y\] \(got \[1,2,3\]\)/,
+    ],
+    ['a knot as an object', file('"knots": [[0, 0], {"x": 1, "y": 2}]'), /Knot 2 must be a pair/],
+    [
+      'a string number',
+      file('"knots": [[0, 0], ["1", 2]]'),
+      /The x of knot 2 must be a number \(got "1"\)/,
+    ],
+    [
+      'a null coordinate',
+      file('"knots": [[0, null], [1, 2]]'),
+      /The y of knot 1 must be a number \(got null\)/,
+    ],
+    [
+      '"NaN"',
+      file('"knots": [[0, 0], [1, "NaN"]]'),
+      /The y of knot 2 is the string "NaN"; JSON has no NaN or Infinity/,
+    ],
+    [
+      '"-Infinity"',
+      file('"curve": "closed", "knots": [[0, 0], [1, 1], ["-Infinity", 2]]'),
+      /The x of knot 2 is the string "-Infinity"/,
+    ],
+    [
+      '1e999',
+      file('"knots": [[0, 0], [1e999, 1]]'),
+      /The x of knot 2 is too large to be a finite number/,
+    ],
+    [
+      'one open knot',
+      file('"knots": [[0, 0]]'),
+      /An open curve needs at least 2 knots \(the file has 1\)/,
+    ],
+    [
+      'two closed knots',
+      file('"curve": "closed", "knots": [[0, 0], [1, 1]]'),
+      /A closed curve needs at least 3 knots \(the file has 2\)/,
+    ],
+    [
+      'too many knots',
+      file(`"knots": ${many(MAX_KNOTS + 1)}`),
+      /Too many knots: 100001 \(at most 100000\)/,
+    ],
+    [
+      'k too big',
+      file('"k": 4, "d": [0, 1]'),
+      /k must be a whole number from 1 to 3 for this curve \(got 4\)/,
+    ],
+    ['k not whole', file('"k": 1.5'), /k must be a whole number from 1 to 3/],
+    ['k as text', file('"k": "2"'), /k must be a whole number .*\(got "2"\)/],
+    ['closed k below 0', file('"curve": "closed", "k": -1'), /from 0 to 2/],
+    ['d without k', file('"d": [0, 1]'), /^d \(the move\) needs k \(the moved knot\)\.$/],
+    ['d of one number', file('"k": 2, "d": [1]'), /d must be a pair \[x, y\] \(got \[1\]\)/],
+    ['d not finite', file('"k": 2, "d": [1, "Infinity"]'), /The y of d is the string "Infinity"/],
+    ['over 10 MB', ' '.repeat(MAX_STATE_TEXT + 1), /The file is too large \(over 10 MB\)/],
+  ];
+  for (const [what, text, message] of rejects) {
+    it(`rejects ${what} with one sentence`, () => {
+      const r = parseStateJson(text);
+      expect(r.ok).toBe(false);
+      if (r.ok) return;
+      expect(r.error).toMatch(message);
+      expect(r.error).toMatch(/^([A-Z]|(curve|knots|k|d) ).*\.$/); // key names as written
+      expect(r.error.split(/\.\s+[A-Z]/)).toHaveLength(1);
+    });
+  }
+
+  it('never lets a prototype key reach an object', () => {
+    parseStateJson('{"__proto__": {"polluted": 1}}');
+    expect(parseStateJson('{"knots": [[0, 0], {"__proto__": {"polluted": 1}}]}')).toEqual({
+      ok: false,
+      error: 'The file contains the forbidden key "__proto__".',
+    });
+    expect(({} as Record<string, unknown>).polluted).toBeUndefined();
+    expect(Object.prototype).not.toHaveProperty('polluted');
+  });
+
+  it('accepts k with no d (no move yet) and explicit nulls', () => {
+    expect(read(file('"k": 2')).d).toEqual([0, 0]);
+    expect(read(file('"k": null, "d": null')).k).toBeNull();
+  });
+});

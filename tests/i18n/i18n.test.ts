@@ -1,0 +1,243 @@
+// @vitest-environment happy-dom
+import { describe, expect, it } from 'vitest';
+import { Controller, type Notice } from '../../src/app/controller.ts';
+import { pickLang } from '../../src/app/lang.ts';
+import { parseLink } from '../../src/formats/link.ts';
+import { CATALOGUES, ERRATA_JA, ja, joinSentences } from '../../src/i18n/index.ts';
+import { buildModel } from '../../src/model/model.ts';
+import { presetState } from '../../src/model/presets.ts';
+import { errata } from '../../src/spline/index.ts';
+import { hasMath } from '../../src/view/math.ts';
+
+/** The two catalogues, walked side by side. */
+const EN = CATALOGUES.en;
+const JA = CATALOGUES.ja;
+
+/** Entries that are mathematics or numbers only, the same in every language. */
+const NEUTRAL = new Set([
+  'decayPlot.yTitle',
+  'decayPlot.reference',
+  'decayPlot.referenceExp',
+  'decayPlot.k',
+  'differencesPlot.yTitle',
+  'differencesPlot.fourPercent',
+  'differencesPlot.one',
+  'findingsPanel.listSeparator',
+  'findingsPanel.emptyList',
+]);
+
+const model = buildModel(presetState('fig2')!);
+const closedModel = buildModel(presetState('fig3')!);
+const head = 'open curve, n = 12, k = 6';
+
+/** Sample arguments for every function entry, by path; each list is one call. */
+const SAMPLES: Record<string, unknown[][]> = {
+  'figure.knot': [[6, '10.00', '50.00']],
+  'tables.caption1': [[model], [closedModel]],
+  'tables.caption2': [[model], [closedModel]],
+  'tables.more': [[5, '1.2e-5']],
+  'tables.differs': [
+    ['0.1244', '0.124343', '0.124359', false],
+    ['0.1243', '0.124343', null, true],
+    ['1.7321', '1.7320494', '1.7320499', true, '1.7320', true],
+  ],
+  'controls.removeHelp': [[null], [6]],
+  'exportMenu.pngFailed': [['no canvas']],
+  'exportMenu.loadFailed': [['not JSON.']],
+  'exportSvg.title': [
+    [{ curve: 'open', knots: new Float64Array(4), k: 6, d: [0, 14] }, 12],
+    [{ curve: 'closed', knots: new Float64Array(6), k: null, d: [0, 0] }, 11],
+  ],
+  'exportSvg.desc': [['curve=open&knots=0,0;1,1']],
+  'decayPlot.k': [[6]],
+  'decayPlot.curve': [
+    ['open', 12, 6],
+    ['closed', 11, 6],
+  ],
+  'decayPlot.window': [[1, 51, 100]],
+  'decayPlot.clipped': [[3, '1e−6']],
+  'decayPlot.head': [['open', 12, 6]],
+  'decayPlot.aria': [
+    [head, 6, '1.732', ['−0.4641', '0.1243'], '0.268', true],
+    [head, 1, '1.268', [], null, false],
+  ],
+  'differencesPlot.knot': [[6]],
+  'differencesPlot.curve': [['closed', 11, 6]],
+  'differencesPlot.window': [[1, 50, 1, 98]],
+  'differencesPlot.clipped': [[3, '1e−6']],
+  'differencesPlot.overNote': [['segment 1 (D = 1.0004)']],
+  'differencesPlot.overItem': [[1, '1.0004']],
+  'differencesPlot.head': [['open', 12, 6]],
+  'differencesPlot.aria': [
+    [head, ['D_5 = 1', 'D_6 = 1'], 6, ['0.1367', '0.0366'], 3],
+    [head, ['D_1 = 1'], 1, [], null],
+  ],
+  'differencesPlot.ariaOver': [['Summary.', 'note']],
+  'errataPanel.checkLine': [['m_i', 'printed off by 1']],
+  // The first erratum has prose TeX, so even its forms differ; the errata test below does the rest.
+  'errataPanel.where': [[errata[0]]],
+  'errataPanel.note': [[errata[0]]],
+  'errataPanel.measure': [[errata[0], 'max |m(k−i) − m(k+i)|']],
+  'errataPanel.printedTex': [[errata[0]]],
+  'errataPanel.correctedTex': [[errata[0]]],
+  'announce.zero': [[6]],
+  'announce.moved': [
+    [6, '14.00', '24.25', '1.732', true],
+    [1, '10.00', '12.68', '1.268', false],
+  ],
+  'announce.neighbours': [['−0.464, +0.124', '-0.268']],
+  'announce.far': [['8', '3.7%']],
+  'controller.invalid': [['k must be an integer from 1 to 11']],
+  'controller.unknownPreset': [['nope']],
+  'controller.closedNeeds': [[3]],
+  'controller.countRange': [[2, 100000]],
+  'controller.atMost': [[100000]],
+  'controller.added': [[3]],
+  'controller.addedOnSegment': [[3, 2]],
+  'controller.cannotRemove': [
+    ['open', 2],
+    ['closed', 3],
+  ],
+  'controller.removed': [[3]],
+  'link.tooLong': [[20001, 20000]],
+  'link.unsolvable': [['knots must be coordinates small enough to solve without overflow']],
+  'link.badEscape': [['%zz']],
+  'link.unknownKey': [['foo', 'curve, knots']],
+  'link.twice': [['k']],
+  'link.unknownPreset': [['nope', 'fig2, fig3']],
+  'link.badCurve': [['line']],
+  'link.tooMany': [[100001, 100000]],
+  'link.tooFew': [
+    ['open', 2, 1],
+    ['closed', 3, 2],
+  ],
+  'link.knot': [[2]],
+  'link.notPair': [['Knot 2', '1']],
+  'link.notFinite': [['Knot 2', '1,nope']],
+  'link.badK': [[1, 11, '99']],
+  'plainState.unknownKey': [['foo']],
+  'plainState.odd': [[3]],
+  'plainState.tooMany': [[100001, 100000]],
+  'plainState.tooFew': [['closed', 3, 2]],
+  'plainState.badKnot': [[2]],
+  'plainState.badK': [[1, 11]],
+  'panels.none': [['figure, table1']],
+  'panels.unknown': [['plot', 'figure, table1']],
+  'app.copyThis': [['http://127.0.0.1/#preset=fig2']],
+  'page.fallback': [['The link has no knots.']],
+  'page.fallbackSaved': [['The link has no knots.']],
+  'page.unchanged': [['The link has no knots.']],
+  'element.unchanged': [['The link has no knots.']],
+};
+
+const JAPANESE = /[\u3000-\u30ff\u3400-\u9fff\uff01-\uff5e]/;
+const placeholders = (s: string) => [...new Set(s.match(/\{\w+\}/g) ?? [])].sort();
+
+/** Every problem found walking both trees side by side: one line each, naming the path. */
+function compare(en: unknown, ja: unknown, path: string, out: string[]): void {
+  const where = path || '(root)';
+  if (typeof en !== typeof ja || Array.isArray(en) !== Array.isArray(ja)) {
+    out.push(`${where}: ${typeof en} in English, ${typeof ja} in Japanese`);
+  } else if (typeof en === 'string') {
+    const j = ja as string;
+    if (en === '' || j === '') out.push(`${where}: empty string`);
+    else if (!NEUTRAL.has(path) && j === en) out.push(`${where}: Japanese equals English "${en}"`);
+    else if (!NEUTRAL.has(path) && !JAPANESE.test(j)) out.push(`${where}: no Japanese in "${j}"`);
+    if (JAPANESE.test(en)) out.push(`${where}: Japanese in the English "${en}"`);
+    if (placeholders(en).join() !== placeholders(j).join())
+      out.push(`${where}: placeholders ${placeholders(en)} vs ${placeholders(j)}`);
+  } else if (Array.isArray(en)) {
+    const j = ja as unknown[];
+    if (en.length !== j.length) out.push(`${where}: ${en.length} items vs ${j.length}`);
+    if (en.some((s) => s === '') || j.some((s) => s === '')) out.push(`${where}: empty item`);
+    if (JSON.stringify(en) === JSON.stringify(j)) out.push(`${where}: Japanese equals English`);
+  } else if (typeof en === 'function') {
+    const samples = SAMPLES[path];
+    if (!samples) return void out.push(`${where}: no sample arguments in SAMPLES`);
+    for (const args of samples) {
+      const call = (f: unknown) => (f as (...a: unknown[]) => unknown)(...args);
+      const [a, b] = [call(en), call(ja)];
+      if (typeof a !== 'string' || typeof b !== 'string')
+        out.push(`${where}: returns ${typeof a} / ${typeof b}, not strings`);
+      else compare(a, b, path, out);
+    }
+  } else if (typeof en === 'object' && en !== null) {
+    const a = en as Record<string, unknown>;
+    const b = ja as Record<string, unknown>;
+    for (const key of new Set([...Object.keys(a), ...Object.keys(b)])) {
+      const sub = path ? `${path}.${key}` : key;
+      if (!(key in b)) out.push(`${sub}: only in English`);
+      else if (!(key in a)) out.push(`${sub}: only in Japanese`);
+      else compare(a[key], b[key], sub, out);
+    }
+  }
+}
+
+describe('the Japanese strings', () => {
+  it('have exactly the English keys, none empty, none left in English, placeholders kept', () => {
+    const problems: string[] = [];
+    compare(EN, JA, '', problems);
+    expect(problems).toEqual([]);
+  });
+
+  it('cover every erratum: where, note and measure, and prose TeX that the build renders', () => {
+    expect(Object.keys(ERRATA_JA).sort()).toEqual(errata.map((e) => e.id).sort());
+    for (const e of errata) {
+      const t = ERRATA_JA[e.id]!;
+      const english = [e.where, e.note, e.check().measure];
+      [t.where, t.note, t.measure].forEach((text, j) => {
+        expect(text, e.id).toMatch(JAPANESE);
+        expect(text, e.id).not.toBe(english[j]);
+      });
+      for (const tex of [t.printed, t.corrected]) if (tex) expect(hasMath(tex), tex).toBe(true);
+      // Only prose (\text{…}) is translated; formulas stay as in the paper.
+      if (t.printed || t.corrected) expect(e.printed).toMatch(/^\\text\{/);
+    }
+  });
+
+  it('reach the person: a link error, and a library error with its English detail', () => {
+    const r = parseLink('curve=line&knots=0,0;1,1', ja.link);
+    expect(r.ok ? '' : r.error).toBe(
+      'curve は "open" か "closed" で指定してください（指定値は "line"）。',
+    );
+    const c = new Controller(presetState('fig2')!, ja.controller);
+    const notices: Notice[] = [];
+    c.onNotice((n) => notices.push(n));
+    expect(c.setState({ ...presetState('fig2')!, k: 99 })).toBe(false);
+    expect(notices[0]!.text).toMatch(/^この状態は表示できません（k .*）。$/);
+  });
+});
+
+describe('pickLang', () => {
+  const doc = (lang: string | null) => {
+    const d = document.implementation.createHTMLDocument('');
+    if (lang !== null) d.documentElement.setAttribute('lang', lang);
+    return d;
+  };
+  const nav = (languages: string[], language = languages[0] ?? '') => ({ languages, language });
+
+  it('takes the element’s lang first, then the document’s, then the browser’s, else English', () => {
+    expect(pickLang('ja', doc('en'), nav(['en']))).toBe('ja');
+    expect(pickLang('ja-JP', doc(null), nav([]))).toBe('ja');
+    expect(pickLang('JA_jp', doc(null), nav([]))).toBe('ja');
+    expect(pickLang('en-GB', doc('ja'), nav(['ja']))).toBe('en');
+    expect(pickLang(null, doc('ja-JP'), nav(['en']))).toBe('ja');
+    expect(pickLang('', doc('ja'), nav(['en']))).toBe('ja'); // lang="" is "unknown"
+    expect(pickLang(null, doc(null), nav(['fr', 'ja-JP', 'en']))).toBe('ja');
+    expect(pickLang(null, doc(null), nav([], 'ja'))).toBe('ja');
+    expect(pickLang(null, doc(null), nav(['de']))).toBe('en');
+    expect(pickLang(null, doc(null), undefined)).toBe('en');
+  });
+
+  it('answers an unsupported declared language with English', () => {
+    expect(pickLang('fr', doc('ja'), nav(['ja']))).toBe('en');
+    expect(pickLang(null, doc('zh-Hant'), nav(['ja']))).toBe('en');
+  });
+});
+
+describe('joinSentences', () => {
+  it('puts a space after an English full stop and none after a Japanese one', () => {
+    expect(joinSentences(['One.', 'Two.'])).toBe('One. Two.');
+    expect(joinSentences(['一つ。', '二つ（注）', '三つ。'])).toBe('一つ。二つ（注）三つ。');
+  });
+});
