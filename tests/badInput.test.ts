@@ -557,7 +557,7 @@ describe('what still works, and what a rejection leaves', () => {
 
   it('the controller keeps its state, history and selection when a state is rejected', () => {
     const c = new Controller(presetState('fig3')!);
-    c.nudge(6, 2, 1);
+    c.shiftOnce(6, 2, 1);
     const before = cloneState(c.state);
     const notices: string[] = [];
     c.onNotice((n) => notices.push(n.text));

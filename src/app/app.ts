@@ -4,7 +4,8 @@ import { messages } from '../i18n/index.ts';
 import type { Lang } from '../i18n/lang.ts';
 import { describeMove } from '../model/announce.ts';
 import { MAX_KNOTS } from '../model/limits.ts';
-import { measuredDifferences, measuredMultipliers } from '../model/model.ts';
+import { measuredDifferences, measuredMultipliers } from '../model/measured.ts';
+import { hasMove } from '../model/model.ts';
 import { type PresetId, presets } from '../model/presets.ts';
 import { type AppState, cloneState, sameState } from '../model/state.ts';
 import { minKnots } from '../spline/index.ts';
@@ -87,12 +88,12 @@ export function mountApp(
         {
           dragStart: (k) => {
             clearAlert();
-            controller.beginGesture(k);
+            controller.beginShift(k);
           },
           dragMove: (k, dx, dy) => {
-            if (controller.state.k === k) controller.dragBy(dx, dy);
+            if (controller.shifting === k) controller.shiftBy(dx, dy);
           },
-          dragEnd: () => controller.endGesture(),
+          dragEnd: () => controller.endShift(),
           focusKnot: (k) => {
             if (controller.selected !== k) {
               controller.selected = k;
@@ -196,7 +197,7 @@ export function mountApp(
         knotCount: m.knotsBefore.length / 2,
         minKnots: minKnots(m.curve),
         maxKnots: MAX_KNOTS,
-        hasMove: m.k !== null && (m.d[0] !== 0 || m.d[1] !== 0),
+        hasMove: hasMove(m),
         canUndo: controller.canUndo,
         canRedo: controller.canRedo,
         selected: controller.selected,
@@ -213,7 +214,7 @@ export function mountApp(
       if (frame) win.cancelAnimationFrame(frame);
       frame = 0;
       pending = null;
-      const changed = !controller.dragging && !sameState(lastState, controller.state);
+      const changed = controller.shifting === null && !sameState(lastState, controller.state);
       if (changed && !loadingPreset) presetId = null;
       render();
       if (changed) {

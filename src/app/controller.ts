@@ -2,13 +2,20 @@ import { en, type Messages } from '../i18n/index.ts';
 import { insertAfter, insertAtStart, removeAt, resample } from '../model/edit.ts';
 import { History } from '../model/history.ts';
 import { MAX_KNOTS } from '../model/limits.ts';
-import { buildModel, drag, type Model, resolveAfter, setMovedKnot } from '../model/model.ts';
+import {
+  buildModel,
+  hasMove,
+  type Model,
+  resolveAfter,
+  setMovedKnot,
+  shiftKnot,
+} from '../model/model.ts';
 import { presetState } from '../model/presets.ts';
 import { type AppState, cloneState, knotSlot, knotsAfter, sameState } from '../model/state.ts';
-import { type Curve, knotRange, minKnots } from '../spline/index.ts';
+import { type Curve, firstIndex, knotRange, minKnots } from '../spline/index.ts';
 
 /** What changed, so the view can redraw only that: everything, or a drag step's control points. */
-export type Change = { kind: 'full' } | { kind: 'drag'; from: number; count: number };
+export type Change = { kind: 'full' } | { kind: 'shift'; from: number; count: number };
 
 /** A message for the person: an error (role="alert") or a quiet status. */
 export interface Notice {
@@ -22,12 +29,13 @@ export interface Notice {
  * starting on another knot first commits the move in progress.
  */
 export class Controller {
-  state: AppState;
+  /** The figure: the state and everything derived from it. The one owner of the curve, k and ΔP. */
   model: Model;
   /** The knot the person last touched or focused (paper index), for add / remove. */
   selected: number | null;
   private readonly history = new History();
-  private gestureStart: AppState | null = null;
+  /** The shift in progress (a drag or a key press): its knot and the state before it, for undo. */
+  private gesture: { k: number; start: AppState } | null = null;
   private readonly listeners = new Set<(c: Change) => void>();
   private readonly noticeListeners = new Set<(n: Notice) => void>();
 
@@ -36,9 +44,8 @@ export class Controller {
     initial: AppState,
     private readonly strings: Messages['controller'] = en.controller,
   ) {
-    this.state = cloneState(initial);
-    this.model = buildModel(this.state);
-    this.selected = this.state.k;
+    this.model = buildModel(cloneState(initial));
+    this.selected = initial.k;
   }
 
   /** Calls `fn` after every change. */
@@ -59,8 +66,15 @@ export class Controller {
     return this.history.canRedo;
   }
 
-  get dragging(): boolean {
-    return this.gestureStart !== null;
+  /** The page's state, read from the model (a new object each time; its knots are not copied). */
+  get state(): AppState {
+    const m = this.model;
+    return { curve: m.curve, knots: m.knotsBefore, k: m.k, d: [m.d[0], m.d[1]] };
+  }
+
+  /** The knot whose shift is in progress (between beginShift and endShift), or null. */
+  get shifting(): number | null {
+    return this.gesture?.k ?? null;
   }
 
   private emit(c: Change): void {
@@ -75,8 +89,8 @@ export class Controller {
 
   /** Replaces the state (already valid) and redraws; records the old one for undo. */
   private replace(next: AppState, record = true): void {
-    if (record && !sameState(next, this.state)) this.history.push(this.state);
-    this.state = next;
+    const previous = this.state;
+    if (record && !sameState(next, previous)) this.history.push(previous);
     this.model = buildModel(next);
     if (this.selected !== null) {
       const [lo, hi] = knotRange(this.model.n, next.curve);
@@ -93,75 +107,71 @@ export class Controller {
       this.notify('error', this.strings.invalid((e as Error).message));
       return false;
     }
-    this.endGesture();
+    this.endShift();
     this.selected = next.k;
     this.replace(cloneState(next), record);
     return true;
   }
 
-  /** Starts a drag (or a key move) of knot k, committing another knot's move first. */
-  beginGesture(k: number): void {
-    if (this.gestureStart) this.endGesture();
-    if (this.state.k !== null && this.state.k !== k) this.commit();
-    this.gestureStart = cloneState(this.state);
+  /** Starts shifting knot k (a drag or a key press), committing another knot's move first. */
+  beginShift(k: number): void {
+    if (this.gesture) this.endShift();
+    if (this.model.k !== null && this.model.k !== k) this.commit();
+    this.gesture = { k, start: this.state };
     this.selected = k;
-    if (this.state.k !== k) {
-      this.state.k = k;
-      this.state.d = [0, 0];
+    if (this.model.k !== k) {
+      // A new move of k (ΔP = 0, so the after-curve is the before-curve): only its multipliers change.
       setMovedKnot(this.model, k);
       this.model.d = [0, 0];
       this.emit({ kind: 'full' });
     }
   }
 
-  /** Moves the knot of the gesture in progress by (dx, dy) model units: O(1) with moveKnot. */
-  dragBy(dx: number, dy: number): void {
-    if (!this.gestureStart || this.state.k === null) return;
-    if (!Number.isFinite(dx) || !Number.isFinite(dy)) return;
-    const range = drag(this.model, dx, dy);
-    this.state.d = [this.model.d[0], this.model.d[1]];
-    this.emit({ kind: 'drag', ...range });
+  /** Shifts the knot of the gesture in progress further by (dx, dy) model units: O(1) with moveKnot. */
+  shiftBy(dx: number, dy: number): void {
+    if (!this.gesture || !Number.isFinite(dx) || !Number.isFinite(dy)) return;
+    this.emit({ kind: 'shift', ...shiftKnot(this.model, dx, dy) });
   }
 
-  /** Ends the gesture: re-solves the after-curve exactly (no drift) and records it for undo. */
-  endGesture(): void {
-    const start = this.gestureStart;
-    if (!start) return;
-    this.gestureStart = null;
+  /** Ends the shift: re-solves the after-curve exactly (no drift) and records it for undo. */
+  endShift(): void {
+    const gesture = this.gesture;
+    if (!gesture) return;
+    this.gesture = null;
     resolveAfter(this.model);
-    if (!sameState(start, this.state)) this.history.push(start);
+    if (!sameState(gesture.start, this.state)) this.history.push(gesture.start);
     this.emit({ kind: 'full' });
   }
 
-  /** A keyboard move: one whole gesture. */
-  nudge(k: number, dx: number, dy: number): void {
-    this.beginGesture(k);
-    this.dragBy(dx, dy);
-    this.endGesture();
+  /** A whole shift at once (a key press): begin, shift by (dx, dy), end. */
+  shiftOnce(k: number, dx: number, dy: number): void {
+    this.beginShift(k);
+    this.shiftBy(dx, dy);
+    this.endShift();
   }
 
   /** Makes the moved curve the new "before" (no move in progress). */
   commit(): void {
     // Nothing moved: nothing to commit (and no empty step in the undo history).
-    if (this.state.k === null || (this.state.d[0] === 0 && this.state.d[1] === 0)) return;
-    this.replace({ curve: this.state.curve, knots: knotsAfter(this.state), k: null, d: [0, 0] });
+    if (!hasMove(this.model)) return;
+    this.replace({ curve: this.model.curve, knots: this.committedKnots(), k: null, d: [0, 0] });
   }
 
   /** Back to "before": the move is undone, the knot stays selected. */
   reset(): void {
-    if (this.state.k === null) return;
-    this.endGesture();
+    if (this.model.k === null) return;
+    this.endShift();
     this.replace({ ...cloneState(this.state), d: [0, 0] });
   }
 
   undo(): void {
-    this.endGesture();
+    this.endShift();
     const s = this.history.undo(this.state);
     if (s) this.replace(s, false);
   }
 
   redo(): void {
-    this.endGesture();
+    this.endShift();
     const s = this.history.redo(this.state);
     if (s) this.replace(s, false);
   }
@@ -185,7 +195,7 @@ export class Controller {
     if (knots.length / 2 < minKnots(curve)) {
       return this.notify('error', this.strings.closedNeeds(minKnots(curve)));
     }
-    this.endGesture();
+    this.endShift();
     this.replace({ curve, knots, k: null, d: [0, 0] });
     return true;
   }
@@ -197,7 +207,7 @@ export class Controller {
       return this.notify('error', this.strings.countRange(min, MAX_KNOTS));
     }
     if (count === this.state.knots.length / 2) return false;
-    this.endGesture();
+    this.endShift();
     this.replace({
       curve: this.state.curve,
       knots: resample(this.committedKnots(), this.state.curve, count),
@@ -222,9 +232,9 @@ export class Controller {
       const slot =
         where === 'end' || this.selected === null ? count - 1 : knotSlot(curve, this.selected);
       next = insertAfter(knots, curve, slot);
-      added = slot + 1 + (curve === 'open' ? 1 : 0);
+      added = slot + 1 + firstIndex(curve);
     }
-    this.endGesture();
+    this.endShift();
     this.selected = added;
     this.replace({ curve, knots: next, k: null, d: [0, 0] });
     this.notify('status', this.strings.added(added));
@@ -236,8 +246,8 @@ export class Controller {
     const knots = this.committedKnots();
     const { curve } = this.state;
     const slot = curve === 'open' ? segment - 1 : segment;
-    this.endGesture();
-    this.selected = slot + 1 + (curve === 'open' ? 1 : 0);
+    this.endShift();
+    this.selected = slot + 1 + firstIndex(curve);
     this.replace({ curve, knots: insertAfter(knots, curve, slot, t), k: null, d: [0, 0] });
     this.notify('status', this.strings.addedOnSegment(this.selected, segment));
   }
@@ -251,7 +261,7 @@ export class Controller {
       return this.notify('error', this.strings.cannotRemove(curve, minKnots(curve)));
     const result = removeAt(knots, knotSlot(curve, this.selected));
     const removed = this.selected;
-    this.endGesture();
+    this.endShift();
     this.selected = null;
     this.replace({ curve, knots: result, k: null, d: [0, 0] });
     this.notify('status', this.strings.removed(removed));

@@ -24,7 +24,7 @@ export function knotKeyHandler(
     const mv = moves[event.key];
     if (mv && !event.ctrlKey && !event.metaKey && !event.altKey) {
       clearAlert();
-      controller.nudge(k, mv[0], mv[1]);
+      controller.shiftOnce(k, mv[0], mv[1]);
     } else if (event.key === 'Enter') controller.commit();
     else if (event.key === 'Escape') controller.reset();
     else return;

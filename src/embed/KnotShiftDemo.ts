@@ -98,7 +98,7 @@ export class KnotShiftDemo extends HTMLElement {
       throw new RangeError(`k must be a whole number from ${lo} to ${hi}`);
     if (!Number.isFinite(dx) || !Number.isFinite(dy))
       throw new RangeError('dx and dy must be finite numbers');
-    c.nudge(k, dx, dy);
+    c.shiftOnce(k, dx, dy);
   }
 
   /** The widget's language: its own `lang`, else the nearest ancestor's, else the document's. */

@@ -1,6 +1,7 @@
 import { csvFormat } from 'd3-dsv';
 import { MAX_KNOTS } from '../model/limits.ts';
-import { type Model, measuredDifferences, measuredMultipliers } from '../model/model.ts';
+import { measuredDifferences, measuredMultipliers } from '../model/measured.ts';
+import type { Model } from '../model/model.ts';
 import type { AppState } from '../model/state.ts';
 import { knotRange, minKnots, nFromKnotCount } from '../spline/index.ts';
 

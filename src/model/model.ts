@@ -3,22 +3,19 @@ import {
   controlFromKnots,
   differencesFromMultipliers,
   firstIndex,
-  maxAbsCubic,
   moveKnot,
   nFromKnotCount,
   type PrintedTable,
   paperMultipliers,
   paperSegmentDifferences,
-  powerCoefficients,
   printedTable,
-  segmentControlIndices,
   shiftMultipliers,
 } from '../spline/index.ts';
 import { type AppState, knotSlot } from './state.ts';
 
 /**
  * Everything the view draws, derived from the state by the spline module. The view reads it and
- * never solves; during a drag `drag()` updates it in O(1) with the incremental moveKnot.
+ * never solves; during a shift `shiftKnot()` updates it in O(1) with the incremental moveKnot.
  */
 export interface Model {
   curve: Curve;
@@ -70,7 +67,7 @@ export function buildModel(s: AppState): Model {
   };
   if (s.k !== null) {
     setMovedKnot(model, s.k);
-    drag(model, s.d[0], s.d[1]);
+    shiftKnot(model, s.d[0], s.d[1]);
     resolveAfter(model);
   }
   return model;
@@ -87,11 +84,11 @@ export function setMovedKnot(model: Model, k: number): void {
 }
 
 /**
- * Adds (ddx, ddy) to the move in progress: moves knot k and updates the control points in O(1)
- * with the incremental moveKnot. Returns the changed control-point range.
+ * Shifts knot k further by (ddx, ddy), the paper's verb: moves the knot and updates the control
+ * points in O(1) with the incremental moveKnot. Returns the changed control-point range.
  */
-export function drag(model: Model, ddx: number, ddy: number): { from: number; count: number } {
-  if (model.k === null) throw new Error('drag() needs a moved knot: call setMovedKnot first');
+export function shiftKnot(model: Model, ddx: number, ddy: number): { from: number; count: number } {
+  if (model.k === null) throw new Error('shiftKnot() needs a moved knot: call setMovedKnot first');
   const j = knotSlot(model.curve, model.k);
   model.knotsAfter[2 * j] = model.knotsAfter[2 * j]! + ddx;
   model.knotsAfter[2 * j + 1] = model.knotsAfter[2 * j + 1]! + ddy;
@@ -113,63 +110,9 @@ export function resolveAfter(model: Model): void {
   controlFromKnots(model.knotsAfter, model.curve, model.controlAfter);
 }
 
-/** Is there a move to measure: a moved knot and a non-zero ΔP? */
-function moving(model: Model): boolean {
+/** Is there a move: a moved knot and a non-zero ΔP? */
+export function hasMove(model: Pick<Model, 'k' | 'd'>): boolean {
   return model.k !== null && (model.d[0] !== 0 || model.d[1] !== 0);
-}
-
-/**
- * The measured multiplier of control point i: the signed ratio ΔQ_i·ΔP_k / |ΔP_k|² from the
- * figure's before and after control points; null with no move or a zero move.
- */
-export function measuredMultiplier(model: Model, i: number): number | null {
-  const [dx, dy] = model.d;
-  const d2 = dx * dx + dy * dy;
-  if (model.k === null || d2 === 0) return null;
-  const qx = model.controlAfter[2 * i]! - model.controlBefore[2 * i]!;
-  const qy = model.controlAfter[2 * i + 1]! - model.controlBefore[2 * i + 1]!;
-  return (qx * dx + qy * dy) / d2;
-}
-
-/**
- * Measured multipliers for every control point (O(n)), or only for the indices `only` (NaN
- * elsewhere: what a drag frame's plot shows); null with no or a zero move.
- */
-export function measuredMultipliers(model: Model, only?: readonly number[]): Float64Array | null {
-  if (!moving(model)) return null;
-  if (only) {
-    const out = new Float64Array(model.n + 1).fill(Number.NaN);
-    for (const i of only) out[i] = measuredMultiplier(model, i)!;
-    return out;
-  }
-  const out = new Float64Array(model.n + 1);
-  for (let i = 0; i <= model.n; i++) out[i] = measuredMultiplier(model, i)!;
-  return out;
-}
-
-/**
- * Measured D_i from the figure: the max of |Σ x_j(t) μ_j| with the measured μ (segment array
- * index j); with `only` (paper segment indices), just those, NaN elsewhere.
- */
-export function measuredDifferences(model: Model, only?: readonly number[]): Float64Array | null {
-  if (!only) {
-    const mu = measuredMultipliers(model);
-    return mu && differencesFromMultipliers(mu, model.curve);
-  }
-  if (!moving(model)) return null;
-  const out = new Float64Array(model.exact?.D.length ?? 0).fill(Number.NaN);
-  for (const i of only) out[i - model.first] = measuredDifference(model, i - model.first)!;
-  return out;
-}
-
-/** Measured D of one segment (array index j) from the figure's control points; null with no move. */
-export function measuredDifference(model: Model, j: number): number | null {
-  if (!moving(model)) return null;
-  const count = model.n + 1;
-  const i = j + model.first;
-  const mu = segmentControlIndices(count, model.curve, i).map((c) => measuredMultiplier(model, c)!);
-  const [c0, c1, c2, c3] = powerCoefficients(mu[0]!, mu[1]!, mu[2]!, mu[3]!);
-  return maxAbsCubic(c0, c1, c2, c3);
 }
 
 /** Why a state cannot be drawn (the solver's SplineError message), or null when it can. */

@@ -18,23 +18,23 @@ describe('Controller', () => {
   it('continues a move on the same knot and commits it when another knot is dragged', () => {
     const c = new Controller(fig2());
     const base = c.state.knots.slice();
-    c.beginGesture(6);
-    c.dragBy(1, 0);
-    c.endGesture();
+    c.beginShift(6);
+    c.shiftBy(1, 0);
+    c.endShift();
     expect(c.state.d).toEqual([1, 14]);
     expect(Array.from(c.state.knots)).toEqual(Array.from(base)); // "before" unchanged
-    c.beginGesture(3);
+    c.beginShift(3);
     expect(c.state.k).toBe(3);
     expect(c.state.knots[2 * 5 + 1]).toBe(base[2 * 5 + 1]! + 14); // knot 6 committed
-    c.dragBy(0, 2);
-    c.endGesture();
+    c.shiftBy(0, 2);
+    c.endShift();
     expectClose(c.model.controlAfter, controlFromKnots(c.model.knotsAfter, 'open'), 1e-12);
   });
 
   it('undoes and redoes gestures, commits and resets', () => {
     const c = new Controller(fig2());
     const s0 = JSON.stringify([...c.state.knots, c.state.k, ...c.state.d]);
-    c.nudge(6, 0, 5);
+    c.shiftOnce(6, 0, 5);
     expect(c.state.d).toEqual([0, 19]);
     c.reset();
     expect(c.state.d).toEqual([0, 0]);
@@ -48,7 +48,7 @@ describe('Controller', () => {
     expect(c.state.d).toEqual([0, 0]);
     c.commit(); // nothing moved: no commit, no empty undo step
     expect(c.state.k).toBe(6);
-    c.nudge(6, 1, 0);
+    c.shiftOnce(6, 1, 0);
     c.commit();
     expect(c.state.k).toBeNull();
   });
@@ -83,6 +83,7 @@ describe('Controller', () => {
   it('rejects an invalid state and keeps the current one', () => {
     const c = new Controller(fig2());
     const before = c.state;
+    const model = c.model;
     const notes: string[] = [];
     c.onNotice((n) => notes.push(n.text));
     expect(
@@ -93,7 +94,8 @@ describe('Controller', () => {
         d: [0, 0],
       }),
     ).toBe(false);
-    expect(c.state).toBe(before);
+    expect(c.model).toBe(model);
+    expect(c.state).toEqual(before);
     expect(notes[0]).toMatch(/finite numbers/);
   });
 

@@ -8,7 +8,8 @@ import {
   tablesCsv,
 } from '../../src/formats/stateFile.ts';
 import { MAX_KNOTS } from '../../src/model/limits.ts';
-import { buildModel, measuredDifferences, measuredMultipliers } from '../../src/model/model.ts';
+import { measuredDifferences, measuredMultipliers } from '../../src/model/measured.ts';
+import { buildModel } from '../../src/model/model.ts';
 import { presetState, presets } from '../../src/model/presets.ts';
 import type { AppState } from '../../src/model/state.ts';
 import { segmentDifferences, shiftMultipliers } from '../../src/spline/index.ts';

@@ -1,6 +1,7 @@
 import { select } from 'd3-selection';
 import { en, type Messages } from '../../i18n/index.ts';
-import { type Model, measuredDifference, measuredMultiplier } from '../../model/model.ts';
+import { measuredDifference, measuredMultiplier } from '../../model/measured.ts';
+import type { Model } from '../../model/model.ts';
 
 /** Rows shown at most; longer tables show a window around k and summarise the rest. */
 export const TABLE_WINDOW = 12;

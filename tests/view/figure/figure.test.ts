@@ -1,7 +1,7 @@
 // @vitest-environment happy-dom
 import { describe, expect, it } from 'vitest';
 import { parseLink } from '../../../src/formats/link.ts';
-import { buildModel, drag } from '../../../src/model/model.ts';
+import { buildModel, shiftKnot } from '../../../src/model/model.ts';
 import { Figure } from '../../../src/view/figure/figure.ts';
 import { NO_HANDLERS } from '../handlers.ts';
 
@@ -23,7 +23,7 @@ function setup() {
 describe('a drag frame in the overlays', () => {
   it('lifts only the window, once per window, and render puts everything back', () => {
     const { model, figure, q } = setup();
-    const { from, count } = drag(model, 0.5, 0.25);
+    const { from, count } = shiftKnot(model, 0.5, 0.25);
     figure.update(model, from, count);
     expect(q('.ks-figure-overlay .ks-ctrl-after')).toHaveLength(count);
     expect(q('.ks-figure-overlay .ks-knot.ks-moved')).toHaveLength(1);
