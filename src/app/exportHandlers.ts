@@ -1,4 +1,5 @@
-import { parseStateJson, stateToJson, tablesCsv } from '../formats/stateFile.ts';
+import { tablesCsv } from '../formats/csv.ts';
+import { parseStateJson, stateToJson } from '../formats/stateFile.ts';
 import type { Messages } from '../i18n/index.ts';
 import type { ExportHandlers } from '../view/export/menu.ts';
 import { exportPng } from '../view/export/png.ts';
@@ -19,11 +20,11 @@ export function exportHandlers(
   const svg = () => exportSvg(figure.element, controller.state, { strings: strings.exportSvg });
   return {
     svg,
-    png: () => exportPng(svg()),
+    png: () => exportPng(svg(), figure.element.ownerDocument, strings.exportPng),
     csv: () => tablesCsv(controller.model),
     json: () => stateToJson(controller.state),
     load: (text) => {
-      const parsed = parseStateJson(text);
+      const parsed = parseStateJson(text, strings.stateFile);
       if (!parsed.ok) {
         alert(strings.exportMenu.loadFailed(parsed.error));
         return false;

@@ -1,6 +1,7 @@
 import { Window } from 'happy-dom';
+import { tablesCsv } from '../formats/csv.ts';
 import { parseLink } from '../formats/link.ts';
-import { stateToJson, tablesCsv } from '../formats/stateFile.ts';
+import { stateToJson } from '../formats/stateFile.ts';
 import { buildModel } from '../model/model.ts';
 import type { AppState } from '../model/state.ts';
 import { exportSvg } from '../view/export/svg.ts';

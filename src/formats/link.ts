@@ -3,7 +3,7 @@ import { MAX_KNOTS, MAX_TEXT } from '../model/limits.ts';
 import { unsolvable } from '../model/model.ts';
 import { presetState, presets } from '../model/presets.ts';
 import type { AppState } from '../model/state.ts';
-import { knotRange, minKnots, nFromKnotCount } from '../spline/index.ts';
+import { firstIndex, knotRange, minKnots, nFromKnotCount } from '../spline/index.ts';
 
 /** The result of parsing a link: a state, or one clear sentence on what is wrong. */
 export type Parsed =
@@ -83,7 +83,7 @@ export function parseLink(text: string, strings: LinkStrings = en.link): Parsed 
       return { ok: false, error: S.tooFew(curve, minKnots(curve), parts.length) };
     const knots = new Float64Array(2 * parts.length);
     for (let j = 0; j < parts.length; j++) {
-      const p = pair(parts[j]!, S.knot(j + (curve === 'open' ? 1 : 0)), S);
+      const p = pair(parts[j]!, S.knot(j + firstIndex(curve)), S);
       if (typeof p === 'string') return { ok: false, error: p };
       knots[2 * j] = p[0];
       knots[2 * j + 1] = p[1];

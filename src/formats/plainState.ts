@@ -1,7 +1,7 @@
 import { en, type Messages } from '../i18n/index.ts';
 import { MAX_KNOTS } from '../model/limits.ts';
 import type { AppState } from '../model/state.ts';
-import { type Curve, knotRange, minKnots, nFromKnotCount } from '../spline/index.ts';
+import { type Curve, firstIndex, knotRange, minKnots, nFromKnotCount } from '../spline/index.ts';
 
 /** The state as plain data for a host page: JSON-friendly, knots as [x, y] pairs in paper order. */
 export interface PlainState {
@@ -53,7 +53,7 @@ export function fromPlain(
   for (let j = 0; j < count; j++) {
     const p = pairs ? (raw as unknown[])[j] : [raw[2 * j], raw[2 * j + 1]];
     if (!Array.isArray(p) || p.length !== 2 || !finite(p[0]) || !finite(p[1])) {
-      return S.badKnot(j + (curve === 'open' ? 1 : 0));
+      return S.badKnot(j + firstIndex(curve));
     }
     knots[2 * j] = p[0];
     knots[2 * j + 1] = p[1];

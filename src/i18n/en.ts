@@ -185,6 +185,43 @@ export const en = {
     readFailed: 'The file could not be read.',
     loadFailed: (why: string) => `This file could not be loaded: ${why} The figure is unchanged.`,
   },
+  /** Why a state file (JSON) cannot be loaded: one sentence each, quoted in the load alert. */
+  stateFile: {
+    tooLarge: (mb: number) => `The file is too large (over ${mb} MB).`,
+    forbidden: (key: string) => `The file contains the forbidden key "${key}".`,
+    notJson: 'The file is not valid JSON.',
+    notObject: 'The file must hold one JSON object.',
+    unknownKey: (key: string, known: string) => `Unknown key ${key} in the file (known: ${known}).`,
+    notState: (format: string) =>
+      `This is not a knotshift state file (format must be "${format}").`,
+    version: (got: string, reads: number) =>
+      `The file is version ${got}; this page reads version ${reads}.`,
+    badCurve: (got: string) => `curve must be "open" or "closed" (got ${got}).`,
+    knotsArray: 'knots must be an array of [x, y] pairs.',
+    tooMany: (count: number, max: number) => `Too many knots: ${count} (at most ${max}).`,
+    tooFew: (curve: Curve, min: number, count: number) =>
+      `${curve === 'open' ? 'An open' : 'A closed'} curve needs at least ${min} knots (the file has ${count}).`,
+    badK: (lo: number, hi: number, got: string) =>
+      `k must be a whole number from ${lo} to ${hi} for this curve (got ${got}).`,
+    dNeedsK: 'd (the move) needs k (the moved knot).',
+    /** What a number belongs to: knot j, the move d, and the x or y of one of them. */
+    knot: (j: number) => `Knot ${j}`,
+    move: 'd',
+    x: (what: string) => `The x of ${what.toLowerCase()}`,
+    y: (what: string) => `The y of ${what.toLowerCase()}`,
+    notPair: (what: string, got: string) => `${what} must be a pair [x, y] (got ${got}).`,
+    tooLargeNumber: (what: string) => `${what} is too large to be a finite number.`,
+    nanString: (what: string, got: string) =>
+      `${what} is the string ${got}; JSON has no NaN or Infinity.`,
+    notNumber: (what: string, got: string) => `${what} must be a number (got ${got}).`,
+  },
+  /** Why a PNG could not be made (quoted by exportMenu.pngFailed). */
+  exportPng: {
+    noSize: 'The SVG has no width and height in px.',
+    cannotDraw: 'The browser could not draw the SVG as an image.',
+    noCanvas: 'This browser has no 2D canvas.',
+    noPng: 'The canvas gave no PNG.',
+  },
   /** Visible strings of an exported figure. */
   exportSvg: {
     title: (s: Setting & { d: readonly [number, number] }, n: number) =>

@@ -228,6 +228,40 @@ export const ja: Messages = {
     readFailed: 'ファイルを読めませんでした。',
     loadFailed: (why: string) => `このファイルは読み込めません: ${why} 図は変わっていません。`,
   },
+  stateFile: {
+    tooLarge: (mb) => `ファイルが大きすぎます（${mb} MB を超えています）。`,
+    forbidden: (key) => `ファイルに使えないキー「${key}」が含まれています。`,
+    notJson: 'ファイルが正しい JSON ではありません。',
+    notObject: 'ファイルには JSON オブジェクトを一つだけ書いてください。',
+    unknownKey: (key, known) => `ファイルに不明なキー ${key} があります（使えるキー：${known}）。`,
+    notState: (format) =>
+      `knotshift の状態ファイルではありません（format は "${format}" である必要があります）。`,
+    version: (got, reads) =>
+      `ファイルのバージョンは ${got} ですが、このページが読めるのはバージョン ${reads} です。`,
+    badCurve: (got) => `curve は "open" か "closed" で指定してください（指定値は ${got}）。`,
+    knotsArray: 'knots は [x, y] の組の配列で指定してください。',
+    tooMany: (count, max) => `節点が多すぎます：${count} 個（上限は ${max} 個）。`,
+    tooFew: (curve, min, count) =>
+      `${curveName(curve)}には少なくとも ${min} 個の節点が必要です（ファイルには ${count} 個）。`,
+    badK: (lo, hi, got) =>
+      `k はこの曲線では ${lo} から ${hi} までの整数で指定してください（指定値は ${got}）。`,
+    dNeedsK: 'd（移動量）を指定するには k（移動節点）も必要です。',
+    knot: (j) => `節点 ${j}`,
+    move: 'd',
+    x: (what) => `${what} の x`,
+    y: (what) => `${what} の y`,
+    notPair: (what, got) => `${what} は [x, y] の組で指定してください（指定値は ${got}）。`,
+    tooLargeNumber: (what) => `${what} が大きすぎて有限な数になりません。`,
+    nanString: (what, got) =>
+      `${what} が文字列 ${got} になっています。JSON には NaN や Infinity はありません。`,
+    notNumber: (what, got) => `${what} は数で指定してください（指定値は ${got}）。`,
+  },
+  exportPng: {
+    noSize: 'SVG に px 単位の幅と高さがありません。',
+    cannotDraw: 'ブラウザーが SVG を画像として描けませんでした。',
+    noCanvas: 'このブラウザーには 2D キャンバスがありません。',
+    noPng: 'キャンバスから PNG が得られませんでした。',
+  },
   exportSvg: {
     title: (s, n) =>
       `knotshift — ${curveName(s.curve)}, n = ${n}` +

@@ -1,4 +1,10 @@
-import { type Curve, controlFromKnots, evaluate, segmentCount } from '../spline/index.ts';
+import {
+  type Curve,
+  controlFromKnots,
+  evaluate,
+  firstIndex,
+  segmentCount,
+} from '../spline/index.ts';
 
 /**
  * Edits of the knot list that the page offers: resample to a count, insert, remove. Knots are in
@@ -10,7 +16,7 @@ export function resample(knots: Float64Array, curve: Curve, count: number): Floa
   const q = controlFromKnots(knots, curve);
   const n = q.length / 2 - 1;
   const segs = segmentCount(n, curve);
-  const first = curve === 'open' ? 1 : 0;
+  const first = firstIndex(curve);
   const out = new Float64Array(2 * count);
   for (let j = 0; j < count; j++) {
     // Open curves keep both end knots; closed ones space `count` knots around the loop.

@@ -1,8 +1,9 @@
 import { spawnSync } from 'node:child_process';
 import { Window } from 'happy-dom';
 import { describe, expect, it } from 'vitest';
+import { tablesCsv } from '../../src/formats/csv.ts';
 import { formatLink, parseLink } from '../../src/formats/link.ts';
-import { parseStateJson, tablesCsv } from '../../src/formats/stateFile.ts';
+import { parseStateJson } from '../../src/formats/stateFile.ts';
 import { buildModel } from '../../src/model/model.ts';
 import { presetState } from '../../src/model/presets.ts';
 import { isCross, isPlus } from '../marks.ts';

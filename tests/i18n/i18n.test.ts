@@ -3,6 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { Controller, type Notice } from '../../src/app/controller.ts';
 import { pickLang } from '../../src/app/lang.ts';
 import { parseLink } from '../../src/formats/link.ts';
+import { parseStateJson, stateToJson } from '../../src/formats/stateFile.ts';
 import { CATALOGUES, ERRATA_JA, ja, joinSentences } from '../../src/i18n/index.ts';
 import { buildModel } from '../../src/model/model.ts';
 import { presetState } from '../../src/model/presets.ts';
@@ -24,6 +25,7 @@ const NEUTRAL = new Set([
   'differencesPlot.one',
   'findingsPanel.listSeparator',
   'findingsPanel.emptyList',
+  'stateFile.move',
 ]);
 
 const model = buildModel(presetState('fig2')!);
@@ -121,6 +123,25 @@ const SAMPLES: Record<string, unknown[][]> = {
   'plainState.tooFew': [['closed', 3, 2]],
   'plainState.badKnot': [[2]],
   'plainState.badK': [[1, 11]],
+  'stateFile.tooLarge': [[10]],
+  'stateFile.forbidden': [['__proto__']],
+  'stateFile.unknownKey': [['"foo"', 'format, version, curve']],
+  'stateFile.notState': [['knotshift-state']],
+  'stateFile.version': [['2', 1]],
+  'stateFile.badCurve': [['"line"']],
+  'stateFile.tooMany': [[100001, 100000]],
+  'stateFile.tooFew': [
+    ['open', 2, 1],
+    ['closed', 3, 2],
+  ],
+  'stateFile.badK': [[1, 11, '99']],
+  'stateFile.knot': [[2]],
+  'stateFile.x': [['Knot 2']],
+  'stateFile.y': [['Knot 2']],
+  'stateFile.notPair': [['Knot 2', '[1]']],
+  'stateFile.tooLargeNumber': [['The x of knot 2']],
+  'stateFile.nanString': [['The x of knot 2', '"NaN"']],
+  'stateFile.notNumber': [['The x of knot 2', '"a"']],
   'panels.none': [['figure, table1']],
   'panels.unknown': [['plot', 'figure, table1']],
   'app.copyThis': [['http://127.0.0.1/#preset=fig2']],
@@ -205,6 +226,20 @@ describe('the Japanese strings', () => {
     c.onNotice((n) => notices.push(n));
     expect(c.setState({ ...presetState('fig2')!, k: 99 })).toBe(false);
     expect(notices[0]!.text).toMatch(/^この状態は表示できません（k .*）。$/);
+  });
+
+  it('a state file is refused in Japanese, down to the number that is wrong', () => {
+    const text = stateToJson(presetState('fig2')!).replace('[10, 55.32]', '["NaN", 55.32]');
+    const r = parseStateJson(text, ja.stateFile);
+    expect(r.ok).toBe(false);
+    if (!r.ok)
+      expect(r.error).toBe(
+        '節点 1 の x が文字列 "NaN" になっています。JSON には NaN や Infinity はありません。',
+      );
+    expect(parseStateJson('{', ja.stateFile)).toEqual({
+      ok: false,
+      error: 'ファイルが正しい JSON ではありません。',
+    });
   });
 });
 

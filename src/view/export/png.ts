@@ -1,23 +1,32 @@
+import { en, type Messages } from '../../i18n/index.ts';
+
 /** The scale of the exported PNG: twice the figure's size, sharp on dense screens and slides. */
 export const PNG_SCALE = 2;
 
 /** The width and height (px) of an SVG document's root element, from its attributes. */
-export function svgSize(svgText: string): { width: number; height: number } {
+export function svgSize(
+  svgText: string,
+  strings: Messages['exportPng'] = en.exportPng,
+): { width: number; height: number } {
   const tag = /<svg\b[^>]*>/.exec(svgText)?.[0] ?? '';
   const read = (name: string) => Number(new RegExp(`\\s${name}="([\\d.]+)`).exec(tag)?.[1]);
   const width = read('width');
   const height = read('height');
-  if (!(width > 0 && height > 0)) throw new Error('The SVG has no width and height in px.');
+  if (!(width > 0 && height > 0)) throw new Error(strings.noSize);
   return { width, height };
 }
 
-/** Rasterises a standalone SVG (exportSvg's) to a PNG Blob at `scale` times its size. */
+/**
+ * Rasterises a standalone SVG (exportSvg's) to a PNG Blob at `scale` times its size; a failure's
+ * message is one of `strings`, in the widget's language.
+ */
 export async function exportPng(
   svgText: string,
+  doc: Document,
+  strings: Messages['exportPng'] = en.exportPng,
   scale = PNG_SCALE,
-  doc: Document = document,
 ): Promise<Blob> {
-  const { width, height } = svgSize(svgText);
+  const { width, height } = svgSize(svgText, strings);
   const w = Math.round(width * scale);
   const h = Math.round(height * scale);
   // Enlarge the SVG's own width and height (the viewBox keeps the drawing), so the browser draws
@@ -32,18 +41,18 @@ export async function exportPng(
     const image = new win.Image(w, h);
     await new Promise<void>((resolve, reject) => {
       image.onload = () => resolve();
-      image.onerror = () => reject(new Error('The browser could not draw the SVG as an image.'));
+      image.onerror = () => reject(new Error(strings.cannotDraw));
       image.src = url;
     });
     const canvas = doc.createElement('canvas');
     canvas.width = w;
     canvas.height = h;
     const context = canvas.getContext('2d');
-    if (!context) throw new Error('This browser has no 2D canvas.');
+    if (!context) throw new Error(strings.noCanvas);
     context.drawImage(image, 0, 0, w, h);
     return await new Promise<Blob>((resolve, reject) =>
       canvas.toBlob(
-        (blob) => (blob ? resolve(blob) : reject(new Error('The canvas gave no PNG.'))),
+        (blob) => (blob ? resolve(blob) : reject(new Error(strings.noPng))),
         'image/png',
       ),
     );

@@ -1,0 +1,68 @@
+import { csvParse } from 'd3-dsv';
+import { describe, expect, it } from 'vitest';
+import { CSV_COLUMNS, tablesCsv } from '../../src/formats/csv.ts';
+import { measuredDifferences, measuredMultipliers } from '../../src/model/measured.ts';
+import { buildModel } from '../../src/model/model.ts';
+import { presetState } from '../../src/model/presets.ts';
+import { segmentDifferences, shiftMultipliers } from '../../src/spline/index.ts';
+import { expectClose } from '../helpers.ts';
+import { exact, printed } from '../spline/tables.ts';
+
+const cell = (v: string) => (v === '' ? null : Number(v));
+
+describe('tablesCsv', () => {
+  for (const [id, curve, n, first] of [
+    ['fig2', 'open', 12, 1],
+    ['fig3', 'closed', 11, 0],
+  ] as const) {
+    it(`${id}: parses back to the model's numbers, to full precision`, () => {
+      const model = buildModel(presetState(id)!);
+      const rows = csvParse(tablesCsv(model));
+      expect(rows.columns).toEqual([...CSV_COLUMNS]);
+      const m = rows.filter((r) => r.table === 'm');
+      const D = rows.filter((r) => r.table === 'D');
+      expect(m.map((r) => Number(r.i))).toEqual(Array.from({ length: n + 1 }, (_, i) => i));
+      expect(D.map((r) => Number(r.i))).toEqual(Array.from(model.exact!.D, (_, j) => j + first));
+      const mm = measuredMultipliers(model)!;
+      const md = measuredDifferences(model)!;
+      m.forEach((r, i) => {
+        expect(Number(r.exact)).toBe(model.exact!.m[i]); // bit for bit, not to 6 decimals
+        expect(cell(r.paper!)).toBe(model.paper!.m[i]);
+        expect(cell(r.printed!)).toBe(model.printed!.multipliers[i] ?? null);
+        expect(Number(r.measured)).toBe(mm[i]);
+      });
+      D.forEach((r, j) => {
+        expect(Number(r.exact)).toBe(model.exact!.D[j]);
+        expect(cell(r.paper!)).toBe(model.paper!.D[j]);
+        expect(cell(r.printed!)).toBe(model.printed!.segments[j] ?? null);
+        expect(Number(r.measured)).toBe(md[j]);
+      });
+      // Oracles beyond the model: the spline module and the paper's own tables.
+      expectClose(
+        m.map((r) => Number(r.exact)),
+        shiftMultipliers(n, 6, curve),
+        0,
+      );
+      expectClose(
+        D.map((r) => Number(r.exact)),
+        segmentDifferences(n, 6, curve),
+        1e-15,
+      );
+      expectClose(
+        m.map((r) => Number(r.exact)),
+        curve === 'open' ? exact.mOpen : exact.mClosed,
+        1e-6,
+      );
+      const t1 = curve === 'open' ? printed.t1a : printed.t1b;
+      expect(m.slice(first, first + t1.length).map((r) => Number(r.printed))).toEqual(t1);
+    });
+  }
+
+  it('leaves printed empty beyond the paper’s examples, and writes a bare header with no move', () => {
+    const other = csvParse(tablesCsv(buildModel(presetState('zigzag')!)));
+    expect(other.length).toBeGreaterThan(5);
+    expect(other.every((r) => r.printed === '')).toBe(true);
+    const still = buildModel({ ...presetState('fig2')!, k: null, d: [0, 0] });
+    expect(tablesCsv(still)).toBe('table,i,exact,printed,paper,measured\n');
+  });
+});
