@@ -4,9 +4,10 @@ import { assertCurve, assertK, assertN, type Curve } from './indexing.ts';
 
 /**
  * The paper's own closed forms for the multipliers, errata corrected (see errata.ts), so that the
- * page can set "what the paper's formula gives" beside the exact solve. They are approximations:
- * the paper treats the eliminated diagonal as 2 + √3 from row 4 on — within 2e-4 of the exact
- * values for n ≥ 8, but up to 3% off for the smallest open curves it covers (n = 5…7).
+ * page can set "what the paper's formula gives" beside the exact solve. For an open curve they are
+ * approximations: the paper treats the eliminated diagonal as 2 + √3 from row 4 on (eq. (6)), which
+ * leaves them within 1.8e-4 of the exact values for every n ≥ 5. Corrected, each equals the
+ * paper's own elimination (scheme.ts) to rounding; for a closed curve they are exact.
  */
 
 /** Switches that put a printed (uncorrected) formula back, for the errata checks. */
@@ -19,6 +20,8 @@ export interface AsPrinted {
   c4Square?: boolean;
   /** Eq. (31) (k = 3): exponent `2(i−1)` inside the braces instead of `2(i−2)`. */
   eq31Exponent?: boolean;
+  /** c_5 (k = 3), after eq. (34): exponent `2(n−5)` instead of `2(n−6)`. */
+  c5Exponent?: boolean;
   /** Eqs. (37), (38): without the factor 3. */
   eq37Factor?: boolean;
 }
@@ -99,7 +102,10 @@ function startOpen(m: Float64Array, n: number, k: number, printed: AsPrinted): v
     m[2] = 5 * (24 / 71 - c4); // eq. (27)
     m[1] = -(24 / 71 - c4); // eq. (28)
   } else {
-    const c5 = (1 / 71) * (6 + (19 / 71) * (S + (45 - 26 * S) * p(2 * (n - 5))));
+    // c_5 = (6 − ΔQ_4)/71, ΔQ_4 from eq. (31) at i = n − 4. Erratum (ours): so its exponent is
+    // 2(n−6), as in c_3 and c_4, not the printed 2(n−5) (which follows from the printed (31)).
+    const e = printed.c5Exponent ? 2 * (n - 5) : 2 * (n - 6);
+    const c5 = (1 / 71) * (6 + (19 / 71) * (S + (45 - 26 * S) * p(e)));
     m[3] = 19 * c5; // eq. (32)
     m[2] = -5 * c5; // eq. (33)
     m[1] = c5; // eq. (34)

@@ -29,27 +29,24 @@ describe('paperMultipliers (the paper’s closed forms, errata corrected)', () =
     expectClose(paperMultipliers(2000, 7, 'closed')!, shiftMultipliers(2000, 7, 'closed'), 1e-13);
   });
 
-  it('approximates the exact open-curve solve for every k, near both ends too', () => {
-    for (let n = 8; n <= 60; n++) {
+  it('approximates the exact open-curve solve for every k and every n it covers, near both ends too', () => {
+    for (let n = 5; n <= 60; n++) {
       for (let k = 1; k <= n - 1; k++) {
         const p = paperMultipliers(n, k, 'open')!;
         const e = shiftMultipliers(n, k, 'open');
-        // The paper's approximation (pivots taken as 2 + √3 from row 4 on) errs by at most ~2e-4.
-        expectClose(p, e, 2e-4);
+        // The paper's approximation (pivots taken as 2 + √3 from row 4 on) errs by at most 1.72e-4
+        // (n = 16, k = 4); the smallest curves (n = 5…7) are no worse once c_5 is corrected.
+        expectClose(p, e, 1.8e-4);
         expect(Math.sign(p[k]!)).toBe(1);
       }
     }
   });
 
-  it('stays within 3.5% for the smallest curves it covers (n = 5…7), where its approximation is coarsest', () => {
-    for (let n = 5; n <= 7; n++) {
-      for (let k = 1; k <= n - 1; k++)
-        expectClose(paperMultipliers(n, k, 'open')!, shiftMultipliers(n, k, 'open'), 0.035);
-    }
-    // The worst case: n = 5, k = 3 (eqs. (30)–(34) print 1.7273 where the exact value is 1.6964).
-    expect(
-      paperMultipliers(5, 3, 'open')![3]! - shiftMultipliers(5, 3, 'open')[3]!,
-    ).toBeGreaterThan(0.03);
+  it('gives m_3 = 1.696435 at n = 5, k = 3 (exact 1.696429), where the printed c_5 gives 1.727285', () => {
+    // c_5 = (6 − ΔQ_4)/71 with ΔQ_4 from eq. (31) at i = n − 4: exponent 2(n − 6), not 2(n − 5).
+    expect(paperMultipliers(5, 3, 'open')![3]!).toBeCloseTo(1.696435, 6);
+    expect(shiftMultipliers(5, 3, 'open')[3]!).toBeCloseTo(1.696429, 6);
+    expect(paperMultipliers(5, 3, 'open', { c5Exponent: true })![3]!).toBeCloseTo(1.727285, 6);
   });
 
   it('is null where the paper gives no formula (open curves with n < 5)', () => {
