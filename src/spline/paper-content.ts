@@ -1,6 +1,8 @@
 /**
  * knotshift/spline/paper — what the paper printed, as data: Tables 1 and 2 as printed and the
- * errata, each with a check against the exact solve (the package's `./spline/paper` entry).
+ * errata, each with a check against the exact solve, and the paper's own approximate elimination
+ * that its closed forms transcribe (the package's `./spline/paper` entry).
  */
 export { type Erratum, type ErratumCheck, errata } from './errata.ts';
 export { type PrintedTable, printedTable } from './printed.ts';
+export { type LinearSystem, linearSystem, schemeMultipliers } from './scheme.ts';
