@@ -18,32 +18,49 @@ export interface LinearSystem {
 }
 
 /**
+ * Eq. (1) or (35) by its bands: row j (0-based) has `sub[j]` in column j − 1, `diag[j]` and
+ * `sup[j]` in column j + 1, where column −1 and column `size` wrap round to the other end: the
+ * corners, 0 for an open curve and 1 for a closed one (Q_{−1} = Q_n, Q_{n+1} = Q_0).
+ */
+interface Bands {
+  sub: number[];
+  diag: number[];
+  sup: number[];
+}
+
+/** The bands of the system for the paper's n (n already checked). */
+function bands(n: number, curve: Curve): Bands {
+  const size = curve === 'open' ? n - 1 : n + 1;
+  const corner = curve === 'open' ? 0 : 1;
+  const diag = new Array<number>(size).fill(4);
+  if (curve === 'open') {
+    // Q_0 = Q_1 and Q_n = Q_{n−1} fold into the corners of the diagonal: 4 + 1 = 5.
+    diag[0] = 5;
+    diag[size - 1] = 5;
+  }
+  const sub = diag.map((_, j) => (j === 0 ? corner : 1));
+  const sup = diag.map((_, j) => (j === size - 1 ? corner : 1));
+  return { sub, diag, sup };
+}
+
+/**
  * Eq. (1) (open: `Q_1 … Q_{n−1}`, 4 on the diagonal, 5 in the corners, the end conditions folded
  * in) or eq. (35) (closed: `Q_0 … Q_n`, cyclic, 1 in the two corners), for the paper's n.
  */
 export function linearSystem(n: number, curve: Curve): LinearSystem {
   assertCurve(curve);
   assertN(n, curve);
-  const first = curve === 'open' ? 1 : 0;
-  const size = curve === 'open' ? n - 1 : n + 1;
-  const matrix = Array.from({ length: size }, (_, i) => {
+  const { sub, diag, sup } = bands(n, curve);
+  const size = diag.length;
+  const matrix = diag.map((v, i) => {
     const row = new Array<number>(size).fill(0);
-    row[i] = 4;
-    // Cyclic neighbours for the closed curve (Q_{−1} = Q_n, Q_{n+1} = Q_0); size ≥ 3, so distinct.
-    if (curve === 'closed') {
-      row[(i + size - 1) % size] = 1;
-      row[(i + 1) % size] = 1;
-    } else {
-      if (i > 0) row[i - 1] = 1;
-      if (i < size - 1) row[i + 1] = 1;
-    }
+    // A closed curve has size ≥ 3, so the wrapped neighbours never land on one column.
+    row[(i + size - 1) % size]! += sub[i]!;
+    row[(i + 1) % size]! += sup[i]!;
+    row[i] = v;
     return row;
   });
-  if (curve === 'open') {
-    // Q_0 = Q_1 and Q_n = Q_{n−1} fold into the corners: 4 + 1 = 5.
-    matrix[0]![0]! += 1;
-    matrix[size - 1]![size - 1]! += 1;
-  }
+  const first = curve === 'open' ? 1 : 0;
   return { matrix, unknowns: Array.from({ length: size }, (_, j) => first + j) };
 }
 
@@ -65,12 +82,12 @@ export function schemeMultipliers(n: number, k: number, curve: Curve): Float64Ar
   assertN(n, curve);
   assertK(k, n, curve);
   if (curve === 'open' && n < 5) return null;
-  const { matrix: a, unknowns } = linearSystem(n, curve);
-  const size = unknowns.length;
-  const rhs = unknowns.map((j) => (j === k ? 6 : 0)); // 6ΔP of eqs. (2)/(36), per unit ΔP_k
+  const a = bands(n, curve);
+  const first = curve === 'open' ? 1 : 0;
+  const rhs = a.diag.map((_, j) => (j + first === k ? 6 : 0)); // 6ΔP of eqs. (2)/(36), per unit ΔP_k
+  const x = curve === 'open' ? openScheme(a, rhs) : cyclicGauss(a, rhs);
   const m = new Float64Array(n + 1);
-  const x = curve === 'open' ? openScheme(a, rhs) : gauss(a, rhs);
-  for (let j = 0; j < size; j++) m[unknowns[j]!] = x[j]!;
+  for (let j = 0; j < x.length; j++) m[j + first] = x[j]!;
   if (curve === 'open') {
     m[0] = m[1]!; // end conditions Q_0 = Q_1, Q_n = Q_{n−1}
     m[n] = m[n - 1]!;
@@ -85,48 +102,64 @@ export function schemeMultipliers(n: number, k: number, curve: Curve): Float64Ar
  * through with the same pivots, so ΔP′_i = (√3 − 2)^{i−k} ΔP_k from row 4 on (Sec. 3.1; the print
  * drops the sign, see errata.ts).
  */
-function openScheme(a: number[][], rhs: number[]): number[] {
+function openScheme({ sub, diag, sup }: Bands, rhs: number[]): number[] {
   const size = rhs.length;
   const d = new Array<number>(size);
   const g = rhs.slice();
-  for (let j = 0; j < size; j++) {
+  d[0] = diag[0]!;
+  for (let j = 1; j < size; j++) {
     const row = j + 1; // the paper's row number
-    if (j === 0) d[j] = a[0]![0]!;
-    else {
-      const l = a[j]![j - 1]! / d[j - 1]!;
-      d[j] = row >= FIRST_APPROXIMATE_ROW ? a[j]![j]! - (2 - SQRT3) : a[j]![j]! - l * a[j - 1]![j]!;
-      g[j] = g[j]! - l * g[j - 1]!;
-    }
+    const l = sub[j]! / d[j - 1]!;
+    d[j] = row >= FIRST_APPROXIMATE_ROW ? diag[j]! - (2 - SQRT3) : diag[j]! - l * sup[j - 1]!;
+    g[j] = g[j]! - l * g[j - 1]!;
   }
   const q = new Array<number>(size);
-  for (let j = size - 1; j >= 0; j--) {
-    const next = j + 1 < size ? a[j]![j + 1]! * q[j + 1]! : 0;
-    q[j] = (g[j]! - next) / d[j]!;
-  }
+  q[size - 1] = g[size - 1]! / d[size - 1]!;
+  for (let j = size - 2; j >= 0; j--) q[j] = (g[j]! - sup[j]! * q[j + 1]!) / d[j]!;
   return q;
 }
 
 /**
- * Gaussian elimination without pivoting (the matrix of eq. (35) is strictly diagonally dominant,
- * so none is needed) on a dense copy; O(size³), fine for the sizes the tests use.
+ * Gaussian elimination of the cyclic system (35), row by row, without pivoting (the matrix is
+ * strictly diagonally dominant) and without approximation. Its only fill-in is the last column
+ * (`e`) and the last row, so it runs in O(n): rows 0 … size − 2 keep pivot `d`, the entry `s` right
+ * of it and `e`; the last row keeps the entry under the current pivot (`low`) and its diagonal.
  */
-function gauss(matrix: number[][], rhs: number[]): number[] {
-  const a = matrix.map((row) => row.slice());
-  const b = rhs.slice();
-  const size = b.length;
-  for (let p = 0; p < size; p++) {
-    for (let i = p + 1; i < size; i++) {
-      const l = a[i]![p]! / a[p]![p]!;
-      if (l === 0) continue;
-      for (let j = p; j < size; j++) a[i]![j]! -= l * a[p]![j]!;
-      b[i]! -= l * b[p]!;
+function cyclicGauss({ sub, diag, sup }: Bands, rhs: number[]): number[] {
+  const size = rhs.length; // ≥ 3
+  const last = size - 1;
+  const d = new Array<number>(last);
+  const s = new Array<number>(last);
+  const e = new Array<number>(last).fill(0);
+  const g = rhs.slice();
+  d[0] = diag[0]!;
+  s[0] = sup[0]!;
+  e[0] = sub[0]!; // the corner a[0][last]
+  let low = sup[last]!; // the corner a[last][0]
+  let lastDiag = diag[last]!;
+  for (let p = 0; p < last; p++) {
+    if (p + 1 < last) {
+      // Row p + 1 minus l times row p: its sub-diagonal entry goes, the last column fills in.
+      const l = sub[p + 1]! / d[p]!;
+      d[p + 1] = diag[p + 1]! - l * s[p]!;
+      s[p + 1] = sup[p + 1]!;
+      e[p + 1] = -l * e[p]!;
+      g[p + 1] = g[p + 1]! - l * g[p]!;
+      if (p + 1 === last - 1) {
+        s[p + 1]! += e[p + 1]!; // for row last − 1, "right of the pivot" is the last column
+        e[p + 1] = 0;
+      }
     }
+    // The last row minus l times row p: its entry under pivot p goes, the next one fills in.
+    const l = low / d[p]!;
+    lastDiag -= l * (p + 1 < last ? e[p]! : s[p]!);
+    g[last] = g[last]! - l * g[p]!;
+    if (p + 1 < last) low = (p + 1 === last - 1 ? sub[last]! : 0) - l * s[p]!;
   }
   const x = new Array<number>(size);
-  for (let i = size - 1; i >= 0; i--) {
-    let s = b[i]!;
-    for (let j = i + 1; j < size; j++) s -= a[i]![j]! * x[j]!;
-    x[i] = s / a[i]![i]!;
+  x[last] = g[last]! / lastDiag;
+  for (let j = last - 1; j >= 0; j--) {
+    x[j] = (g[j]! - s[j]! * (j + 1 === last ? x[last]! : x[j + 1]!) - e[j]! * x[last]!) / d[j]!;
   }
   return x;
 }
