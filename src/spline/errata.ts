@@ -2,64 +2,108 @@ import { SQRT3 } from './constants.ts';
 import type { Curve } from './indexing.ts';
 import { shiftMultipliers } from './multipliers.ts';
 import { type AsPrinted, paperMultipliers } from './paper.ts';
+import { schemeMultipliers } from './scheme.ts';
 
-/** What an erratum's check measured: the printed and the corrected version against the exact solve. */
+/** What an erratum's check measured: the printed and the corrected version against a reference. */
 export interface ErratumCheck {
-  /** What was compared, in words. */
+  /** What was compared, in words (and against what: the exact solve unless it says otherwise). */
   measure: string;
-  /** Largest absolute deviation of the printed version from the exact value. */
+  /** Largest absolute deviation of the printed version from the reference. */
   printedError: number;
   /** Largest absolute deviation of the corrected version (only the paper's own approximation remains). */
   correctedError: number;
+  /**
+   * For a closed form: the same deviations from the paper's own elimination (scheme.ts) instead of
+   * the exact solve. A faithful transcription matches the scheme to rounding, so here a misprint
+   * stands clear of the approximation however small its effect.
+   */
+  scheme?: { printedError: number; correctedError: number };
 }
+
+/** Where a closed-form erratum is checked: the curve, the n's and k's, and the switch that puts the print back. */
+export interface FormulaScope {
+  /** The curve the closed form is for. */
+  curve: Curve;
+  /** First and last n, chosen where the print's effect exceeds the paper's approximation. */
+  n: readonly [number, number];
+  /** The k's checked at each n. */
+  ks(n: number): number[];
+  /** The `AsPrinted` switch of paperMultipliers that restores the printed form. */
+  flag: keyof AsPrinted;
+}
+
+/** The id of an erratum, one literal per entry of `errata` (the table below has exactly these keys). */
+export type ErratumId =
+  | 'abstract-symmetry'
+  | 'forward-elimination-sign'
+  | 'eq7-exponent'
+  | 'eq19-factor'
+  | 'c4-square'
+  | 'eq31-exponent'
+  | 'c5-exponent'
+  | 'eq37-38-factor'
+  | 'appendix1-braces'
+  | 'k1-limit'
+  | 'k2-limit';
 
 /** One erratum of the paper: where, the printed and the corrected form (TeX), and a live check. */
 export interface Erratum {
-  id: string;
+  /** A stable id (the page's anchors, the translations' keys). */
+  id: ErratumId;
   /** Where in the paper, e.g. "Eq. (19)". */
   where: string;
   /** `misprint`: the print is wrong; `approximation`: a rounded value the text presents as the result. */
   kind: 'misprint' | 'approximation';
+  /**
+   * `major`: a formula, value or statement the reader would use is wrong; `minor`: a slip in an
+   * intermediate step or in notation, where the paper's final results are printed right.
+   */
+  severity: 'major' | 'minor';
   /** The printed form, TeX. */
   printed: string;
   /** The corrected form, TeX. */
   corrected: string;
   /** One sentence on what is wrong. */
   note: string;
-  /** Recomputes the evidence against the exact solve (a few ms). */
+  /** For a closed form of the multipliers: where its check runs (the tests use it too). */
+  formula?: FormulaScope;
+  /** Recomputes the evidence against the exact solve or the paper's scheme (a few ms). */
   check(): ErratumCheck;
 }
 
 const S = SQRT3;
 
-/** Largest |paper − exact| over a grid of n (and the given k's), with some printed forms put back. */
-function formulaError(curve: Curve, ks: (n: number) => number[], printed: AsPrinted): number {
+const range = (a: number, b: number) =>
+  Array.from({ length: Math.max(0, b - a + 1) }, (_, j) => a + j);
+
+/** Largest |a − b| over two arrays of equal length. */
+function deviation(a: ArrayLike<number>, b: ArrayLike<number>): number {
   let worst = 0;
-  for (let n = 8; n <= 30; n++) {
-    for (const k of ks(n)) {
-      const exact = shiftMultipliers(n, k, curve);
-      const paper = paperMultipliers(n, k, curve, printed)!;
-      for (let i = 0; i <= n; i++) worst = Math.max(worst, Math.abs(paper[i]! - exact[i]!));
-    }
-  }
+  for (let i = 0; i < a.length; i++) worst = Math.max(worst, Math.abs(a[i]! - b[i]!));
   return worst;
 }
 
-function formulaCheck(
-  measure: string,
-  curve: Curve,
-  ks: (n: number) => number[],
-  flag: keyof AsPrinted,
-): () => ErratumCheck {
-  return () => ({
-    measure,
-    printedError: formulaError(curve, ks, { [flag]: true }),
-    correctedError: formulaError(curve, ks, {}),
-  });
+/** A closed form's check: printed and corrected against the exact solve and the scheme, over its scope. */
+function formulaCheck(scope: FormulaScope, ks: string): () => ErratumCheck {
+  const measure = `m_i, ${scope.curve}, n = ${scope.n[0]}…${scope.n[1]}, ${ks}`;
+  return () => {
+    const c = { printedError: 0, correctedError: 0 };
+    const s = { printedError: 0, correctedError: 0 };
+    for (let n = scope.n[0]; n <= scope.n[1]; n++) {
+      for (const k of scope.ks(n)) {
+        const exact = shiftMultipliers(n, k, scope.curve);
+        const scheme = schemeMultipliers(n, k, scope.curve)!;
+        const printed = paperMultipliers(n, k, scope.curve, { [scope.flag]: true })!;
+        const corrected = paperMultipliers(n, k, scope.curve)!;
+        c.printedError = Math.max(c.printedError, deviation(printed, exact));
+        c.correctedError = Math.max(c.correctedError, deviation(corrected, exact));
+        s.printedError = Math.max(s.printedError, deviation(printed, scheme));
+        s.correctedError = Math.max(s.correctedError, deviation(corrected, scheme));
+      }
+    }
+    return { measure, ...c, scheme: s };
+  };
 }
-
-const range = (a: number, b: number) =>
-  Array.from({ length: Math.max(0, b - a + 1) }, (_, j) => a + j);
 
 /** Forward elimination of e_k on matrix (1), n = 12, k = 6: the ΔP'_i of Sec. 3.1 / App. 2. */
 function forwardSign(): ErratumCheck {
@@ -129,107 +173,161 @@ function endValue(k: 1 | 2, approx: number): () => ErratumCheck {
   });
 }
 
-/** The errata of Yamasaki & Aizawa (1987), each with a check against the exact solve. */
-export const errata: readonly Erratum[] = [
-  {
-    id: 'abstract-symmetry',
+// Where each closed-form erratum is checked. The rule: every n where the print's deviation from
+// the paper's scheme exceeds the paper's own approximation there (the corrected form against the
+// exact solve: at most 1.7e-4, 4.6e-5 for k = 3), from the smallest n the formula covers, and up
+// to 30 (as before) where the effect does not fade with n (figures: tests/spline/paper.test.ts).
+
+/** Eq. (7): 0.43 off at every n (at i = 1, k = n − 1), so from the smallest n with a k ≥ 4. */
+const EQ7: FormulaScope = {
+  curve: 'open',
+  n: [5, 30],
+  ks: (n) => range(4, n - 1),
+  flag: 'eq7Exponent',
+};
+
+/** Eq. (19): it runs i = 2 … n − 4, so from n = 6; 0.077 off at every n. */
+const EQ19: FormulaScope = { curve: 'open', n: [6, 30], ks: () => [1], flag: 'eq19Factor' };
+
+/** c_4: it enters m_1 … m_3 at every n, 0.096 off at n = 5 and 0.13 from n = 6 on. */
+const C4: FormulaScope = { curve: 'open', n: [5, 30], ks: () => [2], flag: 'c4Square' };
+
+/**
+ * Eq. (31): 1.8% of m_{n−2}, which shrinks as (2 − √3)^n: 8.3e-3 at n = 6 (the first n with
+ * i = 2), 1.6e-4 at n = 9, then 4.3e-5 at n = 10, under the approximation's 4.6e-5.
+ */
+const EQ31: FormulaScope = { curve: 'open', n: [6, 9], ks: () => [3], flag: 'eq31Exponent' };
+
+/**
+ * c_5: 3.1e-2 at n = 5, 2.2e-3 at n = 6, 1.6e-4 at n = 7; at n = 8 its 1.1e-5 hides under the
+ * approximation's 4.6e-5 (so the old n = 8…30 check could not see it).
+ */
+const C5: FormulaScope = { curve: 'open', n: [5, 7], ks: () => [3], flag: 'c5Exponent' };
+
+/** Eqs. (37), (38): exact once corrected, a third of the value as printed, at every n from 2. */
+const EQ37: FormulaScope = {
+  curve: 'closed',
+  n: [2, 30],
+  ks: (n) => range(0, n),
+  flag: 'eq37Factor',
+};
+
+/**
+ * The errata by id, in the order the page lists them: the major ones in the paper's order, the
+ * paper's two approximations. Keyed by id, so an id
+ * can be neither listed twice nor left out.
+ */
+const ENTRIES: { readonly [id in ErratumId]: Omit<Erratum, 'id'> } = {
+  'abstract-symmetry': {
     where: 'Abstract, finding ii',
     kind: 'misprint',
+    severity: 'major',
     printed: '\\text{closed: nearly symmetric; open: symmetric}',
     corrected: '\\text{open: nearly symmetric; closed: symmetric}',
     note: '"Open" and "closed" are swapped; the body (eq. (41)) and the conclusion have it right.',
     check: symmetry,
   },
-  {
-    id: 'forward-elimination-sign',
+  'forward-elimination-sign': {
     where: 'Sec. 3.1 and App. 2, forward elimination',
     kind: 'misprint',
+    severity: 'major',
     printed: "\\Delta P'_i = (2-\\sqrt{3})^{i-k}\\,\\Delta P_k",
     corrected: "\\Delta P'_i = (\\sqrt{3}-2)^{i-k}\\,\\Delta P_k",
     note: 'Each elimination step multiplies by −1/a′ ≈ −(2 − √3): the print drops the sign.',
     check: forwardSign,
   },
-  {
-    id: 'eq7-exponent',
+  'eq7-exponent': {
     where: 'Eq. (7)',
     kind: 'misprint',
+    severity: 'major',
     printed: '\\{\\sqrt{3}+2-(\\sqrt{3}-2)^{2(n-k-i+1)}\\}',
     corrected: '\\{\\sqrt{3}+2-(\\sqrt{3}-2)^{2(i-1)}\\}',
     note: 'The exponent inside the braces is 2(i − 1), as in the appendix eq. (A.3).',
-    check: formulaCheck(
-      'm_i, open, n = 8…30, k = 4…n−1',
-      'open',
-      (n) => range(4, n - 1),
-      'eq7Exponent',
-    ),
+    formula: EQ7,
+    check: formulaCheck(EQ7, 'k = 4…n−1'),
   },
-  {
-    id: 'eq19-factor',
+  'eq19-factor': {
     where: 'Eq. (19), k = 1',
     kind: 'misprint',
+    severity: 'major',
     printed: '(-1/17)',
     corrected: '(-1/71)',
     note: 'The leading factor is −1/71 (b₄ = 71), not −1/17.',
-    check: formulaCheck('m_i, open, n = 8…30, k = 1', 'open', () => [1], 'eq19Factor'),
+    formula: EQ19,
+    check: formulaCheck(EQ19, 'k = 1'),
   },
-  {
-    id: 'c4-square',
+  'c4-square': {
     where: 'c₄ (k = 2), after eq. (28)',
     kind: 'misprint',
+    severity: 'major',
     printed: 'c_4 = (5/71)^2(\\sqrt{3}-2)\\{\\cdots\\}',
     corrected: 'c_4 = (5/71^2)(\\sqrt{3}-2)\\{\\cdots\\}',
     note: 'Only 71 is squared.',
-    check: formulaCheck('m_i, open, n = 8…30, k = 2', 'open', () => [2], 'c4Square'),
+    formula: C4,
+    check: formulaCheck(C4, 'k = 2'),
   },
-  {
-    id: 'eq31-exponent',
+  'eq31-exponent': {
     where: 'Eq. (31), k = 3',
     kind: 'misprint',
+    severity: 'major',
     printed: '(7\\sqrt{3}-12)(\\sqrt{3}-2)^{2(i-1)}',
     corrected: '(7\\sqrt{3}-12)(\\sqrt{3}-2)^{2(i-2)}',
     note: 'Found by checking the print against the exact solve: the exponent is 2(i − 2), as in its twins (19) and (25); as printed, m at i = n − 2 is 1.8% off.',
-    check: formulaCheck('m_i, open, n = 8…30, k = 3', 'open', () => [3], 'eq31Exponent'),
+    formula: EQ31,
+    check: formulaCheck(EQ31, 'k = 3'),
   },
-  {
-    id: 'eq37-38-factor',
+  'c5-exponent': {
+    where: 'c₅ (k = 3), after eq. (34)',
+    kind: 'misprint',
+    severity: 'major',
+    printed: 'c_5 = (1/71)[6+(19/71)\\{\\sqrt{3}+(45-26\\sqrt{3})(\\sqrt{3}-2)^{2(n-5)}\\}]',
+    corrected: 'c_5 = (1/71)[6+(19/71)\\{\\sqrt{3}+(45-26\\sqrt{3})(\\sqrt{3}-2)^{2(n-6)}\\}]',
+    note: 'Found by checking the print against the paper’s own elimination: c₅ = (6 − ΔQ₄)/71 with ΔQ₄ from eq. (31) at i = n − 4, so its exponent is 2(n − 6), as in c₃ and c₄; the print follows from the printed (31), and as printed m₃ at n = 5 is 1.727285 (exact 1.696429, corrected 1.696435).',
+    formula: C5,
+    check: formulaCheck(C5, 'k = 3'),
+  },
+  'eq37-38-factor': {
     where: 'Eqs. (37), (38), closed curve',
     kind: 'misprint',
+    severity: 'major',
     printed: '\\Delta Q_{k-i} = [(-1)^i\\{R_{n-i+1}-(-1)^nR_i\\}/c_6]\\,\\Delta P_k',
     corrected: '\\Delta Q_{k-i} = [3(-1)^i\\{R_{n-i+1}-(-1)^nR_i\\}/c_6]\\,\\Delta P_k',
     note: 'Both lack the factor 3 that eq. (39) has; with it they equal the exact solve.',
-    check: formulaCheck(
-      'm_i, closed, n = 8…30, every k',
-      'closed',
-      (n) => range(0, n),
-      'eq37Factor',
-    ),
+    formula: EQ37,
+    check: formulaCheck(EQ37, 'every k'),
   },
-  {
-    id: 'appendix1-braces',
+  'appendix1-braces': {
     where: 'App. 1, closed form of b_i',
     kind: 'misprint',
+    severity: 'major',
     printed:
       'b_i = \\{(1+\\sqrt{3})(2+\\sqrt{3})\\}^{i-1} + \\{(1-\\sqrt{3})(2-\\sqrt{3})\\}^{i-1}/2',
     corrected: 'b_i = \\{(1+\\sqrt{3})(2+\\sqrt{3})^{i-1} + (1-\\sqrt{3})(2-\\sqrt{3})^{i-1}\\}/2',
     note: 'The braces are misplaced; the body’s form below eq. (4) is right.',
     check: bSequence,
   },
-  {
-    id: 'k1-limit',
+  'k1-limit': {
     where: 'Sec. 3.1 2), k = 1',
     kind: 'approximation',
+    severity: 'major',
     printed: '\\Delta Q_1 \\approx (90/71)\\,\\Delta P_1',
     corrected: '\\Delta Q_1 \\to (3-\\sqrt{3})\\,\\Delta P_1 = 1.267949\\ldots\\,\\Delta P_1',
     note: '90/71 drops c₃; for large n the exact value is 3 − √3.',
     check: endValue(1, 90 / 71),
   },
-  {
-    id: 'k2-limit',
+  'k2-limit': {
     where: 'Sec. 3.1 3), k = 2',
     kind: 'approximation',
+    severity: 'major',
     printed: '\\Delta Q_2 \\approx (120/71)\\,\\Delta P_2',
     corrected: '\\Delta Q_2 \\to 1.698730\\ldots\\,\\Delta P_2',
     note: '120/71 drops c₄; for large n the exact value is √3 − (2√3 − 3)(2 − √3)².',
     check: endValue(2, 120 / 71),
   },
-];
+};
+
+/** The errata of Yamasaki & Aizawa (1987), each with a check against the exact solve or the paper's scheme. */
+export const errata: readonly Erratum[] = (Object.keys(ENTRIES) as ErratumId[]).map((id) => ({
+  id,
+  ...ENTRIES[id],
+}));

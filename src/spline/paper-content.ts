@@ -3,6 +3,12 @@
  * errata, each with a check against the exact solve, and the paper's own approximate elimination
  * that its closed forms transcribe (the package's `./spline/paper` entry).
  */
-export { type Erratum, type ErratumCheck, errata } from './errata.ts';
+export {
+  type Erratum,
+  type ErratumCheck,
+  type ErratumId,
+  errata,
+  type FormulaScope,
+} from './errata.ts';
 export { type PrintedTable, printedTable } from './printed.ts';
 export { type LinearSystem, linearSystem, schemeMultipliers } from './scheme.ts';

@@ -1,14 +1,20 @@
 import { describe, expect, it } from 'vitest';
 import {
+  type ErratumId,
   errata,
   paperMultipliers,
   paperSegmentDifferences,
   printedTable,
+  schemeMultipliers,
   segmentDifferences,
   shiftMultipliers,
 } from '../../src/spline/index.ts';
 import { expectClose } from '../helpers.ts';
 import { printed } from './tables.ts';
+
+/** Largest |a − b|. */
+const maxDev = (a: ArrayLike<number>, b: ArrayLike<number>) =>
+  Array.from(a, (v, i) => Math.abs(v - b[i]!)).reduce((x, y) => Math.max(x, y), 0);
 
 describe('paperMultipliers (the paper’s closed forms, errata corrected)', () => {
   it('reproduces Table 1 as printed from eqs. (7)–(11) and (37)–(39), within the print’s own slips', () => {
@@ -68,13 +74,14 @@ describe('errata', () => {
     const ids = errata.map((e) => e.id);
     expect(new Set(ids).size).toBe(ids.length);
     expect(ids).toEqual(
-      expect.arrayContaining([
+      expect.arrayContaining<ErratumId>([
         'abstract-symmetry',
         'eq7-exponent',
         'forward-elimination-sign',
         'eq19-factor',
         'c4-square',
         'eq31-exponent',
+        'c5-exponent',
         'eq37-38-factor',
         'appendix1-braces',
       ]),
@@ -83,17 +90,59 @@ describe('errata', () => {
       expect(e.printed).not.toBe(e.corrected);
       expect(e.note.length).toBeGreaterThan(10);
     }
+    expect(errata[0]!.id).toBe('abstract-symmetry'); // the i18n test's sample, with prose TeX
+  });
+
+  it('types ids as literals', () => {
+    const id: ErratumId = 'c5-exponent';
+    // @ts-expect-error — not an erratum id
+    const bad: ErratumId = 'c6-exponent';
+    expect([id, bad]).toHaveLength(2);
   });
 
   for (const e of errata) {
-    it(`${e.where}: the correction matches the exact solve and the print does not`, () => {
+    it(`${e.where}: the correction matches the reference and the print does not`, () => {
       const c = e.check();
       expect(c.correctedError).toBeLessThan(c.printedError / 10);
       expect(c.printedError).toBeGreaterThan(1e-4);
-      if (e.kind === 'misprint' && e.id !== 'eq31-exponent')
-        expect(c.correctedError).toBeLessThan(2e-4);
+      if (e.kind === 'misprint') expect(c.correctedError).toBeLessThan(2e-4);
+      if (e.formula) {
+        expect(c.scheme!.correctedError).toBeLessThan(1e-12);
+        expect(c.scheme!.printedError).toBeGreaterThan(1e-4);
+      }
     });
   }
+
+  for (const e of errata.filter((x) => x.formula)) {
+    const { curve, n: ns, ks, flag } = e.formula!;
+    it(`${e.where}: at every n of its check (${ns[0]}…${ns[1]}) the print is off the paper’s scheme by > 1e-4, the correction by < 1e-12`, () => {
+      for (let n = ns[0]; n <= ns[1]; n++) {
+        let printedOff = 0;
+        for (const k of ks(n)) {
+          const scheme = schemeMultipliers(n, k, curve)!;
+          printedOff = Math.max(
+            printedOff,
+            maxDev(paperMultipliers(n, k, curve, { [flag]: true })!, scheme),
+          );
+          expectClose(paperMultipliers(n, k, curve)!, scheme, 1e-12);
+        }
+        expect(printedOff, `n = ${n}`).toBeGreaterThan(1e-4);
+      }
+    });
+  }
+
+  it('stops the k = 3 checks where the print’s effect sinks under the approximation', () => {
+    // Against the exact solve the k = 3 forms err by 4.6e-5 (the approximation); c_5's effect
+    // at n = 8 and eq. (31)'s at n = 10 are smaller, so there they no longer show.
+    const approximation = maxDev(paperMultipliers(8, 3, 'open')!, shiftMultipliers(8, 3, 'open'));
+    expect(approximation).toBeGreaterThan(4e-5);
+    const effect = (n: number, flag: 'c5Exponent' | 'eq31Exponent') =>
+      maxDev(paperMultipliers(n, 3, 'open', { [flag]: true })!, schemeMultipliers(n, 3, 'open')!);
+    expect(effect(7, 'c5Exponent')).toBeGreaterThan(approximation);
+    expect(effect(8, 'c5Exponent')).toBeLessThan(approximation);
+    expect(effect(9, 'eq31Exponent')).toBeGreaterThan(approximation);
+    expect(effect(10, 'eq31Exponent')).toBeLessThan(approximation);
+  });
 });
 
 describe('printedTable', () => {
