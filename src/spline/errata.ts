@@ -2,7 +2,7 @@ import { SQRT3 } from './constants.ts';
 import type { Curve } from './indexing.ts';
 import { shiftMultipliers } from './multipliers.ts';
 import { type AsPrinted, paperMultipliers } from './paper.ts';
-import { schemeMultipliers } from './scheme.ts';
+import { linearSystem, schemeMultipliers } from './scheme.ts';
 
 /** What an erratum's check measured: the printed and the corrected version against a reference. */
 export interface ErratumCheck {
@@ -44,7 +44,12 @@ export type ErratumId =
   | 'eq37-38-factor'
   | 'appendix1-braces'
   | 'k1-limit'
-  | 'k2-limit';
+  | 'k2-limit'
+  | 'sec31-aij-range'
+  | 'sec32-q-length'
+  | 'eq-a1-last-index'
+  | 'appendix2-series-brace'
+  | 'appendix2-q4-left-side';
 
 /** One erratum of the paper: where, the printed and the corrected form (TeX), and a live check. */
 export interface Erratum {
@@ -72,6 +77,8 @@ export interface Erratum {
 }
 
 const S = SQRT3;
+const r = S - 2; // the paper's (√3 − 2)
+const q = 7 - 4 * S; // (7 − 4√3) = (√3 − 2)², the ratio of App. 2's c_i
 
 const range = (a: number, b: number) =>
   Array.from({ length: Math.max(0, b - a + 1) }, (_, j) => a + j);
@@ -102,6 +109,113 @@ function formulaCheck(scope: FormulaScope, ks: string): () => ErratumCheck {
       }
     }
     return { measure, ...c, scheme: s };
+  };
+}
+
+/** App. 2's c_i by its recurrence (A.2): c_1 = 3 + √3, c_i = 6 + (7 − 4√3) c_{i−1}; index 0 unused. */
+function cSequence(last: number): number[] {
+  const c = [Number.NaN, 3 + S];
+  for (let i = 2; i <= last; i++) c.push(6 + q * c[i - 1]!);
+  return c;
+}
+
+/**
+ * App. 2, the line after (A.2): the unrolled recurrence, printed with the brace closed after the
+ * last term, so c_1 multiplies it all. Reference: c_i as (A.1) defines it from the scheme's back
+ * substitution, c_i = −ΔQ_{n−i} / ((√3 − 2)^{n−k−i+1} ΔP_k).
+ */
+function seriesBrace(): ErratumCheck {
+  const n = 20;
+  const k = 4;
+  const m = schemeMultipliers(n, k, 'open')!;
+  const c1 = 3 + S;
+  let printedError = 0;
+  let correctedError = 0;
+  for (let i = 2; i <= n - k; i++) {
+    const c = -m[n - i]! / r ** (n - k - i + 1);
+    let sum = 0; // 1 + q + … + q^{i−2}
+    for (let j = 0; j <= i - 2; j++) sum += q ** j;
+    const printed = 6 * (sum + q ** (i - 1)) * c1;
+    const corrected = 6 * sum + q ** (i - 1) * c1;
+    printedError = Math.max(printedError, Math.abs(printed - c));
+    correctedError = Math.max(correctedError, Math.abs(corrected - c));
+  }
+  return {
+    measure: `cᵢ of (A.1) from the paper’s elimination (scheme), n = ${n}, k = ${k}, i = 2…${n - k}`,
+    printedError,
+    correctedError,
+  };
+}
+
+/**
+ * (A.1), last line: ΔQ_k = (2 − √3)c_{n−k}ΔP_k (the line above it at i = n − k), and by (A.2)
+ * c_{n−k} = 6 + (7 − 4√3)c_{n−k−1}, so the brace holds c_{n−k−1}; the print has c_{n−k}. Checked
+ * where n − k ≥ 2, so that c_{n−k−1} exists; the effect, (2 − √3)(7 − 4√3)(c_{n−k} − c_{n−k−1}),
+ * is 3.1e-2 at k = n − 2 and shrinks by (7 − 4√3) with each further step of n − k.
+ */
+function a1LastLine(): ErratumCheck {
+  const [n0, n1] = [6, 30];
+  const c = cSequence(n1);
+  let printedError = 0;
+  let correctedError = 0;
+  for (let n = n0; n <= n1; n++) {
+    for (let k = 4; k <= n - 2; k++) {
+      const mk = schemeMultipliers(n, k, 'open')![k]!;
+      printedError = Math.max(printedError, Math.abs((2 - S) * (6 + q * c[n - k]!) - mk));
+      correctedError = Math.max(correctedError, Math.abs((2 - S) * (6 + q * c[n - k - 1]!) - mk));
+    }
+  }
+  return {
+    measure: `m_k from the last line of (A.1) with cᵢ of (A.2), against the paper’s elimination (scheme), n = ${n0}…${n1}, k = 4…n−2`,
+    printedError,
+    correctedError,
+  };
+}
+
+/**
+ * App. 2, back substitution above row k: rows 4 … k − 1 have the pivot 2 + √3, so
+ * ΔQ_4 = (√3 − 2)^{k−4} ΔQ_k in the scheme; the print has ΔQ_k on the left. Measured as the
+ * residual of each equation, left side minus right, for k ≥ 5 (at k = 4 the two coincide).
+ */
+function q4LeftSide(): ErratumCheck {
+  const [n0, n1] = [6, 30];
+  let printedError = 0;
+  let correctedError = 0;
+  for (let n = n0; n <= n1; n++) {
+    for (let k = 5; k <= n - 1; k++) {
+      const m = schemeMultipliers(n, k, 'open')!;
+      const right = r ** (k - 4) * m[k]!;
+      printedError = Math.max(printedError, Math.abs(m[k]! - right));
+      correctedError = Math.max(correctedError, Math.abs(m[4]! - right));
+    }
+  }
+  return {
+    measure: `left side (ΔQ₄ corrected, ΔQₖ printed) − (√3 − 2)^{k−4} ΔQₖ, in the paper’s elimination (scheme), n = ${n0}…${n1}, k = 5…n−1`,
+    printedError,
+    correctedError,
+  };
+}
+
+/**
+ * An index range of the print against the system it belongs to, counted: |entries − size| for
+ * the printed and the corrected range, with the size of the matrix linearSystem builds.
+ */
+function dimensionCheck(
+  measure: string,
+  curve: Curve,
+  ns: readonly [number, number],
+  printed: (n: number) => number,
+  corrected: (n: number) => number,
+): () => ErratumCheck {
+  return () => {
+    let printedError = 0;
+    let correctedError = 0;
+    for (let n = ns[0]; n <= ns[1]; n++) {
+      const size = linearSystem(n, curve).matrix.length;
+      printedError = Math.max(printedError, Math.abs(printed(n) - size));
+      correctedError = Math.max(correctedError, Math.abs(corrected(n) - size));
+    }
+    return { measure, printedError, correctedError };
   };
 }
 
@@ -214,7 +328,7 @@ const EQ37: FormulaScope = {
 
 /**
  * The errata by id, in the order the page lists them: the major ones in the paper's order, the
- * paper's two approximations. Keyed by id, so an id
+ * paper's two approximations, then the minor slips in intermediate steps. Keyed by id, so an id
  * can be neither listed twice nor left out.
  */
 const ENTRIES: { readonly [id in ErratumId]: Omit<Erratum, 'id'> } = {
@@ -323,6 +437,64 @@ const ENTRIES: { readonly [id in ErratumId]: Omit<Erratum, 'id'> } = {
     corrected: '\\Delta Q_2 \\to 1.698730\\ldots\\,\\Delta P_2',
     note: '120/71 drops c₄; for large n the exact value is √3 − (2√3 − 3)(2 − √3)².',
     check: endValue(2, 120 / 71),
+  },
+  'sec31-aij-range': {
+    where: 'Sec. 3.1 1), below eq. (3)',
+    kind: 'misprint',
+    severity: 'minor',
+    printed: 'a_{ij}\\ (i, j = 1, 2, \\dots, n+1)',
+    corrected: 'a_{ij}\\ (i, j = 1, 2, \\dots, n-1)',
+    note: 'Matrix (1) acts on Q₁ … Qₙ₋₁, so it is (n − 1) × (n − 1): its indices run to n − 1, as in eq. (4) and App. 1.',
+    check: dimensionCheck(
+      'number of indices of a_ij against the rows of matrix (1), n = 3…30',
+      'open',
+      [3, 30],
+      (n) => range(1, n + 1).length,
+      (n) => range(1, n - 1).length,
+    ),
+  },
+  'sec32-q-length': {
+    where: 'Sec. 3.2, below eq. (35)',
+    kind: 'misprint',
+    severity: 'minor',
+    printed: 'Q = [Q_{-1}\\ Q_0\\ \\cdots\\ Q_n]^T',
+    corrected: 'Q = [Q_0\\ Q_1\\ \\cdots\\ Q_n]^T',
+    note: 'Q₋₁ = Qₙ is no unknown of its own: matrix (35) is (n + 1) × (n + 1), over Q₀ … Qₙ, as ΔQ in eq. (36).',
+    check: dimensionCheck(
+      'entries of Q against the columns of matrix (35), n = 2…30',
+      'closed',
+      [2, 30],
+      (n) => range(-1, n).length,
+      (n) => range(0, n).length,
+    ),
+  },
+  'eq-a1-last-index': {
+    where: 'App. 2, eq. (A.1), last line',
+    kind: 'misprint',
+    severity: 'minor',
+    printed: '\\Delta Q_k = (2-\\sqrt{3})\\{6+(7-4\\sqrt{3})c_{n-k}\\}\\,\\Delta P_k',
+    corrected: '\\Delta Q_k = (2-\\sqrt{3})\\{6+(7-4\\sqrt{3})c_{n-k-1}\\}\\,\\Delta P_k',
+    note: 'The brace is c_{n−k} = 6 + (7 − 4√3)c_{n−k−1} of (A.2), as the line ΔQ_{n−i} = −cᵢ(√3 − 2)^{n−k−i+1}ΔP_k at i = n − k says; (A.3) and eq. (13) are right.',
+    check: a1LastLine,
+  },
+  'appendix2-series-brace': {
+    where: 'App. 2, below eq. (A.2)',
+    kind: 'misprint',
+    severity: 'minor',
+    printed:
+      'c_i = 6\\{1+(7-4\\sqrt{3})+\\cdots+(7-4\\sqrt{3})^{i-2}+(7-4\\sqrt{3})^{i-1}\\}\\,c_1',
+    corrected: 'c_i = 6\\{1+(7-4\\sqrt{3})+\\cdots+(7-4\\sqrt{3})^{i-2}\\}+(7-4\\sqrt{3})^{i-1}c_1',
+    note: 'The brace closes too late: only the geometric series is multiplied by 6, and c₁ only by (7 − 4√3)^{i−1}; as printed, i = 4 gives 30.59 for c₄ = 6.4635. The next line, (3 + 2√3){1 − (7 − 4√3)^{i−1}} + (7 − 4√3)^{i−1}c₁, is right.',
+    check: seriesBrace,
+  },
+  'appendix2-q4-left-side': {
+    where: 'App. 2, back substitution for ΔQ_{k−1} … ΔQ_1',
+    kind: 'misprint',
+    severity: 'minor',
+    printed: '\\Delta Q_k = (\\sqrt{3}-2)^{k-4}\\,\\Delta Q_k',
+    corrected: '\\Delta Q_4 = (\\sqrt{3}-2)^{k-4}\\,\\Delta Q_k',
+    note: 'The left side is ΔQ₄: the chain ΔQ_{k−1} = (√3 − 2)ΔQₖ, ΔQ_{k−2} = (√3 − 2)²ΔQₖ, … ends at row 4, the last with the pivot 2 + √3; the next line, ΔQ₃ = (−19/71)(√3 − 2)^{k−4}ΔQₖ, is (−19/71)ΔQ₄.',
+    check: q4LeftSide,
   },
 };
 

@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import {
   type ErratumId,
   errata,
+  linearSystem,
   paperMultipliers,
   paperSegmentDifferences,
   printedTable,
@@ -84,6 +85,11 @@ describe('errata', () => {
         'c5-exponent',
         'eq37-38-factor',
         'appendix1-braces',
+        'sec31-aij-range',
+        'sec32-q-length',
+        'eq-a1-last-index',
+        'appendix2-series-brace',
+        'appendix2-q4-left-side',
       ]),
     );
     for (const e of errata) {
@@ -106,6 +112,9 @@ describe('errata', () => {
       expect(c.correctedError).toBeLessThan(c.printedError / 10);
       expect(c.printedError).toBeGreaterThan(1e-4);
       if (e.kind === 'misprint') expect(c.correctedError).toBeLessThan(2e-4);
+      // A slip in an intermediate step is checked against the paper's own elimination (or by
+      // counting), where the corrected step holds to rounding.
+      if (e.severity === 'minor') expect(c.correctedError).toBeLessThan(1e-12);
       if (e.formula) {
         expect(c.scheme!.correctedError).toBeLessThan(1e-12);
         expect(c.scheme!.printedError).toBeGreaterThan(1e-4);
@@ -142,6 +151,35 @@ describe('errata', () => {
     expect(effect(8, 'c5Exponent')).toBeLessThan(approximation);
     expect(effect(9, 'eq31Exponent')).toBeGreaterThan(approximation);
     expect(effect(10, 'eq31Exponent')).toBeLessThan(approximation);
+  });
+
+  it('has the figures of the intermediate slips: App. 2’s series at i = 4, (A.1)’s last line at n = 9, k = 4', () => {
+    const S = Math.sqrt(3);
+    const q = 7 - 4 * S;
+    const c1 = 3 + S;
+    // c_i as (A.1) defines it, from the scheme: ΔQ_{n−i} = −c_i (√3 − 2)^{n−k−i+1} ΔP_k.
+    const m = schemeMultipliers(20, 4, 'open')!;
+    const c4 = -m[16]! / (S - 2) ** 13;
+    expect(c4).toBeCloseTo(6.4635, 4);
+    expect(6 * (1 + q + q ** 2 + q ** 3) * c1).toBeCloseTo(30.59, 2); // the print's brace
+    expect(6 * (1 + q + q ** 2) + q ** 3 * c1).toBeCloseTo(c4, 12);
+    // (A.1)'s last line with c_{n−k} = c_5 (printed) and c_{n−k−1} = c_4 (corrected), n = 9.
+    const mk = schemeMultipliers(9, 4, 'open')![4]!;
+    const cs = [Number.NaN, c1]; // (A.2): c_i = 6 + (7 − 4√3) c_{i−1}
+    for (let i = 2; i <= 5; i++) cs.push(6 + q * cs[i - 1]!);
+    expect(mk).toBeCloseTo(1.732038, 6);
+    expect((2 - S) * (6 + q * cs[5]!)).toBeCloseTo(1.73205, 6);
+    expect((2 - S) * (6 + q * cs[4]!)).toBeCloseTo(mk, 14);
+  });
+
+  it('counts the printed index ranges against the real systems', () => {
+    const byId = (id: ErratumId) => errata.find((e) => e.id === id)!.check();
+    // a_ij, i, j = 1 … n+1 has two indices too many for the (n−1)×(n−1) matrix (1).
+    expect(byId('sec31-aij-range')).toMatchObject({ printedError: 2, correctedError: 0 });
+    expect(linearSystem(12, 'open').matrix).toHaveLength(11);
+    // [Q_−1 … Q_n] has one entry too many for the (n+1)×(n+1) matrix (35).
+    expect(byId('sec32-q-length')).toMatchObject({ printedError: 1, correctedError: 0 });
+    expect(linearSystem(11, 'closed').unknowns).toEqual(Array.from({ length: 12 }, (_, i) => i));
   });
 });
 
