@@ -5,8 +5,8 @@ import { assertCurve, assertK, assertN, type Curve } from './indexing.ts';
  * The paper's own way to its closed forms, as an oracle for them: the linear system written out
  * (matrix (1) or (35)) and solved by Gaussian elimination with the paper's approximation. A
  * faithful transcription of a closed form matches this to rounding (~1e-15) for every n, while it
- * differs from the exact solve by the approximation (up to ~1e-4 for the smallest open curves):
- * measured against the scheme, a misprint stands out from the approximation at any n.
+ * differs from the exact solve by the approximation (up to 1.7e-4 for an open curve): measured
+ * against the scheme, a misprint stands out from the approximation however small its effect.
  */
 
 /** The system `A ΔQ = 6 ΔP` as the paper writes it: the matrix, and the paper index of each unknown. */
@@ -99,8 +99,8 @@ export function schemeMultipliers(n: number, k: number, curve: Curve): Float64Ar
  * Forward elimination and back substitution of the tridiagonal open system with the paper's
  * pivots: exact for rows 1–3 (eq. (4): 5, 19/5, 71/19), `a_ii − (2 − √3)` from row 4 on, which is
  * `2 + √3` and, in the last row (a = 5, eq. (5)), `3 + √3`. The right-hand side is carried
- * through with the same pivots, so ΔP′_i = (√3 − 2)^{i−k} ΔP_k from row 4 on (Sec. 3.1; the print
- * drops the sign, see errata.ts).
+ * through with the same pivots, so for k ≥ 4 it is ΔP′_i = (√3 − 2)^{i−k} ΔP_k for i ≥ k
+ * (Sec. 3.1; the print drops the sign, see errata.ts).
  */
 function openScheme({ sub, diag, sup }: Bands, rhs: number[]): number[] {
   const size = rhs.length;
