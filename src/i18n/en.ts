@@ -153,6 +153,8 @@ export const en = {
     printed: 'Printed',
     corrected: 'Corrected',
     kind: { misprint: 'misprint', approximation: 'approximation' },
+    /** Beside the kind of a slip in an intermediate step whose final result is right. */
+    minor: 'intermediate step; the result is right',
     pending: 'Checking against the exact solve…',
     result: 'printed off by {printed}, corrected off by {corrected}',
     approximate: ' (the paper’s own approximation)',

@@ -1,4 +1,4 @@
-import type { Curve, Erratum } from '../spline/index.ts';
+import type { Curve, Erratum, ErratumId } from '../spline/index.ts';
 import type { Messages, Setting } from './en.ts';
 
 /*
@@ -25,7 +25,7 @@ export interface ErratumTextJa {
  * The errata's texts in Japanese, by erratum id (src/spline keeps its English ones). Every id of
  * `errata` needs an entry (tests/i18n/i18n.test.ts); TeX here is rendered through TEX_SOURCES.
  */
-export const ERRATA_JA: Readonly<Record<string, ErratumTextJa>> = {
+export const ERRATA_JA: Readonly<Record<ErratumId, ErratumTextJa>> = {
   'abstract-symmetry': {
     where: '概要、結論 ii)',
     note: '「開曲線」と「閉曲線」が入れ替わっています。本文（式(41)）とあとがきは正しく書かれています。',
@@ -42,27 +42,32 @@ export const ERRATA_JA: Readonly<Record<string, ErratumTextJa>> = {
   'eq7-exponent': {
     where: '式(7)',
     note: '中括弧の中の指数は、付録の式(A.3)と同じく 2(i − 1) です。',
-    measure: 'm_i（開曲線、n = 8…30, k = 4…n−1）',
+    measure: 'm_i（開曲線、n = 5…30, k = 4…n−1）',
   },
   'eq19-factor': {
     where: '式(19)、k = 1',
     note: '先頭の係数は −1/17 ではなく −1/71（b₄ = 71）です。',
-    measure: 'm_i（開曲線、n = 8…30, k = 1）',
+    measure: 'm_i（開曲線、n = 6…30, k = 1）',
   },
   'c4-square': {
     where: 'c₄（k = 2）、式(28)の後',
     note: '2乗されるのは 71 だけです。',
-    measure: 'm_i（開曲線、n = 8…30, k = 2）',
+    measure: 'm_i（開曲線、n = 5…30, k = 2）',
   },
   'eq31-exponent': {
     where: '式(31)、k = 3',
     note: '印刷された式を厳密解と照合して見つかったものです。指数は、対になる式(19)、(25)と同じく 2(i − 2) です。印刷どおりでは i = n − 2 の m が 1.8% ずれます。',
-    measure: 'm_i（開曲線、n = 8…30, k = 3）',
+    measure: 'm_i（開曲線、n = 6…9, k = 3）',
+  },
+  'c5-exponent': {
+    where: 'c₅（k = 3）、式(34)の後',
+    note: '論文自身の消去法と照合して見つかったものです。c₅ = (6 − ΔQ₄)/71 で、ΔQ₄ は式(31)に i = n − 4 を代入したものなので、指数は c₃、c₄ と同じく 2(n − 6) です。印刷の形は印刷された式(31)から導かれたもので、印刷どおりでは n = 5 の m₃ が 1.727285 になります（厳密値 1.696429、訂正後 1.696435）。',
+    measure: 'm_i（開曲線、n = 5…7, k = 3）',
   },
   'eq37-38-factor': {
     where: '式(37)、(38)、閉曲線',
     note: 'どちらも式(39)にある係数 3 が抜けています。これを補うと厳密解と一致します。',
-    measure: 'm_i（閉曲線、n = 8…30、すべての k）',
+    measure: 'm_i（閉曲線、n = 2…30、すべての k）',
   },
   'appendix1-braces': {
     where: '付録1、b_i の一般項',
@@ -79,10 +84,37 @@ export const ERRATA_JA: Readonly<Record<string, ErratumTextJa>> = {
     note: '120/71 は c₄ を省いた値です。n が大きいときの厳密値は √3 − (2√3 − 3)(2 − √3)² です。',
     measure: 'n = 200 の開曲線の m₂ と、120/71 および √3 − (2√3 − 3)(2 − √3)² との比較',
   },
+  'sec31-aij-range': {
+    where: '3.1節 1)、式(3)の後',
+    note: '行列(1)は Q₁ … Qₙ₋₁ に掛かるので (n − 1) × (n − 1) 行列です。添字は、式(4)や付録1と同じく n − 1 までです。',
+    measure: 'a_ij の添字の個数と行列(1)の行数の比較（n = 3…30）',
+  },
+  'sec32-q-length': {
+    where: '3.2節、式(35)の後',
+    note: 'Q₋₁ = Qₙ は独立な未知数ではありません。行列(35)は Q₀ … Qₙ に掛かる (n + 1) × (n + 1) 行列で、式(36)の ΔQ もそうなっています。',
+    measure: 'Q の成分の個数と行列(35)の列数の比較（n = 2…30）',
+  },
+  'eq-a1-last-index': {
+    where: '付録2、式(A.1)の最終行',
+    note: '中括弧の中は、(A.2) の c_{n−k} = 6 + (7 − 4√3)c_{n−k−1} のとおり c_{n−k−1} です。すぐ上の行 ΔQ_{n−i} = −cᵢ(√3 − 2)^{n−k−i+1}ΔP_k で i = n − k とおいたものと一致します。(A.3) と式(13) は正しく書かれています。',
+    measure:
+      '(A.1) の最終行と (A.2) の cᵢ から求めた m_k と、論文自身の消去法の値との比較（n = 6…30, k = 4…n−2）',
+  },
+  'appendix2-series-brace': {
+    where: '付録2、式(A.2)の後',
+    note: '中括弧の閉じる位置が遅すぎます。6 が掛かるのは等比級数だけで、c₁ に掛かるのは (7 − 4√3)^{i−1} だけです。印刷どおりでは i = 4 で、c₄ = 6.4635 のところが 30.59 になります。次の行の (3 + 2√3){1 − (7 − 4√3)^{i−1}} + (7 − 4√3)^{i−1}c₁ は正しい形です。',
+    measure: '論文自身の消去法から求めた (A.1) の cᵢ との比較（n = 20, k = 4, i = 2…16）',
+  },
+  'appendix2-q4-left-side': {
+    where: '付録2、ΔQ_{k−1} … ΔQ₁ の後退代入',
+    note: '左辺は ΔQ₄ です。ΔQ_{k−1} = (√3 − 2)ΔQₖ, ΔQ_{k−2} = (√3 − 2)²ΔQₖ, … の連なりは、対角項が 2 + √3 である最後の行、第4行で終わります。次の行の ΔQ₃ = (−19/71)(√3 − 2)^{k−4}ΔQₖ は (−19/71)ΔQ₄ です。',
+    measure:
+      '論文自身の消去法での 左辺（訂正 ΔQ₄、印刷 ΔQₖ）− (√3 − 2)^{k−4} ΔQₖ（n = 6…30, k = 5…n−1）',
+  },
 };
 
-// An erratum added to the library before its translation is shown in English rather than not at all.
-const erratum = (e: Erratum): Partial<ErratumTextJa> => ERRATA_JA[e.id] ?? {};
+// Every erratum has its texts (ERRATA_JA's type has every ErratumId); a missing prose TeX stays as printed.
+const erratum = (e: Erratum): Partial<ErratumTextJa> => ERRATA_JA[e.id];
 
 /** The Japanese catalogue. */
 export const ja: Messages = {
@@ -200,6 +232,7 @@ export const ja: Messages = {
     printed: '印刷',
     corrected: '訂正',
     kind: { misprint: '誤植', approximation: '近似' },
+    minor: '途中の式。結果は正しい',
     pending: '厳密解と照合しています…',
     result: '印刷の誤差 {printed}、訂正後の誤差 {corrected}',
     approximate: '（論文自身の近似による誤差）',

@@ -54,6 +54,8 @@ function renderErratum(doc: Document, erratum: Erratum, S: Messages['errataPanel
     ' ',
     el(doc, 'span', `ks-erratum-kind ks-erratum-kind--${erratum.kind}`, S.kind[erratum.kind]),
   );
+  if (erratum.severity === 'minor')
+    head.append(' ', el(doc, 'span', 'ks-erratum-kind ks-erratum-kind--minor', S.minor));
   const forms = el(doc, 'dl', 'ks-erratum-forms');
   for (const [label, tex, cls] of [
     [S.printed, S.printedTex(erratum), 'ks-erratum-printed'],

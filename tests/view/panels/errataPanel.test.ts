@@ -36,7 +36,11 @@ describe('createErrataPanel', () => {
       const tex = Array.from(li.querySelectorAll('annotation'), (a) => a.textContent);
       expect(tex).toEqual([e.printed, e.corrected]);
       expect(li.querySelector('dd.ks-erratum-printed math')).not.toBeNull();
+      const minor = li.querySelector('.ks-erratum-kind--minor')?.textContent ?? null;
+      expect(minor).toBe(e.severity === 'minor' ? en.errataPanel.minor : null);
     }
+    // The paper's five slips in intermediate steps (issue 13) are marked as such.
+    expect(errata.filter((e) => e.severity === 'minor')).toHaveLength(5);
     expect(container.querySelectorAll('[style]')).toHaveLength(0);
   });
 
