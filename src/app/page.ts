@@ -3,8 +3,8 @@ import { type Lang, langOf, messages } from '../i18n/index.ts';
 import { presetState, presets } from '../model/presets.ts';
 import { type AppState, sameState } from '../model/state.ts';
 import { adoptStyles } from '../view/styles/index.ts';
-import { type Mounted, mountApp } from './app.ts';
 import { pickLang } from './lang.ts';
+import { type Mounted, mountApp } from './mount.ts';
 import { loadState, saveState } from './storage.ts';
 
 /** The preset a state still is (unedited), so a language switch keeps the menu's choice. */

@@ -1,5 +1,5 @@
-import { type Mounted, mountApp } from '../app/app.ts';
 import { pickLang } from '../app/lang.ts';
+import { type Mounted, mountApp } from '../app/mount.ts';
 import { parseLink } from '../formats/link.ts';
 import { ALL_PANELS, type Panel, parsePanels } from '../formats/panels.ts';
 import { fromPlain, type PlainState, toPlain } from '../formats/plainState.ts';

@@ -31,6 +31,8 @@ const REVOKE_AFTER_MS = 10_000;
 export interface ExportMenu {
   element: HTMLElement;
   input: HTMLInputElement;
+  /** Removes the menu (its listeners go with its elements). */
+  destroy(): void;
 }
 
 /** Saves a Blob as a file through a temporary <a download>, then frees its URL. */
@@ -118,5 +120,5 @@ export function createExportMenu(
   button('import-json', strings.load, strings.loadHelp, () => input.click());
   element.append(input);
   container.append(element);
-  return { element, input };
+  return { element, input, destroy: () => element.remove() };
 }

@@ -9,6 +9,8 @@ export interface ErrataPanel {
   readonly element: HTMLElement;
   /** Runs every erratum's `check()` and shows the results; later calls do nothing. */
   runChecks(): void;
+  /** Removes the panel and the observer and listener that wait to run its checks. */
+  destroy(): void;
 }
 
 // Below this the corrected form agrees with the exact solve to rounding; above it what is left is
@@ -123,5 +125,13 @@ export function createErrataPanel(
     observer.observe(element);
     view?.addEventListener('beforeprint', runChecks);
   } else runChecks();
-  return { element, runChecks };
+  return {
+    element,
+    runChecks,
+    destroy() {
+      observer?.disconnect();
+      view?.removeEventListener('beforeprint', runChecks);
+      element.remove();
+    },
+  };
 }

@@ -12,6 +12,8 @@ export interface FindingsPanel {
   readonly element: HTMLElement;
   /** Shows the findings for moving knot k (paper indexing), or the prompt when k is null. */
   update(curve: Curve, n: number, k: number | null): void;
+  /** Removes the panel. */
+  destroy(): void;
 }
 
 const fixed = format('.4r');
@@ -153,6 +155,7 @@ export function createFindingsPanel(
   const items = new Map<string, HTMLElement>();
   return {
     element,
+    destroy: () => element.remove(),
     update(curve, n, k) {
       prompt.hidden = k !== null;
       list.hidden = k === null;

@@ -19,6 +19,8 @@ function swatch(tag: 'path' | 'circle', attrs: Record<string, string | number>):
 
 /** The figure's key: line styles, the paper's marks, and the influence colour ramp. */
 export class Legend {
+  private readonly list: HTMLUListElement;
+
   /** Builds the key into `container`, its words from `strings` (English by default). */
   constructor(container: HTMLElement, strings: Messages['legend'] = en.legend) {
     const S = strings;
@@ -75,5 +77,11 @@ export class Legend {
         .text(label);
     });
     ramp.append('span').text(S.influence);
+    this.list = ul.node()!;
+  }
+
+  /** Removes the key. */
+  destroy(): void {
+    this.list.remove();
   }
 }

@@ -42,6 +42,12 @@ export class Tables {
     this.table2 = table2 ?? document.createElement('div');
   }
 
+  /** Removes both tables. */
+  destroy(): void {
+    for (const el of [this.table1, this.table2]) el.replaceChildren();
+    this.model = null;
+  }
+
   /** Rebuilds both tables from the model. */
   render(model: Model): void {
     this.model = model;

@@ -19,11 +19,11 @@ import {
   type LegendEntry,
   logScale,
   PLOT,
+  type Plot,
   type Pt,
+  plotLifecycle,
   points,
-  sameModel,
   setChanged,
-  setEmpty,
   slotScale,
   tickLabel,
   type Y,
@@ -40,11 +40,8 @@ export interface DecayPlotData {
   measured: Float64Array | null;
 }
 
-/** The live decay plot's handle: redraw with `update`, or place `element` elsewhere. */
-export interface DecayPlot {
-  update(data: DecayPlotData | null): void;
-  element: SVGSVGElement;
-}
+/** The decay plot: `update` with the current move, `destroy` to remove it. */
+export type DecayPlot = Plot<DecayPlotData>;
 
 const SQRT3 = Math.sqrt(3);
 const r2 = (v: number) => Math.round(v * 100) / 100;
@@ -80,7 +77,6 @@ export function createDecayPlot(
   const paperG = el(frame.marks, 'g');
   const exactG = el(frame.marks, 'g');
   const measuredG = el(frame.marks, 'g');
-  let last: DecayPlotData | null = null;
   let idx: number[] = [];
   let x = slotScale(1);
   let y: Y = logScale([], 1);
@@ -138,17 +134,7 @@ export function createDecayPlot(
     setChanged(marks, 'd', () => ring);
   }
 
-  function update(d: DecayPlotData | null): void {
-    setEmpty(frame, d ? null : S.empty);
-    if (!d) for (const g of [paperG, exactG, measuredG]) g.selectAll('*').remove();
-    // While a knot is dragged only `measured` changes: the static layers are kept then.
-    if (d && !sameModel(last, d)) drawStatic(d);
-    if (d) drawMeasured(d.measured);
-    last = d;
-  }
-
-  setEmpty(frame, S.empty);
-  return { update, element: frame.svg.node()! };
+  return plotLifecycle(frame, S.empty, [paperG, exactG, measuredG], drawStatic, drawMeasured);
 }
 
 /** The accessible summary: the peak, its next two neighbours and their ratio, from exact values. */

@@ -12,11 +12,11 @@ import {
   type LegendEntry,
   logScale,
   PLOT,
+  type Plot,
   type Pt,
+  plotLifecycle,
   points,
-  sameModel,
   setChanged,
-  setEmpty,
   slotScale,
   tickLabel,
   type Y,
@@ -33,11 +33,8 @@ export interface DifferencesPlotData {
   measured: Float64Array | null;
 }
 
-/** The live differences plot's handle: redraw with `update`, or place `element` elsewhere. */
-export interface DifferencesPlot {
-  update(data: DifferencesPlotData | null): void;
-  element: SVGSVGElement;
-}
+/** The differences plot: `update` with the current move, `destroy` to remove it. */
+export type DifferencesPlot = Plot<DifferencesPlotData>;
 
 const OVER = 1 + 1e-9; // D = 1 next to k up to rounding; the overshoot is visibly larger
 const r2 = (v: number) => Math.round(v * 100) / 100;
@@ -71,7 +68,6 @@ export function createDifferencesPlot(
     { cls: 'ks-bar-hatch', d: 'M-5,-5h10v10h-10Z', label: S.over, fill: `url(#${hatch})` },
     { cls: 'ks-measured', d: symbol(symbolDiamond, 50)()!, label: S.measured },
   ];
-  let last: DifferencesPlotData | null = null;
   let idx: number[] = [];
   let first = 0;
   let x = slotScale(1);
@@ -133,17 +129,7 @@ export function createDifferencesPlot(
     setChanged(marks, 'transform', (p) => `translate(${r2(x(p.s))},${r2(yOf(y, p.v))})`);
   }
 
-  function update(d: DifferencesPlotData | null): void {
-    setEmpty(frame, d ? null : S.empty);
-    if (!d) for (const g of [barG, overG, measuredG]) g.selectAll('*').remove();
-    // While a knot is dragged only `measured` changes: the static layers are kept then.
-    if (d && !sameModel(last, d)) drawStatic(d);
-    if (d) drawMeasured(d.measured);
-    last = d;
-  }
-
-  setEmpty(frame, S.empty);
-  return { update, element: frame.svg.node()! };
+  return plotLifecycle(frame, S.empty, [barG, overG, measuredG], drawStatic, drawMeasured);
 }
 
 /** The accessible summary: the two segments at k, the next three outward, where D drops below 4%. */

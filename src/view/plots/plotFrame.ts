@@ -80,6 +80,42 @@ export function sameModel(a: Model | null, b: Model | null): boolean {
   return same && a.exact === b.exact && a.paper === b.paper;
 }
 
+/** A plot of the page: `update` with its data (null: the prompt), `destroy` to remove it. */
+export interface Plot<D> {
+  update(data: D | null): void;
+  readonly element: SVGSVGElement;
+  destroy(): void;
+}
+
+/**
+ * The lifecycle both plots share: the prompt with no data; the static layers redrawn only when the
+ * curve, n, k or the exact values change (a drag frame changes only the measured marks); the marks
+ * layers emptied with no data.
+ */
+export function plotLifecycle<D extends Model & { measured: Float64Array | null }>(
+  frame: Frame,
+  empty: string,
+  marks: Sel[],
+  drawStatic: (d: D) => void,
+  drawMeasured: (m: Float64Array | null) => void,
+): Plot<D> {
+  let last: D | null = null;
+  setEmpty(frame, empty);
+  return {
+    element: frame.svg.node()!,
+    update(d) {
+      setEmpty(frame, d ? null : empty);
+      if (!d) for (const g of marks) g.selectAll('*').remove();
+      if (d && !sameModel(last, d)) drawStatic(d);
+      if (d) drawMeasured(d.measured);
+      last = d;
+    },
+    destroy() {
+      frame.svg.remove();
+    },
+  };
+}
+
 /** Paper indices `from … to` inside `[lo, hi]`: wrapped for a closed curve, else slid inside. */
 export function windowOf(lo: number, hi: number, from: number, to: number, wrap: boolean) {
   const count = hi - lo + 1;

@@ -34,6 +34,11 @@ export interface ControlState {
 export class Controls {
   private readonly root: HTMLElement;
 
+  /** Removes the toolbar (its listeners go with its elements). */
+  destroy(): void {
+    this.root.remove();
+  }
+
   /** `presets` come with their labels, `strings` are the toolbar's own, in the widget's language. */
   constructor(
     container: HTMLElement,

@@ -21,9 +21,11 @@ import { createDecayPlot } from '../view/plots/decayPlot.ts';
 import { createDifferencesPlot } from '../view/plots/differencesPlot.ts';
 import { decayIndices, differencesIndices } from '../view/plots/plotFrame.ts';
 import { Controls } from '../view/toolbar/controls.ts';
-import { type Change, Controller } from './controller.ts';
+import { Controller } from './controller.ts';
 import { exportHandlers } from './exportHandlers.ts';
 import { knotKeyHandler, shortcutHandler } from './keys.ts';
+import { endShiftOnLeave, Listeners } from './listeners.ts';
+import { Redraw } from './redraw.ts';
 
 /** Options of a mounted widget. */
 export interface MountOptions {
@@ -69,11 +71,7 @@ export function mountApp(
   root.lang = lang;
   const doc = root.ownerDocument;
   const win = doc.defaultView ?? window;
-  const cleanup: (() => void)[] = [];
-  const listen = <K extends string>(target: EventTarget, type: K, fn: (e: Event) => void) => {
-    target.addEventListener(type, fn);
-    cleanup.push(() => target.removeEventListener(type, fn));
-  };
+  const on = new Listeners();
   let presetId = options.preset ?? null;
   let arrows = false;
   let loadingPreset = false;
@@ -107,7 +105,7 @@ export function mountApp(
         D.figure,
       )
     : null;
-  if (L.legend) new Legend(L.legend, D.legend);
+  const legend = L.legend ? new Legend(L.legend, D.legend) : null;
   const tables = L.table1 || L.table2 ? new Tables(L.table1, L.table2, D.tables) : null;
   const decayPlot = L.decay ? createDecayPlot(L.decay, D.decayPlot) : null;
   const differencesPlot = L.differences
@@ -116,7 +114,7 @@ export function mountApp(
   const findingsPanel = L.findings
     ? createFindingsPanel(L.findings, D.findingsPanel, D.findings)
     : null;
-  if (L.errata) createErrataPanel(L.errata, D.errataPanel);
+  const errataPanel = L.errata ? createErrataPanel(L.errata, D.errataPanel) : null;
   const labelled = presets.map((p) => ({
     id: p.id,
     label: D.presets[p.id as PresetId] ?? p.label,
@@ -151,13 +149,29 @@ export function mountApp(
     : null;
 
   if (options.copyLink === false) controls?.hide('copy-link');
-  if (L.toolbar && figure) {
-    const bar = L.toolbar.querySelector<HTMLElement>('.ks-toolbar') ?? L.toolbar;
-    const alert = (text: string) => {
-      L.alert.textContent = text;
-    };
-    createExportMenu(bar, exportHandlers(controller, figure, alert, D), D.exportMenu);
-  }
+  const alert = (text: string) => {
+    L.alert.textContent = text;
+  };
+  const exportMenu =
+    L.toolbar && figure
+      ? createExportMenu(
+          L.toolbar.querySelector<HTMLElement>('.ks-toolbar') ?? L.toolbar,
+          exportHandlers(controller, figure, alert, D),
+          D.exportMenu,
+        )
+      : null;
+  // Every part, so destroy removes each (and what it listens to) before the root is emptied.
+  for (const part of [
+    legend,
+    tables,
+    decayPlot,
+    differencesPlot,
+    findingsPanel,
+    errataPanel,
+    controls,
+    exportMenu,
+  ])
+    if (part) on.add(() => part.destroy());
 
   /** The decay and difference plots; cheap when only the measured values changed (a drag frame). */
   function drawPlots(): void {
@@ -206,41 +220,29 @@ export function mountApp(
     );
   }
 
-  // Drag steps arrive faster than frames: apply them to the model at once (O(1) each), draw once a frame.
-  let pending: { from: number; count: number } | null = null;
-  let frame = 0;
-  function onChange(c: Change): void {
-    if (c.kind === 'full') {
-      if (frame) win.cancelAnimationFrame(frame);
-      frame = 0;
-      pending = null;
-      const changed = controller.shifting === null && !sameState(lastState, controller.state);
-      if (changed && !loadingPreset) presetId = null;
-      render();
-      if (changed) {
-        lastState = cloneState(controller.state);
-        options.onState?.(controller.state);
-      }
-      return;
-    }
-    const whole = { from: 0, count: controller.model.n + 1 };
-    pending =
-      pending && (pending.from !== c.from || pending.count !== c.count)
-        ? whole
-        : { from: c.from, count: c.count };
-    if (!frame) {
-      frame = win.requestAnimationFrame(() => {
-        frame = 0;
-        if (!pending) return;
-        figure?.update(controller.model, pending.from, pending.count);
+  const redraw = new Redraw(
+    win,
+    {
+      full() {
+        const changed = controller.shifting === null && !sameState(lastState, controller.state);
+        if (changed && !loadingPreset) presetId = null;
+        render();
+        if (changed) {
+          lastState = cloneState(controller.state);
+          options.onState?.(controller.state);
+        }
+      },
+      frame(from, count) {
+        figure?.update(controller.model, from, count);
         tables?.updateMeasured(controller.model);
         drawPlots();
         // The live region speaks when the gesture ends (render), not on every frame.
-        pending = null;
-      });
-    }
-  }
-  controller.onChange(onChange);
+      },
+    },
+    () => controller.model.n + 1,
+  );
+  on.add(() => redraw.cancel());
+  controller.onChange((c) => redraw.change(c));
   controller.onNotice((n) => {
     if (n.kind === 'error') L.alert.textContent = n.text;
     else {
@@ -252,36 +254,22 @@ export function mountApp(
   const onKnotKey = knotKeyHandler(controller, (k) => figure?.focusKnot(k), clearAlert);
   const onShortcut = shortcutHandler(controller);
   if (!readonly) {
-    listen(root, 'keydown', (e) => onShortcut(e as KeyboardEvent));
+    on.listen(root, 'keydown', (e) => onShortcut(e as KeyboardEvent));
     // On the teaching page the widget is the page: shortcuts also work with nothing focused.
     if (options.pageShortcuts) {
-      listen(doc, 'keydown', (e) => {
+      on.listen(doc, 'keydown', (e) => {
         if (e.target === doc.body || e.target === doc.documentElement)
           onShortcut(e as KeyboardEvent);
       });
     }
   }
 
-  // A drag must end cleanly however the pointer goes away.
-  if (figure) {
-    listen(figure.element, 'pointercancel', () => figure.cancelDrag());
-    listen(win, 'blur', () => figure.cancelDrag());
-    listen(doc, 'visibilitychange', () => {
-      if (doc.visibilityState === 'hidden') figure.cancelDrag();
-    });
-  }
-  const observers: ResizeObserver[] = [];
   if (figure && L.figure) {
     const box = L.figure;
-    const resize = () => figure.resize(box.clientWidth || 600);
-    const ro = new ResizeObserver(resize);
-    ro.observe(box);
-    observers.push(ro);
-    resize();
+    endShiftOnLeave(on, figure.element, () => figure.cancelDrag());
+    on.resize(box, () => figure.resize(box.clientWidth || 600), true);
   }
-  const lowerObserver = new ResizeObserver(() => focusOverflowingMath(L.lower));
-  lowerObserver.observe(L.lower);
-  observers.push(lowerObserver);
+  on.resize(L.lower, () => focusOverflowingMath(L.lower));
   render();
 
   async function copyLink(): Promise<void> {
@@ -296,14 +284,10 @@ export function mountApp(
 
   return {
     controller,
-    alert: (text) => {
-      L.alert.textContent = text;
-    },
+    alert,
     link: () => formatLink(controller.state),
     destroy: () => {
-      for (const fn of cleanup) fn();
-      for (const ro of observers) ro.disconnect();
-      if (frame) win.cancelAnimationFrame(frame);
+      on.dispose();
       root.replaceChildren();
     },
   };
