@@ -1,10 +1,20 @@
+import app from './app.css?inline';
+import figure from './figure.css?inline';
+import legend from './legend.css?inline';
 import panels from './panels.css?inline';
 import plots from './plots.css?inline';
 import print from './print.css?inline';
-import base from './style.css?inline';
+import tables from './tables.css?inline';
+import tokens from './tokens.css?inline';
+import toolbar from './toolbar.css?inline';
 
-/** Every stylesheet of the widget, as text: the page and each element adopt the same rules. */
-export const WIDGET_CSS = [base, plots, panels, print].join('\n');
+/**
+ * Every stylesheet of the widget, as text, in cascade order: the tokens first, print last (its
+ * rules override the screen's). The page and each element adopt the same rules.
+ */
+export const WIDGET_CSS = [tokens, app, toolbar, figure, legend, tables, plots, panels, print].join(
+  '\n',
+);
 
 let shared: CSSStyleSheet | null = null;
 
