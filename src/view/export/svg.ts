@@ -2,57 +2,15 @@ import { formatLink } from '../../formats/link.ts';
 import { en, type Messages } from '../../i18n/index.ts';
 import type { AppState } from '../../model/state.ts';
 import { nFromKnotCount } from '../../spline/index.ts';
+import { FIGURE_STYLE, TOKENS } from './figureStyle.ts';
 
 /** Resolved presentation properties of one element, by SVG property name. */
 export type Style = Readonly<Record<string, string>>;
 
-const INK = '#1d1d1f';
-const MUTED = '#6b6b70';
-const PAPER = '#ffffff';
-const AFTER = '#0a5bb5';
-const MOVED = '#c84f00';
-const FONT = 'system-ui, -apple-system, "Segoe UI", Roboto, "Noto Sans JP", sans-serif';
-const MATH_FONT = '"STIX Two Math", "Cambria Math", "Latin Modern Math", serif';
+export { FIGURE_STYLE } from './figureStyle.ts';
 
-/**
- * The figure's rules of style.css with its custom properties resolved, in cascade order (later
- * wins; CSS beats presentation attributes). The CLI styles by it (happy-dom has no trustworthy
- * cascade); e2e/export.spec.ts checks it gives the same file as the browser's computed style.
- */
-export const FIGURE_STYLE: readonly (readonly [selector: string, style: Style])[] = [
-  ['.ks-figure', { 'font-family': FONT, 'font-size': '15' }], // inherited from .ks-app
-  ['.ks-curve', { fill: 'none', 'stroke-width': '2', 'stroke-linecap': 'round' }],
-  ['.ks-curve-before', { stroke: INK }],
-  ['.ks-curve-after', { stroke: AFTER, 'stroke-dasharray': '7 5' }],
-  ['.ks-polygon', { fill: 'none', stroke: MUTED, 'stroke-width': '0.8', opacity: '0.7' }],
-  ['.ks-polygon-after', { stroke: AFTER, 'stroke-dasharray': '2 3' }],
-  ['.ks-band', { fill: 'none', 'stroke-width': '9', 'stroke-linecap': 'butt', opacity: '0.4' }],
-  ['.ks-ctrl', { fill: 'none', 'stroke-width': '1.6', 'stroke-linecap': 'round' }],
-  ['.ks-ctrl-before', { stroke: INK }],
-  ['.ks-ctrl-after', { stroke: AFTER, 'stroke-width': '2.2' }],
-  ['.ks-dq-arrow', { stroke: AFTER, 'stroke-width': '1.2' }],
-  ['.ks-dp-arrow', { stroke: MOVED, 'stroke-width': '2' }],
-  ['.ks-arrowhead', { fill: 'context-stroke' }],
-  ['.ks-ghost', { fill: PAPER, stroke: MOVED, 'stroke-width': '1.6', 'stroke-dasharray': '3 2' }],
-  ['.ks-knot-dot', { fill: INK, stroke: PAPER, 'stroke-width': '1.5' }],
-  // `font: 12px var(--_math-font)` also resets weight and style.
-  [
-    '.ks-knot-label',
-    { 'font-size': '12', 'font-family': MATH_FONT, 'font-weight': '400', 'font-style': 'normal' },
-  ],
-  [
-    '.ks-knot-label',
-    {
-      fill: MUTED,
-      stroke: PAPER,
-      'stroke-width': '3',
-      'stroke-linejoin': 'round',
-      'paint-order': 'stroke',
-    },
-  ],
-  ['.ks-knot.ks-moved .ks-knot-dot', { fill: MOVED }],
-  ['.ks-knot.ks-moved .ks-knot-label', { fill: MOVED, 'font-weight': '600' }],
-];
+/** The export's background: the widget's paper. */
+const PAPER = TOKENS['--ks-paper']!;
 
 /** Initial values of the inherited properties written out (what a bare SVG viewer assumes). */
 const INHERITED: Style = {
