@@ -56,6 +56,31 @@ test('the course page runs under default-src self: no CSP violation, no console 
   expect(problems).toEqual([]);
 });
 
+test('a host page themes the element with --ks-* on it or on an ancestor; defaults otherwise', async ({
+  page,
+}) => {
+  await openCourse(page);
+  const stroke = (host: string, id: string) =>
+    page
+      .locator(host)
+      .getByTestId(id)
+      .evaluate((el) => getComputedStyle(el).stroke);
+  // The defaults of tokens.css.
+  expect(await stroke('#demo-en', 'curve-before')).toBe('rgb(29, 29, 31)');
+  expect(await stroke('#demo-en', 'curve-after')).toBe('rgb(10, 91, 181)');
+  // CSSOM, which the page's default-src 'self' allows (a <style> would be refused).
+  await page.evaluate(() => {
+    document.querySelector('main')!.style.setProperty('--ks-ink', 'rgb(0, 128, 0)');
+    document
+      .querySelector<HTMLElement>('#demo-en')!
+      .style.setProperty('--ks-after', 'rgb(255, 0, 0)');
+  });
+  expect(await stroke('#demo-en', 'curve-before')).toBe('rgb(0, 128, 0)');
+  expect(await stroke('#demo-en', 'curve-after')).toBe('rgb(255, 0, 0)');
+  expect(await stroke('#demo-ja', 'curve-before')).toBe('rgb(0, 128, 0)');
+  expect(await stroke('#demo-ja', 'curve-after')).toBe('rgb(10, 91, 181)');
+});
+
 test('two elements on one page are independent: state, undo and focus', async ({ page }) => {
   await openCourse(page);
   const ja0 = await knotOf(page, '#demo-ja', 6);
