@@ -14,10 +14,15 @@ const KEYS = ['curve', 'knots', 'k', 'd', 'preset'];
 /** The link's error sentences of one language: `en.link` or its twin. */
 export type LinkStrings = Messages['link'];
 
+// A decimal number. No two quantifiers may compete for the same digits: `\d+\.?\d*` (the old
+// form) splits a run of n digits n ways and backtracks in O(n²) when the match fails, so a
+// 2 MB link of "1"s and an "x" froze the page; this form fails in one pass (issue 15).
+const DECIMAL = /^[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:e[-+]?\d+)?$/i;
+
 /** A finite number from text, or null (rejects '', ' ', '0x10', '1e999', 'NaN', 'Infinity'). */
 function num(text: string): number | null {
   const t = text.trim();
-  if (!/^[-+]?(\d+\.?\d*|\.\d+)(e[-+]?\d+)?$/i.test(t)) return null;
+  if (!DECIMAL.test(t)) return null;
   const v = Number(t);
   return Number.isFinite(v) ? v : null;
 }

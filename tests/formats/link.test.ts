@@ -70,6 +70,31 @@ describe('parseLink / formatLink', () => {
     });
   }
 
+  it('reads numbers in linear time: a long run of digits that fails does not freeze the page', () => {
+    // 4 M characters is the longest text the page parses (MAX_TEXT): the old pattern took
+    // minutes on a tenth of it. A budget of a second is far above the few ms it takes.
+    const long = '1'.repeat(4_000_000 - 40);
+    const start = performance.now();
+    const r = parseLink(`preset=fig2&k=6&d=${long}x,0`);
+    expect(performance.now() - start).toBeLessThan(1000);
+    expect(r.ok).toBe(false);
+    // The same grammar as before: these forms are accepted, those refused.
+    const d = (t: string) => {
+      const p = parseLink(`preset=fig2&k=6&d=${t},0`);
+      return p.ok ? p.state.d[0] : null;
+    };
+    for (const [t, v] of [
+      ['1.', 1],
+      ['.5', 0.5],
+      ['-2.5e3', -2500],
+      ['+7E-1', 0.7],
+      ['007', 7],
+    ] as const)
+      expect(d(t), t).toBe(v);
+    for (const t of ['.', 'e5', '1e', '1.2.3', '0x10', '1e999', 'NaN', '--1', '1 2'])
+      expect(d(t), t).toBeNull();
+  });
+
   it('rejects absurdly long links and too many knots without parsing them all', () => {
     expect(parseLink('x'.repeat(5_000_000))).toEqual({
       ok: false,
