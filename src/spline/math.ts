@@ -1,5 +1,5 @@
 /**
- * knotshift/spline — the math alone (the package's `./spline` entry, within its 5 kB budget):
+ * knotshift/spline — the math alone (the package's `./spline` entry, within its 6 kB budget):
  * solve, transforms, evaluation, multipliers, segment differences, the incremental move and the
  * paper's closed forms. The paper's printed tables and errata are in `./paper-content.ts`.
  */
