@@ -85,14 +85,15 @@ export function mountApp(
     ? new Figure(
         L.figure,
         {
-          dragStart: (k) => {
+          shifting: () => (controller.dragging ? controller.state.k : null),
+          shiftStart: (k) => {
             clearAlert();
             controller.beginGesture(k);
           },
-          dragMove: (k, dx, dy) => {
+          shift: (k, dx, dy) => {
             if (controller.state.k === k) controller.dragBy(dx, dy);
           },
-          dragEnd: () => controller.endGesture(),
+          shiftEnd: () => controller.endGesture(),
           focusKnot: (k) => {
             if (controller.selected !== k) {
               controller.selected = k;
@@ -263,10 +264,10 @@ export function mountApp(
 
   // A drag must end cleanly however the pointer goes away.
   if (figure) {
-    listen(figure.element, 'pointercancel', () => figure.cancelDrag());
-    listen(win, 'blur', () => figure.cancelDrag());
+    listen(figure.element, 'pointercancel', () => controller.endGesture());
+    listen(win, 'blur', () => controller.endGesture());
     listen(doc, 'visibilitychange', () => {
-      if (doc.visibilityState === 'hidden') figure.cancelDrag();
+      if (doc.visibilityState === 'hidden') controller.endGesture();
     });
   }
   const observers: ResizeObserver[] = [];

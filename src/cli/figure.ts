@@ -19,9 +19,10 @@ const FLAGS = ['preset', 'link', 'curve', 'knots', 'k', 'd', 'width', 'format'];
 const FORMATS = ['svg', 'csv', 'json'];
 const ignore = () => {};
 const HANDLERS: FigureHandlers = {
-  dragStart: ignore,
-  dragMove: ignore,
-  dragEnd: ignore,
+  shifting: () => null,
+  shiftStart: ignore,
+  shift: ignore,
+  shiftEnd: ignore,
   focusKnot: ignore,
   keydown: ignore,
   insert: ignore,

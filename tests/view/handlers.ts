@@ -4,9 +4,10 @@ const noop = () => {};
 
 /** Figure handlers that ignore every gesture: for tests that only look at what is drawn. */
 export const NO_HANDLERS: FigureHandlers = {
-  dragStart: noop,
-  dragMove: noop,
-  dragEnd: noop,
+  shifting: () => null,
+  shiftStart: noop,
+  shift: noop,
+  shiftEnd: noop,
   focusKnot: noop,
   keydown: noop,
   insert: noop,

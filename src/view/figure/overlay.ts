@@ -1,0 +1,209 @@
+import { type Selection, select } from 'd3-selection';
+import { curveBasisOpen, curveLinear } from 'd3-shape';
+import type { Model } from '../../model/model.ts';
+import { influenceColour } from '../influence.ts';
+import { plusAt } from '../marks.ts';
+import {
+  afterMarks,
+  type Bands,
+  buildGhost,
+  drawArrows,
+  drawGhost,
+  type G,
+  type Layers,
+} from './draw.ts';
+import { type Knots, placeAt } from './knots.ts';
+import { controlPath, wholePath } from './paths.ts';
+import { dragPieces, type Pieces } from './pieces.ts';
+import type { Scene } from './scene.ts';
+
+type Svg = Selection<SVGSVGElement, unknown, null, undefined>;
+
+/** What the figure shares with its overlay: its svg, layers, scales, bands, knots and arrowhead. */
+export interface OverlayParts {
+  root: Svg;
+  layers: Layers;
+  scene: Scene;
+  bands: Bands;
+  knots: Knots;
+  markerId: string;
+}
+
+/**
+ * The drag's own layers. A drag changes only moveKnot's window of control points, so only the
+ * segments, marks and knots near it. Those are drawn, every frame, in two small composited SVGs
+ * over and under the figure, which itself then stays untouched: the browser repaints a few dozen
+ * elements, not every knot and mark (see `npm run bench:profile`). The bands go under the figure,
+ * the rest over it.
+ */
+export class DragOverlay {
+  /** The underlay and overlay svgs (the figure sizes them with itself). */
+  readonly svgs: [Svg, Svg];
+  private readonly over: Record<
+    'bands' | 'polygon' | 'curve' | 'arrows' | 'marks' | 'ghost' | 'knots',
+    G
+  >;
+  /** The figure's after-curve and polygon without the window (shown while lifted). */
+  private readonly rest: Record<'curve' | 'polygon', SVGPathElement>;
+  /** The drag window drawn in the overlays, or null when the figure shows the whole model. */
+  private lifted: { from: number; count: number; window: number[]; pieces: Pieces } | null = null;
+
+  /** Adds the two svgs around the figure's own (already in `container`) and the rest paths to its layers. */
+  constructor(
+    container: HTMLElement,
+    private readonly parts: OverlayParts,
+  ) {
+    const layerSvg = (cls: string) =>
+      (cls === 'ks-figure-underlay'
+        ? select(container).insert('svg', '.ks-figure')
+        : select(container).append('svg')
+      )
+        .attr('class', cls)
+        .attr('aria-hidden', 'true')
+        .attr('visibility', 'hidden');
+    const underlay = layerSvg('ks-figure-underlay');
+    const overlay = layerSvg('ks-figure-overlay');
+    this.svgs = [underlay, overlay];
+    const overLayer = (name: string) => overlay.append('g').attr('class', `ks-${name}`);
+    this.over = {
+      bands: underlay.append('g').attr('class', 'ks-bands'),
+      polygon: overLayer('polygons'),
+      curve: overLayer('curves'),
+      arrows: overLayer('dq-arrows'),
+      marks: overLayer('marks'),
+      ghost: overLayer('ghost-layer'),
+      knots: overLayer('knots'),
+    };
+    this.over.polygon.append('path').attr('class', 'ks-polygon ks-polygon-after');
+    this.over.curve.append('path').attr('class', 'ks-curve ks-curve-after');
+    buildGhost(this.over.ghost, parts.markerId);
+    const restPath = (layer: G, cls: string) =>
+      layer.append('path').attr('class', `${cls} ks-rest`).attr('visibility', 'hidden').node()!;
+    this.rest = {
+      polygon: restPath(parts.layers.polygons, 'ks-polygon ks-polygon-after'),
+      curve: restPath(parts.layers.curves, 'ks-curve ks-curve-after'),
+    };
+  }
+
+  /**
+   * Redraws a drag step: control points `from…from+count−1` (cyclic) changed, and knot k moved.
+   * The first step of a window lifts it into the overlays; each step then redraws only them.
+   * The moved knot's test hooks (data-x, data-y) follow; the control points' are written when the
+   * gesture ends (render), which keeps a frame's work to what the person sees.
+   */
+  step(model: Model, from: number, count: number, arrows: boolean): void {
+    if (model.k === null) return;
+    const { scene, knots } = this.parts;
+    const l = this.lifted;
+    const lifted = l && l.from === from && l.count === count ? l : this.lift(model, from, count);
+    const q = model.controlAfter;
+    const piece = (p: number[] | 'closed', spline: boolean) =>
+      p === 'closed'
+        ? wholePath(scene, q, 'closed', spline)
+        : controlPath(scene, q, p, spline ? curveBasisOpen : curveLinear);
+    this.over.curve.select('path').attr('d', piece(lifted.pieces.localCurve, true));
+    this.over.polygon.select('path').attr('d', piece(lifted.pieces.localPolygon, false));
+    const marks = this.over.marks.node()!.children;
+    lifted.window.forEach((i, c) => {
+      marks[c]!.setAttribute('d', plusAt(scene.sx(q[2 * i]!), scene.sy(q[2 * i + 1]!)));
+    });
+    this.parts.bands.draw(model, scene, this.over.bands);
+    drawArrows(model, scene, this.over.arrows, this.parts.markerId, arrows, lifted.window);
+    drawGhost(model, scene, this.over.ghost);
+    const j = model.k - model.first;
+    const [kx, ky] = [model.knotsAfter[2 * j]!, model.knotsAfter[2 * j + 1]!];
+    const knot = knots.node(model, model.k);
+    knot?.setAttribute('data-x', String(kx));
+    knot?.setAttribute('data-y', String(ky));
+    const copy = this.over.knots.select<SVGGElement>('.ks-moved').node();
+    if (copy) placeAt(copy, scene.sx(kx), scene.sy(ky));
+  }
+
+  /**
+   * Starts drawing a drag window in the overlays: the figure's after-curve and polygon become
+   * their static rest (segments that the window does not touch), and what the window changes
+   * (its marks, bands, arrows, the ghost, the moved knot and its neighbours) moves to the overlays.
+   */
+  private lift(model: Model, from: number, count: number): NonNullable<DragOverlay['lifted']> {
+    this.lower(); // another window of the same gesture: start from the figure as drawn
+    const { root, layers, scene, knots } = this.parts;
+    const total = model.n + 1;
+    const pieces = dragPieces(total, model.curve, from, count);
+    const window = Array.from({ length: count }, (_, c) => (from + c) % total);
+    const q = model.controlAfter;
+    this.rest.curve.setAttribute(
+      'd',
+      pieces.restCurve.map((r) => controlPath(scene, q, r, curveBasisOpen)).join(''),
+    );
+    this.rest.polygon.setAttribute(
+      'd',
+      pieces.restPolygon.map((r) => controlPath(scene, q, r, curveLinear)).join(''),
+    );
+    for (const el of [this.rest.curve, this.rest.polygon]) el.setAttribute('visibility', 'visible');
+    for (const hook of ['.ks-curve-after', '.ks-polygon-after'] as const)
+      root.select(`${hook}:not(.ks-rest)`).attr('visibility', 'hidden');
+    const inWindow = new Set(window);
+    const hooks = afterMarks(layers);
+    for (const i of window) hooks[i]!.setAttribute('visibility', 'hidden');
+    layers.arrows
+      .selectAll<SVGLineElement, number>('line')
+      .attr('visibility', (i) => (inWindow.has(i) ? 'hidden' : null));
+    layers.bands.attr('visibility', 'hidden');
+    layers.ghost.attr('visibility', 'hidden');
+    // The overlay's marks: one + per window control point, in its influence colour.
+    const m = model.exact?.m;
+    this.over.marks
+      .selectAll('path')
+      .data(window)
+      .join('path')
+      .attr('class', 'ks-ctrl ks-ctrl-after')
+      .attr('stroke', (i) => (m ? influenceColour(m[i]!) : null));
+    // The knots the local curve passes, copied so it stays under them; the moved one follows the drag.
+    const copies = this.over.knots.node()!;
+    copies.replaceChildren();
+    const count0 = model.knotsAfter.length / 2;
+    // The local curve reaches three control points past the window on each side; so do the copies
+    // (each knot once, also when the window wraps around a whole closed curve).
+    const copied = new Set<number>();
+    for (let i = from - 3; i <= from + count + 2; i++) {
+      const j =
+        model.curve === 'closed'
+          ? (((i - model.first) % count0) + count0) % count0
+          : i - model.first;
+      const g = layers.knots.node()!.children[j];
+      if (j < 0 || j >= count0 || !g || copied.has(j)) continue;
+      copied.add(j);
+      const copy = g.cloneNode(true) as SVGGElement;
+      for (const a of [...copy.attributes]) if (a.name !== 'class') copy.removeAttribute(a.name);
+      copy.querySelector('.ks-knot-hit')?.remove();
+      if (j + model.first === model.k && g.matches(':focus-visible'))
+        copy.classList.add('ks-focus');
+      copies.append(copy);
+    }
+    knots.node(model, model.k!)?.classList.add('ks-lifted');
+    for (const svg of this.svgs) svg.attr('visibility', 'visible');
+    this.lifted = { from, count, window, pieces };
+    return this.lifted;
+  }
+
+  /** Ends a lift (render draws the whole model again in the figure); nothing when none is lifted. */
+  lower(): void {
+    const lifted = this.lifted;
+    if (!lifted) return;
+    this.lifted = null;
+    const { layers } = this.parts;
+    const hooks = afterMarks(layers);
+    for (const i of lifted.window) hooks[i]?.setAttribute('visibility', 'visible');
+    for (const svg of this.svgs) svg.attr('visibility', 'hidden');
+    // Empty the overlays too: a child with visibility="visible" (the ghost, a selected knot's
+    // ring) would still show inside a hidden <svg>.
+    for (const layer of [this.over.bands, this.over.arrows, this.over.marks, this.over.knots])
+      layer.selectAll('*').remove();
+    this.over.ghost.attr('visibility', 'hidden');
+    for (const layer of [this.over.curve, this.over.polygon]) layer.select('path').attr('d', null);
+    for (const el of [this.rest.curve, this.rest.polygon]) el.setAttribute('visibility', 'hidden');
+    layers.bands.attr('visibility', null);
+    layers.arrows.selectAll('line').attr('visibility', null);
+    layers.knots.selectAll('.ks-lifted').classed('ks-lifted', false);
+  }
+}
