@@ -34,11 +34,8 @@ const HANDLERS: FigureHandlers = {
  */
 export function figureSvg(state: AppState, width = DEFAULT_WIDTH): string {
   const win = new Window({ width: width + 40, height: 800 });
-  const g = globalThis as { document?: unknown };
-  const previous = g.document;
-  // figure.ts creates its marks with the global document; give it this window's for the draw.
-  g.document = win.document;
   try {
+    // The figure draws into its container's document: this window's, not a global one.
     const box = win.document.createElement('div');
     win.document.body.append(box);
     const figure = new Figure(box as unknown as HTMLElement, HANDLERS);
@@ -46,7 +43,6 @@ export function figureSvg(state: AppState, width = DEFAULT_WIDTH): string {
     figure.render(buildModel(state), null, { arrows: false, labels: true });
     return exportSvg(figure.element, state, { styles: 'table' });
   } finally {
-    g.document = previous;
     void win.happyDOM.close();
   }
 }

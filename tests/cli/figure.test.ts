@@ -72,6 +72,32 @@ describe('knotshift figure', () => {
     expect((globalThis as { document?: unknown }).document).toBeUndefined();
   });
 
+  it('never reads or sets a global document or window while it draws (node environment)', () => {
+    const g = globalThis as { document?: unknown; window?: unknown };
+    expect([g.document, g.window]).toEqual([undefined, undefined]);
+    const touched: string[] = [];
+    for (const name of ['document', 'window'] as const)
+      Object.defineProperty(globalThis, name, {
+        configurable: true,
+        get: () => {
+          touched.push(`get ${name}`);
+          return undefined;
+        },
+        set: () => {
+          touched.push(`set ${name}`);
+        },
+      });
+    try {
+      const r = cli('figure', '--preset', 'fig3', '--k', '4');
+      expect([r.status, r.stderr]).toEqual([0, '']);
+      expect(parse(r.stdout).doc.querySelectorAll('circle').length).toBeGreaterThan(0);
+    } finally {
+      for (const name of ['document', 'window'] as const) delete g[name];
+    }
+    expect(touched).toEqual([]);
+    expect([g.document, g.window]).toEqual([undefined, undefined]);
+  });
+
   const bad: [string[], RegExp][] = [
     [['figure'], /figure needs --preset NAME, --link LINK or --curve and --knots/],
     [['figure', '--preset', 'fig9'], /Unknown preset "fig9" \(known: fig2, fig3/],
