@@ -1,4 +1,5 @@
 import mathml from 'virtual:knotshift-math';
+import { windowOf } from './dom.ts';
 
 const MATHML_NS = 'http://www.w3.org/1998/Math/MathML';
 
@@ -10,7 +11,7 @@ export function hasMath(tex: string): boolean {
   return Object.hasOwn(mathml, tex);
 }
 
-function parse(tex: string): Element {
+function parse(tex: string, doc: Document): Element {
   const cached = parsed.get(tex);
   if (cached) return cached;
   if (!hasMath(tex)) {
@@ -20,10 +21,10 @@ function parse(tex: string): Element {
     );
   }
   // An XML parse keeps the MathML namespace without innerHTML and without an HTML sink.
-  const doc = new DOMParser().parseFromString(mathml[tex]!, 'application/xml');
-  const root = doc.documentElement;
+  const xml = new (windowOf(doc).DOMParser)().parseFromString(mathml[tex]!, 'application/xml');
+  const root = xml.documentElement;
   if (
-    doc.getElementsByTagName('parsererror').length > 0 ||
+    xml.getElementsByTagName('parsererror').length > 0 ||
     root.namespaceURI !== MATHML_NS ||
     root.localName !== 'math'
   ) {
@@ -36,12 +37,9 @@ function parse(tex: string): Element {
 }
 
 /** A new MathML `<math>` node for a TeX string from the build-time table; throws naming the TeX if absent. */
-export function mathNode(
-  tex: string,
-  options: { display?: boolean; doc?: Document } = {},
-): Element {
-  const doc = options.doc ?? document;
-  const node = doc.importNode(parse(tex), true);
+export function mathNode(tex: string, options: { display?: boolean; doc: Document }): Element {
+  const { doc } = options;
+  const node = doc.importNode(parse(tex, doc), true);
   if (options.display) node.setAttribute('display', 'block');
   return node;
 }

@@ -1,5 +1,6 @@
 import { MAX_STATE_TEXT } from '../../formats/stateFile.ts';
 import { en, type Messages } from '../../i18n/index.ts';
+import { windowOf } from '../dom.ts';
 
 /** What the export menu asks of the page; each returns the file's content, built on demand. */
 export interface ExportHandlers {
@@ -35,7 +36,7 @@ export interface ExportMenu {
 
 /** Saves a Blob as a file through a temporary <a download>, then frees its URL. */
 export function download(doc: Document, blob: Blob, filename: string): void {
-  const win = doc.defaultView ?? window;
+  const win = windowOf(doc);
   const url = win.URL.createObjectURL(blob);
   const a = doc.createElement('a');
   a.href = url;
@@ -63,7 +64,7 @@ export function createExportMenu(
   element.setAttribute('aria-label', strings.group);
   const fail = (message: string) => handlers.error?.(message);
   const save = (text: string, type: string, name: string) =>
-    download(doc, new Blob([text], { type }), name);
+    download(doc, new (windowOf(doc).Blob)([text], { type }), name);
 
   const button = (id: string, text: string, help: string, onClick: () => void) => {
     const b = doc.createElement('button');

@@ -1,3 +1,5 @@
+import { windowOf } from '../dom.ts';
+
 /** The scale of the exported PNG: twice the figure's size, sharp on dense screens and slides. */
 export const PNG_SCALE = 2;
 
@@ -26,8 +28,8 @@ export async function exportPng(
   const big = svgText.replace(/<svg\b[^>]*>/, (tag) =>
     tag.replace(/\swidth="[^"]*"/, ` width="${w}"`).replace(/\sheight="[^"]*"/, ` height="${h}"`),
   );
-  const win = doc.defaultView ?? window;
-  const url = win.URL.createObjectURL(new Blob([big], { type: 'image/svg+xml' }));
+  const win = windowOf(doc);
+  const url = win.URL.createObjectURL(new win.Blob([big], { type: 'image/svg+xml' }));
   try {
     const image = new win.Image(w, h);
     await new Promise<void>((resolve, reject) => {

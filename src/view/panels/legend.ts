@@ -6,12 +6,16 @@ import { CROSS, PLUS } from '../marks.ts';
 const NS = 'http://www.w3.org/2000/svg';
 
 /** One swatch: a small SVG with a single shape, drawn with the figure's own classes. */
-function swatch(tag: 'path' | 'circle', attrs: Record<string, string | number>): SVGSVGElement {
-  const svg = document.createElementNS(NS, 'svg');
+function swatch(
+  doc: Document,
+  tag: 'path' | 'circle',
+  attrs: Record<string, string | number>,
+): SVGSVGElement {
+  const svg = doc.createElementNS(NS, 'svg');
   svg.setAttribute('width', '34');
   svg.setAttribute('height', '16');
   svg.setAttribute('aria-hidden', 'true');
-  const shape = document.createElementNS(NS, tag);
+  const shape = doc.createElementNS(NS, tag);
   for (const [k, v] of Object.entries(attrs)) shape.setAttribute(k, String(v));
   svg.append(shape);
   return svg;
@@ -22,23 +26,32 @@ export class Legend {
   /** Builds the key into `container`, its words from `strings` (English by default). */
   constructor(container: HTMLElement, strings: Messages['legend'] = en.legend) {
     const S = strings;
+    const doc = container.ownerDocument;
     const ul = select(container)
       .append('ul')
       .attr('class', 'ks-figure-legend')
       .attr('data-testid', 'legend');
     const items: [SVGSVGElement, string][] = [
-      [swatch('path', { class: 'ks-curve ks-curve-before', d: 'M2,8H32' }), S.before],
-      [swatch('path', { class: 'ks-curve ks-curve-after', d: 'M2,8H32' }), S.after],
+      [swatch(doc, 'path', { class: 'ks-curve ks-curve-before', d: 'M2,8H32' }), S.before],
+      [swatch(doc, 'path', { class: 'ks-curve ks-curve-after', d: 'M2,8H32' }), S.after],
       [
-        swatch('path', { class: 'ks-ctrl ks-ctrl-before', transform: 'translate(17,8)', d: CROSS }),
+        swatch(doc, 'path', {
+          class: 'ks-ctrl ks-ctrl-before',
+          transform: 'translate(17,8)',
+          d: CROSS,
+        }),
         S.ctrlBefore,
       ],
       [
-        swatch('path', { class: 'ks-ctrl ks-ctrl-after', transform: 'translate(17,8)', d: PLUS }),
+        swatch(doc, 'path', {
+          class: 'ks-ctrl ks-ctrl-after',
+          transform: 'translate(17,8)',
+          d: PLUS,
+        }),
         S.ctrlAfter,
       ],
-      [swatch('circle', { class: 'ks-knot-dot', cx: 17, cy: 8, r: 5 }), S.knot],
-      [swatch('circle', { class: 'ks-ghost', cx: 17, cy: 8, r: 5 }), S.ghost],
+      [swatch(doc, 'circle', { class: 'ks-knot-dot', cx: 17, cy: 8, r: 5 }), S.knot],
+      [swatch(doc, 'circle', { class: 'ks-ghost', cx: 17, cy: 8, r: 5 }), S.ghost],
     ];
     for (const [svg, text] of items) {
       const li = ul.append('li');

@@ -31,14 +31,17 @@ export class Tables {
   private readonly table1: HTMLElement;
   private readonly table2: HTMLElement;
 
-  /** Either table may be left out (null): it is then built into a detached element. */
+  /** Either table may be left out (null), not both: it is then built into a detached element. */
   constructor(
     table1: HTMLElement | null,
     table2: HTMLElement | null,
     private readonly strings: Messages['tables'] = en.tables,
   ) {
-    this.table1 = table1 ?? document.createElement('div');
-    this.table2 = table2 ?? document.createElement('div');
+    // The detached one belongs to the given one's document, not to the global document.
+    const doc = (table1 ?? table2)?.ownerDocument;
+    if (!doc) throw new Error('Tables needs at least one of its two containers.');
+    this.table1 = table1 ?? doc.createElement('div');
+    this.table2 = table2 ?? doc.createElement('div');
   }
 
   /** Rebuilds both tables from the model. */

@@ -1,3 +1,4 @@
+import { windowOf } from '../dom.ts';
 import panels from './panels.css?inline';
 import plots from './plots.css?inline';
 import print from './print.css?inline';
@@ -6,7 +7,8 @@ import base from './style.css?inline';
 /** Every stylesheet of the widget, as text: the page and each element adopt the same rules. */
 export const WIDGET_CSS = [base, plots, panels, print].join('\n');
 
-let shared: CSSStyleSheet | null = null;
+// One sheet per document: a constructed sheet may only be adopted in the document it was made for.
+const shared = new WeakMap<Document, CSSStyleSheet>();
 
 /**
  * Adopts the widget's styles into a document or a shadow root as a constructable stylesheet, which
@@ -14,11 +16,16 @@ let shared: CSSStyleSheet | null = null;
  * sheet object is shared by every root of the document.
  */
 export function adoptStyles(target: Document | ShadowRoot, extra = ''): void {
-  if (!shared) {
-    shared = new CSSStyleSheet();
-    shared.replaceSync(WIDGET_CSS);
+  // A document has no owner document; a shadow root's is the document it lives in.
+  const doc = target.ownerDocument ?? (target as Document);
+  const { CSSStyleSheet } = windowOf(doc);
+  let widget = shared.get(doc);
+  if (!widget) {
+    widget = new CSSStyleSheet();
+    widget.replaceSync(WIDGET_CSS);
+    shared.set(doc, widget);
   }
-  const sheets = [shared];
+  const sheets = [widget];
   if (extra) {
     const sheet = new CSSStyleSheet();
     sheet.replaceSync(extra);

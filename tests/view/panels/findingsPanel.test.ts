@@ -115,12 +115,12 @@ describe('formatNumber', () => {
 
 describe('mathNode', () => {
   it('throws, naming the TeX, for a formula the build did not render', () => {
-    expect(() => mathNode('x^{99}')).toThrow(/No MathML for TeX "x\^\{99\}"/);
+    expect(() => mathNode('x^{99}', { doc: document })).toThrow(/No MathML for TeX "x\^\{99\}"/);
   });
 
   it('returns a fresh node each call', () => {
-    const a = mathNode(FORMULAS.forward);
-    const b = mathNode(FORMULAS.forward, { display: true });
+    const a = mathNode(FORMULAS.forward, { doc: document });
+    const b = mathNode(FORMULAS.forward, { display: true, doc: document });
     expect(a).not.toBe(b);
     expect(b.getAttribute('display')).toBe('block');
     expect(a.hasAttribute('display')).toBe(false);
