@@ -1,0 +1,39 @@
+// @vitest-environment happy-dom
+import { describe, expect, it } from 'vitest';
+import { buildModel } from '../../../src/model/model.ts';
+import { presetState } from '../../../src/model/presets.ts';
+import { nearestKnot, placeAt, TOUCH_RADIUS } from '../../../src/view/figure/knots.ts';
+import { Scene } from '../../../src/view/figure/scene.ts';
+
+describe('knot handles', () => {
+  const model = buildModel(presetState('fig2')!);
+  const scene = new Scene();
+  scene.resize(720);
+  scene.fit(model);
+  const px = (k: number) => {
+    const j = k - model.first;
+    return [scene.sx(model.knotsAfter[2 * j]!), scene.sy(model.knotsAfter[2 * j + 1]!)] as const;
+  };
+
+  it('the pick takes the nearest knot within the touch radius, else none', () => {
+    const [x, y] = px(4);
+    expect(nearestKnot(model, scene, x + 3, y - 2)).toBe(4);
+    expect(nearestKnot(model, scene, x, y + TOUCH_RADIUS)).not.toBeNull();
+    expect(nearestKnot(model, scene, -TOUCH_RADIUS - 1, -TOUCH_RADIUS - 1)).toBeNull();
+    // Halfway between two knots, nudged towards the second: the second.
+    const [x2, y2] = px(5);
+    const mid = [(x + x2) / 2 + (x2 - x) * 0.01, (y + y2) / 2 + (y2 - y) * 0.01] as const;
+    if (Math.hypot(mid[0] - x2, mid[1] - y2) <= TOUCH_RADIUS)
+      expect(nearestKnot(model, scene, mid[0], mid[1])).toBe(5);
+  });
+
+  it('places circles and label in absolute coordinates, with no transform', () => {
+    const svg = document.createElementNS('http://www.w3.org/2000/svg', 'g');
+    svg.innerHTML = '<circle/><circle/><text/>';
+    placeAt(svg, 12.5, 40);
+    const [c0, c1, text] = [...svg.children];
+    expect([c0!.getAttribute('cx'), c1!.getAttribute('cy')]).toEqual(['12.5', '40']);
+    expect([text!.getAttribute('x'), text!.getAttribute('y')]).toEqual(['12.5', '40']);
+    expect(svg.getAttribute('transform')).toBeNull();
+  });
+});

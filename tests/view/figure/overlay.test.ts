@@ -1,0 +1,54 @@
+// @vitest-environment happy-dom
+import { describe, expect, it } from 'vitest';
+import { parseLink } from '../../../src/formats/link.ts';
+import { buildModel, drag } from '../../../src/model/model.ts';
+import { Figure } from '../../../src/view/figure/figure.ts';
+import { NO_HANDLERS } from '../handlers.ts';
+
+/** A 200-knot open curve with knot 100 moved, drawn by a Figure 720 px wide. */
+function setup() {
+  const knots = Array.from({ length: 200 }, (_, j) => `${j},${(j * 7) % 5}`).join(';');
+  const r = parseLink(`knots=${knots}&k=100&d=0,1`);
+  if (!r.ok) throw new Error(r.error);
+  const model = buildModel(r.state);
+  const box = document.createElement('div');
+  document.body.append(box);
+  const figure = new Figure(box, NO_HANDLERS);
+  figure.resize(720);
+  figure.render(model, 100, { arrows: true, labels: true });
+  const q = (sel: string) => [...box.querySelectorAll(sel)];
+  return { model, figure, q };
+}
+
+describe('a drag frame in the overlays', () => {
+  it('lifts only the window, once per window, and render puts everything back', () => {
+    const { model, figure, q } = setup();
+    const { from, count } = drag(model, 0.5, 0.25);
+    figure.update(model, from, count);
+    expect(q('.ks-figure-overlay .ks-ctrl-after')).toHaveLength(count);
+    expect(q('.ks-figure-overlay .ks-knot.ks-moved')).toHaveLength(1);
+    expect(q('.ks-figure .ks-knot.ks-lifted')).toHaveLength(1);
+    expect(q('.ks-figure .ks-rest').every((e) => e.getAttribute('visibility') === 'visible')).toBe(
+      true,
+    );
+    const hidden = () =>
+      q('.ks-figure .ks-marks-after path').filter((e) => e.getAttribute('visibility') === 'hidden');
+    expect(hidden()).toHaveLength(count);
+    // Another window in the same gesture: lifted afresh, not on top of the first.
+    figure.update(model, from + 3, count);
+    expect(q('.ks-figure-overlay .ks-knot.ks-moved')).toHaveLength(1);
+    expect(q('.ks-figure-overlay .ks-lifted')).toHaveLength(0);
+    expect(hidden()).toHaveLength(count);
+    expect(hidden()[0]!.getAttribute('data-testid')).toBe(`ctrl-after-${from + 3}`);
+    figure.render(model, 100, { arrows: true, labels: true });
+    // The overlays are emptied (the ghost, which keeps its two elements, is hidden).
+    expect(q('.ks-figure-overlay .ks-ghost-layer')[0]!.getAttribute('visibility')).toBe('hidden');
+    expect(q('.ks-figure-overlay .ks-marks *, .ks-figure-overlay .ks-dq-arrows *')).toHaveLength(0);
+    expect(q('.ks-figure-overlay .ks-knot, .ks-figure-underlay path')).toHaveLength(0);
+    expect(q('.ks-figure .ks-lifted')).toHaveLength(0);
+    expect(hidden()).toHaveLength(0);
+    expect(q('.ks-figure .ks-rest').every((e) => e.getAttribute('visibility') === 'hidden')).toBe(
+      true,
+    );
+  });
+});
