@@ -84,14 +84,15 @@ export function mountApp(
     ? new Figure(
         L.figure,
         {
-          dragStart: (k) => {
+          shifting: () => controller.shifting,
+          shiftStart: (k) => {
             clearAlert();
             controller.beginShift(k);
           },
-          dragMove: (k, dx, dy) => {
+          shift: (k, dx, dy) => {
             if (controller.shifting === k) controller.shiftBy(dx, dy);
           },
-          dragEnd: () => controller.endShift(),
+          shiftEnd: () => controller.endShift(),
           focusKnot: (k) => {
             if (controller.selected !== k) {
               controller.selected = k;
@@ -162,6 +163,7 @@ export function mountApp(
       : null;
   // Every part, so destroy removes each (and what it listens to) before the root is emptied.
   for (const part of [
+    figure,
     legend,
     tables,
     decayPlot,
@@ -266,7 +268,7 @@ export function mountApp(
 
   if (figure && L.figure) {
     const box = L.figure;
-    endShiftOnLeave(on, figure.element, () => figure.cancelDrag());
+    endShiftOnLeave(on, figure.element, () => controller.endShift());
     on.resize(box, () => figure.resize(box.clientWidth || 600), true);
   }
   on.resize(L.lower, () => focusOverflowingMath(L.lower));

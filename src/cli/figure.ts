@@ -20,9 +20,10 @@ const FLAGS = ['preset', 'link', 'curve', 'knots', 'k', 'd', 'width', 'format'];
 const FORMATS = ['svg', 'csv', 'json'];
 const ignore = () => {};
 const HANDLERS: FigureHandlers = {
-  dragStart: ignore,
-  dragMove: ignore,
-  dragEnd: ignore,
+  shifting: () => null,
+  shiftStart: ignore,
+  shift: ignore,
+  shiftEnd: ignore,
   focusKnot: ignore,
   keydown: ignore,
   insert: ignore,
@@ -34,11 +35,8 @@ const HANDLERS: FigureHandlers = {
  */
 export function figureSvg(state: AppState, width = DEFAULT_WIDTH): string {
   const win = new Window({ width: width + 40, height: 800 });
-  const g = globalThis as { document?: unknown };
-  const previous = g.document;
-  // figure.ts creates its marks with the global document; give it this window's for the draw.
-  g.document = win.document;
   try {
+    // The figure draws into its container's document: this window's, not a global one.
     const box = win.document.createElement('div');
     win.document.body.append(box);
     const figure = new Figure(box as unknown as HTMLElement, HANDLERS);
@@ -46,7 +44,6 @@ export function figureSvg(state: AppState, width = DEFAULT_WIDTH): string {
     figure.render(buildModel(state), null, { arrows: false, labels: true });
     return exportSvg(figure.element, state, { styles: 'table' });
   } finally {
-    g.document = previous;
     void win.happyDOM.close();
   }
 }

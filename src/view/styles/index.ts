@@ -1,3 +1,4 @@
+import { windowOf } from '../dom.ts';
 import app from './app.css?inline';
 import figure from './figure.css?inline';
 import legend from './legend.css?inline';
@@ -16,7 +17,8 @@ export const WIDGET_CSS = [tokens, app, toolbar, figure, legend, tables, plots, 
   '\n',
 );
 
-let shared: CSSStyleSheet | null = null;
+// One sheet per document: a constructed sheet may only be adopted in the document it was made for.
+const shared = new WeakMap<Document, CSSStyleSheet>();
 
 /**
  * Adopts the widget's styles into a document or a shadow root as a constructable stylesheet, which
@@ -24,11 +26,16 @@ let shared: CSSStyleSheet | null = null;
  * sheet object is shared by every root of the document.
  */
 export function adoptStyles(target: Document | ShadowRoot, extra = ''): void {
-  if (!shared) {
-    shared = new CSSStyleSheet();
-    shared.replaceSync(WIDGET_CSS);
+  // A document has no owner document; a shadow root's is the document it lives in.
+  const doc = target.ownerDocument ?? (target as Document);
+  const { CSSStyleSheet } = windowOf(doc);
+  let widget = shared.get(doc);
+  if (!widget) {
+    widget = new CSSStyleSheet();
+    widget.replaceSync(WIDGET_CSS);
+    shared.set(doc, widget);
   }
-  const sheets = [shared];
+  const sheets = [widget];
   if (extra) {
     const sheet = new CSSStyleSheet();
     sheet.replaceSync(extra);
