@@ -115,13 +115,22 @@ test('Save tables downloads CSV with the tables’ numbers in full precision', a
   const { name, bytes } = await save(page, 'export-csv');
   expect(name).toBe('knotshift-tables.csv');
   const rows = csvParse(bytes.toString('utf8'));
-  expect(rows.columns).toEqual(['table', 'i', 'exact', 'printed', 'paper', 'measured']);
+  expect(rows.columns).toEqual([
+    'table',
+    'i',
+    'exact',
+    'printed',
+    'paper',
+    'measured',
+    'from_printed',
+  ]);
   const shown = await page.evaluate(() =>
     [...document.querySelectorAll('tr[data-testid^="m-"], tr[data-testid^="D-"]')].map((r) => ({
       id: r.getAttribute('data-testid')!,
       exact: r.getAttribute('data-exact')!,
       printed: r.getAttribute('data-printed')!,
       paper: r.getAttribute('data-paper')!,
+      fromPrinted: r.getAttribute('data-from-printed'),
     })),
   );
   expect(shown.length).toBe(13 + 10);
@@ -129,6 +138,7 @@ test('Save tables downloads CSV with the tables’ numbers in full precision', a
     const row = rows.find((r) => `${r.table}-${r.i}` === s.id);
     expect(row, s.id).toBeDefined();
     expect([row!.exact, row!.printed, row!.paper], s.id).toEqual([s.exact, s.printed, s.paper]);
+    if (s.id.startsWith('D-')) expect(row!.from_printed, s.id).toBe(s.fromPrinted);
   }
 });
 

@@ -12,6 +12,11 @@ export interface Setting {
   k: number | null;
 }
 
+const SUBSCRIPTS = '₀₁₂₃₄₅₆₇₈₉';
+/** A paper index as subscript digits (m₅), for plain-text sentences. */
+export const subscript = (i: number): string =>
+  String(i).replace(/\d/g, (c) => SUBSCRIPTS[Number(c)]!);
+
 export const en = {
   /** Visible strings of the figure. */
   figure: {
@@ -28,7 +33,7 @@ export const en = {
       `Table 2 — segment differences Dᵢ (${m.curve}, n = ${m.n}, k = ${m.k})`,
     empty: 'Drag a knot (or Tab to one and press an arrow key) to fill the tables.',
     head1: ['i', 'exact mᵢ', 'printed', 'paper formula', 'measured'],
-    head2: ['i', 'exact Dᵢ', 'printed', 'paper formula', 'measured'],
+    head2: ['i', 'exact Dᵢ', 'printed', 'from printed Table 1', 'paper formula', 'measured'],
     more: (count: number, bound: string) => `… ${count} more rows, all below ${bound}`,
     differs: (
       printed: string,
@@ -42,6 +47,33 @@ export const en = {
         ? `Printed ${printed}, exact ${exact}. The paper's own formula gives ${formula ?? '—'}, which rounds to ${rounded}: the print does not follow from it here${sqrt3 ? ' (1.7321 is √3 itself, rounded)' : ''}.`
         : `Printed ${printed}, exact ${exact}. The paper computed its tables from approximate closed forms (the eliminated diagonal taken as 2 + √3 from row 4 on), which give ${formula ?? '—'}.`,
     noPaper: 'The paper gives no formula for so few knots.',
+    /** Title of a "from printed Table 1" cell: what the number is. */
+    fromPrintedHelp:
+      'Dᵢ computed (exactly, as the max of a cubic) from the 4-decimal mᵢ of the printed Table 1, completed by the end conditions or the symmetry about k.',
+    /**
+     * Why a printed D differs from the exact one: Table 2 was computed from the rounded Table 1.
+     * `slips` lists Table 1's entries of this segment that differ from the exact mᵢ rounded, as
+     * "m₅ = −0.4643 (exact −0.4641)".
+     */
+    fromTable1: (printed: string, fromPrinted: string, exact: string, slips: string[]) =>
+      `Printed ${printed}; from the printed Table 1 ${fromPrinted}; exact ${exact}. The paper computed Table 2 from the 4-decimal mᵢ of its Table 1, not from exact values, ` +
+      (slips.length
+        ? `and Table 1 prints ${slips.join(' and ')} for this segment's control points.`
+        : 'and their rounding alone moves this Dᵢ in the 4th decimal.'),
+    /** One entry of `fromTable1`'s list. */
+    slip: (i: number, printed: string, exact: string) =>
+      `m${subscript(i)} = ${printed} (exact ${exact})`,
+    /**
+     * The check under Table 2: how many printed Dᵢ each candidate reproduces, in this table and in
+     * Tables 2(a) and 2(b) together (`all` when D from the printed Table 1 reproduces every one).
+     */
+    provenance: (
+      here: { from: number; exact: number; total: number },
+      both: { from: number; exact: number; total: number },
+      all: boolean,
+    ) =>
+      `Dᵢ computed from the printed Table 1 reproduces ${here.from} of ${here.total} printed values here (${both.from} of ${both.total} in Tables 2(a) and 2(b)); the exact Dᵢ reproduce ${here.exact} of ${here.total} (${both.exact} of ${both.total}).` +
+      (all ? ' So Table 2 was computed from the rounded Table 1, its slips included.' : ''),
   },
   /** Visible strings of the toolbar. */
   controls: {

@@ -1,5 +1,5 @@
 import type { Curve, Erratum, ErratumId } from '../spline/index.ts';
-import type { Messages, Setting } from './en.ts';
+import { type Messages, type Setting, subscript } from './en.ts';
 
 /*
  * The Japanese catalogue: the same keys as en.ts (TypeScript checks every one), in the paper's own
@@ -131,13 +131,24 @@ export const ja: Messages = {
     empty:
       '節点をドラッグする（または Tab キーで節点を選んで矢印キーを押す）と、表に値が入ります。',
     head1: ['i', '厳密値 mᵢ', '印刷値', '論文の式', '実測値'],
-    head2: ['i', '厳密値 Dᵢ', '印刷値', '論文の式', '実測値'],
+    head2: ['i', '厳密値 Dᵢ', '印刷値', '印刷された表1から', '論文の式', '実測値'],
     more: (count, bound) => `… ほか ${count} 行（いずれも ${bound} 未満）`,
     differs: (printed, exact, formula, slip, rounded = '—', sqrt3 = false) =>
       slip
         ? `印刷値 ${printed}、厳密値 ${exact}。論文自身の式では ${formula ?? '—'}（四捨五入で ${rounded}）となり、印刷値はこの式からは出てきません${sqrt3 ? '（1.7321 は √3 そのものを丸めた値です）' : ''}。`
         : `印刷値 ${printed}、厳密値 ${exact}。論文は表の値を近似的な閉じた式（前進消去後の対角項を第4行以降 2 + √3 とみなしたもの）から計算しており、その式では ${formula ?? '—'} となります。`,
     noPaper: 'この節点数では、論文に式がありません。',
+    fromPrintedHelp:
+      '印刷された表1の小数第4位までの mᵢ（端点条件または k に関する対称性で補ったもの）から、3次式の最大値として厳密に計算した Dᵢ です。',
+    fromTable1: (printed, fromPrinted, exact, slips) =>
+      `印刷値 ${printed}、印刷された表1から計算した値 ${fromPrinted}、厳密値 ${exact}。論文は表2を厳密値からではなく、表1の小数第4位までの mᵢ から計算しています。` +
+      (slips.length
+        ? `この曲線セグメントの制御点について、表1は ${slips.join('、')} と印刷しています。`
+        : 'その丸めだけで、この Dᵢ が小数第4位で変わります。'),
+    slip: (i, printed, exact) => `m${subscript(i)} = ${printed}（厳密値 ${exact}）`,
+    provenance: (here, both, all) =>
+      `印刷された表1から計算した Dᵢ は、この表の印刷値 ${here.total} 個のうち ${here.from} 個を再現します（表2(a)・(b) 合わせて ${both.total} 個のうち ${both.from} 個）。厳密値の Dᵢ が再現するのは ${here.total} 個のうち ${here.exact} 個です（${both.total} 個のうち ${both.exact} 個）。` +
+      (all ? 'したがって表2は、丸められた表1から（その誤りも含めて）計算されたものです。' : ''),
   },
   controls: {
     toolbar: '図の操作',

@@ -2,14 +2,19 @@ import {
   type Curve,
   controlFromKnots,
   differencesFromMultipliers,
+  differencesFromPrinted,
   firstIndex,
   moveKnot,
   nFromKnotCount,
   type PrintedTable,
+  type Provenance,
   paperMultipliers,
   paperSegmentDifferences,
+  printedMultipliers,
   printedTable,
+  reproduces,
   shiftMultipliers,
+  table2Provenance,
 } from '../spline/index.ts';
 import { type AppState, knotSlot } from './state.ts';
 
@@ -37,6 +42,19 @@ export interface Model {
   paper: Multipliers | null;
   /** The printed tables, for the paper's own n and k only. */
   printed: PrintedTable | null;
+  /**
+   * Table 2's provenance, with `printed`: m is the printed Table 1 completed to i = 0…n (end
+   * conditions, symmetry about k) and D the differences computed from it, which round to Table 2.
+   */
+  fromPrinted: FromPrinted | null;
+}
+
+/** Table 2 recomputed from the printed Table 1, and how many printed D_i each candidate reproduces. */
+export interface FromPrinted extends Multipliers {
+  /** This table: D from the printed Table 1 (`fromPrinted`) and the exact D (`exact`). */
+  here: Provenance;
+  /** Tables 2(a) and 2(b) together. */
+  both: Provenance;
 }
 
 /** m_i (index i = 0…n) and D_i (segment array index, see firstIndex). */
@@ -64,6 +82,7 @@ export function buildModel(s: AppState): Model {
     exact: null,
     paper: null,
     printed: null,
+    fromPrinted: null,
   };
   if (s.k !== null) {
     setMovedKnot(model, s.k);
@@ -81,6 +100,12 @@ export function setMovedKnot(model: Model, k: number): void {
   const pm = paperMultipliers(model.n, k, model.curve);
   model.paper = pm && { m: pm, D: paperSegmentDifferences(model.n, k, model.curve)! };
   model.printed = printedTable(model.n, k, model.curve);
+  const t = model.printed;
+  if (t) {
+    const D = differencesFromPrinted(t);
+    const here = { fromPrinted: reproduces(t, D), exact: reproduces(t, model.exact.D) };
+    model.fromPrinted = { m: printedMultipliers(t), D, here, both: table2Provenance() };
+  } else model.fromPrinted = null;
 }
 
 /**

@@ -10,5 +10,16 @@ export {
   errata,
   type FormulaScope,
 } from './errata.ts';
-export { type PrintedTable, printedTable } from './printed.ts';
+export {
+  differencesFromPrinted,
+  PRINTED_EXAMPLES,
+  type PrintedTable,
+  type Provenance,
+  printedMultipliers,
+  printedTable,
+  type Reproduced,
+  reproduces,
+  round4,
+  table2Provenance,
+} from './printed.ts';
 export { type LinearSystem, linearSystem, schemeMultipliers } from './scheme.ts';

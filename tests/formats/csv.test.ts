@@ -30,13 +30,21 @@ describe('tablesCsv', () => {
         expect(cell(r.paper!)).toBe(model.paper!.m[i]);
         expect(cell(r.printed!)).toBe(model.printed!.multipliers[i] ?? null);
         expect(Number(r.measured)).toBe(mm[i]);
+        expect(Number(r.from_printed)).toBe(model.fromPrinted!.m[i]);
       });
       D.forEach((r, j) => {
         expect(Number(r.exact)).toBe(model.exact!.D[j]);
         expect(cell(r.paper!)).toBe(model.paper!.D[j]);
         expect(cell(r.printed!)).toBe(model.printed!.segments[j] ?? null);
         expect(Number(r.measured)).toBe(md[j]);
+        expect(Number(r.from_printed)).toBe(model.fromPrinted!.D[j]);
       });
+      // from_printed is Table 1 itself where printed, and rounds to every printed D of Table 2.
+      const t2 = curve === 'open' ? printed.t2a : printed.t2b;
+      expect(
+        D.slice(0, t2.length).map((r) => Math.round(Number(r.from_printed) * 1e4) / 1e4),
+      ).toEqual(t2);
+      for (const r of m) if (r.printed !== '') expect(r.from_printed).toBe(r.printed);
       // Oracles beyond the model: the spline module and the paper's own tables.
       expectClose(
         m.map((r) => Number(r.exact)),
@@ -63,6 +71,7 @@ describe('tablesCsv', () => {
     expect(other.length).toBeGreaterThan(5);
     expect(other.every((r) => r.printed === '')).toBe(true);
     const still = buildModel({ ...presetState('fig2')!, k: null, d: [0, 0] });
-    expect(tablesCsv(still)).toBe('table,i,exact,printed,paper,measured\n');
+    expect(other.every((r) => r.from_printed === '')).toBe(true);
+    expect(tablesCsv(still)).toBe('table,i,exact,printed,paper,measured,from_printed\n');
   });
 });

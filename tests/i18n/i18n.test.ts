@@ -43,6 +43,20 @@ const SAMPLES: Record<string, unknown[][]> = {
     ['0.1243', '0.124343', null, true],
     ['1.7321', '1.7320494', '1.7320499', true, '1.7320', true],
   ],
+  'tables.fromTable1': [
+    [
+      '0.1368',
+      '0.136792',
+      '0.136706',
+      ['m₄ = 0.1244 (exact 0.1243)', 'm₅ = −0.4643 (exact −0.4641)'],
+    ],
+    ['0.0367', '0.036663', '0.036627', []],
+  ],
+  'tables.slip': [[5, '−0.4643', '−0.4641']],
+  'tables.provenance': [
+    [{ from: 10, exact: 6, total: 10 }, { from: 16, exact: 12, total: 16 }, true],
+    [{ from: 6, exact: 5, total: 6 }, { from: 15, exact: 12, total: 16 }, false],
+  ],
   'controls.removeHelp': [[null], [6]],
   'exportMenu.pngFailed': [['no canvas']],
   'exportMenu.loadFailed': [['not JSON.']],

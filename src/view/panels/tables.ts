@@ -2,6 +2,7 @@ import { select } from 'd3-selection';
 import { en, type Messages } from '../../i18n/index.ts';
 import { measuredDifference, measuredMultiplier } from '../../model/measured.ts';
 import type { Model } from '../../model/model.ts';
+import { round4, segmentControlIndices } from '../../spline/index.ts';
 
 /** Rows shown at most; longer tables show a window around k and summarise the rest. */
 export const TABLE_WINDOW = 12;
@@ -9,7 +10,8 @@ export const TABLE_WINDOW = 12;
 const f6 = (v: number | null | undefined) => (v === null || v === undefined ? '—' : v.toFixed(6));
 const f4 = (v: number | null | undefined) => (v === null || v === undefined ? '—' : v.toFixed(4));
 const attr = (v: number | null | undefined) => (v === null || v === undefined ? '' : String(v));
-const round4 = (v: number) => Math.round(v * 1e4) / 1e4;
+/** Four decimals with a true minus sign, for sentences. */
+const f4s = (v: number) => v.toFixed(4).replace('-', '−');
 
 interface Row {
   /** Paper index (i for m, segment index for D). */
@@ -81,7 +83,8 @@ export class Tables {
   private setMeasured(kind: 'm' | 'D', i: number, v: number | null): void {
     const tr = this.rowEls[kind].get(i);
     if (!tr) return;
-    const cell = tr.cells[4]!;
+    // The last cell: Table 2 has one column more ("from printed Table 1") than Table 1.
+    const cell = tr.cells[tr.cells.length - 1]!;
     const text = f6(v);
     if (cell.textContent === text && tr.hasAttribute('data-measured')) return;
     tr.setAttribute('data-measured', attr(v));
@@ -104,6 +107,9 @@ export class Tables {
         ? model.printed.multipliers
         : model.printed.segments
       : null;
+    // Table 2 only: D from the printed Table 1, where Table 2's printed values come from.
+    const fromPrinted = kind === 'D' ? (model.fromPrinted?.D ?? null) : null;
+    const columns = head.length;
     el.replaceChildren();
     const rowEls = this.rowEls[kind];
     rowEls.clear();
@@ -133,8 +139,17 @@ export class Tables {
       rowEls.set(r.i, tr.node()!);
       tr.append('th').attr('scope', 'row').text(r.i);
       tr.append('td').text(f6(e));
+      if (fromPrinted) tr.attr('data-from-printed', attr(fromPrinted[r.j]));
       const cell = tr.append('td').text(f4(pr));
-      if (pr !== null && round4(e) !== pr) {
+      const fp = fromPrinted ? fromPrinted[r.j]! : null;
+      if (pr !== null && fp !== null && round4(e) !== pr && round4(fp) === pr) {
+        const reason = this.fromTable1(r.i, pr, fp, e);
+        cell
+          .classed('ks-differs', true)
+          .attr('tabindex', 0)
+          .attr('title', reason)
+          .attr('data-reason', reason);
+      } else if (pr !== null && round4(e) !== pr) {
         const slip = p !== null && round4(p) !== pr;
         // Seven decimals: the print, the exact value and the formula differ in the 4th–7th.
         const f7 = (v: number) => v.toFixed(7);
@@ -152,6 +167,11 @@ export class Tables {
           .attr('title', reason)
           .attr('data-reason', reason);
       }
+      if (kind === 'D')
+        tr.append('td')
+          .attr('class', 'ks-from-printed')
+          .text(f6(fp))
+          .attr('title', fp === null ? null : this.strings.fromPrintedHelp);
       tr.append('td')
         .text(paper ? f6(p) : '—')
         .attr('title', paper ? null : this.strings.noPaper);
@@ -164,9 +184,42 @@ export class Tables {
         .append('tr')
         .attr('class', 'ks-more')
         .append('td')
-        .attr('colspan', 5)
+        .attr('colspan', columns)
         .text(this.strings.more(hidden, outside.toExponential(1)));
     }
+    const fromP = model.fromPrinted;
+    if (kind === 'D' && fromP) {
+      const count = (p: typeof fromP.here) => ({
+        from: p.fromPrinted.matches,
+        exact: p.exact.matches,
+        total: p.fromPrinted.total,
+      });
+      const both = count(fromP.both);
+      select(el)
+        .append('p')
+        .attr('class', 'ks-table-note')
+        .attr('data-testid', 'table2-provenance')
+        .attr('data-reproduced', `${both.from}/${both.total}`)
+        .attr('data-exact-reproduced', `${both.exact}/${both.total}`)
+        .text(this.strings.provenance(count(fromP.here), both, both.from === both.total));
+    }
+  }
+
+  /**
+   * Why printed D_i differs from the exact one: it follows from the printed Table 1, and where
+   * that Table prints an m_j of this segment unlike the exact value rounded, say which.
+   */
+  private fromTable1(i: number, printed: number, fromPrinted: number, exact: number): string {
+    const model = this.model!;
+    const S = this.strings;
+    const table1 = model.fromPrinted!.m;
+    const slips = segmentControlIndices(model.n + 1, model.curve, i)
+      // The open curve's Q_0 and Q_n are Q_1 and Q_{n−1} again (end conditions): name each once.
+      .map((c) => (model.curve === 'open' ? Math.min(Math.max(c, 1), model.n - 1) : c))
+      .filter((c, at, all) => all.indexOf(c) === at)
+      .filter((c) => round4(model.exact!.m[c]!) !== table1[c])
+      .map((c) => S.slip(c, f4s(table1[c]!), f4s(round4(model.exact!.m[c]!))));
+    return S.fromTable1(f4(printed), f6(fromPrinted), f6(exact), slips);
   }
 }
 

@@ -1,0 +1,75 @@
+// @vitest-environment happy-dom
+import { describe, expect, it } from 'vitest';
+import { ja } from '../../../src/i18n/index.ts';
+import { buildModel } from '../../../src/model/model.ts';
+import { presetState } from '../../../src/model/presets.ts';
+import { Tables } from '../../../src/view/panels/tables.ts';
+import { exact, printed } from '../../spline/tables.ts';
+
+/** Renders Table 2 of a preset into a detached element. */
+function table2(id: string, strings?: typeof ja.tables): HTMLElement {
+  const el = document.createElement('div');
+  new Tables(null, el, strings).render(buildModel(presetState(id)!));
+  return el;
+}
+
+const round4 = (v: number) => Math.round(v * 1e4) / 1e4;
+
+describe('Table 2: printed, from the printed Table 1, exact', () => {
+  for (const [id, t2, dExact, first] of [
+    ['fig2', printed.t2a, exact.dOpen, 1],
+    ['fig3', printed.t2b, exact.dClosed, 0],
+  ] as const) {
+    it(`${id}: every printed D_i is the rounding of its "from printed Table 1" neighbour`, () => {
+      const el = table2(id);
+      t2.forEach((p, j) => {
+        const tr = el.querySelector<HTMLTableRowElement>(`tr[data-testid="D-${j + first}"]`)!;
+        const fp = Number(tr.dataset.fromPrinted);
+        expect(round4(fp), `D_${j + first}`).toBe(p);
+        expect(Number(tr.dataset.printed)).toBe(p);
+        expect(tr.cells[2]!.textContent).toBe(p.toFixed(4));
+        expect(tr.cells[3]!.textContent).toBe(fp.toFixed(6));
+        expect(Number(tr.dataset.exact)).toBeCloseTo(dExact[j]!, 6);
+        // An explanation exactly where the exact value does not round to the print.
+        const reason = tr.cells[2]!.dataset.reason;
+        if (round4(dExact[j]!) === p) expect(reason, `D_${j + first}`).toBeUndefined();
+        else expect(reason).toContain(`from the printed Table 1 ${fp.toFixed(6)}`);
+      });
+    });
+  }
+
+  it('names Table 1’s m_5 = −0.4643 where it moves D_4 (and only rounding for closed D_3)', () => {
+    const open = table2('fig2');
+    const d4 = open.querySelector('tr[data-testid="D-4"]')!.querySelector('[data-reason]')!;
+    expect(d4.getAttribute('data-reason')).toContain('m₅ = −0.4643 (exact −0.4641)');
+    expect(d4.getAttribute('data-reason')).toContain('m₄ = 0.1244 (exact 0.1243)');
+    const d2 = open.querySelector('tr[data-testid="D-2"]')!.querySelector('[data-reason]')!;
+    expect(d2.getAttribute('data-reason')).toContain('m₄ = 0.1244');
+    expect(d2.getAttribute('data-reason')).not.toContain('m₅');
+    const closed = table2('fig3');
+    const d3 = closed.querySelector('tr[data-testid="D-3"]')!.querySelector('[data-reason]')!;
+    expect(d3.getAttribute('data-reason')).toContain('rounding alone');
+  });
+
+  it('states the computed check: 16 of 16 from the printed Table 1, 12 of 16 exact', () => {
+    const open = table2('fig2').querySelector<HTMLElement>('[data-testid="table2-provenance"]')!;
+    expect(open.dataset.reproduced).toBe('16/16');
+    expect(open.dataset.exactReproduced).toBe('12/16');
+    expect(open.textContent).toContain('reproduces 10 of 10 printed values here (16 of 16');
+    expect(open.textContent).toContain('the exact Dᵢ reproduce 7 of 10 (12 of 16)');
+    const closed = table2('fig3').querySelector('[data-testid="table2-provenance"]')!;
+    expect(closed.textContent).toContain('6 of 6');
+    expect(closed.textContent).toContain('5 of 6');
+    const jaNote = table2('fig2', ja.tables).querySelector('[data-testid="table2-provenance"]')!;
+    expect(jaNote.textContent).toContain('16 個のうち 16 個');
+  });
+
+  it('shows neither the column’s numbers nor the check beyond the paper’s examples', () => {
+    const el = table2('zigzag');
+    expect(el.querySelector('[data-testid="table2-provenance"]')).toBeNull();
+    const tr = el.querySelector<HTMLTableRowElement>('tr[data-testid^="D-"]')!;
+    expect(tr.hasAttribute('data-from-printed')).toBe(false);
+    expect(tr.cells[3]!.textContent).toBe('—');
+    expect(tr.cells.length).toBe(6);
+  });
+});
