@@ -271,8 +271,11 @@ export const en = {
     zero: (k: number) => `Knot ${k} is selected and has not moved.`,
     moved: (k: number, dist: string, qdist: string, ratio: string, nearSqrt3: boolean) =>
       `Knot ${k} moved ${dist} units; its control point moved ${qdist} units, ${nearSqrt3 ? `about √3 times (${ratio})` : `${ratio} times as far`}.`,
-    neighbours: (list: string, ratio: string) =>
-      `Neighbours: ${list} — each about ${ratio} times the last.`,
+    /** `ratio`: the mean step when every step is about −(2 − √3), else the steps themselves. */
+    neighbours: (list: string, ratio: string, about = true) =>
+      about
+        ? `Neighbours: ${list} — each about ${ratio} times the last.`
+        : `Neighbours: ${list} — step by step ${ratio} times the last.`,
     far: (seg: string, d: string) =>
       `In the third segment away (segment ${seg}) the curve moved at most ${d} of that.`,
   },
@@ -283,26 +286,42 @@ export const en = {
   findings: {
     centre: {
       interior:
-        'Q_{{k}} moves the same way as P_{{k}}, m_{{k}} = {mk} times as far — about √3 = {sqrt3}.',
+        'Q_{{k}} moves the same way as P_{{k}}, m_{{k}} = {mk} times as far — about √3 = {sqrt3} (within 2%).',
+      short:
+        'Q_{{k}} moves the same way as P_{{k}}, m_{{k}} = {mk} times as far: on so short a loop not yet about √3 = {sqrt3} ({off}% off, more than 2%).',
       endStart:
-        'Q_{{k}} moves the same way as P_{{k}}, but near the open end only m_{{k}} = {mk} times as far. The paper prints {printed} for k = {j}; for large n the exact value is {limit}.',
+        'Q_{{k}} moves the same way as P_{{k}}, but near the open end only m_{{k}} = {mk} times as far.',
       endMirror:
-        'Q_{{k}} moves the same way as P_{{k}}, but near the open end only m_{{k}} = {mk} times as far. k = {k} mirrors k = {j}, for which the paper prints {printed}; for large n the exact value is {limit}.',
+        'Q_{{k}} moves the same way as P_{{k}}, but near the open end only m_{{k}} = {mk} times as far; k = {k} mirrors k = {j}.',
+      printedFraction:
+        'For k = {j} the paper gives m_{{j}} ≈ {pnum}/{pden} = {printed}; for large n the exact value is {limit}.',
+      printedDecimal:
+        'For k = {j} the paper gives m_{{j}} ≈ {printed}; for large n the exact value is {limit}.',
     },
     symmetry: {
       closed:
         'A closed curve changes exactly symmetrically about k: the largest |m_{k−i} − m_{k+i}| is {asym}.',
       middle:
         'k = {k} is the middle knot of this open curve, so the change is exactly symmetric: the largest |m_{k−i} − m_{k+i}| is {asym}.',
-      open: 'An open curve changes nearly symmetrically about k: the largest |m_{k−i} − m_{k+i}| is {asym} (exactly 0 only for the middle knot).',
+      open: 'An open curve changes nearly symmetrically about k: the largest |m_{k−i} − m_{k+i}| is {asym}, {asymPct}% of m_{k} — within 2%, our rule for “nearly” (exactly 0 only for the middle knot).',
+      lopsided:
+        'So near the open end the change is not nearly symmetric: m_{{ileft}} = {mleft} against m_{{iright}} = {mright}, a gap of {asymPct}% of m_{k} (more than 2%), as Q_{0} = Q_{1} (or Q_{n} = Q_{n−1}) holds the near side back.',
       end: 'k = {k} is an end knot of this open curve: no control point beyond it to compare with.',
       erratum: 'The abstract swaps “open” and “closed” here; the body has it right.',
     },
     ratio: {
-      both: 'Each step away multiplies by about −(2 − √3) = {expected}, flipping the sign: going right {right}, going left {left}.',
+      both: 'Each step away flips the sign and shrinks the change: going right the ratios are {right}, going left {left}.',
       right:
-        'Each step away multiplies by about −(2 − √3) = {expected}, flipping the sign: going right {right} (k is at the left end).',
-      left: 'Each step away multiplies by about −(2 − √3) = {expected}, flipping the sign: going left {left} (k is at the right end).',
+        'Each step away flips the sign and shrinks the change: going right the ratios are {right} (k is at the left end).',
+      left: 'Each step away flips the sign and shrinks the change: going left the ratios are {left} (k is at the right end).',
+      allAbout: 'Each is about −(2 − √3) = {expected} (within 2%).',
+      othersAbout: 'The others are about −(2 − √3) = {expected} (within 2%).',
+      first:
+        'The step into Q_{{firstI}} is −1/5 = {firstRatio}: with Q_{0} = Q_{1} the first row reads 5ΔQ_{1} + ΔQ_{2} = 0, the paper’s 1/5 (after eq. (28)).',
+      last: 'The step into Q_{{lastI}} is −1/5 = {lastRatio}: with Q_{n} = Q_{n−1} the last row reads ΔQ_{n−2} + 5ΔQ_{n−1} = 0, as at the first end (eq. (28)).',
+      far: 'The last steps, into Q_{{farI}} and Q_{{farJ}} across the loop from k, are −1/5 = {farRatio}: those two mirror each other about k and move alike, so each one’s row reads like an open end’s 5ΔQ_{1} + ΔQ_{2} = 0.',
+      nearOpposite:
+        'The last steps, into Q_{{nearOppositeI}} and Q_{{nearOppositeJ}}, are −2/7 = {nearOppositeRatio}: between them sits Q_{{opposite}}, opposite k, which moves −1/2 as much as each of them.',
       none: 'The curve is too short for a step away from k.',
     },
     falloff: {
@@ -310,6 +329,7 @@ export const en = {
       left: 'D_{i} falls off exponentially: three segments away, D_{{sleft}} = {dleft} (none on the right).',
       right:
         'D_{i} falls off exponentially: three segments away, D_{{sright}} = {dright} (none on the left).',
+      same: 'D_{i} falls off exponentially: three segments away on either side is the same segment of this loop, D_{{sleft}} = {dleft}.',
       below: 'That is below 4%, as the paper says.',
       notBelow: 'That is not below 4% here.',
       none: 'The curve is too short to have a segment three segments away from k.',

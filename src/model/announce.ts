@@ -1,6 +1,7 @@
 import { en, type Messages } from '../i18n/index.ts';
 import { joinSentences } from '../i18n/lang.ts';
 import type { Model } from './model.ts';
+import { about, aboutSqrt3, RATIO } from './rules.ts';
 
 const signed = (v: number) => `${v >= 0 ? '+' : '−'}${Math.abs(v).toFixed(3)}`;
 
@@ -25,7 +26,9 @@ export function describeMove(model: Model, strings: Messages['announce'] = en.an
     return (qx * dx + qy * dy) / (dist * dist);
   };
   const mk = dq(k);
-  const near = Math.abs(mk - Math.sqrt(3)) < 0.01;
+  // The findings panel's rule, asked of the exact m_k, so the two never disagree (rules.ts).
+  const exact = model.exact.m;
+  const near = aboutSqrt3(model.curve, model.n, k, exact[k]!);
   const parts = [
     S.moved(k, dist.toFixed(2), (Math.abs(mk) * dist).toFixed(2), mk.toFixed(3), near),
   ];
@@ -39,8 +42,19 @@ export function describeMove(model: Model, strings: Messages['announce'] = en.an
     const values = Array.from({ length: steps + 1 }, (_, s) => dq(k + side * s));
     const ratios = values.slice(1).map((v, s) => v / values[s]!);
     const mean = ratios.reduce((a, b) => a + b, 0) / ratios.length;
+    // "each about" only where every step is, by the exact ratios (near an open end or across a
+    // short loop a step is −1/5 or −2/7: the findings panel says why); else the steps themselves.
+    const at = (i: number) => exact[((i % count) + count) % count]!;
+    const regular = Array.from({ length: steps }, (_, s) => k + side * (s + 1)).every((i) =>
+      about(at(i) / at(i - side), RATIO),
+    );
+    const minus = (v: number) => v.toFixed(3).replace('-', '−');
     parts.push(
-      S.neighbours(values.slice(1).map(signed).join(', '), mean.toFixed(3).replace('-', '−')),
+      S.neighbours(
+        values.slice(1).map(signed).join(', '),
+        regular ? minus(mean) : ratios.map(minus).join(', '),
+        regular,
+      ),
     );
   }
   // Counting from the moved knot, the third segment after it is k+2 and before it k−3 (Sec. 4);

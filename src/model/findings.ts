@@ -8,6 +8,16 @@ import {
   shiftMultipliers,
 } from '../spline/index.ts';
 import type { FormulaName } from './formulas.ts';
+import {
+  ABOUT,
+  about,
+  aboutSqrt3,
+  END_CASES,
+  endDistance,
+  FOUR_PERCENT,
+  overshoots,
+  RATIO,
+} from './rules.ts';
 
 /** The sentence templates of one language: `en.findings` or its twin. */
 export type FindingStrings = Messages['findings'];
@@ -26,6 +36,11 @@ export interface Finding {
   values: Readonly<Record<string, number | readonly number[]>>;
   /** Paper indices (knots, segments), by placeholder name: shown as integers. */
   indices: Readonly<Record<string, number>>;
+  /**
+   * Decimals a value is stated with where its source has fewer than the panel would show (the
+   * paper's "≈ 1.73" has two); values not named here get the panel's own precision.
+   */
+  decimals: Readonly<Record<string, number>>;
   /** Yes/no facts, e.g. `below` (three segments away D < 0.04) or `overshoots` (some D > 1). */
   flags: Readonly<Record<string, boolean>>;
   /** Names in `values` of the finding's main number(s), most important first. */
@@ -37,19 +52,24 @@ export interface Finding {
 }
 
 const SQRT3 = Math.sqrt(3);
-/** The step ratio the paper predicts, −(2 − √3). */
-const RATIO = -(2 - SQRT3);
 /** How many steps each side the ratio finding shows. */
 const STEPS = 3;
-/** The paper's printed end values for k = 1, 2, 3 (Sec. 3.1), by distance from the end. */
-const END_PRINTED = [90 / 71, 120 / 71, 1.73] as const;
+/**
+ * The paper's end values for k = 1, 2, 3 (Sec. 3.1): "ΔQ_1 ≈ 90/71 ΔP_1 ≈ 1.27 ΔP_1",
+ * "≈ (120/71) ΔP_2 ≈ 1.69", "ΔQ_3 ≈ 1.73 ΔP_3" — a fraction, or two decimals and nothing more.
+ */
+const END_PRINTED = [
+  { num: 90, den: 71 },
+  { num: 120, den: 71 },
+  { value: 1.73, decimals: 2 },
+] as const;
 const END_ERRATA = ['k1-limit', 'k2-limit', null] as const;
 
 type Parts = Partial<Finding> & Pick<Finding, 'sentences' | 'values' | 'main' | 'formulas'>;
 
 /** A finding with the usual defaults: it applies, its only index is k, no flags, no erratum. */
 function make(id: FindingId, k: number, parts: Parts): Finding {
-  return { id, applies: true, indices: { k }, flags: {}, erratum: null, ...parts };
+  return { id, applies: true, indices: { k }, decimals: {}, flags: {}, erratum: null, ...parts };
 }
 
 /** The paper's four findings for moving knot k of a curve with the paper's n, with live numbers. */
@@ -71,23 +91,29 @@ export function findings(
 
 function centre(curve: Curve, n: number, k: number, m: Float64Array, S: FindingStrings): Finding {
   const mk = m[k]!;
-  const flags = { sameWay: mk > 0 };
+  const flags = { sameWay: mk > 0, aboutSqrt3: aboutSqrt3(curve, n, k, mk) };
   // Distance from the nearer open end: k counts from P_1, its mirror n − k from P_{n−1}.
-  const j = curve === 'open' ? Math.min(k, n - k) : Number.POSITIVE_INFINITY;
-  if (j > 3) {
-    const values = { mk, sqrt3: SQRT3 };
+  const j = endDistance(curve, n, k);
+  if (j > END_CASES) {
     return make('centre', k, {
-      sentences: [S.centre.interior],
-      values,
+      sentences: [flags.aboutSqrt3 ? S.centre.interior : S.centre.short],
+      values: { mk, sqrt3: SQRT3, off: Math.abs(mk / SQRT3 - 1) * 100 },
       flags,
       main: ['mk'],
-      formulas: ['shift', 'centre'],
+      formulas: flags.aboutSqrt3 ? ['shift', 'centre'] : ['shift'],
     });
   }
+  const p = END_PRINTED[j - 1]!;
+  const fraction = 'num' in p;
+  const printed = fraction ? p.num / p.den : p.value;
   return make('centre', k, {
-    sentences: [k === j ? S.centre.endStart : S.centre.endMirror],
-    values: { mk, printed: END_PRINTED[j - 1]!, limit: openCentreLimit(j), sqrt3: SQRT3 },
-    indices: { k, j },
+    sentences: [
+      k === j ? S.centre.endStart : S.centre.endMirror,
+      fraction ? S.centre.printedFraction : S.centre.printedDecimal,
+    ],
+    values: { mk, printed, limit: openCentreLimit(j), sqrt3: SQRT3 },
+    indices: fraction ? { k, j, pnum: p.num, pden: p.den } : { k, j },
+    decimals: fraction ? {} : { printed: p.decimals },
     flags,
     main: ['mk'],
     formulas: ['shift', `end${j as 1 | 2 | 3}Printed`, `end${j as 1 | 2 | 3}Limit`],
@@ -101,43 +127,122 @@ function symmetry(curve: Curve, n: number, k: number, m: Float64Array, S: Findin
   const at = (i: number) => m[curve === 'closed' ? (i + count) % count : i]!;
   const reach = curve === 'closed' ? Math.floor(count / 2) : Math.min(k - 1, n - 1 - k);
   let asym = 0;
-  for (let i = 1; i <= reach; i++) asym = Math.max(asym, Math.abs(at(k - i) - at(k + i)));
+  let worst = 1;
+  for (let i = 1; i <= reach; i++) {
+    const gap = Math.abs(at(k - i) - at(k + i));
+    if (gap > asym) [asym, worst] = [gap, i];
+  }
   const middle = curve === 'open' && 2 * k === n;
   const exact = curve === 'closed' || middle;
+  // The stated rule for "nearly": the largest gap is within ABOUT of m_k. Near an open end it is
+  // not (k = 2: m_1 = −0.340 against m_3 = −0.455), because Q_0 = Q_1 holds the near side back.
+  const asymPct = (asym / m[k]!) * 100;
+  const nearly = exact || asymPct <= ABOUT * 100;
   const s = S.symmetry;
-  const sentence = curve === 'closed' ? s.closed : middle ? s.middle : reach > 0 ? s.open : s.end;
+  const sentence =
+    curve === 'closed'
+      ? s.closed
+      : middle
+        ? s.middle
+        : reach === 0
+          ? s.end
+          : nearly
+            ? s.open
+            : s.lopsided;
+  const values: Record<string, number> = {};
+  const indices: Record<string, number> = { k };
+  if (reach > 0) {
+    values.asym = asym;
+    values.asymPct = asymPct;
+    if (sentence === s.lopsided) {
+      Object.assign(values, { mleft: at(k - worst), mright: at(k + worst) });
+      Object.assign(indices, { ileft: k - worst, iright: k + worst });
+    }
+  }
   return make('symmetry', k, {
     applies: reach > 0,
     sentences: [sentence, s.erratum],
-    values: reach > 0 ? { asym } : {},
-    flags: { exact },
+    values,
+    indices,
+    flags: { exact, nearly: reach > 0 && nearly },
     main: reach > 0 ? ['asym'] : [],
-    formulas: [exact ? 'symmetric' : 'nearlySymmetric'],
+    formulas: [exact ? 'symmetric' : nearly ? 'nearlySymmetric' : 'asymmetric'],
     erratum: 'abstract-symmetry',
   });
 }
 
+/**
+ * Where a step's ratio is not about −(2 − √3), and why: the ends of the recurrence. An open
+ * curve's first row is 5Q_1 + Q_2 = 6P_1 (Q_0 = Q_1), so the step into Q_1 is exactly −1/5 (the
+ * paper's 1/5 after eq. (28)), and likewise into Q_{n−1}. On a loop of odd N = n + 1 the two
+ * farthest points from k mirror each other and move alike, so their rows read the same
+ * 5ΔQ_a + ΔQ_{a−1} = 0: −1/5 again. On a loop of even N the point opposite k moves −1/2 as much
+ * as its two (equal) neighbours, which makes the step into them −2/7.
+ */
+type StepKind = 'first' | 'last' | 'far' | 'nearOpposite' | null;
+
+function stepKind(curve: Curve, n: number, i: number, s: number): StepKind {
+  if (curve === 'open') return i === 1 ? 'first' : i === n - 1 ? 'last' : null;
+  const count = n + 1;
+  if (count % 2 === 1 && s === (count - 1) / 2) return 'far';
+  if (count % 2 === 0 && s === count / 2 - 1) return 'nearOpposite';
+  return null;
+}
+
 function ratio(curve: Curve, n: number, k: number, m: Float64Array, S: FindingStrings): Finding {
   const count = n + 1;
+  const wrap = (i: number) => (curve === 'closed' ? (i + count) % count : i);
   // Open: Q_1 … Q_{n−1} (Q_0, Q_n are copies, their ratio is 1). Closed: up to half the loop.
-  const at = (i: number) => m[curve === 'closed' ? (i + count) % count : i]!;
   const reach = curve === 'closed' ? Math.floor((count - 1) / 2) : Number.POSITIVE_INFINITY;
   const right: number[] = [];
   const left: number[] = [];
+  const values: Record<string, number | readonly number[]> = { expected: RATIO, right, left };
+  const indices: Record<string, number> = { k };
+  const special: string[] = [];
+  let regular = 0;
   for (let s = 1; s <= Math.min(STEPS, reach); s++) {
-    if (curve === 'closed' || k + s <= n - 1) right.push(at(k + s) / at(k + s - 1));
-    if (curve === 'closed' || k - s >= 1) left.push(at(k - s) / at(k - s + 1));
+    for (const [side, list] of [
+      [1, right],
+      [-1, left],
+    ] as const) {
+      const i = k + side * s;
+      if (curve === 'open' && (i < 1 || i > n - 1)) continue;
+      const r = m[wrap(i)]! / m[wrap(i - side)]!;
+      list.push(r);
+      const kind = stepKind(curve, n, i, s);
+      if (kind === null) {
+        regular++;
+        continue;
+      }
+      // The loop's far pair is reached from both sides at once: one sentence names both.
+      if (kind === 'first' || kind === 'last' || side === 1) {
+        special.push(S.ratio[kind]);
+        values[`${kind}Ratio`] = r;
+        indices[`${kind}I`] = wrap(i);
+        if (kind === 'far' || kind === 'nearOpposite') indices[`${kind}J`] = wrap(k - s);
+        if (kind === 'nearOpposite') indices.opposite = wrap(k + count / 2);
+      }
+    }
   }
-  const worst = Math.max(0, ...[...right, ...left].map((x) => Math.abs(x - RATIO)));
+  const steps = [...right, ...left];
+  const worst = Math.max(0, ...steps.map((x) => Math.abs(x - RATIO)));
+  values.worst = worst;
   const s = S.ratio;
-  const sentence =
-    right.length && left.length ? s.both : right.length ? s.right : left.length ? s.left : s.none;
+  const sentences: string[] = [];
+  if (steps.length === 0) sentences.push(s.none);
+  else {
+    sentences.push(right.length && left.length ? s.both : right.length ? s.right : s.left);
+    if (regular > 0) sentences.push(special.length ? s.othersAbout : s.allAbout);
+    sentences.push(...special);
+  }
   return make('ratio', k, {
-    applies: right.length + left.length > 0,
-    sentences: [sentence],
-    values: { expected: RATIO, right, left, worst },
+    applies: steps.length > 0,
+    sentences,
+    values,
+    indices,
+    flags: { flips: steps.every((x) => x < 0), allAbout: steps.every((x) => about(x, RATIO)) },
     main: ['right', 'left'],
-    formulas: ['ratio', 'decay'],
+    formulas: regular > 0 ? ['ratio', 'decay'] : ['decay'],
   });
 }
 
@@ -149,13 +254,16 @@ function falloff(curve: Curve, n: number, k: number, d: Float64Array, S: Finding
   let sleft: number | null = k - 3;
   let sright: number | null = k + 2;
   if (curve === 'closed') {
-    // Around a loop of fewer than 5 segments the "third" one is nearer on the other side.
+    // Around a loop of fewer than 5 segments the "third" one is nearer on the other side; with
+    // exactly 5, both sides reach the same segment, which is then named once.
     if (count < 5) sleft = sright = null;
     else [sleft, sright] = [(k - 3 + count) % count, (k + 2) % count];
   } else {
     if (sleft < 1) sleft = null;
     if (sright > segmentCount(n, curve)) sright = null;
   }
+  const same = sleft !== null && sleft === sright;
+  if (same) sright = null;
   const values: Record<string, number> = {};
   const indices: Record<string, number> = { k };
   const flags: Record<string, boolean> = {};
@@ -167,30 +275,41 @@ function falloff(curve: Curve, n: number, k: number, d: Float64Array, S: Finding
     if (s === null) continue;
     values[`d${name}`] = d[s - first]!;
     indices[`s${name}`] = s;
-    flags[`below${name === 'left' ? 'Left' : 'Right'}`] = d[s - first]! < 0.04;
+    flags[`below${name === 'left' ? 'Left' : 'Right'}`] = d[s - first]! < FOUR_PERCENT;
     main.push(`d${name}`);
   }
   const f = S.falloff;
   const sentences: string[] = [];
+  const formulas: FormulaName[] = ['difference'];
   if (sleft !== null || sright !== null) {
-    sentences.push(sleft !== null && sright !== null ? f.both : sleft !== null ? f.left : f.right);
+    sentences.push(
+      same
+        ? f.same
+        : sleft !== null && sright !== null
+          ? f.both
+          : sleft !== null
+            ? f.left
+            : f.right,
+    );
     const below = Object.values(flags).every(Boolean);
     flags.below = below;
     sentences.push(below ? f.below : f.notBelow);
+    // The bound "< 0.04" is shown only where this curve meets it.
+    if (below) formulas.push('threeAway');
   } else sentences.push(f.none);
-  // D_i > 1 happens near an open end (NOTES.md: open, n = 15, k = 2, D_1 = 1.0004); a margin keeps
-  // the rounding of D = 1 next to k (1 + 4e−16) from counting.
+  // D_i > 1 happens near an open end (NOTES.md: open, n = 15, k = 2, D_1 = 1.0004). The exact
+  // excess is always in `values`; the sentence says "overshoots" only where a person can see it.
   let jmax = 0;
   for (let j = 1; j < count; j++) if (d[j]! > d[jmax]!) jmax = j;
   values.dmax = d[jmax]!;
-  flags.overshoots = d[jmax]! > 1 + 1e-12;
+  values.excess = d[jmax]! - 1;
+  flags.overshoots = overshoots(d[jmax]!);
   if (flags.overshoots) {
     values.overshoot = d[jmax]! - 1;
     indices.smax = jmax + first;
     indices.snext = curve === 'closed' ? (jmax + 1) % count : jmax + first + 1;
     sentences.push(f.overshoot);
   }
-  const formulas: FormulaName[] = ['difference', 'threeAway'];
   return make('falloff', k, {
     applies: main.length > 0,
     sentences,

@@ -28,6 +28,7 @@ export const FORMULAS = {
   // Finding 2: symmetry about k.
   symmetric: 'm_{k-i} = m_{k+i}',
   nearlySymmetric: 'm_{k-i} \\approx m_{k+i}',
+  asymmetric: 'm_{k-i} \\neq m_{k+i}',
   // Finding 3: each step away.
   ratio: '\\frac{m_{k\\pm(j+1)}}{m_{k\\pm j}} \\approx -(2-\\sqrt{3}) \\approx -0.268',
   decay: '|m_i| \\approx \\sqrt{3}\\,(2-\\sqrt{3})^{|i-k|}',

@@ -101,7 +101,10 @@ const SAMPLES: Record<string, unknown[][]> = {
     [6, '14.00', '24.25', '1.732', true],
     [1, '10.00', '12.68', '1.268', false],
   ],
-  'announce.neighbours': [['−0.464, +0.124', '-0.268']],
+  'announce.neighbours': [
+    ['−0.464, +0.124', '-0.268'],
+    ['−0.464, +0.124', '−0.268, −0.200', false],
+  ],
   'announce.far': [['8', '3.7%']],
   'controller.invalid': [['k must be an integer from 1 to 11']],
   'controller.unknownPreset': [['nope']],

@@ -1,6 +1,8 @@
 import { describe, expect, it } from 'vitest';
+import { en } from '../../src/i18n/index.ts';
 import { type Finding, findings } from '../../src/model/findings.ts';
 import { FORMULAS } from '../../src/model/formulas.ts';
+import { aboutSqrt3 } from '../../src/model/rules.ts';
 import { type Curve, SplineError } from '../../src/spline/index.ts';
 import { denseMatrix, denseSolve } from '../helpers.ts';
 
@@ -168,5 +170,72 @@ describe('every curve, however small', () => {
   it('rejects a knot that does not exist', () => {
     expect(() => findings('open', 12, 0)).toThrow(SplineError);
     expect(() => findings('closed', 11, 12)).toThrow(SplineError);
+  });
+});
+
+describe('issue 13, part 4: sentences true for every curve', () => {
+  it('names the −1/5 step into Q_1 (open) and across an odd loop, and why', () => {
+    const open = get('open', 12, 3, 'ratio');
+    expect(list(open, 'left')).toEqual([expect.closeTo(-5 / 19, 12), expect.closeTo(-1 / 5, 12)]);
+    expect(open.sentences).toContain(en.findings.ratio.first);
+    expect(open.indices.firstI).toBe(1);
+    const loop = get('closed', 6, 3, 'ratio');
+    expect(list(loop, 'right').map((x) => x.toFixed(4))).toEqual(['-0.2676', '-0.2632', '-0.2000']);
+    expect(loop.sentences).toContain(en.findings.ratio.far);
+    expect([loop.indices.farI, loop.indices.farJ]).toEqual([6, 0]);
+    expect(num(loop, 'farRatio')).toBeCloseTo(-0.2, 12);
+    // An even loop: the step next to the point opposite k is −2/7.
+    const even = get('closed', 3, 1, 'ratio');
+    expect(num(even, 'nearOppositeRatio')).toBeCloseTo(-2 / 7, 12);
+    expect(even.sentences).not.toContain(en.findings.ratio.othersAbout);
+  });
+
+  it('calls k = 2 not nearly symmetric (m_1 = −0.340 against m_3 = −0.455), k = 4 nearly', () => {
+    const k2 = get('open', 20, 2, 'symmetry');
+    expect(k2.flags.nearly).toBe(false);
+    expect(k2.sentences[0]).toBe(en.findings.symmetry.lopsided);
+    expect([num(k2, 'mleft'), num(k2, 'mright')].map((x) => x.toFixed(3))).toEqual([
+      '-0.340',
+      '-0.455',
+    ]);
+    const k4 = get('open', 20, 4, 'symmetry');
+    expect(k4.flags.nearly).toBe(true);
+    expect(num(k4, 'asymPct')).toBeLessThan(2);
+  });
+
+  it('reports no invisible overshoot (n = 12, k = 5: 1 + 5.1e−11), but keeps its exact excess', () => {
+    const f = get('open', 12, 5, 'falloff');
+    expect(f.flags.overshoots).toBe(false);
+    expect(num(f, 'excess')).toBeGreaterThan(4e-11);
+    expect(num(f, 'excess')).toBeLessThan(6e-11);
+    expect(f.sentences).not.toContain(en.findings.falloff.overshoot);
+    expect(get('open', 15, 2, 'falloff').flags.overshoots).toBe(true);
+  });
+
+  it('gives the paper’s “≈ 1.73” its two decimals, and 90/71 as a fraction', () => {
+    const k3 = get('open', 12, 3, 'centre');
+    expect(k3.decimals.printed).toBe(2);
+    expect(k3.sentences).toContain(en.findings.centre.printedDecimal);
+    const k1 = get('open', 12, 1, 'centre');
+    expect(k1.indices).toMatchObject({ pnum: 90, pden: 71 });
+  });
+
+  it('names the one third segment of a 5-segment loop once, with no “< 0.04” beside “not below”', () => {
+    const f = get('closed', 4, 2, 'falloff');
+    expect(f.sentences[0]).toBe(en.findings.falloff.same);
+    expect(f.indices.sright).toBeUndefined();
+    expect(f.flags.below).toBe(false);
+    expect(f.formulas).not.toContain('threeAway');
+    expect(get('open', 12, 6, 'falloff').formulas).toContain('threeAway');
+  });
+
+  it('does not call m = 1.6667 (closed n = 2) about √3, by the rule the announcement shares', () => {
+    const f = get('closed', 2, 0, 'centre');
+    expect(num(f, 'mk')).toBeCloseTo(5 / 3, 12);
+    expect(f.flags.aboutSqrt3).toBe(false);
+    expect(aboutSqrt3('closed', 2, 0, 5 / 3)).toBe(false);
+    expect(aboutSqrt3('closed', 11, 6, get('closed', 11, 6, 'centre').values.mk as number)).toBe(
+      true,
+    );
   });
 });

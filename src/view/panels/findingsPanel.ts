@@ -28,14 +28,24 @@ export function formatNumber(x: number): string {
 const TOKEN = /_\{((?:[^{}]|\{\w+\})*)\}|\{(\w+)\}/g;
 
 const precise = format('.7r');
+/** The centre finding's multipliers, shown to 7 significant digits. */
+const PRECISE = new Set(['mk', 'printed', 'limit', 'sqrt3']);
 
-function valueText(finding: Finding, name: string, S: Messages['findingsPanel']): string {
+/** How the panel shows placeholder `name` of a finding: the exact text of its number span. */
+export function valueText(
+  finding: Finding,
+  name: string,
+  S: Messages['findingsPanel'] = en.findingsPanel,
+): string {
   if (name in finding.indices) return String(finding.indices[name]);
   const v = finding.values[name];
   if (v === undefined) throw new Error(`finding ${finding.id}: no number for {${name}}`);
+  // A number stated with the decimals of its source (the paper's "≈ 1.73"), not more.
+  const decimals = finding.decimals[name];
+  if (typeof v === 'number' && decimals !== undefined) return format(`.${decimals}f`)(v);
   // The end cases differ from the print in the 4th decimal (90/71 = 1.267606 against 3 − √3 =
   // 1.267949): four significant digits would show them equal, hiding the very point.
-  if (typeof v === 'number' && finding.id === 'centre' && Math.abs(v) >= 1e-3) return precise(v);
+  if (typeof v === 'number' && finding.id === 'centre' && PRECISE.has(name)) return precise(v);
   if (typeof v === 'number') return formatNumber(v);
   return v.length ? v.map(formatNumber).join(S.listSeparator) : S.emptyList;
 }

@@ -1,5 +1,6 @@
 import { symbol, symbolDiamond } from 'd3-shape';
 import { en, type Messages } from '../../i18n/index.ts';
+import { overshoots } from '../../model/rules.ts';
 import {
   createFrame,
   differencesIndices,
@@ -39,7 +40,6 @@ export interface DifferencesPlot {
   element: SVGSVGElement;
 }
 
-const OVER = 1 + 1e-9; // D = 1 next to k up to rounding; the overshoot is visibly larger
 const r2 = (v: number) => Math.round(v * 100) / 100;
 
 /** Creates the bar chart of D_i on a log axis, with the paper's 4% line, in `container`, worded by `strings`. */
@@ -99,7 +99,8 @@ export function createDifferencesPlot(
       .attr('width', r2(slotW * 0.78))
       .attr('y', (p) => r2(Math.min(yOf(y, p.v), PLOT.h - 1.5)))
       .attr('height', (p) => r2(Math.max(PLOT.h - yOf(y, p.v), 1.5)));
-    const over = pts.filter((p) => p.v > OVER);
+    // The findings' one threshold (rules.ts): a D above 1 by less reads 1.000000 everywhere.
+    const over = pts.filter((p) => overshoots(p.v));
     joinMarks(overG, 'rect', over, 'D-over')
       .attr('class', 'ks-bar-hatch')
       .attr('fill', `url(#${hatch})`)
@@ -116,7 +117,9 @@ export function createDifferencesPlot(
     if (idx.length < count) lines.push(S.window(idx[0]!, idx.at(-1)!, d.first, lastSeg));
     const clipped = pts.filter((p) => isClipped(y, p.v)).length;
     if (clipped > 0) lines.push(S.clipped(clipped, tickLabel(y.domain()[0]!)));
-    const overAll = Array.from(d.exact, (v, j) => ({ i: j + first, v })).filter((p) => p.v > OVER);
+    const overAll = Array.from(d.exact, (v, j) => ({ i: j + first, v })).filter((p) =>
+      overshoots(p.v),
+    );
     const list = overAll.slice(0, 3).map((p) => S.overItem(p.i, fmtValue(p.v, 6)));
     if (list.length) lines.push(S.overNote(list.join(', ')));
     drawLegendAndCaption(frame, legend, lines);

@@ -1,6 +1,8 @@
 // @vitest-environment happy-dom
+
 import { describe, expect, it } from 'vitest';
 import { en } from '../../../src/i18n/index.ts';
+import { findings } from '../../../src/model/findings.ts';
 import type { Curve } from '../../../src/spline/index.ts';
 import { firstIndex, segmentCount, segmentDifferences } from '../../../src/spline/index.ts';
 import {
@@ -102,8 +104,18 @@ describe('createDifferencesPlot', () => {
     expect(over[0]!.getAttribute('fill')).toMatch(/^url\(#.+-hatch\)$/);
     expect(svg.textContent).toContain('segment 1 (D = 1.0004');
     expect(svg.getAttribute('aria-label')).toContain('Moves more than the knot: segment 1');
-    // In the paper's example D = 1 next to k is not an overshoot.
+    // In the paper's example D = 1 next to k is not an overshoot; nor is n = 12, k = 5's
+    // D_4 = 1 + 5.1e−11, which reads 1.000000: the plot and the findings share one threshold.
     expect(render('open', 12, 6).svg.querySelectorAll('[data-testid^="D-over-"]')).toHaveLength(0);
+    for (const [n, k] of [
+      [12, 5],
+      [12, 3],
+      [15, 2],
+    ] as const) {
+      const plotted = render('open', n, k).svg.querySelectorAll('[data-testid^="D-over-"]').length;
+      const said = findings('open', n, k)[3]!.flags.overshoots;
+      expect(plotted > 0, `n = ${n}, k = ${k}`).toBe(said);
+    }
   });
 
   it('shows the 50 segments around k for n = 5000, and says which', () => {
