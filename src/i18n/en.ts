@@ -47,6 +47,12 @@ export const en = {
         ? `Printed ${printed}, exact ${exact}. The paper's own formula gives ${formula ?? '—'}, which rounds to ${rounded}: the print does not follow from it here${sqrt3 ? ' (1.7321 is √3 itself, rounded)' : ''}.`
         : `Printed ${printed}, exact ${exact}. The paper computed its tables from approximate closed forms (the eliminated diagonal taken as 2 + √3 from row 4 on), which give ${formula ?? '—'}.`,
     noPaper: 'The paper gives no formula for so few knots.',
+    /**
+     * Under a table whose measured column shows fewer than 6 decimals (`decimals`, −1 for none):
+     * why, with the rounding noise of this figure and move (`noise`, `scale`, `move` formatted).
+     */
+    measuredDigits: (decimals: number, noise: string, scale: string, move: string) =>
+      `Measured values show ${decimals < 0 ? 'no digits' : `${decimals} decimal${decimals === 1 ? '' : 's'}`} here, only those that are significant: the figure's coordinates (up to ${scale}) carry rounding in their 16th digit, which this move of ${move} magnifies to as much as ${noise} in mᵢ and Dᵢ.`,
     /** Title of a "from printed Table 1" cell: what the number is. */
     fromPrintedHelp:
       'Dᵢ computed (exactly, as the max of a cubic) from the 4-decimal mᵢ of the printed Table 1, completed by the end conditions or the symmetry about k.',

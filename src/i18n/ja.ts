@@ -138,6 +138,8 @@ export const ja: Messages = {
         ? `印刷値 ${printed}、厳密値 ${exact}。論文自身の式では ${formula ?? '—'}（四捨五入で ${rounded}）となり、印刷値はこの式からは出てきません${sqrt3 ? '（1.7321 は √3 そのものを丸めた値です）' : ''}。`
         : `印刷値 ${printed}、厳密値 ${exact}。論文は表の値を近似的な閉じた式（前進消去後の対角項を第4行以降 2 + √3 とみなしたもの）から計算しており、その式では ${formula ?? '—'} となります。`,
     noPaper: 'この節点数では、論文に式がありません。',
+    measuredDigits: (decimals, noise, scale, move) =>
+      `実測値は有効な桁だけを${decimals < 0 ? '示せません（有効な桁がありません）' : `小数第${decimals}位まで示しています`}。図の座標（最大 ${scale}）には 16 桁目の丸め誤差があり、今回の移動量 ${move} ではそれが mᵢ と Dᵢ に最大で約 ${noise} の誤差として拡大されるためです。`,
     fromPrintedHelp:
       '印刷された表1の小数第4位までの mᵢ（端点条件または k に関する対称性で補ったもの）から、3次式の最大値として厳密に計算した Dᵢ です。',
     fromTable1: (printed, fromPrinted, exact, slips) =>

@@ -62,3 +62,44 @@ export function measuredDifference(model: Model, j: number): number | null {
   const [c0, c1, c2, c3] = powerCoefficients(mu[0]!, mu[1]!, mu[2]!, mu[3]!);
   return maxAbsCubic(c0, c1, c2, c3);
 }
+
+/**
+ * How far rounding can move a measured m or D: both Q and Q′ carry a few units in the last place
+ * of the figure's coordinates, and the projection divides by |ΔP|, so the noise is about
+ * ε max|coordinate| / |ΔP| (2e−7 at |ΔP| = 1e−6 with coordinates near 1e3). The factor 4 covers
+ * the solve: over random curves the worst seen is 1.7. Null with no move.
+ */
+export function measuredNoise(model: Model): number | null {
+  if (!hasMove(model)) return null;
+  const dist = Math.hypot(model.d[0], model.d[1]);
+  // The after-figure lies within max|m| |ΔP| < 2|ΔP| of the before one (m_k < √3).
+  return (4 * Number.EPSILON * (beforeScale(model) + 2 * dist)) / dist;
+}
+
+/** The largest coordinate of the before-figure, per buffer: fixed during a gesture, so cached. */
+const scales = new WeakMap<Float64Array, number>();
+function beforeScale(model: Model): number {
+  let s = scales.get(model.controlBefore);
+  if (s === undefined) {
+    s = 0;
+    for (const a of [model.knotsBefore, model.controlBefore])
+      for (let i = 0; i < a.length; i++) s = Math.max(s, Math.abs(a[i]!));
+    scales.set(model.controlBefore, s);
+  }
+  return s;
+}
+
+/** The exact columns' decimals: a measured value never shows more. */
+export const MEASURED_DECIMALS = 6;
+
+/**
+ * How many decimals of a measured value are significant: the most (up to MEASURED_DECIMALS) for
+ * which the noise is at most half the last digit, so what is shown agrees with the exact value to
+ * within one unit of that digit; −1 when not even the units are; null with no move.
+ */
+export function measuredDecimals(model: Model): number | null {
+  const noise = measuredNoise(model);
+  if (noise === null) return null;
+  const d = Math.floor(Math.log10(0.5 / noise));
+  return d < 0 ? -1 : Math.min(MEASURED_DECIMALS, d);
+}

@@ -53,6 +53,11 @@ const SAMPLES: Record<string, unknown[][]> = {
     ['0.0367', '0.036663', '0.036627', []],
   ],
   'tables.slip': [[5, '−0.4643', '−0.4641']],
+  'tables.measuredDigits': [
+    [5, '8.9e-7', '1.0e3', '1.0e-6'],
+    [1, '0.02', '1.0e3', '1.0e-11'],
+    [-1, '2', '1.0e3', '1.0e-13'],
+  ],
   'tables.provenance': [
     [{ from: 10, exact: 6, total: 10 }, { from: 16, exact: 12, total: 16 }, true],
     [{ from: 6, exact: 5, total: 6 }, { from: 15, exact: 12, total: 16 }, false],

@@ -1,6 +1,12 @@
 import { select } from 'd3-selection';
 import { en, type Messages } from '../../i18n/index.ts';
-import { measuredDifference, measuredMultiplier } from '../../model/measured.ts';
+import {
+  MEASURED_DECIMALS,
+  measuredDecimals,
+  measuredDifference,
+  measuredMultiplier,
+  measuredNoise,
+} from '../../model/measured.ts';
 import type { Model } from '../../model/model.ts';
 import { round4, segmentControlIndices } from '../../spline/index.ts';
 
@@ -10,6 +16,8 @@ export const TABLE_WINDOW = 12;
 const f6 = (v: number | null | undefined) => (v === null || v === undefined ? '—' : v.toFixed(6));
 const f4 = (v: number | null | undefined) => (v === null || v === undefined ? '—' : v.toFixed(4));
 const attr = (v: number | null | undefined) => (v === null || v === undefined ? '' : String(v));
+/** The largest |coordinate| of a buffer (the scale of the figure's rounding). */
+const maxAbs = (a: Float64Array) => a.reduce((m, v) => Math.max(m, Math.abs(v)), 0);
 /** Four decimals with a true minus sign, for sentences. */
 const f4s = (v: number) => v.toFixed(4).replace('-', '−');
 
@@ -71,8 +79,39 @@ export class Tables {
   /** Refreshes only the measured column (cheap: the visible rows), e.g. on each drag frame. */
   updateMeasured(model: Model): void {
     this.model = model;
-    for (const r of this.rows1) this.setMeasured('m', r.i, measuredMultiplier(model, r.j));
-    for (const r of this.rows2) this.setMeasured('D', r.i, measuredDifference(model, r.j));
+    // Only the significant decimals of a measured value are shown (Q′ − Q cancels digits).
+    const decimals = measuredDecimals(model) ?? MEASURED_DECIMALS;
+    for (const r of this.rows1)
+      this.setMeasured('m', r.i, measuredMultiplier(model, r.j), decimals);
+    for (const r of this.rows2)
+      this.setMeasured('D', r.i, measuredDifference(model, r.j), decimals);
+    for (const el of [this.table1, this.table2]) this.setPrecisionNote(el, model, decimals);
+  }
+
+  /** Says, under a table, why its measured column shows fewer decimals than the exact one. */
+  private setPrecisionNote(el: HTMLElement, model: Model, decimals: number): void {
+    let note = el.querySelector<HTMLElement>(':scope > .ks-measured-note');
+    if (decimals >= MEASURED_DECIMALS) {
+      note?.remove();
+      return;
+    }
+    if (!el.querySelector('table')) return;
+    if (!note) {
+      note = el.ownerDocument.createElement('p');
+      note.className = 'ks-table-note ks-measured-note';
+      note.dataset.testid = 'measured-precision';
+      el.append(note);
+    }
+    if (note.dataset.decimals === String(decimals)) return;
+    note.dataset.decimals = String(decimals);
+    const e1 = (v: number) => v.toExponential(1).replace('e+', 'e').replace('-', '−');
+    const scale = Math.max(...[model.knotsBefore, model.knotsAfter].flatMap((a) => maxAbs(a)));
+    note.textContent = this.strings.measuredDigits(
+      decimals,
+      e1(measuredNoise(model)!),
+      e1(scale),
+      e1(Math.hypot(model.d[0], model.d[1])),
+    );
   }
 
   /**
@@ -80,12 +119,12 @@ export class Tables {
    * what they are to rounding (the change is linear in ΔP), so a drag frame costs no layout;
    * the gesture's end rebuilds the tables with every digit.
    */
-  private setMeasured(kind: 'm' | 'D', i: number, v: number | null): void {
+  private setMeasured(kind: 'm' | 'D', i: number, v: number | null, decimals: number): void {
     const tr = this.rowEls[kind].get(i);
     if (!tr) return;
     // The last cell: Table 2 has one column more ("from printed Table 1") than Table 1.
     const cell = tr.cells[tr.cells.length - 1]!;
-    const text = f6(v);
+    const text = v === null || decimals < 0 ? '—' : v.toFixed(decimals);
     if (cell.textContent === text && tr.hasAttribute('data-measured')) return;
     tr.setAttribute('data-measured', attr(v));
     cell.textContent = text;
