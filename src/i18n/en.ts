@@ -64,7 +64,7 @@ export const en = {
     fromTable1: (printed: string, fromPrinted: string, exact: string, slips: string[]) =>
       `Printed ${printed}; from the printed Table 1 ${fromPrinted}; exact ${exact}. The paper computed Table 2 from the 4-decimal mᵢ of its Table 1, not from exact values, ` +
       (slips.length
-        ? `and Table 1 prints ${slips.join(' and ')} for this segment's control points.`
+        ? `and Table 1 prints ${slips.length > 1 ? `${slips.slice(0, -1).join(', ')} and ${slips.at(-1)}` : slips[0]} for this segment's control points.`
         : 'and their rounding alone moves this Dᵢ in the 4th decimal.'),
     /** One entry of `fromTable1`'s list. */
     slip: (i: number, printed: string, exact: string) =>
