@@ -12,6 +12,11 @@ export interface Setting {
   k: number | null;
 }
 
+const SUBSCRIPTS = '₀₁₂₃₄₅₆₇₈₉';
+/** A paper index as subscript digits (m₅), for plain-text sentences. */
+export const subscript = (i: number): string =>
+  String(i).replace(/\d/g, (c) => SUBSCRIPTS[Number(c)]!);
+
 export const en = {
   /** Visible strings of the figure. */
   figure: {
@@ -28,7 +33,7 @@ export const en = {
       `Table 2 — segment differences Dᵢ (${m.curve}, n = ${m.n}, k = ${m.k})`,
     empty: 'Drag a knot (or Tab to one and press an arrow key) to fill the tables.',
     head1: ['i', 'exact mᵢ', 'printed', 'paper formula', 'measured'],
-    head2: ['i', 'exact Dᵢ', 'printed', 'paper formula', 'measured'],
+    head2: ['i', 'exact Dᵢ', 'printed', 'from printed Table 1', 'paper formula', 'measured'],
     more: (count: number, bound: string) => `… ${count} more rows, all below ${bound}`,
     differs: (
       printed: string,
@@ -42,6 +47,39 @@ export const en = {
         ? `Printed ${printed}, exact ${exact}. The paper's own formula gives ${formula ?? '—'}, which rounds to ${rounded}: the print does not follow from it here${sqrt3 ? ' (1.7321 is √3 itself, rounded)' : ''}.`
         : `Printed ${printed}, exact ${exact}. The paper computed its tables from approximate closed forms (the eliminated diagonal taken as 2 + √3 from row 4 on), which give ${formula ?? '—'}.`,
     noPaper: 'The paper gives no formula for so few knots.',
+    /**
+     * Under a table whose measured column shows fewer than 6 decimals (`decimals`, −1 for none):
+     * why, with the rounding noise of this figure and move (`noise`, `scale`, `move` formatted).
+     */
+    measuredDigits: (decimals: number, noise: string, scale: string, move: string) =>
+      `Measured values show ${decimals < 0 ? 'no digits' : `${decimals} decimal${decimals === 1 ? '' : 's'}`} here, only those that are significant: the figure's coordinates (up to ${scale}) carry rounding in their 16th digit, which this move of ${move} magnifies to as much as ${noise} in mᵢ and Dᵢ.`,
+    /** Title of a "from printed Table 1" cell: what the number is. */
+    fromPrintedHelp:
+      'Dᵢ computed (exactly, as the max of a cubic) from the 4-decimal mᵢ of the printed Table 1, completed by the end conditions or the symmetry about k.',
+    /**
+     * Why a printed D differs from the exact one: Table 2 was computed from the rounded Table 1.
+     * `slips` lists Table 1's entries of this segment that differ from the exact mᵢ rounded, as
+     * "m₅ = −0.4643 (exact −0.4641)".
+     */
+    fromTable1: (printed: string, fromPrinted: string, exact: string, slips: string[]) =>
+      `Printed ${printed}; from the printed Table 1 ${fromPrinted}; exact ${exact}. The paper computed Table 2 from the 4-decimal mᵢ of its Table 1, not from exact values, ` +
+      (slips.length
+        ? `and Table 1 prints ${slips.length > 1 ? `${slips.slice(0, -1).join(', ')} and ${slips.at(-1)}` : slips[0]} for this segment's control points.`
+        : 'and their rounding alone moves this Dᵢ in the 4th decimal.'),
+    /** One entry of `fromTable1`'s list. */
+    slip: (i: number, printed: string, exact: string) =>
+      `m${subscript(i)} = ${printed} (exact ${exact})`,
+    /**
+     * The check under Table 2: how many printed Dᵢ each candidate reproduces, in this table and in
+     * Tables 2(a) and 2(b) together (`all` when D from the printed Table 1 reproduces every one).
+     */
+    provenance: (
+      here: { from: number; exact: number; total: number },
+      both: { from: number; exact: number; total: number },
+      all: boolean,
+    ) =>
+      `Dᵢ computed from the printed Table 1 reproduces ${here.from} of ${here.total} printed values here (${both.from} of ${both.total} in Tables 2(a) and 2(b)); the exact Dᵢ reproduce ${here.exact} of ${here.total} (${both.exact} of ${both.total}).` +
+      (all ? ' So Table 2 was computed from the rounded Table 1, its slips included.' : ''),
   },
   /** Visible strings of the toolbar. */
   controls: {
@@ -239,8 +277,11 @@ export const en = {
     zero: (k: number) => `Knot ${k} is selected and has not moved.`,
     moved: (k: number, dist: string, qdist: string, ratio: string, nearSqrt3: boolean) =>
       `Knot ${k} moved ${dist} units; its control point moved ${qdist} units, ${nearSqrt3 ? `about √3 times (${ratio})` : `${ratio} times as far`}.`,
-    neighbours: (list: string, ratio: string) =>
-      `Neighbours: ${list} — each about ${ratio} times the last.`,
+    /** `ratio`: the mean step when every step is about −(2 − √3), else the steps themselves. */
+    neighbours: (list: string, ratio: string, about = true) =>
+      about
+        ? `Neighbours: ${list} — each about ${ratio} times the last.`
+        : `Neighbours: ${list} — step by step ${ratio} times the last.`,
     far: (seg: string, d: string) =>
       `In the third segment away (segment ${seg}) the curve moved at most ${d} of that.`,
   },
@@ -251,26 +292,42 @@ export const en = {
   findings: {
     centre: {
       interior:
-        'Q_{{k}} moves the same way as P_{{k}}, m_{{k}} = {mk} times as far — about √3 = {sqrt3}.',
+        'Q_{{k}} moves the same way as P_{{k}}, m_{{k}} = {mk} times as far — about √3 = {sqrt3} (within 2%).',
+      short:
+        'Q_{{k}} moves the same way as P_{{k}}, m_{{k}} = {mk} times as far: on so short a loop not yet about √3 = {sqrt3} ({off}% off, more than 2%).',
       endStart:
-        'Q_{{k}} moves the same way as P_{{k}}, but near the open end only m_{{k}} = {mk} times as far. The paper prints {printed} for k = {j}; for large n the exact value is {limit}.',
+        'Q_{{k}} moves the same way as P_{{k}}, but near the open end only m_{{k}} = {mk} times as far.',
       endMirror:
-        'Q_{{k}} moves the same way as P_{{k}}, but near the open end only m_{{k}} = {mk} times as far. k = {k} mirrors k = {j}, for which the paper prints {printed}; for large n the exact value is {limit}.',
+        'Q_{{k}} moves the same way as P_{{k}}, but near the open end only m_{{k}} = {mk} times as far; k = {k} mirrors k = {j}.',
+      printedFraction:
+        'For k = {j} the paper gives m_{{j}} ≈ {pnum}/{pden} = {printed}; for large n the exact value is {limit}.',
+      printedDecimal:
+        'For k = {j} the paper gives m_{{j}} ≈ {printed}; for large n the exact value is {limit}.',
     },
     symmetry: {
       closed:
         'A closed curve changes exactly symmetrically about k: the largest |m_{k−i} − m_{k+i}| is {asym}.',
       middle:
         'k = {k} is the middle knot of this open curve, so the change is exactly symmetric: the largest |m_{k−i} − m_{k+i}| is {asym}.',
-      open: 'An open curve changes nearly symmetrically about k: the largest |m_{k−i} − m_{k+i}| is {asym} (exactly 0 only for the middle knot).',
+      open: 'An open curve changes nearly symmetrically about k: the largest |m_{k−i} − m_{k+i}| is {asym}, {asymPct}% of m_{k} — within 2%, our rule for “nearly” (exactly 0 only for the middle knot).',
+      lopsided:
+        'So near the open end the change is not nearly symmetric: m_{{ileft}} = {mleft} against m_{{iright}} = {mright}, a gap of {asymPct}% of m_{k} (more than 2%), as Q_{0} = Q_{1} (or Q_{n} = Q_{n−1}) holds the near side back.',
       end: 'k = {k} is an end knot of this open curve: no control point beyond it to compare with.',
       erratum: 'The abstract swaps “open” and “closed” here; the body has it right.',
     },
     ratio: {
-      both: 'Each step away multiplies by about −(2 − √3) = {expected}, flipping the sign: going right {right}, going left {left}.',
+      both: 'Each step away flips the sign and shrinks the change: going right the ratios are {right}, going left {left}.',
       right:
-        'Each step away multiplies by about −(2 − √3) = {expected}, flipping the sign: going right {right} (k is at the left end).',
-      left: 'Each step away multiplies by about −(2 − √3) = {expected}, flipping the sign: going left {left} (k is at the right end).',
+        'Each step away flips the sign and shrinks the change: going right the ratios are {right} (k is at the left end).',
+      left: 'Each step away flips the sign and shrinks the change: going left the ratios are {left} (k is at the right end).',
+      allAbout: 'Each is about −(2 − √3) = {expected} (within 2%).',
+      othersAbout: 'The others are about −(2 − √3) = {expected} (within 2%).',
+      first:
+        'The step into Q_{{firstI}} is −1/5 = {firstRatio}: with Q_{0} = Q_{1} the first row reads 5ΔQ_{1} + ΔQ_{2} = 0, the paper’s 1/5 (after eq. (28)).',
+      last: 'The step into Q_{{lastI}} is −1/5 = {lastRatio}: with Q_{n} = Q_{n−1} the last row reads ΔQ_{n−2} + 5ΔQ_{n−1} = 0, as at the first end (eq. (28)).',
+      far: 'The last steps, into Q_{{farI}} and Q_{{farJ}} across the loop from k, are −1/5 = {farRatio}: those two mirror each other about k and move alike, so each one’s row reads like an open end’s 5ΔQ_{1} + ΔQ_{2} = 0.',
+      nearOpposite:
+        'The last steps, into Q_{{nearOppositeI}} and Q_{{nearOppositeJ}}, are −2/7 = {nearOppositeRatio}: between them sits Q_{{opposite}}, opposite k, which moves −1/2 as much as each of them.',
       none: 'The curve is too short for a step away from k.',
     },
     falloff: {
@@ -278,6 +335,7 @@ export const en = {
       left: 'D_{i} falls off exponentially: three segments away, D_{{sleft}} = {dleft} (none on the right).',
       right:
         'D_{i} falls off exponentially: three segments away, D_{{sright}} = {dright} (none on the left).',
+      same: 'D_{i} falls off exponentially: three segments away on either side is the same segment of this loop, D_{{sleft}} = {dleft}.',
       below: 'That is below 4%, as the paper says.',
       notBelow: 'That is not below 4% here.',
       none: 'The curve is too short to have a segment three segments away from k.',

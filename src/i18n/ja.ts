@@ -1,5 +1,5 @@
 import type { Curve, Erratum, ErratumId } from '../spline/index.ts';
-import type { Messages, Setting } from './en.ts';
+import { type Messages, type Setting, subscript } from './en.ts';
 
 /*
  * The Japanese catalogue: the same keys as en.ts (TypeScript checks every one), in the paper's own
@@ -131,13 +131,26 @@ export const ja: Messages = {
     empty:
       '節点をドラッグする（または Tab キーで節点を選んで矢印キーを押す）と、表に値が入ります。',
     head1: ['i', '厳密値 mᵢ', '印刷値', '論文の式', '実測値'],
-    head2: ['i', '厳密値 Dᵢ', '印刷値', '論文の式', '実測値'],
+    head2: ['i', '厳密値 Dᵢ', '印刷値', '印刷された表1から', '論文の式', '実測値'],
     more: (count, bound) => `… ほか ${count} 行（いずれも ${bound} 未満）`,
     differs: (printed, exact, formula, slip, rounded = '—', sqrt3 = false) =>
       slip
         ? `印刷値 ${printed}、厳密値 ${exact}。論文自身の式では ${formula ?? '—'}（四捨五入で ${rounded}）となり、印刷値はこの式からは出てきません${sqrt3 ? '（1.7321 は √3 そのものを丸めた値です）' : ''}。`
         : `印刷値 ${printed}、厳密値 ${exact}。論文は表の値を近似的な閉じた式（前進消去後の対角項を第4行以降 2 + √3 とみなしたもの）から計算しており、その式では ${formula ?? '—'} となります。`,
     noPaper: 'この節点数では、論文に式がありません。',
+    measuredDigits: (decimals, noise, scale, move) =>
+      `実測値は有効な桁だけを${decimals < 0 ? '示せません（有効な桁がありません）' : `小数第${decimals}位まで示しています`}。図の座標（最大 ${scale}）には 16 桁目の丸め誤差があり、今回の移動量 ${move} ではそれが mᵢ と Dᵢ に最大で約 ${noise} の誤差として拡大されるためです。`,
+    fromPrintedHelp:
+      '印刷された表1の小数第4位までの mᵢ（端点条件または k に関する対称性で補ったもの）から、3次式の最大値として厳密に計算した Dᵢ です。',
+    fromTable1: (printed, fromPrinted, exact, slips) =>
+      `印刷値 ${printed}、印刷された表1から計算した値 ${fromPrinted}、厳密値 ${exact}。論文は表2を厳密値からではなく、表1の小数第4位までの mᵢ から計算しています。` +
+      (slips.length
+        ? `この曲線セグメントの制御点について、表1は ${slips.join('、')} と印刷しています。`
+        : 'その丸めだけで、この Dᵢ が小数第4位で変わります。'),
+    slip: (i, printed, exact) => `m${subscript(i)} = ${printed}（厳密値 ${exact}）`,
+    provenance: (here, both, all) =>
+      `印刷された表1から計算した Dᵢ は、この表の印刷値 ${here.total} 個のうち ${here.from} 個を再現します（表2(a)・(b) 合わせて ${both.total} 個のうち ${both.from} 個）。厳密値の Dᵢ が再現するのは ${here.total} 個のうち ${here.exact} 個です（${both.total} 個のうち ${both.exact} 個）。` +
+      (all ? 'したがって表2は、丸められた表1から（その誤りも含めて）計算されたものです。' : ''),
   },
   controls: {
     toolbar: '図の操作',
@@ -308,7 +321,10 @@ export const ja: Messages = {
     zero: (k) => `節点 ${k} を選択中です。まだ移動していません。`,
     moved: (k, dist, qdist, ratio, nearSqrt3) =>
       `節点 ${k} が ${dist} 単位移動し、対応する制御点は ${qdist} 単位、${nearSqrt3 ? `ほぼ √3 倍（${ratio}）` : `${ratio} 倍`}移動しました。`,
-    neighbours: (list, ratio) => `隣の制御点：${list}。一つ離れるごとに約 ${ratio} 倍になります。`,
+    neighbours: (list, ratio, about = true) =>
+      about
+        ? `隣の制御点：${list}。一つ離れるごとに約 ${ratio} 倍になります。`
+        : `隣の制御点：${list}。一つ離れるごとの比は順に ${ratio} です。`,
     far: (seg, d) =>
       `三つ目の曲線セグメント（セグメント ${seg}）では、曲線の移動量は最大でもその ${d} です。`,
   },
@@ -316,27 +332,43 @@ export const ja: Messages = {
   findings: {
     centre: {
       interior:
-        'Q_{{k}} は P_{{k}} と同じ向きに m_{{k}} = {mk} 倍動きます。ほぼ √3 = {sqrt3} 倍です。',
+        'Q_{{k}} は P_{{k}} と同じ向きに m_{{k}} = {mk} 倍動きます。ほぼ √3 = {sqrt3} 倍です（差は 2% 以内）。',
+      short:
+        'Q_{{k}} は P_{{k}} と同じ向きに m_{{k}} = {mk} 倍動きます。これほど短い閉曲線では、まだほぼ √3 = {sqrt3} 倍とはいえません（差は {off}% で、2% を超えます）。',
       endStart:
-        'Q_{{k}} は P_{{k}} と同じ向きに動きますが、開曲線の端に近いため m_{{k}} = {mk} 倍にとどまります。論文は k = {j} の値を {printed} と印刷していますが、n が大きいときの厳密値は {limit} です。',
+        'Q_{{k}} は P_{{k}} と同じ向きに動きますが、開曲線の端に近いため m_{{k}} = {mk} 倍にとどまります。',
       endMirror:
-        'Q_{{k}} は P_{{k}} と同じ向きに動きますが、開曲線の端に近いため m_{{k}} = {mk} 倍にとどまります。k = {k} は k = {j} と左右対称の位置にあり、論文はその値を {printed} と印刷していますが、n が大きいときの厳密値は {limit} です。',
+        'Q_{{k}} は P_{{k}} と同じ向きに動きますが、開曲線の端に近いため m_{{k}} = {mk} 倍にとどまります。k = {k} は k = {j} と左右対称の位置にあります。',
+      printedFraction:
+        '論文は k = {j} について m_{{j}} ≈ {pnum}/{pden} = {printed} としていますが、n が大きいときの厳密値は {limit} です。',
+      printedDecimal:
+        '論文は k = {j} について m_{{j}} ≈ {printed} としていますが、n が大きいときの厳密値は {limit} です。',
     },
     symmetry: {
       closed:
         '閉曲線の変化は k に関して厳密に対称です。|m_{k−i} − m_{k+i}| の最大値は {asym} です。',
       middle:
         'k = {k} はこの開曲線の中央の節点なので、変化は厳密に対称です。|m_{k−i} − m_{k+i}| の最大値は {asym} です。',
-      open: '開曲線の変化は k に関してほぼ対称です。|m_{k−i} − m_{k+i}| の最大値は {asym} です（厳密に 0 になるのは中央の節点だけです）。',
+      open: '開曲線の変化は k に関してほぼ対称です。|m_{k−i} − m_{k+i}| の最大値は {asym} で、m_{k} の {asymPct}% です。2% 以内を「ほぼ対称」とします（厳密に 0 になるのは中央の節点だけです）。',
+      lopsided:
+        '開曲線の端に近いため、変化はほぼ対称とはいえません。m_{{ileft}} = {mleft} に対して m_{{iright}} = {mright} で、差は m_{k} の {asymPct}%（2% 超）です。端点条件 Q_{0} = Q_{1}（または Q_{n} = Q_{n−1}）が端の側の変動を抑えるためです。',
       end: 'k = {k} はこの開曲線の端の節点なので、反対側に比べる制御点がありません。',
       erratum:
         '論文の概要ではここの「開曲線」と「閉曲線」が入れ替わっています。本文は正しく書かれています。',
     },
     ratio: {
-      both: '一つ離れるごとに約 −(2 − √3) = {expected} 倍になり、向きが反転します。右側は {right}、左側は {left} です。',
+      both: '一つ離れるごとに向きが反転し、変動量が小さくなります。比は右側が {right}、左側が {left} です。',
       right:
-        '一つ離れるごとに約 −(2 − √3) = {expected} 倍になり、向きが反転します。右側は {right} です（k は左端にあります）。',
-      left: '一つ離れるごとに約 −(2 − √3) = {expected} 倍になり、向きが反転します。左側は {left} です（k は右端にあります）。',
+        '一つ離れるごとに向きが反転し、変動量が小さくなります。比は右側が {right} です（k は左端にあります）。',
+      left: '一つ離れるごとに向きが反転し、変動量が小さくなります。比は左側が {left} です（k は右端にあります）。',
+      allAbout: 'いずれもほぼ −(2 − √3) = {expected} です（差は 2% 以内）。',
+      othersAbout: 'それ以外はほぼ −(2 − √3) = {expected} です（差は 2% 以内）。',
+      first:
+        'Q_{{firstI}} への比は −1/5 = {firstRatio} です。Q_{0} = Q_{1} のため第1行が 5ΔQ_{1} + ΔQ_{2} = 0 となるからで、論文の式(28)の後の 1/5 倍にあたります。',
+      last: 'Q_{{lastI}} への比は −1/5 = {lastRatio} です。Q_{n} = Q_{n−1} のため最終行が ΔQ_{n−2} + 5ΔQ_{n−1} = 0 となり、始端と同じです（式(28)）。',
+      far: '最後の Q_{{farI}} と Q_{{farJ}}（閉曲線上で k の反対側）への比は −1/5 = {farRatio} です。この二つは k に関して対称で同じだけ動くため、それぞれの行が開曲線の端の 5ΔQ_{1} + ΔQ_{2} = 0 と同じ形になるからです。',
+      nearOpposite:
+        '最後の Q_{{nearOppositeI}} と Q_{{nearOppositeJ}} への比は −2/7 = {nearOppositeRatio} です。両者の間にある k の反対側の Q_{{opposite}} が、それぞれの −1/2 倍だけ動くからです。',
       none: '曲線が短すぎて、k から一つ離れた制御点がありません。',
     },
     falloff: {
@@ -344,6 +376,7 @@ export const ja: Messages = {
       left: 'D_{i} は指数関数的に小さくなります。三つ目の曲線セグメントでは D_{{sleft}} = {dleft} です（右側にはありません）。',
       right:
         'D_{i} は指数関数的に小さくなります。三つ目の曲線セグメントでは D_{{sright}} = {dright} です（左側にはありません）。',
+      same: 'D_{i} は指数関数的に小さくなります。この閉曲線では左右どちらから数えても三つ目は同じ曲線セグメントで、D_{{sleft}} = {dleft} です。',
       below: '論文のとおり 4% 未満です。',
       notBelow: 'ここでは 4% 未満になっていません。',
       none: '曲線が短すぎて、k から三つ目の曲線セグメントがありません。',

@@ -43,6 +43,25 @@ const SAMPLES: Record<string, unknown[][]> = {
     ['0.1243', '0.124343', null, true],
     ['1.7321', '1.7320494', '1.7320499', true, '1.7320', true],
   ],
+  'tables.fromTable1': [
+    [
+      '0.1368',
+      '0.136792',
+      '0.136706',
+      ['m₄ = 0.1244 (exact 0.1243)', 'm₅ = −0.4643 (exact −0.4641)'],
+    ],
+    ['0.0367', '0.036663', '0.036627', []],
+  ],
+  'tables.slip': [[5, '−0.4643', '−0.4641']],
+  'tables.measuredDigits': [
+    [5, '8.9e-7', '1.0e3', '1.0e-6'],
+    [1, '0.02', '1.0e3', '1.0e-11'],
+    [-1, '2', '1.0e3', '1.0e-13'],
+  ],
+  'tables.provenance': [
+    [{ from: 10, exact: 6, total: 10 }, { from: 16, exact: 12, total: 16 }, true],
+    [{ from: 6, exact: 5, total: 6 }, { from: 15, exact: 12, total: 16 }, false],
+  ],
   'controls.removeHelp': [[null], [6]],
   'exportMenu.pngFailed': [['no canvas']],
   'exportMenu.loadFailed': [['not JSON.']],
@@ -87,7 +106,10 @@ const SAMPLES: Record<string, unknown[][]> = {
     [6, '14.00', '24.25', '1.732', true],
     [1, '10.00', '12.68', '1.268', false],
   ],
-  'announce.neighbours': [['−0.464, +0.124', '-0.268']],
+  'announce.neighbours': [
+    ['−0.464, +0.124', '-0.268'],
+    ['−0.464, +0.124', '−0.268, −0.200', false],
+  ],
   'announce.far': [['8', '3.7%']],
   'controller.invalid': [['k must be an integer from 1 to 11']],
   'controller.unknownPreset': [['nope']],
