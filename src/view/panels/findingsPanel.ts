@@ -116,6 +116,17 @@ function renderItem(li: HTMLElement, finding: Finding, S: Messages['findingsPane
     a.className = 'ks-erratum-link';
     a.href = `#erratum-${finding.erratum}`;
     a.textContent = S.erratumLink;
+    // The page's URL hash holds the figure's state, and a shadow root's errata are out of reach of
+    // a document fragment: so the link scrolls to the erratum itself and leaves the hash alone.
+    a.addEventListener('click', (event) => {
+      const root = a.getRootNode() as Document | ShadowRoot;
+      const target = root.getElementById?.(`erratum-${finding.erratum}`);
+      if (!target) return;
+      event.preventDefault();
+      target.tabIndex = -1;
+      target.scrollIntoView?.({ block: 'start' });
+      target.focus({ preventScroll: true });
+    });
     text.append(sentenceGap(text.textContent ?? ''), a);
   }
   // Formulas change only with the kind of case (end or interior knot), not on every drag step.
