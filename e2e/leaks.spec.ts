@@ -10,7 +10,7 @@ interface Counts {
 }
 
 /** Counts after a forced GC, through the DevTools protocol (Chromium only). */
-async function counts(page: Page, cdp: CDPSession): Promise<Counts> {
+async function counts(cdp: CDPSession): Promise<Counts> {
   await cdp.send('HeapProfiler.collectGarbage');
   const listeners = async (expression: string) => {
     const { result } = await cdp.send('Runtime.evaluate', { expression });
@@ -79,9 +79,9 @@ test('mounting and removing <knot-shift-demo> 500 times leaves no listener and n
   await expect(page.locator('#demo-en').getByTestId('knot-6')).toBeVisible();
   const cdp = await page.context().newCDPSession(page);
   await cycle(page, PANEL_SETS.length * 2); // warm up: the first mount's caches and stylesheets
-  const before = await counts(page, cdp);
+  const before = await counts(cdp);
   await cycle(page, 500);
-  const after = await counts(page, cdp);
+  const after = await counts(cdp);
   console.log(`before: ${JSON.stringify(before)}; after 500 mounts: ${JSON.stringify(after)}`);
   expect(after.window).toBe(before.window);
   expect(after.document).toBe(before.document);

@@ -3,7 +3,7 @@ import { ALL_PANELS, type Panel } from '../formats/panels.ts';
 import { messages } from '../i18n/index.ts';
 import type { Lang } from '../i18n/lang.ts';
 import { describeMove } from '../model/announce.ts';
-import { MAX_KNOTS } from '../model/limits.ts';
+import { MAX_KNOTS, MAX_LINK } from '../model/limits.ts';
 import { measuredDifferences, measuredMultipliers } from '../model/measured.ts';
 import { hasMove } from '../model/model.ts';
 import { type PresetId, presets } from '../model/presets.ts';
@@ -21,6 +21,7 @@ import { createDecayPlot } from '../view/plots/decayPlot.ts';
 import { createDifferencesPlot } from '../view/plots/differencesPlot.ts';
 import { decayIndices, differencesIndices } from '../view/plots/plotFrame.ts';
 import { Controls } from '../view/toolbar/controls.ts';
+import { linkUrl } from './address.ts';
 import { Controller } from './controller.ts';
 import { exportHandlers } from './exportHandlers.ts';
 import { knotKeyHandler, shortcutHandler } from './keys.ts';
@@ -275,7 +276,12 @@ export function mountApp(
   render();
 
   async function copyLink(): Promise<void> {
-    const href = `${win.location.href.split('#')[0]}#${formatLink(controller.state)}`;
+    const url = linkUrl(win, formatLink(controller.state));
+    if ('tooLong' in url) {
+      controller.notify('status', D.app.linkTooLong(url.tooLong, MAX_LINK));
+      return;
+    }
+    const href = url.href;
     try {
       await win.navigator.clipboard.writeText(href);
       controller.notify('status', D.app.copied);

@@ -1,8 +1,10 @@
 import { formatLink, parseLink } from '../formats/link.ts';
 import { type Lang, langOf, messages } from '../i18n/index.ts';
+import { MAX_LINK } from '../model/limits.ts';
 import { presetState, presets } from '../model/presets.ts';
 import { type AppState, sameState } from '../model/state.ts';
 import { adoptStyles } from '../view/styles/index.ts';
+import { replaceUrl, writeAddress } from './address.ts';
 import { pickLang } from './lang.ts';
 import { type Mounted, mountApp } from './mount.ts';
 import { loadState, saveState } from './storage.ts';
@@ -26,6 +28,15 @@ export function startPage(doc: Document): void {
   let lang: Lang = pickLang(query, doc);
   let app: Mounted | null = null;
 
+  /** The figure into the address bar; when it cannot go there, says so (the hash is dropped). */
+  const address = (link: string): void => {
+    const r = writeAddress(win, link);
+    if (r.ok || !app) return;
+    const S = messages(lang).page;
+    const text = r.why === 'tooLong' ? S.addressTooLong(r.length, MAX_LINK) : S.addressRefused;
+    app.controller.notify('status', text);
+  };
+
   const show = (state: AppState, preset: string | null): Mounted => {
     const S = messages(lang).page;
     doc.documentElement.lang = lang;
@@ -43,7 +54,7 @@ export function startPage(doc: Document): void {
       lang,
       onState: (s) => {
         saveState(win, s);
-        win.history.replaceState(null, '', `#${formatLink(s)}`);
+        address(formatLink(s));
       },
     });
   };
@@ -59,7 +70,7 @@ export function startPage(doc: Document): void {
   if (first && !first.ok) app.alert(saved ? S.fallbackSaved(first.error) : S.fallback(first.error));
   else if (saved) app.controller.notify('status', S.restored);
   // The URL now says what is shown, so a reload does not repeat the error.
-  if ((first && !first.ok) || saved) win.history.replaceState(null, '', `#${app.link()}`);
+  if ((first && !first.ok) || saved) address(app.link());
 
   for (const b of doc.querySelectorAll<HTMLButtonElement>('.lang-switch [data-lang]')) {
     b.addEventListener('click', () => {
@@ -70,7 +81,7 @@ export function startPage(doc: Document): void {
       // The choice goes into the query, so a reload or a copied link keeps the language.
       const url = new URL(win.location.href);
       url.searchParams.set('lang', lang);
-      win.history.replaceState(null, '', url);
+      replaceUrl(win, url);
       app = show(state, presetOf(state));
     });
   }

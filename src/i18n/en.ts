@@ -374,6 +374,8 @@ export const en = {
   app: {
     copied: 'Link copied.',
     copyThis: (href: string) => `Copy this link: ${href}`,
+    linkTooLong: (length: number, max: number) =>
+      `This figure is too big for a link (${length.toLocaleString('en')} characters; browsers open at most ${max.toLocaleString('en')}). To share it, use “Save state” and open the file with “Load state…”.`,
   },
   /** The teaching page's own strings. */
   page: {
@@ -385,6 +387,10 @@ export const en = {
     fallbackSaved: (error: string) =>
       `This link could not be read: ${error} Showing your last figure instead.`,
     restored: 'Your last figure, kept in this browser. Choose Fig. 2 under Example to start over.',
+    addressTooLong: (length: number, max: number) =>
+      `This figure is too big for a link (${length.toLocaleString('en')} characters; browsers open at most ${max.toLocaleString('en')}), so the address bar now holds none. It stays in this browser; to share it, use “Save state” and open the file with “Load state…”.`,
+    addressRefused:
+      'The browser refused to put this figure in the address bar, so the address bar now holds none. It stays in this browser; to share it, use “Save state”.',
     unchanged: (error: string) => `This link could not be read: ${error} The figure is unchanged.`,
   },
   /** The link's error sentences. */

@@ -412,6 +412,8 @@ export const ja: Messages = {
   app: {
     copied: 'リンクをコピーしました。',
     copyThis: (href) => `このリンクをコピーしてください：${href}`,
+    linkTooLong: (length, max) =>
+      `この図はリンクにするには大きすぎます（${length.toLocaleString('ja')} 文字。ブラウザが開けるのは ${max.toLocaleString('ja')} 文字までです）。共有するには「状態を保存」で保存したファイルを「状態を読み込む…」で開いてください。`,
   },
   page: {
     title: 'knotshift — ユニフォームな3次式Bスプラインの節点を一つ動かす',
@@ -423,6 +425,10 @@ export const ja: Messages = {
       `このリンクは読み込めませんでした：${error}代わりに前回の図を表示します。`,
     restored:
       'このブラウザに保存された前回の図です。最初からやり直すには「例題」で図2を選んでください。',
+    addressTooLong: (length, max) =>
+      `この図はリンクにするには大きすぎるため（${length.toLocaleString('ja')} 文字。ブラウザが開けるのは ${max.toLocaleString('ja')} 文字までです）、アドレスバーには図を入れていません。図はこのブラウザに保存されています。共有するには「状態を保存」で保存したファイルを「状態を読み込む…」で開いてください。`,
+    addressRefused:
+      'ブラウザがこの図をアドレスバーに入れることを拒否したため、アドレスバーには図を入れていません。図はこのブラウザに保存されています。共有するには「状態を保存」を使ってください。',
     unchanged: (error) => `このリンクは読み込めませんでした：${error}図はそのままです。`,
   },
   link: {

@@ -167,6 +167,8 @@ const SAMPLES: Record<string, unknown[][]> = {
   'panels.none': [['figure, table1']],
   'panels.unknown': [['plot', 'figure, table1']],
   'app.copyThis': [['http://127.0.0.1/#preset=fig2']],
+  'app.linkTooLong': [[1_234_567, 1_000_000]],
+  'page.addressTooLong': [[1_234_567, 1_000_000]],
   'page.fallback': [['The link has no knots.']],
   'page.fallbackSaved': [['The link has no knots.']],
   'page.unchanged': [['The link has no knots.']],
