@@ -222,3 +222,28 @@ test('the iframe reports its height and answers knotshift:set', async ({ page })
   ]);
   await expect(frame.locator('g.ks-knot')).toHaveCount(4);
 });
+
+test('under default-src self, Save PNG names the CSP as the reason; a normal page gives no sandbox remark', async ({
+  page,
+}) => {
+  await page.goto(`${BASE}/course.html`);
+  const demo = page.locator('#demo-en');
+  await expect(demo.getByTestId('knot-6')).toBeVisible();
+  await demo.getByTestId('export-png').click();
+  await expect(demo.locator('.ks-alert')).toContainText('Content-Security-Policy');
+  await expect(demo.locator('.ks-alert')).toContainText('img-src blob:');
+  const download = page.waitForEvent('download');
+  await demo.getByTestId('export-svg').click();
+  await download;
+  await expect(demo.locator('.ks-status')).not.toContainText('sandbox');
+});
+
+test('in a frame sandboxed without allow-downloads, a Save says that nothing may have been saved and why', async ({
+  page,
+}) => {
+  await page.goto(`${BASE}/course.html`);
+  const frame = page.frameLocator('#demo-frame');
+  await expect(frame.getByTestId('knot-6')).toBeVisible();
+  await frame.getByTestId('export-svg').click();
+  await expect(frame.locator('.ks-status')).toContainText('allow-downloads');
+});

@@ -33,5 +33,6 @@ export function exportHandlers(
       return controller.setState(parsed.state);
     },
     error: (message) => alert(message),
+    status: (message) => controller.notify('status', message),
   };
 }

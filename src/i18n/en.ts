@@ -222,6 +222,8 @@ export const en = {
     load: 'Load state…',
     loadHelp: 'Opens a state file saved with “Save state”.',
     pngFailed: (why: string) => `The PNG could not be made: ${why}`,
+    maybeNotSaved:
+      'If no file was saved: this widget runs in a sandboxed frame, and browsers save files from one only when its sandbox attribute has allow-downloads.',
     readFailed: 'The file could not be read.',
     loadFailed: (why: string) => `This file could not be loaded: ${why} The figure is unchanged.`,
   },
@@ -259,6 +261,8 @@ export const en = {
   exportPng: {
     noSize: 'The SVG has no width and height in px.',
     cannotDraw: 'The browser could not draw the SVG as an image.',
+    blockedByCsp:
+      'This page’s Content-Security-Policy does not allow blob: images (Save PNG needs img-src blob:).',
     noCanvas: 'This browser has no 2D canvas.',
     noPng: 'The canvas gave no PNG.',
   },

@@ -271,6 +271,8 @@ export const ja: Messages = {
     load: '状態を読み込む…',
     loadHelp: '「状態を保存」で保存したファイルを開きます。',
     pngFailed: (why: string) => `PNG を作れませんでした: ${why}`,
+    maybeNotSaved:
+      'ファイルが保存されなかった場合：このウィジェットはサンドボックス化されたフレームの中で動いており、ブラウザはその sandbox 属性に allow-downloads があるときにだけファイルを保存します。',
     readFailed: 'ファイルを読めませんでした。',
     loadFailed: (why: string) => `このファイルは読み込めません: ${why} 図は変わっていません。`,
   },
@@ -305,6 +307,8 @@ export const ja: Messages = {
   exportPng: {
     noSize: 'SVG に px 単位の幅と高さがありません。',
     cannotDraw: 'ブラウザーが SVG を画像として描けませんでした。',
+    blockedByCsp:
+      'このページの Content-Security-Policy が blob: の画像を許可していません（PNG の保存には img-src blob: が必要です）。',
     noCanvas: 'このブラウザーには 2D キャンバスがありません。',
     noPng: 'キャンバスから PNG が得られませんでした。',
   },

@@ -12,6 +12,24 @@ export interface ExportHandlers {
   load(text: string): boolean;
   /** Shows a failure the menu met itself (a PNG the browser could not draw, an unreadable file). */
   error?(message: string): void;
+  /** Shows a remark that is not a failure (a download a sandboxed frame may have blocked). */
+  status?(message: string): void;
+}
+
+/**
+ * Whether the browser may refuse downloads here: a frame sandboxed without `allow-downloads`.
+ * Chromium and Firefox refuse them silently (a console line), so this is all a page can know. A
+ * same-origin frame's sandbox attribute is read; an opaque origin ('null', a sandbox without
+ * allow-same-origin) hides it, so there downloads only may be blocked.
+ */
+export function downloadsMayBeBlocked(win: Window): boolean {
+  try {
+    const frame = win.frameElement as HTMLIFrameElement | null;
+    if (frame) return frame.hasAttribute('sandbox') && !frame.sandbox.contains('allow-downloads');
+  } catch {
+    // A cross-origin parent: fall through to the origin.
+  }
+  return win.origin === 'null';
 }
 
 /** The names of the downloaded files (not translated: they are the files' identity). */
@@ -65,8 +83,13 @@ export function createExportMenu(
   element.setAttribute('role', 'group');
   element.setAttribute('aria-label', strings.group);
   const fail = (message: string) => handlers.error?.(message);
-  const save = (text: string, type: string, name: string) =>
+  const saved = () => {
+    if (downloadsMayBeBlocked(windowOf(doc))) handlers.status?.(strings.maybeNotSaved);
+  };
+  const save = (text: string, type: string, name: string) => {
     download(doc, new (windowOf(doc).Blob)([text], { type }), name);
+    saved();
+  };
 
   const button = (id: string, text: string, help: string, onClick: () => void) => {
     const b = doc.createElement('button');
@@ -86,6 +109,7 @@ export function createExportMenu(
     png.setAttribute('aria-busy', 'true');
     try {
       download(doc, await handlers.png(), FILENAMES.png);
+      saved();
     } catch (e) {
       fail(strings.pngFailed((e as Error).message));
     } finally {

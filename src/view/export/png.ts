@@ -4,6 +4,9 @@ import { windowOf } from '../dom.ts';
 /** The scale of the exported PNG: twice the figure's size, sharp on dense screens and slides. */
 export const PNG_SCALE = 2;
 
+/** How long a failed image waits for the CSP's violation event before blaming the SVG. */
+const VIOLATION_WAIT_MS = 50;
+
 /** The width and height (px) of an SVG document's root element, from its attributes. */
 export function svgSize(
   svgText: string,
@@ -40,11 +43,28 @@ export async function exportPng(
   const url = win.URL.createObjectURL(new win.Blob([big], { type: 'image/svg+xml' }));
   try {
     const image = new win.Image(w, h);
-    await new Promise<void>((resolve, reject) => {
-      image.onload = () => resolve();
-      image.onerror = () => reject(new Error(strings.cannotDraw));
-      image.src = url;
-    });
+    // A page whose CSP lacks `img-src blob:` refuses the image with the same error event as a
+    // broken SVG; its securitypolicyviolation event (queued as a task of its own, before or after
+    // the error) tells the two apart, so the person reads the real reason.
+    let blocked = false;
+    const onViolation = (e: Event) => {
+      const v = e as SecurityPolicyViolationEvent;
+      if (v.blockedURI.startsWith('blob') || v.effectiveDirective === 'img-src') blocked = true;
+    };
+    doc.addEventListener('securitypolicyviolation', onViolation);
+    try {
+      await new Promise<void>((resolve, reject) => {
+        image.onload = () => resolve();
+        image.onerror = () =>
+          win.setTimeout(
+            () => reject(new Error(blocked ? strings.blockedByCsp : strings.cannotDraw)),
+            VIOLATION_WAIT_MS,
+          );
+        image.src = url;
+      });
+    } finally {
+      doc.removeEventListener('securitypolicyviolation', onViolation);
+    }
     const canvas = doc.createElement('canvas');
     canvas.width = w;
     canvas.height = h;
