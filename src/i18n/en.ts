@@ -222,6 +222,8 @@ export const en = {
     load: 'Load state…',
     loadHelp: 'Opens a state file saved with “Save state”.',
     pngFailed: (why: string) => `The PNG could not be made: ${why}`,
+    maybeNotSaved:
+      'If no file was saved: this widget runs in a sandboxed frame, and browsers save files from one only when its sandbox attribute has allow-downloads.',
     readFailed: 'The file could not be read.',
     loadFailed: (why: string) => `This file could not be loaded: ${why} The figure is unchanged.`,
   },
@@ -259,6 +261,8 @@ export const en = {
   exportPng: {
     noSize: 'The SVG has no width and height in px.',
     cannotDraw: 'The browser could not draw the SVG as an image.',
+    blockedByCsp:
+      'This page’s Content-Security-Policy does not allow blob: images (Save PNG needs img-src blob:).',
     noCanvas: 'This browser has no 2D canvas.',
     noPng: 'The canvas gave no PNG.',
   },
@@ -374,6 +378,8 @@ export const en = {
   app: {
     copied: 'Link copied.',
     copyThis: (href: string) => `Copy this link: ${href}`,
+    linkTooLong: (length: number, max: number) =>
+      `This figure is too big for a link (${length.toLocaleString('en')} characters; browsers open at most ${max.toLocaleString('en')}). To share it, use “Save state” and open the file with “Load state…”.`,
   },
   /** The teaching page's own strings. */
   page: {
@@ -385,6 +391,10 @@ export const en = {
     fallbackSaved: (error: string) =>
       `This link could not be read: ${error} Showing your last figure instead.`,
     restored: 'Your last figure, kept in this browser. Choose Fig. 2 under Example to start over.',
+    addressTooLong: (length: number, max: number) =>
+      `This figure is too big for a link (${length.toLocaleString('en')} characters; browsers open at most ${max.toLocaleString('en')}), so the address bar now holds none. It stays in this browser; to share it, use “Save state” and open the file with “Load state…”.`,
+    addressRefused:
+      'The browser refused to put this figure in the address bar, so the address bar now holds none. It stays in this browser; to share it, use “Save state”.',
     unchanged: (error: string) => `This link could not be read: ${error} The figure is unchanged.`,
   },
   /** The link's error sentences. */

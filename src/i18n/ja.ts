@@ -271,6 +271,8 @@ export const ja: Messages = {
     load: '状態を読み込む…',
     loadHelp: '「状態を保存」で保存したファイルを開きます。',
     pngFailed: (why: string) => `PNG を作れませんでした: ${why}`,
+    maybeNotSaved:
+      'ファイルが保存されなかった場合：このウィジェットはサンドボックス化されたフレームの中で動いており、ブラウザはその sandbox 属性に allow-downloads があるときにだけファイルを保存します。',
     readFailed: 'ファイルを読めませんでした。',
     loadFailed: (why: string) => `このファイルは読み込めません: ${why} 図は変わっていません。`,
   },
@@ -305,6 +307,8 @@ export const ja: Messages = {
   exportPng: {
     noSize: 'SVG に px 単位の幅と高さがありません。',
     cannotDraw: 'ブラウザーが SVG を画像として描けませんでした。',
+    blockedByCsp:
+      'このページの Content-Security-Policy が blob: の画像を許可していません（PNG の保存には img-src blob: が必要です）。',
     noCanvas: 'このブラウザーには 2D キャンバスがありません。',
     noPng: 'キャンバスから PNG が得られませんでした。',
   },
@@ -412,6 +416,8 @@ export const ja: Messages = {
   app: {
     copied: 'リンクをコピーしました。',
     copyThis: (href) => `このリンクをコピーしてください：${href}`,
+    linkTooLong: (length, max) =>
+      `この図はリンクにするには大きすぎます（${length.toLocaleString('ja')} 文字。ブラウザが開けるのは ${max.toLocaleString('ja')} 文字までです）。共有するには「状態を保存」で保存したファイルを「状態を読み込む…」で開いてください。`,
   },
   page: {
     title: 'knotshift — ユニフォームな3次式Bスプラインの節点を一つ動かす',
@@ -423,6 +429,10 @@ export const ja: Messages = {
       `このリンクは読み込めませんでした：${error}代わりに前回の図を表示します。`,
     restored:
       'このブラウザに保存された前回の図です。最初からやり直すには「例題」で図2を選んでください。',
+    addressTooLong: (length, max) =>
+      `この図はリンクにするには大きすぎるため（${length.toLocaleString('ja')} 文字。ブラウザが開けるのは ${max.toLocaleString('ja')} 文字までです）、アドレスバーには図を入れていません。図はこのブラウザに保存されています。共有するには「状態を保存」で保存したファイルを「状態を読み込む…」で開いてください。`,
+    addressRefused:
+      'ブラウザがこの図をアドレスバーに入れることを拒否したため、アドレスバーには図を入れていません。図はこのブラウザに保存されています。共有するには「状態を保存」を使ってください。',
     unchanged: (error) => `このリンクは読み込めませんでした：${error}図はそのままです。`,
   },
   link: {
