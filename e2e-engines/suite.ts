@@ -1,0 +1,228 @@
+// The cross-engine tests, on the built site (dist/ served by vite preview): the teaching page
+// (Fig. 2 draws, a pointer drag moves every control point by m_i ΔP, a key moves a knot by one
+// unit), the course page (both elements and the sandboxed iframe render with no console error and
+// no CSP violation) and the iframe's height settling (issue 15, defect 4).
+import { shiftMultipliers } from '../src/spline/index.ts';
+import type { EngineDriver } from './drivers.ts';
+
+export interface EngineTest {
+  name: string;
+  run(d: EngineDriver, base: string): Promise<void>;
+}
+
+/** In-page helpers: a query that looks into open shadow roots, and a poll. */
+const LIB = `
+const deep = (sel, root = document) => {
+  const hit = root.querySelector(sel);
+  if (hit) return hit;
+  for (const el of root.querySelectorAll('*')) {
+    if (el.shadowRoot) { const f = deep(sel, el.shadowRoot); if (f) return f; }
+  }
+  return null;
+};
+const within = (host, sel) => { const h = deep(host); return h && deep(sel, h.shadowRoot ?? h); };
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+const until = async (what, fn, ms = 10000) => {
+  const end = Date.now() + ms;
+  for (;;) { const v = fn(); if (v) return v; if (Date.now() > end) throw new Error('timed out waiting for ' + what); await sleep(50); }
+};
+const frames = () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+const pts = (prefix, root = document) => {
+  const out = {};
+  const walk = (r) => { for (const el of r.querySelectorAll('[data-testid^="' + prefix + '"]')) out[el.getAttribute('data-testid').slice(prefix.length)] = [Number(el.getAttribute('data-x')), Number(el.getAttribute('data-y'))];
+    for (const el of r.querySelectorAll('*')) if (el.shadowRoot) walk(el.shadowRoot); };
+  walk(root);
+  return out;
+};
+`;
+const page = (body: string) => `${LIB}\n${body}`;
+
+function check(ok: boolean, message: string): void {
+  if (!ok) throw new Error(message);
+}
+function near(actual: number, expected: number, what: string): void {
+  const scale = Math.max(1, Math.abs(actual), Math.abs(expected));
+  check(Math.abs(actual - expected) <= 1e-9 * scale, `${what}: ${actual}, expected ${expected}`);
+}
+type Pts = Record<string, [number, number]>;
+
+/** Every control point moved by m_i·ΔP from `before` to `after` (fig2: open, n = 12, k = 6). */
+function expectMove(before: Pts, after: Pts, d: [number, number]): void {
+  const m = shiftMultipliers(12, 6, 'open');
+  check(
+    Object.keys(after).length === 13,
+    `13 control points drawn, got ${Object.keys(after).length}`,
+  );
+  for (let i = 0; i <= 12; i++) {
+    const b = before[i];
+    const a = after[i];
+    check(b !== undefined && a !== undefined, `control point ${i} drawn`);
+    near(a![0], b![0] + m[i]! * d[0], `Q'_${i}.x`);
+    near(a![1], b![1] + m[i]! * d[1], `Q'_${i}.y`);
+  }
+}
+
+async function openTeaching(d: EngineDriver, base: string): Promise<void> {
+  await d.goto(`${base}/index.html#preset=fig2`, 1280, 900);
+  await d.run(
+    page(
+      `await until('Fig. 2 drawn', () => /^M/.test(deep('[data-testid="curve-after"]')?.getAttribute('d') ?? '') && Object.keys(pts('ctrl-after-')).length === 13);`,
+    ),
+  );
+}
+
+/** Console errors, uncaught errors and CSP violations the page and the frame recorded. */
+async function recorded(d: EngineDriver): Promise<string[]> {
+  const read =
+    'return window.__ks ? [...window.__ks.csp.map((c) => "csp: " + c), ...window.__ks.errors] : ["recorder missing"];';
+  const top = await d.run<string[]>(read);
+  const inFrame = await d.run<string[]>(read, '#demo-frame');
+  return tally([...d.problems(), ...top, ...inFrame.map((p) => `frame: ${p}`)]);
+}
+
+/** Repeats counted once: "message (×55)". */
+function tally(problems: string[]): string[] {
+  const counts = new Map<string, number>();
+  for (const p of problems) counts.set(p, (counts.get(p) ?? 0) + 1);
+  return [...counts].map(([p, n]) => (n > 1 ? `${p} (×${n})` : p));
+}
+
+async function openCourse(d: EngineDriver, base: string, width: number): Promise<void> {
+  await d.goto(`${base}/course.html`, width, 900);
+  await d.run(
+    page(`
+    for (const host of ['#demo-en', '#demo-ja'])
+      await until(host + ' drawn', () => /^M/.test(within(host, '[data-testid="curve-after"]')?.getAttribute('d') ?? ''));`),
+  );
+  await d.run(
+    page(
+      `await until('the frame drawn', () => /^M/.test(deep('[data-testid="curve-after"]')?.getAttribute('d') ?? ''));`,
+    ),
+    '#demo-frame',
+  );
+}
+
+export const TESTS: EngineTest[] = [
+  {
+    name: 'teaching page: Fig. 2 draws',
+    async run(d, base) {
+      await openTeaching(d, base);
+      const knots = await d.run<number>(page(`return Object.keys(pts('knot-')).length;`));
+      check(knots === 11, `11 knots drawn, got ${knots}`);
+      const problems = [
+        ...d.problems(),
+        ...(await d.run<string[]>('return window.__ks ? window.__ks.errors : [];')),
+      ];
+      check(problems.length === 0, `no errors, got ${problems.join('; ')}`);
+    },
+  },
+  {
+    name: 'teaching page: a pointer drag of knot 6 moves every control point by m_i ΔP',
+    async run(d, base) {
+      await openTeaching(d, base);
+      const start = await d.run<{ before: Pts; p0: [number, number]; xy: [number, number] }>(
+        page(`
+        deep('[data-testid="reset"]').click();
+        await frames();
+        const dot = deep('[data-testid="knot-6"] .ks-knot-dot');
+        dot.scrollIntoView({ block: 'center' });
+        await frames();
+        const r = dot.getBoundingClientRect();
+        return { before: pts('ctrl-before-'), p0: pts('knot-')[6], xy: [r.x + r.width / 2, r.y + r.height / 2] };`),
+      );
+      await d.drag(start.xy[0], start.xy[1], 40, -30, 12);
+      const end = await d.run<{ after: Pts; p1: [number, number] }>(
+        page(
+          `await frames(); await sleep(50); await frames(); return { after: pts('ctrl-after-'), p1: pts('knot-')[6] };`,
+        ),
+      );
+      const delta: [number, number] = [end.p1[0] - start.p0[0], end.p1[1] - start.p0[1]];
+      check(Math.hypot(...delta) > 5, `knot 6 moved by ${delta} (more than 5 units expected)`);
+      check(delta[1] > 0, `screen up is model up: ΔP = ${delta}`);
+      expectMove(start.before, end.after, delta);
+    },
+  },
+  {
+    name: 'teaching page: ArrowUp on focused knot 6 moves it by 1 unit',
+    async run(d, base) {
+      await openTeaching(d, base);
+      const start = await d.run<{ before: Pts; p0: [number, number] }>(
+        page(`
+        deep('[data-testid="reset"]').click();
+        await frames();
+        deep('[data-testid="knot-6"]').focus();
+        return { before: pts('ctrl-before-'), p0: pts('knot-')[6] };`),
+      );
+      await d.press('ArrowUp');
+      const end = await d.run<{ after: Pts; p1: [number, number] }>(
+        page(
+          `await frames(); await sleep(50); return { after: pts('ctrl-after-'), p1: pts('knot-')[6] };`,
+        ),
+      );
+      near(end.p1[0], start.p0[0], 'knot 6 x');
+      near(end.p1[1], start.p0[1] + 1, 'knot 6 y');
+      expectMove(start.before, end.after, [0, 1]);
+    },
+  },
+  {
+    name: 'course page: both elements and the sandboxed iframe render; no console error, no CSP violation',
+    async run(d, base) {
+      await openCourse(d, base, 1280);
+      // Where the recorder came late (WebKit), a resource CSP blocked at load shows as missing.
+      const loaded = (files: string[]) =>
+        `const got = performance.getEntriesByType('resource').map((e) => new URL(e.name).pathname.slice(1));
+         return ${JSON.stringify(files)}.filter((f) => !got.includes(f));`;
+      const missing = [
+        ...(await d.run<string[]>(loaded(['course.css', 'knotshift-embed.js', 'course.js']))),
+        ...(await d.run<string[]>(loaded(['embed.css', 'knotshift-frame.js']), '#demo-frame')),
+      ];
+      check(missing.length === 0, `resources not loaded: ${missing.join(', ')}`);
+      // Work a widget a little so lazily run code runs too.
+      const y0 = await d.run<number>(
+        page(
+          `const k = within('#demo-en', '[data-testid="knot-6"]'); k.focus(); return Number(k.getAttribute('data-y'));`,
+        ),
+      );
+      await d.press('ArrowUp');
+      const y1 = await d.run<number>(
+        page(
+          `await frames(); await sleep(200); return Number(within('#demo-en', '[data-testid="knot-6"]').getAttribute('data-y'));`,
+        ),
+      );
+      near(y1, y0 + 1, 'course page knot 6 y after ArrowUp');
+      const problems = await recorded(d);
+      check(problems.length === 0, problems.join('; '));
+    },
+  },
+  ...[1000, 1280].map(
+    (width): EngineTest => ({
+      name: `course page at ${width} px: the iframe's height settles (no knotshift:resize for 2 s)`,
+      async run(d, base) {
+        await openCourse(d, base, width);
+        const result = await d.run<{ settled: boolean; late: number[]; height: number }>(
+          page(`
+          const frame = document.getElementById('demo-frame');
+          let last = Date.now();
+          const seen = [];
+          window.addEventListener('message', (e) => {
+            if (e.source === frame.contentWindow && e.data && e.data.type === 'knotshift:resize') { last = Date.now(); seen.push(e.data.height); }
+          });
+          const end = Date.now() + 8000;
+          while (Date.now() - last < 500 && Date.now() < end) await sleep(50);
+          const settled = Date.now() - last >= 500;
+          const from = seen.length;
+          await sleep(2000);
+          return { settled, late: seen.slice(from), height: frame.getBoundingClientRect().height };`),
+        );
+        check(
+          result.settled && result.late.length === 0,
+          `still resizing: ${result.late.length} messages in 2 s after ${result.settled ? 'settling' : '8 s without a quiet 0.5 s'} (heights ${[...new Set(result.late)].join('/')})`,
+        );
+        check(
+          result.height > 500,
+          `the iframe is ${result.height} px tall (more than 500 expected)`,
+        );
+      },
+    }),
+  ),
+];
