@@ -1,6 +1,6 @@
 import type { KnotShiftChangeDetail } from './KnotShiftDemo.ts';
 import './index.ts';
-import { readMessage } from './messages.ts';
+import { readMessage, shouldPostHeight } from './messages.ts';
 
 /**
  * embed.html: the widget alone for an <iframe>, configured by its query string (the same keys as
@@ -22,7 +22,7 @@ const post = (message: unknown) => parentWindow?.postMessage(message, '*');
 let lastHeight = -1;
 function postHeight(): void {
   const height = Math.ceil(document.documentElement.getBoundingClientRect().height);
-  if (height !== lastHeight) {
+  if (shouldPostHeight(height, lastHeight)) {
     lastHeight = height;
     post({ type: 'knotshift:resize', height });
   }

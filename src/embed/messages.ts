@@ -22,3 +22,14 @@ export function readMessage(data: unknown): FrameRequest {
     return { error: 'A knotshift:set message needs a state: {type: "knotshift:set", state}.' };
   return { set: (data as { state: unknown }).state };
 }
+
+/**
+ * Whether embed.html posts a new height: when it grows, or shrinks by more than 1 px. A 1 px shrink is
+ * ignored: a host that sizes the frame to the height can toggle the frame's scrollbar, which
+ * changes the width and so the rounded height by 1 px, and back (Firefox posted 689/690 some 50
+ * times a second forever; issue 15, defect 4). Keeping the larger height still fits the content.
+ * embed.css's scrollbar-gutter: stable keeps the width from changing in the first place.
+ */
+export function shouldPostHeight(height: number, last: number): boolean {
+  return last < 0 || height > last || height < last - 1;
+}
