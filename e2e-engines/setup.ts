@@ -64,9 +64,8 @@ export function ensureEngine(engine: Engine): Ready {
   // No such package in this system's apt sources: the engine truly cannot be had here.
   const noCandidate = NEEDS[engine].packages.some((p) => {
     try {
-      return /Candidate: \(none\)|^$/m.test(
-        execSync(`apt-cache policy ${p}`, { encoding: 'utf8' }),
-      );
+      const policy = execSync(`apt-cache policy ${p}`, { encoding: 'utf8' });
+      return !/Candidate: (?!\(none\))/.test(policy);
     } catch {
       return true;
     }
@@ -76,7 +75,7 @@ export function ensureEngine(engine: Engine): Ready {
     skip: noCandidate,
     message: noCandidate
       ? `${engine}: apt has no candidate for ${pkgs} on this system`
-      : `${engine}: apt-get install ${pkgs} failed; still missing ${missing(engine).join(', ')}`,
+      : `${engine}: apt-get install ${pkgs} failed; still missing ${missing(engine).join(', ')}; ${how}`,
   };
 }
 

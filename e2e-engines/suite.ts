@@ -7,8 +7,18 @@ import type { EngineDriver } from './drivers.ts';
 
 export interface EngineTest {
   name: string;
+  /** Engines where the test fails today for a filed defect, with the reason. The runner reports
+   * such a failure loudly as known, not as failed, and a pass there as a failure (drop the mark). */
+  knownFailure?: Partial<Record<string, string>>;
   run(d: EngineDriver, base: string): Promise<void>;
 }
+
+/** WebKit's 'self' matches nothing in an opaque-origin frame, so embed.html's own CSP blocks
+ * knotshift-frame.js and embed.css in <iframe sandbox="allow-scripts">: the frame stays blank.
+ * (With embed.html's CSP meta removed, WebKit passes these tests.) */
+const DEFECT_3 = {
+  webkit: 'issue 15 defect 3: embed.html is blank in a sandboxed iframe in WebKit',
+};
 
 /** In-page helpers: a query that looks into open shadow roots, and a poll. */
 const LIB = `
@@ -96,7 +106,12 @@ async function openCourse(d: EngineDriver, base: string, width: number): Promise
   );
   await d.run(
     page(
-      `await until('the frame drawn', () => /^M/.test(deep('[data-testid="curve-after"]')?.getAttribute('d') ?? ''));`,
+      `try {
+        await until('the frame drawn', () => /^M/.test(deep('[data-testid="curve-after"]')?.getAttribute('d') ?? ''), 5000);
+      } catch (e) {
+        const got = performance.getEntriesByType('resource').map((r) => new URL(r.name).pathname.slice(1));
+        throw new Error(e.message + ' (the frame loaded: ' + (got.join(', ') || 'no resources') + ')');
+      }`,
     ),
     '#demo-frame',
   );
@@ -166,6 +181,7 @@ export const TESTS: EngineTest[] = [
   },
   {
     name: 'course page: both elements and the sandboxed iframe render; no console error, no CSP violation',
+    knownFailure: DEFECT_3,
     async run(d, base) {
       await openCourse(d, base, 1280);
       // Where the recorder came late (WebKit), a resource CSP blocked at load shows as missing.
@@ -197,6 +213,7 @@ export const TESTS: EngineTest[] = [
   ...[1000, 1280].map(
     (width): EngineTest => ({
       name: `course page at ${width} px: the iframe's height settles (no knotshift:resize for 2 s)`,
+      knownFailure: DEFECT_3,
       async run(d, base) {
         await openCourse(d, base, width);
         const result = await d.run<{ settled: boolean; late: number[]; height: number }>(

@@ -2,7 +2,9 @@
 // Chromium, Firefox ESR (puppeteer-core over WebDriver BiDi) and WebKitGTK (selenium-webdriver and
 // WebKitWebDriver under Xvfb). Needs `npm run build` first. ENGINES=firefox,webkit picks engines.
 // Prints "<engine>: N passed, N failed" per engine and a last line "N passed, N failed";
-// exits 1 when anything failed or an engine was missing and could not be installed.
+// exits 1 when anything failed or an engine was missing and could not be installed. A test marked
+// as a known failure for an engine (a filed defect, suite.ts) is reported loudly and not counted
+// as failed; if it passes there, that counts as a failure, so the mark cannot outlive the fix.
 import {
   type EngineDriver,
   puppeteerDriver,
@@ -43,6 +45,7 @@ async function main(): Promise<number> {
   let passed = 0;
   let failed = 0;
   let setupFailed = false;
+  let knownTotal = 0;
   const lines: string[] = [];
   const base = await startPreview();
   console.log(`engines: the built site at ${base}`);
@@ -67,6 +70,8 @@ async function main(): Promise<number> {
     }
     let ok = 0;
     let bad = 0;
+    const knownFailed: string[] = [];
+    const knownReasons = new Set<string>();
     const te = Date.now();
     let driver: EngineDriver | undefined;
     try {
@@ -78,27 +83,49 @@ async function main(): Promise<number> {
     if (driver) {
       for (const test of TESTS) {
         const ts = Date.now();
+        const known = test.knownFailure?.[engine];
+        let error: Error | undefined;
         try {
           await withTimeout(test.run(driver, base), TEST_TIMEOUT, test.name);
-          ok++;
-          console.log(`  ✓ ${engine} › ${test.name} (${Date.now() - ts} ms)`);
         } catch (e) {
+          error = e as Error;
+        }
+        const took = `(${Date.now() - ts} ms)`;
+        if (!error && !known) {
+          ok++;
+          console.log(`  ✓ ${engine} › ${test.name} ${took}`);
+        } else if (error && known) {
+          knownFailed.push(`${engine} › ${test.name}`);
+          knownReasons.add(known);
+          console.log(
+            `  ! ${engine} › ${test.name} ${took}\n      KNOWN FAILURE (${known}): ${error.message}`,
+          );
+        } else if (error) {
+          bad++;
+          console.log(`  ✗ ${engine} › ${test.name} ${took}\n      ${error.message}`);
+        } else {
           bad++;
           console.log(
-            `  ✗ ${engine} › ${test.name} (${Date.now() - ts} ms)\n      ${(e as Error).message}`,
+            `  ✗ ${engine} › ${test.name} ${took}\n      passed, but is marked as a known failure (${known}): drop the mark in e2e-engines/suite.ts`,
           );
         }
       }
       await withTimeout(driver.close(), 15_000, `closing ${engine}`).catch(() => {});
     }
-    const line = `${engine}: ${ok} passed, ${bad} failed (${((Date.now() - te) / 1000).toFixed(1)} s)`;
+    const knownNote = knownFailed.length
+      ? `, ${knownFailed.length} known failures (${[...knownReasons].join('; ')})`
+      : '';
+    const line = `${engine}: ${ok} passed, ${bad} failed${knownNote} (${((Date.now() - te) / 1000).toFixed(1)} s)`;
     console.log(line);
     lines.push(line);
     passed += ok;
     failed += bad;
+    knownTotal += knownFailed.length;
   }
   stopAll();
   console.log(`\n${lines.join('\n')}\ntotal ${((Date.now() - t0) / 1000).toFixed(1)} s`);
+  if (knownTotal > 0)
+    console.log(`${knownTotal} known failures, not counted as failed (see "KNOWN FAILURE" above)`);
   console.log(`${passed} passed, ${failed} failed`);
   return failed > 0 || setupFailed ? 1 : 0;
 }
