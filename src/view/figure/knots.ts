@@ -44,6 +44,10 @@ export function nearestKnot(model: Model, scene: Scene, px: number, py: number):
  * controller owns the gesture (`handlers.shifting()`); the handles only report what they saw.
  */
 export class Knots {
+  private readonly behaviour: ReturnType<Knots['dragBehaviour']>;
+  /** The model last drawn (the drag reads it when a gesture starts). */
+  private model: Model | null = null;
+
   /** `layer` holds the handles, `container` is the svg d3-drag measures in, `helpId` their help text. */
   constructor(
     private readonly layer: G,
@@ -57,6 +61,54 @@ export class Knots {
     // then move to the topmost knot under the pointer, a neighbour on a dense curve. Captured,
     // since d3-drag stops the event at the knot.
     layer.on('mousedown.focus', (event: MouseEvent) => event.preventDefault(), true);
+    this.behaviour = this.dragBehaviour();
+  }
+
+  /**
+   * The one drag behaviour of every handle, made once. d3-drag keeps a touch gesture in its
+   * behaviour and listens for its touchmove on the knot itself; a behaviour made per draw replaced
+   * that listener when the drag's start redrew the figure (a new selection, a new moved knot), so
+   * the first touch drag of a knot lost its touchmoves, the browser scrolled the page instead and
+   * cancelled the pointer (issue 10).
+   */
+  private dragBehaviour() {
+    const h = this.handlers;
+    const { scene } = this;
+    const model = () => this.model!;
+    const place = (k: number) => ({
+      k,
+      x: scene.sx(model().knotsAfter[2 * (k - model().first)]!),
+      y: scene.sy(model().knotsAfter[2 * (k - model().first) + 1]!),
+    });
+    return (
+      drag<SVGGElement, number, { k: number; x: number; y: number }>()
+        .container(this.container)
+        .touchable(() => true)
+        // One gesture at a time, and the controller says whether one is in progress.
+        .filter((event: MouseEvent) => h.shifting() === null && !event.button && !event.ctrlKey)
+        // On a dense curve the 44 px targets overlap and the topmost is not the one meant: the drag
+        // takes the knot nearest to the pointer, as d3's own examples do for crowded points.
+        .subject((event, k) => place(nearestKnot(model(), scene, event.x, event.y) ?? k))
+        .on('start', (event) => {
+          const k = event.subject.k;
+          // Focus follows the finger or mouse, so the arrow keys continue the same move.
+          this.node(model(), k)?.focus({ preventScroll: true });
+          h.shiftStart(k);
+        })
+        // After the controller ended the gesture (pointercancel, blur), d3-drag's late events are
+        // not this gesture's: ignored.
+        .on('drag', (event) => {
+          const k = event.subject.k;
+          if (h.shifting() !== k) return;
+          const s = scene.sx(1) - scene.sx(0);
+          h.shift(k, event.dx / s, -event.dy / s);
+        })
+        .on('end', (event) => {
+          const k = event.subject.k;
+          if (h.shifting() !== k) return;
+          h.shiftEnd(k);
+        })
+    );
   }
 
   /** Knot k's handle (paper index), if the model has it. */
@@ -66,42 +118,11 @@ export class Knots {
 
   /** Joins one handle per knot, wires the drag (unless read-only) and places them all. */
   draw(model: Model, selected: number | null, options: FigureOptions): void {
+    this.model = model;
     const count = model.knotsAfter.length / 2;
     const ids = Array.from({ length: count }, (_, j) => j + model.first);
+    const behaviour = this.behaviour;
     const h = this.handlers;
-    const { scene } = this;
-    const place = (k: number) => ({
-      k,
-      x: scene.sx(model.knotsAfter[2 * (k - model.first)]!),
-      y: scene.sy(model.knotsAfter[2 * (k - model.first) + 1]!),
-    });
-    const behaviour = drag<SVGGElement, number, { k: number; x: number; y: number }>()
-      .container(this.container)
-      .touchable(() => true)
-      // One gesture at a time, and the controller says whether one is in progress.
-      .filter((event: MouseEvent) => h.shifting() === null && !event.button && !event.ctrlKey)
-      // On a dense curve the 44 px targets overlap and the topmost is not the one meant: the drag
-      // takes the knot nearest to the pointer, as d3's own examples do for crowded points.
-      .subject((event, k) => place(nearestKnot(model, scene, event.x, event.y) ?? k))
-      .on('start', (event) => {
-        const k = event.subject.k;
-        // Focus follows the finger or mouse, so the arrow keys continue the same move.
-        this.node(model, k)?.focus({ preventScroll: true });
-        h.shiftStart(k);
-      })
-      // After the controller ended the gesture (pointercancel, blur), d3-drag's late events are
-      // not this gesture's: ignored.
-      .on('drag', (event) => {
-        const k = event.subject.k;
-        if (h.shifting() !== k) return;
-        const s = scene.sx(1) - scene.sx(0);
-        h.shift(k, event.dx / s, -event.dy / s);
-      })
-      .on('end', (event) => {
-        const k = event.subject.k;
-        if (h.shifting() !== k) return;
-        h.shiftEnd(k);
-      });
     const interactive = !options.readonly;
     const knots = this.layer
       .selectAll<SVGGElement, number>('g.ks-knot')

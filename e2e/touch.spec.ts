@@ -1,0 +1,163 @@
+import { type Browser, type CDPSession, expect, type Page, test } from '@playwright/test';
+import { knotAt, type Pt, screenOf, settle } from './helpers.ts';
+
+// A class on phones and iPads: the first touch on any knot drags it (issue 10, defect 1). Each
+// knot is tried on a fresh page (a reload), since a second drag of the same knot always worked.
+
+const DEVICES = [
+  { name: 'phone 390×844', viewport: { width: 390, height: 844 }, isMobile: true },
+  { name: 'tablet 820×1180', viewport: { width: 820, height: 1180 }, isMobile: false },
+] as const;
+
+/** The knots (paper indices) of the preset on the page. */
+async function knotIds(page: Page): Promise<number[]> {
+  return page.evaluate(() =>
+    [...document.querySelectorAll('[data-testid^="knot-"]')].map((el) =>
+      Number(el.getAttribute('data-testid')!.slice(5)),
+    ),
+  );
+}
+
+/** CSS px per model unit, from two knots' dots on screen and their hooks. */
+async function pxPerUnit(page: Page, a: number, b: number): Promise<number> {
+  const [sa, sb] = [await screenOf(page, a), await screenOf(page, b)];
+  const [ma, mb] = [await knotAt(page, a), await knotAt(page, b)];
+  return Math.hypot(sb[0] - sa[0], sb[1] - sa[1]) / Math.hypot(mb[0] - ma[0], mb[1] - ma[1]);
+}
+
+/** A one-finger touch through CDP, as a phone's touchscreen sends it. */
+function finger(cdp: CDPSession) {
+  return (type: 'touchStart' | 'touchMove' | 'touchEnd', x: number, y: number) =>
+    cdp.send('Input.dispatchTouchEvent', {
+      type,
+      touchPoints: type === 'touchEnd' ? [] : [{ x, y, id: 1, radiusX: 5, radiusY: 5, force: 1 }],
+    });
+}
+
+async function touchPage(browser: Browser, device: (typeof DEVICES)[number]) {
+  const context = await browser.newContext({
+    hasTouch: true,
+    isMobile: device.isMobile,
+    viewport: device.viewport,
+  });
+  const page = await context.newPage();
+  const cdp = await context.newCDPSession(page);
+  return { context, page, touch: finger(cdp) };
+}
+
+for (const device of DEVICES) {
+  for (const preset of ['fig2', 'letter-s']) {
+    test(`${device.name}, ${preset}: the first touch drag of every knot moves it and does not scroll`, async ({
+      browser,
+    }) => {
+      test.setTimeout(120_000);
+      const { context, page, touch } = await touchPage(browser, device);
+      await page.goto(`/#preset=${preset}`);
+      const ids = await knotIds(page);
+      expect(ids.length).toBeGreaterThan(4);
+      const failures: string[] = [];
+      for (const k of ids) {
+        await page.reload();
+        await page.locator('.ks-figure').scrollIntoViewIfNeeded();
+        await settle(page);
+        const s = await pxPerUnit(page, ids[0]!, ids[Math.floor(ids.length / 2)]!);
+        const scroll0 = await page.evaluate(() => window.scrollY);
+        const p0 = await knotAt(page, k);
+        const [x, y] = await screenOf(page, k);
+        const [dx, dy] = [18, -24];
+        await touch('touchStart', x, y);
+        for (let i = 1; i <= 6; i++) await touch('touchMove', x + (dx * i) / 6, y + (dy * i) / 6);
+        await touch('touchEnd', x + dx, y + dy);
+        await settle(page);
+        const p1 = await knotAt(page, k);
+        const scroll1 = await page.evaluate(() => window.scrollY);
+        // The finger's move in model units (y up), within a pixel.
+        const miss = Math.hypot((p1[0] - p0[0]) * s - dx, -(p1[1] - p0[1]) * s - dy);
+        if (miss > 1 || scroll1 !== scroll0)
+          failures.push(
+            `knot ${k}: ${miss.toFixed(1)} px off the finger, scrollY ${scroll0} → ${scroll1}`,
+          );
+      }
+      expect(failures).toEqual([]);
+      await context.close();
+    });
+  }
+
+  test(`${device.name}: one finger over empty space outside the figure still scrolls the page`, async ({
+    browser,
+  }) => {
+    const { context, page, touch } = await touchPage(browser, device);
+    await page.goto('/#preset=fig2');
+    await settle(page);
+    const { width, height } = device.viewport;
+    // A point below the figure (the panels' text), not on a control.
+    const [x, y] = [Math.round(width * 0.9), height - 60];
+    const outside = await page.evaluate(
+      ([x, y]) => {
+        const el = document.elementFromPoint(x!, y!);
+        return !!el && !el.closest('.ks-figure-box, button, input, select, a, summary');
+      },
+      [x, y],
+    );
+    expect(outside).toBe(true);
+    const scroll0 = await page.evaluate(() => window.scrollY);
+    await touch('touchStart', x, y);
+    for (let i = 1; i <= 10; i++) await touch('touchMove', x, y - 30 * i);
+    await touch('touchEnd', x, y - 300);
+    await expect.poll(() => page.evaluate(() => window.scrollY)).toBeGreaterThan(scroll0 + 50);
+    await context.close();
+  });
+}
+
+/** The centre of an element's box on screen. */
+async function centre(page: Page, testid: string): Promise<Pt> {
+  const b = (await page.getByTestId(testid).boundingBox())!;
+  return [b.x + b.width / 2, b.y + b.height / 2];
+}
+
+// Other people's tests read `knot-{k}`'s box mid-drag (issue 10, defect 3): the hooked element is
+// the one drawn under the pointer at every frame, and its data-x / data-y are the drawn place.
+for (const input of ['mouse', 'touch'] as const) {
+  test(`${input}: mid-drag, knot-{k}'s box follows the pointer frame by frame`, async ({
+    browser,
+  }) => {
+    const { context, page, touch } = await touchPage(browser, DEVICES[1]);
+    await page.goto('/#preset=fig2');
+    await page.getByTestId('reset').click();
+    await page.locator('.ks-figure').scrollIntoViewIfNeeded();
+    await settle(page);
+    const k = 4;
+    const s = await pxPerUnit(page, 1, 6);
+    const p0 = await knotAt(page, k);
+    const [x, y] = await screenOf(page, k);
+    const c0 = await centre(page, `knot-${k}`);
+    const grab: Pt = [c0[0] - x, c0[1] - y];
+    if (input === 'mouse') {
+      await page.mouse.move(x, y);
+      await page.mouse.down();
+    } else await touch('touchStart', x, y);
+    const misses: string[] = [];
+    for (let i = 1; i <= 8; i++) {
+      const [px, py] = [x + 5 * i, y - 4 * i];
+      if (input === 'mouse') await page.mouse.move(px, py);
+      else await touch('touchMove', px, py);
+      await settle(page);
+      const c = await centre(page, `knot-${k}`);
+      const dot = await screenOf(page, k);
+      const p = await knotAt(page, k);
+      const off = Math.hypot(c[0] - (px + grab[0]), c[1] - (py + grab[1]));
+      const dotOff = Math.hypot(dot[0] - px, dot[1] - py);
+      const hookOff = Math.hypot((p[0] - p0[0]) * s - 5 * i, -(p[1] - p0[1]) * s + 4 * i);
+      if (off > 1 || dotOff > 1 || hookOff > 1)
+        misses.push(
+          `step ${i}: box ${off.toFixed(1)} px, dot ${dotOff.toFixed(1)} px, data-x/y ${hookOff.toFixed(1)} px off`,
+        );
+      // The hooked element is the one drawn, not a hidden stand-in.
+      await expect(page.getByTestId(`knot-${k}`).locator('.ks-knot-dot')).toBeVisible();
+    }
+    if (input === 'mouse') await page.mouse.up();
+    else await touch('touchEnd', x + 40, y - 32);
+    expect(misses).toEqual([]);
+    await context.close();
+  });
+}
