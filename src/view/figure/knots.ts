@@ -47,6 +47,8 @@ export class Knots {
   private readonly behaviour: ReturnType<Knots['dragBehaviour']>;
   /** The model last drawn (the drag reads it when a gesture starts). */
   private model: Model | null = null;
+  /** Whether the knots take drags (not read-only), as last drawn. */
+  private interactive = false;
 
   /** `layer` holds the handles, `container` is the svg d3-drag measures in, `helpId` their help text. */
   constructor(
@@ -61,6 +63,16 @@ export class Knots {
     // then move to the topmost knot under the pointer, a neighbour on a dense curve. Captured,
     // since d3-drag stops the event at the knot.
     layer.on('mousedown.focus', (event: MouseEvent) => event.preventDefault(), true);
+    // A touch on a knot is the drag's from its start: Chromium holds back the touchmoves within
+    // its slop (about 15 px) of a touchstart nobody cancelled, so the knot would stay behind the
+    // finger until then. Captured, like the focus rule above; read-only knots let the page scroll.
+    layer.on(
+      'touchstart.slop',
+      (event: TouchEvent) => {
+        if (this.interactive && this.handlers.shifting() === null) event.preventDefault();
+      },
+      { capture: true, passive: false },
+    );
     this.behaviour = this.dragBehaviour();
   }
 
@@ -124,6 +136,7 @@ export class Knots {
     const behaviour = this.behaviour;
     const h = this.handlers;
     const interactive = !options.readonly;
+    this.interactive = interactive;
     const knots = this.layer
       .selectAll<SVGGElement, number>('g.ks-knot')
       .data(ids, (k) => k)

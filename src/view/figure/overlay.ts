@@ -19,6 +19,13 @@ import type { Scene } from './scene.ts';
 
 type Svg = Selection<SVGSVGElement, unknown, null, undefined>;
 
+/**
+ * The moved knot's test hooks. While it is lifted they are on its copy in the overlay, the one
+ * drawn under the pointer (its box and data-x / data-y follow every frame); the figure's own knot
+ * keeps the focus and gets them back when the window is lowered.
+ */
+const HOOKS = ['data-testid', 'data-x', 'data-y'];
+
 /** What the figure shares with its overlay: its svg, layers, scales, bands, knots and arrowhead. */
 export interface OverlayParts {
   root: Svg;
@@ -45,6 +52,8 @@ export class DragOverlay {
   >;
   /** The figure's after-curve and polygon without the window (shown while lifted). */
   private readonly rest: Record<'curve' | 'polygon', SVGPathElement>;
+  /** The figure's moved knot and its copy while the copy holds its hooks (see HOOKS). */
+  private hooked: { knot: Element; copy: SVGGElement } | null = null;
   /** The drag window drawn in the overlays, or null when the figure shows the whole model. */
   private lifted: { from: number; count: number; window: number[]; pieces: Pieces } | null = null;
 
@@ -112,11 +121,10 @@ export class DragOverlay {
     drawGhost(model, scene, this.over.ghost);
     const j = model.k - model.first;
     const [kx, ky] = [model.knotsAfter[2 * j]!, model.knotsAfter[2 * j + 1]!];
-    const knot = knots.node(model, model.k);
-    knot?.setAttribute('data-x', String(kx));
-    knot?.setAttribute('data-y', String(ky));
-    const copy = this.over.knots.select<SVGGElement>('.ks-moved').node();
-    if (copy) placeAt(copy, scene.sx(kx), scene.sy(ky));
+    const copy = this.hooked?.copy ?? knots.node(model, model.k);
+    if (this.hooked) placeAt(this.hooked.copy, scene.sx(kx), scene.sy(ky));
+    copy?.setAttribute('data-x', String(kx));
+    copy?.setAttribute('data-y', String(ky));
   }
 
   /**
@@ -174,10 +182,15 @@ export class DragOverlay {
       if (j < 0 || j >= count0 || !g || copied.has(j)) continue;
       copied.add(j);
       const copy = g.cloneNode(true) as SVGGElement;
-      for (const a of [...copy.attributes]) if (a.name !== 'class') copy.removeAttribute(a.name);
-      copy.querySelector('.ks-knot-hit')?.remove();
-      if (j + model.first === model.k && g.matches(':focus-visible'))
-        copy.classList.add('ks-focus');
+      const moved = j + model.first === model.k;
+      for (const a of [...copy.attributes])
+        if (a.name !== 'class' && !(moved && HOOKS.includes(a.name))) copy.removeAttribute(a.name);
+      if (moved) {
+        // The hooks go with the drawn knot; its hit circle stays, so its box is the knot's box.
+        for (const a of HOOKS) g.removeAttribute(a);
+        this.hooked = { knot: g, copy };
+        if (g.matches(':focus-visible')) copy.classList.add('ks-focus');
+      } else copy.querySelector('.ks-knot-hit')?.remove();
       copies.append(copy);
     }
     knots.node(model, model.k!)?.classList.add('ks-lifted');
@@ -192,6 +205,11 @@ export class DragOverlay {
     if (!lifted) return;
     this.lifted = null;
     const { layers } = this.parts;
+    if (this.hooked) {
+      const { knot, copy } = this.hooked;
+      for (const a of HOOKS) knot.setAttribute(a, copy.getAttribute(a) ?? '');
+      this.hooked = null;
+    }
     const hooks = afterMarks(layers);
     for (const i of lifted.window) hooks[i]?.setAttribute('visibility', 'visible');
     for (const svg of this.svgs) svg.attr('visibility', 'hidden');
