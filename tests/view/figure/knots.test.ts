@@ -2,6 +2,7 @@
 import { describe, expect, it } from 'vitest';
 import { buildModel } from '../../../src/model/model.ts';
 import { presetState } from '../../../src/model/presets.ts';
+import { Figure, type FigureHandlers } from '../../../src/view/figure/figure.ts';
 import { nearestKnot, placeAt, TOUCH_RADIUS } from '../../../src/view/figure/knots.ts';
 import { Scene } from '../../../src/view/figure/scene.ts';
 
@@ -35,5 +36,34 @@ describe('knot handles', () => {
     expect([c0!.getAttribute('cx'), c1!.getAttribute('cy')]).toEqual(['12.5', '40']);
     expect([text!.getAttribute('x'), text!.getAttribute('y')]).toEqual(['12.5', '40']);
     expect(svg.getAttribute('transform')).toBeNull();
+  });
+
+  it("a redraw keeps the knots' touch listeners, so a touch drag started before it continues", () => {
+    // d3-drag keeps a touch gesture in its behaviour and hears its touchmove on the knot: a new
+    // behaviour per draw dropped the gesture the drag's start had just redrawn for (issue 10).
+    const box = document.createElement('div');
+    document.body.append(box);
+    const none = () => {};
+    const handlers: FigureHandlers = {
+      shifting: () => null,
+      shiftStart: none,
+      shift: none,
+      shiftEnd: none,
+      focusKnot: none,
+      keydown: none,
+      insert: none,
+    };
+    const figure = new Figure(box, handlers);
+    figure.render(model, null, { arrows: false, labels: true });
+    type On = { __on?: { type: string; value: unknown }[] };
+    const listener = () =>
+      (box.querySelector('[data-testid="knot-3"]') as unknown as On).__on?.find(
+        (l) => l.type === 'touchmove',
+      )?.value;
+    const before = listener();
+    expect(before).toBeTypeOf('function');
+    figure.render(model, 3, { arrows: false, labels: true });
+    expect(listener()).toBe(before);
+    figure.destroy();
   });
 });
