@@ -35,7 +35,8 @@ export class Listeners {
 }
 
 /**
- * Ends a shift however the pointer goes away: a browser pointercancel on the figure, the window
+ * Ends a shift however the pointer goes away: a pointercancel in the figure (its box, with the
+ * drag overlays, where knot-{k} is drawn mid-drag), the window
  * losing focus, the page hidden. `end` is the controller's endShift (the one owner of a gesture).
  */
 export function endShiftOnLeave(on: Listeners, figure: Element, end: () => void): void {

@@ -268,7 +268,8 @@ export function mountApp(
 
   if (figure && L.figure) {
     const box = L.figure;
-    endShiftOnLeave(on, figure.element, () => controller.endShift());
+    // The figure's box, not its svg: during a drag knot-{k} is the overlay's copy, beside the svg.
+    endShiftOnLeave(on, box, () => controller.endShift());
     on.resize(box, () => figure.resize(box.clientWidth || 600), true);
   }
   on.resize(L.lower, () => focusOverflowingMath(L.lower));
