@@ -35,9 +35,9 @@ export class Listeners {
 }
 
 /**
- * Ends a shift however the pointer goes away: a pointercancel in the figure (its box, with the
- * drag overlays, where knot-{k} is drawn mid-drag), the window
- * losing focus, the page hidden. `end` is the controller's endShift (the one owner of a gesture).
+ * Ends a shift however the pointer goes away: a pointercancel in `figure` (the figure's box, with
+ * the drag overlays, where knot-{k} is drawn mid-drag), the window losing focus, the page hidden.
+ * `end` is the controller's endShift (the one owner of a gesture).
  */
 export function endShiftOnLeave(on: Listeners, figure: Element, end: () => void): void {
   const doc = figure.ownerDocument;
