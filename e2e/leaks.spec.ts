@@ -1,5 +1,6 @@
 import { type CDPSession, expect, type Page, test } from '@playwright/test';
 import { PREVIEW_PORT } from '../playwright.config.ts';
+import { ALL_PANELS } from '../src/formats/panels.ts';
 
 /** What a widget could leave behind: window and document listeners, DOM nodes, JS listeners. */
 interface Counts {
@@ -30,16 +31,7 @@ async function counts(cdp: CDPSession): Promise<Counts> {
 }
 
 /** The panel sets mounted in turn: each panel alone (cheap, so 500 mounts stay fast), then all. */
-const PANEL_SETS = [
-  'figure',
-  'table1',
-  'table2',
-  'decay',
-  'differences',
-  'findings',
-  'errata',
-  'figure,table1,table2,decay,differences,findings,errata',
-];
+const PANEL_SETS = [...ALL_PANELS, ALL_PANELS.join(',')];
 
 /**
  * Mounts `times` elements and removes each again, in the page; every 25th waits a frame so that

@@ -5,7 +5,7 @@ import { stateToJson } from '../formats/stateFile.ts';
 import { buildModel } from '../model/model.ts';
 import type { AppState } from '../model/state.ts';
 import { exportSvg } from '../view/export/svg.ts';
-import { Figure, type FigureHandlers } from '../view/figure/figure.ts';
+import { Figure, NO_HANDLERS } from '../view/figure/figure.ts';
 import { integerFlag, parseFlags, UsageError } from './args.ts';
 
 /** The usage lines of the figure command. */
@@ -18,16 +18,6 @@ export const DEFAULT_WIDTH = 720;
 
 const FLAGS = ['preset', 'link', 'curve', 'knots', 'k', 'd', 'width', 'format'];
 const FORMATS = ['svg', 'csv', 'json'];
-const ignore = () => {};
-const HANDLERS: FigureHandlers = {
-  shifting: () => null,
-  shiftStart: ignore,
-  shift: ignore,
-  shiftEnd: ignore,
-  focusKnot: ignore,
-  keydown: ignore,
-  insert: ignore,
-};
 
 /**
  * Draws a state with the page's own Figure inside a happy-dom Window and exports it as the page
@@ -39,7 +29,7 @@ export function figureSvg(state: AppState, width = DEFAULT_WIDTH): string {
     // The figure draws into its container's document: this window's, not a global one.
     const box = win.document.createElement('div');
     win.document.body.append(box);
-    const figure = new Figure(box as unknown as HTMLElement, HANDLERS);
+    const figure = new Figure(box as unknown as HTMLElement, NO_HANDLERS);
     figure.resize(width);
     figure.render(buildModel(state), null, { arrows: false, labels: true });
     return exportSvg(figure.element, state, { styles: 'table' });

@@ -38,6 +38,19 @@ export interface FigureHandlers {
   insert(segment: number, t: number): void;
 }
 
+const ignore = () => {};
+
+/** Handlers that ignore every gesture: for a figure that is only drawn (the CLI, tests). */
+export const NO_HANDLERS: FigureHandlers = {
+  shifting: () => null,
+  shiftStart: ignore,
+  shift: ignore,
+  shiftEnd: ignore,
+  focusKnot: ignore,
+  keydown: ignore,
+  insert: ignore,
+};
+
 /** Display options the person can toggle. */
 export interface FigureOptions {
   arrows: boolean;

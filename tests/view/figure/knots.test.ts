@@ -2,7 +2,7 @@
 import { describe, expect, it } from 'vitest';
 import { buildModel } from '../../../src/model/model.ts';
 import { presetState } from '../../../src/model/presets.ts';
-import { Figure, type FigureHandlers } from '../../../src/view/figure/figure.ts';
+import { Figure, NO_HANDLERS } from '../../../src/view/figure/figure.ts';
 import { nearestKnot, placeAt, TOUCH_RADIUS } from '../../../src/view/figure/knots.ts';
 import { Scene } from '../../../src/view/figure/scene.ts';
 
@@ -43,17 +43,7 @@ describe('knot handles', () => {
     // behaviour per draw dropped the gesture the drag's start had just redrawn for (issue 10).
     const box = document.createElement('div');
     document.body.append(box);
-    const none = () => {};
-    const handlers: FigureHandlers = {
-      shifting: () => null,
-      shiftStart: none,
-      shift: none,
-      shiftEnd: none,
-      focusKnot: none,
-      keydown: none,
-      insert: none,
-    };
-    const figure = new Figure(box, handlers);
+    const figure = new Figure(box, NO_HANDLERS);
     figure.render(model, null, { arrows: false, labels: true });
     type On = { __on?: { type: string; value: unknown }[] };
     const listener = () =>
