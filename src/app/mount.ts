@@ -90,9 +90,8 @@ export function mountApp(
             clearAlert();
             controller.beginShift(k);
           },
-          shift: (k, dx, dy) => {
-            if (controller.shifting === k) controller.shiftBy(dx, dy);
-          },
+          // The figure reports only the shifting knot's moves (it asks `shifting` first).
+          shift: (_k, dx, dy) => controller.shiftBy(dx, dy),
           shiftEnd: () => controller.endShift(),
           focusKnot: (k) => {
             if (controller.selected !== k) {

@@ -16,7 +16,8 @@ import { hasMove, type Model } from './model.ts';
 export function measuredMultiplier(model: Model, i: number): number | null {
   const [dx, dy] = model.d;
   const d2 = dx * dx + dy * dy;
-  if (model.k === null || d2 === 0) return null;
+  // |ΔP|² underflows to 0 for a move below ~1e-154, which hasMove still counts as one.
+  if (!hasMove(model) || d2 === 0) return null;
   const qx = model.controlAfter[2 * i]! - model.controlBefore[2 * i]!;
   const qy = model.controlAfter[2 * i + 1]! - model.controlBefore[2 * i + 1]!;
   return (qx * dx + qy * dy) / d2;
