@@ -1,5 +1,6 @@
 import { expect, test } from '@playwright/test';
-import { shiftMultipliers } from '../src/spline/index.ts';
+import { shiftMultipliers, WINDOW } from '../src/spline/index.ts';
+import { DENSE } from '../src/view/figure/dense.ts';
 import { expectRel, mouseDrag, points, settle } from './helpers.ts';
 
 for (const [preset, curve, count, k] of [
@@ -11,7 +12,13 @@ for (const [preset, curve, count, k] of [
   }) => {
     test.setTimeout(60_000);
     await page.goto(`/#preset=${preset}`);
-    await expect(page.locator('g.ks-knot')).toHaveCount(count);
+    if (count <= DENSE) await expect(page.locator('g.ks-knot')).toHaveCount(count);
+    else {
+      // A dense figure: handles for the moved knot and its neighbours only, the rest one path.
+      await expect(page.getByTestId(`knot-${k}`)).toBeVisible();
+      expect(await page.locator('g.ks-knot').count()).toBeLessThanOrEqual(10);
+      await expect(page.locator('.ks-knot-dots')).toHaveAttribute('d', /^M/);
+    }
     // Tables: a window of 25 rows around k and one summary row.
     await expect(page.locator('tr[data-testid^="m-"]')).toHaveCount(25);
     await expect(page.getByTestId(`m-${k}`)).toHaveClass(/ks-moved/);
@@ -30,13 +37,19 @@ for (const [preset, curve, count, k] of [
     const after = await points(page, 'ctrl-after-');
     const ghost = page.getByTestId('ghost');
     await expect(ghost).toBeVisible();
-    // ΔP from the moved control point; every control point within 40 of it moved by m_i ΔP.
+    // ΔP from the moved control point; every control point within 40 of it (a dense figure: its
+    // hooks, moveKnot's window of 32) moved by m_i ΔP.
     const [bx, by] = before.get(moved)!;
     const [ax, ay] = after.get(moved)!;
     const dx = (ax - bx) / m[moved]!;
     const dy = (ay - by) / m[moved]!;
     expect(Math.hypot(dx, dy)).toBeGreaterThan(0.1);
-    for (let o = -40; o <= 40; o++) {
+    const reach = count <= DENSE ? 40 : WINDOW;
+    if (count > DENSE) {
+      expect(after.size).toBeLessThan(2 * WINDOW + 10);
+      expect(after.has((moved + WINDOW + 1) % (n + 1))).toBe(false);
+    }
+    for (let o = -reach; o <= reach; o++) {
       const i = (moved + o + n + 1) % (n + 1);
       expectRel(after.get(i)![0], before.get(i)![0] + m[i]! * dx, 1e-9, `x${i}`);
       expectRel(after.get(i)![1], before.get(i)![1] + m[i]! * dy, 1e-9, `y${i}`);

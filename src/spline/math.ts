@@ -5,6 +5,7 @@
  */
 export { fromTuples, toTuples } from './adapters.ts';
 export { basisWeights, powerCoefficients } from './basis.ts';
+export { WINDOW } from './constants.ts';
 export { maxAbsCubic } from './cubic.ts';
 export { differencesFromMultipliers, segmentDifferences } from './differences.ts';
 export { SplineError } from './errors.ts';

@@ -38,6 +38,7 @@ it('exports exactly the documented API', () => {
       'segmentDifferences',
       'shiftMultipliers',
       'toTuples',
+      'WINDOW',
     ].sort(),
   );
 });

@@ -6,6 +6,7 @@ import { influenceColour } from '../influence.ts';
 import { crossAt, plusAt } from '../marks.ts';
 import { setChanged } from '../plots/plotFrame.ts';
 import { controlPath, wholePath } from './paths.ts';
+import { PathWriter } from './pathWriter.ts';
 import type { Scene } from './scene.ts';
 
 /** One `<g>` layer of the figure or of its drag overlays. */
@@ -17,60 +18,154 @@ export type Layers = Record<
   G
 >;
 
-const NS = 'http://www.w3.org/2000/svg';
+/**
+ * The two curves and control polygons (the after pair hidden with no move). A path is rewritten
+ * only when what it is drawn from changed: the before pair with the curve or the scales, the after
+ * pair also with the move (k, ΔP); a key press on a 100,000-knot curve rewrites two paths, not four.
+ */
+export class Curves {
+  /** What each path was last drawn from, and its data. */
+  private readonly keys = new Map<string, string>();
+  private readonly paths = new Map<string, string>();
+  private of: Float64Array | null = null;
 
-/** The two curves and control polygons (the after pair hidden with no move). */
-export function drawCurves(model: Model, scene: Scene, layers: Layers): void {
-  const shown = model.k === null ? 'hidden' : null;
-  const draw = (layer: G, cls: string, q: Float64Array, spline: boolean, vis?: string | null) =>
-    layer
-      .select(`.${cls}:not(.ks-rest)`)
-      .attr('d', wholePath(scene, q, model.curve, spline))
-      .attr('visibility', vis === undefined ? null : vis);
-  draw(layers.curves, 'ks-curve-before', model.controlBefore, true);
-  draw(layers.polygons, 'ks-polygon-before', model.controlBefore, false);
-  draw(layers.curves, 'ks-curve-after', model.controlAfter, true, shown);
-  draw(layers.polygons, 'ks-polygon-after', model.controlAfter, false, shown);
-}
-
-/** The figure's + marks (test hooks `ctrl-after-i`), index i = control point i. */
-export function afterMarks(layers: Layers): HTMLCollection {
-  return layers.marks.select<SVGGElement>('.ks-marks-after').node()!.children;
-}
-
-/** × (before) or + (after) marks for control points from…from+count−1, with their test hooks. */
-export function drawMarks(
-  model: Model,
-  scene: Scene,
-  layer: G,
-  which: 'before' | 'after',
-  from: number,
-  count: number,
-): void {
-  const q = which === 'before' ? model.controlBefore : model.controlAfter;
-  let group = layer.select<SVGGElement>(`.ks-marks-${which}`);
-  if (group.empty()) group = layer.append('g').attr('class', `ks-marks-${which}`);
-  const g = group.node()!;
-  const nodes = g.children;
-  const total = model.n + 1;
-  while (nodes.length > total) nodes[nodes.length - 1]!.remove();
-  // Created in the figure's own document (an iframe's, or the CLI's happy-dom window), not the global one.
-  while (nodes.length < total) {
-    const p = g.ownerDocument.createElementNS(NS, 'path');
-    p.setAttribute('class', `ks-ctrl ks-ctrl-${which}`);
-    g.append(p);
+  draw(model: Model, scene: Scene, layers: Layers): void {
+    if (this.of !== model.controlBefore) this.keys.clear();
+    this.of = model.controlBefore;
+    const shown = model.k === null ? 'hidden' : null;
+    const base = `${scene.version} ${model.curve}`;
+    const moved = hasMove(model);
+    // With no move the after pair is the before pair (the same solve of the same knots): the same path.
+    const after = moved ? `${base} ${model.k} ${model.d[0]} ${model.d[1]}` : base;
+    const draw = (
+      layer: G,
+      cls: string,
+      q: Float64Array,
+      spline: boolean,
+      key: string,
+      vis?: string | null,
+    ) => {
+      const path = layer.select(`.${cls}:not(.ks-rest)`);
+      path.attr('visibility', vis === undefined ? null : vis);
+      if (this.keys.get(cls) === key) return;
+      this.keys.set(cls, key);
+      const same =
+        !moved && cls.endsWith('-after')
+          ? this.paths.get(cls.replace('-after', '-before'))
+          : undefined;
+      const d = same ?? wholePath(scene, q, model.curve, spline);
+      this.paths.set(cls, d);
+      path.attr('d', d);
+    };
+    draw(layers.curves, 'ks-curve-before', model.controlBefore, true, base);
+    draw(layers.polygons, 'ks-polygon-before', model.controlBefore, false, base);
+    draw(layers.curves, 'ks-curve-after', model.controlAfter, true, after, shown);
+    draw(layers.polygons, 'ks-polygon-after', model.controlAfter, false, after, shown);
   }
-  const m = model.exact?.m;
-  const at = which === 'before' ? crossAt : plusAt;
-  for (let i = from; i < from + count; i++) {
-    const el = nodes[i] as SVGPathElement;
-    el.setAttribute('data-testid', `ctrl-${which}-${i}`);
-    el.setAttribute('data-x', String(q[2 * i]));
-    el.setAttribute('data-y', String(q[2 * i + 1]));
-    el.setAttribute('d', at(scene.sx(q[2 * i]!), scene.sy(q[2 * i + 1]!)));
-    if (which === 'after') {
-      el.setAttribute('visibility', model.k === null ? 'hidden' : 'visible');
-      if (m) el.setAttribute('stroke', influenceColour(m[i]!));
+}
+
+/**
+ * Whether a mark at (x, y) px would land within half a pixel of the one drawn just before it: on a
+ * dense figure neighbours are often hundredths of a pixel apart, and a mark drawn on itself looks
+ * the same as one. Keeps the paths a dense figure rasterizes to what a screen can show.
+ */
+export class HalfPixels {
+  private last = Number.NaN;
+
+  again(x: number, y: number): boolean {
+    const key = Math.round(2 * x) * 1e7 + Math.round(2 * y);
+    if (key === this.last) return true;
+    this.last = key;
+    return false;
+  }
+}
+
+/**
+ * The control points' marks: × before the move, + after (coloured by |mᵢ|). The hooked control
+ * points (`hookedControls`: all of them up to DENSE knots) have a path each with their test hooks
+ * `ctrl-before-i` / `ctrl-after-i`; a dense figure draws the others as one path per kind (a mark
+ * within half a pixel of the previous one drawn once, see HalfPixels). Those
+ * lie outside moveKnot's window, where a move changes nothing (|mᵢ| < 1e-18), so that path is
+ * rewritten only when the curve, the scales, k or the hooked set change.
+ */
+export class Marks {
+  private readonly hooked = {
+    before: new Map<number, SVGPathElement>(),
+    after: new Map<number, SVGPathElement>(),
+  };
+  private readonly bulkKey = { before: '', after: '' };
+  private bulkOf: Float64Array | null = null;
+
+  constructor(private readonly layer: G) {
+    for (const which of ['before', 'after'] as const)
+      layer.append('g').attr('class', `ks-marks-${which}`);
+  }
+
+  /** Control point i's mark (`which`), if it has one of its own now. */
+  node(which: 'before' | 'after', i: number): SVGPathElement | undefined {
+    return this.hooked[which].get(i);
+  }
+
+  draw(model: Model, scene: Scene, hooked: number[]): void {
+    if (this.bulkOf !== model.controlBefore) this.bulkKey.before = this.bulkKey.after = '';
+    this.bulkOf = model.controlBefore;
+    for (const which of ['before', 'after'] as const) {
+      const q = which === 'before' ? model.controlBefore : model.controlAfter;
+      const g = this.layer.select<SVGGElement>(`.ks-marks-${which}`);
+      const m = model.exact?.m;
+      const at = which === 'before' ? crossAt : plusAt;
+      const visibility = which === 'after' ? (model.k === null ? 'hidden' : 'visible') : null;
+      const marks = g
+        .selectAll<SVGPathElement, number>('path.ks-ctrl-hook')
+        .data(hooked, (i) => i)
+        .join((enter) =>
+          enter.append('path').attr('class', `ks-ctrl ks-ctrl-${which} ks-ctrl-hook`),
+        );
+      const map = this.hooked[which];
+      map.clear();
+      marks.each((i, c, nodes) => {
+        const el = nodes[c]!;
+        map.set(i, el);
+        el.setAttribute('data-testid', `ctrl-${which}-${i}`);
+        el.setAttribute('data-x', String(q[2 * i]));
+        el.setAttribute('data-y', String(q[2 * i + 1]));
+        el.setAttribute('d', at(scene.sx(q[2 * i]!), scene.sy(q[2 * i + 1]!)));
+        if (visibility) el.setAttribute('visibility', visibility);
+        if (which === 'after' && m) el.setAttribute('stroke', influenceColour(m[i]!));
+      });
+      const total = model.n + 1;
+      let bulk = g.select<SVGPathElement>('.ks-ctrl-bulk');
+      if (hooked.length >= total) {
+        bulk.remove();
+        this.bulkKey[which] = '';
+        continue;
+      }
+      if (bulk.empty())
+        bulk = g
+          .insert('path', ':first-child')
+          .attr('class', `ks-ctrl ks-ctrl-${which} ks-ctrl-bulk`);
+      if (visibility) bulk.attr('visibility', visibility);
+      const key = `${scene.version} ${which === 'after' ? model.k : ''} ${hooked.join(',')}`;
+      if (key === this.bulkKey[which]) continue;
+      this.bulkKey[which] = key;
+      const skip = new Set(hooked);
+      const w = new PathWriter(24 * total);
+      const { sx, sy } = scene;
+      const seen = new HalfPixels();
+      for (let i = 0; i < total; i++) {
+        if (skip.has(i)) continue;
+        const [x, y] = [sx(q[2 * i]!), sy(q[2 * i + 1]!)];
+        if (seen.again(x, y)) continue;
+        if (which === 'before') {
+          w.command(77, x - 4.5, y - 4.5);
+          w.raw('l9,9m-9,0l9,-9');
+        } else {
+          w.command(77, x - 6, y);
+          w.raw('h12m-6,-6v12');
+        }
+      }
+      bulk.attr('d', w.toString());
+      if (which === 'after') bulk.attr('stroke', influenceColour(0));
     }
   }
 }

@@ -3,17 +3,18 @@ import { en, type Messages } from '../../i18n/index.ts';
 import type { Model } from '../../model/model.ts';
 import { uniqueId } from '../marks.ts';
 import { nearestOnCurve } from './curvePick.ts';
+import { hookedControls } from './dense.ts';
 import {
   Bands,
   buildGhost,
+  Curves,
   drawArrows,
-  drawCurves,
   drawGhost,
-  drawMarks,
   type G,
   type Layers,
+  Marks,
 } from './draw.ts';
-import { Knots } from './knots.ts';
+import { Knots, nearestKnot } from './knots.ts';
 import { DragOverlay } from './overlay.ts';
 import { Scene } from './scene.ts';
 
@@ -66,6 +67,8 @@ export class Figure {
   private readonly layers: Layers;
   private readonly scene = new Scene();
   private readonly bands = new Bands();
+  private readonly curves = new Curves();
+  private readonly marks: Marks;
   private readonly knots: Knots;
   private readonly overlay: DragOverlay;
   private readonly markerId = uniqueId('ks-arrow');
@@ -120,6 +123,7 @@ export class Figure {
     curve(this.layers.curves, 'ks-curve ks-curve-after', 'curve-after');
     curve(this.layers.polygons, 'ks-polygon ks-polygon-before');
     curve(this.layers.polygons, 'ks-polygon ks-polygon-after');
+    this.marks = new Marks(this.layers.marks);
     buildGhost(this.layers.ghost, this.markerId);
     this.layers.ghost.select('.ks-ghost').attr('data-testid', 'ghost');
     this.knots = new Knots(
@@ -136,6 +140,7 @@ export class Figure {
       scene: this.scene,
       bands: this.bands,
       knots: this.knots,
+      marks: this.marks,
       markerId: this.markerId,
     });
     this.root.on('dblclick', (event: MouseEvent) => this.onDoubleClick(event));
@@ -160,13 +165,12 @@ export class Figure {
         .attr('width', scene.width)
         .attr('height', scene.height);
     this.overlay.lower();
-    drawCurves(model, scene, layers);
-    drawMarks(model, scene, layers.marks, 'before', 0, model.n + 1);
-    drawMarks(model, scene, layers.marks, 'after', 0, model.n + 1);
+    this.curves.draw(model, scene, layers);
+    const handled = this.knots.draw(model, selected, options);
+    this.marks.draw(model, scene, hookedControls(model, selected, handled));
     this.bands.draw(model, scene, layers.bands);
     drawArrows(model, scene, layers.arrows, this.markerId, options.arrows);
     drawGhost(model, scene, layers.ghost);
-    this.knots.draw(model, selected, options);
   }
 
   /**
@@ -184,9 +188,9 @@ export class Figure {
     this.model = null;
   }
 
-  /** Focuses knot k (after a redraw, so keyboard users keep their place). */
+  /** Focuses knot k (after a redraw, so keyboard users keep their place), giving it a handle. */
   focusKnot(k: number): void {
-    if (this.model) this.knots.node(this.model, k)?.focus({ preventScroll: true });
+    if (this.model) this.knots.pin(k)?.focus({ preventScroll: true });
   }
 
   /** A double click on the curve inserts a knot there: the nearest segment and parameter. */
@@ -196,6 +200,8 @@ export class Figure {
     const rect = this.element.getBoundingClientRect();
     const px = ((event.clientX - rect.left) * this.scene.width) / rect.width;
     const py = ((event.clientY - rect.top) * this.scene.height) / rect.height;
+    // On a knot (a dense figure's have no handle to be the target): a drag's, not an insert.
+    if (nearestKnot(model, this.scene, px, py) !== null) return;
     const hit = nearestOnCurve(model, this.scene, px, py);
     if (hit) this.handlers.insert(hit.segment, hit.t);
   }

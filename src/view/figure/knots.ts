@@ -1,12 +1,18 @@
 import { drag } from 'd3-drag';
+import { select } from 'd3-selection';
 import type { Messages } from '../../i18n/index.ts';
 import type { Model } from '../../model/model.ts';
-import type { G } from './draw.ts';
+import { DENSE, isDense } from './dense.ts';
+import { type G, HalfPixels } from './draw.ts';
 import type { FigureHandlers, FigureOptions } from './figure.ts';
+import { PathWriter } from './pathWriter.ts';
 import type { Scene } from './scene.ts';
 
 /** The pick radius around a knot or the curve, in px: a 44 px touch target. */
 export const TOUCH_RADIUS = 22;
+
+/** A dense figure's knot dot (as `.ks-knot-dot`, r = 5.5), relative to the M at its left edge. */
+const DOT = 'a5.5,5.5 0 1,0 11,0a5.5,5.5 0 1,0 -11,0';
 
 const fmt = (v: number) => v.toFixed(2);
 
@@ -27,9 +33,10 @@ export function nearestKnot(model: Model, scene: Scene, px: number, py: number):
   let best: number | null = null;
   let bestD = TOUCH_RADIUS * TOUCH_RADIUS;
   const a = model.knotsAfter;
+  const { sx, sy } = scene;
   for (let j = 0; j < a.length / 2; j++) {
-    const dx = scene.sx(a[2 * j]!) - px;
-    const dy = scene.sy(a[2 * j + 1]!) - py;
+    const dx = sx(a[2 * j]!) - px;
+    const dy = sy(a[2 * j + 1]!) - py;
     const d = dx * dx + dy * dy;
     if (d <= bestD) {
       bestD = d;
@@ -40,48 +47,87 @@ export function nearestKnot(model: Model, scene: Scene, px: number, py: number):
 }
 
 /**
- * The knot handles: one focusable `<g class="ks-knot">` per knot, dragged with d3-drag. The
- * controller owns the gesture (`handlers.shifting()`); the handles only report what they saw.
+ * The knots. Up to DENSE knots each has a focusable handle, `<g class="ks-knot">` with its hooks;
+ * above it the knots are one path of dots, and handles exist only for the knots that matter now
+ * (`handled`): the moved one, the selected and focused ones with their neighbours (so Tab and
+ * Shift+Tab reach the next and previous knot), and the one a gesture took. The DOM stays the same
+ * size whatever n is.
+ *
+ * One drag behaviour on the whole figure takes the knot nearest to the pointer (d3's pattern for
+ * crowded points): it needs no handle under the pointer, and creates the knot's handle at the
+ * gesture's start. The controller owns the gesture (`handlers.shifting()`); the knots only report.
  */
 export class Knots {
-  private readonly behaviour: ReturnType<Knots['dragBehaviour']>;
   /** The model last drawn (the drag reads it when a gesture starts). */
   private model: Model | null = null;
   /** Whether the knots take drags (not read-only), as last drawn. */
   private interactive = false;
+  private selected: number | null = null;
+  private options: FigureOptions = { arrows: false, labels: true };
+  /** The handles drawn, by paper index. */
+  private readonly handles = new Map<number, SVGGElement>();
+  /** Knots given a handle on demand (a gesture's, a focus call's) until the next draw without them. */
+  private readonly pinned = new Set<number>();
+  /** The knot with the keyboard focus, if any. */
+  private focused: number | null = null;
+  /** The dense figure's dots, and what they were last drawn from. */
+  private readonly dots: SVGPathElement;
+  private dotsKey = '';
+  private dotsOf: Float64Array | null = null;
 
-  /** `layer` holds the handles, `container` is the svg d3-drag measures in, `helpId` their help text. */
+  /** `layer` holds the dots and handles, `svg` is the figure (the drag's target), `helpId` the help text. */
   constructor(
     private readonly layer: G,
-    private readonly container: SVGSVGElement,
+    private readonly svg: SVGSVGElement,
     private readonly scene: Scene,
     private readonly handlers: FigureHandlers,
     private readonly strings: Messages['figure'],
     private readonly helpId: string,
   ) {
+    this.dots = layer.append('path').attr('class', 'ks-knot-dots').node()!;
+    const near = (event: MouseEvent | Touch) => {
+      if (!this.interactive || !this.model || handlers.shifting() !== null) return null;
+      const rect = svg.getBoundingClientRect();
+      const px = ((event.clientX - rect.left) * scene.width) / (rect.width || 1);
+      const py = ((event.clientY - rect.top) * scene.height) / (rect.height || 1);
+      return nearestKnot(this.model, scene, px, py);
+    };
+    const root = svg as unknown as EventTarget;
     // A drag focuses the knot it takes (the nearest); the browser's own focus on mousedown would
     // then move to the topmost knot under the pointer, a neighbour on a dense curve. Captured,
-    // since d3-drag stops the event at the knot.
-    layer.on('mousedown.focus', (event: MouseEvent) => event.preventDefault(), true);
-    // A touch on a knot is the drag's from its start: Chromium holds back the touchmoves within
-    // its slop (about 15 px) of a touchstart nobody cancelled, so the knot would stay behind the
-    // finger until then. Captured, like the focus rule above; read-only knots let the page scroll.
-    layer.on(
-      'touchstart.slop',
-      (event: TouchEvent) => {
-        if (this.interactive && this.handlers.shifting() === null) event.preventDefault();
+    // since d3-drag stops the event.
+    root.addEventListener(
+      'mousedown',
+      (e) => {
+        if (near(e as MouseEvent) !== null) e.preventDefault();
+      },
+      true,
+    );
+    // A touch near a knot is the drag's from its start: the page must not scroll, and Chromium
+    // holds back the touchmoves within its slop (about 15 px) of a touchstart nobody cancelled,
+    // so the knot would stay behind the finger until then. Elsewhere one finger scrolls the page.
+    root.addEventListener(
+      'touchstart',
+      (e) => {
+        const t = (e as TouchEvent).touches[0];
+        if (t && near(t) !== null) e.preventDefault();
       },
       { capture: true, passive: false },
     );
-    this.behaviour = this.dragBehaviour();
+    // d3-drag follows mouse and touch events on the window; capturing the pointer as well keeps
+    // pen and mouse events on the figure and makes the browser's pointercancel arrive here.
+    root.addEventListener('pointerdown', (e) => {
+      const p = e as PointerEvent;
+      if (near(p) !== null) svg.setPointerCapture?.(p.pointerId);
+    });
+    select(svg).call(this.dragBehaviour());
   }
 
   /**
-   * The one drag behaviour of every handle, made once. d3-drag keeps a touch gesture in its
-   * behaviour and listens for its touchmove on the knot itself; a behaviour made per draw replaced
-   * that listener when the drag's start redrew the figure (a new selection, a new moved knot), so
-   * the first touch drag of a knot lost its touchmoves, the browser scrolled the page instead and
-   * cancelled the pointer (issue 10).
+   * The one drag behaviour, on the figure and made once. d3-drag keeps a touch gesture in its
+   * behaviour and hears its touchmoves on the element it is on; on a handle replaced mid-gesture
+   * (the drag's start redraws the figure) the first touch drag lost them, the browser scrolled
+   * the page and cancelled the pointer (issue 10). The figure's svg is never replaced.
    */
   private dragBehaviour() {
     const h = this.handlers;
@@ -93,48 +139,92 @@ export class Knots {
       y: scene.sy(model().knotsAfter[2 * (k - model().first) + 1]!),
     });
     return (
-      drag<SVGGElement, number, { k: number; x: number; y: number }>()
-        .container(this.container)
+      drag<SVGSVGElement, unknown, { k: number; x: number; y: number } | null>()
+        .container(this.svg)
         .touchable(() => true)
         // One gesture at a time, and the controller says whether one is in progress.
-        .filter((event: MouseEvent) => h.shifting() === null && !event.button && !event.ctrlKey)
-        // On a dense curve the 44 px targets overlap and the topmost is not the one meant: the drag
-        // takes the knot nearest to the pointer, as d3's own examples do for crowded points.
-        .subject((event, k) => place(nearestKnot(model(), scene, event.x, event.y) ?? k))
+        .filter(
+          (event: MouseEvent) =>
+            this.interactive && h.shifting() === null && !event.button && !event.ctrlKey,
+        )
+        // The knot nearest to the pointer, within the touch radius; none (no drag) elsewhere.
+        .subject((event) => {
+          if (!this.model) return null;
+          const k = nearestKnot(model(), scene, event.x, event.y);
+          return k === null ? null : place(k);
+        })
         .on('start', (event) => {
-          const k = event.subject.k;
-          // Focus follows the finger or mouse, so the arrow keys continue the same move.
-          this.node(model(), k)?.focus({ preventScroll: true });
+          const k = event.subject!.k;
+          // The knot gets its handle (a dense figure's may have none), and the focus follows the
+          // finger or mouse, so the arrow keys continue the same move.
+          this.pin(k);
+          this.handles.get(k)?.focus({ preventScroll: true });
           h.shiftStart(k);
         })
         // After the controller ended the gesture (pointercancel, blur), d3-drag's late events are
         // not this gesture's: ignored.
         .on('drag', (event) => {
-          const k = event.subject.k;
+          const k = event.subject!.k;
           if (h.shifting() !== k) return;
           const s = scene.sx(1) - scene.sx(0);
           h.shift(k, event.dx / s, -event.dy / s);
         })
         .on('end', (event) => {
-          const k = event.subject.k;
+          const k = event.subject!.k;
           if (h.shifting() !== k) return;
           h.shiftEnd(k);
         })
     );
   }
 
-  /** Knot k's handle (paper index), if the model has it. */
-  node(model: Model, k: number): SVGGElement | undefined {
-    return this.layer.node()!.children[k - model.first] as SVGGElement | undefined;
+  /** Knot k's handle (paper index), if it has one now. */
+  node(k: number): SVGGElement | undefined {
+    return this.handles.get(k);
   }
 
-  /** Joins one handle per knot, wires the drag (unless read-only) and places them all. */
-  draw(model: Model, selected: number | null, options: FigureOptions): void {
-    this.model = model;
+  /** Gives knot k a handle now (until a draw without it), e.g. to focus it; returns it. */
+  pin(k: number): SVGGElement | undefined {
+    const model = this.model;
+    if (!model || this.handles.has(k)) return this.handles.get(k);
+    const j = k - model.first;
+    if (j < 0 || j >= model.knotsAfter.length / 2) return undefined;
+    this.pinned.add(k);
+    this.draw(model, this.selected, this.options);
+    return this.handles.get(k);
+  }
+
+  /**
+   * The knots with a handle: all up to DENSE; above it the moved knot, the selected and focused
+   * ones and their neighbours, the pinned ones, and during a gesture every handle already drawn
+   * (a touch's target must stay in the document until the gesture ends). Sorted, so Tab walks
+   * them in the knots' order.
+   */
+  handled(model: Model, selected: number | null): number[] {
     const count = model.knotsAfter.length / 2;
-    const ids = Array.from({ length: count }, (_, j) => j + model.first);
-    const behaviour = this.behaviour;
+    if (count <= DENSE) return Array.from({ length: count }, (_, j) => j + model.first);
+    const set = new Set<number>(this.pinned);
+    for (const k of [model.k, selected, this.focused])
+      if (k !== null) for (const d of [-1, 0, 1]) set.add(k + d);
+    if (this.handlers.shifting() !== null) for (const k of this.handles.keys()) set.add(k);
+    const lo = model.first;
+    const hi = model.first + count - 1;
+    return [...set].filter((k) => k >= lo && k <= hi).sort((a, b) => a - b);
+  }
+
+  /**
+   * Draws the handles (one per handled knot) and, on a dense figure, the other knots' dots;
+   * returns the handled knots.
+   */
+  draw(model: Model, selected: number | null, options: FigureOptions): number[] {
+    this.model = model;
+    this.selected = selected;
+    this.options = options;
+    const count = model.knotsAfter.length / 2;
+    const ids = this.handled(model, selected);
     const h = this.handlers;
+    // A pinned knot keeps its handle for this draw; by the next one it is focused, selected or
+    // moved (or no longer needed). A gesture keeps every handle until it ends.
+    if (h.shifting() === null) this.pinned.clear();
     const interactive = !options.readonly;
     this.interactive = interactive;
     const knots = this.layer
@@ -151,6 +241,7 @@ export class Knots {
           .attr('text-anchor', 'middle');
         return g;
       })
+      .order()
       .attr('data-testid', (k) => `knot-${k}`)
       .attr('tabindex', interactive ? 0 : null)
       .attr('role', interactive ? 'button' : 'img')
@@ -158,18 +249,50 @@ export class Knots {
       .attr('aria-describedby', interactive ? this.helpId : null)
       .classed('ks-moved', (k) => k === model.k)
       .classed('ks-selected', (k) => k === selected)
-      .on('focus', (_, k) => h.focusKnot(k))
+      .on('focus', (_, k) => {
+        this.focused = k;
+        h.focusKnot(k);
+      })
+      .on('blur', (_, k) => {
+        if (this.focused === k) this.focused = null;
+      })
       .on('keydown', (event: KeyboardEvent, k) => interactive && h.keydown(k, event));
-    if (interactive) {
-      knots.call(behaviour);
-      // d3-drag follows mouse and touch events on the window; capturing the pointer as well keeps
-      // pen and mouse events on the knot and makes the browser's pointercancel arrive here.
-      knots.on('pointerdown.capture', (event: PointerEvent) => {
-        (event.currentTarget as Element).setPointerCapture?.(event.pointerId);
-      });
-    } else knots.on('.drag', null).on('pointerdown.capture', null);
+    this.handles.clear();
+    knots.each((k, i, nodes) => this.handles.set(k, nodes[i]!));
     knots.select('text').text((k) => (options.labels && count <= 40 ? `P${k}` : ''));
     for (const k of ids) this.place(model, k);
+    this.drawDots(model, ids);
+    return ids;
+  }
+
+  /**
+   * A dense figure's knots without a handle, as one path of dots (one within half a pixel of the
+   * previous dot is drawn once). They are the knots before the
+   * move (every knot but the moved one, which has a handle, is where it was), so the path is
+   * rewritten only when the curve, the scales or the handled knots change, not on every move.
+   */
+  private drawDots(model: Model, handled: number[]): void {
+    const key = isDense(model) ? `${this.scene.version} ${handled.join(',')}` : '';
+    if (key === this.dotsKey && this.dotsOf === model.knotsBefore) return;
+    this.dotsKey = key;
+    this.dotsOf = model.knotsBefore;
+    if (!key) {
+      this.dots.removeAttribute('d');
+      return;
+    }
+    const skip = new Set(handled);
+    const a = model.knotsBefore;
+    const { sx, sy } = this.scene;
+    const w = new PathWriter(48 * (a.length / 2));
+    const seen = new HalfPixels();
+    for (let j = 0; j < a.length / 2; j++) {
+      if (skip.has(j + model.first)) continue;
+      const [x, y] = [sx(a[2 * j]!), sy(a[2 * j + 1]!)];
+      if (seen.again(x, y)) continue;
+      w.command(77, x - 5.5, y);
+      w.raw(DOT);
+    }
+    this.dots.setAttribute('d', w.toString());
   }
 
   /** Positions knot k and refreshes its test hooks and label. */
@@ -177,7 +300,7 @@ export class Knots {
     const j = k - model.first;
     const x = model.knotsAfter[2 * j]!;
     const y = model.knotsAfter[2 * j + 1]!;
-    const g = this.node(model, k);
+    const g = this.handles.get(k);
     if (!g) return;
     placeAt(g, this.scene.sx(x), this.scene.sy(y));
     g.setAttribute('data-x', String(x));

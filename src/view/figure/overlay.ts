@@ -4,13 +4,13 @@ import type { Model } from '../../model/model.ts';
 import { influenceColour } from '../influence.ts';
 import { plusAt } from '../marks.ts';
 import {
-  afterMarks,
   type Bands,
   buildGhost,
   drawArrows,
   drawGhost,
   type G,
   type Layers,
+  type Marks,
 } from './draw.ts';
 import { type Knots, placeAt } from './knots.ts';
 import { controlPath, wholePath } from './paths.ts';
@@ -19,6 +19,8 @@ import type { Scene } from './scene.ts';
 
 type Svg = Selection<SVGSVGElement, unknown, null, undefined>;
 
+const NS = 'http://www.w3.org/2000/svg';
+
 /**
  * The moved knot's test hooks. While it is lifted they are on its copy in the overlay, the one
  * drawn under the pointer (its box and data-x / data-y follow every frame); the figure's own knot
@@ -26,13 +28,14 @@ type Svg = Selection<SVGSVGElement, unknown, null, undefined>;
  */
 const HOOKS = ['data-testid', 'data-x', 'data-y'];
 
-/** What the figure shares with its overlay: its svg, layers, scales, bands, knots and arrowhead. */
+/** What the figure shares with its overlay: its svg, layers, scales, bands, knots, marks and arrowhead. */
 export interface OverlayParts {
   root: Svg;
   layers: Layers;
   scene: Scene;
   bands: Bands;
   knots: Knots;
+  marks: Marks;
   markerId: string;
 }
 
@@ -121,7 +124,7 @@ export class DragOverlay {
     drawGhost(model, scene, this.over.ghost);
     const j = model.k - model.first;
     const [kx, ky] = [model.knotsAfter[2 * j]!, model.knotsAfter[2 * j + 1]!];
-    const copy = this.hooked?.copy ?? knots.node(model, model.k);
+    const copy = this.hooked?.copy ?? knots.node(model.k);
     if (this.hooked) placeAt(this.hooked.copy, scene.sx(kx), scene.sy(ky));
     copy?.setAttribute('data-x', String(kx));
     copy?.setAttribute('data-y', String(ky));
@@ -134,7 +137,7 @@ export class DragOverlay {
    */
   private lift(model: Model, from: number, count: number): NonNullable<DragOverlay['lifted']> {
     this.lower(); // another window of the same gesture: start from the figure as drawn
-    const { root, layers, scene, knots } = this.parts;
+    const { root, layers, scene, knots, marks } = this.parts;
     const total = model.n + 1;
     const pieces = dragPieces(total, model.curve, from, count);
     const window = Array.from({ length: count }, (_, c) => (from + c) % total);
@@ -151,8 +154,7 @@ export class DragOverlay {
     for (const hook of ['.ks-curve-after', '.ks-polygon-after'] as const)
       root.select(`${hook}:not(.ks-rest)`).attr('visibility', 'hidden');
     const inWindow = new Set(window);
-    const hooks = afterMarks(layers);
-    for (const i of window) hooks[i]!.setAttribute('visibility', 'hidden');
+    for (const i of window) marks.node('after', i)?.setAttribute('visibility', 'hidden');
     layers.arrows
       .selectAll<SVGLineElement, number>('line')
       .attr('visibility', (i) => (inWindow.has(i) ? 'hidden' : null));
@@ -178,9 +180,10 @@ export class DragOverlay {
         model.curve === 'closed'
           ? (((i - model.first) % count0) + count0) % count0
           : i - model.first;
-      const g = layers.knots.node()!.children[j];
-      if (j < 0 || j >= count0 || !g || copied.has(j)) continue;
+      if (j < 0 || j >= count0 || copied.has(j)) continue;
       copied.add(j);
+      // A dense figure's knot without a handle is a dot of the figure's dots path: copied as a dot.
+      const g = knots.node(j + model.first) ?? this.dot(model, j);
       const copy = g.cloneNode(true) as SVGGElement;
       const moved = j + model.first === model.k;
       for (const a of [...copy.attributes])
@@ -193,10 +196,24 @@ export class DragOverlay {
       } else copy.querySelector('.ks-knot-hit')?.remove();
       copies.append(copy);
     }
-    knots.node(model, model.k!)?.classList.add('ks-lifted');
+    knots.node(model.k!)?.classList.add('ks-lifted');
     for (const svg of this.svgs) svg.attr('visibility', 'visible');
     this.lifted = { from, count, window, pieces };
     return this.lifted;
+  }
+
+  /** A knot drawn as a dot only (a dense figure's knot without a handle), at knot slot j. */
+  private dot(model: Model, j: number): SVGGElement {
+    const doc = this.parts.root.node()!.ownerDocument;
+    const g = doc.createElementNS(NS, 'g');
+    g.setAttribute('class', 'ks-knot');
+    const dot = doc.createElementNS(NS, 'circle');
+    dot.setAttribute('class', 'ks-knot-dot');
+    dot.setAttribute('r', '5.5');
+    g.append(dot);
+    const { sx, sy } = this.parts.scene;
+    placeAt(g, sx(model.knotsAfter[2 * j]!), sy(model.knotsAfter[2 * j + 1]!));
+    return g;
   }
 
   /** Ends a lift (render draws the whole model again in the figure); nothing when none is lifted. */
@@ -210,8 +227,8 @@ export class DragOverlay {
       for (const a of HOOKS) knot.setAttribute(a, copy.getAttribute(a) ?? '');
       this.hooked = null;
     }
-    const hooks = afterMarks(layers);
-    for (const i of lifted.window) hooks[i]?.setAttribute('visibility', 'visible');
+    for (const i of lifted.window)
+      this.parts.marks.node('after', i)?.setAttribute('visibility', 'visible');
     for (const svg of this.svgs) svg.attr('visibility', 'hidden');
     // Empty the overlays too: a child with visibility="visible" (the ghost, a selected knot's
     // ring) would still show inside a hidden <svg>.

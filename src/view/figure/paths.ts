@@ -7,21 +7,27 @@ import {
   line,
 } from 'd3-shape';
 import type { Curve } from '../../spline/index.ts';
+import { PathWriter } from './pathWriter.ts';
 import type { Scene } from './scene.ts';
 
-/** The path (px) through control points `idx` (indices into the interleaved q) with a d3-shape curve. */
+/**
+ * The path (px) through control points `idx` (indices into the interleaved q) with a d3-shape
+ * curve: d3-shape's own path data, written by PathWriter (the same characters, faster).
+ */
 export function controlPath(
   scene: Scene,
   q: Float64Array,
   idx: number[],
   shape: CurveFactory,
 ): string {
-  return (
-    line<number>()
-      .x((i) => scene.sx(q[2 * i]!))
-      .y((i) => scene.sy(q[2 * i + 1]!))
-      .curve(shape)(idx) ?? ''
-  );
+  const { sx, sy } = scene;
+  const writer = new PathWriter(64 * idx.length + 64);
+  line<number>()
+    .x((i) => sx(q[2 * i]!))
+    .y((i) => sy(q[2 * i + 1]!))
+    .curve(shape)
+    .context(writer.context())(idx);
+  return writer.toString();
 }
 
 /**

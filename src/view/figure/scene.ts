@@ -31,6 +31,8 @@ export class Scene {
   width = 600;
   /** The figure's height in px (set by fit, from the content's aspect). */
   height = 420;
+  /** Counts the fits: what was drawn with other scales (a different version) must be redrawn. */
+  version = 0;
   private fittedWidth = 0;
 
   /** Sets the width in px (from the container's width); the next render refits. */
@@ -57,6 +59,7 @@ export class Scene {
   /** Equal-unit scales that fit every knot and control point, y up. */
   fit(model: Model): void {
     this.fittedWidth = this.width;
+    this.version += 1;
     const [x0, x1, y0, y1] = bounds(model);
     const pad = 28;
     const w = Math.max(x1 - x0, 1e-9);

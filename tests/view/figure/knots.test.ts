@@ -38,22 +38,27 @@ describe('knot handles', () => {
     expect(svg.getAttribute('transform')).toBeNull();
   });
 
-  it("a redraw keeps the knots' touch listeners, so a touch drag started before it continues", () => {
-    // d3-drag keeps a touch gesture in its behaviour and hears its touchmove on the knot: a new
-    // behaviour per draw dropped the gesture the drag's start had just redrawn for (issue 10).
+  it("a redraw keeps the drag's touch listeners, so a touch drag started before it continues", () => {
+    // d3-drag keeps a touch gesture in its behaviour and hears its touchmove on the element it is
+    // on: a behaviour per draw, on handles the drag's start redrew, dropped the gesture (issue 10).
+    // The one behaviour is on the figure's svg, which no draw replaces.
     const box = document.createElement('div');
     document.body.append(box);
     const figure = new Figure(box, NO_HANDLERS);
     figure.render(model, null, { arrows: false, labels: true });
     type On = { __on?: { type: string; value: unknown }[] };
     const listener = () =>
-      (box.querySelector('[data-testid="knot-3"]') as unknown as On).__on?.find(
-        (l) => l.type === 'touchmove',
-      )?.value;
+      (figure.element as unknown as On).__on?.find((l) => l.type === 'touchmove')?.value;
     const before = listener();
+    const svg = figure.element;
     expect(before).toBeTypeOf('function');
     figure.render(model, 3, { arrows: false, labels: true });
+    figure.render(buildModel({ ...presetState('fig2')!, k: 3 }), 3, {
+      arrows: false,
+      labels: true,
+    });
     expect(listener()).toBe(before);
+    expect(box.querySelector('svg.ks-figure')).toBe(svg);
     figure.destroy();
   });
 });
