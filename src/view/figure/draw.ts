@@ -1,12 +1,14 @@
 import type { Selection } from 'd3-selection';
-import { curveBasisOpen } from 'd3-shape';
+import { curveBasisOpen, curveLinear } from 'd3-shape';
 import { hasMove, type Model } from '../../model/model.ts';
 import { segmentControlIndices } from '../../spline/index.ts';
 import { influenceColour } from '../influence.ts';
 import { crossAt, plusAt } from '../marks.ts';
 import { setChanged } from '../plots/plotFrame.ts';
+import { controlWindow, isDense } from './dense.ts';
 import { controlPath, wholePath } from './paths.ts';
 import { PathWriter } from './pathWriter.ts';
+import { chunks } from './pieces.ts';
 import type { Scene } from './scene.ts';
 
 /** One `<g>` layer of the figure or of its drag overlays. */
@@ -21,46 +23,90 @@ export type Layers = Record<
 /**
  * The two curves and control polygons (the after pair hidden with no move). A path is rewritten
  * only when what it is drawn from changed: the before pair with the curve or the scales, the after
- * pair also with the move (k, ΔP); a key press on a 100,000-knot curve rewrites two paths, not four.
+ * pair also with the move (k, ΔP).
+ *
+ * A dense figure draws each as a `<g>` of pieces of CHUNK segments (`chunks`), so the browser
+ * rasters a piece, not a 100,000-segment path, per tile, and a move rewrites and re-rasters only
+ * the pieces that reach moveKnot's window: beyond it a move changes control points by under
+ * 1e-18 |ΔP|, so there the after-curve is drawn with the before-curve's path data.
  */
 export class Curves {
-  /** What each path was last drawn from, and its data. */
+  /** What each path (or piece) was last drawn from, and its data. */
   private readonly keys = new Map<string, string>();
   private readonly paths = new Map<string, string>();
   private of: Float64Array | null = null;
 
   draw(model: Model, scene: Scene, layers: Layers): void {
-    if (this.of !== model.controlBefore) this.keys.clear();
+    if (this.of !== model.controlBefore) {
+      this.keys.clear();
+      this.paths.clear();
+    }
     this.of = model.controlBefore;
     const shown = model.k === null ? 'hidden' : null;
     const base = `${scene.version} ${model.curve}`;
     const moved = hasMove(model);
-    // With no move the after pair is the before pair (the same solve of the same knots): the same path.
     const after = moved ? `${base} ${model.k} ${model.d[0]} ${model.d[1]}` : base;
-    const draw = (
-      layer: G,
-      cls: string,
-      q: Float64Array,
-      spline: boolean,
-      key: string,
-      vis?: string | null,
-    ) => {
-      const path = layer.select(`.${cls}:not(.ks-rest)`);
-      path.attr('visibility', vis === undefined ? null : vis);
-      if (this.keys.get(cls) === key) return;
-      this.keys.set(cls, key);
-      const same =
-        !moved && cls.endsWith('-after')
-          ? this.paths.get(cls.replace('-after', '-before'))
-          : undefined;
-      const d = same ?? wholePath(scene, q, model.curve, spline);
-      this.paths.set(cls, d);
-      path.attr('d', d);
+    const dense = isDense(model);
+    const inWindow = dense && moved ? new Set(controlWindow(model, model.k!)) : null;
+    const draw = (layer: G, cls: string, spline: boolean) => {
+      const isAfter = cls.endsWith('-after');
+      const q = isAfter ? model.controlAfter : model.controlBefore;
+      const el = this.element(layer, cls, dense);
+      el.attr('visibility', isAfter ? shown : null);
+      const twin = cls.replace('-after', '-before');
+      if (!dense) {
+        const key = isAfter ? after : base;
+        if (this.keys.get(cls) === key) return;
+        this.keys.set(cls, key);
+        // With no move the after pair is the before pair (the same solve of the same knots).
+        const d =
+          (isAfter && !moved ? this.paths.get(twin) : undefined) ??
+          wholePath(scene, q, model.curve, spline);
+        this.paths.set(cls, d);
+        el.attr('d', d);
+        return;
+      }
+      const pieces = chunks(model.n + 1, model.curve, spline ? 3 : 1);
+      const shape = spline ? curveBasisOpen : curveLinear;
+      const nodes = el
+        .selectAll<SVGPathElement, number[]>('path')
+        .data(pieces)
+        .join('path')
+        .nodes();
+      pieces.forEach((idx, c) => {
+        const reaches = isAfter && inWindow !== null && idx.some((i) => inWindow.has(i));
+        const key = isAfter && reaches ? after : base;
+        const id = `${cls} ${c}`;
+        if (this.keys.get(id) === key) return;
+        this.keys.set(id, key);
+        const d =
+          (isAfter && !reaches ? this.paths.get(`${twin} ${c}`) : undefined) ??
+          controlPath(scene, q, idx, shape);
+        this.paths.set(id, d);
+        nodes[c]!.setAttribute('d', d);
+      });
     };
-    draw(layers.curves, 'ks-curve-before', model.controlBefore, true, base);
-    draw(layers.polygons, 'ks-polygon-before', model.controlBefore, false, base);
-    draw(layers.curves, 'ks-curve-after', model.controlAfter, true, after, shown);
-    draw(layers.polygons, 'ks-polygon-after', model.controlAfter, false, after, shown);
+    draw(layers.curves, 'ks-curve-before', true);
+    draw(layers.polygons, 'ks-polygon-before', false);
+    draw(layers.curves, 'ks-curve-after', true);
+    draw(layers.polygons, 'ks-polygon-after', false);
+  }
+
+  /** The curve's element: a path, or a dense figure's `<g>` of pieces (the same class and hook). */
+  private element(layer: G, cls: string, dense: boolean) {
+    const tag = dense ? 'g' : 'path';
+    let el = layer.select<SVGElement>(`.${cls}:not(.ks-rest)`);
+    if (el.node()?.localName !== tag) {
+      const old = el.node();
+      const made = layer
+        .insert<SVGElement>(tag, () => old)
+        .attr('class', old?.getAttribute('class') ?? cls)
+        .attr('data-testid', old?.getAttribute('data-testid') ?? null);
+      old?.remove();
+      for (const key of [...this.keys.keys()]) if (key.startsWith(cls)) this.keys.delete(key);
+      el = made;
+    }
+    return el;
   }
 }
 
@@ -83,10 +129,10 @@ export class HalfPixels {
 /**
  * The control points' marks: × before the move, + after (coloured by |mᵢ|). The hooked control
  * points (`hookedControls`: all of them up to DENSE knots) have a path each with their test hooks
- * `ctrl-before-i` / `ctrl-after-i`; a dense figure draws the others as one path per kind (a mark
- * within half a pixel of the previous one drawn once, see HalfPixels). Those
- * lie outside moveKnot's window, where a move changes nothing (|mᵢ| < 1e-18), so that path is
- * rewritten only when the curve, the scales, k or the hooked set change.
+ * `ctrl-before-i` / `ctrl-after-i`; a dense figure draws the marks outside moveKnot's window as
+ * one path per kind (a mark within half a pixel of the previous one drawn once, see HalfPixels).
+ * There a move changes nothing (|mᵢ| < 1e-18), so that path is rewritten only when the curve,
+ * the scales or k change.
  */
 export class Marks {
   private readonly hooked = {
@@ -145,10 +191,12 @@ export class Marks {
           .insert('path', ':first-child')
           .attr('class', `ks-ctrl ks-ctrl-${which} ks-ctrl-bulk`);
       if (visibility) bulk.attr('visibility', visibility);
-      const key = `${scene.version} ${which === 'after' ? model.k : ''} ${hooked.join(',')}`;
+      // The moved knot's window is hooked and left out (those marks move); any other hooked mark
+      // is drawn here too, on the same place, so a focus change rewrites nothing here.
+      const key = `${scene.version} ${model.k}`;
       if (key === this.bulkKey[which]) continue;
       this.bulkKey[which] = key;
-      const skip = new Set(hooked);
+      const skip = new Set(model.k === null ? [] : controlWindow(model, model.k));
       const w = new PathWriter(24 * total);
       const { sx, sy } = scene;
       const seen = new HalfPixels();

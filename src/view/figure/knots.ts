@@ -46,6 +46,32 @@ export function nearestKnot(model: Model, scene: Scene, px: number, py: number):
   return best;
 }
 
+/** Within this many px of the moved (or selected) knot's centre, a drag takes that knot: its dot. */
+const DOT_PICK = 6;
+
+/**
+ * The knot a drag at (px) takes: the moved knot, else the selected one, when the pointer is on its
+ * dot (drawn on top of the others); else the nearest knot within the touch radius. On a dense
+ * curve knots lie hundredths of a pixel apart, and the one a person grabs is the one drawn.
+ */
+export function pickKnot(
+  model: Model,
+  scene: Scene,
+  px: number,
+  py: number,
+  selected: number | null,
+): number | null {
+  const count = model.knotsAfter.length / 2;
+  for (const k of [model.k, selected]) {
+    const j = k === null ? -1 : k - model.first;
+    if (j < 0 || j >= count) continue;
+    const dx = scene.sx(model.knotsAfter[2 * j]!) - px;
+    const dy = scene.sy(model.knotsAfter[2 * j + 1]!) - py;
+    if (dx * dx + dy * dy <= DOT_PICK * DOT_PICK) return k;
+  }
+  return nearestKnot(model, scene, px, py);
+}
+
 /**
  * The knots. Up to DENSE knots each has a focusable handle, `<g class="ks-knot">` with its hooks;
  * above it the knots are one path of dots, and handles exist only for the knots that matter now
@@ -147,10 +173,10 @@ export class Knots {
           (event: MouseEvent) =>
             this.interactive && h.shifting() === null && !event.button && !event.ctrlKey,
         )
-        // The knot nearest to the pointer, within the touch radius; none (no drag) elsewhere.
+        // The knot under the pointer (pickKnot), within the touch radius; none (no drag) elsewhere.
         .subject((event) => {
           if (!this.model) return null;
-          const k = nearestKnot(model(), scene, event.x, event.y);
+          const k = pickKnot(model(), scene, event.x, event.y, this.selected);
           return k === null ? null : place(k);
         })
         .on('start', (event) => {
@@ -261,18 +287,18 @@ export class Knots {
     knots.each((k, i, nodes) => this.handles.set(k, nodes[i]!));
     knots.select('text').text((k) => (options.labels && count <= 40 ? `P${k}` : ''));
     for (const k of ids) this.place(model, k);
-    this.drawDots(model, ids);
+    this.drawDots(model);
     return ids;
   }
 
   /**
-   * A dense figure's knots without a handle, as one path of dots (one within half a pixel of the
-   * previous dot is drawn once). They are the knots before the
-   * move (every knot but the moved one, which has a handle, is where it was), so the path is
-   * rewritten only when the curve, the scales or the handled knots change, not on every move.
+   * A dense figure's knots as one path of dots (one within half a pixel of the previous dot drawn
+   * once), all but the moved one: a handle draws its own dot on the same place. They are the
+   * knots before the move (every knot but the moved one is where it was), so the path is
+   * rewritten only when the curve, the scales or k change, not on a move or a focus change.
    */
-  private drawDots(model: Model, handled: number[]): void {
-    const key = isDense(model) ? `${this.scene.version} ${handled.join(',')}` : '';
+  private drawDots(model: Model): void {
+    const key = isDense(model) ? `${this.scene.version} ${model.k}` : '';
     if (key === this.dotsKey && this.dotsOf === model.knotsBefore) return;
     this.dotsKey = key;
     this.dotsOf = model.knotsBefore;
@@ -280,13 +306,13 @@ export class Knots {
       this.dots.removeAttribute('d');
       return;
     }
-    const skip = new Set(handled);
     const a = model.knotsBefore;
+    const moved = model.k === null ? -1 : model.k - model.first;
     const { sx, sy } = this.scene;
     const w = new PathWriter(48 * (a.length / 2));
     const seen = new HalfPixels();
     for (let j = 0; j < a.length / 2; j++) {
-      if (skip.has(j + model.first)) continue;
+      if (j === moved) continue;
       const [x, y] = [sx(a[2 * j]!), sy(a[2 * j + 1]!)];
       if (seen.again(x, y)) continue;
       w.command(77, x - 5.5, y);

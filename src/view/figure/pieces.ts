@@ -62,3 +62,24 @@ export function dragPieces(total: number, curve: Curve, from: number, count: num
   const p = split(total, closed, from, count, 1);
   return { localCurve: c.local, localPolygon: p.local, restCurve: c.rest, restPolygon: p.rest };
 }
+
+/** Segments (or polygon edges) per piece of a dense figure's curves: see `chunks`. */
+export const CHUNK = 2048;
+
+/**
+ * A dense figure's curve (`reach` 3) or polygon (`reach` 1) through control points 0…total−1 in
+ * pieces of CHUNK segments: each piece a list of control-point indices, drawn as its own path, so
+ * the browser rasters and invalidates a piece, not the whole curve (a move redraws the pieces
+ * around it). Together they draw every segment exactly once, in order.
+ */
+export function chunks(total: number, curve: Curve, reach: number): number[][] {
+  const closed = curve === 'closed';
+  // The first index of each segment: 0…total−1 when closed, 0…total−1−reach when open.
+  const segments = closed ? total : total - reach;
+  const out: number[][] = [];
+  for (let s = 0; s < segments; s += CHUNK) {
+    const last = Math.min(segments, s + CHUNK) - 1;
+    out.push(run(s, last + reach, total, closed));
+  }
+  return out;
+}

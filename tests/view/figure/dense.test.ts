@@ -5,6 +5,7 @@ import type { AppState } from '../../../src/model/state.ts';
 import { type Curve, shiftMultipliers, WINDOW } from '../../../src/spline/index.ts';
 import { controlWindow, DENSE, hookedControls } from '../../../src/view/figure/dense.ts';
 import { Figure, type FigureHandlers } from '../../../src/view/figure/figure.ts';
+import { CHUNK } from '../../../src/view/figure/pieces.ts';
 import { NO_HANDLERS } from '../handlers.ts';
 
 /** `count` knots on a wave, open or closed (a closed one on a circle). */
@@ -61,7 +62,8 @@ describe('a dense figure (over DENSE knots)', () => {
       figure.destroy();
       return n;
     });
-    expect(sizes[0]).toBe(sizes[1]);
+    // Only the curves' pieces of CHUNK segments (four curves and polygons) grow, a few dozen.
+    expect(sizes[1]! - sizes[0]!).toBeLessThanOrEqual(4 * Math.ceil(30_000 / CHUNK));
     expect(sizes[1]).toBeLessThan(300);
   });
 

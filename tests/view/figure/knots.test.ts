@@ -3,7 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { buildModel } from '../../../src/model/model.ts';
 import { presetState } from '../../../src/model/presets.ts';
 import { Figure, NO_HANDLERS } from '../../../src/view/figure/figure.ts';
-import { nearestKnot, placeAt, TOUCH_RADIUS } from '../../../src/view/figure/knots.ts';
+import { nearestKnot, pickKnot, placeAt, TOUCH_RADIUS } from '../../../src/view/figure/knots.ts';
 import { Scene } from '../../../src/view/figure/scene.ts';
 
 describe('knot handles', () => {
@@ -60,5 +60,45 @@ describe('knot handles', () => {
     expect(listener()).toBe(before);
     expect(box.querySelector('svg.ks-figure')).toBe(svg);
     figure.destroy();
+  });
+});
+
+describe('pickKnot', () => {
+  it('takes the moved knot, then the selected one, on its dot; else the nearest knot', () => {
+    const model = buildModel({ ...presetState('fig2')!, k: 6 });
+    const scene = new Scene();
+    scene.resize(720);
+    scene.fit(model);
+    const px = (k: number) =>
+      [
+        scene.sx(model.knotsAfter[2 * (k - 1)]!),
+        scene.sy(model.knotsAfter[2 * (k - 1) + 1]!),
+      ] as const;
+    // Between knots 6 and 7, 5 px from 6 towards 7 but nearer to neither's dot... on 6's dot.
+    const [x6, y6] = px(6);
+    const [x7, y7] = px(7);
+    const u = [(x7 - x6) / Math.hypot(x7 - x6, y7 - y6), (y7 - y6) / Math.hypot(x7 - x6, y7 - y6)];
+    const along = (k: number, d: number) => [px(k)[0] + u[0]! * d, px(k)[1] + u[1]! * d] as const;
+    expect(pickKnot(model, scene, ...along(6, 5), null)).toBe(6);
+    // On knot 7's dot, knot 7 is nearest; selected 7 takes it over the moved knot 6 only within 6 px.
+    expect(pickKnot(model, scene, ...along(7, -2), 7)).toBe(7);
+    expect(pickKnot(model, scene, ...along(6, 5), 7)).toBe(6);
+    // Far from both dots: the nearest.
+    expect(pickKnot(model, scene, ...px(3), 7)).toBe(3);
+    expect(pickKnot(model, scene, -100, -100, 7)).toBeNull();
+  });
+
+  it('on a dense curve the moved knot is taken on its dot though another is nearer', () => {
+    const count = 50_000;
+    const knots = new Float64Array(2 * count);
+    for (let j = 0; j < count; j++)
+      [knots[2 * j], knots[2 * j + 1]] = [j / 500, Math.sin(j / 5000)];
+    const model = buildModel({ curve: 'open', knots, k: 25_000, d: [0, 0] });
+    const scene = new Scene();
+    scene.resize(900);
+    scene.fit(model);
+    const [x, y] = [scene.sx(knots[2 * 24_999]!), scene.sy(knots[2 * 24_999 + 1]!)];
+    expect(nearestKnot(model, scene, x + 3, y)).not.toBe(25_000);
+    expect(pickKnot(model, scene, x + 3, y, null)).toBe(25_000);
   });
 });
