@@ -1,7 +1,8 @@
 // The cross-engine tests, on the built site (dist/ served by vite preview): the teaching page
 // (Fig. 2 draws, a pointer drag moves every control point by m_i ΔP, a key moves a knot by one
 // unit), the course page (both elements and the sandboxed iframe render with no console error and
-// no CSP violation) and the iframe's height settling (issue 15, defect 4).
+// no CSP violation), embed.html's own policy in the sandboxed frame (no inline script, eval or other
+// origin; issue 15, defect 3) and the iframe's height settling (issue 15, defect 4).
 import { shiftMultipliers } from '../src/spline/index.ts';
 import type { EngineDriver } from './drivers.ts';
 
@@ -12,13 +13,6 @@ export interface EngineTest {
   knownFailure?: Partial<Record<string, string>>;
   run(d: EngineDriver, base: string): Promise<void>;
 }
-
-/** WebKit's 'self' matches nothing in an opaque-origin frame, so embed.html's own CSP blocks
- * knotshift-frame.js and embed.css in <iframe sandbox="allow-scripts">: the frame stays blank.
- * (With embed.html's CSP meta removed, WebKit passes these tests.) */
-const DEFECT_3 = {
-  webkit: 'issue 15 defect 3: embed.html is blank in a sandboxed iframe in WebKit',
-};
 
 /** In-page helpers: a query that looks into open shadow roots, and a poll. */
 const LIB = `
@@ -117,6 +111,42 @@ async function openCourse(d: EngineDriver, base: string, width: number): Promise
   );
 }
 
+/**
+ * In-page probe of what a document's policy lets through: an injected inline script, eval and
+ * new Function (called from a later task, outside the driver's own evaluation, which engines
+ * exempt from CSP), and a script from another origin (`other`). Returns what ran and the
+ * violations reported.
+ */
+const probePolicy = (other: string) =>
+  page(`
+  const violations = [];
+  document.addEventListener('securitypolicyviolation', (e) => violations.push(e.violatedDirective + ' ' + e.blockedURI));
+  const later = (fn) => new Promise((r) => setTimeout(() => { try { r(fn()); } catch { r(false); } }, 0));
+  window.__probeInline = false;
+  const s = document.createElement('script');
+  s.textContent = 'window.__probeInline = true;';
+  document.body.append(s);
+  const evalRan = await later(() => (0, eval)('1 + 1') === 2);
+  const functionRan = await later(() => new Function('return 2')() === 2);
+  const otherOrigin = await new Promise((r) => {
+    const x = document.createElement('script');
+    x.src = ${JSON.stringify(other)} + '/course.js?probe';
+    x.onload = () => r(true);
+    x.onerror = () => r(false);
+    document.body.append(x);
+    setTimeout(() => r(false), 3000);
+  });
+  await sleep(100);
+  return { inline: window.__probeInline === true, eval: evalRan, function: functionRan, otherOrigin, violations };`);
+
+interface Probe {
+  inline: boolean;
+  eval: boolean;
+  function: boolean;
+  otherOrigin: boolean;
+  violations: string[];
+}
+
 export const TESTS: EngineTest[] = [
   {
     name: 'teaching page: Fig. 2 draws',
@@ -181,18 +211,23 @@ export const TESTS: EngineTest[] = [
   },
   {
     name: 'course page: both elements and the sandboxed iframe render; no console error, no CSP violation',
-    knownFailure: DEFECT_3,
     async run(d, base) {
       await openCourse(d, base, 1280);
       // Where the recorder came late (WebKit), a resource CSP blocked at load shows as missing.
       const loaded = (files: string[]) =>
         `const got = performance.getEntriesByType('resource').map((e) => new URL(e.name).pathname.slice(1));
          return ${JSON.stringify(files)}.filter((f) => !got.includes(f));`;
-      const missing = [
-        ...(await d.run<string[]>(loaded(['course.css', 'knotshift-embed.js', 'course.js']))),
-        ...(await d.run<string[]>(loaded(['embed.css', 'knotshift-frame.js']), '#demo-frame')),
-      ];
+      const missing = await d.run<string[]>(
+        loaded(['course.css', 'knotshift-embed.js', 'course.js']),
+      );
       check(missing.length === 0, `resources not loaded: ${missing.join(', ')}`);
+      // embed.html carries its script and style inline (allowed by hash), so a frame whose 'self'
+      // matches nothing (WebKit, opaque origin) has no file of its own to block (defect 3).
+      const fetched = await d.run<string[]>(
+        `return performance.getEntriesByType('resource').map((e) => e.name);`,
+        '#demo-frame',
+      );
+      check(fetched.length === 0, `the frame fetched ${fetched.join(', ')}`);
       // Work a widget a little so lazily run code runs too.
       const y0 = await d.run<number>(
         page(
@@ -210,10 +245,33 @@ export const TESTS: EngineTest[] = [
       check(problems.length === 0, problems.join('; '));
     },
   },
+  {
+    name: "embed.html's own policy refuses inline script, eval and other origins in the sandboxed frame",
+    async run(d, base) {
+      const other = base.replace('127.0.0.1', 'localhost');
+      // The probe can see each of them: the teaching page has no policy, so all four run there.
+      await openTeaching(d, base);
+      const open = await d.run<Probe>(probePolicy(other));
+      check(
+        open.inline && open.eval && open.function && open.otherOrigin,
+        `the probe on a page without a policy: ${JSON.stringify(open)}`,
+      );
+      await openCourse(d, base, 1280);
+      const framed = await d.run<Probe>(probePolicy(other), '#demo-frame');
+      check(
+        !framed.inline && !framed.eval && !framed.function && !framed.otherOrigin,
+        `the frame let through: ${JSON.stringify(framed)}`,
+      );
+      // Every engine reports the two blocked scripts; WebKit reports a refused eval only to its console.
+      check(
+        framed.violations.length >= 2,
+        `violations reported: ${framed.violations.join('; ') || 'none'}`,
+      );
+    },
+  },
   ...[1000, 1280].map(
     (width): EngineTest => ({
       name: `course page at ${width} px: the iframe's height settles (no knotshift:resize for 2 s)`,
-      knownFailure: DEFECT_3,
       async run(d, base) {
         await openCourse(d, base, width);
         const result = await d.run<{ settled: boolean; late: number[]; height: number }>(
