@@ -30,8 +30,9 @@ function devBundles(): Plugin {
 export default defineConfig({
   // TeX → MathML at build time (virtual:knotshift-math), so KaTeX never reaches the browser.
   plugins: [knotshiftMath(), devBundles()],
-  // Scan only the real entries: public/*.html load the built bundles, not sources.
-  optimizeDeps: { entries: ['index.html', 'bench/*.html'] },
+  // Scan only the real entries (public/*.html load the built bundles, not sources) and the test
+  // hosts, whose packages (reveal.js, React) would otherwise be found late and reload the page.
+  optimizeDeps: { entries: ['index.html', 'bench/*.html', 'e2e/hosts/*.html'] },
   // The sandboxed iframe of embed.html has an opaque origin; in development its module imports
   // are cross-origin requests (the built page uses a classic script and needs no CORS).
   server: { host: '127.0.0.1', port: 5173, strictPort: false, cors: { origin: '*' } },

@@ -6,7 +6,9 @@ export const BIG_STEP = 10;
 
 /**
  * Keys on a focused knot: arrows move it (one whole move each), Enter commits, Escape resets.
- * `refocus` puts the focus back on the knot after the redraw.
+ * A handled key goes no further than the knot: a host that acts on keys at the document (a
+ * reveal.js deck turns the slide on arrows and opens its overview on Escape, ignoring
+ * preventDefault) must not act on it too. `refocus` puts the focus back on the knot after the redraw.
  */
 export function knotKeyHandler(
   controller: Controller,
@@ -29,6 +31,7 @@ export function knotKeyHandler(
     else if (event.key === 'Escape') controller.reset();
     else return;
     event.preventDefault();
+    event.stopPropagation();
     refocus(k);
   };
 }
