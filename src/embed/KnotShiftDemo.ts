@@ -54,6 +54,9 @@ export class KnotShiftDemo extends HTMLElement {
   disconnectedCallback(): void {
     if (this.app) this.lastGood = this.app.controller.state;
     this.app?.destroy();
+    // The emptied container too: a moved element (a framework reordering a list disconnects and
+    // connects it) mounts a new one, and would otherwise collect one empty container per move.
+    this.root.replaceChildren();
     this.app = null;
   }
 
@@ -124,7 +127,9 @@ export class KnotShiftDemo extends HTMLElement {
     return { state: this.lastGood ?? presetState('fig2')!, preset: null, error: r.error };
   }
 
-  private panels(): { panels: Set<Panel>; error: string | null } {
+  /** The panels the attribute lists. Not named after the attribute: React and Vue assign an
+   * attribute's value to the property of the same name when the element has one. */
+  private panelsAttribute(): { panels: Set<Panel>; error: string | null } {
     const text = this.getAttribute('panels');
     if (text === null) return { panels: new Set(ALL_PANELS), error: null };
     const r = parsePanels(text, this.strings().panels);
@@ -135,7 +140,7 @@ export class KnotShiftDemo extends HTMLElement {
 
   private mount(state?: AppState): void {
     const attr = this.attributeState();
-    const { panels, error } = this.panels();
+    const { panels, error } = this.panelsAttribute();
     const container = document.createElement('div');
     this.root.append(container);
     this.app = mountApp(container, state ?? this.lastGood ?? attr.state, {
