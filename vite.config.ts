@@ -30,6 +30,9 @@ function devBundles(): Plugin {
 export default defineConfig({
   // TeX → MathML at build time (virtual:knotshift-math), so KaTeX never reaches the browser.
   plugins: [knotshiftMath(), devBundles()],
+  // Pre-bundled packages per checkout, not in node_modules/.vite: worktrees share one node_modules
+  // (a symlink), and a dev server re-optimizing there breaks the imports of every other one.
+  cacheDir: '.vite',
   // Scan only the real entries (public/*.html load the built bundles, not sources) and the test
   // hosts, whose packages (reveal.js, React) would otherwise be found late and reload the page.
   optimizeDeps: { entries: ['index.html', 'bench/*.html', 'e2e/hosts/*.html'] },

@@ -55,3 +55,18 @@ export function expectRel(actual: number, expected: number, rel: number, what: s
     rel * scale,
   );
 }
+
+/**
+ * Waits for a test host page of e2e/hosts/ (it sets body[data-ready]). The dev server may be
+ * re-optimizing the hosts' packages (reveal.js, React) when the page first loads, which leaves a
+ * failed module import and no reload: then one reload, and wait again.
+ */
+export async function readyHost(page: Page): Promise<void> {
+  const ready = page.locator('body[data-ready="true"]');
+  try {
+    await ready.waitFor({ state: 'attached', timeout: 15_000 });
+  } catch {
+    await page.reload();
+    await ready.waitFor({ state: 'attached', timeout: 15_000 });
+  }
+}

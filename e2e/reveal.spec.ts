@@ -3,7 +3,7 @@
 // scale, and the keys a focused knot handles must not also drive the deck.
 import { expect, type Locator, type Page, test } from '@playwright/test';
 import { shiftMultipliers } from '../src/spline/index.ts';
-import { expectRel, type Pt } from './helpers.ts';
+import { expectRel, type Pt, readyHost } from './helpers.ts';
 
 type Deck = {
   getIndices(): { h: number; v: number };
@@ -46,7 +46,7 @@ const deck = <T>(page: Page, fn: (d: Deck) => T) =>
 async function open(page: Page, width: number, height: number): Promise<Locator> {
   await page.setViewportSize({ width, height });
   await page.goto('/e2e/hosts/reveal.html');
-  await expect(page.locator('body')).toHaveAttribute('data-ready', 'true', { timeout: 20_000 });
+  await readyHost(page);
   const demo = page.locator('#demo');
   await expect(demo.getByTestId('knot-6')).toBeVisible();
   return demo;
