@@ -1,4 +1,5 @@
 import { en, type Messages } from '../i18n/index.ts';
+import { joinSentences } from '../i18n/lang.ts';
 import { insertAfter, insertAtStart, removeAt, resample } from '../model/edit.ts';
 import { History } from '../model/history.ts';
 import { MAX_KNOTS } from '../model/limits.ts';
@@ -17,16 +18,23 @@ import { type Curve, firstIndex, knotRange, minKnots } from '../spline/index.ts'
 /** What changed, so the view can redraw only that: everything, or a drag step's control points. */
 export type Change = { kind: 'full' } | { kind: 'shift'; from: number; count: number };
 
-/** A message for the person: an error (role="alert") or a quiet status. */
+/** A message for the person: an error (role="alert") or a quiet status (empty text: nothing to say). */
 export interface Notice {
   kind: 'error' | 'status';
   text: string;
 }
 
+/** A displacement for a sentence: at most two decimals, a real minus sign ("−12.5", "14"). */
+const amount = (v: number) => String(Math.round(v * 100) / 100 + 0).replace('-', '−');
+
 /**
  * The page's state machine: one move at a time (the paper's setting), with undo and redo.
  * "Before" is the state when the move began; dragging the same knot again continues the move;
- * starting on another knot first commits the move in progress.
+ * starting on another knot first commits the move in progress, and says so.
+ *
+ * Every action the person takes posts one status (its own sentence, or an empty one), so an
+ * earlier action's words never outlive it; the status is posted before the state is replaced, so
+ * what the redraw reports (e.g. the page's address bar) comes after it and stays.
  */
 export class Controller {
   /** The figure: the state and everything derived from it. The one owner of the curve, k and ΔP. */
@@ -87,6 +95,18 @@ export class Controller {
     return false;
   }
 
+  /** The status line: this action's sentences (none clears what an earlier action said). */
+  private say(...parts: (string | null)[]): void {
+    this.notify('status', joinSentences(parts.filter((p): p is string => p !== null)));
+  }
+
+  /** The sentence for a move in progress that an edit is about to keep, or null when none moved. */
+  private keptNote(): string | null {
+    const m = this.model;
+    if (m.k === null || !hasMove(m)) return null;
+    return this.strings.kept(m.k, amount(m.d[0]), amount(m.d[1]));
+  }
+
   /** Replaces the state (already valid) and redraws; records the old one for undo. */
   private replace(next: AppState, record = true): void {
     const previous = this.state;
@@ -108,16 +128,30 @@ export class Controller {
       return false;
     }
     this.endShift();
+    this.say();
     this.selected = next.k;
     this.replace(cloneState(next), record);
     return true;
   }
 
-  /** Starts shifting knot k (a drag or a key press), committing another knot's move first. */
+  /**
+   * Starts shifting knot k (a drag or a key press). Another knot's move is committed first and the
+   * status says so; it is one undo step with this shift, so Undo brings that move back as it was.
+   */
   beginShift(k: number): void {
     if (this.gesture) this.endShift();
-    if (this.model.k !== null && this.model.k !== k) this.commit();
-    this.gesture = { k, start: this.state };
+    const start = this.state;
+    if (this.model.k !== k) {
+      // A new move: earlier words go; a move in progress on another knot is kept, in words.
+      const kept = this.keptNote();
+      this.say(kept);
+      if (kept !== null)
+        this.replace(
+          { curve: start.curve, knots: this.committedKnots(), k: null, d: [0, 0] },
+          false,
+        );
+    }
+    this.gesture = { k, start };
     this.selected = k;
     if (this.model.k !== k) {
       // A new move of k (ΔP = 0, so the after-curve is the before-curve): only its multipliers change.
@@ -154,6 +188,7 @@ export class Controller {
   commit(): void {
     // Nothing moved: nothing to commit (and no empty step in the undo history).
     if (!hasMove(this.model)) return;
+    this.say();
     this.replace({ curve: this.model.curve, knots: this.committedKnots(), k: null, d: [0, 0] });
   }
 
@@ -161,19 +196,24 @@ export class Controller {
   reset(): void {
     if (this.model.k === null) return;
     this.endShift();
+    this.say();
     this.replace({ ...cloneState(this.state), d: [0, 0] });
   }
 
   undo(): void {
     this.endShift();
     const s = this.history.undo(this.state);
-    if (s) this.replace(s, false);
+    if (!s) return;
+    this.say();
+    this.replace(s, false);
   }
 
   redo(): void {
     this.endShift();
     const s = this.history.redo(this.state);
-    if (s) this.replace(s, false);
+    if (!s) return;
+    this.say();
+    this.replace(s, false);
   }
 
   /** Loads a preset by id; an unknown id is reported and changes nothing. */
@@ -188,14 +228,20 @@ export class Controller {
     return knotsAfter(this.state);
   }
 
-  /** Switches open / closed with the same knots. */
+  /**
+   * Switches open / closed with the same knots, keeping the same knot selected: an open curve
+   * numbers them P_1…, a closed one P_0…, so its number changes with the kind.
+   */
   setCurve(curve: Curve): boolean {
-    if (curve === this.state.curve) return false;
+    const from = this.state.curve;
+    if (curve === from) return false;
     const knots = this.committedKnots();
     if (knots.length / 2 < minKnots(curve)) {
       return this.notify('error', this.strings.closedNeeds(minKnots(curve)));
     }
     this.endShift();
+    if (this.selected !== null) this.selected = knotSlot(from, this.selected) + firstIndex(curve);
+    this.say(this.keptNote(), this.strings.switched(curve));
     this.replace({ curve, knots, k: null, d: [0, 0] });
     return true;
   }
@@ -208,6 +254,7 @@ export class Controller {
     }
     if (count === this.state.knots.length / 2) return false;
     this.endShift();
+    this.say(this.keptNote(), this.strings.resampled(count));
     this.replace({
       curve: this.state.curve,
       knots: resample(this.committedKnots(), this.state.curve, count),
@@ -235,9 +282,9 @@ export class Controller {
       added = slot + 1 + firstIndex(curve);
     }
     this.endShift();
+    this.say(this.keptNote(), this.strings.added(added));
     this.selected = added;
     this.replace({ curve, knots: next, k: null, d: [0, 0] });
-    this.notify('status', this.strings.added(added));
     return true;
   }
 
@@ -247,9 +294,10 @@ export class Controller {
     const { curve } = this.state;
     const slot = curve === 'open' ? segment - 1 : segment;
     this.endShift();
-    this.selected = slot + 1 + firstIndex(curve);
+    const added = slot + 1 + firstIndex(curve);
+    this.say(this.keptNote(), this.strings.addedOnSegment(added, segment));
+    this.selected = added;
     this.replace({ curve, knots: insertAfter(knots, curve, slot, t), k: null, d: [0, 0] });
-    this.notify('status', this.strings.addedOnSegment(this.selected, segment));
   }
 
   /** Removes the selected knot, keeping the fewest a curve needs. */
@@ -262,9 +310,9 @@ export class Controller {
     const result = removeAt(knots, knotSlot(curve, this.selected));
     const removed = this.selected;
     this.endShift();
+    this.say(this.keptNote(), this.strings.removed(removed));
     this.selected = null;
     this.replace({ curve, knots: result, k: null, d: [0, 0] });
-    this.notify('status', this.strings.removed(removed));
     return true;
   }
 }

@@ -279,6 +279,8 @@ export const en = {
   announce: {
     none: 'No move yet: drag a knot, or Tab to one and press an arrow key.',
     zero: (k: number) => `Knot ${k} is selected and has not moved.`,
+    /** During a drag (the numbers come when it ends). */
+    moving: (k: number) => `Moving knot ${k}… let go to see what the move did.`,
     moved: (k: number, dist: string, qdist: string, ratio: string, nearSqrt3: boolean) =>
       `Knot ${k} moved ${dist} units; its control point moved ${qdist} units, ${nearSqrt3 ? `about √3 times (${ratio})` : `${ratio} times as far`}.`,
     /** `ratio`: the mean step when every step is about −(2 − √3), else the steps themselves. */
@@ -373,6 +375,12 @@ export const en = {
     cannotRemove: (curve: Curve, min: number) =>
       `${curve === 'open' ? 'An open' : 'A closed'} curve needs at least ${min} knots, so this one cannot lose another.`,
     removed: (k: number) => `Removed knot ${k}.`,
+    /** A move in progress that an edit or a new move made the new “before”; dx, dy already formatted. */
+    kept: (k: number, dx: string, dy: string) =>
+      `Kept the move of knot ${k} by (${dx}, ${dy}) as the new “before”; Undo brings it back.`,
+    switched: (curve: Curve) =>
+      `Switched to ${curve === 'open' ? 'an open' : 'a closed'} curve through the same knots.`,
+    resampled: (count: number) => `Resampled the curve with ${count} knots.`,
   },
   /** The widget's own messages. */
   app: {

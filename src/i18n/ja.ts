@@ -323,6 +323,7 @@ export const ja: Messages = {
   announce: {
     none: 'まだ移動していません。節点をドラッグするか、Tab キーで節点を選んで矢印キーを押してください。',
     zero: (k) => `節点 ${k} を選択中です。まだ移動していません。`,
+    moving: (k) => `節点 ${k} を移動中です。ドラッグを終えると移動の結果を表示します。`,
     moved: (k, dist, qdist, ratio, nearSqrt3) =>
       `節点 ${k} が ${dist} 単位移動し、対応する制御点は ${qdist} 単位、${nearSqrt3 ? `ほぼ √3 倍（${ratio}）` : `${ratio} 倍`}移動しました。`,
     neighbours: (list, ratio, about = true) =>
@@ -412,6 +413,10 @@ export const ja: Messages = {
     cannotRemove: (curve, min) =>
       `${curveName(curve)}には少なくとも ${min} 個の節点が必要なので、これ以上削除できません。`,
     removed: (k) => `節点 ${k} を削除しました。`,
+    kept: (k, dx, dy) =>
+      `節点 ${k} の移動 (${dx}, ${dy}) を確定し、新しい「移動前」にしました。「元に戻す」で戻せます。`,
+    switched: (curve) => `同じ節点を通る${curveName(curve)}に切り替えました。`,
+    resampled: (count) => `節点 ${count} 個で曲線を取り直しました。`,
   },
   app: {
     copied: 'リンクをコピーしました。',

@@ -131,4 +131,77 @@ describe('Controller', () => {
       /third segment away \(segment 8\) the curve moved at most 3\.7%/,
     );
   });
+
+  describe('says what it commits and never leaves stale words (issue 10, defects 4 and 7)', () => {
+    /** The controller with its status line as the page shows it (the last status posted). */
+    const withStatus = () => {
+      const c = new Controller(fig2());
+      const status = { text: '' };
+      c.onNotice((n) => {
+        if (n.kind === 'status') status.text = n.text;
+      });
+      return { c, status };
+    };
+
+    it('grabbing another knot keeps the move in words, and one Undo brings it back', () => {
+      const { c, status } = withStatus();
+      const pending = c.state;
+      c.beginShift(3);
+      expect(status.text).toBe(
+        'Kept the move of knot 6 by (0, 14) as the new “before”; Undo brings it back.',
+      );
+      c.shiftBy(0, 2);
+      c.endShift();
+      expect(status.text).toMatch(/^Kept the move of knot 6/); // the release does not wipe it
+      c.undo();
+      expect(c.state.k).toBe(6);
+      expect(c.state.d).toEqual([0, 14]);
+      expect(Array.from(c.state.knots)).toEqual(Array.from(pending.knots));
+    });
+
+    it('switching open/closed and adding a knot say they kept the move; Undo brings it back', () => {
+      for (const act of [
+        (c: Controller) => c.setCurve('closed'),
+        (c: Controller) => c.addKnot(),
+        (c: Controller) => c.setKnotCount(9),
+        (c: Controller) => c.insertOnSegment(2, 0.5),
+      ]) {
+        const { c, status } = withStatus();
+        act(c);
+        expect(status.text).toMatch(/^Kept the move of knot 6 by \(0, 14\) as the new “before”/);
+        c.undo();
+        expect(c.state.k).toBe(6);
+        expect(c.state.d).toEqual([0, 14]);
+      }
+    });
+
+    it('keeps the same physical knot selected across open/closed', () => {
+      const { c, status } = withStatus();
+      c.commit();
+      c.selected = 4; // P_4 of the open curve: the fourth knot, array slot 3
+      const [x, y] = [c.state.knots[6], c.state.knots[7]];
+      c.setCurve('closed');
+      expect(c.selected).toBe(3); // the closed curve numbers the same knot P_3
+      expect(status.text).toBe('Switched to a closed curve through the same knots.');
+      const slot = c.selected! - 0;
+      expect([c.state.knots[2 * slot], c.state.knots[2 * slot + 1]]).toEqual([x, y]);
+      c.setCurve('open');
+      expect(c.selected).toBe(4);
+    });
+
+    it('an edit replaces the last edit’s words: no “Removed knot 7” after a resample', () => {
+      const { c, status } = withStatus();
+      c.commit();
+      c.selected = 7;
+      c.removeSelected();
+      expect(status.text).toBe('Removed knot 7.');
+      for (const count of [5, 3, 2]) {
+        c.setKnotCount(count);
+        expect(status.text).toBe(`Resampled the curve with ${count} knots.`);
+      }
+      c.shiftOnce(1, 0, 1);
+      c.undo();
+      expect(status.text).toBe('');
+    });
+  });
 });

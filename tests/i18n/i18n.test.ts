@@ -102,6 +102,7 @@ const SAMPLES: Record<string, unknown[][]> = {
   'errataPanel.printedTex': [[errata[0]]],
   'errataPanel.correctedTex': [[errata[0]]],
   'announce.zero': [[6]],
+  'announce.moving': [[6]],
   'announce.moved': [
     [6, '14.00', '24.25', '1.732', true],
     [1, '10.00', '12.68', '1.268', false],
@@ -123,6 +124,12 @@ const SAMPLES: Record<string, unknown[][]> = {
     ['closed', 3],
   ],
   'controller.removed': [[3]],
+  'controller.kept': [
+    [6, '0', '14'],
+    [6, '−12.5', '0.25'],
+  ],
+  'controller.switched': [['open'], ['closed']],
+  'controller.resampled': [[5]],
   'link.tooLong': [[20001, 20000]],
   'link.unsolvable': [['knots must be coordinates small enough to solve without overflow']],
   'link.badEscape': [['%zz']],
