@@ -26,6 +26,7 @@ import { Controller } from './controller.ts';
 import { exportHandlers } from './exportHandlers.ts';
 import { knotKeyHandler, shortcutHandler } from './keys.ts';
 import { endShiftOnLeave, Listeners } from './listeners.ts';
+import { presetOfCurve } from './presetName.ts';
 import { Redraw } from './redraw.ts';
 
 /** Options of a mounted widget. */
@@ -53,6 +54,8 @@ export interface Mounted {
   alert(text: string): void;
   /** The current state as a link (without '#'). */
   link(): string;
+  /** Sets a state from a link or a file, `preset` the one it names (for the Example menu); false if invalid. */
+  load(state: AppState, preset: string | null): boolean;
   /** Removes the widget and every listener it added outside its root. */
   destroy(): void;
 }
@@ -73,9 +76,8 @@ export function mountApp(
   const doc = root.ownerDocument;
   const win = doc.defaultView ?? window;
   const on = new Listeners();
-  let presetId = options.preset ?? null;
+  let presetId = presetOfCurve(initial, options.preset ?? null);
   let arrows = false;
-  let loadingPreset = false;
   let lastState = cloneState(controller.state);
 
   const clearAlert = () => {
@@ -89,6 +91,8 @@ export function mountApp(
           shiftStart: (k) => {
             clearAlert();
             controller.beginShift(k);
+            // The numbers come on release (render); until then the words say what is going on.
+            L.live.textContent = D.announce.moving(k);
           },
           // The figure reports only the shifting knot's moves (it asks `shifting` first).
           shift: (_k, dx, dy) => controller.shiftBy(dx, dy),
@@ -126,9 +130,7 @@ export function mountApp(
         labelled,
         {
           preset: (id) => {
-            loadingPreset = true;
             if (controller.loadPreset(id)) presetId = id;
-            loadingPreset = false;
             render();
           },
           curve: (c) => controller.setCurve(c),
@@ -206,7 +208,8 @@ export function mountApp(
     drawPlots();
     findingsPanel?.update(m.curve, m.n, m.k);
     focusOverflowingMath(L.lower);
-    L.live.textContent = describeMove(m, D.announce);
+    const k = controller.shifting;
+    L.live.textContent = k === null ? describeMove(m, D.announce) : D.announce.moving(k);
     controls?.update(
       {
         curve: m.curve,
@@ -227,7 +230,7 @@ export function mountApp(
     {
       full() {
         const changed = controller.shifting === null && !sameState(lastState, controller.state);
-        if (changed && !loadingPreset) presetId = null;
+        if (changed) presetId = presetOfCurve(controller.state, presetId);
         render();
         if (changed) {
           lastState = cloneState(controller.state);
@@ -294,6 +297,12 @@ export function mountApp(
     controller,
     alert,
     link: () => formatLink(controller.state),
+    load: (state, preset) => {
+      if (!controller.setState(state)) return false;
+      presetId = presetOfCurve(controller.state, preset);
+      render();
+      return true;
+    },
     destroy: () => {
       on.dispose();
       root.replaceChildren();

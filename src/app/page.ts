@@ -89,7 +89,7 @@ export function startPage(doc: Document): void {
   win.addEventListener('hashchange', () => {
     if (!app || win.location.hash.slice(1) === app.link()) return;
     const parsed = parseLink(win.location.hash, messages(lang).link);
-    if (parsed.ok) app.controller.setState(parsed.state);
+    if (parsed.ok) app.load(parsed.state, parsed.preset);
     else app.alert(messages(lang).page.unchanged(parsed.error));
   });
 }

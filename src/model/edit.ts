@@ -11,7 +11,32 @@ import {
  * paper order (see indexing.ts); every function returns a new array and leaves its input alone.
  */
 
-/** `count` knots spaced evenly in the curve's parameter along the curve through `knots`. */
+/**
+ * Resampled knots keep this many significant digits of the spacing between them (the curve's size
+ * over the knot count): 0.01 for 5 knots on a curve 100 units across, 0.000001 for 100,000. The
+ * evaluated points carry float noise (55.32000000000001) that would reach the tables and every
+ * link; a thousandth of the spacing is far below a pixel and keeps the knots distinct.
+ */
+export const RESAMPLE_DIGITS = 3;
+
+/** The decimal step that `RESAMPLE_DIGITS` digits of `spacing` round to, as a power of ten. */
+function decimalExponent(spacing: number): number {
+  return Math.floor(Math.log10(spacing)) - RESAMPLE_DIGITS + 1;
+}
+
+/**
+ * Rounds `v` to a multiple of 10^e, as the nearest double to that decimal (so it prints as short
+ * as it reads: dividing by an exact power of ten, never multiplying by an inexact one like 0.01).
+ */
+function roundTo(v: number, e: number): number {
+  const r = e >= 0 ? Math.round(v / 10 ** e) * 10 ** e : Math.round(v * 10 ** -e) / 10 ** -e;
+  return Number.isFinite(r) ? r : v;
+}
+
+/**
+ * `count` knots spaced evenly in the curve's parameter along the curve through `knots`, rounded to
+ * `RESAMPLE_DIGITS` significant digits of their spacing.
+ */
 export function resample(knots: Float64Array, curve: Curve, count: number): Float64Array {
   const q = controlFromKnots(knots, curve);
   const n = q.length / 2 - 1;
@@ -26,6 +51,21 @@ export function resample(knots: Float64Array, curve: Curve, count: number): Floa
     out[2 * j] = p.x;
     out[2 * j + 1] = p.y;
   }
+  let x0 = Number.POSITIVE_INFINITY;
+  let x1 = Number.NEGATIVE_INFINITY;
+  let y0 = x0;
+  let y1 = x1;
+  for (let i = 0; i < out.length; i += 2) {
+    x0 = Math.min(x0, out[i]!);
+    x1 = Math.max(x1, out[i]!);
+    y0 = Math.min(y0, out[i + 1]!);
+    y1 = Math.max(y1, out[i + 1]!);
+  }
+  const spacing = Math.max(x1 - x0, y1 - y0) / count;
+  // A curve shrunk to a point (or a non-finite one, which the solve refuses anyway) stays as it is.
+  if (!(spacing > 0) || !Number.isFinite(spacing)) return out;
+  const e = decimalExponent(spacing);
+  for (let i = 0; i < out.length; i++) out[i] = roundTo(out[i]!, e);
   return out;
 }
 

@@ -53,3 +53,61 @@ describe('mountApp', () => {
     expect(root.childNodes).toHaveLength(0);
   });
 });
+
+describe('mountApp words (issue 10, defect 4: nothing stale)', () => {
+  const mount = (preset = 'fig2') => {
+    const root = document.createElement('div');
+    document.body.append(root);
+    const app = mountApp(root, presetState(preset)!, { preset });
+    const q = (id: string) => root.querySelector<HTMLElement>(`[data-testid="${id}"]`)!;
+    const menu = () => (q('preset') as unknown as HTMLSelectElement).value;
+    return { root, app, q, menu };
+  };
+
+  it('says a knot is moving during a drag, and what the move did after it', () => {
+    const { app, q } = mount();
+    app.controller.beginShift(3);
+    expect(q('announce').textContent).toBe('Moving knot 3… let go to see what the move did.');
+    app.controller.shiftBy(0, 5);
+    expect(q('announce').textContent).not.toMatch(/has not moved/);
+    app.controller.endShift();
+    expect(q('announce').textContent).toMatch(/^Knot 3 moved 5\.00 units/);
+    app.destroy();
+  });
+
+  it('shows the status of the last action only', () => {
+    const { app, q } = mount();
+    app.controller.commit();
+    app.controller.selected = 7;
+    app.controller.removeSelected();
+    expect(q('status').textContent).toBe('Removed knot 7.');
+    for (const count of [5, 3, 2]) {
+      app.controller.setKnotCount(count);
+      expect(q('status').textContent).toBe(`Resampled the curve with ${count} knots.`);
+    }
+    app.destroy();
+  });
+
+  it('keeps the Example’s name through a move and a Reset, drops it on a commit', () => {
+    const { app, q, menu } = mount();
+    expect(menu()).toBe('fig2');
+    q('reset').click();
+    expect(app.controller.state.d).toEqual([0, 0]);
+    expect(menu()).toBe('fig2');
+    app.controller.shiftOnce(4, 1, 1);
+    expect(menu()).toBe('fig2');
+    q('commit').click();
+    expect(menu()).toBe('');
+    app.controller.undo();
+    expect(menu()).toBe('fig2');
+    app.destroy();
+  });
+
+  it('names the preset of a link loaded after another preset', () => {
+    const { app, menu } = mount('circle');
+    expect(menu()).toBe('circle');
+    expect(app.load(presetState('fig2')!, 'fig2')).toBe(true);
+    expect(menu()).toBe('fig2');
+    app.destroy();
+  });
+});
