@@ -4,7 +4,7 @@ import { knotshiftMath } from './scripts/vite-katex.ts';
 /**
  * In development, serve the two bundles that public/course.html and public/embed.html load
  * (`npm run build` writes the real ones into dist/): the element as a module, the iframe page's
- * script as a classic script that imports the sources.
+ * script as a classic script that imports the sources (by absolute URL, see below).
  */
 function devBundles(): Plugin {
   return {
@@ -17,7 +17,11 @@ function devBundles(): Plugin {
           path === '/knotshift-embed.js'
             ? "export * from '/src/embed/index.ts';\n"
             : path === '/knotshift-frame.js'
-              ? "import('/src/embed/frame.ts');\n"
+              ? // An absolute URL: in embed.html's sandboxed frame (an opaque origin) this classic
+                // script counts as CORS-cross-origin, so import() gets no base URL to resolve
+                // '/src/…' against ("Failed to resolve module specifier"). The modules themselves
+                // load cross-origin, which server.cors below allows.
+                "import(new URL('/src/embed/frame.ts', document.currentScript.src).href);\n"
               : null;
         if (body === null) return next();
         res.setHeader('Content-Type', 'text/javascript');
