@@ -107,30 +107,40 @@ export function createErrataPanel(
 
   let done = false;
   const view = doc.defaultView;
+  // Print media without a beforeprint event (a headless PDF, print emulation, some print previews)
+  // switches this query, synchronously before the layout that is printed.
+  const print = view?.matchMedia?.('print') ?? null;
+  const onPrint = () => {
+    if (print?.matches) runChecks();
+  };
+  const stopWaiting = () => {
+    observer?.disconnect();
+    view?.removeEventListener('beforeprint', runChecks);
+    print?.removeEventListener('change', onPrint);
+  };
   const runChecks = () => {
     if (done) return;
     done = true;
-    observer?.disconnect();
-    view?.removeEventListener('beforeprint', runChecks);
+    stopWaiting();
     for (const [li, erratum] of items) showCheck(li, erratum, strings);
   };
-  // The checks take ~100 ms together, so they wait until the panel scrolls into view (or the page
-  // is printed); without IntersectionObserver they run at once.
+  // The checks take ~100 ms together, so they wait until the panel scrolls into view or the page
+  // is printed (beforeprint, or the print media query); without IntersectionObserver they run at once.
   const observer = view?.IntersectionObserver
     ? new view.IntersectionObserver((entries) => {
         if (entries.some((entry) => entry.isIntersecting)) runChecks();
       })
     : null;
-  if (observer) {
+  if (observer && !print?.matches) {
     observer.observe(element);
     view?.addEventListener('beforeprint', runChecks);
+    print?.addEventListener('change', onPrint);
   } else runChecks();
   return {
     element,
     runChecks,
     destroy() {
-      observer?.disconnect();
-      view?.removeEventListener('beforeprint', runChecks);
+      stopWaiting();
       element.remove();
     },
   };
