@@ -1,5 +1,6 @@
 import { formatLink } from '../formats/link.ts';
 import { ALL_PANELS, type Panel } from '../formats/panels.ts';
+import type { Toolbar } from '../formats/toolbar.ts';
 import { messages } from '../i18n/index.ts';
 import type { Lang } from '../i18n/lang.ts';
 import { describeMove } from '../model/announce.ts';
@@ -27,6 +28,7 @@ import { exportHandlers } from './exportHandlers.ts';
 import { knotKeyHandler, shortcutHandler } from './keys.ts';
 import { endShiftOnLeave, Listeners } from './listeners.ts';
 import { presetOfCurve } from './presetName.ts';
+import { readonlyWords } from './readonlyWords.ts';
 import { Redraw } from './redraw.ts';
 
 /** Options of a mounted widget. */
@@ -39,8 +41,13 @@ export interface MountOptions {
   preset?: string | null;
   /** Which parts to show (default: all). */
   panels?: ReadonlySet<Panel>;
-  /** Show the state only: no dragging, no keys, no toolbar. */
+  /** Show the state only: no dragging, no keys, no toolbar (whatever `toolbar` says). */
   readonly?: boolean;
+  /**
+   * How much toolbar: every control (`full`), Reset, Undo, Redo and ΔQ arrows (`minimal`), or none.
+   * Default: `minimal` when the figure is the only panel, else `full`.
+   */
+  toolbar?: Toolbar;
   /** Offer "Copy link" (the page, whose URL holds the state; default true). */
   copyLink?: boolean;
   /** The language of every string, label and announcement (default English). */
@@ -67,10 +74,13 @@ export function mountApp(
   options: MountOptions = {},
 ): Mounted {
   const lang = options.lang ?? 'en';
-  const D = messages(lang);
-  const controller = new Controller(initial, D.controller);
   const readonly = options.readonly ?? false;
-  const L = buildLayout(root, options.panels ?? new Set(ALL_PANELS), !readonly);
+  const D = readonly ? readonlyWords(messages(lang)) : messages(lang);
+  const controller = new Controller(initial, D.controller);
+  const panels = options.panels ?? new Set(ALL_PANELS);
+  const onlyFigure = panels.size === 1 && panels.has('figure');
+  const toolbar = readonly ? 'none' : (options.toolbar ?? (onlyFigure ? 'minimal' : 'full'));
+  const L = buildLayout(root, panels, toolbar !== 'none');
   // Screen readers and the :lang() rules pick the voice and the line breaking from this.
   root.lang = lang;
   const doc = root.ownerDocument;
@@ -148,6 +158,7 @@ export function mountApp(
           },
         },
         D.controls,
+        toolbar === 'minimal',
       )
     : null;
 
@@ -156,7 +167,7 @@ export function mountApp(
     L.alert.textContent = text;
   };
   const exportMenu =
-    L.toolbar && figure
+    L.toolbar && figure && toolbar === 'full'
       ? createExportMenu(
           L.toolbar.querySelector<HTMLElement>('.ks-toolbar') ?? L.toolbar,
           exportHandlers(controller, figure, alert, D),

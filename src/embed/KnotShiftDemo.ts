@@ -3,6 +3,7 @@ import { type Mounted, mountApp } from '../app/mount.ts';
 import { parseLink } from '../formats/link.ts';
 import { ALL_PANELS, type Panel, parsePanels } from '../formats/panels.ts';
 import { fromPlain, type PlainState, toPlain } from '../formats/plainState.ts';
+import { parseToolbar, type Toolbar } from '../formats/toolbar.ts';
 import type { Lang } from '../i18n/index.ts';
 import { type Messages, messages } from '../i18n/index.ts';
 import { unsolvable } from '../model/model.ts';
@@ -30,13 +31,19 @@ const pairs = (a: Float64Array) => toPlain({ curve: 'open', knots: a, k: null, d
 /**
  * `<knot-shift-demo>`: the teaching widget as a custom element with an open shadow root, for
  * course pages. Attributes `curve`, `knots`, `k`, `d`, `preset` (as in the URL hash), `panels`
- * (comma list), `readonly`, `lang`. Invalid attributes show a message inside and keep the last
+ * (comma list), `toolbar` (none | minimal | full), `readonly`, `lang`. Invalid attributes show a message inside and keep the last
  * good state. Each element has its own state, undo history, keyboard focus and language (`lang`,
  * else the nearest ancestor's or the document's, else the browser's). Errors thrown by its
  * JavaScript API stay English: they are for the host page's developer, not for the reader.
  */
 export class KnotShiftDemo extends HTMLElement {
-  static readonly observedAttributes = [...STATE_ATTRIBUTES, 'panels', 'readonly', 'lang'];
+  static readonly observedAttributes = [
+    ...STATE_ATTRIBUTES,
+    'panels',
+    'toolbar',
+    'readonly',
+    'lang',
+  ];
   private app: Mounted | null = null;
   private lastGood: AppState | null = null;
   private readonly root: ShadowRoot;
@@ -133,20 +140,30 @@ export class KnotShiftDemo extends HTMLElement {
       : { panels: new Set(ALL_PANELS), error: r.error };
   }
 
+  /** The `toolbar` attribute: unset gives the widget's default; a bad value, that and a message. */
+  private toolbar(): { toolbar: Toolbar | undefined; error: string | null } {
+    const text = this.getAttribute('toolbar');
+    if (text === null) return { toolbar: undefined, error: null };
+    const r = parseToolbar(text, this.strings().toolbarOption);
+    return r.ok ? { toolbar: r.toolbar, error: null } : { toolbar: undefined, error: r.error };
+  }
+
   private mount(state?: AppState): void {
     const attr = this.attributeState();
     const { panels, error } = this.panels();
+    const bar = this.toolbar();
     const container = document.createElement('div');
     this.root.append(container);
     this.app = mountApp(container, state ?? this.lastGood ?? attr.state, {
       preset: state ? null : attr.preset,
       panels,
+      toolbar: bar.toolbar,
       readonly: this.hasAttribute('readonly'),
       copyLink: false,
       lang: this.widgetLang(),
       onState: (s) => this.changed(s),
     });
-    const problem = error ?? (state ? null : attr.error);
+    const problem = error ?? bar.error ?? (state ? null : attr.error);
     if (problem) this.app.alert(problem);
     this.lastGood = this.app.controller.state;
   }

@@ -452,9 +452,21 @@ export const en = {
     none: (known: string) => `panels must list at least one of ${known}.`,
     unknown: (name: string, known: string) => `Unknown panel "${name}" (known: ${known}).`,
   },
+  /** The `toolbar=` error sentence. */
+  toolbarOption: {
+    unknown: (value: string, known: string) => `toolbar must be one of ${known} (got "${value}").`,
+  },
   /** The element's own message. */
   element: {
     unchanged: (error: string) => `${error} The figure is unchanged.`,
+  },
+  /** A read-only widget's words where the editable one invites a drag (see src/app/readonlyWords.ts). */
+  readonly: {
+    knotHelp: 'A fixed figure: its knots cannot be moved here.',
+    legendKnot: 'knot',
+    noMove: 'No knot is moved in this figure.',
+    tablesEmpty: 'No knot is moved in this figure, so the tables are empty.',
+    findingsPrompt: 'No knot is moved in this figure, so there are no findings to state.',
   },
 };
 

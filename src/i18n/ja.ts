@@ -481,7 +481,18 @@ export const ja: Messages = {
     none: (known) => `panels には ${known} のうち少なくとも1つを指定してください。`,
     unknown: (name, known) => `パネル「${name}」はありません（使えるパネル：${known}）。`,
   },
+  toolbarOption: {
+    unknown: (value, known) =>
+      `toolbar には ${known} のいずれかを指定してください（指定された値：「${value}」）。`,
+  },
   element: {
     unchanged: (error) => `${error}図はそのままです。`,
+  },
+  readonly: {
+    knotHelp: '表示専用の図です。ここでは節点を動かせません。',
+    legendKnot: '節点',
+    noMove: 'この図では節点を動かしていません。',
+    tablesEmpty: 'この図では節点を動かしていないので、表は空です。',
+    findingsPrompt: 'この図では節点を動かしていないので、示す結論はありません。',
   },
 };

@@ -63,18 +63,20 @@ export function buildLayout(
     tables.append(...[table1, table2].filter((t): t is HTMLElement => t !== null));
     main.append(tables);
   }
-  if (!figure) main.classList.add('ks-main-single');
+  // One column where one part is shown: a lone figure or lone tables take the whole width.
+  if (!figure || !(table1 || table2)) main.classList.add('ks-main-single');
   const lower = el('div', 'ks-lower');
   const decay = has('decay') ? el('div', 'ks-plot-slot', 'decay') : null;
   const differences = has('differences') ? el('div', 'ks-plot-slot', 'differences') : null;
   if (decay || differences) {
-    const plots = el('section', 'ks-plots');
+    const plots = el('section', decay && differences ? 'ks-plots' : 'ks-plots ks-plots-single');
     plots.append(...[decay, differences].filter((t): t is HTMLElement => t !== null));
     lower.append(plots);
   }
   const findings = has('findings') ? el('section', 'ks-findings-slot', 'findings') : null;
   const errata = has('errata') ? el('section', 'ks-errata-slot', 'errata') : null;
   lower.append(...[findings, errata].filter((t): t is HTMLElement => t !== null));
+  if (!findings || !errata) lower.classList.add('ks-lower-single');
   root.append(...[bar, alert, status, main, lower].filter((t): t is HTMLElement => t !== null));
   // Without the figure the live description still tells what the numbers are about.
   if (!figure) main.prepend(live);

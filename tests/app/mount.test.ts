@@ -111,3 +111,40 @@ describe('mountApp words (issue 10, defect 4: nothing stale)', () => {
     app.destroy();
   });
 });
+
+describe('a read-only widget (issue 10, defect 9)', () => {
+  /** Every text and every attribute value of the widget (labels, help texts, aria). */
+  const words = (root: Element) => {
+    const out: string[] = [root.textContent ?? ''];
+    for (const el of root.querySelectorAll('*'))
+      for (const a of el.attributes) if (a.name !== 'd' && a.name !== 'class') out.push(a.value);
+    return out.join('\n');
+  };
+
+  for (const lang of ['en', 'ja'] as const)
+    for (const moved of [true, false])
+      it(`never invites a drag (${lang}, ${moved ? 'with' : 'without'} a move)`, () => {
+        const root = document.createElement('div');
+        document.body.append(root);
+        const s = presetState('fig2')!;
+        const app = mountApp(root, moved ? s : { ...s, k: null, d: [0, 0] }, {
+          readonly: true,
+          lang,
+        });
+        const text = words(root);
+        expect(text).toContain(lang === 'en' ? 'knot' : '節点');
+        // The offending sentences, not the whole widget, when this fails.
+        expect(
+          text.match(/[^.。\n]*(drag|arrow key|Tab to|ドラッグ|矢印)[^.。\n]*/gi) ?? [],
+        ).toEqual([]);
+        app.destroy();
+      });
+
+  it('the editable widget does invite one (the check above can fail)', () => {
+    const root = document.createElement('div');
+    document.body.append(root);
+    const app = mountApp(root, presetState('fig2')!, {});
+    expect(words(root)).toMatch(/knot \(drag me\)/);
+    app.destroy();
+  });
+});

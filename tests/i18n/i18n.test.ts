@@ -130,6 +130,7 @@ const SAMPLES: Record<string, unknown[][]> = {
   ],
   'controller.switched': [['open'], ['closed']],
   'controller.resampled': [[5]],
+  'toolbarOption.unknown': [['some', 'none, minimal, full']],
   'link.tooLong': [[20001, 20000]],
   'link.unsolvable': [['knots must be coordinates small enough to solve without overflow']],
   'link.badEscape': [['%zz']],

@@ -39,21 +39,34 @@ export class Controls {
     this.root.remove();
   }
 
-  /** `presets` come with their labels, `strings` are the toolbar's own, in the widget's language. */
+  /**
+   * `presets` come with their labels, `strings` are the toolbar's own, in the widget's language.
+   * A `minimal` toolbar (a lesson's figure alone) has only the move's and the history's buttons
+   * and the ΔQ arrows: Reset, Undo, Redo; no examples, curve, knot count or edits.
+   */
   constructor(
     container: HTMLElement,
     presets: readonly { id: string; label: string }[],
     h: ControlHandlers,
     private readonly strings: Messages['controls'] = en.controls,
+    minimal = false,
   ) {
     const S = strings;
     const bar = select(container)
       .append('div')
-      .attr('class', 'ks-toolbar')
+      .attr('class', minimal ? 'ks-toolbar ks-toolbar-minimal' : 'ks-toolbar')
       .attr('role', 'toolbar')
       .attr('aria-label', S.toolbar);
     this.root = bar.node()!;
     const group = (cls: string) => bar.append('div').attr('class', `ks-group ${cls}`);
+    if (minimal) {
+      const move = group('ks-group-move');
+      this.button(move, 'reset', S.reset, S.resetHelp, () => h.reset());
+      this.button(move, 'undo', S.undo, 'Ctrl+Z / ⌘Z', () => h.undo());
+      this.button(move, 'redo', S.redo, 'Ctrl+Shift+Z / ⌘⇧Z', () => h.redo());
+      this.arrowsBox(group('ks-group-view'), h);
+      return;
+    }
     const g1 = group('ks-group-shape');
     const presetLabel = g1.append('label');
     presetLabel.append('span').text(S.example);
@@ -95,12 +108,19 @@ export class Controls {
     this.button(g3, 'redo', S.redo, 'Ctrl+Shift+Z / ⌘⇧Z', () => h.redo());
     const g4 = group('ks-group-view');
     this.button(g4, 'copy-link', S.copy, '', () => h.copyLink());
-    const al = g4.append('label').attr('class', 'ks-check');
+    this.arrowsBox(g4, h);
+  }
+
+  private arrowsBox(
+    parent: ReturnType<typeof select<HTMLDivElement, unknown>>,
+    h: ControlHandlers,
+  ) {
+    const al = parent.append('label').attr('class', 'ks-check');
     al.append('input')
       .attr('type', 'checkbox')
       .attr('data-testid', 'show-arrows')
       .on('change', (e: Event) => h.arrows((e.target as HTMLInputElement).checked));
-    al.append('span').text(S.arrows);
+    al.append('span').text(this.strings.arrows);
   }
 
   private button(

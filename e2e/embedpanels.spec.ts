@@ -1,0 +1,68 @@
+import { expect, type Page, test } from '@playwright/test';
+
+// issue 10, defect 9: embed.html (served by the dev server from the sources) with few panels.
+const open = async (page: Page, query: string) => {
+  await page.setViewportSize({ width: 1280, height: 900 });
+  await page.goto(`/embed.html?${query}`);
+  await expect(page.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
+};
+
+/** The toolbar controls a person can see (buttons, fields, menus), by test id. */
+const visibleControls = (page: Page) =>
+  page
+    .locator('knot-shift-demo')
+    .locator('.ks-toolbar-box :is(button, input, select)')
+    .filter({ visible: true })
+    .evaluateAll((els) => els.map((e) => e.getAttribute('data-testid') ?? e.textContent));
+
+test('panels=figure,decay: the figure and the plot each take the whole width', async ({ page }) => {
+  await open(page, 'preset=fig2&panels=figure,decay');
+  const width = (await page.locator('knot-shift-demo').boundingBox())!.width;
+  const figure = (await page.getByTestId('figure').boundingBox())!;
+  const decay = (await page.getByTestId('decay-plot').boundingBox())!;
+  expect(figure.width).toBeGreaterThan(0.9 * width);
+  expect(decay.width).toBeGreaterThan(0.9 * width);
+});
+
+test('panels=figure,findings: the findings’ column is the whole width (the panel keeps its own line length)', async ({
+  page,
+}) => {
+  await open(page, 'preset=fig2&panels=figure,findings');
+  const width = (await page.locator('knot-shift-demo').boundingBox())!.width;
+  const slot = page.locator('knot-shift-demo').locator('.ks-findings-slot');
+  expect((await slot.boundingBox())!.width).toBeGreaterThan(0.9 * width);
+});
+
+for (const preset of ['fig2', 'fig3'])
+  test(`panels=figure (${preset}): a minimal toolbar, toolbar=full every control, toolbar=none nothing`, async ({
+    page,
+  }) => {
+    await open(page, `preset=${preset}&panels=figure`);
+    expect(await visibleControls(page)).toEqual(['reset', 'undo', 'redo', 'show-arrows']);
+    await open(page, `preset=${preset}&panels=figure&toolbar=full`);
+    expect((await visibleControls(page)).length).toBe(preset === 'fig2' ? 18 : 16);
+    await open(page, `preset=${preset}&panels=figure&toolbar=none`);
+    expect(await visibleControls(page)).toEqual([]);
+    await open(page, `preset=${preset}&toolbar=minimal`);
+    expect(await visibleControls(page)).toEqual(['reset', 'undo', 'redo', 'show-arrows']);
+    await open(page, `preset=${preset}&toolbar=full&readonly`);
+    expect(await visibleControls(page)).toEqual([]);
+  });
+
+test('the minimal toolbar works: Reset, then Undo brings the move back', async ({ page }) => {
+  await open(page, 'preset=fig2&panels=figure');
+  const knot = page.getByTestId('knot-6');
+  const y0 = Number(await knot.getAttribute('data-y'));
+  await page.getByTestId('reset').click();
+  await expect(knot).toHaveAttribute('data-y', String(y0 - 14));
+  await page.getByTestId('undo').click();
+  await expect(knot).toHaveAttribute('data-y', String(y0));
+});
+
+test('a bad toolbar value says so and keeps the default', async ({ page }) => {
+  await open(page, 'preset=fig2&panels=figure&toolbar=some');
+  await expect(page.getByTestId('alert')).toHaveText(
+    'toolbar must be one of none, minimal, full (got "some").',
+  );
+  expect(await visibleControls(page)).toEqual(['reset', 'undo', 'redo', 'show-arrows']);
+});
