@@ -1,0 +1,112 @@
+import { expect, test } from '@playwright/test';
+import { knotAt, screenOf, settle } from './helpers.ts';
+
+// issue 10, defects 4 and 7: what the page says follows what it shows, in a real browser.
+test.beforeEach(async ({ page }) => {
+  await page.setViewportSize({ width: 1280, height: 800 });
+  await page.goto('/');
+  await expect(page.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
+});
+
+test('mid-drag the caption says which knot is moving; on release, what the move did', async ({
+  page,
+}) => {
+  const [x, y] = await screenOf(page, 3);
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x, y - 30, { steps: 6 });
+  await settle(page);
+  await expect(page.getByTestId('announce')).toHaveText(
+    'Moving knot 3… let go to see what the move did.',
+  );
+  await page.mouse.up();
+  await expect(page.getByTestId('announce')).toHaveText(/^Knot 3 moved \d+\.\d\d units/);
+});
+
+test('grabbing another knot says it kept the move, and Undo brings that move back', async ({
+  page,
+}) => {
+  const before = await knotAt(page, 6);
+  const [x, y] = await screenOf(page, 3);
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x + 10, y - 20, { steps: 4 });
+  await page.mouse.up();
+  await expect(page.getByTestId('status')).toHaveText(
+    'Kept the move of knot 6 by (0, 14) as the new “before”; Undo brings it back.',
+  );
+  await page.getByTestId('undo').click();
+  await expect(page.getByTestId('ghost')).toBeVisible();
+  expect(await knotAt(page, 6)).toEqual([before[0], before[1]]);
+  await expect(page.getByTestId('announce')).toHaveText(/^Knot 6 moved 14\.00 units/);
+});
+
+test('open → closed keeps the same knot selected and says what it kept', async ({ page }) => {
+  const p4 = await knotAt(page, 4);
+  await page.getByTestId('knot-4').focus(); // selects P_4 of the open curve
+  await page.getByTestId('curve-closed').check();
+  await expect(page.getByTestId('status')).toHaveText(
+    'Kept the move of knot 6 by (0, 14) as the new “before”; Undo brings it back. Switched to a closed curve through the same knots.',
+  );
+  // The same physical knot is P_3 on the closed curve, and it is the selected one.
+  expect(await knotAt(page, 3)).toEqual(p4);
+  await expect(page.getByTestId('remove-knot')).toHaveAttribute('title', 'Removes knot P3.');
+});
+
+test('the knot count replaces “Removed knot 7.”; resampled knots make a short, exact link', async ({
+  page,
+}) => {
+  await page.getByTestId('commit').click();
+  await page.getByTestId('knot-7').focus();
+  await page.getByTestId('remove-knot').click();
+  await expect(page.getByTestId('status')).toHaveText('Removed knot 7.');
+  for (const count of [5, 3, 2]) {
+    await page.getByTestId('count-knots').fill(String(count));
+    await page.getByTestId('count-knots').press('Enter');
+    await expect(page.getByTestId('status')).toHaveText(`Resampled the curve with ${count} knots.`);
+    const hash = decodeURIComponent(new URL(page.url()).hash);
+    expect(hash).toMatch(/knots=/);
+    expect(hash).not.toMatch(/\d\.\d*(0000|9999)\d/);
+    // Exact: the link's numbers are the knots' own.
+    const knots = hash
+      .match(/knots=([^&]*)/)![1]!
+      .split(';')
+      .map((p) => p.split(',').map(Number));
+    for (let j = 0; j < count; j++) expect(await knotAt(page, j + 1)).toEqual(knots[j]);
+  }
+});
+
+test('Reset keeps “Fig. 2”; a #preset=fig2 link after another preset shows Fig. 2', async ({
+  page,
+}) => {
+  const menu = page.getByTestId('preset');
+  await page.getByTestId('reset').click();
+  await expect(menu).toHaveValue('fig2');
+  await menu.selectOption('circle');
+  await expect(menu).toHaveValue('circle');
+  await page.evaluate(() => {
+    location.hash = 'preset=fig2';
+  });
+  await expect(page.getByTestId('knot-11')).toBeAttached();
+  await expect(menu).toHaveValue('fig2');
+});
+
+test('a preset or a #preset= link refits the figure: Fig. 2 after a taller preset is as tall as a fresh Fig. 2', async ({
+  page,
+}) => {
+  // Known failure: the fit lives in src/view/figure (scene.ts keeps the scales while the content
+  // "still fits"), which is being rewritten for zoom and pan; it needs a Figure.fitView() that
+  // mount calls on a preset or link load. Remove this line when that lands.
+  test.fail(true, 'needs Figure.fitView() from the figure rewrite (issue 10, defects 2 and 4)');
+  const height = () => page.getByTestId('figure').getAttribute('height');
+  const fresh = await height();
+  await page.getByTestId('preset').selectOption('circle');
+  await page.evaluate(() => {
+    location.hash = 'preset=fig2';
+  });
+  await expect(page.getByTestId('knot-11')).toBeAttached();
+  expect(await height()).toBe(fresh);
+  await page.getByTestId('preset').selectOption('circle');
+  await page.getByTestId('preset').selectOption('fig2');
+  expect(await height()).toBe(fresh);
+});
