@@ -89,9 +89,11 @@ test('the teaching page switched to 日本語 speaks Japanese everywhere, the fi
   await expect(page.getByTestId('announce')).toContainText('節点 6 が 15.00 単位移動し');
   await expect(page.getByTestId('knot-6')).toHaveAttribute('aria-label', /^節点 P6、x /);
 
-  // A message from the controller.
+  // A message from the controller: the edit keeps the move in progress, and says so.
   await page.getByTestId('add-knot').click();
-  await expect(page.getByTestId('status')).toHaveText('節点 7 を追加しました。');
+  await expect(page.getByTestId('status')).toHaveText(
+    '節点 6 の移動 (0, 15) を確定し、新しい「移動前」にしました。「元に戻す」で戻せます。節点 7 を追加しました。',
+  );
 
   // The rendered text (what a person sees), not textContent, which holds hidden nodes too.
   const text = await page.locator('body').innerText();

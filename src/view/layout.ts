@@ -18,8 +18,8 @@ export interface Layout {
 }
 
 /**
- * Builds the widget's skeleton into `root`: toolbar, messages, figure and tables side by side,
- * plots, findings and errata below. Each part carries a `part` name so a host page can style it
+ * Builds the widget's skeleton into `root`: toolbar, alerts, figure (with its caption and the
+ * status line) and tables side by side, plots, findings and errata below. Each part carries a `part` name so a host page can style it
  * through `::part()` when the widget lives in a shadow root.
  */
 export function buildLayout(
@@ -53,7 +53,10 @@ export function buildLayout(
     const panel = el('section', 'ks-figure-panel', 'figure');
     figure = el('div', 'ks-figure-box');
     legend = el('div', 'ks-legend-box', 'legend');
-    panel.append(figure, live, legend);
+    // The status line under the caption, not above the figure: a sentence that appears as a
+    // gesture starts ("Kept the move of knot 6…") and wraps must not push the figure down under
+    // the finger (on a phone it did, by a line, mid-drag).
+    panel.append(figure, live, status, legend);
     main.append(panel);
   }
   const table1 = has('table1') ? el('div', 'ks-table-box', 'table1') : null;
@@ -77,9 +80,9 @@ export function buildLayout(
   const errata = has('errata') ? el('section', 'ks-errata-slot', 'errata') : null;
   lower.append(...[findings, errata].filter((t): t is HTMLElement => t !== null));
   if (!findings || !errata) lower.classList.add('ks-lower-single');
-  root.append(...[bar, alert, status, main, lower].filter((t): t is HTMLElement => t !== null));
-  // Without the figure the live description still tells what the numbers are about.
-  if (!figure) main.prepend(live);
+  root.append(...[bar, alert, main, lower].filter((t): t is HTMLElement => t !== null));
+  // Without the figure the live description and the status still say what the numbers are about.
+  if (!figure) main.prepend(live, status);
   return {
     toolbar: bar,
     alert,
