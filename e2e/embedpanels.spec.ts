@@ -15,13 +15,32 @@ const visibleControls = (page: Page) =>
     .filter({ visible: true })
     .evaluateAll((els) => els.map((e) => e.getAttribute('data-testid') ?? e.textContent));
 
-test('panels=figure,decay: the figure and the plot each take the whole width', async ({ page }) => {
+test('panels=figure,decay: the plot takes the tables’ column beside the figure, none left empty', async ({
+  page,
+}) => {
   await open(page, 'preset=fig2&panels=figure,decay');
-  const width = (await page.locator('knot-shift-demo').boundingBox())!.width;
+  const host = (await page.locator('knot-shift-demo').boundingBox())!;
   const figure = (await page.getByTestId('figure').boundingBox())!;
   const decay = (await page.getByTestId('decay-plot').boundingBox())!;
-  expect(figure.width).toBeGreaterThan(0.9 * width);
-  expect(decay.width).toBeGreaterThan(0.9 * width);
+  expect(decay.x).toBeGreaterThan(figure.x + figure.width - 1); // to the right of the figure
+  expect(decay.y).toBeLessThan(figure.y + figure.height / 2); // beside it, not below
+  expect(decay.x + decay.width).toBeGreaterThan(host.x + 0.9 * host.width); // to the right edge
+});
+
+test('panels=figure,decay,differences: both plots stacked beside the figure', async ({ page }) => {
+  await open(page, 'preset=fig2&panels=figure,decay,differences');
+  const figure = (await page.getByTestId('figure').boundingBox())!;
+  const decay = (await page.getByTestId('decay-plot').boundingBox())!;
+  const diff = (await page.getByTestId('differences-plot').boundingBox())!;
+  expect(decay.x).toBeGreaterThan(figure.x + figure.width - 1);
+  expect(diff.x).toBeCloseTo(decay.x, 0);
+  expect(diff.y).toBeGreaterThan(decay.y + decay.height - 1);
+});
+
+test('panels=figure: the figure alone takes the whole width', async ({ page }) => {
+  await open(page, 'preset=fig2&panels=figure');
+  const host = (await page.locator('knot-shift-demo').boundingBox())!;
+  expect((await page.getByTestId('figure').boundingBox())!.width).toBeGreaterThan(0.9 * host.width);
 });
 
 test('panels=figure,findings: the findings’ column is the whole width (the panel keeps its own line length)', async ({

@@ -66,16 +66,22 @@ export function buildLayout(
     tables.append(...[table1, table2].filter((t): t is HTMLElement => t !== null));
     main.append(tables);
   }
-  // One column where one part is shown: a lone figure or lone tables take the whole width.
-  if (!figure || !(table1 || table2)) main.classList.add('ks-main-single');
   const lower = el('div', 'ks-lower');
   const decay = has('decay') ? el('div', 'ks-plot-slot', 'decay') : null;
   const differences = has('differences') ? el('div', 'ks-plot-slot', 'differences') : null;
+  const hasTables = table1 !== null || table2 !== null;
   if (decay || differences) {
     const plots = el('section', decay && differences ? 'ks-plots' : 'ks-plots ks-plots-single');
     plots.append(...[decay, differences].filter((t): t is HTMLElement => t !== null));
-    lower.append(plots);
+    // Beside a figure without tables the plots take the tables' column (stacked), so the right
+    // half is not left empty; otherwise they go below.
+    if (figure && !hasTables) {
+      plots.classList.add('ks-plots-beside');
+      main.append(plots);
+    } else lower.append(plots);
   }
+  // One column where one part is shown: a lone figure or lone tables take the whole width.
+  if (main.children.length < 2) main.classList.add('ks-main-single');
   const findings = has('findings') ? el('section', 'ks-findings-slot', 'findings') : null;
   const errata = has('errata') ? el('section', 'ks-errata-slot', 'errata') : null;
   lower.append(...[findings, errata].filter((t): t is HTMLElement => t !== null));
