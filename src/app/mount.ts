@@ -1,5 +1,6 @@
 import { formatLink } from '../formats/link.ts';
 import { ALL_PANELS, type Panel } from '../formats/panels.ts';
+import type { Toolbar } from '../formats/toolbar.ts';
 import { messages } from '../i18n/index.ts';
 import type { Lang } from '../i18n/lang.ts';
 import { describeMove } from '../model/announce.ts';
@@ -26,6 +27,8 @@ import { Controller } from './controller.ts';
 import { exportHandlers } from './exportHandlers.ts';
 import { knotKeyHandler, shortcutHandler } from './keys.ts';
 import { endShiftOnLeave, Listeners } from './listeners.ts';
+import { presetOfCurve } from './presetName.ts';
+import { readonlyWords } from './readonlyWords.ts';
 import { Redraw } from './redraw.ts';
 
 /** Options of a mounted widget. */
@@ -38,8 +41,13 @@ export interface MountOptions {
   preset?: string | null;
   /** Which parts to show (default: all). */
   panels?: ReadonlySet<Panel>;
-  /** Show the state only: no dragging, no keys, no toolbar. */
+  /** Show the state only: no dragging, no keys, no toolbar (whatever `toolbar` says). */
   readonly?: boolean;
+  /**
+   * How much toolbar: every control (`full`), Reset, Undo, Redo and ΔQ arrows (`minimal`), or none.
+   * Default: `minimal` when the figure is the only panel, else `full`.
+   */
+  toolbar?: Toolbar;
   /** Offer "Copy link" (the page, whose URL holds the state; default true). */
   copyLink?: boolean;
   /** The language of every string, label and announcement (default English). */
@@ -53,6 +61,8 @@ export interface Mounted {
   alert(text: string): void;
   /** The current state as a link (without '#'). */
   link(): string;
+  /** Sets a state from a link or a file, `preset` the one it names (for the Example menu); false if invalid. */
+  load(state: AppState, preset: string | null): boolean;
   /** Removes the widget and every listener it added outside its root. */
   destroy(): void;
 }
@@ -64,18 +74,20 @@ export function mountApp(
   options: MountOptions = {},
 ): Mounted {
   const lang = options.lang ?? 'en';
-  const D = messages(lang);
-  const controller = new Controller(initial, D.controller);
   const readonly = options.readonly ?? false;
-  const L = buildLayout(root, options.panels ?? new Set(ALL_PANELS), !readonly);
+  const D = readonly ? readonlyWords(messages(lang)) : messages(lang);
+  const controller = new Controller(initial, D.controller);
+  const panels = options.panels ?? new Set(ALL_PANELS);
+  const onlyFigure = panels.size === 1 && panels.has('figure');
+  const toolbar = readonly ? 'none' : (options.toolbar ?? (onlyFigure ? 'minimal' : 'full'));
+  const L = buildLayout(root, panels, toolbar !== 'none');
   // Screen readers and the :lang() rules pick the voice and the line breaking from this.
   root.lang = lang;
   const doc = root.ownerDocument;
   const win = doc.defaultView ?? window;
   const on = new Listeners();
-  let presetId = options.preset ?? null;
+  let presetId = presetOfCurve(initial, options.preset ?? null);
   let arrows = false;
-  let loadingPreset = false;
   let lastState = cloneState(controller.state);
 
   const clearAlert = () => {
@@ -89,6 +101,8 @@ export function mountApp(
           shiftStart: (k) => {
             clearAlert();
             controller.beginShift(k);
+            // The numbers come on release (render); until then the words say what is going on.
+            L.live.textContent = D.announce.moving(k);
           },
           // The figure reports only the shifting knot's moves (it asks `shifting` first).
           shift: (_k, dx, dy) => controller.shiftBy(dx, dy),
@@ -126,9 +140,7 @@ export function mountApp(
         labelled,
         {
           preset: (id) => {
-            loadingPreset = true;
             if (controller.loadPreset(id)) presetId = id;
-            loadingPreset = false;
             render();
           },
           curve: (c) => controller.setCurve(c),
@@ -146,6 +158,7 @@ export function mountApp(
           },
         },
         D.controls,
+        toolbar === 'minimal',
       )
     : null;
 
@@ -154,7 +167,7 @@ export function mountApp(
     L.alert.textContent = text;
   };
   const exportMenu =
-    L.toolbar && figure
+    L.toolbar && figure && toolbar === 'full'
       ? createExportMenu(
           L.toolbar.querySelector<HTMLElement>('.ks-toolbar') ?? L.toolbar,
           exportHandlers(controller, figure, alert, D),
@@ -206,7 +219,8 @@ export function mountApp(
     drawPlots();
     findingsPanel?.update(m.curve, m.n, m.k);
     focusOverflowingMath(L.lower);
-    L.live.textContent = describeMove(m, D.announce);
+    const k = controller.shifting;
+    L.live.textContent = k === null ? describeMove(m, D.announce) : D.announce.moving(k);
     controls?.update(
       {
         curve: m.curve,
@@ -227,7 +241,7 @@ export function mountApp(
     {
       full() {
         const changed = controller.shifting === null && !sameState(lastState, controller.state);
-        if (changed && !loadingPreset) presetId = null;
+        if (changed) presetId = presetOfCurve(controller.state, presetId);
         render();
         if (changed) {
           lastState = cloneState(controller.state);
@@ -294,6 +308,12 @@ export function mountApp(
     controller,
     alert,
     link: () => formatLink(controller.state),
+    load: (state, preset) => {
+      if (!controller.setState(state)) return false;
+      presetId = presetOfCurve(controller.state, preset);
+      render();
+      return true;
+    },
     destroy: () => {
       on.dispose();
       root.replaceChildren();

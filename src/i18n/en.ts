@@ -279,6 +279,8 @@ export const en = {
   announce: {
     none: 'No move yet: drag a knot, or Tab to one and press an arrow key.',
     zero: (k: number) => `Knot ${k} is selected and has not moved.`,
+    /** During a drag (the numbers come when it ends). */
+    moving: (k: number) => `Moving knot ${k}… let go to see what the move did.`,
     moved: (k: number, dist: string, qdist: string, ratio: string, nearSqrt3: boolean) =>
       `Knot ${k} moved ${dist} units; its control point moved ${qdist} units, ${nearSqrt3 ? `about √3 times (${ratio})` : `${ratio} times as far`}.`,
     /** `ratio`: the mean step when every step is about −(2 − √3), else the steps themselves. */
@@ -373,6 +375,12 @@ export const en = {
     cannotRemove: (curve: Curve, min: number) =>
       `${curve === 'open' ? 'An open' : 'A closed'} curve needs at least ${min} knots, so this one cannot lose another.`,
     removed: (k: number) => `Removed knot ${k}.`,
+    /** A move in progress that an edit or a new move made the new “before”; dx, dy already formatted. */
+    kept: (k: number, dx: string, dy: string) =>
+      `Kept the move of knot ${k} by (${dx}, ${dy}) as the new “before”; Undo brings it back.`,
+    switched: (curve: Curve) =>
+      `Switched to ${curve === 'open' ? 'an open' : 'a closed'} curve through the same knots.`,
+    resampled: (count: number) => `Resampled the curve with ${count} knots.`,
   },
   /** The widget's own messages. */
   app: {
@@ -444,9 +452,21 @@ export const en = {
     none: (known: string) => `panels must list at least one of ${known}.`,
     unknown: (name: string, known: string) => `Unknown panel "${name}" (known: ${known}).`,
   },
+  /** The `toolbar=` error sentence. */
+  toolbarOption: {
+    unknown: (value: string, known: string) => `toolbar must be one of ${known} (got "${value}").`,
+  },
   /** The element's own message. */
   element: {
     unchanged: (error: string) => `${error} The figure is unchanged.`,
+  },
+  /** A read-only widget's words where the editable one invites a drag (see src/app/readonlyWords.ts). */
+  readonly: {
+    knotHelp: 'A fixed figure: its knots cannot be moved here.',
+    legendKnot: 'knot',
+    noMove: 'No knot is moved in this figure.',
+    tablesEmpty: 'No knot is moved in this figure, so the tables are empty.',
+    findingsPrompt: 'No knot is moved in this figure, so there are no findings to state.',
   },
 };
 
