@@ -334,6 +334,12 @@ const cases: Case[] = [
   ['json', 'an array', () => entry.json('[1,2]'), /^The file must hold one JSON object\.$/],
   [
     'json',
+    'nested 4 million levels deep (JSON.parse alone would take seconds)',
+    () => entry.json(`${'['.repeat(4_000_000)}${']'.repeat(4_000_000)}`),
+    /^The file nests arrays or objects more than 32 levels deep; a state file has 3\.$/,
+  ],
+  [
+    'json',
     'another format',
     () => entry.json(json({ format: 'geogebra' })),
     /^This is not a knotshift state file/,

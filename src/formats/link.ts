@@ -3,7 +3,7 @@ import { MAX_KNOTS, MAX_TEXT } from '../model/limits.ts';
 import { unsolvable } from '../model/model.ts';
 import { presetState, presets } from '../model/presets.ts';
 import type { AppState } from '../model/state.ts';
-import { firstIndex, knotRange, minKnots, nFromKnotCount } from '../spline/index.ts';
+import { type Curve, firstIndex, knotRange, minKnots, nFromKnotCount } from '../spline/index.ts';
 
 /** The result of parsing a link: a state, or one clear sentence on what is wrong. */
 export type Parsed =
@@ -38,6 +38,76 @@ function pair(text: string, what: string, S: LinkStrings): [number, number] | st
 }
 
 const clip = (s: string) => (s.length > 30 ? `${s.slice(0, 30)}…` : s);
+
+/**
+ * Reads `x,y;x,y;…` (a trailing ';' allowed) into interleaved knots, or one sentence on what is
+ * wrong: too many or too few knots (counted before any is read), else the first bad one. One
+ * pass with indexOf, no split: splitting 100,000 knots into 300,000 strings and arrays took most
+ * of a 3.7 M-character link's parse (issue 15).
+ */
+function readKnots(text: string, curve: Curve, S: LinkStrings): Float64Array | string {
+  let count = 1;
+  for (let i = text.indexOf(';'); i >= 0; i = text.indexOf(';', i + 1)) count++;
+  if (text.endsWith(';')) count--;
+  if (count > MAX_KNOTS) return S.tooMany(count, MAX_KNOTS);
+  if (count < minKnots(curve)) return S.tooFew(curve, minKnots(curve), count);
+  const knots = new Float64Array(2 * count);
+  let start = 0;
+  for (let j = 0; j < count; j++) {
+    let end = text.indexOf(';', start);
+    if (end < 0) end = text.length;
+    const comma = text.indexOf(',', start);
+    if (comma < 0 || comma >= end || text.lastIndexOf(',', end - 1) !== comma)
+      return S.notPair(S.knot(j + firstIndex(curve)), clip(text.slice(start, end)));
+    const x = numAt(text, start, comma);
+    const y = numAt(text, comma + 1, end);
+    if (x === null || y === null)
+      return S.notFinite(S.knot(j + firstIndex(curve)), clip(text.slice(start, end)));
+    knots[2 * j] = x;
+    knots[2 * j + 1] = y;
+    start = end + 1;
+  }
+  return knots;
+}
+
+const digit = (c: number) => c >= 48 && c <= 57;
+
+/**
+ * num(text.slice(a, b)), without the slice, trim and regex where the text is a plain decimal
+ * (what formatLink writes): DECIMAL checked by char codes; anything else (spaces, say) goes to num.
+ */
+function numAt(text: string, a: number, b: number): number | null {
+  let i = a;
+  let c = text.charCodeAt(i);
+  if (c === 43 || c === 45) c = text.charCodeAt(++i); // + -
+  let digits = 0;
+  while (i < b && digit(c)) {
+    digits++;
+    c = text.charCodeAt(++i);
+  }
+  if (i < b && c === 46) {
+    // .
+    c = text.charCodeAt(++i);
+    while (i < b && digit(c)) {
+      digits++;
+      c = text.charCodeAt(++i);
+    }
+  }
+  if (digits > 0 && i < b && (c === 101 || c === 69)) {
+    // e E
+    c = text.charCodeAt(++i);
+    if (c === 43 || c === 45) c = text.charCodeAt(++i);
+    let exponent = 0;
+    while (i < b && digit(c)) {
+      exponent++;
+      c = text.charCodeAt(++i);
+    }
+    if (exponent === 0) return null;
+  }
+  if (i < b || digits === 0) return num(text.slice(a, b));
+  const v = Number(text.slice(a, b));
+  return Number.isFinite(v) ? v : null;
+}
 
 /**
  * Parses the page's link syntax (URL hash without '#', or a query string):
@@ -82,17 +152,8 @@ export function parseLink(text: string, strings: LinkStrings = en.link): Parsed 
       return { ok: false, error: S.badCurve(clip(curve)) };
     const knotsText = params.get('knots');
     if (knotsText === undefined || knotsText.trim() === '') return { ok: false, error: S.noKnots };
-    const parts = knotsText.split(';').filter((s, i, a) => !(s === '' && i === a.length - 1));
-    if (parts.length > MAX_KNOTS) return { ok: false, error: S.tooMany(parts.length, MAX_KNOTS) };
-    if (parts.length < minKnots(curve))
-      return { ok: false, error: S.tooFew(curve, minKnots(curve), parts.length) };
-    const knots = new Float64Array(2 * parts.length);
-    for (let j = 0; j < parts.length; j++) {
-      const p = pair(parts[j]!, S.knot(j + firstIndex(curve)), S);
-      if (typeof p === 'string') return { ok: false, error: p };
-      knots[2 * j] = p[0];
-      knots[2 * j + 1] = p[1];
-    }
+    const knots = readKnots(knotsText, curve, S);
+    if (typeof knots === 'string') return { ok: false, error: knots };
     state = { curve, knots, k: null, d: [0, 0] };
   }
   const kText = params.get('k');

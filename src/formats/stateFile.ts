@@ -51,10 +51,14 @@ function finite(v: unknown, what: string, S: S): number {
   throw new Reject(S.notNumber(what, show(v)));
 }
 
-/** Two finite numbers [x, y]. */
-function pair(v: unknown, what: string, S: S): [number, number] {
-  if (!Array.isArray(v) || v.length !== 2) throw new Reject(S.notPair(what, show(v)));
-  return [finite(v[0], S.x(what), S), finite(v[1], S.y(what), S)];
+/** Two finite numbers [x, y]; `what` names them, asked only for a sentence. */
+function pair(v: unknown, what: () => string, S: S): [number, number] {
+  if (!Array.isArray(v) || v.length !== 2) throw new Reject(S.notPair(what(), show(v)));
+  const [x, y] = v as unknown[];
+  // The names are built only for a sentence: 200,000 of them cost more than the parse.
+  if (typeof x !== 'number' || !Number.isFinite(x)) finite(x, S.x(what()), S);
+  if (typeof y !== 'number' || !Number.isFinite(y)) finite(y, S.y(what()), S);
+  return [x as number, y as number];
 }
 
 /**
@@ -71,19 +75,70 @@ export function parseStateJson(text: string, strings: S = en.stateFile): ParsedS
   }
 }
 
+/** The deepest nesting read; a state file has 3 (object, knots, pair). */
+const MAX_DEPTH = 32;
+
+/**
+ * How deep `text` nests [ and { outside strings, counting up to just past `max`: a char-code
+ * scan of a few ms at 10 MB. JSON.parse of 10 MB of "[" takes seconds (issue 15), so such a file
+ * is refused before it is parsed.
+ */
+function nestingDepth(text: string, max: number): number {
+  let depth = 0;
+  let deepest = 0;
+  let inString = false;
+  for (let i = 0; i < text.length; i++) {
+    const c = text.charCodeAt(i);
+    if (inString) {
+      // A backslash escapes the next character; a quote ends the string.
+      if (c === 92) i++;
+      else if (c === 34) inString = false;
+    } else if (c === 34) inString = true;
+    else if (c === 91 || c === 123) {
+      depth++;
+      if (depth > deepest) deepest = depth;
+      if (deepest > max) return deepest;
+    } else if (c === 93 || c === 125) depth--;
+  }
+  return deepest;
+}
+
+/**
+ * A prototype key of any object inside `v`, or null. Iterative, so a file nested a million
+ * levels deep (which JSON.parse reads) is refused with a sentence, not a stack overflow.
+ */
+function forbiddenKey(v: unknown): string | null {
+  const stack: unknown[] = [v];
+  while (stack.length > 0) {
+    const item = stack.pop();
+    if (typeof item !== 'object' || item === null) continue;
+    if (Array.isArray(item)) {
+      // A knot [x, y] holds numbers only: nothing to push.
+      for (const x of item) if (typeof x === 'object' && x !== null) stack.push(x);
+      continue;
+    }
+    for (const [key, x] of Object.entries(item)) {
+      if (FORBIDDEN.has(key)) return key;
+      stack.push(x);
+    }
+  }
+  return null;
+}
+
 function read(text: string, S: S): AppState {
   if (text.length > MAX_STATE_TEXT) throw new Reject(S.tooLarge(MAX_STATE_TEXT / 1024 / 1024));
+  if (nestingDepth(text, MAX_DEPTH) > MAX_DEPTH) throw new Reject(S.tooDeep(MAX_DEPTH));
   let data: unknown;
   try {
-    // The reviver sees every key, nested ones too; JSON.parse itself only defines own properties.
-    data = JSON.parse(text, (key, value) => {
-      if (FORBIDDEN.has(key)) throw new Reject(S.forbidden(key));
-      return value;
-    });
-  } catch (e) {
-    if (e instanceof Reject) throw e;
+    data = JSON.parse(text);
+  } catch {
     throw new Reject(S.notJson);
   }
+  // JSON.parse only defines own properties; a prototype key anywhere is still refused. A walk
+  // after the parse, not a reviver: a reviver is called for each of 300,000 values of a
+  // 100,000-knot file and tripled its parse time (~470 ms in Chromium; issue 15).
+  const key = forbiddenKey(data);
+  if (key !== null) throw new Reject(S.forbidden(key));
   if (typeof data !== 'object' || data === null || Array.isArray(data))
     throw new Reject(S.notObject);
   const o = data as Record<string, unknown>;
@@ -100,14 +155,18 @@ function read(text: string, S: S): AppState {
   if (count < minKnots(curve)) throw new Reject(S.tooFew(curve, minKnots(curve), count));
   const first = firstIndex(curve);
   const knots = new Float64Array(2 * count);
-  for (let j = 0; j < count; j++) knots.set(pair(o.knots[j], S.knot(j + first), S), 2 * j);
+  for (let j = 0; j < count; j++) {
+    const [x, y] = pair(o.knots[j], () => S.knot(j + first), S);
+    knots[2 * j] = x;
+    knots[2 * j + 1] = y;
+  }
   const state: AppState = { curve, knots, k: null, d: [0, 0] };
   if (o.k !== undefined && o.k !== null) {
     const [lo, hi] = knotRange(nFromKnotCount(count, curve), curve);
     if (typeof o.k !== 'number' || !Number.isInteger(o.k) || o.k < lo || o.k > hi)
       throw new Reject(S.badK(lo, hi, show(o.k)));
     state.k = o.k;
-    if (o.d !== undefined && o.d !== null) state.d = pair(o.d, S.move, S);
+    if (o.d !== undefined && o.d !== null) state.d = pair(o.d, () => S.move, S);
   } else if (o.d !== undefined && o.d !== null) {
     throw new Reject(S.dNeedsK);
   }

@@ -232,6 +232,8 @@ export const en = {
     tooLarge: (mb: number) => `The file is too large (over ${mb} MB).`,
     forbidden: (key: string) => `The file contains the forbidden key "${key}".`,
     notJson: 'The file is not valid JSON.',
+    tooDeep: (max: number) =>
+      `The file nests arrays or objects more than ${max} levels deep; a state file has 3.`,
     notObject: 'The file must hold one JSON object.',
     unknownKey: (key: string, known: string) => `Unknown key ${key} in the file (known: ${known}).`,
     notState: (format: string) =>

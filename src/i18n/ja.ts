@@ -280,6 +280,8 @@ export const ja: Messages = {
     tooLarge: (mb) => `ファイルが大きすぎます（${mb} MB を超えています）。`,
     forbidden: (key) => `ファイルに使えないキー「${key}」が含まれています。`,
     notJson: 'ファイルが正しい JSON ではありません。',
+    tooDeep: (max) =>
+      `ファイルの配列やオブジェクトの入れ子が ${max} 段を超えています（状態ファイルは 3 段です）。`,
     notObject: 'ファイルには JSON オブジェクトを一つだけ書いてください。',
     unknownKey: (key, known) => `ファイルに不明なキー ${key} があります（使えるキー：${known}）。`,
     notState: (format) =>

@@ -16,7 +16,7 @@ import {
   shiftMultipliers,
   table2Provenance,
 } from '../spline/index.ts';
-import { type AppState, knotSlot } from './state.ts';
+import { type AppState, knotSlot, knotsAfter } from './state.ts';
 
 /**
  * Everything the view draws, derived from the state by the spline module. The view reads it and
@@ -140,10 +140,22 @@ export function hasMove(model: Pick<Model, 'k' | 'd'>): boolean {
   return model.k !== null && (model.d[0] !== 0 || model.d[1] !== 0);
 }
 
-/** Why a state cannot be drawn (the solver's SplineError message), or null when it can. */
+/**
+ * Why a state cannot be drawn (the solver's SplineError message), or null when it can: what
+ * buildModel would throw. Only the two solves and the checks of k and d can throw (the
+ * multipliers and D_i depend on n and k alone), so it runs just those: a few ms at 100,000
+ * knots, where a whole buildModel takes ~150 ms, and every reader of a link, a file or a
+ * message asks this (issue 15).
+ */
 export function unsolvable(s: AppState): string | null {
   try {
-    buildModel(s);
+    const q = controlFromKnots(s.knots, s.curve);
+    if (s.k !== null) {
+      // The same checks of k and d as buildModel's, in the same order.
+      shiftMultipliers(nFromKnotCount(s.knots.length / 2, s.curve), s.k, s.curve);
+      moveKnot(q, s.curve, s.k, s.d[0], s.d[1]);
+      controlFromKnots(knotsAfter(s), s.curve, q);
+    }
     return null;
   } catch (e) {
     return (e as Error).message;

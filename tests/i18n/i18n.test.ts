@@ -146,6 +146,7 @@ const SAMPLES: Record<string, unknown[][]> = {
   'plainState.badKnot': [[2]],
   'plainState.badK': [[1, 11]],
   'stateFile.tooLarge': [[10]],
+  'stateFile.tooDeep': [[32]],
   'stateFile.forbidden': [['__proto__']],
   'stateFile.unknownKey': [['"foo"', 'format, version, curve']],
   'stateFile.notState': [['knotshift-state']],

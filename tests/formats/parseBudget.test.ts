@@ -1,0 +1,126 @@
+// The readers of untrusted text within a time budget (issue 15, defect 2): the largest input each
+// accepts is read exactly and fast, and long adversarial strings are refused just as fast. The
+// budgets are far above what the readers take (tens of ms) and below what a person notices as a
+// frozen page; the e2e suite (e2e/budget.spec.ts) holds the whole load to no task over 1 s.
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { formatLink, parseLink } from '../../src/formats/link.ts';
+import { fromPlain, toPlain } from '../../src/formats/plainState.ts';
+import { parseStateJson, stateToJson } from '../../src/formats/stateFile.ts';
+import { MAX_KNOTS, MAX_TEXT } from '../../src/model/limits.ts';
+import { buildModel, unsolvable } from '../../src/model/model.ts';
+import { type AppState, sameState } from '../../src/model/state.ts';
+
+/** The largest accepted figure: 100,000 knots at full precision (a 3.7 M-character link). */
+function biggest(): AppState {
+  const knots = new Float64Array(2 * MAX_KNOTS);
+  for (let i = 0; i < MAX_KNOTS; i++) {
+    knots[2 * i] = i * 0.7310585786300049;
+    knots[2 * i + 1] = Math.sin(i) * 12.345678901234567;
+  }
+  return { curve: 'open', knots, k: MAX_KNOTS >> 1, d: [0.123456789012345, -4.56789012345678] };
+}
+
+/** The fastest of `runs` timings of `f`, in ms, and its last result (the fastest is the least noisy). */
+function best<T>(f: () => T, runs = 3): { ms: number; value: T } {
+  let ms = Number.POSITIVE_INFINITY;
+  let value!: T;
+  for (let r = 0; r < runs; r++) {
+    const t0 = performance.now();
+    value = f();
+    ms = Math.min(ms, performance.now() - t0);
+  }
+  return { ms, value };
+}
+
+const BUDGET = 400;
+
+describe('the largest accepted input is read exactly, within the budget', () => {
+  const s = biggest();
+
+  it('a 3.7 M-character link', () => {
+    const link = formatLink(s);
+    expect(link.length).toBeGreaterThan(3_600_000);
+    expect(link.length).toBeLessThanOrEqual(MAX_TEXT);
+    const { ms, value } = best(() => parseLink(link));
+    expect(value.ok && value.preset === null && sameState(value.state, s)).toBe(true);
+    expect(ms).toBeLessThan(BUDGET);
+  });
+
+  it('a 4.5 M-character state file (also what local storage holds)', () => {
+    const { ms, value } = best(() => parseStateJson(stateToJson(s)));
+    expect(value.ok && sameState(value.state, s)).toBe(true);
+    expect(ms).toBeLessThan(BUDGET);
+  });
+
+  it('a state given as data (el.state, postMessage)', () => {
+    const plain = toPlain(s);
+    const { ms, value } = best(() => fromPlain(plain));
+    expect(typeof value !== 'string' && sameState(value, s)).toBe(true);
+    expect(ms).toBeLessThan(BUDGET);
+  });
+
+  it('the check that a state solves runs the two solves, not the whole model', () => {
+    // Every reader asks it; a whole buildModel (both sets of D_i) took ~150 ms at this size.
+    const check = best(() => unsolvable(s), 5);
+    const whole = best(() => buildModel(s), 5);
+    expect(check.value).toBeNull();
+    expect(check.ms).toBeLessThan(whole.ms / 3);
+  });
+});
+
+/** Long strings made of a few repeated tricky pieces: digit runs, separators, escapes, brackets. */
+const adversarial = fc
+  .array(
+    fc.record({
+      piece: fc.constantFrom(
+        '1',
+        '1.',
+        '.5',
+        'e',
+        '1e',
+        '-',
+        ',',
+        ';',
+        '1,1;',
+        '%',
+        '%2',
+        '&',
+        '=',
+        'knots=',
+        '[',
+        '{',
+        '"',
+        '\\',
+        ' ',
+        'x',
+      ),
+      times: fc.integer({ min: 1, max: 200_000 }),
+    }),
+    { minLength: 1, maxLength: 6 },
+  )
+  .map((parts) => parts.map(({ piece, times }) => piece.repeat(times)).join(''));
+
+describe('long adversarial strings are refused within the budget, never thrown', () => {
+  it('by every reader of text (seeded)', () => {
+    fc.assert(
+      fc.property(adversarial, (text) => {
+        const readers: (() => unknown)[] = [
+          () => parseLink(text),
+          () => parseLink(`curve=open&knots=${text}`),
+          () => parseLink(`preset=fig2&k=6&d=${text}`),
+          () => parseStateJson(text),
+          () => parseStateJson(`{"format": "knotshift-state", "version": 1, "knots": ${text}}`),
+        ];
+        for (const read of readers) {
+          const t0 = performance.now();
+          const r = read() as { ok: boolean };
+          const ms = performance.now() - t0;
+          expect(typeof r.ok).toBe('boolean');
+          expect(ms, `${text.slice(0, 40)}… (${text.length} characters)`).toBeLessThan(BUDGET);
+        }
+      }),
+      { seed: 15, numRuns: 40 },
+    );
+  });
+});
