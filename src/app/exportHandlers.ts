@@ -1,11 +1,14 @@
 import { tablesCsv } from '../formats/csv.ts';
 import { parseStateJson, stateToJson } from '../formats/stateFile.ts';
 import type { Messages } from '../i18n/index.ts';
+import { unsolvable } from '../model/model.ts';
+import type { AppState } from '../model/state.ts';
 import type { ExportHandlers } from '../view/export/menu.ts';
 import { exportPng } from '../view/export/png.ts';
 import { exportSvg } from '../view/export/svg.ts';
 import type { Figure } from '../view/figure/figure.ts';
 import type { Controller } from './controller.ts';
+import { measure } from './steps.ts';
 
 /**
  * What the export menu does in a mounted widget: the figure as SVG or PNG, the tables as CSV, the
@@ -16,6 +19,7 @@ export function exportHandlers(
   figure: Figure,
   alert: (text: string) => void,
   strings: Messages,
+  load: (state: AppState) => void,
 ): ExportHandlers {
   const svg = () => exportSvg(figure.element, controller.state, { strings: strings.exportSvg });
   return {
@@ -24,13 +28,22 @@ export function exportHandlers(
     csv: () => tablesCsv(controller.model),
     json: () => stateToJson(controller.state),
     load: (text) => {
+      const win = figure.element.ownerDocument.defaultView ?? window;
+      const start = win.performance.now();
       const parsed = parseStateJson(text, strings.stateFile);
+      // Readable is not enough: the curve must also solve (checked in a few ms).
+      const problem = parsed.ok ? unsolvable(parsed.state) : null;
+      measure(win, 'parse', start);
       if (!parsed.ok) {
         alert(strings.exportMenu.loadFailed(parsed.error));
         return false;
       }
       alert('');
-      return controller.setState(parsed.state);
+      // The controller refuses it at once, saying why, and keeps the figure.
+      if (problem) return controller.setState(parsed.state);
+      // A big file is solved and drawn in a later task, after a "Loading…" status (issue 15).
+      load(parsed.state);
+      return true;
     },
     error: (message) => alert(message),
     status: (message) => controller.notify('status', message),

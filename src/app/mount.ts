@@ -3,7 +3,7 @@ import { ALL_PANELS, type Panel } from '../formats/panels.ts';
 import { messages } from '../i18n/index.ts';
 import type { Lang } from '../i18n/lang.ts';
 import { describeMove } from '../model/announce.ts';
-import { MAX_KNOTS, MAX_LINK } from '../model/limits.ts';
+import { MAX_KNOTS, MAX_LINK, STEP_KNOTS } from '../model/limits.ts';
 import { measuredDifferences, measuredMultipliers } from '../model/measured.ts';
 import { hasMove } from '../model/model.ts';
 import { type PresetId, presets } from '../model/presets.ts';
@@ -27,6 +27,7 @@ import { exportHandlers } from './exportHandlers.ts';
 import { knotKeyHandler, shortcutHandler } from './keys.ts';
 import { endShiftOnLeave, Listeners } from './listeners.ts';
 import { Redraw } from './redraw.ts';
+import { later, measure } from './steps.ts';
 
 /** Options of a mounted widget. */
 export interface MountOptions {
@@ -44,6 +45,8 @@ export interface MountOptions {
   copyLink?: boolean;
   /** The language of every string, label and announcement (default English). */
   lang?: Lang;
+  /** Called after every full render with its time in ms and the knot count (the page keeps it). */
+  onDrawn?(ms: number, knots: number): void;
 }
 
 /** A mounted knotshift widget: the figure, its toolbar and its live tables. */
@@ -53,6 +56,14 @@ export interface Mounted {
   alert(text: string): void;
   /** The current state as a link (without '#'). */
   link(): string;
+  /**
+   * Sets a valid state from outside (a link, a file, a message): at once, or, from STEP_KNOTS
+   * knots, in a later task after a "Loading n knots…" status, so the task that read the input
+   * does not also solve and draw it (issue 15). A newer load replaces one still waiting.
+   */
+  load(state: AppState): void;
+  /** The state a load is waiting to show, else null. */
+  readonly loading: AppState | null;
   /** Removes the widget and every listener it added outside its root. */
   destroy(): void;
 }
@@ -65,13 +76,15 @@ export function mountApp(
 ): Mounted {
   const lang = options.lang ?? 'en';
   const D = messages(lang);
+  const doc = root.ownerDocument;
+  const win = doc.defaultView ?? window;
+  const solveStart = win.performance.now();
   const controller = new Controller(initial, D.controller);
+  measure(win, 'solve', solveStart);
   const readonly = options.readonly ?? false;
   const L = buildLayout(root, options.panels ?? new Set(ALL_PANELS), !readonly);
   // Screen readers and the :lang() rules pick the voice and the line breaking from this.
   root.lang = lang;
-  const doc = root.ownerDocument;
-  const win = doc.defaultView ?? window;
   const on = new Listeners();
   let presetId = options.preset ?? null;
   let arrows = false;
@@ -157,7 +170,7 @@ export function mountApp(
     L.toolbar && figure
       ? createExportMenu(
           L.toolbar.querySelector<HTMLElement>('.ks-toolbar') ?? L.toolbar,
-          exportHandlers(controller, figure, alert, D),
+          exportHandlers(controller, figure, alert, D, (s) => load(s)),
           D.exportMenu,
         )
       : null;
@@ -199,6 +212,15 @@ export function mountApp(
     });
   }
 
+  /** render(), timed for onDrawn. */
+  function renderTimed(): number {
+    const start = win.performance.now();
+    render();
+    const ms = win.performance.now() - start;
+    options.onDrawn?.(ms, controller.model.knotsBefore.length / 2);
+    return start;
+  }
+
   function render(): void {
     const m = controller.model;
     figure?.render(m, controller.selected, { arrows, labels: true, readonly });
@@ -228,7 +250,7 @@ export function mountApp(
       full() {
         const changed = controller.shifting === null && !sameState(lastState, controller.state);
         if (changed && !loadingPreset) presetId = null;
-        render();
+        renderTimed();
         if (changed) {
           lastState = cloneState(controller.state);
           options.onState?.(controller.state);
@@ -273,7 +295,29 @@ export function mountApp(
     on.resize(box, () => figure.resize(box.clientWidth || 600), true);
   }
   on.resize(L.lower, () => focusOverflowingMath(L.lower));
-  render();
+  // The whole first render of the widget: figure, tables, plots and panels.
+  measure(win, 'draw', renderTimed());
+
+  let loading: { state: AppState; cancel: () => void } | null = null;
+  on.add(() => loading?.cancel());
+  function load(state: AppState): void {
+    loading?.cancel();
+    loading = null;
+    const knots = state.knots.length / 2;
+    if (knots < STEP_KNOTS) {
+      controller.setState(state);
+      return;
+    }
+    const text = D.app.loading(knots);
+    controller.notify('status', text);
+    const cancel = later(win, () => {
+      loading = null;
+      controller.setState(state);
+      // The status said "Loading…"; unless the load said something else since, it is done.
+      if (L.status.textContent === text) L.status.textContent = '';
+    });
+    loading = { state, cancel };
+  }
 
   async function copyLink(): Promise<void> {
     const url = linkUrl(win, formatLink(controller.state));
@@ -294,6 +338,10 @@ export function mountApp(
     controller,
     alert,
     link: () => formatLink(controller.state),
+    load,
+    get loading() {
+      return loading?.state ?? null;
+    },
     destroy: () => {
       on.dispose();
       root.replaceChildren();

@@ -1,13 +1,23 @@
 import { formatLink, parseLink } from '../formats/link.ts';
 import { type Lang, langOf, messages } from '../i18n/index.ts';
-import { MAX_LINK } from '../model/limits.ts';
+import { MAX_LINK, STEP_KNOTS } from '../model/limits.ts';
 import { presetState, presets } from '../model/presets.ts';
 import { type AppState, sameState } from '../model/state.ts';
 import { adoptStyles } from '../view/styles/index.ts';
 import { replaceUrl, writeAddress } from './address.ts';
 import { pickLang } from './lang.ts';
 import { type Mounted, mountApp } from './mount.ts';
-import { loadState, saveState } from './storage.ts';
+import { later, measure } from './steps.ts';
+import {
+  loadDrawTime,
+  loadState,
+  markOpening,
+  type RestorePlan,
+  restorePlan,
+  saveDrawTime,
+  saveState,
+  unfinishedOpening,
+} from './storage.ts';
 
 /** The preset a state still is (unedited), so a language switch keeps the menu's choice. */
 function presetOf(state: AppState): string | null {
@@ -27,6 +37,9 @@ export function startPage(doc: Document): void {
   const query = langOf(new URLSearchParams(win.location.search).get('lang'));
   let lang: Lang = pickLang(query, doc);
   let app: Mounted | null = null;
+  /** Cancels an opening or a save still waiting for its task. */
+  let cancelOpen: (() => void) | null = null;
+  let pendingSave: { write: () => void; cancel: () => void } | null = null;
 
   /** The figure into the address bar; when it cannot go there, says so (the hash is dropped). */
   const address = (link: string): void => {
@@ -48,29 +61,149 @@ export function startPage(doc: Document): void {
     for (const b of doc.querySelectorAll<HTMLButtonElement>('.lang-switch [data-lang]'))
       b.setAttribute('aria-pressed', String(b.dataset.lang === lang));
     app?.destroy();
+    root.replaceChildren(); // a "Loading…" or restore question in its place
     return mountApp(root, state, {
       preset,
       pageShortcuts: true,
       lang,
-      onState: (s) => {
-        saveState(win, s);
-        address(formatLink(s));
-      },
+      onState: persist,
+      onDrawn: (ms, knots) => saveDrawTime(win, { ms, knots }),
     });
+  };
+
+  /** Storage and address bar; for a big figure in a later task (~200 ms at 100,000 knots). */
+  function persist(s: AppState): void {
+    const write = () => {
+      pendingSave = null;
+      saveState(win, s);
+      address(formatLink(s));
+    };
+    pendingSave?.cancel();
+    pendingSave = null;
+    if (s.knots.length / 2 < STEP_KNOTS) write();
+    else pendingSave = { write, cancel: later(win, write) };
+  }
+  // A save still waiting is done before the page goes away.
+  win.addEventListener('pagehide', () => {
+    pendingSave?.cancel();
+    pendingSave?.write();
+  });
+
+  /** A quiet line in the widget's place while nothing is mounted yet. */
+  const placeholder = (text: string): HTMLElement => {
+    root.replaceChildren();
+    const p = doc.createElement('p');
+    p.className = 'ks-status';
+    p.setAttribute('role', 'status');
+    p.setAttribute('data-testid', 'status');
+    p.textContent = text;
+    root.append(p);
+    return p;
+  };
+
+  /**
+   * Mounts `state`, then `then()`; a big one (STEP_KNOTS knots or more) in a later task, after a
+   * "Loading n knots…" line, and marked in storage while it opens, so that a visit after a
+   * page that froze or was closed meanwhile asks before opening it again.
+   */
+  const open = (state: AppState, preset: string | null, then?: () => void): void => {
+    cancelOpen?.();
+    cancelOpen = null;
+    const knots = state.knots.length / 2;
+    const go = () => {
+      cancelOpen = null;
+      if (knots >= STEP_KNOTS) markOpening(win, knots);
+      app = show(state, preset);
+      if (knots >= STEP_KNOTS) markOpening(win, null);
+      then?.();
+    };
+    if (knots < STEP_KNOTS) go();
+    else {
+      app?.destroy();
+      app = null;
+      placeholder(messages(lang).app.loading(knots));
+      cancelOpen = later(win, go);
+    }
+  };
+
+  /** The stored figure is not drawn unasked: says why, and offers to open it or start over. */
+  const ask = (saved: AppState, plan: RestorePlan & { ask: true }, linkError: string | null) => {
+    const S = messages(lang).page;
+    const knots = saved.knots.length / 2;
+    root.replaceChildren();
+    const box = doc.createElement('section');
+    box.className = 'ks-restore';
+    box.setAttribute('data-testid', 'restore');
+    if (linkError) {
+      const p = doc.createElement('p');
+      p.className = 'ks-alert';
+      p.setAttribute('role', 'alert');
+      p.textContent = S.unread(linkError);
+      box.append(p);
+    }
+    const why = doc.createElement('p');
+    why.className = 'ks-status';
+    why.setAttribute('role', 'status');
+    why.setAttribute('data-testid', 'status');
+    why.textContent =
+      plan.why === 'unfinished'
+        ? S.restoreUnfinished(knots)
+        : plan.why === 'slow'
+          ? S.restoreSlow(knots, plan.ms / 1000)
+          : S.restoreBig(knots);
+    const button = (testid: string, text: string, fn: () => void) => {
+      const b = doc.createElement('button');
+      b.type = 'button';
+      b.setAttribute('data-testid', testid);
+      b.textContent = text;
+      b.addEventListener('click', fn);
+      return b;
+    };
+    const buttons = doc.createElement('p');
+    buttons.append(
+      button('restore-open', S.openAnyway, () => {
+        // Asked for; the mark is set again while it opens, so a freeze is not repeated unasked.
+        open(saved, presetOf(saved), () => {
+          if (linkError) app?.alert(S.fallbackSaved(linkError));
+          address(app!.link());
+        });
+      }),
+      button('restore-start-over', S.startOver, () => {
+        open(presetState('fig2')!, 'fig2', () => {
+          if (linkError) app?.alert(S.fallback(linkError));
+          address(app!.link());
+        });
+      }),
+    );
+    box.append(why, buttons);
+    root.append(box);
+    box.querySelector('button')?.focus();
   };
 
   const D = messages(lang);
   const S = D.page;
   // A link wins; without one (or with a bad one) the last figure saved here, else Fig. 2.
+  const parseStart = win.performance.now();
   const first = win.location.hash.length > 1 ? parseLink(win.location.hash, D.link) : null;
+  if (first) measure(win, 'parse', parseStart);
+  const savedStart = win.performance.now();
   const saved = first?.ok ? null : loadState(win);
-  if (first?.ok) app = show(first.state, first.preset);
-  else if (saved) app = show(saved, presetOf(saved));
-  else app = show(presetState('fig2')!, 'fig2');
-  if (first && !first.ok) app.alert(saved ? S.fallbackSaved(first.error) : S.fallback(first.error));
-  else if (saved) app.controller.notify('status', S.restored);
-  // The URL now says what is shown, so a reload does not repeat the error.
-  if ((first && !first.ok) || saved) address(app.link());
+  if (saved) measure(win, 'parse', savedStart);
+  const linkError = first && !first.ok ? first.error : null;
+  // The URL then says what is shown, so a reload does not repeat the error.
+  const noticed = () => {
+    if (!app) return;
+    if (linkError) app.alert(saved ? S.fallbackSaved(linkError) : S.fallback(linkError));
+    else if (saved) app.controller.notify('status', S.restored);
+    if (linkError || saved) address(app.link());
+  };
+  const plan = saved
+    ? restorePlan(saved.knots.length / 2, loadDrawTime(win), unfinishedOpening(win))
+    : null;
+  if (first?.ok) open(first.state, first.preset);
+  else if (saved && plan?.ask) ask(saved, plan, linkError);
+  else if (saved) open(saved, presetOf(saved), noticed);
+  else open(presetState('fig2')!, 'fig2', noticed);
 
   for (const b of doc.querySelectorAll<HTMLButtonElement>('.lang-switch [data-lang]')) {
     b.addEventListener('click', () => {
@@ -82,14 +215,14 @@ export function startPage(doc: Document): void {
       const url = new URL(win.location.href);
       url.searchParams.set('lang', lang);
       replaceUrl(win, url);
-      app = show(state, presetOf(state));
+      open(state, presetOf(state));
     });
   }
 
   win.addEventListener('hashchange', () => {
     if (!app || win.location.hash.slice(1) === app.link()) return;
     const parsed = parseLink(win.location.hash, messages(lang).link);
-    if (parsed.ok) app.controller.setState(parsed.state);
+    if (parsed.ok) app.load(parsed.state);
     else app.alert(messages(lang).page.unchanged(parsed.error));
   });
 }

@@ -1,4 +1,5 @@
 import { parseStateJson, stateToJson } from '../formats/stateFile.ts';
+import { STEP_KNOTS, TASK_BUDGET } from '../model/limits.ts';
 import { unsolvable } from '../model/model.ts';
 import type { AppState } from '../model/state.ts';
 
@@ -55,4 +56,90 @@ export function loadState(win: Window): AppState | null {
   if (text === null) return null;
   const parsed = parseStateJson(text);
   return parsed.ok && unsolvable(parsed.state) === null ? parsed.state : null;
+}
+
+/** The key of how long the page last took to draw a big figure: `{"knots": n, "ms": t}`. */
+export const DRAWN_KEY = 'knotshift:drawn';
+/** The key set while a big figure is being opened and removed once it is drawn: its knot count. */
+export const OPENING_KEY = 'knotshift:opening';
+
+/** How long drawing a figure of `knots` knots took. */
+export interface DrawTime {
+  knots: number;
+  ms: number;
+}
+
+/** Sets or (with null) removes one small item; storage that refuses is left alone. */
+function put(win: Window, key: string, value: string | null): void {
+  const s = storage(win);
+  try {
+    if (value === null) s?.removeItem(key);
+    else s?.setItem(key, value);
+  } catch {
+    // Full or refused: the worst outcome is one more question before a big figure opens.
+  }
+}
+
+/** One small item, or null. */
+function get(win: Window, key: string): string | null {
+  try {
+    return storage(win)?.getItem(key) ?? null;
+  } catch {
+    return null;
+  }
+}
+
+/** Keeps how long drawing a big figure took (STEP_KNOTS knots or more; smaller ones say little). */
+export function saveDrawTime(win: Window, t: DrawTime): void {
+  if (t.knots >= STEP_KNOTS) put(win, DRAWN_KEY, JSON.stringify({ knots: t.knots, ms: t.ms }));
+}
+
+/** The last kept draw time, or null. */
+export function loadDrawTime(win: Window): DrawTime | null {
+  try {
+    const v = JSON.parse(get(win, DRAWN_KEY) ?? 'null') as Partial<DrawTime> | null;
+    const ok = (x: unknown): x is number => typeof x === 'number' && Number.isFinite(x) && x > 0;
+    return v && ok(v.knots) && ok(v.ms) ? { knots: v.knots, ms: v.ms } : null;
+  } catch {
+    return null;
+  }
+}
+
+/**
+ * Marks that a figure of `knots` knots is being opened (null: it is drawn). A mark still there on
+ * the next visit means that opening never finished: the page was closed while it froze.
+ */
+export function markOpening(win: Window, knots: number | null): void {
+  put(win, OPENING_KEY, knots === null ? null : String(knots));
+}
+
+/** The knot count of an opening that never finished, or null. */
+export function unfinishedOpening(win: Window): number | null {
+  const v = Number(get(win, OPENING_KEY) ?? Number.NaN);
+  return Number.isInteger(v) && v > 0 ? v : null;
+}
+
+/** What to do with a stored figure: draw it, or ask first, saying why. */
+export type RestorePlan =
+  | { ask: false }
+  | { ask: true; why: 'unfinished' }
+  | { ask: true; why: 'slow'; ms: number }
+  | { ask: true; why: 'big' };
+
+/**
+ * Whether a stored figure of `knots` knots may be drawn unasked (issue 15: a figure restored
+ * from storage must never lock the page on every visit). Small ones always; a big one only when
+ * the last opening finished and the kept draw time, scaled to its size, fits in three quarters of
+ * TASK_BUDGET (the rest is for the solve); without a kept time a big one is asked about.
+ */
+export function restorePlan(
+  knots: number,
+  drawn: DrawTime | null,
+  unfinished: number | null,
+): RestorePlan {
+  if (knots < STEP_KNOTS) return { ask: false };
+  if (unfinished !== null) return { ask: true, why: 'unfinished' };
+  if (!drawn) return { ask: true, why: 'big' };
+  const ms = (drawn.ms * knots) / drawn.knots;
+  return ms <= 0.75 * TASK_BUDGET ? { ask: false } : { ask: true, why: 'slow', ms };
 }

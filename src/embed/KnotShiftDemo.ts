@@ -1,15 +1,20 @@
 import { pickLang } from '../app/lang.ts';
 import { type Mounted, mountApp } from '../app/mount.ts';
+import { later, measure } from '../app/steps.ts';
 import { parseLink } from '../formats/link.ts';
 import { ALL_PANELS, type Panel, parsePanels } from '../formats/panels.ts';
 import { fromPlain, type PlainState, toPlain } from '../formats/plainState.ts';
 import type { Lang } from '../i18n/index.ts';
 import { type Messages, messages } from '../i18n/index.ts';
+import { STEP_KNOTS, STEP_TEXT } from '../model/limits.ts';
 import { unsolvable } from '../model/model.ts';
 import { presetState } from '../model/presets.ts';
 import type { AppState } from '../model/state.ts';
 import { knotRange } from '../spline/index.ts';
 import { adoptStyles } from '../view/styles/index.ts';
+
+/** What the state attributes say: a state (the default with an error when they cannot be read). */
+type Read = { state: AppState; preset: string | null; error: string | null };
 
 /** The attributes that describe the figure; same names and syntax as the page's URL hash. */
 const STATE_ATTRIBUTES = ['preset', 'curve', 'knots', 'k', 'd'] as const;
@@ -39,6 +44,8 @@ export class KnotShiftDemo extends HTMLElement {
   static readonly observedAttributes = [...STATE_ATTRIBUTES, 'panels', 'readonly', 'lang'];
   private app: Mounted | null = null;
   private lastGood: AppState | null = null;
+  /** Cancels a read of big attributes (or a first mount) still waiting for its task. */
+  private cancelLoad: (() => void) | null = null;
   private readonly root: ShadowRoot;
 
   constructor() {
@@ -48,11 +55,14 @@ export class KnotShiftDemo extends HTMLElement {
   }
 
   connectedCallback(): void {
-    if (!this.app) this.mount();
+    if (!this.app && !this.cancelLoad) this.mount();
   }
 
   disconnectedCallback(): void {
-    if (this.app) this.lastGood = this.app.controller.state;
+    this.cancelLoad?.();
+    this.cancelLoad = null;
+    this.root.querySelector(':scope > .ks-loading')?.remove();
+    if (this.app) this.lastGood = this.app.loading ?? this.app.controller.state;
     this.app?.destroy();
     this.app = null;
   }
@@ -65,17 +75,25 @@ export class KnotShiftDemo extends HTMLElement {
 
   /** The current state as plain data (a copy). */
   get state(): PlainState {
-    return toPlain(this.app?.controller.state ?? this.lastGood ?? this.attributeState().state);
+    const app = this.app;
+    return toPlain(
+      (app && (app.loading ?? app.controller.state)) ??
+        this.lastGood ??
+        this.attributeState().state,
+    );
   }
 
   /** Replaces the state; throws a TypeError saying what is wrong and keeps the old one. */
   set state(value: unknown) {
+    const start = performance.now();
     const s = fromPlain(value);
     if (typeof s === 'string') throw new TypeError(s);
     // Readable is not enough: the curve must also solve (huge magnitudes overflow).
     const problem = unsolvable(s);
+    measure(window, 'parse', start);
     if (problem) throw new TypeError(this.strings().link.unsolvable(problem));
-    if (this.app) this.app.controller.setState(s);
+    // A big state is drawn in a later task (Mounted.load); the getter already returns it.
+    if (this.app) this.app.load(s);
     else this.lastGood = s;
   }
 
@@ -111,8 +129,24 @@ export class KnotShiftDemo extends HTMLElement {
     return messages(this.widgetLang());
   }
 
+  /** Whether the state attributes are long enough to be read in a task of their own. */
+  private bigAttributes(): boolean {
+    let length = 0;
+    for (const name of STATE_ATTRIBUTES) length += this.getAttribute(name)?.length ?? 0;
+    return length >= STEP_TEXT;
+  }
+
   /** The state the attributes describe, or the default (Fig. 2) with a message. */
-  private attributeState(): { state: AppState; preset: string | null; error: string | null } {
+  private attributeState(): Read {
+    const start = performance.now();
+    try {
+      return this.readAttributes();
+    } finally {
+      measure(window, 'parse', start);
+    }
+  }
+
+  private readAttributes(): Read {
     const parts: string[] = [];
     for (const name of STATE_ATTRIBUTES) {
       const v = this.getAttribute(name);
@@ -133,8 +167,45 @@ export class KnotShiftDemo extends HTMLElement {
       : { panels: new Set(ALL_PANELS), error: r.error };
   }
 
-  private mount(state?: AppState): void {
-    const attr = this.attributeState();
+  /**
+   * A first mount from big attributes, in steps (issue 15): "Loading…" now, the attributes read in
+   * the next task, the figure solved and drawn in the one after, so no task does all three.
+   */
+  private mountInSteps(): void {
+    const note = document.createElement('p');
+    note.className = 'ks-status ks-loading';
+    note.setAttribute('role', 'status');
+    note.setAttribute('data-testid', 'status');
+    const S = this.strings();
+    const kept = this.lastGood;
+    note.textContent = kept ? S.app.loading(kept.knots.length / 2) : S.element.loading;
+    this.root.append(note);
+    const draw = (attr: Read | undefined) => {
+      this.cancelLoad = later(window, () => {
+        this.cancelLoad = null;
+        note.remove();
+        this.mount(undefined, attr, true);
+      });
+    };
+    // A state kept from before (set while disconnected, or drawn before a move) needs no read.
+    if (kept) {
+      draw(undefined);
+      return;
+    }
+    this.cancelLoad = later(window, () => {
+      const attr = this.attributeState();
+      note.textContent = S.app.loading(attr.state.knots.length / 2);
+      draw(attr);
+    });
+  }
+
+  private mount(state?: AppState, read?: Read, stepped = false): void {
+    const big = this.lastGood ? this.lastGood.knots.length / 2 >= STEP_KNOTS : this.bigAttributes();
+    if (!state && !read && !stepped && big) {
+      this.mountInSteps();
+      return;
+    }
+    const attr = read ?? this.attributeState();
     const { panels, error } = this.panels();
     const container = document.createElement('div');
     this.root.append(container);
@@ -160,9 +231,31 @@ export class KnotShiftDemo extends HTMLElement {
   }
 
   private applyStateAttributes(): void {
+    if (!this.bigAttributes()) {
+      this.applyNow();
+      return;
+    }
+    // Big attributes are read in a task of their own, once for all set in the same task.
+    if (this.cancelLoad) return;
+    this.app?.controller.notify('status', this.strings().element.loading);
+    this.cancelLoad = later(window, () => {
+      this.cancelLoad = null;
+      this.applyNow();
+    });
+  }
+
+  private applyNow(): void {
     const attr = this.attributeState();
-    if (attr.error) this.app?.alert(this.strings().element.unchanged(attr.error));
-    else if (this.app?.controller.setState(attr.state)) this.app.alert('');
+    if (attr.error) {
+      // A "Loading the figure…" status goes with the refusal.
+      if (this.bigAttributes()) this.app?.controller.notify('status', '');
+      this.app?.alert(this.strings().element.unchanged(attr.error));
+      return;
+    }
+    const app = this.app;
+    if (!app) return;
+    if (attr.state.knots.length / 2 >= STEP_KNOTS) app.load(attr.state);
+    else if (app.controller.setState(attr.state)) app.alert('');
   }
 
   private changed(s: AppState): void {

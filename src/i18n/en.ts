@@ -380,6 +380,7 @@ export const en = {
   app: {
     copied: 'Link copied.',
     copyThis: (href: string) => `Copy this link: ${href}`,
+    loading: (knots: number) => `Loading ${knots.toLocaleString('en')} knots…`,
     linkTooLong: (length: number, max: number) =>
       `This figure is too big for a link (${length.toLocaleString('en')} characters; browsers open at most ${max.toLocaleString('en')}). To share it, use “Save state” and open the file with “Load state…”.`,
   },
@@ -398,6 +399,16 @@ export const en = {
     addressRefused:
       'The browser refused to put this figure in the address bar, so the address bar now holds none. It stays in this browser; to share it, use “Save state”.',
     unchanged: (error: string) => `This link could not be read: ${error} The figure is unchanged.`,
+    /** A stored figure that is not drawn unasked (issue 15): why, and the two ways on. */
+    unread: (error: string) => `This link could not be read: ${error}`,
+    restoreUnfinished: (knots: number) =>
+      `The figure kept in this browser (${knots.toLocaleString('en')} knots) did not finish drawing last time, so it is not opened automatically.`,
+    restoreSlow: (knots: number, seconds: number) =>
+      `The figure kept in this browser has ${knots.toLocaleString('en')} knots; drawing it would take about ${seconds.toLocaleString('en', { maximumFractionDigits: 1 })} s, during which the page cannot respond, so it is not opened automatically.`,
+    restoreBig: (knots: number) =>
+      `The figure kept in this browser has ${knots.toLocaleString('en')} knots, too many to open without asking.`,
+    openAnyway: 'Open it anyway',
+    startOver: 'Start over with Fig. 2',
   },
   /** The link's error sentences. */
   link: {
@@ -449,6 +460,7 @@ export const en = {
   /** The element's own message. */
   element: {
     unchanged: (error: string) => `${error} The figure is unchanged.`,
+    loading: 'Loading the figure…',
   },
 };
 

@@ -418,6 +418,7 @@ export const ja: Messages = {
   app: {
     copied: 'リンクをコピーしました。',
     copyThis: (href) => `このリンクをコピーしてください：${href}`,
+    loading: (knots) => `${knots.toLocaleString('ja')} 個の節点を読み込んでいます…`,
     linkTooLong: (length, max) =>
       `この図はリンクにするには大きすぎます（${length.toLocaleString('ja')} 文字。ブラウザが開けるのは ${max.toLocaleString('ja')} 文字までです）。共有するには「状態を保存」で保存したファイルを「状態を読み込む…」で開いてください。`,
   },
@@ -436,6 +437,15 @@ export const ja: Messages = {
     addressRefused:
       'ブラウザがこの図をアドレスバーに入れることを拒否したため、アドレスバーには図を入れていません。図はこのブラウザに保存されています。共有するには「状態を保存」を使ってください。',
     unchanged: (error) => `このリンクは読み込めませんでした：${error}図はそのままです。`,
+    unread: (error) => `このリンクは読み込めませんでした：${error}`,
+    restoreUnfinished: (knots) =>
+      `このブラウザに保存された図（節点 ${knots.toLocaleString('ja')} 個）は前回描き終わらなかったため、自動では開きません。`,
+    restoreSlow: (knots, seconds) =>
+      `このブラウザに保存された図は節点が ${knots.toLocaleString('ja')} 個あり、描くのに約 ${seconds.toLocaleString('ja', { maximumFractionDigits: 1 })} 秒かかります。その間ページが応答しないため、自動では開きません。`,
+    restoreBig: (knots) =>
+      `このブラウザに保存された図は節点が ${knots.toLocaleString('ja')} 個あり、確認せずに開くには多すぎます。`,
+    openAnyway: 'それでも開く',
+    startOver: '図2からやり直す',
   },
   link: {
     tooLong: (length, max) => `リンクが長すぎます（${length} 文字。上限は ${max} 文字です）。`,
@@ -480,5 +490,6 @@ export const ja: Messages = {
   },
   element: {
     unchanged: (error) => `${error}図はそのままです。`,
+    loading: '図を読み込んでいます…',
   },
 };

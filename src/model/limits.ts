@@ -10,3 +10,17 @@ export const MAX_TEXT = 4_000_000;
  * and Chromium's 2 MiB (`url::kMaxURLChars`). Reading still accepts MAX_TEXT, so old links open.
  */
 export const MAX_LINK = 1_000_000;
+
+/**
+ * From this many knots a state that comes in from outside (a link, an attribute, `el.state`,
+ * postMessage, a state file, storage) is loaded in steps: read in one task, solved and drawn in
+ * a later one, with a "Loading…" status between, so no single task blocks the page for long
+ * (issue 15: no accepted input may block the main thread for more than a second).
+ */
+export const STEP_KNOTS = 5_000;
+
+/** Attribute text from which the element reads its state in a later task (about STEP_KNOTS knots). */
+export const STEP_TEXT = 100_000;
+
+/** What one task of a load may take, in ms: a stored figure expected to draw slower is not drawn unasked. */
+export const TASK_BUDGET = 1_000;

@@ -1,6 +1,18 @@
 import { describe, expect, it } from 'vitest';
-import { loadState, STORAGE_KEY, saveState } from '../../src/app/storage.ts';
+import {
+  DRAWN_KEY,
+  loadDrawTime,
+  loadState,
+  markOpening,
+  OPENING_KEY,
+  restorePlan,
+  STORAGE_KEY,
+  saveDrawTime,
+  saveState,
+  unfinishedOpening,
+} from '../../src/app/storage.ts';
 import { stateToJson } from '../../src/formats/stateFile.ts';
+import { STEP_KNOTS, TASK_BUDGET } from '../../src/model/limits.ts';
 import { presetState } from '../../src/model/presets.ts';
 
 /** A window with an in-memory localStorage; `fail` makes one of its operations throw. */
@@ -66,6 +78,51 @@ describe('the page’s saved state', () => {
       expect(data.get(STORAGE_KEY)).toBe(bad);
       saveState(win, presetState('fig2')!); // the next save replaces it
       expect(loadState(win)).toEqual(presetState('fig2'));
+    }
+  });
+});
+
+describe('a big stored figure is drawn unasked only when it will be drawn in time', () => {
+  it('small figures always; a big one after a finished, fast enough opening', () => {
+    const fast = { knots: 100_000, ms: 300 };
+    expect(restorePlan(STEP_KNOTS - 1, null, null)).toEqual({ ask: false });
+    expect(restorePlan(STEP_KNOTS - 1, null, 50_000)).toEqual({ ask: false });
+    expect(restorePlan(100_000, fast, null)).toEqual({ ask: false });
+    expect(restorePlan(100_000, null, null)).toEqual({ ask: true, why: 'big' });
+    expect(restorePlan(100_000, fast, 100_000)).toEqual({ ask: true, why: 'unfinished' });
+    // The kept time scales with the knot count: 300 ms at 20,000 knots is 1.5 s at 100,000.
+    expect(restorePlan(100_000, { knots: 20_000, ms: 300 }, null)).toEqual({
+      ask: true,
+      why: 'slow',
+      ms: 1500,
+    });
+    expect(restorePlan(100_000, { knots: 100_000, ms: 0.75 * TASK_BUDGET }, null)).toEqual({
+      ask: false,
+    });
+  });
+
+  it('keeps the draw time of big figures and the mark of an opening, where storage allows', () => {
+    const { win, data } = fakeWindow();
+    saveDrawTime(win, { knots: 10, ms: 5 });
+    expect(loadDrawTime(win)).toBeNull(); // small figures say little about big ones
+    saveDrawTime(win, { knots: 100_000, ms: 812.5 });
+    expect(loadDrawTime(win)).toEqual({ knots: 100_000, ms: 812.5 });
+    expect(unfinishedOpening(win)).toBeNull();
+    markOpening(win, 100_000);
+    expect(unfinishedOpening(win)).toBe(100_000);
+    markOpening(win, null);
+    expect(unfinishedOpening(win)).toBeNull();
+    for (const bad of ['nope', '{"knots": -1, "ms": 5}', '{"knots": 9, "ms": "5"}', 'null']) {
+      data.set(DRAWN_KEY, bad);
+      expect(loadDrawTime(win), bad).toBeNull();
+    }
+    data.set(OPENING_KEY, '1.5');
+    expect(unfinishedOpening(win)).toBeNull();
+    for (const fail of ['access', 'all', 'set'] as const) {
+      const refused = fakeWindow(fail);
+      saveDrawTime(refused.win, { knots: 100_000, ms: 1 });
+      markOpening(refused.win, 100_000);
+      expect(unfinishedOpening(refused.win)).toBeNull();
     }
   });
 });

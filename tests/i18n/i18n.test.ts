@@ -169,10 +169,15 @@ const SAMPLES: Record<string, unknown[][]> = {
   'panels.unknown': [['plot', 'figure, table1']],
   'app.copyThis': [['http://127.0.0.1/#preset=fig2']],
   'app.linkTooLong': [[1_234_567, 1_000_000]],
+  'app.loading': [[100_000]],
+  'page.restoreUnfinished': [[100_000]],
+  'page.restoreSlow': [[100_000, 12.5]],
+  'page.restoreBig': [[100_000]],
   'page.addressTooLong': [[1_234_567, 1_000_000]],
   'page.fallback': [['The link has no knots.']],
   'page.fallbackSaved': [['The link has no knots.']],
   'page.unchanged': [['The link has no knots.']],
+  'page.unread': [['The link has no knots.']],
   'element.unchanged': [['The link has no knots.']],
 };
 

@@ -1,0 +1,315 @@
+// Issue 15, defect 2: no accepted input blocks the main thread for more than a second, at every
+// entry point — link, element attribute, el.state, postMessage to embed.html, state file,
+// local storage — with the largest input each accepts (100,000 knots at full precision, 3.7 M
+// characters; a link Chromium opens holds at most 2 MB, so the opened link has 3 decimals), and
+// a figure restored from storage never locks the page. A buffered 'longtask' observer, installed
+// before any script of the page (and of its frames), records every task over 50 ms. On the built
+// site (dist/, as a teacher hosts it; npm test builds it first). The big inputs of scripts are
+// made inside the page (window.__wave…), as a host's script would: a 100,000-pair argument sent
+// by the test harness would itself be deserialised in one long task of the page.
+import { writeFileSync } from 'node:fs';
+import { expect, type Frame, type Locator, type Page, test } from '@playwright/test';
+import { PREVIEW_PORT } from '../playwright.config.ts';
+import { formatLink } from '../src/formats/link.ts';
+import { stateToJson } from '../src/formats/stateFile.ts';
+import { MAX_KNOTS } from '../src/model/limits.ts';
+import type { AppState } from '../src/model/state.ts';
+
+test.use({ baseURL: `http://127.0.0.1:${PREVIEW_PORT}` });
+
+/** The rule: no task longer than this, in ms. */
+const LONGEST = 1000;
+/** How long drawing may take in all; a figure that freezes the page for minutes fails on this. */
+const DRAWN_WITHIN = 60_000;
+
+/** The largest accepted figure: `count` knots on a wave, full precision (or `digits` decimals). */
+function bigState(count = MAX_KNOTS, digits?: number): AppState {
+  const knots = new Float64Array(2 * count);
+  const round = (v: number) => (digits === undefined ? v : Number(v.toFixed(digits)));
+  for (let i = 0; i < count; i++) {
+    knots[2 * i] = round(i * 0.7310585786300049);
+    knots[2 * i + 1] = round(Math.sin(i / 40) * 12.345678901234567);
+  }
+  return { curve: 'open', knots, k: count >> 1, d: [0.123456789012345, 4.56789012345678] };
+}
+
+/** What the init script gives every frame: its long tasks, and bigState's wave made in the page. */
+interface Helpers {
+  __longTasks: number[];
+  /** `count` knots of the wave as `x,y;x,y;…` (full precision, as formatLink writes them). */
+  __waveKnots(count: number): string;
+  /** The wave as a state given as data (el.state, postMessage). */
+  __wave(count: number): { curve: 'open'; knots: [number, number][]; k: number; d: number[] };
+  /** The wave as a state file's JSON (what local storage holds). */
+  __waveJson(count: number): string;
+}
+
+/**
+ * Every task over 50 ms of each frame, from its start (buffered), into window.__longTasks; and
+ * the helpers that make the big inputs inside the page.
+ */
+async function observeLongTasks(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    const w = window as unknown as Helpers;
+    w.__longTasks = [];
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) w.__longTasks.push(Math.round(e.duration));
+    }).observe({ type: 'longtask', buffered: true });
+    const x = (i: number) => i * 0.7310585786300049;
+    const y = (i: number) => Math.sin(i / 40) * 12.345678901234567;
+    w.__waveKnots = (count) => {
+      const parts: string[] = [];
+      for (let i = 0; i < count; i++) parts.push(`${x(i)},${y(i)}`);
+      return parts.join(';');
+    };
+    w.__wave = (count) => {
+      const knots: [number, number][] = [];
+      for (let i = 0; i < count; i++) knots.push([x(i), y(i)]);
+      return { curve: 'open', knots, k: count >> 1, d: [0.123456789012345, 4.56789012345678] };
+    };
+    w.__waveJson = (count) =>
+      JSON.stringify({ format: 'knotshift-state', version: 1, ...w.__wave(count) });
+  });
+}
+
+/** The long tasks of the page and all its frames so far, longest first. */
+async function longTasks(page: Page): Promise<number[]> {
+  const all: number[] = [];
+  for (const frame of page.frames()) {
+    const tasks = await frame
+      .evaluate(() => (window as unknown as { __longTasks?: number[] }).__longTasks ?? [])
+      .catch(() => [] as number[]);
+    all.push(...tasks);
+  }
+  return all.sort((a, b) => b - a);
+}
+
+/** Waits until the widget in `scope` shows `knots` knots, then for the tasks queued after it. */
+async function drawn(page: Page, scope: Page | Locator | Frame, knots: number): Promise<void> {
+  await expect(scope.getByTestId('count-knots')).toHaveValue(String(knots), {
+    timeout: DRAWN_WITHIN,
+  });
+  // The saves and the address bar of a big figure come in a later task.
+  await page.waitForTimeout(500);
+}
+
+async function expectNoLongTask(page: Page): Promise<void> {
+  const tasks = await longTasks(page);
+  expect(tasks[0] ?? 0, `long tasks (ms): ${tasks.join(', ')}`).toBeLessThanOrEqual(LONGEST);
+}
+
+test.describe.configure({ timeout: DRAWN_WITHIN + 30_000 });
+
+test.beforeEach(async ({ page }) => observeLongTasks(page));
+
+test('link: a 100,000-knot link opens with no long task, measured as parse, solve and draw', async ({
+  page,
+}) => {
+  const link = formatLink(bigState(MAX_KNOTS, 3));
+  expect(link.length).toBeLessThan(2 * 1024 * 1024 - 100); // Chromium opens up to 2 MiB
+  await page.goto(`/#${link}`);
+  await drawn(page, page, MAX_KNOTS);
+  await expectNoLongTask(page);
+  const phases = await page.evaluate(() =>
+    ['parse', 'solve', 'draw'].map(
+      (p) => performance.getEntriesByName(`knotshift:${p}`, 'measure').length,
+    ),
+  );
+  expect(
+    phases.every((n) => n >= 1),
+    `knotshift:parse, solve, draw: ${phases}`,
+  ).toBe(true);
+});
+
+test('link: a 3.7 M-character link through hashchange keeps the figure until it is drawn', async ({
+  page,
+}) => {
+  await page.goto('/#preset=fig2');
+  await expect(page.getByTestId('knot-6')).toBeVisible();
+  const length = await page.evaluate((count) => {
+    const link = `curve=open&knots=${(window as unknown as Helpers).__waveKnots(count)}&k=7`;
+    location.hash = link;
+    return link.length;
+  }, MAX_KNOTS);
+  expect(length).toBeGreaterThan(3_600_000);
+  await drawn(page, page, MAX_KNOTS);
+  await expectNoLongTask(page);
+});
+
+/** A state file on disk: a path makes setInputFiles hand the file over without page script. */
+function stateFile(name: string, s: AppState): string {
+  const path = test.info().outputPath(name);
+  writeFileSync(path, stateToJson(s));
+  return path;
+}
+
+test('state file: Load state… with 100,000 knots (4.5 MB)', async ({ page }) => {
+  await page.goto('/#preset=fig2');
+  await expect(page.getByTestId('knot-6')).toBeVisible();
+  await page.getByTestId('import-json-file').setInputFiles(stateFile('big.json', bigState()));
+  await expect(page.getByTestId('status')).toContainText(/Loading 100,000 knots…|too big/);
+  await drawn(page, page, MAX_KNOTS);
+  await expectNoLongTask(page);
+});
+
+test('state file: a refused file of 100,001 knots is refused at once, the figure kept', async ({
+  page,
+}) => {
+  await page.goto('/#preset=fig2');
+  await expect(page.getByTestId('knot-6')).toBeVisible();
+  await page
+    .getByTestId('import-json-file')
+    .setInputFiles(stateFile('too-big.json', bigState(MAX_KNOTS + 1)));
+  await expect(page.getByTestId('alert')).toContainText('Too many knots: 100001');
+  await expect(page.getByTestId('count-knots')).toHaveValue('11');
+  await expectNoLongTask(page);
+});
+
+test('element: attributes of 100,000 knots at connect, then changed', async ({ page }) => {
+  await page.goto('/course.html');
+  await expect(page.locator('#demo-en').getByTestId('knot-6')).toBeVisible();
+  await page.evaluate((count) => {
+    const el = document.createElement('knot-shift-demo');
+    el.id = 'big';
+    el.setAttribute('curve', 'open');
+    el.setAttribute('knots', (window as unknown as Helpers).__waveKnots(count));
+    el.setAttribute('k', String(count >> 1));
+    document.body.append(el);
+  }, MAX_KNOTS);
+  const el = page.locator('#big');
+  await drawn(page, el, MAX_KNOTS);
+  // Changing them again: the host sets three attributes in one task; they are read once.
+  await page.evaluate((count) => {
+    const big = document.getElementById('big')!;
+    big.setAttribute('knots', (window as unknown as Helpers).__waveKnots(count));
+    big.setAttribute('k', '7');
+    big.setAttribute('d', '1,2');
+  }, MAX_KNOTS - 1);
+  await drawn(page, el, MAX_KNOTS - 1);
+  await expectNoLongTask(page);
+});
+
+test('element: el.state with 100,000 knots', async ({ page }) => {
+  await page.goto('/course.html');
+  const el = page.locator('#demo-en');
+  await expect(el.getByTestId('knot-6')).toBeVisible();
+  await page.evaluate((count) => {
+    const el = document.getElementById('demo-en') as HTMLElement & { state: unknown };
+    el.state = (window as unknown as Helpers).__wave(count);
+  }, MAX_KNOTS);
+  // The getter says the new state at once, while it is drawn in a later task.
+  expect(
+    await page.evaluate(
+      () =>
+        (document.getElementById('demo-en') as HTMLElement & { state: { knots: unknown[] } }).state
+          .knots.length,
+    ),
+  ).toBe(MAX_KNOTS);
+  await drawn(page, el, MAX_KNOTS);
+  await expectNoLongTask(page);
+});
+
+test('postMessage: knotshift:set with 100,000 knots to the sandboxed embed.html', async ({
+  page,
+}) => {
+  await page.goto('/course.html');
+  const frame = page.frameLocator('#demo-frame');
+  await expect(frame.getByTestId('knot-6')).toBeVisible();
+  const replies = page.evaluate(
+    () =>
+      new Promise<string[]>((resolve) => {
+        const seen: string[] = [];
+        addEventListener('message', (e) => {
+          const type = (e.data as { type?: string })?.type ?? '';
+          if (type === 'knotshift:changed' || type === 'knotshift:error') {
+            seen.push(type);
+            resolve(seen);
+          }
+        });
+      }),
+  );
+  await page.evaluate((count) => {
+    const f = document.getElementById('demo-frame') as HTMLIFrameElement;
+    const state = (window as unknown as Helpers).__wave(count);
+    f.contentWindow!.postMessage({ type: 'knotshift:set', state }, '*');
+  }, MAX_KNOTS);
+  expect(await replies).toEqual(['knotshift:changed']);
+  const inner = page.frames().find((f) => f.url().includes('embed.html'))!;
+  await drawn(page, inner, MAX_KNOTS);
+  await expectNoLongTask(page);
+});
+
+/** Puts a 100,000-knot figure (and `extra` items) into the teaching page's storage. */
+async function store(page: Page, extra: Record<string, string>): Promise<void> {
+  await page.goto('/#preset=fig2');
+  await expect(page.getByTestId('knot-6')).toBeVisible();
+  await page.evaluate(
+    ([count, more]) => {
+      localStorage.setItem('knotshift:state', (window as unknown as Helpers).__waveJson(count));
+      for (const [k, v] of Object.entries(more)) localStorage.setItem(k, v);
+    },
+    [MAX_KNOTS, extra] as const,
+  );
+}
+
+/** Opens the page without a link, so it restores from storage. */
+async function revisit(page: Page): Promise<void> {
+  await page.goto('about:blank');
+  await page.goto('/');
+}
+
+for (const [name, extra, says] of [
+  [
+    'drew slowly last time',
+    { 'knotshift:drawn': '{"knots": 100000, "ms": 12500}' },
+    /100,000 knots; drawing it would take about 12\.5 s/,
+  ],
+  [
+    'did not finish drawing last time',
+    { 'knotshift:drawn': '{"knots": 100000, "ms": 300}', 'knotshift:opening': '100000' },
+    /did not finish drawing last time/,
+  ],
+  ['was never timed', {}, /100,000 knots, too many to open without asking/],
+] as const) {
+  test(`storage: a stored 100,000-knot figure that ${name} is not drawn unasked; start over`, async ({
+    page,
+  }) => {
+    await store(page, extra);
+    for (let visit = 0; visit < 2; visit++) {
+      // Every visit asks (no visit locks the page), until the person decides.
+      await revisit(page);
+      await expect(page.getByTestId('restore')).toContainText(says);
+      await expect(page.getByTestId('restore-open')).toBeFocused();
+    }
+    await page.getByTestId('restore-start-over').click();
+    await expect(page.getByTestId('knot-6')).toBeVisible();
+    await expect(page.getByTestId('count-knots')).toHaveValue('11');
+    await expectNoLongTask(page);
+  });
+}
+
+test('storage: "Open it anyway" opens the stored figure in steps, with no long task', async ({
+  page,
+}) => {
+  await store(page, { 'knotshift:drawn': '{"knots": 100000, "ms": 12500}' });
+  await revisit(page);
+  await page.getByTestId('restore-open').click();
+  await expect(page.getByTestId('status')).toContainText(/Loading 100,000 knots…/);
+  await drawn(page, page, MAX_KNOTS);
+  await expectNoLongTask(page);
+  // Drawn: the mark of an opening in progress is gone, and the draw time is kept.
+  const kept = await page.evaluate(() => [
+    localStorage.getItem('knotshift:opening'),
+    JSON.parse(localStorage.getItem('knotshift:drawn') ?? 'null')?.knots,
+  ]);
+  expect(kept).toEqual([null, MAX_KNOTS]);
+});
+
+test('storage: a stored 100,000-knot figure that drew in time opens unasked, in steps', async ({
+  page,
+}) => {
+  await store(page, { 'knotshift:drawn': '{"knots": 100000, "ms": 300}' });
+  await revisit(page);
+  await drawn(page, page, MAX_KNOTS);
+  await expectNoLongTask(page);
+});
