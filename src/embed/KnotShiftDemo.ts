@@ -1,7 +1,7 @@
 import { pickLang } from '../app/lang.ts';
 import { type Mounted, mountApp } from '../app/mount.ts';
 import { later, measure } from '../app/steps.ts';
-import { parseLink } from '../formats/link.ts';
+import { parseLinkParams } from '../formats/link.ts';
 import { ALL_PANELS, type Panel, parsePanels } from '../formats/panels.ts';
 import { fromPlain, type PlainState, toPlain } from '../formats/plainState.ts';
 import type { Lang } from '../i18n/index.ts';
@@ -147,13 +147,13 @@ export class KnotShiftDemo extends HTMLElement {
   }
 
   private readAttributes(): Read {
-    const parts: string[] = [];
+    const params = new Map<string, string>();
     for (const name of STATE_ATTRIBUTES) {
       const v = this.getAttribute(name);
-      if (v !== null) parts.push(`${name}=${encodeURIComponent(v)}`);
+      if (v !== null) params.set(name, v);
     }
-    if (parts.length === 0) return { state: presetState('fig2')!, preset: 'fig2', error: null };
-    const r = parseLink(parts.join('&'), this.strings().link);
+    if (params.size === 0) return { state: presetState('fig2')!, preset: 'fig2', error: null };
+    const r = parseLinkParams(params, this.strings().link);
     if (r.ok) return { state: r.state, preset: r.preset, error: null };
     return { state: this.lastGood ?? presetState('fig2')!, preset: null, error: r.error };
   }

@@ -134,6 +134,26 @@ export function parseLink(text: string, strings: LinkStrings = en.link): Parsed 
     if (params.has(key)) return { ok: false, error: S.twice(key) };
     params.set(key, value);
   }
+  return parseLinkParams(params, S);
+}
+
+/**
+ * Reads a link's keys, already decoded (`curve`, `knots`, `k`, `d`, `preset`; any other is
+ * refused): what parseLink does after splitting and decoding. The element reads its attributes
+ * with it directly: %-encoding them for parseLink would make a 3.7 M-character knots attribute
+ * 4.1 M characters long (every ',' and ';' three), over MAX_TEXT.
+ */
+export function parseLinkParams(
+  params: ReadonlyMap<string, string>,
+  strings: LinkStrings = en.link,
+): Parsed {
+  const S = strings;
+  let length = 0;
+  for (const [key, value] of params) {
+    if (!KEYS.includes(key)) return { ok: false, error: S.unknownKey(clip(key), KEYS.join(', ')) };
+    length += key.length + value.length + 2;
+  }
+  if (length > MAX_TEXT) return { ok: false, error: S.tooLong(length, MAX_TEXT) };
   let state: AppState;
   const presetName = params.get('preset') ?? null;
   if (presetName !== null) {

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { formatLink, parseLink } from '../../src/formats/link.ts';
+import { formatLink, parseLink, parseLinkParams } from '../../src/formats/link.ts';
+import { MAX_KNOTS, MAX_TEXT } from '../../src/model/limits.ts';
 import { presetState } from '../../src/model/presets.ts';
 
 describe('parseLink / formatLink', () => {
@@ -104,6 +105,36 @@ describe('parseLink / formatLink', () => {
     expect(parseLink(many)).toEqual({
       ok: false,
       error: expect.stringMatching(/Too many knots: 100001/),
+    });
+  });
+});
+
+describe('parseLinkParams (the element’s attributes, already decoded)', () => {
+  it('reads the largest knots attribute, which %-encoded would be over MAX_TEXT', () => {
+    const pts: string[] = [];
+    for (let i = 0; i < MAX_KNOTS; i++)
+      pts.push(`${i * 0.7310585786300049},${Math.sin(i) * 12.345678901234567}`);
+    const knots = pts.join(';');
+    expect(knots.length).toBeGreaterThan(3_600_000);
+    // The old way: every ',' and ';' three characters, so the element refused its own maximum.
+    expect(encodeURIComponent(knots).length).toBeGreaterThan(MAX_TEXT);
+    const r = parseLinkParams(
+      new Map([
+        ['knots', knots],
+        ['k', '7'],
+      ]),
+    );
+    expect(r.ok && r.state.knots.length).toBe(2 * MAX_KNOTS);
+  });
+
+  it('refuses what parseLink refuses: unknown keys, too much text', () => {
+    expect(parseLinkParams(new Map([['colour', 'red']]))).toEqual({
+      ok: false,
+      error: expect.stringMatching(/^Unknown key "colour"/),
+    });
+    expect(parseLinkParams(new Map([['knots', '1,1;'.repeat(1_000_001)]]))).toEqual({
+      ok: false,
+      error: expect.stringMatching(/too long/),
     });
   });
 });
