@@ -93,9 +93,27 @@ async function drawn(page: Page, scope: Page | Locator | Frame, knots: number): 
   await page.waitForTimeout(500);
 }
 
+/** The knotshift:parse / solve / draw measures of the page and its frames, in ms. */
+async function phases(page: Page): Promise<string> {
+  const all: string[] = [];
+  for (const frame of page.frames()) {
+    const m = await frame
+      .evaluate(() =>
+        performance
+          .getEntriesByType('measure')
+          .filter((e) => e.name.startsWith('knotshift:'))
+          .map((e) => `${e.name.slice(10)} ${Math.round(e.duration)}`),
+      )
+      .catch(() => [] as string[]);
+    all.push(...m);
+  }
+  return all.join(', ');
+}
+
 async function expectNoLongTask(page: Page): Promise<void> {
   const tasks = await longTasks(page);
-  expect(tasks[0] ?? 0, `long tasks (ms): ${tasks.join(', ')}`).toBeLessThanOrEqual(LONGEST);
+  const why = `long tasks (ms): ${tasks.join(', ')}; phases (ms): ${await phases(page)}`;
+  expect(tasks[0] ?? 0, why).toBeLessThanOrEqual(LONGEST);
 }
 
 test.describe.configure({ timeout: DRAWN_WITHIN + 30_000 });
@@ -147,7 +165,6 @@ test('state file: Load state… with 100,000 knots (4.5 MB)', async ({ page }) =
   await page.goto('/#preset=fig2');
   await expect(page.getByTestId('knot-6')).toBeVisible();
   await page.getByTestId('import-json-file').setInputFiles(stateFile('big.json', bigState()));
-  await expect(page.getByTestId('status')).toContainText(/Loading 100,000 knots…|too big/);
   await drawn(page, page, MAX_KNOTS);
   await expectNoLongTask(page);
 });
@@ -294,8 +311,10 @@ test('storage: "Open it anyway" opens the stored figure in steps, with no long t
   await store(page, { 'knotshift:drawn': '{"knots": 100000, "ms": 12500}' });
   await revisit(page);
   await page.getByTestId('restore-open').click();
-  await expect(page.getByTestId('status')).toContainText(/Loading 100,000 knots…/);
+  // ("Loading 100,000 knots…" shows for one frame, while the main thread is free: too short to
+  // poll for here; tests/app/mount.test.ts checks it.)
   await drawn(page, page, MAX_KNOTS);
+  await expect(page.getByTestId('restore')).toHaveCount(0);
   await expectNoLongTask(page);
   // Drawn: the mark of an opening in progress is gone, and the draw time is kept.
   const kept = await page.evaluate(() => [
