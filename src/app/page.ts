@@ -154,6 +154,7 @@ export function startPage(doc: Document): void {
     const button = (testid: string, text: string, fn: () => void) => {
       const b = doc.createElement('button');
       b.type = 'button';
+      b.className = 'ks-restore-button';
       b.setAttribute('data-testid', testid);
       b.textContent = text;
       b.addEventListener('click', fn);
