@@ -4,7 +4,7 @@ import type { Toolbar } from '../formats/toolbar.ts';
 import { messages } from '../i18n/index.ts';
 import type { Lang } from '../i18n/lang.ts';
 import { describeMove } from '../model/announce.ts';
-import { MAX_KNOTS, MAX_LINK } from '../model/limits.ts';
+import { MAX_KNOTS, MAX_LINK, STEP_KNOTS } from '../model/limits.ts';
 import { measuredDifferences, measuredMultipliers } from '../model/measured.ts';
 import { hasMove } from '../model/model.ts';
 import { type PresetId, presets } from '../model/presets.ts';
@@ -30,6 +30,7 @@ import { endShiftOnLeave, Listeners } from './listeners.ts';
 import { presetOfCurve } from './presetName.ts';
 import { readonlyWords } from './readonlyWords.ts';
 import { Redraw } from './redraw.ts';
+import { later, measure } from './steps.ts';
 
 /** Options of a mounted widget. */
 export interface MountOptions {
@@ -52,6 +53,8 @@ export interface MountOptions {
   copyLink?: boolean;
   /** The language of every string, label and announcement (default English). */
   lang?: Lang;
+  /** Called after every full render with its time in ms and the knot count (the page keeps it). */
+  onDrawn?(ms: number, knots: number): void;
 }
 
 /** A mounted knotshift widget: the figure, its toolbar and its live tables. */
@@ -61,8 +64,15 @@ export interface Mounted {
   alert(text: string): void;
   /** The current state as a link (without '#'). */
   link(): string;
-  /** Sets a state from a link or a file, `preset` the one it names (for the Example menu); false if invalid. */
-  load(state: AppState, preset: string | null): boolean;
+  /**
+   * Sets a valid state from outside (a link, a file, a message): at once, or, from STEP_KNOTS
+   * knots, in a later task after a "Loading n knots…" status, so the task that read the input
+   * does not also solve and draw it (issue 15). A newer load replaces one still waiting. `preset`
+   * is the preset it names (for the Example menu).
+   */
+  load(state: AppState, preset?: string | null): void;
+  /** The state a load is waiting to show, else null. */
+  readonly loading: AppState | null;
   /** Removes the widget and every listener it added outside its root. */
   destroy(): void;
 }
@@ -74,17 +84,19 @@ export function mountApp(
   options: MountOptions = {},
 ): Mounted {
   const lang = options.lang ?? 'en';
+  const doc = root.ownerDocument;
+  const win = doc.defaultView ?? window;
   const readonly = options.readonly ?? false;
   const D = readonly ? readonlyWords(messages(lang)) : messages(lang);
+  const solveStart = win.performance.now();
   const controller = new Controller(initial, D.controller);
+  measure(win, 'solve', solveStart);
   const panels = options.panels ?? new Set(ALL_PANELS);
   const onlyFigure = panels.size === 1 && panels.has('figure');
   const toolbar = readonly ? 'none' : (options.toolbar ?? (onlyFigure ? 'minimal' : 'full'));
   const L = buildLayout(root, panels, toolbar !== 'none');
   // Screen readers and the :lang() rules pick the voice and the line breaking from this.
   root.lang = lang;
-  const doc = root.ownerDocument;
-  const win = doc.defaultView ?? window;
   const on = new Listeners();
   let presetId = presetOfCurve(initial, options.preset ?? null);
   let arrows = false;
@@ -170,7 +182,7 @@ export function mountApp(
     L.toolbar && figure && toolbar === 'full'
       ? createExportMenu(
           L.toolbar.querySelector<HTMLElement>('.ks-toolbar') ?? L.toolbar,
-          exportHandlers(controller, figure, alert, D),
+          exportHandlers(controller, figure, alert, D, (s) => load(s)),
           D.exportMenu,
         )
       : null;
@@ -212,6 +224,15 @@ export function mountApp(
     });
   }
 
+  /** render(), timed for onDrawn. */
+  function renderTimed(): number {
+    const start = win.performance.now();
+    render();
+    const ms = win.performance.now() - start;
+    options.onDrawn?.(ms, controller.model.knotsBefore.length / 2);
+    return start;
+  }
+
   function render(): void {
     const m = controller.model;
     figure?.render(m, controller.selected, { arrows, labels: true, readonly });
@@ -242,7 +263,7 @@ export function mountApp(
       full() {
         const changed = controller.shifting === null && !sameState(lastState, controller.state);
         if (changed) presetId = presetOfCurve(controller.state, presetId);
-        render();
+        renderTimed();
         if (changed) {
           lastState = cloneState(controller.state);
           options.onState?.(controller.state);
@@ -287,7 +308,35 @@ export function mountApp(
     on.resize(box, () => figure.resize(box.clientWidth || 600), true);
   }
   on.resize(L.lower, () => focusOverflowingMath(L.lower));
-  render();
+  // The whole first render of the widget: figure, tables, plots and panels.
+  measure(win, 'draw', renderTimed());
+
+  let loading: { state: AppState; cancel: () => void } | null = null;
+  on.add(() => loading?.cancel());
+  function load(state: AppState, preset: string | null = null): void {
+    loading?.cancel();
+    loading = null;
+    // The preset it names shows in the Example menu from the first render of the new state.
+    const apply = () => {
+      const previous = presetId;
+      presetId = preset;
+      if (!controller.setState(state)) presetId = previous;
+    };
+    const knots = state.knots.length / 2;
+    if (knots < STEP_KNOTS) {
+      apply();
+      return;
+    }
+    const text = D.app.loading(knots);
+    controller.notify('status', text);
+    const cancel = later(win, () => {
+      loading = null;
+      apply();
+      // The status said "Loading…"; unless the load said something else since, it is done.
+      if (L.status.textContent === text) L.status.textContent = '';
+    });
+    loading = { state, cancel };
+  }
 
   async function copyLink(): Promise<void> {
     const url = linkUrl(win, formatLink(controller.state));
@@ -308,11 +357,9 @@ export function mountApp(
     controller,
     alert,
     link: () => formatLink(controller.state),
-    load: (state, preset) => {
-      if (!controller.setState(state)) return false;
-      presetId = presetOfCurve(controller.state, preset);
-      render();
-      return true;
+    load,
+    get loading() {
+      return loading?.state ?? null;
     },
     destroy: () => {
       on.dispose();

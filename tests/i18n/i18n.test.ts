@@ -154,6 +154,7 @@ const SAMPLES: Record<string, unknown[][]> = {
   'plainState.badKnot': [[2]],
   'plainState.badK': [[1, 11]],
   'stateFile.tooLarge': [[10]],
+  'stateFile.tooDeep': [[32]],
   'stateFile.forbidden': [['__proto__']],
   'stateFile.unknownKey': [['"foo"', 'format, version, curve']],
   'stateFile.notState': [['knotshift-state']],
@@ -176,10 +177,15 @@ const SAMPLES: Record<string, unknown[][]> = {
   'panels.unknown': [['plot', 'figure, table1']],
   'app.copyThis': [['http://127.0.0.1/#preset=fig2']],
   'app.linkTooLong': [[1_234_567, 1_000_000]],
+  'app.loading': [[100_000]],
+  'page.restoreUnfinished': [[100_000]],
+  'page.restoreSlow': [[100_000, 12.5]],
+  'page.restoreBig': [[100_000]],
   'page.addressTooLong': [[1_234_567, 1_000_000]],
   'page.fallback': [['The link has no knots.']],
   'page.fallbackSaved': [['The link has no knots.']],
   'page.unchanged': [['The link has no knots.']],
+  'page.unread': [['The link has no knots.']],
   'element.unchanged': [['The link has no knots.']],
 };
 
