@@ -1,5 +1,5 @@
 // npm run bench:drag — headless Chromium drags one knot with 300 pointermoves on curves of 100,
-// 1,000 and 10,000 knots and prints the median and p95 time from each pointermove to the next
+// 1,000, 10,000 and 100,000 knots and prints the median and p95 time from each pointermove to the next
 // painted frame; then the same drag on a JSXGraph board with as many points and its spline.
 // A program, not a test: the machine is shared and noisy, so compare the ratio of one run.
 //
@@ -14,7 +14,9 @@ import { CHROMIUM_ARGS, chromiumPath } from '../playwright.config.ts';
 import { median, percentile } from './measure.ts';
 
 const MOVES = 300;
-const SIZES = [100, 1000, 10000];
+const SIZES = [100, 1000, 10000, 100000];
+/** How long a page may take to open (100,000 knots took about two minutes before issue 14). */
+const OPEN_TIMEOUT = 240_000;
 
 interface Latencies {
   dispatch: number[];
@@ -91,7 +93,7 @@ const browser = await chromium.launch({
   // Frames as fast as the work allows, so the figure measures the page's work, not vsync waits.
   args: [...CHROMIUM_ARGS, '--disable-frame-rate-limit', '--disable-gpu-vsync'],
 });
-const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+let page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
 type Row = { median: number; p95: number; eventMedian: number; eventP95: number };
 const results: Record<string, Record<number, Row>> = { knotshift: {}, jsxgraph: {} };
 const ms = (v: number) => v.toFixed(2).padStart(7);
@@ -119,15 +121,30 @@ console.log(`pointermove → next painted frame, ${MOVES} moves per drag`);
 await page.goto(`${base}/bench/empty.html`);
 row('empty page', 0, await drag(page, 60, 300));
 for (const n of SIZES) {
-  await page.goto(`${base}/?n=${n}#${knotsLink(n)}`); // the query forces a fresh document
+  // The query forces a fresh document; 'commit', since a big curve may open after the load event.
+  await page.goto(`${base}/?n=${n}#${knotsLink(n)}`, { waitUntil: 'commit' });
   const dot = page.getByTestId(`knot-${n >> 1}`).locator('.ks-knot-dot');
-  await dot.waitFor();
+  await dot.waitFor({ timeout: OPEN_TIMEOUT });
+  // Let the rest of the opening finish: this runs only once the page is free, then waits a frame.
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => setTimeout(r, 500))));
   const box = (await dot.boundingBox())!;
   row('knotshift', n, await drag(page, box.x + box.width / 2, box.y + box.height / 2));
 }
 for (const n of SIZES) {
-  await page.goto(`${base}/bench/jsxgraph.html?n=${n}`);
-  await page.waitForFunction(() => 'benchTarget' in window, undefined, { timeout: 120_000 });
+  await page.goto(`${base}/bench/jsxgraph.html?n=${n}`, { waitUntil: 'commit' });
+  try {
+    await page.waitForFunction(() => 'benchTarget' in window, undefined, {
+      timeout: OPEN_TIMEOUT,
+    });
+  } catch {
+    console.log(
+      `jsxgraph   ${String(n).padStart(6)} knots  skipped: the board was not built in ${OPEN_TIMEOUT / 1000} s`,
+    );
+    // The page is still building the board: close it rather than navigate it.
+    await page.close();
+    page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+    continue;
+  }
   const [x, y] = await page.evaluate(
     () => (window as unknown as { benchTarget: [number, number] }).benchTarget,
   );
@@ -135,10 +152,16 @@ for (const n of SIZES) {
 }
 for (const n of SIZES) {
   const k = results.knotshift![n]!;
-  const j = results.jsxgraph![n]!;
+  const j = results.jsxgraph![n];
+  if (!j) continue;
   console.log(
     `n = ${String(n).padStart(5)}: knotshift is ${(j.median / k.median).toFixed(1)}× faster by median, ${(j.p95 / k.p95).toFixed(1)}× by p95 (dispatch); ${(j.eventMedian / k.eventMedian).toFixed(1)}× and ${(j.eventP95 / k.eventP95).toFixed(1)}× (event)`,
   );
 }
+const big = results.knotshift![100000];
+if (big)
+  console.log(
+    `target (issue 14): p95 dispatch → paint within 16 ms at 100,000 knots: ${big.p95 <= 16 ? 'pass' : 'FAIL'} (${big.p95.toFixed(2)} ms)`,
+  );
 await browser.close();
 await server.close();
