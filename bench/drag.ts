@@ -124,7 +124,16 @@ for (const n of SIZES) {
   // The query forces a fresh document; 'commit', since a big curve may open after the load event.
   await page.goto(`${base}/?n=${n}#${knotsLink(n)}`, { waitUntil: 'commit' });
   const dot = page.getByTestId(`knot-${n >> 1}`).locator('.ks-knot-dot');
-  await dot.waitFor({ timeout: OPEN_TIMEOUT });
+  try {
+    await dot.waitFor({ timeout: OPEN_TIMEOUT });
+  } catch {
+    console.log(
+      `knotshift  ${String(n).padStart(6)} knots  skipped: the page did not open in ${OPEN_TIMEOUT / 1000} s`,
+    );
+    await page.close();
+    page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+    continue;
+  }
   // Let the rest of the opening finish: this runs only once the page is free, then waits a frame.
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => setTimeout(r, 500))));
   const box = (await dot.boundingBox())!;
@@ -151,17 +160,17 @@ for (const n of SIZES) {
   row('jsxgraph', n, await drag(page, x, y));
 }
 for (const n of SIZES) {
-  const k = results.knotshift![n]!;
+  const k = results.knotshift![n];
   const j = results.jsxgraph![n];
-  if (!j) continue;
+  if (!k || !j) continue;
   console.log(
     `n = ${String(n).padStart(5)}: knotshift is ${(j.median / k.median).toFixed(1)}× faster by median, ${(j.p95 / k.p95).toFixed(1)}× by p95 (dispatch); ${(j.eventMedian / k.eventMedian).toFixed(1)}× and ${(j.eventP95 / k.eventP95).toFixed(1)}× (event)`,
   );
 }
 const big = results.knotshift![100000];
-if (big)
+if (SIZES.includes(100000))
   console.log(
-    `target (issue 14): p95 dispatch → paint within 16 ms at 100,000 knots: ${big.p95 <= 16 ? 'pass' : 'FAIL'} (${big.p95.toFixed(2)} ms)`,
+    `target (issue 14): p95 dispatch → paint within 16 ms at 100,000 knots: ${big ? `${big.p95 <= 16 ? 'pass' : 'FAIL'} (${big.p95.toFixed(2)} ms)` : 'FAIL (the page did not open)'}`,
   );
 await browser.close();
 await server.close();
