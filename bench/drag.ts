@@ -17,6 +17,8 @@ const MOVES = 300;
 const SIZES = [100, 1000, 10000, 100000];
 /** How long a page may take to open (100,000 knots took about two minutes before issue 14). */
 const OPEN_TIMEOUT = 240_000;
+/** The longest one drag may take; the frames printed say how many moves it got to. */
+const DRAG_BUDGET = 60_000;
 
 interface Latencies {
   dispatch: number[];
@@ -51,7 +53,10 @@ async function drag(page: Page, x: number, y: number): Promise<Latencies> {
   await instrument(page);
   await page.mouse.move(x, y);
   await page.mouse.down();
-  for (let s = 1; s <= MOVES; s++) await page.mouse.move(x + (s % 60) * 0.5, y - s * 0.3);
+  // A budget, so a board taking seconds per frame (JSXGraph at 100,000) ends with fewer frames.
+  const end = Date.now() + DRAG_BUDGET;
+  for (let s = 1; s <= MOVES && Date.now() < end; s++)
+    await page.mouse.move(x + (s % 60) * 0.5, y - s * 0.3);
   await page.mouse.up();
   await page.waitForTimeout(100);
   return page.evaluate(() => {
