@@ -37,7 +37,17 @@ export default defineConfig({
       args: CHROMIUM_ARGS,
     },
   },
-  projects: [{ name: 'chromium', use: { ...devices['Desktop Chrome'] } }],
+  projects: [
+    { name: 'chromium', use: { ...devices['Desktop Chrome'] }, testIgnore: /budget\.spec\.ts/ },
+    // The long-task budgets (issue 15) measure the main thread: they run last, alone, so no other
+    // test's browser shares this 2-core machine's CPU with them.
+    {
+      name: 'budget',
+      use: { ...devices['Desktop Chrome'] },
+      testMatch: /budget\.spec\.ts/,
+      dependencies: ['chromium'],
+    },
+  ],
   webServer: [
     {
       command: `npx vite --host 127.0.0.1 --port ${PORT} --strictPort`,

@@ -116,7 +116,8 @@ async function expectNoLongTask(page: Page): Promise<void> {
   expect(tasks[0] ?? 0, why).toBeLessThanOrEqual(LONGEST);
 }
 
-test.describe.configure({ timeout: DRAWN_WITHIN + 30_000 });
+// One at a time: two 100,000-knot loads side by side on a 2-core machine would measure each other.
+test.describe.configure({ mode: 'serial', timeout: DRAWN_WITHIN + 30_000 });
 
 test.beforeEach(async ({ page }) => observeLongTasks(page));
 

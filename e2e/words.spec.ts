@@ -94,10 +94,6 @@ test('Reset keeps “Fig. 2”; a #preset=fig2 link after another preset shows F
 test('a preset or a #preset= link refits the figure: Fig. 2 after a taller preset is as tall as a fresh Fig. 2', async ({
   page,
 }) => {
-  // Known failure: the fit lives in src/view/figure (scene.ts keeps the scales while the content
-  // "still fits"), which is being rewritten for zoom and pan; it needs a Figure.fitView() that
-  // mount calls on a preset or link load. Remove this line when that lands.
-  test.fail(true, 'needs Figure.fitView() from the figure rewrite (issue 10, defects 2 and 4)');
   const height = () => page.getByTestId('figure').getAttribute('height');
   const fresh = await height();
   await page.getByTestId('preset').selectOption('circle');

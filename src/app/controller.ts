@@ -108,10 +108,10 @@ export class Controller {
   }
 
   /** Replaces the state (already valid) and redraws; records the old one for undo. */
-  private replace(next: AppState, record = true): void {
+  private replace(next: AppState, record = true, model?: Model): void {
     const previous = this.state;
     if (record && !sameState(next, previous)) this.history.push(previous);
-    this.model = buildModel(next);
+    this.model = model ?? buildModel(next);
     if (this.selected !== null) {
       const [lo, hi] = knotRange(this.model.n, next.curve);
       if (this.selected < lo || this.selected > hi) this.selected = next.k;
@@ -121,8 +121,11 @@ export class Controller {
 
   /** Sets a whole new state from outside (a link, a file); says why and changes nothing if invalid. */
   setState(next: AppState, record = true): boolean {
+    // One solve: the model that proves the state valid is the one shown (100,000 knots: ~150 ms).
+    const copy = cloneState(next);
+    let model: Model;
     try {
-      buildModel(next);
+      model = buildModel(copy);
     } catch (e) {
       this.notify('error', this.strings.invalid((e as Error).message));
       return false;
@@ -130,7 +133,7 @@ export class Controller {
     this.endShift();
     this.say();
     this.selected = next.k;
-    this.replace(cloneState(next), record);
+    this.replace(copy, record, model);
     return true;
   }
 

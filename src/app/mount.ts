@@ -98,6 +98,17 @@ export function mountApp(
   // Screen readers and the :lang() rules pick the voice and the line breaking from this.
   root.lang = lang;
   const on = new Listeners();
+  // Which formulas overflow (and so get a tab stop) needs a layout: read in the next frame, where
+  // the browser lays out anyway, not forced in the task that rendered (100,000 knots: ~0.6 s).
+  let mathFrame = 0;
+  const checkMath = () => {
+    if (mathFrame) return;
+    mathFrame = win.requestAnimationFrame(() => {
+      mathFrame = 0;
+      focusOverflowingMath(L.lower);
+    });
+  };
+  on.add(() => win.cancelAnimationFrame(mathFrame));
   let presetId = presetOfCurve(initial, options.preset ?? null);
   let arrows = false;
   let lastState = cloneState(controller.state);
@@ -152,6 +163,7 @@ export function mountApp(
         labelled,
         {
           preset: (id) => {
+            figure?.fitView(false); // a new figure is fitted, whatever the last one's scales
             if (controller.loadPreset(id)) presetId = id;
             render();
           },
@@ -239,7 +251,7 @@ export function mountApp(
     tables?.render(m);
     drawPlots();
     findingsPanel?.update(m.curve, m.n, m.k);
-    focusOverflowingMath(L.lower);
+    checkMath();
     const k = controller.shifting;
     L.live.textContent = k === null ? describeMove(m, D.announce) : D.announce.moving(k);
     controls?.update(
@@ -307,7 +319,7 @@ export function mountApp(
     endShiftOnLeave(on, box, () => controller.endShift());
     on.resize(box, () => figure.resize(box.clientWidth || 600), true);
   }
-  on.resize(L.lower, () => focusOverflowingMath(L.lower));
+  on.resize(L.lower, checkMath);
   // The whole first render of the widget: figure, tables, plots and panels.
   measure(win, 'draw', renderTimed());
 
@@ -320,6 +332,7 @@ export function mountApp(
     const apply = () => {
       const previous = presetId;
       presetId = preset;
+      figure?.fitView(false); // a new figure is fitted, whatever the last one's scales
       if (!controller.setState(state)) presetId = previous;
     };
     const knots = state.knots.length / 2;

@@ -182,6 +182,15 @@ export class Figure {
     this.overlay.step(model, from, count, this.options.arrows);
   }
 
+  /**
+   * Fits the view to the content: at once (a redraw), or with `redraw` false at the next render
+   * (call it before setting a new state, so that state is drawn once, fitted).
+   */
+  fitView(redraw = true): void {
+    this.scene.invalidate();
+    if (redraw && this.model) this.render(this.model, this.selected, this.options);
+  }
+
   /** Removes the figure and its drag layers (their listeners go with them). */
   destroy(): void {
     for (const svg of [this.root, ...this.overlay.svgs]) svg.remove();

@@ -40,6 +40,11 @@ export class Scene {
     this.width = Math.max(240, Math.round(width));
   }
 
+  /** Makes the next render fit the content, whether or not it still fits (a preset, a link). */
+  invalidate(): void {
+    this.fittedWidth = 0;
+  }
+
   /**
    * Keeps the scales while the content still fits well, so the figure does not jump after each
    * move; refits when something left the frame, the content fills too little of it, or the size changed.
