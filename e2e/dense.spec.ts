@@ -148,7 +148,11 @@ test('<knot-shift-demo> with 10,000 knots: a move changes every control point by
       for (let j = 0; j < count; j++) knots.push([j / 40, 20 * Math.sin(j / 300)]);
       el.setAttribute('panels', 'figure');
       document.body.prepend(el);
-      (el as unknown as { state: unknown }).state = { curve: 'open', knots, k, d: [0, 0] };
+      const demo = el as unknown as { state: { knots: unknown[] } };
+      demo.state = { curve: 'open', knots, k, d: [0, 0] } as never;
+      // A state this big loads in a later task (issue 15): wait until its moved knot is drawn.
+      while (!el.shadowRoot?.querySelector(`[data-testid="knot-${k}"]`))
+        await new Promise((r) => setTimeout(r, 20));
       const changed = new Promise<{ controlBefore: number[][]; controlAfter: number[][] }>((r) =>
         el.addEventListener('knotshift-change', (e) => r((e as CustomEvent).detail), {
           once: true,
@@ -183,4 +187,24 @@ test('<knot-shift-demo> with 10,000 knots: a move changes every control point by
   expect(result.worst).toBeLessThan(1e-12);
   expect(result.hooks).toBe(2 * WINDOW + 1);
   expect(result.elements).toBeLessThan(600);
+});
+
+test("the stress presets are not a student's examples: hidden in the menu, named while one is shown", async ({
+  page,
+}) => {
+  await page.goto('/#preset=fig2');
+  const menu = page.getByTestId('preset');
+  const offered = () =>
+    menu.evaluate((s: HTMLSelectElement) =>
+      [...s.options].filter((o) => !o.hidden && !o.disabled).map((o) => o.value),
+    );
+  expect(await offered()).toEqual(['fig2', 'fig3', 'circle', 'zigzag', 'letter-s', 'letter-d']);
+  await page.goto('/#preset=wave-1000');
+  await expect(page.getByTestId('knot-500')).toBeVisible();
+  await expect(menu).toHaveValue('wave-1000');
+  expect(await offered()).toContain('wave-1000');
+  expect(await offered()).not.toContain('loop-10000');
+  await menu.selectOption('fig3');
+  await expect(page.getByTestId('knot-6')).toBeVisible();
+  expect(await offered()).not.toContain('wave-1000');
 });

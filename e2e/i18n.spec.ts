@@ -111,7 +111,7 @@ test('the language is kept in the query: a reload stays Japanese, EN switches ba
   expect(page.url()).toContain('#preset=fig3');
   await page.reload();
   await expect(page.getByTestId('commit')).toHaveText('確定');
-  await expect(page).toHaveTitle(/ユニフォームな3次式Bスプライン/);
+  await expect(page).toHaveTitle(/一様3次Bスプライン/);
   await page.getByTestId('lang-en').click();
   await expect(page.locator('html')).toHaveAttribute('lang', 'en');
   await expect(page.getByTestId('commit')).toHaveText(CONTROLS.commit);

@@ -156,6 +156,7 @@ export function mountApp(
   const labelled = presets.map((p) => ({
     id: p.id,
     label: D.presets[p.id as PresetId] ?? p.label,
+    stress: p.stress ?? false,
   }));
   const controls = L.toolbar
     ? new Controls(

@@ -23,7 +23,8 @@ export const en = {
     title: 'Curve before (solid) and after (dashed) the move of one knot',
     knot: (i: number, x: string, y: string) => `Knot P${i}, x ${x}, y ${y}`,
     knotRole: 'draggable knot',
-    knotHelp: 'Drag, or use the arrow keys (Shift for 10 units); Enter commits, Escape resets.',
+    knotHelp:
+      'Drag, or use the arrow keys (Shift for 10 units); Enter keeps the move, Escape resets.',
   },
   /** Visible strings of the tables. */
   tables: {
@@ -99,7 +100,7 @@ export const en = {
       'Adds a knot on the segment after the selected knot (double-click the curve to add one there).',
     remove: 'Remove knot',
     removeHelp: (k: number | null) => (k === null ? 'Select a knot first.' : `Removes knot P${k}.`),
-    commit: 'Commit move',
+    commit: 'Keep this move',
     commitHelp: 'Makes the moved curve the new “before” (Enter on a knot).',
     reset: 'Reset',
     resetHelp: 'Back to “before” (Escape on a knot).',

@@ -130,26 +130,26 @@ export const ja: Messages = {
     caption2: (m) => `表2 — 曲線セグメントの相違量 Dᵢ${setting(m)}`,
     empty:
       '節点をドラッグする（または Tab キーで節点を選んで矢印キーを押す）と、表に値が入ります。',
-    head1: ['i', '厳密値 mᵢ', '印刷値', '論文の式', '実測値'],
-    head2: ['i', '厳密値 Dᵢ', '印刷値', '印刷された表1から', '論文の式', '実測値'],
+    head1: ['i', '厳密値 mᵢ', '論文記載値', '論文の式', '図からの計測値'],
+    head2: ['i', '厳密値 Dᵢ', '論文記載値', '印刷された表1から', '論文の式', '図からの計測値'],
     more: (count, bound) => `… ほか ${count} 行（いずれも ${bound} 未満）`,
     differs: (printed, exact, formula, slip, rounded = '—', sqrt3 = false) =>
       slip
-        ? `印刷値 ${printed}、厳密値 ${exact}。論文自身の式では ${formula ?? '—'}（四捨五入で ${rounded}）となり、印刷値はこの式からは出てきません${sqrt3 ? '（1.7321 は √3 そのものを丸めた値です）' : ''}。`
-        : `印刷値 ${printed}、厳密値 ${exact}。論文は表の値を近似的な閉じた式（前進消去後の対角項を第4行以降 2 + √3 とみなしたもの）から計算しており、その式では ${formula ?? '—'} となります。`,
+        ? `論文記載値 ${printed}、厳密値 ${exact}。論文自身の式では ${formula ?? '—'}（四捨五入で ${rounded}）となり、論文記載値はこの式からは出てきません${sqrt3 ? '（1.7321 は √3 そのものを丸めた値です）' : ''}。`
+        : `論文記載値 ${printed}、厳密値 ${exact}。論文は表の値を近似的な閉じた式（前進消去後の対角項を第4行以降 2 + √3 とみなしたもの）から計算しており、その式では ${formula ?? '—'} となります。`,
     noPaper: 'この節点数では、論文に式がありません。',
     measuredDigits: (decimals, noise, scale, move) =>
-      `実測値は有効な桁だけを${decimals < 0 ? '示せません（有効な桁がありません）' : `小数第${decimals}位まで示しています`}。図の座標（最大 ${scale}）には 16 桁目の丸め誤差があり、今回の移動量 ${move} ではそれが mᵢ と Dᵢ に最大で約 ${noise} の誤差として拡大されるためです。`,
+      `図からの計測値は有効な桁だけを${decimals < 0 ? '示せません（有効な桁がありません）' : `小数第${decimals}位まで示しています`}。図の座標（最大 ${scale}）には 16 桁目の丸め誤差があり、今回の移動量 ${move} ではそれが mᵢ と Dᵢ に最大で約 ${noise} の誤差として拡大されるためです。`,
     fromPrintedHelp:
       '印刷された表1の小数第4位までの mᵢ（端点条件または k に関する対称性で補ったもの）から、3次式の最大値として厳密に計算した Dᵢ です。',
     fromTable1: (printed, fromPrinted, exact, slips) =>
-      `印刷値 ${printed}、印刷された表1から計算した値 ${fromPrinted}、厳密値 ${exact}。論文は表2を厳密値からではなく、表1の小数第4位までの mᵢ から計算しています。` +
+      `論文記載値 ${printed}、印刷された表1から計算した値 ${fromPrinted}、厳密値 ${exact}。論文は表2を厳密値からではなく、表1の小数第4位までの mᵢ から計算しています。` +
       (slips.length
         ? `この曲線セグメントの制御点について、表1は ${slips.join('、')} と印刷しています。`
         : 'その丸めだけで、この Dᵢ が小数第4位で変わります。'),
     slip: (i, printed, exact) => `m${subscript(i)} = ${printed}（厳密値 ${exact}）`,
     provenance: (here, both, all) =>
-      `印刷された表1から計算した Dᵢ は、この表の印刷値 ${here.total} 個のうち ${here.from} 個を再現します（表2(a)・(b) 合わせて ${both.total} 個のうち ${both.from} 個）。厳密値の Dᵢ が再現するのは ${here.total} 個のうち ${here.exact} 個です（${both.total} 個のうち ${both.exact} 個）。` +
+      `印刷された表1から計算した Dᵢ は、この表の論文記載値 ${here.total} 個のうち ${here.from} 個を再現します（表2(a)・(b) 合わせて ${both.total} 個のうち ${both.from} 個）。厳密値の Dᵢ が再現するのは ${here.total} 個のうち ${here.exact} 個です（${both.total} 個のうち ${both.exact} 個）。` +
       (all ? 'したがって表2は、丸められた表1から（その誤りも含めて）計算されたものです。' : ''),
   },
   controls: {
@@ -169,7 +169,7 @@ export const ja: Messages = {
       '選択した節点の次の曲線セグメント上に節点を追加します（曲線をダブルクリックすると、その位置に追加します）。',
     remove: '節点を削除',
     removeHelp: (k) => (k === null ? '先に節点を選択してください。' : `節点 P${k} を削除します。`),
-    commit: '確定',
+    commit: 'この移動を残す',
     commitHelp: '移動後の曲線を新しい「移動前」にします（節点上で Enter キー）。',
     reset: 'リセット',
     resetHelp: '「移動前」に戻します（節点上で Escape キー）。',
@@ -191,7 +191,7 @@ export const ja: Messages = {
     xTitle: '制御点 i',
     yTitle: '|mᵢ|',
     exact: '厳密値 mᵢ（▲ > 0、▼ < 0）',
-    measured: '実測値',
+    measured: '図からの計測値',
     reference: '√3 (2−√3)',
     referenceExp: '|i−k|',
     paper: '論文の式',
@@ -214,7 +214,7 @@ export const ja: Messages = {
     exact: '厳密値 Dᵢ',
     adjacent: '節点 k に接する',
     over: 'Dᵢ > 1（行き過ぎ）',
-    measured: '実測値',
+    measured: '図からの計測値',
     fourPercent: '4%',
     one: '100%',
     knot: (k) => `節点 ${k}`,
@@ -319,7 +319,7 @@ export const ja: Messages = {
       `knotshift — ${curveName(s.curve)}, n = ${n}` +
       (s.k === null ? '' : `, 節点 P${s.k} を (${s.d[0]}, ${s.d[1]}) 移動`),
     desc: (link: string) =>
-      'ユニフォームな 3 次 B スプライン：節点を一つ動かす前（実線）と後（破線）、制御点は移動前 ×、移動後 +' +
+      '一様3次Bスプライン：節点を一つ動かす前（実線）と後（破線）、制御点は移動前 ×、移動後 +' +
       `（山崎・相澤, 1987）。状態の knotshift リンク: #${link}`,
   },
   announce: {
@@ -428,9 +428,9 @@ export const ja: Messages = {
       `この図はリンクにするには大きすぎます（${length.toLocaleString('ja')} 文字。ブラウザが開けるのは ${max.toLocaleString('ja')} 文字までです）。共有するには「状態を保存」で保存したファイルを「状態を読み込む…」で開いてください。`,
   },
   page: {
-    title: 'knotshift — ユニフォームな3次式Bスプラインの節点を一つ動かす',
+    title: 'knotshift — 一様3次Bスプラインの節点を一つ動かす',
     intro:
-      'ユニフォームな3次式Bスプラインの節点を一つ動かして、すべての制御点がどう変わるかを見てみましょう（山崎・相澤、1987）。移動した節点に対応する制御点はほぼ √3 倍動き、一つ離れるごとに変動はほぼ −(2 − √3) ≈ −1/4 倍になります。',
+      '一様3次Bスプラインの節点を一つ動かして、すべての制御点がどう変わるかを見てみましょう（山崎・相澤、1987）。移動した節点に対応する制御点はほぼ √3 倍動き、一つ離れるごとに変動はほぼ −(2 − √3) ≈ −1/4 倍になります。',
     languages: '言語',
     fallback: (error) => `このリンクは読み込めませんでした：${error}代わりに図2を表示します。`,
     fallbackSaved: (error) =>

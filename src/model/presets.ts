@@ -11,6 +11,8 @@ export interface Preset {
   /** The knot the example moves (paper index), and by how much (model units, y up). */
   k: number;
   d: [number, number];
+  /** A stress test (thousands of knots): not in the Example menu, only a `#preset=` link away. */
+  stress?: boolean;
 }
 
 /** The id of a preset the page offers, a key of `en.presets`. */
@@ -133,6 +135,7 @@ export const presets: readonly Preset[] = [
     knots: dense(1000, (t) => [100 * t, 50 + 18 * Math.sin(40 * t) * Math.cos(3 * t)]),
     k: 500,
     d: [0, 6],
+    stress: true,
   },
   {
     id: 'loop-10000',
@@ -145,6 +148,7 @@ export const presets: readonly Preset[] = [
     }),
     k: 2500,
     d: [4, 4],
+    stress: true,
   },
 ];
 

@@ -46,7 +46,7 @@ export class Controls {
    */
   constructor(
     container: HTMLElement,
-    presets: readonly { id: string; label: string }[],
+    presets: readonly { id: string; label: string; stress?: boolean }[],
     h: ControlHandlers,
     private readonly strings: Messages['controls'] = en.controls,
     minimal = false,
@@ -72,7 +72,14 @@ export class Controls {
     presetLabel.append('span').text(S.example);
     const sel = presetLabel.append('select').attr('data-testid', 'preset');
     sel.append('option').attr('value', '').text(S.custom).property('disabled', true);
-    for (const p of presets) sel.append('option').attr('value', p.id).text(p.label);
+    // A stress preset's option is hidden (not a student's example) unless it is the figure shown.
+    for (const p of presets)
+      sel
+        .append('option')
+        .attr('value', p.id)
+        .text(p.label)
+        .classed('ks-stress', p.stress ?? false)
+        .property('hidden', p.stress ?? false);
     sel.on('change', (e: Event) => h.preset((e.target as HTMLSelectElement).value));
     const fs = g1.append('fieldset').attr('class', 'ks-curve-kind');
     fs.append('legend').text(S.curve);
@@ -147,6 +154,12 @@ export class Controls {
   /** Shows the current state: enabled buttons, curve kind, count, preset. */
   update(s: ControlState, presetId: string | null): void {
     const r = select(this.root);
+    r.selectAll<HTMLOptionElement, unknown>('[data-testid="preset"] option.ks-stress').property(
+      'hidden',
+      function () {
+        return this.value !== presetId;
+      },
+    );
     r.select<HTMLSelectElement>('[data-testid="preset"]').property('value', presetId ?? '');
     r.selectAll<HTMLInputElement, unknown>('.ks-curve-kind input').property('checked', function () {
       return this.value === s.curve;
