@@ -14,7 +14,7 @@ export interface Probe {
 
 /**
  * The init script (runs before the page's own scripts): records long tasks, the pointer's down and
- * up, and polls each animation frame for the first drawn curve — knotshift's `curve-before` with a
+ * up, and polls each animation frame for the first drawn curve — knotshift's `curve-before` (or its first piece) with a
  * non-empty `d` (in the document or an open shadow root of `<knot-shift-demo>`), or JSXGraph's
  * board built (`window.benchTarget`, set after its last element).
  */
@@ -39,7 +39,8 @@ export function installProbe(kind: 'knotshift' | 'jsxgraph'): void {
           const el =
             document.querySelector(sel) ??
             document.querySelector('knot-shift-demo')?.shadowRoot?.querySelector(sel);
-          return Boolean(el?.getAttribute('d'));
+          // A path, or (above 2,000 knots) a <g> of pieces.
+          return Boolean(el?.getAttribute('d') || el?.querySelector('path')?.getAttribute('d'));
         };
   // rAF runs in the frame that paints: its time is when the curve first reaches the screen.
   const poll = () => {

@@ -61,7 +61,7 @@ test('the teaching page switched to 日本語 speaks Japanese everywhere, the fi
   await expect(page.getByTestId('preset')).toHaveValue('fig2'); // the menu keeps its choice
 
   // Toolbar, table captions, legend, findings.
-  await expect(page.getByTestId('commit')).toHaveText('確定');
+  await expect(page.getByTestId('commit')).toHaveText('この移動を残す');
   await expect(page.getByTestId('reset')).toHaveText('リセット');
   await expect(page.getByTestId('undo')).toHaveText('元に戻す');
   await expect(page.getByTestId('add-knot')).toHaveText('節点を追加');
@@ -110,7 +110,7 @@ test('the language is kept in the query: a reload stays Japanese, EN switches ba
   expect(new URL(page.url()).searchParams.get('lang')).toBe('ja');
   expect(page.url()).toContain('#preset=fig3');
   await page.reload();
-  await expect(page.getByTestId('commit')).toHaveText('確定');
+  await expect(page.getByTestId('commit')).toHaveText('この移動を残す');
   await expect(page).toHaveTitle(/一様3次Bスプライン/);
   await page.getByTestId('lang-en').click();
   await expect(page.locator('html')).toHaveAttribute('lang', 'en');
@@ -149,7 +149,7 @@ test('course.html: the lang="ja" element is Japanese, the lang="en" one English'
   const en = page.locator('#demo-en');
   await expect(ja.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
   await expect(en.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
-  await expect(ja.getByTestId('commit')).toHaveText('確定');
+  await expect(ja.getByTestId('commit')).toHaveText('この移動を残す');
   await expect(ja.locator('.ks-table caption')).toHaveText(/^表1 — ΔQᵢ = mᵢ ΔPₖ（閉曲線/);
   await expect(ja.getByTestId('findings-panel').locator('h2')).toHaveText(/^論文の結論/);
   await expect(ja.locator('.ks-app')).toHaveAttribute('lang', 'ja');
@@ -163,5 +163,5 @@ test('course.html: the lang="ja" element is Japanese, the lang="en" one English'
   expect(await textOf(en)).not.toMatch(JAPANESE);
   // Changing lang re-mounts the element in the other language with the same figure.
   await page.evaluate(() => document.getElementById('demo-en')!.setAttribute('lang', 'ja'));
-  await expect(en.getByTestId('commit')).toHaveText('確定');
+  await expect(en.getByTestId('commit')).toHaveText('この移動を残す');
 });
