@@ -20,7 +20,7 @@ export {
   nFromKnotCount,
   segmentCount,
 } from './indexing.ts';
-export { type MoveResult, moveKnot } from './moveKnot.ts';
+export { type MoveResult, moveKnot, moveWindow } from './moveKnot.ts';
 export { openCentreLimit, shiftMultipliers } from './multipliers.ts';
 export { type AsPrinted, paperMultipliers, paperSegmentDifferences } from './paper.ts';
 export { controlFromKnots } from './solve.ts';

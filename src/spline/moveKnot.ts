@@ -34,26 +34,38 @@ export function moveKnot(
     throw new SplineError('dx', 'a finite number', showValue(dx));
   if (typeof dy !== 'number' || !Number.isFinite(dy))
     throw new SplineError('dy', 'a finite number', showValue(dy));
+  const changed = moveWindow(n, k, curve);
   if (curve === 'open') {
-    const from = Math.max(0, k - WINDOW);
-    const to = Math.min(n, k + WINDOW);
     const mk = openCentre(n, k);
-    for (let i = from; i <= to; i++) {
+    for (let i = changed.from; i < changed.from + changed.count; i++) {
       const m = mk * openRatio(n, k, i);
       control[2 * i] = control[2 * i]! + m * dx;
       control[2 * i + 1] = control[2 * i + 1]! + m * dy;
     }
-    return { from, count: to - from + 1 };
+    return changed;
   }
-  if (count <= 2 * WINDOW + 1) {
-    for (let i = 0; i < count; i++) addClosed(control, count, i, (i - k + count) % count, dx, dy);
-    return { from: 0, count };
+  for (let c = 0; c < changed.count; c++) {
+    const i = (changed.from + c) % count;
+    addClosed(control, count, i, (i - k + count) % count, dx, dy);
   }
-  for (let j = -WINDOW; j <= WINDOW; j++) {
-    const i = (k + j + count) % count;
-    addClosed(control, count, i, j < 0 ? count + j : j, dx, dy);
+  return changed;
+}
+
+/**
+ * The control points a move of knot k changes (paper indices `(from + j) mod (n + 1)`, j < count):
+ * those within WINDOW of k, clamped to 0…n on an open curve, cyclic on a closed one (all of them
+ * when the curve has at most 2·WINDOW + 1). moveKnot updates exactly these.
+ */
+export function moveWindow(n: number, k: number, curve: Curve): MoveResult {
+  assertCurve(curve);
+  assertK(k, n, curve);
+  const total = n + 1;
+  if (curve === 'open') {
+    const from = Math.max(0, k - WINDOW);
+    return { from, count: Math.min(n, k + WINDOW) - from + 1 };
   }
-  return { from: (k - WINDOW + count) % count, count: 2 * WINDOW + 1 };
+  if (total <= 2 * WINDOW + 1) return { from: 0, count: total };
+  return { from: (k - WINDOW + total) % total, count: 2 * WINDOW + 1 };
 }
 
 function addClosed(

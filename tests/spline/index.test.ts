@@ -25,6 +25,7 @@ it('exports exactly the documented API', () => {
       'maxAbsCubic',
       'minKnots',
       'moveKnot',
+      'moveWindow',
       'nFromKnotCount',
       'openCentreLimit',
       'paperMultipliers',

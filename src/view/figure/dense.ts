@@ -1,5 +1,5 @@
 import type { Model } from '../../model/model.ts';
-import { WINDOW } from '../../spline/index.ts';
+import { moveWindow } from '../../spline/index.ts';
 
 /**
  * Up to this many knots every knot has its own handle and every control point its own marks, with
@@ -16,20 +16,12 @@ export function isDense(model: Model): boolean {
 
 /**
  * Control points i = c − WINDOW … c + WINDOW (cyclic on a closed curve, clamped on an open one):
- * the window moveKnot updates when knot c moves. Beyond it |mᵢ| < 1e-18.
+ * the window moveKnot updates when knot c moves (`moveWindow`), as a list. Beyond it |mᵢ| < 1e-18.
  */
 export function controlWindow(model: Model, c: number): number[] {
+  const { from, count } = moveWindow(model.n, c, model.curve);
   const total = model.n + 1;
-  if (model.curve === 'closed') {
-    if (total <= 2 * WINDOW + 1) return Array.from({ length: total }, (_, i) => i);
-    return Array.from(
-      { length: 2 * WINDOW + 1 },
-      (_, j) => (((c + j - WINDOW) % total) + total) % total,
-    );
-  }
-  const out: number[] = [];
-  for (let i = Math.max(0, c - WINDOW); i <= Math.min(model.n, c + WINDOW); i++) out.push(i);
-  return out;
+  return Array.from({ length: count }, (_, j) => (from + j) % total);
 }
 
 /**

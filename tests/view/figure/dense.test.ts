@@ -4,9 +4,10 @@ import { buildModel, type Model, setMovedKnot, shiftKnot } from '../../../src/mo
 import type { AppState } from '../../../src/model/state.ts';
 import { type Curve, shiftMultipliers, WINDOW } from '../../../src/spline/index.ts';
 import { controlWindow, DENSE, hookedControls } from '../../../src/view/figure/dense.ts';
-import { Figure, type FigureHandlers } from '../../../src/view/figure/figure.ts';
+import type { FigureHandlers } from '../../../src/view/figure/figure.ts';
 import { CHUNK } from '../../../src/view/figure/pieces.ts';
 import { NO_HANDLERS } from '../handlers.ts';
+import { mountFigure } from './mount.ts';
 
 /** `count` knots on a wave, open or closed (a closed one on a circle). */
 function wave(count: number, curve: Curve = 'open', k: number | null = null): AppState {
@@ -20,29 +21,7 @@ function wave(count: number, curve: Curve = 'open', k: number | null = null): Ap
   return { curve, knots, k, d: [0, 0] };
 }
 
-function mount(handlers: FigureHandlers = NO_HANDLERS) {
-  const box = document.createElement('div');
-  document.body.append(box);
-  const figure = new Figure(box, handlers);
-  figure.resize(900);
-  Object.assign(figure.element, {
-    getBoundingClientRect: () => ({
-      left: 0,
-      top: 0,
-      width: Number(figure.element.getAttribute('width')),
-      height: Number(figure.element.getAttribute('height')),
-    }),
-    createSVGPoint: () => ({
-      x: 0,
-      y: 0,
-      matrixTransform(this: { x: number; y: number }) {
-        return { x: this.x, y: this.y };
-      },
-    }),
-    getScreenCTM: () => ({ inverse: () => ({}) }),
-  });
-  return { box, figure };
-}
+const mount = (handlers: FigureHandlers = NO_HANDLERS) => mountFigure(handlers, 900);
 
 const ids = (box: Element, prefix: string) =>
   [...box.querySelectorAll(`[data-testid^="${prefix}"]`)].map((el) =>

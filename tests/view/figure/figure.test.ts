@@ -5,34 +5,12 @@ import { buildModel, type Model } from '../../../src/model/model.ts';
 import { presetState } from '../../../src/model/presets.ts';
 import type { AppState } from '../../../src/model/state.ts';
 import { evaluate } from '../../../src/spline/index.ts';
-import { Figure, type FigureHandlers } from '../../../src/view/figure/figure.ts';
+import type { FigureHandlers } from '../../../src/view/figure/figure.ts';
 import { NO_HANDLERS } from '../handlers.ts';
+import { mountFigure } from './mount.ts';
 
-/** A Figure 720 px wide in `doc` (the global one unless given), with a stand-in for layout. */
-function mount(handlers: FigureHandlers, doc: Document = document) {
-  const box = doc.createElement('div');
-  doc.body.append(box);
-  const figure = new Figure(box, handlers);
-  figure.resize(720);
-  // happy-dom has no layout: client px are the figure's own px, and d3.pointer reads them as is.
-  Object.assign(figure.element, {
-    createSVGPoint: () => ({
-      x: 0,
-      y: 0,
-      matrixTransform(this: { x: number; y: number }) {
-        return { x: this.x, y: this.y };
-      },
-    }),
-    getScreenCTM: () => ({ inverse: () => ({}) }),
-    getBoundingClientRect: () => ({
-      left: 0,
-      top: 0,
-      width: Number(figure.element.getAttribute('width')),
-      height: Number(figure.element.getAttribute('height')),
-    }),
-  });
-  return { box, figure };
-}
+const mount = (handlers: FigureHandlers, doc: Document = document) =>
+  mountFigure(handlers, 720, doc);
 
 /** Knot k's drawn centre in px. */
 function centre(box: Element, k: number): [number, number] {
