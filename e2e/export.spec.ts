@@ -79,23 +79,46 @@ for (const preset of ['fig2', 'fig3']) {
     const browser = (await save(page, 'export-svg')).bytes.toString('utf8');
     const cli = spawnSync(
       'npm',
-      ['run', '--silent', 'knotshift', '--', 'figure', '--preset', preset, '--format', 'svg'],
+      [
+        'run',
+        '--silent',
+        'knotshift',
+        '--',
+        'figure',
+        '--preset',
+        preset,
+        '--format',
+        'svg',
+        '--legend',
+      ],
       { encoding: 'utf8' },
     );
     expect(cli.status, cli.stderr).toBe(0);
-    // Same elements, coordinates and inlined styles: FIGURE_STYLE agrees with the live CSS.
+    // Same elements, coordinates and inlined styles: FIGURE_STYLE agrees with the live CSS (the
+    // key's swatches included).
     expect(await elements(page, browser)).toEqual(await elements(page, cli.stdout));
   });
 }
 
-test('Save PNG downloads a PNG twice the SVG size, with the figure drawn', async ({ page }) => {
+test('Save PNG downloads a PNG twice the SVG size (the figure and its key), with the figure drawn', async ({
+  page,
+}) => {
   const width = Number(await page.getByTestId('figure').getAttribute('width'));
   const height = Number(await page.getByTestId('figure').getAttribute('height'));
+  const svgHeight = Number(
+    /<svg [^>]*height="(\d+)"/.exec((await save(page, 'export-svg')).bytes.toString('utf8'))![1],
+  );
+  const key = svgHeight - height; // the key drawn under the figure
+  expect(key).toBeGreaterThan(60);
   const { name, bytes } = await save(page, 'export-png');
   expect(name).toBe('knotshift-figure.png');
   expect([...bytes.subarray(0, 8)]).toEqual([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
   expect(bytes.subarray(12, 16).toString('latin1')).toBe('IHDR');
-  expect([bytes.readUInt32BE(16), bytes.readUInt32BE(20)]).toEqual([2 * width, 2 * height]);
+  expect([bytes.readUInt32BE(16), bytes.readUInt32BE(20)]).toEqual([2 * width, 2 * (height + key)]);
+  // A caption of two lines makes it taller still, by the caption's lines.
+  await page.getByTestId('export-caption').fill('Figure 1.\nThe second line.');
+  const captioned = await save(page, 'export-png');
+  expect(captioned.bytes.readUInt32BE(20)).toBe(2 * (height + key + 8 + 2 * 19));
   // Not a blank canvas: a fair share of the pixels is ink.
   const inked = await page.evaluate(async (b64) => {
     const blob = await (await fetch(`data:image/png;base64,${b64}`)).blob();
@@ -109,6 +132,46 @@ test('Save PNG downloads a PNG twice the SVG size, with the figure drawn', async
     return dark / (px.length / 4);
   }, bytes.toString('base64'));
   expect(inked).toBeGreaterThan(0.005);
+});
+
+test('Save SVG carries the legend’s entries and colours and the caption typed, escaped', async ({
+  page,
+}) => {
+  const caption = 'Figure 1: "moving P6" <b>&</b> its control point\n図１、節点 P6 の移動。';
+  await page.getByTestId('export-caption').fill(caption);
+  const svg = (await save(page, 'export-svg')).bytes.toString('utf8');
+  const parsed = await page.evaluate((text) => {
+    const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
+    const words = (sel: string) =>
+      [...doc.querySelectorAll(`${sel} text`)].map((t) => t.textContent ?? '');
+    return {
+      error: !!doc.querySelector('parsererror'),
+      key: words('#ks-export-legend'),
+      caption: words('#ks-export-caption'),
+      fills: [...doc.querySelectorAll('#ks-export-legend path[d$="h34v10h-34z"]')].map((p) =>
+        p.getAttribute('fill'),
+      ),
+      elements: doc.querySelectorAll('b, script').length,
+    };
+  }, svg);
+  expect(parsed.error).toBe(false);
+  expect(parsed.elements).toBe(0);
+  expect(svg).toContain('&lt;b&gt;&amp;&lt;/b&gt;');
+  expect(parsed.caption).toEqual(caption.split('\n'));
+  // The legend panel's own entries and ramp colours, whatever they are.
+  const panel = await page.evaluate(() => ({
+    words: [...document.querySelectorAll('[data-testid="legend"] li > span')].map(
+      (s) => s.textContent ?? '',
+    ),
+    fills: [...document.querySelectorAll('[data-testid="legend"] .ks-ramp rect')].map((r) => {
+      const [red, green, blue] = getComputedStyle(r).fill.match(/\d+/g)!.map(Number);
+      return `#${[red, green, blue].map((v) => v!.toString(16).padStart(2, '0')).join('')}`;
+    }),
+  }));
+  expect(panel.words.length).toBeGreaterThan(5);
+  for (const w of panel.words.slice(0, -1)) expect(parsed.key).toContain(w);
+  expect(parsed.key.join(' ')).toContain(panel.words.at(-1)!.split(' ').slice(0, 3).join(' '));
+  expect(parsed.fills).toEqual(panel.fills);
 });
 
 test('Save tables downloads CSV with the tables’ numbers in full precision', async ({ page }) => {

@@ -7,6 +7,7 @@ import type { ExportHandlers } from '../view/export/menu.ts';
 import { exportPng } from '../view/export/png.ts';
 import { exportSvg } from '../view/export/svg.ts';
 import type { Figure } from '../view/figure/figure.ts';
+import { legendEntries } from '../view/panels/legendEntries.ts';
 import type { Controller } from './controller.ts';
 import { measure } from './steps.ts';
 
@@ -21,10 +22,16 @@ export function exportHandlers(
   strings: Messages,
   load: (state: AppState) => void,
 ): ExportHandlers {
-  const svg = () => exportSvg(figure.element, controller.state, { strings: strings.exportSvg });
+  // Saved figures carry the key the legend panel shows (the same entries and colours) and a caption.
+  const svg = (caption = '') =>
+    exportSvg(figure.element, controller.state, {
+      strings: strings.exportSvg,
+      legend: legendEntries(strings.legend),
+      caption,
+    });
   return {
     svg,
-    png: () => exportPng(svg(), figure.element.ownerDocument, strings.exportPng),
+    png: (caption = '') => exportPng(svg(caption), figure.element.ownerDocument, strings.exportPng),
     csv: () => tablesCsv(controller.model),
     json: () => stateToJson(controller.state),
     load: (text) => {

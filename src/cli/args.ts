@@ -3,8 +3,15 @@ export class UsageError extends Error {
   override name = 'UsageError';
 }
 
-/** Parses `--name value` and `--name=value` pairs; every flag takes a value, unknown ones are errors. */
-export function parseFlags(argv: string[], known: readonly string[]): Map<string, string> {
+/**
+ * Parses `--name value` and `--name=value` pairs; every flag takes a value except the `switches`
+ * (`--name` alone, read as ''); unknown ones are errors.
+ */
+export function parseFlags(
+  argv: string[],
+  known: readonly string[],
+  switches: readonly string[] = [],
+): Map<string, string> {
   const flags = new Map<string, string>();
   for (let i = 0; i < argv.length; i++) {
     const arg = argv[i]!;
@@ -15,6 +22,12 @@ export function parseFlags(argv: string[], known: readonly string[]): Map<string
       throw new UsageError(
         `unknown option --${name} (known: ${known.map((k) => `--${k}`).join(', ')})`,
       );
+    }
+    if (switches.includes(name)) {
+      if (eq >= 0) throw new UsageError(`--${name} takes no value`);
+      if (flags.has(name)) throw new UsageError(`--${name} given twice`);
+      flags.set(name, '');
+      continue;
     }
     const value = eq < 0 ? argv[++i] : arg.slice(eq + 1);
     if (value === undefined || (eq < 0 && value.startsWith('--')))

@@ -6,24 +6,41 @@ import { buildModel } from '../model/model.ts';
 import type { AppState } from '../model/state.ts';
 import { exportSvg } from '../view/export/svg.ts';
 import { Figure, NO_HANDLERS } from '../view/figure/figure.ts';
+import { legendEntries } from '../view/panels/legendEntries.ts';
 import { integerFlag, parseFlags, UsageError } from './args.ts';
 
 /** The usage lines of the figure command. */
 export const FIGURE_USAGE = `usage: knotshift figure --preset NAME | --link LINK | --curve open|closed --knots 'x,y;…'
-                [--k K] [--d dx,dy] [--width PX] [--format svg|csv|json]
-  Writes the figure as the page's "Save SVG" does (csv: Tables 1 and 2; json: the state file).`;
+                [--k K] [--d dx,dy] [--width PX] [--format svg|csv|json] [--legend] [--caption TEXT]
+  Writes the figure (csv: Tables 1 and 2; json: the state file); --legend adds the key under it
+  and --caption a caption under that, as the page's "Save SVG" does.`;
 
 /** The figure's width when none is given, in px (the page's is its column's width). */
 export const DEFAULT_WIDTH = 720;
 
-const FLAGS = ['preset', 'link', 'curve', 'knots', 'k', 'd', 'width', 'format'];
+const FLAGS = [
+  'preset',
+  'link',
+  'curve',
+  'knots',
+  'k',
+  'd',
+  'width',
+  'format',
+  'legend',
+  'caption',
+];
 const FORMATS = ['svg', 'csv', 'json'];
 
 /**
  * Draws a state with the page's own Figure inside a happy-dom Window and exports it as the page
  * does, styled from FIGURE_STYLE (happy-dom has no layout, hence the fixed width).
  */
-export function figureSvg(state: AppState, width = DEFAULT_WIDTH): string {
+export function figureSvg(
+  state: AppState,
+  width = DEFAULT_WIDTH,
+  key: { legend?: boolean; caption?: string } = {},
+): string {
   const win = new Window({ width: width + 40, height: 800 });
   try {
     // The figure draws into its container's document: this window's, not a global one.
@@ -32,7 +49,10 @@ export function figureSvg(state: AppState, width = DEFAULT_WIDTH): string {
     const figure = new Figure(box as unknown as HTMLElement, NO_HANDLERS);
     figure.resize(width);
     figure.render(buildModel(state), null, { arrows: false, labels: true });
-    return exportSvg(figure.element, state, { styles: 'table' });
+    return exportSvg(figure.element, state, {
+      styles: 'table',
+      ...(key.legend ? { legend: legendEntries(), caption: key.caption ?? '' } : {}),
+    });
   } finally {
     void win.happyDOM.close();
   }
@@ -58,7 +78,7 @@ export function stateFromFlags(flags: Map<string, string>): AppState {
 
 /** Runs `knotshift figure …`: returns the file's text, or throws a UsageError. */
 export function figureCommand(argv: string[]): string {
-  const flags = parseFlags(argv, FLAGS);
+  const flags = parseFlags(argv, FLAGS, ['legend']);
   const format = flags.get('format') ?? 'svg';
   if (!FORMATS.includes(format)) {
     const hint = format === 'png' ? '; PNG needs a browser: use the page' : '';
@@ -72,5 +92,8 @@ export function figureCommand(argv: string[]): string {
   const state = stateFromFlags(flags);
   if (format === 'json') return stateToJson(state);
   if (format === 'csv') return tablesCsv(buildModel(state));
-  return figureSvg(state, width);
+  const caption = flags.get('caption');
+  if (caption !== undefined && !flags.has('legend'))
+    throw new UsageError('--caption goes under the key: add --legend');
+  return figureSvg(state, width, { legend: flags.has('legend'), caption });
 }

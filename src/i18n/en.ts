@@ -211,6 +211,9 @@ export const en = {
   },
   /** Visible strings of the export menu. */
   exportMenu: {
+    caption: 'Caption',
+    captionHelp:
+      'Optional text under the saved figure’s key (Save SVG, Save PNG); new lines are kept, long ones wrap.',
     group: 'Export and import',
     svg: 'Save SVG',
     svgHelp: 'The figure as a standalone SVG file (opens in a browser or Inkscape).',

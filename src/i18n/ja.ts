@@ -259,6 +259,9 @@ export const ja: Messages = {
     correctedTex: (e) => erratum(e).corrected ?? e.corrected,
   },
   exportMenu: {
+    caption: 'キャプション',
+    captionHelp:
+      '保存する図（SVG、PNG）の凡例の下に入れる文（任意）。改行はそのまま、長い行は折り返す。',
     group: '書き出しと読み込み',
     svg: 'SVG で保存',
     svgHelp: '図を単独の SVG ファイルとして保存します（ブラウザーや Inkscape で開けます）。',

@@ -152,3 +152,34 @@ describe('knotshift figure', () => {
     expect(bad.stderr.trim()).toMatch(/^knotshift: figure needs/);
   }, 30_000);
 });
+
+describe('knotshift figure --legend --caption', () => {
+  it('adds the key and the caption under the figure; without them the file is as before', () => {
+    const plain = cli('figure', '--preset', 'fig2');
+    const keyed = cli('figure', '--preset', 'fig2', '--legend', '--caption', 'A & <B>');
+    expect([keyed.status, keyed.stderr]).toEqual([0, '']);
+    const a = parse(plain.stdout);
+    const b = parse(keyed.stdout);
+    expect(a.root.querySelector('#ks-export-legend')).toBeNull();
+    expect(b.root.querySelector('#ks-export-legend')).not.toBeNull();
+    expect(b.root.querySelector('#ks-export-caption text')!.textContent).toBe('A & <B>');
+    expect(Number(b.root.getAttribute('height'))).toBeGreaterThan(
+      Number(a.root.getAttribute('height')),
+    );
+    // Everything before the key is the plain file's.
+    const cut = keyed.stdout.indexOf('<g id="ks-export-legend"');
+    expect(plain.stdout.replace(/height="\d+"|0 0 720 \d+/g, '')).toContain(
+      keyed.stdout
+        .slice(keyed.stdout.indexOf('</desc>'), cut)
+        .replace(/height="\d+"|0 0 720 \d+/g, ''),
+    );
+  });
+  it('refuses a caption without the key, and a value for --legend', () => {
+    const r = cli('figure', '--preset', 'fig2', '--caption', 'x');
+    expect([r.status, r.stderr]).toEqual([
+      2,
+      'knotshift: --caption goes under the key: add --legend\n',
+    ]);
+    expect(cli('figure', '--preset', 'fig2', '--legend=yes').status).toBe(2);
+  });
+});

@@ -1,11 +1,14 @@
 import { MAX_STATE_TEXT } from '../../formats/stateFile.ts';
 import { en, type Messages } from '../../i18n/index.ts';
 import { windowOf } from '../dom.ts';
+import { MAX_CAPTION } from './legendSvg.ts';
 
 /** What the export menu asks of the page; each returns the file's content, built on demand. */
 export interface ExportHandlers {
-  svg(): string;
-  png(): Promise<Blob>;
+  /** The figure with its key and `caption` under it. */
+  svg(caption?: string): string;
+  /** The same at PNG_SCALE times its size. */
+  png(caption?: string): Promise<Blob>;
   csv(): string;
   json(): string;
   /** Loads a state file's text; false when it was rejected (the page shows why). */
@@ -50,6 +53,8 @@ const REVOKE_AFTER_MS = 10_000;
 export interface ExportMenu {
   element: HTMLElement;
   input: HTMLInputElement;
+  /** The caption field: its text goes under the saved SVG's and PNG's key. */
+  caption: HTMLTextAreaElement;
   /** Removes the menu (its listeners go with its elements). */
   destroy(): void;
 }
@@ -101,14 +106,26 @@ export function createExportMenu(
     element.append(b);
     return b;
   };
+  // An optional caption for the saved figure (a worksheet's "Figure 1: …"): empty by default.
+  const captionLabel = doc.createElement('label');
+  captionLabel.className = 'ks-caption';
+  const captionWord = doc.createElement('span');
+  captionWord.textContent = strings.caption;
+  const caption = doc.createElement('textarea');
+  caption.rows = 1;
+  caption.maxLength = MAX_CAPTION;
+  caption.title = strings.captionHelp;
+  caption.setAttribute('data-testid', 'export-caption');
+  captionLabel.append(captionWord, caption);
+  element.append(captionLabel);
   button('export-svg', strings.svg, strings.svgHelp, () =>
-    save(handlers.svg(), 'image/svg+xml', FILENAMES.svg),
+    save(handlers.svg(caption.value), 'image/svg+xml', FILENAMES.svg),
   );
   const png = button('export-png', strings.png, strings.pngHelp, async () => {
     png.disabled = true; // one PNG at a time: drawing a large figure takes a moment
     png.setAttribute('aria-busy', 'true');
     try {
-      download(doc, await handlers.png(), FILENAMES.png);
+      download(doc, await handlers.png(caption.value), FILENAMES.png);
       saved();
     } catch (e) {
       fail(strings.pngFailed((e as Error).message));
@@ -145,5 +162,5 @@ export function createExportMenu(
   button('import-json', strings.load, strings.loadHelp, () => input.click());
   element.append(input);
   container.append(element);
-  return { element, input, destroy: () => element.remove() };
+  return { element, input, caption, destroy: () => element.remove() };
 }

@@ -2,7 +2,9 @@ import { formatLink } from '../../formats/link.ts';
 import { en, type Messages } from '../../i18n/index.ts';
 import type { AppState } from '../../model/state.ts';
 import { nFromKnotCount } from '../../spline/index.ts';
+import type { LegendData } from '../panels/legendEntries.ts';
 import { FIGURE_STYLE, TOKENS } from './figureStyle.ts';
+import { legendBlock } from './legendSvg.ts';
 
 /** Resolved presentation properties of one element, by SVG property name. */
 export type Style = Readonly<Record<string, string>>;
@@ -107,6 +109,10 @@ export interface ExportSvgOptions {
   styles?: 'computed' | 'table' | 'auto';
   /** The title and description, in the widget's language (English by default). */
   strings?: Messages['exportSvg'];
+  /** The figure's key to draw under it (legendEntries, in the widget's language); none by default. */
+  legend?: LegendData;
+  /** A caption under the key (plain text; newlines break lines, long lines wrap); needs `legend`. */
+  caption?: string;
 }
 
 /**
@@ -160,6 +166,8 @@ export function exportSvg(
     const empty = el.localName === 'g' ? !kids.length : el.localName === 'text' && !text;
     if (empty || (style.visibility !== 'visible' && el.localName !== 'g')) return null;
     const attrs: [string, string][] = [];
+    // The key's and the caption's groups keep their ids, so a reader (or a test) finds them.
+    if (el.id.startsWith('ks-export-')) attrs.push(['id', el.id]);
     for (const a of names) {
       const v = el.getAttribute(a);
       if (v !== null) attrs.push([a, names === GEOMETRY ? round3(v) : v]);
@@ -178,14 +186,29 @@ export function exportSvg(
     const node = convert(child, rootStyle);
     if (node) body.push(node);
   }
+  // The key and caption: drawn into the live figure for the moment it takes to read their styles
+  // (the same resolver and rules as the figure's marks), then taken out again, in one task.
+  let total = height;
+  if (options.legend) {
+    const block = legendBlock(svg.ownerDocument, options.legend, width, options.caption);
+    block.group.setAttribute('transform', `translate(0,${height})`);
+    svg.append(block.group);
+    try {
+      const node = convert(block.group, rootStyle);
+      if (node) body.push(node);
+    } finally {
+      block.group.remove();
+    }
+    total += block.height;
+  }
   const n = nFromKnotCount(state.knots.length / 2, state.curve);
   const size: [string, string][] = [
     ['width', `${width}`],
-    ['height', `${height}`],
+    ['height', `${total}`],
   ];
   const root = node(
     'svg',
-    [['xmlns', SVG_NS], ...size, ['viewBox', `0 0 ${width} ${height}`]],
+    [['xmlns', SVG_NS], ...size, ['viewBox', `0 0 ${width} ${total}`]],
     [
       node('title', [], [S.title(state, n)]),
       node('desc', [], [S.desc(formatLink(state))]),
