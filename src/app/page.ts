@@ -7,6 +7,7 @@ import { adoptStyles } from '../view/styles/index.ts';
 import { replaceUrl, writeAddress } from './address.ts';
 import { pickLang } from './lang.ts';
 import { type Mounted, mountApp } from './mount.ts';
+import { addShareButton, type ShareButton } from './share.ts';
 import { later, measure } from './steps.ts';
 import {
   loadDrawTime,
@@ -40,6 +41,7 @@ export function startPage(doc: Document): void {
   /** Cancels an opening or a save still waiting for its task. */
   let cancelOpen: (() => void) | null = null;
   let pendingSave: { write: () => void; cancel: () => void } | null = null;
+  let share: ShareButton | null = null;
 
   /** The figure into the address bar; when it cannot go there, says so (the hash is dropped). */
   const address = (link: string): void => {
@@ -60,6 +62,7 @@ export function startPage(doc: Document): void {
     if (legend) legend.textContent = S.languages;
     for (const b of doc.querySelectorAll<HTMLButtonElement>('.lang-switch [data-lang]'))
       b.setAttribute('aria-pressed', String(b.dataset.lang === lang));
+    share?.setLang(lang);
     app?.destroy();
     root.replaceChildren(); // a "Loading…" or restore question in its place
     return mountApp(root, state, {
@@ -180,6 +183,15 @@ export function startPage(doc: Document): void {
     root.append(box);
     box.querySelector('button')?.focus();
   };
+
+  // The Share button, in the header beside the language switch: the link and the snippets.
+  const title = doc.querySelector<HTMLElement>('.page-title');
+  if (title)
+    share = addShareButton(
+      title,
+      () => app?.controller.state ?? null,
+      () => lang,
+    );
 
   const D = messages(lang);
   const S = D.page;

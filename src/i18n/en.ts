@@ -209,6 +209,7 @@ export const en = {
     printedTex: (e: Erratum) => e.printed,
     correctedTex: (e: Erratum) => e.corrected,
   },
+
   /** Visible strings of the export menu. */
   exportMenu: {
     caption: 'Caption',
@@ -490,3 +491,49 @@ export const en = {
 
 /** The shape of every language's catalogue: the English one's. */
 export type Messages = typeof en;
+
+/**
+ * The teaching page's share dialog (src/view/share/shareDialog.ts): apart from `en`, so the
+ * element, which never shows it, does not carry its words.
+ */
+export const enShare = {
+  open: 'Share…',
+  openHelp: 'A link, or the code to put this figure into a course page, with a preview.',
+  title: 'Share this figure',
+  intro:
+    'The link opens this page with this figure. The two snippets put it into a course page (Moodle, Canvas, a web page): the element beside knotshift-embed.js, or an iframe of embed.html where only iframes are allowed. Both load from this site.',
+  close: 'Close',
+  choices: 'What the snippets show',
+  panels: 'Parts',
+  panelNames: {
+    figure: 'Figure',
+    table1: 'Table 1 (mᵢ)',
+    table2: 'Table 2 (Dᵢ)',
+    decay: 'Decay plot',
+    differences: 'Difference plot',
+    findings: 'Findings',
+    errata: 'Errata',
+  } as Record<string, string>,
+  toolbar: 'Toolbar',
+  toolbarNames: { full: 'Full', minimal: 'Minimal', none: 'None' } as Record<string, string>,
+  readonly: 'Read-only (no dragging)',
+  language: 'Language',
+  frameTitle: 'Title of the iframe (read by screen readers)',
+  defaultFrameTitle: 'knotshift: moving one knot of a uniform cubic B-spline',
+  link: 'Link to this page',
+  linkNote:
+    'Carries the figure and the language; the parts, toolbar and read-only apply to the snippets.',
+  element: 'Element (a page that may load scripts)',
+  iframe: 'Iframe (a page that allows only iframes)',
+  copy: 'Copy',
+  copied: 'Copied.',
+  selected: 'Selected: press Ctrl+C (⌘C on a Mac) to copy.',
+  tooLong: (length: number, max: number) =>
+    `This figure is too big for a link (${length.toLocaleString('en')} characters; browsers open at most ${max.toLocaleString('en')}). Use the element snippet, or Save state.`,
+  onePanel: 'Keep at least one part.',
+  preview: 'Preview',
+  previewNote: 'The iframe snippet as a course page will show it.',
+};
+
+/** The shape of the share dialog's words in every language. */
+export type ShareMessages = typeof enShare;

@@ -1,9 +1,9 @@
-import { en, type Messages } from './en.ts';
-import { ja } from './ja.ts';
+import { en, enShare, type Messages, type ShareMessages } from './en.ts';
+import { ja, jaShare } from './ja.ts';
 import type { Lang } from './lang.ts';
 
-export { en, type Messages, type Setting } from './en.ts';
-export { ERRATA_JA, type ErratumTextJa, ja } from './ja.ts';
+export { en, enShare, type Messages, type Setting, type ShareMessages } from './en.ts';
+export { ERRATA_JA, type ErratumTextJa, ja, jaShare } from './ja.ts';
 export { joinSentences, type Lang, langOf, sentenceGap } from './lang.ts';
 
 /** Both catalogues, by language (the i18n test walks them side by side). */
@@ -13,3 +13,6 @@ export const CATALOGUES: Readonly<Record<Lang, Messages>> = { en, ja };
 export function messages(lang: Lang): Messages {
   return CATALOGUES[lang];
 }
+
+/** The share dialog's words, by language (kept apart from the widget's catalogues: page only). */
+export const SHARE_CATALOGUES: Readonly<Record<Lang, ShareMessages>> = { en: enShare, ja: jaShare };

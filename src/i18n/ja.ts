@@ -1,5 +1,5 @@
 import type { Curve, Erratum, ErratumId } from '../spline/index.ts';
-import { type Messages, type Setting, subscript } from './en.ts';
+import { type Messages, type Setting, type ShareMessages, subscript } from './en.ts';
 
 /*
  * The Japanese catalogue: the same keys as en.ts (TypeScript checks every one), in the paper's own
@@ -258,10 +258,11 @@ export const ja: Messages = {
     printedTex: (e) => erratum(e).printed ?? e.printed,
     correctedTex: (e) => erratum(e).corrected ?? e.corrected,
   },
+
   exportMenu: {
     caption: 'キャプション',
     captionHelp:
-      '保存する図（SVG、PNG）の凡例の下に入れる文（任意）。改行はそのまま、長い行は折り返す。',
+      '保存する図（SVG、PNG）の凡例の下に入れる文です（任意）。改行はそのまま残り、長い行は折り返します。',
     group: '書き出しと読み込み',
     svg: 'SVG で保存',
     svgHelp: '図を単独の SVG ファイルとして保存します（ブラウザーや Inkscape で開けます）。',
@@ -511,4 +512,43 @@ export const ja: Messages = {
     tablesEmpty: 'この図では節点を動かしていないので、表は空です。',
     findingsPrompt: 'この図では節点を動かしていないので、示す結論はありません。',
   },
+};
+
+/** 教材ページの共有ダイアログ。 */
+export const jaShare: ShareMessages = {
+  open: '共有…',
+  openHelp: 'この図へのリンクや、授業のページに入れるコードを作ります（プレビュー付き）。',
+  title: 'この図を共有',
+  intro:
+    'リンクは、このページをこの図のまま開きます。二つのコードは、授業のページ（Moodle、Canvas、Web ページ）にこの図を入れます。スクリプトを読み込めるページには要素を、iframe しか使えないページには embed.html の iframe を使います。どちらもこのサイトから読み込みます。',
+  close: '閉じる',
+  choices: 'コードで表示するもの',
+  panels: '表示する部分',
+  panelNames: {
+    figure: '図',
+    table1: '表 1（mᵢ）',
+    table2: '表 2（Dᵢ）',
+    decay: '減衰のグラフ',
+    differences: '差のグラフ',
+    findings: '結論',
+    errata: '正誤表',
+  } as Record<string, string>,
+  toolbar: 'ツールバー',
+  toolbarNames: { full: 'すべて', minimal: '最小', none: 'なし' } as Record<string, string>,
+  readonly: '表示のみ（ドラッグできない）',
+  language: '言語',
+  frameTitle: 'iframe の題名（スクリーンリーダーが読み上げます）',
+  defaultFrameTitle: 'knotshift：一様3次Bスプラインの節点を一つ動かす',
+  link: 'このページへのリンク',
+  linkNote: '図と言語を含みます。表示する部分、ツールバー、表示のみはコードにだけ効きます。',
+  element: '要素（スクリプトを読み込めるページ）',
+  iframe: 'iframe（iframe しか使えないページ）',
+  copy: 'コピー',
+  copied: 'コピーしました。',
+  selected: '選択しました。Ctrl+C（Mac では ⌘C）でコピーしてください。',
+  tooLong: (length: number, max: number) =>
+    `この図はリンクにするには大きすぎます（${length.toLocaleString('ja')} 文字、ブラウザーが開けるのは ${max.toLocaleString('ja')} 文字まで）。要素のコードか「状態を保存」を使ってください。`,
+  onePanel: '少なくとも一つの部分を残してください。',
+  preview: 'プレビュー',
+  previewNote: '授業のページでの iframe の見え方です。',
 };

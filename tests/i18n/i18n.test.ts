@@ -4,7 +4,13 @@ import { Controller, type Notice } from '../../src/app/controller.ts';
 import { pickLang } from '../../src/app/lang.ts';
 import { parseLink } from '../../src/formats/link.ts';
 import { parseStateJson, stateToJson } from '../../src/formats/stateFile.ts';
-import { CATALOGUES, ERRATA_JA, ja, joinSentences } from '../../src/i18n/index.ts';
+import {
+  CATALOGUES,
+  ERRATA_JA,
+  ja,
+  joinSentences,
+  SHARE_CATALOGUES,
+} from '../../src/i18n/index.ts';
 import { buildModel } from '../../src/model/model.ts';
 import { presetState } from '../../src/model/presets.ts';
 import { errata } from '../../src/spline/index.ts';
@@ -64,6 +70,7 @@ const SAMPLES: Record<string, unknown[][]> = {
   ],
   'controls.removeHelp': [[null], [6]],
   'exportMenu.pngFailed': [['no canvas']],
+  'share.tooLong': [[1_200_000, 1_000_000]],
   'exportMenu.loadFailed': [['not JSON.']],
   'exportSvg.title': [
     [{ curve: 'open', knots: new Float64Array(4), k: 6, d: [0, 14] }, 12],
@@ -236,6 +243,12 @@ describe('the Japanese strings', () => {
   it('have exactly the English keys, none empty, none left in English, placeholders kept', () => {
     const problems: string[] = [];
     compare(EN, JA, '', problems);
+    expect(problems).toEqual([]);
+  });
+
+  it('of the share dialog (a catalogue of its own, page only) have the English keys too', () => {
+    const problems: string[] = [];
+    compare(SHARE_CATALOGUES.en, SHARE_CATALOGUES.ja, 'share', problems);
     expect(problems).toEqual([]);
   });
 

@@ -1,0 +1,75 @@
+import { elementSnippet, iframeSnippet, iframeSrc, shareLink } from '../formats/snippets.ts';
+import { type Lang, SHARE_CATALOGUES } from '../i18n/index.ts';
+import { MAX_LINK } from '../model/limits.ts';
+import type { AppState } from '../model/state.ts';
+import { createShareDialog, type ShareDialog } from '../view/share/shareDialog.ts';
+
+/** The teaching page's Share button, which the page renames when its language changes. */
+export interface ShareButton {
+  button: HTMLButtonElement;
+  /** Relabels the button in `lang` (a new dialog is built in that language when next opened). */
+  setLang(lang: Lang): void;
+}
+
+/**
+ * The base URL the snippets load knotshift-embed.js and embed.html from: the page's own folder,
+ * where `npm run build` puts them next to index.html (and where the dev server serves them).
+ */
+export function shareBase(win: Window): string {
+  return new URL('.', win.location.href).href;
+}
+
+/**
+ * Adds the Share button to the teaching page's header (`where`, before its language switch). It opens the share dialog for the
+ * figure shown at that moment (`state()`), in the page's language (`lang()`). The dialog's code
+ * lives here, on the page: the element (knotshift-embed.js) never loads it.
+ */
+export function addShareButton(
+  where: HTMLElement,
+  state: () => AppState | null,
+  lang: () => Lang,
+): ShareButton {
+  const doc = where.ownerDocument;
+  const win = doc.defaultView!;
+  const button = doc.createElement('button');
+  button.type = 'button';
+  button.className = 'page-share';
+  button.setAttribute('data-testid', 'share');
+  button.setAttribute('aria-haspopup', 'dialog');
+  let dialog: { lang: Lang; ui: ShareDialog } | null = null;
+  const setLang = (l: Lang) => {
+    const S = SHARE_CATALOGUES[l];
+    button.textContent = S.open;
+    button.title = S.openHelp;
+  };
+  setLang(lang());
+  button.addEventListener('click', () => {
+    const s = state();
+    if (!s) return;
+    const l = lang();
+    if (dialog?.lang !== l) {
+      dialog?.ui.destroy();
+      const ui = createShareDialog(doc, SHARE_CATALOGUES[l]);
+      // Focus goes back to the button that opened it (Escape, Close or the backdrop).
+      ui.element.addEventListener('close', () => button.focus());
+      dialog = { lang: l, ui };
+    }
+    const S = SHARE_CATALOGUES[l];
+    const base = shareBase(win);
+    const tooLong = (text: string) =>
+      text.length > MAX_LINK ? { none: S.tooLong(text.length, MAX_LINK) } : text;
+    dialog.ui.open((c) => {
+      const src = iframeSrc(base, s, c);
+      const fits = src.length <= MAX_LINK;
+      return {
+        link: tooLong(shareLink(win.location.href, s, c.lang)),
+        element: elementSnippet(base, s, c),
+        iframe: fits ? iframeSnippet(base, s, c) : tooLong(src),
+        preview: fits ? src : null,
+      };
+    }, l);
+  });
+  // Before the language switch, which keeps its place at the header's end.
+  where.insertBefore(button, where.querySelector('.lang-switch'));
+  return { button, setLang };
+}

@@ -1,0 +1,89 @@
+import type { Lang } from '../i18n/index.ts';
+import type { AppState } from '../model/state.ts';
+import { formatLink } from './link.ts';
+import { ALL_PANELS, type Panel } from './panels.ts';
+import type { Toolbar } from './toolbar.ts';
+
+/** What a teacher chooses in the share dialog for the element and iframe snippets. */
+export interface ShareChoices {
+  panels: ReadonlySet<Panel>;
+  toolbar: Toolbar;
+  readonly: boolean;
+  lang: Lang;
+  /** The iframe's accessible name (its `title`). */
+  title: string;
+}
+
+/** Text made safe inside an HTML attribute value in double quotes, or inside an element. */
+export function escapeHtml(text: string): string {
+  return text
+    .replace(/&/g, '&amp;')
+    .replace(/</g, '&lt;')
+    .replace(/>/g, '&gt;')
+    .replace(/"/g, '&quot;')
+    .replace(/'/g, '&#39;');
+}
+
+/**
+ * The element's attributes (embed.html's query keys) for a state and the choices, in order; a
+ * null value is a boolean attribute. The state is written as formatLink writes it (every number
+ * in full, shortest round-trip precision), so it reproduces the same control points exactly.
+ * Defaults are left out: every panel, the toolbar a panel choice implies, no toolbar when read-only.
+ */
+export function shareAttributes(state: AppState, c: ShareChoices): [string, string | null][] {
+  const out: [string, string | null][] = [];
+  for (const part of formatLink(state).split('&')) {
+    const eq = part.indexOf('=');
+    out.push([part.slice(0, eq), part.slice(eq + 1)]);
+  }
+  const panels = ALL_PANELS.filter((p) => c.panels.has(p));
+  if (panels.length < ALL_PANELS.length) out.push(['panels', panels.join(',')]);
+  const onlyFigure = panels.length === 1 && panels[0] === 'figure';
+  if (c.readonly) out.push(['readonly', null]);
+  else if (c.toolbar !== (onlyFigure ? 'minimal' : 'full')) out.push(['toolbar', c.toolbar]);
+  out.push(['lang', c.lang]);
+  return out;
+}
+
+/** A query value %-encoded, keeping the knots' ',' and ';' readable (URLSearchParams reads both). */
+const queryValue = (v: string) => encodeURIComponent(v).replace(/%2C/gi, ',').replace(/%3B/gi, ';');
+
+/** The `<script>` and `<knot-shift-demo>` lines for a page beside `base` + knotshift-embed.js. */
+export function elementSnippet(base: string, state: AppState, c: ShareChoices): string {
+  const attrs = shareAttributes(state, c)
+    .map(([k, v]) => (v === null ? ` ${k}` : ` ${k}="${escapeHtml(v)}"`))
+    .join('');
+  const script = escapeHtml(new URL('knotshift-embed.js', base).href);
+  return `<script type="module" src="${script}"></script>\n<knot-shift-demo${attrs}></knot-shift-demo>`;
+}
+
+/** embed.html's URL (next to `base`) for a state and the choices. */
+export function iframeSrc(base: string, state: AppState, c: ShareChoices): string {
+  const query = shareAttributes(state, c)
+    .map(([k, v]) => (v === null ? k : `${k}=${queryValue(v)}`))
+    .join('&');
+  return `${new URL('embed.html', base).href}?${query}`;
+}
+
+/**
+ * An `<iframe>` of embed.html for hosts that allow only iframes: sandboxed (scripts, and downloads
+ * for the Save buttons), its height an estimate (a host script may follow `knotshift:resize`).
+ */
+export function iframeSnippet(base: string, state: AppState, c: ShareChoices): string {
+  const height = c.panels.size === 1 ? 620 : 1200;
+  return (
+    `<iframe title="${escapeHtml(c.title)}" sandbox="allow-scripts allow-downloads" ` +
+    `width="100%" height="${height}" src="${escapeHtml(iframeSrc(base, state, c))}"></iframe>`
+  );
+}
+
+/**
+ * The teaching page's link to a state: `page` (its URL) with `lang` in its query and the state
+ * in its hash, exactly as the page writes its own address.
+ */
+export function shareLink(page: string, state: AppState, lang: Lang): string {
+  const url = new URL(page);
+  url.hash = '';
+  url.searchParams.set('lang', lang);
+  return `${url.href}#${formatLink(state)}`;
+}

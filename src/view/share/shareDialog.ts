@@ -1,0 +1,245 @@
+import { ALL_PANELS, type Panel } from '../../formats/panels.ts';
+import type { ShareChoices } from '../../formats/snippets.ts';
+import { TOOLBARS, type Toolbar } from '../../formats/toolbar.ts';
+import type { Lang, ShareMessages } from '../../i18n/index.ts';
+import { windowOf } from '../dom.ts';
+import { uniqueId } from '../marks.ts';
+
+/** The three things the dialog offers, each with its test hook. */
+export type ShareKind = 'link' | 'element' | 'iframe';
+
+/** What the dialog shows for some choices: each text, or a reason it has none; the preview's URL. */
+export interface ShareTexts {
+  link: string | { none: string };
+  element: string | { none: string };
+  iframe: string | { none: string };
+  /** embed.html with the choices (the iframe snippet's src), or null when there is none. */
+  preview: string | null;
+}
+
+/** The open share dialog's handle. */
+export interface ShareDialog {
+  element: HTMLDialogElement;
+  /** Shows it as a modal for the current figure, in the page's language. */
+  open(texts: (c: ShareChoices) => ShareTexts, lang: Lang): void;
+  destroy(): void;
+}
+
+/** How long the preview waits for the choices to settle before it reloads. */
+const PREVIEW_DELAY_MS = 250;
+
+/**
+ * The share dialog: a modal `<dialog>` with choices (parts, toolbar, read-only, language, the
+ * iframe's title), the link and the two snippets (each read-only, with a Copy button and a
+ * status), and a live preview of the iframe snippet. It draws into `doc`; what it shows comes
+ * from the `texts` function given to open().
+ */
+export function createShareDialog(doc: Document, S: ShareMessages): ShareDialog {
+  const win = windowOf(doc);
+  const el = <K extends keyof HTMLElementTagNameMap>(
+    tag: K,
+    attrs: Record<string, string> = {},
+    text = '',
+  ): HTMLElementTagNameMap[K] => {
+    const e = doc.createElement(tag);
+    for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+    if (text) e.textContent = text;
+    return e;
+  };
+  const dialog = el('dialog', { class: 'share-dialog', 'data-testid': 'share-dialog' });
+  const headingId = uniqueId('share-title');
+  dialog.setAttribute('aria-labelledby', headingId);
+  const head = el('div', { class: 'share-head' });
+  const close = el('button', { type: 'button', 'data-testid': 'share-close' }, S.close);
+  close.addEventListener('click', () => dialog.close());
+  head.append(el('h2', { id: headingId }, S.title), close);
+  dialog.append(head, el('p', { class: 'share-intro' }, S.intro));
+
+  const body = el('div', { class: 'share-body' });
+  const left = el('div', { class: 'share-main' });
+  body.append(left);
+  dialog.append(body);
+
+  // The choices.
+  const form = el('form', { class: 'share-choices', method: 'dialog' });
+  form.addEventListener('submit', (e) => e.preventDefault());
+  const group = (legend: string) => {
+    const fs = el('fieldset');
+    fs.append(el('legend', {}, legend));
+    form.append(fs);
+    return fs;
+  };
+  const check = (
+    parent: HTMLElement,
+    type: 'checkbox' | 'radio',
+    name: string,
+    value: string,
+    text: string,
+  ) => {
+    const label = el('label');
+    const input = el('input', { type, name, value, 'data-testid': `share-${name}-${value}` });
+    label.append(input, el('span', {}, text));
+    parent.append(label);
+    return input;
+  };
+  const panelsBox = group(S.panels);
+  const panelInputs = ALL_PANELS.map((p) =>
+    check(panelsBox, 'checkbox', 'panel', p, S.panelNames[p] ?? p),
+  );
+  const panelNote = el('p', { class: 'share-note', role: 'status' });
+  panelsBox.append(panelNote);
+  const toolbarBox = group(S.toolbar);
+  const toolbarName = uniqueId('share-toolbar');
+  const toolbarInputs = [...TOOLBARS].reverse().map((t) => {
+    const input = check(toolbarBox, 'radio', 'toolbar', t, S.toolbarNames[t] ?? t);
+    input.name = toolbarName;
+    return input;
+  });
+  const readonlyLabel = el('label', { class: 'share-check' });
+  const readonlyInput = el('input', { type: 'checkbox', 'data-testid': 'share-readonly' });
+  readonlyLabel.append(readonlyInput, el('span', {}, S.readonly));
+  toolbarBox.append(readonlyLabel);
+  const langBox = group(S.language);
+  const langName = uniqueId('share-lang');
+  const langInputs = (['en', 'ja'] as const).map((l) => {
+    const input = check(langBox, 'radio', 'lang', l, l === 'en' ? 'English' : '日本語');
+    input.name = langName;
+    input.parentElement!.lang = l;
+    return input;
+  });
+  const titleLabel = el('label', { class: 'share-title-field' });
+  const titleInput = el('input', { type: 'text', 'data-testid': 'share-title' });
+  titleLabel.append(el('span', {}, S.frameTitle), titleInput);
+  form.append(titleLabel);
+  left.append(el('h3', {}, S.choices), form);
+
+  // The three texts, each with Copy and a status.
+  const outputs = new Map<
+    ShareKind,
+    { area: HTMLTextAreaElement; copy: HTMLButtonElement; status: HTMLElement }
+  >();
+  for (const [kind, label, note] of [
+    ['link', S.link, S.linkNote],
+    ['element', S.element, ''],
+    ['iframe', S.iframe, ''],
+  ] as const) {
+    const section = el('section', { class: 'share-output' });
+    const id = uniqueId(`share-${kind}`);
+    const row = el('div', { class: 'share-output-head' });
+    row.append(el('label', { for: id }, label));
+    const copy = el('button', { type: 'button', 'data-testid': `share-copy-${kind}` }, S.copy);
+    const status = el('span', {
+      class: 'share-status',
+      role: 'status',
+      'data-testid': `share-${kind}-status`,
+    });
+    row.append(copy, status);
+    const area = el('textarea', {
+      id,
+      readonly: '',
+      spellcheck: 'false',
+      rows: kind === 'link' ? '2' : '4',
+      'data-testid': `share-${kind}`,
+    });
+    section.append(row, area);
+    if (note) section.append(el('p', { class: 'share-note' }, note));
+    left.append(section);
+    copy.addEventListener('click', async () => {
+      const text = area.value;
+      try {
+        await win.navigator.clipboard.writeText(text);
+        status.textContent = S.copied;
+      } catch {
+        // No clipboard here (an insecure origin, a denied permission): select it for Ctrl+C.
+        area.focus();
+        area.select();
+        status.textContent = S.selected;
+      }
+    });
+    outputs.set(kind, { area, copy, status });
+  }
+
+  // The live preview: the iframe snippet itself, sized by the height it reports.
+  const side = el('div', { class: 'share-preview' });
+  const frame = el('iframe', {
+    sandbox: 'allow-scripts',
+    title: S.preview,
+    'data-testid': 'share-preview',
+  });
+  side.append(el('h3', {}, S.preview), el('p', { class: 'share-note' }, S.previewNote), frame);
+  body.append(side);
+  doc.body.append(dialog);
+
+  let texts: ((c: ShareChoices) => ShareTexts) | null = null;
+  let timer = 0;
+  let shown = '';
+  const choices = (): ShareChoices => ({
+    panels: new Set(ALL_PANELS.filter((_, j) => panelInputs[j]!.checked)) as Set<Panel>,
+    toolbar: (toolbarInputs.find((i) => i.checked)?.value ?? 'full') as Toolbar,
+    readonly: readonlyInput.checked,
+    lang: (langInputs.find((i) => i.checked)?.value ?? 'en') as Lang,
+    title: titleInput.value,
+  });
+  const update = (now = false) => {
+    if (!texts) return;
+    // A snippet needs one part at least: the last one stays checked.
+    if (!panelInputs.some((i) => i.checked)) {
+      panelInputs[0]!.checked = true;
+      panelNote.textContent = S.onePanel;
+    }
+    for (const i of toolbarInputs) i.disabled = readonlyInput.checked;
+    const t = texts(choices());
+    for (const [kind, o] of outputs) {
+      const v = t[kind];
+      o.area.value = typeof v === 'string' ? v : v.none;
+      o.copy.disabled = typeof v !== 'string';
+      o.status.textContent = '';
+    }
+    win.clearTimeout(timer);
+    const show = () => {
+      if (t.preview !== null && t.preview !== shown) {
+        shown = t.preview;
+        frame.src = t.preview;
+      }
+    };
+    if (now) show();
+    else timer = win.setTimeout(show, PREVIEW_DELAY_MS);
+  };
+  form.addEventListener('input', () => {
+    panelNote.textContent = '';
+    update();
+  });
+  form.addEventListener('change', () => update());
+  const onMessage = (e: MessageEvent) => {
+    const data = e.data as { type?: unknown; height?: unknown } | null;
+    if (e.source !== frame.contentWindow || data?.type !== 'knotshift:resize') return;
+    if (typeof data.height === 'number' && Number.isFinite(data.height))
+      frame.style.height = `${Math.ceil(data.height) + 2}px`;
+  };
+  win.addEventListener('message', onMessage);
+  dialog.addEventListener('close', () => {
+    win.clearTimeout(timer);
+  });
+
+  return {
+    element: dialog,
+    open(fn, lang) {
+      texts = fn;
+      for (const i of panelInputs) i.checked = true;
+      for (const i of toolbarInputs) i.checked = i.value === 'full';
+      readonlyInput.checked = false;
+      for (const i of langInputs) i.checked = i.value === lang;
+      titleInput.value = S.defaultFrameTitle;
+      panelNote.textContent = '';
+      // The preview keeps its page when it would show the same URL again.
+      update(true);
+      dialog.showModal();
+      close.focus();
+    },
+    destroy() {
+      win.clearTimeout(timer);
+      win.removeEventListener('message', onMessage);
+      dialog.remove();
+    },
+  };
+}

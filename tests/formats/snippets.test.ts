@@ -1,0 +1,109 @@
+// @vitest-environment happy-dom
+import { describe, expect, it } from 'vitest';
+import { parseLink } from '../../src/formats/link.ts';
+import { ALL_PANELS } from '../../src/formats/panels.ts';
+import {
+  elementSnippet,
+  escapeHtml,
+  iframeSnippet,
+  iframeSrc,
+  type ShareChoices,
+  shareAttributes,
+  shareLink,
+} from '../../src/formats/snippets.ts';
+import { presetState } from '../../src/model/presets.ts';
+import type { AppState } from '../../src/model/state.ts';
+
+const all: ShareChoices = {
+  panels: new Set(ALL_PANELS),
+  toolbar: 'full',
+  readonly: false,
+  lang: 'en',
+  title: 'knotshift',
+};
+// Knots whose shortest decimal forms are long, tiny, huge and negative: each must come back exact.
+const odd: AppState = {
+  curve: 'closed',
+  knots: new Float64Array([0.1 + 0.2, -1 / 3, 1e21, 5e-324, 123.456789012345, -0, 7, 2 ** 0.5]),
+  k: 2,
+  d: [Math.PI, -Math.E],
+};
+
+describe('share snippets', () => {
+  it('escape every character that could end an attribute or start a tag', () => {
+    expect(escapeHtml(`"'<>&`)).toBe('&quot;&#39;&lt;&gt;&amp;');
+  });
+
+  it('write the state exactly: the link, the attributes and the iframe query read back to the same numbers', () => {
+    const back = (text: string) => {
+      const r = parseLink(text);
+      if (!r.ok) throw new Error(r.error);
+      return r.state;
+    };
+    const link = shareLink('https://school.example/ks/index.html?lang=ja#old', odd, 'en');
+    expect(
+      link.startsWith('https://school.example/ks/index.html?lang=en#curve=closed&knots='),
+    ).toBe(true);
+    const fromLink = back(link.slice(link.indexOf('#')));
+    expect([...fromLink.knots]).toEqual([...odd.knots].map((v) => (Object.is(v, -0) ? 0 : v)));
+    expect([fromLink.k, fromLink.d]).toEqual([odd.k, odd.d]);
+    const attrs = new Map(shareAttributes(odd, all));
+    const fromAttrs = back(
+      ['curve', 'knots', 'k', 'd'].map((k) => `${k}=${attrs.get(k)}`).join('&'),
+    );
+    expect([...fromAttrs.knots]).toEqual([...fromLink.knots]);
+    // The iframe's query as embed.html reads it (URLSearchParams: '+' would be a space there).
+    const query = new URL(iframeSrc('https://school.example/ks/', odd, all)).searchParams;
+    expect(query.get('knots')).toBe(attrs.get('knots'));
+    expect(query.get('knots')).toContain('1e+21');
+  });
+
+  it('leave out defaults and say what differs: panels, toolbar, readonly, lang', () => {
+    const fig2 = presetState('fig2')!;
+    const names = (c: Partial<ShareChoices>) =>
+      shareAttributes(fig2, { ...all, ...c })
+        .map(([k, v]) => (v === null ? k : `${k}=${v}`))
+        .slice(4);
+    expect(names({})).toEqual(['lang=en']);
+    expect(names({ panels: new Set(['figure']), toolbar: 'minimal' })).toEqual([
+      'panels=figure',
+      'lang=en',
+    ]);
+    expect(names({ panels: new Set(['figure']), toolbar: 'full' })).toEqual([
+      'panels=figure',
+      'toolbar=full',
+      'lang=en',
+    ]);
+    expect(names({ panels: new Set(['errata', 'figure']), toolbar: 'none', lang: 'ja' })).toEqual([
+      'panels=figure,errata',
+      'toolbar=none',
+      'lang=ja',
+    ]);
+    expect(names({ readonly: true, toolbar: 'minimal' })).toEqual(['readonly', 'lang=en']);
+  });
+
+  it('stay inert whatever the base URL and the title hold', () => {
+    const base = 'https://x.example/a"b<c>&d/';
+    const title = `"><script>alert(1)</script><img src=x onerror=alert(2)>&'`;
+    const html = `${elementSnippet(base, odd, { ...all, title })}\n${iframeSnippet(base, odd, { ...all, title })}`;
+    // A template's content is parsed as HTML but inert (nothing loads, nothing runs).
+    const template = document.createElement('template');
+    template.innerHTML = html;
+    const doc = template.content;
+    expect([...doc.querySelectorAll('*')].map((e) => e.localName)).toEqual([
+      'script',
+      'knot-shift-demo',
+      'iframe',
+    ]);
+    const frame = doc.querySelector('iframe')!;
+    expect(frame.getAttribute('title')).toBe(title);
+    expect(frame.getAttribute('sandbox')).toBe('allow-scripts allow-downloads');
+    expect(new URL(frame.getAttribute('src')!).pathname).toBe('/a%22b%3Cc%3E&d/embed.html');
+    expect(doc.querySelector('script')!.getAttribute('src')).toBe(
+      'https://x.example/a%22b%3Cc%3E&d/knotshift-embed.js',
+    );
+    expect(doc.querySelector('knot-shift-demo')!.getAttribute('knots')).toBe(
+      new Map(shareAttributes(odd, all)).get('knots'),
+    );
+  });
+});
