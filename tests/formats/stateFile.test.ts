@@ -54,7 +54,7 @@ describe('stateToJson / parseStateJson', () => {
     const text = stateToJson({ curve: 'open', knots, k: 50_000, d: [1, 2] });
     expect(text.length).toBeLessThan(MAX_STATE_TEXT);
     expect(read(text).knots).toEqual(knots);
-  });
+  }, 30_000); // a deep compare of 200,000 numbers: seconds when the machine is loaded
 
   // A valid file plus `more` (JSON members): a repeated key overrides (JSON.parse keeps the last).
   const file = (more: string) =>
