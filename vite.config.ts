@@ -1,3 +1,4 @@
+import { fileURLToPath } from 'node:url';
 import { defineConfig, type Plugin } from 'vite';
 import { knotshiftMath } from './scripts/vite-katex.ts';
 
@@ -31,9 +32,26 @@ function devBundles(): Plugin {
   };
 }
 
+/**
+ * d3-zoom imports d3-transition only to interrupt zoom transitions, which the figure never starts
+ * (src/view/figure/noTransitions.ts): built bundles get a no-op `interrupt` instead (−4.4 kB gzip).
+ * Only d3-zoom's import is redirected; anything else importing d3-transition gets the real one.
+ */
+function d3ZoomWithoutTransitions(): Plugin {
+  const stub = fileURLToPath(new URL('./src/view/figure/noTransitions.ts', import.meta.url));
+  return {
+    name: 'knotshift-d3-zoom-without-transitions',
+    enforce: 'pre',
+    resolveId(source, importer) {
+      if (source === 'd3-transition' && importer?.includes('/node_modules/d3-zoom/')) return stub;
+      return null;
+    },
+  };
+}
+
 export default defineConfig({
   // TeX → MathML at build time (virtual:knotshift-math), so KaTeX never reaches the browser.
-  plugins: [knotshiftMath(), devBundles()],
+  plugins: [knotshiftMath(), devBundles(), d3ZoomWithoutTransitions()],
   // Pre-bundled packages per checkout, not in node_modules/.vite: worktrees share one node_modules
   // (a symlink), and a dev server re-optimizing there breaks the imports of every other one.
   cacheDir: '.vite',

@@ -1,0 +1,8 @@
+/**
+ * d3-transition's `interrupt`, for d3-zoom alone (vite.config.ts resolves d3-zoom's import of
+ * d3-transition here in builds). d3-zoom interrupts the zoom transitions it may have started on
+ * the figure before each gesture; the figure starts none (no double-click zoom, no transition
+ * passed to zoom.transform), so there is nothing to interrupt, and the bundle is spared
+ * d3-transition, d3-timer and d3-ease (4.4 kB gzip).
+ */
+export function interrupt(): void {}
