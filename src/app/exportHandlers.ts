@@ -21,7 +21,9 @@ export function exportHandlers(
   strings: Messages,
   load: (state: AppState) => void,
 ): ExportHandlers {
-  const svg = () => exportSvg(figure.element, controller.state, { strings: strings.exportSvg });
+  // The fitted view, whatever the person's zoom: a saved figure shows the whole curve.
+  const svg = () =>
+    figure.fitted((el) => exportSvg(el, controller.state, { strings: strings.exportSvg }));
   return {
     svg,
     png: () => exportPng(svg(), figure.element.ownerDocument, strings.exportPng),

@@ -12,6 +12,7 @@ import { type AppState, cloneState, sameState } from '../model/state.ts';
 import { minKnots } from '../spline/index.ts';
 import { createExportMenu } from '../view/export/menu.ts';
 import { Figure } from '../view/figure/figure.ts';
+import { fitViewButton } from '../view/figure/zoom.ts';
 import { buildLayout } from '../view/layout.ts';
 import { focusOverflowingMath } from '../view/math.ts';
 import { createErrataPanel } from '../view/panels/errataPanel.ts';
@@ -181,6 +182,7 @@ export function mountApp(
             arrows = on;
             render();
           },
+          fitView: () => figure?.fitView(),
         },
         D.controls,
         toolbar === 'minimal',
@@ -188,6 +190,9 @@ export function mountApp(
     : null;
 
   if (options.copyLink === false) controls?.hide('copy-link');
+  // No toolbar (read-only): the figure's corner has Fit view, since zoom and pan are not edits.
+  if (figure && L.figure && !controls)
+    fitViewButton(L.figure, D.controls.fitView, D.controls.fitViewHelp, () => figure.fitView());
   const alert = (text: string) => {
     L.alert.textContent = text;
   };

@@ -108,6 +108,9 @@ export const en = {
     redo: 'Redo',
     copy: 'Copy link',
     arrows: 'ΔQ arrows',
+    fitView: 'Fit view',
+    fitViewHelp:
+      'Shows the whole curve again (zoom with the mouse wheel or two fingers; pan by pressing on empty space or with two fingers).',
   },
   /** Visible strings of the legend. */
   legend: {

@@ -177,6 +177,9 @@ export const ja: Messages = {
     redo: 'やり直し',
     copy: 'リンクをコピー',
     arrows: 'ΔQ の矢印',
+    fitView: '全体を表示',
+    fitViewHelp:
+      '曲線全体を表示し直します。拡大・縮小はホイールか2本の指で、移動は空いた所を押したまま動かすか2本の指で行います。',
   },
   legend: {
     before: '移動前の曲線',

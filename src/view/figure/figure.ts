@@ -17,6 +17,7 @@ import {
 import { Knots, nearestKnot } from './knots.ts';
 import { DragOverlay } from './overlay.ts';
 import { Scene } from './scene.ts';
+import { Zoom } from './zoom.ts';
 
 /**
  * What the figure asks of the page: the gestures it saw, in model units (y up). The controller
@@ -71,6 +72,7 @@ export class Figure {
   private readonly marks: Marks;
   private readonly knots: Knots;
   private readonly overlay: DragOverlay;
+  private readonly zoom: Zoom;
   private readonly markerId = uniqueId('ks-arrow');
   private readonly helpId = uniqueId('ks-help');
   private model: Model | null = null;
@@ -144,21 +146,41 @@ export class Figure {
       markerId: this.markerId,
     });
     this.root.on('dblclick', (event: MouseEvent) => this.onDoubleClick(event));
+    // After the knots' drag, so a press on a knot is the drag's (it stops the event there).
+    this.zoom = new Zoom(this.element, {
+      allow: (event) =>
+        handlers.shifting() === null &&
+        (event.type !== 'mousedown' || this.knots.under(event as MouseEvent) === null),
+      zoomed: (t) => {
+        if (handlers.shifting() !== null) return;
+        this.scene.zoomTo(t);
+        if (this.model) this.render(this.model, this.selected, this.options);
+      },
+      size: () => [this.scene.width, this.scene.height],
+    });
   }
 
   /** Sets the pixel size (from the container's width) and redraws. */
   resize(width: number): void {
+    const version = this.scene.version;
     this.scene.resize(width);
+    if (this.scene.version !== version) this.zoom.set(this.scene.transform);
     if (this.model) this.render(this.model, this.selected, this.options);
   }
 
-  /** Draws everything from the model: scales are fitted here, and kept while a shift is in progress. */
+  /**
+   * Draws everything from the model. The view is fitted here only when asked (the first render,
+   * fitView: a preset, link or file, the Fit view button), never after a move (issue 10, defect 2).
+   */
   render(model: Model, selected: number | null, options: FigureOptions): void {
     this.model = model;
     this.selected = selected;
     this.options = options;
     const { scene, layers } = this;
-    if (this.handlers.shifting() === null && scene.needsFit(model)) scene.fit(model);
+    if (this.handlers.shifting() === null && scene.needsFit()) {
+      scene.fit(model);
+      this.zoom.set(scene.transform);
+    }
     for (const svg of [this.root, ...this.overlay.svgs])
       svg
         .attr('viewBox', `0 0 ${scene.width} ${scene.height}`)
@@ -191,8 +213,27 @@ export class Figure {
     if (redraw && this.model) this.render(this.model, this.selected, this.options);
   }
 
+  /**
+   * Runs `fn` (an export) on the figure drawn fitted to its content, whatever the person's zoom,
+   * so a saved figure shows the whole curve; then draws the person's view again.
+   */
+  fitted<T>(fn: (svg: SVGSVGElement) => T): T {
+    const model = this.model;
+    if (!model) return fn(this.element);
+    const view = this.scene.snapshot();
+    this.scene.fit(model);
+    this.render(model, this.selected, this.options);
+    try {
+      return fn(this.element);
+    } finally {
+      this.scene.restore(view);
+      this.render(model, this.selected, this.options);
+    }
+  }
+
   /** Removes the figure and its drag layers (their listeners go with them). */
   destroy(): void {
+    this.zoom.cancel();
     for (const svg of [this.root, ...this.overlay.svgs]) svg.remove();
     this.model = null;
   }

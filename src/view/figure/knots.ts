@@ -111,13 +111,7 @@ export class Knots {
     private readonly helpId: string,
   ) {
     this.dots = layer.append('path').attr('class', 'ks-knot-dots').node()!;
-    const near = (event: MouseEvent | Touch) => {
-      if (!this.interactive || !this.model || handlers.shifting() !== null) return null;
-      const rect = svg.getBoundingClientRect();
-      const px = ((event.clientX - rect.left) * scene.width) / (rect.width || 1);
-      const py = ((event.clientY - rect.top) * scene.height) / (rect.height || 1);
-      return nearestKnot(this.model, scene, px, py);
-    };
+    const near = (event: MouseEvent | Touch) => this.under(event);
     const root = svg as unknown as EventTarget;
     // A drag focuses the knot it takes (the nearest); the browser's own focus on mousedown would
     // then move to the topmost knot under the pointer, a neighbour on a dense curve. Captured,
@@ -201,6 +195,19 @@ export class Knots {
           h.shiftEnd(k);
         })
     );
+  }
+
+  /**
+   * The knot a press at this pointer or touch would drag (within the touch radius), or null: none
+   * when the knots take no drags (read-only) or a gesture is in progress.
+   */
+  under(event: { clientX: number; clientY: number }): number | null {
+    const { scene, svg } = this;
+    if (!this.interactive || !this.model || this.handlers.shifting() !== null) return null;
+    const rect = svg.getBoundingClientRect();
+    const px = ((event.clientX - rect.left) * scene.width) / (rect.width || 1);
+    const py = ((event.clientY - rect.top) * scene.height) / (rect.height || 1);
+    return nearestKnot(this.model, scene, px, py);
   }
 
   /** Knot k's handle (paper index), if it has one now. */

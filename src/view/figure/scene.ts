@@ -1,4 +1,5 @@
 import { scaleLinear } from 'd3-scale';
+import { type ZoomTransform, zoomIdentity } from 'd3-zoom';
 import type { Model } from '../../model/model.ts';
 
 /** Bounds [x0, x1, y0, y1] of every knot and control point, before and after, in model units. */
@@ -18,9 +19,26 @@ export function bounds(model: Model): [number, number, number, number] {
   return [x0, x1, y0, y1];
 }
 
+/** The padding of a fitted view, px: the knots' rings and labels stay inside the frame. */
+export const FIT_PAD = 28;
+
+/** What a view is made of (Scene.snapshot): restoring it draws the same pixels. */
+export interface View {
+  width: number;
+  height: number;
+  fitted: [number, number, number, number] | null;
+  stale: boolean;
+  transform: ZoomTransform;
+}
+
 /**
  * The figure's pixel size and its equal-unit scales from model units (y up) to px: every part of
- * the figure reads `sx` and `sy` from here at draw time, since a fit replaces them.
+ * the figure reads `sx` and `sy` from here at draw time, since a fit or a zoom replaces them.
+ *
+ * The view changes only when the person asks (zoom, pan, Fit view), a preset, link or file loads
+ * (`invalidate`), or the figure is resized (issue 10, defect 2): never after a move, so the dragged
+ * knot stays under the pointer. `sx`/`sy` are the fitted scales with the zoom `transform` on top
+ * (`transform.rescaleX`): a zoom redraws at the new scales, marks and labels keep their px size.
  */
 export class Scene {
   /** Model x to px. */
@@ -31,42 +49,82 @@ export class Scene {
   width = 600;
   /** The figure's height in px (set by fit, from the content's aspect). */
   height = 420;
-  /** Counts the fits: what was drawn with other scales (a different version) must be redrawn. */
+  /** Counts the scale changes: what was drawn with other scales (a different version) must be redrawn. */
   version = 0;
-  private fittedWidth = 0;
-
-  /** Sets the width in px (from the container's width); the next render refits. */
-  resize(width: number): void {
-    this.width = Math.max(240, Math.round(width));
-  }
-
-  /** Makes the next render fit the content, whether or not it still fits (a preset, a link). */
-  invalidate(): void {
-    this.fittedWidth = 0;
-  }
+  /** The zoom and pan on top of the fitted view, in px (identity: the fitted view). */
+  transform: ZoomTransform = zoomIdentity;
+  /** The fitted scales (no zoom). */
+  private fx = scaleLinear();
+  private fy = scaleLinear();
+  /** The content bounds the view was last fitted to (a resize fits them again), or none yet. */
+  private fitted: [number, number, number, number] | null = null;
+  /** Whether the next render fits the content (nothing fitted yet, a load, Fit view). */
+  private stale = true;
 
   /**
-   * Keeps the scales while the content still fits well, so the figure does not jump after each
-   * move; refits when something left the frame, the content fills too little of it, or the size changed.
+   * Sets the width in px (from the container's width). A fitted view is fitted again to the same
+   * content bounds at the new width, keeping the model point at its centre and the zoom relative
+   * to the fit: a narrower phone or window still shows what it showed, only smaller (px per unit
+   * kept instead would crop a fitted curve on every narrowing).
    */
-  needsFit(model: Model): boolean {
-    if (this.fittedWidth !== this.width) return true;
-    const [x0, x1, y0, y1] = bounds(model);
-    const px = [this.sx(x0), this.sx(x1)];
-    const py = [this.sy(y1), this.sy(y0)];
-    const inside =
-      px[0]! >= 4 && px[1]! <= this.width - 4 && py[0]! >= 4 && py[1]! <= this.height - 4;
-    const fills =
-      px[1]! - px[0]! > 0.6 * (this.width - 56) || py[1]! - py[0]! > 0.6 * (this.height - 56);
-    return !(inside && fills);
+  resize(width: number): void {
+    const w = Math.max(240, Math.round(width));
+    if (w === this.width) return;
+    const centre = [this.sx.invert(this.width / 2), this.sy.invert(this.height / 2)] as const;
+    this.width = w;
+    if (!this.fitted || this.stale) return;
+    const { k } = this.transform;
+    this.frame(this.fitted);
+    const [bx, by] = [this.fx(centre[0]), this.fy(centre[1])];
+    this.transform = zoomIdentity.translate(w / 2 - k * bx, this.height / 2 - k * by).scale(k);
+    this.rescale();
   }
 
-  /** Equal-unit scales that fit every knot and control point, y up. */
+  /** Makes the next render fit the content (a preset, a link, a file, Fit view). */
+  invalidate(): void {
+    this.stale = true;
+  }
+
+  /** Whether the next render must fit: only after `invalidate` or before the first fit, never after a move. */
+  needsFit(): boolean {
+    return this.stale;
+  }
+
+  /** Equal-unit scales that fit every knot and control point, before and after the move, y up; no zoom. */
   fit(model: Model): void {
-    this.fittedWidth = this.width;
-    this.version += 1;
-    const [x0, x1, y0, y1] = bounds(model);
-    const pad = 28;
+    this.fitted = bounds(model);
+    this.stale = false;
+    this.frame(this.fitted);
+    this.transform = zoomIdentity;
+    this.rescale();
+  }
+
+  /** Zooms and pans the fitted view by `t` (px): the scales a zoom gesture asks for. */
+  zoomTo(t: ZoomTransform): void {
+    this.transform = t;
+    this.rescale();
+  }
+
+  /** The view as it is, to restore later (an export draws the fitted view, then the person's again). */
+  snapshot(): View {
+    const { width, height, fitted, stale, transform } = this;
+    return { width, height, fitted, stale, transform };
+  }
+
+  /** Restores a snapshot. */
+  restore(v: View): void {
+    this.width = v.width;
+    this.fitted = v.fitted;
+    this.stale = v.stale;
+    if (v.fitted) this.frame(v.fitted);
+    this.height = v.height;
+    this.transform = v.transform;
+    this.rescale();
+  }
+
+  /** The fitted scales and height for content bounds at the current width. */
+  private frame([x0, x1, y0, y1]: [number, number, number, number]): void {
+    const pad = FIT_PAD;
     const w = Math.max(x1 - x0, 1e-9);
     const h = Math.max(y1 - y0, 1e-9);
     const aspect = Math.min(1.1, Math.max(0.5, h / w));
@@ -76,11 +134,17 @@ export class Scene {
     const s = Math.min((this.width - 2 * pad) / w, (this.height - 2 * pad) / h);
     const cx = (this.width - s * w) / 2;
     const cy = (this.height - s * h) / 2;
-    this.sx = scaleLinear()
+    this.fx = scaleLinear()
       .domain([x0, x1])
       .range([cx, cx + s * w]);
-    this.sy = scaleLinear()
+    this.fy = scaleLinear()
       .domain([y0, y1])
       .range([this.height - cy, this.height - cy - s * h]);
+  }
+
+  private rescale(): void {
+    this.sx = this.transform.rescaleX(this.fx);
+    this.sy = this.transform.rescaleY(this.fy);
+    this.version += 1;
   }
 }

@@ -16,6 +16,8 @@ export interface ControlHandlers {
   redo(): void;
   copyLink(): void;
   arrows(on: boolean): void;
+  /** Fits the figure's view to the curve again (zoom and pan are view state, not an edit). */
+  fitView?(): void;
 }
 
 /** What the toolbar shows. */
@@ -64,7 +66,9 @@ export class Controls {
       this.button(move, 'reset', S.reset, S.resetHelp, () => h.reset());
       this.button(move, 'undo', S.undo, 'Ctrl+Z / ⌘Z', () => h.undo());
       this.button(move, 'redo', S.redo, 'Ctrl+Shift+Z / ⌘⇧Z', () => h.redo());
-      this.arrowsBox(group('ks-group-view'), h);
+      const view = group('ks-group-view');
+      this.arrowsBox(view, h);
+      this.fitViewButton(view, h);
       return;
     }
     const g1 = group('ks-group-shape');
@@ -116,6 +120,15 @@ export class Controls {
     const g4 = group('ks-group-view');
     this.button(g4, 'copy-link', S.copy, '', () => h.copyLink());
     this.arrowsBox(g4, h);
+    this.fitViewButton(g4, h);
+  }
+
+  private fitViewButton(
+    parent: ReturnType<typeof select<HTMLDivElement, unknown>>,
+    h: ControlHandlers,
+  ) {
+    const fit = h.fitView;
+    if (fit) this.button(parent, 'fit-view', this.strings.fitView, this.strings.fitViewHelp, fit);
   }
 
   private arrowsBox(

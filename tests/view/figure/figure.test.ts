@@ -95,7 +95,7 @@ describe('Figure', () => {
     expect(h.log).toEqual(['start 5']);
   });
 
-  it('keeps its scales while a shift is in progress, and refits once it ended', () => {
+  it('keeps its scales during and after a shift, however far it went; refits on fitView only', () => {
     const h = controllerLike();
     const { box, figure } = mount(h.handlers);
     figure.render(buildModel(fig2()), 6, { arrows: false, labels: true });
@@ -106,6 +106,8 @@ describe('Figure', () => {
     expect(centre(box, 1)).toEqual(before);
     h.gesture.active = null;
     figure.render(far, 6, { arrows: false, labels: true });
+    expect(centre(box, 1)).toEqual(before); // issue 10, defect 2: the view never jumps
+    figure.fitView();
     expect(centre(box, 1)).not.toEqual(before);
   });
 

@@ -1,7 +1,8 @@
+import { zoomIdentity } from 'd3-zoom';
 import { describe, expect, it } from 'vitest';
 import { buildModel } from '../../../src/model/model.ts';
-import { presetState } from '../../../src/model/presets.ts';
-import { bounds, Scene } from '../../../src/view/figure/scene.ts';
+import { presetState, presets } from '../../../src/model/presets.ts';
+import { bounds, FIT_PAD, Scene } from '../../../src/view/figure/scene.ts';
 
 describe('scene', () => {
   const model = buildModel(presetState('fig3')!);
@@ -17,26 +18,115 @@ describe('scene', () => {
       }
   });
 
-  it('fits equal units, y up, inside the padded frame; keeps them until the size or content asks', () => {
+  it('fits equal units, y up, inside the padded frame', () => {
     const scene = new Scene();
     scene.resize(720);
-    expect(scene.needsFit(model)).toBe(true);
+    expect(scene.needsFit()).toBe(true);
     scene.fit(model);
     const s = scene.sx(1) - scene.sx(0);
     expect(s).toBeGreaterThan(0);
     expect(scene.sy(1) - scene.sy(0)).toBeCloseTo(-s, 9);
     const [x0, x1, y0, y1] = bounds(model);
-    expect(scene.sx(x0)).toBeGreaterThanOrEqual(28 - 1e-9);
-    expect(scene.sx(x1)).toBeLessThanOrEqual(720 - 28 + 1e-9);
-    expect(scene.sy(y1)).toBeGreaterThanOrEqual(28 - 1e-9);
-    expect(scene.sy(y0)).toBeLessThanOrEqual(scene.height - 28 + 1e-9);
+    expect(scene.sx(x0)).toBeGreaterThanOrEqual(FIT_PAD - 1e-9);
+    expect(scene.sx(x1)).toBeLessThanOrEqual(720 - FIT_PAD + 1e-9);
+    expect(scene.sy(y1)).toBeGreaterThanOrEqual(FIT_PAD - 1e-9);
+    expect(scene.sy(y0)).toBeLessThanOrEqual(scene.height - FIT_PAD + 1e-9);
     expect(scene.height).toBeGreaterThanOrEqual(240);
-    expect(scene.needsFit(model)).toBe(false);
-    // A move that leaves the frame asks for a refit; so does a new width.
+    expect(scene.needsFit()).toBe(false);
+  });
+
+  it('keeps the view after any move, even one that leaves the frame; refits only when invalidated', () => {
+    const scene = new Scene();
+    scene.resize(720);
+    scene.fit(model);
+    const [sx, sy, version] = [scene.sx, scene.sy, scene.version];
+    // A move far out of the frame (the old scene refitted here, and the knot left the pointer).
     const far = buildModel({ ...presetState('fig3')!, k: 3, d: [0, 1e4] });
-    expect(scene.needsFit(far)).toBe(true);
-    scene.resize(500);
-    expect(scene.needsFit(model)).toBe(true);
+    expect(scene.needsFit()).toBe(false);
+    expect([scene.sx, scene.sy, scene.version]).toEqual([sx, sy, version]);
+    scene.invalidate();
+    expect(scene.needsFit()).toBe(true);
+    scene.fit(far);
+    expect(scene.version).toBe(version + 1);
+    expect(scene.sy(bounds(far)[3])).toBeGreaterThanOrEqual(FIT_PAD - 1e-9);
+  });
+
+  it('every Example-menu preset is fitted with its move (after-control points) inside the frame', () => {
+    for (const p of presets.filter((p) => !p.stress)) {
+      const m = buildModel(presetState(p.id)!);
+      for (const width of [350, 720, 1200]) {
+        const scene = new Scene();
+        scene.resize(width);
+        scene.fit(m);
+        for (const a of [m.controlAfter, m.controlBefore, m.knotsAfter])
+          for (let i = 0; i < a.length; i += 2) {
+            const [x, y] = [scene.sx(a[i]!), scene.sy(a[i + 1]!)];
+            expect(x, `${p.id} @${width}`).toBeGreaterThanOrEqual(FIT_PAD - 1e-6);
+            expect(x, `${p.id} @${width}`).toBeLessThanOrEqual(scene.width - FIT_PAD + 1e-6);
+            expect(y, `${p.id} @${width}`).toBeGreaterThanOrEqual(FIT_PAD - 1e-6);
+            expect(y, `${p.id} @${width}`).toBeLessThanOrEqual(scene.height - FIT_PAD + 1e-6);
+          }
+      }
+    }
+  });
+
+  it('zooms by a transform about its point: rescaled scales, a new version; a fit undoes it', () => {
+    const scene = new Scene();
+    scene.resize(720);
+    scene.fit(model);
+    const fitted = [scene.sx.invert(100), scene.sy.invert(80)];
+    const s0 = scene.sx(1) - scene.sx(0);
+    const v = scene.version;
+    // Zoom ×3 about the px point (100, 80), as d3-zoom's wheel does.
+    scene.zoomTo(zoomIdentity.translate(100, 80).scale(3).translate(-100, -80));
+    expect(scene.version).toBe(v + 1);
+    expect(scene.sx(1) - scene.sx(0)).toBeCloseTo(3 * s0, 9);
+    expect(scene.sx(fitted[0]!)).toBeCloseTo(100, 9);
+    expect(scene.sy(fitted[1]!)).toBeCloseTo(80, 9);
+    scene.invalidate();
+    scene.fit(model);
+    expect(scene.transform).toEqual(zoomIdentity);
+    expect(scene.sx(1) - scene.sx(0)).toBeCloseTo(s0, 9);
+  });
+
+  it('a resize keeps the model point at the centre and the zoom relative to the fit', () => {
+    const scene = new Scene();
+    scene.resize(720);
+    scene.fit(model);
+    const s0 = scene.sx(1) - scene.sx(0);
+    scene.zoomTo(zoomIdentity.translate(-200, -50).scale(2));
+    const centre = [scene.sx.invert(360), scene.sy.invert(scene.height / 2)];
+    const zoomed = (scene.sx(1) - scene.sx(0)) / s0;
+    scene.resize(360);
+    const refit = new Scene();
+    refit.resize(360);
+    refit.fit(model);
+    const s1 = refit.sx(1) - refit.sx(0);
+    expect((scene.sx(1) - scene.sx(0)) / s1).toBeCloseTo(zoomed, 9);
+    expect(scene.sx(centre[0]!)).toBeCloseTo(180, 9);
+    expect(scene.sy(centre[1]!)).toBeCloseTo(scene.height / 2, 9);
+    expect(scene.height).toBe(refit.height);
+    // Unzoomed, a resize is the fit at the new width.
+    const plain = new Scene();
+    plain.resize(720);
+    plain.fit(model);
+    plain.resize(360);
+    expect(plain.sx(10)).toBeCloseTo(refit.sx(10), 9);
+    expect(plain.sy(10)).toBeCloseTo(refit.sy(10), 9);
+  });
+
+  it('a snapshot restores the same scales after a fit (an export draws the fitted view)', () => {
+    const scene = new Scene();
+    scene.resize(720);
+    scene.fit(model);
+    scene.zoomTo(zoomIdentity.translate(30, -20).scale(1.7));
+    const [a, b] = [scene.sx(12), scene.sy(34)];
+    const snap = scene.snapshot();
+    scene.fit(buildModel({ ...presetState('fig3')!, k: 3, d: [0, 40] }));
+    scene.restore(snap);
+    expect(scene.sx(12)).toBeCloseTo(a, 9);
+    expect(scene.sy(34)).toBeCloseTo(b, 9);
+    expect(scene.needsFit()).toBe(false);
   });
 
   it('never goes below 240 px wide', () => {
