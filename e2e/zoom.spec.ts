@@ -346,3 +346,72 @@ test('Fit view is there with readonly, and the wheel zooms a readonly figure', a
   await settle(page);
   expectSameView(await viewOf(page), v0, 'after Fit view');
 });
+
+test('a 100,000-knot figure: wheel steps within a frame redraw once, about the pointer, and the moved knot still drags under it', async ({
+  page,
+}) => {
+  test.setTimeout(180_000);
+  const count = 100_000;
+  const k = count >> 1;
+  const pts: string[] = [];
+  for (let j = 0; j < count; j++) {
+    const x = (100 * j) / (count - 1);
+    pts.push(`${x.toFixed(3)},${(50 + 18 * Math.sin(x / 8)).toFixed(3)}`);
+  }
+  await page.setViewportSize({ width: 1280, height: 800 });
+  await page.goto(`/#curve=open&knots=${pts.join(';')}&k=${k}`);
+  await expect(page.getByTestId(`knot-${k}`)).toBeVisible({ timeout: 60_000 });
+  await page.locator('.ks-figure').scrollIntoViewIfNeeded();
+  await settle(page);
+  const v0 = await viewOf(page, k - 1, k + 1);
+  const [kx, ky] = await screenOf(page, k);
+  const m = toModel(v0, [kx + 30, ky]);
+  // Five wheel steps in one task, at a point 30 px right of the moved knot: the dense figure's
+  // dots path (rewritten whenever the scales change) is written once, in the next frame; that
+  // frame's redraw time is measured (the frame's callbacks until ours, which runs after it).
+  const { writes, ms } = await page.getByTestId('figure').evaluate(
+    async (svg, [x, y]) => {
+      const dots = svg.querySelector('.ks-knot-dots')!;
+      let writes = 0;
+      const seen = new MutationObserver((list) => {
+        writes += list.length;
+      });
+      seen.observe(dots, { attributes: true, attributeFilter: ['d'] });
+      for (let i = 0; i < 5; i++)
+        svg.dispatchEvent(
+          new WheelEvent('wheel', {
+            deltaY: -60,
+            clientX: x,
+            clientY: y,
+            bubbles: true,
+            cancelable: true,
+          }),
+        );
+      const ms = await new Promise<number>((res) =>
+        requestAnimationFrame((ts) => res(performance.now() - ts)),
+      );
+      await new Promise((res) => requestAnimationFrame(() => requestAnimationFrame(res)));
+      seen.disconnect();
+      return { writes, ms };
+    },
+    [kx + 30, ky],
+  );
+  console.log(`100k knots: one wheel-zoom redraw took ${ms.toFixed(0)} ms`);
+  expect(writes).toBe(1);
+  const v1 = await viewOf(page, k - 1, k + 1);
+  expect(v1.s / v0.s).toBeGreaterThan(1.5);
+  const q = toScreen(v1, m);
+  expect(Math.hypot(q[0] - (kx + 30), q[1] - ky)).toBeLessThan(1);
+  // The moved knot drags with the pointer at the new scales.
+  const [x, y] = await screenOf(page, k);
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x + 20, y - 15, { steps: 5 });
+  await settle(page);
+  const dot = await screenOf(page, k);
+  expect(Math.hypot(dot[0] - (x + 20), dot[1] - (y - 15))).toBeLessThan(1);
+  await page.mouse.up();
+  await settle(page);
+  const after = await screenOf(page, k);
+  expect(Math.hypot(after[0] - (x + 20), after[1] - (y - 15))).toBeLessThan(1);
+});
