@@ -57,13 +57,25 @@ for (const preset of ['fig2', 'fig3'])
     page,
   }) => {
     await open(page, `preset=${preset}&panels=figure`);
-    expect(await visibleControls(page)).toEqual(['reset', 'undo', 'redo', 'show-arrows']);
+    expect(await visibleControls(page)).toEqual([
+      'reset',
+      'undo',
+      'redo',
+      'show-arrows',
+      'fit-view',
+    ]);
     await open(page, `preset=${preset}&panels=figure&toolbar=full`);
-    expect((await visibleControls(page)).length).toBe(preset === 'fig2' ? 18 : 16);
+    expect((await visibleControls(page)).length).toBe(preset === 'fig2' ? 19 : 17);
     await open(page, `preset=${preset}&panels=figure&toolbar=none`);
     expect(await visibleControls(page)).toEqual([]);
     await open(page, `preset=${preset}&toolbar=minimal`);
-    expect(await visibleControls(page)).toEqual(['reset', 'undo', 'redo', 'show-arrows']);
+    expect(await visibleControls(page)).toEqual([
+      'reset',
+      'undo',
+      'redo',
+      'show-arrows',
+      'fit-view',
+    ]);
     await open(page, `preset=${preset}&toolbar=full&readonly`);
     expect(await visibleControls(page)).toEqual([]);
   });
@@ -83,5 +95,5 @@ test('a bad toolbar value says so and keeps the default', async ({ page }) => {
   await expect(page.getByTestId('alert')).toHaveText(
     'toolbar must be one of none, minimal, full (got "some").',
   );
-  expect(await visibleControls(page)).toEqual(['reset', 'undo', 'redo', 'show-arrows']);
+  expect(await visibleControls(page)).toEqual(['reset', 'undo', 'redo', 'show-arrows', 'fit-view']);
 });

@@ -190,7 +190,7 @@ export function mountApp(
     : null;
 
   if (options.copyLink === false) controls?.hide('copy-link');
-  // No toolbar (read-only): the figure's corner has Fit view, since zoom and pan are not edits.
+  // No toolbar (read-only): Fit view under the figure, since zoom and pan are not edits.
   if (figure && L.figure && !controls)
     fitViewButton(L.figure, D.controls.fitView, D.controls.fitViewHelp, () => figure.fitView());
   const alert = (text: string) => {

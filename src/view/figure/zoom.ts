@@ -89,7 +89,7 @@ export class Zoom {
 }
 
 /**
- * A Fit view button in the figure's own corner, for a figure without a toolbar (read-only, or
+ * A Fit view button under the figure (appended to its box), for a figure without a toolbar (read-only, or
  * `toolbar="none"`): zooming and panning need no edit rights, so neither does undoing them.
  */
 export function fitViewButton(
