@@ -219,6 +219,34 @@ test.describe('desktop 1280×800', () => {
     expect(await page.getByTestId('curve-before').getAttribute('d')).toBe(zoomed);
   });
 
+  test('a resize keeps the model point at the centre and the zoom relative to the fitted view', async ({
+    page,
+  }) => {
+    await open(page);
+    const v0 = await viewOf(page);
+    const p = await emptySpot(page);
+    await page.mouse.move(p[0], p[1]);
+    await page.mouse.wheel(0, -400);
+    await settle(page);
+    await settle(page);
+    const v1 = await viewOf(page);
+    const b1 = await figureBox(page);
+    const centre = toModel(v1, [b1.x + b1.width / 2, b1.y + b1.height / 2]);
+    await page.setViewportSize({ width: 900, height: 800 });
+    await expect.poll(async () => (await figureBox(page)).width).not.toBe(b1.width);
+    await settle(page);
+    const b2 = await figureBox(page);
+    const v2 = await viewOf(page);
+    const q = toScreen(v2, centre);
+    expect(Math.hypot(q[0] - (b2.x + b2.width / 2), q[1] - (b2.y + b2.height / 2))).toBeLessThan(1);
+    expect(v2.s / v1.s).toBeCloseTo(b2.width / b1.width, 1);
+    // Fit view at the new size undoes the same relative zoom.
+    await page.getByTestId('fit-view').click();
+    await settle(page);
+    const zoom = v1.s / v0.s;
+    expect((await viewOf(page)).s * zoom).toBeCloseTo(v2.s, 1);
+  });
+
   test('every preset of the Example menu is fitted with its move in the frame', async ({
     page,
   }) => {
