@@ -22,13 +22,16 @@ export function exportHandlers(
   strings: Messages,
   load: (state: AppState) => void,
 ): ExportHandlers {
-  // Saved figures carry the key the legend panel shows (the same entries and colours) and a caption.
+  // The fitted view, whatever the person's zoom, so a saved figure shows the whole curve; it
+  // carries the key the legend panel shows (the same entries and colours) and a caption.
   const svg = (caption = '') =>
-    exportSvg(figure.element, controller.state, {
-      strings: strings.exportSvg,
-      legend: legendEntries(strings.legend),
-      caption,
-    });
+    figure.fitted((el) =>
+      exportSvg(el, controller.state, {
+        strings: strings.exportSvg,
+        legend: legendEntries(strings.legend),
+        caption,
+      }),
+    );
   return {
     svg,
     png: (caption = '') => exportPng(svg(caption), figure.element.ownerDocument, strings.exportPng),
