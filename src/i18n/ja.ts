@@ -10,7 +10,7 @@ const curveName = (curve: Curve) => (curve === 'open' ? '開曲線' : '閉曲線
 
 // No-break spaces keep "k = 6" on one line: Japanese text may otherwise break anywhere.
 const setting = (m: Setting & { n: number }) =>
-  `（${curveName(m.curve)}、n\u00a0=\u00a0${m.n}, k\u00a0=\u00a0${m.k}）`;
+  `（${curveName(m.curve)}、n\u00a0=\u00a0${m.n}、k\u00a0=\u00a0${m.k}）`;
 
 /** One erratum's texts in Japanese; `printed` / `corrected` replace a TeX form that is prose. */
 export interface ErratumTextJa {
@@ -30,39 +30,39 @@ export const ERRATA_JA: Readonly<Record<ErratumId, ErratumTextJa>> = {
     where: '概要、結論 ii)',
     note: '「開曲線」と「閉曲線」が入れ替わっています。本文（式(41)）とあとがきは正しく書かれています。',
     measure:
-      '「対称」なのは閉曲線（n = 11, k = 6）か、印刷どおり開曲線（n = 12, k = 4）かを max |m(k−i) − m(k+i)| で比較',
-    printed: '\\text{閉曲線：ほぼ対称，開曲線：対称}',
-    corrected: '\\text{開曲線：ほぼ対称，閉曲線：対称}',
+      '「対称」なのは閉曲線（n = 11、k = 6）か、印刷どおり開曲線（n = 12、k = 4）かを max |m(k−i) − m(k+i)| で比較',
+    printed: '\\text{閉曲線：ほぼ対称、開曲線：対称}',
+    corrected: '\\text{開曲線：ほぼ対称、閉曲線：対称}',
   },
   'forward-elimination-sign': {
     where: '3.1節と付録2、前進消去',
     note: '前進消去の各段で −1/a′ ≈ −(2 − √3) が掛かりますが、印刷では符号が落ちています。',
-    measure: '前進消去後の ΔP′ᵢ / ΔPₖ（n = 12, k = 6, i = 6…11）',
+    measure: '前進消去後の ΔP′ᵢ / ΔPₖ（n = 12、k = 6、i = 6…11）',
   },
   'eq7-exponent': {
     where: '式(7)',
     note: '中括弧の中の指数は、付録の式(A.3)と同じく 2(i − 1) です。',
-    measure: 'm_i（開曲線、n = 5…30, k = 4…n−1）',
+    measure: 'm_i（開曲線、n = 5…30、k = 4…n−1）',
   },
   'eq19-factor': {
     where: '式(19)、k = 1',
     note: '先頭の係数は −1/17 ではなく −1/71（b₄ = 71）です。',
-    measure: 'm_i（開曲線、n = 6…30, k = 1）',
+    measure: 'm_i（開曲線、n = 6…30、k = 1）',
   },
   'c4-square': {
     where: 'c₄（k = 2）、式(28)の後',
     note: '2乗されるのは 71 だけです。',
-    measure: 'm_i（開曲線、n = 5…30, k = 2）',
+    measure: 'm_i（開曲線、n = 5…30、k = 2）',
   },
   'eq31-exponent': {
     where: '式(31)、k = 3',
     note: '印刷された式を厳密解と照合して見つかったものです。指数は、対になる式(19)、(25)と同じく 2(i − 2) です。印刷どおりでは i = n − 2 の m が 1.8% ずれます。',
-    measure: 'm_i（開曲線、n = 6…9, k = 3）',
+    measure: 'm_i（開曲線、n = 6…9、k = 3）',
   },
   'c5-exponent': {
     where: 'c₅（k = 3）、式(34)の後',
     note: '論文自身の消去法と照合して見つかったものです。c₅ = (6 − ΔQ₄)/71 で、ΔQ₄ は式(31)に i = n − 4 を代入したものなので、指数は c₃、c₄ と同じく 2(n − 6) です。印刷の形は印刷された式(31)から導かれたもので、印刷どおりでは n = 5 の m₃ が 1.727285 になります（厳密値 1.696429、訂正後 1.696435）。',
-    measure: 'm_i（開曲線、n = 5…7, k = 3）',
+    measure: 'm_i（開曲線、n = 5…7、k = 3）',
   },
   'eq37-38-factor': {
     where: '式(37)、(38)、閉曲線',
@@ -98,18 +98,18 @@ export const ERRATA_JA: Readonly<Record<ErratumId, ErratumTextJa>> = {
     where: '付録2、式(A.1)の最終行',
     note: '中括弧の中は、(A.2) の c_{n−k} = 6 + (7 − 4√3)c_{n−k−1} のとおり c_{n−k−1} です。すぐ上の行 ΔQ_{n−i} = −cᵢ(√3 − 2)^{n−k−i+1}ΔP_k で i = n − k とおいたものと一致します。(A.3) と式(13) は正しく書かれています。',
     measure:
-      '(A.1) の最終行と (A.2) の cᵢ から求めた m_k と、論文自身の消去法の値との比較（n = 6…30, k = 4…n−2）',
+      '(A.1) の最終行と (A.2) の cᵢ から求めた m_k と、論文自身の消去法の値との比較（n = 6…30、k = 4…n−2）',
   },
   'appendix2-series-brace': {
     where: '付録2、式(A.2)の後',
     note: '中括弧の閉じる位置が遅すぎます。6 が掛かるのは等比級数だけで、c₁ に掛かるのは (7 − 4√3)^{i−1} だけです。印刷どおりでは i = 4 で、c₄ = 6.4635 のところが 30.59 になります。次の行の (3 + 2√3){1 − (7 − 4√3)^{i−1}} + (7 − 4√3)^{i−1}c₁ は正しい形です。',
-    measure: '論文自身の消去法から求めた (A.1) の cᵢ との比較（n = 20, k = 4, i = 2…16）',
+    measure: '論文自身の消去法から求めた (A.1) の cᵢ との比較（n = 20、k = 4、i = 2…16）',
   },
   'appendix2-q4-left-side': {
     where: '付録2、ΔQ_{k−1} … ΔQ₁ の後退代入',
     note: '左辺は ΔQ₄ です。ΔQ_{k−1} = (√3 − 2)ΔQₖ, ΔQ_{k−2} = (√3 − 2)²ΔQₖ, … の連なりは、対角項が 2 + √3 である最後の行、第4行で終わります。次の行の ΔQ₃ = (−19/71)(√3 − 2)^{k−4}ΔQₖ は (−19/71)ΔQ₄ です。',
     measure:
-      '論文自身の消去法での 左辺（訂正 ΔQ₄、印刷 ΔQₖ）− (√3 − 2)^{k−4} ΔQₖ（n = 6…30, k = 5…n−1）',
+      '論文自身の消去法での 左辺（訂正 ΔQ₄、印刷 ΔQₖ）− (√3 − 2)^{k−4} ΔQₖ（n = 6…30、k = 5…n−1）',
   },
 };
 
@@ -196,12 +196,12 @@ export const ja: Messages = {
     referenceExp: '|i−k|',
     paper: '論文の式',
     k: (k) => `k = ${k}`,
-    curve: (curve, n, k) => `${curveName(curve)}、n = ${n}, k = ${k}`,
+    curve: (curve, n, k) => `${curveName(curve)}、n = ${n}、k = ${k}`,
     cyclic: '|i−k| は閉曲線を一周する向きに数えています',
     window: (a, b, n) => `i = ${a} … ${b}（全体は 0 … ${n}）`,
     clipped: (count, lo) => `${lo} 未満の ${count} 個の値は下端に描いています`,
     empty: '節点を動かすと、係数 mᵢ が表示されます。',
-    head: (curve, n, k) => `${curveName(curve)}、n = ${n}, k = ${k}`,
+    head: (curve, n, k) => `${curveName(curve)}、n = ${n}、k = ${k}`,
     aria: (head, k, mk, near, ratio, flips) =>
       `対数目盛で表した係数 |m_i|（${head}）：m_${k} = ${mk}` +
       (near.length ? `、その隣は ${near.join(', ')} …` : '') +
@@ -218,13 +218,13 @@ export const ja: Messages = {
     fourPercent: '4%',
     one: '100%',
     knot: (k) => `節点 ${k}`,
-    curve: (curve, n, k) => `${curveName(curve)}、n = ${n}, k = ${k}`,
+    curve: (curve, n, k) => `${curveName(curve)}、n = ${n}、k = ${k}`,
     window: (a, b, first, last) => `曲線セグメント i = ${a} … ${b}（全体は ${first} … ${last}）`,
     clipped: (count, lo) => `${lo} 未満の ${count} 個の値は下端に描いています`,
     overNote: (list) => `節点より大きく動くもの：${list}`,
     overItem: (i, d) => `セグメント ${i}（D = ${d}）`,
     empty: '節点を動かすと、曲線セグメントの相違量 Dᵢ が表示されます。',
-    head: (curve, n, k) => `${curveName(curve)}、n = ${n}, k = ${k}`,
+    head: (curve, n, k) => `${curveName(curve)}、n = ${n}、k = ${k}`,
     aria: (head, adjacent, k, then, away) =>
       `対数目盛で表した曲線セグメントの相違量 D_i（${head}）：節点 ${k} の両側は ${adjacent.join(' と ')}` +
       (then.length ? `、続いて ${then.join(', ')} …` : '') +
@@ -270,11 +270,11 @@ export const ja: Messages = {
     jsonHelp: '曲線、節点と移動を JSON ファイルに保存します。あとで読み込めます。',
     load: '状態を読み込む…',
     loadHelp: '「状態を保存」で保存したファイルを開きます。',
-    pngFailed: (why: string) => `PNG を作れませんでした: ${why}`,
+    pngFailed: (why: string) => `PNG を作れませんでした：${why}`,
     maybeNotSaved:
       'ファイルが保存されなかった場合：このウィジェットはサンドボックス化されたフレームの中で動いており、ブラウザはその sandbox 属性に allow-downloads があるときにだけファイルを保存します。',
     readFailed: 'ファイルを読めませんでした。',
-    loadFailed: (why: string) => `このファイルは読み込めません: ${why} 図は変わっていません。`,
+    loadFailed: (why: string) => `このファイルは読み込めません：${why}図は変わっていません。`,
   },
   stateFile: {
     tooLarge: (mb) => `ファイルが大きすぎます（${mb} MB を超えています）。`,
@@ -316,11 +316,11 @@ export const ja: Messages = {
   },
   exportSvg: {
     title: (s, n) =>
-      `knotshift — ${curveName(s.curve)}, n = ${n}` +
-      (s.k === null ? '' : `, 節点 P${s.k} を (${s.d[0]}, ${s.d[1]}) 移動`),
+      `knotshift — ${curveName(s.curve)}、n = ${n}` +
+      (s.k === null ? '' : `、節点 P${s.k} を (${s.d[0]}, ${s.d[1]}) 移動`),
     desc: (link: string) =>
       '一様3次Bスプライン：節点を一つ動かす前（実線）と後（破線）、制御点は移動前 ×、移動後 +' +
-      `（山崎・相澤, 1987）。状態の knotshift リンク: #${link}`,
+      `（山崎・相澤、1987）。状態の knotshift リンク：#${link}`,
   },
   announce: {
     none: 'まだ移動していません。節点をドラッグするか、Tab キーで節点を選んで矢印キーを押してください。',
@@ -392,8 +392,8 @@ export const ja: Messages = {
     },
   },
   presets: {
-    fig2: '図2（開曲線、n = 12, k = 6）',
-    fig3: '図3（閉曲線、n = 11, k = 6）',
+    fig2: '図2（開曲線、n = 12、k = 6）',
+    fig3: '図3（閉曲線、n = 11、k = 6）',
     circle: '円（閉曲線、節点 8 個）',
     zigzag: 'ジグザグ（開曲線、節点 9 個）',
     'letter-s': '文字 S の筆跡（開曲線、節点 9 個）',

@@ -187,6 +187,14 @@ const SAMPLES: Record<string, unknown[][]> = {
   'page.unchanged': [['The link has no knots.']],
   'page.unread': [['The link has no knots.']],
   'element.unchanged': [['The link has no knots.']],
+  'tables.nNote': [
+    ['open', 12],
+    ['closed', 11],
+  ],
+  'controls.countNote': [
+    ['open', 12],
+    ['closed', 11],
+  ],
 };
 
 const JAPANESE = /[\u3000-\u30ff\u3400-\u9fff\uff01-\uff5e]/;
@@ -312,5 +320,73 @@ describe('joinSentences', () => {
   it('puts a space after an English full stop and none after a Japanese one', () => {
     expect(joinSentences(['One.', 'Two.'])).toBe('One. Two.');
     expect(joinSentences(['一つ。', '二つ（注）', '三つ。'])).toBe('一つ。二つ（注）三つ。');
+  });
+});
+
+/** Samples whose arguments are themselves sentences: in Japanese, the Japanese ones. */
+const jaHead = JA.decayPlot.head('open', 12, 6);
+const SAMPLES_JA: Record<string, unknown[][]> = {
+  'decayPlot.aria': SAMPLES['decayPlot.aria']!.map(([, ...rest]) => [jaHead, ...rest]),
+  'differencesPlot.aria': SAMPLES['differencesPlot.aria']!.map(([, ...rest]) => [jaHead, ...rest]),
+};
+
+/** Every string of a catalogue, with each function entry called on its SAMPLES: [path, text]. */
+function strings(node: unknown, path = ''): [string, string][] {
+  if (typeof node === 'string') return [[path, node]];
+  if (typeof node === 'function')
+    return (SAMPLES_JA[path] ?? SAMPLES[path] ?? []).flatMap((args) =>
+      strings((node as (...a: unknown[]) => unknown)(...args), path),
+    );
+  if (Array.isArray(node)) return node.flatMap((v, j) => strings(v, `${path}[${j}]`));
+  if (typeof node === 'object' && node !== null)
+    return Object.entries(node).flatMap(([k, v]) => strings(v, path ? `${path}.${k}` : k));
+  return [];
+}
+
+const JA_CHAR = '[\\u3040-\\u30ff\\u3400-\\u9fff\\uff01-\\uff5e]';
+/**
+ * The other punctuation style, or a Latin comma or colon where Japanese text continues: full-width
+ * ，．; ", " or ": " beside a Japanese character; ", n = " between a setting's terms.
+ */
+const OTHER_STYLE = new RegExp(
+  `[，．]|${JA_CHAR}[ \\u00a0]*[,:]|,[ \\u00a0]*${JA_CHAR}|, ?[A-Za-z][ \\u00a0]*=`,
+);
+
+describe('one Japanese punctuation style', () => {
+  const all = [...strings(JA), ...strings(ERRATA_JA, 'errata')];
+
+  it('walks every string (the functions through their sample arguments)', () => {
+    expect(all.length).toBeGreaterThan(300);
+  });
+
+  it('uses 、 and 。 everywhere: no ，．, no Latin comma or colon inside Japanese text', () => {
+    const found = all.filter(([, text]) => OTHER_STYLE.test(text)).map(([p, t]) => `${p}: ${t}`);
+    expect(found).toEqual([]);
+  });
+
+  it('spells 一様3次Bスプライン one way wherever a spline is named', () => {
+    const splines = all.filter(([, text]) => /スプライン/.test(text));
+    expect(splines.length).toBeGreaterThan(0);
+    // Each スプライン follows 一様3次B (not 3次式, ３次, 三次, B-スプライン, ユニフォームな …).
+    const oneSpelling = (text: string) =>
+      text
+        .split('スプライン')
+        .slice(0, -1)
+        .every((before) => before.endsWith('一様3次B'));
+    for (const [path, text] of splines) expect(oneSpelling(text), `${path}: ${text}`).toBe(true);
+    expect(oneSpelling('ユニフォームな3次式Bスプライン')).toBe(false);
+  });
+
+  it('catches the other style (the check itself can fail)', () => {
+    for (const bad of [
+      '開曲線, n = 12',
+      'n = 12, k = 6',
+      '（山崎・相澤, 1987）',
+      '図：A，B',
+      '失敗: 理由',
+    ])
+      expect(OTHER_STYLE.test(bad), bad).toBe(true);
+    for (const good of ['開曲線、n = 12、k = 6', '(0, 14)', '−0.464, +0.124', 'curve, knots, k, d'])
+      expect(OTHER_STYLE.test(good), good).toBe(false);
   });
 });
