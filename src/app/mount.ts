@@ -55,6 +55,10 @@ export interface MountOptions {
   lang?: Lang;
   /** Called after every full render with its time in ms and the knot count (the page keeps it). */
   onDrawn?(ms: number, knots: number): void;
+  /** Show the tables' paper columns (printed, from printed Table 1, formula); default off. */
+  checkPaper?: boolean;
+  /** Called when the person turns "check the paper" on or off (the page remembers it). */
+  onCheckPaper?(on: boolean): void;
 }
 
 /** A mounted knotshift widget: the figure, its toolbar and its live tables. */
@@ -144,7 +148,13 @@ export function mountApp(
       )
     : null;
   const legend = L.legend ? new Legend(L.legend, D.legend) : null;
-  const tables = L.table1 || L.table2 ? new Tables(L.table1, L.table2, D.tables) : null;
+  const tables =
+    L.table1 || L.table2
+      ? new Tables(L.table1, L.table2, D.tables, {
+          checkPaper: options.checkPaper ?? false,
+          onCheckPaper: (on) => options.onCheckPaper?.(on),
+        })
+      : null;
   const decayPlot = L.decay ? createDecayPlot(L.decay, D.decayPlot) : null;
   const differencesPlot = L.differences
     ? createDifferencesPlot(L.differences, D.differencesPlot)

@@ -9,11 +9,13 @@ import { pickLang } from './lang.ts';
 import { type Mounted, mountApp } from './mount.ts';
 import { later, measure } from './steps.ts';
 import {
+  loadCheckPaper,
   loadDrawTime,
   loadState,
   markOpening,
   type RestorePlan,
   restorePlan,
+  saveCheckPaper,
   saveDrawTime,
   saveState,
   unfinishedOpening,
@@ -36,6 +38,7 @@ export function startPage(doc: Document): void {
   adoptStyles(doc);
   const query = langOf(new URLSearchParams(win.location.search).get('lang'));
   let lang: Lang = pickLang(query, doc);
+  let checkPaper = loadCheckPaper(win);
   let app: Mounted | null = null;
   /** Cancels an opening or a save still waiting for its task. */
   let cancelOpen: (() => void) | null = null;
@@ -68,6 +71,11 @@ export function startPage(doc: Document): void {
       lang,
       onState: persist,
       onDrawn: (ms, knots) => saveDrawTime(win, { ms, knots }),
+      checkPaper,
+      onCheckPaper: (on) => {
+        checkPaper = on;
+        saveCheckPaper(win, on);
+      },
     });
   };
 

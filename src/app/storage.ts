@@ -89,6 +89,19 @@ function get(win: Window, key: string): string | null {
   }
 }
 
+/** The key of the tables' "check the paper" switch: "1" while it is on (removed when off). */
+export const CHECK_PAPER_KEY = 'knotshift:check-paper';
+
+/** Remembers the tables' "check the paper" switch (where storage is allowed). */
+export function saveCheckPaper(win: Window, on: boolean): void {
+  put(win, CHECK_PAPER_KEY, on ? '1' : null);
+}
+
+/** Whether the person last left "check the paper" on (off where nothing is kept). */
+export function loadCheckPaper(win: Window): boolean {
+  return get(win, CHECK_PAPER_KEY) === '1';
+}
+
 /** Keeps how long drawing a big figure took (STEP_KNOTS knots or more; smaller ones say little). */
 export function saveDrawTime(win: Window, t: DrawTime): void {
   if (t.knots >= STEP_KNOTS) put(win, DRAWN_KEY, JSON.stringify({ knots: t.knots, ms: t.ms }));

@@ -81,6 +81,10 @@ export const en = {
     ) =>
       `Dᵢ computed from the printed Table 1 reproduces ${here.from} of ${here.total} printed values here (${both.from} of ${both.total} in Tables 2(a) and 2(b)); the exact Dᵢ reproduce ${here.exact} of ${here.total} (${both.exact} of ${both.total}).` +
       (all ? ' So Table 2 was computed from the rounded Table 1, its slips included.' : ''),
+    /** The switch that adds the paper's columns (printed, from printed Table 1, formula). */
+    checkPaper: 'Check the paper: printed values and formulas',
+    checkPaperHelp:
+      'Adds the columns that check the paper: its printed values, Dᵢ from its printed Table 1 and its corrected formulas. Save tables always keeps every column.',
   },
   /** Visible strings of the toolbar. */
   controls: {

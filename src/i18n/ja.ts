@@ -151,6 +151,9 @@ export const ja: Messages = {
     provenance: (here, both, all) =>
       `印刷された表1から計算した Dᵢ は、この表の論文記載値 ${here.total} 個のうち ${here.from} 個を再現します（表2(a)・(b) 合わせて ${both.total} 個のうち ${both.from} 個）。厳密値の Dᵢ が再現するのは ${here.total} 個のうち ${here.exact} 個です（${both.total} 個のうち ${both.exact} 個）。` +
       (all ? 'したがって表2は、丸められた表1から（その誤りも含めて）計算されたものです。' : ''),
+    checkPaper: '論文と照合：論文記載値と論文の式',
+    checkPaperHelp:
+      '論文と照合する列（論文記載値、印刷された表1から計算した Dᵢ、訂正した論文の式）を加えます。「表を保存」ではいつでもすべての列を保存します。',
   },
   controls: {
     toolbar: '図の操作',

@@ -1,12 +1,15 @@
 import { describe, expect, it } from 'vitest';
 import {
+  CHECK_PAPER_KEY,
   DRAWN_KEY,
+  loadCheckPaper,
   loadDrawTime,
   loadState,
   markOpening,
   OPENING_KEY,
   restorePlan,
   STORAGE_KEY,
+  saveCheckPaper,
   saveDrawTime,
   saveState,
   unfinishedOpening,
@@ -123,6 +126,27 @@ describe('a big stored figure is drawn unasked only when it will be drawn in tim
       saveDrawTime(refused.win, { knots: 100_000, ms: 1 });
       markOpening(refused.win, 100_000);
       expect(unfinishedOpening(refused.win)).toBeNull();
+    }
+  });
+});
+
+describe('the tables’ “check the paper” switch', () => {
+  it('is off until turned on, remembered on, and removed when turned off', () => {
+    const { win, data } = fakeWindow();
+    expect(loadCheckPaper(win)).toBe(false);
+    saveCheckPaper(win, true);
+    expect(data.get(CHECK_PAPER_KEY)).toBe('1');
+    expect(loadCheckPaper(win)).toBe(true);
+    saveCheckPaper(win, false);
+    expect(data.has(CHECK_PAPER_KEY)).toBe(false);
+    expect(loadCheckPaper(win)).toBe(false);
+  });
+
+  it('is off, without throwing, where storage is refused', () => {
+    for (const fail of ['access', 'set', 'all'] as const) {
+      const { win } = fakeWindow(fail);
+      expect(() => saveCheckPaper(win, true)).not.toThrow();
+      expect(loadCheckPaper(win)).toBe(false);
     }
   });
 });

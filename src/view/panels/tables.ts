@@ -28,6 +28,27 @@ interface Row {
   j: number;
 }
 
+/**
+ * The columns shown only when checking the paper (printed, from printed Table 1, paper formula):
+ * a class on their cells, and on the notes about them; CSS hides them unless the table box has
+ * CHECK_PAPER (tables.css). The cells stay in the DOM, so the rows' hooks and the CSV keep them.
+ */
+export const PAPER_COLUMN = 'ks-paper';
+/** The class on a table box that shows the paper's columns. */
+export const CHECK_PAPER = 'ks-check-paper';
+
+/** What a table's header cell is: the paper's (shown on "check the paper") or a student's. */
+const isPaperColumn = (kind: 'm' | 'D', column: number) =>
+  kind === 'm' ? column === 2 || column === 3 : column >= 2 && column <= 4;
+
+/** The tables' column policy: exact and measured, and the paper's columns on request. */
+export interface TablesOptions {
+  /** Show the printed values, D from the printed Table 1 and the paper's formula (default false). */
+  checkPaper?: boolean;
+  /** Called when the person turns "check the paper" on or off (the page remembers it). */
+  onCheckPaper?(on: boolean): void;
+}
+
 /** Tables 1 and 2, live: exact, printed (the paper's own n and k only), formula, measured. */
 export class Tables {
   private model: Model | null = null;
@@ -41,23 +62,58 @@ export class Tables {
 
   private readonly table1: HTMLElement;
   private readonly table2: HTMLElement;
+  /** The "check the paper" switch, before the tables in their section (none when detached). */
+  private readonly toggle: HTMLLabelElement | null = null;
 
-  /** Either table may be left out (null), not both: it is then built into a detached element. */
+  /**
+   * Either table may be left out (null), not both: it is then built into a detached element.
+   * When the tables sit in a section (the widget's layout), the "check the paper" switch goes
+   * first in it.
+   */
   constructor(
     table1: HTMLElement | null,
     table2: HTMLElement | null,
     private readonly strings: Messages['tables'] = en.tables,
+    options: TablesOptions = {},
   ) {
     // The detached one belongs to the given one's document, not to the global document.
     const doc = (table1 ?? table2)?.ownerDocument;
     if (!doc) throw new Error('Tables needs at least one of its two containers.');
     this.table1 = table1 ?? doc.createElement('div');
     this.table2 = table2 ?? doc.createElement('div');
+    this.setCheckPaper(options.checkPaper ?? false);
+    const section = (table1 ?? table2)!.parentElement;
+    if (section) {
+      const label = select(section)
+        .insert('label', ':first-child')
+        .attr('class', 'ks-check ks-check-paper-switch')
+        .attr('title', strings.checkPaperHelp);
+      label
+        .append('input')
+        .attr('type', 'checkbox')
+        .attr('data-testid', 'check-paper')
+        .property('checked', options.checkPaper ?? false)
+        .on('change', (e: Event) => {
+          const on = (e.target as HTMLInputElement).checked;
+          this.setCheckPaper(on);
+          options.onCheckPaper?.(on);
+        });
+      label.append('span').text(strings.checkPaper);
+      this.toggle = label.node();
+    }
   }
 
-  /** Removes both tables. */
+  /** Shows (true) or hides the paper's columns: printed, from printed Table 1, formula. */
+  setCheckPaper(on: boolean): void {
+    for (const el of [this.table1, this.table2]) el.classList.toggle(CHECK_PAPER, on);
+    const input = this.toggle?.querySelector('input');
+    if (input) input.checked = on;
+  }
+
+  /** Removes both tables and the switch. */
   destroy(): void {
     for (const el of [this.table1, this.table2]) el.replaceChildren();
+    this.toggle?.remove();
     this.model = null;
   }
 
@@ -170,6 +226,7 @@ export class Tables {
       .data(head)
       .join('th')
       .attr('scope', 'col')
+      .classed(PAPER_COLUMN, (_d, c) => isPaperColumn(kind, c))
       .text((d) => d);
     const tbody = table.append('tbody');
     const movedIndex = kind === 'm' ? model.k : null;
@@ -188,7 +245,7 @@ export class Tables {
       tr.append('th').attr('scope', 'row').text(r.i);
       tr.append('td').text(f6(e));
       if (fromPrinted) tr.attr('data-from-printed', attr(fromPrinted[r.j]));
-      const cell = tr.append('td').text(f4(pr));
+      const cell = tr.append('td').attr('class', PAPER_COLUMN).text(f4(pr));
       const fp = fromPrinted ? fromPrinted[r.j]! : null;
       if (pr !== null && fp !== null && round4(e) !== pr && round4(fp) === pr) {
         const reason = this.fromTable1(r.i, pr, fp, e);
@@ -217,10 +274,11 @@ export class Tables {
       }
       if (kind === 'D')
         tr.append('td')
-          .attr('class', 'ks-from-printed')
+          .attr('class', `ks-from-printed ${PAPER_COLUMN}`)
           .text(f6(fp))
           .attr('title', fp === null ? null : this.strings.fromPrintedHelp);
       tr.append('td')
+        .attr('class', PAPER_COLUMN)
         .text(paper ? f6(p) : '—')
         .attr('title', paper ? null : this.strings.noPaper);
       tr.append('td').text('—');
@@ -245,7 +303,7 @@ export class Tables {
       const both = count(fromP.both);
       select(el)
         .append('p')
-        .attr('class', 'ks-table-note')
+        .attr('class', `ks-table-note ${PAPER_COLUMN}`)
         .attr('data-testid', 'table2-provenance')
         .attr('data-reproduced', `${both.from}/${both.total}`)
         .attr('data-exact-reproduced', `${both.exact}/${both.total}`)

@@ -3,7 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { ja } from '../../../src/i18n/index.ts';
 import { buildModel } from '../../../src/model/model.ts';
 import { presetState } from '../../../src/model/presets.ts';
-import { Tables } from '../../../src/view/panels/tables.ts';
+import { CHECK_PAPER, PAPER_COLUMN, Tables } from '../../../src/view/panels/tables.ts';
 import { exact, printed } from '../../spline/tables.ts';
 
 /** Renders Table 2 of a preset into a detached element. */
@@ -71,5 +71,67 @@ describe('Table 2: printed, from the printed Table 1, exact', () => {
     expect(tr.hasAttribute('data-from-printed')).toBe(false);
     expect(tr.cells[3]!.textContent).toBe('—');
     expect(tr.cells.length).toBe(6);
+  });
+});
+
+describe('the column policy: exact and measured, the paper’s columns on “check the paper”', () => {
+  /** Both tables in a section, as the widget lays them out. */
+  function mount(options?: ConstructorParameters<typeof Tables>[3]) {
+    const section = document.createElement('section');
+    const [t1, t2] = [document.createElement('div'), document.createElement('div')];
+    section.append(t1, t2);
+    const tables = new Tables(t1, t2, undefined, options);
+    tables.render(buildModel(presetState('fig2')!));
+    return { section, t1, t2, tables };
+  }
+  /** The header cells of a table that CSS hides unless the box has CHECK_PAPER. */
+  const paperHeads = (el: HTMLElement) =>
+    [...el.querySelectorAll(`thead th.${PAPER_COLUMN}`)].map((th) => th.textContent);
+
+  it('marks printed, from printed Table 1 and formula (cells, heads, the provenance note) as the paper’s', () => {
+    const { t1, t2 } = mount();
+    expect(paperHeads(t1)).toEqual(['printed', 'paper formula']);
+    expect(paperHeads(t2)).toEqual(['printed', 'from printed Table 1', 'paper formula']);
+    const row = t2.querySelector<HTMLTableRowElement>('tr[data-testid="D-4"]')!;
+    expect([...row.cells].map((c) => c.classList.contains(PAPER_COLUMN))).toEqual([
+      false,
+      false,
+      true,
+      true,
+      true,
+      false,
+    ]);
+    expect(t2.querySelector('[data-testid="table2-provenance"]')!.classList).toContain(
+      PAPER_COLUMN,
+    );
+    // The student's columns are never the paper's.
+    const m6 = t1.querySelector<HTMLTableRowElement>('tr[data-testid="m-6"]')!;
+    expect(m6.cells[1]!.classList.contains(PAPER_COLUMN)).toBe(false);
+    expect(m6.cells[4]!.classList.contains(PAPER_COLUMN)).toBe(false);
+  });
+
+  it('starts off, puts its switch first in the section, and reports each change', () => {
+    const changes: boolean[] = [];
+    const { section, t1, t2 } = mount({ onCheckPaper: (on) => changes.push(on) });
+    const input = section.querySelector<HTMLInputElement>('[data-testid="check-paper"]')!;
+    expect(section.firstElementChild!.contains(input)).toBe(true);
+    expect(input.checked).toBe(false);
+    expect(t1.classList.contains(CHECK_PAPER) || t2.classList.contains(CHECK_PAPER)).toBe(false);
+    input.checked = true;
+    input.dispatchEvent(new Event('change'));
+    expect(t1.classList.contains(CHECK_PAPER) && t2.classList.contains(CHECK_PAPER)).toBe(true);
+    input.checked = false;
+    input.dispatchEvent(new Event('change'));
+    expect(t1.classList.contains(CHECK_PAPER)).toBe(false);
+    expect(changes).toEqual([true, false]);
+  });
+
+  it('starts on when asked, and a re-render keeps it', () => {
+    const { section, t1, tables } = mount({ checkPaper: true });
+    expect(section.querySelector<HTMLInputElement>('[data-testid="check-paper"]')!.checked).toBe(
+      true,
+    );
+    tables.render(buildModel(presetState('fig3')!));
+    expect(t1.classList.contains(CHECK_PAPER)).toBe(true);
   });
 });
