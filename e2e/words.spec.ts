@@ -106,3 +106,68 @@ test('a preset or a #preset= link refits the figure: Fig. 2 after a taller prese
   await page.getByTestId('preset').selectOption('fig2');
   expect(await height()).toBe(fresh);
 });
+
+// issue 10, words: what "knot" means, and why n is not the knot count, where a student reads them.
+test('the page says once, under its title, what a knot is here — in English and in Japanese', async ({
+  page,
+}) => {
+  const line = page.locator('#page-knot');
+  await expect(line).toBeVisible();
+  await expect(line).toHaveText(
+    'A knot here is a point the curve passes through (the paper’s “knot point”), not a knot value of a knot vector.',
+  );
+  await expect(page.getByTestId('legend')).toContainText('knot: a point the curve passes through');
+  await page.getByTestId('lang-ja').click();
+  await expect(page.locator('html')).toHaveAttribute('lang', 'ja');
+  await expect(line).toHaveText(
+    'ここでいう節点は、曲線が通る点（論文の「節点」）のことで、ノットベクトルのノット値ではありません。',
+  );
+  await expect(page.getByTestId('legend')).toContainText('節点：曲線が通る点');
+});
+
+test('beside “Knots 11” the toolbar says P₁ … P₁₁, n = 12, and Table 1 says why n differs', async ({
+  page,
+}) => {
+  const note = page.getByTestId('count-note');
+  await expect(page.getByTestId('count-knots')).toHaveValue('11');
+  await expect(note).toHaveText('P₁ … P₁₁, n = 12');
+  await expect(note).toHaveAttribute('title', /n − 1 knots P₁ … Pₙ₋₁, a closed one n \+ 1 knots/);
+  await expect(page.getByTestId('n-note')).toHaveText(
+    'n = 12 is the paper’s: control points Q₀ … Q₁₂ and 11 knots P₁ … P₁₁ (an open curve has n − 1 knots; Q₀ = Q₁ and Q₁₂ = Q₁₁ by the end conditions).',
+  );
+  // Table 1's rows are i = 0 … n.
+  await expect(page.locator('tr[data-testid^="m-"]')).toHaveCount(13);
+  // Computed from the figure shown, not written once: a closed curve, another count.
+  await page.getByTestId('preset').selectOption('fig3');
+  await expect(page.getByTestId('count-knots')).toHaveValue('12');
+  await expect(note).toHaveText('P₀ … P₁₁, n = 11');
+  await expect(page.getByTestId('n-note')).toHaveText(
+    'n = 11 is the paper’s: control points Q₀ … Q₁₁ and 12 knots P₀ … P₁₁ (a closed curve has n + 1 knots).',
+  );
+  await page.getByTestId('count-knots').fill('5');
+  await page.getByTestId('count-knots').press('Enter');
+  await expect(note).toHaveText('P₀ … P₄, n = 4');
+});
+
+test('the Japanese page uses one comma style: 、 and 。, never ，． or a Latin comma after Japanese', async ({
+  page,
+}) => {
+  await page.goto('/?lang=ja#preset=fig2');
+  await expect(page.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
+  await page.getByTestId('check-paper').check();
+  // Every text a person can read, and every tooltip.
+  const text = await page.evaluate(() =>
+    [
+      // biome-ignore lint/performance/useDomNodeTextContent: the text as rendered, what a person reads
+      document.body.innerText,
+      ...[...document.querySelectorAll('[title]')].map((e) => e.getAttribute('title')),
+      ...[...document.querySelectorAll('[data-reason]')].map((e) => e.getAttribute('data-reason')),
+      ...[...document.querySelectorAll('[aria-label]')].map((e) => e.getAttribute('aria-label')),
+    ].join('\n'),
+  );
+  expect(text).toMatch(/[、。]/);
+  const jp = '[\\u3040-\\u30ff\\u3400-\\u9fff\\uff01-\\uff5e]';
+  const other = new RegExp(`.{0,12}(?:[，．]|${jp} ?,|, ?${jp}|, ?[nk]\\s*=).{0,12}`, 'g');
+  expect(text.match(other) ?? []).toEqual([]);
+  expect(text).not.toMatch(/ユニフォーム|3次式Bスプライン|三次/);
+});

@@ -59,6 +59,8 @@ export function startPage(doc: Document): void {
     doc.title = S.title;
     const intro = doc.getElementById('page-intro');
     if (intro) intro.textContent = S.intro;
+    const knot = doc.getElementById('page-knot');
+    if (knot) knot.textContent = S.knot;
     const legend = doc.querySelector('.lang-switch legend');
     if (legend) legend.textContent = S.languages;
     for (const b of doc.querySelectorAll<HTMLButtonElement>('.lang-switch [data-lang]'))

@@ -85,6 +85,11 @@ export const en = {
     checkPaper: 'Check the paper: printed values and formulas',
     checkPaperHelp:
       'Adds the columns that check the paper: its printed values, Dᵢ from its printed Table 1 and its corrected formulas. Save tables always keeps every column.',
+    /** Under Table 1: why its n differs from the knot count (the paper's indexing). */
+    nNote: (curve: Curve, n: number) =>
+      curve === 'open'
+        ? `n = ${n} is the paper’s: control points Q₀ … Q${subscript(n)} and ${n - 1} knots P₁ … P${subscript(n - 1)} (an open curve has n − 1 knots; Q₀ = Q₁ and Q${subscript(n)} = Q${subscript(n - 1)} by the end conditions).`
+        : `n = ${n} is the paper’s: control points Q₀ … Q${subscript(n)} and ${n + 1} knots P₀ … P${subscript(n)} (a closed curve has n + 1 knots).`,
   },
   /** Visible strings of the toolbar. */
   controls: {
@@ -112,6 +117,11 @@ export const en = {
     redo: 'Redo',
     copy: 'Copy link',
     arrows: 'ΔQ arrows',
+    /** Beside the knot count: the knots' paper indices and the paper's n, which differs from it. */
+    countNote: (curve: Curve, n: number) =>
+      curve === 'open' ? `P₁ … P${subscript(n - 1)}, n = ${n}` : `P₀ … P${subscript(n)}, n = ${n}`,
+    countHelp:
+      'The paper’s n numbers the control points Q₀ … Qₙ: an open curve has n − 1 knots P₁ … Pₙ₋₁, a closed one n + 1 knots P₀ … Pₙ.',
   },
   /** Visible strings of the legend. */
   legend: {
@@ -119,7 +129,7 @@ export const en = {
     after: 'after the move',
     ctrlBefore: 'control point before',
     ctrlAfter: 'control point after',
-    knot: 'knot (drag me)',
+    knot: 'knot: a point the curve passes through (drag me)',
     ghost: 'moved knot’s old place, ΔP',
     influence: 'how far it moved per unit ΔP: |mᵢ| for control points (+), Dᵢ for segments (band)',
   },
@@ -403,6 +413,8 @@ export const en = {
     intro:
       'Move one knot of a uniform cubic B-spline and watch every control point respond — Yamasaki & Aizawa (1987). The moved knot’s control point moves about √3 times as far; each step away multiplies the change by about −(2 − √3) ≈ −1/4.',
     languages: 'Language',
+    /** Under the title: what "knot" means on this page (the paper's knot point). */
+    knot: 'A knot here is a point the curve passes through (the paper’s “knot point”), not a knot value of a knot vector.',
     fallback: (error: string) => `This link could not be read: ${error} Showing Fig. 2 instead.`,
     fallbackSaved: (error: string) =>
       `This link could not be read: ${error} Showing your last figure instead.`,
@@ -482,7 +494,7 @@ export const en = {
   /** A read-only widget's words where the editable one invites a drag (see src/app/readonlyWords.ts). */
   readonly: {
     knotHelp: 'A fixed figure: its knots cannot be moved here.',
-    legendKnot: 'knot',
+    legendKnot: 'knot: a point the curve passes through',
     noMove: 'No knot is moved in this figure.',
     tablesEmpty: 'No knot is moved in this figure, so the tables are empty.',
     findingsPrompt: 'No knot is moved in this figure, so there are no findings to state.',

@@ -154,6 +154,10 @@ export const ja: Messages = {
     checkPaper: '論文と照合：論文記載値と論文の式',
     checkPaperHelp:
       '論文と照合する列（論文記載値、印刷された表1から計算した Dᵢ、訂正した論文の式）を加えます。「表を保存」ではいつでもすべての列を保存します。',
+    nNote: (curve, n) =>
+      curve === 'open'
+        ? `n\u00a0=\u00a0${n} は論文の記号です。制御点は Q₀ … Q${subscript(n)}、節点は P₁ … P${subscript(n - 1)} の ${n - 1} 個です（開曲線の節点は n − 1 個。端点条件により Q₀ = Q₁、Q${subscript(n)} = Q${subscript(n - 1)}）。`
+        : `n\u00a0=\u00a0${n} は論文の記号です。制御点は Q₀ … Q${subscript(n)}、節点は P₀ … P${subscript(n)} の ${n + 1} 個です（閉曲線の節点は n + 1 個）。`,
   },
   controls: {
     toolbar: '図の操作',
@@ -180,13 +184,19 @@ export const ja: Messages = {
     redo: 'やり直し',
     copy: 'リンクをコピー',
     arrows: 'ΔQ の矢印',
+    countNote: (curve, n) =>
+      curve === 'open'
+        ? `P₁ … P${subscript(n - 1)}、n\u00a0=\u00a0${n}`
+        : `P₀ … P${subscript(n)}、n\u00a0=\u00a0${n}`,
+    countHelp:
+      '論文の n は制御点 Q₀ … Qₙ の番号です。開曲線の節点は P₁ … Pₙ₋₁ の n − 1 個、閉曲線の節点は P₀ … Pₙ の n + 1 個です。',
   },
   legend: {
     before: '移動前の曲線',
     after: '移動後の曲線',
     ctrlBefore: '移動前の制御点',
     ctrlAfter: '移動後の制御点',
-    knot: '節点（ドラッグできます）',
+    knot: '節点：曲線が通る点（ドラッグできます）',
     ghost: '移動節点の元の位置、ΔP',
     influence: 'ΔP の単位量あたりの移動量：制御点（+）は |mᵢ|、曲線セグメント（帯）は Dᵢ',
   },
@@ -435,6 +445,7 @@ export const ja: Messages = {
     intro:
       '一様3次Bスプラインの節点を一つ動かして、すべての制御点がどう変わるかを見てみましょう（山崎・相澤、1987）。移動した節点に対応する制御点はほぼ √3 倍動き、一つ離れるごとに変動はほぼ −(2 − √3) ≈ −1/4 倍になります。',
     languages: '言語',
+    knot: 'ここでいう節点は、曲線が通る点（論文の「節点」）のことで、ノットベクトルのノット値ではありません。',
     fallback: (error) => `このリンクは読み込めませんでした：${error}代わりに図2を表示します。`,
     fallbackSaved: (error) =>
       `このリンクは読み込めませんでした：${error}代わりに前回の図を表示します。`,
@@ -506,7 +517,7 @@ export const ja: Messages = {
   },
   readonly: {
     knotHelp: '表示専用の図です。ここでは節点を動かせません。',
-    legendKnot: '節点',
+    legendKnot: '節点：曲線が通る点',
     noMove: 'この図では節点を動かしていません。',
     tablesEmpty: 'この図では節点を動かしていないので、表は空です。',
     findingsPrompt: 'この図では節点を動かしていないので、示す結論はありません。',

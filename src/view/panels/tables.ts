@@ -293,6 +293,13 @@ export class Tables {
         .attr('colspan', columns)
         .text(this.strings.more(hidden, outside.toExponential(1)));
     }
+    // Table 1's rows run i = 0…n beside a knot count that differs from n: say why, once.
+    if (kind === 'm')
+      select(el)
+        .append('p')
+        .attr('class', 'ks-table-note')
+        .attr('data-testid', 'n-note')
+        .text(this.strings.nNote(model.curve, model.n));
     const fromP = model.fromPrinted;
     if (kind === 'D' && fromP) {
       const count = (p: typeof fromP.here) => ({

@@ -1,6 +1,6 @@
 import { select } from 'd3-selection';
 import { en, type Messages } from '../../i18n/index.ts';
-import type { Curve } from '../../spline/index.ts';
+import { type Curve, nFromKnotCount } from '../../spline/index.ts';
 import { uniqueId } from '../marks.ts';
 
 /** What the toolbar asks of the page. */
@@ -95,7 +95,13 @@ export class Controls {
       l.append('span').text(S[c]);
     }
     const countLabel = g1.append('label');
-    countLabel.append('span').text(S.knots);
+    const countHead = countLabel.append('span').text(S.knots);
+    // The paper's n is not the knot count: beside it, the knots' indices and n (issue 10).
+    countHead
+      .append('span')
+      .attr('class', 'ks-count-note')
+      .attr('data-testid', 'count-note')
+      .attr('title', S.countHelp);
     countLabel
       .append('input')
       .attr('type', 'number')
@@ -164,6 +170,9 @@ export class Controls {
     r.selectAll<HTMLInputElement, unknown>('.ks-curve-kind input').property('checked', function () {
       return this.value === s.curve;
     });
+    r.select('[data-testid="count-note"]').text(
+      this.strings.countNote(s.curve, nFromKnotCount(s.knotCount, s.curve)),
+    );
     r.select('[data-testid="count-knots"]')
       .attr('min', s.minKnots)
       .attr('max', s.maxKnots)
