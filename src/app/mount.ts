@@ -22,6 +22,7 @@ import { createDecayPlot } from '../view/plots/decayPlot.ts';
 import { createDifferencesPlot } from '../view/plots/differencesPlot.ts';
 import { decayIndices, differencesIndices } from '../view/plots/plotFrame.ts';
 import { Controls } from '../view/toolbar/controls.ts';
+import { PRESENT_CLASS, PresentButton } from '../view/toolbar/present.ts';
 import { linkUrl } from './address.ts';
 import { Controller } from './controller.ts';
 import { exportHandlers } from './exportHandlers.ts';
@@ -55,6 +56,10 @@ export interface MountOptions {
   lang?: Lang;
   /** Called after every full render with its time in ms and the knot count (the page keeps it). */
   onDrawn?(ms: number, knots: number): void;
+  /** Start in presentation mode: the figure full width and larger, large text, compact toolbar. */
+  present?: boolean;
+  /** Called when the person turns presentation mode on or off (button, Escape). */
+  onPresent?(on: boolean): void;
   /** Show the tables' paper columns (printed, from printed Table 1, formula); default off. */
   checkPaper?: boolean;
   /** Called when the person turns "check the paper" on or off (the page remembers it). */
@@ -77,6 +82,8 @@ export interface Mounted {
   load(state: AppState, preset?: string | null): void;
   /** The state a load is waiting to show, else null. */
   readonly loading: AppState | null;
+  /** Turns presentation mode on or off (from outside: an attribute, the URL). */
+  setPresent(on: boolean): void;
   /** Removes the widget and every listener it added outside its root. */
   destroy(): void;
 }
@@ -198,6 +205,33 @@ export function mountApp(
     : null;
 
   if (options.copyLink === false) controls?.hide('copy-link');
+
+  // Presentation mode: a class on the root (app.css: sizes from CSS variables) and a figure drawn
+  // at 1/scale of its box's width, then stretched to it, so labels, marks and lines grow alike.
+  let present = false;
+  const presentButton = L.toolbar
+    ? new PresentButton(
+        L.toolbar.querySelector<HTMLElement>('.ks-group-view') ?? L.toolbar,
+        () => setPresent(!present, true),
+        D.present,
+      )
+    : null;
+  const figureScale = (): number => {
+    if (!present) return 1;
+    const v = Number.parseFloat(win.getComputedStyle(root).getPropertyValue('--_present-scale'));
+    return Number.isFinite(v) && v >= 1 ? v : 1;
+  };
+  const resizeFigure = () => {
+    if (figure && L.figure) figure.resize((L.figure.clientWidth || 600) / figureScale());
+  };
+  function setPresent(on: boolean, byPerson = false): void {
+    if (on === present) return;
+    present = on;
+    root.classList.toggle(PRESENT_CLASS, on);
+    presentButton?.set(on);
+    resizeFigure();
+    if (byPerson) options.onPresent?.(on);
+  }
   const alert = (text: string) => {
     L.alert.textContent = text;
   };
@@ -220,6 +254,7 @@ export function mountApp(
     errataPanel,
     controls,
     exportMenu,
+    presentButton,
   ])
     if (part) on.add(() => part.destroy());
 
@@ -328,8 +363,14 @@ export function mountApp(
     const box = L.figure;
     // The figure's box, not its svg: during a drag knot-{k} is the overlay's copy, beside the svg.
     endShiftOnLeave(on, box, () => controller.endShift());
-    on.resize(box, () => figure.resize(box.clientWidth || 600), true);
+    on.resize(box, resizeFigure, true);
   }
+  setPresent(options.present ?? false);
+  // Escape leaves presentation mode (on a knot it resets the move, and goes no further).
+  on.listen(options.pageShortcuts ? doc : root, 'keydown', (e) => {
+    const key = e as KeyboardEvent;
+    if (present && key.key === 'Escape' && !key.defaultPrevented) setPresent(false, true);
+  });
   on.resize(L.lower, checkMath);
   // The whole first render of the widget: figure, tables, plots and panels.
   measure(win, 'draw', renderTimed());
@@ -385,6 +426,7 @@ export function mountApp(
     get loading() {
       return loading?.state ?? null;
     },
+    setPresent: (on) => setPresent(on),
     destroy: () => {
       on.dispose();
       root.replaceChildren();

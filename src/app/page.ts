@@ -38,6 +38,19 @@ export function startPage(doc: Document): void {
   adoptStyles(doc);
   const query = langOf(new URLSearchParams(win.location.search).get('lang'));
   let lang: Lang = pickLang(query, doc);
+  // Presentation mode (a projector) from `?present`; the button and Escape keep the query in step.
+  let present = new URLSearchParams(win.location.search).has('present');
+  const markPresent = () => doc.documentElement.classList.toggle('ks-presenting', present);
+  markPresent();
+  const onPresent = (on: boolean) => {
+    present = on;
+    markPresent();
+    const url = new URL(win.location.href);
+    if (on) url.searchParams.set('present', '');
+    else url.searchParams.delete('present');
+    // `?present=` reads as `?present`: the key alone is what a teacher types.
+    replaceUrl(win, url.href.replace(/([?&]present)=(?=&|#|$)/, '$1'));
+  };
   let checkPaper = loadCheckPaper(win);
   let app: Mounted | null = null;
   /** Cancels an opening or a save still waiting for its task. */
@@ -73,6 +86,8 @@ export function startPage(doc: Document): void {
       lang,
       onState: persist,
       onDrawn: (ms, knots) => saveDrawTime(win, { ms, knots }),
+      present,
+      onPresent,
       checkPaper,
       onCheckPaper: (on) => {
         checkPaper = on;

@@ -36,7 +36,7 @@ const pairs = (a: Float64Array) => toPlain({ curve: 'open', knots: a, k: null, d
 /**
  * `<knot-shift-demo>`: the teaching widget as a custom element with an open shadow root, for
  * course pages. Attributes `curve`, `knots`, `k`, `d`, `preset` (as in the URL hash), `panels`
- * (comma list), `toolbar` (none | minimal | full), `readonly`, `lang`. Invalid attributes show a message inside and keep the last
+ * (comma list), `toolbar` (none | minimal | full), `readonly`, `lang`, `present` (presentation mode). Invalid attributes show a message inside and keep the last
  * good state. Each element has its own state, undo history, keyboard focus and language (`lang`,
  * else the nearest ancestor's or the document's, else the browser's). Errors thrown by its
  * JavaScript API stay English: they are for the host page's developer, not for the reader.
@@ -48,6 +48,7 @@ export class KnotShiftDemo extends HTMLElement {
     'toolbar',
     'readonly',
     'lang',
+    'present',
   ];
   private app: Mounted | null = null;
   private lastGood: AppState | null = null;
@@ -79,7 +80,9 @@ export class KnotShiftDemo extends HTMLElement {
 
   attributeChangedCallback(name: string, old: string | null, value: string | null): void {
     if (!this.app || old === value) return;
-    if ((STATE_ATTRIBUTES as readonly string[]).includes(name)) this.applyStateAttributes();
+    // Presentation mode is a class and a figure scale: no remount (the undo history stays).
+    if (name === 'present') this.app.setPresent(value !== null);
+    else if ((STATE_ATTRIBUTES as readonly string[]).includes(name)) this.applyStateAttributes();
     else this.remount();
   }
 
@@ -235,6 +238,7 @@ export class KnotShiftDemo extends HTMLElement {
       panels,
       toolbar: bar.toolbar,
       readonly: this.hasAttribute('readonly'),
+      present: this.hasAttribute('present'),
       copyLink: false,
       lang: this.widgetLang(),
       onState: (s) => this.changed(s),

@@ -20,6 +20,7 @@ for (const name of [
   'panels',
   'toolbar',
   'readonly',
+  'present',
 ]) {
   const v = query.get(name);
   if (v !== null) el.setAttribute(name, v);

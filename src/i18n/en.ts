@@ -123,6 +123,12 @@ export const en = {
     countHelp:
       'The paper’s n numbers the control points Q₀ … Qₙ: an open curve has n − 1 knots P₁ … Pₙ₋₁, a closed one n + 1 knots P₀ … Pₙ.',
   },
+  /** Presentation mode (a projector): its button and what it says. */
+  present: {
+    button: 'Present',
+    help: 'Presentation mode for a projector: the figure full width, large text, the tables’ exact and measured columns. Escape or this button leaves it.',
+    exit: 'Leave presentation mode (Escape).',
+  },
   /** Visible strings of the legend. */
   legend: {
     before: 'before the move',

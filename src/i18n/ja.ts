@@ -191,6 +191,11 @@ export const ja: Messages = {
     countHelp:
       '論文の n は制御点 Q₀ … Qₙ の番号です。開曲線の節点は P₁ … Pₙ₋₁ の n − 1 個、閉曲線の節点は P₀ … Pₙ の n + 1 個です。',
   },
+  present: {
+    button: 'プレゼン表示',
+    help: 'プロジェクター向けの表示：図を全幅に、文字を大きく、表は厳密値と図からの計測値だけにします。Escape キーかこのボタンで戻ります。',
+    exit: 'プレゼン表示を終わります（Escape キー）。',
+  },
   legend: {
     before: '移動前の曲線',
     after: '移動後の曲線',

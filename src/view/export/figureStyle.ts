@@ -19,6 +19,8 @@ export const TOKENS: Readonly<Record<string, string>> = {
   '--ks-printed': '#b34700',
   '--ks-corrected': '#0072b2',
   '--ks-rule': '#9a9a9a',
+  '--ks-present-scale': '1.5',
+  '--ks-present-text': '20px',
 };
 
 /**
