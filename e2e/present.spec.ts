@@ -80,6 +80,7 @@ test('the same page without ?present is what it was: small labels, the figure be
   await page.goto('/#preset=fig2');
   await expect(page.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
   await expect(page.getByTestId('present')).toHaveAttribute('aria-pressed', 'false');
+  await expect(page.getByTestId('present')).toHaveText('Present');
   expect((await smallest(page, '.ks-knot-label')).px).toBeLessThan(18);
   const fig = (await page.getByTestId('figure').boundingBox())!;
   expect(fig.width).toBeLessThan(0.7 * 1024);
@@ -163,4 +164,20 @@ test('the element takes a present attribute, and embed.html a present query key'
   await expect(el.locator('.ks-app')).not.toHaveClass(/ks-present/);
   await el.evaluate((e) => e.setAttribute('present', ''));
   await expect(el.locator('.ks-app')).toHaveClass(/ks-present/);
+});
+
+test('the page’s Present button is a control: print leaves it out', async ({ page }) => {
+  await page.goto('/#preset=fig2');
+  await expect(page.getByTestId('present')).toBeVisible();
+  await page.emulateMedia({ media: 'print' });
+  await expect(page.getByTestId('present')).toBeHidden();
+});
+
+test('the toolbar of an embedded figure is unchanged: Present is the page’s, the element has its attribute', async ({
+  page,
+}) => {
+  await page.goto('/embed.html?preset=fig2&panels=figure');
+  const el = page.locator('knot-shift-demo');
+  await expect(el.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
+  await expect(el.getByTestId('present')).toHaveCount(0);
 });

@@ -22,7 +22,6 @@ import { createDecayPlot } from '../view/plots/decayPlot.ts';
 import { createDifferencesPlot } from '../view/plots/differencesPlot.ts';
 import { decayIndices, differencesIndices } from '../view/plots/plotFrame.ts';
 import { Controls } from '../view/toolbar/controls.ts';
-import { PRESENT_CLASS, PresentButton } from '../view/toolbar/present.ts';
 import { linkUrl } from './address.ts';
 import { Controller } from './controller.ts';
 import { exportHandlers } from './exportHandlers.ts';
@@ -209,13 +208,6 @@ export function mountApp(
   // Presentation mode: a class on the root (app.css: sizes from CSS variables) and a figure drawn
   // at 1/scale of its box's width, then stretched to it, so labels, marks and lines grow alike.
   let present = false;
-  const presentButton = L.toolbar
-    ? new PresentButton(
-        L.toolbar.querySelector<HTMLElement>('.ks-group-view') ?? L.toolbar,
-        () => setPresent(!present, true),
-        D.present,
-      )
-    : null;
   const figureScale = (): number => {
     if (!present) return 1;
     const v = Number.parseFloat(win.getComputedStyle(root).getPropertyValue('--_present-scale'));
@@ -227,8 +219,7 @@ export function mountApp(
   function setPresent(on: boolean, byPerson = false): void {
     if (on === present) return;
     present = on;
-    root.classList.toggle(PRESENT_CLASS, on);
-    presentButton?.set(on);
+    root.classList.toggle('ks-present', on);
     resizeFigure();
     if (byPerson) options.onPresent?.(on);
   }
@@ -254,7 +245,6 @@ export function mountApp(
     errataPanel,
     controls,
     exportMenu,
-    presentButton,
   ])
     if (part) on.add(() => part.destroy());
 

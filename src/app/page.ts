@@ -38,9 +38,14 @@ export function startPage(doc: Document): void {
   adoptStyles(doc);
   const query = langOf(new URLSearchParams(win.location.search).get('lang'));
   let lang: Lang = pickLang(query, doc);
-  // Presentation mode (a projector) from `?present`; the button and Escape keep the query in step.
+  // Presentation mode (a projector) from `?present`; the header's button and Escape toggle it,
+  // and keep the query in step (a reload or a copied link keeps it).
   let present = new URLSearchParams(win.location.search).has('present');
-  const markPresent = () => doc.documentElement.classList.toggle('ks-presenting', present);
+  const presentButton = doc.querySelector<HTMLButtonElement>('[data-testid="present"]');
+  const markPresent = () => {
+    doc.documentElement.classList.toggle('ks-presenting', present);
+    presentButton?.setAttribute('aria-pressed', String(present));
+  };
   markPresent();
   const onPresent = (on: boolean) => {
     present = on;
@@ -74,6 +79,10 @@ export function startPage(doc: Document): void {
     if (intro) intro.textContent = S.intro;
     const knot = doc.getElementById('page-knot');
     if (knot) knot.textContent = S.knot;
+    if (presentButton) {
+      presentButton.textContent = messages(lang).present.button;
+      presentButton.title = messages(lang).present.help;
+    }
     const legend = doc.querySelector('.lang-switch legend');
     if (legend) legend.textContent = S.languages;
     for (const b of doc.querySelectorAll<HTMLButtonElement>('.lang-switch [data-lang]'))
@@ -244,6 +253,11 @@ export function startPage(doc: Document): void {
       open(state, presetOf(state));
     });
   }
+
+  presentButton?.addEventListener('click', () => {
+    app?.setPresent(!present);
+    onPresent(!present);
+  });
 
   win.addEventListener('hashchange', () => {
     if (!app || win.location.hash.slice(1) === app.link()) return;
