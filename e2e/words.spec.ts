@@ -116,7 +116,7 @@ test('the page says once, under its title, what a knot is here — in English an
   await expect(line).toHaveText(
     'A knot here is a point the curve passes through (the paper’s “knot point”), not a knot value of a knot vector.',
   );
-  await expect(page.getByTestId('legend')).toContainText('knot: a point the curve passes through');
+  await expect(page.getByTestId('legend')).toContainText('knot: a point on the curve (drag me)');
   await page.getByTestId('lang-ja').click();
   await expect(page.locator('html')).toHaveAttribute('lang', 'ja');
   await expect(line).toHaveText(
@@ -131,9 +131,8 @@ test('beside “Knots 11” the toolbar says P₁ … P₁₁, n = 12, and Table
   const note = page.getByTestId('count-note');
   await expect(page.getByTestId('count-knots')).toHaveValue('11');
   await expect(note).toHaveText('P₁ … P₁₁, n = 12');
-  await expect(note).toHaveAttribute('title', /n − 1 knots P₁ … Pₙ₋₁, a closed one n \+ 1 knots/);
   await expect(page.getByTestId('n-note')).toHaveText(
-    'n = 12 is the paper’s: control points Q₀ … Q₁₂ and 11 knots P₁ … P₁₁ (an open curve has n − 1 knots; Q₀ = Q₁ and Q₁₂ = Q₁₁ by the end conditions).',
+    'n = 12 is the paper’s: control points Q₀ … Q₁₂ (Q₀ = Q₁, Q₁₂ = Q₁₁ by the end conditions), n − 1 knots P₁ … P₁₁.',
   );
   // Table 1's rows are i = 0 … n.
   await expect(page.locator('tr[data-testid^="m-"]')).toHaveCount(13);
@@ -142,7 +141,7 @@ test('beside “Knots 11” the toolbar says P₁ … P₁₁, n = 12, and Table
   await expect(page.getByTestId('count-knots')).toHaveValue('12');
   await expect(note).toHaveText('P₀ … P₁₁, n = 11');
   await expect(page.getByTestId('n-note')).toHaveText(
-    'n = 11 is the paper’s: control points Q₀ … Q₁₁ and 12 knots P₀ … P₁₁ (a closed curve has n + 1 knots).',
+    'n = 11 is the paper’s: control points Q₀ … Q₁₁, n + 1 knots P₀ … P₁₁.',
   );
   await page.getByTestId('count-knots').fill('5');
   await page.getByTestId('count-knots').press('Enter');

@@ -83,13 +83,11 @@ export const en = {
       (all ? ' So Table 2 was computed from the rounded Table 1, its slips included.' : ''),
     /** The switch that adds the paper's columns (printed, from printed Table 1, formula). */
     checkPaper: 'Check the paper: printed values and formulas',
-    checkPaperHelp:
-      'Adds the columns that check the paper: its printed values, Dᵢ from its printed Table 1 and its corrected formulas. Save tables always keeps every column.',
     /** Under Table 1: why its n differs from the knot count (the paper's indexing). */
     nNote: (curve: Curve, n: number) =>
       curve === 'open'
-        ? `n = ${n} is the paper’s: control points Q₀ … Q${subscript(n)} and ${n - 1} knots P₁ … P${subscript(n - 1)} (an open curve has n − 1 knots; Q₀ = Q₁ and Q${subscript(n)} = Q${subscript(n - 1)} by the end conditions).`
-        : `n = ${n} is the paper’s: control points Q₀ … Q${subscript(n)} and ${n + 1} knots P₀ … P${subscript(n)} (a closed curve has n + 1 knots).`,
+        ? `n = ${n} is the paper’s: control points Q₀ … Q${subscript(n)} (Q₀ = Q₁, Q${subscript(n)} = Q${subscript(n - 1)} by the end conditions), n − 1 knots P₁ … P${subscript(n - 1)}.`
+        : `n = ${n} is the paper’s: control points Q₀ … Q${subscript(n)}, n + 1 knots P₀ … P${subscript(n)}.`,
   },
   /** Visible strings of the toolbar. */
   controls: {
@@ -120,14 +118,11 @@ export const en = {
     /** Beside the knot count: the knots' paper indices and the paper's n, which differs from it. */
     countNote: (curve: Curve, n: number) =>
       curve === 'open' ? `P₁ … P${subscript(n - 1)}, n = ${n}` : `P₀ … P${subscript(n)}, n = ${n}`,
-    countHelp:
-      'The paper’s n numbers the control points Q₀ … Qₙ: an open curve has n − 1 knots P₁ … Pₙ₋₁, a closed one n + 1 knots P₀ … Pₙ.',
   },
   /** Presentation mode (a projector): its button and what it says. */
   present: {
     button: 'Present',
-    help: 'Presentation mode for a projector: the figure full width, large text, the tables’ exact and measured columns. Escape or this button leaves it.',
-    exit: 'Leave presentation mode (Escape).',
+    help: 'Presentation mode: a large figure and text for a projector (Escape leaves it).',
   },
   /** Visible strings of the legend. */
   legend: {
@@ -135,7 +130,7 @@ export const en = {
     after: 'after the move',
     ctrlBefore: 'control point before',
     ctrlAfter: 'control point after',
-    knot: 'knot: a point the curve passes through (drag me)',
+    knot: 'knot: a point on the curve (drag me)',
     ghost: 'moved knot’s old place, ΔP',
     influence: 'how far it moved per unit ΔP: |mᵢ| for control points (+), Dᵢ for segments (band)',
   },
@@ -500,7 +495,7 @@ export const en = {
   /** A read-only widget's words where the editable one invites a drag (see src/app/readonlyWords.ts). */
   readonly: {
     knotHelp: 'A fixed figure: its knots cannot be moved here.',
-    legendKnot: 'knot: a point the curve passes through',
+    legendKnot: 'knot: a point on the curve',
     noMove: 'No knot is moved in this figure.',
     tablesEmpty: 'No knot is moved in this figure, so the tables are empty.',
     findingsPrompt: 'No knot is moved in this figure, so there are no findings to state.',

@@ -152,12 +152,10 @@ export const ja: Messages = {
       `印刷された表1から計算した Dᵢ は、この表の論文記載値 ${here.total} 個のうち ${here.from} 個を再現します（表2(a)・(b) 合わせて ${both.total} 個のうち ${both.from} 個）。厳密値の Dᵢ が再現するのは ${here.total} 個のうち ${here.exact} 個です（${both.total} 個のうち ${both.exact} 個）。` +
       (all ? 'したがって表2は、丸められた表1から（その誤りも含めて）計算されたものです。' : ''),
     checkPaper: '論文と照合：論文記載値と論文の式',
-    checkPaperHelp:
-      '論文と照合する列（論文記載値、印刷された表1から計算した Dᵢ、訂正した論文の式）を加えます。「表を保存」ではいつでもすべての列を保存します。',
     nNote: (curve, n) =>
       curve === 'open'
-        ? `n\u00a0=\u00a0${n} は論文の記号です。制御点は Q₀ … Q${subscript(n)}、節点は P₁ … P${subscript(n - 1)} の ${n - 1} 個です（開曲線の節点は n − 1 個。端点条件により Q₀ = Q₁、Q${subscript(n)} = Q${subscript(n - 1)}）。`
-        : `n\u00a0=\u00a0${n} は論文の記号です。制御点は Q₀ … Q${subscript(n)}、節点は P₀ … P${subscript(n)} の ${n + 1} 個です（閉曲線の節点は n + 1 個）。`,
+        ? `n\u00a0=\u00a0${n} は論文の記号：制御点は Q₀ … Q${subscript(n)}（端点条件で Q₀ = Q₁、Q${subscript(n)} = Q${subscript(n - 1)}）、節点は P₁ … P${subscript(n - 1)} の n − 1 個です。`
+        : `n\u00a0=\u00a0${n} は論文の記号：制御点は Q₀ … Q${subscript(n)}、節点は P₀ … P${subscript(n)} の n + 1 個です。`,
   },
   controls: {
     toolbar: '図の操作',
@@ -188,13 +186,10 @@ export const ja: Messages = {
       curve === 'open'
         ? `P₁ … P${subscript(n - 1)}、n\u00a0=\u00a0${n}`
         : `P₀ … P${subscript(n)}、n\u00a0=\u00a0${n}`,
-    countHelp:
-      '論文の n は制御点 Q₀ … Qₙ の番号です。開曲線の節点は P₁ … Pₙ₋₁ の n − 1 個、閉曲線の節点は P₀ … Pₙ の n + 1 個です。',
   },
   present: {
     button: 'プレゼン表示',
-    help: 'プロジェクター向けの表示：図を全幅に、文字を大きく、表は厳密値と図からの計測値だけにします。Escape キーかこのボタンで戻ります。',
-    exit: 'プレゼン表示を終わります（Escape キー）。',
+    help: 'プロジェクター向けに図と文字を大きく表示します（Escape キーで戻ります）。',
   },
   legend: {
     before: '移動前の曲線',

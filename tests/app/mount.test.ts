@@ -146,7 +146,7 @@ describe('a read-only widget (issue 10, defect 9)', () => {
     const root = document.createElement('div');
     document.body.append(root);
     const app = mountApp(root, presetState('fig2')!, {});
-    expect(words(root)).toMatch(/knot: a point the curve passes through \(drag me\)/);
+    expect(words(root)).toMatch(/knot: a point on the curve \(drag me\)/);
     app.destroy();
   });
 });

@@ -86,8 +86,7 @@ export class Tables {
     if (section) {
       const label = select(section)
         .insert('label', ':first-child')
-        .attr('class', 'ks-check ks-check-paper-switch')
-        .attr('title', strings.checkPaperHelp);
+        .attr('class', 'ks-check ks-check-paper-switch');
       label
         .append('input')
         .attr('type', 'checkbox')

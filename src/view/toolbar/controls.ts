@@ -97,11 +97,7 @@ export class Controls {
     const countLabel = g1.append('label');
     const countHead = countLabel.append('span').text(S.knots);
     // The paper's n is not the knot count: beside it, the knots' indices and n (issue 10).
-    countHead
-      .append('span')
-      .attr('class', 'ks-count-note')
-      .attr('data-testid', 'count-note')
-      .attr('title', S.countHelp);
+    countHead.append('span').attr('class', 'ks-count-note').attr('data-testid', 'count-note');
     countLabel
       .append('input')
       .attr('type', 'number')

@@ -138,11 +138,11 @@ describe('the column policy: exact and measured, the paper’s columns on “che
   it('says under Table 1 why n is not the knot count, from the model', () => {
     const { t1, tables } = mount();
     expect(t1.querySelector('[data-testid="n-note"]')!.textContent).toBe(
-      'n = 12 is the paper’s: control points Q₀ … Q₁₂ and 11 knots P₁ … P₁₁ (an open curve has n − 1 knots; Q₀ = Q₁ and Q₁₂ = Q₁₁ by the end conditions).',
+      'n = 12 is the paper’s: control points Q₀ … Q₁₂ (Q₀ = Q₁, Q₁₂ = Q₁₁ by the end conditions), n − 1 knots P₁ … P₁₁.',
     );
     tables.render(buildModel(presetState('circle')!));
     expect(t1.querySelector('[data-testid="n-note"]')!.textContent).toBe(
-      'n = 7 is the paper’s: control points Q₀ … Q₇ and 8 knots P₀ … P₇ (a closed curve has n + 1 knots).',
+      'n = 7 is the paper’s: control points Q₀ … Q₇, n + 1 knots P₀ … P₇.',
     );
   });
 });
