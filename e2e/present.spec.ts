@@ -147,6 +147,14 @@ test('presentation mode fits a phone: no sideways scrolling at 390×844', async 
   await page.goto('/?present&lang=ja#preset=fig2');
   await expect(page.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
   await expect(page.locator('.ks-app')).toHaveClass(/ks-present/);
+  // A phone's column draws the figure at 1.2, not 1.5 (which left paper under a squat curve).
+  const scale = await page
+    .getByTestId('figure')
+    .evaluate(
+      (svg) => svg.getBoundingClientRect().width / (svg as SVGSVGElement).viewBox.baseVal.width,
+    );
+  expect(scale).toBeGreaterThan(1.15);
+  expect(scale).toBeLessThan(1.25);
   const overflow = await page.evaluate(
     () => document.documentElement.scrollWidth - document.documentElement.clientWidth,
   );

@@ -210,7 +210,9 @@ export function mountApp(
   let present = false;
   const figureScale = (): number => {
     if (!present) return 1;
-    const v = Number.parseFloat(win.getComputedStyle(root).getPropertyValue('--_present-scale'));
+    // Read on the figure's box: a phone's column sets a smaller scale there (app.css).
+    const box = L.figure ?? root;
+    const v = Number.parseFloat(win.getComputedStyle(box).getPropertyValue('--_present-scale'));
     return Number.isFinite(v) && v >= 1 ? v : 1;
   };
   const resizeFigure = () => {
