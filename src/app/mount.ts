@@ -56,6 +56,14 @@ export interface MountOptions {
   lang?: Lang;
   /** Called after every full render with its time in ms and the knot count (the page keeps it). */
   onDrawn?(ms: number, knots: number): void;
+  /** Start in presentation mode: the figure full width and larger, large text, compact toolbar. */
+  present?: boolean;
+  /** Called when the person turns presentation mode on or off (button, Escape). */
+  onPresent?(on: boolean): void;
+  /** Show the tables' paper columns (printed, from printed Table 1, formula); default off. */
+  checkPaper?: boolean;
+  /** Called when the person turns "check the paper" on or off (the page remembers it). */
+  onCheckPaper?(on: boolean): void;
 }
 
 /** A mounted knotshift widget: the figure, its toolbar and its live tables. */
@@ -74,6 +82,8 @@ export interface Mounted {
   load(state: AppState, preset?: string | null): void;
   /** The state a load is waiting to show, else null. */
   readonly loading: AppState | null;
+  /** Turns presentation mode on or off (from outside: an attribute, the URL). */
+  setPresent(on: boolean): void;
   /** Removes the widget and every listener it added outside its root. */
   destroy(): void;
 }
@@ -145,7 +155,13 @@ export function mountApp(
       )
     : null;
   const legend = L.legend ? new Legend(L.legend, D.legend) : null;
-  const tables = L.table1 || L.table2 ? new Tables(L.table1, L.table2, D.tables) : null;
+  const tables =
+    L.table1 || L.table2
+      ? new Tables(L.table1, L.table2, D.tables, {
+          checkPaper: options.checkPaper ?? false,
+          onCheckPaper: (on) => options.onCheckPaper?.(on),
+        })
+      : null;
   const decayPlot = L.decay ? createDecayPlot(L.decay, D.decayPlot) : null;
   const differencesPlot = L.differences
     ? createDifferencesPlot(L.differences, D.differencesPlot)
@@ -193,6 +209,27 @@ export function mountApp(
   // No toolbar (read-only): Fit view under the figure, since zoom and pan are not edits.
   if (figure && L.figure && !controls)
     fitViewButton(L.figure, D.controls.fitView, D.controls.fitViewHelp, () => figure.fitView());
+
+  // Presentation mode: a class on the root (app.css: sizes from CSS variables) and a figure drawn
+  // at 1/scale of its box's width, then stretched to it, so labels, marks and lines grow alike.
+  let present = false;
+  const figureScale = (): number => {
+    if (!present) return 1;
+    // Read on the figure's box: a phone's column sets a smaller scale there (app.css).
+    const box = L.figure ?? root;
+    const v = Number.parseFloat(win.getComputedStyle(box).getPropertyValue('--_present-scale'));
+    return Number.isFinite(v) && v >= 1 ? v : 1;
+  };
+  const resizeFigure = () => {
+    if (figure && L.figure) figure.resize((L.figure.clientWidth || 600) / figureScale());
+  };
+  function setPresent(on: boolean, byPerson = false): void {
+    if (on === present) return;
+    present = on;
+    root.classList.toggle('ks-present', on);
+    resizeFigure();
+    if (byPerson) options.onPresent?.(on);
+  }
   const alert = (text: string) => {
     L.alert.textContent = text;
   };
@@ -323,8 +360,14 @@ export function mountApp(
     const box = L.figure;
     // The figure's box, not its svg: during a drag knot-{k} is the overlay's copy, beside the svg.
     endShiftOnLeave(on, box, () => controller.endShift());
-    on.resize(box, () => figure.resize(box.clientWidth || 600), true);
+    on.resize(box, resizeFigure, true);
   }
+  setPresent(options.present ?? false);
+  // Escape leaves presentation mode (on a knot it resets the move, and goes no further).
+  on.listen(options.pageShortcuts ? doc : root, 'keydown', (e) => {
+    const key = e as KeyboardEvent;
+    if (present && key.key === 'Escape' && !key.defaultPrevented) setPresent(false, true);
+  });
   on.resize(L.lower, checkMath);
   // The whole first render of the widget: figure, tables, plots and panels.
   measure(win, 'draw', renderTimed());
@@ -380,6 +423,7 @@ export function mountApp(
     get loading() {
       return loading?.state ?? null;
     },
+    setPresent: (on) => setPresent(on),
     destroy: () => {
       on.dispose();
       root.replaceChildren();

@@ -10,11 +10,13 @@ import { type Mounted, mountApp } from './mount.ts';
 import { addShareButton, type ShareButton } from './share.ts';
 import { later, measure } from './steps.ts';
 import {
+  loadCheckPaper,
   loadDrawTime,
   loadState,
   markOpening,
   type RestorePlan,
   restorePlan,
+  saveCheckPaper,
   saveDrawTime,
   saveState,
   unfinishedOpening,
@@ -37,6 +39,25 @@ export function startPage(doc: Document): void {
   adoptStyles(doc);
   const query = langOf(new URLSearchParams(win.location.search).get('lang'));
   let lang: Lang = pickLang(query, doc);
+  // Presentation mode (a projector) from `?present`; the header's button and Escape toggle it,
+  // and keep the query in step (a reload or a copied link keeps it).
+  let present = new URLSearchParams(win.location.search).has('present');
+  const presentButton = doc.querySelector<HTMLButtonElement>('[data-testid="present"]');
+  const markPresent = () => {
+    doc.documentElement.classList.toggle('ks-presenting', present);
+    presentButton?.setAttribute('aria-pressed', String(present));
+  };
+  markPresent();
+  const onPresent = (on: boolean) => {
+    present = on;
+    markPresent();
+    const url = new URL(win.location.href);
+    if (on) url.searchParams.set('present', '');
+    else url.searchParams.delete('present');
+    // `?present=` reads as `?present`: the key alone is what a teacher types.
+    replaceUrl(win, url.href.replace(/([?&]present)=(?=&|#|$)/, '$1'));
+  };
+  let checkPaper = loadCheckPaper(win);
   let app: Mounted | null = null;
   /** Cancels an opening or a save still waiting for its task. */
   let cancelOpen: (() => void) | null = null;
@@ -58,6 +79,12 @@ export function startPage(doc: Document): void {
     doc.title = S.title;
     const intro = doc.getElementById('page-intro');
     if (intro) intro.textContent = S.intro;
+    const knot = doc.getElementById('page-knot');
+    if (knot) knot.textContent = S.knot;
+    if (presentButton) {
+      presentButton.textContent = messages(lang).present.button;
+      presentButton.title = messages(lang).present.help;
+    }
     const legend = doc.querySelector('.lang-switch legend');
     if (legend) legend.textContent = S.languages;
     for (const b of doc.querySelectorAll<HTMLButtonElement>('.lang-switch [data-lang]'))
@@ -71,6 +98,13 @@ export function startPage(doc: Document): void {
       lang,
       onState: persist,
       onDrawn: (ms, knots) => saveDrawTime(win, { ms, knots }),
+      present,
+      onPresent,
+      checkPaper,
+      onCheckPaper: (on) => {
+        checkPaper = on;
+        saveCheckPaper(win, on);
+      },
     });
   };
 
@@ -231,6 +265,11 @@ export function startPage(doc: Document): void {
       open(state, presetOf(state));
     });
   }
+
+  presentButton?.addEventListener('click', () => {
+    app?.setPresent(!present);
+    onPresent(!present);
+  });
 
   win.addEventListener('hashchange', () => {
     if (!app || win.location.hash.slice(1) === app.link()) return;

@@ -81,6 +81,13 @@ export const en = {
     ) =>
       `Dᵢ computed from the printed Table 1 reproduces ${here.from} of ${here.total} printed values here (${both.from} of ${both.total} in Tables 2(a) and 2(b)); the exact Dᵢ reproduce ${here.exact} of ${here.total} (${both.exact} of ${both.total}).` +
       (all ? ' So Table 2 was computed from the rounded Table 1, its slips included.' : ''),
+    /** The switch that adds the paper's columns (printed, from printed Table 1, formula). */
+    checkPaper: 'Check the paper: printed values and formulas',
+    /** Under Table 1: why its n differs from the knot count (the paper's indexing). */
+    nNote: (curve: Curve, n: number) =>
+      curve === 'open'
+        ? `n = ${n} is the paper’s: control points Q₀ … Q${subscript(n)} (Q₀ = Q₁, Q${subscript(n)} = Q${subscript(n - 1)} by the end conditions), n − 1 knots P₁ … P${subscript(n - 1)}.`
+        : `n = ${n} is the paper’s: control points Q₀ … Q${subscript(n)}, n + 1 knots P₀ … P${subscript(n)}.`,
   },
   /** Visible strings of the toolbar. */
   controls: {
@@ -111,6 +118,14 @@ export const en = {
     fitView: 'Fit view',
     fitViewHelp:
       'Shows the whole curve again (zoom with the mouse wheel or two fingers; pan by pressing on empty space or with two fingers).',
+    /** Beside the knot count: the knots' paper indices and the paper's n, which differs from it. */
+    countNote: (curve: Curve, n: number) =>
+      curve === 'open' ? `P₁ … P${subscript(n - 1)}, n = ${n}` : `P₀ … P${subscript(n)}, n = ${n}`,
+  },
+  /** Presentation mode (a projector): its button and what it says. */
+  present: {
+    button: 'Present',
+    help: 'Presentation mode: a large figure and text for a projector (Escape leaves it).',
   },
   /** Visible strings of the legend. */
   legend: {
@@ -118,7 +133,7 @@ export const en = {
     after: 'after the move',
     ctrlBefore: 'control point before',
     ctrlAfter: 'control point after',
-    knot: 'knot (drag me)',
+    knot: 'knot: a point on the curve (drag me)',
     ghost: 'moved knot’s old place, ΔP',
     influence: 'how far it moved per unit ΔP: |mᵢ| for control points (+), Dᵢ for segments (band)',
   },
@@ -406,6 +421,8 @@ export const en = {
     intro:
       'Move one knot of a uniform cubic B-spline and watch every control point respond — Yamasaki & Aizawa (1987). The moved knot’s control point moves about √3 times as far; each step away multiplies the change by about −(2 − √3) ≈ −1/4.',
     languages: 'Language',
+    /** Under the title: what "knot" means on this page (the paper's knot point). */
+    knot: 'A knot here is a point the curve passes through (the paper’s “knot point”), not a knot value of a knot vector.',
     fallback: (error: string) => `This link could not be read: ${error} Showing Fig. 2 instead.`,
     fallbackSaved: (error: string) =>
       `This link could not be read: ${error} Showing your last figure instead.`,
@@ -485,7 +502,7 @@ export const en = {
   /** A read-only widget's words where the editable one invites a drag (see src/app/readonlyWords.ts). */
   readonly: {
     knotHelp: 'A fixed figure: its knots cannot be moved here.',
-    legendKnot: 'knot',
+    legendKnot: 'knot: a point on the curve',
     noMove: 'No knot is moved in this figure.',
     tablesEmpty: 'No knot is moved in this figure, so the tables are empty.',
     findingsPrompt: 'No knot is moved in this figure, so there are no findings to state.',
