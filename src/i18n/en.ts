@@ -117,6 +117,8 @@ export const en = {
     ctrlAfter: 'control point after',
     knot: 'knot (drag me)',
     ghost: 'moved knot’s old place, ΔP',
+    coincide: '× under + (✱): a control point that moved less than a pixel',
+    qLabel: 'control point Qᵢ, row i of Table 1 (Q₀ = Q₁: two in one place)',
     influence: 'how far it moved per unit ΔP: |mᵢ| for control points (+), Dᵢ for segments (band)',
   },
   /** Every user-visible string of the decay plot. */

@@ -185,6 +185,8 @@ export const ja: Messages = {
     ctrlAfter: '移動後の制御点',
     knot: '節点（ドラッグできます）',
     ghost: '移動節点の元の位置、ΔP',
+    coincide: '+ の下に ×（✱）：移動が 1 px 未満の制御点',
+    qLabel: '制御点 Qᵢ、表1 の i 行（Q₀ = Q₁：同じ位置の2点）',
     influence: 'ΔP の単位量あたりの移動量：制御点（+）は |mᵢ|、曲線セグメント（帯）は Dᵢ',
   },
   decayPlot: {

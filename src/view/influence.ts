@@ -1,3 +1,5 @@
+import { classOf } from './encoding.ts';
+
 /**
  * The colour of an influence |m_i| or D_i on one log scale shared by the figure and its legend:
  * 1e-4 or less is pale, 1 or more is darkest. Cividis is built for colour-vision deficiency and
@@ -27,7 +29,7 @@ export function cividis(t: number): string {
   return `rgb(${r}, ${g}, ${b})`;
 }
 
-/** The colour of a value on the influence scale (pale yellow → dark blue). */
+/** The colour of a value's encoding class (encoding.ts, the one the figure, legend and plots draw). */
 export function influenceColour(v: number): string {
-  return cividis(0.95 - 0.95 * influenceT(v));
+  return classOf(v).colour;
 }

@@ -2,7 +2,14 @@ import type { Selection } from 'd3-selection';
 import { curveBasisOpen, curveLinear } from 'd3-shape';
 import { hasMove, type Model } from '../../model/model.ts';
 import { segmentControlIndices } from '../../spline/index.ts';
-import { influenceColour } from '../influence.ts';
+import {
+  BAND_CORE,
+  CLASSES,
+  classNameOf,
+  classOf,
+  type EncodingClass,
+  encodeMark,
+} from '../encoding.ts';
 import { crossAt, plusAt } from '../marks.ts';
 import { setChanged } from '../plots/plotFrame.ts';
 import { controlWindow, isDense } from './dense.ts';
@@ -127,10 +134,11 @@ export class HalfPixels {
 }
 
 /**
- * The control points' marks: × before the move, + after (coloured by |mᵢ|). The hooked control
+ * The control points' marks: × before the move, + after (in |mᵢ|'s encoding class, encoding.ts). The hooked control
  * points (`hookedControls`: all of them up to DENSE knots) have a path each with their test hooks
  * `ctrl-before-i` / `ctrl-after-i`; a dense figure draws the marks outside moveKnot's window as
- * one path per kind (a mark within half a pixel of the previous one drawn once, see HalfPixels).
+ * one path per kind and class (a mark within half a pixel of the previous one drawn once, see
+ * HalfPixels).
  * There a move changes nothing (|mᵢ| < 1e-18), so that path is rewritten only when the curve,
  * the scales or k change.
  */
@@ -177,33 +185,49 @@ export class Marks {
         el.setAttribute('data-y', String(q[2 * i + 1]));
         el.setAttribute('d', at(scene.sx(q[2 * i]!), scene.sy(q[2 * i + 1]!)));
         if (visibility) el.setAttribute('visibility', visibility);
-        if (which === 'after' && m) el.setAttribute('stroke', influenceColour(m[i]!));
+        if (which === 'after') encodeMark(el, classOf(m?.[i] ?? 0));
       });
       const total = model.n + 1;
-      let bulk = g.select<SVGPathElement>('.ks-ctrl-bulk');
-      if (hooked.length >= total) {
-        bulk.remove();
+      // One bulk path per encoding class for the + marks (a few, whatever n), one for the ×.
+      const kinds = which === 'after' ? CLASSES : [null];
+      const bulks = g
+        .selectAll<SVGPathElement, EncodingClass | null>('path.ks-ctrl-bulk')
+        .data(hooked.length >= total ? [] : kinds)
+        .join((enter) => {
+          // Under the hooked marks, lowest class first.
+          const made = enter.append('path');
+          for (const n of made.nodes().reverse()) g.node()!.prepend(n);
+          return made;
+        })
+        .attr('class', `ks-ctrl ks-ctrl-${which} ks-ctrl-bulk`)
+        .each(function (c) {
+          if (c) encodeMark(this, c);
+        });
+      if (bulks.empty()) {
         this.bulkKey[which] = '';
         continue;
       }
-      if (bulk.empty())
-        bulk = g
-          .insert('path', ':first-child')
-          .attr('class', `ks-ctrl ks-ctrl-${which} ks-ctrl-bulk`);
-      if (visibility) bulk.attr('visibility', visibility);
+      if (visibility) bulks.attr('visibility', visibility);
       // The moved knot's window is hooked and left out (those marks move); any other hooked mark
       // is drawn here too, on the same place, so a focus change rewrites nothing here.
       const key = `${scene.version} ${model.k}`;
       if (key === this.bulkKey[which]) continue;
       this.bulkKey[which] = key;
       const skip = new Set(model.k === null ? [] : controlWindow(model, model.k));
-      const w = new PathWriter(24 * total);
+      const writers = new Map<number, PathWriter>();
+      const seen = new Map<number, HalfPixels>();
       const { sx, sy } = scene;
-      const seen = new HalfPixels();
       for (let i = 0; i < total; i++) {
         if (skip.has(i)) continue;
+        const c = which === 'after' ? classOf(m?.[i] ?? 0).index : 0;
+        let w = writers.get(c);
+        if (!w) {
+          w = new PathWriter(c === 0 ? 24 * total : 256);
+          writers.set(c, w);
+          seen.set(c, new HalfPixels());
+        }
         const [x, y] = [sx(q[2 * i]!), sy(q[2 * i + 1]!)];
-        if (seen.again(x, y)) continue;
+        if (seen.get(c)!.again(x, y)) continue;
         if (which === 'before') {
           w.command(77, x - 4.5, y - 4.5);
           w.raw('l9,9m-9,0l9,-9');
@@ -212,13 +236,12 @@ export class Marks {
           w.raw('h12m-6,-6v12');
         }
       }
-      bulk.attr('d', w.toString());
-      if (which === 'after') bulk.attr('stroke', influenceColour(0));
+      bulks.attr('d', (c) => writers.get(c?.index ?? 0)?.toString() ?? null);
     }
   }
 }
 
-/** Under the after-curve, each segment that moved noticeably, coloured by its D_i. */
+/** Under the after-curve, each segment that moved noticeably, drawn in its D_i's encoding class. */
 export class Bands {
   /** The segments that move noticeably depend on k alone: found once per move, not per frame. */
   private rows: { of: Float64Array | undefined; rows: { i: number; d: number }[] } = {
@@ -237,21 +260,36 @@ export class Bands {
       this.rows = { of: D, rows };
     }
     const count = model.n + 1;
-    const bands = layer
-      .selectAll<SVGPathElement, { i: number; d: number }>('path')
-      .data(this.rows.rows, (r) => r.i)
-      .join('path');
-    setChanged(bands, 'class', () => 'ks-band');
-    setChanged(bands, 'stroke', (r) => influenceColour(r.d));
-    // One segment alone: curveBasisOpen on its four control points draws exactly P_i(t).
-    bands.attr('d', (r) =>
+    // Each band in its class's colour and width, fully opaque (what the legend's swatch shows),
+    // and over all of them a core of paper as wide as the curve's casing, so the dashed
+    // after-curve reads on the darkest class too: the class shows on either side of it.
+    const group = (cls: string) =>
+      layer.selectAll<SVGGElement, string>(`g.${cls}`).data([cls]).join('g').attr('class', cls);
+    const fills = group('ks-band-fills');
+    const cores = group('ks-band-cores');
+    const d = (r: { i: number }) =>
+      // One segment alone: curveBasisOpen on its four control points draws exactly P_i(t).
       controlPath(
         scene,
         model.controlAfter,
         segmentControlIndices(count, model.curve, r.i),
         curveBasisOpen,
-      ),
-    );
+      );
+    const bands = fills
+      .selectAll<SVGPathElement, { i: number; d: number }>('path')
+      .data(this.rows.rows, (r) => r.i)
+      .join('path');
+    setChanged(bands, 'class', (r) => `ks-band ${classNameOf(classOf(r.d))}`);
+    setChanged(bands, 'stroke', (r) => classOf(r.d).colour);
+    setChanged(bands, 'stroke-width', (r) => String(classOf(r.d).band));
+    bands.attr('data-value', (r) => r.d).attr('d', d);
+    cores
+      .selectAll<SVGPathElement, { i: number; d: number }>('path')
+      .data(this.rows.rows, (r) => r.i)
+      .join('path')
+      .attr('class', 'ks-band-core')
+      .attr('stroke-width', BAND_CORE)
+      .attr('d', d);
   }
 }
 

@@ -1,7 +1,7 @@
 import { type Selection, select } from 'd3-selection';
 import { curveBasisOpen, curveLinear } from 'd3-shape';
 import type { Model } from '../../model/model.ts';
-import { influenceColour } from '../influence.ts';
+import { classOf, encodeMark } from '../encoding.ts';
 import { plusAt } from '../marks.ts';
 import {
   type Bands,
@@ -160,14 +160,16 @@ export class DragOverlay {
       .attr('visibility', (i) => (inWindow.has(i) ? 'hidden' : null));
     layers.bands.attr('visibility', 'hidden');
     layers.ghost.attr('visibility', 'hidden');
-    // The overlay's marks: one + per window control point, in its influence colour.
+    // The overlay's marks: one + per window control point, in its encoding class.
     const m = model.exact?.m;
     this.over.marks
       .selectAll('path')
       .data(window)
       .join('path')
       .attr('class', 'ks-ctrl ks-ctrl-after')
-      .attr('stroke', (i) => (m ? influenceColour(m[i]!) : null));
+      .each(function (i) {
+        encodeMark(this as Element, classOf(m?.[i] ?? 0));
+      });
     // The knots the local curve passes, copied so it stays under them; the moved one follows the drag.
     const copies = this.over.knots.node()!;
     copies.replaceChildren();

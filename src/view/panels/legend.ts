@@ -1,27 +1,41 @@
 import { select } from 'd3-selection';
 import { en, type Messages } from '../../i18n/index.ts';
-import { influenceColour } from '../influence.ts';
+import { BAND_CORE, CLASSES, classNameOf, encodeMark } from '../encoding.ts';
 import { CROSS, PLUS } from '../marks.ts';
 
 const NS = 'http://www.w3.org/2000/svg';
 
-/** One swatch: a small SVG with a single shape, drawn with the figure's own classes. */
+/** One swatch: a small SVG with the given shapes, drawn with the figure's own classes. */
 function swatch(
   doc: Document,
-  tag: 'path' | 'circle',
-  attrs: Record<string, string | number>,
+  shapes: [
+    tag: 'path' | 'circle' | 'text',
+    attrs: Record<string, string | number>,
+    text?: string,
+  ][],
 ): SVGSVGElement {
   const svg = doc.createElementNS(NS, 'svg');
   svg.setAttribute('width', '34');
-  svg.setAttribute('height', '16');
+  svg.setAttribute('height', '18');
   svg.setAttribute('aria-hidden', 'true');
-  const shape = doc.createElementNS(NS, tag);
-  for (const [k, v] of Object.entries(attrs)) shape.setAttribute(k, String(v));
-  svg.append(shape);
+  for (const [tag, attrs, text] of shapes) {
+    const shape = doc.createElementNS(NS, tag);
+    for (const [k, v] of Object.entries(attrs)) shape.setAttribute(k, String(v));
+    if (text) shape.textContent = text;
+    svg.append(shape);
+  }
   return svg;
 }
 
-/** The figure's key: line styles, the paper's marks, and the influence colour ramp. */
+/** Width of one class's column in the encoding's key, in px. */
+const CELL = 50;
+
+/**
+ * The figure's key: line styles, the paper's marks, what × and + in one place mean, the Qᵢ
+ * labels, and the encoding's five classes (encoding.ts), each drawn exactly as the figure draws
+ * that class: a + mark in its colour and width, and (for the classes a band is drawn in) a band
+ * with its core of paper.
+ */
 export class Legend {
   private readonly list: HTMLUListElement;
 
@@ -33,64 +47,88 @@ export class Legend {
       .append('ul')
       .attr('class', 'ks-figure-legend')
       .attr('data-testid', 'legend');
+    const at = { transform: 'translate(17,9)' };
+    // The + of the middle class: the key's own entry for "control point after".
+    const plus = { ...at, class: 'ks-ctrl ks-ctrl-after', d: PLUS };
     const items: [SVGSVGElement, string][] = [
-      [swatch(doc, 'path', { class: 'ks-curve ks-curve-before', d: 'M2,8H32' }), S.before],
-      [swatch(doc, 'path', { class: 'ks-curve ks-curve-after', d: 'M2,8H32' }), S.after],
+      [swatch(doc, [['path', { class: 'ks-curve ks-curve-before', d: 'M2,9H32' }]]), S.before],
+      [swatch(doc, [['path', { class: 'ks-curve ks-curve-after', d: 'M2,9H32' }]]), S.after],
+      [swatch(doc, [['path', { ...at, class: 'ks-ctrl ks-ctrl-before', d: CROSS }]]), S.ctrlBefore],
+      [swatch(doc, [['path', plus]]), S.ctrlAfter],
       [
-        swatch(doc, 'path', {
-          class: 'ks-ctrl ks-ctrl-before',
-          transform: 'translate(17,8)',
-          d: CROSS,
-        }),
-        S.ctrlBefore,
+        swatch(doc, [
+          ['path', { ...at, class: 'ks-ctrl ks-ctrl-before', d: CROSS }],
+          ['path', plus],
+        ]),
+        S.coincide,
       ],
       [
-        swatch(doc, 'path', {
-          class: 'ks-ctrl ks-ctrl-after',
-          transform: 'translate(17,8)',
-          d: PLUS,
-        }),
-        S.ctrlAfter,
+        swatch(doc, [
+          ['text', { class: 'ks-q-label', x: 17, y: 13, 'text-anchor': 'middle' }, 'Qᵢ'],
+        ]),
+        S.qLabel,
       ],
-      [swatch(doc, 'circle', { class: 'ks-knot-dot', cx: 17, cy: 8, r: 5 }), S.knot],
-      [swatch(doc, 'circle', { class: 'ks-ghost', cx: 17, cy: 8, r: 5 }), S.ghost],
+      [swatch(doc, [['circle', { class: 'ks-knot-dot', cx: 17, cy: 9, r: 5 }]]), S.knot],
+      [swatch(doc, [['circle', { class: 'ks-ghost', cx: 17, cy: 9, r: 5 }]]), S.ghost],
     ];
-    for (const [svg, text] of items) {
-      const li = ul.append('li');
+    items.forEach(([svg, text], j) => {
+      const li = ul.append('li').attr('data-testid', `legend-item-${j}`);
       li.node()!.append(svg);
       li.append('span').text(text);
-    }
-    const ramp = ul.append('li').attr('class', 'ks-ramp');
-    const svg = ramp
-      .append('svg')
-      .attr('width', 172)
-      .attr('height', 30)
-      .attr('aria-hidden', 'true');
-    const stops: [number, string][] = [
-      [1e-4, '10⁻⁴'],
-      [1e-3, '10⁻³'],
-      [1e-2, '0.01'],
-      [1e-1, '0.1'],
-      [1, '≥ 1'],
-    ];
-    stops.forEach(([v, label], j) => {
-      svg
-        .append('rect')
-        .attr('x', 2 + j * 34)
-        .attr('y', 2)
-        .attr('width', 34)
-        .attr('height', 10)
-        .attr('fill', influenceColour(v));
-      svg
-        .append('text')
-        .attr('class', 'ks-ramp-label')
-        .attr('x', 19 + j * 34)
-        .attr('y', 26)
-        .attr('text-anchor', 'middle')
-        .text(label);
     });
-    ramp.append('span').text(S.influence);
+    // Both + swatches above are drawn in class 2's colour and width (the figure's middle class).
+    for (const p of ul.selectAll<SVGPathElement, unknown>('path.ks-ctrl-after').nodes())
+      encodeMark(p, CLASSES[2]!);
+    this.classes(ul, S);
     this.list = ul.node()!;
+  }
+
+  /** The encoding's key: one column per class, its + and band over its range. */
+  private classes(ul: ReturnType<typeof select<HTMLUListElement, unknown>>, S: Messages['legend']) {
+    const li = ul.append('li').attr('class', 'ks-ramp');
+    const svg = li
+      .append('svg')
+      .attr('class', 'ks-enc-key')
+      .attr('width', CELL * CLASSES.length + 4)
+      .attr('height', 52)
+      .attr('aria-hidden', 'true');
+    for (const c of CLASSES) {
+      const g = svg
+        .append('g')
+        .attr('class', `ks-enc-cell ${classNameOf(c)}`)
+        .attr('data-testid', `legend-class-${c.index}`)
+        .attr('transform', `translate(${2 + c.index * CELL},0)`);
+      const mark = g
+        .append('path')
+        .attr('class', 'ks-ctrl ks-ctrl-after')
+        .attr('data-testid', `legend-mark-${c.index}`)
+        .attr('d', `M${CELL / 2 - 6},9h12m-6,-6v12`);
+      encodeMark(mark.node()!, c);
+      // Bands are drawn only for D > 0.002, so never in the first class: no swatch promises one.
+      if (c.index > 0) {
+        g.append('rect')
+          .attr('class', `ks-band-swatch ${classNameOf(c)}`)
+          .attr('data-testid', `legend-band-${c.index}`)
+          .attr('x', 3)
+          .attr('y', 26 - c.band / 2)
+          .attr('width', CELL - 6)
+          .attr('height', c.band)
+          .attr('fill', c.colour);
+        g.append('rect')
+          .attr('class', 'ks-band-swatch-core')
+          .attr('x', 3)
+          .attr('y', 26 - BAND_CORE / 2)
+          .attr('width', CELL - 6)
+          .attr('height', BAND_CORE);
+      }
+      g.append('text')
+        .attr('class', 'ks-ramp-label')
+        .attr('x', CELL / 2)
+        .attr('y', 47)
+        .attr('text-anchor', 'middle')
+        .text(c.label);
+    }
+    li.append('span').text(S.influence);
   }
 
   /** Removes the key. */

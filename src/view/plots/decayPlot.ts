@@ -7,6 +7,7 @@ import {
   symbolTriangle,
 } from 'd3-shape';
 import { en, type Messages } from '../../i18n/index.ts';
+import { CLASSES, classNameOf, classOf } from '../encoding.ts';
 import {
   createFrame,
   decayIndices,
@@ -65,7 +66,8 @@ export function createDecayPlot(
 ): DecayPlot {
   const S = strings;
   const legend: LegendEntry[] = [
-    { cls: 'ks-exact', d: symbol(symbolTriangle, 48)()!, label: S.exact },
+    // Filled in their |m_i|'s class of the figure's encoding (its key is the figure's legend).
+    { cls: 'ks-exact', d: symbol(symbolTriangle, 48)()!, label: S.exact, fill: CLASSES[3]!.colour },
     { cls: 'ks-measured', d: symbol(symbolCircle, 60)()!, label: S.measured },
     { cls: 'ks-ref', d: 'M-6,0H6', label: S.reference, sup: S.referenceExp },
   ];
@@ -110,7 +112,11 @@ export function createDecayPlot(
     const pts = points(d.exact, idx);
     joinMarks(exactG, 'path', pts, 'decay-point')
       .attr('transform', at)
-      .attr('class', (p) => cls(p.i === d.k ? 'ks-exact ks-at-k' : 'ks-exact', p))
+      .attr('class', (p) => {
+        const base = `ks-exact ${classNameOf(classOf(p.v))}`;
+        return cls(p.i === d.k ? `${base} ks-at-k` : base, p);
+      })
+      .attr('fill', (p) => classOf(p.v).colour)
       .attr('d', (p) => shapes[Math.sign(p.v) + 1]!);
     joinMarks(paperG, 'line', points(d.paper, idx), 'decay-paper')
       .attr('transform', at)

@@ -1,6 +1,7 @@
 import { symbol, symbolDiamond } from 'd3-shape';
 import { en, type Messages } from '../../i18n/index.ts';
 import { overshoots } from '../../model/rules.ts';
+import { CLASSES, classNameOf, classOf } from '../encoding.ts';
 import {
   createFrame,
   differencesIndices,
@@ -63,8 +64,9 @@ export function createDifferencesPlot(
   const kLabel = el(frame.marks, 'text', { class: 'ks-k-label', y: -8, 'text-anchor': 'middle' });
   const measuredG = el(frame.marks, 'g');
   const legend: LegendEntry[] = [
-    { cls: 'ks-bar', d: 'M-5,-5h10v10h-10Z', label: S.exact },
-    { cls: 'ks-bar ks-bar-k', d: 'M-5,-5h10v10h-10Z', label: S.adjacent },
+    // The bars are in their D_i's class of the figure's encoding (its key is the figure's legend).
+    { cls: 'ks-bar', d: 'M-5,-5h10v10h-10Z', label: S.exact, fill: CLASSES[2]!.colour },
+    { cls: 'ks-bar ks-bar-k', d: 'M-5,-5h10v10h-10Z', label: S.adjacent, fill: CLASSES[4]!.colour },
     { cls: 'ks-bar-hatch', d: 'M-5,-5h10v10h-10Z', label: S.over, fill: `url(#${hatch})` },
     { cls: 'ks-measured', d: symbol(symbolDiamond, 50)()!, label: S.measured },
   ];
@@ -90,7 +92,11 @@ export function createDifferencesPlot(
     const adjacent = new Set([wrap(d.k - 1), d.k]); // segments k−1 and k share knot P_k
     const pts = points(d.exact, idx, (i) => i - first);
     joinMarks(barG, 'rect', pts, 'D-bar')
-      .attr('class', (p) => barCls(adjacent.has(p.i) ? 'ks-bar ks-bar-k' : 'ks-bar', p))
+      .attr('class', (p) => {
+        const base = `ks-bar ${classNameOf(classOf(p.v))}`;
+        return barCls(adjacent.has(p.i) ? `${base} ks-bar-k` : base, p);
+      })
+      .attr('fill', (p) => classOf(p.v).colour)
       .attr('x', left)
       .attr('width', r2(slotW * 0.78))
       .attr('y', (p) => r2(Math.min(yOf(y, p.v), PLOT.h - 1.5)))

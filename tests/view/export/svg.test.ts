@@ -4,6 +4,7 @@ import { formatLink, parseLink } from '../../../src/formats/link.ts';
 import { buildModel } from '../../../src/model/model.ts';
 import { presetState } from '../../../src/model/presets.ts';
 import type { AppState } from '../../../src/model/state.ts';
+import { CLASSES, classOf } from '../../../src/view/encoding.ts';
 import { exportSvg, normalise, round3 } from '../../../src/view/export/svg.ts';
 import { Figure } from '../../../src/view/figure/figure.ts';
 import { isCross, isPlus } from '../../marks.ts';
@@ -74,14 +75,26 @@ describe('exportSvg', () => {
       );
     expect(curve(null)[0]!.getAttribute('stroke')).toBe('#1d1d1f'); // before: solid ink
     expect(curve('7 5')[0]!.getAttribute('stroke')).toBe('#0a5bb5'); // after: dashed blue
-    // CSS beats the presentation attribute: the + marks are the after-colour, not the band's.
+    // Each + mark is exported in its |m_i|'s encoding class (issue 10: every + was the after-blue).
+    const m = buildModel(fig2()).exact!.m;
     const plus = paths(root, isPlus);
-    expect(new Set(plus.map((p) => p.getAttribute('stroke')))).toEqual(new Set(['#0a5bb5']));
-    const bands = [...root.querySelectorAll('path')].filter(
-      (p) => p.getAttribute('opacity') === '0.4',
+    const sorted = (a: (string | null)[]) => [...a].sort();
+    expect(sorted(plus.map((p) => p.getAttribute('stroke')))).toEqual(
+      sorted(Array.from(m, (v) => classOf(v).colour)),
     );
-    expect(bands.length).toBeGreaterThan(5);
-    for (const b of bands) expect(b.getAttribute('stroke')).toMatch(/^#[0-9a-f]{6}$/);
+    expect(sorted(plus.map((p) => p.getAttribute('stroke-width')))).toEqual(
+      sorted(Array.from(m, (v) => String(classOf(v).mark))),
+    );
+    // The bands are opaque, each in its D_i's class colour and width.
+    const D = buildModel(fig2()).exact!.D;
+    const colours = new Set(CLASSES.map((c) => c.colour));
+    const bands = [...root.querySelectorAll('path')].filter(
+      (p) => colours.has(p.getAttribute('stroke') ?? '') && !isPlus(p.getAttribute('d')),
+    );
+    expect(sorted(bands.map((b) => b.getAttribute('stroke')))).toEqual(
+      sorted(Array.from(D, (v) => classOf(v).colour).filter((_, j) => D[j]! > 2e-3)),
+    );
+    for (const b of bands) expect(b.getAttribute('opacity')).toBeNull();
     expect(root.getAttribute('font-family')).toContain('system-ui');
   });
 
