@@ -193,7 +193,7 @@ test('print: no toolbar, black and white, figure and tables on the first A4 page
     return {
       before: [cs('.ks-curve-before').stroke, cs('.ks-curve-before').strokeDasharray],
       after: [cs('.ks-curve-after').stroke, cs('.ks-curve-after').strokeDasharray],
-      mark: cs('.ks-ctrl-after').stroke,
+      mark: cs('.ks-marks-after').filter,
       bands: cs('.ks-bands').filter,
       lower: cs('.ks-lower').breakBefore,
       bottom: main.bottom + window.scrollY,
@@ -202,7 +202,8 @@ test('print: no toolbar, black and white, figure and tables on the first A4 page
   expect(look.before).toEqual(['rgb(0, 0, 0)', 'none']);
   expect(look.after[0]).toBe('rgb(0, 0, 0)');
   expect(look.after[1]).not.toBe('none');
-  expect(look.mark).toBe('rgb(0, 0, 0)');
+  // The + marks keep their encoding class, in greys (cividis's lightness falls monotonically).
+  expect(look.mark).toBe('grayscale(1)');
   expect(look.bands).toBe('grayscale(1)');
   expect(look.lower).toBe('page');
   expect(look.bottom).toBeLessThanOrEqual(1032);

@@ -111,6 +111,8 @@ export function mountApp(
   on.add(() => win.cancelAnimationFrame(mathFrame));
   let presetId = presetOfCurve(initial, options.preset ?? null);
   let arrows = false;
+  // The figure's layers (the toolbar's Layers menu), kept across renders like `arrows`.
+  const layers = { polygons: true, labels: true, 'q-labels': true, band: true, before: true };
   let lastState = cloneState(controller.state);
 
   const clearAlert = () => {
@@ -181,6 +183,11 @@ export function mountApp(
             arrows = on;
             render();
           },
+          layer: (name, on) => {
+            if (name === 'arrows') arrows = on;
+            else layers[name] = on;
+            render();
+          },
         },
         D.controls,
         toolbar === 'minimal',
@@ -248,7 +255,15 @@ export function mountApp(
 
   function render(): void {
     const m = controller.model;
-    figure?.render(m, controller.selected, { arrows, labels: true, readonly });
+    figure?.render(m, controller.selected, {
+      arrows,
+      labels: layers.labels,
+      qLabels: layers['q-labels'],
+      polygons: layers.polygons,
+      band: layers.band,
+      before: layers.before,
+      readonly,
+    });
     tables?.render(m);
     drawPlots();
     findingsPanel?.update(m.curve, m.n, m.k);
@@ -265,6 +280,7 @@ export function mountApp(
         canUndo: controller.canUndo,
         canRedo: controller.canRedo,
         selected: controller.selected,
+        layers: { ...layers, arrows },
       },
       presetId,
     );

@@ -108,6 +108,15 @@ export const en = {
     redo: 'Redo',
     copy: 'Copy link',
     arrows: 'ΔQ arrows',
+    layers: 'Layers',
+    layerNames: {
+      polygons: 'control polygons',
+      labels: 'knot labels Pₖ',
+      'q-labels': 'control point labels Qᵢ',
+      band: 'bands (Dᵢ)',
+      before: 'curve before the move',
+      arrows: 'ΔQ arrows',
+    },
   },
   /** Visible strings of the legend. */
   legend: {

@@ -177,6 +177,15 @@ export const ja: Messages = {
     redo: 'やり直し',
     copy: 'リンクをコピー',
     arrows: 'ΔQ の矢印',
+    layers: 'レイヤー',
+    layerNames: {
+      polygons: '制御多角形',
+      labels: '節点ラベル Pₖ',
+      'q-labels': '制御点ラベル Qᵢ',
+      band: '帯（Dᵢ）',
+      before: '移動前の曲線',
+      arrows: 'ΔQ の矢印',
+    },
   },
   legend: {
     before: '移動前の曲線',

@@ -15,6 +15,7 @@ import {
   Marks,
 } from './draw.ts';
 import { Knots, nearestKnot } from './knots.ts';
+import { drawLabels, type LabelScene } from './labelLayer.ts';
 import { DragOverlay } from './overlay.ts';
 import { Scene } from './scene.ts';
 
@@ -55,7 +56,16 @@ export const NO_HANDLERS: FigureHandlers = {
 /** Display options the person can toggle. */
 export interface FigureOptions {
   arrows: boolean;
+  /** The knots' labels Pₖ. */
   labels: boolean;
+  /** The control points' labels Qᵢ (default on). */
+  qLabels?: boolean;
+  /** The control polygons (default on). */
+  polygons?: boolean;
+  /** The bands of the segments that moved (default on). */
+  band?: boolean;
+  /** The curve before the move (default on). */
+  before?: boolean;
   /** No dragging, no keyboard focus, no double-click insert: the state is only shown. */
   readonly?: boolean;
 }
@@ -73,6 +83,10 @@ export class Figure {
   private readonly overlay: DragOverlay;
   private readonly markerId = uniqueId('ks-arrow');
   private readonly helpId = uniqueId('ks-help');
+  private readonly qLabels: G;
+  private readonly box: HTMLElement;
+  /** What the last label pass placed (its boxes in px), for tests. */
+  labelScene: LabelScene | null = null;
   private model: Model | null = null;
   private options: FigureOptions = { arrows: false, labels: true };
   private selected: number | null = null;
@@ -124,6 +138,8 @@ export class Figure {
     curve(this.layers.polygons, 'ks-polygon ks-polygon-before');
     curve(this.layers.polygons, 'ks-polygon ks-polygon-after');
     this.marks = new Marks(this.layers.marks);
+    this.box = container;
+    this.qLabels = this.root.insert<SVGGElement>('g', '.ks-knots').attr('class', 'ks-q-labels');
     buildGhost(this.layers.ghost, this.markerId);
     this.layers.ghost.select('.ks-ghost').attr('data-testid', 'ghost');
     this.knots = new Knots(
@@ -171,6 +187,22 @@ export class Figure {
     this.bands.draw(model, scene, layers.bands);
     drawArrows(model, scene, layers.arrows, this.markerId, options.arrows);
     drawGhost(model, scene, layers.ghost);
+    // Layers the person switched off: classes on the box, so the drag's overlays follow them.
+    for (const [cls, on] of [
+      ['ks-hide-polygons', options.polygons],
+      ['ks-hide-band', options.band],
+      ['ks-hide-before', options.before],
+    ] as const)
+      this.box.classList.toggle(cls, on === false);
+    this.qLabels.attr('visibility', null);
+    this.labelScene = drawLabels(
+      model,
+      scene,
+      this.qLabels,
+      (k) => this.knots.node(k)?.querySelector('text') ?? null,
+      selected,
+      { labels: options.labels, qLabels: options.qLabels ?? true, arrows: options.arrows },
+    );
   }
 
   /**
@@ -179,6 +211,8 @@ export class Figure {
    */
   update(model: Model, from: number, count: number): void {
     this.model = model;
+    // The control points' labels were placed for the marks as drawn: back on release.
+    this.qLabels.attr('visibility', 'hidden');
     this.overlay.step(model, from, count, this.options.arrows);
   }
 

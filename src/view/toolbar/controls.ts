@@ -16,7 +16,14 @@ export interface ControlHandlers {
   redo(): void;
   copyLink(): void;
   arrows(on: boolean): void;
+  /** A layer of the figure switched on or off (the Layers menu). */
+  layer?(name: LayerName, on: boolean): void;
 }
+
+/** The figure's layers the Layers menu switches, in its order (`layer-…` test ids). */
+export const LAYERS = ['polygons', 'labels', 'q-labels', 'band', 'before', 'arrows'] as const;
+/** One of LAYERS. */
+export type LayerName = (typeof LAYERS)[number];
 
 /** What the toolbar shows. */
 export interface ControlState {
@@ -28,6 +35,8 @@ export interface ControlState {
   canUndo: boolean;
   canRedo: boolean;
   selected: number | null;
+  /** Which layers are on (the Layers menu's boxes; the ΔQ arrows box follows `arrows`). */
+  layers?: Record<LayerName, boolean>;
 }
 
 /** The toolbar above the figure: presets, curve kind, knot count, edits, move and history buttons. */
@@ -116,6 +125,31 @@ export class Controls {
     const g4 = group('ks-group-view');
     this.button(g4, 'copy-link', S.copy, '', () => h.copyLink());
     this.arrowsBox(g4, h);
+    this.layersMenu(g4, h);
+  }
+
+  /** The Layers menu: a disclosure of one checkbox per layer of the figure. */
+  private layersMenu(
+    parent: ReturnType<typeof select<HTMLDivElement, unknown>>,
+    h: ControlHandlers,
+  ) {
+    const S = this.strings;
+    const menu = parent.append('details').attr('class', 'ks-layers');
+    menu.append('summary').attr('data-testid', 'layers').text(S.layers);
+    const list = menu.append('div').attr('class', 'ks-layers-list');
+    for (const name of LAYERS) {
+      const l = list.append('label').attr('class', 'ks-check');
+      l.append('input')
+        .attr('type', 'checkbox')
+        .attr('data-testid', `layer-${name}`)
+        .property('checked', name !== 'arrows')
+        .on('change', (e: Event) => {
+          const on = (e.target as HTMLInputElement).checked;
+          if (name === 'arrows') h.arrows(on);
+          else h.layer?.(name, on);
+        });
+      l.append('span').text(S.layerNames[name]);
+    }
   }
 
   private arrowsBox(
@@ -176,6 +210,13 @@ export class Controls {
     r.select('[data-testid="reset"]').property('disabled', !s.hasMove);
     r.select('[data-testid="undo"]').property('disabled', !s.canUndo);
     r.select('[data-testid="redo"]').property('disabled', !s.canRedo);
+    if (s.layers)
+      for (const name of LAYERS)
+        r.selectAll<HTMLInputElement, unknown>(
+          name === 'arrows'
+            ? '[data-testid="layer-arrows"], [data-testid="show-arrows"]'
+            : `[data-testid="layer-${name}"]`,
+        ).property('checked', s.layers[name]);
     r.select('[data-testid="remove-knot"]').attr('title', this.strings.removeHelp(s.selected));
   }
 }
