@@ -15,7 +15,7 @@ import {
   Marks,
 } from './draw.ts';
 import { Knots, nearestKnot } from './knots.ts';
-import { drawLabels, type LabelScene } from './labelLayer.ts';
+import { drawLabels, followLabels, type LabelScene } from './labelLayer.ts';
 import { DragOverlay } from './overlay.ts';
 import { Scene } from './scene.ts';
 
@@ -194,7 +194,6 @@ export class Figure {
       ['ks-hide-before', options.before],
     ] as const)
       this.box.classList.toggle(cls, on === false);
-    this.qLabels.attr('visibility', null);
     this.labelScene = drawLabels(
       model,
       scene,
@@ -202,6 +201,7 @@ export class Figure {
       (k) => this.knots.node(k)?.querySelector('text') ?? null,
       selected,
       { labels: options.labels, qLabels: options.qLabels ?? true, arrows: options.arrows },
+      this.labelScene,
     );
   }
 
@@ -211,9 +211,22 @@ export class Figure {
    */
   update(model: Model, from: number, count: number): void {
     this.model = model;
-    // The control points' labels were placed for the marks as drawn: back on release.
-    this.qLabels.attr('visibility', 'hidden');
     this.overlay.step(model, from, count, this.options.arrows);
+    const o = this.options;
+    const wanted = { labels: o.labels, qLabels: o.qLabels ?? true, arrows: o.arrows };
+    if (this.labelScene)
+      this.labelScene = followLabels(
+        model,
+        this.scene,
+        this.qLabels,
+        this.labelScene,
+        this.selected,
+        wanted,
+        from,
+        count,
+        // The moved knot's label is on its copy in the overlay, the one that follows the pointer.
+        this.overlay.svgs[1].select<SVGTextElement>('.ks-knot.ks-moved text').node(),
+      );
   }
 
   /**

@@ -54,38 +54,59 @@ export function drawLabels(
   knotText: (k: number) => SVGTextElement | null,
   selected: number | null,
   options: LabelOptions,
+  previous: LabelScene | null = null,
 ): LabelScene {
-  const scene2 = gather(model, scene, selected, options);
-  const placed = placeLabels(scene2.labels, scene2.obstacles, {
-    bounds: { x0: 0, y0: 0, x1: scene.width, y1: scene.height },
-  });
+  const scene2 = place(model, scene, selected, options, previous);
+  const { placed } = scene2;
   const q: { text: string; x: number; y: number; index: number }[] = [];
   scene2.labels.forEach((l, j) => {
     const p = placed[j]!;
-    // The box's vertical centre sits 0.3 em above the baseline (ascent 0.9 em, descent 0.3 em).
-    const base = p.cy + 0.3 * (l.kind === 'P' ? P_SIZE : Q_SIZE);
     if (l.kind === 'P') {
       const t = knotText(l.index);
-      if (!t) return;
-      t.textContent = p.shown ? l.text : '';
-      t.setAttribute('dx', String(round(p.cx - l.x)));
-      t.setAttribute('dy', String(round(base - l.y)));
-    } else if (p.shown) q.push({ text: l.text, x: round(p.cx), y: round(base), index: l.index });
+      if (t) writeP(t, l, p);
+    } else if (p.shown)
+      q.push({ text: l.text, x: round(p.cx), y: round(p.cy + 0.3 * Q_SIZE), index: l.index });
   });
   layer
     .selectAll<SVGTextElement, (typeof q)[number]>('text')
     .data(q, (d) => d.text)
     .join('text')
     .attr('class', 'ks-q-label')
+    .attr('visibility', null)
     .attr('text-anchor', 'middle')
     .attr('data-testid', (d) => `q-label-${d.index}`)
     .attr('x', (d) => d.x)
     .attr('y', (d) => d.y)
     .text((d) => d.text);
+  return scene2;
+}
+
+/** Gathers and places the labels, each preferring its place in `previous`. */
+function place(
+  model: Model,
+  scene: Scene,
+  selected: number | null,
+  options: LabelOptions,
+  previous: LabelScene | null,
+): LabelScene {
+  const scene2 = gather(model, scene, selected, options);
+  const last = new Map(previous?.labels.map((l, j) => [l.text, previous.placed[j]!.candidate]));
+  const placed = placeLabels(scene2.labels, scene2.obstacles, {
+    bounds: { x0: 0, y0: 0, x1: scene.width, y1: scene.height },
+    prefer: scene2.labels.map((l) => last.get(l.text)),
+  });
   return { ...scene2, placed };
 }
 
 const round = (v: number) => Math.round(v * 100) / 100;
+
+/** Writes a knot's label: its text (none when dropped) and its offset from the knot. */
+function writeP(t: SVGTextElement, l: LabelRequest & { text: string }, p: Placement): void {
+  t.textContent = p.shown ? l.text : '';
+  t.setAttribute('dx', String(round(p.cx - l.x)));
+  // The box's vertical centre sits 0.3 em above the baseline (ascent 0.9 em, descent 0.3 em).
+  t.setAttribute('dy', String(round(p.cy + 0.3 * P_SIZE - l.y)));
+}
 
 /** The requests and obstacles of the label pass (see drawLabels), without drawing. */
 export function gather(
@@ -173,10 +194,25 @@ export function gather(
         obstacles.push(pointObstacle(sx(p.x), sy(p.y), 1.5, false));
       }
 
+  // How many knots each side of the centre get labels on a bigger curve: as many as are far
+  // enough apart on screen to tell which label is whose (none beside the centre's on a curve
+  // whose knots are a pixel apart).
+  let window = LABEL_WINDOW;
+  if (!all) {
+    const at = (k: number) => {
+      const j = closed ? (((k - model.first) % count) + count) % count : k - model.first;
+      return j < 0 || j >= count
+        ? null
+        : [sx(model.knotsAfter[2 * j]!), sy(model.knotsAfter[2 * j + 1]!)];
+    };
+    const [a, b] = [at(centre - 1) ?? at(centre), at(centre + 1) ?? at(centre)];
+    const gap = Math.hypot(a![0]! - b![0]!, a![1]! - b![1]!) / 2;
+    window = gap >= 28 ? LABEL_WINDOW : gap >= 14 ? 1 : 0;
+  }
   const labels: LabelScene['labels'] = [];
   if (options.labels)
     for (const k of knots) {
-      if (!all && dist(k, centre) > LABEL_WINDOW) continue;
+      if (!all && dist(k, centre) > window) continue;
       const j = k - model.first;
       const text = `P${k}`;
       labels.push({
@@ -192,9 +228,7 @@ export function gather(
     }
   if (options.qLabels) {
     // Control points drawn on one place (an open curve's doubled ends, Q₀ = Q₁) share one label.
-    const shown = controls
-      .filter((i) => all || dist(i, centre) <= LABEL_WINDOW)
-      .sort((a, b) => a - b);
+    const shown = controls.filter((i) => all || dist(i, centre) <= window).sort((a, b) => a - b);
     // Within a pixel before and after (the + is drawn over the ×, both within its box).
     const same = (a: number, b: number) =>
       [qa, qb].every(
@@ -219,4 +253,36 @@ export function gather(
     }
   }
   return { labels, obstacles };
+}
+
+/**
+ * A drag frame: the pass runs again on the model as it is now (preferring each label's last
+ * place), and the labels of control points `from…from+count−1` (cyclic), whose + marks move, are
+ * written; the knots' labels keep theirs until the gesture ends. Returns the new placement, which
+ * the gesture's end then prefers, so the last frame and the figure it leaves look the same.
+ */
+export function followLabels(
+  model: Model,
+  scene: Scene,
+  layer: G,
+  previous: LabelScene,
+  selected: number | null,
+  options: LabelOptions,
+  from: number,
+  count: number,
+  movedText: SVGTextElement | null,
+): LabelScene {
+  const next = place(model, scene, selected, options, previous);
+  const total = model.n + 1;
+  next.labels.forEach((l, j) => {
+    const p = next.placed[j]!;
+    if (l.kind === 'P' && l.index === model.k && movedText) writeP(movedText, l, p);
+    if (l.kind !== 'Q' || (((l.index - from) % total) + total) % total >= count) return;
+    layer
+      .select(`[data-testid="q-label-${l.index}"]`)
+      .attr('visibility', p.shown ? null : 'hidden')
+      .attr('x', round(p.cx))
+      .attr('y', round(p.cy + 0.3 * Q_SIZE));
+  });
+  return next;
 }

@@ -54,6 +54,11 @@ export interface PlaceOptions {
   rounds?: number;
   /** Radii added to each label's clearance, in px (default 2, 8, 16). */
   radii?: readonly number[];
+  /**
+   * Each label's candidate from the last pass, if any: kept unless another is clearly better, so
+   * labels do not jump about after every move (and a drag's frames match its end).
+   */
+  prefer?: readonly (number | undefined)[];
 }
 
 /** The 8 directions, in the order a reader expects a label: above, right, below, left, then diagonals. */
@@ -116,6 +121,7 @@ export function segmentObstacles(
 const OVERLAP = 1e6;
 const SOFT = 0.3;
 const STEP = 2; // per candidate rank: nearer, and above before right before below before left
+const STICK = 60; // the bonus of a label's last candidate
 
 /**
  * How many hard overlaps a set of label boxes has: label × hard obstacle pairs, label × label
@@ -177,7 +183,8 @@ export function placeLabels(
         area += a;
       }
     });
-    return [hard * OVERLAP + area + STEP * c, hard];
+    const rank = c === options.prefer?.[i] ? -STICK : STEP * c;
+    return [hard * OVERLAP + area + rank, hard];
   };
 
   const best = (i: number): { c: number; hard: number } => {
