@@ -87,6 +87,8 @@ export class Figure {
   private readonly box: HTMLElement;
   /** What the last label pass placed (its boxes in px), for tests. */
   labelScene: LabelScene | null = null;
+  /** The scales (Scene.version) the labels were placed with: a refit places them afresh. */
+  private labelVersion = -1;
   private model: Model | null = null;
   private options: FigureOptions = { arrows: false, labels: true };
   private selected: number | null = null;
@@ -201,8 +203,11 @@ export class Figure {
       (k) => this.knots.node(k)?.querySelector('text') ?? null,
       selected,
       { labels: options.labels, qLabels: options.qLabels ?? true, arrows: options.arrows },
-      this.labelScene,
+      // Labels keep their places across moves, not across a refit or resize: so a figure drawn
+      // at a size places them as any other drawing of it does (the CLI's export, a reload).
+      this.labelVersion === scene.version ? this.labelScene : null,
     );
+    this.labelVersion = scene.version;
   }
 
   /**
