@@ -148,9 +148,10 @@ test('Save SVG carries the legend’s entries and colours and the caption typed,
       error: !!doc.querySelector('parsererror'),
       key: words('#ks-export-legend'),
       caption: words('#ks-export-caption'),
-      fills: [...doc.querySelectorAll('#ks-export-legend path[d$="h34v10h-34z"]')].map((p) =>
-        p.getAttribute('fill'),
-      ),
+      // The classes' bands (the cores are paper).
+      fills: [...doc.querySelectorAll('#ks-export-legend rect')]
+        .map((r) => r.getAttribute('fill'))
+        .filter((f) => f !== '#ffffff'),
       elements: doc.querySelectorAll('b, script').length,
     };
   }, svg);
@@ -158,12 +159,12 @@ test('Save SVG carries the legend’s entries and colours and the caption typed,
   expect(parsed.elements).toBe(0);
   expect(svg).toContain('&lt;b&gt;&amp;&lt;/b&gt;');
   expect(parsed.caption).toEqual(caption.split('\n'));
-  // The legend panel's own entries and ramp colours, whatever they are.
+  // The legend panel's own entries and band colours, whatever they are.
   const panel = await page.evaluate(() => ({
     words: [...document.querySelectorAll('[data-testid="legend"] li > span')].map(
       (s) => s.textContent ?? '',
     ),
-    fills: [...document.querySelectorAll('[data-testid="legend"] .ks-ramp rect')].map((r) => {
+    fills: [...document.querySelectorAll('[data-testid^="legend-band-"]')].map((r) => {
       const [red, green, blue] = getComputedStyle(r).fill.match(/\d+/g)!.map(Number);
       return `#${[red, green, blue].map((v) => v!.toString(16).padStart(2, '0')).join('')}`;
     }),
@@ -256,7 +257,7 @@ test('print: no toolbar, black and white, figure and tables on the first A4 page
     return {
       before: [cs('.ks-curve-before').stroke, cs('.ks-curve-before').strokeDasharray],
       after: [cs('.ks-curve-after').stroke, cs('.ks-curve-after').strokeDasharray],
-      mark: cs('.ks-ctrl-after').stroke,
+      mark: cs('.ks-marks-after').filter,
       bands: cs('.ks-bands').filter,
       lower: cs('.ks-lower').breakBefore,
       bottom: main.bottom + window.scrollY,
@@ -265,7 +266,8 @@ test('print: no toolbar, black and white, figure and tables on the first A4 page
   expect(look.before).toEqual(['rgb(0, 0, 0)', 'none']);
   expect(look.after[0]).toBe('rgb(0, 0, 0)');
   expect(look.after[1]).not.toBe('none');
-  expect(look.mark).toBe('rgb(0, 0, 0)');
+  // The + marks keep their encoding class, in greys (cividis's lightness falls monotonically).
+  expect(look.mark).toBe('grayscale(1)');
   expect(look.bands).toBe('grayscale(1)');
   expect(look.lower).toBe('page');
   expect(look.bottom).toBeLessThanOrEqual(1032);

@@ -115,6 +115,15 @@ export const en = {
     redo: 'Redo',
     copy: 'Copy link',
     arrows: 'ΔQ arrows',
+    layers: 'Layers',
+    layerNames: {
+      polygons: 'control polygons',
+      labels: 'knot labels Pₖ',
+      'q-labels': 'control point labels Qᵢ',
+      band: 'bands (Dᵢ)',
+      before: 'curve before the move',
+      arrows: 'ΔQ arrows',
+    },
     fitView: 'Fit view',
     fitViewHelp:
       'Shows the whole curve again (zoom with the mouse wheel or two fingers; pan by pressing on empty space or with two fingers).',
@@ -135,6 +144,8 @@ export const en = {
     ctrlAfter: 'control point after',
     knot: 'knot: a point on the curve (drag me)',
     ghost: 'moved knot’s old place, ΔP',
+    coincide: '× under + (✱): a control point that moved less than a pixel',
+    qLabel: 'control point Qᵢ, row i of Table 1 (Q₀ = Q₁: two in one place)',
     influence: 'how far it moved per unit ΔP: |mᵢ| for control points (+), Dᵢ for segments (band)',
   },
   /** Every user-visible string of the decay plot. */

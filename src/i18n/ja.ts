@@ -182,6 +182,15 @@ export const ja: Messages = {
     redo: 'やり直し',
     copy: 'リンクをコピー',
     arrows: 'ΔQ の矢印',
+    layers: 'レイヤー',
+    layerNames: {
+      polygons: '制御多角形',
+      labels: '節点ラベル Pₖ',
+      'q-labels': '制御点ラベル Qᵢ',
+      band: '帯（Dᵢ）',
+      before: '移動前の曲線',
+      arrows: 'ΔQ の矢印',
+    },
     fitView: '全体を表示',
     fitViewHelp:
       '曲線全体を表示し直します。拡大・縮小はホイールか2本の指で、移動は空いた所を押したまま動かすか2本の指で行います。',
@@ -201,6 +210,8 @@ export const ja: Messages = {
     ctrlAfter: '移動後の制御点',
     knot: '節点：曲線が通る点（ドラッグできます）',
     ghost: '移動節点の元の位置、ΔP',
+    coincide: '+ の下に ×（✱）：移動が 1 px 未満の制御点',
+    qLabel: '制御点 Qᵢ、表1 の i 行（Q₀ = Q₁：同じ位置の2点）',
     influence: 'ΔP の単位量あたりの移動量：制御点（+）は |mᵢ|、曲線セグメント（帯）は Dᵢ',
   },
   decayPlot: {

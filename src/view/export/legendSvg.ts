@@ -1,5 +1,6 @@
+import { BAND_CORE } from '../encoding.ts';
 import type { LegendData } from '../panels/legendEntries.ts';
-import { SWATCH } from '../panels/legendEntries.ts';
+import { plusIn, SWATCH } from '../panels/legendEntries.ts';
 import { TOKENS } from './figureStyle.ts';
 
 const NS = 'http://www.w3.org/2000/svg';
@@ -110,32 +111,55 @@ export function legendBlock(
       y += ROW;
     }
     const g = add(group, 'g', { transform: `translate(${x},${y})` });
-    add(g, entry.tag, entry.attrs);
-    text(g, SWATCH.width + 6, 12, entry.label, LABEL_SIZE, muted);
+    for (const [tag, attrs, words] of entry.shapes) {
+      const shape = add(g, tag, attrs);
+      if (words) shape.textContent = words;
+    }
+    text(g, SWATCH.width + 6, 13, entry.label, LABEL_SIZE, muted);
     x += w + GAP;
   }
   y += ROW + 4;
-  // The ramp: five colours with their values, and what they mean beside it (below when narrow).
+  // The encoding's classes as the legend panel draws them: each one's + and (above the first)
+  // its band with the band's core of paper, its range under them; what they mean beside them
+  // (below when narrow).
+  const CELL = 50;
   const ramp = add(group, 'g', { transform: `translate(${PAD},${y})` });
-  data.ramp.stops.forEach((stop, j) => {
-    add(ramp, 'path', { d: `M${j * 34},0h34v10h-34z`, fill: stop.colour });
-    add(ramp, 'text', {
-      x: 17 + j * 34,
-      y: 24,
+  data.classes.classes.forEach((c, j) => {
+    const cell = add(ramp, 'g', { transform: `translate(${j * CELL},0)` });
+    add(cell, 'path', plusIn(c, `translate(${CELL / 2},9)`));
+    if (c.index > 0) {
+      add(cell, 'rect', {
+        x: 3,
+        y: 26 - c.band / 2,
+        width: CELL - 6,
+        height: c.band,
+        fill: c.colour,
+      });
+      add(cell, 'rect', {
+        x: 3,
+        y: 26 - BAND_CORE / 2,
+        width: CELL - 6,
+        height: BAND_CORE,
+        fill: TOKENS['--ks-paper']!,
+      });
+    }
+    add(cell, 'text', {
+      x: CELL / 2,
+      y: 47,
       'font-size': 10,
       fill: muted,
       'text-anchor': 'middle',
-    }).textContent = stop.label;
+    }).textContent = c.label;
   });
-  const rampWidth = data.ramp.stops.length * 34;
+  const rampWidth = data.classes.classes.length * CELL;
   const beside = right - PAD - rampWidth - 12 >= 200;
   const lx = beside ? rampWidth + 12 : 0;
-  const lines = wrapText(data.ramp.label, beside ? right - PAD - lx : right - PAD, LABEL_SIZE);
-  const top = beside ? 10 : 40;
+  const lines = wrapText(data.classes.label, beside ? right - PAD - lx : right - PAD, LABEL_SIZE);
+  const top = beside ? 14 : 64;
   lines.forEach((line, j) => {
     text(ramp, lx, top + j * 17, line, LABEL_SIZE, muted);
   });
-  y += Math.max(30, top + (lines.length - 1) * 17 + 6);
+  y += Math.max(52, top + (lines.length - 1) * 17 + 6);
   const captionLines = caption.trim()
     ? wrapText(caption.trim().slice(0, MAX_CAPTION), right - PAD, CAPTION_SIZE)
     : [];

@@ -15,6 +15,7 @@ import {
   Marks,
 } from './draw.ts';
 import { Knots, nearestKnot } from './knots.ts';
+import { drawLabels, followLabels, type LabelScene } from './labelLayer.ts';
 import { DragOverlay } from './overlay.ts';
 import { Scene } from './scene.ts';
 import { Zoom } from './zoom.ts';
@@ -56,7 +57,16 @@ export const NO_HANDLERS: FigureHandlers = {
 /** Display options the person can toggle. */
 export interface FigureOptions {
   arrows: boolean;
+  /** The knots' labels Pₖ. */
   labels: boolean;
+  /** The control points' labels Qᵢ (default on). */
+  qLabels?: boolean;
+  /** The control polygons (default on). */
+  polygons?: boolean;
+  /** The bands of the segments that moved (default on). */
+  band?: boolean;
+  /** The curve before the move (default on). */
+  before?: boolean;
   /** No dragging, no keyboard focus, no double-click insert: the state is only shown. */
   readonly?: boolean;
 }
@@ -75,6 +85,12 @@ export class Figure {
   private readonly zoom: Zoom;
   private readonly markerId = uniqueId('ks-arrow');
   private readonly helpId = uniqueId('ks-help');
+  private readonly qLabels: G;
+  private readonly box: HTMLElement;
+  /** What the last label pass placed (its boxes in px), for tests. */
+  labelScene: LabelScene | null = null;
+  /** The scales (Scene.version) the labels were placed with: a refit places them afresh. */
+  private labelVersion = -1;
   private model: Model | null = null;
   private options: FigureOptions = { arrows: false, labels: true };
   private selected: number | null = null;
@@ -126,6 +142,8 @@ export class Figure {
     curve(this.layers.polygons, 'ks-polygon ks-polygon-before');
     curve(this.layers.polygons, 'ks-polygon ks-polygon-after');
     this.marks = new Marks(this.layers.marks);
+    this.box = container;
+    this.qLabels = this.root.insert<SVGGElement>('g', '.ks-knots').attr('class', 'ks-q-labels');
     buildGhost(this.layers.ghost, this.markerId);
     this.layers.ghost.select('.ks-ghost').attr('data-testid', 'ghost');
     this.knots = new Knots(
@@ -193,6 +211,25 @@ export class Figure {
     this.bands.draw(model, scene, layers.bands);
     drawArrows(model, scene, layers.arrows, this.markerId, options.arrows);
     drawGhost(model, scene, layers.ghost);
+    // Layers the person switched off: classes on the box, so the drag's overlays follow them.
+    for (const [cls, on] of [
+      ['ks-hide-polygons', options.polygons],
+      ['ks-hide-band', options.band],
+      ['ks-hide-before', options.before],
+    ] as const)
+      this.box.classList.toggle(cls, on === false);
+    this.labelScene = drawLabels(
+      model,
+      scene,
+      this.qLabels,
+      (k) => this.knots.node(k)?.querySelector('text') ?? null,
+      selected,
+      { labels: options.labels, qLabels: options.qLabels ?? true, arrows: options.arrows },
+      // Labels keep their places across moves, not across a refit or resize: so a figure drawn
+      // at a size places them as any other drawing of it does (the CLI's export, a reload).
+      this.labelVersion === scene.version ? this.labelScene : null,
+    );
+    this.labelVersion = scene.version;
   }
 
   /**
@@ -202,6 +239,21 @@ export class Figure {
   update(model: Model, from: number, count: number): void {
     this.model = model;
     this.overlay.step(model, from, count, this.options.arrows);
+    const o = this.options;
+    const wanted = { labels: o.labels, qLabels: o.qLabels ?? true, arrows: o.arrows };
+    if (this.labelScene)
+      this.labelScene = followLabels(
+        model,
+        this.scene,
+        this.qLabels,
+        this.labelScene,
+        this.selected,
+        wanted,
+        from,
+        count,
+        // The moved knot's label is on its copy in the overlay, the one that follows the pointer.
+        this.overlay.svgs[1].select<SVGTextElement>('.ks-knot.ks-moved text').node(),
+      );
   }
 
   /**

@@ -6,6 +6,7 @@ import { presetState } from '../../../src/model/presets.ts';
 import { textWidth, wrapText } from '../../../src/view/export/legendSvg.ts';
 import { exportSvg } from '../../../src/view/export/svg.ts';
 import { Figure } from '../../../src/view/figure/figure.ts';
+import { PLUS } from '../../../src/view/marks.ts';
 import { Legend } from '../../../src/view/panels/legend.ts';
 import { legendEntries } from '../../../src/view/panels/legendEntries.ts';
 import { NO_HANDLERS } from '../handlers.ts';
@@ -27,7 +28,7 @@ const texts = (el: Element | null) =>
   [...(el?.querySelectorAll('text') ?? [])].map((t) => t.textContent);
 
 describe('the exported key and caption', () => {
-  it('carries every entry of the legend panel, its ramp colours, and grows by its height', () => {
+  it('carries every entry of the legend panel, its classes’ colours and widths, and grows by its height', () => {
     const plain = exported();
     const { live, doc, root } = exported({ legend: legendEntries(en.legend) });
     expect(doc.querySelector('parsererror')).toBeNull();
@@ -39,23 +40,31 @@ describe('the exported key and caption', () => {
     new Legend(panelBox, en.legend);
     const panelWords = [...panelBox.querySelectorAll('li > span')].map((s) => s.textContent);
     const keyWords = texts(key).join(' ');
-    expect(panelWords.length).toBe(7);
-    for (const w of panelWords.slice(0, 6)) expect(texts(key)).toContain(w);
+    // Eight swatches (lines, ×, +, × under +, Qᵢ, knot, old place) and the classes' meaning.
+    expect(panelWords.length).toBe(9);
+    for (const w of panelWords.slice(0, 8)) expect(texts(key)).toContain(w);
     expect(keyWords.replace(/\s+/g, ' ')).toContain(
-      panelWords[6]!.split(' ').slice(0, 4).join(' '),
+      panelWords[8]!.split(' ').slice(0, 4).join(' '),
     );
-    const panelFills = [...panelBox.querySelectorAll('.ks-ramp rect')].map((r) =>
+    // The encoding's classes: the panel's bands and + marks in the export's colours and widths.
+    const panelBands = [...panelBox.querySelectorAll('[data-testid^="legend-band-"]')].map((r) =>
       r.getAttribute('fill'),
     );
-    const hex = (c: string) =>
-      `#${c
-        .match(/\d+/g)!
-        .map((v) => Number(v).toString(16).padStart(2, '0'))
-        .join('')}`;
-    const keyFills = [...key.querySelectorAll('path[d$="h34v10h-34z"]')].map((p) =>
-      p.getAttribute('fill'),
-    );
-    expect(keyFills).toEqual(panelFills.map((c) => hex(c!)));
+    const keyBands = [...key.querySelectorAll('rect')]
+      .map((r) => r.getAttribute('fill'))
+      .filter((f) => f !== '#ffffff');
+    expect(panelBands.length).toBe(4);
+    expect(keyBands).toEqual(panelBands);
+    const strokes = (el: Element, sel: string) =>
+      [...el.querySelectorAll(sel)].map(
+        (p) => `${p.getAttribute('stroke')} ${p.getAttribute('stroke-width')}`,
+      );
+    const panelMarks = strokes(panelBox, '[data-testid^="legend-mark-"]');
+    expect(panelMarks.length).toBe(5);
+    // The key's + marks (the export writes styles as attributes and drops classes): the two
+    // swatches' (class 2), then one per class.
+    expect(strokes(key, `path[d="${PLUS}"]`).slice(2)).toEqual(panelMarks);
+    for (const w of ['< 10⁻³', '≥ 1', 'Qᵢ']) expect(texts(key)).toContain(w);
     // The swatches are styled as the figure's marks: the dashed after-curve is in both.
     const after = [...root.querySelectorAll('path[stroke-dasharray="7 5"]')];
     expect(after.length).toBe(2);
