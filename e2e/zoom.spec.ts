@@ -57,6 +57,14 @@ async function emptySpot(page: Page): Promise<Pt> {
 }
 
 /** The svg's box on screen. */
+/** Ctrl + wheel (the figure's zoom), in two wheel events of dy/2 each. */
+async function ctrlWheel(page: Page, dy: number) {
+  await page.keyboard.down('Control');
+  await page.mouse.wheel(0, dy / 2);
+  await page.mouse.wheel(0, dy / 2);
+  await page.keyboard.up('Control');
+}
+
 async function figureBox(page: Page) {
   return (await page.locator('.ks-figure').boundingBox())!;
 }
@@ -115,7 +123,23 @@ test.describe('desktop 1280×800', () => {
     expectSameView(await viewOf(page), v0, 'after four Shift+ArrowUp');
   });
 
-  test('the wheel zooms about the pointer: the model point under it stays under it', async ({
+  test('the plain wheel over the figure scrolls the page and leaves the view alone', async ({
+    page,
+  }) => {
+    await open(page);
+    const v0 = await viewOf(page);
+    const p = await emptySpot(page);
+    const y0 = await page.evaluate(() => window.scrollY);
+    await page.mouse.move(p[0], p[1]);
+    await page.mouse.wheel(0, 200);
+    await expect.poll(() => page.evaluate(() => window.scrollY)).toBeGreaterThan(y0 + 50);
+    await settle(page);
+    const dy = (await page.evaluate(() => window.scrollY)) - y0;
+    // The page moved under a still view: the same scale and place, shifted up by the scroll.
+    expectSameView(await viewOf(page), { ...v0, oy: v0.oy - dy }, 'after a plain wheel');
+  });
+
+  test('Ctrl + wheel zooms about the pointer: the model point under it stays under it', async ({
     page,
   }) => {
     await open(page);
@@ -124,7 +148,7 @@ test.describe('desktop 1280×800', () => {
     const m = toModel(v0, p);
     const dot0 = (await page.getByTestId('knot-1').locator('.ks-knot-dot').boundingBox())!;
     await page.mouse.move(p[0], p[1]);
-    await page.mouse.wheel(0, -400);
+    await ctrlWheel(page, -400);
     await settle(page);
     await settle(page);
     const v1 = await viewOf(page);
@@ -135,7 +159,7 @@ test.describe('desktop 1280×800', () => {
     const dot = (await page.getByTestId('knot-1').locator('.ks-knot-dot').boundingBox())!;
     expect(dot.width).toBeCloseTo(dot0.width, 1);
     // And the wheel out again, about the same point.
-    await page.mouse.wheel(0, 400);
+    await ctrlWheel(page, 400);
     await settle(page);
     await settle(page);
     const v2 = await viewOf(page);
@@ -208,7 +232,7 @@ test.describe('desktop 1280×800', () => {
     const fitted = await saveSvg();
     const [x, y] = await emptySpot(page);
     await page.mouse.move(x, y);
-    await page.mouse.wheel(0, -400);
+    await ctrlWheel(page, -400);
     await settle(page);
     const zoomed = await page.getByTestId('curve-before').getAttribute('d');
     const after = await saveSvg();
@@ -226,7 +250,7 @@ test.describe('desktop 1280×800', () => {
     const v0 = await viewOf(page);
     const p = await emptySpot(page);
     await page.mouse.move(p[0], p[1]);
-    await page.mouse.wheel(0, -400);
+    await ctrlWheel(page, -400);
     await settle(page);
     await settle(page);
     const v1 = await viewOf(page);
@@ -360,14 +384,16 @@ test.describe('touch, phone 390×844', () => {
   });
 });
 
-test('Fit view is there with readonly, and the wheel zooms a readonly figure', async ({ page }) => {
+test('Fit view is there with readonly, and Ctrl + wheel zooms a readonly figure', async ({
+  page,
+}) => {
   await page.goto('/embed.html?preset=fig2&readonly');
   await expect(page.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
   await settle(page);
   const v0 = await viewOf(page);
   const p = await emptySpot(page);
   await page.mouse.move(p[0], p[1]);
-  await page.mouse.wheel(0, -400);
+  await ctrlWheel(page, -400);
   await settle(page);
   expect((await viewOf(page)).s / v0.s).toBeGreaterThan(1.5);
   await page.getByTestId('fit-view').click();
@@ -408,7 +434,8 @@ test('a 100,000-knot figure: wheel steps within a frame redraw once, about the p
       for (let i = 0; i < 5; i++)
         svg.dispatchEvent(
           new WheelEvent('wheel', {
-            deltaY: -60,
+            deltaY: -8, // a trackpad pinch's small steps: 2^0.16 each
+            ctrlKey: true,
             clientX: x,
             clientY: y,
             bubbles: true,

@@ -126,7 +126,7 @@ export const en = {
     },
     fitView: 'Fit view',
     fitViewHelp:
-      'Shows the whole curve again (zoom with the mouse wheel or two fingers; pan by pressing on empty space or with two fingers).',
+      'Shows the whole curve again (zoom with Ctrl + mouse wheel, a trackpad pinch or two fingers; pan by pressing on empty space or with two fingers).',
     /** Beside the knot count: the knots' paper indices and the paper's n, which differs from it. */
     countNote: (curve: Curve, n: number) =>
       curve === 'open' ? `P₁ … P${subscript(n - 1)}, n = ${n}` : `P₀ … P${subscript(n)}, n = ${n}`,

@@ -273,10 +273,18 @@ export function followLabels(
   movedText: SVGTextElement | null,
 ): LabelScene {
   const next = place(model, scene, selected, options, previous);
+  // The moved knot's label keeps its offset from the knot for the whole gesture: it travels with
+  // the knot under the pointer (and so does knot-{k}'s box, which holds it) instead of hopping.
+  const was = previous.labels.findIndex((l) => l.kind === 'P' && l.index === model.k);
+  const now = next.labels.findIndex((l) => l.kind === 'P' && l.index === model.k);
+  if (was >= 0 && now >= 0) {
+    const [l0, p0, l1] = [previous.labels[was]!, previous.placed[was]!, next.labels[now]!];
+    next.placed[now] = { ...p0, cx: p0.cx - l0.x + l1.x, cy: p0.cy - l0.y + l1.y };
+  }
   const total = model.n + 1;
   next.labels.forEach((l, j) => {
     const p = next.placed[j]!;
-    if (l.kind === 'P' && l.index === model.k && movedText) writeP(movedText, l, p);
+    if (l.kind === 'P' && l.index === model.k && movedText && j !== now) writeP(movedText, l, p);
     if (l.kind !== 'Q' || (((l.index - from) % total) + total) % total >= count) return;
     layer
       .select(`[data-testid="q-label-${l.index}"]`)

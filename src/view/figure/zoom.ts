@@ -18,8 +18,8 @@ export interface ZoomHooks {
 }
 
 /**
- * The person's zoom and pan of the figure, with d3-zoom on its svg: the wheel zooms about the
- * pointer, a drag on empty space pans, two fingers pan and pinch. One finger on empty space is
+ * The person's zoom and pan of the figure, with d3-zoom on its svg: Ctrl/⌘ + wheel (or a
+ * trackpad's pinch) zooms about the pointer, a drag on empty space pans, two fingers pan and pinch. One finger on empty space is
  * the page's (it scrolls), one on a knot the knots' drag; a double click inserts a knot (d3-zoom's
  * double-click zoom is off). The transform is view state only: no link, undo or change event.
  */
@@ -38,10 +38,18 @@ export class Zoom {
       .scaleExtent(SCALE_EXTENT)
       .extent(() => [[0, 0], hooks.size()])
       .touchable(() => true)
+      // d3-zoom's own step, ×10 for Ctrl (a pinch's small steps), at most ×√2 per event, so one
+      // notch of a mouse wheel with Ctrl held zooms by √2, not 4×.
+      .wheelDelta((e: WheelEvent) => {
+        const d = -e.deltaY * (e.deltaMode === 1 ? 0.05 : e.deltaMode ? 1 : 0.002) * 10;
+        return Math.max(-0.5, Math.min(0.5, d));
+      })
       .filter((event: MouseEvent | WheelEvent | TouchEvent) => {
         if (event.type === 'touchstart')
           return (event as TouchEvent).touches.length >= 2 && hooks.allow(event);
-        if (event.type === 'wheel') return hooks.allow(event);
+        // Ctrl/⌘ + wheel zooms (a trackpad's pinch is a Ctrl + wheel too); the plain wheel
+        // scrolls the page, so a student scrolling a course page past the figure is not caught.
+        if (event.type === 'wheel') return (event.ctrlKey || event.metaKey) && hooks.allow(event);
         return !(event as MouseEvent).button && !event.ctrlKey && hooks.allow(event);
       })
       .on('zoom', (event: { transform: ZoomTransform }) => {
