@@ -119,6 +119,38 @@ test('Escape on a focused knot resets the move and stays in presentation mode', 
   await page.keyboard.press('Escape');
   await expect(page.getByTestId('ghost')).toBeHidden();
   await expect(page.locator('.ks-app')).toHaveClass(/ks-present/);
+  // With no move left, the next Escape on the same knot leaves presentation mode.
+  await page.keyboard.press('Escape');
+  await expect(page.locator('.ks-app')).not.toHaveClass(/ks-present/);
+});
+
+test('Escape that closes the Share dialog stays in presentation mode', async ({ page }) => {
+  await page.goto('/?present#preset=fig2');
+  await expect(page.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
+  await page.getByTestId('share').click();
+  await expect(page.getByTestId('share-dialog')).toBeVisible();
+  await page.keyboard.press('Escape');
+  await expect(page.getByTestId('share-dialog')).toBeHidden();
+  await expect(page.locator('.ks-app')).toHaveClass(/ks-present/);
+});
+
+test('Escape in the element leaves presentation mode and clears its present attribute', async ({
+  page,
+}) => {
+  await page.goto('/embed.html?preset=fig2&present');
+  const el = page.locator('knot-shift-demo');
+  await expect(el.locator('.ks-app')).toHaveClass(/ks-present/);
+  // On a knot: the first Escape resets the move, the second leaves presentation mode.
+  await el.getByTestId('knot-6').focus();
+  await page.keyboard.press('Escape');
+  await expect(el.getByTestId('ghost')).toBeHidden();
+  await page.keyboard.press('Escape');
+  await expect(el.locator('.ks-app')).not.toHaveClass(/ks-present/);
+  expect(await el.evaluate((e) => e.hasAttribute('present'))).toBe(false);
+  // A remount (another language) keeps it off.
+  await el.evaluate((e) => e.setAttribute('lang', 'ja'));
+  await expect(el.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
+  await expect(el.locator('.ks-app')).not.toHaveClass(/ks-present/);
 });
 
 test('in presentation mode a dragged knot stays under the pointer (the figure is drawn scaled)', async ({

@@ -1,3 +1,4 @@
+import { hasMove } from '../model/model.ts';
 import type { Controller } from './controller.ts';
 
 /** Arrow keys move a focused knot this far (model units); with Shift ten times as far. */
@@ -28,7 +29,7 @@ export function knotKeyHandler(
       clearAlert();
       controller.shiftOnce(k, mv[0], mv[1]);
     } else if (event.key === 'Enter') controller.commit();
-    else if (event.key === 'Escape') controller.reset();
+    else if (event.key === 'Escape' && hasMove(controller.model)) controller.reset();
     else return;
     event.preventDefault();
     event.stopPropagation();

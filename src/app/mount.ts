@@ -382,6 +382,9 @@ export function mountApp(
   // Escape leaves presentation mode (on a knot it resets the move, and goes no further).
   on.listen(options.pageShortcuts ? doc : root, 'keydown', (e) => {
     const key = e as KeyboardEvent;
+    // Not an Escape that closes something else: the Share dialog, a text field, the Layers menu.
+    const from = key.target as Element | null;
+    if (from?.closest?.('dialog, input, textarea, select, details')) return;
     if (present && key.key === 'Escape' && !key.defaultPrevented) setPresent(false, true);
   });
   on.resize(L.lower, checkMath);

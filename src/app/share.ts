@@ -52,6 +52,16 @@ export function addShareButton(
       const ui = createShareDialog(doc, SHARE_CATALOGUES[l]);
       // Focus goes back to the button that opened it (Escape, Close or the backdrop).
       ui.element.addEventListener('close', () => button.focus());
+      // A click on the backdrop (outside the dialog's box; its target is the dialog) closes it.
+      ui.element.addEventListener('click', (e) => {
+        const r = ui.element.getBoundingClientRect();
+        const inside =
+          e.clientX >= r.left &&
+          e.clientX <= r.right &&
+          e.clientY >= r.top &&
+          e.clientY <= r.bottom;
+        if (e.target === ui.element && !inside) ui.element.close();
+      });
       dialog = { lang: l, ui };
     }
     const S = SHARE_CATALOGUES[l];

@@ -239,6 +239,10 @@ export class KnotShiftDemo extends HTMLElement {
       toolbar: bar.toolbar,
       readonly: this.hasAttribute('readonly'),
       present: this.hasAttribute('present'),
+      // Escape left presentation mode: the attribute says so, so a remount keeps it off.
+      onPresent: (on) => {
+        if (this.hasAttribute('present') !== on) this.toggleAttribute('present', on);
+      },
       copyLink: false,
       lang: this.widgetLang(),
       onState: (s) => this.changed(s),

@@ -85,5 +85,7 @@ export function shareLink(page: string, state: AppState, lang: Lang): string {
   const url = new URL(page);
   url.hash = '';
   url.searchParams.set('lang', lang);
+  // The page's own view state is not the figure's: a shared link opens as a page does.
+  url.searchParams.delete('present');
   return `${url.href}#${formatLink(state)}`;
 }

@@ -40,7 +40,8 @@ describe('share snippets', () => {
       if (!r.ok) throw new Error(r.error);
       return r.state;
     };
-    const link = shareLink('https://school.example/ks/index.html?lang=ja#old', odd, 'en');
+    const link = shareLink('https://school.example/ks/index.html?lang=ja&present#old', odd, 'en');
+    // The page's presentation mode is the teacher's view, not the figure: the link leaves it out.
     expect(
       link.startsWith('https://school.example/ks/index.html?lang=en#curve=closed&knots='),
     ).toBe(true);

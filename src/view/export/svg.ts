@@ -34,7 +34,23 @@ const INHERITED: Style = {
 };
 const INITIAL: Style = { ...INHERITED, opacity: '1', display: 'inline' };
 const PROPS = Object.keys(INITIAL);
-const GEOMETRY = ['d', 'transform', 'x', 'y', 'x1', 'y1', 'x2', 'y2', 'cx', 'cy', 'r', 'dx', 'dy'];
+const GEOMETRY = [
+  'd',
+  'transform',
+  'x',
+  'y',
+  'width',
+  'height',
+  'x1',
+  'y1',
+  'x2',
+  'y2',
+  'cx',
+  'cy',
+  'r',
+  'dx',
+  'dy',
+];
 const MARKER = ['viewBox', 'refX', 'refY', 'markerWidth', 'markerHeight', 'markerUnits', 'orient'];
 const MARKER_REFS = ['marker-start', 'marker-mid', 'marker-end'];
 const SKIP_TAGS = new Set('defs desc title metadata script style foreignObject'.split(' '));

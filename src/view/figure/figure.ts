@@ -170,7 +170,8 @@ export class Figure {
         handlers.shifting() === null &&
         (event.type !== 'mousedown' || this.knots.under(event as MouseEvent) === null),
       zoomed: (t) => {
-        if (handlers.shifting() !== null) return;
+        // Dropped mid-shift: d3-zoom's own transform goes back to the drawn one (no jump later).
+        if (handlers.shifting() !== null) return this.zoom.set(this.scene.transform);
         this.scene.zoomTo(t);
         if (this.model) this.render(this.model, this.selected, this.options);
       },

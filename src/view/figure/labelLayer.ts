@@ -284,7 +284,7 @@ export function followLabels(
   const total = model.n + 1;
   next.labels.forEach((l, j) => {
     const p = next.placed[j]!;
-    if (l.kind === 'P' && l.index === model.k && movedText && j !== now) writeP(movedText, l, p);
+    if (l.kind === 'P' && l.index === model.k && movedText) writeP(movedText, l, p);
     if (l.kind !== 'Q' || (((l.index - from) % total) + total) % total >= count) return;
     layer
       .select(`[data-testid="q-label-${l.index}"]`)

@@ -55,6 +55,11 @@ describe('the exported key and caption', () => {
       .filter((f) => f !== '#ffffff');
     expect(panelBands.length).toBe(4);
     expect(keyBands).toEqual(panelBands);
+    // Drawn, not zero-sized: the export keeps a rect's width and height.
+    for (const r of key.querySelectorAll('rect')) {
+      expect(Number(r.getAttribute('width'))).toBeGreaterThan(0);
+      expect(Number(r.getAttribute('height'))).toBeGreaterThan(0);
+    }
     const strokes = (el: Element, sel: string) =>
       [...el.querySelectorAll(sel)].map(
         (p) => `${p.getAttribute('stroke')} ${p.getAttribute('stroke-width')}`,
