@@ -384,6 +384,29 @@ test.describe('touch, phone 390×844', () => {
   });
 });
 
+test('undo and redo across a load fit the view when the figure they bring back would be off-screen', async ({
+  page,
+}) => {
+  await page.setViewportSize({ width: 1280, height: 800 });
+  // A linked curve far from Fig. 2's coordinates, then Fig. 2 from the menu, then Undo.
+  await page.goto('/#curve=open&knots=1000,900;1010,905;1020,900;1030,905;1040,900');
+  await expect(page.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
+  await page.getByTestId('preset').selectOption('fig2');
+  await expect(page.getByTestId('knot-11')).toBeVisible();
+  const inside = async (k: number) => {
+    const b = await figureBox(page);
+    const [x, y] = await screenOf(page, k);
+    return x >= b.x && x <= b.x + b.width && y >= b.y && y <= b.y + b.height;
+  };
+  expect(await inside(6)).toBe(true);
+  await page.getByTestId('undo').click();
+  await expect(page.getByTestId('knot-5')).toHaveAttribute('data-x', '1040');
+  for (const k of [1, 3, 5]) expect(await inside(k), `knot ${k} after Undo`).toBe(true);
+  await page.keyboard.press('Control+Shift+Z');
+  await expect(page.getByTestId('knot-11')).toBeVisible();
+  for (const k of [1, 6, 11]) expect(await inside(k), `knot ${k} after Redo`).toBe(true);
+});
+
 test('Fit view is there with readonly, and Ctrl + wheel zooms a readonly figure', async ({
   page,
 }) => {

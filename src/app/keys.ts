@@ -38,7 +38,10 @@ export function knotKeyHandler(
 }
 
 /** Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y (⌘ on macOS), except in text fields, which have their own undo. */
-export function shortcutHandler(controller: Controller): (event: KeyboardEvent) => void {
+export function shortcutHandler(
+  controller: Controller,
+  after: () => void = () => {},
+): (event: KeyboardEvent) => void {
   return (event) => {
     const target = event.target as HTMLElement;
     if (target.closest?.('input, select, textarea')) return;
@@ -47,6 +50,7 @@ export function shortcutHandler(controller: Controller): (event: KeyboardEvent) 
     if (key === 'z' && !event.shiftKey) controller.undo();
     else if ((key === 'z' && event.shiftKey) || key === 'y') controller.redo();
     else return;
+    after();
     event.preventDefault();
   };
 }

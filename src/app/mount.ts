@@ -193,8 +193,14 @@ export function mountApp(
           removeKnot: () => controller.removeSelected(),
           commit: () => controller.commit(),
           reset: () => controller.reset(),
-          undo: () => controller.undo(),
-          redo: () => controller.redo(),
+          undo: () => {
+            controller.undo();
+            figure?.fitIfAway();
+          },
+          redo: () => {
+            controller.redo();
+            figure?.fitIfAway();
+          },
           copyLink: () => void copyLink(),
           arrows: (on) => {
             arrows = on;
@@ -360,7 +366,7 @@ export function mountApp(
   });
 
   const onKnotKey = knotKeyHandler(controller, (k) => figure?.focusKnot(k), clearAlert);
-  const onShortcut = shortcutHandler(controller);
+  const onShortcut = shortcutHandler(controller, () => figure?.fitIfAway());
   if (!readonly) {
     on.listen(root, 'keydown', (e) => onShortcut(e as KeyboardEvent));
     // On the teaching page the widget is the page: shortcuts also work with nothing focused.

@@ -93,10 +93,10 @@ export const FIGURE_STYLE: readonly (readonly [
   ['.ks-knot.ks-lifted > *', { visibility: 'hidden' }],
   ['.ks-hide-polygons .ks-polygons', { display: 'none' }],
   ['.ks-hide-band .ks-bands', { display: 'none' }],
-  ['.ks-hide-before .ks-curve-before', { display: 'none' }],
   ['.ks-knot.ks-moved .ks-knot-dot', { fill: '#c84f00' }],
   ['.ks-knot.ks-selected .ks-knot-ring', { visibility: 'visible' }],
   ['.ks-knot.ks-moved .ks-knot-label', { fill: '#c84f00', 'font-weight': '600' }],
+  ['.ks-hide-before .ks-curves .ks-curve-before', { display: 'none' }],
   [
     '.ks-knot.ks-selected.ks-focus .ks-knot-ring',
     { visibility: 'visible', 'stroke-width': '3', 'stroke-dasharray': 'none' },

@@ -284,6 +284,14 @@ export class Figure {
     }
   }
 
+  /**
+   * Fits the view when none of the curve shows: after undo or redo, which may bring back a figure
+   * that was loaded (a preset, a link) with other bounds. A move never goes this far.
+   */
+  fitIfAway(): void {
+    if (this.model && this.scene.isAway(this.model)) this.fitView();
+  }
+
   /** Removes the figure and its drag layers (their listeners go with them). */
   destroy(): void {
     this.zoom.cancel();

@@ -86,6 +86,17 @@ export class Scene {
   }
 
   /** Whether the next render must fit: only after `invalidate` or before the first fit, never after a move. */
+  /**
+   * Whether the content lies wholly outside the view (nothing of it shows): undo or redo brought
+   * back a loaded figure the present view was not fitted to.
+   */
+  isAway(model: Model): boolean {
+    const [x0, x1, y0, y1] = bounds(model);
+    const [a, b] = [this.sx(x0), this.sx(x1)].sort((p, q) => p - q) as [number, number];
+    const [c, d] = [this.sy(y0), this.sy(y1)].sort((p, q) => p - q) as [number, number];
+    return b < 0 || a > this.width || d < 0 || c > this.height;
+  }
+
   needsFit(): boolean {
     return this.stale;
   }

@@ -7,6 +7,21 @@ import { bounds, FIT_PAD, Scene } from '../../../src/view/figure/scene.ts';
 describe('scene', () => {
   const model = buildModel(presetState('fig3')!);
 
+  it('is away from content only when none of it shows', () => {
+    const scene = new Scene();
+    scene.resize(600);
+    scene.fit(model);
+    expect(scene.isAway(model)).toBe(false);
+    const far = buildModel({
+      ...presetState('fig3')!,
+      knots: presetState('fig3')!.knots.map((v) => v + 1e4),
+    });
+    expect(scene.isAway(far)).toBe(true);
+    // Panned so that only a sliver of the fitted curve shows: not away.
+    scene.zoomTo(zoomIdentity.translate(-(scene.width - 40), 0));
+    expect(scene.isAway(model)).toBe(false);
+  });
+
   it('bounds hold every knot and control point, before and after', () => {
     const [x0, x1, y0, y1] = bounds(model);
     for (const a of [model.knotsBefore, model.knotsAfter, model.controlBefore, model.controlAfter])
