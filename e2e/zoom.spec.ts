@@ -1,5 +1,6 @@
 import { readFileSync } from 'node:fs';
 import { type CDPSession, expect, type Page, test } from '@playwright/test';
+import { PREVIEW_PORT } from '../playwright.config.ts';
 import { knotAt, type Pt, screenOf, settle } from './helpers.ts';
 
 // Issue 10, defect 2: the view never jumps. It changes only when the person asks (wheel, pan,
@@ -382,6 +383,39 @@ test.describe('touch, phone 390×844', () => {
     expect(await page.evaluate(() => window.scrollY)).toBe(scroll1);
     expectSameView(await viewOf(page), v2, 'after the knot drag');
   });
+});
+
+// The built bundles give d3-zoom a no-op interrupt instead of d3-transition (vite.config.ts):
+// zoom, pan and Fit view must work there as on the dev server.
+test('on the built site: Ctrl + wheel zooms, a drag on empty space pans, Fit view restores', async ({
+  page,
+}) => {
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.setViewportSize({ width: 1280, height: 800 });
+  await page.goto(`http://127.0.0.1:${PREVIEW_PORT}/index.html#preset=fig2`);
+  await expect(page.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
+  await page.locator('.ks-figure').scrollIntoViewIfNeeded();
+  await settle(page);
+  const v0 = await viewOf(page);
+  const p = await emptySpot(page);
+  await page.mouse.move(p[0], p[1]);
+  await ctrlWheel(page, -400);
+  await settle(page);
+  const v1 = await viewOf(page);
+  expect(v1.s / v0.s).toBeGreaterThan(1.5);
+  const q = await emptySpot(page);
+  await page.mouse.move(q[0], q[1]);
+  await page.mouse.down();
+  await page.mouse.move(q[0] + 60, q[1] + 30, { steps: 6 });
+  await page.mouse.up();
+  await settle(page);
+  const v2 = await viewOf(page);
+  expect(v2.ox - v1.ox).toBeCloseTo(60, 0);
+  await page.getByTestId('fit-view').click();
+  await settle(page);
+  expectSameView(await viewOf(page), v0, 'after Fit view');
+  expect(errors).toEqual([]);
 });
 
 test('undo and redo across a load fit the view when the figure they bring back would be off-screen', async ({
