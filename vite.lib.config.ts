@@ -36,7 +36,9 @@ export default defineConfig(({ mode }) => {
       outDir: 'dist',
       emptyOutDir: false,
       sourcemap: false,
-      minify: true,
+      // Terser: 1.4 kB gzip smaller than the default (oxc) on the element, which is held to a
+      // 96 kB ceiling (npm run size).
+      minify: 'terser',
       // Vite keeps whitespace in ES library builds (for the consumer's tree shaking); these
       // bundles are shipped as they are, so minify them fully.
       rolldownOptions: {
