@@ -52,30 +52,21 @@ test('panels=figure,findings: the findings’ column is the whole width (the pan
   expect((await slot.boundingBox())!.width).toBeGreaterThan(0.9 * width);
 });
 
+/** A minimal toolbar's controls, in order. */
+const MINIMAL = ['reset', 'undo', 'redo', 'show-arrows', 'fit-view'];
+
 for (const preset of ['fig2', 'fig3'])
   test(`panels=figure (${preset}): a minimal toolbar, toolbar=full every control, toolbar=none nothing`, async ({
     page,
   }) => {
     await open(page, `preset=${preset}&panels=figure`);
-    expect(await visibleControls(page)).toEqual([
-      'reset',
-      'undo',
-      'redo',
-      'show-arrows',
-      'fit-view',
-    ]);
+    expect(await visibleControls(page)).toEqual(MINIMAL);
     await open(page, `preset=${preset}&panels=figure&toolbar=full`);
     expect((await visibleControls(page)).length).toBe(preset === 'fig2' ? 19 : 17);
     await open(page, `preset=${preset}&panels=figure&toolbar=none`);
     expect(await visibleControls(page)).toEqual([]);
     await open(page, `preset=${preset}&toolbar=minimal`);
-    expect(await visibleControls(page)).toEqual([
-      'reset',
-      'undo',
-      'redo',
-      'show-arrows',
-      'fit-view',
-    ]);
+    expect(await visibleControls(page)).toEqual(MINIMAL);
     await open(page, `preset=${preset}&toolbar=full&readonly`);
     expect(await visibleControls(page)).toEqual([]);
   });

@@ -64,6 +64,10 @@ export function classNameOf(c: EncodingClass): string {
  */
 export function encodeMark(el: Element, c: EncodingClass): void {
   for (const k of CLASSES) el.classList.toggle(classNameOf(k), k === c);
-  el.setAttribute('stroke', c.colour);
-  el.setAttribute('stroke-width', String(c.mark));
+  for (const [k, v] of Object.entries(markStyle(c))) el.setAttribute(k, String(v));
+}
+
+/** A + mark's presentation attributes in class c: its colour and width. */
+export function markStyle(c: EncodingClass): { stroke: string; 'stroke-width': number } {
+  return { stroke: c.colour, 'stroke-width': c.mark };
 }

@@ -1,6 +1,5 @@
-import { BAND_CORE } from '../encoding.ts';
 import type { LegendData } from '../panels/legendEntries.ts';
-import { plusIn, SWATCH } from '../panels/legendEntries.ts';
+import { appendShapes, CELL, classCell, SWATCH } from '../panels/legendEntries.ts';
 import { TOKENS } from './figureStyle.ts';
 
 const NS = 'http://www.w3.org/2000/svg';
@@ -111,10 +110,7 @@ export function legendBlock(
       y += ROW;
     }
     const g = add(group, 'g', { transform: `translate(${x},${y})` });
-    for (const [tag, attrs, words] of entry.shapes) {
-      const shape = add(g, tag, attrs);
-      if (words) shape.textContent = words;
-    }
+    appendShapes(doc, g, entry.shapes);
     text(g, SWATCH.width + 6, 13, entry.label, LABEL_SIZE, muted);
     x += w + GAP;
   }
@@ -122,34 +118,9 @@ export function legendBlock(
   // The encoding's classes as the legend panel draws them: each one's + and (above the first)
   // its band with the band's core of paper, its range under them; what they mean beside them
   // (below when narrow).
-  const CELL = 50;
   const ramp = add(group, 'g', { transform: `translate(${PAD},${y})` });
   data.classes.classes.forEach((c, j) => {
-    const cell = add(ramp, 'g', { transform: `translate(${j * CELL},0)` });
-    add(cell, 'path', plusIn(c, `translate(${CELL / 2},9)`));
-    if (c.index > 0) {
-      add(cell, 'rect', {
-        x: 3,
-        y: 26 - c.band / 2,
-        width: CELL - 6,
-        height: c.band,
-        fill: c.colour,
-      });
-      add(cell, 'rect', {
-        x: 3,
-        y: 26 - BAND_CORE / 2,
-        width: CELL - 6,
-        height: BAND_CORE,
-        fill: TOKENS['--ks-paper']!,
-      });
-    }
-    add(cell, 'text', {
-      x: CELL / 2,
-      y: 47,
-      'font-size': 10,
-      fill: muted,
-      'text-anchor': 'middle',
-    }).textContent = c.label;
+    appendShapes(doc, add(ramp, 'g', { transform: `translate(${j * CELL},0)` }), classCell(c));
   });
   const rampWidth = data.classes.classes.length * CELL;
   const beside = right - PAD - rampWidth - 12 >= 200;

@@ -1,7 +1,16 @@
 import { select } from 'd3-selection';
 import { en, type Messages } from '../../i18n/index.ts';
-import { BAND_CORE, classNameOf, encodeMark } from '../encoding.ts';
-import { type LegendData, type LegendShape, legendEntries, SWATCH } from './legendEntries.ts';
+import { classNameOf } from '../encoding.ts';
+import {
+  appendShapes,
+  CELL,
+  CELL_HEIGHT,
+  classCell,
+  type LegendData,
+  type LegendShape,
+  legendEntries,
+  SWATCH,
+} from './legendEntries.ts';
 
 const NS = 'http://www.w3.org/2000/svg';
 
@@ -11,17 +20,9 @@ function swatch(doc: Document, shapes: readonly LegendShape[]): SVGSVGElement {
   svg.setAttribute('width', String(SWATCH.width));
   svg.setAttribute('height', String(SWATCH.height));
   svg.setAttribute('aria-hidden', 'true');
-  for (const [tag, attrs, text] of shapes) {
-    const shape = doc.createElementNS(NS, tag);
-    for (const [k, v] of Object.entries(attrs)) shape.setAttribute(k, String(v));
-    if (text) shape.textContent = text;
-    svg.append(shape);
-  }
+  appendShapes(doc, svg, shapes);
   return svg;
 }
-
-/** Width of one class's column in the encoding's key, in px. */
-const CELL = 50;
 
 /**
  * The figure's key: line styles, the paper's marks, what × and + in one place mean, the Qᵢ
@@ -59,7 +60,7 @@ export class Legend {
       .append('svg')
       .attr('class', 'ks-enc-key')
       .attr('width', CELL * key.classes.length + 4)
-      .attr('height', 52)
+      .attr('height', CELL_HEIGHT)
       .attr('aria-hidden', 'true');
     for (const c of key.classes) {
       const g = svg
@@ -67,35 +68,7 @@ export class Legend {
         .attr('class', `ks-enc-cell ${classNameOf(c)}`)
         .attr('data-testid', `legend-class-${c.index}`)
         .attr('transform', `translate(${2 + c.index * CELL},0)`);
-      const mark = g
-        .append('path')
-        .attr('class', 'ks-ctrl ks-ctrl-after')
-        .attr('data-testid', `legend-mark-${c.index}`)
-        .attr('d', `M${CELL / 2 - 6},9h12m-6,-6v12`);
-      encodeMark(mark.node()!, c);
-      // Bands are drawn only for D > 0.002, so never in the first class: no swatch promises one.
-      if (c.index > 0) {
-        g.append('rect')
-          .attr('class', `ks-band-swatch ${classNameOf(c)}`)
-          .attr('data-testid', `legend-band-${c.index}`)
-          .attr('x', 3)
-          .attr('y', 26 - c.band / 2)
-          .attr('width', CELL - 6)
-          .attr('height', c.band)
-          .attr('fill', c.colour);
-        g.append('rect')
-          .attr('class', 'ks-band-swatch-core')
-          .attr('x', 3)
-          .attr('y', 26 - BAND_CORE / 2)
-          .attr('width', CELL - 6)
-          .attr('height', BAND_CORE);
-      }
-      g.append('text')
-        .attr('class', 'ks-ramp-label')
-        .attr('x', CELL / 2)
-        .attr('y', 47)
-        .attr('text-anchor', 'middle')
-        .text(c.label);
+      appendShapes(li.node()!.ownerDocument, g.node()!, classCell(c));
     }
     li.append('span').text(key.label);
   }

@@ -1,10 +1,11 @@
 import { en, type Messages } from '../../i18n/index.ts';
-import { CLASSES, classNameOf, type EncodingClass } from '../encoding.ts';
+import { BAND_CORE, CLASSES, classNameOf, type EncodingClass, markStyle } from '../encoding.ts';
+import { TOKENS } from '../export/figureStyle.ts';
 import { CROSS, PLUS } from '../marks.ts';
 
 /** One shape of a swatch: its tag, its attributes in a 34 × 18 box (class, geometry), its text. */
 export type LegendShape = [
-  tag: 'path' | 'circle' | 'text',
+  tag: 'path' | 'circle' | 'text' | 'rect',
   attrs: Readonly<Record<string, string | number>>,
   text?: string,
 ];
@@ -22,6 +23,18 @@ export interface LegendData {
   classes: { classes: readonly EncodingClass[]; label: string };
 }
 
+const NS = 'http://www.w3.org/2000/svg';
+
+/** Draws `shapes` into `parent` (an SVG element of `doc`): the panel's and the export's one way. */
+export function appendShapes(doc: Document, parent: Element, shapes: readonly LegendShape[]): void {
+  for (const [tag, attrs, text] of shapes) {
+    const shape = doc.createElementNS(NS, tag);
+    for (const [k, v] of Object.entries(attrs)) shape.setAttribute(k, String(v));
+    if (text) shape.textContent = text;
+    parent.append(shape);
+  }
+}
+
 /** The size of one swatch, px. */
 export const SWATCH = { width: 34, height: 18 } as const;
 
@@ -31,9 +44,62 @@ export function plusIn(c: EncodingClass, at: string): Record<string, string | nu
     class: `ks-ctrl ks-ctrl-after ${classNameOf(c)}`,
     transform: at,
     d: PLUS,
-    stroke: c.colour,
-    'stroke-width': c.mark,
+    ...markStyle(c),
   };
+}
+
+/** The width of one class's cell in the encoding's key, px (its height is CELL_HEIGHT). */
+export const CELL = 50;
+export const CELL_HEIGHT = 52;
+
+/**
+ * One class's cell of the encoding's key, in a CELL × CELL_HEIGHT box, as the figure draws that
+ * class: its + mark, its band with the band's core of paper (not for the first class: bands are
+ * drawn only for D > 0.002), and its range under them. The panel and the export draw these shapes
+ * (their classes style the panel; the attributes serve the export, which has no legend CSS).
+ */
+export function classCell(c: EncodingClass): LegendShape[] {
+  const band = { x: 3, width: CELL - 6 };
+  return [
+    ['path', { ...plusIn(c, `translate(${CELL / 2},9)`), 'data-testid': `legend-mark-${c.index}` }],
+    ...(c.index > 0
+      ? ([
+          [
+            'rect',
+            {
+              ...band,
+              class: `ks-band-swatch ${classNameOf(c)}`,
+              'data-testid': `legend-band-${c.index}`,
+              y: 26 - c.band / 2,
+              height: c.band,
+              fill: c.colour,
+            },
+          ],
+          [
+            'rect',
+            {
+              ...band,
+              class: 'ks-band-swatch-core',
+              y: 26 - BAND_CORE / 2,
+              height: BAND_CORE,
+              fill: TOKENS['--ks-paper']!,
+            },
+          ],
+        ] as LegendShape[])
+      : []),
+    [
+      'text',
+      {
+        class: 'ks-ramp-label',
+        x: CELL / 2,
+        y: 47,
+        'text-anchor': 'middle',
+        'font-size': 10,
+        fill: TOKENS['--ks-muted']!,
+      },
+      c.label,
+    ],
+  ];
 }
 
 /**
