@@ -33,9 +33,10 @@ function devBundles(): Plugin {
 }
 
 /**
- * d3-zoom imports d3-transition only to interrupt zoom transitions, which the figure never starts
- * (src/view/figure/noTransitions.ts): built bundles get a no-op `interrupt` instead (−4.4 kB gzip).
- * Only d3-zoom's import is redirected; anything else importing d3-transition gets the real one.
+ * d3-zoom imports d3-transition only to interrupt zoom transitions, and d3-interpolate only to
+ * animate them; the figure never starts one (src/view/figure/noTransitions.ts): built bundles get
+ * a no-op `interrupt` and a throwing `interpolateZoom` instead (−4.4 kB gzip, and d3-color's 4 kB).
+ * Only d3-zoom's imports are redirected; anything else importing these gets the real ones.
  */
 function d3ZoomWithoutTransitions(): Plugin {
   const stub = fileURLToPath(new URL('./src/view/figure/noTransitions.ts', import.meta.url));
@@ -43,7 +44,26 @@ function d3ZoomWithoutTransitions(): Plugin {
     name: 'knotshift-d3-zoom-without-transitions',
     enforce: 'pre',
     resolveId(source, importer) {
-      if (source === 'd3-transition' && importer?.includes('/node_modules/d3-zoom/')) return stub;
+      const fromZoom = importer?.includes('/node_modules/d3-zoom/');
+      if (fromZoom && (source === 'd3-transition' || source === 'd3-interpolate')) return stub;
+      return null;
+    },
+  };
+}
+
+/**
+ * d3-scale's default interpolator is d3-interpolate's general one (numbers, colours, dates,
+ * strings), which brings d3-color; every scale here maps numbers to pixels, so built bundles get
+ * number interpolation alone (src/view/scaleNumbers.ts, tested against d3-interpolate).
+ */
+function d3ScaleNumbersOnly(): Plugin {
+  const numbers = fileURLToPath(new URL('./src/view/scaleNumbers.ts', import.meta.url));
+  return {
+    name: 'knotshift-d3-scale-numbers-only',
+    enforce: 'pre',
+    resolveId(source, importer) {
+      if (source === 'd3-interpolate' && importer?.includes('/node_modules/d3-scale/'))
+        return numbers;
       return null;
     },
   };
@@ -51,7 +71,7 @@ function d3ZoomWithoutTransitions(): Plugin {
 
 export default defineConfig({
   // TeX → MathML at build time (virtual:knotshift-math), so KaTeX never reaches the browser.
-  plugins: [knotshiftMath(), devBundles(), d3ZoomWithoutTransitions()],
+  plugins: [knotshiftMath(), devBundles(), d3ZoomWithoutTransitions(), d3ScaleNumbersOnly()],
   // Pre-bundled packages per checkout, not in node_modules/.vite: worktrees share one node_modules
   // (a symlink), and a dev server re-optimizing there breaks the imports of every other one.
   cacheDir: '.vite',

@@ -113,6 +113,7 @@ async function phases(page: Page): Promise<string> {
 async function expectNoLongTask(page: Page): Promise<void> {
   const tasks = await longTasks(page);
   const why = `long tasks (ms): ${tasks.join(', ')}; phases (ms): ${await phases(page)}`;
+  console.log(`${test.info().title}: ${why}`);
   expect(tasks[0] ?? 0, why).toBeLessThanOrEqual(LONGEST);
 }
 

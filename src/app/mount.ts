@@ -301,7 +301,9 @@ export function mountApp(
     return start;
   }
 
+  let drawn = false;
   function render(): void {
+    drawn = true;
     const m = controller.model;
     figure?.render(m, controller.selected, {
       arrows,
@@ -394,8 +396,23 @@ export function mountApp(
     if (present && key.key === 'Escape' && !key.defaultPrevented) setPresent(false, true);
   });
   on.resize(L.lower, checkMath);
-  // The whole first render of the widget: figure, tables, plots and panels.
-  measure(win, 'draw', renderTimed());
+  // The whole first render of the widget: figure, tables, plots and panels. From STEP_KNOTS
+  // knots in a later task, so the task that solved the curve does not also draw it (issue 15:
+  // solve and draw of 100,000 knots in one task came near its one-second budget).
+  const firstRender = () => {
+    if (!drawn) measure(win, 'draw', renderTimed());
+  };
+  if (initial.knots.length / 2 < STEP_KNOTS) firstRender();
+  else {
+    const text = D.app.loading(initial.knots.length / 2);
+    L.status.textContent = text;
+    on.add(
+      later(win, () => {
+        firstRender();
+        if (L.status.textContent === text) L.status.textContent = '';
+      }),
+    );
+  }
 
   let loading: { state: AppState; cancel: () => void } | null = null;
   on.add(() => loading?.cancel());

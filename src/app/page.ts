@@ -97,7 +97,10 @@ export function startPage(doc: Document): void {
       pageShortcuts: true,
       lang,
       onState: persist,
-      onDrawn: (ms, knots) => saveDrawTime(win, { ms, knots }),
+      onDrawn: (ms, knots) => {
+        saveDrawTime(win, { ms, knots });
+        markOpening(win, null); // drawn (a big figure draws in a later task than its mount)
+      },
       present,
       onPresent,
       checkPaper,
@@ -140,7 +143,7 @@ export function startPage(doc: Document): void {
 
   /**
    * Mounts `state`, then `then()`; a big one (STEP_KNOTS knots or more) in a later task, after a
-   * "Loading n knots…" line, and marked in storage while it opens, so that a visit after a
+   * "Loading n knots…" line, and marked in storage until it is drawn, so that a visit after a
    * page that froze or was closed meanwhile asks before opening it again.
    */
   const open = (state: AppState, preset: string | null, then?: () => void): void => {
@@ -150,8 +153,7 @@ export function startPage(doc: Document): void {
     const go = () => {
       cancelOpen = null;
       if (knots >= STEP_KNOTS) markOpening(win, knots);
-      app = show(state, preset);
-      if (knots >= STEP_KNOTS) markOpening(win, null);
+      app = show(state, preset); // the mark goes when it is drawn (onDrawn)
       then?.();
     };
     if (knots < STEP_KNOTS) go();

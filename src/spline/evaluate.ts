@@ -2,7 +2,9 @@ import { basisWeights } from './basis.ts';
 import { SplineError, showValue } from './errors.ts';
 import {
   article,
+  assertCoordinate,
   assertCurve,
+  assertPointShape,
   assertPoints,
   type Curve,
   firstIndex,
@@ -45,6 +47,7 @@ function assertSegment(segment: unknown, n: number, curve: Curve): asserts segme
 /**
  * Point, first and second derivative of segment `i` at `t ∈ [0, 1]` (paper indexing: open
  * `i = 1 … n−2`, closed `i = 0 … n`): `P_i(t) = x0 Q_{i−1} + x1 Q_i + x2 Q_{i+1} + x3 Q_{i+2}`.
+ * O(1): only the four control points the segment uses are read, and checked.
  */
 export function evaluate(
   control: ArrayLike<number>,
@@ -53,13 +56,17 @@ export function evaluate(
   t: number,
 ): SegmentPoint {
   assertCurve(curve);
-  assertPoints(control, 'control', curve === 'open' ? 4 : 3, 'the fewest for a curve');
+  assertPointShape(control, 'control', curve === 'open' ? 4 : 3, 'the fewest for a curve');
   const count = control.length / 2;
   const n = count - 1;
   assertSegment(segment, n, curve);
   if (typeof t !== 'number' || !(t >= 0 && t <= 1))
     throw new SplineError('t', 'a number from 0 to 1', showValue(t));
   const [a, b, c, d] = segmentControlIndices(count, curve, segment);
+  for (const j of [a, b, c, d]) {
+    assertCoordinate(control, 'control', 2 * j);
+    assertCoordinate(control, 'control', 2 * j + 1);
+  }
   const s = 1 - t;
   const t2 = t * t;
   // Basis (Sec. 2) and its first and second derivatives.

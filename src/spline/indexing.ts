@@ -85,6 +85,20 @@ export function assertPoints(
   minPoints: number,
   why: string,
 ): asserts points is ArrayLike<number> {
+  assertPointShape(points, argument, minPoints, why);
+  for (let i = 0; i < points.length; i++) assertCoordinate(points, argument, i);
+}
+
+/**
+ * The O(1) part of `assertPoints`: an even-length array of at least `minPoints` points; the
+ * values are not scanned (a caller that reads a few of them checks those with assertCoordinate).
+ */
+export function assertPointShape(
+  points: unknown,
+  argument: string,
+  minPoints: number,
+  why: string,
+): asserts points is ArrayLike<number> {
   if (!(Array.isArray(points) || points instanceof Float64Array || ArrayBuffer.isView(points))) {
     throw new SplineError(
       argument,
@@ -103,15 +117,17 @@ export function assertPoints(
   if (a.length / 2 < minPoints) {
     throw new SplineError(argument, `at least ${minPoints} points (${why})`, `${a.length / 2}`);
   }
-  for (let i = 0; i < a.length; i++) {
-    const v = a[i];
-    if (typeof v !== 'number' || !Number.isFinite(v)) {
-      throw new SplineError(
-        argument,
-        'finite numbers',
-        `${showValue(v)} at coordinate ${i} (point ${i >> 1}, ${i % 2 === 0 ? 'x' : 'y'})`,
-      );
-    }
+}
+
+/** Throws unless coordinate `i` of `points` is a finite number, naming it. */
+export function assertCoordinate(points: ArrayLike<unknown>, argument: string, i: number): void {
+  const v = points[i];
+  if (typeof v !== 'number' || !Number.isFinite(v)) {
+    throw new SplineError(
+      argument,
+      'finite numbers',
+      `${showValue(v)} at coordinate ${i} (point ${i >> 1}, ${i % 2 === 0 ? 'x' : 'y'})`,
+    );
   }
 }
 

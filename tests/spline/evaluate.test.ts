@@ -35,6 +35,22 @@ describe('evaluate', () => {
     expect(() => evaluate(q, 'open', 0, 0)).toThrow(/segment must be an integer from 1 to 2/);
     expect(() => evaluate(q, 'open', 1, 1.5)).toThrow(/t must be a number from 0 to 1/);
   });
+
+  it('reads and checks only the four control points of its segment (O(1), as label placement needs)', () => {
+    const q = controlFromKnots(randomKnots(40, rng(5), 10), 'closed');
+    const exact = evaluate(q, 'closed', 3, 0.25);
+    // Segment 3 uses Q2…Q5: a bad value elsewhere is not read, one inside is named.
+    const far = Float64Array.from(q);
+    far[2 * 30] = Number.NaN;
+    expect(evaluate(far, 'closed', 3, 0.25)).toEqual(exact);
+    const near = Float64Array.from(q);
+    near[2 * 5 + 1] = Number.POSITIVE_INFINITY;
+    expect(() => evaluate(near, 'closed', 3, 0.25)).toThrow(/coordinate 11 \(point 5, y\)/);
+    // The seam: segment n uses Q(n−1), Qn, Q0, Q1.
+    const seam = Float64Array.from(q);
+    seam[0] = Number.NaN;
+    expect(() => evaluate(seam, 'closed', q.length / 2 - 1, 0)).toThrow(/point 0, x/);
+  });
 });
 
 /** The numbers of an SVG path string. */

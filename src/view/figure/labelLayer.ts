@@ -137,10 +137,10 @@ export function gather(
             .filter((i) => i >= 0 && i < total),
         ),
       ];
-  const near = new Set(controls);
-  const knots = Array.from({ length: count }, (_, j) => j + model.first).filter(
-    (k) => all || near.has(k),
-  );
+  // The knots among those indices (paper indices first … first + count − 1), O(window).
+  const knots = all
+    ? Array.from({ length: count }, (_, j) => j + model.first)
+    : controls.filter((k) => k >= model.first && k < model.first + count).sort((a, b) => a - b);
   const qb = model.controlBefore;
   const qa = model.k === null ? model.controlBefore : model.controlAfter;
   const obstacles: Obstacle[] = [];
