@@ -1,27 +1,63 @@
-import type { Curve } from '../spline/index.ts';
+import type { Curve, End } from '../spline/index.ts';
+
+/** What a drag moves: a knot point (the paper's case) or a control point (the local case). */
+export type Mode = 'knot' | 'control';
+
+/** A comparison curve through the same knots: none, or the uniform Catmull–Rom spline. */
+export type Compare = 'none' | 'catmull-rom';
+
+export const MODES: readonly Mode[] = ['knot', 'control'];
+export const COMPARES: readonly Compare[] = ['none', 'catmull-rom'];
 
 /**
  * The page's whole state, as in the URL hash: the knots before the move (paper order: open
- * P_1…P_{n−1}, closed P_0…P_n, model units, y up) and the move in progress, one knot k by d.
+ * P_1…P_{n−1}, closed P_0…P_n, model units, y up) and the move in progress, one knot k by d (in
+ * control mode: control point Q_k by d). `mode`, `end` and `compare` are left out at their
+ * defaults (knot, paper, none), so every state from before them means what it meant.
  */
 export interface AppState {
   curve: Curve;
   /** Knots before the move, interleaved [x, y, …]. */
   knots: Float64Array;
-  /** The moved knot (paper index), or null when no move is in progress. */
+  /** The moved knot (paper index; in control mode the moved control point), or null. */
   k: number | null;
-  /** The move ΔP_k in model units ([0, 0] when none). */
+  /** The move ΔP_k (in control mode ΔQ_k) in model units ([0, 0] when none). */
   d: [number, number];
+  /** What a drag moves; absent: 'knot'. */
+  mode?: Mode;
+  /** The open curve's end condition; absent: 'paper' (a closed curve has none). */
+  end?: End;
+  /** The comparison curve; absent: 'none'. */
+  compare?: Compare;
+}
+
+/** The state's mode, default 'knot'. */
+export const modeOf = (s: Pick<AppState, 'mode'>): Mode => s.mode ?? 'knot';
+/** The end condition in force: the state's for an open curve, 'paper' for a closed one. */
+export const endOf = (s: Pick<AppState, 'end' | 'curve'>): End =>
+  s.curve === 'open' ? (s.end ?? 'paper') : 'paper';
+/** The state's comparison curve, default 'none'. */
+export const compareOf = (s: Pick<AppState, 'compare'>): Compare => s.compare ?? 'none';
+
+/** The three choices, written only where they differ from the defaults. */
+export function choices(s: AppState): Pick<AppState, 'mode' | 'end' | 'compare'> {
+  const out: Pick<AppState, 'mode' | 'end' | 'compare'> = {};
+  if (modeOf(s) !== 'knot') out.mode = modeOf(s);
+  if (s.end !== undefined && s.end !== 'paper') out.end = s.end;
+  if (compareOf(s) !== 'none') out.compare = compareOf(s);
+  return out;
 }
 
 /** A deep copy, so history snapshots never share buffers with the live state. */
 export function cloneState(s: AppState): AppState {
-  return { curve: s.curve, knots: s.knots.slice(), k: s.k, d: [s.d[0], s.d[1]] };
+  return { curve: s.curve, knots: s.knots.slice(), k: s.k, d: [s.d[0], s.d[1]], ...choices(s) };
 }
 
 /** True when two states describe the same figure. */
 export function sameState(a: AppState, b: AppState): boolean {
   if (a.curve !== b.curve || a.k !== b.k || a.d[0] !== b.d[0] || a.d[1] !== b.d[1]) return false;
+  if (modeOf(a) !== modeOf(b) || compareOf(a) !== compareOf(b)) return false;
+  if ((a.end ?? 'paper') !== (b.end ?? 'paper')) return false;
   if (a.knots.length !== b.knots.length) return false;
   for (let i = 0; i < a.knots.length; i++) if (a.knots[i] !== b.knots[i]) return false;
   return true;

@@ -13,6 +13,15 @@ import { SplineError, showValue } from './errors.ts';
  */
 export type Curve = 'open' | 'closed';
 
+/**
+ * The end condition of an open curve: the paper's `Q_0 = Q_1, Q_n = Q_{n−1}`; natural (zero
+ * second derivative at the end knots); not-a-knot (third derivative continuous at P_2, P_{n−2}).
+ */
+export type End = 'paper' | 'natural' | 'not-a-knot';
+
+/** The end conditions, the paper's first. */
+export const ENDS: readonly End[] = ['paper', 'natural', 'not-a-knot'];
+
 /** The paper index of the first knot and of the first segment: 1 for open, 0 for closed. */
 export function firstIndex(curve: Curve): 0 | 1 {
   return curve === 'open' ? 1 : 0;

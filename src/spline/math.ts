@@ -13,6 +13,8 @@ export { evaluate, type SegmentPoint, sampleCurve, segmentControlIndices } from 
 export { knotsFromControl } from './forward.ts';
 export {
   type Curve,
+  ENDS,
+  type End,
   firstIndex,
   knotCount,
   knotRange,
