@@ -1,7 +1,16 @@
 import { powerCoefficients } from './basis.ts';
 import { maxAbsCubic } from './cubic.ts';
 import { segmentControlIndices } from './evaluate.ts';
-import { assertCurve, assertK, assertN, type Curve, firstIndex, segmentCount } from './indexing.ts';
+import {
+  assertCurve,
+  assertCurveEnd,
+  assertK,
+  assertN,
+  type Curve,
+  type End,
+  firstIndex,
+  segmentCount,
+} from './indexing.ts';
 import { shiftMultipliers } from './multipliers.ts';
 
 /**
@@ -30,16 +39,19 @@ export function differencesFromMultipliers(
 
 /**
  * Exact segment differences `D_i = max_t |P'_i(t) − P_i(t)| / |ΔP_k|` for a move of knot k
- * (Table 2), for segments open `i = 1 … n−2` (array index i − 1), closed `i = 0 … n`.
+ * (Table 2), for segments open `i = 1 … n−2` (array index i − 1), closed `i = 0 … n`; `end` is
+ * the open curve's end condition (ENDS).
  */
 export function segmentDifferences(
   n: number,
   k: number,
   curve: Curve,
   out?: Float64Array,
+  end: End = 'paper',
 ): Float64Array {
   assertCurve(curve);
-  assertN(n, curve);
+  assertCurveEnd(curve, end);
+  assertN(n, curve, undefined, end);
   assertK(k, n, curve);
-  return differencesFromMultipliers(shiftMultipliers(n, k, curve), curve, out);
+  return differencesFromMultipliers(shiftMultipliers(n, k, curve, undefined, end), curve, out);
 }

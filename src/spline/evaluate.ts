@@ -47,7 +47,8 @@ function assertSegment(segment: unknown, n: number, curve: Curve): asserts segme
 /**
  * Point, first and second derivative of segment `i` at `t ∈ [0, 1]` (paper indexing: open
  * `i = 1 … n−2`, closed `i = 0 … n`): `P_i(t) = x0 Q_{i−1} + x1 Q_i + x2 Q_{i+1} + x3 Q_{i+2}`.
- * O(1): only the four control points the segment uses are read, and checked.
+ * O(1): only the four control points the segment uses are read, and checked. No end condition
+ * is needed: `Q_0 … Q_n` from controlFromKnots already satisfy the one it was given.
  */
 export function evaluate(
   control: ArrayLike<number>,
@@ -95,7 +96,8 @@ export function evaluate(
 
 /**
  * Samples the whole curve: `perSegment` points per segment at `t = j / perSegment`, plus the end
- * point for an open curve, written interleaved into `out` (allocated when not given).
+ * point for an open curve, written interleaved into `out` (allocated when not given). Like
+ * evaluate it takes no end condition: the control points carry it.
  */
 export function sampleCurve(
   control: ArrayLike<number>,

@@ -27,9 +27,39 @@ export function firstIndex(curve: Curve): 0 | 1 {
   return curve === 'open' ? 1 : 0;
 }
 
-/** The fewest knots a curve may have: 2 for open (one segment), 3 for closed (a triangle-like loop). */
-export function minKnots(curve: Curve): number {
-  return curve === 'open' ? 2 : 3;
+/**
+ * The fewest knots a curve may have: 3 for closed (a triangle-like loop); open, 2 (one segment)
+ * with the paper's or natural ends, 4 with not-a-knot ends (at 3 knots its two conditions, at P_2
+ * and P_{n−2}, are the same row, so the (n+1)×(n+1) system is singular). Found by a dense solve
+ * (tests/spline/ends.test.ts). A non-paper end on a closed curve throws.
+ */
+export function minKnots(curve: Curve, end: End = 'paper'): number {
+  assertCurveEnd(curve, end);
+  return curve === 'closed' ? 3 : end === 'not-a-knot' ? 4 : 2;
+}
+
+/** Throws unless `end` is one of ENDS. */
+export function assertEnd(end: unknown): asserts end is End {
+  if (!ENDS.includes(end as End)) {
+    throw new SplineError('end', '"paper", "natural" or "not-a-knot"', showValue(end));
+  }
+}
+
+/** Throws unless `end` is one of ENDS and, if not the paper's, the curve is open. */
+export function assertCurveEnd(curve: Curve, end: unknown): asserts end is End {
+  assertEnd(end);
+  if (end !== 'paper' && curve === 'closed') {
+    throw new SplineError(
+      'end',
+      '"paper" for a closed curve (other ends are only for an open curve)',
+      showValue(end),
+    );
+  }
+}
+
+/** "an open curve", "an open curve with natural ends", "a closed curve", for messages. */
+function curveWords(curve: Curve, end: End): string {
+  return `${article(curve)} curve${end === 'paper' ? '' : ` with ${end} ends`}`;
 }
 
 /** Number of knots of a curve with the paper's `n`: n − 1 open, n + 1 closed. */
@@ -59,20 +89,30 @@ export function assertCurve(curve: unknown): asserts curve is Curve {
   }
 }
 
-/** Throws unless `n` is an integer large enough for the curve (n ≥ 3 open, n ≥ 2 closed). */
+/**
+ * Throws unless `n` is an integer large enough for the curve and its end condition (n ≥ 3 open,
+ * n ≥ 5 open with not-a-knot ends, n ≥ 2 closed).
+ */
 export function assertN(
   n: unknown,
   curve: Curve,
   max = Number.MAX_SAFE_INTEGER,
+  end: End = 'paper',
 ): asserts n is number {
-  const min = nFromKnotCount(minKnots(curve), curve);
+  const fewest = minKnots(curve, end);
+  const min = nFromKnotCount(fewest, curve);
   if (typeof n !== 'number' || !Number.isInteger(n) || n < min || n > max) {
     throw new SplineError(
       'n',
-      `an integer from ${min} to ${max} for ${article(curve)} curve (at least ${minKnots(curve)} knots)`,
+      `an integer from ${min} to ${max} for ${curveWords(curve, end)} (at least ${fewest} knots)`,
       showValue(n),
     );
   }
+}
+
+/** The reason for a knot array's minimum length, for messages: "the fewest for an open curve …". */
+export function fewestWhy(curve: Curve, end: End): string {
+  return `the fewest for ${curveWords(curve, end)}`;
 }
 
 /** Throws unless `k` is a valid knot index (paper indexing) for this `n` and curve. */

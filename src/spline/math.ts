@@ -12,6 +12,7 @@ export { SplineError } from './errors.ts';
 export { evaluate, type SegmentPoint, sampleCurve, segmentControlIndices } from './evaluate.ts';
 export { knotsFromControl } from './forward.ts';
 export {
+  assertEnd,
   type Curve,
   ENDS,
   type End,

@@ -1,6 +1,16 @@
 import { WINDOW } from './constants.ts';
+import { endMultiplier } from './ends.ts';
 import { SplineError, showValue } from './errors.ts';
-import { assertBuffer, assertCurve, assertK, type Curve } from './indexing.ts';
+import {
+  assertBuffer,
+  assertCurve,
+  assertCurveEnd,
+  assertK,
+  assertN,
+  type Curve,
+  type End,
+  minKnots,
+} from './indexing.ts';
 import { closedAt, openCentre, openRatio } from './multipliers.ts';
 
 /** Which control points a move changed: paper indices `(from + j) mod (n + 1)` for `j < count`. */
@@ -16,7 +26,8 @@ export interface MoveResult {
  * point within WINDOW of k, **in place** in `control` (`Q_0 … Q_n`, as from `controlFromKnots`).
  * The multipliers come from their closed forms (see multipliers.ts; the open curve's end
  * reflections are in them), so the work is O(1) whatever n is; control points farther than WINDOW
- * would change by under 1e-18 |ΔP| and are left alone. The caller moves its own knot.
+ * would change by under 1e-18 |ΔP| and are left alone. The caller moves its own knot. `end` is
+ * the open curve's end condition, as given to controlFromKnots.
  */
 export function moveKnot(
   control: Float64Array,
@@ -24,9 +35,11 @@ export function moveKnot(
   k: number,
   dx: number,
   dy: number,
+  end: End = 'paper',
 ): MoveResult {
   assertCurve(curve);
-  assertBuffer(control, 'control', curve === 'open' ? 4 : 3);
+  assertCurveEnd(curve, end);
+  assertBuffer(control, 'control', minKnots(curve, end) + (curve === 'open' ? 2 : 0));
   const count = control.length / 2;
   const n = count - 1;
   assertK(k, n, curve);
@@ -34,7 +47,15 @@ export function moveKnot(
     throw new SplineError('dx', 'a finite number', showValue(dx));
   if (typeof dy !== 'number' || !Number.isFinite(dy))
     throw new SplineError('dy', 'a finite number', showValue(dy));
-  const changed = moveWindow(n, k, curve);
+  const changed = moveWindow(n, k, curve, end);
+  if (curve === 'open' && end !== 'paper') {
+    for (let i = changed.from; i < changed.from + changed.count; i++) {
+      const m = endMultiplier(n, k, i, end);
+      control[2 * i] = control[2 * i]! + m * dx;
+      control[2 * i + 1] = control[2 * i + 1]! + m * dy;
+    }
+    return changed;
+  }
   if (curve === 'open') {
     const mk = openCentre(n, k);
     for (let i = changed.from; i < changed.from + changed.count; i++) {
@@ -54,12 +75,22 @@ export function moveKnot(
 /**
  * The control points a move of knot k changes (paper indices `(from + j) mod (n + 1)`, j < count):
  * those within WINDOW of k, clamped to 0…n on an open curve, cyclic on a closed one (all of them
- * when the curve has at most 2·WINDOW + 1). moveKnot updates exactly these.
+ * when the curve has at most 2·WINDOW + 1). moveKnot updates exactly these. With natural or
+ * not-a-knot ends a window that comes within 4 of an end reaches it: Q_0 and Q_1 follow from
+ * Q_2 … Q_4 by the end rows, up to 4 times as far (so a window stopping at Q_1 would leave changes
+ * near 5e-17 |ΔP| undone).
  */
-export function moveWindow(n: number, k: number, curve: Curve): MoveResult {
+export function moveWindow(n: number, k: number, curve: Curve, end: End = 'paper'): MoveResult {
   assertCurve(curve);
+  assertCurveEnd(curve, end);
+  if (end !== 'paper') assertN(n, curve, undefined, end);
   assertK(k, n, curve);
   const total = n + 1;
+  if (end !== 'paper') {
+    const from = k - WINDOW <= 4 ? 0 : k - WINDOW;
+    const to = k + WINDOW >= n - 4 ? n : k + WINDOW;
+    return { from, count: to - from + 1 };
+  }
   if (curve === 'open') {
     const from = Math.max(0, k - WINDOW);
     return { from, count: Math.min(n, k + WINDOW) - from + 1 };

@@ -1,5 +1,6 @@
 import { R, rpow, SQRT3 } from './constants.ts';
-import { assertCurve, assertK, assertN, type Curve } from './indexing.ts';
+import { endMultiplier } from './ends.ts';
+import { assertCurve, assertCurveEnd, assertK, assertN, type Curve, type End } from './indexing.ts';
 
 /**
  * Exact multipliers in closed form: `ΔQ_i = m_i ΔP_k` with `m = 6 A⁻¹ e_k`.
@@ -44,21 +45,26 @@ export function closedAt(count: number, d: number): number {
 
 /**
  * Exact multipliers `m_i`, `i = 0 … n`, with `ΔQ_i = m_i ΔP_k` (paper indexing for k; for the open
- * curve `m_0 = m_1` and `m_n = m_{n−1}` by the end conditions). O(n), from closed forms.
+ * curve `m_0 = m_1` and `m_n = m_{n−1}` by the paper's end conditions; `end` picks another, see
+ * ends.ts). O(n), from closed forms.
  */
 export function shiftMultipliers(
   n: number,
   k: number,
   curve: Curve,
   out?: Float64Array,
+  end: End = 'paper',
 ): Float64Array {
   assertCurve(curve);
-  assertN(n, curve);
+  assertCurveEnd(curve, end);
+  assertN(n, curve, undefined, end);
   assertK(k, n, curve);
   const m = out ?? new Float64Array(n + 1);
   if (m.length !== n + 1)
     throw new RangeError(`out must hold ${n + 1} multipliers, not ${m.length}`);
-  if (curve === 'open') {
+  if (curve === 'open' && end !== 'paper') {
+    for (let i = 0; i <= n; i++) m[i] = endMultiplier(n, k, i, end);
+  } else if (curve === 'open') {
     const mk = openCentre(n, k);
     for (let i = 0; i <= n; i++) m[i] = mk * openRatio(n, k, i);
   } else {

@@ -1,11 +1,14 @@
 import { R, rpow } from './constants.ts';
+import { solveEnds } from './ends.ts';
 import { SplineError } from './errors.ts';
 import {
-  article,
   assertBuffer,
   assertCurve,
+  assertCurveEnd,
   assertPoints,
   type Curve,
+  type End,
+  fewestWhy,
   minKnots,
 } from './indexing.ts';
 
@@ -36,7 +39,9 @@ const WARMUP = 40;
 /**
  * The inverse transform, knots → control points (Sec. 3.1 for open, 3.2 for closed curves).
  * Open: knots `P_1 … P_{n−1}` give `Q_0 … Q_n` with `Q_0 = Q_1`, `Q_n = Q_{n−1}`; closed: knots
- * `P_0 … P_n` give `Q_0 … Q_n` of the cyclic system. O(n), no allocation when `out` is given.
+ * `P_0 … P_n` give `Q_0 … Q_n` of the cyclic system. An open curve may take another `end`
+ * (natural: `Q_0 − 2Q_1 + Q_2 = 0`; not-a-knot: `Q_0 − 4Q_1 + 6Q_2 − 4Q_3 + Q_4 = 0`; each with its
+ * mirror; see ends.ts). O(n), no allocation when `out` is given.
  * A NaN or infinite coordinate throws a SplineError naming it; for a Float64Array input that is
  * detected after the sweep (a non-finite value never leaves the recurrences), so `out` may then
  * have been partly written.
@@ -45,13 +50,17 @@ export function controlFromKnots(
   knots: ArrayLike<number>,
   curve: Curve,
   out?: Float64Array,
+  end: End = 'paper',
 ): Float64Array {
   assertCurve(curve);
-  const min = minKnots(curve);
-  const why = `the fewest for ${article(curve)} curve`;
+  assertCurveEnd(curve, end);
+  const min = minKnots(curve, end);
+  const why = fewestWhy(curve, end);
   // A Float64Array holds only numbers: check its shape now and its values by the sweep's result,
   // which saves a whole pass over the input. Other arrays are scanned first.
-  if (knots instanceof Float64Array) assertBuffer(knots, 'knots', min);
+  // (A short one with another end is scanned, for the message naming the condition.)
+  if (knots instanceof Float64Array && (end === 'paper' || knots.length >= 2 * min))
+    assertBuffer(knots, 'knots', min);
   else assertPoints(knots, 'knots', min, why);
   const count = knots.length / 2;
   const size = curve === 'open' ? 2 * (count + 2) : 2 * count;
@@ -61,7 +70,12 @@ export function controlFromKnots(
       `out must hold ${size / 2} control points (${size} numbers), not ${q.length}`,
     );
   }
-  const check = curve === 'open' ? solveOpen(knots, count, q) : solveClosed(knots, count, q);
+  const check =
+    curve === 'closed'
+      ? solveClosed(knots, count, q)
+      : end === 'paper'
+        ? solveOpen(knots, count, q)
+        : solveEnds(knots, count, q, end);
   if (check !== 0) {
     assertPoints(knots, 'knots', min, why); // names the bad coordinate
     throw new SplineError(

@@ -5,6 +5,8 @@ it('exports exactly the documented API', () => {
   expect(Object.keys(spline).sort()).toEqual(
     [
       'SplineError',
+      'ENDS',
+      'assertEnd',
       'basisWeights',
       'controlFromKnots',
       'differencesFromMultipliers',

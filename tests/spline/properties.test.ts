@@ -3,6 +3,7 @@ import { describe, expect, it } from 'vitest';
 import {
   type Curve,
   controlFromKnots,
+  type End,
   knotsFromControl,
   minKnots,
   moveKnot,
@@ -150,6 +151,61 @@ describe(`properties (fast-check, seed ${SEED})`, () => {
           expectClose(q, full, 1e-12 * Math.max(1, maxAbs(full)));
         },
       ),
+      runs,
+    );
+  });
+});
+
+describe(`properties of the natural and not-a-knot ends (fast-check, seed ${SEED})`, () => {
+  const endKnots = fc.constantFrom<End>('natural', 'not-a-knot').chain((end) =>
+    fc
+      .integer({ min: minKnots('open', end), max: 200 })
+      .chain((count) => fc.array(coord, { minLength: 2 * count, maxLength: 2 * count }))
+      .map((a) => ({ end, p: Float64Array.from(a) })),
+  );
+  const solve = (p: Float64Array, end: End) => controlFromKnots(p, 'open', undefined, end);
+
+  it('forward(inverse(P)) = P, and a translation of the knots translates the control points', () => {
+    fc.assert(
+      fc.property(endKnots, coord, coord, ({ end, p }, tx, ty) => {
+        const q = solve(p, end);
+        expectClose(knotsFromControl(q, 'open'), p, tol(p));
+        const shifted = solve(
+          map(p, (x, y) => [x + tx, y + ty]),
+          end,
+        );
+        expectClose(
+          shifted,
+          map(q, (x, y) => [x + tx, y + ty]),
+          1e-11 * Math.max(1, maxAbs(shifted)),
+        );
+      }),
+      runs,
+    );
+  });
+
+  it('reversing the knots reverses the control points (both ends are the same condition)', () => {
+    const rev = (a: Float64Array) => a.map((_, i) => a[a.length - 2 * (i >> 1) - 2 + (i & 1)]!);
+    fc.assert(
+      fc.property(endKnots, ({ end, p }) =>
+        expectClose(solve(rev(p), end), rev(solve(p, end)), tol(p)),
+      ),
+      runs,
+    );
+  });
+
+  it('moveKnot equals a full re-solve to 1e-12 relative', () => {
+    fc.assert(
+      fc.property(endKnots, fc.nat(), coord, coord, ({ end, p }, s, dx, dy) => {
+        const j = s % (p.length / 2);
+        const q = solve(p, end);
+        moveKnot(q, 'open', j + 1, dx, dy, end);
+        const moved = p.slice();
+        moved[2 * j] = moved[2 * j]! + dx;
+        moved[2 * j + 1] = moved[2 * j + 1]! + dy;
+        const full = solve(moved, end);
+        expectClose(q, full, 1e-12 * Math.max(1, maxAbs(full)));
+      }),
       runs,
     );
   });

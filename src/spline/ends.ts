@@ -1,0 +1,129 @@
+import { rpow, SQRT3 } from './constants.ts';
+import type { End } from './indexing.ts';
+
+/**
+ * The open curve's other end conditions (issue 11): natural, `Q_0 − 2Q_1 + Q_2 = 0` (zero second
+ * derivative at P_1; mirrored at P_{n−1}), and not-a-knot, `Q_0 − 4Q_1 + 6Q_2 − 4Q_3 + Q_4 = 0`
+ * (third derivative continuous at P_2; mirrored at P_{n−2}). With rows 1…n−1 of
+ * `Q_{i−1} + 4Q_i + Q_{i+1} = 6P_i` each pins one control point:
+ * - natural: row 1 minus the end row gives `6Q_1 = 6P_1`, so `Q_1 = P_1`, `Q_{n−1} = P_{n−1}`;
+ * - not-a-knot: rows 1 and 3 minus the end row, with row 2, give `Q_2 = (8P_2 − P_1 − P_3)/6`
+ *   and `Q_{n−2} = (8P_{n−2} − P_{n−1} − P_{n−3})/6`.
+ * Between the pinned indices a and b = n − a (a = 1 natural, 2 not-a-knot) is a Dirichlet problem
+ * of the 4/1 matrix; the rest follows from the end rows (natural) or rows 2 and 1 (not-a-knot).
+ *
+ * Its closed forms, with r = √3 − 2 and ℓ_i = 1 − r^{2(i−a)}, u_i = 1 − r^{2(b−i)},
+ * W = 1 − r^{2(b−a)} (every exponent ≥ 0, so nothing overflows at any n): the response to a unit
+ * value at a is `r^{i−a} u_i / W`, at b `r^{b−i} ℓ_i / W`, and the Green's function of
+ * `6 e_k` (a < k < b) is `√3 r^{|i−k|} ℓ_{min(i,k)} u_{max(i,k)} / W` (Casoratian 2√3 = r − 1/r).
+ *
+ * For k = 1 (the paper's end gives m_1 → 3 − √3 ≈ 1.268):
+ * - natural: m_1 = 1 exactly, m_0 = 2 − r (1 − r^{2(n−3)}) / (1 − r^{2(n−2)}) → 4 − √3 ≈ 2.268;
+ * - not-a-knot: m_1 = 2/3 + (r/6)(1 − r^{2(n−5)}) / (1 − r^{2(n−4)}), 2/3 at n = 5 and
+ *   → (2 + √3)/6 ≈ 0.622008; m_0 = 6 − 4m_1 + 1/6 → (29 − 4√3)/6 ≈ 3.678.
+ */
+
+/** The first pinned index a (the last is n − a). */
+const inset = (end: End): number => (end === 'natural' ? 1 : 2);
+
+/** ΔQ_j of a pinned index j for a unit move of knot k. */
+function pinned(end: End, j: number, k: number): number {
+  if (end === 'natural') return k === j ? 1 : 0;
+  return k === j ? 4 / 3 : k === j - 1 || k === j + 1 ? -1 / 6 : 0;
+}
+
+/** m_i for a ≤ i ≤ b, from the closed forms above. */
+function inside(end: End, a: number, b: number, k: number, i: number): number {
+  const w = 1 - rpow(2 * (b - a));
+  const lo = Math.min(i, k);
+  const hi = Math.max(i, k);
+  let v =
+    (pinned(end, a, k) * rpow(i - a) * (1 - rpow(2 * (b - i))) +
+      pinned(end, b, k) * rpow(b - i) * (1 - rpow(2 * (i - a)))) /
+    w;
+  if (k > a && k < b) {
+    v += (SQRT3 * rpow(hi - lo) * (1 - rpow(2 * (lo - a))) * (1 - rpow(2 * (b - hi)))) / w;
+  }
+  return v;
+}
+
+/**
+ * Exact m_i (`ΔQ_i = m_i ΔP_k`) of an open curve with natural or not-a-knot ends, O(1) for any
+ * i = 0 … n: the closed forms inside, the end rows outside (by the curve's mirror symmetry
+ * i → n − i, k → n − k at the far end).
+ */
+export function endMultiplier(n: number, k: number, i: number, end: End): number {
+  const a = inset(end);
+  const b = n - a;
+  if (i > b) return endMultiplier(n, n - k, n - i, end);
+  if (i >= a) return inside(end, a, b, k, i);
+  const m2 = inside(end, a, b, k, 2);
+  if (end === 'natural') return 2 * inside(end, a, b, k, 1) - m2; // Q_0 = 2Q_1 − Q_2
+  const m1 = (k === 2 ? 6 : 0) - 4 * m2 - inside(end, a, b, k, 3); // row 2
+  return i === 1 ? m1 : (k === 1 ? 6 : 0) - 4 * m1 - m2; // row 1
+}
+
+/**
+ * Inverse pivots `1/d_t` of the 4/1 tridiagonal matrix, `d_0 = 4`, `d_t = 4 − 1/d_{t−1}`;
+ * past PIVOTS rows they sit at their floating-point fixed point 1/(2 + √3).
+ */
+const PIVOTS = 48;
+const INV_PIVOT: Float64Array = (() => {
+  const w = new Float64Array(PIVOTS);
+  let d = 4;
+  for (let t = 0; t < PIVOTS; t++) {
+    w[t] = 1 / d;
+    d = 4 - w[t]!;
+  }
+  return w;
+})();
+const invPivot = (t: number): number => INV_PIVOT[Math.min(t, PIVOTS - 1)]!;
+
+/**
+ * Knots → control points with natural or not-a-knot ends (`count` = n − 1 knots `P_1 … P_{n−1}`
+ * at `p`, `Q_0 … Q_n` into `q`): the pinned points, a Thomas sweep between them, then the ends.
+ * O(n). Returns 0, or NaN if a non-finite value entered (Q_0 and Q_n depend on every knot).
+ */
+export function solveEnds(p: ArrayLike<number>, count: number, q: Float64Array, end: End): number {
+  const n = count + 1;
+  const a = inset(end);
+  const b = n - a;
+  for (let c = 0; c < 2; c++) {
+    const P = (j: number) => p[2 * j - 2 + c]!; // knot P_j, coordinate c
+    const at = (i: number) => q[2 * i + c]!;
+    const set = (i: number, v: number) => {
+      q[2 * i + c] = v;
+    };
+    if (end === 'natural') {
+      set(a, P(a));
+      set(b, P(b));
+    } else {
+      set(a, (8 * P(2) - P(1) - P(3)) / 6);
+      set(b, (8 * P(b) - P(b + 1) - P(b - 1)) / 6);
+    }
+    // Rows a+1 … b−1 with Q_a, Q_b known: forward sweep g_t = f_t − g_{t−1}/d_{t−1} in q.
+    let g = at(a);
+    for (let j = a + 1, t = 0; j < b; j++, t++) {
+      g = 6 * P(j) - (t === 0 ? g : invPivot(t - 1) * g);
+      set(j, g);
+    }
+    if (b - 1 > a) {
+      let x = (at(b - 1) - at(b)) * invPivot(b - a - 2);
+      set(b - 1, x);
+      for (let j = b - 2; j > a; j--) {
+        x = (at(j) - x) * invPivot(j - a - 1);
+        set(j, x);
+      }
+    }
+    if (end === 'natural') {
+      set(0, 2 * at(1) - at(2));
+      set(n, 2 * at(n - 1) - at(n - 2));
+    } else {
+      set(1, 6 * P(2) - 4 * at(2) - at(3)); // row 2
+      set(0, 6 * P(1) - 4 * at(1) - at(2)); // row 1
+      set(n - 1, 6 * P(n - 2) - 4 * at(n - 2) - at(n - 3)); // row n − 2
+      set(n, 6 * P(n - 1) - 4 * at(n - 1) - at(n - 2)); // row n − 1
+    }
+  }
+  return q[0]! * 0 + q[1]! * 0 + q[2 * n]! * 0 + q[2 * n + 1]! * 0;
+}
