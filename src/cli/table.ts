@@ -1,6 +1,7 @@
 import { csvFormatRows } from 'd3-dsv';
 import {
   type Curve,
+  type End,
   firstIndex,
   paperMultipliers,
   paperSegmentDifferences,
@@ -16,9 +17,13 @@ export interface TableRow {
   paper: number | null;
 }
 
-/** The data of Tables 1 and 2 for any n and k (the CLI's JSON contract). */
+/**
+ * The data of Tables 1 and 2 for any n and k (the CLI's JSON contract). With an end other than
+ * the paper's, `paper` is null on every row: the paper has formulas for its own ends only.
+ */
 export interface TableData {
   curve: Curve;
+  end: End;
   n: number;
   k: number;
   multipliers: TableRow[];
@@ -26,14 +31,16 @@ export interface TableData {
 }
 
 /** Computes Tables 1 and 2 for a move of knot k; throws SplineError on bad arguments. */
-export function tableData(curve: Curve, n: number, k: number): TableData {
-  const m = shiftMultipliers(n, k, curve);
-  const pm = paperMultipliers(n, k, curve);
-  const d = segmentDifferences(n, k, curve);
-  const pd = paperSegmentDifferences(n, k, curve);
+export function tableData(curve: Curve, n: number, k: number, end: End = 'paper'): TableData {
+  const m = shiftMultipliers(n, k, curve, undefined, end);
+  const d = segmentDifferences(n, k, curve, undefined, end);
+  const paper = end === 'paper';
+  const pm = paper ? paperMultipliers(n, k, curve) : null;
+  const pd = paper ? paperSegmentDifferences(n, k, curve) : null;
   const first = firstIndex(curve);
   return {
     curve,
+    end,
     n,
     k,
     multipliers: Array.from(m, (exact, i) => ({ i, exact, paper: pm ? pm[i]! : null })),
@@ -49,7 +56,7 @@ const fixed = (v: number | null | undefined, digits = 6) =>
 /** Renders the tables as JSON (full precision), CSV (full precision) or Markdown (6 decimals, plus the print). */
 export function formatTable(t: TableData, format: Format): string {
   if (format === 'json') return `${JSON.stringify(t, null, 2)}\n`;
-  const printed = printedTable(t.n, t.k, t.curve);
+  const printed = t.end === 'paper' ? printedTable(t.n, t.k, t.curve) : null;
   const first = firstIndex(t.curve);
   if (format === 'csv') {
     const rows: (string | number)[][] = [['table', 'i', 'exact', 'paper', 'printed']];
@@ -60,7 +67,8 @@ export function formatTable(t: TableData, format: Format): string {
       rows.push(['D', r.i, r.exact, cell(r.paper), cell(printed?.segments[r.i - first])]);
     return `${csvFormatRows(rows.map((r) => r.map(String)))}\n`;
   }
-  const head = `${t.curve} curve, n = ${t.n}, k = ${t.k}`;
+  const ends = t.end === 'paper' ? '' : `, ${t.end} ends (the paper's columns do not apply)`;
+  const head = `${t.curve} curve${ends}, n = ${t.n}, k = ${t.k}`;
   const lines = [
     `Table 1 — multipliers m_i (ΔQ_i = m_i ΔP_k), ${head}`,
     '',
