@@ -347,8 +347,8 @@ const cases: Case[] = [
   [
     'json',
     'another version',
-    () => entry.json(json({ version: 2 })),
-    /^The file is version 2; this page reads version 1\.$/,
+    () => entry.json(json({ version: 3 })),
+    /^The file is version 3; this page reads versions 1 to 2\.$/,
   ],
   [
     'json',

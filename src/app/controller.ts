@@ -1,3 +1,4 @@
+import { fewestKnots } from '../formats/choices.ts';
 import { en, type Messages } from '../i18n/index.ts';
 import { joinSentences } from '../i18n/lang.ts';
 import { insertAfter, insertAtStart, removeAt, resample } from '../model/edit.ts';
@@ -12,8 +13,16 @@ import {
   shiftKnot,
 } from '../model/model.ts';
 import { presetState } from '../model/presets.ts';
-import { type AppState, cloneState, knotSlot, knotsAfter, sameState } from '../model/state.ts';
-import { type Curve, firstIndex, knotRange, minKnots } from '../spline/index.ts';
+import {
+  type AppState,
+  type Compare,
+  choices,
+  cloneState,
+  knotSlot,
+  knotsAfter,
+  sameState,
+} from '../model/state.ts';
+import { type Curve, type End, firstIndex, knotRange } from '../spline/index.ts';
 
 /** What changed, so the view can redraw only that: everything, or a drag step's control points. */
 export type Change = { kind: 'full' } | { kind: 'shift'; from: number; count: number };
@@ -46,6 +55,8 @@ export class Controller {
   private gesture: { k: number; start: AppState } | null = null;
   private readonly listeners = new Set<(c: Change) => void>();
   private readonly noticeListeners = new Set<(n: Notice) => void>();
+  /** The state's mode, end condition and comparison (left out at their defaults); edits keep them. */
+  private chosen: Pick<AppState, 'mode' | 'end' | 'compare'>;
 
   /** `strings` are the messages of `notify`, in the widget's language (English by default). */
   constructor(
@@ -53,6 +64,7 @@ export class Controller {
     private readonly strings: Messages['controller'] = en.controller,
   ) {
     this.model = buildModel(cloneState(initial));
+    this.chosen = choices(initial);
     this.selected = initial.k;
   }
 
@@ -77,7 +89,12 @@ export class Controller {
   /** The page's state, read from the model (a new object each time; its knots are not copied). */
   get state(): AppState {
     const m = this.model;
-    return { curve: m.curve, knots: m.knotsBefore, k: m.k, d: [m.d[0], m.d[1]] };
+    return { curve: m.curve, knots: m.knotsBefore, k: m.k, d: [m.d[0], m.d[1]], ...this.chosen };
+  }
+
+  /** The fewest knots the current curve takes (its kind and its end condition). */
+  get fewest(): number {
+    return fewestKnots(this.state.curve, this.chosen.end);
   }
 
   /** The knot whose shift is in progress (between beginShift and endShift), or null. */
@@ -112,6 +129,7 @@ export class Controller {
     const previous = this.state;
     if (record && !sameState(next, previous)) this.history.push(previous);
     this.model = model ?? buildModel(next);
+    this.chosen = choices(next);
     if (this.selected !== null) {
       const [lo, hi] = knotRange(this.model.n, next.curve);
       if (this.selected < lo || this.selected > hi) this.selected = next.k;
@@ -150,7 +168,7 @@ export class Controller {
       this.say(kept);
       if (kept !== null)
         this.replace(
-          { curve: start.curve, knots: this.committedKnots(), k: null, d: [0, 0] },
+          { ...this.chosen, curve: start.curve, knots: this.committedKnots(), k: null, d: [0, 0] },
           false,
         );
     }
@@ -192,7 +210,13 @@ export class Controller {
     // Nothing moved: nothing to commit (and no empty step in the undo history).
     if (!hasMove(this.model)) return;
     this.say();
-    this.replace({ curve: this.model.curve, knots: this.committedKnots(), k: null, d: [0, 0] });
+    this.replace({
+      ...this.chosen,
+      curve: this.model.curve,
+      knots: this.committedKnots(),
+      k: null,
+      d: [0, 0],
+    });
   }
 
   /** Back to "before": the move is undone, the knot stays selected. */
@@ -239,19 +263,22 @@ export class Controller {
     const from = this.state.curve;
     if (curve === from) return false;
     const knots = this.committedKnots();
-    if (knots.length / 2 < minKnots(curve)) {
-      return this.notify('error', this.strings.closedNeeds(minKnots(curve)));
+    const fewest = fewestKnots(curve, this.chosen.end);
+    if (knots.length / 2 < fewest) {
+      return curve === 'closed'
+        ? this.notify('error', this.strings.closedNeeds(fewest))
+        : this.notify('error', this.strings.endNeeds(this.chosen.end ?? 'paper', fewest));
     }
     this.endShift();
     if (this.selected !== null) this.selected = knotSlot(from, this.selected) + firstIndex(curve);
     this.say(this.keptNote(), this.strings.switched(curve));
-    this.replace({ curve, knots, k: null, d: [0, 0] });
+    this.replace({ ...this.chosen, curve, knots, k: null, d: [0, 0] });
     return true;
   }
 
   /** Resamples the visible curve with `count` knots. */
   setKnotCount(count: number): boolean {
-    const min = minKnots(this.state.curve);
+    const min = this.fewest;
     if (!Number.isInteger(count) || count < min || count > MAX_KNOTS) {
       return this.notify('error', this.strings.countRange(min, MAX_KNOTS));
     }
@@ -259,6 +286,7 @@ export class Controller {
     this.endShift();
     this.say(this.keptNote(), this.strings.resampled(count));
     this.replace({
+      ...this.chosen,
       curve: this.state.curve,
       knots: resample(this.committedKnots(), this.state.curve, count),
       k: null,
@@ -287,7 +315,7 @@ export class Controller {
     this.endShift();
     this.say(this.keptNote(), this.strings.added(added));
     this.selected = added;
-    this.replace({ curve, knots: next, k: null, d: [0, 0] });
+    this.replace({ ...this.chosen, curve, knots: next, k: null, d: [0, 0] });
     return true;
   }
 
@@ -300,7 +328,13 @@ export class Controller {
     const added = slot + 1 + firstIndex(curve);
     this.say(this.keptNote(), this.strings.addedOnSegment(added, segment));
     this.selected = added;
-    this.replace({ curve, knots: insertAfter(knots, curve, slot, t), k: null, d: [0, 0] });
+    this.replace({
+      ...this.chosen,
+      curve,
+      knots: insertAfter(knots, curve, slot, t),
+      k: null,
+      d: [0, 0],
+    });
   }
 
   /** Removes the selected knot, keeping the fewest a curve needs. */
@@ -308,14 +342,46 @@ export class Controller {
     if (this.selected === null) return this.notify('error', this.strings.selectFirst);
     const { curve } = this.state;
     const knots = this.committedKnots();
-    if (knots.length / 2 <= minKnots(curve))
-      return this.notify('error', this.strings.cannotRemove(curve, minKnots(curve)));
+    if (knots.length / 2 <= this.fewest)
+      return this.notify('error', this.strings.cannotRemove(curve, this.fewest));
     const result = removeAt(knots, knotSlot(curve, this.selected));
     const removed = this.selected;
     this.endShift();
     this.say(this.keptNote(), this.strings.removed(removed));
     this.selected = null;
-    this.replace({ curve, knots: result, k: null, d: [0, 0] });
+    this.replace({ ...this.chosen, curve, knots: result, k: null, d: [0, 0] });
+    return true;
+  }
+
+  /**
+   * Sets the open curve's end condition, keeping the knots and the move: the same move under
+   * another condition, so the two can be compared. Refused (with a sentence) when the curve has
+   * too few knots for it.
+   */
+  setEnd(end: End): boolean {
+    if ((this.chosen.end ?? 'paper') === end) return false;
+    const count = this.state.knots.length / 2;
+    const fewest = fewestKnots('open', end);
+    if (this.state.curve === 'open' && count < fewest)
+      return this.notify('error', this.strings.endNeeds(end, fewest));
+    this.endShift();
+    this.say(this.strings.endSet(end));
+    this.replace(this.withChoice({ end }));
+    return true;
+  }
+
+  /** The current state with one choice changed (a default one left out, as everywhere). */
+  private withChoice(patch: Pick<AppState, 'mode' | 'end' | 'compare'>): AppState {
+    const { curve, knots, k, d } = this.state;
+    return { curve, knots: knots.slice(), k, d, ...choices({ ...this.state, ...patch }) };
+  }
+
+  /** Shows or hides the comparison curve (the figure and the move stay as they are). */
+  setCompare(compare: Compare): boolean {
+    if ((this.chosen.compare ?? 'none') === compare) return false;
+    this.endShift();
+    this.say();
+    this.replace(this.withChoice({ compare }));
     return true;
   }
 }

@@ -9,12 +9,12 @@ import { measuredDifferences, measuredMultipliers } from '../model/measured.ts';
 import { hasMove } from '../model/model.ts';
 import { type PresetId, presets } from '../model/presets.ts';
 import { type AppState, cloneState, sameState } from '../model/state.ts';
-import { minKnots } from '../spline/index.ts';
 import { createExportMenu } from '../view/export/menu.ts';
 import { Figure } from '../view/figure/figure.ts';
 import { fitViewButton } from '../view/figure/zoom.ts';
 import { buildLayout } from '../view/layout.ts';
 import { focusOverflowingMath } from '../view/math.ts';
+import { EndsView } from '../view/panels/endsView.ts';
 import { createErrataPanel } from '../view/panels/errataPanel.ts';
 import { createFindingsPanel } from '../view/panels/findingsPanel.ts';
 import { Legend } from '../view/panels/legend.ts';
@@ -164,6 +164,8 @@ export function mountApp(
           onCheckPaper: (on) => options.onCheckPaper?.(on),
         })
       : null;
+  // The three end conditions side by side, under Table 1 (in its section).
+  const endsView = L.table1 ? new EndsView(L.table1.parentElement ?? L.table1, D.ends) : null;
   const decayPlot = L.decay ? createDecayPlot(L.decay, D.decayPlot) : null;
   const differencesPlot = L.differences
     ? createDifferencesPlot(L.differences, D.differencesPlot)
@@ -188,6 +190,8 @@ export function mountApp(
             render();
           },
           curve: (c) => controller.setCurve(c),
+          end: (e) => controller.setEnd(e) || updateControls(),
+          compare: (c) => controller.setCompare(c),
           knotCount: (n) => controller.setKnotCount(n),
           addKnot: (where) => controller.addKnot(where),
           removeKnot: () => controller.removeSelected(),
@@ -259,6 +263,7 @@ export function mountApp(
     figure,
     legend,
     tables,
+    endsView,
     decayPlot,
     differencesPlot,
     findingsPanel,
@@ -301,6 +306,27 @@ export function mountApp(
     return start;
   }
 
+  /** The toolbar shows the current state (also after a refused choice, which changed nothing). */
+  function updateControls(): void {
+    const m = controller.model;
+    controls?.update(
+      {
+        curve: m.curve,
+        knotCount: m.knotsBefore.length / 2,
+        minKnots: controller.fewest,
+        end: controller.state.end,
+        compare: controller.state.compare,
+        maxKnots: MAX_KNOTS,
+        hasMove: hasMove(m),
+        canUndo: controller.canUndo,
+        canRedo: controller.canRedo,
+        selected: controller.selected,
+        layers: { ...layers, arrows },
+      },
+      presetId,
+    );
+  }
+
   let drawn = false;
   function render(): void {
     drawn = true;
@@ -315,25 +341,13 @@ export function mountApp(
       readonly,
     });
     tables?.render(m);
+    endsView?.render(m);
     drawPlots();
     findingsPanel?.update(m.curve, m.n, m.k);
     checkMath();
     const k = controller.shifting;
     L.live.textContent = k === null ? describeMove(m, D.announce) : D.announce.moving(k);
-    controls?.update(
-      {
-        curve: m.curve,
-        knotCount: m.knotsBefore.length / 2,
-        minKnots: minKnots(m.curve),
-        maxKnots: MAX_KNOTS,
-        hasMove: hasMove(m),
-        canUndo: controller.canUndo,
-        canRedo: controller.canRedo,
-        selected: controller.selected,
-        layers: { ...layers, arrows },
-      },
-      presetId,
-    );
+    updateControls();
   }
 
   const redraw = new Redraw(

@@ -1,7 +1,7 @@
 import { pickLang } from '../app/lang.ts';
 import { type Mounted, mountApp } from '../app/mount.ts';
 import { later, measure } from '../app/steps.ts';
-import { parseLinkParams } from '../formats/link.ts';
+import { parseLinkParams, STATE_KEYS } from '../formats/link.ts';
 import { ALL_PANELS, type Panel, parsePanels } from '../formats/panels.ts';
 import { fromPlain, type PlainState, toPlain } from '../formats/plainState.ts';
 import { parseToolbar, type Toolbar } from '../formats/toolbar.ts';
@@ -18,7 +18,7 @@ import { adoptStyles } from '../view/styles/index.ts';
 type Read = { state: AppState; preset: string | null; error: string | null };
 
 /** The attributes that describe the figure; same names and syntax as the page's URL hash. */
-const STATE_ATTRIBUTES = ['preset', 'curve', 'knots', 'k', 'd'] as const;
+const STATE_ATTRIBUTES = STATE_KEYS;
 
 /** The element's own box: a block that sizes itself from its container's width. */
 const HOST_CSS = `:host { display: block; container-type: inline-size; }
@@ -35,7 +35,7 @@ const pairs = (a: Float64Array) => toPlain({ curve: 'open', knots: a, k: null, d
 
 /**
  * `<knot-shift-demo>`: the teaching widget as a custom element with an open shadow root, for
- * course pages. Attributes `curve`, `knots`, `k`, `d`, `preset` (as in the URL hash), `panels`
+ * course pages. Attributes `curve`, `knots`, `k`, `d`, `preset`, `mode`, `end`, `compare` (as in the URL hash), `panels`
  * (comma list), `toolbar` (none | minimal | full), `readonly`, `lang`, `present` (presentation mode). Invalid attributes show a message inside and keep the last
  * good state. Each element has its own state, undo history, keyboard focus and language (`lang`,
  * else the nearest ancestor's or the document's, else the browser's). Errors thrown by its

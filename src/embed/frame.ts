@@ -1,3 +1,4 @@
+import { STATE_KEYS } from '../formats/link.ts';
 import type { KnotShiftChangeDetail } from './KnotShiftDemo.ts';
 import './index.ts';
 import { readMessage, shouldPostHeight } from './messages.ts';
@@ -10,18 +11,7 @@ import { readMessage, shouldPostHeight } from './messages.ts';
  */
 const query = new URLSearchParams(location.search);
 const el = document.createElement('knot-shift-demo') as HTMLElement & { state: unknown };
-for (const name of [
-  'preset',
-  'curve',
-  'knots',
-  'k',
-  'd',
-  'lang',
-  'panels',
-  'toolbar',
-  'readonly',
-  'present',
-]) {
+for (const name of [...STATE_KEYS, 'lang', 'panels', 'toolbar', 'readonly', 'present']) {
   const v = query.get(name);
   if (v !== null) el.setAttribute(name, v);
 }

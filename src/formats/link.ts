@@ -2,14 +2,18 @@ import { en, type Messages } from '../i18n/index.ts';
 import { MAX_KNOTS, MAX_TEXT } from '../model/limits.ts';
 import { unsolvable } from '../model/model.ts';
 import { presetState, presets } from '../model/presets.ts';
-import type { AppState } from '../model/state.ts';
+import { type AppState, choices } from '../model/state.ts';
 import { type Curve, firstIndex, knotRange, minKnots, nFromKnotCount } from '../spline/index.ts';
+import { CHOICE_KEYS, endTooFew, readChoices } from './choices.ts';
 
 /** The result of parsing a link: a state, or one clear sentence on what is wrong. */
 export type Parsed =
   { ok: true; state: AppState; preset: string | null } | { ok: false; error: string };
 
-const KEYS = ['curve', 'knots', 'k', 'd', 'preset'];
+const KEYS = ['curve', 'knots', 'k', 'd', 'preset', ...CHOICE_KEYS];
+
+/** The keys that describe the figure (the element's state attributes, embed.html's query). */
+export const STATE_KEYS: readonly string[] = KEYS;
 
 /** The link's error sentences of one language: `en.link` or its twin. */
 export type LinkStrings = Messages['link'];
@@ -111,7 +115,8 @@ function numAt(text: string, a: number, b: number): number | null {
 
 /**
  * Parses the page's link syntax (URL hash without '#', or a query string):
- * `curve=open|closed&knots=x,y;x,y;…&k=K&d=dx,dy`, or `preset=NAME` (optionally with k and d).
+ * `curve=open|closed&knots=x,y;x,y;…&k=K&d=dx,dy`, or `preset=NAME` (optionally with k and d),
+ * and optionally `mode=knot|control`, `end=paper|natural|not-a-knot`, `compare=none|catmull-rom`.
  * Knots are in paper order (open P_1…P_{n−1}, closed P_0…P_n), model units. Errors are in the
  * language of `strings` (English by default).
  */
@@ -138,8 +143,8 @@ export function parseLink(text: string, strings: LinkStrings = en.link): Parsed 
 }
 
 /**
- * Reads a link's keys, already decoded (`curve`, `knots`, `k`, `d`, `preset`; any other is
- * refused): what parseLink does after splitting and decoding. The element reads its attributes
+ * Reads a link's keys, already decoded (`curve`, `knots`, `k`, `d`, `preset`, `mode`, `end`,
+ * `compare`; any other is refused): what parseLink does after splitting and decoding. The element reads its attributes
  * with it directly: %-encoding them for parseLink would make a 3.7 M-character knots attribute
  * 4.1 M characters long (every ',' and ';' three), over MAX_TEXT.
  */
@@ -176,6 +181,11 @@ export function parseLinkParams(
     if (typeof knots === 'string') return { ok: false, error: knots };
     state = { curve, knots, k: null, d: [0, 0] };
   }
+  const chosen = readChoices((key) => params.get(key), S.choice);
+  if (typeof chosen === 'string') return { ok: false, error: chosen };
+  Object.assign(state, chosen);
+  const few = endTooFew(state.curve, state.end, state.knots.length / 2, S.choice);
+  if (few) return { ok: false, error: few };
   const kText = params.get('k');
   const dText = params.get('d');
   if (kText !== undefined) {
@@ -211,5 +221,6 @@ export function formatLink(s: AppState): string {
   for (let j = 0; j < s.knots.length; j += 2) pts.push(`${s.knots[j]},${s.knots[j + 1]}`);
   let text = `curve=${s.curve}&knots=${pts.join(';')}`;
   if (s.k !== null) text += `&k=${s.k}&d=${s.d[0]},${s.d[1]}`;
+  for (const [key, value] of Object.entries(choices(s))) text += `&${key}=${value}`;
   return text;
 }

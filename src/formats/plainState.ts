@@ -1,7 +1,15 @@
 import { en, type Messages } from '../i18n/index.ts';
 import { MAX_KNOTS } from '../model/limits.ts';
-import type { AppState } from '../model/state.ts';
-import { type Curve, firstIndex, knotRange, minKnots, nFromKnotCount } from '../spline/index.ts';
+import { type AppState, type Compare, choices, type Mode } from '../model/state.ts';
+import {
+  type Curve,
+  type End,
+  firstIndex,
+  knotRange,
+  minKnots,
+  nFromKnotCount,
+} from '../spline/index.ts';
+import { endTooFew, readChoices } from './choices.ts';
 
 /** The state as plain data for a host page: JSON-friendly, knots as [x, y] pairs in paper order. */
 export interface PlainState {
@@ -9,22 +17,29 @@ export interface PlainState {
   knots: [number, number][];
   k: number | null;
   d: [number, number];
+  /** What a drag moves; absent: 'knot'. */
+  mode?: Mode;
+  /** The open curve's end condition; absent: 'paper'. */
+  end?: End;
+  /** The comparison curve; absent: 'none'. */
+  compare?: Compare;
 }
 
-const KEYS = new Set(['curve', 'knots', 'k', 'd']);
+const KEYS = new Set(['curve', 'knots', 'k', 'd', 'mode', 'end', 'compare']);
 
 /** The state as plain data (a copy). */
 export function toPlain(s: AppState): PlainState {
   const knots: [number, number][] = [];
   for (let i = 0; i < s.knots.length; i += 2) knots.push([s.knots[i]!, s.knots[i + 1]!]);
-  return { curve: s.curve, knots, k: s.k, d: [s.d[0], s.d[1]] };
+  return { curve: s.curve, knots, k: s.k, d: [s.d[0], s.d[1]], ...choices(s) };
 }
 
 const finite = (v: unknown): v is number => typeof v === 'number' && Number.isFinite(v);
 
 /**
  * Validates a state given as data (the element's `state` setter, postMessage, a JSON file):
- * `{curve, knots, k?, d?}` with knots as [x, y] pairs or a flat [x0, y0, …] array. Returns the
+ * `{curve, knots, k?, d?, mode?, end?, compare?}` with knots as [x, y] pairs or a flat
+ * [x0, y0, …] array. Returns the
  * state, or one sentence (in the language of `strings`) saying what is wrong; never throws and
  * never touches the input.
  */
@@ -58,6 +73,10 @@ export function fromPlain(
     knots[2 * j] = p[0];
     knots[2 * j + 1] = p[1];
   }
+  const chosen = readChoices((key) => v[key], S.choice);
+  if (typeof chosen === 'string') return chosen;
+  const few = endTooFew(curve, chosen.end, count, S.choice);
+  if (few) return few;
   const n = nFromKnotCount(count, curve);
   const [lo, hi] = knotRange(n, curve);
   const k = v.k ?? null;
@@ -73,5 +92,11 @@ export function fromPlain(
     d = [dv[0], dv[1]];
     if (k === null && (d[0] !== 0 || d[1] !== 0)) return S.dNeedsK;
   }
-  return { curve, knots, k: k as number | null, d };
+  return {
+    curve,
+    knots,
+    k: k as number | null,
+    d,
+    ...choices({ curve, knots, k: null, d, ...chosen }),
+  };
 }

@@ -1,16 +1,17 @@
 import { en, type Messages } from '../i18n/index.ts';
 import { MAX_KNOTS } from '../model/limits.ts';
-import type { AppState } from '../model/state.ts';
+import { type AppState, choices } from '../model/state.ts';
 import { firstIndex, knotRange, minKnots, nFromKnotCount } from '../spline/index.ts';
+import { CHOICE_KEYS, endTooFew, readChoices } from './choices.ts';
 
 /** The `format` of a saved state file. */
 export const STATE_FORMAT = 'knotshift-state';
-/** The file version this page writes and reads. */
-export const STATE_VERSION = 1;
+/** The file version this page writes (2: mode, end and compare); it reads 1 and 2. */
+export const STATE_VERSION = 2;
 /** The longest state file read, in characters: 10 MB (100,000 full-precision knots take 5). */
 export const MAX_STATE_TEXT = 10 * 1024 * 1024;
 
-const KEYS = ['format', 'version', 'curve', 'knots', 'k', 'd'];
+const KEYS = ['format', 'version', 'curve', 'knots', 'k', 'd', ...CHOICE_KEYS];
 const FORBIDDEN = new Set(['__proto__', 'constructor', 'prototype']);
 
 // JSON.stringify writes −0 as 0; "-0" keeps a round trip bit-exact.
@@ -27,7 +28,10 @@ export function stateToJson(state: AppState): string {
       ? '"k": null,\n  "d": null'
       : `"k": ${state.k},\n  "d": [${num(state.d[0])}, ${num(state.d[1])}]`;
   const head = `"format": "${STATE_FORMAT}",\n  "version": ${STATE_VERSION},\n  "curve": "${state.curve}"`;
-  return `{\n  ${head},\n  "knots": [\n${knots.join(',\n')}\n  ],\n  ${move}\n}\n`;
+  // The three choices, each always written: a file says what it shows without defaults to know.
+  const c = { mode: 'knot', end: 'paper', compare: 'none', ...choices(state) };
+  const chosen = `"mode": "${c.mode}",\n  "end": "${c.end}",\n  "compare": "${c.compare}"`;
+  return `{\n  ${head},\n  ${chosen},\n  "knots": [\n${knots.join(',\n')}\n  ],\n  ${move}\n}\n`;
 }
 
 /** The result of reading a state file: a state, or one sentence on what is wrong. */
@@ -146,7 +150,12 @@ function read(text: string, S: S): AppState {
     if (!KEYS.includes(key)) throw new Reject(S.unknownKey(show(key), KEYS.join(', ')));
   }
   if (o.format !== STATE_FORMAT) throw new Reject(S.notState(STATE_FORMAT));
-  if (o.version !== STATE_VERSION) throw new Reject(S.version(show(o.version), STATE_VERSION));
+  if (o.version !== 1 && o.version !== STATE_VERSION)
+    throw new Reject(S.version(show(o.version), STATE_VERSION));
+  // Version 1 had no choices: such a file loads with the defaults.
+  if (o.version === 1)
+    for (const key of CHOICE_KEYS)
+      if (key in o) throw new Reject(S.unknownKey(show(key), KEYS.slice(0, 6).join(', ')));
   const curve = o.curve;
   if (curve !== 'open' && curve !== 'closed') throw new Reject(S.badCurve(show(curve)));
   if (!Array.isArray(o.knots)) throw new Reject(S.knotsArray);
@@ -161,6 +170,12 @@ function read(text: string, S: S): AppState {
     knots[2 * j + 1] = y;
   }
   const state: AppState = { curve, knots, k: null, d: [0, 0] };
+  const chosen = readChoices((key) => o[key], S.choice);
+  if (typeof chosen === 'string') throw new Reject(chosen);
+  // Written at their defaults, kept out of the state (as a link leaves them out).
+  Object.assign(state, choices({ ...state, ...chosen }));
+  const few = endTooFew(curve, state.end, count, S.choice);
+  if (few) throw new Reject(few);
   if (o.k !== undefined && o.k !== null) {
     const [lo, hi] = knotRange(nFromKnotCount(count, curve), curve);
     if (typeof o.k !== 'number' || !Number.isInteger(o.k) || o.k < lo || o.k > hi)

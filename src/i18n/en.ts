@@ -1,4 +1,4 @@
-import type { Curve, Erratum } from '../spline/index.ts';
+import type { Curve, End, Erratum } from '../spline/index.ts';
 
 /**
  * Every sentence, label and message the widget, the page and the element show, in English: one
@@ -12,10 +12,25 @@ export interface Setting {
   k: number | null;
 }
 
+/** The end conditions' names in sentences and menus. */
+const END_NAMES: Record<End, string> = {
+  paper: "paper's (Q₀ = Q₁)",
+  natural: 'natural',
+  'not-a-knot': 'not-a-knot',
+};
+
 const SUBSCRIPTS = '₀₁₂₃₄₅₆₇₈₉';
 /** A paper index as subscript digits (m₅), for plain-text sentences. */
 export const subscript = (i: number): string =>
   String(i).replace(/\d/g, (c) => SUBSCRIPTS[Number(c)]!);
+
+/** The link's, the file's and the element's sentences on mode, end and compare. */
+const choice = {
+  bad: (key: string, got: string, known: string) =>
+    `${key} must be one of ${known} (got "${got}").`,
+  tooFewForEnd: (end: string, min: number, count: number) =>
+    `The ${end} end condition needs at least ${min} knots (this curve has ${count}).`,
+};
 
 export const en = {
   /** Visible strings of the figure. */
@@ -25,6 +40,20 @@ export const en = {
     knotRole: 'draggable knot',
     knotHelp:
       'Drag, or use the arrow keys (Shift for 10 units); Enter keeps the move, Escape resets.',
+  },
+  /** The "Ends compared" view under Table 1 (issue 11). */
+  ends: {
+    summary: 'Ends compared: m and D under the three end conditions',
+    names: {
+      paper: 'paper (Q₀ = Q₁)',
+      natural: 'natural',
+      'not-a-knot': 'not-a-knot',
+    } as Record<End, string>,
+    note: (k: number, paper: string, natural: string, notAKnot: string, limit: string) =>
+      `For a move of knot P${k}: m${subscript(k)} = ${paper} with the paper's ends, ${natural} natural, ${notAKnot} not-a-knot. ` +
+      `At k = 1 the paper's end gives 3 − √3 = ${limit} on a long curve; the natural end gives exactly 1 (Q₁ = P₁).`,
+    mCaption: (k: number) => `Multipliers m_i near k = ${k}`,
+    dCaption: (k: number) => `Segment differences D_i near k = ${k}`,
   },
   /** Visible strings of the tables. */
   tables: {
@@ -97,6 +126,16 @@ export const en = {
     curve: 'Curve',
     open: 'open',
     closed: 'closed',
+    end: 'Ends',
+    endHelp:
+      "The open curve's end condition: the paper's (Q₀ = Q₁), natural (no curvature at the end knots) or not-a-knot.",
+    ends: { paper: 'paper (Q₀ = Q₁)', natural: 'natural', 'not-a-knot': 'not-a-knot' } as Record<
+      End,
+      string
+    >,
+    compare: 'Catmull–Rom',
+    compareHelp:
+      'Also draw the Catmull–Rom spline through the same knots, before and after the move.',
     knots: 'Knots',
     add: 'Add knot',
     addStart: 'Add at start',
@@ -263,6 +302,7 @@ export const en = {
   },
   /** Why a state file (JSON) cannot be loaded: one sentence each, quoted in the load alert. */
   stateFile: {
+    choice,
     tooLarge: (mb: number) => `The file is too large (over ${mb} MB).`,
     forbidden: (key: string) => `The file contains the forbidden key "${key}".`,
     notJson: 'The file is not valid JSON.',
@@ -273,7 +313,7 @@ export const en = {
     notState: (format: string) =>
       `This is not a knotshift state file (format must be "${format}").`,
     version: (got: string, reads: number) =>
-      `The file is version ${got}; this page reads version ${reads}.`,
+      `The file is version ${got}; this page reads versions 1 to ${reads}.`,
     badCurve: (got: string) => `curve must be "open" or "closed" (got ${got}).`,
     knotsArray: 'knots must be an array of [x, y] pairs.',
     tooMany: (count: number, max: number) => `Too many knots: ${count} (at most ${max}).`,
@@ -402,6 +442,9 @@ export const en = {
     invalid: (detail: string) => detail,
     unknownPreset: (id: string) => `Unknown preset "${id}".`,
     closedNeeds: (min: number) => `A closed curve needs at least ${min} knots; add a knot first.`,
+    endNeeds: (end: End, min: number) =>
+      `The ${END_NAMES[end]} end condition needs at least ${min} knots; add a knot first.`,
+    endSet: (end: End) => `End condition: ${END_NAMES[end]}.`,
     countRange: (min: number, max: number) =>
       `The number of knots must be a whole number from ${min} to ${max}.`,
     atMost: (max: number) => `At most ${max} knots.`,
@@ -456,6 +499,7 @@ export const en = {
   },
   /** The link's error sentences. */
   link: {
+    choice,
     tooLong: (length: number, max: number) =>
       `The link is too long (${length} characters; at most ${max}).`,
     badEscape: (part: string) => `The link has a malformed %-escape in "${part}".`,
@@ -482,8 +526,10 @@ export const en = {
   },
   /** The validation sentences. */
   plainState: {
+    choice,
     notObject: 'A state must be an object {curve, knots, k, d}.',
-    unknownKey: (key: string) => `Unknown key "${key}" in the state (known: curve, knots, k, d).`,
+    unknownKey: (key: string) =>
+      `Unknown key "${key}" in the state (known: curve, knots, k, d, mode, end, compare).`,
     badCurve: 'curve must be "open" or "closed".',
     knotsArray: 'knots must be an array of [x, y] pairs.',
     odd: (count: number) => `knots must hold whole points: ${count} numbers is odd.`,

@@ -1,4 +1,4 @@
-import type { Curve, Erratum, ErratumId } from '../spline/index.ts';
+import type { Curve, End, Erratum, ErratumId } from '../spline/index.ts';
 import { type Messages, type Setting, type ShareMessages, subscript } from './en.ts';
 
 /*
@@ -7,6 +7,21 @@ import { type Messages, type Setting, type ShareMessages, subscript } from './en
  */
 
 const curveName = (curve: Curve) => (curve === 'open' ? '開曲線' : '閉曲線');
+
+/** 端点条件の名前。 */
+const END_NAMES: Record<End, string> = {
+  paper: '論文（Q₀ = Q₁）',
+  natural: '自然端（natural）',
+  'not-a-knot': 'not-a-knot',
+};
+
+/** mode・end・compare の誤りの文（リンク、ファイル、要素で共通）。 */
+const choice: Messages['link']['choice'] = {
+  bad: (key, got, known) =>
+    `${key} には ${known} のいずれかを指定してください（指定値は「${got}」）。`,
+  tooFewForEnd: (end, min, count) =>
+    `端点条件 ${end} には少なくとも ${min} 個の節点が必要です（この曲線は ${count} 個）。`,
+};
 
 // No-break spaces keep "k = 6" on one line: Japanese text may otherwise break anywhere.
 const setting = (m: Setting & { n: number }) =>
@@ -125,6 +140,15 @@ export const ja: Messages = {
     knotHelp:
       'ドラッグするか、矢印キーで動かします（Shift キーで 10 単位）。Enter キーで確定、Escape キーでリセットします。',
   },
+  ends: {
+    summary: '端点条件の比較：3つの端点条件での m と D',
+    names: { paper: '論文（Q₀ = Q₁）', natural: '自然端', 'not-a-knot': 'not-a-knot' },
+    note: (k, paper, natural, notAKnot, limit) =>
+      `節点 P${k} の移動では、m${subscript(k)} は論文の端点条件で ${paper}、自然端で ${natural}、not-a-knot で ${notAKnot} です。` +
+      `k = 1 のとき、論文の端点条件では長い曲線で 3 − √3 = ${limit} に、自然端ではちょうど 1（Q₁ = P₁）になります。`,
+    mCaption: (k) => `k = ${k} 付近の係数 m_i`,
+    dCaption: (k) => `k = ${k} 付近の相違量 D_i`,
+  },
   tables: {
     caption1: (m) => `表1 — ΔQᵢ = mᵢ ΔPₖ${setting(m)}`,
     caption2: (m) => `表2 — 曲線セグメントの相違量 Dᵢ${setting(m)}`,
@@ -164,6 +188,11 @@ export const ja: Messages = {
     curve: '曲線',
     open: '開曲線',
     closed: '閉曲線',
+    end: '端点',
+    endHelp: '開曲線の端点条件：論文の条件（Q₀ = Q₁）、自然端（端の節点で曲率 0）、not-a-knot。',
+    ends: { paper: '論文（Q₀ = Q₁）', natural: '自然端', 'not-a-knot': 'not-a-knot' },
+    compare: 'Catmull–Rom',
+    compareHelp: '同じ節点を通る Catmull–Rom スプラインも、移動の前後で描きます。',
     knots: '節点数',
     add: '節点を追加',
     addStart: '先頭に追加',
@@ -308,6 +337,7 @@ export const ja: Messages = {
     loadFailed: (why: string) => `このファイルは読み込めません：${why}図は変わっていません。`,
   },
   stateFile: {
+    choice,
     tooLarge: (mb) => `ファイルが大きすぎます（${mb} MB を超えています）。`,
     forbidden: (key) => `ファイルに使えないキー「${key}」が含まれています。`,
     notJson: 'ファイルが正しい JSON ではありません。',
@@ -318,7 +348,7 @@ export const ja: Messages = {
     notState: (format) =>
       `knotshift の状態ファイルではありません（format は "${format}" である必要があります）。`,
     version: (got, reads) =>
-      `ファイルのバージョンは ${got} ですが、このページが読めるのはバージョン ${reads} です。`,
+      `ファイルのバージョンは ${got} ですが、このページが読めるのはバージョン 1〜${reads} です。`,
     badCurve: (got) => `curve は "open" か "closed" で指定してください（指定値は ${got}）。`,
     knotsArray: 'knots は [x, y] の組の配列で指定してください。',
     tooMany: (count, max) => `節点が多すぎます：${count} 個（上限は ${max} 個）。`,
@@ -438,6 +468,9 @@ export const ja: Messages = {
     unknownPreset: (id) => `例題「${id}」はありません。`,
     closedNeeds: (min) =>
       `閉曲線には少なくとも ${min} 個の節点が必要です。先に節点を追加してください。`,
+    endNeeds: (end, min) =>
+      `${END_NAMES[end]}の端点条件には少なくとも ${min} 個の節点が必要です。先に節点を追加してください。`,
+    endSet: (end) => `端点条件：${END_NAMES[end]}。`,
     countRange: (min, max) => `節点数は ${min} から ${max} までの整数で指定してください。`,
     atMost: (max) => `節点は ${max} 個までです。`,
     added: (k) => `節点 ${k} を追加しました。`,
@@ -485,6 +518,7 @@ export const ja: Messages = {
     startOver: '図2からやり直す',
   },
   link: {
+    choice,
     tooLong: (length, max) => `リンクが長すぎます（${length} 文字。上限は ${max} 文字です）。`,
     badEscape: (part) => `リンクの「${part}」に不正な %-エスケープがあります。`,
     unknownKey: (key, known) => `リンクに不明なキー「${key}」があります（使えるキー：${known}）。`,
@@ -508,8 +542,10 @@ export const ja: Messages = {
     unsolvable: (detail: string) => `この曲線は描けません（${detail}）。`,
   },
   plainState: {
+    choice,
     notObject: '状態はオブジェクト {curve, knots, k, d} で指定してください。',
-    unknownKey: (key) => `状態に不明なキー「${key}」があります（使えるキー：curve, knots, k, d）。`,
+    unknownKey: (key) =>
+      `状態に不明なキー「${key}」があります（使えるキー：curve, knots, k, d, mode, end, compare）。`,
     badCurve: 'curve は "open" か "closed" で指定してください。',
     knotsArray: 'knots は [x, y] の組の配列で指定してください。',
     odd: (count) => `knots の数の個数が ${count} 個で奇数のため、点の組になりません。`,

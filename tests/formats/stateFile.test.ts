@@ -27,10 +27,10 @@ describe('stateToJson / parseStateJson', () => {
       const s = presetState(p.id)!;
       const text = stateToJson(s);
       const data = JSON.parse(text);
-      expect(data).toMatchObject({ format: 'knotshift-state', version: 1, curve: s.curve, k: s.k });
+      expect(data).toMatchObject({ format: 'knotshift-state', version: 2, curve: s.curve, k: s.k });
       expect(data.knots[0]).toEqual([s.knots[0], s.knots[1]]);
       // One knot per line.
-      expect(text.split('\n')[5]).toMatch(/^ {4}\[-?[\d.e+-]+, -?[\d.e+-]+\],$/);
+      expect(text.split('\n')[8]).toMatch(/^ {4}\[-?[\d.e+-]+, -?[\d.e+-]+\],$/);
       expectSame(read(text), s);
     }
   });
@@ -72,12 +72,12 @@ describe('stateToJson / parseStateJson', () => {
       /not a knotshift state file \(format must be "knotshift-state"\)/,
     ],
     ['no format', '{"version": 1, "curve": "open", "knots": []}', /not a knotshift state file/],
-    ['wrong version', file('"version": 2'), /version 2; this page reads version 1/],
+    ['wrong version', file('"version": 3'), /version 3; this page reads versions 1 to 2/],
     ['version as text', file('"version": "1"'), /version "1"/],
     [
       'unknown key',
       file('"colour": "red"'),
-      /Unknown key "colour" in the file \(known: format, version, curve, knots, k, d\)/,
+      /Unknown key "colour" in the file \(known: format, version, curve, knots, k, d, mode, end, compare\)/,
     ],
     ['__proto__ at the top', '{"__proto__": {"polluted": 1}}', /forbidden key "__proto__"/],
     [

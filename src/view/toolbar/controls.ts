@@ -1,6 +1,7 @@
 import { select } from 'd3-selection';
 import { en, type Messages } from '../../i18n/index.ts';
-import { type Curve, nFromKnotCount } from '../../spline/index.ts';
+import type { Compare } from '../../model/state.ts';
+import { type Curve, ENDS, type End, nFromKnotCount } from '../../spline/index.ts';
 import { uniqueId } from '../marks.ts';
 
 /** What the toolbar asks of the page. */
@@ -20,6 +21,10 @@ export interface ControlHandlers {
   fitView?(): void;
   /** A layer of the figure switched on or off (the Layers menu). */
   layer?(name: LayerName, on: boolean): void;
+  /** The open curve's end condition chosen (the Ends menu). */
+  end?(end: End): void;
+  /** The Catmull–Rom comparison switched on or off. */
+  compare?(compare: Compare): void;
 }
 
 /** The figure's layers the Layers menu switches, in its order (`layer-…` test ids). */
@@ -39,6 +44,10 @@ export interface ControlState {
   selected: number | null;
   /** Which layers are on (the Layers menu's boxes; the ΔQ arrows box follows `arrows`). */
   layers?: Record<LayerName, boolean>;
+  /** The end condition in force (an open curve's; the menu is hidden for a closed one). */
+  end?: End;
+  /** The comparison curve. */
+  compare?: Compare;
 }
 
 /** The toolbar above the figure: presets, curve kind, knot count, edits, move and history buttons. */
@@ -107,6 +116,15 @@ export class Controls {
         .on('change', () => h.curve(c));
       l.append('span').text(S[c]);
     }
+    const onEnd = h.end;
+    if (onEnd) {
+      // An open curve's end condition (hidden for a closed curve, which has no ends).
+      const endLabel = g1.append('label').attr('class', 'ks-end');
+      endLabel.append('span').text(S.end);
+      const endSel = endLabel.append('select').attr('data-testid', 'end').attr('title', S.endHelp);
+      for (const e of ENDS) endSel.append('option').attr('value', e).text(S.ends[e]);
+      endSel.on('change', (e: Event) => onEnd((e.target as HTMLSelectElement).value as End));
+    }
     const countLabel = g1.append('label');
     const countHead = countLabel.append('span').text(S.knots);
     // The paper's n is not the knot count: beside it, the knots' indices and n (issue 10).
@@ -131,6 +149,17 @@ export class Controls {
     const g4 = group('ks-group-view');
     this.button(g4, 'copy-link', S.copy, '', () => h.copyLink());
     this.arrowsBox(g4, h);
+    const onCompare = h.compare;
+    if (onCompare) {
+      const cl = g4.append('label').attr('class', 'ks-check').attr('title', S.compareHelp);
+      cl.append('input')
+        .attr('type', 'checkbox')
+        .attr('data-testid', 'compare')
+        .on('change', (e: Event) =>
+          onCompare((e.target as HTMLInputElement).checked ? 'catmull-rom' : 'none'),
+        );
+      cl.append('span').text(S.compare);
+    }
     this.layersMenu(g4, h);
     this.fitViewButton(g4, h);
   }
@@ -224,6 +253,9 @@ export class Controls {
       'hidden',
       s.curve !== 'open',
     );
+    r.select('.ks-end').property('hidden', s.curve !== 'open');
+    r.select('[data-testid="end"]').property('value', s.end ?? 'paper');
+    r.select('[data-testid="compare"]').property('checked', (s.compare ?? 'none') !== 'none');
     r.select('[data-testid="commit"]').property('disabled', !s.hasMove);
     r.select('[data-testid="reset"]').property('disabled', !s.hasMove);
     r.select('[data-testid="undo"]').property('disabled', !s.canUndo);
