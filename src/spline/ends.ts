@@ -77,7 +77,7 @@ const INV_PIVOT: Float64Array = (() => {
   }
   return w;
 })();
-const invPivot = (t: number): number => INV_PIVOT[Math.min(t, PIVOTS - 1)]!;
+const INV_PIVOT_LIMIT = INV_PIVOT[PIVOTS - 1]!;
 
 /**
  * Knots → control points with natural or not-a-knot ends (`count` = n − 1 knots `P_1 … P_{n−1}`
@@ -89,40 +89,49 @@ export function solveEnds(p: ArrayLike<number>, count: number, q: Float64Array, 
   const a = inset(end);
   const b = n - a;
   for (let c = 0; c < 2; c++) {
-    const P = (j: number) => p[2 * j - 2 + c]!; // knot P_j, coordinate c
-    const at = (i: number) => q[2 * i + c]!;
-    const set = (i: number, v: number) => {
-      q[2 * i + c] = v;
-    };
+    // The pinned points: knot P_j, coordinate c, is p[2j − 2 + c].
+    q[2 * a + c] = end === 'natural' ? p[c]! : (8 * p[2 + c]! - p[c]! - p[4 + c]!) / 6;
+    q[2 * b + c] =
+      end === 'natural'
+        ? p[2 * b - 2 + c]!
+        : (8 * p[2 * b - 2 + c]! - p[2 * b + c]! - p[2 * b - 4 + c]!) / 6;
+  }
+  // Rows a+1 … b−1 with Q_a, Q_b known (Thomas): g_t = 6P − w_{t−1} g_{t−1} into q, where the
+  // first row's "w g" is 1 · Q_a; then x_t = (g_t − x_{t+1}) w_t, the last row less Q_b.
+  let gx = q[2 * a]!;
+  let gy = q[2 * a + 1]!;
+  let w = 1;
+  for (let j = a + 1, t = 0; j < b; j++, t++) {
+    gx = 6 * p[2 * j - 2]! - w * gx;
+    gy = 6 * p[2 * j - 1]! - w * gy;
+    q[2 * j] = gx;
+    q[2 * j + 1] = gy;
+    w = t < PIVOTS ? INV_PIVOT[t]! : INV_PIVOT_LIMIT;
+  }
+  if (b - 1 > a) {
+    let x = (gx - q[2 * b]!) * w;
+    let y = (gy - q[2 * b + 1]!) * w;
+    q[2 * b - 2] = x;
+    q[2 * b - 1] = y;
+    for (let j = b - 2, t = b - a - 3; j > a; j--, t--) {
+      w = t < PIVOTS ? INV_PIVOT[t]! : INV_PIVOT_LIMIT;
+      x = (q[2 * j]! - x) * w;
+      y = (q[2 * j + 1]! - y) * w;
+      q[2 * j] = x;
+      q[2 * j + 1] = y;
+    }
+  }
+  for (let c = 0; c < 2; c++) {
+    const P = (j: number) => p[2 * j - 2 + c]!;
+    const Q = (i: number) => q[2 * i + c]!;
     if (end === 'natural') {
-      set(a, P(a));
-      set(b, P(b));
+      q[c] = 2 * Q(1) - Q(2);
+      q[2 * n + c] = 2 * Q(n - 1) - Q(n - 2);
     } else {
-      set(a, (8 * P(2) - P(1) - P(3)) / 6);
-      set(b, (8 * P(b) - P(b + 1) - P(b - 1)) / 6);
-    }
-    // Rows a+1 … b−1 with Q_a, Q_b known: forward sweep g_t = f_t − g_{t−1}/d_{t−1} in q.
-    let g = at(a);
-    for (let j = a + 1, t = 0; j < b; j++, t++) {
-      g = 6 * P(j) - (t === 0 ? g : invPivot(t - 1) * g);
-      set(j, g);
-    }
-    if (b - 1 > a) {
-      let x = (at(b - 1) - at(b)) * invPivot(b - a - 2);
-      set(b - 1, x);
-      for (let j = b - 2; j > a; j--) {
-        x = (at(j) - x) * invPivot(j - a - 1);
-        set(j, x);
-      }
-    }
-    if (end === 'natural') {
-      set(0, 2 * at(1) - at(2));
-      set(n, 2 * at(n - 1) - at(n - 2));
-    } else {
-      set(1, 6 * P(2) - 4 * at(2) - at(3)); // row 2
-      set(0, 6 * P(1) - 4 * at(1) - at(2)); // row 1
-      set(n - 1, 6 * P(n - 2) - 4 * at(n - 2) - at(n - 3)); // row n − 2
-      set(n, 6 * P(n - 1) - 4 * at(n - 1) - at(n - 2)); // row n − 1
+      q[2 + c] = 6 * P(2) - 4 * Q(2) - Q(3); // row 2
+      q[c] = 6 * P(1) - 4 * Q(1) - Q(2); // row 1
+      q[2 * n - 2 + c] = 6 * P(n - 2) - 4 * Q(n - 2) - Q(n - 3); // row n − 2
+      q[2 * n + c] = 6 * P(n - 1) - 4 * Q(n - 1) - Q(n - 2); // row n − 1
     }
   }
   return q[0]! * 0 + q[1]! * 0 + q[2 * n]! * 0 + q[2 * n + 1]! * 0;
