@@ -80,6 +80,25 @@ const INV_PIVOT: Float64Array = (() => {
 const INV_PIVOT_LIMIT = INV_PIVOT[PIVOTS - 1]!;
 
 /**
+ * The end rows, at both ends (the far one mirrored, i → n − i): `pin` sets Q_a (natural
+ * `Q_1 = P_1`, not-a-knot `Q_2 = (8P_2 − P_1 − P_3)/6`); otherwise the outer control points follow
+ * (natural `Q_0 = 2Q_1 − Q_2`; not-a-knot rows 2 and 1 give Q_1, then Q_0).
+ */
+function endRows(p: ArrayLike<number>, q: Float64Array, n: number, end: End, pin: boolean): void {
+  for (let s = 0; s < 4; s++) {
+    const at = (i: number) => 2 * (s > 1 ? n - i : i) + (s & 1); // Q_i, or Q_{n−i}, coordinate s & 1
+    const P = (j: number) => p[at(j) - 2]!;
+    const Q = (i: number) => q[at(i)]!;
+    if (pin) q[at(inset(end))] = end === 'natural' ? P(1) : (8 * P(2) - P(1) - P(3)) / 6;
+    else if (end === 'natural') q[at(0)] = 2 * Q(1) - Q(2);
+    else {
+      q[at(1)] = 6 * P(2) - 4 * Q(2) - Q(3);
+      q[at(0)] = 6 * P(1) - 4 * Q(1) - Q(2);
+    }
+  }
+}
+
+/**
  * Knots → control points with natural or not-a-knot ends (`count` = n − 1 knots `P_1 … P_{n−1}`
  * at `p`, `Q_0 … Q_n` into `q`): the pinned points, a Thomas sweep between them, then the ends.
  * O(n). Returns 0, or NaN if a non-finite value entered (Q_0 and Q_n depend on every knot).
@@ -88,14 +107,7 @@ export function solveEnds(p: ArrayLike<number>, count: number, q: Float64Array, 
   const n = count + 1;
   const a = inset(end);
   const b = n - a;
-  for (let c = 0; c < 2; c++) {
-    // The pinned points: knot P_j, coordinate c, is p[2j − 2 + c].
-    q[2 * a + c] = end === 'natural' ? p[c]! : (8 * p[2 + c]! - p[c]! - p[4 + c]!) / 6;
-    q[2 * b + c] =
-      end === 'natural'
-        ? p[2 * b - 2 + c]!
-        : (8 * p[2 * b - 2 + c]! - p[2 * b + c]! - p[2 * b - 4 + c]!) / 6;
-  }
+  endRows(p, q, n, end, true);
   // Rows a+1 … b−1 with Q_a, Q_b known (Thomas): g_t = 6P − w_{t−1} g_{t−1} into q, where the
   // first row's "w g" is 1 · Q_a; then x_t = (g_t − x_{t+1}) w_t, the last row less Q_b.
   let gx = q[2 * a]!;
@@ -121,18 +133,6 @@ export function solveEnds(p: ArrayLike<number>, count: number, q: Float64Array, 
       q[2 * j + 1] = y;
     }
   }
-  for (let c = 0; c < 2; c++) {
-    const P = (j: number) => p[2 * j - 2 + c]!;
-    const Q = (i: number) => q[2 * i + c]!;
-    if (end === 'natural') {
-      q[c] = 2 * Q(1) - Q(2);
-      q[2 * n + c] = 2 * Q(n - 1) - Q(n - 2);
-    } else {
-      q[2 + c] = 6 * P(2) - 4 * Q(2) - Q(3); // row 2
-      q[c] = 6 * P(1) - 4 * Q(1) - Q(2); // row 1
-      q[2 * n - 2 + c] = 6 * P(n - 2) - 4 * Q(n - 2) - Q(n - 3); // row n − 2
-      q[2 * n + c] = 6 * P(n - 1) - 4 * Q(n - 1) - Q(n - 2); // row n − 1
-    }
-  }
+  endRows(p, q, n, end, false);
   return q[0]! * 0 + q[1]! * 0 + q[2 * n]! * 0 + q[2 * n + 1]! * 0;
 }

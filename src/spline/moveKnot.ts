@@ -48,18 +48,10 @@ export function moveKnot(
   if (typeof dy !== 'number' || !Number.isFinite(dy))
     throw new SplineError('dy', 'a finite number', showValue(dy));
   const changed = moveWindow(n, k, curve, end);
-  if (curve === 'open' && end !== 'paper') {
-    for (let i = changed.from; i < changed.from + changed.count; i++) {
-      const m = endMultiplier(n, k, i, end);
-      control[2 * i] = control[2 * i]! + m * dx;
-      control[2 * i + 1] = control[2 * i + 1]! + m * dy;
-    }
-    return changed;
-  }
   if (curve === 'open') {
     const mk = openCentre(n, k);
     for (let i = changed.from; i < changed.from + changed.count; i++) {
-      const m = mk * openRatio(n, k, i);
+      const m = end === 'paper' ? mk * openRatio(n, k, i) : endMultiplier(n, k, i, end);
       control[2 * i] = control[2 * i]! + m * dx;
       control[2 * i + 1] = control[2 * i + 1]! + m * dy;
     }

@@ -62,11 +62,10 @@ export function shiftMultipliers(
   const m = out ?? new Float64Array(n + 1);
   if (m.length !== n + 1)
     throw new RangeError(`out must hold ${n + 1} multipliers, not ${m.length}`);
-  if (curve === 'open' && end !== 'paper') {
-    for (let i = 0; i <= n; i++) m[i] = endMultiplier(n, k, i, end);
-  } else if (curve === 'open') {
+  if (curve === 'open') {
     const mk = openCentre(n, k);
-    for (let i = 0; i <= n; i++) m[i] = mk * openRatio(n, k, i);
+    for (let i = 0; i <= n; i++)
+      m[i] = end === 'paper' ? mk * openRatio(n, k, i) : endMultiplier(n, k, i, end);
   } else {
     const count = n + 1;
     for (let i = 0; i <= n; i++) m[i] = closedAt(count, (i - k + count) % count);
