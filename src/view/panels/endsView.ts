@@ -67,7 +67,7 @@ export class EndsView {
       const tbody = t.append('tbody');
       for (const r of rows) {
         const tr = tbody.append('tr').attr('data-testid', `ends-${kind}-${r.i}`);
-        tr.classed('ks-row-k', kind === 'm' && r.i === model.k);
+        tr.classed('ks-moved', kind === 'm' && r.i === model.k);
         tr.append('th').attr('scope', 'row').text(r.i);
         for (const e of ENDS)
           tr.append('td')
