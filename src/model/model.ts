@@ -16,7 +16,8 @@ import {
   shiftMultipliers,
   table2Provenance,
 } from '../spline/index.ts';
-import { type AppState, knotSlot, knotsAfter } from './state.ts';
+import { type ControlMove, controlMove } from './controlMove.ts';
+import { type AppState, knotSlot, knotsAfter, type Mode, modeOf } from './state.ts';
 
 /**
  * Everything the view draws, derived from the state by the spline module. The view reads it and
@@ -26,17 +27,24 @@ export interface Model {
   curve: Curve;
   /** The paper's n: control points Q_0…Q_n. */
   n: number;
-  /** The moved knot, or null. */
+  /** What a drag moves: in control mode k and d are the moved control point Q_k and ΔQ_k. */
+  mode: Mode;
+  /** The moved knot (control mode: control point), or null. */
   k: number | null;
-  /** ΔP_k. */
+  /** ΔP_k (control mode: ΔQ_k). */
   d: [number, number];
+  /** Control mode's move of Q_k (its ΔQ, D and knot weights) and the knot move beside it; else null. */
+  control: ControlMove | null;
   /** Paper index of knot array slot 0 (1 open, 0 closed); segments likewise. */
   first: 0 | 1;
   knotsBefore: Float64Array;
   knotsAfter: Float64Array;
   controlBefore: Float64Array;
   controlAfter: Float64Array;
-  /** The multipliers and differences of a unit move of knot k; null with no k. */
+  /**
+   * The multipliers and differences of a unit move of knot k; null with no k. In control mode
+   * the unit move of Q_k: m_i = ΔQ_i / ΔQ_k and D_i normalised by |ΔQ_k|.
+   */
   exact: Multipliers | null;
   /** The paper's corrected closed forms; null with no k or where the paper has none. */
   paper: Multipliers | null;
@@ -72,8 +80,10 @@ export function buildModel(s: AppState): Model {
   const model: Model = {
     curve: s.curve,
     n,
+    mode: modeOf(s),
     k: null,
     d: [0, 0],
+    control: null,
     first: firstIndex(s.curve),
     knotsBefore: s.knots,
     knotsAfter,
@@ -95,6 +105,15 @@ export function buildModel(s: AppState): Model {
 /** Starts (or switches) the move to knot k: computes its multipliers; d stays as it is (0 for a new move). */
 export function setMovedKnot(model: Model, k: number): void {
   model.k = k;
+  if (model.mode === 'control') {
+    // The paper's ends for now: the end condition joins here as controlMove's `end`.
+    const c = controlMove(model.n, k, model.curve);
+    model.control = c;
+    model.exact = { m: c.m, D: c.D };
+    model.paper = model.printed = model.fromPrinted = null;
+    return;
+  }
+  model.control = null;
   const m = shiftMultipliers(model.n, k, model.curve);
   model.exact = { m, D: differencesFromMultipliers(m, model.curve) };
   const pm = paperMultipliers(model.n, k, model.curve);
@@ -114,6 +133,7 @@ export function setMovedKnot(model: Model, k: number): void {
  */
 export function shiftKnot(model: Model, ddx: number, ddy: number): { from: number; count: number } {
   if (model.k === null) throw new Error('shiftKnot() needs a moved knot: call setMovedKnot first');
+  if (model.control) return shiftControl(model, model.control, ddx, ddy);
   const j = knotSlot(model.curve, model.k);
   model.knotsAfter[2 * j] = model.knotsAfter[2 * j]! + ddx;
   model.knotsAfter[2 * j + 1] = model.knotsAfter[2 * j + 1]! + ddy;
@@ -126,6 +146,20 @@ export function shiftKnot(model: Model, ddx: number, ddy: number): { from: numbe
  * updates: called when a gesture ends. The knot after the move is set to before + d exactly.
  */
 export function resolveAfter(model: Model): void {
+  if (model.control) {
+    // ΔQ and ΔP are linear in d: before + d·m and before + d·w, exactly 0 where m and w are.
+    const { m, w } = model.control;
+    const [dx, dy] = model.d;
+    for (let i = 0; i < m.length; i++) {
+      model.controlAfter[2 * i] = model.controlBefore[2 * i]! + m[i]! * dx;
+      model.controlAfter[2 * i + 1] = model.controlBefore[2 * i + 1]! + m[i]! * dy;
+    }
+    for (let j = 0; j < w.length; j++) {
+      model.knotsAfter[2 * j] = model.knotsBefore[2 * j]! + w[j]! * dx;
+      model.knotsAfter[2 * j + 1] = model.knotsBefore[2 * j + 1]! + w[j]! * dy;
+    }
+    return;
+  }
   model.knotsAfter.set(model.knotsBefore);
   if (model.k !== null) {
     const j = knotSlot(model.curve, model.k);
@@ -133,6 +167,28 @@ export function resolveAfter(model: Model): void {
     model.knotsAfter[2 * j + 1] = model.knotsBefore[2 * j + 1]! + model.d[1];
   }
   controlFromKnots(model.knotsAfter, model.curve, model.controlAfter);
+}
+
+/**
+ * Control mode's shift, O(1): Q_k (and the end copy that follows it) by (ddx, ddy), and the
+ * knots the forward transform moves, only P_{k−1}, P_k, P_{k+1}. Returns the changed range.
+ */
+function shiftControl(
+  model: Model,
+  c: ControlMove,
+  ddx: number,
+  ddy: number,
+): { from: number; count: number } {
+  for (const i of c.changed) {
+    model.controlAfter[2 * i] = model.controlAfter[2 * i]! + c.m[i]! * ddx;
+    model.controlAfter[2 * i + 1] = model.controlAfter[2 * i + 1]! + c.m[i]! * ddy;
+  }
+  for (const j of c.moved) {
+    model.knotsAfter[2 * j] = model.knotsAfter[2 * j]! + c.w[j]! * ddx;
+    model.knotsAfter[2 * j + 1] = model.knotsAfter[2 * j + 1]! + c.w[j]! * ddy;
+  }
+  model.d = [model.d[0] + ddx, model.d[1] + ddy];
+  return c.range;
 }
 
 /** Is there a move: a moved knot and a non-zero ΔP? */

@@ -1,4 +1,5 @@
-import type { Curve, End } from '../spline/index.ts';
+import { type Curve, type End, nFromKnotCount } from '../spline/index.ts';
+import { knotWeights, unitControlMove } from './controlMove.ts';
 
 /** What a drag moves: a knot point (the paper's case) or a control point (the local case). */
 export type Mode = 'knot' | 'control';
@@ -68,11 +69,22 @@ export function knotSlot(curve: Curve, k: number): number {
   return curve === 'open' ? k - 1 : k;
 }
 
-/** The knots after the move: `knots` with `d` added to knot k. */
+/**
+ * The knots after the move: `knots` with `d` added to knot k; in control mode `d` moves Q_k and
+ * the knots follow from the forward transform (P_{k−1}, P_k, P_{k+1} by (1, 4, 1)/6 · d).
+ */
 export function knotsAfter(s: AppState, out?: Float64Array): Float64Array {
   const a = out ?? new Float64Array(s.knots.length);
   a.set(s.knots);
-  if (s.k !== null) {
+  if (s.k !== null && modeOf(s) === 'control') {
+    const n = nFromKnotCount(s.knots.length / 2, s.curve);
+    const w = knotWeights(unitControlMove(n, s.k, s.curve), s.curve);
+    for (let j = 0; j < w.length; j++) {
+      if (w[j] === 0) continue;
+      a[2 * j] = a[2 * j]! + w[j]! * s.d[0];
+      a[2 * j + 1] = a[2 * j + 1]! + w[j]! * s.d[1];
+    }
+  } else if (s.k !== null) {
     const j = knotSlot(s.curve, s.k);
     a[2 * j] = a[2 * j]! + s.d[0];
     a[2 * j + 1] = a[2 * j + 1]! + s.d[1];
