@@ -12,7 +12,14 @@ import {
   shiftKnot,
 } from '../model/model.ts';
 import { presetState } from '../model/presets.ts';
-import { type AppState, cloneState, knotSlot, knotsAfter, sameState } from '../model/state.ts';
+import {
+  type AppState,
+  cloneState,
+  knotSlot,
+  knotsAfter,
+  type Mode,
+  sameState,
+} from '../model/state.ts';
 import { type Curve, firstIndex, knotRange, minKnots } from '../spline/index.ts';
 
 /** What changed, so the view can redraw only that: everything, or a drag step's control points. */
@@ -77,7 +84,12 @@ export class Controller {
   /** The page's state, read from the model (a new object each time; its knots are not copied). */
   get state(): AppState {
     const m = this.model;
-    return { curve: m.curve, knots: m.knotsBefore, k: m.k, d: [m.d[0], m.d[1]] };
+    return { curve: m.curve, knots: m.knotsBefore, k: m.k, d: [m.d[0], m.d[1]], ...this.kept() };
+  }
+
+  /** The state's choices that an edit keeps (the drag mode), written only where not the default. */
+  private kept(): Pick<AppState, 'mode'> {
+    return this.model.mode === 'control' ? { mode: 'control' } : {};
   }
 
   /** The knot whose shift is in progress (between beginShift and endShift), or null. */
@@ -104,6 +116,7 @@ export class Controller {
   private keptNote(): string | null {
     const m = this.model;
     if (m.k === null || !hasMove(m)) return null;
+    if (m.mode === 'control') return this.strings.keptControl(m.k, amount(m.d[0]), amount(m.d[1]));
     return this.strings.kept(m.k, amount(m.d[0]), amount(m.d[1]));
   }
 
@@ -150,7 +163,7 @@ export class Controller {
       this.say(kept);
       if (kept !== null)
         this.replace(
-          { curve: start.curve, knots: this.committedKnots(), k: null, d: [0, 0] },
+          { curve: start.curve, knots: this.committedKnots(), k: null, d: [0, 0], ...this.kept() },
           false,
         );
     }
@@ -192,7 +205,13 @@ export class Controller {
     // Nothing moved: nothing to commit (and no empty step in the undo history).
     if (!hasMove(this.model)) return;
     this.say();
-    this.replace({ curve: this.model.curve, knots: this.committedKnots(), k: null, d: [0, 0] });
+    this.replace({
+      curve: this.model.curve,
+      knots: this.committedKnots(),
+      k: null,
+      d: [0, 0],
+      ...this.kept(),
+    });
   }
 
   /** Back to "before": the move is undone, the knot stays selected. */
@@ -245,7 +264,26 @@ export class Controller {
     this.endShift();
     if (this.selected !== null) this.selected = knotSlot(from, this.selected) + firstIndex(curve);
     this.say(this.keptNote(), this.strings.switched(curve));
-    this.replace({ curve, knots, k: null, d: [0, 0] });
+    this.replace({ curve, knots, k: null, d: [0, 0], ...this.kept() });
+    return true;
+  }
+
+  /**
+   * Switches what a drag moves: knot points or control points. The move in progress is kept
+   * (committed, and said so), as switching open / closed does; the knot selected stays selected.
+   */
+  setMode(mode: Mode): boolean {
+    if (mode === this.model.mode) return false;
+    this.endShift();
+    this.say(this.keptNote(), this.strings.modeSwitched(mode));
+    const { curve } = this.state;
+    this.replace({
+      curve,
+      knots: this.committedKnots(),
+      k: null,
+      d: [0, 0],
+      ...(mode === 'control' ? { mode } : {}),
+    });
     return true;
   }
 
@@ -263,6 +301,7 @@ export class Controller {
       knots: resample(this.committedKnots(), this.state.curve, count),
       k: null,
       d: [0, 0],
+      ...this.kept(),
     });
     return true;
   }
@@ -287,7 +326,7 @@ export class Controller {
     this.endShift();
     this.say(this.keptNote(), this.strings.added(added));
     this.selected = added;
-    this.replace({ curve, knots: next, k: null, d: [0, 0] });
+    this.replace({ curve, knots: next, k: null, d: [0, 0], ...this.kept() });
     return true;
   }
 
@@ -300,7 +339,13 @@ export class Controller {
     const added = slot + 1 + firstIndex(curve);
     this.say(this.keptNote(), this.strings.addedOnSegment(added, segment));
     this.selected = added;
-    this.replace({ curve, knots: insertAfter(knots, curve, slot, t), k: null, d: [0, 0] });
+    this.replace({
+      curve,
+      knots: insertAfter(knots, curve, slot, t),
+      k: null,
+      d: [0, 0],
+      ...this.kept(),
+    });
   }
 
   /** Removes the selected knot, keeping the fewest a curve needs. */
@@ -315,7 +360,7 @@ export class Controller {
     this.endShift();
     this.say(this.keptNote(), this.strings.removed(removed));
     this.selected = null;
-    this.replace({ curve, knots: result, k: null, d: [0, 0] });
+    this.replace({ curve, knots: result, k: null, d: [0, 0], ...this.kept() });
     return true;
   }
 }

@@ -138,7 +138,10 @@ export function mountApp(
             clearAlert();
             controller.beginShift(k);
             // The numbers come on release (render); until then the words say what is going on.
-            L.live.textContent = D.announce.moving(k);
+            L.live.textContent =
+              controller.model.mode === 'control'
+                ? D.announce.controlMoving(k)
+                : D.announce.moving(k);
           },
           // The figure reports only the shifting knot's moves (it asks `shifting` first).
           shift: (_k, dx, dy) => controller.shiftBy(dx, dy),
@@ -207,6 +210,7 @@ export function mountApp(
             render();
           },
           fitView: () => figure?.fitView(),
+          mode: (m) => controller.setMode(m),
           layer: (name, on) => {
             if (name === 'arrows') arrows = on;
             else layers[name] = on;
@@ -316,10 +320,20 @@ export function mountApp(
     });
     tables?.render(m);
     drawPlots();
-    findingsPanel?.update(m.curve, m.n, m.k);
+    findingsPanel?.update(
+      m.curve,
+      m.n,
+      m.k,
+      m.mode === 'control' ? describeMove(m, D.announce) : null,
+    );
     checkMath();
     const k = controller.shifting;
-    L.live.textContent = k === null ? describeMove(m, D.announce) : D.announce.moving(k);
+    L.live.textContent =
+      k === null
+        ? describeMove(m, D.announce)
+        : m.mode === 'control'
+          ? D.announce.controlMoving(k)
+          : D.announce.moving(k);
     controls?.update(
       {
         curve: m.curve,
@@ -331,6 +345,7 @@ export function mountApp(
         canRedo: controller.canRedo,
         selected: controller.selected,
         layers: { ...layers, arrows },
+        mode: m.mode,
       },
       presetId,
     );

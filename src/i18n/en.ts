@@ -13,6 +13,12 @@ export interface Setting {
 }
 
 const SUBSCRIPTS = '₀₁₂₃₄₅₆₇₈₉';
+/** 1 → "first", …, 10 → "tenth"; then "11th". */
+const ordinal = (i: number): string =>
+  ['first', 'second', 'third', 'fourth', 'fifth', 'sixth', 'seventh', 'eighth', 'ninth', 'tenth'][
+    i - 1
+  ] ?? `${i}th`;
+
 /** A paper index as subscript digits (m₅), for plain-text sentences. */
 export const subscript = (i: number): string =>
   String(i).replace(/\d/g, (c) => SUBSCRIPTS[Number(c)]!);
@@ -25,6 +31,9 @@ export const en = {
     knotRole: 'draggable knot',
     knotHelp:
       'Drag, or use the arrow keys (Shift for 10 units); Enter keeps the move, Escape resets.',
+    /** Control mode's handles, the + marks. */
+    control: (i: number, x: string, y: string) => `Control point Q${i}, x ${x}, y ${y}`,
+    controlRole: 'draggable control point',
   },
   /** Visible strings of the tables. */
   tables: {
@@ -35,6 +44,22 @@ export const en = {
     empty: 'Drag a knot (or Tab to one and press an arrow key) to fill the tables.',
     head1: ['i', 'exact mᵢ', 'printed', 'paper formula', 'measured'],
     head2: ['i', 'exact Dᵢ', 'printed', 'from printed Table 1', 'paper formula', 'measured'],
+    /** Control mode (issue 11): this move of Q_k, and the knot move of P_k beside it. */
+    caption1Control: (m: Setting & { n: number }) =>
+      `Table 1 — ΔQᵢ = mᵢ ΔQₖ: moving control point Qₖ (${m.curve}, n = ${m.n}, k = ${m.k})`,
+    caption2Control: (m: Setting & { n: number }) =>
+      `Table 2 — segment differences Dᵢ of moving Qₖ, beside those of moving knot Pₖ (${m.curve}, n = ${m.n}, k = ${m.k})`,
+    emptyControl: 'Drag a control point (a + mark) to fill the tables.',
+    head1Control: ['i', 'ΔQᵢ ÷ ΔQₖ', 'printed', 'paper formula', 'measured'],
+    head2Control: [
+      'i',
+      'Dᵢ ÷ |ΔQₖ|, moving Qₖ',
+      'Dᵢ ÷ |ΔPₖ|, moving knot Pₖ instead',
+      'printed',
+      'from printed Table 1',
+      'paper formula',
+      'measured (moving Qₖ)',
+    ],
     more: (count: number, bound: string) => `… ${count} more rows, all below ${bound}`,
     differs: (
       printed: string,
@@ -123,6 +148,13 @@ export const en = {
       band: 'bands (Dᵢ)',
       before: 'curve before the move',
       arrows: 'ΔQ arrows',
+    },
+    /** The Drag switch (issue 11): what a drag moves. */
+    drag: 'Drag',
+    dragNames: { knot: 'knot points', control: 'control points' },
+    dragHelp: {
+      knot: 'Drag a knot Pₖ: every control point moves, by mᵢ ΔPₖ (the paper’s case).',
+      control: 'Drag a control point Qₖ (a + mark): only three knots and four segments move.',
     },
     fitView: 'Fit view',
     fitViewHelp:
@@ -326,6 +358,24 @@ export const en = {
         : `Neighbours: ${list} — step by step ${ratio} times the last.`,
     far: (seg: string, d: string) =>
       `In the third segment away (segment ${seg}) the curve moved at most ${d} of that.`,
+    /** Control mode (issue 11): the move of Q_k, and the knot move of P_k beside it. */
+    controlNone:
+      'No move yet: drag a control point (a + mark), or Tab to one and press an arrow key.',
+    controlZero: (k: number) => `Control point Q${subscript(k)} is selected and has not moved.`,
+    controlMoving: (k: number) =>
+      `Moving control point Q${subscript(k)}… let go to see what the move did.`,
+    /** `changed` of `total` segments moved; the knot move of P_k changes `knotChanged` of them. */
+    controlMoved: (k: number, changed: number, total: number, knotChanged: number) =>
+      `Moving Q${subscript(k)} changed ${changed} of ${total} segments; moving knot P${subscript(k)} as far as it just moved changes ${knotChanged === total ? `all ${total}` : `${knotChanged} of ${total}`}`,
+    /** The clause after controlMoved: the nearest segment the control move left alone. */
+    controlAway: (away: number, percent: string) =>
+      `, the ${ordinal(away)} one away by ${percent}.`,
+    controlStop: '.',
+    /** The knots that moved and by how much of ΔQ_k (measured), e.g. "P₃, P₄, P₅: 0.167, 0.667, 0.167". */
+    controlKnots: (knots: string, amounts: string) => `The knots ${knots} moved ${amounts} of ΔQ.`,
+    /** Near an open end: the paper's end copy moved too. */
+    controlEnd: (copy: number, k: number, amount: string) =>
+      `Q${subscript(copy)} = Q${subscript(k)} (the paper’s end condition), so Q${subscript(copy)} moved with it and knot P${subscript(k)} moved ${amount} of ΔQ, not 4/6.`,
   },
   /**
    * Sentence templates of the findings. `{name}`
@@ -417,6 +467,13 @@ export const en = {
     switched: (curve: Curve) =>
       `Switched to ${curve === 'open' ? 'an open' : 'a closed'} curve through the same knots.`,
     resampled: (count: number) => `Resampled the curve with ${count} knots.`,
+    /** Control mode's move in progress, kept as the new “before”. */
+    keptControl: (k: number, dx: string, dy: string) =>
+      `Kept the move of control point Q${k} by (${dx}, ${dy}) as the new “before”; Undo brings it back.`,
+    modeSwitched: (mode: 'knot' | 'control'): string =>
+      mode === 'control'
+        ? 'Now dragging control points: the knots follow, Pᵢ = (Qᵢ₋₁ + 4Qᵢ + Qᵢ₊₁)/6.'
+        : 'Now dragging knot points: every control point follows.',
   },
   /** The widget's own messages. */
   app: {

@@ -124,6 +124,8 @@ export const ja: Messages = {
     knotRole: 'ドラッグできる節点',
     knotHelp:
       'ドラッグするか、矢印キーで動かします（Shift キーで 10 単位）。Enter キーで確定、Escape キーでリセットします。',
+    control: (i, x, y) => `制御点 Q${i}、x ${x}、y ${y}`,
+    controlRole: 'ドラッグできる制御点',
   },
   tables: {
     caption1: (m) => `表1 — ΔQᵢ = mᵢ ΔPₖ${setting(m)}`,
@@ -132,6 +134,20 @@ export const ja: Messages = {
       '節点をドラッグする（または Tab キーで節点を選んで矢印キーを押す）と、表に値が入ります。',
     head1: ['i', '厳密値 mᵢ', '論文記載値', '論文の式', '図からの計測値'],
     head2: ['i', '厳密値 Dᵢ', '論文記載値', '印刷された表1から', '論文の式', '図からの計測値'],
+    caption1Control: (m) => `表1 — ΔQᵢ = mᵢ ΔQₖ：制御点 Qₖ を動かす${setting(m)}`,
+    caption2Control: (m) =>
+      `表2 — 制御点 Qₖ を動かしたときの相違量 Dᵢ と、節点 Pₖ を動かしたときの相違量${setting(m)}`,
+    emptyControl: '制御点（＋印）をドラッグすると、表が表示されます。',
+    head1Control: ['i', 'ΔQᵢ ÷ ΔQₖ', '論文記載値', '論文の式', '図からの計測値'],
+    head2Control: [
+      'i',
+      'Dᵢ ÷ |ΔQₖ|（Qₖ を動かす）',
+      'Dᵢ ÷ |ΔPₖ|（代わりに節点 Pₖ を動かす）',
+      '論文記載値',
+      '印刷された表1から',
+      '論文の式',
+      '図からの計測値（Qₖ を動かす）',
+    ],
     more: (count, bound) => `… ほか ${count} 行（いずれも ${bound} 未満）`,
     differs: (printed, exact, formula, slip, rounded = '—', sqrt3 = false) =>
       slip
@@ -190,6 +206,12 @@ export const ja: Messages = {
       band: '帯（Dᵢ）',
       before: '移動前の曲線',
       arrows: 'ΔQ の矢印',
+    },
+    drag: 'ドラッグ',
+    dragNames: { knot: '節点', control: '制御点' },
+    dragHelp: {
+      knot: '節点 Pₖ をドラッグします。すべての制御点が mᵢ ΔPₖ だけ動きます（論文の場合）。',
+      control: '制御点 Qₖ（＋印）をドラッグします。動くのは三つの節点と四つのセグメントだけです。',
     },
     fitView: '全体を表示',
     fitViewHelp:
@@ -365,6 +387,18 @@ export const ja: Messages = {
         : `隣の制御点：${list}。一つ離れるごとの比は順に ${ratio} です。`,
     far: (seg, d) =>
       `三つ目の曲線セグメント（セグメント ${seg}）では、曲線の移動量は最大でもその ${d} です。`,
+    controlNone:
+      'まだ移動していません。制御点（＋印）をドラッグするか、Tab キーで制御点を選んで矢印キーを押してください。',
+    controlZero: (k) => `制御点 Q${subscript(k)} を選択中です。まだ移動していません。`,
+    controlMoving: (k) =>
+      `制御点 Q${subscript(k)} を移動中です。ドラッグを終えると移動の結果を表示します。`,
+    controlMoved: (k, changed, total, knotChanged) =>
+      `Q${subscript(k)} を動かすと ${total} 個のセグメントのうち ${changed} 個が変わりました。節点 P${subscript(k)} を同じだけ動かすと${knotChanged === total ? `${total} 個すべて` : `${total} 個のうち ${knotChanged} 個`}が変わり`,
+    controlAway: (away, percent) => `、${away} 番目に離れたセグメントは ${percent} 動きます。`,
+    controlStop: 'ます。',
+    controlKnots: (knots, amounts) => `節点 ${knots} は ΔQ の ${amounts} 倍動きました。`,
+    controlEnd: (copy, k, amount) =>
+      `論文の端の条件 Q${subscript(copy)} = Q${subscript(k)} により Q${subscript(copy)} も一緒に動き、節点 P${subscript(k)} は 4/6 ではなく ΔQ の ${amount} 倍動きました。`,
   },
   // The same `{name}` and `_{…}` placeholders as in English (tests/i18n/i18n.test.ts checks them).
   findings: {
@@ -450,6 +484,12 @@ export const ja: Messages = {
       `節点 ${k} の移動 (${dx}, ${dy}) を確定し、新しい「移動前」にしました。「元に戻す」で戻せます。`,
     switched: (curve) => `同じ節点を通る${curveName(curve)}に切り替えました。`,
     resampled: (count) => `節点 ${count} 個で曲線を取り直しました。`,
+    keptControl: (k, dx, dy) =>
+      `制御点 Q${k} の移動 (${dx}, ${dy}) を確定し、新しい「移動前」にしました。「元に戻す」で戻せます。`,
+    modeSwitched: (mode) =>
+      mode === 'control'
+        ? '制御点をドラッグします。節点は Pᵢ = (Qᵢ₋₁ + 4Qᵢ + Qᵢ₊₁)/6 に従って動きます。'
+        : '節点をドラッグします。すべての制御点が動きます。',
   },
   app: {
     copied: 'リンクをコピーしました。',

@@ -1,5 +1,6 @@
 import { en, type Messages } from '../i18n/index.ts';
 import { joinSentences } from '../i18n/lang.ts';
+import { describeControlMove } from './announceControl.ts';
 import type { Model } from './model.ts';
 import { about, aboutSqrt3, RATIO } from './rules.ts';
 
@@ -13,6 +14,7 @@ const signed = (v: number) => `${v >= 0 ? '+' : '−'}${Math.abs(v).toFixed(3)}`
  */
 export function describeMove(model: Model, strings: Messages['announce'] = en.announce): string {
   const S = strings;
+  if (model.mode === 'control') return describeControlMove(model, S);
   if (model.k === null || !model.exact) return S.none;
   const [dx, dy] = model.d;
   const dist = Math.hypot(dx, dy);

@@ -205,3 +205,49 @@ describe('Controller', () => {
     });
   });
 });
+
+describe('Controller in control mode', () => {
+  it('switches the mode as a new state, committing the move in progress and saying so', () => {
+    const c = new Controller(fig2());
+    const said: string[] = [];
+    c.onNotice((n) => said.push(n.text));
+    const after = c.model.knotsAfter.slice();
+    expect(c.setMode('control')).toBe(true);
+    expect(c.state.mode).toBe('control');
+    expect(c.state.k).toBeNull();
+    expectClose(c.state.knots, after, 1e-12); // the knot move was kept
+    expect(said.at(-1)).toMatch(/Kept the move of knot 6 .* Now dragging control points/);
+    expect(c.setMode('control')).toBe(false);
+    c.undo();
+    expect(c.state.mode).toBeUndefined();
+    expect(c.state.k).toBe(6);
+    c.redo();
+    expect(c.state.mode).toBe('control');
+  });
+
+  it('drags Q_k: the knots follow (1, 4, 1)/6, undo brings the knots back, edits keep the mode', () => {
+    const c = new Controller({ ...fig2(), k: null, d: [0, 0], mode: 'control' });
+    const base = c.state.knots.slice();
+    c.beginShift(4);
+    c.shiftBy(0, 3);
+    c.shiftBy(0, 3);
+    c.endShift();
+    expect(c.state).toMatchObject({ k: 4, d: [0, 6], mode: 'control' });
+    const dy = (slot: number) => c.model.knotsAfter[2 * slot + 1]! - base[2 * slot + 1]!;
+    expect([dy(1), dy(2), dy(3), dy(4), dy(5)].map((v) => Math.round(v * 1e9) / 1e9)).toEqual([
+      0, 1, 4, 1, 0,
+    ]);
+    // Another control point: the move of Q_4 is kept, in words of a control point.
+    const said: string[] = [];
+    c.onNotice((n) => said.push(n.text));
+    c.shiftOnce(8, 1, 0);
+    expect(said[0]).toMatch(/control point Q4 by \(0, 6\)/);
+    expect(c.state.knots[2 * 3 + 1]).toBeCloseTo(base[2 * 3 + 1]! + 4, 12);
+    c.undo();
+    expect(c.state).toMatchObject({ k: 4, d: [0, 6], mode: 'control' });
+    c.addKnot('end');
+    expect(c.state.mode).toBe('control');
+    c.setCurve('closed');
+    expect(c.state.mode).toBe('control');
+  });
+});

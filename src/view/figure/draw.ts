@@ -168,7 +168,9 @@ export class Marks {
       const g = this.layer.select<SVGGElement>(`.ks-marks-${which}`);
       const m = model.exact?.m;
       const at = which === 'before' ? crossAt : plusAt;
-      const visibility = which === 'after' ? (model.k === null ? 'hidden' : 'visible') : null;
+      // Control mode: the + marks are the handles, always shown.
+      const shown = model.k !== null || model.mode === 'control';
+      const visibility = which === 'after' ? (shown ? 'visible' : 'hidden') : null;
       const marks = g
         .selectAll<SVGPathElement, number>('path.ks-ctrl-hook')
         .data(hooked, (i) => i)

@@ -2,6 +2,7 @@ import { type Selection, select } from 'd3-selection';
 import { en, type Messages } from '../../i18n/index.ts';
 import type { Model } from '../../model/model.ts';
 import { uniqueId } from '../marks.ts';
+import { drawControlHandles } from './controlHandles.ts';
 import { nearestOnCurve } from './curvePick.ts';
 import { hookedControls } from './dense.ts';
 import {
@@ -99,7 +100,7 @@ export class Figure {
   constructor(
     container: HTMLElement,
     private readonly handlers: FigureHandlers,
-    strings: Messages['figure'] = en.figure,
+    private readonly strings: Messages['figure'] = en.figure,
   ) {
     this.root = select(container)
       .append('svg')
@@ -154,6 +155,7 @@ export class Figure {
       strings,
       this.helpId,
     );
+    this.knots.controlNode = (i) => this.marks.node('after', i);
     this.overlay = new DragOverlay(container, {
       root: this.root,
       layers: this.layers,
@@ -208,7 +210,17 @@ export class Figure {
     this.overlay.lower();
     this.curves.draw(model, scene, layers);
     const handled = this.knots.draw(model, selected, options);
-    this.marks.draw(model, scene, hookedControls(model, selected, handled));
+    const hooked = hookedControls(model, selected, handled);
+    this.marks.draw(model, scene, hooked);
+    drawControlHandles(
+      this.marks,
+      model,
+      hooked,
+      this.handlers,
+      this.strings,
+      this.helpId,
+      !options.readonly,
+    );
     this.bands.draw(model, scene, layers.bands);
     drawArrows(model, scene, layers.arrows, this.markerId, options.arrows);
     drawGhost(model, scene, layers.ghost);
@@ -238,6 +250,12 @@ export class Figure {
    * with them; only the drag overlays are redrawn (see DragOverlay.step).
    */
   update(model: Model, from: number, count: number): void {
+    // Control mode: Q_k and three knots move, and every knot keeps its data-x / data-y current:
+    // the whole figure is drawn (the overlay lifts one moved knot only).
+    if (model.mode === 'control') {
+      this.render(model, this.selected, this.options);
+      return;
+    }
     this.model = model;
     this.overlay.step(model, from, count, this.options.arrows);
     const o = this.options;
@@ -301,7 +319,8 @@ export class Figure {
 
   /** Focuses knot k (after a redraw, so keyboard users keep their place), giving it a handle. */
   focusKnot(k: number): void {
-    if (this.model) this.knots.pin(k)?.focus({ preventScroll: true });
+    if (this.model?.mode === 'control') this.marks.node('after', k)?.focus({ preventScroll: true });
+    else if (this.model) this.knots.pin(k)?.focus({ preventScroll: true });
   }
 
   /** A double click on the curve inserts a knot there: the nearest segment and parameter. */

@@ -46,6 +46,29 @@ export function nearestKnot(model: Model, scene: Scene, px: number, py: number):
   return best;
 }
 
+/**
+ * Control mode's handles: the control point (paper index) nearest to the point (px) among the
+ * handles (open Q_1…Q_{n−1}, closed Q_0…Q_n), if one is within the touch radius; the moved one
+ * wins a tie, as it is drawn on top.
+ */
+export function nearestControl(model: Model, scene: Scene, px: number, py: number): number | null {
+  let best: number | null = null;
+  let bestD = TOUCH_RADIUS * TOUCH_RADIUS;
+  const q = model.controlAfter;
+  const [lo, hi] = model.curve === 'open' ? [1, model.n - 1] : [0, model.n];
+  const { sx, sy } = scene;
+  for (let i = lo; i <= hi; i++) {
+    const dx = sx(q[2 * i]!) - px;
+    const dy = sy(q[2 * i + 1]!) - py;
+    const d = dx * dx + dy * dy;
+    if (d < bestD || (d === bestD && i === model.k)) {
+      bestD = d;
+      best = i;
+    }
+  }
+  return best;
+}
+
 /** Within this many px of the moved (or selected) knot's centre, a drag takes that knot: its dot. */
 const DOT_PICK = 6;
 
@@ -61,6 +84,7 @@ export function pickKnot(
   py: number,
   selected: number | null,
 ): number | null {
+  if (model.mode === 'control') return nearestControl(model, scene, px, py);
   const count = model.knotsAfter.length / 2;
   for (const k of [model.k, selected]) {
     const j = k === null ? -1 : k - model.first;
@@ -94,6 +118,8 @@ export class Knots {
   private readonly handles = new Map<number, SVGGElement>();
   /** Knots given a handle on demand (a gesture's, a focus call's) until the next draw without them. */
   private readonly pinned = new Set<number>();
+  /** Control mode's handle of Q_i (its + mark), set by the figure: a drag focuses it. */
+  controlNode: (i: number) => SVGElement | undefined = () => undefined;
   /** The knot with the keyboard focus, if any. */
   private focused: number | null = null;
   /** The dense figure's dots, and what they were last drawn from. */
@@ -177,8 +203,11 @@ export class Knots {
           const k = event.subject!.k;
           // The knot gets its handle (a dense figure's may have none), and the focus follows the
           // finger or mouse, so the arrow keys continue the same move.
-          this.pin(k);
-          this.handles.get(k)?.focus({ preventScroll: true });
+          if (model().mode === 'control') this.controlNode(k)?.focus({ preventScroll: true });
+          else {
+            this.pin(k);
+            this.handles.get(k)?.focus({ preventScroll: true });
+          }
           h.shiftStart(k);
         })
         // After the controller ended the gesture (pointercancel, blur), d3-drag's late events are
@@ -207,6 +236,7 @@ export class Knots {
     const rect = svg.getBoundingClientRect();
     const px = ((event.clientX - rect.left) * scene.width) / (rect.width || 1);
     const py = ((event.clientY - rect.top) * scene.height) / (rect.height || 1);
+    if (this.model.mode === 'control') return nearestControl(this.model, scene, px, py);
     return nearestKnot(this.model, scene, px, py);
   }
 
@@ -258,8 +288,9 @@ export class Knots {
     // A pinned knot keeps its handle for this draw; by the next one it is focused, selected or
     // moved (or no longer needed). A gesture keeps every handle until it ends.
     if (h.shifting() === null) this.pinned.clear();
-    const interactive = !options.readonly;
-    this.interactive = interactive;
+    this.interactive = !options.readonly;
+    // In control mode the + marks are the handles: the knots only show where they are.
+    const interactive = this.interactive && model.mode !== 'control';
     const knots = this.layer
       .selectAll<SVGGElement, number>('g.ks-knot')
       .data(ids, (k) => k)

@@ -11,7 +11,11 @@ export interface FindingsPanel {
   /** The panel's root element, inside the container. */
   readonly element: HTMLElement;
   /** Shows the findings for moving knot k (paper indexing), or the prompt when k is null. */
-  update(curve: Curve, n: number, k: number | null): void;
+  /**
+   * `control`: control mode's words about the move of Q_k (issue 11), shown first; the paper's
+   * findings below are then those of the knot move of P_k it is compared with.
+   */
+  update(curve: Curve, n: number, k: number | null, control?: string | null): void;
   /** Removes the panel. */
   destroy(): void;
 }
@@ -177,9 +181,19 @@ export function createFindingsPanel(
   return {
     element,
     destroy: () => element.remove(),
-    update(curve, n, k) {
+    update(curve, n, k, control = null) {
       prompt.hidden = k !== null;
       list.hidden = k === null;
+      let first = items.get('control');
+      if (control !== null && k !== null) {
+        if (!first) {
+          first = doc.createElement('li');
+          first.dataset.testid = 'finding-control';
+          items.set('control', first);
+        }
+        list.prepend(first);
+        first.textContent = control;
+      } else first?.remove();
       if (k === null) return;
       for (const finding of findings(curve, n, k, sentences)) {
         let li = items.get(finding.id);

@@ -38,8 +38,10 @@ export const PAPER_COLUMN = 'ks-paper';
 export const CHECK_PAPER = 'ks-check-paper';
 
 /** What a table's header cell is: the paper's (shown on "check the paper") or a student's. */
-const isPaperColumn = (kind: 'm' | 'D', column: number) =>
-  kind === 'm' ? column === 2 || column === 3 : column >= 2 && column <= 4;
+const isPaperColumn = (kind: 'm' | 'D', column: number, knotColumn = false) =>
+  kind === 'm'
+    ? column === 2 || column === 3
+    : column >= 2 + +knotColumn && column <= 4 + +knotColumn;
 
 /** The tables' column policy: exact and measured, and the paper's columns on request. */
 export interface TablesOptions {
@@ -122,7 +124,10 @@ export class Tables {
     if (model.k === null || !model.exact) {
       for (const el of [this.table1, this.table2]) {
         el.replaceChildren();
-        select(el).append('p').attr('class', 'ks-empty').text(this.strings.empty);
+        select(el)
+          .append('p')
+          .attr('class', 'ks-empty')
+          .text(model.mode === 'control' ? this.strings.emptyControl : this.strings.empty);
       }
       this.rows1 = [];
       this.rows2 = [];
@@ -135,8 +140,13 @@ export class Tables {
     const segs = model.exact.D.length;
     this.rows2 = windowRows(segs, model.k - model.first, model.first, cyclic, -0.5);
     const S = this.strings;
-    this.build(this.table1, S.caption1(model), S.head1, this.rows1, 'm', model.n + 1);
-    this.build(this.table2, S.caption2(model), S.head2, this.rows2, 'D', segs);
+    // Control mode: the move of Q_k, its D beside the knot move's (a column after the exact D).
+    const c = model.mode === 'control';
+    const [cap1, cap2] = c
+      ? [S.caption1Control(model), S.caption2Control(model)]
+      : [S.caption1(model), S.caption2(model)];
+    this.build(this.table1, cap1, c ? S.head1Control : S.head1, this.rows1, 'm', model.n + 1);
+    this.build(this.table2, cap2, c ? S.head2Control : S.head2, this.rows2, 'D', segs);
     this.updateMeasured(model);
   }
 
@@ -213,6 +223,8 @@ export class Tables {
     // Table 2 only: D from the printed Table 1, where Table 2's printed values come from.
     const fromPrinted = kind === 'D' ? (model.fromPrinted?.D ?? null) : null;
     const columns = head.length;
+    // Control mode's Table 2: the knot move of P_k beside this move (D ÷ |ΔP_k|).
+    const knotD = kind === 'D' ? (model.control?.knot.D ?? null) : null;
     el.replaceChildren();
     const rowEls = this.rowEls[kind];
     rowEls.clear();
@@ -225,10 +237,11 @@ export class Tables {
       .data(head)
       .join('th')
       .attr('scope', 'col')
-      .classed(PAPER_COLUMN, (_d, c) => isPaperColumn(kind, c))
+      .classed(PAPER_COLUMN, (_d, c) => isPaperColumn(kind, c, knotD !== null))
       .text((d) => d);
     const tbody = table.append('tbody');
     const movedIndex = kind === 'm' ? model.k : null;
+    const nextToK = (i: number) => kind === 'D' && !model.control && isNextToK(model, i);
     for (const r of rows) {
       const e = exact[r.j]!;
       const p = paper ? paper[r.j]! : null;
@@ -239,10 +252,15 @@ export class Tables {
         .attr('data-exact', String(e))
         .attr('data-paper', attr(p))
         .attr('data-printed', attr(pr))
-        .classed('ks-moved', r.i === movedIndex || (kind === 'D' && isNextToK(model, r.i)));
+        .classed('ks-moved', r.i === movedIndex || nextToK(r.i));
       rowEls.set(r.i, tr.node()!);
       tr.append('th').attr('scope', 'row').text(r.i);
       tr.append('td').text(f6(e));
+      if (knotD)
+        tr.attr('data-knot-move', String(knotD[r.j]))
+          .append('td')
+          .attr('class', 'ks-knot-move')
+          .text(f6(knotD[r.j]));
       if (fromPrinted) tr.attr('data-from-printed', attr(fromPrinted[r.j]));
       const cell = tr.append('td').attr('class', PAPER_COLUMN).text(f4(pr));
       const fp = fromPrinted ? fromPrinted[r.j]! : null;

@@ -20,6 +20,8 @@ export interface ControlHandlers {
   fitView?(): void;
   /** A layer of the figure switched on or off (the Layers menu). */
   layer?(name: LayerName, on: boolean): void;
+  /** What a drag moves: knot points or control points (issue 11). */
+  mode?(mode: 'knot' | 'control'): void;
 }
 
 /** The figure's layers the Layers menu switches, in its order (`layer-…` test ids). */
@@ -39,6 +41,8 @@ export interface ControlState {
   selected: number | null;
   /** Which layers are on (the Layers menu's boxes; the ΔQ arrows box follows `arrows`). */
   layers?: Record<LayerName, boolean>;
+  /** What a drag moves (the Drag switch); absent: knot points. */
+  mode?: 'knot' | 'control';
 }
 
 /** The toolbar above the figure: presets, curve kind, knot count, edits, move and history buttons. */
@@ -107,6 +111,7 @@ export class Controls {
         .on('change', () => h.curve(c));
       l.append('span').text(S[c]);
     }
+    if (h.mode) this.modeSwitch(g1, h.mode);
     const countLabel = g1.append('label');
     const countHead = countLabel.append('span').text(S.knots);
     // The paper's n is not the knot count: beside it, the knots' indices and n (issue 10).
@@ -133,6 +138,27 @@ export class Controls {
     this.arrowsBox(g4, h);
     this.layersMenu(g4, h);
     this.fitViewButton(g4, h);
+  }
+
+  /** The Drag switch: knot points (the paper's case) or control points (the local case). */
+  private modeSwitch(
+    parent: ReturnType<typeof select<HTMLDivElement, unknown>>,
+    onMode: (mode: 'knot' | 'control') => void,
+  ) {
+    const S = this.strings;
+    const fs = parent.append('fieldset').attr('class', 'ks-mode').attr('data-testid', 'mode');
+    fs.append('legend').text(S.drag);
+    const name = uniqueId('ks-mode');
+    for (const m of ['knot', 'control'] as const) {
+      const l = fs.append('label').attr('title', S.dragHelp[m]);
+      l.append('input')
+        .attr('type', 'radio')
+        .attr('name', name)
+        .attr('value', m)
+        .attr('data-testid', `mode-${m}`)
+        .on('change', () => onMode(m));
+      l.append('span').text(S.dragNames[m]);
+    }
   }
 
   private fitViewButton(
@@ -212,6 +238,9 @@ export class Controls {
     r.select<HTMLSelectElement>('[data-testid="preset"]').property('value', presetId ?? '');
     r.selectAll<HTMLInputElement, unknown>('.ks-curve-kind input').property('checked', function () {
       return this.value === s.curve;
+    });
+    r.selectAll<HTMLInputElement, unknown>('.ks-mode input').property('checked', function () {
+      return this.value === (s.mode ?? 'knot');
     });
     r.select('[data-testid="count-note"]').text(
       this.strings.countNote(s.curve, nFromKnotCount(s.knotCount, s.curve)),

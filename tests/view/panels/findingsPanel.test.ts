@@ -139,3 +139,17 @@ describe('end cases near an open end', () => {
     expect(host.querySelector('[data-testid="finding-centre"]')!.textContent).toContain('1.732049');
   });
 });
+
+describe('createFindingsPanel in control mode (issue 11)', () => {
+  it('shows the move of Q_k first, above the knot move’s findings, and drops it in knot mode', () => {
+    const panel = createFindingsPanel(container);
+    panel.update('open', 12, 6, 'Moving Q₆ changed 4 of 10 segments.');
+    const list = container.querySelector('.ks-findings-list')!;
+    expect(list.firstElementChild).toBe(item('control'));
+    expect(item('control').textContent).toBe('Moving Q₆ changed 4 of 10 segments.');
+    expect(item('centre')).not.toBeNull();
+    panel.update('open', 12, 6);
+    expect(container.querySelector('[data-testid="finding-control"]')).toBeNull();
+    expect(item('centre')).not.toBeNull();
+  });
+});

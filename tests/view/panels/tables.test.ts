@@ -146,3 +146,46 @@ describe('the column policy: exact and measured, the paper’s columns on “che
     );
   });
 });
+
+describe('control mode tables (issue 11)', () => {
+  it('show ΔQ (1 at k) and D of moving Q_k, with the knot move of P_k beside it, headed as such', () => {
+    const t1 = document.createElement('div');
+    const t2 = document.createElement('div');
+    const s = {
+      ...presetState('fig2')!,
+      k: 6,
+      d: [0, 6] as [number, number],
+      mode: 'control' as const,
+    };
+    const model = buildModel(s);
+    new Tables(t1, t2).render(model);
+    expect(t1.querySelector('caption')!.textContent).toMatch(/moving control point Qₖ/);
+    expect([...t2.querySelectorAll('th[scope="col"]')].map((th) => th.textContent)).toEqual([
+      'i',
+      'Dᵢ ÷ |ΔQₖ|, moving Qₖ',
+      'Dᵢ ÷ |ΔPₖ|, moving knot Pₖ instead',
+      'printed',
+      'from printed Table 1',
+      'paper formula',
+      'measured (moving Qₖ)',
+    ]);
+    const m = (i: number) =>
+      Number(t1.querySelector<HTMLElement>(`[data-testid="m-${i}"]`)!.dataset.exact);
+    expect(Array.from({ length: 13 }, (_, i) => m(i))).toEqual([
+      0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0,
+    ]);
+    const knotD = buildModel({ ...s, mode: undefined }).exact!.D;
+    for (let i = 1; i <= 10; i++) {
+      const tr = t2.querySelector<HTMLTableRowElement>(`[data-testid="D-${i}"]`)!;
+      const want = { 4: 1 / 6, 5: 2 / 3, 6: 2 / 3, 7: 1 / 6 }[i] ?? 0;
+      expect(Number(tr.dataset.exact)).toBeCloseTo(want, 15);
+      if (want === 0) expect(Number(tr.dataset.exact)).toBe(0);
+      expect(Number(tr.dataset.knotMove)).toBe(knotD[i - 1]);
+      expect(tr.cells[2]!.textContent).toBe(knotD[i - 1]!.toFixed(6));
+      // The paper's columns keep their class; printed is "—" (the paper has no control mode).
+      expect(tr.cells[3]!.classList.contains(PAPER_COLUMN)).toBe(true);
+      expect(tr.cells[3]!.textContent).toBe('—');
+      expect(Number(tr.dataset.measured)).toBeCloseTo(want, 3);
+    }
+  });
+});

@@ -1,0 +1,65 @@
+import { subscript } from '../i18n/en.ts';
+import { en, type Messages } from '../i18n/index.ts';
+import { joinSentences } from '../i18n/lang.ts';
+import type { Model } from './model.ts';
+
+const percent = (v: number) => `${(v * 100).toFixed(1)} %`;
+
+/**
+ * Control mode's words (issue 11), for the live region and the caption under the figure:
+ * "Moving Q₄ changed 4 of 10 segments; moving knot P₄ as far as it just moved changes all 10, the
+ * third one away by 3.7 %." The segments counted are the exact D_i that are not 0; the knots'
+ * amounts are measured from the figure's knots before and after; the knot move's D_i are
+ * segmentDifferences of P_k, as a fraction of its own move.
+ */
+export function describeControlMove(
+  model: Model,
+  strings: Messages['announce'] = en.announce,
+): string {
+  const S = strings;
+  const c = model.control;
+  if (model.k === null || !c) return S.controlNone;
+  const [dx, dy] = model.d;
+  const dist2 = dx * dx + dy * dy;
+  if (dist2 === 0) return S.controlZero(model.k);
+  const k = model.k;
+  const total = c.D.length;
+  const changed = c.D.filter((v) => v !== 0).length;
+  const knotChanged = c.knot.D.filter((v) => v !== 0).length;
+  // The segment the control move left alone that the knot move changes most, and how far from
+  // P_k it is: segment k is the first one after P_k, segment k − 1 the first one before it.
+  let best = -1;
+  for (let j = 0; j < total; j++)
+    if (c.D[j] === 0 && (best < 0 || c.knot.D[j]! > c.knot.D[best]!)) best = j;
+  let away = 0;
+  if (best >= 0) {
+    const i = best + model.first;
+    const wrap = (v: number) => (model.curve === 'closed' ? ((v % total) + total) % total : v);
+    const after = wrap(i - k) >= 0 ? wrap(i - k) + 1 : Number.POSITIVE_INFINITY;
+    const before = wrap(k - i) > 0 ? wrap(k - i) : Number.POSITIVE_INFINITY;
+    away = Math.min(after, before);
+  }
+  const first =
+    S.controlMoved(k, changed, total, knotChanged) +
+    (best >= 0 ? S.controlAway(away, percent(c.knot.D[best]!)) : S.controlStop);
+  // The knots that moved, measured: (P'_j − P_j) · ΔQ / |ΔQ|².
+  const slots = c.moved;
+  const amount = (j: number) =>
+    ((model.knotsAfter[2 * j]! - model.knotsBefore[2 * j]!) * dx +
+      (model.knotsAfter[2 * j + 1]! - model.knotsBefore[2 * j + 1]!) * dy) /
+    dist2;
+  const parts = [
+    first,
+    S.controlKnots(
+      slots.map((j) => `P${subscript(j + model.first)}`).join(', '),
+      slots.map((j) => amount(j).toFixed(3)).join(', '),
+    ),
+  ];
+  // Near an open end the paper's copy Q_0 = Q_1 (or Q_n = Q_{n−1}) moved with Q_k.
+  if (model.curve === 'open') {
+    const copy = c.m[0] !== 0 ? 0 : c.m[model.n] !== 0 ? model.n : -1;
+    if (copy >= 0 && (k === 1 || k === model.n - 1))
+      parts.push(S.controlEnd(copy, k, amount(k - model.first).toFixed(3)));
+  }
+  return joinSentences(parts);
+}

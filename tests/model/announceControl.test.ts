@@ -1,0 +1,58 @@
+import { describe, expect, it } from 'vitest';
+import { ja } from '../../src/i18n/ja.ts';
+import { describeMove } from '../../src/model/announce.ts';
+import { buildModel } from '../../src/model/model.ts';
+import { presetState } from '../../src/model/presets.ts';
+import type { AppState } from '../../src/model/state.ts';
+import { segmentDifferences } from '../../src/spline/index.ts';
+
+const fig2 = (k: number | null, d: [number, number]): AppState => ({
+  ...presetState('fig2')!,
+  k,
+  d,
+  mode: 'control',
+});
+
+describe('control mode in words', () => {
+  it('says how many segments the move of Q_k changed, against the knot move of P_k, with its numbers', () => {
+    const text = describeMove(buildModel(fig2(6, [0, 6])));
+    // Q_6 is used by segments 4…7; the nearest segments left alone are 3 and 8, the third ones away.
+    const D = segmentDifferences(12, 6, 'open');
+    const pct = (Math.max(D[3 - 1]!, D[8 - 1]!) * 100).toFixed(1);
+    expect(pct).toBe('3.7');
+    expect(text).toContain(
+      `Moving Q₆ changed 4 of 10 segments; moving knot P₆ as far as it just moved changes all 10, the third one away by ${pct} %.`,
+    );
+    expect(text).toContain('The knots P₅, P₆, P₇ moved 0.167, 0.667, 0.167 of ΔQ.');
+    expect(text).not.toMatch(/end condition/);
+  });
+
+  it('near the paper’s end says what the end condition does: Q₀ = Q₁ moves with it, P₁ by 5/6', () => {
+    const text = describeMove(buildModel(fig2(1, [2, 0])));
+    expect(text).toContain('Moving Q₁ changed 2 of 10 segments');
+    // The nearest segment left alone is segment 3, the third after P₁.
+    const pct = (segmentDifferences(12, 1, 'open')[3 - 1]! * 100).toFixed(1);
+    expect(text).toContain(`the third one away by ${pct} %.`);
+    expect(text).toContain('The knots P₁, P₂ moved 0.833, 0.167 of ΔQ.');
+    expect(text).toContain('Q₀ = Q₁ (the paper’s end condition)');
+    expect(text).toContain('knot P₁ moved 0.833 of ΔQ, not 4/6.');
+  });
+
+  it('says nothing moved yet, and speaks Japanese', () => {
+    expect(describeMove(buildModel(fig2(null, [0, 0])))).toMatch(/drag a control point/);
+    expect(describeMove(buildModel(fig2(4, [0, 0])))).toMatch(/Q₄ is selected/);
+    const text = describeMove(buildModel(fig2(6, [0, 6])), ja.announce);
+    expect(text).toContain('Q₆ を動かすと 10 個のセグメントのうち 4 個が変わりました。');
+    expect(text).toContain('10 個すべてが変わり、3 番目に離れたセグメントは 3.7 % 動きます。');
+  });
+
+  it('on a closed curve counts the segments around the loop', () => {
+    const s = presetState('fig3')!;
+    const text = describeMove(buildModel({ ...s, k: 0, d: [1, 1], mode: 'control' }));
+    expect(text).toContain('Moving Q₀ changed 4 of 12 segments');
+    const D = segmentDifferences(11, 0, 'closed');
+    // Q_0 is used by segments 10, 11, 0, 1; segment 2 is the third after P_0, 9 the third before.
+    const pct = (Math.max(D[2]!, D[9]!) * 100).toFixed(1);
+    expect(text).toContain(`the third one away by ${pct} %.`);
+  });
+});
