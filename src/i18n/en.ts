@@ -13,11 +13,8 @@ export interface Setting {
 }
 
 const SUBSCRIPTS = '₀₁₂₃₄₅₆₇₈₉';
-/** 1 → "first", …, 10 → "tenth"; then "11th". */
-const ordinal = (i: number): string =>
-  ['first', 'second', 'third', 'fourth', 'fifth', 'sixth', 'seventh', 'eighth', 'ninth', 'tenth'][
-    i - 1
-  ] ?? `${i}th`;
+/** 1 → "first", 2 → "second", 3 → "third"; then "4th", … (up to 20th). */
+const ordinal = (i: number): string => ['first', 'second', 'third'][i - 1] ?? `${i}th`;
 
 /** A paper index as subscript digits (m₅), for plain-text sentences. */
 export const subscript = (i: number): string =>
@@ -50,16 +47,8 @@ export const en = {
     caption2Control: (m: Setting & { n: number }) =>
       `Table 2 — segment differences Dᵢ of moving Qₖ, beside those of moving knot Pₖ (${m.curve}, n = ${m.n}, k = ${m.k})`,
     emptyControl: 'Drag a control point (a + mark) to fill the tables.',
-    head1Control: ['i', 'ΔQᵢ ÷ ΔQₖ', 'printed', 'paper formula', 'measured'],
-    head2Control: [
-      'i',
-      'Dᵢ ÷ |ΔQₖ|, moving Qₖ',
-      'Dᵢ ÷ |ΔPₖ|, moving knot Pₖ instead',
-      'printed',
-      'from printed Table 1',
-      'paper formula',
-      'measured (moving Qₖ)',
-    ],
+    /** Control mode's own column heads; the others are head1's and head2's. */
+    headControl: ['ΔQᵢ ÷ ΔQₖ', 'Dᵢ ÷ |ΔQₖ|, moving Qₖ', 'Dᵢ ÷ |ΔPₖ|, moving knot Pₖ instead'],
     more: (count: number, bound: string) => `… ${count} more rows, all below ${bound}`,
     differs: (
       printed: string,
@@ -152,10 +141,6 @@ export const en = {
     /** The Drag switch (issue 11): what a drag moves. */
     drag: 'Drag',
     dragNames: { knot: 'knot points', control: 'control points' },
-    dragHelp: {
-      knot: 'Drag a knot Pₖ: every control point moves, by mᵢ ΔPₖ (the paper’s case).',
-      control: 'Drag a control point Qₖ (a + mark): only three knots and four segments move.',
-    },
     fitView: 'Fit view',
     fitViewHelp:
       'Shows the whole curve again (zoom with Ctrl + mouse wheel, a trackpad pinch or two fingers; pan by pressing on empty space or with two fingers).',

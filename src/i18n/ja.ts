@@ -138,15 +138,10 @@ export const ja: Messages = {
     caption2Control: (m) =>
       `表2 — 制御点 Qₖ を動かしたときの相違量 Dᵢ と、節点 Pₖ を動かしたときの相違量${setting(m)}`,
     emptyControl: '制御点（＋印）をドラッグすると、表が表示されます。',
-    head1Control: ['i', 'ΔQᵢ ÷ ΔQₖ', '論文記載値', '論文の式', '図からの計測値'],
-    head2Control: [
-      'i',
+    headControl: [
+      'ΔQᵢ ÷ ΔQₖ',
       'Dᵢ ÷ |ΔQₖ|（Qₖ を動かす）',
       'Dᵢ ÷ |ΔPₖ|（代わりに節点 Pₖ を動かす）',
-      '論文記載値',
-      '印刷された表1から',
-      '論文の式',
-      '図からの計測値（Qₖ を動かす）',
     ],
     more: (count, bound) => `… ほか ${count} 行（いずれも ${bound} 未満）`,
     differs: (printed, exact, formula, slip, rounded = '—', sqrt3 = false) =>
@@ -209,10 +204,6 @@ export const ja: Messages = {
     },
     drag: 'ドラッグ',
     dragNames: { knot: '節点', control: '制御点' },
-    dragHelp: {
-      knot: '節点 Pₖ をドラッグします。すべての制御点が mᵢ ΔPₖ だけ動きます（論文の場合）。',
-      control: '制御点 Qₖ（＋印）をドラッグします。動くのは三つの節点と四つのセグメントだけです。',
-    },
     fitView: '全体を表示',
     fitViewHelp:
       '曲線全体を表示し直します。拡大・縮小は Ctrl + ホイール、トラックパッドのピンチか2本の指で、移動は空いた所を押したまま動かすか2本の指で行います。',

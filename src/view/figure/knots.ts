@@ -30,17 +30,34 @@ export function placeAt(g: Element, x: number, y: number): void {
 
 /** The knot (paper index) nearest to the point (px), if one is within the touch radius. */
 export function nearestKnot(model: Model, scene: Scene, px: number, py: number): number | null {
+  const last = model.knotsAfter.length / 2 - 1;
+  return nearestPoint(model.knotsAfter, 0, last, scene, px, py, -1, model.first);
+}
+
+/**
+ * The point j (lo…hi) of `a` nearest to (px), within the touch radius, as j + offset. A tie goes
+ * to `prefer` (a point drawn on top), or with none (−1) to the later point, as the knots are drawn.
+ */
+function nearestPoint(
+  a: Float64Array,
+  lo: number,
+  hi: number,
+  scene: Scene,
+  px: number,
+  py: number,
+  prefer: number,
+  offset = 0,
+): number | null {
   let best: number | null = null;
   let bestD = TOUCH_RADIUS * TOUCH_RADIUS;
-  const a = model.knotsAfter;
   const { sx, sy } = scene;
-  for (let j = 0; j < a.length / 2; j++) {
+  for (let j = lo; j <= hi; j++) {
     const dx = sx(a[2 * j]!) - px;
     const dy = sy(a[2 * j + 1]!) - py;
     const d = dx * dx + dy * dy;
-    if (d <= bestD) {
+    if (d < bestD || (d === bestD && (prefer < 0 || j === prefer))) {
       bestD = d;
-      best = j + model.first;
+      best = j + offset;
     }
   }
   return best;
@@ -52,21 +69,8 @@ export function nearestKnot(model: Model, scene: Scene, px: number, py: number):
  * wins a tie, as it is drawn on top.
  */
 export function nearestControl(model: Model, scene: Scene, px: number, py: number): number | null {
-  let best: number | null = null;
-  let bestD = TOUCH_RADIUS * TOUCH_RADIUS;
-  const q = model.controlAfter;
   const [lo, hi] = model.curve === 'open' ? [1, model.n - 1] : [0, model.n];
-  const { sx, sy } = scene;
-  for (let i = lo; i <= hi; i++) {
-    const dx = sx(q[2 * i]!) - px;
-    const dy = sy(q[2 * i + 1]!) - py;
-    const d = dx * dx + dy * dy;
-    if (d < bestD || (d === bestD && i === model.k)) {
-      bestD = d;
-      best = i;
-    }
-  }
-  return best;
+  return nearestPoint(model.controlAfter, lo, hi, scene, px, py, model.k ?? -1);
 }
 
 /** Within this many px of the moved (or selected) knot's centre, a drag takes that knot: its dot. */

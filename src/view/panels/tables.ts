@@ -145,8 +145,14 @@ export class Tables {
     const [cap1, cap2] = c
       ? [S.caption1Control(model), S.caption2Control(model)]
       : [S.caption1(model), S.caption2(model)];
-    this.build(this.table1, cap1, c ? S.head1Control : S.head1, this.rows1, 'm', model.n + 1);
-    this.build(this.table2, cap2, c ? S.head2Control : S.head2, this.rows2, 'D', segs);
+    const [h1, h2] = [[...S.head1], [...S.head2]];
+    if (c) {
+      const [dq, dQ, dP] = S.headControl;
+      h1[1] = dq!;
+      h2.splice(1, 1, dQ!, dP!);
+    }
+    this.build(this.table1, cap1, h1, this.rows1, 'm', model.n + 1);
+    this.build(this.table2, cap2, h2, this.rows2, 'D', segs);
     this.updateMeasured(model);
   }
 

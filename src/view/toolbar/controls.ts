@@ -150,7 +150,7 @@ export class Controls {
     fs.append('legend').text(S.drag);
     const name = uniqueId('ks-mode');
     for (const m of ['knot', 'control'] as const) {
-      const l = fs.append('label').attr('title', S.dragHelp[m]);
+      const l = fs.append('label');
       l.append('input')
         .attr('type', 'radio')
         .attr('name', name)

@@ -167,7 +167,7 @@ describe('control mode tables (issue 11)', () => {
       'printed',
       'from printed Table 1',
       'paper formula',
-      'measured (moving Qₖ)',
+      'measured',
     ]);
     const m = (i: number) =>
       Number(t1.querySelector<HTMLElement>(`[data-testid="m-${i}"]`)!.dataset.exact);
