@@ -20,6 +20,7 @@ import {
   cloneState,
   knotSlot,
   knotsAfter,
+  type Mode,
   sameState,
 } from '../model/state.ts';
 import { type Curve, type End, firstIndex, knotRange } from '../spline/index.ts';
@@ -121,6 +122,7 @@ export class Controller {
   private keptNote(): string | null {
     const m = this.model;
     if (m.k === null || !hasMove(m)) return null;
+    if (m.mode === 'control') return this.strings.keptControl(m.k, amount(m.d[0]), amount(m.d[1]));
     return this.strings.kept(m.k, amount(m.d[0]), amount(m.d[1]));
   }
 
@@ -273,6 +275,25 @@ export class Controller {
     if (this.selected !== null) this.selected = knotSlot(from, this.selected) + firstIndex(curve);
     this.say(this.keptNote(), this.strings.switched(curve));
     this.replace({ ...this.chosen, curve, knots, k: null, d: [0, 0] });
+    return true;
+  }
+
+  /**
+   * Switches what a drag moves: knot points or control points. The move in progress is kept
+   * (committed, and said so), as switching open / closed does; the knot selected stays selected.
+   */
+  setMode(mode: Mode): boolean {
+    if (mode === this.model.mode) return false;
+    this.endShift();
+    this.say(this.keptNote(), this.strings.modeSwitched(mode));
+    const { curve } = this.state;
+    this.replace({
+      ...choices({ ...this.state, mode }),
+      curve,
+      knots: this.committedKnots(),
+      k: null,
+      d: [0, 0],
+    });
     return true;
   }
 

@@ -25,6 +25,8 @@ export interface ControlHandlers {
   end?(end: End): void;
   /** The Catmull–Rom comparison switched on or off. */
   compare?(compare: Compare): void;
+  /** What a drag moves: knot points or control points (issue 11). */
+  mode?(mode: 'knot' | 'control'): void;
 }
 
 /** The figure's layers the Layers menu switches, in its order (`layer-…` test ids). */
@@ -48,6 +50,8 @@ export interface ControlState {
   end?: End;
   /** The comparison curve. */
   compare?: Compare;
+  /** What a drag moves (the Drag switch); absent: knot points. */
+  mode?: 'knot' | 'control';
 }
 
 /** The toolbar above the figure: presets, curve kind, knot count, edits, move and history buttons. */
@@ -125,6 +129,7 @@ export class Controls {
       for (const e of ENDS) endSel.append('option').attr('value', e).text(S.ends[e]);
       endSel.on('change', (e: Event) => onEnd((e.target as HTMLSelectElement).value as End));
     }
+    if (h.mode) this.modeSwitch(g1, h.mode);
     const countLabel = g1.append('label');
     const countHead = countLabel.append('span').text(S.knots);
     // The paper's n is not the knot count: beside it, the knots' indices and n (issue 10).
@@ -162,6 +167,27 @@ export class Controls {
     }
     this.layersMenu(g4, h);
     this.fitViewButton(g4, h);
+  }
+
+  /** The Drag switch: knot points (the paper's case) or control points (the local case). */
+  private modeSwitch(
+    parent: ReturnType<typeof select<HTMLDivElement, unknown>>,
+    onMode: (mode: 'knot' | 'control') => void,
+  ) {
+    const S = this.strings;
+    const fs = parent.append('fieldset').attr('class', 'ks-mode').attr('data-testid', 'mode');
+    fs.append('legend').text(S.drag);
+    const name = uniqueId('ks-mode');
+    for (const m of ['knot', 'control'] as const) {
+      const l = fs.append('label');
+      l.append('input')
+        .attr('type', 'radio')
+        .attr('name', name)
+        .attr('value', m)
+        .attr('data-testid', `mode-${m}`)
+        .on('change', () => onMode(m));
+      l.append('span').text(S.dragNames[m]);
+    }
   }
 
   private fitViewButton(
@@ -241,6 +267,9 @@ export class Controls {
     r.select<HTMLSelectElement>('[data-testid="preset"]').property('value', presetId ?? '');
     r.selectAll<HTMLInputElement, unknown>('.ks-curve-kind input').property('checked', function () {
       return this.value === s.curve;
+    });
+    r.selectAll<HTMLInputElement, unknown>('.ks-mode input').property('checked', function () {
+      return this.value === (s.mode ?? 'knot');
     });
     r.select('[data-testid="count-note"]').text(
       this.strings.countNote(s.curve, nFromKnotCount(s.knotCount, s.curve)),
