@@ -203,7 +203,7 @@ export const ja: Messages = {
     endHelp: '開曲線の端点条件：論文の条件（Q₀ = Q₁）、自然端（端の節点で曲率 0）、not-a-knot。',
     ends: { paper: '論文（Q₀ = Q₁）', natural: '自然端', 'not-a-knot': 'not-a-knot' },
     compare: 'Catmull–Rom',
-    compareHelp: '同じ節点を通る Catmull–Rom スプラインも、移動の前後で描きます。',
+    compareHelp: '同じ節点を通る Catmull–Rom 曲線も、移動の前後で描きます。',
     knots: '節点数',
     add: '節点を追加',
     addStart: '先頭に追加',

@@ -105,8 +105,8 @@ export function controlMove(n: number, k: number, curve: Curve, end: End = 'pape
     changed,
     range,
     knot: {
-      m: shiftMultipliers(n, k, curve),
-      D: segmentDifferences(n, k, curve),
+      m: shiftMultipliers(n, k, curve, undefined, end),
+      D: segmentDifferences(n, k, curve, undefined, end),
       scale: Math.abs(w[slot]!),
     },
   };

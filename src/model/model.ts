@@ -3,6 +3,7 @@ import {
   controlFromKnots,
   differencesFromMultipliers,
   differencesFromPrinted,
+  type End,
   firstIndex,
   moveKnot,
   nFromKnotCount,
@@ -17,7 +18,7 @@ import {
   table2Provenance,
 } from '../spline/index.ts';
 import { type ControlMove, controlMove } from './controlMove.ts';
-import { type AppState, knotSlot, knotsAfter, type Mode, modeOf } from './state.ts';
+import { type AppState, endOf, knotSlot, knotsAfter, type Mode, modeOf } from './state.ts';
 
 /**
  * Everything the view draws, derived from the state by the spline module. The view reads it and
@@ -29,6 +30,8 @@ export interface Model {
   n: number;
   /** What a drag moves: in control mode k and d are the moved control point Q_k and ΔQ_k. */
   mode: Mode;
+  /** The end condition in force (an open curve's; 'paper' for a closed one). */
+  end: End;
   /** The moved knot (control mode: control point), or null. */
   k: number | null;
   /** ΔP_k (control mode: ΔQ_k). */
@@ -74,13 +77,15 @@ export interface Multipliers {
 /** Builds the model of a state: two solves and, with a move, the exact and paper multipliers. */
 export function buildModel(s: AppState): Model {
   const n = nFromKnotCount(s.knots.length / 2, s.curve);
-  const controlBefore = controlFromKnots(s.knots, s.curve);
+  const end = endOf(s);
+  const controlBefore = controlFromKnots(s.knots, s.curve, undefined, end);
   const knotsAfter = s.knots.slice();
   const controlAfter = controlBefore.slice();
   const model: Model = {
     curve: s.curve,
     n,
     mode: modeOf(s),
+    end,
     k: null,
     d: [0, 0],
     control: null,
@@ -106,19 +111,20 @@ export function buildModel(s: AppState): Model {
 export function setMovedKnot(model: Model, k: number): void {
   model.k = k;
   if (model.mode === 'control') {
-    // The paper's ends for now: the end condition joins here as controlMove's `end`.
-    const c = controlMove(model.n, k, model.curve);
+    const c = controlMove(model.n, k, model.curve, model.end);
     model.control = c;
     model.exact = { m: c.m, D: c.D };
     model.paper = model.printed = model.fromPrinted = null;
     return;
   }
   model.control = null;
-  const m = shiftMultipliers(model.n, k, model.curve);
+  const m = shiftMultipliers(model.n, k, model.curve, undefined, model.end);
   model.exact = { m, D: differencesFromMultipliers(m, model.curve) };
-  const pm = paperMultipliers(model.n, k, model.curve);
+  // The paper's formulas and tables are for its own ends: none under another condition.
+  const paperEnds = model.end === 'paper';
+  const pm = paperEnds ? paperMultipliers(model.n, k, model.curve) : null;
   model.paper = pm && { m: pm, D: paperSegmentDifferences(model.n, k, model.curve)! };
-  model.printed = printedTable(model.n, k, model.curve);
+  model.printed = paperEnds ? printedTable(model.n, k, model.curve) : null;
   const t = model.printed;
   if (t) {
     const D = differencesFromPrinted(t);
@@ -138,7 +144,7 @@ export function shiftKnot(model: Model, ddx: number, ddy: number): { from: numbe
   model.knotsAfter[2 * j] = model.knotsAfter[2 * j]! + ddx;
   model.knotsAfter[2 * j + 1] = model.knotsAfter[2 * j + 1]! + ddy;
   model.d = [model.d[0] + ddx, model.d[1] + ddy];
-  return moveKnot(model.controlAfter, model.curve, model.k, ddx, ddy);
+  return moveKnot(model.controlAfter, model.curve, model.k, ddx, ddy, model.end);
 }
 
 /**
@@ -166,7 +172,7 @@ export function resolveAfter(model: Model): void {
     model.knotsAfter[2 * j] = model.knotsBefore[2 * j]! + model.d[0];
     model.knotsAfter[2 * j + 1] = model.knotsBefore[2 * j + 1]! + model.d[1];
   }
-  controlFromKnots(model.knotsAfter, model.curve, model.controlAfter);
+  controlFromKnots(model.knotsAfter, model.curve, model.controlAfter, model.end);
 }
 
 /**
@@ -205,12 +211,13 @@ export function hasMove(model: Pick<Model, 'k' | 'd'>): boolean {
  */
 export function unsolvable(s: AppState): string | null {
   try {
-    const q = controlFromKnots(s.knots, s.curve);
+    const end = endOf(s);
+    const q = controlFromKnots(s.knots, s.curve, undefined, end);
     if (s.k !== null) {
       // The same checks of k and d as buildModel's, in the same order.
-      shiftMultipliers(nFromKnotCount(s.knots.length / 2, s.curve), s.k, s.curve);
-      moveKnot(q, s.curve, s.k, s.d[0], s.d[1]);
-      controlFromKnots(knotsAfter(s), s.curve, q);
+      shiftMultipliers(nFromKnotCount(s.knots.length / 2, s.curve), s.k, s.curve, undefined, end);
+      moveKnot(q, s.curve, s.k, s.d[0], s.d[1], end);
+      controlFromKnots(knotsAfter(s), s.curve, q, end);
     }
     return null;
   } catch (e) {

@@ -78,7 +78,7 @@ export function knotsAfter(s: AppState, out?: Float64Array): Float64Array {
   a.set(s.knots);
   if (s.k !== null && modeOf(s) === 'control') {
     const n = nFromKnotCount(s.knots.length / 2, s.curve);
-    const w = knotWeights(unitControlMove(n, s.k, s.curve), s.curve);
+    const w = knotWeights(unitControlMove(n, s.k, s.curve, endOf(s)), s.curve);
     for (let j = 0; j < w.length; j++) {
       if (w[j] === 0) continue;
       a[2 * j] = a[2 * j]! + w[j]! * s.d[0];

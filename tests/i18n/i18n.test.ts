@@ -32,6 +32,10 @@ const NEUTRAL = new Set([
   'findingsPanel.listSeparator',
   'findingsPanel.emptyList',
   'stateFile.move',
+  // Names the end condition and the comparison curve keep in Japanese too.
+  'ends.names.not-a-knot',
+  'controls.ends.not-a-knot',
+  'controls.compare',
 ]);
 
 const model = buildModel(presetState('fig2')!);
@@ -124,6 +128,17 @@ const SAMPLES: Record<string, unknown[][]> = {
   'controller.invalid': [['k must be an integer from 1 to 11']],
   'controller.unknownPreset': [['nope']],
   'controller.closedNeeds': [[3]],
+  'controller.endNeeds': [['not-a-knot', 4], ['natural', 2], ['paper', 2]],
+  'controller.endSet': [['paper'], ['natural'], ['not-a-knot']],
+  'ends.note': [[1, '1.2679', '1.0000', '0.6220', '1.2679']],
+  'ends.mCaption': [[6]],
+  'ends.dCaption': [[6]],
+  'link.choice.bad': [['mode', 'edge', 'knot, control']],
+  'link.choice.tooFewForEnd': [['not-a-knot', 4, 3]],
+  'stateFile.choice.bad': [['end', 'clamped', 'paper, natural, not-a-knot']],
+  'stateFile.choice.tooFewForEnd': [['not-a-knot', 4, 3]],
+  'plainState.choice.bad': [['compare', '7', 'none, catmull-rom']],
+  'plainState.choice.tooFewForEnd': [['not-a-knot', 4, 3]],
   'controller.countRange': [[2, 100000]],
   'controller.atMost': [[100000]],
   'controller.added': [[3]],

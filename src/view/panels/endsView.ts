@@ -30,7 +30,7 @@ export class EndsView {
 
   render(model: Model): void {
     this.model = model;
-    this.details.hidden = model.curve !== 'open' || model.k === null;
+    this.details.hidden = model.curve !== 'open' || model.k === null || model.mode === 'control';
     this.draw();
   }
 
