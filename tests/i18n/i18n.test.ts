@@ -128,7 +128,11 @@ const SAMPLES: Record<string, unknown[][]> = {
   'controller.invalid': [['k must be an integer from 1 to 11']],
   'controller.unknownPreset': [['nope']],
   'controller.closedNeeds': [[3]],
-  'controller.endNeeds': [['not-a-knot', 4], ['natural', 2], ['paper', 2]],
+  'controller.endNeeds': [
+    ['not-a-knot', 4],
+    ['natural', 2],
+    ['paper', 2],
+  ],
   'controller.endSet': [['paper'], ['natural'], ['not-a-knot']],
   'ends.note': [[1, '1.2679', '1.0000', '0.6220', '1.2679']],
   'ends.mCaption': [[6]],
