@@ -39,6 +39,13 @@ export default defineConfig(({ mode }) => {
       // Terser: 1.4 kB gzip smaller than the default (oxc) on the element, which is held to a
       // 96 kB ceiling (npm run size).
       minify: 'terser',
+      // Three compress passes, and ES2020 modules for the two ES bundles (the frame's IIFE keeps
+      // its global): −0.9 kB gzip on the element.
+      terserOptions: {
+        ecma: 2020,
+        module: mode !== 'frame',
+        compress: { passes: 3 },
+      },
       // Vite keeps whitespace in ES library builds (for the consumer's tree shaking); these
       // bundles are shipped as they are, so minify them fully.
       rolldownOptions: {
