@@ -5,6 +5,12 @@
  */
 export { fromTuples, toTuples } from './adapters.ts';
 export { basisWeights, powerCoefficients } from './basis.ts';
+export {
+  bsplineSecondJumps,
+  catmullRomBezier,
+  catmullRomDifferences,
+  catmullRomSecondJumps,
+} from './catmullRom.ts';
 export { WINDOW } from './constants.ts';
 export { maxAbsCubic } from './cubic.ts';
 export { differencesFromMultipliers, segmentDifferences } from './differences.ts';

@@ -6,6 +6,11 @@ it('exports exactly the documented API', () => {
     [
       'SplineError',
       'basisWeights',
+      'bsplineSecondJumps',
+      'catmullRomBezier',
+      'catmullRomDifferences',
+      'catmullRomSecondJumps',
+      'ENDS',
       'controlFromKnots',
       'differencesFromMultipliers',
       'differencesFromPrinted',
