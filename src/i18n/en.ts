@@ -147,6 +147,8 @@ export const en = {
     coincide: '× under + (✱): a control point that moved less than a pixel',
     qLabel: 'control point Qᵢ, row i of Table 1 (Q₀ = Q₁: two in one place)',
     influence: 'how far it moved per unit ΔP: |mᵢ| for control points (+), Dᵢ for segments (band)',
+    crBefore: 'Catmull–Rom through the same knots, before',
+    crAfter: 'Catmull–Rom through the same knots, after',
   },
   /** Every user-visible string of the decay plot. */
   decayPlot: {

@@ -213,6 +213,8 @@ export const ja: Messages = {
     coincide: '+ の下に ×（✱）：移動が 1 px 未満の制御点',
     qLabel: '制御点 Qᵢ、表1 の i 行（Q₀ = Q₁：同じ位置の2点）',
     influence: 'ΔP の単位量あたりの移動量：制御点（+）は |mᵢ|、曲線セグメント（帯）は Dᵢ',
+    crBefore: '同じ節点を通る Catmull–Rom 曲線（移動前）',
+    crAfter: '同じ節点を通る Catmull–Rom 曲線（移動後）',
   },
   decayPlot: {
     xTitle: '制御点 i',

@@ -2,6 +2,7 @@ import { type Selection, select } from 'd3-selection';
 import { en, type Messages } from '../../i18n/index.ts';
 import type { Model } from '../../model/model.ts';
 import { uniqueId } from '../marks.ts';
+import { CatmullRomCurves, type Compare } from './compare.ts';
 import { nearestOnCurve } from './curvePick.ts';
 import { hookedControls } from './dense.ts';
 import {
@@ -69,6 +70,8 @@ export interface FigureOptions {
   before?: boolean;
   /** No dragging, no keyboard focus, no double-click insert: the state is only shown. */
   readonly?: boolean;
+  /** A comparison curve through the same knots, before and after the move (default none). */
+  compare?: Compare;
 }
 
 /** The interactive figure of Figs. 2 and 3: draws a Model, reports drags; never solves. */
@@ -79,6 +82,7 @@ export class Figure {
   private readonly scene = new Scene();
   private readonly bands = new Bands();
   private readonly curves = new Curves();
+  private readonly crCurves: CatmullRomCurves;
   private readonly marks: Marks;
   private readonly knots: Knots;
   private readonly overlay: DragOverlay;
@@ -142,6 +146,7 @@ export class Figure {
     curve(this.layers.polygons, 'ks-polygon ks-polygon-before');
     curve(this.layers.polygons, 'ks-polygon ks-polygon-after');
     this.marks = new Marks(this.layers.marks);
+    this.crCurves = new CatmullRomCurves(this.layers.curves);
     this.box = container;
     this.qLabels = this.root.insert<SVGGElement>('g', '.ks-knots').attr('class', 'ks-q-labels');
     buildGhost(this.layers.ghost, this.markerId);
@@ -207,6 +212,7 @@ export class Figure {
         .attr('height', scene.height);
     this.overlay.lower();
     this.curves.draw(model, scene, layers);
+    this.crCurves.draw(model, scene, options.compare ?? 'none');
     const handled = this.knots.draw(model, selected, options);
     this.marks.draw(model, scene, hookedControls(model, selected, handled));
     this.bands.draw(model, scene, layers.bands);
@@ -240,6 +246,7 @@ export class Figure {
   update(model: Model, from: number, count: number): void {
     this.model = model;
     this.overlay.step(model, from, count, this.options.arrows);
+    this.crCurves.follow(model, this.scene);
     const o = this.options;
     const wanted = { labels: o.labels, qLabels: o.qLabels ?? true, arrows: o.arrows };
     if (this.labelScene)

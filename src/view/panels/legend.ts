@@ -1,11 +1,13 @@
 import { select } from 'd3-selection';
 import { en, type Messages } from '../../i18n/index.ts';
 import { classNameOf } from '../encoding.ts';
+import type { Compare } from '../figure/compare.ts';
 import {
   appendShapes,
   CELL,
   CELL_HEIGHT,
   classCell,
+  compareSwatches,
   type LegendData,
   type LegendShape,
   legendEntries,
@@ -32,9 +34,13 @@ function swatch(doc: Document, shapes: readonly LegendShape[]): SVGSVGElement {
  */
 export class Legend {
   private readonly list: HTMLUListElement;
+  private compared: Compare = 'none';
 
   /** Builds the key into `container`, its words from `strings` (English by default). */
-  constructor(container: HTMLElement, strings: Messages['legend'] = en.legend) {
+  constructor(
+    container: HTMLElement,
+    private readonly strings: Messages['legend'] = en.legend,
+  ) {
     const doc = container.ownerDocument;
     const ul = select(container)
       .append('ul')
@@ -71,6 +77,28 @@ export class Legend {
       appendShapes(li.node()!.ownerDocument, g.node()!, classCell(c));
     }
     li.append('span').text(key.label);
+  }
+
+  /**
+   * Shows the comparison curve's entries (hooks `legend-cr-before`, `legend-cr-after`) after the
+   * B-spline's two while `compare` is on, and none while it is off.
+   */
+  setCompare(compare: Compare): void {
+    if (compare === this.compared) return;
+    this.compared = compare;
+    for (const li of this.list.querySelectorAll('[data-testid^="legend-cr-"]')) li.remove();
+    const doc = this.list.ownerDocument;
+    let at = this.list.querySelector('[data-testid="legend-item-1"]');
+    compareSwatches(compare, this.strings).forEach((entry, j) => {
+      const li = doc.createElement('li');
+      li.setAttribute('data-testid', `legend-cr-${j === 0 ? 'before' : 'after'}`);
+      li.append(swatch(doc, entry.shapes));
+      const span = doc.createElement('span');
+      span.textContent = entry.label;
+      li.append(span);
+      at?.after(li);
+      at = li;
+    });
   }
 
   /** Removes the key. */

@@ -1,6 +1,7 @@
 import { en, type Messages } from '../../i18n/index.ts';
 import { BAND_CORE, CLASSES, classNameOf, type EncodingClass, markStyle } from '../encoding.ts';
 import { TOKENS } from '../export/figureStyle.ts';
+import type { Compare } from '../figure/compare.ts';
 import { CROSS, PLUS } from '../marks.ts';
 
 /** One shape of a swatch: its tag, its attributes in a 34 × 18 box (class, geometry), its text. */
@@ -102,12 +103,27 @@ export function classCell(c: EncodingClass): LegendShape[] {
   ];
 }
 
+/** The comparison curve's two entries (before, after) when it is drawn, else none. */
+export function compareSwatches(
+  compare: Compare,
+  strings: Messages['legend'] = en.legend,
+): LegendSwatch[] {
+  if (compare !== 'catmull-rom') return [];
+  return (['before', 'after'] as const).map((w) => ({
+    shapes: [['path', { class: `ks-cr ks-cr-${w}`, d: 'M2,9H32' }]],
+    label: w === 'before' ? strings.crBefore : strings.crAfter,
+  }));
+}
+
 /**
  * The figure's key in one language: line styles, the paper's marks, what × and + in one place
  * mean, the Qᵢ labels, and the encoding's classes; one source for the legend panel and the saved
- * figures.
+ * figures. With `compare` on, the comparison curve's entries follow the B-spline's two.
  */
-export function legendEntries(strings: Messages['legend'] = en.legend): LegendData {
+export function legendEntries(
+  strings: Messages['legend'] = en.legend,
+  compare: Compare = 'none',
+): LegendData {
   const S = strings;
   const at = 'translate(17,9)';
   // The + of the middle class: the key's own entry for "control point after".
@@ -117,6 +133,7 @@ export function legendEntries(strings: Messages['legend'] = en.legend): LegendDa
     swatches: [
       { shapes: [['path', { class: 'ks-curve ks-curve-before', d: 'M2,9H32' }]], label: S.before },
       { shapes: [['path', { class: 'ks-curve ks-curve-after', d: 'M2,9H32' }]], label: S.after },
+      ...compareSwatches(compare, S),
       { shapes: [['path', cross]], label: S.ctrlBefore },
       { shapes: [['path', plus]], label: S.ctrlAfter },
       {

@@ -1,0 +1,118 @@
+// @vitest-environment happy-dom
+import { describe, expect, it } from 'vitest';
+import { buildModel, type Model, resolveAfter, shiftKnot } from '../../../src/model/model.ts';
+import { presetState } from '../../../src/model/presets.ts';
+import { type Curve, catmullRomBezier } from '../../../src/spline/index.ts';
+import { exportSvg } from '../../../src/view/export/svg.ts';
+import { expectClose } from '../../helpers.ts';
+import { mountFigure } from './mount.ts';
+
+/** The numbers of an SVG path string. */
+const numbers = (d: string) => (d.match(/-?\d*\.?\d+(?:e[-+]?\d+)?/gi) ?? []).map(Number);
+
+/** The knots' drawn centres in px, knot slot order. */
+function centres(box: Element, model: Model): Float64Array {
+  const count = model.knotsBefore.length / 2;
+  const out = new Float64Array(2 * count);
+  for (let j = 0; j < count; j++) {
+    const dot = box.querySelector(`[data-testid="knot-${j + model.first}"] .ks-knot-dot`)!;
+    out[2 * j] = Number(dot.getAttribute('cx'));
+    out[2 * j + 1] = Number(dot.getAttribute('cy'));
+  }
+  return out;
+}
+
+/** A path's Bézier segments in our order (d3's closed path starts at P_1: rotated back). */
+function segments(d: string, curve: Curve): number[] {
+  const n = numbers(d);
+  const segs: number[][] = [];
+  for (let s = 2; s + 5 < n.length; s += 6)
+    segs.push([s === 2 ? n[0]! : n[s - 2]!, s === 2 ? n[1]! : n[s - 1]!, ...n.slice(s, s + 6)]);
+  if (curve === 'closed') segs.unshift(segs.pop()!);
+  return segs.flat();
+}
+
+const on = { arrows: false, labels: true, compare: 'catmull-rom' } as const;
+
+describe('the Catmull–Rom comparison in the figure', () => {
+  it('is not drawn unless asked for', () => {
+    const { box, figure } = mountFigure();
+    figure.render(buildModel(presetState('fig2')!), 6, { arrows: false, labels: true });
+    expect(box.querySelector('[data-testid="cr-before"], [data-testid="cr-after"]')).toBeNull();
+  });
+
+  for (const id of ['fig2', 'fig3']) {
+    it(`${id}: draws d3's Catmull–Rom through the drawn knots, before and after the move`, () => {
+      const state = presetState(id)!;
+      const model = buildModel(state);
+      const { box, figure } = mountFigure();
+      figure.render(model, state.k, on);
+      const before = box.querySelector('[data-testid="cr-before"]')!;
+      const after = box.querySelector('[data-testid="cr-after"]')!;
+      expect(after.getAttribute('visibility')).toBe('visible');
+      // Both through the knots as drawn (px), with the handles the math computes (3 decimals):
+      // after through the knot dots, before through them with the moved one at its ghost.
+      const px = centres(box, model);
+      const closeTo = (el: Element, knots: Float64Array) =>
+        expectClose(
+          segments(el.getAttribute('d')!, model.curve),
+          catmullRomBezier(knots, model.curve),
+          2e-3,
+        );
+      closeTo(after, px);
+      const ghost = box.querySelector('[data-testid="ghost"]')!;
+      const j = state.k! - model.first;
+      px[2 * j] = Number(ghost.getAttribute('cx'));
+      px[2 * j + 1] = Number(ghost.getAttribute('cy'));
+      closeTo(before, px);
+      expect(after.getAttribute('d')).not.toBe(before.getAttribute('d'));
+      // Off again: gone.
+      figure.render(model, state.k, { arrows: false, labels: true, compare: 'none' });
+      expect(box.querySelector('.ks-cr')).toBeNull();
+    });
+  }
+
+  it('hides the after-curve with no move, as the B-spline’s', () => {
+    const s = presetState('fig2')!;
+    const { box, figure } = mountFigure();
+    figure.render(buildModel({ ...s, k: null, d: [0, 0] }), null, on);
+    expect(box.querySelector('[data-testid="cr-after"]')!.getAttribute('visibility')).toBe(
+      'hidden',
+    );
+    expect(box.querySelector('[data-testid="cr-before"]')!.getAttribute('d')).toMatch(/^M/);
+  });
+
+  it('follows a drag frame by frame (figure.update), the before-curve staying', () => {
+    const state = presetState('fig2')!;
+    const model = buildModel(state);
+    const { box, figure } = mountFigure();
+    figure.render(model, state.k, on);
+    const d = (id: string) => box.querySelector(`[data-testid="${id}"]`)!.getAttribute('d');
+    const [b0, a0] = [d('cr-before'), d('cr-after')];
+    const { from, count } = shiftKnot(model, 0.7, -0.4);
+    figure.update(model, from, count);
+    expect(d('cr-before')).toBe(b0);
+    expect(d('cr-after')).not.toBe(a0);
+    // The frame's curve is the one a full render draws for the same knots.
+    const frame = d('cr-after');
+    resolveAfter(model);
+    figure.render(model, state.k, on);
+    expect(d('cr-after')).toBe(frame);
+  });
+
+  it('goes into the exported SVG when on, and not when off', () => {
+    const state = presetState('fig2')!;
+    const model = buildModel(state);
+    const { figure } = mountFigure();
+    figure.render(model, state.k, on);
+    const live = figure.element.querySelector('[data-testid="cr-after"]')!.getAttribute('d')!;
+    const text = exportSvg(figure.element, state);
+    const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
+    const drawn = [...doc.querySelectorAll('path')].filter((p) => p.getAttribute('d') === live);
+    expect(drawn).toHaveLength(1);
+    expect(drawn[0]!.getAttribute('stroke')).toBe('#a3457f');
+    expect(drawn[0]!.getAttribute('stroke-dasharray')).toBe('1 4');
+    figure.render(model, state.k, { arrows: false, labels: true });
+    expect(exportSvg(figure.element, state)).not.toContain('#a3457f');
+  });
+});
