@@ -84,12 +84,15 @@ test('Save tables keeps every column while the tables show two', async ({ page }
     'paper',
     'measured',
     'from_printed',
+    'catmull_rom',
   ]);
   const m4 = rows.find((r) => r.table === 'm' && r.i === '4')!;
   expect(m4.printed).toBe('0.1244');
   expect(Number(m4.paper)).toBeCloseTo(0.124356, 6);
   const d4 = rows.find((r) => r.table === 'D' && r.i === '4')!;
   expect(Number(d4.from_printed)).toBeCloseTo(0.136792, 6);
+  // Always written (the comparison need not be on): segment 4 is k − 2, Catmull–Rom's 2/27.
+  expect(Number(d4.catmull_rom)).toBeCloseTo(2 / 27, 15);
 });
 
 for (const paper of [false, true]) {

@@ -1,10 +1,13 @@
 import { csvFormat } from 'd3-dsv';
+import { catmullRomD } from '../model/compare.ts';
 import { measuredDifferences, measuredMultipliers } from '../model/measured.ts';
 import type { Model } from '../model/model.ts';
 
 /**
- * The columns of the tables' CSV, in order; `from_printed` (last, so older readers keep their
- * columns) is Table 1 as printed, completed to every i, and the D_i computed from it.
+ * The columns of the tables' CSV, in order; `from_printed` is Table 1 as printed, completed to
+ * every i, and the D_i computed from it; `catmull_rom` (Table 2's rows only) the D_i of the
+ * uniform Catmull–Rom spline through the same knots, always written. New columns go last, so
+ * older readers keep their columns.
  */
 export const CSV_COLUMNS = [
   'table',
@@ -14,6 +17,7 @@ export const CSV_COLUMNS = [
   'paper',
   'measured',
   'from_printed',
+  'catmull_rom',
 ] as const;
 
 type Cell = number | null | undefined;
@@ -32,6 +36,7 @@ export function tablesCsv(model: Model): string {
     paper: Cell,
     measured: Cell,
     fromPrinted: Cell,
+    catmullRom: Cell = null,
   ) =>
     rows.push({
       table,
@@ -41,17 +46,20 @@ export function tablesCsv(model: Model): string {
       paper: paper ?? null,
       measured: measured ?? null,
       from_printed: fromPrinted ?? null,
+      catmull_rom: catmullRom ?? null,
     });
   if (model.exact) {
     const mm = measuredMultipliers(model);
     const md = measuredDifferences(model);
+    const cr = catmullRomD(model);
     model.exact.m.forEach((v, i) => {
       const fp = model.fromPrinted?.m[i];
       row('m', i, v, model.printed?.multipliers[i], model.paper?.m[i], mm?.[i], fp);
     });
     model.exact.D.forEach((v, j) => {
       const fp = model.fromPrinted?.D[j];
-      row('D', j + model.first, v, model.printed?.segments[j], model.paper?.D[j], md?.[j], fp);
+      const i = j + model.first;
+      row('D', i, v, model.printed?.segments[j], model.paper?.D[j], md?.[j], fp, cr?.[j]);
     });
   }
   return `${csvFormat(rows, [...CSV_COLUMNS])}\n`;

@@ -83,6 +83,30 @@ export const en = {
       (all ? ' So Table 2 was computed from the rounded Table 1, its slips included.' : ''),
     /** The switch that adds the paper's columns (printed, from printed Table 1, formula). */
     checkPaper: 'Check the paper: printed values and formulas',
+    /** Table 2's column when the Catmull–Rom comparison is on, and its cells' title. */
+    crHead: 'Catmull–Rom Dᵢ',
+    crHelp:
+      'Dᵢ of the uniform Catmull–Rom spline through the same knots (d3’s curveCatmullRom.alpha(0)), exactly, as the max of a cubic.',
+    /**
+     * Under Table 2 with the comparison on. `cr`: Catmull–Rom's non-zero Dᵢ in segment order,
+     * formatted; `bChanged` of `segments` the B-spline changes; `third` its D three segments
+     * away (null on a curve too short); `jump` Catmull–Rom's largest jump of C'' at a knot, at
+     * P`at`; `bJump` the B-spline's (rounding).
+     */
+    compareNote: (
+      cr: string[],
+      segments: number,
+      bChanged: number,
+      third: string | null,
+      jump: string,
+      at: number,
+      bJump: string,
+    ) =>
+      `Catmull–Rom changes ${cr.length} segment${cr.length === 1 ? '' : 's'} (${cr.join(', ')}); ` +
+      `the B-spline changes ${bChanged === segments ? `all ${segments}` : `${bChanged} of ${segments}`}` +
+      (third ? `, the third away by ${third}. ` : '. ') +
+      `Catmull–Rom is only C¹: its second derivative jumps at the knots (largest jump here: ${jump}, at P${at}); ` +
+      `the B-spline’s is continuous (largest jump ${bJump}: rounding).`,
     /** Under Table 1: why its n differs from the knot count (the paper's indexing). */
     nNote: (curve: Curve, n: number) =>
       curve === 'open'

@@ -152,6 +152,15 @@ export const ja: Messages = {
       `印刷された表1から計算した Dᵢ は、この表の論文記載値 ${here.total} 個のうち ${here.from} 個を再現します（表2(a)・(b) 合わせて ${both.total} 個のうち ${both.from} 個）。厳密値の Dᵢ が再現するのは ${here.total} 個のうち ${here.exact} 個です（${both.total} 個のうち ${both.exact} 個）。` +
       (all ? 'したがって表2は、丸められた表1から（その誤りも含めて）計算されたものです。' : ''),
     checkPaper: '論文と照合：論文記載値と論文の式',
+    crHead: 'Catmull–Rom の Dᵢ',
+    crHelp:
+      '同じ節点を通る一様 Catmull–Rom 曲線（d3 の curveCatmullRom.alpha(0)）の Dᵢ。3 次式の最大値として厳密に計算しています。',
+    compareNote: (cr, segments, bChanged, third, jump, at, bJump) =>
+      `Catmull–Rom 曲線で変わるのは ${cr.length} セグメント（${cr.join('、')}）だけです。` +
+      `一様3次Bスプラインは${bChanged === segments ? `全 ${segments} セグメント` : `${segments} セグメント中 ${bChanged} セグメント`}が変わり` +
+      (third ? `、3 つ離れたセグメントでも ${third} 動きます。` : 'ます。') +
+      `Catmull–Rom 曲線は C¹ 級にすぎず、2 階微分が節点で跳びます（ここでの最大の跳び：${jump}、P${at}）。` +
+      `一様3次Bスプラインの 2 階微分は連続です（最大の跳び ${bJump}：丸め誤差）。`,
     nNote: (curve, n) =>
       curve === 'open'
         ? `n\u00a0=\u00a0${n} は論文の記号：制御点は Q₀ … Q${subscript(n)}（端点条件で Q₀ = Q₁、Q${subscript(n)} = Q${subscript(n - 1)}）、節点は P₁ … P${subscript(n - 1)} の n − 1 個です。`

@@ -4,7 +4,11 @@ import { CSV_COLUMNS, tablesCsv } from '../../src/formats/csv.ts';
 import { measuredDifferences, measuredMultipliers } from '../../src/model/measured.ts';
 import { buildModel } from '../../src/model/model.ts';
 import { presetState } from '../../src/model/presets.ts';
-import { segmentDifferences, shiftMultipliers } from '../../src/spline/index.ts';
+import {
+  catmullRomDifferences,
+  segmentDifferences,
+  shiftMultipliers,
+} from '../../src/spline/index.ts';
 import { expectClose } from '../helpers.ts';
 import { exact, printed } from '../spline/tables.ts';
 
@@ -72,6 +76,37 @@ describe('tablesCsv', () => {
     expect(other.every((r) => r.printed === '')).toBe(true);
     const still = buildModel({ ...presetState('fig2')!, k: null, d: [0, 0] });
     expect(other.every((r) => r.from_printed === '')).toBe(true);
-    expect(tablesCsv(still)).toBe('table,i,exact,printed,paper,measured,from_printed\n');
+    expect(tablesCsv(still)).toBe(
+      'table,i,exact,printed,paper,measured,from_printed,catmull_rom\n',
+    );
+  });
+
+  it('always appends catmull_rom: the Catmull–Rom D_i on Table 2’s rows (1, 1, 2/27, 2/27 around k), empty on Table 1’s', () => {
+    for (const id of ['fig2', 'fig3', 'zigzag']) {
+      const model = buildModel(presetState(id)!);
+      const rows = csvParse(tablesCsv(model));
+      expect(rows.columns.slice(0, 7)).toEqual([
+        'table',
+        'i',
+        'exact',
+        'printed',
+        'paper',
+        'measured',
+        'from_printed',
+      ]);
+      expect(rows.columns.at(-1)).toBe('catmull_rom');
+      expect(rows.filter((r) => r.table === 'm').every((r) => r.catmull_rom === '')).toBe(true);
+      const D = rows.filter((r) => r.table === 'D');
+      const oracle = catmullRomDifferences(model.knotsBefore.length / 2, model.k!, model.curve);
+      expect(D.map((r) => Number(r.catmull_rom))).toEqual([...oracle]);
+      const k = model.k!;
+      const at = (i: number) => Number(D.find((r) => Number(r.i) === i)!.catmull_rom);
+      if (id !== 'zigzag') {
+        expect([at(k - 1), at(k)]).toEqual([1, 1]);
+        expect(at(k - 2)).toBeCloseTo(2 / 27, 15);
+        expect(at(k + 1)).toBeCloseTo(2 / 27, 15);
+      }
+      expect(D.filter((r) => Number(r.catmull_rom) !== 0).length).toBeLessThanOrEqual(4);
+    }
   });
 });

@@ -198,6 +198,10 @@ const SAMPLES: Record<string, unknown[][]> = {
     ['open', 12],
     ['closed', 11],
   ],
+  'tables.compareNote': [
+    [['1', '1', '7.4 %', '7.4 %'], 10, 10, '3.7 %', '12.3', 6, '1.2e−14'],
+    [['1', '7.4 %'], 20, 19, null, '0.5', 1, '0.0e0'],
+  ],
   'controls.countNote': [
     ['open', 12],
     ['closed', 11],

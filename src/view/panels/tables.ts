@@ -1,5 +1,6 @@
 import { select } from 'd3-selection';
 import { en, type Messages } from '../../i18n/index.ts';
+import { catmullRomD, compareFacts } from '../../model/compare.ts';
 import {
   MEASURED_DECIMALS,
   measuredDecimals,
@@ -9,6 +10,7 @@ import {
 } from '../../model/measured.ts';
 import type { Model } from '../../model/model.ts';
 import { round4, segmentControlIndices } from '../../spline/index.ts';
+import type { Compare } from '../figure/compare.ts';
 
 /** Rows shown at most; longer tables show a window around k and summarise the rest. */
 export const TABLE_WINDOW = 12;
@@ -47,6 +49,8 @@ export interface TablesOptions {
   checkPaper?: boolean;
   /** Called when the person turns "check the paper" on or off (the page remembers it). */
   onCheckPaper?(on: boolean): void;
+  /** A comparison beside the exact D: Catmull–Rom's column and paragraph (default none). */
+  compare?: Compare;
 }
 
 /** Tables 1 and 2, live: exact, printed (the paper's own n and k only), formula, measured. */
@@ -64,6 +68,7 @@ export class Tables {
   private readonly table2: HTMLElement;
   /** The "check the paper" switch, before the tables in their section (none when detached). */
   private readonly toggle: HTMLLabelElement | null = null;
+  private compare: Compare = 'none';
 
   /**
    * Either table may be left out (null), not both: it is then built into a detached element.
@@ -82,6 +87,7 @@ export class Tables {
     this.table1 = table1 ?? doc.createElement('div');
     this.table2 = table2 ?? doc.createElement('div');
     this.setCheckPaper(options.checkPaper ?? false);
+    this.compare = options.compare ?? 'none';
     const section = (table1 ?? table2)!.parentElement;
     if (section) {
       const label = select(section)
@@ -107,6 +113,16 @@ export class Tables {
     for (const el of [this.table1, this.table2]) el.classList.toggle(CHECK_PAPER, on);
     const input = this.toggle?.querySelector('input');
     if (input) input.checked = on;
+  }
+
+  /**
+   * Turns the Catmull–Rom comparison on or off: Table 2's "Catmull–Rom Dᵢ" column beside the
+   * exact one (hook `data-catmull-rom` on each D row) and the paragraph under it. Redraws.
+   */
+  setCompare(compare: Compare): void {
+    if (compare === this.compare) return;
+    this.compare = compare;
+    if (this.model) this.render(this.model);
   }
 
   /** Removes both tables and the switch. */
@@ -137,6 +153,7 @@ export class Tables {
     const S = this.strings;
     this.build(this.table1, S.caption1(model), S.head1, this.rows1, 'm', model.n + 1);
     this.build(this.table2, S.caption2(model), S.head2, this.rows2, 'D', segs);
+    if (this.compare === 'catmull-rom') this.compareNote(model);
     this.updateMeasured(model);
   }
 
@@ -212,6 +229,13 @@ export class Tables {
       : null;
     // Table 2 only: D from the printed Table 1, where Table 2's printed values come from.
     const fromPrinted = kind === 'D' ? (model.fromPrinted?.D ?? null) : null;
+    // Table 2 with the comparison: Catmull–Rom's D beside the exact D (column 2).
+    const cr = kind === 'D' && this.compare === 'catmull-rom' ? catmullRomD(model) : null;
+    const paperColumn = head.map((_h, c) => isPaperColumn(kind, c));
+    if (cr) {
+      head = [...head.slice(0, 2), this.strings.crHead, ...head.slice(2)];
+      paperColumn.splice(2, 0, false);
+    }
     const columns = head.length;
     el.replaceChildren();
     const rowEls = this.rowEls[kind];
@@ -225,7 +249,7 @@ export class Tables {
       .data(head)
       .join('th')
       .attr('scope', 'col')
-      .classed(PAPER_COLUMN, (_d, c) => isPaperColumn(kind, c))
+      .classed(PAPER_COLUMN, (_d, c) => paperColumn[c]!)
       .text((d) => d);
     const tbody = table.append('tbody');
     const movedIndex = kind === 'm' ? model.k : null;
@@ -243,6 +267,12 @@ export class Tables {
       rowEls.set(r.i, tr.node()!);
       tr.append('th').attr('scope', 'row').text(r.i);
       tr.append('td').text(f6(e));
+      if (cr)
+        tr.attr('data-catmull-rom', String(cr[r.j]))
+          .append('td')
+          .attr('class', 'ks-catmull-rom')
+          .attr('title', this.strings.crHelp)
+          .text(f6(cr[r.j]));
       if (fromPrinted) tr.attr('data-from-printed', attr(fromPrinted[r.j]));
       const cell = tr.append('td').attr('class', PAPER_COLUMN).text(f4(pr));
       const fp = fromPrinted ? fromPrinted[r.j]! : null;
@@ -315,6 +345,38 @@ export class Tables {
         .attr('data-exact-reproduced', `${both.exact}/${both.total}`)
         .text(this.strings.provenance(count(fromP.here), both, both.from === both.total));
     }
+  }
+
+  /** The comparison's paragraph under Table 2, every number computed for this curve and move. */
+  private compareNote(model: Model): void {
+    const f = compareFacts(model);
+    if (!f) return;
+    const pct = (d: number) => (d === 1 ? '1' : `${(100 * d).toFixed(d < 1e-3 ? 3 : 1)} %`);
+    const e1 = (v: number) => v.toExponential(1).replace('e+', 'e').replace('-', '−');
+    select(this.table2)
+      .append('p')
+      .attr('class', 'ks-table-note ks-compare-note')
+      .attr('data-testid', 'compare-note')
+      .attr('data-cr-changed', f.crChanged.length)
+      .attr('data-b-changed', f.bChanged)
+      .attr('data-third', f.third ? String(f.third.d) : '')
+      .attr('data-cr-jump', String(f.crJump.jump))
+      .attr('data-b-jump', String(f.bJump))
+      .text(
+        this.strings.compareNote(
+          // Largest first, as the sentence reads: 1, 1, 7.4 %, 7.4 %.
+          f.crChanged
+            .map((c) => c.d)
+            .sort((x, y) => y - x)
+            .map(pct),
+          f.segments,
+          f.bChanged,
+          f.third ? pct(f.third.d) : null,
+          f.crJump.jump.toPrecision(3),
+          f.crJump.k,
+          e1(f.bJump),
+        ),
+      );
   }
 
   /**

@@ -1,0 +1,78 @@
+import {
+  bsplineSecondJumps,
+  catmullRomDifferences,
+  catmullRomSecondJumps,
+  segmentCount,
+} from '../spline/index.ts';
+import type { Model } from './model.ts';
+
+/** Catmull–Rom's D by the model's multipliers (they change with k): computed once per move. */
+const cache = new WeakMap<Float64Array, Float64Array>();
+
+/**
+ * The exact D_i of the uniform Catmull–Rom spline through the same knots for the model's move
+ * (segment array index as `exact.D`), or null with no moved knot. Depends on n, k and the curve.
+ */
+export function catmullRomD(model: Model): Float64Array | null {
+  if (model.k === null || !model.exact) return null;
+  let d = cache.get(model.exact.D);
+  if (!d) {
+    d = catmullRomDifferences(model.knotsBefore.length / 2, model.k, model.curve);
+    cache.set(model.exact.D, d);
+  }
+  return d;
+}
+
+/** What the comparison's paragraph says, every number computed from the model. */
+export interface CompareFacts {
+  /** Catmull–Rom's changed segments (D > 0): paper index and D, in segment order. */
+  crChanged: { i: number; d: number }[];
+  /** Segments of the curve, and how many of them the B-spline's move changes (D > 0). */
+  segments: number;
+  bChanged: number;
+  /**
+   * The B-spline's D three segments away from k (the larger side: segments k − 3 and k + 2, as
+   * the findings count), or null on a curve too short for one.
+   */
+  third: { i: number; d: number } | null;
+  /** The largest |C''⁺ − C''⁻| at a knot of the current (after) curve: Catmull–Rom's, and where. */
+  crJump: { k: number; jump: number };
+  /** The B-spline's largest jump (0 but for rounding: it is C²). */
+  bJump: number;
+}
+
+/** The facts of the comparison for the model's move, or null with no moved knot. */
+export function compareFacts(model: Model): CompareFacts | null {
+  const cr = catmullRomD(model);
+  if (!cr || model.k === null || !model.exact) return null;
+  const { first, curve, k } = model;
+  const D = model.exact.D;
+  const crChanged: CompareFacts['crChanged'] = [];
+  cr.forEach((d, j) => {
+    if (d > 0) crChanged.push({ i: j + first, d });
+  });
+  let bChanged = 0;
+  for (const d of D) if (d > 0) bChanged++;
+  const segments = segmentCount(model.n, curve);
+  let third: CompareFacts['third'] = null;
+  for (const s of [k - 3, k + 2]) {
+    if (curve === 'closed' && segments < 5) break;
+    const i = curve === 'closed' ? ((s % segments) + segments) % segments : s;
+    const j = i - first;
+    if (j < 0 || j >= segments) continue;
+    if (!third || D[j]! > third.d) third = { i, d: D[j]! };
+  }
+  const jumps = catmullRomSecondJumps(model.knotsAfter, curve);
+  let at = 0;
+  for (let j = 1; j < jumps.length; j++) if (jumps[j]! > jumps[at]!) at = j;
+  let bJump = 0;
+  for (const v of bsplineSecondJumps(model.controlAfter, curve)) bJump = Math.max(bJump, v);
+  return {
+    crChanged,
+    segments,
+    bChanged,
+    third,
+    crJump: { k: at + first, jump: jumps[at]! },
+    bJump,
+  };
+}
