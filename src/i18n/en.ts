@@ -83,10 +83,8 @@ export const en = {
       (all ? ' So Table 2 was computed from the rounded Table 1, its slips included.' : ''),
     /** The switch that adds the paper's columns (printed, from printed Table 1, formula). */
     checkPaper: 'Check the paper: printed values and formulas',
-    /** Table 2's column when the Catmull–Rom comparison is on, and its cells' title. */
+    /** Table 2's column when the Catmull–Rom comparison is on. */
     crHead: 'Catmull–Rom Dᵢ',
-    crHelp:
-      'Dᵢ of the uniform Catmull–Rom spline through the same knots (d3’s curveCatmullRom.alpha(0)), exactly, as the max of a cubic.',
     /**
      * Under Table 2 with the comparison on. `cr`: Catmull–Rom's non-zero Dᵢ in segment order,
      * formatted; `bChanged` of `segments` the B-spline changes; `third` its D three segments
@@ -171,8 +169,8 @@ export const en = {
     coincide: '× under + (✱): a control point that moved less than a pixel',
     qLabel: 'control point Qᵢ, row i of Table 1 (Q₀ = Q₁: two in one place)',
     influence: 'how far it moved per unit ΔP: |mᵢ| for control points (+), Dᵢ for segments (band)',
-    crBefore: 'Catmull–Rom through the same knots, before',
-    crAfter: 'Catmull–Rom through the same knots, after',
+    crBefore: 'Catmull–Rom, before',
+    crAfter: 'Catmull–Rom, after',
   },
   /** Every user-visible string of the decay plot. */
   decayPlot: {

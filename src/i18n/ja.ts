@@ -153,8 +153,6 @@ export const ja: Messages = {
       (all ? 'したがって表2は、丸められた表1から（その誤りも含めて）計算されたものです。' : ''),
     checkPaper: '論文と照合：論文記載値と論文の式',
     crHead: 'Catmull–Rom の Dᵢ',
-    crHelp:
-      '同じ節点を通る一様 Catmull–Rom 曲線（d3 の curveCatmullRom.alpha(0)）の Dᵢ。3 次式の最大値として厳密に計算しています。',
     compareNote: (cr, segments, bChanged, third, jump, at, bJump) =>
       `Catmull–Rom 曲線で変わるのは ${cr.length} セグメント（${cr.join('、')}）だけです。` +
       `一様3次Bスプラインは${bChanged === segments ? `全 ${segments} セグメント` : `${segments} セグメント中 ${bChanged} セグメント`}が変わり` +
@@ -222,8 +220,8 @@ export const ja: Messages = {
     coincide: '+ の下に ×（✱）：移動が 1 px 未満の制御点',
     qLabel: '制御点 Qᵢ、表1 の i 行（Q₀ = Q₁：同じ位置の2点）',
     influence: 'ΔP の単位量あたりの移動量：制御点（+）は |mᵢ|、曲線セグメント（帯）は Dᵢ',
-    crBefore: '同じ節点を通る Catmull–Rom 曲線（移動前）',
-    crAfter: '同じ節点を通る Catmull–Rom 曲線（移動後）',
+    crBefore: 'Catmull–Rom 曲線（移動前）',
+    crAfter: 'Catmull–Rom 曲線（移動後）',
   },
   decayPlot: {
     xTitle: '制御点 i',

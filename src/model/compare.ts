@@ -1,7 +1,9 @@
 import {
-  bsplineSecondJumps,
+  type Curve,
   catmullRomDifferences,
   catmullRomSecondJumps,
+  evaluate,
+  firstIndex,
   segmentCount,
 } from '../spline/index.ts';
 import type { Model } from './model.ts';
@@ -25,8 +27,8 @@ export function catmullRomD(model: Model): Float64Array | null {
 
 /** What the comparison's paragraph says, every number computed from the model. */
 export interface CompareFacts {
-  /** Catmull–Rom's changed segments (D > 0): paper index and D, in segment order. */
-  crChanged: { i: number; d: number }[];
+  /** Catmull–Rom's D of the segments it changes (D > 0), largest first. */
+  crChanged: number[];
   /** Segments of the curve, and how many of them the B-spline's move changes (D > 0). */
   segments: number;
   bChanged: number;
@@ -47,10 +49,7 @@ export function compareFacts(model: Model): CompareFacts | null {
   if (!cr || model.k === null || !model.exact) return null;
   const { first, curve, k } = model;
   const D = model.exact.D;
-  const crChanged: CompareFacts['crChanged'] = [];
-  cr.forEach((d, j) => {
-    if (d > 0) crChanged.push({ i: j + first, d });
-  });
+  const crChanged = [...cr].filter((d) => d > 0).sort((a, b) => b - a);
   let bChanged = 0;
   for (const d of D) if (d > 0) bChanged++;
   const segments = segmentCount(model.n, curve);
@@ -65,8 +64,7 @@ export function compareFacts(model: Model): CompareFacts | null {
   const jumps = catmullRomSecondJumps(model.knotsAfter, curve);
   let at = 0;
   for (let j = 1; j < jumps.length; j++) if (jumps[j]! > jumps[at]!) at = j;
-  let bJump = 0;
-  for (const v of bsplineSecondJumps(model.controlAfter, curve)) bJump = Math.max(bJump, v);
+  const bJump = bsplineSecondJump(model.controlAfter, curve);
   return {
     crChanged,
     segments,
@@ -75,4 +73,22 @@ export function compareFacts(model: Model): CompareFacts | null {
     crJump: { k: at + first, jump: jumps[at]! },
     bJump,
   };
+}
+
+/**
+ * The B-spline's largest `|C''(P_j⁺) − C''(P_j⁻)|` over its interior knots (every knot when
+ * closed), from `evaluate()`'s second derivatives at the ends of the two segments meeting there:
+ * 0 within rounding, since the uniform cubic B-spline is C².
+ */
+export function bsplineSecondJump(control: Float64Array, curve: Curve): number {
+  const segments = segmentCount(control.length / 2 - 1, curve);
+  const first = firstIndex(curve);
+  let worst = 0;
+  // Knot slot j joins segment j − 1 (at t = 1) and segment j (at t = 0), array indices.
+  for (let j = curve === 'open' ? 1 : 0; j < segments; j++) {
+    const a = evaluate(control, curve, j + first, 0);
+    const b = evaluate(control, curve, ((j - 1 + segments) % segments) + first, 1);
+    worst = Math.max(worst, Math.hypot(a.ddx - b.ddx, a.ddy - b.ddy));
+  }
+  return worst;
 }

@@ -1,9 +1,8 @@
 import { maxAbsCubic } from './cubic.ts';
-import { SplineError, showValue } from './errors.ts';
-import { evaluate } from './evaluate.ts';
 import {
   assertCurve,
   assertK,
+  assertN,
   assertPoints,
   type Curve,
   firstIndex,
@@ -25,6 +24,13 @@ import {
  * (`lineTo`), the same points as the cubic with both handles on its ends, and the same D.
  */
 
+/** `out`, or a new array, of `length` numbers. */
+function sized(out: Float64Array | undefined, length: number): Float64Array {
+  if (out && out.length !== length)
+    throw new RangeError(`out must hold ${length} numbers, not ${out.length}`);
+  return out ?? new Float64Array(length);
+}
+
 /** Knot slot j with d3's open-end phantoms (slot −1 is slot 1, slot c is slot c − 2) or wrapped. */
 function slot(j: number, c: number, curve: Curve): number {
   if (curve === 'closed') return ((j % c) + c) % c;
@@ -33,7 +39,7 @@ function slot(j: number, c: number, curve: Curve): number {
 
 function knotTotal(knots: unknown, curve: Curve): number {
   assertCurve(curve);
-  assertPoints(knots, 'knots', minKnots(curve), `the fewest for ${curve} Catmull–Rom`);
+  assertPoints(knots, 'knots', minKnots(curve), 'the fewest for a curve');
   return (knots as ArrayLike<number>).length / 2;
 }
 
@@ -49,18 +55,19 @@ export function catmullRomBezier(
 ): Float64Array {
   const c = knotTotal(knots, curve);
   const segments = curve === 'open' ? c - 1 : c;
-  const o = out ?? new Float64Array(8 * segments);
-  if (o.length !== 8 * segments)
-    throw new RangeError(`out must hold ${segments} segments, not ${o.length / 8}`);
+  const o = sized(out, 8 * segments);
   for (let s = 0; s < segments; s++) {
-    const [a, b, e, f] = [s - 1, s, s + 1, s + 2].map((j) => slot(j, c, curve)) as number[];
+    const a = 2 * slot(s - 1, c, curve);
+    const e = 2 * slot(s + 1, c, curve);
+    const f = 2 * slot(s + 2, c, curve);
     for (let x = 0; x < 2; x++) {
-      const p = knots[2 * b! + x]!;
-      const q = knots[2 * e! + x]!;
-      o[8 * s + x] = p;
-      o[8 * s + 2 + x] = p + (q - knots[2 * a! + x]!) / 6;
-      o[8 * s + 4 + x] = q - (knots[2 * f! + x]! - p) / 6;
-      o[8 * s + 6 + x] = q;
+      const p = knots[2 * s + x]!;
+      const q = knots[e + x]!;
+      const i = 8 * s + x;
+      o[i] = p;
+      o[i + 2] = p + (q - knots[a + x]!) / 6;
+      o[i + 4] = q - (knots[f + x]! - p) / 6;
+      o[i + 6] = q;
     }
   }
   return o;
@@ -79,16 +86,13 @@ export function catmullRomDifferences(
   out?: Float64Array,
 ): Float64Array {
   assertCurve(curve);
-  if (!Number.isInteger(knotCount) || knotCount < minKnots(curve))
-    throw new SplineError('knotCount', `an integer ≥ ${minKnots(curve)}`, showValue(knotCount));
-  assertK(k, nFromKnotCount(knotCount, curve), curve);
+  const n = nFromKnotCount(knotCount, curve);
+  assertN(n, curve);
+  assertK(k, n, curve);
   const c = knotCount;
   const K = k - firstIndex(curve);
   const segments = curve === 'open' ? c - 1 : c;
-  const d = out ?? new Float64Array(segments);
-  if (d.length !== segments)
-    throw new RangeError(`out must hold ${segments} differences, not ${d.length}`);
-  d.fill(0);
+  const d = sized(out, segments).fill(0);
   // Only segments K−2 … K+1 read slot K (the phantoms are slots 1 and c − 2, inside that window).
   for (let o = -2; o <= 1; o++) {
     let s = K + o;
@@ -108,7 +112,9 @@ export function catmullRomDifferences(
 /**
  * `|C''(P_j⁺) − C''(P_j⁻)|` (in the segment parameter t) of the Catmull–Rom spline at every knot,
  * array indexed like the knots; an open curve's two end knots have one side only and get 0.
- * Catmull–Rom is only C¹, so these are not 0.
+ * From the Bézier points above, `C''(0) = 6(B0 − 2B1 + B2)` and `C''(1) = 6(B1 − 2B2 + B3)`, the
+ * jump at P_j is `P_{j−2} − 2P_{j−1} + 2P_{j+1} − P_{j+2}` (with d3's phantoms at open ends): not
+ * 0, as Catmull–Rom is only C¹.
  */
 export function catmullRomSecondJumps(
   knots: ArrayLike<number>,
@@ -116,49 +122,10 @@ export function catmullRomSecondJumps(
   out?: Float64Array,
 ): Float64Array {
   const c = knotTotal(knots, curve);
-  const b = catmullRomBezier(knots, curve);
-  return jumps(c, curve, out, (s, end, x) => {
-    // C''(0) = 6(B0 − 2B1 + B2), C''(1) = 6(B1 − 2B2 + B3).
-    const o = 8 * s + x + (end ? 2 : 0);
-    return 6 * (b[o]! - 2 * b[o + 2]! + b[o + 4]!);
-  });
-}
-
-/**
- * The same jumps for the B-spline with control points `control` (Q_0…Q_n), from `evaluate()`'s
- * second derivatives: 0 within rounding, since the uniform cubic B-spline is C².
- */
-export function bsplineSecondJumps(
-  control: ArrayLike<number>,
-  curve: Curve,
-  out?: Float64Array,
-): Float64Array {
-  assertCurve(curve);
-  const n = control.length / 2 - 1;
-  const c = curve === 'open' ? n - 1 : n + 1;
-  const first = firstIndex(curve);
-  return jumps(c, curve, out, (s, end, x) => {
-    const p = evaluate(control, curve, s + first, end ? 1 : 0);
-    return x === 0 ? p.ddx : p.ddy;
-  });
-}
-
-/** The jump at each knot slot j between segment j (t = 0) and segment j − 1 (t = 1). */
-function jumps(
-  c: number,
-  curve: Curve,
-  out: Float64Array | undefined,
-  dd: (segment: number, end: boolean, x: number) => number,
-): Float64Array {
-  const o = out ?? new Float64Array(c);
-  if (o.length !== c) throw new RangeError(`out must hold ${c} jumps, not ${o.length}`);
-  for (let j = 0; j < c; j++) {
-    if (curve === 'open' && (j === 0 || j === c - 1)) {
-      o[j] = 0;
-      continue;
-    }
-    const before = curve === 'closed' ? (j + c - 1) % c : j - 1;
-    o[j] = Math.hypot(dd(j, false, 0) - dd(before, true, 0), dd(j, false, 1) - dd(before, true, 1));
-  }
+  const p = (j: number, x: number) => knots[2 * slot(j, c, curve) + x]!;
+  const v = (j: number, x: number) => p(j - 2, x) - 2 * p(j - 1, x) + 2 * p(j + 1, x) - p(j + 2, x);
+  const o = sized(out, c);
+  for (let j = 0; j < c; j++)
+    o[j] = curve === 'open' && (j === 0 || j === c - 1) ? 0 : Math.hypot(v(j, 0), v(j, 1));
   return o;
 }

@@ -6,7 +6,6 @@
 export { fromTuples, toTuples } from './adapters.ts';
 export { basisWeights, powerCoefficients } from './basis.ts';
 export {
-  bsplineSecondJumps,
   catmullRomBezier,
   catmullRomDifferences,
   catmullRomSecondJumps,

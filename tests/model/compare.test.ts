@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { catmullRomD, compareFacts } from '../../src/model/compare.ts';
+import { bsplineSecondJump, catmullRomD, compareFacts } from '../../src/model/compare.ts';
 import { buildModel } from '../../src/model/model.ts';
 import { presetState } from '../../src/model/presets.ts';
 import { catmullRomDifferences, controlFromKnots, evaluate } from '../../src/spline/index.ts';
@@ -9,10 +9,12 @@ describe('compareFacts', () => {
   it('fig2: Catmull–Rom changes 4 segments (1, 1, 2/27, 2/27), the B-spline all 10, the third away by Table 2’s 0.036640', () => {
     const model = buildModel(presetState('fig2')!);
     const f = compareFacts(model)!;
-    expect(f.crChanged.map((c) => c.i)).toEqual([4, 5, 6, 7]);
-    expect(f.crChanged.map((c) => c.d)).toEqual([...catmullRomD(model)!].filter((d) => d > 0));
-    expect(f.crChanged[1]!.d).toBe(1);
-    expect(f.crChanged[0]!.d).toBeCloseTo(2 / 27, 15);
+    // Segments 4 … 7, largest first.
+    const cr = catmullRomD(model)!;
+    expect([...cr].flatMap((d, j) => (d > 0 ? [j + 1] : []))).toEqual([4, 5, 6, 7]);
+    expect(f.crChanged).toEqual([cr[4], cr[5], cr[3], cr[6]]);
+    expect(f.crChanged.slice(0, 2)).toEqual([1, 1]);
+    expect(f.crChanged[2]).toBeCloseTo(2 / 27, 15);
     expect([f.segments, f.bChanged]).toEqual([10, 10]);
     // Segments k − 3 = 3 and k + 2 = 8: exact Table 2(a) D_3 = D_8 = 0.036640.
     expect(f.third!.d).toBeCloseTo(exact.dOpen[2]!, 6);
@@ -50,6 +52,26 @@ describe('compareFacts', () => {
       expect(f.bJump).toBeGreaterThanOrEqual(0);
     });
   }
+
+  it('bsplineSecondJump: 0 within rounding at every knot of random curves, open and closed', () => {
+    for (const curve of ['open', 'closed'] as const)
+      for (let seed = 0; seed < 5; seed++) {
+        const p = Float64Array.from(
+          { length: 2 * (4 + 3 * seed) },
+          (_, i) => Math.sin(7 * i + seed) * 50,
+        );
+        const q = controlFromKnots(p, curve);
+        // The largest second derivative for scale: the jump is rounding against it.
+        let scale = 0;
+        const segs = curve === 'open' ? p.length / 2 - 1 : p.length / 2;
+        for (let s = 0; s < segs; s++) {
+          const e = evaluate(q, curve, s + (curve === 'open' ? 1 : 0), 0);
+          scale = Math.max(scale, Math.hypot(e.ddx, e.ddy));
+        }
+        expect(scale).toBeGreaterThan(1);
+        expect(bsplineSecondJump(q, curve)).toBeLessThan(1e-12 * scale);
+      }
+  });
 
   it('is null with no moved knot, and catmullRomD is computed once per move', () => {
     const model = buildModel({ ...presetState('fig2')!, k: null, d: [0, 0] });

@@ -1,12 +1,16 @@
-import { curveCardinal, curveCatmullRom, curveCatmullRomClosed, line } from 'd3-shape';
+import {
+  curveCardinal,
+  curveCardinalClosed,
+  curveCatmullRom,
+  curveCatmullRomClosed,
+  line,
+} from 'd3-shape';
 import { describe, expect, it } from 'vitest';
 import {
-  bsplineSecondJumps,
   type Curve,
   catmullRomBezier,
   catmullRomDifferences,
   catmullRomSecondJumps,
-  controlFromKnots,
   SplineError,
   toTuples,
 } from '../../src/spline/index.ts';
@@ -77,16 +81,22 @@ describe('catmullRomBezier', () => {
     });
   }
 
-  it('is curveCardinal.tension(0) too (open)', () => {
-    const p = randomKnots(7, rng(3), 10);
-    const a = line().digits(null).curve(curveCardinal.tension(0))(toTuples(p))!;
-    const b = line().digits(null).curve(curveCatmullRom.alpha(0))(toTuples(p))!;
-    expect(a).toBe(b);
+  it('is curveCardinal.tension(0) too, character for character (what the figure draws with)', () => {
+    for (const c of [2, 3, 7]) {
+      const p = toTuples(randomKnots(c, rng(3 + c), 10));
+      const open = line().digits(null);
+      expect(open.curve(curveCardinal.tension(0))(p)).toBe(open.curve(curveCatmullRom.alpha(0))(p));
+      const closed = line().digits(null);
+      expect(closed.curve(curveCardinalClosed.tension(0))(p)).toBe(
+        closed.curve(curveCatmullRomClosed.alpha(0))(p),
+      );
+    }
   });
 
   it('rejects too few knots', () => {
     expect(() => catmullRomBezier([0, 0, 1, 1], 'closed')).toThrow(SplineError);
     expect(() => catmullRomBezier([0, 0], 'open')).toThrow(/at least 2 points/);
+    expect(() => catmullRomDifferences(2.5, 1, 'open')).toThrow(SplineError);
   });
 });
 
@@ -179,37 +189,34 @@ describe('catmullRomDifferences', () => {
   });
 
   it('rejects bad arguments with a SplineError', () => {
-    expect(() => catmullRomDifferences(1, 1, 'open')).toThrow(/knotCount/);
+    expect(() => catmullRomDifferences(1, 1, 'open')).toThrow(/at least 2 knots/);
     expect(() => catmullRomDifferences(5, 0, 'open')).toThrow(/k must be an integer from 1 to 5/);
     expect(() => catmullRomDifferences(5, 5, 'closed')).toThrow(SplineError);
   });
 });
 
 describe('second-derivative jumps', () => {
-  for (const curve of ['open', 'closed'] as const) {
-    it(`Catmull–Rom jumps by |P_{i−2} − 2P_{i−1} + 2P_{i+1} − P_{i+2}| at a knot (phantoms at open ends); the B-spline by 0 (${curve})`, () => {
-      const c = 10;
-      const p = randomKnots(c, rng(curve === 'open' ? 41 : 42), 20);
+  for (const [curve, c] of CASES.filter(([, c]) => c >= 3)) {
+    it(`Catmull–Rom's are d3's own path's C''(0) − C''(1) at each knot; (${curve}, ${c} knots)`, () => {
+      const p = randomKnots(c, rng(curve === 'open' ? 41 + c : 42 + c), 20);
       const jumps = catmullRomSecondJumps(p, curve);
-      const at = (j: number, x: number) => {
-        if (curve === 'closed') return p[2 * (((j % c) + c) % c) + x]!;
-        const s = j < 0 ? 1 : j >= c ? c - 2 : j;
-        return p[2 * s + x]!;
+      // C''(0) = 6(B0 − 2B1 + B2), C''(1) = 6(B1 − 2B2 + B3) of d3's Bézier segments.
+      const segs = d3Segments(p, curve);
+      const dd = (b: number[], end: boolean, x: number) => {
+        const o = end ? 2 : 0;
+        return 6 * (b[o + x]! - 2 * b[o + 2 + x]! + b[o + 4 + x]!);
       };
       for (let j = 0; j < c; j++) {
         if (curve === 'open' && (j === 0 || j === c - 1)) {
           expect(jumps[j]).toBe(0);
           continue;
         }
-        const closed = [0, 1].map(
-          (x) => at(j - 2, x) - 2 * at(j - 1, x) + 2 * at(j + 1, x) - at(j + 2, x),
-        ) as [number, number];
-        expect(jumps[j]).toBeCloseTo(Math.hypot(...closed), 10);
+        const a = segs[j % segs.length]!;
+        const b = segs[(j - 1 + segs.length) % segs.length]!;
+        const d = [0, 1].map((x) => dd(a, false, x) - dd(b, true, x)) as [number, number];
+        expect(jumps[j]).toBeCloseTo(Math.hypot(...d), 9);
       }
       expect(Math.max(...jumps)).toBeGreaterThan(1);
-      const b = bsplineSecondJumps(controlFromKnots(p, curve), curve);
-      expect(b.length).toBe(c);
-      expect(Math.max(...b)).toBeLessThan(1e-10 * Math.max(...jumps));
     });
   }
 });

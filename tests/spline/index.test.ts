@@ -6,7 +6,6 @@ it('exports exactly the documented API', () => {
     [
       'SplineError',
       'basisWeights',
-      'bsplineSecondJumps',
       'catmullRomBezier',
       'catmullRomDifferences',
       'catmullRomSecondJumps',

@@ -10,6 +10,7 @@ import {
   compareSwatches,
   type LegendData,
   type LegendShape,
+  type LegendSwatch,
   legendEntries,
   SWATCH,
 } from './legendEntries.ts';
@@ -24,6 +25,16 @@ function swatch(doc: Document, shapes: readonly LegendShape[]): SVGSVGElement {
   svg.setAttribute('aria-hidden', 'true');
   appendShapes(doc, svg, shapes);
   return svg;
+}
+
+/** One entry of the key: its swatch and its words, with the test hook `testid`. */
+function item(doc: Document, entry: LegendSwatch, testid: string): HTMLLIElement {
+  const li = doc.createElement('li');
+  li.setAttribute('data-testid', testid);
+  const span = doc.createElement('span');
+  span.textContent = entry.label;
+  li.append(swatch(doc, entry.shapes), span);
+  return li;
 }
 
 /**
@@ -47,11 +58,7 @@ export class Legend {
       .attr('class', 'ks-figure-legend')
       .attr('data-testid', 'legend');
     const data = legendEntries(strings);
-    data.swatches.forEach((entry, j) => {
-      const li = ul.append('li').attr('data-testid', `legend-item-${j}`);
-      li.node()!.append(swatch(doc, entry.shapes));
-      li.append('span').text(entry.label);
-    });
+    ul.node()!.append(...data.swatches.map((entry, j) => item(doc, entry, `legend-item-${j}`)));
     this.classes(ul, data.classes);
     this.list = ul.node()!;
   }
@@ -88,17 +95,10 @@ export class Legend {
     this.compared = compare;
     for (const li of this.list.querySelectorAll('[data-testid^="legend-cr-"]')) li.remove();
     const doc = this.list.ownerDocument;
-    let at = this.list.querySelector('[data-testid="legend-item-1"]');
-    compareSwatches(compare, this.strings).forEach((entry, j) => {
-      const li = doc.createElement('li');
-      li.setAttribute('data-testid', `legend-cr-${j === 0 ? 'before' : 'after'}`);
-      li.append(swatch(doc, entry.shapes));
-      const span = doc.createElement('span');
-      span.textContent = entry.label;
-      li.append(span);
-      at?.after(li);
-      at = li;
-    });
+    const items = compareSwatches(compare, this.strings).map((entry, j) =>
+      item(doc, entry, `legend-cr-${j ? 'after' : 'before'}`),
+    );
+    this.list.querySelector('[data-testid="legend-item-1"]')?.after(...items);
   }
 
   /** Removes the key. */

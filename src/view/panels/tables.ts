@@ -49,8 +49,6 @@ export interface TablesOptions {
   checkPaper?: boolean;
   /** Called when the person turns "check the paper" on or off (the page remembers it). */
   onCheckPaper?(on: boolean): void;
-  /** A comparison beside the exact D: Catmull–Rom's column and paragraph (default none). */
-  compare?: Compare;
 }
 
 /** Tables 1 and 2, live: exact, printed (the paper's own n and k only), formula, measured. */
@@ -87,7 +85,6 @@ export class Tables {
     this.table1 = table1 ?? doc.createElement('div');
     this.table2 = table2 ?? doc.createElement('div');
     this.setCheckPaper(options.checkPaper ?? false);
-    this.compare = options.compare ?? 'none';
     const section = (table1 ?? table2)!.parentElement;
     if (section) {
       const label = select(section)
@@ -267,12 +264,7 @@ export class Tables {
       rowEls.set(r.i, tr.node()!);
       tr.append('th').attr('scope', 'row').text(r.i);
       tr.append('td').text(f6(e));
-      if (cr)
-        tr.attr('data-catmull-rom', String(cr[r.j]))
-          .append('td')
-          .attr('class', 'ks-catmull-rom')
-          .attr('title', this.strings.crHelp)
-          .text(f6(cr[r.j]));
+      if (cr) tr.attr('data-catmull-rom', String(cr[r.j])).append('td').text(f6(cr[r.j]));
       if (fromPrinted) tr.attr('data-from-printed', attr(fromPrinted[r.j]));
       const cell = tr.append('td').attr('class', PAPER_COLUMN).text(f4(pr));
       const fp = fromPrinted ? fromPrinted[r.j]! : null;
@@ -355,20 +347,13 @@ export class Tables {
     const e1 = (v: number) => v.toExponential(1).replace('e+', 'e').replace('-', '−');
     select(this.table2)
       .append('p')
-      .attr('class', 'ks-table-note ks-compare-note')
+      .attr('class', 'ks-table-note')
       .attr('data-testid', 'compare-note')
-      .attr('data-cr-changed', f.crChanged.length)
-      .attr('data-b-changed', f.bChanged)
-      .attr('data-third', f.third ? String(f.third.d) : '')
       .attr('data-cr-jump', String(f.crJump.jump))
       .attr('data-b-jump', String(f.bJump))
       .text(
         this.strings.compareNote(
-          // Largest first, as the sentence reads: 1, 1, 7.4 %, 7.4 %.
-          f.crChanged
-            .map((c) => c.d)
-            .sort((x, y) => y - x)
-            .map(pct),
+          f.crChanged.map(pct),
           f.segments,
           f.bChanged,
           f.third ? pct(f.third.d) : null,

@@ -1,8 +1,9 @@
 // @vitest-environment happy-dom
+import { curveCatmullRom, curveCatmullRomClosed, line } from 'd3-shape';
 import { describe, expect, it } from 'vitest';
 import { buildModel, type Model, resolveAfter, shiftKnot } from '../../../src/model/model.ts';
 import { presetState } from '../../../src/model/presets.ts';
-import { type Curve, catmullRomBezier } from '../../../src/spline/index.ts';
+import { type Curve, catmullRomBezier, toTuples } from '../../../src/spline/index.ts';
 import { exportSvg } from '../../../src/view/export/svg.ts';
 import { expectClose } from '../../helpers.ts';
 import { mountFigure } from './mount.ts';
@@ -71,6 +72,23 @@ describe('the Catmull–Rom comparison in the figure', () => {
       expect(box.querySelector('.ks-cr')).toBeNull();
     });
   }
+
+  it('is d3-shape’s curveCatmullRom.alpha(0) path of the drawn knots, number for number', () => {
+    for (const id of ['fig2', 'fig3', 'letter-d']) {
+      const state = presetState(id)!;
+      const model = buildModel(state);
+      const { box, figure } = mountFigure();
+      figure.render(model, state.k, on);
+      const px = toTuples(centres(box, model));
+      const shape = model.curve === 'closed' ? curveCatmullRomClosed : curveCatmullRom;
+      const d3 = line().digits(3).curve(shape.alpha(0))(
+        px.map(([x, y]) => [Number(x.toFixed(3)), Number(y.toFixed(3))]),
+      );
+      // The dots' centres are rounded to 3 decimals: the path through them, to the path drawn.
+      const drawn = box.querySelector('[data-testid="cr-after"]')!.getAttribute('d')!;
+      expectClose(numbers(drawn), numbers(d3!), 2e-3);
+    }
+  });
 
   it('hides the after-curve with no move, as the B-spline’s', () => {
     const s = presetState('fig2')!;

@@ -9,8 +9,9 @@ import { PAPER_COLUMN, Tables } from '../../../src/view/panels/tables.ts';
 /** Table 2 of a preset with the comparison given, in a detached element. */
 function table2(id: string, compare?: 'none' | 'catmull-rom', strings = en.tables) {
   const el = document.createElement('div');
-  const tables = new Tables(null, el, strings, compare ? { compare } : {});
+  const tables = new Tables(null, el, strings);
   const model = buildModel(presetState(id)!);
+  if (compare) tables.setCompare(compare);
   tables.render(model);
   return { el, tables, model };
 }
