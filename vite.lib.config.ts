@@ -6,7 +6,8 @@ import base from './vite.config.ts';
  * - embed:  dist/knotshift-embed.js, the <knot-shift-demo> element, one ES module with d3 inside;
  * - frame:  dist/knotshift-frame.js, embed.html's classic script (the element plus postMessage);
  * - spline: dist/spline/index.js, the math alone (no d3, no DOM), and dist/spline/paper.js,
- *   the paper's printed tables and errata (sharing a chunk with the math).
+ *   the paper's printed tables and errata (sharing a chunk with the math), and
+ *   dist/spline/catmull-rom.js, the Catmull–Rom comparison.
  */
 export default defineConfig(({ mode }) => {
   const lib = {
@@ -22,7 +23,11 @@ export default defineConfig(({ mode }) => {
       fileName: () => 'knotshift-frame.js',
     },
     spline: {
-      entry: { index: 'src/spline/math.ts', paper: 'src/spline/paper-content.ts' },
+      entry: {
+        index: 'src/spline/math.ts',
+        paper: 'src/spline/paper-content.ts',
+        'catmull-rom': 'src/spline/catmullRom.ts',
+      },
       formats: ['es' as const],
       fileName: (_format: string, name: string) => `spline/${name}.js`,
     },

@@ -36,6 +36,12 @@ test('./spline is the math alone: no d3, no DOM, and it computes what the source
   )) as typeof src;
   expect(paper.errata.map((e) => e.id)).toEqual(src.errata.map((e) => e.id));
   expect(paper.printedTable(12, 6, 'open')).toEqual(src.printedTable(12, 6, 'open'));
+  const cr = (await import(
+    pathToFileURL(resolve(pkg.exports['./spline/catmull-rom']!.import)).href
+  )) as typeof src;
+  expect(Array.from(cr.catmullRomDifferences(12, 6, 'open'))).toEqual(
+    Array.from(src.catmullRomDifferences(12, 6, 'open')),
+  );
 });
 
 test('the element bundle is one self-contained module that defines <knot-shift-demo> and loads nothing else', () => {

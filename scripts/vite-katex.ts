@@ -46,10 +46,25 @@ export function renderMathML(tex: string): string {
   return markPrefixMinus(math.replace(/\sstyle="[^"]*"/g, ''));
 }
 
-/** The table the virtual module exports: each TeX string mapped to its MathML. */
+// What every rendered formula is wrapped in: the <math> and <semantics> elements, and the TeX
+// itself as an annotation after the presentation MathML.
+const OUTER =
+  /^<math xmlns="http:\/\/www\.w3\.org\/1998\/Math\/MathML"><semantics>([\s\S]*)<annotation encoding="application\/x-tex">[\s\S]*<\/annotation><\/semantics><\/math>$/;
+
+/**
+ * The table the virtual module exports: each TeX string mapped to the inside of its MathML's
+ * `<semantics>`, without the `<math>` and `<semantics>` around it and without the TeX annotation,
+ * which src/view/math.ts puts back from the table's key (the TeX went into the bundle twice).
+ */
 export function renderTable(sources: readonly string[]): Record<string, string> {
   const table: Record<string, string> = {};
-  for (const tex of sources) table[tex] = renderMathML(tex);
+  for (const tex of sources) {
+    const math = renderMathML(tex);
+    const inner = OUTER.exec(math)?.[1];
+    if (inner === undefined)
+      throw new Error(`KaTeX output for ${JSON.stringify(tex)} is not <math><semantics>…`);
+    table[tex] = inner;
+  }
   return table;
 }
 

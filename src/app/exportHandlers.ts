@@ -3,6 +3,7 @@ import { parseStateJson, stateToJson } from '../formats/stateFile.ts';
 import type { Messages } from '../i18n/index.ts';
 import { unsolvable } from '../model/model.ts';
 import type { AppState } from '../model/state.ts';
+import { compareOf } from '../model/state.ts';
 import type { ExportHandlers } from '../view/export/menu.ts';
 import { exportPng } from '../view/export/png.ts';
 import { exportSvg } from '../view/export/svg.ts';
@@ -28,7 +29,7 @@ export function exportHandlers(
     figure.fitted((el) =>
       exportSvg(el, controller.state, {
         strings: strings.exportSvg,
-        legend: legendEntries(strings.legend),
+        legend: legendEntries(strings.legend, compareOf(controller.state)),
         caption,
       }),
     );

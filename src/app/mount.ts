@@ -8,7 +8,7 @@ import { MAX_KNOTS, MAX_LINK, STEP_KNOTS } from '../model/limits.ts';
 import { measuredDifferences, measuredMultipliers } from '../model/measured.ts';
 import { hasMove } from '../model/model.ts';
 import { type PresetId, presets } from '../model/presets.ts';
-import { type AppState, cloneState, sameState } from '../model/state.ts';
+import { type AppState, cloneState, compareOf, sameState } from '../model/state.ts';
 import { createExportMenu } from '../view/export/menu.ts';
 import { Figure } from '../view/figure/figure.ts';
 import { fitViewButton } from '../view/figure/zoom.ts';
@@ -336,7 +336,11 @@ export function mountApp(
   function render(): void {
     drawn = true;
     const m = controller.model;
+    const compare = compareOf(controller.state);
+    legend?.setCompare(compare);
+    tables?.setCompare(compare);
     figure?.render(m, controller.selected, {
+      compare,
       arrows,
       labels: layers.labels,
       qLabels: layers['q-labels'],

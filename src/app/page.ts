@@ -1,5 +1,5 @@
 import { formatLink, parseLink } from '../formats/link.ts';
-import { type Lang, langOf, messages } from '../i18n/index.ts';
+import { type Lang, langOf, messages, PAGE_CATALOGUES } from '../i18n/index.ts';
 import { MAX_LINK, STEP_KNOTS } from '../model/limits.ts';
 import { presetState, presets } from '../model/presets.ts';
 import { type AppState, sameState } from '../model/state.ts';
@@ -68,13 +68,13 @@ export function startPage(doc: Document): void {
   const address = (link: string): void => {
     const r = writeAddress(win, link);
     if (r.ok || !app) return;
-    const S = messages(lang).page;
+    const S = PAGE_CATALOGUES[lang];
     const text = r.why === 'tooLong' ? S.addressTooLong(r.length, MAX_LINK) : S.addressRefused;
     app.controller.notify('status', text);
   };
 
   const show = (state: AppState, preset: string | null): Mounted => {
-    const S = messages(lang).page;
+    const S = PAGE_CATALOGUES[lang];
     doc.documentElement.lang = lang;
     doc.title = S.title;
     const intro = doc.getElementById('page-intro');
@@ -167,7 +167,7 @@ export function startPage(doc: Document): void {
 
   /** The stored figure is not drawn unasked: says why, and offers to open it or start over. */
   const ask = (saved: AppState, plan: RestorePlan & { ask: true }, linkError: string | null) => {
-    const S = messages(lang).page;
+    const S = PAGE_CATALOGUES[lang];
     const knots = saved.knots.length / 2;
     root.replaceChildren();
     const box = doc.createElement('section');
@@ -230,7 +230,7 @@ export function startPage(doc: Document): void {
     );
 
   const D = messages(lang);
-  const S = D.page;
+  const S = PAGE_CATALOGUES[lang];
   // A link wins; without one (or with a bad one) the last figure saved here, else Fig. 2.
   const parseStart = win.performance.now();
   const first = win.location.hash.length > 1 ? parseLink(win.location.hash, D.link) : null;
@@ -277,6 +277,6 @@ export function startPage(doc: Document): void {
     if (!app || win.location.hash.slice(1) === app.link()) return;
     const parsed = parseLink(win.location.hash, messages(lang).link);
     if (parsed.ok) app.load(parsed.state, parsed.preset);
-    else app.alert(messages(lang).page.unchanged(parsed.error));
+    else app.alert(PAGE_CATALOGUES[lang].unchanged(parsed.error));
   });
 }

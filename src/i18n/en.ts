@@ -126,6 +126,28 @@ export const en = {
       (all ? ' So Table 2 was computed from the rounded Table 1, its slips included.' : ''),
     /** The switch that adds the paper's columns (printed, from printed Table 1, formula). */
     checkPaper: 'Check the paper: printed values and formulas',
+    /** Table 2's column when the Catmull–Rom comparison is on. */
+    crHead: 'Catmull–Rom Dᵢ',
+    /**
+     * Under Table 2 with the comparison on. `cr`: Catmull–Rom's non-zero Dᵢ in segment order,
+     * formatted; `bChanged` of `segments` the B-spline changes; `third` its D three segments
+     * away (null on a curve too short); `jump` Catmull–Rom's largest jump of C'' at a knot, at
+     * P`at`; `bJump` the B-spline's (rounding).
+     */
+    compareNote: (
+      cr: string[],
+      segments: number,
+      bChanged: number,
+      third: string | null,
+      jump: string,
+      at: number,
+      bJump: string,
+    ) =>
+      `Catmull–Rom changes ${cr.length} segment${cr.length === 1 ? '' : 's'} (${cr.join(', ')}); ` +
+      `the B-spline changes ${bChanged === segments ? `all ${segments}` : `${bChanged} of ${segments}`}` +
+      (third ? `, the third away by ${third}. ` : '. ') +
+      `Catmull–Rom is only C¹: its second derivative jumps at the knots (largest jump here: ${jump}, at P${at}); ` +
+      `the B-spline’s is continuous (largest jump ${bJump}: rounding).`,
     /** Under Table 1: why its n differs from the knot count (the paper's indexing). */
     nNote: (curve: Curve, n: number) =>
       curve === 'open'
@@ -203,6 +225,8 @@ export const en = {
     coincide: '× under + (✱): a control point that moved less than a pixel',
     qLabel: 'control point Qᵢ, row i of Table 1 (Q₀ = Q₁: two in one place)',
     influence: 'how far it moved per unit ΔP: |mᵢ| for control points (+), Dᵢ for segments (band)',
+    crBefore: 'Catmull–Rom, before',
+    crAfter: 'Catmull–Rom, after',
   },
   /** Every user-visible string of the decay plot. */
   decayPlot: {
@@ -511,34 +535,6 @@ export const en = {
     linkTooLong: (length: number, max: number) =>
       `This figure is too big for a link (${length.toLocaleString('en')} characters; browsers open at most ${max.toLocaleString('en')}). To share it, use “Save state” and open the file with “Load state…”.`,
   },
-  /** The teaching page's own strings. */
-  page: {
-    title: 'knotshift — moving one knot of a uniform cubic B-spline',
-    intro:
-      'Move one knot of a uniform cubic B-spline and watch every control point respond — Yamasaki & Aizawa (1987). The moved knot’s control point moves about √3 times as far; each step away multiplies the change by about −(2 − √3) ≈ −1/4.',
-    languages: 'Language',
-    /** Under the title: what "knot" means on this page (the paper's knot point). */
-    knot: 'A knot here is a point the curve passes through (the paper’s “knot point”), not a knot value of a knot vector.',
-    fallback: (error: string) => `This link could not be read: ${error} Showing Fig. 2 instead.`,
-    fallbackSaved: (error: string) =>
-      `This link could not be read: ${error} Showing your last figure instead.`,
-    restored: 'Your last figure, kept in this browser. Choose Fig. 2 under Example to start over.',
-    addressTooLong: (length: number, max: number) =>
-      `This figure is too big for a link (${length.toLocaleString('en')} characters; browsers open at most ${max.toLocaleString('en')}), so the address bar now holds none. It stays in this browser; to share it, use “Save state” and open the file with “Load state…”.`,
-    addressRefused:
-      'The browser refused to put this figure in the address bar, so the address bar now holds none. It stays in this browser; to share it, use “Save state”.',
-    unchanged: (error: string) => `This link could not be read: ${error} The figure is unchanged.`,
-    /** A stored figure that is not drawn unasked (issue 15): why, and the two ways on. */
-    unread: (error: string) => `This link could not be read: ${error}`,
-    restoreUnfinished: (knots: number) =>
-      `The figure kept in this browser (${knots.toLocaleString('en')} knots) did not finish drawing last time, so it is not opened automatically.`,
-    restoreSlow: (knots: number, seconds: number) =>
-      `The figure kept in this browser has ${knots.toLocaleString('en')} knots; drawing it would take about ${seconds.toLocaleString('en', { maximumFractionDigits: 1 })} s, during which the page cannot respond, so it is not opened automatically.`,
-    restoreBig: (knots: number) =>
-      `The figure kept in this browser has ${knots.toLocaleString('en')} knots, too many to open without asking.`,
-    openAnyway: 'Open it anyway',
-    startOver: 'Start over with Fig. 2',
-  },
   /** The link's error sentences. */
   link: {
     choice,
@@ -656,3 +652,38 @@ export const enShare = {
 
 /** The shape of the share dialog's words in every language. */
 export type ShareMessages = typeof enShare;
+
+/**
+ * The teaching page's own strings (src/app/page.ts): apart from `en`, as the share dialog's are,
+ * so the element, which never shows them, does not carry them.
+ */
+export const enPage = {
+  title: 'knotshift — moving one knot of a uniform cubic B-spline',
+  intro:
+    'Move one knot of a uniform cubic B-spline and watch every control point respond — Yamasaki & Aizawa (1987). The moved knot’s control point moves about √3 times as far; each step away multiplies the change by about −(2 − √3) ≈ −1/4.',
+  languages: 'Language',
+  /** Under the title: what "knot" means on this page (the paper's knot point). */
+  knot: 'A knot here is a point the curve passes through (the paper’s “knot point”), not a knot value of a knot vector.',
+  fallback: (error: string) => `This link could not be read: ${error} Showing Fig. 2 instead.`,
+  fallbackSaved: (error: string) =>
+    `This link could not be read: ${error} Showing your last figure instead.`,
+  restored: 'Your last figure, kept in this browser. Choose Fig. 2 under Example to start over.',
+  addressTooLong: (length: number, max: number) =>
+    `This figure is too big for a link (${length.toLocaleString('en')} characters; browsers open at most ${max.toLocaleString('en')}), so the address bar now holds none. It stays in this browser; to share it, use “Save state” and open the file with “Load state…”.`,
+  addressRefused:
+    'The browser refused to put this figure in the address bar, so the address bar now holds none. It stays in this browser; to share it, use “Save state”.',
+  unchanged: (error: string) => `This link could not be read: ${error} The figure is unchanged.`,
+  /** A stored figure that is not drawn unasked (issue 15): why, and the two ways on. */
+  unread: (error: string) => `This link could not be read: ${error}`,
+  restoreUnfinished: (knots: number) =>
+    `The figure kept in this browser (${knots.toLocaleString('en')} knots) did not finish drawing last time, so it is not opened automatically.`,
+  restoreSlow: (knots: number, seconds: number) =>
+    `The figure kept in this browser has ${knots.toLocaleString('en')} knots; drawing it would take about ${seconds.toLocaleString('en', { maximumFractionDigits: 1 })} s, during which the page cannot respond, so it is not opened automatically.`,
+  restoreBig: (knots: number) =>
+    `The figure kept in this browser has ${knots.toLocaleString('en')} knots, too many to open without asking.`,
+  openAnyway: 'Open it anyway',
+  startOver: 'Start over with Fig. 2',
+};
+
+/** The shape of the teaching page's strings in every language. */
+export type PageMessages = typeof enPage;

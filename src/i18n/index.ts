@@ -1,9 +1,17 @@
-import { en, enShare, type Messages, type ShareMessages } from './en.ts';
-import { ja, jaShare } from './ja.ts';
+import { en, enPage, enShare, type Messages, type PageMessages, type ShareMessages } from './en.ts';
+import { ja, jaPage, jaShare } from './ja.ts';
 import type { Lang } from './lang.ts';
 
-export { en, enShare, type Messages, type Setting, type ShareMessages } from './en.ts';
-export { ERRATA_JA, type ErratumTextJa, ja, jaShare } from './ja.ts';
+export {
+  en,
+  enPage,
+  enShare,
+  type Messages,
+  type PageMessages,
+  type Setting,
+  type ShareMessages,
+} from './en.ts';
+export { ERRATA_JA, type ErratumTextJa, ja, jaPage, jaShare } from './ja.ts';
 export { joinSentences, type Lang, langOf, sentenceGap } from './lang.ts';
 
 /** Both catalogues, by language (the i18n test walks them side by side). */
@@ -16,3 +24,6 @@ export function messages(lang: Lang): Messages {
 
 /** The share dialog's words, by language (kept apart from the widget's catalogues: page only). */
 export const SHARE_CATALOGUES: Readonly<Record<Lang, ShareMessages>> = { en: enShare, ja: jaShare };
+
+/** The teaching page's own words, by language (page only, as the share dialog's). */
+export const PAGE_CATALOGUES: Readonly<Record<Lang, PageMessages>> = { en: enPage, ja: jaPage };

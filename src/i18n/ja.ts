@@ -1,5 +1,11 @@
 import type { Curve, End, Erratum, ErratumId } from '../spline/index.ts';
-import { type Messages, type Setting, type ShareMessages, subscript } from './en.ts';
+import {
+  type Messages,
+  type PageMessages,
+  type Setting,
+  type ShareMessages,
+  subscript,
+} from './en.ts';
 
 /*
  * The Japanese catalogue: the same keys as en.ts (TypeScript checks every one), in the paper's own
@@ -187,6 +193,13 @@ export const ja: Messages = {
       `印刷された表1から計算した Dᵢ は、この表の論文記載値 ${here.total} 個のうち ${here.from} 個を再現します（表2(a)・(b) 合わせて ${both.total} 個のうち ${both.from} 個）。厳密値の Dᵢ が再現するのは ${here.total} 個のうち ${here.exact} 個です（${both.total} 個のうち ${both.exact} 個）。` +
       (all ? 'したがって表2は、丸められた表1から（その誤りも含めて）計算されたものです。' : ''),
     checkPaper: '論文と照合：論文記載値と論文の式',
+    crHead: 'Catmull–Rom の Dᵢ',
+    compareNote: (cr, segments, bChanged, third, jump, at, bJump) =>
+      `Catmull–Rom 曲線で変わるのは ${cr.length} セグメント（${cr.join('、')}）だけです。` +
+      `一様3次Bスプラインは${bChanged === segments ? `全 ${segments} セグメント` : `${segments} セグメント中 ${bChanged} セグメント`}が変わり` +
+      (third ? `、3 つ離れたセグメントでも ${third} 動きます。` : 'ます。') +
+      `Catmull–Rom 曲線は C¹ 級にすぎず、2 階微分が節点で跳びます（ここでの最大の跳び：${jump}、P${at}）。` +
+      `一様3次Bスプラインの 2 階微分は連続です（最大の跳び ${bJump}：丸め誤差）。`,
     nNote: (curve, n) =>
       curve === 'open'
         ? `n\u00a0=\u00a0${n} は論文の記号：制御点は Q₀ … Q${subscript(n)}（端点条件で Q₀ = Q₁、Q${subscript(n)} = Q${subscript(n - 1)}）、節点は P₁ … P${subscript(n - 1)} の n − 1 個です。`
@@ -255,6 +268,8 @@ export const ja: Messages = {
     coincide: '+ の下に ×（✱）：移動が 1 px 未満の制御点',
     qLabel: '制御点 Qᵢ、表1 の i 行（Q₀ = Q₁：同じ位置の2点）',
     influence: 'ΔP の単位量あたりの移動量：制御点（+）は |mᵢ|、曲線セグメント（帯）は Dᵢ',
+    crBefore: 'Catmull–Rom 曲線（移動前）',
+    crAfter: 'Catmull–Rom 曲線（移動後）',
   },
   decayPlot: {
     xTitle: '制御点 i',
@@ -522,32 +537,6 @@ export const ja: Messages = {
     linkTooLong: (length, max) =>
       `この図はリンクにするには大きすぎます（${length.toLocaleString('ja')} 文字。ブラウザが開けるのは ${max.toLocaleString('ja')} 文字までです）。共有するには「状態を保存」で保存したファイルを「状態を読み込む…」で開いてください。`,
   },
-  page: {
-    title: 'knotshift — 一様3次Bスプラインの節点を一つ動かす',
-    intro:
-      '一様3次Bスプラインの節点を一つ動かして、すべての制御点がどう変わるかを見てみましょう（山崎・相澤、1987）。移動した節点に対応する制御点はほぼ √3 倍動き、一つ離れるごとに変動はほぼ −(2 − √3) ≈ −1/4 倍になります。',
-    languages: '言語',
-    knot: 'ここでいう節点は、曲線が通る点（論文の「節点」）のことで、ノットベクトルのノット値ではありません。',
-    fallback: (error) => `このリンクは読み込めませんでした：${error}代わりに図2を表示します。`,
-    fallbackSaved: (error) =>
-      `このリンクは読み込めませんでした：${error}代わりに前回の図を表示します。`,
-    restored:
-      'このブラウザに保存された前回の図です。最初からやり直すには「例題」で図2を選んでください。',
-    addressTooLong: (length, max) =>
-      `この図はリンクにするには大きすぎるため（${length.toLocaleString('ja')} 文字。ブラウザが開けるのは ${max.toLocaleString('ja')} 文字までです）、アドレスバーには図を入れていません。図はこのブラウザに保存されています。共有するには「状態を保存」で保存したファイルを「状態を読み込む…」で開いてください。`,
-    addressRefused:
-      'ブラウザがこの図をアドレスバーに入れることを拒否したため、アドレスバーには図を入れていません。図はこのブラウザに保存されています。共有するには「状態を保存」を使ってください。',
-    unchanged: (error) => `このリンクは読み込めませんでした：${error}図はそのままです。`,
-    unread: (error) => `このリンクは読み込めませんでした：${error}`,
-    restoreUnfinished: (knots) =>
-      `このブラウザに保存された図（節点 ${knots.toLocaleString('ja')} 個）は前回描き終わらなかったため、自動では開きません。`,
-    restoreSlow: (knots, seconds) =>
-      `このブラウザに保存された図は節点が ${knots.toLocaleString('ja')} 個あり、描くのに約 ${seconds.toLocaleString('ja', { maximumFractionDigits: 1 })} 秒かかります。その間ページが応答しないため、自動では開きません。`,
-    restoreBig: (knots) =>
-      `このブラウザに保存された図は節点が ${knots.toLocaleString('ja')} 個あり、確認せずに開くには多すぎます。`,
-    openAnyway: 'それでも開く',
-    startOver: '図2からやり直す',
-  },
   link: {
     choice,
     tooLong: (length, max) => `リンクが長すぎます（${length} 文字。上限は ${max} 文字です）。`,
@@ -646,4 +635,32 @@ export const jaShare: ShareMessages = {
   onePanel: '少なくとも一つの部分を残してください。',
   preview: 'プレビュー',
   previewNote: '授業のページでの iframe の見え方です。',
+};
+
+/** ページ本体の文（src/app/page.ts）。要素には含めない。 */
+export const jaPage: PageMessages = {
+  title: 'knotshift — 一様3次Bスプラインの節点を一つ動かす',
+  intro:
+    '一様3次Bスプラインの節点を一つ動かして、すべての制御点がどう変わるかを見てみましょう（山崎・相澤、1987）。移動した節点に対応する制御点はほぼ √3 倍動き、一つ離れるごとに変動はほぼ −(2 − √3) ≈ −1/4 倍になります。',
+  languages: '言語',
+  knot: 'ここでいう節点は、曲線が通る点（論文の「節点」）のことで、ノットベクトルのノット値ではありません。',
+  fallback: (error) => `このリンクは読み込めませんでした：${error}代わりに図2を表示します。`,
+  fallbackSaved: (error) =>
+    `このリンクは読み込めませんでした：${error}代わりに前回の図を表示します。`,
+  restored:
+    'このブラウザに保存された前回の図です。最初からやり直すには「例題」で図2を選んでください。',
+  addressTooLong: (length, max) =>
+    `この図はリンクにするには大きすぎるため（${length.toLocaleString('ja')} 文字。ブラウザが開けるのは ${max.toLocaleString('ja')} 文字までです）、アドレスバーには図を入れていません。図はこのブラウザに保存されています。共有するには「状態を保存」で保存したファイルを「状態を読み込む…」で開いてください。`,
+  addressRefused:
+    'ブラウザがこの図をアドレスバーに入れることを拒否したため、アドレスバーには図を入れていません。図はこのブラウザに保存されています。共有するには「状態を保存」を使ってください。',
+  unchanged: (error) => `このリンクは読み込めませんでした：${error}図はそのままです。`,
+  unread: (error) => `このリンクは読み込めませんでした：${error}`,
+  restoreUnfinished: (knots) =>
+    `このブラウザに保存された図（節点 ${knots.toLocaleString('ja')} 個）は前回描き終わらなかったため、自動では開きません。`,
+  restoreSlow: (knots, seconds) =>
+    `このブラウザに保存された図は節点が ${knots.toLocaleString('ja')} 個あり、描くのに約 ${seconds.toLocaleString('ja', { maximumFractionDigits: 1 })} 秒かかります。その間ページが応答しないため、自動では開きません。`,
+  restoreBig: (knots) =>
+    `このブラウザに保存された図は節点が ${knots.toLocaleString('ja')} 個あり、確認せずに開くには多すぎます。`,
+  openAnyway: 'それでも開く',
+  startOver: '図2からやり直す',
 };

@@ -20,8 +20,11 @@ function parse(tex: string, doc: Document): Element {
         '(the build renders only the listed formulas and the errata).',
     );
   }
+  // The table holds what is inside <semantics>; the TeX goes back in as its annotation (for copy,
+  // and for screen readers that want it) as text, never parsed.
+  const text = `<math xmlns="${MATHML_NS}"><semantics>${mathml[tex]!}<annotation encoding="application/x-tex"></annotation></semantics></math>`;
   // An XML parse keeps the MathML namespace without innerHTML and without an HTML sink.
-  const xml = new (windowOf(doc).DOMParser)().parseFromString(mathml[tex]!, 'application/xml');
+  const xml = new (windowOf(doc).DOMParser)().parseFromString(text, 'application/xml');
   const root = xml.documentElement;
   if (
     xml.getElementsByTagName('parsererror').length > 0 ||
@@ -32,6 +35,8 @@ function parse(tex: string, doc: Document): Element {
   }
   // The plugin strips them already; this keeps a strict CSP (no inline styles) whatever the table.
   for (const el of root.querySelectorAll('[style]')) el.removeAttribute('style');
+  const annotation = root.querySelector('annotation');
+  if (annotation) annotation.textContent = tex;
   parsed.set(tex, root);
   return root;
 }

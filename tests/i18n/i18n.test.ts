@@ -9,6 +9,7 @@ import {
   ERRATA_JA,
   ja,
   joinSentences,
+  PAGE_CATALOGUES,
   SHARE_CATALOGUES,
 } from '../../src/i18n/index.ts';
 import { buildModel } from '../../src/model/model.ts';
@@ -231,6 +232,10 @@ const SAMPLES: Record<string, unknown[][]> = {
     ['open', 12],
     ['closed', 11],
   ],
+  'tables.compareNote': [
+    [['1', '1', '7.4 %', '7.4 %'], 10, 10, '3.7 %', '12.3', 6, '1.2e−14'],
+    [['1', '7.4 %'], 20, 19, null, '0.5', 1, '0.0e0'],
+  ],
   'controls.countNote': [
     ['open', 12],
     ['closed', 11],
@@ -290,6 +295,12 @@ describe('the Japanese strings', () => {
   it('of the share dialog (a catalogue of its own, page only) have the English keys too', () => {
     const problems: string[] = [];
     compare(SHARE_CATALOGUES.en, SHARE_CATALOGUES.ja, 'share', problems);
+    expect(problems).toEqual([]);
+  });
+
+  it('of the teaching page (a catalogue of its own, page only) have the English keys too', () => {
+    const problems: string[] = [];
+    compare(PAGE_CATALOGUES.en, PAGE_CATALOGUES.ja, 'page', problems);
     expect(problems).toEqual([]);
   });
 
@@ -399,7 +410,11 @@ const OTHER_STYLE = new RegExp(
 );
 
 describe('one Japanese punctuation style', () => {
-  const all = [...strings(JA), ...strings(ERRATA_JA, 'errata')];
+  const all = [
+    ...strings(JA),
+    ...strings(ERRATA_JA, 'errata'),
+    ...strings(PAGE_CATALOGUES.ja, 'page'),
+  ];
 
   it('walks every string (the functions through their sample arguments)', () => {
     expect(all.length).toBeGreaterThan(300);

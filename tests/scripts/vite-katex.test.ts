@@ -66,9 +66,20 @@ describe('renderMathML', () => {
   it('renders every page formula and every erratum', () => {
     const table = renderTable(TEX_SOURCES);
     for (const tex of Object.values(FORMULAS)) expect(table).toHaveProperty([tex]);
+    // The table keeps what is inside <semantics>; with the wrapper and the TeX annotation that
+    // src/view/math.ts puts back it is KaTeX's MathML exactly.
+    const wrap = (tex: string) =>
+      `<math xmlns="http://www.w3.org/1998/Math/MathML"><semantics>${table[tex]!}` +
+      '<annotation encoding="application/x-tex"></annotation></semantics></math>';
+    const withoutTex = (math: string) =>
+      math.replace(/(<annotation[^>]*>)[\s\S]*(<\/annotation>)/, '$1$2');
+    for (const tex of TEX_SOURCES) {
+      expect(table[tex]).not.toMatch(/<annotation|<math|<semantics/);
+      expect(wrap(tex)).toBe(withoutTex(renderMathML(tex)));
+    }
     for (const e of errata) {
-      expect(parse(table[e.printed]!).localName).toBe('math');
-      expect(parse(table[e.corrected]!).localName).toBe('math');
+      expect(parse(wrap(e.printed)).localName).toBe('math');
+      expect(parse(wrap(e.corrected)).localName).toBe('math');
     }
   });
 });

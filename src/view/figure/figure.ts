@@ -2,6 +2,7 @@ import { type Selection, select } from 'd3-selection';
 import { en, type Messages } from '../../i18n/index.ts';
 import type { Model } from '../../model/model.ts';
 import { uniqueId } from '../marks.ts';
+import { CatmullRomCurves, type Compare } from './compare.ts';
 import { drawControlHandles } from './controlHandles.ts';
 import { nearestOnCurve } from './curvePick.ts';
 import { hookedControls } from './dense.ts';
@@ -70,6 +71,8 @@ export interface FigureOptions {
   before?: boolean;
   /** No dragging, no keyboard focus, no double-click insert: the state is only shown. */
   readonly?: boolean;
+  /** A comparison curve through the same knots, before and after the move (default none). */
+  compare?: Compare;
 }
 
 /** The interactive figure of Figs. 2 and 3: draws a Model, reports drags; never solves. */
@@ -80,6 +83,7 @@ export class Figure {
   private readonly scene = new Scene();
   private readonly bands = new Bands();
   private readonly curves = new Curves();
+  private readonly crCurves: CatmullRomCurves;
   private readonly marks: Marks;
   private readonly knots: Knots;
   private readonly overlay: DragOverlay;
@@ -143,6 +147,7 @@ export class Figure {
     curve(this.layers.polygons, 'ks-polygon ks-polygon-before');
     curve(this.layers.polygons, 'ks-polygon ks-polygon-after');
     this.marks = new Marks(this.layers.marks);
+    this.crCurves = new CatmullRomCurves(this.layers.curves);
     this.box = container;
     this.qLabels = this.root.insert<SVGGElement>('g', '.ks-knots').attr('class', 'ks-q-labels');
     buildGhost(this.layers.ghost, this.markerId);
@@ -209,6 +214,7 @@ export class Figure {
         .attr('height', scene.height);
     this.overlay.lower();
     this.curves.draw(model, scene, layers);
+    this.crCurves.draw(model, scene, options.compare ?? 'none');
     const handled = this.knots.draw(model, selected, options);
     const hooked = hookedControls(model, selected, handled);
     this.marks.draw(model, scene, hooked);
@@ -258,6 +264,7 @@ export class Figure {
     }
     this.model = model;
     this.overlay.step(model, from, count, this.options.arrows);
+    this.crCurves.follow(model, this.scene);
     const o = this.options;
     const wanted = { labels: o.labels, qLabels: o.qLabels ?? true, arrows: o.arrows };
     if (this.labelScene)

@@ -1,13 +1,16 @@
 import { select } from 'd3-selection';
 import { en, type Messages } from '../../i18n/index.ts';
 import { classNameOf } from '../encoding.ts';
+import type { Compare } from '../figure/compare.ts';
 import {
   appendShapes,
   CELL,
   CELL_HEIGHT,
   classCell,
+  compareSwatches,
   type LegendData,
   type LegendShape,
+  type LegendSwatch,
   legendEntries,
   SWATCH,
 } from './legendEntries.ts';
@@ -24,6 +27,16 @@ function swatch(doc: Document, shapes: readonly LegendShape[]): SVGSVGElement {
   return svg;
 }
 
+/** One entry of the key: its swatch and its words, with the test hook `testid`. */
+function item(doc: Document, entry: LegendSwatch, testid: string): HTMLLIElement {
+  const li = doc.createElement('li');
+  li.setAttribute('data-testid', testid);
+  const span = doc.createElement('span');
+  span.textContent = entry.label;
+  li.append(swatch(doc, entry.shapes), span);
+  return li;
+}
+
 /**
  * The figure's key: line styles, the paper's marks, what × and + in one place mean, the Qᵢ
  * labels, and the encoding's five classes (encoding.ts), each drawn exactly as the figure draws
@@ -32,20 +45,20 @@ function swatch(doc: Document, shapes: readonly LegendShape[]): SVGSVGElement {
  */
 export class Legend {
   private readonly list: HTMLUListElement;
+  private compared: Compare = 'none';
 
   /** Builds the key into `container`, its words from `strings` (English by default). */
-  constructor(container: HTMLElement, strings: Messages['legend'] = en.legend) {
+  constructor(
+    container: HTMLElement,
+    private readonly strings: Messages['legend'] = en.legend,
+  ) {
     const doc = container.ownerDocument;
     const ul = select(container)
       .append('ul')
       .attr('class', 'ks-figure-legend')
       .attr('data-testid', 'legend');
     const data = legendEntries(strings);
-    data.swatches.forEach((entry, j) => {
-      const li = ul.append('li').attr('data-testid', `legend-item-${j}`);
-      li.node()!.append(swatch(doc, entry.shapes));
-      li.append('span').text(entry.label);
-    });
+    ul.node()!.append(...data.swatches.map((entry, j) => item(doc, entry, `legend-item-${j}`)));
     this.classes(ul, data.classes);
     this.list = ul.node()!;
   }
@@ -71,6 +84,21 @@ export class Legend {
       appendShapes(li.node()!.ownerDocument, g.node()!, classCell(c));
     }
     li.append('span').text(key.label);
+  }
+
+  /**
+   * Shows the comparison curve's entries (hooks `legend-cr-before`, `legend-cr-after`) after the
+   * B-spline's two while `compare` is on, and none while it is off.
+   */
+  setCompare(compare: Compare): void {
+    if (compare === this.compared) return;
+    this.compared = compare;
+    for (const li of this.list.querySelectorAll('[data-testid^="legend-cr-"]')) li.remove();
+    const doc = this.list.ownerDocument;
+    const items = compareSwatches(compare, this.strings).map((entry, j) =>
+      item(doc, entry, `legend-cr-${j ? 'after' : 'before'}`),
+    );
+    this.list.querySelector('[data-testid="legend-item-1"]')?.after(...items);
   }
 
   /** Removes the key. */

@@ -1,5 +1,6 @@
 import { select } from 'd3-selection';
 import { en, type Messages } from '../../i18n/index.ts';
+import { catmullRomD, compareFacts } from '../../model/compare.ts';
 import {
   MEASURED_DECIMALS,
   measuredDecimals,
@@ -9,6 +10,7 @@ import {
 } from '../../model/measured.ts';
 import type { Model } from '../../model/model.ts';
 import { round4, segmentControlIndices } from '../../spline/index.ts';
+import type { Compare } from '../figure/compare.ts';
 
 /** Rows shown at most; longer tables show a window around k and summarise the rest. */
 export const TABLE_WINDOW = 12;
@@ -66,6 +68,7 @@ export class Tables {
   private readonly table2: HTMLElement;
   /** The "check the paper" switch, before the tables in their section (none when detached). */
   private readonly toggle: HTMLLabelElement | null = null;
+  private compare: Compare = 'none';
 
   /**
    * Either table may be left out (null), not both: it is then built into a detached element.
@@ -111,6 +114,16 @@ export class Tables {
     if (input) input.checked = on;
   }
 
+  /**
+   * Turns the Catmull–Rom comparison on or off: Table 2's "Catmull–Rom Dᵢ" column beside the
+   * exact one (hook `data-catmull-rom` on each D row) and the paragraph under it. Redraws.
+   */
+  setCompare(compare: Compare): void {
+    if (compare === this.compare) return;
+    this.compare = compare;
+    if (this.model) this.render(this.model);
+  }
+
   /** Removes both tables and the switch. */
   destroy(): void {
     for (const el of [this.table1, this.table2]) el.replaceChildren();
@@ -153,6 +166,8 @@ export class Tables {
     }
     this.build(this.table1, cap1, h1, this.rows1, 'm', model.n + 1);
     this.build(this.table2, cap2, h2, this.rows2, 'D', segs);
+    // The comparison speaks of a knot move: not in control mode.
+    if (this.compare === 'catmull-rom' && !c) this.compareNote(model);
     this.updateMeasured(model);
   }
 
@@ -228,9 +243,17 @@ export class Tables {
       : null;
     // Table 2 only: D from the printed Table 1, where Table 2's printed values come from.
     const fromPrinted = kind === 'D' ? (model.fromPrinted?.D ?? null) : null;
-    const columns = head.length;
     // Control mode's Table 2: the knot move of P_k beside this move (D ÷ |ΔP_k|).
     const knotD = kind === 'D' ? (model.control?.knot.D ?? null) : null;
+    // Table 2 with the comparison: Catmull–Rom's D beside the exact D (column 2); it compares
+    // knot moves, so not in control mode.
+    const cr = kind === 'D' && this.compare === 'catmull-rom' && !knotD ? catmullRomD(model) : null;
+    const paperColumn = head.map((_h, c) => isPaperColumn(kind, c, knotD !== null));
+    if (cr) {
+      head = [...head.slice(0, 2), this.strings.crHead, ...head.slice(2)];
+      paperColumn.splice(2, 0, false);
+    }
+    const columns = head.length;
     el.replaceChildren();
     const rowEls = this.rowEls[kind];
     rowEls.clear();
@@ -243,7 +266,7 @@ export class Tables {
       .data(head)
       .join('th')
       .attr('scope', 'col')
-      .classed(PAPER_COLUMN, (_d, c) => isPaperColumn(kind, c, knotD !== null))
+      .classed(PAPER_COLUMN, (_d, c) => paperColumn[c]!)
       .text((d) => d);
     const tbody = table.append('tbody');
     const movedIndex = kind === 'm' ? model.k : null;
@@ -267,6 +290,7 @@ export class Tables {
           .append('td')
           .attr('class', 'ks-knot-move')
           .text(f6(knotD[r.j]));
+      if (cr) tr.attr('data-catmull-rom', String(cr[r.j])).append('td').text(f6(cr[r.j]));
       if (fromPrinted) tr.attr('data-from-printed', attr(fromPrinted[r.j]));
       const cell = tr.append('td').attr('class', PAPER_COLUMN).text(f4(pr));
       const fp = fromPrinted ? fromPrinted[r.j]! : null;
@@ -339,6 +363,31 @@ export class Tables {
         .attr('data-exact-reproduced', `${both.exact}/${both.total}`)
         .text(this.strings.provenance(count(fromP.here), both, both.from === both.total));
     }
+  }
+
+  /** The comparison's paragraph under Table 2, every number computed for this curve and move. */
+  private compareNote(model: Model): void {
+    const f = compareFacts(model);
+    if (!f) return;
+    const pct = (d: number) => (d === 1 ? '1' : `${(100 * d).toFixed(d < 1e-3 ? 3 : 1)} %`);
+    const e1 = (v: number) => v.toExponential(1).replace('e+', 'e').replace('-', '−');
+    select(this.table2)
+      .append('p')
+      .attr('class', 'ks-table-note')
+      .attr('data-testid', 'compare-note')
+      .attr('data-cr-jump', String(f.crJump.jump))
+      .attr('data-b-jump', String(f.bJump))
+      .text(
+        this.strings.compareNote(
+          f.crChanged.map(pct),
+          f.segments,
+          f.bChanged,
+          f.third ? pct(f.third.d) : null,
+          f.crJump.jump.toPrecision(3),
+          f.crJump.k,
+          e1(f.bJump),
+        ),
+      );
   }
 
   /**
