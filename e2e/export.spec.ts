@@ -187,6 +187,7 @@ test('Save tables downloads CSV with the tables’ numbers in full precision', a
     'paper',
     'measured',
     'from_printed',
+    'catmull_rom',
   ]);
   const shown = await page.evaluate(() =>
     [...document.querySelectorAll('tr[data-testid^="m-"], tr[data-testid^="D-"]')].map((r) => ({

@@ -15,7 +15,10 @@ const JAPANESE = /[\u3000-\u30ff\u3400-\u9fff\uff01-\uff5e]/;
  * English headings are written out here.
  */
 const ENGLISH = [
-  ...Object.values(CONTROLS).filter((v): v is string => typeof v === 'string'),
+  // A name (Catmull–Rom) reads the same in both languages.
+  ...Object.values(CONTROLS).filter(
+    (v): v is string => typeof v === 'string' && v !== CONTROLS.compare,
+  ),
   ...Object.values(LEGEND),
   FIGURE.title,
   TABLES.empty,

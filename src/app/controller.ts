@@ -245,11 +245,18 @@ export class Controller {
     this.replace(s, false);
   }
 
-  /** Loads a preset by id; an unknown id is reported and changes nothing. */
+  /**
+   * Loads a preset by id; an unknown id is reported and changes nothing. The toolbar's end
+   * condition and comparison stay as chosen (a preset is a figure and a knot move, so the drag
+   * mode goes back to knots).
+   */
   loadPreset(id: string): boolean {
     const s = presetState(id);
     if (!s) return this.notify('error', this.strings.unknownPreset(id));
-    return this.setState(s);
+    const { end, compare } = this.chosen;
+    const kept = choices({ ...s, end, compare });
+    if (s.curve === 'open' && s.knots.length / 2 < fewestKnots('open', end)) delete kept.end;
+    return this.setState({ ...s, ...kept });
   }
 
   /** The visible curve (after the move) as the new base, with no move: for edits that renumber knots. */

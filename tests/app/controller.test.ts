@@ -251,3 +251,58 @@ describe('Controller in control mode', () => {
     expect(c.state.mode).toBe('control');
   });
 });
+
+describe('Controller: the end condition and the comparison (issue 11)', () => {
+  it('setEnd keeps the knots and the move, solves with the new ends, and is one undo step', () => {
+    const c = new Controller(fig2());
+    const knots = Array.from(c.state.knots);
+    expect(c.setEnd('natural')).toBe(true);
+    expect(c.state).toMatchObject({ k: 6, d: [0, 14], end: 'natural' });
+    expect(Array.from(c.state.knots)).toEqual(knots);
+    expectClose(
+      c.model.controlBefore,
+      controlFromKnots(c.state.knots, 'open', undefined, 'natural'),
+      1e-12,
+    );
+    expectClose(c.model.exact!.m, shiftMultipliers(12, 6, 'open', undefined, 'natural'), 1e-15);
+    expect(c.model.paper).toBeNull(); // the paper's formulas are for its own ends
+    expect(c.model.printed).toBeNull();
+    c.undo();
+    expect('end' in c.state).toBe(false);
+    expect(c.model.printed).not.toBeNull();
+  });
+
+  it('edits, Reset, open ↔ closed and presets keep the end and the comparison', () => {
+    const c = new Controller(fig2());
+    c.setEnd('not-a-knot');
+    c.setCompare('catmull-rom');
+    c.reset();
+    c.setKnotCount(9);
+    c.addKnot('end');
+    c.setCurve('closed');
+    c.setCurve('open');
+    c.loadPreset('fig2');
+    expect(c.state).toMatchObject({ end: 'not-a-knot', compare: 'catmull-rom', k: 6 });
+  });
+
+  it('refuses not-a-knot below 4 knots, and edits that would go below, saying why', () => {
+    const notes: string[] = [];
+    const c = new Controller({
+      curve: 'open',
+      knots: Float64Array.from([0, 0, 10, 5, 20, 0]),
+      k: null,
+      d: [0, 0],
+    });
+    c.onNotice((n) => notes.push(n.text));
+    expect(c.setEnd('not-a-knot')).toBe(false);
+    expect(notes.at(-1)).toMatch(/not-a-knot end condition needs at least 4 knots/);
+    expect('end' in c.state).toBe(false);
+    c.addKnot('end');
+    expect(c.setEnd('not-a-knot')).toBe(true);
+    expect(c.removeSelected()).toBe(false); // nothing selected
+    c.selected = 2;
+    expect(c.removeSelected()).toBe(false);
+    expect(c.state.knots.length / 2).toBe(4);
+    expect(c.setKnotCount(3)).toBe(false);
+  });
+});
