@@ -149,9 +149,9 @@ export const en = {
       `Catmull–Rom is only C¹: its second derivative jumps at the knots (largest jump here: ${jump}, at P${at}); ` +
       `the B-spline’s is continuous (largest jump ${bJump}: rounding).`,
     /** Under Table 1: why its n differs from the knot count (the paper's indexing). */
-    nNote: (curve: Curve, n: number) =>
+    nNote: (curve: Curve, n: number, end: End = 'paper') =>
       curve === 'open'
-        ? `n = ${n} is the paper’s: control points Q₀ … Q${subscript(n)} (Q₀ = Q₁, Q${subscript(n)} = Q${subscript(n - 1)} by the end conditions), n − 1 knots P₁ … P${subscript(n - 1)}.`
+        ? `n = ${n} is the paper’s: control points Q₀ … Q${subscript(n)} (${end === 'paper' ? `Q₀ = Q₁, Q${subscript(n)} = Q${subscript(n - 1)} by the end conditions` : `Q₀ and Q${subscript(n)} from the ${END_NAMES[end]} end condition`}), n − 1 knots P₁ … P${subscript(n - 1)}.`
         : `n = ${n} is the paper’s: control points Q₀ … Q${subscript(n)}, n + 1 knots P₀ … P${subscript(n)}.`,
   },
   /** Visible strings of the toolbar. */
@@ -423,6 +423,9 @@ export const en = {
     /** The knots that moved and by how much of ΔQ_k (measured), e.g. "P₃, P₄, P₅: 0.167, 0.667, 0.167". */
     controlKnots: (knots: string, amounts: string) => `The knots ${knots} moved ${amounts} of ΔQ.`,
     /** Near an open end: the paper's end copy moved too. */
+    /** Near an open end under natural or not-a-knot ends: the end point follows from its row. */
+    controlEndOther: (end: End, copy: number, factor: string, k: number, amount: string | null) =>
+      `Q${subscript(copy)} follows from the ${END_NAMES[end]} end condition, so it moved ${factor.replace('-', '−')} × ΔQ${amount === null ? '' : `; knot P${subscript(k)} moved ${amount} of ΔQ, not 4/6`}.`,
     controlEnd: (copy: number, k: number, amount: string) =>
       `Q${subscript(copy)} = Q${subscript(k)} (the paper’s end condition), so Q${subscript(copy)} moved with it and knot P${subscript(k)} moved ${amount} of ΔQ, not 4/6.`,
   },

@@ -200,9 +200,9 @@ export const ja: Messages = {
       (third ? `、3 つ離れたセグメントでも ${third} 動きます。` : 'ます。') +
       `Catmull–Rom 曲線は C¹ 級にすぎず、2 階微分が節点で跳びます（ここでの最大の跳び：${jump}、P${at}）。` +
       `一様3次Bスプラインの 2 階微分は連続です（最大の跳び ${bJump}：丸め誤差）。`,
-    nNote: (curve, n) =>
+    nNote: (curve, n, end = 'paper') =>
       curve === 'open'
-        ? `n\u00a0=\u00a0${n} は論文の記号：制御点は Q₀ … Q${subscript(n)}（端点条件で Q₀ = Q₁、Q${subscript(n)} = Q${subscript(n - 1)}）、節点は P₁ … P${subscript(n - 1)} の n − 1 個です。`
+        ? `n\u00a0=\u00a0${n} は論文の記号：制御点は Q₀ … Q${subscript(n)}（${end === 'paper' ? `端点条件で Q₀ = Q₁、Q${subscript(n)} = Q${subscript(n - 1)}` : `Q₀ と Q${subscript(n)} は${END_NAMES[end]}の端点条件から`}）、節点は P₁ … P${subscript(n - 1)} の n − 1 個です。`
         : `n\u00a0=\u00a0${n} は論文の記号：制御点は Q₀ … Q${subscript(n)}、節点は P₀ … P${subscript(n)} の n + 1 個です。`,
   },
   controls: {
@@ -433,6 +433,8 @@ export const ja: Messages = {
     controlAway: (away, percent) => `、${away} 番目に離れたセグメントは ${percent} 動きます。`,
     controlStop: 'ます。',
     controlKnots: (knots, amounts) => `節点 ${knots} は ΔQ の ${amounts} 倍動きました。`,
+    controlEndOther: (end, copy, factor, k, amount) =>
+      `Q${subscript(copy)} は${END_NAMES[end]}の端点条件から決まるため、ΔQ の ${factor.replace('-', '−')} 倍動きました${amount === null ? '' : `。節点 P${subscript(k)} は 4/6 ではなく ΔQ の ${amount} 倍動きました`}。`,
     controlEnd: (copy, k, amount) =>
       `論文の端の条件 Q${subscript(copy)} = Q${subscript(k)} により Q${subscript(copy)} も一緒に動き、節点 P${subscript(k)} は 4/6 ではなく ΔQ の ${amount} 倍動きました。`,
   },

@@ -55,11 +55,18 @@ export function describeControlMove(
       slots.map((j) => amount(j).toFixed(3)).join(', '),
     ),
   ];
-  // Near an open end the paper's copy Q_0 = Q_1 (or Q_n = Q_{n−1}) moved with Q_k.
-  if (model.curve === 'open') {
+  // Near an open end the paper's copy Q_0 = Q_1 (or Q_n = Q_{n−1}) moved with Q_k; under
+  // another end condition Q_0 (Q_n) follows from its row, by the factor c.m says.
+  if (model.curve === 'open' && model.end === 'paper') {
     const copy = c.m[0] !== 0 ? 0 : c.m[model.n] !== 0 ? model.n : -1;
     if (copy >= 0 && (k === 1 || k === model.n - 1))
       parts.push(S.controlEnd(copy, k, amount(k - model.first).toFixed(3)));
+  } else if (model.curve === 'open') {
+    const mine = amount(k - model.first);
+    const odd = Math.abs(mine - 4 / 6) > 1e-9 ? mine.toFixed(3) : null;
+    for (const copy of [0, model.n])
+      if (c.m[copy] !== 0)
+        parts.push(S.controlEndOther(model.end, copy, c.m[copy]!.toFixed(3), k, odd));
   }
   return joinSentences(parts);
 }

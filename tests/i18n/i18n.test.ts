@@ -167,6 +167,10 @@ const SAMPLES: Record<string, unknown[][]> = {
   'announce.controlAway': [[3, '3.7 %']],
   'announce.controlKnots': [['P₃, P₄, P₅', '0.167, 0.667, 0.167']],
   'announce.controlEnd': [[0, 1, '0.833']],
+  'announce.controlEndOther': [
+    ['natural', 0, '2.000', 1, '1.000'],
+    ['not-a-knot', 12, '-6.000', 10, null],
+  ],
   'figure.control': [[4, '1.00', '−2.50']],
   'controller.keptControl': [[4, '2', '−1.5']],
   'controller.modeSwitched': [['knot'], ['control']],
@@ -231,6 +235,8 @@ const SAMPLES: Record<string, unknown[][]> = {
   'tables.nNote': [
     ['open', 12],
     ['closed', 11],
+    ['open', 12, 'natural'],
+    ['open', 12, 'not-a-knot'],
   ],
   'tables.compareNote': [
     [['1', '1', '7.4 %', '7.4 %'], 10, 10, '3.7 %', '12.3', 6, '1.2e−14'],

@@ -38,6 +38,18 @@ describe('control mode in words', () => {
     expect(text).toContain('knot P₁ moved 0.833 of ΔQ, not 4/6.');
   });
 
+  it('under the natural and not-a-knot ends says how far Q₀ followed, from the model', () => {
+    const natural = describeMove(buildModel({ ...fig2(1, [2, 0]), end: 'natural' }));
+    // Q₀ = 2Q₁ − Q₂: Q₀ moves 2ΔQ; P₁ = (Q₀ + 4Q₁ + Q₂)/6 moves (2 + 4)/6 = 1 of ΔQ.
+    expect(natural).toContain(
+      'Q₀ follows from the natural end condition, so it moved 2.000 × ΔQ; knot P₁ moved 1.000 of ΔQ, not 4/6.',
+    );
+    expect(natural).not.toContain('paper’s end condition');
+    // Not-a-knot: Q₀ = 4Q₁ − 6Q₂ + 4Q₃ − Q₄, so moving Q₂ moves Q₀ by −6 ΔQ.
+    const nak = describeMove(buildModel({ ...fig2(2, [2, 0]), end: 'not-a-knot' }));
+    expect(nak).toContain('Q₀ follows from the not-a-knot end condition, so it moved −6.000 × ΔQ');
+  });
+
   it('says nothing moved yet, and speaks Japanese', () => {
     expect(describeMove(buildModel(fig2(null, [0, 0])))).toMatch(/drag a control point/);
     expect(describeMove(buildModel(fig2(4, [0, 0])))).toMatch(/Q₄ is selected/);

@@ -346,7 +346,7 @@ export class Tables {
         .append('p')
         .attr('class', 'ks-table-note')
         .attr('data-testid', 'n-note')
-        .text(this.strings.nNote(model.curve, model.n));
+        .text(this.strings.nNote(model.curve, model.n, model.end));
     const fromP = model.fromPrinted;
     if (kind === 'D' && fromP) {
       const count = (p: typeof fromP.here) => ({
