@@ -62,7 +62,7 @@ for (const preset of ['fig2', 'fig3'])
     await open(page, `preset=${preset}&panels=figure`);
     expect(await visibleControls(page)).toEqual(MINIMAL);
     await open(page, `preset=${preset}&panels=figure&toolbar=full`);
-    expect((await visibleControls(page)).length).toBe(preset === 'fig2' ? 19 : 17);
+    expect((await visibleControls(page)).length).toBe(preset === 'fig2' ? 23 : 20);
     await open(page, `preset=${preset}&panels=figure&toolbar=none`);
     expect(await visibleControls(page)).toEqual([]);
     await open(page, `preset=${preset}&toolbar=minimal`);

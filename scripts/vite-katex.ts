@@ -1,3 +1,4 @@
+import { fileURLToPath } from 'node:url';
 import katex from 'katex';
 import type { Plugin } from 'vite';
 import { TEX_SOURCES } from '../src/model/formulas.ts';
@@ -68,6 +69,30 @@ export function renderTable(sources: readonly string[]): Record<string, string> 
   return table;
 }
 
+const FORMULAS_MODULE = fileURLToPath(new URL('../src/model/formulas.ts', import.meta.url));
+
+/**
+ * The virtual module's code. For the page's own formulas (`fromFormulas`) the TeX keys are not
+ * written out again: the module imports TEX_SOURCES, whose strings the bundle holds anyway (the
+ * formulas and the errata), and pairs them with the MathML in the same order.
+ */
+export function tableModule(sources: readonly string[], fromFormulas: boolean): string {
+  const table = renderTable(sources);
+  if (!fromFormulas)
+    return `export const mathml = ${JSON.stringify(table, null, 1)};\nexport default mathml;\n`;
+  const inner = JSON.stringify(
+    sources.map((tex) => table[tex]!),
+    null,
+    1,
+  );
+  return (
+    `import { TEX_SOURCES } from ${JSON.stringify(FORMULAS_MODULE)};\n` +
+    `const inner = ${inner};\n` +
+    'export const mathml = Object.fromEntries(TEX_SOURCES.map((tex, i) => [tex, inner[i]]));\n' +
+    'export default mathml;\n'
+  );
+}
+
 /** Options of `knotshiftMath`. */
 export interface KnotshiftMathOptions {
   /** The TeX strings to render; defaults to `TEX_SOURCES` (page formulas and errata). */
@@ -90,7 +115,7 @@ export function knotshiftMath(options: KnotshiftMathOptions = {}): Plugin {
     load(id) {
       if (id !== RESOLVED_ID) return null;
       // Rendered once per build or server start; a bad formula fails the build here.
-      code ??= `export const mathml = ${JSON.stringify(renderTable(sources), null, 1)};\nexport default mathml;\n`;
+      code ??= tableModule(sources, options.sources === undefined);
       return code;
     },
   };

@@ -272,16 +272,20 @@ export class Controller {
     const from = this.state.curve;
     if (curve === from) return false;
     const knots = this.committedKnots();
-    const fewest = fewestKnots(curve, this.chosen.end);
-    if (knots.length / 2 < fewest) {
-      return curve === 'closed'
-        ? this.notify('error', this.strings.closedNeeds(fewest))
-        : this.notify('error', this.strings.endNeeds(this.chosen.end ?? 'paper', fewest));
+    if (knots.length / 2 < fewestKnots(curve, undefined))
+      return this.notify('error', this.strings.closedNeeds(fewestKnots(curve, undefined)));
+    // An open curve too short for the end condition kept from before gets the paper's ends
+    // (a closed curve's Ends menu is hidden, so that condition could not be changed there).
+    let chosen = this.chosen;
+    let endNote: string | null = null;
+    if (curve === 'open' && knots.length / 2 < fewestKnots('open', chosen.end)) {
+      chosen = choices({ ...this.state, end: 'paper' });
+      endNote = this.strings.endSet('paper');
     }
     this.endShift();
     if (this.selected !== null) this.selected = knotSlot(from, this.selected) + firstIndex(curve);
-    this.say(this.keptNote(), this.strings.switched(curve));
-    this.replace({ ...this.chosen, curve, knots, k: null, d: [0, 0] });
+    this.say(this.keptNote(), this.strings.switched(curve), endNote);
+    this.replace({ ...chosen, curve, knots, k: null, d: [0, 0] });
     return true;
   }
 

@@ -192,7 +192,7 @@ export function mountApp(
             if (controller.loadPreset(id)) presetId = id;
             render();
           },
-          curve: (c) => controller.setCurve(c),
+          curve: (c) => controller.setCurve(c) || updateControls(),
           end: (e) => controller.setEnd(e) || updateControls(),
           compare: (c) => controller.setCompare(c),
           knotCount: (n) => controller.setKnotCount(n),
@@ -357,6 +357,7 @@ export function mountApp(
       m.n,
       m.k,
       m.mode === 'control' ? describeMove(m, D.announce) : null,
+      m.end,
     );
     checkMath();
     const k = controller.shifting;

@@ -51,7 +51,8 @@ export function tablesCsv(model: Model): string {
   if (model.exact) {
     const mm = measuredMultipliers(model);
     const md = measuredDifferences(model);
-    const cr = catmullRomD(model);
+    // Catmull–Rom's D is a knot move's: none beside a control point's move.
+    const cr = model.mode === 'control' ? null : catmullRomD(model);
     model.exact.m.forEach((v, i) => {
       const fp = model.fromPrinted?.m[i];
       row('m', i, v, model.printed?.multipliers[i], model.paper?.m[i], mm?.[i], fp);

@@ -19,6 +19,13 @@ const END_NAMES: Record<End, string> = {
   'not-a-knot': 'not-a-knot',
 };
 
+/** The end conditions in the Ends menu and the Ends compared view's heads. */
+const END_LABELS: Record<End, string> = {
+  paper: 'paper (Q₀ = Q₁)',
+  natural: 'natural',
+  'not-a-knot': 'not-a-knot',
+};
+
 const SUBSCRIPTS = '₀₁₂₃₄₅₆₇₈₉';
 /** 1 → "first", 2 → "second", 3 → "third"; then "4th", … (up to 20th). */
 const ordinal = (i: number): string => ['first', 'second', 'third'][i - 1] ?? `${i}th`;
@@ -50,16 +57,12 @@ export const en = {
   /** The "Ends compared" view under Table 1 (issue 11). */
   ends: {
     summary: 'Ends compared: m and D under the three end conditions',
-    names: {
-      paper: 'paper (Q₀ = Q₁)',
-      natural: 'natural',
-      'not-a-knot': 'not-a-knot',
-    } as Record<End, string>,
+    names: END_LABELS,
     note: (k: number, paper: string, natural: string, notAKnot: string, limit: string) =>
-      `For a move of knot P${k}: m${subscript(k)} = ${paper} with the paper's ends, ${natural} natural, ${notAKnot} not-a-knot. ` +
+      `For a move of knot P${subscript(k)}: m${subscript(k)} = ${paper} with the paper's ends, ${natural} natural, ${notAKnot} not-a-knot. ` +
       `At k = 1 the paper's end gives 3 − √3 = ${limit} on a long curve; the natural end gives exactly 1 (Q₁ = P₁).`,
-    mCaption: (k: number) => `Multipliers m_i near k = ${k}`,
-    dCaption: (k: number) => `Segment differences D_i near k = ${k}`,
+    mCaption: (k: number) => `Multipliers mᵢ near k = ${k}`,
+    dCaption: (k: number) => `Segment differences Dᵢ near k = ${k}`,
   },
   /** Visible strings of the tables. */
   tables: {
@@ -148,6 +151,9 @@ export const en = {
       (third ? `, the third away by ${third}. ` : '. ') +
       `Catmull–Rom is only C¹: its second derivative jumps at the knots (largest jump here: ${jump}, at P${at}); ` +
       `the B-spline’s is continuous (largest jump ${bJump}: rounding).`,
+    /** How d3-shape draws Catmull–Rom's open ends (catmullRom.ts). */
+    crOpenEnds:
+      'At an open end d3 draws Catmull–Rom as if the knot before the first were the second (P₀ = P₂), and likewise at the last.',
     /** Under Table 1: why its n differs from the knot count (the paper's indexing). */
     nNote: (curve: Curve, n: number, end: End = 'paper') =>
       curve === 'open'
@@ -165,10 +171,7 @@ export const en = {
     end: 'Ends',
     endHelp:
       "The open curve's end condition: the paper's (Q₀ = Q₁), natural (no curvature at the end knots) or not-a-knot.",
-    ends: { paper: 'paper (Q₀ = Q₁)', natural: 'natural', 'not-a-knot': 'not-a-knot' } as Record<
-      End,
-      string
-    >,
+    ends: END_LABELS,
     compare: 'Catmull–Rom',
     compareHelp:
       'Also draw the Catmull–Rom spline through the same knots, before and after the move.',
@@ -289,6 +292,8 @@ export const en = {
   findingsPanel: {
     heading: 'What the paper found — with this curve’s numbers',
     prompt: 'Drag a knot to see the paper’s four findings stated with the numbers of this curve.',
+    otherEnd:
+      'The paper’s findings are for its own ends (Q₀ = Q₁): choose them under Ends to see them with this curve’s numbers, or compare the three conditions under Table 1.',
     listSeparator: ', ',
     emptyList: '—',
     erratumLink: 'See the erratum.',

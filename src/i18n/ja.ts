@@ -14,6 +14,13 @@ import {
 
 const curveName = (curve: Curve) => (curve === 'open' ? '開曲線' : '閉曲線');
 
+/** 端点メニューと比較表の見出し。 */
+const END_LABELS: Record<End, string> = {
+  paper: '論文（Q₀ = Q₁）',
+  natural: '自然端',
+  'not-a-knot': 'not-a-knot',
+};
+
 /** 端点条件の名前。 */
 const END_NAMES: Record<End, string> = {
   paper: '論文（Q₀ = Q₁）',
@@ -150,12 +157,12 @@ export const ja: Messages = {
   },
   ends: {
     summary: '端点条件の比較：3つの端点条件での m と D',
-    names: { paper: '論文（Q₀ = Q₁）', natural: '自然端', 'not-a-knot': 'not-a-knot' },
+    names: END_LABELS,
     note: (k, paper, natural, notAKnot, limit) =>
-      `節点 P${k} の移動では、m${subscript(k)} は論文の端点条件で ${paper}、自然端で ${natural}、not-a-knot で ${notAKnot} です。` +
+      `節点 P${subscript(k)} の移動では、m${subscript(k)} は論文の端点条件で ${paper}、自然端で ${natural}、not-a-knot で ${notAKnot} です。` +
       `k = 1 のとき、論文の端点条件では長い曲線で 3 − √3 = ${limit} に、自然端ではちょうど 1（Q₁ = P₁）になります。`,
-    mCaption: (k) => `k = ${k} 付近の係数 m_i`,
-    dCaption: (k) => `k = ${k} 付近の相違量 D_i`,
+    mCaption: (k) => `k = ${k} 付近の係数 mᵢ`,
+    dCaption: (k) => `k = ${k} 付近の相違量 Dᵢ`,
   },
   tables: {
     caption1: (m) => `表1 — ΔQᵢ = mᵢ ΔPₖ${setting(m)}`,
@@ -200,6 +207,8 @@ export const ja: Messages = {
       (third ? `、3 つ離れたセグメントでも ${third} 動きます。` : 'ます。') +
       `Catmull–Rom 曲線は C¹ 級にすぎず、2 階微分が節点で跳びます（ここでの最大の跳び：${jump}、P${at}）。` +
       `一様3次Bスプラインの 2 階微分は連続です（最大の跳び ${bJump}：丸め誤差）。`,
+    crOpenEnds:
+      '開曲線の端では、d3 は最初の節点の前に2番目の節点があるもの（P₀ = P₂）として Catmull–Rom 曲線を描きます。最後の端も同様です。',
     nNote: (curve, n, end = 'paper') =>
       curve === 'open'
         ? `n\u00a0=\u00a0${n} は論文の記号：制御点は Q₀ … Q${subscript(n)}（${end === 'paper' ? `端点条件で Q₀ = Q₁、Q${subscript(n)} = Q${subscript(n - 1)}` : `Q₀ と Q${subscript(n)} は${END_NAMES[end]}の端点条件から`}）、節点は P₁ … P${subscript(n - 1)} の n − 1 個です。`
@@ -214,7 +223,7 @@ export const ja: Messages = {
     closed: '閉曲線',
     end: '端点',
     endHelp: '開曲線の端点条件：論文の条件（Q₀ = Q₁）、自然端（端の節点で曲率 0）、not-a-knot。',
-    ends: { paper: '論文（Q₀ = Q₁）', natural: '自然端', 'not-a-knot': 'not-a-knot' },
+    ends: END_LABELS,
     compare: 'Catmull–Rom',
     compareHelp: '同じ節点を通る Catmull–Rom 曲線も、移動の前後で描きます。',
     knots: '節点数',
@@ -318,6 +327,8 @@ export const ja: Messages = {
   findingsPanel: {
     heading: '論文の結論（この曲線の数値で）',
     prompt: '節点をドラッグすると、論文の四つの結論をこの曲線の数値で示します。',
+    otherEnd:
+      '論文の結果は論文の端点条件（Q₀ = Q₁）についてのものです。「端点」で論文の条件を選ぶとこの曲線の数値で示します。3つの条件の比較は表1の下にあります。',
     // Lists of numbers keep the comma: numbers look the same in both languages.
     listSeparator: ', ',
     emptyList: '—',

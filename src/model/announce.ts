@@ -35,11 +35,18 @@ export function describeMove(model: Model, strings: Messages['announce'] = en.an
     S.moved(k, dist.toFixed(2), (Math.abs(mk) * dist).toFixed(2), mk.toFixed(3), near),
   ];
   // Walk away from k on the side with more room: an open curve's own control points are Q_1…Q_{n−1}
-  // (Q_0 and Q_n only copy their neighbours); a closed one stops before the walk meets itself.
+  // (Q_0 and Q_n follow from the end condition); a closed one stops before the walk meets itself.
   const room = (side: number) =>
     model.curve === 'closed' ? Math.floor((count - 1) / 2) : side > 0 ? model.n - 1 - k : k - 1;
   const side = room(1) >= room(-1) ? 1 : -1;
-  const steps = Math.min(3, room(side));
+  let steps = Math.min(3, room(side));
+  // A step to a control point that did not move (not-a-knot's Q_2 ignores a far knot) ends the
+  // walk: no ratio can be taken past it.
+  for (let s = 1; s < steps; s++)
+    if (Math.abs(dq(k + side * s)) <= 1e-12 * Math.abs(mk)) {
+      steps = s;
+      break;
+    }
   if (steps > 0) {
     const values = Array.from({ length: steps + 1 }, (_, s) => dq(k + side * s));
     const ratios = values.slice(1).map((v, s) => v / values[s]!);

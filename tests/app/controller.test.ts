@@ -306,3 +306,21 @@ describe('Controller: the end condition and the comparison (issue 11)', () => {
     expect(c.setKnotCount(3)).toBe(false);
   });
 });
+
+describe('Controller: closed → open with an end condition the curve is too short for', () => {
+  it('switches with the paper’s ends and says so (the Ends menu is hidden on a closed curve)', () => {
+    const notes: string[] = [];
+    const c = new Controller({
+      curve: 'closed',
+      knots: Float64Array.from([0, 0, 10, 0, 0, 10]),
+      k: null,
+      d: [0, 0],
+      end: 'not-a-knot',
+    });
+    c.onNotice((n) => notes.push(n.text));
+    expect(c.setCurve('open')).toBe(true);
+    expect(c.state.curve).toBe('open');
+    expect('end' in c.state).toBe(false);
+    expect(notes.at(-1)).toMatch(/End condition: paper's \(Q₀ = Q₁\)\./);
+  });
+});

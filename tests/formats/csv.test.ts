@@ -110,3 +110,13 @@ describe('tablesCsv', () => {
     }
   });
 });
+
+describe('tablesCsv in control mode', () => {
+  it('leaves catmull_rom empty: Catmull–Rom’s D is a knot move’s, not a control point’s', () => {
+    const rows = csvParse(
+      tablesCsv(buildModel({ ...presetState('fig2')!, mode: 'control', k: 4, d: [0, 8] })),
+    );
+    expect(rows.filter((r) => r.table === 'D').every((r) => r.catmull_rom === '')).toBe(true);
+    expect(rows.filter((r) => r.table === 'D').some((r) => r.exact !== '0')).toBe(true);
+  });
+});

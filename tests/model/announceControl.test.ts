@@ -68,3 +68,18 @@ describe('control mode in words', () => {
     expect(text).toContain(`the third one away by ${pct} %.`);
   });
 });
+
+describe('describeMove under not-a-knot ends', () => {
+  it('stops the step-by-step ratios at a control point that did not move (no Infinity)', () => {
+    const text = describeMove(
+      buildModel({
+        curve: 'open',
+        knots: Float64Array.from([0, 0, 10, 0, 20, 5, 30, 0, 40, 0]),
+        k: 2,
+        d: [0, 8],
+        end: 'not-a-knot',
+      }),
+    );
+    expect(text).not.toMatch(/Infinity|NaN/);
+  });
+});

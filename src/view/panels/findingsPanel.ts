@@ -3,7 +3,7 @@ import { en, type Messages } from '../../i18n/index.ts';
 import { sentenceGap } from '../../i18n/lang.ts';
 import { type Finding, findings } from '../../model/findings.ts';
 import { FORMULAS } from '../../model/formulas.ts';
-import type { Curve } from '../../spline/index.ts';
+import type { Curve, End } from '../../spline/index.ts';
 import { mathNode } from '../math.ts';
 
 /** The findings panel: call `update` whenever the curve, n or the moved knot changes. */
@@ -15,7 +15,11 @@ export interface FindingsPanel {
    * `control`: control mode's words about the move of Q_k (issue 11), shown first; the paper's
    * findings below are then those of the knot move of P_k it is compared with.
    */
-  update(curve: Curve, n: number, k: number | null, control?: string | null): void;
+  /**
+   * `end`: the open curve's end condition; the paper's findings are for its own ends, so under
+   * another the panel says so instead of numbers that would not be this figure's.
+   */
+  update(curve: Curve, n: number, k: number | null, control?: string | null, end?: End): void;
   /** Removes the panel. */
   destroy(): void;
 }
@@ -181,9 +185,12 @@ export function createFindingsPanel(
   return {
     element,
     destroy: () => element.remove(),
-    update(curve, n, k, control = null) {
-      prompt.hidden = k !== null;
-      list.hidden = k === null;
+    update(curve, n, k, control = null, end = 'paper') {
+      const other = curve === 'open' && end !== 'paper';
+      prompt.textContent = other ? strings.otherEnd : strings.prompt;
+      prompt.hidden = k !== null && !other;
+      list.hidden = k === null || other;
+      if (other) return;
       let first = items.get('control');
       if (control !== null && k !== null) {
         if (!first) {

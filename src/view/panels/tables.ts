@@ -386,7 +386,7 @@ export class Tables {
           f.crJump.jump.toPrecision(3),
           f.crJump.k,
           e1(f.bJump),
-        ),
+        ) + (model.curve === 'open' ? ` ${this.strings.crOpenEnds}` : ''),
       );
   }
 

@@ -63,7 +63,7 @@ describe('EndsView', () => {
       expect(Number(row.querySelector(`[data-${end}]`)!.getAttribute(`data-${end}`))).toBe(
         shiftMultipliers(model.n, k, 'open', undefined, end)[k],
       );
-    expect(details.querySelector('[data-testid="ends-note"]')!.textContent).toContain(`knot P${k}`);
+    expect(details.querySelector('[data-testid="ends-note"]')!.textContent).toContain('knot P₆');
   });
 
   it('is hidden for a closed curve and with no move', () => {
