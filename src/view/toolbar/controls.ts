@@ -107,19 +107,7 @@ export class Controls {
         .classed('ks-stress', p.stress ?? false)
         .property('hidden', p.stress ?? false);
     sel.on('change', (e: Event) => h.preset((e.target as HTMLSelectElement).value));
-    const fs = g1.append('fieldset').attr('class', 'ks-curve-kind');
-    fs.append('legend').text(S.curve);
-    const name = uniqueId('ks-curve');
-    for (const c of ['open', 'closed'] as const) {
-      const l = fs.append('label');
-      l.append('input')
-        .attr('type', 'radio')
-        .attr('name', name)
-        .attr('value', c)
-        .attr('data-testid', `curve-${c}`)
-        .on('change', () => h.curve(c));
-      l.append('span').text(S[c]);
-    }
+    radios(g1, 'ks-curve-kind', S.curve, 'curve', ['open', 'closed'], S, (c) => h.curve(c));
     const onEnd = h.end;
     if (onEnd) {
       // An open curve's end condition (hidden for a closed curve, which has no ends).
@@ -175,19 +163,10 @@ export class Controls {
     onMode: (mode: 'knot' | 'control') => void,
   ) {
     const S = this.strings;
-    const fs = parent.append('fieldset').attr('class', 'ks-mode').attr('data-testid', 'mode');
-    fs.append('legend').text(S.drag);
-    const name = uniqueId('ks-mode');
-    for (const m of ['knot', 'control'] as const) {
-      const l = fs.append('label');
-      l.append('input')
-        .attr('type', 'radio')
-        .attr('name', name)
-        .attr('value', m)
-        .attr('data-testid', `mode-${m}`)
-        .on('change', () => onMode(m));
-      l.append('span').text(S.dragNames[m]);
-    }
+    radios(parent, 'ks-mode', S.drag, 'mode', ['knot', 'control'], S.dragNames, onMode).attr(
+      'data-testid',
+      'mode',
+    );
   }
 
   private fitViewButton(
@@ -298,4 +277,33 @@ export class Controls {
         ).property('checked', s.layers[name]);
     r.select('[data-testid="remove-knot"]').attr('title', this.strings.removeHelp(s.selected));
   }
+}
+
+/**
+ * A fieldset of radio buttons (`{prefix}-{value}` test ids) under `legend`, each labelled
+ * `names[value]`, calling `on(value)` when chosen: the toolbar's Curve and Drag switches.
+ */
+function radios<T extends string>(
+  parent: ReturnType<typeof select<HTMLDivElement, unknown>>,
+  cls: string,
+  legend: string,
+  prefix: string,
+  values: readonly T[],
+  names: Record<T, string>,
+  on: (value: T) => void,
+) {
+  const fs = parent.append('fieldset').attr('class', cls);
+  fs.append('legend').text(legend);
+  const name = uniqueId(cls);
+  for (const v of values) {
+    const l = fs.append('label');
+    l.append('input')
+      .attr('type', 'radio')
+      .attr('name', name)
+      .attr('value', v)
+      .attr('data-testid', `${prefix}-${v}`)
+      .on('change', () => on(v));
+    l.append('span').text(names[v]);
+  }
+  return fs;
 }
