@@ -33,45 +33,43 @@ function devBundles(): Plugin {
 }
 
 /**
- * d3-zoom imports d3-transition only to interrupt zoom transitions, and d3-interpolate only to
- * animate them; the figure never starts one (src/view/figure/noTransitions.ts): built bundles get
- * a no-op `interrupt` and a throwing `interpolateZoom` instead (−4.4 kB gzip, and d3-color's 4 kB).
- * Only d3-zoom's imports are redirected; anything else importing these gets the real ones.
+ * Some d3 imports a d3 package makes, redirected to our own module (for that importer only:
+ * anything else importing these packages gets the real ones):
+ * - d3-zoom imports d3-transition only to interrupt zoom transitions, and d3-interpolate only to
+ *   animate them; the figure never starts one, so it gets a no-op `interrupt` and a throwing
+ *   `interpolateZoom` (src/view/figure/noTransitions.ts; −4.4 kB gzip);
+ * - d3-scale's default interpolator is d3-interpolate's general one (numbers, colours, dates,
+ *   strings), which brings d3-color (4 kB); every scale here maps numbers to pixels, so it gets
+ *   number interpolation alone (src/view/scaleNumbers.ts, tested against d3-interpolate).
  */
-function d3ZoomWithoutTransitions(): Plugin {
-  const stub = fileURLToPath(new URL('./src/view/figure/noTransitions.ts', import.meta.url));
-  return {
-    name: 'knotshift-d3-zoom-without-transitions',
-    enforce: 'pre',
-    resolveId(source, importer) {
-      const fromZoom = importer?.includes('/node_modules/d3-zoom/');
-      if (fromZoom && (source === 'd3-transition' || source === 'd3-interpolate')) return stub;
-      return null;
-    },
-  };
-}
+const D3_REDIRECTS: { importer: string; sources: string[]; to: string }[] = [
+  {
+    importer: 'd3-zoom',
+    sources: ['d3-transition', 'd3-interpolate'],
+    to: 'src/view/figure/noTransitions.ts',
+  },
+  { importer: 'd3-scale', sources: ['d3-interpolate'], to: 'src/view/scaleNumbers.ts' },
+];
 
-/**
- * d3-scale's default interpolator is d3-interpolate's general one (numbers, colours, dates,
- * strings), which brings d3-color; every scale here maps numbers to pixels, so built bundles get
- * number interpolation alone (src/view/scaleNumbers.ts, tested against d3-interpolate).
- */
-function d3ScaleNumbersOnly(): Plugin {
-  const numbers = fileURLToPath(new URL('./src/view/scaleNumbers.ts', import.meta.url));
+function d3Redirects(): Plugin {
+  const rules = D3_REDIRECTS.map((r) => ({
+    ...r,
+    importer: `/node_modules/${r.importer}/`,
+    to: fileURLToPath(new URL(`./${r.to}`, import.meta.url)),
+  }));
   return {
-    name: 'knotshift-d3-scale-numbers-only',
+    name: 'knotshift-d3-redirects',
     enforce: 'pre',
     resolveId(source, importer) {
-      if (source === 'd3-interpolate' && importer?.includes('/node_modules/d3-scale/'))
-        return numbers;
-      return null;
+      const rule = rules.find((r) => importer?.includes(r.importer) && r.sources.includes(source));
+      return rule?.to ?? null;
     },
   };
 }
 
 export default defineConfig({
   // TeX → MathML at build time (virtual:knotshift-math), so KaTeX never reaches the browser.
-  plugins: [knotshiftMath(), devBundles(), d3ZoomWithoutTransitions(), d3ScaleNumbersOnly()],
+  plugins: [knotshiftMath(), devBundles(), d3Redirects()],
   // Pre-bundled packages per checkout, not in node_modules/.vite: worktrees share one node_modules
   // (a symlink), and a dev server re-optimizing there breaks the imports of every other one.
   cacheDir: '.vite',

@@ -40,10 +40,8 @@ export const PAPER_COLUMN = 'ks-paper';
 export const CHECK_PAPER = 'ks-check-paper';
 
 /** What a table's header cell is: the paper's (shown on "check the paper") or a student's. */
-const isPaperColumn = (kind: 'm' | 'D', column: number, knotColumn = false) =>
-  kind === 'm'
-    ? column === 2 || column === 3
-    : column >= 2 + +knotColumn && column <= 4 + +knotColumn;
+const isPaperColumn = (kind: 'm' | 'D', column: number) =>
+  kind === 'm' ? column === 2 || column === 3 : column >= 2 && column <= 4;
 
 /** The tables' column policy: exact and measured, and the paper's columns on request. */
 export interface TablesOptions {
@@ -153,16 +151,16 @@ export class Tables {
     const segs = model.exact.D.length;
     this.rows2 = windowRows(segs, model.k - model.first, model.first, cyclic, -0.5);
     const S = this.strings;
-    // Control mode: the move of Q_k, its D beside the knot move's (a column after the exact D).
+    // Control mode: the move of Q_k (its D gets the knot move's beside it, see build).
     const c = model.mode === 'control';
     const [cap1, cap2] = c
       ? [S.caption1Control(model), S.caption2Control(model)]
       : [S.caption1(model), S.caption2(model)];
     const [h1, h2] = [[...S.head1], [...S.head2]];
     if (c) {
-      const [dq, dQ, dP] = S.headControl;
+      const [dq, dQ] = S.headControl;
       h1[1] = dq!;
-      h2.splice(1, 1, dQ!, dP!);
+      h2[1] = dQ!;
     }
     this.build(this.table1, cap1, h1, this.rows1, 'm', model.n + 1);
     this.build(this.table2, cap2, h2, this.rows2, 'D', segs);
@@ -243,14 +241,18 @@ export class Tables {
       : null;
     // Table 2 only: D from the printed Table 1, where Table 2's printed values come from.
     const fromPrinted = kind === 'D' ? (model.fromPrinted?.D ?? null) : null;
-    // Control mode's Table 2: the knot move of P_k beside this move (D ÷ |ΔP_k|).
+    // Table 2's one column beside the exact D (column 2): in control mode the knot move of P_k
+    // (D ÷ |ΔP_k|); with the comparison on, Catmull–Rom's D, which compares knot moves only.
     const knotD = kind === 'D' ? (model.control?.knot.D ?? null) : null;
-    // Table 2 with the comparison: Catmull–Rom's D beside the exact D (column 2); it compares
-    // knot moves, so not in control mode.
-    const cr = kind === 'D' && this.compare === 'catmull-rom' && !knotD ? catmullRomD(model) : null;
-    const paperColumn = head.map((_h, c) => isPaperColumn(kind, c, knotD !== null));
-    if (cr) {
-      head = [...head.slice(0, 2), this.strings.crHead, ...head.slice(2)];
+    const cr = kind === 'D' && !knotD && this.compare === 'catmull-rom' ? catmullRomD(model) : null;
+    const extra = knotD
+      ? { head: this.strings.headControl[2]!, values: knotD, data: 'data-knot-move' }
+      : cr
+        ? { head: this.strings.crHead, values: cr, data: 'data-catmull-rom' }
+        : null;
+    const paperColumn = head.map((_h, c) => isPaperColumn(kind, c));
+    if (extra) {
+      head = [...head.slice(0, 2), extra.head, ...head.slice(2)];
       paperColumn.splice(2, 0, false);
     }
     const columns = head.length;
@@ -285,12 +287,8 @@ export class Tables {
       rowEls.set(r.i, tr.node()!);
       tr.append('th').attr('scope', 'row').text(r.i);
       tr.append('td').text(f6(e));
-      if (knotD)
-        tr.attr('data-knot-move', String(knotD[r.j]))
-          .append('td')
-          .attr('class', 'ks-knot-move')
-          .text(f6(knotD[r.j]));
-      if (cr) tr.attr('data-catmull-rom', String(cr[r.j])).append('td').text(f6(cr[r.j]));
+      if (extra)
+        tr.attr(extra.data, String(extra.values[r.j])).append('td').text(f6(extra.values[r.j]));
       if (fromPrinted) tr.attr('data-from-printed', attr(fromPrinted[r.j]));
       const cell = tr.append('td').attr('class', PAPER_COLUMN).text(f4(pr));
       const fp = fromPrinted ? fromPrinted[r.j]! : null;
