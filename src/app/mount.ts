@@ -26,6 +26,7 @@ import { Controls } from '../view/toolbar/controls.ts';
 import { linkUrl } from './address.ts';
 import { Controller } from './controller.ts';
 import { exportHandlers } from './exportHandlers.ts';
+import type { ExtrasFactory } from './extras.ts';
 import { knotKeyHandler, shortcutHandler } from './keys.ts';
 import { endShiftOnLeave, Listeners } from './listeners.ts';
 import { presetOfCurve } from './presetName.ts';
@@ -64,6 +65,8 @@ export interface MountOptions {
   checkPaper?: boolean;
   /** Called when the person turns "check the paper" on or off (the page remembers it). */
   onCheckPaper?(on: boolean): void;
+  /** Page-only parts (the teaching page's, issue 12), built after the widget's own. */
+  extras?: ExtrasFactory;
 }
 
 /** A mounted knotshift widget: the figure, its toolbar and its live tables. */
@@ -262,6 +265,7 @@ export function mountApp(
           D.exportMenu,
         )
       : null;
+  const extras = options.extras?.({ controller, figure, layout: L, lang, win }) ?? null;
   // Every part, so destroy removes each (and what it listens to) before the root is emptied.
   for (const part of [
     figure,
@@ -274,6 +278,7 @@ export function mountApp(
     errataPanel,
     controls,
     exportMenu,
+    extras,
   ])
     if (part) on.add(() => part.destroy());
 
@@ -368,6 +373,7 @@ export function mountApp(
           ? D.announce.controlMoving(k)
           : D.announce.moving(k);
     updateControls();
+    extras?.render();
   }
 
   const redraw = new Redraw(
@@ -386,6 +392,7 @@ export function mountApp(
         figure?.update(controller.model, from, count);
         tables?.updateMeasured(controller.model);
         drawPlots();
+        extras?.frame();
         // The live region speaks when the gesture ends (render), not on every frame.
       },
     },

@@ -1,8 +1,11 @@
 import { formatLink, parseLink } from '../formats/link.ts';
-import { type Lang, langOf, messages, PAGE_CATALOGUES } from '../i18n/index.ts';
+import { formatTeachLink, splitTeachLink } from '../formats/teachLink.ts';
+import { type Lang, langOf, messages, PAGE_CATALOGUES, TEACH_CATALOGUES } from '../i18n/index.ts';
+import { EXERCISE_SET_IDS } from '../model/exercises.ts';
 import { MAX_LINK, STEP_KNOTS } from '../model/limits.ts';
 import { presetState, presets } from '../model/presets.ts';
 import { type AppState, sameState } from '../model/state.ts';
+import { WHY_STEPS } from '../model/why.ts';
 import { adoptStyles } from '../view/styles/index.ts';
 import { replaceUrl, writeAddress } from './address.ts';
 import { pickLang } from './lang.ts';
@@ -21,10 +24,19 @@ import {
   saveState,
   unfinishedOpening,
 } from './storage.ts';
+import { createTeach } from './teach.ts';
 
 /** The preset a state still is (unedited), so a language switch keeps the menu's choice. */
 function presetOf(state: AppState): string | null {
   return presets.find((p) => sameState(presetState(p.id)!, state))?.id ?? null;
+}
+
+/** What the link's teaching keys may name (src/formats/teachLink.ts). */
+const TEACH_CHOICES = { steps: WHY_STEPS, sets: EXERCISE_SET_IDS };
+
+/** A link's teaching keys (step=, exercise=) apart from the figure's, read in `lang`. */
+function splitHash(hash: string, lang: Lang) {
+  return splitTeachLink(hash, TEACH_CHOICES, TEACH_CATALOGUES[lang].link);
 }
 
 /**
@@ -63,10 +75,16 @@ export function startPage(doc: Document): void {
   let cancelOpen: (() => void) | null = null;
   let pendingSave: { write: () => void; cancel: () => void } | null = null;
   let share: ShareButton | null = null;
+  // The link's teaching keys (issue 12: the why panel's step, the exercise set), beside the
+  // figure's: the teaching parts keep them, and every address the page writes carries them.
+  const hashStart = win.location.hash.length > 1 ? splitHash(win.location.hash, lang) : null;
+  const teach = createTeach(hashStart?.teach ?? { step: null, exercise: null }, () => {
+    if (app) address(app.link());
+  });
 
   /** The figure into the address bar; when it cannot go there, says so (the hash is dropped). */
   const address = (link: string): void => {
-    const r = writeAddress(win, link);
+    const r = writeAddress(win, link + formatTeachLink(teach.link()));
     if (r.ok || !app) return;
     const S = PAGE_CATALOGUES[lang];
     const text = r.why === 'tooLong' ? S.addressTooLong(r.length, MAX_LINK) : S.addressRefused;
@@ -97,6 +115,7 @@ export function startPage(doc: Document): void {
       pageShortcuts: true,
       lang,
       onState: persist,
+      extras: teach.factory,
       onDrawn: (ms, knots) => {
         saveDrawTime(win, { ms, knots });
         markOpening(win, null); // drawn (a big figure draws in a later task than its mount)
@@ -233,12 +252,12 @@ export function startPage(doc: Document): void {
   const S = PAGE_CATALOGUES[lang];
   // A link wins; without one (or with a bad one) the last figure saved here, else Fig. 2.
   const parseStart = win.performance.now();
-  const first = win.location.hash.length > 1 ? parseLink(win.location.hash, D.link) : null;
+  const first = hashStart?.rest ? parseLink(hashStart.rest, D.link) : null;
   if (first) measure(win, 'parse', parseStart);
   const savedStart = win.performance.now();
   const saved = first?.ok ? null : loadState(win);
   if (saved) measure(win, 'parse', savedStart);
-  const linkError = first && !first.ok ? first.error : null;
+  const linkError = first && !first.ok ? first.error : (hashStart?.error ?? null);
   // The URL then says what is shown, so a reload does not repeat the error.
   const noticed = () => {
     if (!app) return;
@@ -249,7 +268,14 @@ export function startPage(doc: Document): void {
   const plan = saved
     ? restorePlan(saved.knots.length / 2, loadDrawTime(win), unfinishedOpening(win))
     : null;
-  if (first?.ok) open(first.state, first.preset);
+  if (first?.ok)
+    open(first.state, first.preset, () => {
+      // The figure's keys were read; a bad teaching key is said, and goes from the address.
+      if (hashStart?.error) {
+        app?.alert(S.unread(hashStart.error));
+        address(app!.link());
+      }
+    });
   else if (saved && plan?.ask) ask(saved, plan, linkError);
   else if (saved) open(saved, presetOf(saved), noticed);
   else open(presetState('fig2')!, 'fig2', noticed);
@@ -274,8 +300,13 @@ export function startPage(doc: Document): void {
   });
 
   win.addEventListener('hashchange', () => {
-    if (!app || win.location.hash.slice(1) === app.link()) return;
-    const parsed = parseLink(win.location.hash, messages(lang).link);
+    if (!app) return;
+    const split = splitHash(win.location.hash, lang);
+    if (split.error) return app.alert(PAGE_CATALOGUES[lang].unchanged(split.error));
+    teach.set(split.teach);
+    // Only the teaching keys: the figure stays (its keys are the ones the page wrote).
+    if (split.rest === '' || split.rest === app.link()) return;
+    const parsed = parseLink(split.rest, messages(lang).link);
     if (parsed.ok) app.load(parsed.state, parsed.preset);
     else app.alert(PAGE_CATALOGUES[lang].unchanged(parsed.error));
   });

@@ -1,6 +1,8 @@
 import { en, enPage, enShare, type Messages, type PageMessages, type ShareMessages } from './en.ts';
 import { ja, jaPage, jaShare } from './ja.ts';
 import type { Lang } from './lang.ts';
+import { enTeach, type TeachMessages } from './teach/en.ts';
+import { jaTeach } from './teach/ja.ts';
 
 export {
   en,
@@ -13,6 +15,8 @@ export {
 } from './en.ts';
 export { ERRATA_JA, type ErratumTextJa, ja, jaPage, jaShare } from './ja.ts';
 export { joinSentences, type Lang, langOf, sentenceGap } from './lang.ts';
+export { enTeach, type TeachMessages } from './teach/en.ts';
+export { jaTeach } from './teach/ja.ts';
 
 /** Both catalogues, by language (the i18n test walks them side by side). */
 export const CATALOGUES: Readonly<Record<Lang, Messages>> = { en, ja };
@@ -27,3 +31,6 @@ export const SHARE_CATALOGUES: Readonly<Record<Lang, ShareMessages>> = { en: enS
 
 /** The teaching page's own words, by language (page only, as the share dialog's). */
 export const PAGE_CATALOGUES: Readonly<Record<Lang, PageMessages>> = { en: enPage, ja: jaPage };
+
+/** The teaching parts' words (issue 12: why, influence, decay, exercises), by language: page only. */
+export const TEACH_CATALOGUES: Readonly<Record<Lang, TeachMessages>> = { en: enTeach, ja: jaTeach };

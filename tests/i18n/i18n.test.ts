@@ -11,6 +11,7 @@ import {
   joinSentences,
   PAGE_CATALOGUES,
   SHARE_CATALOGUES,
+  TEACH_CATALOGUES,
 } from '../../src/i18n/index.ts';
 import { buildModel } from '../../src/model/model.ts';
 import { presetState } from '../../src/model/presets.ts';
@@ -223,6 +224,9 @@ const SAMPLES: Record<string, unknown[][]> = {
   'app.copyThis': [['http://127.0.0.1/#preset=fig2']],
   'app.linkTooLong': [[1_234_567, 1_000_000]],
   'app.loading': [[100_000]],
+  'teach.link.badStep': [['9', 4]],
+  'teach.link.badExercise': [['nope', 'basics']],
+  'teach.link.twice': [['step']],
   'page.restoreUnfinished': [[100_000]],
   'page.restoreSlow': [[100_000, 12.5]],
   'page.restoreBig': [[100_000]],
@@ -307,6 +311,12 @@ describe('the Japanese strings', () => {
   it('of the teaching page (a catalogue of its own, page only) have the English keys too', () => {
     const problems: string[] = [];
     compare(PAGE_CATALOGUES.en, PAGE_CATALOGUES.ja, 'page', problems);
+    expect(problems).toEqual([]);
+  });
+
+  it('of the teaching parts (why, influence, decay, exercises: page only) have the English keys too', () => {
+    const problems: string[] = [];
+    compare(TEACH_CATALOGUES.en, TEACH_CATALOGUES.ja, 'teach', problems);
     expect(problems).toEqual([]);
   });
 
@@ -420,6 +430,7 @@ describe('one Japanese punctuation style', () => {
     ...strings(JA),
     ...strings(ERRATA_JA, 'errata'),
     ...strings(PAGE_CATALOGUES.ja, 'page'),
+    ...strings(TEACH_CATALOGUES.ja, 'teach'),
   ];
 
   it('walks every string (the functions through their sample arguments)', () => {

@@ -80,7 +80,8 @@ export class Figure {
   readonly element: SVGSVGElement;
   private readonly root: Selection<SVGSVGElement, unknown, null, undefined>;
   private readonly layers: Layers;
-  private readonly scene = new Scene();
+  /** The scales and size the figure is drawn with (read by the page's teaching layers). */
+  readonly scene = new Scene();
   private readonly bands = new Bands();
   private readonly curves = new Curves();
   private readonly crCurves: CatmullRomCurves;
@@ -97,6 +98,8 @@ export class Figure {
   /** The scales (Scene.version) the labels were placed with: a refit places them afresh. */
   private labelVersion = -1;
   private model: Model | null = null;
+  /** Called after each render and drag step (the page's teaching layers draw on top then). */
+  drawn: ((model: Model, step: boolean) => void) | null = null;
   private options: FigureOptions = { arrows: false, labels: true };
   private selected: number | null = null;
 
@@ -249,6 +252,7 @@ export class Figure {
       this.labelVersion === scene.version ? this.labelScene : null,
     );
     this.labelVersion = scene.version;
+    this.drawn?.(model, false);
   }
 
   /**
@@ -280,6 +284,7 @@ export class Figure {
         // The moved knot's label is on its copy in the overlay, the one that follows the pointer.
         this.overlay.svgs[1].select<SVGTextElement>('.ks-knot.ks-moved text').node(),
       );
+    this.drawn?.(model, true);
   }
 
   /**

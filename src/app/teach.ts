@@ -1,0 +1,76 @@
+import type { TeachLink } from '../formats/teachLink.ts';
+import { TEACH_CATALOGUES } from '../i18n/index.ts';
+import type { Extras, ExtrasFactory, ExtrasHost } from './extras.ts';
+
+/** The teaching page's parts of one mounting, and how they reach the link. */
+export interface Teach {
+  /** Builds the parts into a mounted widget (MountOptions.extras). */
+  factory: ExtrasFactory;
+  /** Where the parts stand now (for the page's link). */
+  link(): TeachLink;
+  /** Moves the parts to a link's step and exercise set (a hashchange). */
+  set(link: TeachLink): void;
+}
+
+/** One teaching part: an Extras that also follows the link's keys. */
+export interface TeachPart extends Extras {
+  /** The link's keys changed from outside (a hashchange). */
+  follow?(link: TeachLink): void;
+}
+
+/**
+ * The teaching page's parts (issue 12), under the plots and above the findings, each in a
+ * section of its own: why √3 and 2 − √3, the influence matrix, the exercises, and the decay
+ * drawn in the figure itself. Only the page builds them, so the element does not carry them.
+ * `onLink` hears every change of the step or the exercise set (the page writes it to the URL).
+ */
+export function createTeach(initial: TeachLink, onLink: (link: TeachLink) => void): Teach {
+  const current: TeachLink = { ...initial };
+  let parts: TeachPart[] = [];
+  const change = (patch: Partial<TeachLink>) => {
+    Object.assign(current, patch);
+    onLink({ ...current });
+  };
+  const factory = (host: ExtrasHost): Extras => {
+    const T = TEACH_CATALOGUES[host.lang];
+    const doc = host.layout.lower.ownerDocument;
+    const box = doc.createElement('div');
+    box.className = 'ks-teach';
+    const plots = host.layout.lower.querySelector('.ks-plots');
+    if (plots) plots.after(box);
+    else host.layout.lower.prepend(box);
+    /** A section of its own for one part, in the order the parts are listed below. */
+    const slot = (name: string): HTMLElement => {
+      const s = doc.createElement('section');
+      s.className = `ks-teach-slot ks-teach-${name}`;
+      s.setAttribute('part', name);
+      box.append(s);
+      return s;
+    };
+    void T;
+    void slot;
+    void change;
+    parts = [];
+    return {
+      render: () => {
+        for (const p of parts) p.render();
+      },
+      frame: () => {
+        for (const p of parts) p.frame();
+      },
+      destroy: () => {
+        for (const p of parts) p.destroy();
+        parts = [];
+        box.remove();
+      },
+    };
+  };
+  return {
+    factory,
+    link: () => ({ ...current }),
+    set(link) {
+      Object.assign(current, link);
+      for (const p of parts) p.follow?.({ ...current });
+    },
+  };
+}

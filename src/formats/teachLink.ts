@@ -1,0 +1,68 @@
+import { enTeach, type TeachMessages } from '../i18n/index.ts';
+
+/** The page's teaching keys in a link (issue 12), beside the figure's (link.ts): not state. */
+export const TEACH_KEYS = ['step', 'exercise'] as const;
+
+/** Where the teaching parts stand: the why panel's step (1…) and the exercise set, if any. */
+export interface TeachLink {
+  step: number | null;
+  exercise: string | null;
+}
+
+/** What the page may name: how many steps the why panel has, and the exercise sets' ids. */
+export interface TeachChoices {
+  steps: number;
+  sets: readonly string[];
+}
+
+const clip = (s: string) => (s.length > 30 ? `${s.slice(0, 30)}…` : s);
+
+/**
+ * Takes `step=N` and `exercise=ID` out of a link (hash or query, '#'/'?' allowed): the rest goes
+ * to parseLink, which refuses keys it does not know. The first bad value is one sentence in
+ * `strings`' language (the good keys are still read); the figure's keys are left as they were.
+ */
+export function splitTeachLink(
+  text: string,
+  choices: TeachChoices,
+  strings: TeachMessages['link'] = enTeach.link,
+): { rest: string; teach: TeachLink; error: string | null } {
+  const teach: TeachLink = { step: null, exercise: null };
+  const kept: string[] = [];
+  let error: string | null = null;
+  const seen = new Set<string>();
+  for (const part of text.replace(/^[#?]/, '').split('&')) {
+    const eq = part.indexOf('=');
+    const key = eq < 0 ? part : part.slice(0, eq);
+    if (key !== 'step' && key !== 'exercise') {
+      if (part !== '') kept.push(part);
+      continue;
+    }
+    let value: string;
+    try {
+      value = decodeURIComponent(eq < 0 ? '' : part.slice(eq + 1)).trim();
+    } catch {
+      value = '\u0000'; // undecodable: refused below as a bad value
+    }
+    // The first problem is said; the other teaching keys are still read.
+    let problem: string | null = null;
+    if (seen.has(key)) problem = strings.twice(key);
+    else if (key === 'step') {
+      const n = /^\d{1,3}$/.test(value) ? Number(value) : Number.NaN;
+      if (n >= 1 && n <= choices.steps) teach.step = n;
+      else problem = strings.badStep(clip(value), choices.steps);
+    } else if (choices.sets.includes(value)) teach.exercise = value;
+    else problem = strings.badExercise(clip(value), choices.sets.join(', '));
+    seen.add(key);
+    error ??= problem;
+  }
+  return { rest: kept.join('&'), teach, error };
+}
+
+/** The teaching keys to append to a figure's link: '' when none is set, else `&step=…&exercise=…`. */
+export function formatTeachLink(teach: TeachLink): string {
+  let text = '';
+  if (teach.step !== null) text += `&step=${teach.step}`;
+  if (teach.exercise !== null) text += `&exercise=${encodeURIComponent(teach.exercise)}`;
+  return text;
+}
