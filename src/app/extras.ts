@@ -1,4 +1,5 @@
 import type { Lang } from '../i18n/index.ts';
+import type { AppState } from '../model/state.ts';
 import type { Figure } from '../view/figure/figure.ts';
 import type { Layout } from '../view/layout.ts';
 import type { Controller } from './controller.ts';
@@ -11,6 +12,13 @@ export interface ExtrasHost {
   layout: Layout;
   lang: Lang;
   win: Window;
+  /** Selects knot k (control mode: control point k) as a click on it does, and redraws. */
+  select(k: number): void;
+  /**
+   * Shows a new state, fitted, as a link or a file does (a big one in a later task); `preset` is
+   * the preset it names, if any (for the Example menu).
+   */
+  load(state: AppState, preset?: string | null): void;
 }
 
 /** Page-only parts of a widget: drawn after each render and drag frame, removed with it. */

@@ -265,7 +265,19 @@ export function mountApp(
           D.exportMenu,
         )
       : null;
-  const extras = options.extras?.({ controller, figure, layout: L, lang, win }) ?? null;
+  const extras =
+    options.extras?.({
+      controller,
+      figure,
+      layout: L,
+      lang,
+      win,
+      select: (k) => {
+        controller.selected = k;
+        render();
+      },
+      load: (state, preset) => load(state, preset),
+    }) ?? null;
   // Every part, so destroy removes each (and what it listens to) before the root is emptied.
   for (const part of [
     figure,
