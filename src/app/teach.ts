@@ -1,5 +1,6 @@
 import type { TeachLink } from '../formats/teachLink.ts';
 import { TEACH_CATALOGUES } from '../i18n/index.ts';
+import type { Model } from '../model/model.ts';
 import type { Extras, ExtrasFactory, ExtrasHost } from './extras.ts';
 
 /** The teaching page's parts of one mounting, and how they reach the link. */
@@ -16,6 +17,8 @@ export interface Teach {
 export interface TeachPart extends Extras {
   /** The link's keys changed from outside (a hashchange). */
   follow?(link: TeachLink): void;
+  /** Draws into the figure, after each of its renders (step false) and drag steps (step true). */
+  drawn?(model: Model, step: boolean): void;
 }
 
 /**
@@ -51,6 +54,11 @@ export function createTeach(initial: TeachLink, onLink: (link: TeachLink) => voi
     void slot;
     void change;
     parts = [];
+    // The figure's one callback slot, shared by the parts that draw in it.
+    if (host.figure)
+      host.figure.drawn = (model, step) => {
+        for (const p of parts) p.drawn?.(model, step);
+      };
     return {
       render: () => {
         for (const p of parts) p.render();
