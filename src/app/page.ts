@@ -246,6 +246,7 @@ export function startPage(doc: Document): void {
       title,
       () => app?.controller.state ?? null,
       () => lang,
+      () => formatTeachLink(teach.link()),
     );
 
   const D = messages(lang);

@@ -22,12 +22,15 @@ export function shareBase(win: Window): string {
 /**
  * Adds the Share button to the teaching page's header (`where`, before its language switch). It opens the share dialog for the
  * figure shown at that moment (`state()`), in the page's language (`lang()`). The dialog's code
- * lives here, on the page: the element (knotshift-embed.js) never loads it.
+ * lives here, on the page: the element (knotshift-embed.js) never loads it. The link carries the
+ * page's teaching keys (`teach()`: the why panel's step, the exercise set); the snippets do not,
+ * since the element has no teaching parts.
  */
 export function addShareButton(
   where: HTMLElement,
   state: () => AppState | null,
   lang: () => Lang,
+  teach: () => string = () => '',
 ): ShareButton {
   const doc = where.ownerDocument;
   const win = doc.defaultView!;
@@ -72,7 +75,7 @@ export function addShareButton(
       const src = iframeSrc(base, s, c);
       const fits = src.length <= MAX_LINK;
       return {
-        link: tooLong(shareLink(win.location.href, s, c.lang)),
+        link: tooLong(shareLink(win.location.href, s, c.lang, teach())),
         element: elementSnippet(base, s, c),
         iframe: fits ? iframeSnippet(base, s, c) : tooLong(src),
         preview: fits ? src : null,

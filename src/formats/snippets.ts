@@ -79,13 +79,14 @@ export function iframeSnippet(base: string, state: AppState, c: ShareChoices): s
 
 /**
  * The teaching page's link to a state: `page` (its URL) with `lang` in its query and the state
- * in its hash, exactly as the page writes its own address.
+ * in its hash, exactly as the page writes its own address; `teach` is the page's teaching keys
+ * (`&step=…&exercise=…`, formatTeachLink), so a teacher's link opens at the same step.
  */
-export function shareLink(page: string, state: AppState, lang: Lang): string {
+export function shareLink(page: string, state: AppState, lang: Lang, teach = ''): string {
   const url = new URL(page);
   url.hash = '';
   url.searchParams.set('lang', lang);
   // The page's own view state is not the figure's: a shared link opens as a page does.
   url.searchParams.delete('present');
-  return `${url.href}#${formatLink(state)}`;
+  return `${url.href}#${formatLink(state)}${teach}`;
 }

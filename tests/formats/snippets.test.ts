@@ -48,6 +48,10 @@ describe('share snippets', () => {
     const fromLink = back(link.slice(link.indexOf('#')));
     expect([...fromLink.knots]).toEqual([...odd.knots].map((v) => (Object.is(v, -0) ? 0 : v)));
     expect([fromLink.k, fromLink.d]).toEqual([odd.k, odd.d]);
+    // The page's teaching keys ride after the figure's, and leave the figure's as they were.
+    const page = 'https://school.example/ks/index.html?lang=ja&present#old';
+    const taught = shareLink(page, odd, 'en', '&step=3');
+    expect(taught).toBe(`${link}&step=3`);
     const attrs = new Map(shareAttributes(odd, all));
     const fromAttrs = back(
       ['curve', 'knots', 'k', 'd'].map((k) => `${k}=${attrs.get(k)}`).join('&'),
