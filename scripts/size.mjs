@@ -1,8 +1,10 @@
 // npm run size (part of npm test, after the build): gzip sizes of the shipped bundles against
 // their budgets. A bundle counts with every chunk it imports statically, since a page must load
 // them all. The element is one self-contained file (a sandboxed opaque-origin iframe cannot load
-// lazy chunks without CORS) with d3, both languages and every panel: its ceiling is 96 kB, room
-// for the next wave of panels; the math's is 6 kB.
+// lazy chunks without CORS) with d3, both languages and every panel of `panels=`: its ceiling is
+// 96 kB; the math's is 6 kB. The teaching page's parts of issue 12 (why √3, the influence matrix,
+// the decay in the figure, the exercises) are the page's only (src/app/teach.ts): the element was
+// at 95.87 kB without them.
 import { existsSync, readFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { gzipSync } from 'node:zlib';
