@@ -5,6 +5,109 @@
 /** The "Why √3 and 2 − √3?" panel (src/view/teach/whyPanel.ts). */
 const why = {
   title: 'Why √3 and 2 − √3?',
+  intro:
+    'Four steps from the equations to the numbers in the figure. Every number below is computed from the curve above; move a knot and they follow.',
+  steps: 'Steps of the derivation',
+  stepNames: [
+    'Away from the moved knot',
+    'The finite curve: forward elimination',
+    'Back substitution and the closed forms',
+    'The closed curve',
+  ],
+  previous: 'Previous step',
+  next: 'Next step',
+  position: (s: number, of: number, name: string) => `Step ${s} of ${of}: ${name}.`,
+  keys: 'Focus the panel and use ← and → to change step.',
+  head: (curve: 'open' | 'closed', n: number, k: number) =>
+    `This curve: ${curve === 'open' ? 'open' : 'closed'}, n = ${n}, knot k = ${k}.`,
+  assumedK: (k: number) => `No knot is moved yet, so the steps use the middle knot, k = ${k}.`,
+  otherEnds:
+    'This curve uses another end condition; the derivation is the paper’s, so its numbers use the paper’s ends (Q₀ = Q₁, Qₙ = Qₙ₋₁).',
+  // Step 1
+  s1Rows:
+    'Row i of the system reads ΔQᵢ₋₁ + 4ΔQᵢ + ΔQᵢ₊₁ = 6ΔPᵢ, and only ΔPₖ is not zero. So away from k:',
+  s1Try: 'Try a geometric sequence ΔQᵢ = rⁱ. Dividing by rⁱ⁻¹ leaves a quadratic:',
+  s1Root:
+    'Its roots multiply to 1: one grows, one decays. Far from k only the decaying one can be there, r = √3 − 2 ≈ −0.268: each step away shrinks |ΔQ| to about 0.268 and flips its sign.',
+  s1Centre: 'On a long curve ΔQₖ₊ⱼ = ΔQₖ₋ⱼ = mₖ rʲ, so row k reads mₖr + 4mₖ + mₖr = 6:',
+  s1Ratios: 'This curve’s ratios, going away from k, against r = √3 − 2:',
+  ratioCol: 'mᵢ / mᵢ∓₁',
+  vsR: 'minus r',
+  indexCol: 'i / i ∓ 1',
+  s1Mk: (mk: string, limit: string, diff: string) =>
+    `This curve: mₖ = ${mk}; √3 = 1.7320508…; the long-curve value at this k is ${limit} (difference ${diff}).`,
+  s1Move: (dp: string, dq: string) =>
+    `Your move: |ΔPₖ| = ${dp}, so Qₖ moved |ΔQₖ| = mₖ |ΔPₖ| = ${dq}.`,
+  // Step 2
+  s2Intro:
+    'A finite open curve has ends: the system over Q₁ … Qₙ₋₁ has 5 in its two corners (Q₀ = Q₁, Qₙ = Qₙ₋₁). Gaussian elimination, row by row, leaves these pivots (eqs. (4), (5)):',
+  s2B: 'with b₁ = 1, b₂ = 5 and',
+  bCaption: 'The sequence bᵢ',
+  s2Footnote:
+    'The paper’s footnote: how fast bᵢ₋₁/bᵢ reaches 2 − √3 (relative error, computed here):',
+  footnoteCaption: 'Relative error of bᵢ₋₁/bᵢ against 2 − √3',
+  ratioB: 'bᵢ₋₁ / bᵢ',
+  relError: 'relative error',
+  s2Why:
+    'From row 4 on the error is below 1e-3 and shrinks 14-fold per row, so the paper takes every pivot from row 4 on as 2 + √3 (and the last as 3 + √3). That is why it treats k = 1, 2, 3 apart.',
+  pivotsCaption: 'This curve’s pivots',
+  pivotCol: 'a′ᵢᵢ',
+  paperCol: 'the paper takes',
+  s2Rhs:
+    'The right-hand side 6ΔP has only row k. Elimination carries it down: each row below k gets −1/a′ times the one above, so',
+  s2Erratum:
+    'Erratum: the print has (2 − √3)ⁱ⁻ᵏ, without the sign; (√3 − 2) is what the elimination gives.',
+  s2RhsCheck: 'This curve: ΔP′ᵢ / ΔP′ᵢ₋₁ for the rows below k, against √3 − 2:',
+  matrixCaption: (n: number, k: number) =>
+    `The system [A | 6ΔP] of an open curve with n = ${n}, for a unit move of knot ${k}`,
+  matrixTooBig: (n: number, max: number) =>
+    `The matrix is drawn for n ≤ ${max}; this curve has n = ${n}. The pivots above are its own.`,
+  stage: (s: number, of: number, pivot: string) =>
+    s === 0
+      ? `The system as written (${of} elimination steps to go).`
+      : `After step ${s} of ${of}: row ${s + 1} minus (1/${pivot}) × row ${s}.`,
+  stepBack: 'Undo one elimination step',
+  stepOn: 'One elimination step',
+  play: 'Play the elimination',
+  pause: 'Pause',
+  reduced: 'Animation is off (your system asks for reduced motion); step through with the buttons.',
+  openOfClosed: (n: number, k: number) =>
+    `This is a closed curve; steps 2 and 3 are about the open curve with the same n = ${n} (knot ${k}).`,
+  noOpen: 'An open curve needs n ≥ 3; there is no open system for this n.',
+  // Step 3
+  s3Intro: 'The last row has one unknown; each row above then has one new one. From the bottom up:',
+  s3Closed:
+    'With the paper’s pivots this gives every mᵢ in closed form: eqs. (7)–(14) for k ≥ 4, (18)–(34) for k = 1, 2, 3 (corrected where the print errs). Against the exact solve of this curve:',
+  s3Caption: 'mᵢ: back substitution, exact solve, the paper’s closed form',
+  backCol: 'back substitution',
+  exactCol: 'exact',
+  formCol: 'closed form',
+  diffCol: 'closed form − exact',
+  s3NoForm: 'The paper gives no closed form for n < 5.',
+  s3Ends: 'Near the ends the pivots are 5, 19/5, 71/19, not yet 2 + √3, and mₖ is smaller:',
+  endsCaption: 'mₖ near the ends: the paper’s value, this curve’s, the limit for a long curve',
+  endCol: 'k',
+  printedCol: 'the paper',
+  hereCol: (n: number) => `exact, n = ${n}`,
+  limitCol: 'limit, n → ∞',
+  // Step 4
+  s4Intro:
+    'A closed curve has no ends: the matrix is cyclic, 4 on the diagonal and 1 beside it and in the two corners.',
+  s4R: 'The paper solves it with',
+  s4Mk: 'which gives (eq. (39))',
+  s4Sym:
+    'Every row looks the same from its own knot, so the change is exactly symmetric about k (eq. (41)):',
+  symCaption: 'mₖ₊ⱼ against mₖ₋ⱼ',
+  jCol: 'j',
+  plusCol: 'mₖ₊ⱼ',
+  minusCol: 'mₖ₋ⱼ',
+  differenceCol: 'difference',
+  closedCol: (n: number) => `closed, n = ${n}`,
+  openCol: 'this open curve',
+  s4Here: (mk: string) => `This closed curve: mₖ = ${mk}.`,
+  s4Open: (n: number, k: number, middle: boolean) =>
+    `${middle ? 'This curve is open, and k is its middle knot: there the ends pull alike, so it is symmetric too.' : 'This curve is open: its pairs differ a little, as its two ends are not the same distance from k.'} A closed curve with n = ${n} and k = ${k} gives the closed columns, symmetric for every k.`,
+  fig3: 'Show the paper’s Fig. 3 (closed)',
 };
 
 // ----------------------------------------------------------------------------------------------
