@@ -246,6 +246,7 @@ const SAMPLES: Record<string, unknown[][]> = {
   'teach.why.hereCol': [[12]],
   'teach.why.closedCol': [[12]],
   'teach.why.s4Here': [['1.732051']],
+  'teach.why.s2Why': [['1.28e−3', '13.9']],
   'teach.why.s4Open': [
     [12, 6, true],
     [12, 3, false],

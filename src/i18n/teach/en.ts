@@ -48,8 +48,8 @@ const why = {
   footnoteCaption: 'Relative error of bᵢ₋₁/bᵢ against 2 − √3',
   ratioB: 'bᵢ₋₁ / bᵢ',
   relError: 'relative error',
-  s2Why:
-    'From row 4 on the error is below 1e-3 and shrinks 14-fold per row, so the paper takes every pivot from row 4 on as 2 + √3 (and the last as 3 + √3). That is why it treats k = 1, 2, 3 apart.',
+  s2Why: (err4: string, fold: string) =>
+    `At row 4 bᵢ₋₁/bᵢ is already within ${err4} of 2 − √3, and the error shrinks ${fold}-fold per row (by (2 + √3)²), so the paper takes every pivot from row 4 on as 2 + √3 (and the last as 3 + √3). That is why it treats k = 1, 2, 3 apart.`,
   pivotsCaption: 'This curve’s pivots',
   pivotCol: 'a′ᵢᵢ',
   paperCol: 'the paper takes',

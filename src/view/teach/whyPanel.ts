@@ -365,7 +365,16 @@ export class WhyPanel {
       w.footnote.map((f) => [String(f.i), fx(f.ratio), sci(f.error)]),
       w.footnote.map((f) => [`footnote-${f.i}`, f.error]),
     );
-    this.add(box, 'p', undefined, s.s2Why);
+    const f4 = w.footnote.find((f) => f.i === 4)!;
+    const f5 = w.footnote.find((f) => f.i === 5)!;
+    const why = this.add(
+      box,
+      'p',
+      undefined,
+      s.s2Why(sci(f4.error), (f4.error / f5.error).toFixed(1)),
+    );
+    why.setAttribute('data-testid', 'why-fold');
+    why.setAttribute('data-value', String(f4.error / f5.error));
     const e = w.elimination;
     if (!e) {
       this.add(box, 'p', 'ks-why-note', s.noOpen);

@@ -40,6 +40,9 @@ describe('the why panel', () => {
     for (let i = 0; i <= 12; i++)
       if (hook(`why-back-${i}`)) expect(value(`why-back-${i}`)).toBeCloseTo(dense[i]!, 12);
     expect(value('why-end-1')).toBeCloseTo(denseMultipliers(12, 1, 'paper')![1]!, 12);
+    // Why row 4 on: the footnote's error falls by (2 + √3)² per row.
+    expect(value('why-fold')).toBeCloseTo((2 + S3) ** 2, 1);
+    expect(hook('why-fold')!.textContent).toContain('1.28e−3');
     for (let s = 1; s <= WHY_STEPS; s++) expect(hook(`why-step-${s}`)).not.toBeNull();
   });
 
