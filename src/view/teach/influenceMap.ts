@@ -1,0 +1,395 @@
+import { axisBottom, axisLeft, axisTop } from 'd3-axis';
+import { scaleBand, scaleLinear } from 'd3-scale';
+import { select } from 'd3-selection';
+import { subscript } from '../../i18n/en.ts';
+import type { TeachMessages } from '../../i18n/index.ts';
+import {
+  cellOf,
+  type InfluenceMatrix,
+  influenceMatrix,
+  influenceSummary,
+  influenceWindow,
+} from '../../model/influenceMatrix.ts';
+import type { Model } from '../../model/model.ts';
+import { knotCount, knotRange } from '../../spline/index.ts';
+import { fmtValue } from '../plots/plotFrame.ts';
+import { GAP, influenceCellColour, rdBu, signedLogT } from './influenceScale.ts';
+
+type Strings = TeachMessages['influence'];
+/** One cell: its row k, its column i and m_i. */
+type Cell = [number, number, number];
+
+/** What the map needs of the mounted widget (an ExtrasHost has it). */
+export interface InfluenceHost {
+  controller: { model: Model; selected: number | null };
+  select(k: number): void;
+}
+
+/** The influence matrix part: drawn on every render, untouched by drag frames. */
+export interface InfluencePart {
+  render(): void;
+  frame(): void;
+  destroy(): void;
+}
+
+/** Room for the row labels (P₁₂₃₄₅₆) and the column labels above the cells. */
+const LEFT = 58;
+const TOP = 30;
+const PAD = 18;
+/** Cell sides in px: as large as the box allows, within these. */
+const CELL_MIN = 10;
+const CELL_MAX = 36;
+/** Cells either side of the diagonal that the live line reads out. */
+const READ = 3;
+let serial = 0;
+
+/** Minus signs, not hyphens, in the numbers shown. */
+const num = (v: number, digits = 4) => fmtValue(v, digits).replace('-', '−');
+
+/**
+ * The row the map marks and moves from: the selected knot, else the moved one; null when neither
+ * is a knot of the curve (control mode may select Q_0 or Q_n).
+ */
+function cursorOf(model: Model, selected: number | null): number | null {
+  const [lo, hi] = knotRange(model.n, model.curve);
+  for (const k of [selected, model.k]) if (k !== null && k >= lo && k <= hi) return k;
+  return null;
+}
+
+/**
+ * Builds the influence matrix into `slot`: a focusable heat-map (a listbox of rows: click, tap,
+ * ↑/↓, Home/End select that knot through `host.select`), its colour bar, a caption computed from
+ * the cells and an aria-live line with the selected row's values.
+ */
+export function createInfluencePart(
+  host: InfluenceHost,
+  slot: HTMLElement,
+  S: Strings,
+): InfluencePart {
+  const doc = slot.ownerDocument;
+  const id = `ks-influence-${++serial}`;
+  const h = doc.createElement('h2');
+  h.id = `${id}-title`;
+  h.textContent = S.title;
+  const intro = doc.createElement('p');
+  intro.className = 'ks-influence-intro';
+  intro.textContent = S.intro;
+  const caption = doc.createElement('div');
+  caption.className = 'ks-influence-caption';
+  caption.dataset.testid = 'influence-caption';
+  const windowNote = doc.createElement('p');
+  windowNote.className = 'ks-influence-window';
+  windowNote.dataset.testid = 'influence-window';
+  const box = doc.createElement('div');
+  box.className = 'ks-influence-box';
+  const legendBox = doc.createElement('div');
+  legendBox.className = 'ks-influence-legend';
+  const live = doc.createElement('p');
+  live.className = 'ks-influence-live';
+  live.dataset.testid = 'influence-live';
+  live.setAttribute('aria-live', 'polite');
+  slot.append(h, intro, caption, windowNote, box, legendBox, live);
+  slot.setAttribute('aria-labelledby', h.id);
+
+  const svg = select(box)
+    .append('svg')
+    .attr('class', 'ks-influence-map')
+    .attr('data-testid', 'influence-map')
+    .attr('tabindex', 0)
+    .attr('role', 'listbox')
+    .attr('aria-describedby', `${id}-live`);
+  live.id = `${id}-live`;
+  const colAxis = svg.append('g').attr('class', 'ks-influence-axis');
+  const rowAxis = svg.append('g').attr('class', 'ks-influence-axis');
+  const rowsG = svg.append('g').attr('class', 'ks-influence-rows');
+  const movedMark = svg.append('rect').attr('class', 'ks-influence-moved');
+  const cursorMark = svg.append('rect').attr('class', 'ks-influence-cursor');
+  drawLegend(legendBox, S);
+
+  let matrix: InfluenceMatrix | null = null;
+  let key = '';
+  let cell = CELL_MAX;
+  let width = 0;
+  let cursor: number | null = null;
+  let x = scaleBand<number>();
+  let y = scaleBand<number>();
+
+  /** The cells: redrawn only when the matrix or the cell size changes. */
+  function drawCells(m: InfluenceMatrix): void {
+    const rows = range(m.rows[0], m.rows[1]);
+    const cols = range(m.cols[0], m.cols[1]);
+    x = scaleBand(cols, [LEFT, LEFT + cols.length * cell]);
+    y = scaleBand(rows, [TOP, TOP + rows.length * cell]);
+    svg
+      .attr('width', LEFT + cols.length * cell + PAD)
+      .attr('height', TOP + rows.length * cell + PAD)
+      .attr('aria-label', S.mapLabel(m.curve, knotCount(m.n, m.curve)));
+    // Labels on every row and column while they fit, else on every 2nd, 5th, 10th, …
+    const every = (room: number) => [1, 2, 5, 10, 20, 50].find((s) => s * cell >= room) ?? 100;
+    const digits = String(m.n).length;
+    const colStep = every(8 * digits + 12);
+    const rowStep = every(14);
+    colAxis.attr('transform', `translate(0,${TOP})`).call(
+      axisTop(x)
+        .tickValues(cols.filter((i) => i % colStep === 0))
+        .tickFormat((i) => `Q${subscript(i)}`)
+        .tickSizeOuter(0),
+    );
+    rowAxis.attr('transform', `translate(${LEFT},0)`).call(
+      axisLeft(y)
+        .tickValues(rows.filter((k) => k % rowStep === 0))
+        .tickFormat((k) => `P${subscript(k)}`)
+        .tickSizeOuter(0),
+    );
+    const row = rowsG
+      .selectAll<SVGGElement, number>('g.ks-influence-row')
+      .data(rows, (k) => k)
+      .join((enter) => {
+        const g = enter.append('g').attr('class', 'ks-influence-row').attr('role', 'option');
+        g.append('rect').attr('class', 'ks-influence-hit');
+        return g;
+      })
+      .attr('id', (k) => `${id}-row-${k}`)
+      .attr('data-k', (k) => k);
+    row
+      .select('rect.ks-influence-hit')
+      .attr('x', LEFT)
+      .attr('y', (k) => y(k)!)
+      .attr('width', cols.length * cell)
+      .attr('height', cell);
+    row
+      .selectAll<SVGRectElement, Cell>('rect.ks-influence-cell')
+      .data(
+        (k): Cell[] => cols.map((i) => [k, i, cellOf(m, k, i)]),
+        (d) => d[1],
+      )
+      .join('rect')
+      .attr('class', 'ks-influence-cell')
+      .attr('data-testid', ([k, i]) => `influence-${k}-${i}`)
+      .attr('data-value', ([, , v]) => String(v))
+      .attr('x', ([, i]) => x(i)!)
+      .attr('y', ([k]) => y(k)!)
+      .attr('width', cell)
+      .attr('height', cell)
+      .attr('fill', ([, , v]) => influenceCellColour(v));
+  }
+
+  /** The marks, the live line and the rows' names: cheap, on every render. */
+  function drawMarks(model: Model, m: InfluenceMatrix): void {
+    const moved = model.mode === 'knot' ? model.k : null;
+    const mark = (r: typeof movedMark, k: number | null) => {
+      const shown = k !== null && k >= m.rows[0] && k <= m.rows[1];
+      r.attr('display', shown ? null : 'none');
+      if (shown)
+        r.attr('x', LEFT - 1)
+          .attr('y', y(k)! - 1)
+          .attr('width', (m.cols[1] - m.cols[0] + 1) * cell + 2)
+          .attr('height', cell + 2);
+    };
+    mark(movedMark, moved);
+    mark(cursorMark, cursor !== moved ? cursor : null);
+    rowsG
+      .selectAll<SVGGElement, number>('g.ks-influence-row')
+      .attr('aria-selected', (k) => String(k === cursor))
+      .attr('aria-label', (k) => S.row(k, k === moved, k === cursor))
+      .classed('ks-moved', (k) => k === moved)
+      .classed('ks-selected', (k) => k === cursor);
+    svg.attr('aria-activedescendant', cursor !== null ? `${id}-row-${cursor}` : null);
+    live.textContent = cursor === null ? S.none : liveLine(m, cursor);
+  }
+
+  function liveLine(m: InfluenceMatrix, k: number): string {
+    const shown: string[] = [];
+    for (let i = Math.max(m.cols[0], k - READ); i <= Math.min(m.cols[1], k + READ); i++)
+      shown.push(`m${subscript(i)} = ${num(cellOf(m, k, i))}`);
+    return S.live(k, shown.join(S.separator), m.width - shown.length);
+  }
+
+  function drawCaption(m: InfluenceMatrix, row: number): void {
+    const s = influenceSummary(m, row);
+    const lines = [
+      s.zeros === 0 ? S.full(s.cells, num(s.smallest, 2)) : S.zeros(s.zeros, s.cells),
+      S.band(s.row, num(s.ratio), num(Math.sqrt(3) - 2)),
+      s.ends
+        ? S.endsOpen(
+            s.ends.first && [s.ends.first[0], num(s.ends.first[1])],
+            s.ends.last && [s.ends.last[0], num(s.ends.last[1])],
+            s.row,
+            num(s.diagonal),
+          )
+        : S.endsClosed(num(s.diagonal)),
+    ];
+    caption.replaceChildren(
+      ...lines.map((line) => {
+        const p = doc.createElement('p');
+        p.textContent = line;
+        return p;
+      }),
+    );
+    windowNote.hidden = m.full;
+    windowNote.textContent = m.full
+      ? ''
+      : S.window(m.rows[0], m.rows[1], m.cols[0], m.cols[1], knotCount(m.n, m.curve));
+  }
+
+  /** Keeps the cursor's row (and its diagonal cell) inside the box when the map scrolls. */
+  function reveal(k: number): void {
+    const top = y(k);
+    const left = x(k) ?? LEFT;
+    if (top === undefined) return;
+    if (top < box.scrollTop + TOP) box.scrollTop = top - TOP;
+    else if (top + cell > box.scrollTop + box.clientHeight)
+      box.scrollTop = top + cell - box.clientHeight;
+    if (
+      box.clientWidth > 0 &&
+      (left < box.scrollLeft + LEFT || left + cell > box.scrollLeft + box.clientWidth)
+    )
+      box.scrollLeft = Math.max(0, left - box.clientWidth / 2);
+  }
+
+  function render(): void {
+    const model = host.controller.model;
+    cursor = cursorOf(model, host.controller.selected);
+    const [lo, hi] = knotRange(model.n, model.curve);
+    const centre = cursor ?? Math.round((lo + hi) / 2);
+    const w = influenceWindow(model.n, model.curve, centre);
+    const room = box.clientWidth > 0 ? box.clientWidth : 640;
+    const cols = w.cols[1] - w.cols[0] + 1;
+    const size = Math.max(CELL_MIN, Math.min(CELL_MAX, Math.floor((room - LEFT - PAD) / cols)));
+    // The multipliers depend on n, the curve and the end condition only (the knots' positions do
+    // not enter A: a uniform spline), and the window on k: so the matrix is recomputed and its
+    // cells redrawn only when one of those (or the box's width) changes — never on a drag frame,
+    // which moves knots and nothing else (frame() is empty).
+    const next = `${model.curve} ${model.n} ${model.end} ${w.rows[0]} ${w.cols[0]} ${size}`;
+    if (next !== key) {
+      key = next;
+      cell = size;
+      width = room;
+      matrix = influenceMatrix(model.n, model.curve, model.end, centre);
+      drawCells(matrix);
+    }
+    if (!matrix) return;
+    drawCaption(matrix, centre);
+    drawMarks(model, matrix);
+    if (cursor !== null) reveal(cursor);
+  }
+
+  const onKey = (e: KeyboardEvent) => {
+    const model = host.controller.model;
+    const [lo, hi] = knotRange(model.n, model.curve);
+    const from = cursor ?? lo - 1;
+    const to =
+      e.key === 'ArrowUp'
+        ? Math.max(lo, from - 1)
+        : e.key === 'ArrowDown'
+          ? Math.min(hi, Math.max(lo, from + 1))
+          : e.key === 'Home'
+            ? lo
+            : e.key === 'End'
+              ? hi
+              : null;
+    if (to === null) return;
+    e.preventDefault();
+    e.stopPropagation();
+    if (to !== cursor) host.select(to);
+  };
+  const onClick = (e: Event) => {
+    const row = (e.target as Element).closest?.('g.ks-influence-row');
+    const k = row ? Number(row.getAttribute('data-k')) : Number.NaN;
+    if (Number.isInteger(k)) host.select(k);
+  };
+  const el = svg.node()!;
+  el.addEventListener('keydown', onKey);
+  el.addEventListener('click', onClick);
+  const Observer = doc.defaultView?.ResizeObserver;
+  const resize = Observer
+    ? new Observer(() => {
+        if (box.clientWidth > 0 && Math.abs(box.clientWidth - width) > 1) render();
+      })
+    : null;
+  resize?.observe(box);
+
+  return {
+    render,
+    frame: () => {},
+    destroy: () => {
+      resize?.disconnect();
+      el.removeEventListener('keydown', onKey);
+      el.removeEventListener('click', onClick);
+      slot.replaceChildren();
+    },
+  };
+}
+
+/** lo, lo + 1, …, hi. */
+function range(lo: number, hi: number): number[] {
+  return Array.from({ length: hi - lo + 1 }, (_, j) => lo + j);
+}
+
+/** Colour-bar ticks: 0 and ±10⁻⁶, ±10⁻⁴, ±10⁻², ±1, ±√3, at their place on the scale. */
+const TICKS = [-Math.sqrt(3), -1, -1e-2, -1e-4, -1e-6, 0, 1e-6, 1e-4, 1e-2, 1, Math.sqrt(3)];
+
+/** The ticks that carry a label (±√3 and ±10⁻⁶ sit too near their neighbours; the title names them). */
+const LABELLED = [-1, -1e-2, -1e-4, 0, 1e-4, 1e-2, 1];
+
+/** A tick's words: −10⁻⁴, 0, 1, √3. */
+function tickText(v: number): string {
+  const a = Math.abs(v);
+  const sign = v < 0 ? '−' : '';
+  if (a === 0) return '0';
+  if (a === Math.sqrt(3)) return `${sign}√3`;
+  if (a === 1) return `${sign}1`;
+  const e = Math.round(Math.log10(a));
+  return `${sign}10${String(e)
+    .replace('-', '⁻')
+    .replace(/\d/g, (c) => '⁰¹²³⁴⁵⁶⁷⁸⁹'[Number(c)]!)}`;
+}
+
+/** The colour bar: the scheme sampled along t, with the signed values at their positions. */
+function drawLegend(box: HTMLElement, S: Strings): void {
+  const W = 380;
+  const BAR = 14;
+  const svg = select(box)
+    .append('svg')
+    .attr('class', 'ks-influence-bar')
+    .attr('data-testid', 'influence-legend')
+    .attr('width', W + 40)
+    .attr('height', BAR + 24)
+    .attr('role', 'img')
+    .attr('aria-label', S.legend);
+  const t = scaleLinear([0, 1], [20, W + 20]);
+  const STEPS = 96;
+  svg
+    .append('g')
+    .selectAll('rect')
+    .data(range(0, STEPS - 1))
+    .join('rect')
+    .attr('x', (j) => t(j / STEPS))
+    .attr('y', 4)
+    .attr('width', W / STEPS + 0.5)
+    .attr('height', BAR)
+    .attr('fill', (j) => rdBu((j + 0.5) / STEPS));
+  // The gap around 0: no non-zero m is drawn in it (signedLogT keeps GAP from the centre).
+  svg
+    .append('rect')
+    .attr('class', 'ks-influence-gap')
+    .attr('x', t(0.5 - GAP / 2))
+    .attr('y', 4)
+    .attr('width', t(0.5 + GAP / 2) - t(0.5 - GAP / 2))
+    .attr('height', BAR)
+    .attr('fill', rdBu(0.5));
+  svg
+    .append('g')
+    .attr('class', 'ks-influence-axis')
+    .attr('transform', `translate(0,${4 + BAR})`)
+    .call(
+      axisBottom(t)
+        .tickValues(TICKS.map(signedLogT))
+        .tickFormat((_, j) => (LABELLED.includes(TICKS[j]!) ? tickText(TICKS[j]!) : ''))
+        .tickSizeOuter(0),
+    );
+  const title = box.ownerDocument.createElement('p');
+  title.className = 'ks-influence-bar-title';
+  title.textContent = S.legend;
+  box.append(title);
+}
