@@ -69,7 +69,16 @@ export function influenceMatrix(
   centre: number,
   size = INFLUENCE_FULL,
 ): InfluenceMatrix {
-  const w = influenceWindow(n, curve, centre, size);
+  return influenceCells(n, curve, end, influenceWindow(n, curve, centre, size));
+}
+
+/** The cells of a given window of the influence matrix (one influenceWindow returned). */
+export function influenceCells(
+  n: number,
+  curve: Curve,
+  end: End,
+  w: InfluenceWindow,
+): InfluenceMatrix {
   const width = w.cols[1] - w.cols[0] + 1;
   const values = new Float64Array((w.rows[1] - w.rows[0] + 1) * width);
   for (let k = w.rows[0]; k <= w.rows[1]; k++) {
@@ -79,7 +88,7 @@ export function influenceMatrix(
       for (let i = w.cols[0]; i <= w.cols[1]; i++)
         values[at + i - w.cols[0]] = multiplierAt(n, k, i, curve, end);
   }
-  return { ...w, curve, n, end, values, width };
+  return { rows: w.rows, cols: w.cols, full: w.full, curve, n, end, values, width };
 }
 
 /** Cell m_i of row k, or NaN outside the window. */

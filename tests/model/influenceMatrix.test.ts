@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import {
   cellOf,
   INFLUENCE_FULL,
+  influenceCells,
   influenceMatrix,
   influenceSummary,
   influenceWindow,
@@ -112,6 +113,12 @@ describe('the influence matrix', () => {
     // The windowed cells are the dense inverse too, at either end and in the middle.
     for (const end of ENDS) for (const k of [1, 40, 79]) expectDense(81, 'open', end, k);
     for (const k of [0, 35, 70]) expectDense(70, 'closed', 'paper', k);
+    // A window given as it is (the view keeps one while the cursor stays inside it).
+    const w = influenceWindow(1001, 'open', 1000);
+    expect(w).toEqual({ rows: [941, 1000], cols: [942, 1001], full: false });
+    const cells = influenceCells(1001, 'open', 'paper', w);
+    expect(cells.rows).toEqual([941, 1000]);
+    expect(cellOf(cells, 941, 1001)).toBe(shiftMultipliers(1001, 941, 'open')[1001]);
   });
 
   it('computes a window of a 100,000-knot curve cell by cell, equal to shiftMultipliers', () => {

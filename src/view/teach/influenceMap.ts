@@ -6,7 +6,8 @@ import type { TeachMessages } from '../../i18n/index.ts';
 import {
   cellOf,
   type InfluenceMatrix,
-  influenceMatrix,
+  type InfluenceWindow,
+  influenceCells,
   influenceSummary,
   influenceWindow,
 } from '../../model/influenceMatrix.ts';
@@ -41,6 +42,8 @@ const CELL_MIN = 10;
 const CELL_MAX = 36;
 /** Cells either side of the diagonal that the live line reads out. */
 const READ = 3;
+/** A window of a long curve moves when the cursor comes this near its edge. */
+const MARGIN = 5;
 let serial = 0;
 
 /** Minus signs, not hyphens, in the numbers shown. */
@@ -104,15 +107,16 @@ export function createInfluencePart(
   const rowsG = svg.append('g').attr('class', 'ks-influence-rows');
   const movedMark = svg.append('rect').attr('class', 'ks-influence-moved');
   const cursorMark = svg.append('rect').attr('class', 'ks-influence-cursor');
-  drawLegend(legendBox, S);
+  const focusRing = svg.append('rect').attr('class', 'ks-influence-focus');
 
   let matrix: InfluenceMatrix | null = null;
   let key = '';
   let cell = CELL_MAX;
-  let width = 0;
   let cursor: number | null = null;
   let x = scaleBand<number>();
   let y = scaleBand<number>();
+  /** The rows as drawn (kept: a selectAll would walk their 3,600 cells on every key press). */
+  let rowSel = rowsG.selectAll<SVGGElement, number>('g.ks-influence-row');
 
   /** The cells: redrawn only when the matrix or the cell size changes. */
   function drawCells(m: InfluenceMatrix): void {
@@ -124,6 +128,11 @@ export function createInfluencePart(
       .attr('width', LEFT + cols.length * cell + PAD)
       .attr('height', TOP + rows.length * cell + PAD)
       .attr('aria-label', S.mapLabel(m.curve, knotCount(m.n, m.curve)));
+    focusRing
+      .attr('x', 1.5)
+      .attr('y', 1.5)
+      .attr('width', LEFT + cols.length * cell + PAD - 3)
+      .attr('height', TOP + rows.length * cell + PAD - 3);
     // Labels on every row and column while they fit, else on every 2nd, 5th, 10th, …
     const every = (room: number) => [1, 2, 5, 10, 20, 50].find((s) => s * cell >= room) ?? 100;
     const digits = String(m.n).length;
@@ -141,7 +150,7 @@ export function createInfluencePart(
         .tickFormat((k) => `P${subscript(k)}`)
         .tickSizeOuter(0),
     );
-    const row = rowsG
+    rowSel = rowsG
       .selectAll<SVGGElement, number>('g.ks-influence-row')
       .data(rows, (k) => k)
       .join((enter) => {
@@ -151,6 +160,7 @@ export function createInfluencePart(
       })
       .attr('id', (k) => `${id}-row-${k}`)
       .attr('data-k', (k) => k);
+    const row = rowSel;
     row
       .select('rect.ks-influence-hit')
       .attr('x', LEFT)
@@ -188,8 +198,7 @@ export function createInfluencePart(
     };
     mark(movedMark, moved);
     mark(cursorMark, cursor !== moved ? cursor : null);
-    rowsG
-      .selectAll<SVGGElement, number>('g.ks-influence-row')
+    rowSel
       .attr('aria-selected', (k) => String(k === cursor))
       .attr('aria-label', (k) => S.row(k, k === moved, k === cursor))
       .classed('ks-moved', (k) => k === moved)
@@ -232,19 +241,44 @@ export function createInfluencePart(
       : S.window(m.rows[0], m.rows[1], m.cols[0], m.cols[1], knotCount(m.n, m.curve));
   }
 
+  // The box's size and scroll, kept from its observers, so a render (a key press) reads no layout:
+  // only the first measures the box, once.
+  let room = 0;
+  let roomH = 0;
+  let scrollTop = 0;
+  let scrollLeft = 0;
+  let revealed: number | null = null;
+
   /** Keeps the cursor's row (and its diagonal cell) inside the box when the map scrolls. */
   function reveal(k: number): void {
     const top = y(k);
     const left = x(k) ?? LEFT;
-    if (top === undefined) return;
-    if (top < box.scrollTop + TOP) box.scrollTop = top - TOP;
-    else if (top + cell > box.scrollTop + box.clientHeight)
-      box.scrollTop = top + cell - box.clientHeight;
-    if (
-      box.clientWidth > 0 &&
-      (left < box.scrollLeft + LEFT || left + cell > box.scrollLeft + box.clientWidth)
-    )
-      box.scrollLeft = Math.max(0, left - box.clientWidth / 2);
+    if (top === undefined || roomH === 0) return;
+    if (top < scrollTop + TOP) box.scrollTop = scrollTop = top - TOP;
+    else if (top + cell > scrollTop + roomH) box.scrollTop = scrollTop = top + cell - roomH;
+    if (left < scrollLeft + LEFT || left + cell > scrollLeft + room)
+      box.scrollLeft = scrollLeft = Math.max(0, left - room / 2);
+  }
+
+  /**
+   * The window to show: the one shown while the cursor stays MARGIN rows inside it (or it already
+   * reaches that end of the curve), else a new one centred on the cursor — so ↑/↓ redraw the
+   * 3,600 cells once in 25 presses, not on each.
+   */
+  function windowFor(model: Model, centre: number): InfluenceWindow {
+    const m = matrix;
+    const [lo, hi] = knotRange(model.n, model.curve);
+    if (m && !m.full && m.curve === model.curve && m.n === model.n && m.end === model.end) {
+      const [r0, r1] = m.rows;
+      if (
+        centre >= r0 &&
+        centre <= r1 &&
+        (centre >= r0 + MARGIN || r0 === lo) &&
+        (centre <= r1 - MARGIN || r1 === hi)
+      )
+        return m;
+    }
+    return influenceWindow(model.n, model.curve, centre);
   }
 
   function render(): void {
@@ -252,26 +286,31 @@ export function createInfluencePart(
     cursor = cursorOf(model, host.controller.selected);
     const [lo, hi] = knotRange(model.n, model.curve);
     const centre = cursor ?? Math.round((lo + hi) / 2);
-    const w = influenceWindow(model.n, model.curve, centre);
-    const room = box.clientWidth > 0 ? box.clientWidth : 640;
+    const w = windowFor(model, centre);
+    if (room === 0) {
+      room = box.clientWidth || 640;
+      roomH = box.clientHeight;
+    }
     const cols = w.cols[1] - w.cols[0] + 1;
     const size = Math.max(CELL_MIN, Math.min(CELL_MAX, Math.floor((room - LEFT - PAD) / cols)));
     // The multipliers depend on n, the curve and the end condition only (the knots' positions do
     // not enter A: a uniform spline), and the window on k: so the matrix is recomputed and its
     // cells redrawn only when one of those (or the box's width) changes — never on a drag frame,
     // which moves knots and nothing else (frame() is empty).
-    const next = `${model.curve} ${model.n} ${model.end} ${w.rows[0]} ${w.cols[0]} ${size}`;
+    const next = `${model.curve} ${model.n} ${model.end} ${w.rows[0]} ${w.cols[0]} ${Math.round(room)}`;
     if (next !== key) {
       key = next;
       cell = size;
-      width = room;
-      matrix = influenceMatrix(model.n, model.curve, model.end, centre);
+      drawLegend(legendBox, S, Math.max(200, Math.min(380, room - 40)));
+      matrix = influenceCells(model.n, model.curve, model.end, w);
       drawCells(matrix);
+      revealed = null;
     }
     if (!matrix) return;
     drawCaption(matrix, centre);
     drawMarks(model, matrix);
-    if (cursor !== null) reveal(cursor);
+    if (cursor !== null && cursor !== revealed) reveal(cursor);
+    revealed = cursor;
   }
 
   const onKey = (e: KeyboardEvent) => {
@@ -301,10 +340,21 @@ export function createInfluencePart(
   const el = svg.node()!;
   el.addEventListener('keydown', onKey);
   el.addEventListener('click', onClick);
+  const onScroll = () => {
+    scrollTop = box.scrollTop;
+    scrollLeft = box.scrollLeft;
+  };
+  box.addEventListener('scroll', onScroll, { passive: true });
   const Observer = doc.defaultView?.ResizeObserver;
   const resize = Observer
-    ? new Observer(() => {
-        if (box.clientWidth > 0 && Math.abs(box.clientWidth - width) > 1) render();
+    ? new Observer((entries) => {
+        const r = entries[0]?.contentRect;
+        if (!r || r.width === 0) return;
+        roomH = r.height;
+        if (Math.abs(r.width - room) > 1) {
+          room = r.width;
+          render();
+        }
       })
     : null;
   resize?.observe(box);
@@ -316,6 +366,7 @@ export function createInfluencePart(
       resize?.disconnect();
       el.removeEventListener('keydown', onKey);
       el.removeEventListener('click', onClick);
+      box.removeEventListener('scroll', onScroll);
       slot.replaceChildren();
     },
   };
@@ -346,8 +397,8 @@ function tickText(v: number): string {
 }
 
 /** The colour bar: the scheme sampled along t, with the signed values at their positions. */
-function drawLegend(box: HTMLElement, S: Strings): void {
-  const W = 380;
+function drawLegend(box: HTMLElement, S: Strings, W: number): void {
+  box.replaceChildren();
   const BAR = 14;
   const svg = select(box)
     .append('svg')

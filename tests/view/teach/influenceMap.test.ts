@@ -154,6 +154,20 @@ describe('the influence map', () => {
     expect(note.hidden).toBe(false);
     expect(note.textContent).toContain('P₄₇₀ … P₅₂₉');
     expect(note.textContent).toContain('1000 knots');
+    // ↓ keeps the window while the selected row stays 5 rows inside it (no cell redrawn) …
+    const kept = slot.querySelector('[data-testid="influence-500-500"]')!;
+    kept.setAttribute('data-value', 'kept');
+    for (let j = 0; j < 24; j++) key(map, 'ArrowDown');
+    expect(selected.at(-1)).toBe(524);
+    expect(kept.getAttribute('data-value')).toBe('kept');
+    expect(note.textContent).toContain('P₄₇₀ … P₅₂₉');
+    // … and re-centres it on the row when it comes nearer the edge.
+    key(map, 'ArrowDown');
+    expect(note.textContent).toContain('P₄₉₅ … P₅₅₄');
+    expect(
+      slot.querySelector('[data-testid="influence-525-554"]')!.getAttribute('data-value'),
+    ).toBe(String(shiftMultipliers(1001, 525, 'open')[554]));
+    selected.length = 0;
     // End: the window follows to the last 60 rows.
     key(map, 'End');
     expect(selected).toEqual([1000]);
@@ -163,7 +177,7 @@ describe('the influence map', () => {
     expect(slot.querySelector('[data-testid="influence-window"]')!.textContent).toContain(
       'P₉₄₁ … P₁₀₀₀',
     );
-  });
+  }, 30_000); // happy-dom takes seconds to draw the 3,600 cells of each of three windows
 
   it('speaks Japanese with 、 and 。', () => {
     const { slot } = mount(presetState('fig2')!, 'ja');
