@@ -1,6 +1,7 @@
 import type { TeachLink } from '../formats/teachLink.ts';
 import { TEACH_CATALOGUES } from '../i18n/index.ts';
 import type { Model } from '../model/model.ts';
+import { createInfluencePart } from '../view/teach/influenceMap.ts';
 import type { Extras, ExtrasFactory, ExtrasHost } from './extras.ts';
 import { createWhyPart } from './teachWhy.ts';
 
@@ -56,6 +57,7 @@ export function createTeach(initial: TeachLink, onLink: (link: TeachLink) => voi
     void change;
     parts = [];
     parts.push(createWhyPart(host, slot('why'), T.why, current, (step) => change({ step })));
+    parts.push(createInfluencePart(host, slot('influence'), T.influence));
     // The figure's one callback slot, shared by the parts that draw in it.
     if (host.figure)
       host.figure.drawn = (model, step) => {
@@ -71,6 +73,7 @@ export function createTeach(initial: TeachLink, onLink: (link: TeachLink) => voi
       destroy: () => {
         for (const p of parts) p.destroy();
         parts = [];
+        parts.push(createInfluencePart(host, slot('influence'), T.influence));
         box.remove();
       },
     };
