@@ -1,8 +1,10 @@
 import type { TeachLink } from '../formats/teachLink.ts';
 import { TEACH_CATALOGUES } from '../i18n/index.ts';
+import { STEP_KNOTS } from '../model/limits.ts';
 import type { Model } from '../model/model.ts';
 import { createInfluencePart } from '../view/teach/influenceMap.ts';
 import type { Extras, ExtrasFactory, ExtrasHost } from './extras.ts';
+import { later } from './steps.ts';
 import { createWhyPart } from './teachWhy.ts';
 
 /** The teaching page's parts of one mounting, and how they reach the link. */
@@ -52,9 +54,6 @@ export function createTeach(initial: TeachLink, onLink: (link: TeachLink) => voi
       box.append(s);
       return s;
     };
-    void T;
-    void slot;
-    void change;
     parts = [];
     parts.push(createWhyPart(host, slot('why'), T.why, current, (step) => change({ step })));
     parts.push(createInfluencePart(host, slot('influence'), T.influence));
@@ -63,17 +62,32 @@ export function createTeach(initial: TeachLink, onLink: (link: TeachLink) => voi
       host.figure.drawn = (model, step) => {
         for (const p of parts) p.drawn?.(model, step);
       };
+    let cancel: (() => void) | null = null;
     return {
       render: () => {
-        for (const p of parts) p.render();
+        cancel?.();
+        cancel = null;
+        if (host.controller.model.knotsBefore.length / 2 < STEP_KNOTS) {
+          for (const p of parts) p.render();
+          return;
+        }
+        // A big curve: each part in a task of its own after the widget's, so none adds to the
+        // task that drew the figure (issue 15: no task of a 100,000-knot load over one second).
+        let i = 0;
+        const next = () => {
+          cancel = null;
+          parts[i++]?.render();
+          if (i < parts.length) cancel = later(host.win, next);
+        };
+        cancel = later(host.win, next);
       },
       frame: () => {
         for (const p of parts) p.frame();
       },
       destroy: () => {
+        cancel?.();
         for (const p of parts) p.destroy();
         parts = [];
-        parts.push(createInfluencePart(host, slot('influence'), T.influence));
         box.remove();
       },
     };
