@@ -38,6 +38,9 @@ const NEUTRAL = new Set([
   'ends.names.not-a-knot',
   'controls.ends.not-a-knot',
   'controls.compare',
+  // The decay in the figure (issue 12 §3): a factor and a percentage.
+  'teach.decay.factor',
+  'teach.decay.percent',
 ]);
 
 const model = buildModel(presetState('fig2')!);
@@ -227,6 +230,10 @@ const SAMPLES: Record<string, unknown[][]> = {
   'teach.link.badStep': [['9', 4]],
   'teach.link.badExercise': [['nope', 'basics']],
   'teach.link.twice': [['step']],
+  'teach.decay.factor': [[1], [10], [100]],
+  'teach.decay.percent': [['14'], ['0.27']],
+  'teach.decay.badge': [[10], [100]],
+  'teach.decay.note': [[1], [10]],
   'page.restoreUnfinished': [[100_000]],
   'page.restoreSlow': [[100_000, 12.5]],
   'page.restoreBig': [[100_000]],

@@ -19,6 +19,17 @@ const influence = {
 /** The decay in the figure: the segments' Dᵢ labels and the magnifier (src/view/teach/). */
 const decay = {
   magnify: 'Magnify the change',
+  /** A radio button's label: the factor the change is drawn at. */
+  factor: (m: number) => `×${m}`,
+  /** A segment's label: its Dᵢ as a percentage of the move's largest (the number is formatted). */
+  percent: (value: string) => `${value} %`,
+  /** The badge drawn in the figure while the change is magnified. */
+  badge: (m: number) => `change ×${m}`,
+  /** Under the switch, with the factor in force. */
+  note: (m: number) =>
+    m === 1
+      ? 'On each segment: its largest move Dᵢ as a percentage of the largest of this move. The figure is true to scale.'
+      : `The after-curve and its control points (green, dash-dot) show the change ×${m}, not to scale; the knots stay where they are, and every number is the true one.`,
 };
 
 // ----------------------------------------------------------------------------------------------

@@ -1,0 +1,67 @@
+import type { TeachMessages } from '../i18n/index.ts';
+import type { MagnifyFactor } from '../model/magnify.ts';
+import { DecayLayer } from '../view/teach/decayLayer.ts';
+import { magnifySwitch } from '../view/teach/magnifySwitch.ts';
+import type { ExtrasHost } from './extras.ts';
+import type { TeachPart } from './teach.ts';
+
+/** The width (CSS px) from which the decay plot sits beside the figure (teach.css, the same). */
+export const BESIDE_QUERY = '(min-width: 1400px)';
+
+/**
+ * Issue 12 §3, the decay in the figure itself: the segments' Dᵢ labels and the magnifier drawn
+ * in the figure (DecayLayer, through the figure's drawn callback), the ×1 / ×10 / ×100 switch
+ * under the figure, and on a wide screen the decay plot moved beside the figure, above the
+ * tables (so it is in the first screen); back in its place when the window narrows.
+ */
+export function createDecayPart(host: ExtrasHost, strings: TeachMessages['decay']): TeachPart {
+  const { figure, layout } = host;
+  const box = layout.figure;
+  if (!figure || !box) return { render() {}, frame() {}, destroy() {} };
+  const layer = new DecayLayer(figure, strings);
+  let factor: MagnifyFactor = 1;
+  const sw = magnifySwitch(box.ownerDocument, strings, factor, (m) => {
+    factor = m;
+    layer.setFactor(m);
+  });
+  box.after(sw.element);
+  const beside = decayBeside(host);
+  return {
+    render() {},
+    frame() {},
+    drawn: (model, step) => layer.draw(model, step),
+    destroy() {
+      layer.destroy();
+      sw.element.remove();
+      beside();
+    },
+  };
+}
+
+/**
+ * Moves the decay plot's slot into the figure's row while `BESIDE_QUERY` matches (the class
+ * ks-decay-beside lays it out, teach.css), and back where it was otherwise. Returns the undo.
+ */
+function decayBeside(host: ExtrasHost): () => void {
+  const slot = host.layout.decay;
+  const main = host.layout.figure?.closest<HTMLElement>('.ks-main');
+  const query = host.win.matchMedia?.(BESIDE_QUERY);
+  if (!slot || !main || !query) return () => {};
+  const home = slot.parentElement;
+  const next = slot.nextSibling;
+  const place = () => {
+    const wide = query.matches;
+    main.classList.toggle('ks-decay-beside', wide);
+    home?.classList.toggle('ks-decay-away', wide);
+    if (wide) main.append(slot);
+    else if (home && slot.parentElement !== home) home.insertBefore(slot, next);
+  };
+  place();
+  query.addEventListener('change', place);
+  return () => {
+    query.removeEventListener('change', place);
+    main.classList.remove('ks-decay-beside');
+    home?.classList.remove('ks-decay-away');
+    if (home && slot.parentElement !== home) home.insertBefore(slot, next);
+  };
+}
