@@ -1,0 +1,257 @@
+import AxeBuilder from '@axe-core/playwright';
+import { type CDPSession, expect, type Page, test } from '@playwright/test';
+import { knotAt, type Pt, screenOf, settle } from './helpers.ts';
+
+// Issue 12 §3: the decay in the figure itself. On the page's first preset (the paper's Fig. 2,
+// knot 6 moved): the segments' Dᵢ labels, the ×1 / ×10 / ×100 magnifier (by mouse, touch and
+// keyboard; the dragged knot stays under the pointer and every hook keeps its true values) and
+// the decay plot beside the figure at 1440 × 900.
+
+/** Every number of a path's d attribute, in order. */
+async function pathNumbers(page: Page, selector: string): Promise<number[]> {
+  const d = (await page.locator(selector).first().getAttribute('d')) ?? '';
+  return (d.match(/-?\d+(?:\.\d+)?(?:e-?\d+)?/g) ?? []).map(Number);
+}
+
+/**
+ * The magnified curve is before + M·(after − before), compared number by number on the three
+ * paths d3's curveBasisOpen writes (the same commands: each Bézier point is linear in the Q).
+ * Returns the largest |Δ| in px and the largest |after − before| (so a test sees it is not 0).
+ */
+async function magnifiedMiss(page: Page, factor: number): Promise<[number, number]> {
+  const before = await pathNumbers(page, '[data-testid="curve-before"]');
+  const after = await pathNumbers(page, '[data-testid="curve-after"]');
+  const mag = await pathNumbers(page, '.ks-mag-curve');
+  expect(mag.length).toBe(after.length);
+  expect(before.length).toBe(after.length);
+  let miss = 0;
+  let change = 0;
+  mag.forEach((v, c) => {
+    const expected = before[c]! + factor * (after[c]! - before[c]!);
+    miss = Math.max(miss, Math.abs(v - expected));
+    change = Math.max(change, Math.abs(after[c]! - before[c]!));
+  });
+  return [miss, change];
+}
+
+/** Each label's id (segment index), data-value, text and whether it is shown. */
+async function segmentLabels(page: Page) {
+  return page.evaluate(() =>
+    [...document.querySelectorAll('[data-testid^="segment-label-"]')].map((el) => ({
+      i: Number(el.getAttribute('data-testid')!.slice('segment-label-'.length)),
+      value: Number(el.getAttribute('data-value')),
+      text: el.textContent,
+      shown: el.getAttribute('data-shown') === 'true',
+    })),
+  );
+}
+
+/** Table 2's exact Dᵢ, by segment, from its rows' hooks. */
+async function table2(page: Page): Promise<Map<number, number>> {
+  const rows = await page.evaluate(() =>
+    [...document.querySelectorAll('tr[data-testid^="D-"]')].map((tr) => [
+      Number(tr.getAttribute('data-testid')!.slice(2)),
+      Number(tr.getAttribute('data-exact')),
+    ]),
+  );
+  return new Map(rows as [number, number][]);
+}
+
+/** CSS px per model unit, from two knots' dots on screen and their hooks. */
+async function pxPerUnit(page: Page, a: number, b: number): Promise<number> {
+  const [sa, sb] = [await screenOf(page, a), await screenOf(page, b)];
+  const [ma, mb] = [await knotAt(page, a), await knotAt(page, b)];
+  return Math.hypot(sb[0] - sa[0], sb[1] - sa[1]) / Math.hypot(mb[0] - ma[0], mb[1] - ma[1]);
+}
+
+async function open(page: Page, width = 1280, height = 800): Promise<void> {
+  await page.setViewportSize({ width, height });
+  await page.goto('/#preset=fig2');
+  await expect(page.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
+  await expect(page.getByTestId('segment-label-5')).toBeAttached();
+}
+
+test('Fig. 2: the segments show Dᵢ / D_max of Table 2, clear of the P and Q labels', async ({
+  page,
+}) => {
+  await open(page);
+  const D = await table2(page);
+  const max = Math.max(...D.values());
+  const labels = await segmentLabels(page);
+  expect(labels.map((l) => l.i).sort((a, b) => a - b)).toEqual([1, 2, 3, 4, 5, 6, 7, 8, 9, 10]);
+  for (const l of labels) {
+    expect(l.value).toBe(D.get(l.i));
+    expect(l.text).toBe(`${Number(((100 * D.get(l.i)!) / max).toPrecision(2))} %`);
+  }
+  // What a person reads going out from knot 6: 100 %, 14 %, 3.7 %, 0.99 %, 0.28 %.
+  const text = new Map(labels.map((l) => [l.i, l.text]));
+  expect([6, 7, 8, 9, 10].map((i) => text.get(i))).toEqual([
+    '100 %',
+    '14 %',
+    '3.7 %',
+    '0.99 %',
+    '0.28 %',
+  ]);
+  expect(labels.filter((l) => l.shown).length).toBeGreaterThanOrEqual(8);
+  // As the browser draws them: no shown segment label's glyphs cover a P or Q label's.
+  const overlaps = await page.evaluate(() => {
+    const svg = document.querySelector('[data-testid="figure"]') as SVGSVGElement;
+    // In the svg's frame: a knot's label is drawn in its handle's translated group.
+    const box = (el: SVGGraphicsElement) => {
+      const b = el.getBBox();
+      const m = svg.getScreenCTM()!.inverse().multiply(el.getScreenCTM()!);
+      return { x: b.x + m.e, y: b.y + m.f, width: b.width, height: b.height };
+    };
+    const pq = [...svg.querySelectorAll<SVGTextElement>('.ks-knot-label, .ks-q-label')]
+      .filter((t) => t.textContent !== '' && !t.closest('[visibility="hidden"]'))
+      .map((t) => [t.textContent, box(t)] as const);
+    const segs = [...svg.querySelectorAll<SVGTextElement>('.ks-seg-label[data-shown="true"]')];
+    const out: string[] = [];
+    for (const s of segs) {
+      const a = box(s);
+      for (const [name, b] of pq) {
+        const w = Math.min(a.x + a.width, b.x + b.width) - Math.max(a.x, b.x);
+        const h = Math.min(a.y + a.height, b.y + b.height) - Math.max(a.y, b.y);
+        if (w > 0.5 && h > 0.5) out.push(`${s.textContent} over ${name}`);
+      }
+    }
+    return out;
+  });
+  expect(overlaps).toEqual([]);
+});
+
+test('×10 by keyboard draws before + 10·ΔQ; curve-after and the knots keep their true data', async ({
+  page,
+}) => {
+  await open(page);
+  const trueD = await page.getByTestId('curve-after').getAttribute('d');
+  const knot6 = await knotAt(page, 6);
+  const q7 = await page.getByTestId('ctrl-after-7').getAttribute('data-y');
+  await expect(page.getByTestId('magnify-1')).toBeChecked();
+  await page.getByTestId('magnify-1').focus();
+  await page.keyboard.press('ArrowRight');
+  await expect(page.getByTestId('magnify-10')).toBeChecked();
+  await expect(page.getByTestId('magnify-badge')).toHaveText('change ×10');
+  await expect(page.getByTestId('magnify-note')).toContainText('×10');
+  const [miss, change] = await magnifiedMiss(page, 10);
+  expect(change).toBeGreaterThan(10); // knot 6 moved 14 units: tens of px
+  expect(miss).toBeLessThan(0.1); // the paths' rounding (2 decimals), times 11
+  // The true figure is there, unseen, with its true hooks.
+  expect(await page.getByTestId('curve-after').getAttribute('d')).toBe(trueD);
+  await expect(page.getByTestId('curve-after')).toBeHidden();
+  expect(await knotAt(page, 6)).toEqual(knot6);
+  expect(await page.getByTestId('ctrl-after-7').getAttribute('data-y')).toBe(q7);
+  await expect(page.getByTestId('knot-6').locator('.ks-knot-dot')).toBeVisible();
+  // ×100, then back to ×1 by keys.
+  await page.keyboard.press('ArrowRight');
+  await expect(page.getByTestId('magnify-100')).toBeChecked();
+  expect((await magnifiedMiss(page, 100))[0]).toBeLessThan(1);
+  await page.keyboard.press('ArrowRight'); // wraps to ×1, as radio groups do
+  await expect(page.getByTestId('magnify-1')).toBeChecked();
+  await expect(page.getByTestId('curve-after')).toBeVisible();
+  await expect(page.getByTestId('magnify-badge')).toHaveText('');
+});
+
+test('a mouse drag with ×10: the knot stays under the pointer, every number stays true', async ({
+  page,
+}) => {
+  await open(page);
+  await page.getByTestId('magnify-10').check();
+  const s = await pxPerUnit(page, 1, 11);
+  const p0 = await knotAt(page, 6);
+  const [x, y] = await screenOf(page, 6);
+  const [dx, dy] = [24, 30];
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x + dx, y + dy, { steps: 10 });
+  await settle(page);
+  // Mid-drag, in the overlays: the knot under the pointer, the magnified window following it.
+  const [mx, my] = await screenOf(page, 6);
+  expect(Math.hypot(mx - x - dx, my - y - dy)).toBeLessThan(1);
+  await expect(page.locator('.ks-figure-overlay .ks-curve-after')).toBeHidden();
+  await page.mouse.up();
+  await settle(page);
+  const p1 = await knotAt(page, 6);
+  expect(Math.hypot((p1[0] - p0[0]) * s - dx, -(p1[1] - p0[1]) * s - dy)).toBeLessThan(1);
+  // The labels keep Table 2's D (a unit move's), the magnified curve the new move's ×10.
+  const D = await table2(page);
+  for (const l of await segmentLabels(page)) expect(l.value).toBe(D.get(l.i));
+  expect((await magnifiedMiss(page, 10))[0]).toBeLessThan(0.1);
+});
+
+/** A one-finger touch through CDP, as a phone's touchscreen sends it. */
+function finger(cdp: CDPSession) {
+  return (type: 'touchStart' | 'touchMove' | 'touchEnd', at: Pt) =>
+    cdp.send('Input.dispatchTouchEvent', {
+      type,
+      touchPoints:
+        type === 'touchEnd'
+          ? []
+          : [{ x: at[0], y: at[1], id: 1, radiusX: 5, radiusY: 5, force: 1 }],
+    });
+}
+
+test('a touch drag with ×100 on a phone: the knot stays under the finger', async ({ browser }) => {
+  const context = await browser.newContext({
+    hasTouch: true,
+    isMobile: true,
+    viewport: { width: 390, height: 844 },
+  });
+  const page = await context.newPage();
+  const touch = finger(await context.newCDPSession(page));
+  await page.goto('/#preset=fig2');
+  await expect(page.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
+  await page.getByTestId('magnify-100').tap();
+  await expect(page.getByTestId('magnify-100')).toBeChecked();
+  await page.locator('.ks-figure').scrollIntoViewIfNeeded();
+  await settle(page);
+  const s = await pxPerUnit(page, 1, 11);
+  const p0 = await knotAt(page, 6);
+  const [x, y] = await screenOf(page, 6);
+  const [dx, dy] = [16, -20];
+  await touch('touchStart', [x, y]);
+  for (let i = 1; i <= 6; i++) await touch('touchMove', [x + (dx * i) / 6, y + (dy * i) / 6]);
+  await settle(page);
+  const [mx, my] = await screenOf(page, 6);
+  expect(Math.hypot(mx - x - dx, my - y - dy)).toBeLessThan(1);
+  await touch('touchEnd', [x + dx, y + dy]);
+  await settle(page);
+  const p1 = await knotAt(page, 6);
+  expect(Math.hypot((p1[0] - p0[0]) * s - dx, -(p1[1] - p0[1]) * s - dy)).toBeLessThan(1);
+  expect((await magnifiedMiss(page, 100))[0]).toBeLessThan(1);
+  await context.close();
+});
+
+test('at 1440 × 900 the decay plot is beside the figure, in the first screen', async ({ page }) => {
+  await open(page, 1440, 900);
+  const plot = (await page.locator('[part="decay"]').boundingBox())!;
+  const figure = (await page.getByTestId('figure').boundingBox())!;
+  expect(plot.y).toBeGreaterThanOrEqual(0);
+  expect(plot.y + plot.height).toBeLessThanOrEqual(900);
+  expect(plot.x + plot.width).toBeLessThanOrEqual(1440);
+  expect(plot.x).toBeGreaterThanOrEqual(figure.x + figure.width); // beside, not over it
+  await expect(page.locator('[part="decay"] svg').first()).toBeVisible();
+  // Narrower: back under the tables, in its own row with the differences plot, as before.
+  await page.setViewportSize({ width: 1280, height: 800 });
+  await expect(page.locator('.ks-plots > [part="decay"]')).toBeAttached();
+  const tables = (await page.locator('.ks-tables').boundingBox())!;
+  const below = (await page.locator('[part="decay"]').boundingBox())!;
+  expect(below.y).toBeGreaterThanOrEqual(tables.y + tables.height);
+});
+
+for (const [name, width, height] of [
+  ['desktop', 1280, 800],
+  ['phone', 390, 844],
+] as const)
+  test(`magnified ×10 (${name}) has no serious or critical accessibility violation`, async ({
+    page,
+  }) => {
+    await open(page, width, height);
+    await page.getByTestId('magnify-10').check();
+    await expect(page.getByTestId('magnify-badge')).toHaveText('change ×10');
+    const results = await new AxeBuilder({ page }).analyze();
+    const bad = results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
+    expect(bad.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`)).toEqual(
+      [],
+    );
+  });
