@@ -39,22 +39,32 @@ export function createDecayPart(host: ExtrasHost, strings: TeachMessages['decay'
 }
 
 /**
- * Moves the decay plot's slot into the figure's row while `BESIDE_QUERY` matches (the class
- * ks-decay-beside lays it out, teach.css), and back where it was otherwise. Returns the undo.
+ * While `BESIDE_QUERY` matches, moves the decay plot's slot into the figure's row, beside the
+ * figure and above the tables, and the differences plot under the figure (so the row below is
+ * not left half empty); the class ks-decay-beside lays them out (teach.css). Otherwise, and on
+ * destroy, both go back where they were. Returns the undo.
  */
 function decayBeside(host: ExtrasHost): () => void {
-  const slot = host.layout.decay;
   const main = host.layout.figure?.closest<HTMLElement>('.ks-main');
   const query = host.win.matchMedia?.(BESIDE_QUERY);
-  if (!slot || !main || !query) return () => {};
-  const home = slot.parentElement;
-  const next = slot.nextSibling;
+  const decay = host.layout.decay;
+  if (!decay || !main || !query) return () => {};
+  // Where each slot was (its parent and next sibling), in document order.
+  const slots = [decay, host.layout.differences]
+    .filter((s): s is HTMLElement => s !== null)
+    .map((slot) => ({ slot, home: slot.parentElement, next: slot.nextSibling }));
+  const home = decay.parentElement;
+  const back = () => {
+    // Last first, so each one's next sibling is back in place before it.
+    for (const { slot, home, next } of [...slots].reverse())
+      if (home && slot.parentElement !== home) home.insertBefore(slot, next);
+  };
   const place = () => {
     const wide = query.matches;
     main.classList.toggle('ks-decay-beside', wide);
     home?.classList.toggle('ks-decay-away', wide);
-    if (wide) main.append(slot);
-    else if (home && slot.parentElement !== home) home.insertBefore(slot, next);
+    if (wide) for (const { slot } of slots) main.append(slot);
+    else back();
   };
   place();
   query.addEventListener('change', place);
@@ -62,6 +72,6 @@ function decayBeside(host: ExtrasHost): () => void {
     query.removeEventListener('change', place);
     main.classList.remove('ks-decay-beside');
     home?.classList.remove('ks-decay-away');
-    if (home && slot.parentElement !== home) home.insertBefore(slot, next);
+    back();
   };
 }
