@@ -10,6 +10,7 @@ import { CLASSES, classNameOf, classOf, markStyle } from '../encoding.ts';
 import type { LabelScene } from '../figure/labelLayer.ts';
 import {
   boxAt,
+  candidateCentre,
   type LabelRequest,
   type Obstacle,
   type Placement,
@@ -83,6 +84,11 @@ export function segmentRequests(
     labelScene.labels.forEach((l, j) => {
       const p = labelScene.placed[j];
       if (p?.shown) obstacles.push({ ...boxAt(l, p.cx, p.cy), hard: true });
+      // The moved knot's label keeps its offset through a drag and is placed afresh when the
+      // gesture ends: its nearest places stay free, so a segment label need not jump away then.
+      if (l.kind === 'P' && l.index === model.k)
+        for (let c = 0; c < 8; c++)
+          obstacles.push({ ...boxAt(l, ...candidateCentre(l, c)), hard: true });
     });
   return { labels, obstacles };
 }
@@ -155,7 +161,20 @@ export class DecayLayer {
     this.keep(on && model.mode === 'control' ? model.k : null);
     const q = on ? this.drawMagnified(model, step) : model.controlAfter;
     if (!on) this.clearMagnified();
+    this.lift(step);
     this.drawLabels(model, q, on);
+  }
+
+  /**
+   * A drag frame draws the moved window in the figure's overlay svg, over the figure: the labels
+   * go there too (under its knots) so the curve does not cross them mid-drag and the frame looks
+   * as the figure the gesture's end draws; a render puts them back in the figure.
+   */
+  private lift(step: boolean): void {
+    const g = this.segs.node()!;
+    const overlay = this.box?.querySelector<SVGSVGElement>(':scope > .ks-figure-overlay');
+    const host = step && overlay ? overlay : this.figure.element;
+    if (g.parentNode !== host) host.insertBefore(g, host.querySelector(':scope > .ks-knots'));
   }
 
   /** Removes the layer and the figure box's class. */
