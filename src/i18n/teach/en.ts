@@ -29,7 +29,7 @@ const decay = {
   note: (m: number) =>
     m === 1
       ? 'On each segment: its largest move Dᵢ as a percentage of the largest of this move. The figure is true to scale.'
-      : `The after-curve and its control points (green, dash-dot) show the change ×${m}, not to scale; the knots stay where they are, and every number is the true one.`,
+      : `The after-curve and its control points (green) show the change ×${m}, not to scale; the knots stay where they are, and every number is the true one.`,
 };
 
 // ----------------------------------------------------------------------------------------------
