@@ -3,6 +3,7 @@ import { TEACH_CATALOGUES } from '../i18n/index.ts';
 import { STEP_KNOTS } from '../model/limits.ts';
 import type { Model } from '../model/model.ts';
 import { createInfluencePart } from '../view/teach/influenceMap.ts';
+import { createDecayPart } from './decayPart.ts';
 import type { Extras, ExtrasFactory, ExtrasHost } from './extras.ts';
 import { later } from './steps.ts';
 import { createWhyPart } from './teachWhy.ts';
@@ -57,6 +58,7 @@ export function createTeach(initial: TeachLink, onLink: (link: TeachLink) => voi
     parts = [];
     parts.push(createWhyPart(host, slot('why'), T.why, current, (step) => change({ step })));
     parts.push(createInfluencePart(host, slot('influence'), T.influence));
+    parts.push(createDecayPart(host, T.decay));
     // The figure's one callback slot, shared by the parts that draw in it.
     if (host.figure)
       host.figure.drawn = (model, step) => {

@@ -38,6 +38,9 @@ const NEUTRAL = new Set([
   'ends.names.not-a-knot',
   'controls.ends.not-a-knot',
   'controls.compare',
+  // The decay in the figure (issue 12 §3): a factor and a percentage.
+  'teach.decay.factor',
+  'teach.decay.percent',
 ]);
 
 const model = buildModel(presetState('fig2')!);
@@ -274,6 +277,10 @@ const SAMPLES: Record<string, unknown[][]> = {
     [6, 'm₆ = 1.732', 6],
     [1, 'm₁ = 1.268', 0],
   ],
+  'teach.decay.factor': [[1], [10], [100]],
+  'teach.decay.percent': [['14'], ['0.27']],
+  'teach.decay.badge': [[10], [100]],
+  'teach.decay.note': [[1], [10]],
   'page.restoreUnfinished': [[100_000]],
   'page.restoreSlow': [[100_000, 12.5]],
   'page.restoreBig': [[100_000]],
