@@ -1,6 +1,7 @@
 import type { TeachLink } from '../formats/teachLink.ts';
 import { TEACH_CATALOGUES } from '../i18n/index.ts';
 import type { Model } from '../model/model.ts';
+import { createExercisePart } from './exercisePart.ts';
 import type { Extras, ExtrasFactory, ExtrasHost } from './extras.ts';
 
 /** The teaching page's parts of one mounting, and how they reach the link. */
@@ -54,6 +55,11 @@ export function createTeach(initial: TeachLink, onLink: (link: TeachLink) => voi
     void slot;
     void change;
     parts = [];
+    parts.push(
+      createExercisePart(host, slot('exercise'), T.exercise, current, (exercise) =>
+        change({ exercise }),
+      ),
+    );
     // The figure's one callback slot, shared by the parts that draw in it.
     if (host.figure)
       host.figure.drawn = (model, step) => {

@@ -38,6 +38,8 @@ const NEUTRAL = new Set([
   'ends.names.not-a-knot',
   'controls.ends.not-a-knot',
   'controls.compare',
+  // The guessed point's name, Qᵢ′.
+  'teach.exercise.point',
 ]);
 
 const model = buildModel(presetState('fig2')!);
@@ -224,6 +226,33 @@ const SAMPLES: Record<string, unknown[][]> = {
   'app.copyThis': [['http://127.0.0.1/#preset=fig2']],
   'app.linkTooLong': [[1_234_567, 1_000_000]],
   'app.loading': [[100_000]],
+  // Predict, then reveal (the exercise part).
+  'teach.exercise.progress': [['Basics', 2, 5]],
+  'teach.exercise.move': [
+    ['open', 12, 6, '0', '14'],
+    ['closed', 11, 6, '−12', '6'],
+  ],
+  'teach.exercise.ask.where': [[7]],
+  'teach.exercise.ask.sign': [[8]],
+  'teach.exercise.ask.segment': [[6]],
+  'teach.exercise.ask.distance': [[1]],
+  'teach.exercise.point': [[7]],
+  'teach.exercise.marker': [['Q₇′', '58.00', '35.23']],
+  'teach.exercise.truth': [['Q₇′', '58.01', '28.73']],
+  'teach.exercise.segmentLabel': [[1, 10]],
+  'teach.exercise.badSegment': [['x', 1, 10]],
+  'teach.exercise.badNumber': [['abc']],
+  'teach.exercise.whereResult': [['Q₇′', '58.01', '28.73', '1.00', '15.4']],
+  'teach.exercise.whereWhy': [
+    [6, 7, '−0.4641', true],
+    [10, 11, '0.1243', false],
+  ],
+  'teach.exercise.signResult': [[8, '0.1243']],
+  'teach.exercise.segmentResult': [[8, '3.66', '13.67']],
+  'teach.exercise.distanceResult': [[1, '1.2679', '0.0021']],
+  'teach.exercise.score': [[2, 3]],
+  'teach.exercise.done': [[4, 5]],
+  'teach.exercise.noQuestion': [['basics', 3]],
   'teach.link.badStep': [['9', 4]],
   'teach.link.badExercise': [['nope', 'basics']],
   'teach.link.twice': [['step']],

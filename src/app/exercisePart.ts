@@ -1,0 +1,253 @@
+import type { TeachLink } from '../formats/teachLink.ts';
+import type { TeachMessages } from '../i18n/index.ts';
+import {
+  type ExerciseAnswer,
+  type ExerciseResponse,
+  exerciseAnswer,
+  gradeExercise,
+} from '../model/exerciseGrade.ts';
+import {
+  EXERCISE_SETS,
+  type ExerciseQuestion,
+  type ExerciseSet,
+  exerciseSet,
+  questionState,
+} from '../model/exercises.ts';
+import { buildModel, type Model, unsolvable } from '../model/model.ts';
+import { presetState } from '../model/presets.ts';
+import { type AppState, sameState } from '../model/state.ts';
+import { segmentCount } from '../spline/index.ts';
+import { ExercisePanel } from '../view/teach/exercisePanel.ts';
+import { GuessMarker } from '../view/teach/guessMarker.ts';
+import type { ExtrasHost } from './extras.ts';
+import type { TeachPart } from './teach.ts';
+
+/** The class on the widget's root while a question is open: teach.css hides the answer's traces. */
+export const EXERCISE_OPEN = 'ks-exercise-open';
+
+/** Where a set stands: kept for the page's lifetime only (a language switch mounts anew). */
+interface Progress {
+  set: ExerciseSet;
+  index: number;
+  correct: number;
+  total: number;
+}
+let kept: Progress | null = null;
+
+/** An open question: its state, model and answer (computed from the model, never stored). */
+interface Open {
+  question: ExerciseQuestion;
+  state: AppState;
+  model: Model;
+  answer: ExerciseAnswer;
+  sign: 1 | -1 | null;
+  revealed: boolean;
+}
+
+/** A question's state and answer, or null when it does not fit (a bad setup, no such point). */
+function prepare(question: ExerciseQuestion): Omit<Open, 'sign' | 'revealed'> | null {
+  const state = questionState(question);
+  if (!state || unsolvable(state) !== null) return null;
+  const model = buildModel(state);
+  const answer = exerciseAnswer(question.kind, model);
+  return answer && { question, state, model, answer };
+}
+
+/**
+ * Predict, then reveal (issue 12 §4): the `exercise` section. A set (the link's exercise=ID)
+ * runs its questions in turn: each loads its move into the widget with the answer hidden, takes
+ * the student's answer (the guess marker on the figure, ± buttons or a number), and reveals the
+ * answer on the figure with the error in numbers and a why. The score is kept on the page only.
+ */
+export function createExercisePart(
+  host: ExtrasHost,
+  root: HTMLElement,
+  strings: TeachMessages['exercise'],
+  current: TeachLink,
+  change: (exercise: string | null) => void,
+): TeachPart {
+  const widget = host.layout.lower.parentElement ?? host.layout.lower;
+  const names = EXERCISE_SETS.map((s) => ({ id: s.id, name: strings.sets[s.id] ?? s.id }));
+  const nameOf = (set: ExerciseSet) => strings.sets[set.id] ?? set.id;
+  let progress: Progress | null = null;
+  let open: Open | null = null;
+  const marker = host.figure
+    ? new GuessMarker(
+        host.figure.element,
+        host.figure.scene,
+        { marker: strings.marker, truth: strings.truth },
+        { moved: () => {}, submit: () => reveal() },
+      )
+    : null;
+  const panel = new ExercisePanel(root, strings, {
+    start: (id) => {
+      change(id);
+      begin(id);
+    },
+    leave: () => {
+      stop();
+      change(null);
+    },
+    reveal: () => reveal(),
+    next: () => next(),
+    sign: (s) => {
+      if (open) open.sign = s;
+    },
+    focusGuess: () => marker?.element.focus(),
+  });
+  const hide = (on: boolean) => widget.classList.toggle(EXERCISE_OPEN, on);
+  const score = () => ({ correct: progress?.correct ?? 0, total: progress?.total ?? 0 });
+  const label = strings.point;
+
+  /** Loads a question's move; the Example menu names its preset when it is the preset itself. */
+  const show = (o: Pick<Open, 'question' | 'state'>) => {
+    const id = o.question.setup.preset ?? null;
+    const preset = id && presetState(id);
+    host.load(o.state, preset && sameState(preset, o.state) ? id : null);
+  };
+
+  /** Opens question `index` of the set (skipping those that do not fit); `load` false on a re-mount. */
+  function ask(index: number, load = true): void {
+    const p = progress!;
+    for (let i = index; i < p.set.questions.length; i++) {
+      const ready = prepare(p.set.questions[i]!);
+      if (!ready) {
+        panel.say(strings.noQuestion(p.set.id, i + 1));
+        continue;
+      }
+      p.index = i;
+      open = { ...ready, sign: null, revealed: false };
+      if (load || !sameState(host.controller.state, ready.state)) show(ready);
+      hide(true);
+      const a = ready.answer;
+      const m = ready.model;
+      const first = m.first;
+      panel.showQuestion(
+        {
+          setName: nameOf(p.set),
+          index: i + 1,
+          total: p.set.questions.length,
+          kind: a.kind,
+          curve: m.curve,
+          n: m.n,
+          k: m.k!,
+          d: m.d,
+          i: a.kind === 'where' || a.kind === 'sign' ? a.i : m.k!,
+          segments: [first, first + segmentCount(m.n, m.curve) - 1],
+        },
+        score(),
+      );
+      if (a.kind === 'where') marker?.show(a.before, label(a.i));
+      else marker?.hide();
+      return;
+    }
+    done();
+  }
+
+  function begin(id: string): void {
+    const set = exerciseSet(id);
+    if (!set) return;
+    progress = { set, index: 0, correct: 0, total: 0 };
+    kept = progress;
+    ask(0);
+  }
+
+  function stop(): void {
+    progress = kept = null;
+    open = null;
+    hide(false);
+    marker?.hide();
+    panel.showIdle(names, names[0]?.id ?? '');
+  }
+
+  function done(): void {
+    open = null;
+    hide(false);
+    marker?.hide();
+    const p = progress!;
+    p.index = p.set.questions.length;
+    panel.showDone(score(), () => begin(p.set.id));
+  }
+
+  /** The student's answer, or null after saying what is missing or wrong (the field keeps it). */
+  function response(o: Open): ExerciseResponse | null {
+    const a = o.answer;
+    if (a.kind === 'where') {
+      const v = marker?.value();
+      return v ? { kind: 'where', x: v[0], y: v[1] } : null;
+    }
+    if (a.kind === 'sign') {
+      if (o.sign === null) panel.say(strings.pickSign);
+      return o.sign === null ? null : { kind: 'sign', sign: o.sign };
+    }
+    const text = (panel.inputText() ?? '').trim();
+    if (a.kind === 'segment') {
+      const first = o.model.first;
+      const last = first + segmentCount(o.model.n, o.model.curve) - 1;
+      const v = /^\d{1,6}$/.test(text) ? Number(text) : Number.NaN;
+      if (v >= first && v <= last) return { kind: 'segment', segment: v };
+      panel.say(strings.badSegment(text.slice(0, 30), first, last));
+      return null;
+    }
+    // A decimal comma reads as a point (a Japanese or European keyboard's habit).
+    const v = /^[+-]?(\d+([.,]\d*)?|[.,]\d+)$/.test(text)
+      ? Number(text.replace(',', '.'))
+      : Number.NaN;
+    if (Number.isFinite(v)) return { kind: 'distance', value: v };
+    panel.say(strings.badNumber(text.slice(0, 30)));
+    return null;
+  }
+
+  function reveal(): void {
+    const o = open;
+    const p = progress;
+    if (!o || !p || o.revealed) return;
+    const r = response(o);
+    if (!r) return;
+    // The answer is the question's move: a knot dragged meanwhile is put back to it.
+    if (!sameState(host.controller.state, o.state)) show(o);
+    const grade = gradeExercise(o.answer, r);
+    o.revealed = true;
+    p.total++;
+    if (grade.correct) p.correct++;
+    hide(false);
+    if (o.answer.kind === 'where') marker?.reveal(o.answer.after);
+    const last = p.index + 1 >= p.set.questions.length;
+    const i = o.answer.kind === 'where' || o.answer.kind === 'sign' ? o.answer.i : 0;
+    panel.showResult(grade, label(i), last, score());
+  }
+
+  function next(): void {
+    if (!progress) return;
+    ask(progress.index + 1);
+    panel.focusAnswer();
+  }
+
+  // A set from the link (or the same set again after a language switch: where it stood).
+  const resume = current.exercise && kept?.set.id === current.exercise ? kept : null;
+  if (resume && resume.index < resume.set.questions.length) {
+    progress = resume;
+    ask(resume.index, false);
+  } else if (current.exercise) {
+    const id = current.exercise;
+    panel.showIdle(names, id);
+    // After the mount: the question's load is the widget's next render.
+    host.win.queueMicrotask(() => begin(id));
+  } else panel.showIdle(names, names[0]?.id ?? '');
+
+  return {
+    render: () => marker?.draw(),
+    frame: () => {},
+    drawn: () => marker?.draw(),
+    follow(link) {
+      if (link.exercise === (progress?.set.id ?? null)) return;
+      if (link.exercise) begin(link.exercise);
+      else stop();
+    },
+    destroy: () => {
+      hide(false);
+      marker?.destroy();
+      panel.destroy();
+    },
+  };
+}

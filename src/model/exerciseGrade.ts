@@ -1,0 +1,124 @@
+import type { ExerciseKind } from './exercises.ts';
+import type { Model } from './model.ts';
+
+/** The share of |D_i| a segment must fall below in the "first segment below 4 %" question. */
+export const SEGMENT_LIMIT = 0.04;
+/** A guess of Q_{k+1}′ counts as right within this fraction of |ΔQ_{k+1}| of the true point. */
+export const WHERE_TOLERANCE = 0.2;
+/** A guess of |ΔQ_k| / |ΔP| counts as right within this (absolute). */
+export const DISTANCE_TOLERANCE = 0.01;
+
+/** A question's answer, computed from the model of its move (knot k by ΔP, knot mode). */
+export type ExerciseAnswer =
+  | {
+      kind: 'where';
+      k: number;
+      /** The control point asked about, Q_{k+1} (a closed curve wraps). */
+      i: number;
+      /** m_i, ΔQ_i = m_i ΔP. */
+      m: number;
+      before: [number, number];
+      after: [number, number];
+      /** |ΔQ_i|, model units. */
+      moved: number;
+    }
+  | { kind: 'sign'; i: number; m: number; sign: 1 | -1 }
+  | { kind: 'segment'; segment: number; D: number; previous: number }
+  | { kind: 'distance'; k: number; ratio: number };
+
+/** What the student answered: a point (model units), a sign, or a number. */
+export type ExerciseResponse =
+  | { kind: 'where'; x: number; y: number }
+  | { kind: 'sign'; sign: 1 | -1 }
+  | { kind: 'segment'; segment: number }
+  | { kind: 'distance'; value: number };
+
+/** How far off the response was: right or wrong, and for a point or a number the error. */
+export interface ExerciseGrade {
+  correct: boolean;
+  answer: ExerciseAnswer;
+  /** where: distance from the true point (model units); distance: |value − ratio|; else 0 or 1. */
+  error: number;
+  /** where: error / |ΔQ_{k+1}|; otherwise null. */
+  relative: number | null;
+}
+
+/** Control point k + j's index (a closed curve wraps round Q_0…Q_n), or null past an open end. */
+export function controlIndex(
+  model: Pick<Model, 'curve' | 'n'>,
+  k: number,
+  j: number,
+): number | null {
+  const i = k + j;
+  if (model.curve === 'closed') return ((i % (model.n + 1)) + model.n + 1) % (model.n + 1);
+  return i >= 0 && i <= model.n ? i : null;
+}
+
+/** Segment i's array index in `D` (open segments 1…n−2 start at index 0; closed 0…n at 0). */
+const segmentSlot = (model: Pick<Model, 'first'>, i: number) => i - model.first;
+
+/**
+ * The answer of a question of `kind` from the model of its move, or null when the model has no
+ * move, is in control mode, or the question does not fit the curve (Q_{k+2} past an open end, no
+ * segment after k below 4 %).
+ */
+export function exerciseAnswer(kind: ExerciseKind, model: Model): ExerciseAnswer | null {
+  const { k, exact } = model;
+  if (k === null || !exact || model.mode !== 'knot') return null;
+  if (kind === 'where') {
+    const i = controlIndex(model, k, 1);
+    if (i === null) return null;
+    const b = model.controlBefore;
+    const a = model.controlAfter;
+    const before: [number, number] = [b[2 * i]!, b[2 * i + 1]!];
+    const after: [number, number] = [a[2 * i]!, a[2 * i + 1]!];
+    const moved = Math.hypot(after[0] - before[0], after[1] - before[1]);
+    return moved > 0 ? { kind, k, i, m: exact.m[i]!, before, after, moved } : null;
+  }
+  if (kind === 'sign') {
+    const i = controlIndex(model, k, 2);
+    if (i === null) return null;
+    const m = exact.m[i]!;
+    return m === 0 ? null : { kind, i, m, sign: m > 0 ? 1 : -1 };
+  }
+  if (kind === 'segment') {
+    // Away from k to the right (segment k runs from P_k to P_{k+1}); a closed curve wraps, but
+    // only half way round (beyond that the other side is nearer).
+    const count = exact.D.length;
+    const steps = model.curve === 'closed' ? Math.floor(count / 2) : count;
+    let previous = Number.NaN;
+    for (let j = 0; j < steps; j++) {
+      let i = k + j;
+      if (model.curve === 'closed') i %= count;
+      const slot = segmentSlot(model, i);
+      if (slot < 0 || slot >= count) return null;
+      const D = Math.abs(exact.D[slot]!);
+      if (D < SEGMENT_LIMIT) return j === 0 ? null : { kind, segment: i, D, previous };
+      previous = D;
+    }
+    return null;
+  }
+  return { kind, k, ratio: Math.abs(exact.m[k]!) };
+}
+
+/** Grades a response against the answer (which the caller computed from the model). */
+export function gradeExercise(answer: ExerciseAnswer, response: ExerciseResponse): ExerciseGrade {
+  if (answer.kind === 'where' && response.kind === 'where') {
+    const error = Math.hypot(response.x - answer.after[0], response.y - answer.after[1]);
+    const relative = error / answer.moved;
+    return { correct: relative <= WHERE_TOLERANCE, answer, error, relative };
+  }
+  if (answer.kind === 'sign' && response.kind === 'sign') {
+    const correct = response.sign === answer.sign;
+    return { correct, answer, error: correct ? 0 : 1, relative: null };
+  }
+  if (answer.kind === 'segment' && response.kind === 'segment') {
+    const error = Math.abs(response.segment - answer.segment);
+    return { correct: error === 0, answer, error, relative: null };
+  }
+  if (answer.kind === 'distance' && response.kind === 'distance') {
+    const error = Math.abs(response.value - answer.ratio);
+    return { correct: error <= DISTANCE_TOLERANCE, answer, error, relative: null };
+  }
+  throw new Error(`gradeExercise(): a ${response.kind} response to a ${answer.kind} question`);
+}

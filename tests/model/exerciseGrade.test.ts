@@ -1,0 +1,215 @@
+import { describe, expect, it } from 'vitest';
+import {
+  DISTANCE_TOLERANCE,
+  type ExerciseAnswer,
+  exerciseAnswer,
+  gradeExercise,
+  SEGMENT_LIMIT,
+  WHERE_TOLERANCE,
+} from '../../src/model/exerciseGrade.ts';
+import { type ExerciseKind, questionState } from '../../src/model/exercises.ts';
+import { buildModel, type Model } from '../../src/model/model.ts';
+import { presetState } from '../../src/model/presets.ts';
+import { type AppState, knotsAfter } from '../../src/model/state.ts';
+import { denseControl, denseMultipliers, gaussSolve } from '../spline/dense.ts';
+
+/** Closed curve by the dense cyclic solve: Q_{i−1} + 4Q_i + Q_{i+1} = 6P_i, i = 0…n (wrapping). */
+function denseClosedControl(knots: Float64Array): Float64Array {
+  const size = knots.length / 2;
+  const a = new Float64Array(size * size);
+  for (let i = 0; i < size; i++) {
+    a[i * size + ((i + size - 1) % size)] = 1;
+    a[i * size + i] = 4;
+    a[i * size + ((i + 1) % size)] = 1;
+  }
+  return gaussSolve(
+    a,
+    knots.map((v) => 6 * v),
+    size,
+    2,
+  )!;
+}
+
+/** Control points before and after the move, by the dense solve (not the app's). */
+function denseBeforeAfter(s: AppState): [Float64Array, Float64Array] {
+  const solve = (k: Float64Array) =>
+    s.curve === 'open' ? denseControl(k, s.end ?? 'paper')! : denseClosedControl(k);
+  return [solve(s.knots), solve(knotsAfter(s))];
+}
+
+/** m_i of a knot move from the dense control points: ΔQ_i / ΔP along ΔP's direction. */
+function denseM(s: AppState): Float64Array {
+  const [b, a] = denseBeforeAfter(s);
+  const dd = s.d[0] * s.d[0] + s.d[1] * s.d[1];
+  const m = new Float64Array(b.length / 2);
+  for (let i = 0; i < m.length; i++)
+    m[i] = ((a[2 * i]! - b[2 * i]!) * s.d[0] + (a[2 * i + 1]! - b[2 * i + 1]!) * s.d[1]) / dd;
+  return m;
+}
+
+/** D_i sampled: max over t of |Σ b_j(t) m_j| on segment i (uniform cubic B-spline basis). */
+function sampledD(m: Float64Array, curve: 'open' | 'closed', segment: number): number {
+  const at = (j: number) => m[curve === 'closed' ? (j + m.length) % m.length : j]!;
+  const q = [at(segment - 1), at(segment), at(segment + 1), at(segment + 2)];
+  let best = 0;
+  for (let s = 0; s <= 2000; s++) {
+    const t = s / 2000;
+    const u = 1 - t;
+    const v =
+      (u * u * u * q[0]! +
+        (3 * t * t * t - 6 * t * t + 4) * q[1]! +
+        (-3 * t * t * t + 3 * t * t + 3 * t + 1) * q[2]! +
+        t * t * t * q[3]!) /
+      6;
+    best = Math.max(best, Math.abs(v));
+  }
+  return best;
+}
+
+const answer = (kind: ExerciseKind, s: AppState) => exerciseAnswer(kind, buildModel(s))!;
+const fig2 = presetState('fig2')!;
+const fig3 = presetState('fig3')!;
+const wave = questionState({
+  kind: 'where',
+  setup: {
+    curve: 'open',
+    knots: [
+      [10, 40],
+      [22, 60],
+      [34, 45],
+      [46, 62],
+      [58, 40],
+      [70, 58],
+      [82, 42],
+      [94, 55],
+    ],
+    k: 4,
+    d: [6, -10],
+  },
+})!;
+
+describe('the answers come from the solve', () => {
+  for (const [name, s] of [
+    ['open Fig. 2', fig2],
+    ['closed Fig. 3', fig3],
+    ['an open curve of our own, a slanted ΔP', wave],
+    ['closed, k = n (Q_{k+1} wraps to Q_0)', { ...fig3, k: 11, d: [3, -4] } as AppState],
+  ] as const) {
+    it(`where Q_{k+1} goes (${name}): the dense solve's Q_{k+1} after the move`, () => {
+      const a = answer('where', s);
+      if (a.kind !== 'where') throw new Error(a.kind);
+      const [before, after] = denseBeforeAfter(s);
+      const n = before.length / 2 - 1;
+      const i = s.curve === 'closed' ? (s.k! + 1) % (n + 1) : s.k! + 1;
+      expect(a.i).toBe(i);
+      expect(a.before[0]).toBeCloseTo(before[2 * i]!, 10);
+      expect(a.before[1]).toBeCloseTo(before[2 * i + 1]!, 10);
+      expect(a.after[0]).toBeCloseTo(after[2 * i]!, 10);
+      expect(a.after[1]).toBeCloseTo(after[2 * i + 1]!, 10);
+      expect(a.moved).toBeCloseTo(
+        Math.hypot(after[2 * i]! - before[2 * i]!, after[2 * i + 1]! - before[2 * i + 1]!),
+        10,
+      );
+      expect(a.m).toBeCloseTo(denseM(s)[i]!, 10);
+    });
+
+    it(`the sign of m_{k+2} (${name}): the dense solve's`, () => {
+      const a = answer('sign', s);
+      if (a.kind !== 'sign') throw new Error(a.kind);
+      const m = denseM(s);
+      const i = s.curve === 'closed' ? (s.k! + 2) % m.length : s.k! + 2;
+      expect(a.i).toBe(i);
+      expect(a.m).toBeCloseTo(m[i]!, 10);
+      expect(a.sign).toBe(Math.sign(m[i]!));
+    });
+  }
+
+  for (const [name, s, expected] of [
+    ['open Fig. 2 (Table 2(a): 100 %, 13.67 %, 3.66 %)', fig2, 8],
+    ['closed Fig. 3 (Table 2(b))', fig3, 8],
+  ] as const) {
+    it(`the first segment below 4 % (${name}) is the sampled D_i's`, () => {
+      const a = answer('segment', s);
+      if (a.kind !== 'segment') throw new Error(a.kind);
+      expect(a.segment).toBe(expected);
+      const m = denseMultipliers(12, 6, 'paper')!;
+      const dm = s.curve === 'open' ? m : denseM(s);
+      // Sampled from the dense multipliers: below the limit here, and not one segment earlier.
+      expect(sampledD(dm, s.curve, a.segment)).toBeLessThan(SEGMENT_LIMIT);
+      expect(sampledD(dm, s.curve, a.segment - 1)).toBeGreaterThan(SEGMENT_LIMIT);
+      expect(a.D).toBeCloseTo(sampledD(dm, s.curve, a.segment), 6);
+      expect(a.previous).toBeCloseTo(sampledD(dm, s.curve, a.segment - 1), 6);
+    });
+  }
+
+  it('how far Q_1 moves for k = 1: m_1 of the dense solve, near 90/71 and 3 − √3', () => {
+    const s = { ...fig2, k: 1, d: [0, 12] as [number, number] };
+    const a = answer('distance', s);
+    if (a.kind !== 'distance') throw new Error(a.kind);
+    expect(a.ratio).toBeCloseTo(denseMultipliers(12, 1, 'paper')![1]!, 12);
+    expect(a.ratio).toBeCloseTo(denseM(s)[1]!, 10);
+    expect(Math.abs(a.ratio - 90 / 71)).toBeLessThan(1e-3);
+    expect(Math.abs(a.ratio - (3 - Math.sqrt(3)))).toBeLessThan(1e-4);
+  });
+
+  it('how far Q_k moves on a closed curve: √3 (Fig. 3’s m_6 = 1.7321)', () => {
+    const a = answer('distance', fig3);
+    if (a.kind !== 'distance') throw new Error(a.kind);
+    expect(a.ratio).toBeCloseTo(denseM(fig3)[6]!, 10);
+    expect(a.ratio).toBeCloseTo(Math.sqrt(3), 4);
+  });
+
+  it('there is no answer without a move, in control mode, or past an open end', () => {
+    expect(exerciseAnswer('where', buildModel({ ...fig2, k: null, d: [0, 0] }))).toBeNull();
+    expect(exerciseAnswer('where', buildModel({ ...fig2, mode: 'control' }))).toBeNull();
+    // Open n = 12: Q_{k+2} past Q_12 for k = 11.
+    expect(exerciseAnswer('sign', buildModel({ ...fig2, k: 11 }))).toBeNull();
+  });
+});
+
+describe('grading', () => {
+  const model: Model = buildModel(fig2);
+  const where = exerciseAnswer('where', model)! as Extract<ExerciseAnswer, { kind: 'where' }>;
+
+  it('a guess of Q_{k+1}′: the distance, and its share of |ΔQ_{k+1}|; right within 20 %', () => {
+    const [x, y] = where.after;
+    const exact = gradeExercise(where, { kind: 'where', x, y });
+    expect([exact.correct, exact.error, exact.relative]).toEqual([true, 0, 0]);
+    // The guess "it stays" (the marker where it starts) is off by the whole move.
+    const stay = gradeExercise(where, { kind: 'where', x: where.before[0], y: where.before[1] });
+    expect(stay.correct).toBe(false);
+    expect(stay.relative).toBeCloseTo(1, 12);
+    expect(stay.error).toBeCloseTo(Math.abs(14 * model.exact!.m[7]!), 10);
+    const off = (r: number) => gradeExercise(where, { kind: 'where', x: x + r * where.moved, y });
+    expect(off(WHERE_TOLERANCE * 0.99).correct).toBe(true);
+    expect(off(WHERE_TOLERANCE * 1.01).correct).toBe(false);
+    expect(off(0.5).error).toBeCloseTo(0.5 * where.moved, 12);
+  });
+
+  it('a sign: right or wrong', () => {
+    const a = exerciseAnswer('sign', model)!;
+    expect(gradeExercise(a, { kind: 'sign', sign: 1 }).correct).toBe(true); // m_8 = +0.1243
+    expect(gradeExercise(a, { kind: 'sign', sign: -1 }).correct).toBe(false);
+  });
+
+  it('a segment: only the right one', () => {
+    const a = exerciseAnswer('segment', model)!;
+    expect(gradeExercise(a, { kind: 'segment', segment: 8 }).correct).toBe(true);
+    expect(gradeExercise(a, { kind: 'segment', segment: 7 }).correct).toBe(false);
+    expect(gradeExercise(a, { kind: 'segment', segment: 9 }).error).toBe(1);
+  });
+
+  it('a distance: within ±0.01 (so 90/71 and 1.27 count, √3 does not)', () => {
+    const a = exerciseAnswer('distance', buildModel({ ...fig2, k: 1, d: [0, 12] }))!;
+    const g = (value: number) => gradeExercise(a, { kind: 'distance', value });
+    expect(g(90 / 71).correct).toBe(true);
+    expect(g(1.27).correct).toBe(true);
+    expect(g(1.268 + DISTANCE_TOLERANCE * 1.2).correct).toBe(false);
+    expect(g(Math.sqrt(3)).correct).toBe(false);
+    expect(g(1.5).error).toBeCloseTo(1.5 - (3 - Math.sqrt(3)), 4);
+  });
+
+  it('refuses a response of another kind', () => {
+    expect(() => gradeExercise(where, { kind: 'sign', sign: 1 })).toThrow(/sign response/);
+  });
+});
