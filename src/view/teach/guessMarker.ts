@@ -73,8 +73,6 @@ export class GuessMarker {
     this.handle.append(this.hit, this.ring, cross);
     // The true point over the guess: a close guess must not hide it.
     this.layer.append(this.line, this.handle, this.truth);
-    this.layer.style.display = 'none';
-    svg.append(this.layer);
     this.listen();
   }
 
@@ -83,7 +81,6 @@ export class GuessMarker {
     this.point = [point[0], point[1]];
     this.truePoint = null;
     this.label = label;
-    this.layer.style.display = '';
     this.draw();
   }
 
@@ -97,7 +94,8 @@ export class GuessMarker {
   hide(): void {
     this.point = this.truePoint = null;
     this.drag = null;
-    this.layer.style.display = 'none';
+    // Out of the figure altogether: its hooks (exercise-answer) are not the question's then.
+    this.layer.remove();
   }
 
   /** The guess in model units, or null when hidden. */
