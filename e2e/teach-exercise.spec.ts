@@ -211,6 +211,9 @@ test('the sign and the number questions: a clear sentence for a missing or bad a
   // 5, then the end: the score, and leaving drops exercise= from the address.
   await page.getByTestId('exercise-next').click();
   await expect(ex).toContainText('question 5 of 5');
+  // The keyboard goes on where the new answer is given: the way to the guess marker.
+  await expect(page.getByTestId('exercise-focus-guess')).toBeFocused();
+  await expect(page.getByTestId('curve-after')).toBeHidden();
   await page.getByTestId('exercise-reveal').click();
   await page.getByTestId('exercise-next').click();
   await expect(ex).toContainText('of 5 right');

@@ -109,10 +109,11 @@ export function createExercisePart(
   /** Opens question `index` of the set (skipping those that do not fit); `load` false on a re-mount. */
   function ask(index: number, load = true): void {
     const p = progress!;
+    let skipped: string | null = null;
     for (let i = index; i < p.set.questions.length; i++) {
       const ready = prepare(p.set.questions[i]!);
       if (!ready) {
-        panel.say(strings.noQuestion(p.set.id, i + 1));
+        skipped ??= strings.noQuestion(p.set.id, i + 1);
         continue;
       }
       p.index = i;
@@ -137,6 +138,7 @@ export function createExercisePart(
         },
         score(),
       );
+      if (skipped) panel.say(skipped);
       if (a.kind === 'where') marker?.show(a.before, label(a.i));
       else marker?.hide();
       return;

@@ -55,6 +55,7 @@ export class ExercisePanel {
   private readonly alert: HTMLElement;
   private input: HTMLInputElement | null = null;
   private signButtons: HTMLButtonElement[] = [];
+  private guessButton: HTMLButtonElement | null = null;
   private revealButton: HTMLButtonElement | null = null;
   private nextButton: HTMLButtonElement | null = null;
 
@@ -110,6 +111,7 @@ export class ExercisePanel {
     this.alert.textContent = '';
     this.input = null;
     this.signButtons = [];
+    this.guessButton = null;
     this.revealButton = this.nextButton = null;
   }
 
@@ -157,9 +159,10 @@ export class ExercisePanel {
             : S.ask.distance(q.k);
     const answer = this.el('div', 'ks-exercise-answer');
     if (q.kind === 'where') {
-      answer.append(
-        this.button(S.focusGuess, 'exercise-focus-guess', () => this.handlers.focusGuess()),
+      this.guessButton = this.button(S.focusGuess, 'exercise-focus-guess', () =>
+        this.handlers.focusGuess(),
       );
+      answer.append(this.guessButton);
     } else if (q.kind === 'sign') {
       const group = this.el('div', 'ks-exercise-signs');
       group.setAttribute('role', 'group');
@@ -298,7 +301,7 @@ export class ExercisePanel {
 
   /** Focuses the question's own field or first button (after Next). */
   focusAnswer(): void {
-    (this.input ?? this.signButtons[0] ?? null)?.focus();
+    (this.input ?? this.signButtons[0] ?? this.guessButton)?.focus();
   }
 
   destroy(): void {
