@@ -4,6 +4,7 @@ import { STEP_KNOTS } from '../model/limits.ts';
 import type { Model } from '../model/model.ts';
 import { createInfluencePart } from '../view/teach/influenceMap.ts';
 import { createDecayPart } from './decayPart.ts';
+import { createExercisePart } from './exercisePart.ts';
 import type { Extras, ExtrasFactory, ExtrasHost } from './extras.ts';
 import { later } from './steps.ts';
 import { createWhyPart } from './teachWhy.ts';
@@ -56,6 +57,12 @@ export function createTeach(initial: TeachLink, onLink: (link: TeachLink) => voi
       return s;
     };
     parts = [];
+    // The exercises first, nearest the figure they are answered on; then why, then the matrix.
+    parts.push(
+      createExercisePart(host, slot('exercise'), T.exercise, current, (exercise) =>
+        change({ exercise }),
+      ),
+    );
     parts.push(createWhyPart(host, slot('why'), T.why, current, (step) => change({ step })));
     parts.push(createInfluencePart(host, slot('influence'), T.influence));
     parts.push(createDecayPart(host, T.decay));
