@@ -1,0 +1,86 @@
+import { fx, sci, type WhyCell, type WhyKit, type WhyStep } from './kit.ts';
+
+/** Step 3, back substitution and the closed forms: ΔQ from the bottom up, and the end multipliers. */
+export function buildStep3(kit: WhyKit, sec: HTMLElement): WhyStep {
+  const { M, s } = kit;
+  kit.add(sec, 'p', undefined, s.s3Intro);
+  kit.formula(
+    sec,
+    M.sub('ΔQ', 'n−1'),
+    '=',
+    M.frac(M.row('6', M.sub('ΔP′', 'n−1')), M.sub('a′', 'n−1,n−1')),
+    ',',
+    M.op('\u2003'),
+    M.sub('ΔQ', 'i'),
+    '=',
+    M.frac(M.row('6', M.sub('ΔP′', 'i'), '−', M.sub('ΔQ', 'i+1')), M.sub('a′', 'ii')),
+  );
+  kit.add(sec, 'p', undefined, s.s3Closed);
+  const box = kit.add(sec, 'div', 'ks-why-live');
+  kit.add(sec, 'p', undefined, s.s3Ends);
+  kit.formula(
+    sec,
+    M.table([
+      [
+        M.text('k = 1'),
+        M.row(M.sub('m', '1'), M.op('≈'), M.frac('90', '71'), M.op('→'), '3−', M.sqrt('3')),
+      ],
+      [
+        M.text('k = 2'),
+        M.row(
+          M.sub('m', '2'),
+          M.op('≈'),
+          M.frac('120', '71'),
+          M.op('→'),
+          M.sqrt('3'),
+          '−(2',
+          M.sqrt('3'),
+          '−3)',
+          M.sup(M.row('(2−', M.sqrt('3'), ')'), '2'),
+        ),
+      ],
+    ]),
+  );
+  const ends = kit.add(sec, 'div', 'ks-why-live');
+  return {
+    draw(w) {
+      box.replaceChildren();
+      const e = w.elimination;
+      if (!e) kit.add(box, 'p', 'ks-why-note', s.noOpen);
+      else {
+        if (w.curve === 'closed') kit.add(box, 'p', 'ks-why-note', s.openOfClosed(e.n, e.k));
+        const exact = w.curve === 'open' ? w.m : null;
+        const lo = Math.max(0, e.k - 5);
+        const hi = Math.min(e.n, e.k + 5);
+        const rows: WhyCell[][] = [];
+        for (let i = lo; i <= hi; i++) {
+          const ex = exact ? exact[i]! : e.back[i]!;
+          const form = w.paper ? w.paper[i]! : null;
+          rows.push([
+            String(i),
+            [fx(e.back[i]!), `why-back-${i}`, e.back[i]!],
+            fx(ex),
+            form === null ? '—' : fx(form),
+            form === null ? '—' : sci(form - ex),
+          ]);
+        }
+        kit.table(box, s.s3Caption, ['i', s.backCol, s.exactCol, s.formCol, s.diffCol], rows);
+        if (!w.paper && w.curve === 'open') kit.add(box, 'p', 'ks-why-note', s.s3NoForm);
+      }
+      ends.replaceChildren();
+      if (!w.ends) return;
+      const S3 = Math.sqrt(3);
+      const lim1 = 3 - S3;
+      const lim2 = S3 - (2 * S3 - 3) * (2 - S3) ** 2;
+      kit.table(
+        ends,
+        s.endsCaption,
+        [s.endCol, s.printedCol, s.hereCol(w.n), s.limitCol],
+        [
+          ['1', `90/71 = ${fx(90 / 71)}`, [fx(w.ends.m1), 'why-end-1', w.ends.m1], fx(lim1)],
+          ['2', `120/71 = ${fx(120 / 71)}`, [fx(w.ends.m2), 'why-end-2', w.ends.m2], fx(lim2)],
+        ],
+      );
+    },
+  };
+}

@@ -1,0 +1,106 @@
+import { fx, sci, type WhyCell, type WhyKit, type WhyStep } from './kit.ts';
+
+/** Step 4, the closed curve: the circulant matrix, Rᵢ, m_k and the symmetry m_{k+j} = m_{k−j}. */
+export function buildStep4(kit: WhyKit, sec: HTMLElement, onFig3: () => void): WhyStep {
+  const { M, s } = kit;
+  kit.add(sec, 'p', undefined, s.s4Intro);
+  kit.formula(
+    sec,
+    M.row(
+      '(',
+      M.table([
+        ['4', '1', '', '1'],
+        ['1', '4', M.op('⋱'), ''],
+        ['', M.op('⋱'), M.op('⋱'), '1'],
+        ['1', '', '1', '4'],
+      ]),
+      ')',
+    ),
+  );
+  kit.add(sec, 'p', undefined, s.s4R);
+  kit.formula(
+    sec,
+    M.sub('R', 'i'),
+    '=',
+    M.frac(M.sqrt('3'), '6'),
+    '{',
+    M.sup(M.row('(2+', M.sqrt('3'), ')'), 'i'),
+    '−',
+    M.sup(M.row('(2−', M.sqrt('3'), ')'), 'i'),
+    '}',
+  );
+  const rbox = kit.add(sec, 'div', 'ks-why-live');
+  kit.add(sec, 'p', undefined, s.s4Mk);
+  kit.formula(
+    sec,
+    M.sub('m', 'k'),
+    '=',
+    M.frac(M.row('3', M.sub('R', 'n+1')), M.sub('c', '6')),
+    ',',
+    M.op('\u2003'),
+    M.sub('c', '6'),
+    '=2',
+    M.sub('R', 'n+1'),
+    '−',
+    M.sub('R', 'n'),
+    '+',
+    M.sup('(−1)', 'n'),
+  );
+  kit.add(sec, 'p', undefined, s.s4Sym);
+  kit.formula(sec, M.sub('m', 'k+j'), '=', M.sub('m', 'k−j'));
+  const box = kit.add(sec, 'div', 'ks-why-live');
+  return {
+    draw(w) {
+      rbox.replaceChildren();
+      kit.table(
+        rbox,
+        'Rᵢ',
+        ['i', ...w.R.map((_, j) => String(j + 1))],
+        [
+          [
+            'Rᵢ',
+            ...w.R.map((v, j): [string, string, number] => [
+              String(Number(v.toFixed(6))),
+              `why-R-${j + 1}`,
+              v,
+            ]),
+          ],
+        ],
+      );
+      box.replaceChildren();
+      kit.head(box, w);
+      const open = w.openPairs;
+      const head = [s.jCol, s.plusCol, s.minusCol, s.differenceCol];
+      if (open) head.push(`${s.openCol}: ${s.differenceCol}`);
+      kit.table(
+        box,
+        `${s.symCaption} (${s.closedCol(w.n)})`,
+        head,
+        w.closedPairs.map((p, j) => {
+          const row: WhyCell[] = [
+            String(p.j),
+            [fx(p.plus), `why-plus-${p.j}`, p.plus],
+            [fx(p.minus), `why-minus-${p.j}`, p.minus],
+            sci(p.plus - p.minus),
+          ];
+          const o = open?.[j];
+          if (open)
+            row.push(o ? [sci(o.plus - o.minus), `why-open-diff-${p.j}`, o.plus - o.minus] : '—');
+          return row;
+        }),
+      );
+      if (w.curve === 'closed') {
+        const p = kit.add(box, 'p', undefined, s.s4Here(fx(w.mk)));
+        p.setAttribute('data-testid', 'why-closed-mk');
+        p.setAttribute('data-value', String(w.mk));
+        return;
+      }
+      const middle = (open ?? []).every((o) => Math.abs(o.plus - o.minus) < 1e-12);
+      kit.add(box, 'p', undefined, s.s4Open(w.n, w.k, middle));
+      const b = kit.add(box, 'button', 'ks-why-fig3', s.fig3);
+      b.type = 'button';
+      b.setAttribute('data-testid', 'why-fig3');
+      b.addEventListener('click', () => onFig3());
+    },
+  };
+}
