@@ -1,5 +1,5 @@
-import { type CDPSession, expect, type Page, test } from '@playwright/test';
-import { knotAt, type Pt, points, screenOf, settle } from './helpers.ts';
+import { expect, type Page, test } from '@playwright/test';
+import { finger, knotAt, type Pt, phonePage, points, screenOf, settle } from './helpers.ts';
 
 // Control mode (issue 11, part 1): drag a control point Q_k; the knots follow the forward
 // transform P_i = (Q_{i−1} + 4Q_i + Q_{i+1})/6 and only the four segments that use Q_k change.
@@ -87,25 +87,11 @@ test('keyboard: arrows on a focused + mark move Q₄, Shift ten times as far', a
   expect(await points(page, 'knot-')).toEqual(knots0);
 });
 
-/** A one-finger touch through CDP, as a phone's touchscreen sends it. */
-function finger(cdp: CDPSession) {
-  return (type: 'touchStart' | 'touchMove' | 'touchEnd', x: number, y: number) =>
-    cdp.send('Input.dispatchTouchEvent', {
-      type,
-      touchPoints: type === 'touchEnd' ? [] : [{ x, y, id: 1, radiusX: 5, radiusY: 5, force: 1 }],
-    });
-}
-
 test('touch 390×844: the first touch on ctrl-after-4 drags Q₄ with the finger and does not scroll', async ({
   browser,
 }) => {
-  const context = await browser.newContext({
-    hasTouch: true,
-    isMobile: true,
-    viewport: { width: 390, height: 844 },
-  });
-  const page = await context.newPage();
-  const touch = finger(await context.newCDPSession(page));
+  const { context, page } = await phonePage(browser);
+  const touch = await finger(page);
   await controlMode(page);
   await page.locator('.ks-figure').scrollIntoViewIfNeeded();
   await settle(page);

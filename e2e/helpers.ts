@@ -1,4 +1,4 @@
-import { expect, type Page } from '@playwright/test';
+import { type Browser, type BrowserContext, expect, type Page } from '@playwright/test';
 
 export type Pt = [number, number];
 
@@ -69,4 +69,30 @@ export async function readyHost(page: Page): Promise<void> {
     await page.reload();
     await ready.waitFor({ state: 'attached', timeout: 15_000 });
   }
+}
+
+/** A new phone (390×844, touch, mobile) and its page, as a student's phone opens the page. */
+export async function phonePage(
+  browser: Browser,
+): Promise<{ context: BrowserContext; page: Page }> {
+  const context = await browser.newContext({
+    hasTouch: true,
+    isMobile: true,
+    viewport: { width: 390, height: 844 },
+  });
+  return { context, page: await context.newPage() };
+}
+
+/** One finger on `page` through CDP, as a phone's touchscreen sends it (a first touch included). */
+export async function finger(
+  page: Page,
+): Promise<
+  (type: 'touchStart' | 'touchMove' | 'touchEnd', x: number, y: number) => Promise<unknown>
+> {
+  const cdp = await page.context().newCDPSession(page);
+  return (type, x, y) =>
+    cdp.send('Input.dispatchTouchEvent', {
+      type,
+      touchPoints: type === 'touchEnd' ? [] : [{ x, y, id: 1, radiusX: 5, radiusY: 5, force: 1 }],
+    });
 }

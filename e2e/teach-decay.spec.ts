@@ -1,6 +1,6 @@
 import AxeBuilder from '@axe-core/playwright';
-import { type CDPSession, expect, type Page, test } from '@playwright/test';
-import { knotAt, type Pt, screenOf, settle } from './helpers.ts';
+import { expect, type Page, test } from '@playwright/test';
+import { finger, knotAt, phonePage, screenOf, settle } from './helpers.ts';
 
 // Issue 12 §3: the decay in the figure itself. On the page's first preset (the paper's Fig. 2,
 // knot 6 moved): the segments' Dᵢ labels, the ×1 / ×10 / ×100 magnifier (by mouse, touch and
@@ -179,26 +179,9 @@ test('a mouse drag with ×10: the knot stays under the pointer, every number sta
   expect((await magnifiedMiss(page, 10))[0]).toBeLessThan(0.1);
 });
 
-/** A one-finger touch through CDP, as a phone's touchscreen sends it. */
-function finger(cdp: CDPSession) {
-  return (type: 'touchStart' | 'touchMove' | 'touchEnd', at: Pt) =>
-    cdp.send('Input.dispatchTouchEvent', {
-      type,
-      touchPoints:
-        type === 'touchEnd'
-          ? []
-          : [{ x: at[0], y: at[1], id: 1, radiusX: 5, radiusY: 5, force: 1 }],
-    });
-}
-
 test('a touch drag with ×100 on a phone: the knot stays under the finger', async ({ browser }) => {
-  const context = await browser.newContext({
-    hasTouch: true,
-    isMobile: true,
-    viewport: { width: 390, height: 844 },
-  });
-  const page = await context.newPage();
-  const touch = finger(await context.newCDPSession(page));
+  const { context, page } = await phonePage(browser);
+  const touch = await finger(page);
   await page.goto('/#preset=fig2');
   await expect(page.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
   await page.getByTestId('magnify-100').tap();
@@ -209,12 +192,12 @@ test('a touch drag with ×100 on a phone: the knot stays under the finger', asyn
   const p0 = await knotAt(page, 6);
   const [x, y] = await screenOf(page, 6);
   const [dx, dy] = [16, -20];
-  await touch('touchStart', [x, y]);
-  for (let i = 1; i <= 6; i++) await touch('touchMove', [x + (dx * i) / 6, y + (dy * i) / 6]);
+  await touch('touchStart', x, y);
+  for (let i = 1; i <= 6; i++) await touch('touchMove', x + (dx * i) / 6, y + (dy * i) / 6);
   await settle(page);
   const [mx, my] = await screenOf(page, 6);
   expect(Math.hypot(mx - x - dx, my - y - dy)).toBeLessThan(1);
-  await touch('touchEnd', [x + dx, y + dy]);
+  await touch('touchEnd', x + dx, y + dy);
   await settle(page);
   const p1 = await knotAt(page, 6);
   expect(Math.hypot((p1[0] - p0[0]) * s - dx, -(p1[1] - p0[1]) * s - dy)).toBeLessThan(1);

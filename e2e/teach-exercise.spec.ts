@@ -1,6 +1,6 @@
 import AxeBuilder from '@axe-core/playwright';
 import { expect, type Locator, type Page, test } from '@playwright/test';
-import { type Pt, points } from './helpers.ts';
+import { finger, type Pt, phonePage, points } from './helpers.ts';
 
 // Issue 12 §4, predict then reveal: a teacher's link `#exercise=basics` opens the first question
 // with its answer hidden; the student answers (the guess marker by mouse, touch or keys; ± buttons;
@@ -127,18 +127,8 @@ test('the guess by keys: arrows move it by 0.25, Shift by 2.5, Enter reveals; st
 });
 
 test('the guess by touch moves the ring without scrolling the page', async ({ browser }) => {
-  const context = await browser.newContext({
-    hasTouch: true,
-    isMobile: true,
-    viewport: { width: 390, height: 844 },
-  });
-  const page = await context.newPage();
-  const cdp = await context.newCDPSession(page);
-  const touch = (type: 'touchStart' | 'touchMove' | 'touchEnd', x: number, y: number) =>
-    cdp.send('Input.dispatchTouchEvent', {
-      type,
-      touchPoints: type === 'touchEnd' ? [] : [{ x, y, id: 1, radiusX: 5, radiusY: 5, force: 1 }],
-    });
+  const { context, page } = await phonePage(browser);
+  const touch = await finger(page);
   await openSet(page, '#exercise=basics');
   const marker = page.getByTestId('exercise-answer');
   await marker.scrollIntoViewIfNeeded();

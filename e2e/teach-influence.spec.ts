@@ -1,6 +1,7 @@
 import AxeBuilder from '@axe-core/playwright';
 import { expect, type Page, test } from '@playwright/test';
 import { shiftMultipliers } from '../src/spline/index.ts';
+import { phonePage } from './helpers.ts';
 
 /** The influence map's cell (k, i): its data-value as a number. */
 async function cell(page: Page, k: number, i: number): Promise<number> {
@@ -81,12 +82,7 @@ test.describe('the influence matrix', () => {
   test('a tap on a row selects it on a phone; the map scrolls in its own box, the page does not', async ({
     browser,
   }) => {
-    const context = await browser.newContext({
-      hasTouch: true,
-      isMobile: true,
-      viewport: { width: 390, height: 844 },
-    });
-    const page = await context.newPage();
+    const { context, page } = await phonePage(browser);
     await page.goto('/#preset=fig2');
     const target = page.getByTestId('influence-9-9');
     await target.scrollIntoViewIfNeeded();
