@@ -81,7 +81,13 @@ test('#exercise=basics opens Fig. 2’s first question hidden; a mouse drag of t
   await expect(shown).toBeVisible();
   expect(await modelOf(shown)).toEqual(truth);
   await expect(page.getByTestId('curve-after')).toBeVisible();
-  await expect(page.locator('.ks-tables')).toBeVisible();
+  // While the set runs its section stands where the tables were, beside the figure: the question,
+  // the figure and the result in one screen. Leaving the set brings the tables back.
+  const section = (await page.getByTestId('exercise').boundingBox())!;
+  const figure = (await page.getByTestId('figure').boundingBox())!;
+  expect(section.x).toBeGreaterThanOrEqual(figure.x + figure.width);
+  expect(section.y).toBeLessThan(figure.y + figure.height);
+  await expect(page.locator('.ks-tables')).toBeHidden();
   const error = page.getByTestId('exercise-error');
   const e = Number(await error.getAttribute('data-error'));
   const moved = Math.hypot(truth[0] - before[0], truth[1] - before[1]);
@@ -94,6 +100,9 @@ test('#exercise=basics opens Fig. 2’s first question hidden; a mouse drag of t
   await expect(score).toHaveAttribute('data-total', '1');
   expect(page.url()).toContain('exercise=basics');
   await axeClean(page);
+  await page.getByTestId('exercise-leave').click();
+  await expect(page.locator('.ks-tables')).toBeVisible();
+  await expect(page.locator('.ks-teach > .ks-teach-exercise')).toBeVisible();
 });
 
 test('the guess by keys: arrows move it by 0.25, Shift by 2.5, Enter reveals; staying put scores wrong', async ({

@@ -25,6 +25,9 @@ import type { TeachPart } from './teach.ts';
 /** The class on the widget's root while a question is open: teach.css hides the answer's traces. */
 export const EXERCISE_OPEN = 'ks-exercise-open';
 
+/** The class on the widget's root while a set runs: its section stands beside the figure. */
+export const EXERCISE_RUN = 'ks-exercise-run';
+
 /** Where a set stands: kept for the page's lifetime only (a language switch mounts anew). */
 interface Progress {
   set: ExerciseSet;
@@ -83,6 +86,8 @@ export function createExercisePart(
     start: (id) => {
       change(id);
       begin(id);
+      // The section moved beside the figure, which takes the focus from the Start button.
+      panel.focusAnswer();
     },
     leave: () => {
       stop();
@@ -96,6 +101,26 @@ export function createExercisePart(
     focusGuess: () => marker?.element.focus(),
   });
   const hide = (on: boolean) => widget.classList.toggle(EXERCISE_OPEN, on);
+  // While a set runs the section leaves its slot for the figure's side (the tables' column, or
+  // right under the figure in one column), so the question, the figure it is answered on and the
+  // result are in one screen; a comment keeps its place in the slots for when the set is left.
+  const home = root.ownerDocument.createComment('exercise');
+  root.after(home);
+  const run = (on: boolean) => {
+    widget.classList.toggle(EXERCISE_RUN, on);
+    const box = host.layout.figure;
+    const figurePanel = box?.closest<HTMLElement>('.ks-figure-panel');
+    const main = figurePanel?.parentElement;
+    if (!on) {
+      if (home.previousSibling !== root) home.before(root);
+    } else if (box && figurePanel && main) {
+      // One column (the figure as wide as its row): right under the figure itself, above its
+      // legend; two: the column beside the figure, where the tables were.
+      const single = figurePanel.offsetWidth >= main.clientWidth - 1;
+      const after = single ? box : figurePanel;
+      if (after.nextElementSibling !== root) after.after(root);
+    }
+  };
   const score = () => ({ correct: progress?.correct ?? 0, total: progress?.total ?? 0 });
   const label = strings.point;
 
@@ -119,6 +144,7 @@ export function createExercisePart(
       p.index = i;
       open = { ...ready, sign: null, revealed: false };
       if (load || !sameState(host.controller.state, ready.state)) show(ready);
+      run(true);
       hide(true);
       const a = ready.answer;
       const m = ready.model;
@@ -158,6 +184,7 @@ export function createExercisePart(
     progress = kept = null;
     open = null;
     hide(false);
+    run(false);
     marker?.hide();
     panel.showIdle(names, names[0]?.id ?? '');
   }
@@ -248,6 +275,8 @@ export function createExercisePart(
     },
     destroy: () => {
       hide(false);
+      run(false);
+      home.remove();
       marker?.destroy();
       panel.destroy();
     },
