@@ -67,3 +67,37 @@ test('a hashchange of the teaching keys alone leaves the figure and its move as 
   await expect(page.getByTestId('alert')).toContainText('“step=x” is not a step');
   await expect(page.getByTestId('knot-4')).toHaveAttribute('data-x', moved!);
 });
+
+test('a hashchange to another exercise set shows that set’s first question, not the old figure', async ({
+  page,
+}) => {
+  // From another figure, so the first question's load writes its own figure into the address.
+  await page.goto('/#preset=fig3&exercise=basics');
+  await expect(page.getByTestId('exercise-reveal')).toBeVisible();
+  await expect(page.getByTestId('knot-0')).toHaveCount(0); // basics opens on open Fig. 2
+  // The address holds the question's figure and the set; a teacher edits only the set.
+  await expect
+    .poll(() => page.evaluate(() => location.hash))
+    .toMatch(/^#curve=open&knots=.*&exercise=basics$/);
+  await page.evaluate(() => {
+    location.hash = location.hash.replace('exercise=basics', 'exercise=closed');
+  });
+  // The closed set's first question is on a closed curve (it has P₀), and stays so.
+  await expect(page.getByTestId('knot-0')).toBeVisible();
+  await settle(page);
+  await page.waitForTimeout(300);
+  await expect(page.getByTestId('knot-0')).toBeVisible();
+  await expect(page.getByTestId('alert')).toHaveText('');
+});
+
+test('a bad teaching key in a hashchange is said, and the figure keys beside it are still read', async ({
+  page,
+}) => {
+  await page.goto('/#preset=fig2');
+  await expect(page.getByTestId('knot-4')).toBeVisible();
+  await page.evaluate(() => {
+    location.hash = 'preset=fig3&step=0';
+  });
+  await expect(page.getByTestId('alert')).toContainText('“step=0” is not a step');
+  await expect(page.getByTestId('knot-0')).toBeVisible(); // Fig. 3 (closed) was read
+});

@@ -303,12 +303,16 @@ export function startPage(doc: Document): void {
   win.addEventListener('hashchange', () => {
     if (!app) return;
     const split = splitHash(win.location.hash, lang);
-    if (split.error) return app.alert(PAGE_CATALOGUES[lang].unchanged(split.error));
-    teach.set(split.teach);
-    // Only the teaching keys: the figure stays (its keys are the ones the page wrote).
-    if (split.rest === '' || split.rest === app.link()) return;
-    const parsed = parseLink(split.rest, messages(lang).link);
-    if (parsed.ok) app.load(parsed.state, parsed.preset);
-    else app.alert(PAGE_CATALOGUES[lang].unchanged(parsed.error));
+    const shown = app.link();
+    // A bad teaching key leaves the parts where they are (it is said below); the figure's keys
+    // are still read, as when the page opens.
+    if (!split.error) teach.set(split.teach); // an exercise set may load its first question here
+    // Only the teaching keys changed, or a question was just loaded: the figure stays.
+    const figure = split.rest !== '' && split.rest !== shown && app.link() === shown;
+    const parsed = figure ? parseLink(split.rest, messages(lang).link) : null;
+    if (parsed?.ok) app.load(parsed.state, parsed.preset);
+    // After the load, which clears the alert line when it says what it opened.
+    if (parsed && !parsed.ok) app.alert(PAGE_CATALOGUES[lang].unchanged(parsed.error));
+    else if (split.error) app.alert(PAGE_CATALOGUES[lang].unread(split.error));
   });
 }

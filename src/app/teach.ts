@@ -95,6 +95,7 @@ export function createTeach(initial: TeachLink, onLink: (link: TeachLink) => voi
       },
       destroy: () => {
         cancel?.();
+        if (host.figure) host.figure.drawn = null;
         for (const p of parts) p.destroy();
         parts = [];
         box.remove();
