@@ -210,6 +210,53 @@ export const TESTS: EngineTest[] = [
     },
   },
   {
+    name: 'teaching page: the influence matrix, the why panel and the segment labels are drawn from the solve',
+    async run(d, base) {
+      await openTeaching(d, base);
+      const got = await d.run<{ cells: number[]; b4: number; labels: number[]; step2: boolean }>(
+        page(`
+        await until('teaching parts drawn', () => deep('[data-testid="influence-6-12"]') && deep('[data-testid="b-4"]'));
+        const cells = [];
+        for (let i = 0; i <= 12; i++) cells.push(Number(deep('[data-testid="influence-6-' + i + '"]').getAttribute('data-value')));
+        const labels = [...document.querySelectorAll('[data-testid^="segment-label-"]')].map((e) => Number(e.getAttribute('data-ratio')));
+        deep('[data-testid="why-next"]').click();
+        await frames();
+        const s2 = deep('[data-testid="why-step-2"]');
+        return { cells, b4: Number(deep('[data-testid="b-4"]').getAttribute('data-value')), labels, step2: !!s2 && !s2.hidden && s2.getClientRects().length > 0 };`),
+      );
+      const m = shiftMultipliers(12, 6, 'open');
+      for (const [i, v] of got.cells.entries()) near(v, m[i]!, `influence-6-${i}`);
+      check(got.b4 === 71, `b-4 is 71, got ${got.b4}`);
+      check(
+        got.labels.length >= 8 && Math.max(...got.labels) === 1,
+        `segment labels ${got.labels}`,
+      );
+      check(got.step2, 'Next shows step 2');
+    },
+  },
+  {
+    name: 'teaching page: a pointer drag moves the exercise guess marker (screen up is model up)',
+    async run(d, base) {
+      await d.goto(`${base}/index.html#exercise=basics`, 1280, 900);
+      const start = await d.run<{ xy: [number, number]; y: number }>(
+        page(`
+        await until('the first question', () => deep('[data-testid="exercise-answer"]')?.getAttribute('data-y'));
+        const ring = deep('[data-testid="exercise-answer"] .ks-guess-ring');
+        ring.scrollIntoView({ block: 'center' });
+        await frames();
+        const r = ring.getBoundingClientRect();
+        return { xy: [r.x + r.width / 2, r.y + r.height / 2], y: Number(deep('[data-testid="exercise-answer"]').getAttribute('data-y')) };`),
+      );
+      await d.drag(start.xy[0], start.xy[1], 0, -40, 10);
+      const y = await d.run<number>(
+        page(
+          `await frames(); await sleep(50); return Number(deep('[data-testid="exercise-answer"]').getAttribute('data-y'));`,
+        ),
+      );
+      check(y > start.y + 1, `the guess moved up in the model: ${start.y} → ${y}`);
+    },
+  },
+  {
     name: 'course page: both elements and the sandboxed iframe render; no console error, no CSP violation',
     async run(d, base) {
       await openCourse(d, base, 1280);
