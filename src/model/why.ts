@@ -1,6 +1,6 @@
 import { SQRT3 } from '../spline/constants.ts';
 import type { Curve } from '../spline/indexing.ts';
-import { openCentreLimit, shiftMultipliers } from '../spline/multipliers.ts';
+import { openCentre, openCentreLimit, openRatio, shiftMultipliers } from '../spline/multipliers.ts';
 import { paperMultipliers } from '../spline/paper.ts';
 import type { Model } from './model.ts';
 
@@ -9,10 +9,6 @@ export const WHY_STEPS = 4;
 
 /** The largest n whose elimination is drawn as a matrix (n − 1 unknowns: Fig. 2's n = 12 fits). */
 export const WHY_MATRIX_MAX_N = 12;
-
-/** The decaying root of r² + 4r + 1 = 0, and the other one. */
-export const WHY_R = SQRT3 - 2;
-export const WHY_R_OTHER = -2 - SQRT3;
 
 /** One ratio of neighbouring multipliers, going away from k: m_i / m_{i∓1}. */
 export interface WhyRatio {
@@ -66,8 +62,13 @@ export interface WhyNumbers {
   elimination: WhyElimination | null;
   /** Step 3: the paper's corrected closed forms for this open curve (null: closed, or n < 5). */
   paper: Float64Array | null;
-  /** Step 3: exact m_1 (k = 1) and m_2 (k = 2) for an open curve of this n (null if n < 4). */
-  ends: { m1: number; m2: number } | null;
+  /**
+   * Step 3's rows: i = from … from + exact.length − 1 around the elimination's k (k ± 5 inside
+   * 0 … n), with the open system's exact m_i from the closed form (not the back substitution).
+   */
+  rows: { from: number; exact: number[] } | null;
+  /** Step 3: exact m_1 (k = 1) and m_2 (k = 2) for an open curve of this n, and their limits. */
+  ends: { m1: number; m2: number; limit1: number; limit2: number } | null;
   /** Step 4: a closed curve of this n and k: its multipliers and m_{k±j}; R_1 … R_6. */
   closed: Float64Array;
   closedPairs: WhyPair[];
@@ -200,7 +201,16 @@ export function whyNumbers(model: Model): WhyNumbers {
   // The open system of the same n, k clamped to its knots (a closed curve's 0 and n are not).
   const kOpen = Math.min(Math.max(k, 1), n - 1);
   const openOk = n >= 3;
-  const open = curve === 'open' ? m : openOk ? shiftMultipliers(n, kOpen, 'open') : null;
+  // Only the rows step 3 shows, each O(1) from the closed form: a long curve stays cheap.
+  let rows: WhyNumbers['rows'] = null;
+  if (openOk) {
+    const from = Math.max(0, kOpen - 5);
+    const to = Math.min(n, kOpen + 5);
+    const centre = openCentre(n, kOpen);
+    const exact: number[] = [];
+    for (let i = from; i <= to; i++) exact.push(centre * openRatio(n, kOpen, i));
+    rows = { from, exact };
+  }
   const closed = curve === 'closed' ? m : shiftMultipliers(n, k, 'closed');
   return {
     curve,
@@ -216,13 +226,19 @@ export function whyNumbers(model: Model): WhyNumbers {
     footnote: footnoteErrors(),
     elimination: openOk ? openElimination(n, kOpen) : null,
     paper: curve === 'open' && n >= 5 ? paperMultipliers(n, k, 'open') : null,
+    rows,
     ends:
       n >= 4
-        ? { m1: shiftMultipliers(n, 1, 'open')[1]!, m2: shiftMultipliers(n, 2, 'open')[2]! }
+        ? {
+            m1: openCentre(n, 1),
+            m2: openCentre(n, 2),
+            limit1: openCentreLimit(1),
+            limit2: openCentreLimit(2),
+          }
         : null,
     closed,
     closedPairs: pairs(closed, n, k, 'closed', 5),
-    openPairs: open && curve === 'open' ? pairs(open, n, k, 'open', 5) : null,
+    openPairs: curve === 'open' ? pairs(m, n, k, 'open', 5) : null,
     R: closedR(6),
   };
 }

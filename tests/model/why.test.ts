@@ -8,9 +8,9 @@ import {
   eliminationStage,
   footnoteErrors,
   openElimination,
-  WHY_R,
   whyNumbers,
 } from '../../src/model/why.ts';
+import { R as WHY_R } from '../../src/spline/constants.ts';
 import { linearSystem } from '../../src/spline/scheme.ts';
 import { denseMultipliers, gaussSolve } from '../spline/dense.ts';
 
@@ -212,5 +212,28 @@ describe('whyNumbers of the current curve', () => {
     const w = whyNumbers(buildModel(state({ end: 'natural' })));
     expect(w.otherEnds).toBe(true);
     expect(w.mk).toBeCloseTo(denseMultipliers(12, 6, 'paper')![6]!, 12);
+  });
+
+  it('step 3 on a closed curve: the exact column is the open system’s exact solve (a dense solve)', () => {
+    const w = whyNumbers(buildModel(state({ preset: 'fig3' })));
+    expect(w.curve).toBe('closed');
+    const k = w.elimination!.k;
+    const dense = denseMultipliers(w.n, k, 'paper')!;
+    const { from, exact } = w.rows!;
+    expect(from).toBe(Math.max(0, k - 5));
+    expect(from + exact.length - 1).toBe(Math.min(w.n, k + 5));
+    exact.forEach((v, j) => {
+      expect(v).toBeCloseTo(dense[from + j]!, 12);
+    });
+  });
+
+  it('step 3’s ends: m_1, m_2 of this n (dense) and their limits 3 − √3, √3 − (2√3 − 3)(2 − √3)²', () => {
+    for (const preset of ['fig2', 'fig3']) {
+      const w = whyNumbers(buildModel(state({ preset })));
+      expect(w.ends!.m1).toBeCloseTo(denseMultipliers(w.n, 1, 'paper')![1]!, 12);
+      expect(w.ends!.m2).toBeCloseTo(denseMultipliers(w.n, 2, 'paper')![2]!, 12);
+      expect(w.ends!.limit1).toBeCloseTo(3 - S3, 14);
+      expect(w.ends!.limit2).toBeCloseTo(S3 - (2 * S3 - 3) * (2 - S3) ** 2, 14);
+    }
   });
 });

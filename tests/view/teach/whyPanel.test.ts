@@ -9,8 +9,9 @@ import { denseMultipliers } from '../../spline/dense.ts';
 
 const S3 = Math.sqrt(3);
 
-function mount(step = 1, reduced = false) {
-  const doc = document.implementation.createHTMLDocument('');
+/** A panel in a fresh document; `live`: in the window's own (one with timers, for Play). */
+function mount(step = 1, reduced = false, live = false) {
+  const doc = live ? document : document.implementation.createHTMLDocument('');
   const box = doc.createElement('section');
   doc.body.append(box);
   const onStep = vi.fn();
@@ -107,6 +108,83 @@ describe('the why panel', () => {
     expect(value('why-stage')).toBe(10);
   });
 
+  it('step 4 calls k the middle knot only when 2k = n (not at k = 1 or n − 1, with no pairs)', () => {
+    const { panel, box } = mount(4);
+    const middle = 'k is its middle knot';
+    for (const [k, said] of [
+      [1, false],
+      [11, false],
+      [3, false],
+      [6, true],
+    ] as const) {
+      panel.render(buildModel({ ...presetState('fig2')!, k }));
+      expect(box.textContent!.includes(middle), `k = ${k}`).toBe(said);
+    }
+  });
+
+  it('the move line uses the curve’s own m_k: natural ends at k = 1 give m₁ = 1 (dense), not 1.268', () => {
+    const { panel, value } = mount();
+    const model = buildModel({ ...presetState('fig2')!, end: 'natural', k: 1, d: [3, 4] });
+    panel.render(model);
+    const m1 = denseMultipliers(12, 1, 'natural')![1]!;
+    expect(m1).toBeCloseTo(1, 12);
+    expect(value('why-move')).toBeCloseTo(Math.abs(m1) * 5, 12);
+    // The derivation's own m_k stays the paper's ends'.
+    expect(value('why-mk')).toBeCloseTo(denseMultipliers(12, 1, 'paper')![1]!, 12);
+  });
+
+  it('step 3 shows the end multipliers of this n and their limits, 3 − √3 and √3 − (2√3 − 3)(2 − √3)²', () => {
+    const { panel, value } = mount(3);
+    panel.render(buildModel(presetState('fig2')!));
+    expect(value('why-end-2')).toBeCloseTo(denseMultipliers(12, 2, 'paper')![2]!, 12);
+    expect(value('why-limit-1')).toBeCloseTo(3 - S3, 14);
+    expect(value('why-limit-2')).toBeCloseTo(S3 - (2 * S3 - 3) * (2 - S3) ** 2, 14);
+    // A closed curve: the exact column is the open system's dense solve.
+    panel.render(buildModel(presetState('fig3')!));
+    const dense = denseMultipliers(11, 6, 'paper')!;
+    for (let i = 1; i <= 11; i++) expect(value(`why-exact-${i}`)).toBeCloseTo(dense[i]!, 12);
+  });
+
+  it('the stage label names the pivot a′₃₃, and a′₁₀,₁₀ with a comma at two digits', () => {
+    const { panel, hook } = mount(2, true);
+    panel.render(buildModel(presetState('fig2')!));
+    for (let j = 0; j < 3; j++) hook('why-stage-on')!.click();
+    expect(hook('why-stage')!.textContent).toContain('(1/a′₃₃)');
+    for (let j = 0; j < 7; j++) hook('why-stage-on')!.click();
+    expect(hook('why-stage')!.textContent).toContain('(1/a′₁₀,₁₀)');
+  });
+
+  it('playing goes on after a render: the timer steps the table now on the page', () => {
+    vi.useFakeTimers();
+    try {
+      const { panel, hook, value, box } = mount(2, false, true);
+      const model = buildModel(presetState('fig2')!);
+      panel.render(model);
+      hook('why-play')!.click();
+      vi.advanceTimersByTime(900);
+      expect(value('why-stage')).toBe(1);
+      panel.render(model); // a new table, same n and k: the stage and the play go on
+      expect(value('why-stage')).toBe(1);
+      expect(hook('why-play')!.getAttribute('aria-pressed')).toBe('true');
+      vi.advanceTimersByTime(1800);
+      expect(value('why-stage')).toBe(3);
+      const diag = Number(
+        box
+          .querySelector('[data-testid="why-row-4"]')!
+          .querySelectorAll('td')[3]!
+          .getAttribute('data-value'),
+      );
+      expect(diag).toBeCloseTo(4 - 19 / 71, 12);
+      vi.advanceTimersByTime(900 * 20);
+      expect(value('why-stage')).toBe(10);
+      expect(hook('why-play')!.getAttribute('aria-pressed')).toBe('false');
+      panel.destroy();
+      box.remove();
+    } finally {
+      vi.useRealTimers();
+    }
+  });
+
   it('speaks Japanese when given its strings', () => {
     const doc = document.implementation.createHTMLDocument('');
     const box = doc.createElement('div');
@@ -119,5 +197,19 @@ describe('the why panel', () => {
     }).render(buildModel(presetState('fig2')!));
     expect(box.textContent).toContain('なぜ √3');
     expect(box.textContent).not.toContain('Away from');
+  });
+
+  it('Japanese step 4 on an open curve does not fix k and then say “for every k”', () => {
+    const doc = document.implementation.createHTMLDocument('');
+    const box = doc.createElement('div');
+    new WhyPanel(box, {
+      strings: jaTeach.why,
+      step: 4,
+      onStep() {},
+      onFig3() {},
+      reducedMotion: () => false,
+    }).render(buildModel({ ...presetState('fig2')!, k: 3 }));
+    expect(box.textContent).not.toContain('どの k でも');
+    expect(box.textContent).toContain('閉曲線は k がどこにあっても対称です');
   });
 });

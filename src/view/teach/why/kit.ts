@@ -13,8 +13,6 @@ export const fx = (v: number, digits = 6) => v.toFixed(digits).replace('-', '−
 /** A small value in scientific notation (3 significant figures). */
 export const sci = (v: number) =>
   v === 0 ? '0' : v.toExponential(2).replaceAll('-', '−').replace('e+', 'e');
-/** Subscript digits, for a′₁₁ and the like in prose. */
-export const subs = (i: number) => String(i).replace(/\d/g, (d) => '₀₁₂₃₄₅₆₇₈₉'[Number(d)]!);
 
 /** The little builders every step shares, bound to one document and one catalogue. */
 export interface WhyKit {

@@ -1,8 +1,15 @@
+import { subscript } from '../../../i18n/en.ts';
 import { eliminationStage, type WhyNumbers } from '../../../model/why.ts';
-import { fx, subs, type WhyKit } from './kit.ts';
+import { fx, type WhyKit } from './kit.ts';
 
 /** Milliseconds between two elimination steps while playing. */
 const PLAY_MS = 900;
+
+/** The pivot a′ᵢᵢ as text, with a comma once i has two digits (a′₃₃, a′₁₀,₁₀). */
+export function pivotName(i: number): string {
+  const d = subscript(i);
+  return `a′${d}${i >= 10 ? ',' : ''}${d}`;
+}
 
 /**
  * Step 2's forward elimination on the matrix, one stage at a time (back, on, play/pause). The stage
@@ -12,8 +19,14 @@ export class WhyMatrix {
   private stage = 0;
   private stageKey = '';
   private timer: number | null = null;
-  /** Redraws the elimination's current stage (set by draw(); a no-op before). */
+  /**
+   * Redraws the elimination's current stage on the table now on the page (set by each draw(); a
+   * no-op before). The play timer calls this, not a closure of the table it started on, so that a
+   * render while playing (which builds a new table) does not leave it stepping a detached one.
+   */
   private redrawStage: () => void = () => {};
+  /** The last stage of the table now on the page (n − 2). */
+  private last = 0;
 
   constructor(
     private readonly kit: WhyKit,
@@ -64,7 +77,7 @@ export class WhyMatrix {
     const hr = kit.add(kit.add(t, 'thead'), 'tr');
     kit.add(hr, 'td');
     for (let c = 1; c <= size; c++)
-      kit.add(hr, 'th', undefined, `Q${subs(c)}`).setAttribute('scope', 'col');
+      kit.add(hr, 'th', undefined, `Q${subscript(c)}`).setAttribute('scope', 'col');
     kit.add(hr, 'th', 'ks-why-rhs', '6ΔP').setAttribute('scope', 'col');
     const body = kit.add(t, 'tbody');
     const cells: HTMLElement[][] = [];
@@ -95,7 +108,7 @@ export class WhyMatrix {
         tr.classList.toggle('ks-why-pivot-row', this.stage > 0 && r === this.stage - 1);
         tr.classList.toggle('ks-why-target-row', this.stage > 0 && r === this.stage);
       });
-      label.textContent = s.stage(this.stage, last, `a′${subs(this.stage)}${subs(this.stage)}`);
+      label.textContent = s.stage(this.stage, last, pivotName(this.stage));
       label.setAttribute('data-value', String(this.stage));
       back.disabled = this.stage === 0;
       on.disabled = this.stage === last;
@@ -122,16 +135,20 @@ export class WhyMatrix {
       }
       if (this.stage === last) this.stage = 0;
       const win = kit.doc.defaultView!;
-      this.timer = win.setInterval(() => {
-        if (this.stage >= last || this.reducedMotion()) this.stop();
-        else this.stage += 1;
-        if (this.stage >= last) this.stop();
-        draw();
-      }, PLAY_MS);
+      this.timer = win.setInterval(() => this.tick(), PLAY_MS);
       draw();
     });
     this.redrawStage = draw;
+    this.last = last;
     draw();
+  }
+
+  /** One step of the animation, on the current table. */
+  private tick(): void {
+    if (this.stage >= this.last || this.reducedMotion()) this.stop();
+    else this.stage += 1;
+    if (this.stage >= this.last) this.stop();
+    this.redrawStage();
   }
 
   /** Stops playing (if it was) and shows the play button again. */

@@ -1,5 +1,6 @@
 import type { Model } from '../../../model/model.ts';
-import { WHY_R, type WhyNumbers } from '../../../model/why.ts';
+import type { WhyNumbers } from '../../../model/why.ts';
+import { R } from '../../../spline/constants.ts';
 import { fx, sci, type WhyKit, type WhyStep } from './kit.ts';
 
 /** Step 1 live: its numbers, and the move line that follows a drag frame. */
@@ -53,7 +54,7 @@ export function buildStep1(kit: WhyKit, sec: HTMLElement): WhyStep1 {
         w.ratios.map((r) => [
           `${r.i} / ${r.from}`,
           [fx(r.ratio), `why-ratio-${r.i}`, r.ratio],
-          sci(r.ratio - WHY_R),
+          sci(r.ratio - R),
         ]),
       );
       const p = kit.add(
@@ -66,12 +67,17 @@ export function buildStep1(kit: WhyKit, sec: HTMLElement): WhyStep1 {
       p.setAttribute('data-value', String(w.mk));
     },
     frame(model, w) {
-      const show = w !== null && model.mode === 'knot' && model.k !== null;
+      const k = model.k;
+      const exact = model.exact;
+      const show = w !== null && model.mode === 'knot' && k !== null && exact !== null;
       move.hidden = !show;
       if (!show) return;
+      // The curve's own m_k (its own ends; m is indexed by the paper's i = 0 … n), not w.mk, which
+      // is the paper's ends' for the derivation: under natural ends m_1 = 1, not 1.268.
+      const mk = Math.abs(exact.m[k]!);
       const dp = Math.hypot(model.d[0], model.d[1]);
-      move.textContent = s.s1Move(fx(dp, 2), fx(Math.abs(w.mk) * dp, 2));
-      move.setAttribute('data-value', String(Math.abs(w.mk) * dp));
+      move.textContent = s.s1Move(fx(dp, 2), fx(mk * dp, 2));
+      move.setAttribute('data-value', String(mk * dp));
     },
   };
 }

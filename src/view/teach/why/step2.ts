@@ -1,4 +1,5 @@
-import { WHY_MATRIX_MAX_N, WHY_R } from '../../../model/why.ts';
+import { WHY_MATRIX_MAX_N } from '../../../model/why.ts';
+import { R } from '../../../spline/constants.ts';
 import { fx, sci, type WhyKit, type WhyStep } from './kit.ts';
 import type { WhyMatrix } from './matrix.ts';
 
@@ -92,7 +93,7 @@ export function buildStep2(kit: WhyKit, sec: HTMLElement, matrix: WhyMatrix): Wh
         ['i', 'ΔP′ᵢ / ΔP′ᵢ₋₁', s.vsR],
         below.map((i) => {
           const q = e.rhs[i - 1]! / e.rhs[i - 2]!;
-          return [String(i), [fx(q), `why-rhs-${i}`, q], sci(q - WHY_R)];
+          return [String(i), [fx(q), `why-rhs-${i}`, q], sci(q - R)];
         }),
       );
       if (e.n > WHY_MATRIX_MAX_N) {

@@ -49,36 +49,42 @@ export function buildStep3(kit: WhyKit, sec: HTMLElement): WhyStep {
       if (!e) kit.add(box, 'p', 'ks-why-note', s.noOpen);
       else {
         if (w.curve === 'closed') kit.add(box, 'p', 'ks-why-note', s.openOfClosed(e.n, e.k));
-        const exact = w.curve === 'open' ? w.m : null;
-        const lo = Math.max(0, e.k - 5);
-        const hi = Math.min(e.n, e.k + 5);
-        const rows: WhyCell[][] = [];
-        for (let i = lo; i <= hi; i++) {
-          const ex = exact ? exact[i]! : e.back[i]!;
+        // The exact column is the closed-form solve (model/why.ts), never the back substitution.
+        const { from, exact } = w.rows!;
+        const rows: WhyCell[][] = exact.map((ex, j) => {
+          const i = from + j;
           const form = w.paper ? w.paper[i]! : null;
-          rows.push([
+          return [
             String(i),
             [fx(e.back[i]!), `why-back-${i}`, e.back[i]!],
-            fx(ex),
+            [fx(ex), `why-exact-${i}`, ex],
             form === null ? '—' : fx(form),
             form === null ? '—' : sci(form - ex),
-          ]);
-        }
+          ];
+        });
         kit.table(box, s.s3Caption, ['i', s.backCol, s.exactCol, s.formCol, s.diffCol], rows);
         if (!w.paper && w.curve === 'open') kit.add(box, 'p', 'ks-why-note', s.s3NoForm);
       }
       ends.replaceChildren();
       if (!w.ends) return;
-      const S3 = Math.sqrt(3);
-      const lim1 = 3 - S3;
-      const lim2 = S3 - (2 * S3 - 3) * (2 - S3) ** 2;
+      const { m1, m2, limit1, limit2 } = w.ends;
       kit.table(
         ends,
         s.endsCaption,
         [s.endCol, s.printedCol, s.hereCol(w.n), s.limitCol],
         [
-          ['1', `90/71 = ${fx(90 / 71)}`, [fx(w.ends.m1), 'why-end-1', w.ends.m1], fx(lim1)],
-          ['2', `120/71 = ${fx(120 / 71)}`, [fx(w.ends.m2), 'why-end-2', w.ends.m2], fx(lim2)],
+          [
+            '1',
+            `90/71 = ${fx(90 / 71)}`,
+            [fx(m1), 'why-end-1', m1],
+            [fx(limit1), 'why-limit-1', limit1],
+          ],
+          [
+            '2',
+            `120/71 = ${fx(120 / 71)}`,
+            [fx(m2), 'why-end-2', m2],
+            [fx(limit2), 'why-limit-2', limit2],
+          ],
         ],
       );
     },

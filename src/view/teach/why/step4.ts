@@ -95,7 +95,9 @@ export function buildStep4(kit: WhyKit, sec: HTMLElement, onFig3: () => void): W
         p.setAttribute('data-value', String(w.mk));
         return;
       }
-      const middle = (open ?? []).every((o) => Math.abs(o.plus - o.minus) < 1e-12);
+      // The middle knot of an open curve: as far from Q_0 as from Q_n (2k = n), not "no pair differs"
+      // (at k = 1 or n − 1 there are no pairs at all).
+      const middle = 2 * w.k === w.n;
       kit.add(box, 'p', undefined, s.s4Open(w.n, w.k, middle));
       const b = kit.add(box, 'button', 'ks-why-fig3', s.fig3);
       b.type = 'button';
