@@ -1,6 +1,6 @@
 import { SQRT3 } from '../spline/constants.ts';
 import type { Curve } from '../spline/indexing.ts';
-import { openCentre, openCentreLimit, openRatio, shiftMultipliers } from '../spline/multipliers.ts';
+import { closedAt, openCentre, openCentreLimit, openRatio } from '../spline/multipliers.ts';
 import { paperMultipliers } from '../spline/paper.ts';
 import type { Model } from './model.ts';
 
@@ -50,8 +50,6 @@ export interface WhyNumbers {
   assumedK: boolean;
   /** True when the curve's own end condition is not the paper's (the steps use the paper's). */
   otherEnds: boolean;
-  /** Knot-move multipliers m_i, i = 0 … n, of this curve and k (the paper's ends). */
-  m: Float64Array;
   /** Step 1: ratios going away from k on both sides, m_k, and m_k's long-curve limit at this k. */
   ratios: WhyRatio[];
   mk: number;
@@ -69,8 +67,7 @@ export interface WhyNumbers {
   rows: { from: number; exact: number[] } | null;
   /** Step 3: exact m_1 (k = 1) and m_2 (k = 2) for an open curve of this n, and their limits. */
   ends: { m1: number; m2: number; limit1: number; limit2: number } | null;
-  /** Step 4: a closed curve of this n and k: its multipliers and m_{k±j}; R_1 … R_6. */
-  closed: Float64Array;
+  /** Step 4: m_{k±j} of a closed curve of this n and k (this one, if closed); R_1 … R_6. */
   closedPairs: WhyPair[];
   openPairs: WhyPair[] | null;
   R: number[];
@@ -154,24 +151,34 @@ export function eliminationStage(n: number, k: number, stage: number): number[][
   return rows;
 }
 
+/** m_i by the paper's index i (0 … n), one at a time: what the panel shows, not all n + 1. */
+type MultiplierAt = (i: number) => number;
+
+/** Exact m_i of a unit move of knot k with the paper's ends, each O(1) from the closed form. */
+function exactAt(n: number, k: number, curve: Curve): MultiplierAt {
+  if (curve === 'closed') return (i) => closedAt(n + 1, (i - k + n + 1) % (n + 1));
+  const centre = openCentre(n, k);
+  return (i) => centre * openRatio(n, k, i);
+}
+
 /** m_{k+j} and m_{k−j} for j = 1 … count, cyclic (closed) or where both exist (open, 1 … n−1). */
-function pairs(m: Float64Array, n: number, k: number, curve: Curve, count: number): WhyPair[] {
+function pairs(m: MultiplierAt, n: number, k: number, curve: Curve, count: number): WhyPair[] {
   const out: WhyPair[] = [];
   const N = n + 1;
   for (let j = 1; j <= count; j++) {
     if (curve === 'closed') {
       if (2 * j > N) break;
-      out.push({ j, plus: m[(k + j) % N]!, minus: m[(k - j + N) % N]! });
+      out.push({ j, plus: m((k + j) % N), minus: m((k - j + N) % N) });
     } else {
       if (k - j < 1 || k + j > n - 1) break;
-      out.push({ j, plus: m[k + j]!, minus: m[k - j]! });
+      out.push({ j, plus: m(k + j), minus: m(k - j) });
     }
   }
   return out;
 }
 
 /** Ratios going away from k, up to `reach` steps each side (open: inside 1 … n−1). */
-function ratiosOf(m: Float64Array, n: number, k: number, curve: Curve, reach: number): WhyRatio[] {
+function ratiosOf(m: MultiplierAt, n: number, k: number, curve: Curve, reach: number): WhyRatio[] {
   const N = n + 1;
   const out: WhyRatio[] = [];
   for (const dir of [-1, 1]) {
@@ -183,7 +190,7 @@ function ratiosOf(m: Float64Array, n: number, k: number, curve: Curve, reach: nu
         i = (i + N) % N;
         from = (from + N) % N;
       } else if (i < 1 || i > n - 1) break;
-      out.push({ i, from, ratio: m[i]! / m[from]! });
+      out.push({ i, from, ratio: m(i) / m(from) });
     }
   }
   return out.sort((a, b) => a.i - b.i);
@@ -196,8 +203,10 @@ export function whyNumbers(model: Model): WhyNumbers {
   const hi = curve === 'open' ? n - 1 : n;
   const assumedK = model.k === null;
   const k = model.k ?? Math.round((lo + hi) / 2);
-  const own = model.mode === 'knot' && model.end === 'paper' && model.exact && !assumedK;
-  const m = own ? model.exact!.m : shiftMultipliers(n, k, curve);
+  // The model's own multipliers when they are the paper's knot move; else the closed form, read
+  // only where the panel shows a number (a 100,000-knot curve stays cheap).
+  const own = model.mode === 'knot' && model.end === 'paper' && !assumedK ? model.exact : null;
+  const m: MultiplierAt = own ? (i) => own.m[i]! : exactAt(n, k, curve);
   // The open system of the same n, k clamped to its knots (a closed curve's 0 and n are not).
   const kOpen = Math.min(Math.max(k, 1), n - 1);
   const openOk = n >= 3;
@@ -206,21 +215,20 @@ export function whyNumbers(model: Model): WhyNumbers {
   if (openOk) {
     const from = Math.max(0, kOpen - 5);
     const to = Math.min(n, kOpen + 5);
-    const centre = openCentre(n, kOpen);
+    const at = exactAt(n, kOpen, 'open');
     const exact: number[] = [];
-    for (let i = from; i <= to; i++) exact.push(centre * openRatio(n, kOpen, i));
+    for (let i = from; i <= to; i++) exact.push(at(i));
     rows = { from, exact };
   }
-  const closed = curve === 'closed' ? m : shiftMultipliers(n, k, 'closed');
+  const closed = curve === 'closed' ? m : exactAt(n, k, 'closed');
   return {
     curve,
     n,
     k,
     assumedK,
     otherEnds: model.end !== 'paper',
-    m,
     ratios: ratiosOf(m, n, k, curve, 4),
-    mk: m[k]!,
+    mk: m(k),
     mkLimit: curve === 'open' ? openCentreLimit(Math.min(k, n - k)) : SQRT3,
     b: bSequence(10),
     footnote: footnoteErrors(),
@@ -236,7 +244,6 @@ export function whyNumbers(model: Model): WhyNumbers {
             limit2: openCentreLimit(2),
           }
         : null,
-    closed,
     closedPairs: pairs(closed, n, k, 'closed', 5),
     openPairs: curve === 'open' ? pairs(m, n, k, 'open', 5) : null,
     R: closedR(6),

@@ -1,4 +1,4 @@
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import { buildModel } from '../../src/model/model.ts';
 import { presetState } from '../../src/model/presets.ts';
 import type { AppState } from '../../src/model/state.ts';
@@ -15,6 +15,19 @@ import { linearSystem } from '../../src/spline/scheme.ts';
 import { denseMultipliers, gaussSolve } from '../spline/dense.ts';
 
 const S3 = Math.sqrt(3);
+
+// Counts full multiplier arrays (O(n) each): whyNumbers should build none (see the last test).
+const fullArrays = vi.hoisted(() => ({ count: 0 }));
+vi.mock('../../src/spline/multipliers.ts', async (importOriginal) => {
+  const real = await importOriginal<typeof import('../../src/spline/multipliers.ts')>();
+  return {
+    ...real,
+    shiftMultipliers: (...a: Parameters<typeof real.shiftMultipliers>) => {
+      fullArrays.count += 1;
+      return real.shiftMultipliers(...a);
+    },
+  };
+});
 
 /** The paper's naive Gaussian elimination (no pivoting) of a dense matrix: its diagonal after. */
 function eliminatedDiagonal(matrix: number[][]): number[] {
@@ -143,7 +156,7 @@ describe('whyNumbers of the current curve', () => {
     const w = whyNumbers(model);
     expect(w.k).toBe(6);
     expect(w.assumedK).toBe(false);
-    expect(w.m).toBe(model.exact!.m);
+    expect(w.mk).toBe(model.exact!.m[6]); // the model's own, not recomputed
     const dense = denseMultipliers(12, 6, 'paper')!;
     expect(w.mk).toBeCloseTo(dense[6]!, 12);
     expect(w.mk).toBeCloseTo(1.732049, 6);
@@ -178,9 +191,11 @@ describe('whyNumbers of the current curve', () => {
     expect(w.curve).toBe('closed');
     expect(w.openPairs).toBeNull();
     const dense = denseClosed(11, 6);
-    w.closed.forEach((v, i) => {
-      expect(v).toBeCloseTo(dense[i]!, 12);
-    });
+    for (const p of w.closedPairs) {
+      expect(p.plus).toBeCloseTo(dense[(6 + p.j) % 12]!, 12);
+      expect(p.minus).toBeCloseTo(dense[(6 - p.j + 12) % 12]!, 12);
+    }
+    expect(w.mk).toBeCloseTo(dense[6]!, 12);
     expect(w.closedPairs.length).toBe(5);
     for (const p of w.closedPairs) expect(Math.abs(p.plus - p.minus)).toBeLessThan(1e-15);
     expect(w.mk).toBeCloseTo(1.732051, 6);
@@ -196,9 +211,11 @@ describe('whyNumbers of the current curve', () => {
     expect(Math.abs(p!.plus - p!.minus)).toBeGreaterThan(1e-4);
     for (const q of w.closedPairs) expect(q.plus).toBe(q.minus);
     const dense = denseClosed(12, 3);
-    w.closed.forEach((v, i) => {
-      expect(v).toBeCloseTo(dense[i]!, 12);
-    });
+    expect(w.closedPairs.length).toBe(5);
+    for (const q of w.closedPairs) {
+      expect(q.plus).toBeCloseTo(dense[(3 + q.j) % 13]!, 12);
+      expect(q.minus).toBeCloseTo(dense[(3 - q.j + 13) % 13]!, 12);
+    }
   });
 
   it('with no knot moved, the middle knot, said so', () => {
@@ -235,5 +252,28 @@ describe('whyNumbers of the current curve', () => {
       expect(w.ends!.limit1).toBeCloseTo(3 - S3, 14);
       expect(w.ends!.limit2).toBeCloseTo(S3 - (2 * S3 - 3) * (2 - S3) ** 2, 14);
     }
+  });
+
+  it('a 100,000-knot curve: no full multiplier array, only the numbers shown (each a dense-checked closed form)', () => {
+    for (const over of [
+      { k: null, d: [0, 0] as [number, number] },
+      { end: 'natural' as const },
+      { preset: 'fig3', k: 6 },
+    ]) {
+      const model = buildModel(state(over));
+      fullArrays.count = 0;
+      const w = whyNumbers(model);
+      expect(fullArrays.count, JSON.stringify(over)).toBe(0);
+      expect(w.closedPairs.length).toBe(5);
+    }
+    const n = 100000;
+    const knots = new Float64Array(2 * (n - 1)).map((_, i) => (i % 2 ? Math.sin(i) : i));
+    const model = buildModel(state({ knots, k: null, d: [0, 0] }));
+    fullArrays.count = 0;
+    const w = whyNumbers(model);
+    expect(fullArrays.count).toBe(0);
+    expect(w.n).toBe(n);
+    expect(w.mk).toBeCloseTo(S3, 12);
+    expect(w.ratios.find((r) => r.i === w.k + 1)!.ratio).toBeCloseTo(WHY_R, 12);
   });
 });
