@@ -1,7 +1,7 @@
 import type { ExerciseKind } from './exercises.ts';
 import type { Model } from './model.ts';
 
-/** The share of |D_i| a segment must fall below in the "first segment below 4 %" question. */
+/** The share of the move's largest D_i a segment must fall below ("first segment below 4 %"). */
 export const SEGMENT_LIMIT = 0.04;
 /** A guess of Q_{k+1}′ counts as right within this fraction of |ΔQ_{k+1}| of the true point. */
 export const WHERE_TOLERANCE = 0.2;
@@ -23,8 +23,26 @@ export type ExerciseAnswer =
       moved: number;
     }
   | { kind: 'sign'; i: number; m: number; sign: 1 | -1 }
-  | { kind: 'segment'; segment: number; D: number; previous: number }
-  | { kind: 'distance'; k: number; ratio: number };
+  | {
+      kind: 'segment';
+      segment: number;
+      /** D_i / D_max of the answer's segment and of the one before it (the figure's labels). */
+      D: number;
+      previous: number;
+      /** D_i / D_max from segment k on to the answer's, in order (the why's numbers). */
+      path: number[];
+    }
+  | { kind: 'distance'; k: number; ratio: number; why: DistanceWhy };
+
+/**
+ * Which row explains m_k: an open end's with the paper's Q_0 = Q_1 (`end` the doubled control
+ * point, `other` the neighbour on the inner side), an open end under another end condition, or
+ * an inner knot's (both neighbours; every knot of a closed curve).
+ */
+export type DistanceWhy =
+  | { place: 'paperEnd'; end: number; other: number }
+  | { place: 'otherEnd' }
+  | { place: 'inner'; before: number; after: number };
 
 /** What the student answered: a point (model units), a sign, or a number. */
 export type ExerciseResponse =
@@ -83,22 +101,33 @@ export function exerciseAnswer(kind: ExerciseKind, model: Model): ExerciseAnswer
   }
   if (kind === 'segment') {
     // Away from k to the right (segment k runs from P_k to P_{k+1}); a closed curve wraps, but
-    // only half way round (beyond that the other side is nearer).
+    // only half way round (beyond that the other side is nearer). D_i is measured against the
+    // move's largest, as the question and the figure's labels say (not-a-knot: D_max = 1.10).
     const count = exact.D.length;
+    let max = 0;
+    for (const v of exact.D) max = Math.max(max, Math.abs(v));
+    if (!(max > 0)) return null;
     const steps = model.curve === 'closed' ? Math.floor(count / 2) : count;
-    let previous = Number.NaN;
+    const path: number[] = [];
     for (let j = 0; j < steps; j++) {
       let i = k + j;
       if (model.curve === 'closed') i %= count;
       const slot = segmentSlot(model, i);
       if (slot < 0 || slot >= count) return null;
-      const D = Math.abs(exact.D[slot]!);
-      if (D < SEGMENT_LIMIT) return j === 0 ? null : { kind, segment: i, D, previous };
-      previous = D;
+      const D = Math.abs(exact.D[slot]!) / max;
+      path.push(D);
+      if (D < SEGMENT_LIMIT)
+        return j === 0 ? null : { kind, segment: i, D, previous: path[j - 1]!, path };
     }
     return null;
   }
-  return { kind, k, ratio: Math.abs(exact.m[k]!) };
+  const atEnd = model.curve === 'open' && (k === 1 || k === model.n - 1);
+  const why: DistanceWhy = !atEnd
+    ? { place: 'inner', before: controlIndex(model, k, -1)!, after: controlIndex(model, k, 1)! }
+    : model.end === 'paper'
+      ? { place: 'paperEnd', end: k === 1 ? 0 : model.n, other: k === 1 ? 2 : model.n - 2 }
+      : { place: 'otherEnd' };
+  return { kind, k, ratio: Math.abs(exact.m[k]!), why };
 }
 
 /** Grades a response against the answer (which the caller computed from the model). */

@@ -63,6 +63,8 @@ export const EXERCISE_SETS: readonly ExerciseSet[] = [
       { kind: 'segment', setup: { preset: 'fig2' } },
       { kind: 'distance', setup: { preset: 'fig2', k: 1, d: [0, 12] } },
       { kind: 'where', setup: { curve: 'open', knots: wave, k: 4, d: [6, -10] } },
+      // Not-a-knot ends near the end: D_max is 1.10 there, so the 4 % is of it, not of 1.
+      { kind: 'segment', setup: { preset: 'fig2', k: 2, end: 'not-a-knot' } },
     ],
   },
   {

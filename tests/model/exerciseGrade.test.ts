@@ -7,7 +7,7 @@ import {
   SEGMENT_LIMIT,
   WHERE_TOLERANCE,
 } from '../../src/model/exerciseGrade.ts';
-import { type ExerciseKind, questionState } from '../../src/model/exercises.ts';
+import { type ExerciseKind, exerciseSet, questionState } from '../../src/model/exercises.ts';
 import { buildModel, type Model } from '../../src/model/model.ts';
 import { presetState } from '../../src/model/presets.ts';
 import { type AppState, knotsAfter } from '../../src/model/state.ts';
@@ -150,6 +150,43 @@ describe('the answers come from the solve', () => {
     expect(a.ratio).toBeCloseTo(denseM(s)[1]!, 10);
     expect(Math.abs(a.ratio - 90 / 71)).toBeLessThan(1e-3);
     expect(Math.abs(a.ratio - (3 - Math.sqrt(3)))).toBeLessThan(1e-4);
+  });
+
+  for (const end of ['not-a-knot', 'natural'] as const) {
+    it(`the first segment below 4 % of D_max, not of 1 (${end} ends, k = 2): the sampled D_i / D_max`, () => {
+      const q = exerciseSet('basics')!.questions.find((x) => x.setup.end === 'not-a-knot')!;
+      const s = { ...questionState(q)!, end };
+      expect([q.kind, s.k]).toEqual(['segment', 2]);
+      const a = answer('segment', s);
+      if (a.kind !== 'segment') throw new Error(a.kind);
+      const dm = denseMultipliers(12, 2, end)!;
+      const sampled = Array.from({ length: 10 }, (_, j) => sampledD(dm, 'open', j + 1));
+      const max = Math.max(...sampled);
+      // Not-a-knot: D_max is 1.10 (segment 1, the figure's 100 %); natural: 1.0065.
+      expect(max).toBeCloseTo(end === 'not-a-knot' ? 1.1 : 1.0065, 3);
+      const rel = sampled.map((v) => v / max);
+      const expected = rel.findIndex((v, j) => j + 1 > 2 && v < SEGMENT_LIMIT) + 1;
+      expect(a.segment).toBe(expected);
+      expect(a.D).toBeCloseTo(rel[expected - 1]!, 6);
+      expect(a.previous).toBeCloseTo(rel[expected - 2]!, 6);
+      expect(a.path.length).toBe(expected - 1);
+      for (const [j, v] of a.path.entries())
+        expect(v, `segment ${j + 2}`).toBeCloseTo(rel[j + 1]!, 6);
+    });
+  }
+
+  it('why m_k is what it is: the paper end’s row next to an open end, an inner row elsewhere', () => {
+    const why = (s: AppState) => {
+      const a = answer('distance', s);
+      if (a.kind !== 'distance') throw new Error(a.kind);
+      return a.why;
+    };
+    expect(why({ ...fig2, k: 1 })).toEqual({ place: 'paperEnd', end: 0, other: 2 });
+    expect(why({ ...fig2, k: 11 })).toEqual({ place: 'paperEnd', end: 12, other: 10 });
+    expect(why({ ...fig2, k: 1, end: 'natural' })).toEqual({ place: 'otherEnd' });
+    expect(why(fig2)).toEqual({ place: 'inner', before: 5, after: 7 });
+    // Closed: no ends, and the neighbours wrap (Fig. 3 has Q_0 … Q_11).
+    expect(why({ ...fig3, k: 0 })).toEqual({ place: 'inner', before: 11, after: 1 });
   });
 
   it('how far Q_k moves on a closed curve: √3 (Fig. 3’s m_6 = 1.7321)', () => {
