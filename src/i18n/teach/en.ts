@@ -190,8 +190,9 @@ const exercise = {
     where: (i: number) =>
       `Where will control point Q${subscript(i)} go? Drag the ring on the figure to your guess, or focus it and use the arrow keys (Shift: ×10); Enter reveals.`,
     sign: (i: number) => `Which sign will the multiplier m${subscript(i)} have?`,
-    segment: (k: number) =>
-      `Going right from knot P${subscript(k)}, which is the first segment whose difference Dᵢ is below 4 % of the largest?`,
+    /** `next`: the knot after k (k + 1; a closed curve's P_n is followed by P_0). */
+    segment: (k: number, next: number) =>
+      `Going on from knot P${subscript(k)} towards P${subscript(next)} (the index increasing), which is the first segment whose difference Dᵢ is below 4 % of the largest?`,
     distance: (k: number) =>
       `How far does control point Q${subscript(k)} move, as a multiple of |ΔP|? (Within ±0.01 counts.)`,
   },
@@ -224,12 +225,26 @@ const exercise = {
     'Why: away from k each multiplier is about √3 − 2 ≈ −0.268 times the one before, so the signs alternate: +, −, +, − …',
   segmentResult: (segment: number, D: string, previous: string) =>
     `Segment ${segment} is the first below 4 %: D = ${D} % (the one before it, ${previous} %).`,
-  segmentWhy:
-    'Why: the differences fall by about 2 − √3 ≈ 0.268 per segment (100 %, 14 %, 3.7 % …), so three segments away they are below 4 %.',
+  /** `path`: the Dᵢ from segment k on, formatted ("100 %, 13.7 %, 3.7 %"); `first`, `then`: ratios. */
+  /** Between the numbers of a list in a sentence. */
+  separator: ', ',
+  segmentWhy: (path: string, first: string, then: string) =>
+    `Why: from segment k on the differences are ${path}. The first step is ×${first}, not 0.268: segment k holds the moved knot itself, the next only the ripple between two knots that stay put; after it each is about 2 − √3 ≈ 0.268 times the one before (here ×${then}), so they soon fall below 4 %.`,
   distanceResult: (k: number, ratio: string, error: string) =>
     `|ΔQ${subscript(k)}| / |ΔP| = ${ratio}; your answer is ${error} off.`,
-  distanceWhy:
-    'Why: at the end Q₀ = Q₁ turns the first row into 5ΔQ₁ + ΔQ₂ = 6ΔP; with ΔQ₂ ≈ (√3 − 2)ΔQ₁ that gives m₁ ≈ 6 / (3 + √3) = 3 − √3 ≈ 1.268 (the paper’s 90/71), less than the √3 ≈ 1.732 of an inner knot, which has a neighbour on both sides.',
+  /**
+   * Why mₖ is what it is: `paperEnd` (k next to an open end with the paper's Q₀ = Q₁: `end` is
+   * Q₀ or Qₙ), `otherEnd` (the same knot under another end condition) or `inner` (a neighbour on
+   * both sides, a closed curve's every knot).
+   */
+  distanceWhy: {
+    paperEnd: (k: number, end: number, other: number) =>
+      `Why: at the end Q${subscript(end)} = Q${subscript(k)} turns row P${subscript(k)} into 5ΔQ${subscript(k)} + ΔQ${subscript(other)} = 6ΔP; with ΔQ${subscript(other)} ≈ (√3 − 2)ΔQ${subscript(k)} that gives m${subscript(k)} ≈ 6 / (3 + √3) = 3 − √3 ≈ 1.268 (the paper’s 90/71), less than the √3 ≈ 1.732 of an inner knot, which has a neighbour on both sides.`,
+    otherEnd: (k: number) =>
+      `Why: P${subscript(k)} is next to an end, where the end condition sets the end row instead of the paper’s doubled control point, so m${subscript(k)} is neither the paper end’s 3 − √3 ≈ 1.268 nor the √3 ≈ 1.732 of an inner knot.`,
+    inner: (k: number, before: number, after: number) =>
+      `Why: row P${subscript(k)} is ΔQ${subscript(before)} + 4ΔQ${subscript(k)} + ΔQ${subscript(after)} = 6ΔP; with both neighbours ≈ (√3 − 2)ΔQ${subscript(k)} that gives 2√3 ΔQ${subscript(k)} = 6ΔP, so m${subscript(k)} ≈ √3 ≈ 1.732.`,
+  },
   score: (correct: number, total: number) => `Score: ${correct} of ${total}`,
   done: (correct: number, total: number) =>
     `Done: ${correct} of ${total} right. Start again, try the other set, or leave to explore the figure.`,

@@ -155,7 +155,7 @@ const decay: T['decay'] = {
   note: (m: number) =>
     m === 1
       ? '各セグメントの数字は、そのセグメントの最大の動き Dᵢ を、この移動での最大値に対する百分率で示したものです。図は実寸です。'
-      : `移動後の曲線と制御点（緑の線）は、変化を${m}倍に拡大して描いています。節点は元の位置のままで、数値はすべて真の値です。`,
+      : `移動後の曲線と制御点（緑）は、変化を${m}倍に拡大して描いています。節点は元の位置のままで、数値はすべて真の値です。`,
 };
 
 // ----------------------------------------------------------------------------------------------
@@ -176,8 +176,8 @@ const exercise: T['exercise'] = {
     where: (i) =>
       `制御点 Q${subscript(i)} はどこへ動くでしょうか。図の上の輪を予想の位置までドラッグするか、輪にフォーカスして矢印キーで動かしてください（Shift で10倍）。Enter で確かめます。`,
     sign: (i) => `乗数 m${subscript(i)} の符号はどちらでしょうか。`,
-    segment: (k) =>
-      `節点 P${subscript(k)} から右へ進んで、相違量 Dᵢ が最大値の 4 % を初めて下回るのはどの曲線セグメントでしょうか。`,
+    segment: (k, next) =>
+      `節点 P${subscript(k)} から P${subscript(next)} の方へ（番号が増える向きに）進んで、相違量 Dᵢ が最大値の 4 % を初めて下回るのはどの曲線セグメントでしょうか。`,
     distance: (k) => `制御点 Q${subscript(k)} は |ΔP| の何倍動くでしょうか（±0.01 以内なら正解）。`,
   },
   point: (i) => `Q${subscript(i)}′`,
@@ -208,12 +208,19 @@ const exercise: T['exercise'] = {
     '理由。k から離れるごとに乗数は前の約 √3 − 2 ≈ −0.268 倍になるので、符号は ＋、−、＋、− と交互に変わります。',
   segmentResult: (segment, D, previous) =>
     `4 % を初めて下回るのは曲線セグメント ${segment} で、D = ${D} % です（その前は ${previous} %）。`,
-  segmentWhy:
-    '理由。相違量は1セグメントごとに約 2 − √3 ≈ 0.268 倍になり（100 %、14 %、3.7 % …）、3つ離れると 4 % を下回ります。',
+  separator: '、',
+  segmentWhy: (path, first, then) =>
+    `理由。曲線セグメント k から先の相違量は ${path} です。最初の一歩は ×${first} で、0.268 ではありません。セグメント k は動かした節点そのものを含み、次のセグメントには動かない2つの節点の間の揺れしかないからです。その先は1つごとに前の約 2 − √3 ≈ 0.268 倍になり（ここでは ×${then}）、すぐに 4 % を下回ります。`,
   distanceResult: (k, ratio, error) =>
     `|ΔQ${subscript(k)}| / |ΔP| = ${ratio} です。答えとの差は ${error} です。`,
-  distanceWhy:
-    '理由。端では Q₀ = Q₁ なので最初の行は 5ΔQ₁ + ΔQ₂ = 6ΔP になります。ΔQ₂ ≈ (√3 − 2)ΔQ₁ とおくと m₁ ≈ 6 / (3 + √3) = 3 − √3 ≈ 1.268（論文の 90/71）で、両側に隣がある内部の節点の √3 ≈ 1.732 より小さくなります。',
+  distanceWhy: {
+    paperEnd: (k, end, other) =>
+      `理由。端では Q${subscript(end)} = Q${subscript(k)} なので、行 P${subscript(k)} は 5ΔQ${subscript(k)} + ΔQ${subscript(other)} = 6ΔP になります。ΔQ${subscript(other)} ≈ (√3 − 2)ΔQ${subscript(k)} とおくと m${subscript(k)} ≈ 6 / (3 + √3) = 3 − √3 ≈ 1.268（論文の 90/71）で、両側に隣がある内部の節点の √3 ≈ 1.732 より小さくなります。`,
+    otherEnd: (k) =>
+      `理由。P${subscript(k)} は端の隣にあり、端の行は論文の重ねた制御点ではなく端の条件で決まります。そのため m${subscript(k)} は論文の端の 3 − √3 ≈ 1.268 とも、内部の節点の √3 ≈ 1.732 とも違います。`,
+    inner: (k, before, after) =>
+      `理由。行 P${subscript(k)} は ΔQ${subscript(before)} + 4ΔQ${subscript(k)} + ΔQ${subscript(after)} = 6ΔP です。両隣を ≈ (√3 − 2)ΔQ${subscript(k)} とおくと 2√3 ΔQ${subscript(k)} = 6ΔP となり、m${subscript(k)} ≈ √3 ≈ 1.732 です。`,
+  },
   score: (correct, total) => `得点 ${total}問中 ${correct}問正解`,
   done: (correct, total) =>
     `終了です。${total}問中 ${correct}問正解でした。最初からやり直すか、別のセットを選ぶか、演習をやめて図を自由に動かしてください。`,

@@ -1,5 +1,5 @@
 import type { TeachMessages } from '../../i18n/index.ts';
-import type { ExerciseGrade } from '../../model/exerciseGrade.ts';
+import type { ExerciseGrade, ExerciseResponse } from '../../model/exerciseGrade.ts';
 import type { ExerciseKind } from '../../model/exercises.ts';
 
 type S = TeachMessages['exercise'];
@@ -155,7 +155,7 @@ export class ExercisePanel {
         : q.kind === 'sign'
           ? S.ask.sign(q.i)
           : q.kind === 'segment'
-            ? S.ask.segment(q.k)
+            ? S.ask.segment(q.k, q.curve === 'closed' && q.k === q.n ? 0 : q.k + 1)
             : S.ask.distance(q.k);
     const answer = this.el('div', 'ks-exercise-answer');
     if (q.kind === 'where') {
@@ -218,6 +218,17 @@ export class ExercisePanel {
     return this.input ? this.input.value : null;
   }
 
+  /** Shows an answer given before (a question revealed before a re-mount) in its field or button. */
+  showAnswer(r: ExerciseResponse): void {
+    if (r.kind === 'sign')
+      for (const [j, b] of this.signButtons.entries())
+        b.setAttribute('aria-pressed', String((j === 0 ? 1 : -1) === r.sign));
+    else if (this.input && this.input.value.trim() === '')
+      this.input.value = String(
+        r.kind === 'segment' ? r.segment : r.kind === 'distance' ? r.value : '',
+      );
+  }
+
   /** Says what is wrong with the answer given (it stays in its field). */
   say(text: string): void {
     this.alert.textContent = text;
@@ -245,12 +256,28 @@ export class ExercisePanel {
         S.whereWhy(a.k, a.i, fmt(a.m, 4), a.m < 0),
       );
     } else if (a.kind === 'sign') lines.push(S.signResult(a.i, fmt(a.m, 4)), S.signWhy);
-    else if (a.kind === 'segment')
+    else if (a.kind === 'segment') {
+      const p = a.path;
       lines.push(
         S.segmentResult(a.segment, fmt(100 * a.D, 2), fmt(100 * a.previous, 2)),
-        S.segmentWhy,
+        S.segmentWhy(
+          p.map((v) => `${fmt(100 * v, 1)} %`).join(S.separator),
+          fmt(p[1]! / p[0]!, 3),
+          fmt(a.D / a.previous, 3),
+        ),
       );
-    else lines.push(S.distanceResult(a.k, fmt(a.ratio, 4), fmt(grade.error, 4)), S.distanceWhy);
+    } else {
+      const w = a.why;
+      const D = S.distanceWhy;
+      lines.push(
+        S.distanceResult(a.k, fmt(a.ratio, 4), fmt(grade.error, 4)),
+        w.place === 'paperEnd'
+          ? D.paperEnd(a.k, w.end, w.other)
+          : w.place === 'otherEnd'
+            ? D.otherEnd(a.k)
+            : D.inner(a.k, w.before, w.after),
+      );
+    }
     this.alert.textContent = '';
     const verdict = this.el(
       'p',
