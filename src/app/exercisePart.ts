@@ -2,6 +2,7 @@ import type { TeachLink } from '../formats/teachLink.ts';
 import type { TeachMessages } from '../i18n/index.ts';
 import {
   type ExerciseAnswer,
+  type ExerciseGrade,
   type ExerciseResponse,
   exerciseAnswer,
   gradeExercise,
@@ -28,12 +29,17 @@ export const EXERCISE_OPEN = 'ks-exercise-open';
 /** The class on the widget's root while a set runs: its section stands beside the figure. */
 export const EXERCISE_RUN = 'ks-exercise-run';
 
-/** Where a set stands: kept for the page's lifetime only (a language switch mounts anew). */
+/**
+ * Where a set stands: kept for the page's lifetime only (a language switch mounts anew). `result`
+ * is question `index`'s once revealed (counted in the score), so a new mounting shows it revealed
+ * instead of asking, and counting, it again; `index` = the set's length: the set is done.
+ */
 interface Progress {
   set: ExerciseSet;
   index: number;
   correct: number;
   total: number;
+  result: { response: ExerciseResponse; grade: ExerciseGrade } | null;
 }
 let kept: Progress | null = null;
 
@@ -79,7 +85,7 @@ export function createExercisePart(
         host.figure.element,
         host.figure.scene,
         { marker: strings.marker, truth: strings.truth },
-        { moved: () => {}, submit: () => reveal() },
+        { submit: () => reveal() },
       )
     : null;
   const panel = new ExercisePanel(root, strings, {
@@ -100,7 +106,22 @@ export function createExercisePart(
     },
     focusGuess: () => marker?.element.focus(),
   });
-  const hide = (on: boolean) => widget.classList.toggle(EXERCISE_OPEN, on);
+  // Save tables would give every m_i while a question is open: its button is off meanwhile (and
+  // given back as it was on the reveal, on leaving and on destroy).
+  let csvOff: HTMLButtonElement | null = null;
+  const hide = (on: boolean) => {
+    widget.classList.toggle(EXERCISE_OPEN, on);
+    if (on && !csvOff) {
+      const b = host.layout.toolbar?.querySelector<HTMLButtonElement>('[data-testid="export-csv"]');
+      if (b && !b.disabled) {
+        b.disabled = true;
+        csvOff = b;
+      }
+    } else if (!on && csvOff) {
+      csvOff.disabled = false;
+      csvOff = null;
+    }
+  };
   // While a set runs the section leaves its slot for the figure's side (the tables' column, or
   // right under the figure in one column), so the question, the figure it is answered on and the
   // result are in one screen; a comment keeps its place in the slots for when the set is left.
@@ -138,9 +159,10 @@ export function createExercisePart(
     for (let i = index; i < p.set.questions.length; i++) {
       const ready = prepare(p.set.questions[i]!);
       if (!ready) {
-        skipped ??= strings.noQuestion(p.set.id, i + 1);
+        skipped ??= strings.noQuestion(nameOf(p.set), i + 1);
         continue;
       }
+      if (p.index !== i) p.result = null;
       p.index = i;
       open = { ...ready, sign: null, revealed: false };
       if (load || !sameState(host.controller.state, ready.state)) show(ready);
@@ -167,6 +189,8 @@ export function createExercisePart(
       if (skipped) panel.say(skipped);
       if (a.kind === 'where') marker?.show(a.before, label(a.i));
       else marker?.hide();
+      // Revealed before this mounting (a language switch): shown as it was, not asked again.
+      if (p.result) showRevealed(open, p.result.response, p.result.grade);
       return;
     }
     done();
@@ -175,7 +199,7 @@ export function createExercisePart(
   function begin(id: string): void {
     const set = exerciseSet(id);
     if (!set) return;
-    progress = { set, index: 0, correct: 0, total: 0 };
+    progress = { set, index: 0, correct: 0, total: 0, result: null };
     kept = progress;
     ask(0);
   }
@@ -191,6 +215,7 @@ export function createExercisePart(
 
   function done(): void {
     open = null;
+    run(true);
     hide(false);
     marker?.hide();
     const p = progress!;
@@ -209,7 +234,8 @@ export function createExercisePart(
       if (o.sign === null) panel.say(strings.pickSign);
       return o.sign === null ? null : { kind: 'sign', sign: o.sign };
     }
-    const text = (panel.inputText() ?? '').trim();
+    // A Japanese IME types full-width digits and points (１．２７): NFKC makes them ASCII.
+    const text = (panel.inputText() ?? '').normalize('NFKC').trim();
     if (a.kind === 'segment') {
       const first = o.model.first;
       const last = first + segmentCount(o.model.n, o.model.curve) - 1;
@@ -236,11 +262,22 @@ export function createExercisePart(
     // The answer is the question's move: a knot dragged meanwhile is put back to it.
     if (!sameState(host.controller.state, o.state)) show(o);
     const grade = gradeExercise(o.answer, r);
-    o.revealed = true;
     p.total++;
     if (grade.correct) p.correct++;
+    p.result = { response: r, grade };
+    showRevealed(o, r, grade);
+  }
+
+  /** The question revealed: its answer on the figure and the result (already in the score). */
+  function showRevealed(o: Open, r: ExerciseResponse, grade: ExerciseGrade): void {
+    const p = progress!;
+    o.revealed = true;
     hide(false);
-    if (o.answer.kind === 'where') marker?.reveal(o.answer.after);
+    if (o.answer.kind === 'where' && r.kind === 'where') {
+      marker?.show([r.x, r.y], label(o.answer.i));
+      marker?.reveal(o.answer.after);
+    }
+    panel.showAnswer(r);
     const last = p.index + 1 >= p.set.questions.length;
     const i = o.answer.kind === 'where' || o.answer.kind === 'sign' ? o.answer.i : 0;
     panel.showResult(grade, label(i), last, score());
@@ -253,15 +290,20 @@ export function createExercisePart(
   }
 
   // A set from the link (or the same set again after a language switch: where it stood).
+  // A finished set resumes into its score, a revealed question into its result.
+  let alive = true;
   const resume = current.exercise && kept?.set.id === current.exercise ? kept : null;
-  if (resume && resume.index < resume.set.questions.length) {
+  if (resume) {
     progress = resume;
-    ask(resume.index, false);
+    if (resume.index < resume.set.questions.length) ask(resume.index, false);
+    else done();
   } else if (current.exercise) {
     const id = current.exercise;
     panel.showIdle(names, id);
-    // After the mount: the question's load is the widget's next render.
-    host.win.queueMicrotask(() => begin(id));
+    // After the mount: the question's load is the widget's next render (not if destroyed first).
+    host.win.queueMicrotask(() => {
+      if (alive) begin(id);
+    });
   } else panel.showIdle(names, names[0]?.id ?? '');
 
   return {
@@ -274,6 +316,7 @@ export function createExercisePart(
       else stop();
     },
     destroy: () => {
+      alive = false;
       hide(false);
       run(false);
       home.remove();

@@ -10,9 +10,8 @@ export interface GuessMarkerStrings {
   truth: (label: string, x: string, y: string) => string;
 }
 
-/** What the marker tells its owner: the guess moved (model units), or Enter asked to reveal. */
+/** What the marker tells its owner: Enter (or Space) asked to reveal; the guess is read by value(). */
 export interface GuessMarkerHandlers {
-  moved(x: number, y: number): void;
   submit(): void;
 }
 
@@ -63,7 +62,8 @@ export class GuessMarker {
     this.handle.setAttribute('tabindex', '0');
     this.handle.setAttribute('role', 'button');
     this.handle.setAttribute('data-testid', 'exercise-answer');
-    this.hit = el('circle', 'ks-guess-hit');
+    // ks-knot-hit too: the touch target's mark, which Save SVG leaves out (src/view/export/svg.ts).
+    this.hit = el('circle', 'ks-guess-hit ks-knot-hit');
     this.hit.setAttribute('r', '22');
     this.ring = el('circle', 'ks-guess-ring');
     this.ring.setAttribute('r', '9');
@@ -137,12 +137,11 @@ export class GuessMarker {
     this.line.setAttribute('y2', String(ty));
   }
 
-  /** Moves the guess to a model point and tells the owner. */
+  /** Moves the guess to a model point (the owner reads it with value() on the reveal). */
   private moveTo(x: number, y: number): void {
     if (!this.point || this.truePoint) return; // revealed: the guess is kept as it was
     this.point = [x, y];
     this.draw();
-    this.handlers.moved(x, y);
   }
 
   /** The model point under a pointer (the svg may be drawn at another size than its viewBox). */

@@ -1,5 +1,7 @@
 // @vitest-environment happy-dom
 import { describe, expect, it, vi } from 'vitest';
+import { presetState } from '../../../src/model/presets.ts';
+import { exportSvg } from '../../../src/view/export/svg.ts';
 import { Scene } from '../../../src/view/figure/scene.ts';
 import { GUESS_STEP, GuessMarker } from '../../../src/view/teach/guessMarker.ts';
 
@@ -9,14 +11,13 @@ function setup() {
   const scene = new Scene();
   scene.sx.domain([0, 100]).range([0, 600]);
   scene.sy.domain([0, 100]).range([600, 0]); // y up
-  const moved = vi.fn();
   const submit = vi.fn();
   const strings = {
     marker: (l: string, x: string, y: string) => `guess ${l} ${x} ${y}`,
     truth: (l: string, x: string, y: string) => `true ${l} ${x} ${y}`,
   };
-  const marker = new GuessMarker(svg, scene, strings, { moved, submit });
-  return { svg, scene, marker, moved, submit };
+  const marker = new GuessMarker(svg, scene, strings, { submit });
+  return { svg, scene, marker, submit };
 }
 
 const key = (el: Element, k: string, shiftKey = false) => {
@@ -39,7 +40,7 @@ describe('the guess marker', () => {
   });
 
   it('moves by the arrow keys (y up), Shift ×10, Enter submits; the page does not hear them', () => {
-    const { svg, marker, moved, submit } = setup();
+    const { svg, marker, submit } = setup();
     const page = vi.fn();
     svg.addEventListener('keydown', page);
     marker.show([10, 20], 'Q₇′');
@@ -47,7 +48,6 @@ describe('the guess marker', () => {
     expect(key(h, 'ArrowRight').defaultPrevented).toBe(true);
     key(h, 'ArrowUp', true);
     expect(marker.value()).toEqual([10 + GUESS_STEP, 20 + 10 * GUESS_STEP]);
-    expect(moved).toHaveBeenLastCalledWith(10 + GUESS_STEP, 20 + 10 * GUESS_STEP);
     key(h, 'ArrowLeft');
     key(h, 'ArrowDown', true);
     expect(marker.value()).toEqual([10, 20]);
@@ -95,5 +95,16 @@ describe('the guess marker', () => {
     marker.show([1, 2], 'Q₁′');
     marker.destroy();
     expect(svg.querySelector('.ks-guess-layer')).toBeNull();
+  });
+
+  it('is left out of Save SVG as the knots’ touch targets are: no 22 px hit circle', () => {
+    const { svg, marker } = setup();
+    svg.setAttribute('viewBox', '0 0 600 600');
+    marker.show([10, 20], 'Q₇′');
+    expect(svg.querySelector('circle[r="22"]')).not.toBeNull();
+    const text = exportSvg(svg, presetState('fig2')!, { styles: 'table' });
+    const root = new DOMParser().parseFromString(text, 'image/svg+xml').documentElement;
+    expect(root.querySelectorAll('circle[r="22"]')).toHaveLength(0);
+    expect(root.querySelectorAll('circle[r="9"]')).toHaveLength(1); // the ring is drawn
   });
 });
