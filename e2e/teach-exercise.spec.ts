@@ -50,7 +50,7 @@ test('#exercise=basics opens Fig. 2’s first question hidden; a mouse drag of t
   test.setTimeout(90_000);
   await page.setViewportSize({ width: 1280, height: 800 });
   await openSet(page, '#exercise=basics');
-  await expect(page.getByTestId('exercise')).toContainText('question 1 of 5');
+  await expect(page.getByTestId('exercise')).toContainText('question 1 of 6');
   await expect(page.getByTestId('exercise')).toContainText('Q₇');
   // The page's Fig. 2 (knot 6 by (0, 14)); the answer is hidden, the marker starts at Q₇.
   await expect(page.getByTestId('knot-6')).toBeVisible();
@@ -167,10 +167,13 @@ test('the sign and the number questions: a clear sentence for a missing or bad a
   await page.getByTestId('exercise-next').click();
   // 2: the sign of m₈ (Fig. 2, k = 6): + (0.1243), and what the hooks say.
   const ex = page.getByTestId('exercise');
-  await expect(ex).toContainText('question 2 of 5');
+  await expect(ex).toContainText('question 2 of 6');
   await expect(ex).toContainText('m₈');
   await expectHidden(page);
   expect(page.url()).toContain('exercise=basics');
+  // Save tables would give every mᵢ: off while the question is open, back at the reveal.
+  const csv = page.getByTestId('export-csv');
+  await expect(csv).toBeDisabled();
   await page.getByTestId('exercise-reveal').click();
   await expect(page.getByTestId('exercise-alert')).toHaveText('Choose + or − first.');
   await page.getByTestId('exercise-sign-plus').click();
@@ -178,11 +181,12 @@ test('the sign and the number questions: a clear sentence for a missing or bad a
   await page.getByTestId('exercise-reveal').click();
   await expect(page.getByTestId('exercise-verdict')).toHaveAttribute('data-correct', 'true');
   await expect(page.getByTestId('exercise-error')).toContainText('m₈ = 0.1243');
+  await expect(csv).toBeEnabled();
   await expect(page.getByTestId('exercise-score')).toHaveAttribute('data-correct', '1');
   await expect(page.getByTestId('exercise-score')).toHaveAttribute('data-total', '2');
   // 3: the first segment below 4 %: 8 (Table 2(a): 3.66 %), typed; a bad one is said, kept.
   await page.getByTestId('exercise-next').click();
-  await expect(ex).toContainText('question 3 of 5');
+  await expect(ex).toContainText('question 3 of 6');
   const input = page.getByTestId('exercise-answer');
   await expect(input).toBeFocused();
   await input.fill('eight');
@@ -196,7 +200,7 @@ test('the sign and the number questions: a clear sentence for a missing or bad a
   await expect(page.getByTestId('exercise-error')).toContainText('D = 3.66 %');
   // 4: how far Q₁ moves for k = 1: m₁ = 1.2679 (≈ 90/71); the page loads that move.
   await page.getByTestId('exercise-next').click();
-  await expect(ex).toContainText('question 4 of 5');
+  await expect(ex).toContainText('question 4 of 6');
   await expect(page.getByTestId('knot-1')).toHaveAttribute('data-y', /./);
   expect(page.url()).toMatch(/exercise=basics/);
   expect(page.url()).toMatch(/k=1\b/);
@@ -209,17 +213,31 @@ test('the sign and the number questions: a clear sentence for a missing or bad a
   await expect(page.getByTestId('exercise-score')).toHaveAttribute('data-total', '4');
   // 5, then the end: the score, and leaving drops exercise= from the address.
   await page.getByTestId('exercise-next').click();
-  await expect(ex).toContainText('question 5 of 5');
+  await expect(ex).toContainText('question 5 of 6');
   // The keyboard goes on where the new answer is given: the way to the guess marker.
   await expect(page.getByTestId('exercise-focus-guess')).toBeFocused();
   await expect(page.getByTestId('curve-after')).toBeHidden();
   await page.getByTestId('exercise-reveal').click();
+  // 6: not-a-knot ends, k = 2: D_max = 1.10, so below 4 % of it is segment 4 (D = 2.56 %, not
+  // 2.82 % of 1), typed with a Japanese IME's full-width digit.
   await page.getByTestId('exercise-next').click();
-  await expect(ex).toContainText('of 5 right');
-  await expect(page.getByTestId('exercise-score')).toHaveAttribute('data-total', '5');
+  await expect(ex).toContainText('question 6 of 6');
+  await expect(ex).toContainText('towards P₃');
+  await expect(csv).toBeDisabled();
+  await page.getByTestId('exercise-answer').fill('４');
+  await page.getByTestId('exercise-reveal').click();
+  await expect(page.getByTestId('exercise-verdict')).toHaveAttribute('data-correct', 'true');
+  await expect(page.getByTestId('exercise-error')).toContainText(
+    'D = 2.56 % (the one before it, 9.57 %)',
+  );
+  await expect(ex).toContainText('90.9 %, 9.6 %, 2.6 %');
+  await page.getByTestId('exercise-next').click();
+  await expect(ex).toContainText('of 6 right');
+  await expect(page.getByTestId('exercise-score')).toHaveAttribute('data-total', '6');
   await axeClean(page);
   await page.getByTestId('exercise-leave').click();
   await expect(page.getByTestId('exercise-start')).toBeVisible();
+  await expect(csv).toBeEnabled();
   expect(page.url()).not.toContain('exercise=');
 });
 
