@@ -223,6 +223,7 @@ test('the sign and the number questions: a clear sentence for a missing or bad a
   await page.getByTestId('exercise-next').click();
   await expect(ex).toContainText('question 6 of 6');
   await expect(ex).toContainText('towards P₃');
+  await expect(ex).toContainText('An open curve with not-a-knot ends, n = 12');
   await expect(csv).toBeDisabled();
   await page.getByTestId('exercise-answer').fill('４');
   await page.getByTestId('exercise-reveal').click();

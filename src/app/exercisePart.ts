@@ -178,6 +178,7 @@ export function createExercisePart(
           total: p.set.questions.length,
           kind: a.kind,
           curve: m.curve,
+          end: m.end,
           n: m.n,
           k: m.k!,
           d: m.d,

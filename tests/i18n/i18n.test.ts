@@ -232,8 +232,10 @@ const SAMPLES: Record<string, unknown[][]> = {
   // Predict, then reveal (the exercise part).
   'teach.exercise.progress': [['Basics', 2, 5]],
   'teach.exercise.move': [
-    ['open', 12, 6, '0', '14'],
-    ['closed', 11, 6, '−12', '6'],
+    ['open', 12, 6, '0', '14', 'paper'],
+    ['closed', 11, 6, '−12', '6', 'paper'],
+    ['open', 12, 2, '0', '14', 'not-a-knot'],
+    ['open', 12, 2, '0', '14', 'natural'],
   ],
   'teach.exercise.ask.where': [[7]],
   'teach.exercise.ask.sign': [[8]],

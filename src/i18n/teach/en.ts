@@ -1,6 +1,7 @@
 // The teaching parts' own strings (issue 12: why √3, the influence matrix, the decay in the
 // figure, the exercises): page only, like the share dialog's, so the element does not carry them.
 // One block per part, each its own const, so the parts can grow apart.
+import type { End } from '../../spline/index.ts';
 import { subscript } from '../en.ts';
 
 /** The "Why √3 and 2 − √3?" panel (src/view/teach/whyPanel.ts). */
@@ -184,8 +185,8 @@ const exercise = {
   leave: 'Leave exercises',
   again: 'Start again',
   progress: (set: string, i: number, total: number) => `${set}: question ${i} of ${total}`,
-  move: (curve: 'open' | 'closed', n: number, k: number, dx: string, dy: string) =>
-    `${curve === 'open' ? 'An open' : 'A closed'} curve, n = ${n}: knot P${subscript(k)} moves by ΔP = (${dx}, ${dy}). The after-curve, the tables and the plots are hidden until you reveal.`,
+  move: (curve: 'open' | 'closed', n: number, k: number, dx: string, dy: string, end: End) =>
+    `${curve === 'open' ? 'An open' : 'A closed'} curve${end === 'natural' ? ' with natural ends' : end === 'not-a-knot' ? ' with not-a-knot ends' : ''}, n = ${n}: knot P${subscript(k)} moves by ΔP = (${dx}, ${dy}). The after-curve, the tables and the plots are hidden until you reveal.`,
   ask: {
     where: (i: number) =>
       `Where will control point Q${subscript(i)} go? Drag the ring on the figure to your guess, or focus it and use the arrow keys (Shift: ×10); Enter reveals.`,

@@ -170,8 +170,8 @@ const exercise: T['exercise'] = {
   leave: '演習をやめる',
   again: '最初から',
   progress: (set, i, total) => `${set}　全${total}問中の第${i}問`,
-  move: (curve, n, k, dx, dy) =>
-    `${curve === 'open' ? '開曲線' : '閉曲線'}、n = ${n}。節点 P${subscript(k)} を ΔP = (${dx}, ${dy}) だけ動かします。確かめるまで、移動後の曲線と表とグラフは隠してあります。`,
+  move: (curve, n, k, dx, dy, end) =>
+    `${curve === 'open' ? '開曲線' : '閉曲線'}${end === 'natural' ? '（自然端）' : end === 'not-a-knot' ? '（not-a-knot 端）' : ''}、n = ${n}。節点 P${subscript(k)} を ΔP = (${dx}, ${dy}) だけ動かします。確かめるまで、移動後の曲線と表とグラフは隠してあります。`,
   ask: {
     where: (i) =>
       `制御点 Q${subscript(i)} はどこへ動くでしょうか。図の上の輪を予想の位置までドラッグするか、輪にフォーカスして矢印キーで動かしてください（Shift で10倍）。Enter で確かめます。`,

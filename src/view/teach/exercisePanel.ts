@@ -1,6 +1,7 @@
 import type { TeachMessages } from '../../i18n/index.ts';
 import type { ExerciseGrade, ExerciseResponse } from '../../model/exerciseGrade.ts';
 import type { ExerciseKind } from '../../model/exercises.ts';
+import type { End } from '../../spline/index.ts';
 
 type S = TeachMessages['exercise'];
 
@@ -33,6 +34,8 @@ export interface QuestionView {
   total: number;
   kind: ExerciseKind;
   curve: 'open' | 'closed';
+  /** The open curve's end condition ('paper' for a closed one). */
+  end: End;
   n: number;
   k: number;
   d: [number, number];
@@ -145,7 +148,7 @@ export class ExercisePanel {
     const move = this.el(
       'p',
       'ks-exercise-move',
-      S.move(q.curve, q.n, q.k, short(q.d[0]), short(q.d[1])),
+      S.move(q.curve, q.n, q.k, short(q.d[0]), short(q.d[1]), q.end),
     );
     const ask = this.el('p', 'ks-exercise-ask');
     ask.id = this.id('ask');
