@@ -302,6 +302,7 @@ const SAMPLES: Record<string, unknown[][]> = {
   ],
   'teach.influence.endsClosed': [['1.732']],
   'teach.influence.window': [[470, 529, 470, 529, 1000]],
+  'teach.influence.legend': [['√3'], ['5.43']],
   'teach.influence.live': [
     [6, 'm₆ = 1.732', 6],
     [1, 'm₁ = 1.268', 0],

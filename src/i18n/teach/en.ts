@@ -145,7 +145,8 @@ const influence = {
     `A closed curve has no ends: each row is the one above moved one column on, round the loop (mₖ = ${mk} on the diagonal).`,
   window: (r0: number, r1: number, c0: number, c1: number, knots: number) =>
     `A long curve (${knots} knots): shown are the rows P${subscript(r0)} … P${subscript(r1)} and the columns Q${subscript(c0)} … Q${subscript(c1)} around the selected knot.`,
-  legend: 'mᵢ: blue positive, red negative; the darker, the larger |mᵢ| (log scale, 10⁻⁶ … √3)',
+  legend: (top: string) =>
+    `mᵢ: blue positive, red negative; the darker, the larger |mᵢ| (log scale, 10⁻⁶ … ${top})`,
   live: (k: number, cells: string, more: number) =>
     `Row P${subscript(k)}: ${cells}${more > 0 ? `; ${more} more cells, each smaller in size` : ''}.`,
   separator: ', ',

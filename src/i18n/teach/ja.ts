@@ -138,7 +138,8 @@ const influence: T['influence'] = {
     `閉曲線には端がありません。各行は上の行を 1 列ずらしたもので、ループを一周します（対角は mₖ = ${mk}）。`,
   window: (r0: number, r1: number, c0: number, c1: number, knots: number) =>
     `長い曲線（節点 ${knots} 個）なので、選択した節点のまわりの行 P${subscript(r0)} … P${subscript(r1)} と列 Q${subscript(c0)} … Q${subscript(c1)} を表示しています。`,
-  legend: 'mᵢ は青が正、赤が負。色が濃いほど |mᵢ| が大きい（対数目盛、10⁻⁶ … √3）',
+  legend: (top: string) =>
+    `mᵢ は青が正、赤が負。色が濃いほど |mᵢ| が大きい（対数目盛、10⁻⁶ … ${top}）`,
   live: (k: number, cells: string, more: number) =>
     `行 P${subscript(k)}。${cells}${more > 0 ? `。ほかに ${more} 個のセルがあり、どれもより小さい値です` : ''}。`,
   separator: '、',

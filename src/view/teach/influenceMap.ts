@@ -1,5 +1,5 @@
-import { axisBottom, axisLeft, axisTop } from 'd3-axis';
-import { scaleBand, scaleLinear } from 'd3-scale';
+import { axisLeft, axisTop } from 'd3-axis';
+import { scaleBand } from 'd3-scale';
 import { select } from 'd3-selection';
 import { subscript } from '../../i18n/en.ts';
 import type { TeachMessages } from '../../i18n/index.ts';
@@ -12,9 +12,11 @@ import {
   influenceWindow,
 } from '../../model/influenceMatrix.ts';
 import type { Model } from '../../model/model.ts';
+import { R } from '../../spline/constants.ts';
 import { knotCount, knotRange } from '../../spline/index.ts';
 import { fmtValue } from '../plots/plotFrame.ts';
-import { GAP, influenceCellColour, rdBu, signedLogT } from './influenceScale.ts';
+import { drawInfluenceLegend } from './influenceLegend.ts';
+import { influenceCellColour, scaleTop } from './influenceScale.ts';
 
 type Strings = TeachMessages['influence'];
 /** One cell: its row k, its column i and m_i. */
@@ -46,8 +48,8 @@ const READ = 3;
 const MARGIN = 5;
 let serial = 0;
 
-/** Minus signs, not hyphens, in the numbers shown. */
-const num = (v: number, digits = 4) => fmtValue(v, digits).replace('-', '−');
+/** A number shown, to 4 significant figures (d3-format's minus sign, not a hyphen). */
+const num = (v: number, digits = 4) => fmtValue(v, digits);
 
 /**
  * The row the map marks and moves from: the selected knot, else the moved one; null when neither
@@ -118,8 +120,8 @@ export function createInfluencePart(
   /** The rows as drawn (kept: a selectAll would walk their 3,600 cells on every key press). */
   let rowSel = rowsG.selectAll<SVGGElement, number>('g.ks-influence-row');
 
-  /** The cells: redrawn only when the matrix or the cell size changes. */
-  function drawCells(m: InfluenceMatrix): void {
+  /** The cells, coloured up to `top`: redrawn only when the matrix or the cell size changes. */
+  function drawCells(m: InfluenceMatrix, top: number): void {
     const rows = range(m.rows[0], m.rows[1]);
     const cols = range(m.cols[0], m.cols[1]);
     x = scaleBand(cols, [LEFT, LEFT + cols.length * cell]);
@@ -181,7 +183,7 @@ export function createInfluencePart(
       .attr('y', ([k]) => y(k)!)
       .attr('width', cell)
       .attr('height', cell)
-      .attr('fill', ([, , v]) => influenceCellColour(v));
+      .attr('fill', ([, , v]) => influenceCellColour(v, top));
   }
 
   /** The marks, the live line and the rows' names: cheap, on every render. */
@@ -218,7 +220,7 @@ export function createInfluencePart(
     const s = influenceSummary(m, row);
     const lines = [
       s.zeros === 0 ? S.full(s.cells, num(s.smallest, 2)) : S.zeros(s.zeros, s.cells),
-      S.band(s.row, num(s.ratio), num(Math.sqrt(3) - 2)),
+      S.band(s.row, num(s.ratio), num(R)),
       s.ends
         ? S.endsOpen(
             s.ends.first && [s.ends.first[0], num(s.ends.first[1])],
@@ -301,9 +303,10 @@ export function createInfluencePart(
     if (next !== key) {
       key = next;
       cell = size;
-      drawLegend(legendBox, S, Math.max(200, Math.min(380, room - 40)));
       matrix = influenceCells(model.n, model.curve, model.end, w);
-      drawCells(matrix);
+      const top = scaleTop(matrix.values);
+      drawInfluenceLegend(legendBox, S, Math.max(200, Math.min(380, room - 40)), top);
+      drawCells(matrix, top);
       revealed = null;
     }
     if (!matrix) return;
@@ -375,72 +378,4 @@ export function createInfluencePart(
 /** lo, lo + 1, …, hi. */
 function range(lo: number, hi: number): number[] {
   return Array.from({ length: hi - lo + 1 }, (_, j) => lo + j);
-}
-
-/** Colour-bar ticks: 0 and ±10⁻⁶, ±10⁻⁴, ±10⁻², ±1, ±√3, at their place on the scale. */
-const TICKS = [-Math.sqrt(3), -1, -1e-2, -1e-4, -1e-6, 0, 1e-6, 1e-4, 1e-2, 1, Math.sqrt(3)];
-
-/** The ticks that carry a label (±√3 and ±10⁻⁶ sit too near their neighbours; the title names them). */
-const LABELLED = [-1, -1e-2, -1e-4, 0, 1e-4, 1e-2, 1];
-
-/** A tick's words: −10⁻⁴, 0, 1, √3. */
-function tickText(v: number): string {
-  const a = Math.abs(v);
-  const sign = v < 0 ? '−' : '';
-  if (a === 0) return '0';
-  if (a === Math.sqrt(3)) return `${sign}√3`;
-  if (a === 1) return `${sign}1`;
-  const e = Math.round(Math.log10(a));
-  return `${sign}10${String(e)
-    .replace('-', '⁻')
-    .replace(/\d/g, (c) => '⁰¹²³⁴⁵⁶⁷⁸⁹'[Number(c)]!)}`;
-}
-
-/** The colour bar: the scheme sampled along t, with the signed values at their positions. */
-function drawLegend(box: HTMLElement, S: Strings, W: number): void {
-  box.replaceChildren();
-  const BAR = 14;
-  const svg = select(box)
-    .append('svg')
-    .attr('class', 'ks-influence-bar')
-    .attr('data-testid', 'influence-legend')
-    .attr('width', W + 40)
-    .attr('height', BAR + 24)
-    .attr('role', 'img')
-    .attr('aria-label', S.legend);
-  const t = scaleLinear([0, 1], [20, W + 20]);
-  const STEPS = 96;
-  svg
-    .append('g')
-    .selectAll('rect')
-    .data(range(0, STEPS - 1))
-    .join('rect')
-    .attr('x', (j) => t(j / STEPS))
-    .attr('y', 4)
-    .attr('width', W / STEPS + 0.5)
-    .attr('height', BAR)
-    .attr('fill', (j) => rdBu((j + 0.5) / STEPS));
-  // The gap around 0: no non-zero m is drawn in it (signedLogT keeps GAP from the centre).
-  svg
-    .append('rect')
-    .attr('class', 'ks-influence-gap')
-    .attr('x', t(0.5 - GAP / 2))
-    .attr('y', 4)
-    .attr('width', t(0.5 + GAP / 2) - t(0.5 - GAP / 2))
-    .attr('height', BAR)
-    .attr('fill', rdBu(0.5));
-  svg
-    .append('g')
-    .attr('class', 'ks-influence-axis')
-    .attr('transform', `translate(0,${4 + BAR})`)
-    .call(
-      axisBottom(t)
-        .tickValues(TICKS.map(signedLogT))
-        .tickFormat((_, j) => (LABELLED.includes(TICKS[j]!) ? tickText(TICKS[j]!) : ''))
-        .tickSizeOuter(0),
-    );
-  const title = box.ownerDocument.createElement('p');
-  title.className = 'ks-influence-bar-title';
-  title.textContent = S.legend;
-  box.append(title);
 }

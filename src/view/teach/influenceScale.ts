@@ -1,27 +1,48 @@
+import { SQRT3 } from '../../spline/constants.ts';
+
 /**
  * The influence matrix's own colour scale (issue 12 §2), apart from the figure's single encoding
  * (src/view/encoding.ts): a signed log-magnitude scale. The sign picks the side of a diverging
- * scheme (positive blue, negative red), log₁₀|m| from 10⁻⁶ to √3 the distance from its pale
- * centre. Every non-zero m keeps at least GAP of that distance, so a full inverse shows as every
- * cell tinted; only an exact zero is the centre's grey.
+ * scheme (positive blue, negative red), log₁₀|m| from 10⁻⁶ to the scale's top (the matrix's
+ * largest |m|, at least √3) the distance from its pale centre. Every non-zero m keeps at least
+ * GAP of that distance, so a full inverse shows as every cell tinted; only an exact zero is the
+ * centre's grey.
  */
 
-/** The scale's magnitudes: log₁₀|m| from LOG_MIN (and below: the palest tint) to LOG_MAX = log₁₀ √3. */
+/** The scale's least magnitude: log₁₀|m| at LOG_MIN (and below) is the palest tint. */
 export const LOG_MIN = -6;
-export const LOG_MAX = Math.log10(Math.sqrt(3));
+/**
+ * The least top of the scale, √3: an inner knot's own m_k, the largest |m| with the paper's ends;
+ * natural and not-a-knot end rows go above it (to 2.27 and 5.43), so scaleTop raises the top.
+ */
+export const TOP_MIN = SQRT3;
 /** The least distance from the centre of a non-zero value, so a tiny one is not taken for zero. */
 export const GAP = 0.1;
 
-/** Position 0…1 of m on the diverging scheme: 0.5 for 0, above for positive, below for negative. */
-export function signedLogT(m: number): number {
+/** The top of the scale for these cells: their largest finite |m|, at least TOP_MIN. */
+export function scaleTop(values: ArrayLike<number>): number {
+  let top = TOP_MIN;
+  for (let j = 0; j < values.length; j++) {
+    const a = Math.abs(values[j]!);
+    if (a > top && Number.isFinite(a)) top = a;
+  }
+  return top;
+}
+
+/**
+ * Position 0…1 of m on the diverging scheme whose ends are ±top: 0.5 for 0, above for positive,
+ * below for negative.
+ */
+export function signedLogT(m: number, top: number = TOP_MIN): number {
   if (!Number.isFinite(m) || m === 0) return 0.5;
-  const u = Math.max(0, Math.min(1, (Math.log10(Math.abs(m)) - LOG_MIN) / (LOG_MAX - LOG_MIN)));
+  const logMax = Math.log10(top);
+  const u = Math.max(0, Math.min(1, (Math.log10(Math.abs(m)) - LOG_MIN) / (logMax - LOG_MIN)));
   return 0.5 + (Math.sign(m) * (GAP + (1 - GAP) * u)) / 2;
 }
 
 /** The magnitude at a distance d (GAP … 1) from the centre: the inverse of signedLogT's log part. */
-export function magnitudeAt(d: number): number {
-  return 10 ** (LOG_MIN + ((d - GAP) / (1 - GAP)) * (LOG_MAX - LOG_MIN));
+export function magnitudeAt(d: number, top: number = TOP_MIN): number {
+  return 10 ** (LOG_MIN + ((d - GAP) / (1 - GAP)) * (Math.log10(top) - LOG_MIN));
 }
 
 /** ColorBrewer's RdBu, 11 classes (red → blue), as d3-scale-chromatic's interpolateRdBu ramps it. */
@@ -77,7 +98,7 @@ export function rdBu(t: number): string {
   return `rgb(${r}, ${g}, ${b})`;
 }
 
-/** The colour of a cell m_i on the influence matrix's scale. */
-export function influenceCellColour(m: number): string {
-  return rdBu(signedLogT(m));
+/** The colour of a cell m_i on the influence matrix's scale up to `top` (scaleTop of its cells). */
+export function influenceCellColour(m: number, top: number = TOP_MIN): string {
+  return rdBu(signedLogT(m, top));
 }

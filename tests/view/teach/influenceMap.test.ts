@@ -1,4 +1,5 @@
 // @vitest-environment happy-dom
+import { interpolateRdBu } from 'd3-scale-chromatic';
 import { describe, expect, it } from 'vitest';
 import { TEACH_CATALOGUES } from '../../../src/i18n/index.ts';
 import { buildModel, type Model } from '../../../src/model/model.ts';
@@ -59,6 +60,30 @@ describe('the influence map', () => {
     expect(caption).toContain(`by −${(0.464098 / 1.732049).toFixed(4)}`);
     expect(caption).toContain('P₁ moves its Q₁ by 1.268');
     expect(slot.querySelector<HTMLElement>('[data-testid="influence-window"]')!.hidden).toBe(true);
+  });
+
+  it('colours up to the largest |m| and says it in the legend: √3 for Fig. 2, 5.43 not-a-knot', () => {
+    const legend = (slot: HTMLElement) =>
+      slot.querySelector('.ks-influence-bar-title')!.textContent!;
+    expect(legend(mount(presetState('fig2')!).slot)).toContain('10⁻⁶ … √3)');
+    const { slot } = mount({ ...presetState('fig2')!, end: 'not-a-knot' });
+    // The oracle: the dense inverse of not-a-knot's A; its largest |m| is m₀ of row P₂, −5.43.
+    const dense = denseAllMultipliers(12, 'not-a-knot')!;
+    const m0 = dense[0 * 11 + 2 - 1]!;
+    expect(Math.max(...[...dense].map(Math.abs))).toBe(Math.abs(m0));
+    expect(m0).toBeCloseTo(-5.4291, 4);
+    expect(legend(slot)).toContain('10⁻⁶ … 5.43)');
+    expect(slot.querySelector('[data-testid="influence-legend"]')!.getAttribute('aria-label')).toBe(
+      legend(slot),
+    );
+    // m₀ is the darkest red; the natural end's 2.27 and √3 are not (they were all the end colour).
+    const fill = (k: number, i: number) =>
+      slot.querySelector(`[data-testid="influence-${k}-${i}"]`)!.getAttribute('fill');
+    expect(fill(2, 0)).toBe(interpolateRdBu(0));
+    const interior = dense[6 * 11 + 6 - 1]!;
+    expect(interior).toBeCloseTo(Math.sqrt(3), 3);
+    expect(fill(6, 6)).not.toBe(interpolateRdBu(1));
+    expect(fill(6, 6)).toBe(influenceCellColour(interior, Math.abs(m0)));
   });
 
   it('marks the moved knot’s row, names it, and reads its values in the live line', () => {
