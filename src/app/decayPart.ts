@@ -1,5 +1,4 @@
 import type { TeachMessages } from '../i18n/index.ts';
-import type { MagnifyFactor } from '../model/magnify.ts';
 import { DecayLayer } from '../view/teach/decayLayer.ts';
 import { magnifySwitch } from '../view/teach/magnifySwitch.ts';
 import type { ExtrasHost } from './extras.ts';
@@ -19,11 +18,7 @@ export function createDecayPart(host: ExtrasHost, strings: TeachMessages['decay'
   const box = layout.figure;
   if (!figure || !box) return { render() {}, frame() {}, destroy() {} };
   const layer = new DecayLayer(figure, strings);
-  let factor: MagnifyFactor = 1;
-  const sw = magnifySwitch(box.ownerDocument, strings, factor, (m) => {
-    factor = m;
-    layer.setFactor(m);
-  });
+  const sw = magnifySwitch(box.ownerDocument, strings, 1, (m) => layer.setFactor(m));
   box.after(sw.element);
   const beside = decayBeside(host);
   return {

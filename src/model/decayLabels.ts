@@ -1,7 +1,7 @@
 import { segmentCount } from '../spline/index.ts';
 import type { Model } from './model.ts';
 
-/** Segments labelled on each side of the moved knot: enough to see Dᵢ fall by 4 a step (5 → 0.3 %). */
+/** Segments labelled on each side of the moved knot: enough to see Dᵢ fall by 2 + √3 ≈ 3.73 a step after the first (100, 14, 3.7, 0.99, 0.28 %). */
 export const DECAY_WINDOW = 5;
 
 /** One segment's label: its paper index, its Dᵢ (of a unit move) and Dᵢ / D_max of the move. */

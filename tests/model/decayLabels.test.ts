@@ -54,6 +54,17 @@ describe('decayLabels', () => {
       expect(l.value).toBe(model.exact!.D[l.segment - 1]);
     }
     expect(maxDifference(model.exact!.D)).toBe(Math.max(...model.exact!.D));
+    // Past its first step (100 → 14 %) Dᵢ falls by 2 + √3 ≈ 3.73 a step (DECAY_WINDOW's
+    // comment), to 0.28 % at the window's edge. Segment s is D[s − 1]; k's own are k − 1 and k.
+    const D = model.exact!.D;
+    const seg = (s: number) => D[s - 1]!;
+    for (let d = 2; d < DECAY_WINDOW; d++) {
+      expect(seg(k - d) / seg(k - 1 - d)).toBeCloseTo(2 + Math.sqrt(3), 1);
+      expect(seg(k + d - 1) / seg(k + d)).toBeCloseTo(2 + Math.sqrt(3), 1);
+    }
+    const last = seg(k - DECAY_WINDOW) / maxDifference(D);
+    expect(last).toBeGreaterThan(0.002);
+    expect(last).toBeLessThan(0.004);
   });
 
   it('a closed curve: the window wraps around the loop, each segment once', () => {

@@ -32,7 +32,7 @@ export interface DecayFigure {
 
 /**
  * Control points each side of k redrawn magnified on a drag frame. Beyond them the change is
- * below (2 − √3)^24 ≈ 5·10⁻¹⁴ of ΔP, ×100 still far below a pixel: the rest is drawn at render.
+ * below (2 − √3)^24 ≈ 1.9·10⁻¹⁴ of ΔP, ×100 still far below a pixel: the rest is drawn at render.
  */
 export const MAGNIFY_WINDOW = 24;
 /** Font size (px) of a segment's label (`.ks-seg-label`). */
@@ -140,11 +140,6 @@ export class DecayLayer {
       .attr('x', 10)
       .attr('y', 20);
     this.segs = group('ks-seg-labels', '.ks-knots');
-  }
-
-  /** The factor the change is drawn at (1: the true figure). */
-  get magnification(): number {
-    return this.factor;
   }
 
   /** Draws the change ×M from now on (and at once, on the last model drawn). */

@@ -5,8 +5,6 @@ import { uniqueId } from '../marks.ts';
 /** The magnifier's radio group and the sentence under it. */
 export interface MagnifySwitch {
   element: HTMLElement;
-  /** Shows `factor` as chosen (without calling back). */
-  set(factor: MagnifyFactor): void;
 }
 
 /**
@@ -57,5 +55,5 @@ export function magnifySwitch(
   };
   show(factor);
   element.append(set, note);
-  return { element, set: show };
+  return { element };
 }
