@@ -6,8 +6,8 @@ import { magnify } from '../../../src/model/magnify.ts';
 import { buildModel, type Model, shiftKnot } from '../../../src/model/model.ts';
 import { presetState } from '../../../src/model/presets.ts';
 import type { AppState } from '../../../src/model/state.ts';
+import { evaluate } from '../../../src/spline/index.ts';
 import { type Box, boxAt, overlapArea, textSize } from '../../../src/view/figure/labels.ts';
-import { wholePath } from '../../../src/view/figure/paths.ts';
 import { DecayLayer, MAGNIFY_WINDOW, SEG_SIZE } from '../../../src/view/teach/decayLayer.ts';
 import { mountFigure } from '../figure/mount.ts';
 
@@ -101,12 +101,34 @@ describe('magnify the change', () => {
     const before = hooks();
     layer.setFactor(10);
     expect(box.classList.contains('ks-magnified')).toBe(true);
-    const expected = magnify(model.controlBefore, model.controlAfter, 10);
-    expect(layer.magnified).toEqual(expected);
-    // n = 12: the window is the whole curve, drawn as d3's curveBasisOpen on Q + 10·ΔQ.
-    expect(q('.ks-mag-curve')[0]!.getAttribute('d')).toBe(
-      wholePath(figure.scene, expected, 'open', true),
-    );
+    // The oracle, from the model's arrays: Q + 10·ΔQ, ΔQ = after − before, each coordinate.
+    const q0 = model.controlBefore;
+    const expected = model.controlAfter.map((a, c) => q0[c]! + 10 * (a - q0[c]!));
+    expect(
+      Math.max(...expected.map((v, c) => Math.abs(v - model.controlAfter[c]!))),
+    ).toBeGreaterThan(1);
+    const got = layer.magnified!;
+    for (let c = 0; c < expected.length; c++) expect(got[c]).toBeCloseTo(expected[c]!, 12);
+    // n = 12: the window is the whole curve. Its path, one C per segment 1 … 10, is the
+    // B-spline of Q + 10·ΔQ: each Bézier at t is evaluate() of that segment at t, in pixels.
+    const d = q('.ks-mag-curve')[0]!.getAttribute('d')!;
+    const nums = (d.match(/-?\d+(\.\d+)?(e-?\d+)?/g) ?? []).map(Number);
+    expect(d.match(/C/g)).toHaveLength(10);
+    const { sx, sy } = figure.scene;
+    for (let s = 1; s <= 10; s++) {
+      // Start point: the previous C's end (or the M); then the three points of this C.
+      const at = 2 + 6 * (s - 1);
+      const p = [nums.slice(at - 2, at), nums.slice(at, at + 2), nums.slice(at + 2, at + 4)];
+      p.push(nums.slice(at + 4, at + 6));
+      for (const t of [0, 0.25, 0.5, 0.8, 1]) {
+        const w = [(1 - t) ** 3, 3 * t * (1 - t) ** 2, 3 * t * t * (1 - t), t ** 3];
+        const bx = w.reduce((sum, wj, j) => sum + wj * p[j]![0]!, 0);
+        const by = w.reduce((sum, wj, j) => sum + wj * p[j]![1]!, 0);
+        const e = evaluate(expected, 'open', s, t);
+        expect(Math.abs(bx - sx(e.x))).toBeLessThan(0.01);
+        expect(Math.abs(by - sy(e.y))).toBeLessThan(0.01);
+      }
+    }
     expect(q('[data-testid="magnify-badge"]')[0]!.textContent).toBe('change ×10');
     expect(q('[data-testid="curve-after"]')[0]!.getAttribute('d')).toBe(trueD);
     expect(hooks()).toEqual(before);
@@ -133,7 +155,16 @@ describe('magnify the change', () => {
       expect(got[2 * i]).toBe(full[2 * i]);
       expect(got[2 * i + 1]).toBe(full[2 * i + 1]);
     }
-    // Outside the window (not redrawn) the magnified change is far below a pixel.
+    // Outside the window (not redrawn) the true change is below (2 − √3)^24 ≈ 1.9·10⁻¹⁴ of ΔP
+    // (MAGNIFY_WINDOW's comment), so the magnified one is far below a pixel.
+    expect((2 - Math.sqrt(3)) ** MAGNIFY_WINDOW).toBeCloseTo(1.876e-14, 16);
+    const dP = Math.hypot(...model.d);
+    for (let i = 0; i < full.length / 2; i++)
+      if (Math.abs(i - 200) > MAGNIFY_WINDOW)
+        for (const c of [2 * i, 2 * i + 1])
+          expect(Math.abs(model.controlAfter[c]! - model.controlBefore[c]!)).toBeLessThan(
+            1.9e-14 * dP,
+          );
     const px = figure.scene.sx(1) - figure.scene.sx(0);
     let worst = 0;
     for (let c = 0; c < full.length; c++) worst = Math.max(worst, Math.abs(got[c]! - full[c]!));
