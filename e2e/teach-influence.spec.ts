@@ -128,6 +128,13 @@ test.describe('the influence matrix', () => {
     const m = shiftMultipliers(12, 1, 'open', undefined, 'natural');
     for (let i = 0; i <= 12; i++) expect(await cell(page, 1, i)).toBe(m[i]);
     await expect(page.getByTestId('influence-caption')).toContainText('P₁ moves its Q₁ by 1,');
+    // The colour scale reaches the largest |m| (natural: m₀ = 2.27 on row P₁), named in its legend.
+    await expect(page.getByTestId('influence-legend')).toHaveAttribute('aria-label', /… 2\.27\)$/);
+    // Not-a-knot: m₀ = −5.43 on row P₂ is the darkest red (RdBu at 0), the legend says 5.43.
+    await page.goto('/#preset=fig2&end=not-a-knot');
+    expect(await cell(page, 2, 0)).toBeCloseTo(-5.4291, 4);
+    await expect(page.getByTestId('influence-2-0')).toHaveAttribute('fill', 'rgb(103, 0, 31)');
+    await expect(page.getByTestId('influence-legend')).toHaveAttribute('aria-label', /… 5\.43\)$/);
   });
 
   for (const [name, width, height] of [
