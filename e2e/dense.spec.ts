@@ -17,7 +17,22 @@ function waveLink(count: number, k: number): string {
   return `#curve=open&knots=${pts.join(';')}&k=${k}`;
 }
 
-const elements = (page: Page) => page.evaluate(() => document.getElementsByTagName('*').length);
+/**
+ * The page's DOM is bounded whatever the knot count: the widget's own parts within 3,000 elements,
+ * the teaching page's parts (issue 12: the influence map's 60 × 61 cells at most, the why panel's
+ * fixed steps) within 5,000.
+ */
+async function expectBoundedDom(page: Page): Promise<void> {
+  const [all, teach] = await page.evaluate(() => [
+    document.getElementsByTagName('*').length,
+    [...document.querySelectorAll('.ks-teach-slot')].reduce(
+      (sum, s) => sum + 1 + s.getElementsByTagName('*').length,
+      0,
+    ),
+  ]);
+  expect(all - teach).toBeLessThanOrEqual(3000);
+  expect(teach).toBeLessThanOrEqual(5000);
+}
 
 /** Every hooked control point moved by m_i ΔP (ΔP read off the moved knot's hooks). */
 async function expectWindowMoved(page: Page, n: number, k: number, d: [number, number]) {
@@ -49,7 +64,9 @@ test('a 100,000-knot link opens with a bounded DOM; its moved knot drags at once
   await page.goto(`/${link}`);
   const knot = page.getByTestId(`knot-${k}`);
   await expect(knot).toBeVisible({ timeout: 60_000 });
-  expect(await elements(page)).toBeLessThanOrEqual(3000);
+  // The teaching parts of a big curve come one per task after the figure (src/app/teach.ts).
+  await expect(page.getByTestId(`influence-${k}-${k}`)).toBeAttached({ timeout: 30_000 });
+  await expectBoundedDom(page);
   expect(await page.locator('g.ks-knot').count()).toBeLessThanOrEqual(6);
 
   // A mouse drag of the moved knot, at once.
@@ -79,7 +96,7 @@ test('a 100,000-knot link opens with a bounded DOM; its moved knot drags at once
   await expect(page.getByTestId(`knot-${k + 3}`)).toHaveAttribute('data-y', /\d/);
   // Moving another knot commits the first move; the new one is the moved knot now.
   await expect(page.getByTestId(`knot-${k + 3}`)).toHaveClass(/ks-moved/);
-  expect(await elements(page)).toBeLessThanOrEqual(3000);
+  await expectBoundedDom(page);
   expect(errors).toEqual([]);
 });
 
