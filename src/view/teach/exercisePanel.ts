@@ -2,18 +2,12 @@ import type { TeachMessages } from '../../i18n/index.ts';
 import type { ExerciseGrade, ExerciseResponse } from '../../model/exerciseGrade.ts';
 import type { ExerciseKind } from '../../model/exercises.ts';
 import type { End } from '../../spline/index.ts';
+import { fixed, short } from './format.ts';
 
 type S = TeachMessages['exercise'];
 
 /** A number for a sentence: fixed digits, a true minus sign. */
-export const fmt = (v: number, digits: number): string =>
-  v
-    .toFixed(digits)
-    .replace(/^-(?=\d)/, '−')
-    .replace(/^−(0\.0*)$/, '$1');
-
-/** A short number (ΔP's components): at most two decimals, no trailing zeros. */
-const short = (v: number) => String(Number(v.toFixed(2))).replace(/^-/, '−');
+const fmt = fixed;
 
 /** What the panel asks of its owner: the student's choices. */
 export interface ExercisePanelHandlers {

@@ -1,4 +1,5 @@
 import type { Scene } from '../figure/scene.ts';
+import { fixed } from './format.ts';
 
 const SVG = 'http://www.w3.org/2000/svg';
 
@@ -18,7 +19,7 @@ export interface GuessMarkerHandlers {
 /** Model units one arrow key moves the guess by (Shift: ×10). */
 export const GUESS_STEP = 0.25;
 
-const fmt = (v: number) => v.toFixed(2);
+const fmt = (v: number) => fixed(v, 2);
 
 /**
  * The student's guess of a control point, a ring of its own on top of the figure's `<svg>`:

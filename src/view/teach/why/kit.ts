@@ -1,5 +1,6 @@
 import type { TeachMessages } from '../../../i18n/index.ts';
 import type { WhyNumbers } from '../../../model/why.ts';
+import { fixed, sci } from '../format.ts';
 import { type MathWriter, mathWriter } from '../mathml.ts';
 
 /** The panel's sentences (the `why` part of the teaching catalogue). */
@@ -8,11 +9,9 @@ export type WhyStrings = TeachMessages['why'];
 /** A table cell: plain text, or [text, data-testid, data-value] for the tests to read. */
 export type WhyCell = string | [string, string, number];
 
-/** A value as shown: fixed digits and a true minus sign. */
-export const fx = (v: number, digits = 6) => v.toFixed(digits).replace('-', '−');
-/** A small value in scientific notation (3 significant figures). */
-export const sci = (v: number) =>
-  v === 0 ? '0' : v.toExponential(2).replaceAll('-', '−').replace('e+', 'e');
+/** A value as shown: fixed digits (6 unless told) and a true minus sign. */
+export const fx = (v: number, digits = 6) => fixed(v, digits);
+export { sci };
 
 /** The little builders every step shares, bound to one document and one catalogue. */
 export interface WhyKit {
