@@ -76,6 +76,13 @@ for (const preset of ['fig2', 'fig3']) {
       document.querySelector<HTMLElement>('.ks-figure-box')!.style.width = '720px';
     });
     await expect(page.getByTestId('figure')).toHaveAttribute('width', '720');
+    // The teaching page's segment labels (issue 12, its own layer; Save SVG draws what is shown)
+    // are not the widget's figure, which is what the CLI draws: out of sight here, so out of it.
+    await page.evaluate(() => {
+      const sheet = new CSSStyleSheet();
+      sheet.replaceSync('.ks-seg-labels { visibility: hidden; }');
+      document.adoptedStyleSheets = [...document.adoptedStyleSheets, sheet];
+    });
     const browser = (await save(page, 'export-svg')).bytes.toString('utf8');
     const cli = spawnSync(
       'npm',

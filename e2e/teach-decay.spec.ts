@@ -1,3 +1,4 @@
+import { readFileSync } from 'node:fs';
 import AxeBuilder from '@axe-core/playwright';
 import { expect, type Page, test } from '@playwright/test';
 import { finger, knotAt, phonePage, screenOf, settle } from './helpers.ts';
@@ -242,3 +243,24 @@ for (const [name, width, height] of [
       [],
     );
   });
+
+test('Save SVG draws what is shown: the segment labels, and ×10’s magnified curve', async ({
+  page,
+}) => {
+  await page.goto('/#preset=fig2');
+  await expect(page.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
+  const saveSvg = async () => {
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      page.getByTestId('export-svg').click(),
+    ]);
+    return readFileSync((await download.path())!, 'utf8');
+  };
+  const plain = await saveSvg();
+  for (const text of ['>100 %<', '>14 %<', '>3.7 %<']) expect(plain).toContain(text);
+  expect(plain).not.toContain('#00785a'); // ×1: no magnified drawing, not even empty paths
+  await page.getByTestId('magnify-10').check();
+  const magnified = await saveSvg();
+  expect(magnified).toMatch(/<path d="M[^"]+" fill="none" stroke="#00785a"/);
+  expect(magnified).toContain('×10');
+});

@@ -111,6 +111,12 @@ export class DecayLayer {
   private pointsOf: { before: Float64Array; k: number; factor: number } | null = null;
   /** The last placement's candidate of each segment, so labels keep their places in a drag. */
   private prefer = new Map<number, number>();
+  /**
+   * The scales (Scene.version) `prefer` was placed with: as the figure's own labels, the segment
+   * labels keep their places across moves, not across a refit, zoom or resize, so a figure drawn
+   * at a size (an export's fitted view) places them as any other drawing of it does.
+   */
+  private preferVersion = -1;
   /** Control mode's dragged handle, kept visible while the other + marks are magnified. */
   private kept: SVGElement | null = null;
 
@@ -153,6 +159,9 @@ export class DecayLayer {
     this.model = model;
     const on = this.factor !== 1 && model.k !== null;
     this.box?.classList.toggle('ks-magnified', on);
+    // ×1 draws nothing of its own: hidden, so an export (which drops what is hidden) has no
+    // empty paths of it.
+    this.mag.attr('visibility', on ? null : 'hidden');
     this.keep(on && model.mode === 'control' ? model.k : null);
     const q = on ? this.drawMagnified(model, step) : model.controlAfter;
     if (!on) this.clearMagnified();
@@ -320,6 +329,8 @@ export class DecayLayer {
       extra,
       model.controlAfter,
     );
+    if (this.preferVersion !== scene.version) this.prefer.clear();
+    this.preferVersion = scene.version;
     const placed: Placement[] = placeLabels(labels, obstacles, {
       bounds: { x0: 0, y0: 0, x1: scene.width, y1: scene.height },
       prefer: labels.map((l) => this.prefer.get(l.label.segment)),
