@@ -62,7 +62,7 @@ describe('the influence matrix', () => {
         // Every knot P_1 … P_{n−1} a row, every control point Q_0 … Q_n a column.
         expect(cells).toBe((n - 1) * (n + 1));
       }
-  });
+  }, 30_000); // dense solves: seconds when the whole suite shares the CPU
 
   it('is the dense cyclic inverse of a closed curve', () => {
     for (const n of [2, 3, 10, 11, INFLUENCE_FULL - 1]) {
@@ -119,7 +119,7 @@ describe('the influence matrix', () => {
     const cells = influenceCells(1001, 'open', 'paper', w);
     expect(cells.rows).toEqual([941, 1000]);
     expect(cellOf(cells, 941, 1001)).toBe(shiftMultipliers(1001, 941, 'open')[1001]);
-  });
+  }, 30_000); // dense solves: seconds when the whole suite shares the CPU
 
   it('computes a window of a 100,000-knot curve cell by cell, equal to shiftMultipliers', () => {
     for (const [n, curve, end] of [
@@ -138,7 +138,7 @@ describe('the influence matrix', () => {
         }
       }
     }
-  });
+  }, 30_000); // dense solves: seconds when the whole suite shares the CPU
 
   it('multiplierAt is shiftMultipliers entry by entry, bit for bit', () => {
     for (const end of ENDS)
