@@ -1,7 +1,9 @@
 import { SQRT3 } from '../spline/constants.ts';
 import type { Curve } from '../spline/indexing.ts';
-import { closedAt, openCentre, openCentreLimit, openRatio } from '../spline/multipliers.ts';
+import { multiplierAt } from '../spline/multiplierAt.ts';
+import { openCentre, openCentreLimit } from '../spline/multipliers.ts';
 import { paperMultipliers } from '../spline/paper.ts';
+import { linearSystem } from '../spline/scheme.ts';
 import type { Model } from './model.ts';
 
 /** How many steps the "Why √3 and 2 − √3?" panel has (the link's step=1…WHY_STEPS). */
@@ -134,15 +136,9 @@ export function openElimination(n: number, k: number): WhyElimination {
  * (stage 0: as written; stage n − 2: done), rows i = 1 … n − 1 of a unit move of knot k.
  */
 export function eliminationStage(n: number, k: number, stage: number): number[][] {
-  const size = n - 1;
-  const rows = Array.from({ length: size }, (_, r) => {
-    const row = new Array<number>(size + 1).fill(0);
-    row[r] = r === 0 || r === size - 1 ? 5 : 4;
-    if (r > 0) row[r - 1] = 1;
-    if (r < size - 1) row[r + 1] = 1;
-    row[size] = r + 1 === k ? 6 : 0;
-    return row;
-  });
+  // Eq. (1)'s matrix as the library builds it, with the right-hand side 6ΔP as its last column.
+  const rows = linearSystem(n, 'open').matrix.map((row, r) => [...row, r + 1 === k ? 6 : 0]);
+  const size = rows.length;
   for (let s = 0; s < Math.min(stage, size - 1); s++) {
     const f = rows[s + 1]![s]! / rows[s]![s]!;
     for (let c = 0; c <= size; c++) rows[s + 1]![c]! -= f * rows[s]![c]!;
@@ -154,12 +150,11 @@ export function eliminationStage(n: number, k: number, stage: number): number[][
 /** m_i by the paper's index i (0 … n), one at a time: what the panel shows, not all n + 1. */
 type MultiplierAt = (i: number) => number;
 
-/** Exact m_i of a unit move of knot k with the paper's ends, each O(1) from the closed form. */
-function exactAt(n: number, k: number, curve: Curve): MultiplierAt {
-  if (curve === 'closed') return (i) => closedAt(n + 1, (i - k + n + 1) % (n + 1));
-  const centre = openCentre(n, k);
-  return (i) => centre * openRatio(n, k, i);
-}
+/** Exact m_i of a unit move of knot k with the paper's ends, each O(1) (multiplierAt). */
+const exactAt =
+  (n: number, k: number, curve: Curve): MultiplierAt =>
+  (i) =>
+    multiplierAt(n, k, i, curve, 'paper');
 
 /** m_{k+j} and m_{k−j} for j = 1 … count, cyclic (closed) or where both exist (open, 1 … n−1). */
 function pairs(m: MultiplierAt, n: number, k: number, curve: Curve, count: number): WhyPair[] {
