@@ -1,6 +1,5 @@
 import { type CDPSession, expect, type Page, test } from '@playwright/test';
 import { PREVIEW_PORT } from '../playwright.config.ts';
-import { ALL_PANELS } from '../src/formats/panels.ts';
 
 /** What a widget could leave behind: window and document listeners, DOM nodes, JS listeners. */
 interface Counts {
@@ -31,7 +30,19 @@ async function counts(cdp: CDPSession): Promise<Counts> {
 }
 
 /** The panel sets mounted in turn: each panel alone (cheap, so 500 mounts stay fast), then all. */
-const PANEL_SETS = [...ALL_PANELS, ALL_PANELS.join(',')];
+const PANELS = [
+  'figure',
+  'table1',
+  'table2',
+  'decay',
+  'differences',
+  'findings',
+  'errata',
+  'why',
+  'influence',
+  'magnify',
+];
+const PANEL_SETS = [...PANELS, PANELS.join(',')];
 
 /**
  * Mounts `times` elements and removes each again, in the page; every 25th waits a frame so that

@@ -7,7 +7,7 @@ import { fileURLToPath } from 'node:url';
 import ts from 'typescript';
 
 /** The layers, lowest first: a file may import from its own layer and those before it. */
-export const LAYERS = ['spline', 'i18n', 'model', 'formats', 'view', 'app', 'embed'];
+export const LAYERS = ['spline', 'i18n', 'model', 'formats', 'view', 'parts', 'app', 'embed'];
 
 /** What each layer may import besides lower layers: packages, and cli's own rule. */
 const ALLOWED: Record<string, { layers: string[]; packages: string[] }> = {

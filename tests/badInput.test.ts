@@ -4,12 +4,12 @@
 // readMessage; JSON import is parseStateJson; the CLI is run(); the math throws SplineError.
 // After the table, the controller shows that a rejected state leaves the current one as it was.
 import { describe, expect, it } from 'vitest';
-import { Controller } from '../src/app/controller.ts';
 import { run } from '../src/cli/main.ts';
 import { readMessage } from '../src/embed/messages.ts';
 import { parseLink } from '../src/formats/link.ts';
 import { fromPlain } from '../src/formats/plainState.ts';
 import { parseStateJson, stateToJson } from '../src/formats/stateFile.ts';
+import { Controller } from '../src/model/controller.ts';
 import { MAX_KNOTS } from '../src/model/limits.ts';
 import { presetState } from '../src/model/presets.ts';
 import { cloneState } from '../src/model/state.ts';

@@ -1,5 +1,5 @@
+import type { Controller } from '../model/controller.ts';
 import { hasMove } from '../model/model.ts';
-import type { Controller } from './controller.ts';
 
 /** Arrow keys move a focused knot this far (model units); with Shift ten times as far. */
 export const STEP = 1;

@@ -1,49 +1,34 @@
 import { formatLink } from '../formats/link.ts';
-import { ALL_PANELS, type Panel } from '../formats/panels.ts';
 import type { Toolbar } from '../formats/toolbar.ts';
-import { messages } from '../i18n/index.ts';
-import type { Lang } from '../i18n/lang.ts';
+import { type Lang, messages } from '../i18n/index.ts';
 import { describeMove } from '../model/announce.ts';
-import { MAX_KNOTS, MAX_LINK, STEP_KNOTS } from '../model/limits.ts';
-import { measuredDifferences, measuredMultipliers } from '../model/measured.ts';
-import { hasMove } from '../model/model.ts';
-import { type PresetId, presets } from '../model/presets.ts';
-import { type AppState, cloneState, compareOf, sameState } from '../model/state.ts';
-import { createExportMenu } from '../view/export/menu.ts';
-import { Figure } from '../view/figure/figure.ts';
-import { fitViewButton } from '../view/figure/zoom.ts';
+import { Controller } from '../model/controller.ts';
+import { isBig, MAX_LINK } from '../model/limits.ts';
+import { type AppState, cloneState, sameState } from '../model/state.ts';
+import type { Display, PartHost, PartParams } from '../parts/part.ts';
+import { DEFAULT_PANELS } from '../parts/registry.ts';
 import { buildLayout } from '../view/layout.ts';
-import { focusOverflowingMath } from '../view/math.ts';
-import { EndsView } from '../view/panels/endsView.ts';
-import { createErrataPanel } from '../view/panels/errataPanel.ts';
-import { createFindingsPanel } from '../view/panels/findingsPanel.ts';
-import { Legend } from '../view/panels/legend.ts';
-import { Tables } from '../view/panels/tables.ts';
-import { createDecayPlot } from '../view/plots/decayPlot.ts';
-import { createDifferencesPlot } from '../view/plots/differencesPlot.ts';
-import { decayIndices, differencesIndices } from '../view/plots/plotFrame.ts';
-import { Controls } from '../view/toolbar/controls.ts';
+import { focusOverflowingMath } from '../view/mathFocus.ts';
+import { later, measure } from '../view/steps.ts';
 import { linkUrl } from './address.ts';
-import { Controller } from './controller.ts';
-import { exportHandlers } from './exportHandlers.ts';
-import type { ExtrasFactory } from './extras.ts';
 import { knotKeyHandler, shortcutHandler } from './keys.ts';
 import { endShiftOnLeave, Listeners } from './listeners.ts';
+import { buildParts } from './partList.ts';
+import { presentation } from './present.ts';
 import { presetOfCurve } from './presetName.ts';
 import { readonlyWords } from './readonlyWords.ts';
 import { Redraw } from './redraw.ts';
-import { later, measure } from './steps.ts';
 
 /** Options of a mounted widget. */
 export interface MountOptions {
   /** Called after every completed change with the new state (the page writes it to the URL). */
   onState?(state: AppState): void;
-  /** Also take Ctrl+Z / Ctrl+Shift+Z when nothing is focused (the page, not an embedded widget). */
-  pageShortcuts?: boolean;
+  /** The widget is the page (the teaching page): its shortcuts work with nothing focused, and a part may arrange the page. */
+  page?: boolean;
   /** The preset the state came from, if any (shown in the menu until the first edit). */
   preset?: string | null;
-  /** Which parts to show (default: all). */
-  panels?: ReadonlySet<Panel>;
+  /** Which panels to show, by id (default: DEFAULT_PANELS). */
+  panels?: ReadonlySet<string>;
   /** Show the state only: no dragging, no keys, no toolbar (whatever `toolbar` says). */
   readonly?: boolean;
   /**
@@ -53,7 +38,7 @@ export interface MountOptions {
   toolbar?: Toolbar;
   /** Offer "Copy link" (the page, whose URL holds the state; default true). */
   copyLink?: boolean;
-  /** The language of every string, label and announcement (default English). */
+  /** The language of every string, label and announcement (default English; loaded already). */
   lang?: Lang;
   /** Called after every full render with its time in ms and the knot count (the page keeps it). */
   onDrawn?(ms: number, knots: number): void;
@@ -65,11 +50,15 @@ export interface MountOptions {
   checkPaper?: boolean;
   /** Called when the person turns "check the paper" on or off (the page remembers it). */
   onCheckPaper?(on: boolean): void;
-  /** Page-only parts (the teaching page's, issue 12), built after the widget's own. */
-  extras?: ExtrasFactory;
+  /** Where the parts stand at first: the why section's step, the exercise set. */
+  params?: PartParams;
+  /** A part moved (a step chosen, a set started): the page writes its link, the element its attributes. */
+  onParams?(params: PartParams): void;
+  /** Memory the parts keep across mountings of the same widget (an exercise set's score). */
+  keep?: Map<string, unknown>;
 }
 
-/** A mounted knotshift widget: the figure, its toolbar and its live tables. */
+/** A mounted knotshift widget: the figure, its toolbar and its parts. */
 export interface Mounted {
   controller: Controller;
   /** Shows an error in the widget's alert region (empty text clears it). */
@@ -79,19 +68,25 @@ export interface Mounted {
   /**
    * Sets a valid state from outside (a link, a file, a message): at once, or, from STEP_KNOTS
    * knots, in a later task after a "Loading n knots…" status, so the task that read the input
-   * does not also solve and draw it (issue 15). A newer load replaces one still waiting. `preset`
-   * is the preset it names (for the Example menu).
+   * does not also solve and draw it. A newer load replaces one still waiting. `preset` is the
+   * preset it names (for the Example menu).
    */
   load(state: AppState, preset?: string | null): void;
   /** The state a load is waiting to show, else null. */
   readonly loading: AppState | null;
   /** Turns presentation mode on or off (from outside: an attribute, the URL). */
   setPresent(on: boolean): void;
+  /** Moves the parts to new params (a hashchange, an attribute). */
+  follow(params: Partial<PartParams>): void;
+  /** Where the parts stand now. */
+  readonly params: PartParams;
+  /** Resolves once every chosen part is built (parts in chunks load after the mount). */
+  readonly ready: Promise<void>;
   /** Removes the widget and every listener it added outside its root. */
   destroy(): void;
 }
 
-/** Builds the widget into `root` and wires pointer, keyboard and toolbar to one Controller. */
+/** Builds the widget into `root`: its parts from the list, wired to one Controller. */
 export function mountApp(
   root: HTMLElement,
   initial: AppState,
@@ -105,13 +100,56 @@ export function mountApp(
   const solveStart = win.performance.now();
   const controller = new Controller(initial, D.controller);
   measure(win, 'solve', solveStart);
-  const panels = options.panels ?? new Set(ALL_PANELS);
+  const panels = options.panels ?? new Set(DEFAULT_PANELS);
   const onlyFigure = panels.size === 1 && panels.has('figure');
   const toolbar = readonly ? 'none' : (options.toolbar ?? (onlyFigure ? 'minimal' : 'full'));
   const L = buildLayout(root, panels, toolbar !== 'none');
   // Screen readers and the :lang() rules pick the voice and the line breaking from this.
   root.lang = lang;
   const on = new Listeners();
+  const params: PartParams = { step: null, exercise: null, ...options.params };
+  const display: Display = {
+    arrows: false,
+    layers: { polygons: true, labels: true, 'q-labels': true, band: true, before: true },
+  };
+  const alert = (text: string) => {
+    L.alert.textContent = text;
+  };
+  const host: PartHost = {
+    controller,
+    figure: null,
+    layout: L,
+    lang,
+    strings: D,
+    readonly,
+    win,
+    params,
+    setParams(patch) {
+      Object.assign(params, patch);
+      options.onParams?.({ ...params });
+    },
+    select(k) {
+      controller.selected = k;
+      render();
+    },
+    load: (state, preset) => load(state, preset),
+    keep: options.keep ?? new Map(),
+    page: options.page ?? false,
+    toolbar,
+    display,
+    preset: presetOfCurve(initial, options.preset ?? null),
+    render: () => render(),
+    alert,
+    knotKey: (k, event) => onKnotKey(k, event),
+    copyLink: () => void copyLink(),
+    canCopyLink: options.copyLink !== false,
+    checkPaper: options.checkPaper ?? false,
+    onCheckPaper: (value) => options.onCheckPaper?.(value),
+  };
+  const parts = buildParts(host, lang, (name) => alert(D.app.partFailed(name)));
+  on.add(() => parts.destroy());
+  let lastState = cloneState(controller.state);
+
   // Which formulas overflow (and so get a tab stop) needs a layout: read in the next frame, where
   // the browser lays out anyway, not forced in the task that rendered (100,000 knots: ~0.6 s).
   let mathFrame = 0;
@@ -123,260 +161,21 @@ export function mountApp(
     });
   };
   on.add(() => win.cancelAnimationFrame(mathFrame));
-  let presetId = presetOfCurve(initial, options.preset ?? null);
-  let arrows = false;
-  // The figure's layers (the toolbar's Layers menu), kept across renders like `arrows`.
-  const layers = { polygons: true, labels: true, 'q-labels': true, band: true, before: true };
-  let lastState = cloneState(controller.state);
-
-  const clearAlert = () => {
-    L.alert.textContent = '';
-  };
-  const figure = L.figure
-    ? new Figure(
-        L.figure,
-        {
-          shifting: () => controller.shifting,
-          shiftStart: (k) => {
-            clearAlert();
-            controller.beginShift(k);
-            // The numbers come on release (render); until then the words say what is going on.
-            L.live.textContent =
-              controller.model.mode === 'control'
-                ? D.announce.controlMoving(k)
-                : D.announce.moving(k);
-          },
-          // The figure reports only the shifting knot's moves (it asks `shifting` first).
-          shift: (_k, dx, dy) => controller.shiftBy(dx, dy),
-          shiftEnd: () => controller.endShift(),
-          focusKnot: (k) => {
-            if (controller.selected !== k) {
-              controller.selected = k;
-              render();
-              figure?.focusKnot(k);
-            }
-          },
-          keydown: (k, event) => onKnotKey(k, event),
-          insert: (segment, t) => controller.insertOnSegment(segment, t),
-        },
-        D.figure,
-      )
-    : null;
-  const legend = L.legend ? new Legend(L.legend, D.legend) : null;
-  const tables =
-    L.table1 || L.table2
-      ? new Tables(L.table1, L.table2, D.tables, {
-          checkPaper: options.checkPaper ?? false,
-          onCheckPaper: (on) => options.onCheckPaper?.(on),
-        })
-      : null;
-  // The three end conditions side by side, under Table 1 (in its section).
-  const endsView = L.table1 ? new EndsView(L.table1.parentElement ?? L.table1, D.ends) : null;
-  const decayPlot = L.decay ? createDecayPlot(L.decay, D.decayPlot) : null;
-  const differencesPlot = L.differences
-    ? createDifferencesPlot(L.differences, D.differencesPlot)
-    : null;
-  const findingsPanel = L.findings
-    ? createFindingsPanel(L.findings, D.findingsPanel, D.findings)
-    : null;
-  const errataPanel = L.errata ? createErrataPanel(L.errata, D.errataPanel) : null;
-  const labelled = presets.map((p) => ({
-    id: p.id,
-    label: D.presets[p.id as PresetId] ?? p.label,
-    stress: p.stress ?? false,
-  }));
-  const controls = L.toolbar
-    ? new Controls(
-        L.toolbar,
-        labelled,
-        {
-          preset: (id) => {
-            figure?.fitView(false); // a new figure is fitted, whatever the last one's scales
-            if (controller.loadPreset(id)) presetId = id;
-            render();
-          },
-          curve: (c) => controller.setCurve(c) || updateControls(),
-          end: (e) => controller.setEnd(e) || updateControls(),
-          compare: (c) => controller.setCompare(c),
-          knotCount: (n) => controller.setKnotCount(n),
-          addKnot: (where) => controller.addKnot(where),
-          removeKnot: () => controller.removeSelected(),
-          commit: () => controller.commit(),
-          reset: () => controller.reset(),
-          undo: () => {
-            controller.undo();
-            figure?.fitIfAway();
-          },
-          redo: () => {
-            controller.redo();
-            figure?.fitIfAway();
-          },
-          copyLink: () => void copyLink(),
-          arrows: (on) => {
-            arrows = on;
-            render();
-          },
-          fitView: () => figure?.fitView(),
-          mode: (m) => controller.setMode(m),
-          layer: (name, on) => {
-            if (name === 'arrows') arrows = on;
-            else layers[name] = on;
-            render();
-          },
-        },
-        D.controls,
-        toolbar === 'minimal',
-      )
-    : null;
-
-  if (options.copyLink === false) controls?.hide('copy-link');
-  // No toolbar (read-only): Fit view under the figure, since zoom and pan are not edits.
-  if (figure && L.figure && !controls)
-    fitViewButton(L.figure, D.controls.fitView, D.controls.fitViewHelp, () => figure.fitView());
-
-  // Presentation mode: a class on the root (app.css: sizes from CSS variables) and a figure drawn
-  // at 1/scale of its box's width, then stretched to it, so labels, marks and lines grow alike.
-  let present = false;
-  const figureScale = (): number => {
-    if (!present) return 1;
-    // Read on the figure's box: a phone's column sets a smaller scale there (app.css).
-    const box = L.figure ?? root;
-    const v = Number.parseFloat(win.getComputedStyle(box).getPropertyValue('--_present-scale'));
-    return Number.isFinite(v) && v >= 1 ? v : 1;
-  };
-  const resizeFigure = () => {
-    if (figure && L.figure) figure.resize((L.figure.clientWidth || 600) / figureScale());
-  };
-  function setPresent(on: boolean, byPerson = false): void {
-    if (on === present) return;
-    present = on;
-    root.classList.toggle('ks-present', on);
-    resizeFigure();
-    if (byPerson) options.onPresent?.(on);
-  }
-  const alert = (text: string) => {
-    L.alert.textContent = text;
-  };
-  const exportMenu =
-    L.toolbar && figure && toolbar === 'full'
-      ? createExportMenu(
-          L.toolbar.querySelector<HTMLElement>('.ks-toolbar') ?? L.toolbar,
-          exportHandlers(controller, figure, alert, D, (s) => load(s)),
-          D.exportMenu,
-        )
-      : null;
-  const extras =
-    options.extras?.({
-      controller,
-      figure,
-      layout: L,
-      lang,
-      win,
-      select: (k) => {
-        controller.selected = k;
-        render();
-      },
-      load: (state, preset) => load(state, preset),
-    }) ?? null;
-  // Every part, so destroy removes each (and what it listens to) before the root is emptied.
-  for (const part of [
-    figure,
-    legend,
-    tables,
-    endsView,
-    decayPlot,
-    differencesPlot,
-    findingsPanel,
-    errataPanel,
-    controls,
-    exportMenu,
-    extras,
-  ])
-    if (part) on.add(() => part.destroy());
-
-  /** The decay and difference plots; cheap when only the measured values changed (a drag frame). */
-  function drawPlots(): void {
-    const m = controller.model;
-    if (m.k === null || !m.exact) {
-      decayPlot?.update(null);
-      differencesPlot?.update(null);
-      return;
-    }
-    const base = { curve: m.curve, n: m.n, k: m.k };
-    // Measured values only where the plots show them (an O(n) pass would dominate a drag frame).
-    decayPlot?.update({
-      ...base,
-      exact: m.exact.m,
-      paper: m.paper?.m ?? null,
-      measured: measuredMultipliers(m, decayIndices(m.curve, m.n, m.k)),
-    });
-    differencesPlot?.update({
-      ...base,
-      first: m.first,
-      exact: m.exact.D,
-      measured: measuredDifferences(m, differencesIndices(m.curve, m.first, m.exact.D.length, m.k)),
-    });
-  }
 
   /** render(), timed for onDrawn. */
   function renderTimed(): number {
     const start = win.performance.now();
     render();
-    const ms = win.performance.now() - start;
-    options.onDrawn?.(ms, controller.model.knotsBefore.length / 2);
+    options.onDrawn?.(win.performance.now() - start, controller.model.knotsBefore.length / 2);
     return start;
-  }
-
-  /** The toolbar shows the current state (also after a refused choice, which changed nothing). */
-  function updateControls(): void {
-    const m = controller.model;
-    controls?.update(
-      {
-        curve: m.curve,
-        knotCount: m.knotsBefore.length / 2,
-        minKnots: controller.fewest,
-        end: controller.state.end,
-        compare: controller.state.compare,
-        mode: m.mode,
-        maxKnots: MAX_KNOTS,
-        hasMove: hasMove(m),
-        canUndo: controller.canUndo,
-        canRedo: controller.canRedo,
-        selected: controller.selected,
-        layers: { ...layers, arrows },
-      },
-      presetId,
-    );
   }
 
   let drawn = false;
   function render(): void {
     drawn = true;
-    const m = controller.model;
-    const compare = compareOf(controller.state);
-    legend?.setCompare(compare);
-    tables?.setCompare(compare);
-    figure?.render(m, controller.selected, {
-      compare,
-      arrows,
-      labels: layers.labels,
-      qLabels: layers['q-labels'],
-      polygons: layers.polygons,
-      band: layers.band,
-      before: layers.before,
-      readonly,
-    });
-    tables?.render(m);
-    endsView?.render(m);
-    drawPlots();
-    findingsPanel?.update(
-      m.curve,
-      m.n,
-      m.k,
-      m.mode === 'control' ? describeMove(m, D.announce) : null,
-      m.end,
-    );
+    parts.render();
     checkMath();
+    const m = controller.model;
     const k = controller.shifting;
     L.live.textContent =
       k === null
@@ -384,8 +183,6 @@ export function mountApp(
         : m.mode === 'control'
           ? D.announce.controlMoving(k)
           : D.announce.moving(k);
-    updateControls();
-    extras?.render();
   }
 
   const redraw = new Redraw(
@@ -393,69 +190,56 @@ export function mountApp(
     {
       full() {
         const changed = controller.shifting === null && !sameState(lastState, controller.state);
-        if (changed) presetId = presetOfCurve(controller.state, presetId);
+        if (changed) host.preset = presetOfCurve(controller.state, host.preset);
         renderTimed();
         if (changed) {
           lastState = cloneState(controller.state);
           options.onState?.(controller.state);
         }
       },
-      frame(from, count) {
-        figure?.update(controller.model, from, count);
-        tables?.updateMeasured(controller.model);
-        drawPlots();
-        extras?.frame();
-        // The live region speaks when the gesture ends (render), not on every frame.
-      },
+      // The live region speaks when the gesture ends (render), not on every frame.
+      frame: (from, count) => parts.frame(from, count),
     },
     () => controller.model.n + 1,
   );
   on.add(() => redraw.cancel());
   controller.onChange((c) => redraw.change(c));
   controller.onNotice((n) => {
-    if (n.kind === 'error') L.alert.textContent = n.text;
+    if (n.kind === 'error') alert(n.text);
     else {
-      clearAlert();
+      alert('');
       L.status.textContent = n.text;
     }
   });
 
-  const onKnotKey = knotKeyHandler(controller, (k) => figure?.focusKnot(k), clearAlert);
-  const onShortcut = shortcutHandler(controller, () => figure?.fitIfAway());
+  const onKnotKey = knotKeyHandler(
+    controller,
+    (k) => host.figure?.focusKnot(k),
+    () => alert(''),
+  );
+  const onShortcut = shortcutHandler(controller, () => host.figure?.fitIfAway());
   if (!readonly) {
     on.listen(root, 'keydown', (e) => onShortcut(e as KeyboardEvent));
     // On the teaching page the widget is the page: shortcuts also work with nothing focused.
-    if (options.pageShortcuts) {
+    if (options.page) {
       on.listen(doc, 'keydown', (e) => {
         if (e.target === doc.body || e.target === doc.documentElement)
           onShortcut(e as KeyboardEvent);
       });
     }
   }
-
-  if (figure && L.figure) {
-    const box = L.figure;
-    // The figure's box, not its svg: during a drag knot-{k} is the overlay's copy, beside the svg.
-    endShiftOnLeave(on, box, () => controller.endShift());
-    on.resize(box, resizeFigure, true);
-  }
+  // The figure's box, not its svg: during a drag knot-{k} is the overlay's copy, beside the svg.
+  if (L.figure) endShiftOnLeave(on, L.figure, () => controller.endShift());
+  const setPresent = presentation(root, host, on, options.page ? doc : root, options.onPresent);
   setPresent(options.present ?? false);
-  // Escape leaves presentation mode (on a knot it resets the move, and goes no further).
-  on.listen(options.pageShortcuts ? doc : root, 'keydown', (e) => {
-    const key = e as KeyboardEvent;
-    // Not an Escape that closes something else: the Share dialog, a text field, the Layers menu.
-    const from = key.target as Element | null;
-    if (from?.closest?.('dialog, input, textarea, select, details')) return;
-    if (present && key.key === 'Escape' && !key.defaultPrevented) setPresent(false, true);
-  });
   on.resize(L.lower, checkMath);
-  // The whole first render of the widget: figure, tables, plots and panels. From STEP_KNOTS
-  // knots in a later task, so the task that solved the curve does not also draw it (issue 15:
-  // solve and draw of 100,000 knots in one task came near its one-second budget).
+
+  // The first render: from STEP_KNOTS knots in a later task, so the task that solved the curve
+  // does not also draw it.
   const firstRender = () => {
     if (!drawn) measure(win, 'draw', renderTimed());
   };
-  if (initial.knots.length / 2 < STEP_KNOTS) firstRender();
+  if (!isBig(initial.knots.length / 2)) firstRender();
   else {
     const text = D.app.loading(initial.knots.length / 2);
     L.status.textContent = text;
@@ -474,13 +258,13 @@ export function mountApp(
     loading = null;
     // The preset it names shows in the Example menu from the first render of the new state.
     const apply = () => {
-      const previous = presetId;
-      presetId = preset;
-      figure?.fitView(false); // a new figure is fitted, whatever the last one's scales
-      if (!controller.setState(state)) presetId = previous;
+      const previous = host.preset;
+      host.preset = preset;
+      host.figure?.fitView(false); // a new figure is fitted, whatever the last one's scales
+      if (!controller.setState(state)) host.preset = previous;
     };
     const knots = state.knots.length / 2;
-    if (knots < STEP_KNOTS) {
+    if (!isBig(knots)) {
       apply();
       return;
     }
@@ -501,12 +285,11 @@ export function mountApp(
       controller.notify('status', D.app.linkTooLong(url.tooLong, MAX_LINK));
       return;
     }
-    const href = url.href;
     try {
-      await win.navigator.clipboard.writeText(href);
+      await win.navigator.clipboard.writeText(url.href);
       controller.notify('status', D.app.copied);
     } catch {
-      controller.notify('status', D.app.copyThis(href));
+      controller.notify('status', D.app.copyThis(url.href));
     }
   }
 
@@ -518,7 +301,15 @@ export function mountApp(
     get loading() {
       return loading?.state ?? null;
     },
-    setPresent: (on) => setPresent(on),
+    setPresent: (value) => setPresent(value),
+    follow(patch) {
+      Object.assign(params, patch);
+      parts.follow({ ...params });
+    },
+    get params() {
+      return { ...params };
+    },
+    ready: parts.ready,
     destroy: () => {
       on.dispose();
       root.replaceChildren();

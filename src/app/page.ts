@@ -1,17 +1,19 @@
 import { formatLink, parseLink } from '../formats/link.ts';
 import { formatTeachLink, splitTeachLink } from '../formats/teachLink.ts';
-import { type Lang, langOf, messages, PAGE_CATALOGUES, TEACH_CATALOGUES } from '../i18n/index.ts';
+import { type Lang, langOf, messages, PAGE_CATALOGUES, provideAllLangs } from '../i18n/all.ts';
 import { EXERCISE_SET_IDS } from '../model/exercises.ts';
 import { MAX_LINK, STEP_KNOTS } from '../model/limits.ts';
 import { presetState, presets } from '../model/presets.ts';
 import { type AppState, sameState } from '../model/state.ts';
 import { WHY_STEPS } from '../model/why.ts';
+import type { PartParams } from '../parts/part.ts';
+import { PANEL_IDS } from '../parts/registry.ts';
+import { later, measure } from '../view/steps.ts';
 import { adoptStyles } from '../view/styles/index.ts';
 import { replaceUrl, writeAddress } from './address.ts';
 import { pickLang } from './lang.ts';
 import { type Mounted, mountApp } from './mount.ts';
 import { addShareButton, type ShareButton } from './share.ts';
-import { later, measure } from './steps.ts';
 import {
   loadCheckPaper,
   loadDrawTime,
@@ -24,7 +26,6 @@ import {
   saveState,
   unfinishedOpening,
 } from './storage.ts';
-import { createTeach } from './teach.ts';
 
 /** The preset a state still is (unedited), so a language switch keeps the menu's choice. */
 function presetOf(state: AppState): string | null {
@@ -36,7 +37,7 @@ const TEACH_CHOICES = { steps: WHY_STEPS, sets: EXERCISE_SET_IDS };
 
 /** A link's teaching keys (step=, exercise=) apart from the figure's, read in `lang`. */
 function splitHash(hash: string, lang: Lang) {
-  return splitTeachLink(hash, TEACH_CHOICES, TEACH_CATALOGUES[lang].link);
+  return splitTeachLink(hash, TEACH_CHOICES, messages(lang).partParams);
 }
 
 /**
@@ -48,6 +49,8 @@ function splitHash(hash: string, lang: Lang) {
 export function startPage(doc: Document): void {
   const win = doc.defaultView!;
   const root = doc.getElementById('app')!;
+  // The page carries both languages: nothing to fetch on a switch.
+  provideAllLangs();
   adoptStyles(doc);
   const query = langOf(new URLSearchParams(win.location.search).get('lang'));
   let lang: Lang = pickLang(query, doc);
@@ -78,13 +81,15 @@ export function startPage(doc: Document): void {
   // The link's teaching keys (issue 12: the why panel's step, the exercise set), beside the
   // figure's: the teaching parts keep them, and every address the page writes carries them.
   const hashStart = win.location.hash.length > 1 ? splitHash(win.location.hash, lang) : null;
-  const teach = createTeach(hashStart?.teach ?? { step: null, exercise: null }, () => {
-    if (app) address(app.link());
-  });
+  // Where the parts stand (the link's step= and exercise=), across mountings (a language switch).
+  let params: PartParams = hashStart?.teach ?? { step: null, exercise: null };
+  // What the parts keep across mountings (an exercise set's score).
+  const keep = new Map<string, unknown>();
+  const allPanels = new Set(PANEL_IDS);
 
   /** The figure into the address bar; when it cannot go there, says so (the hash is dropped). */
   const address = (link: string): void => {
-    const r = writeAddress(win, link + formatTeachLink(teach.link()));
+    const r = writeAddress(win, link + formatTeachLink(app?.params ?? params));
     if (r.ok || !app) return;
     const S = PAGE_CATALOGUES[lang];
     const text = r.why === 'tooLong' ? S.addressTooLong(r.length, MAX_LINK) : S.addressRefused;
@@ -112,10 +117,16 @@ export function startPage(doc: Document): void {
     root.replaceChildren(); // a "Loading…" or restore question in its place
     return mountApp(root, state, {
       preset,
-      pageShortcuts: true,
+      page: true,
+      panels: allPanels,
       lang,
       onState: persist,
-      extras: teach.factory,
+      params,
+      keep,
+      onParams: (p) => {
+        params = p;
+        if (app) address(app.link());
+      },
       onDrawn: (ms, knots) => {
         saveDrawTime(win, { ms, knots });
         markOpening(win, null); // drawn (a big figure draws in a later task than its mount)
@@ -246,7 +257,7 @@ export function startPage(doc: Document): void {
       title,
       () => app?.controller.state ?? null,
       () => lang,
-      () => formatTeachLink(teach.link()),
+      () => app?.params ?? params,
     );
 
   const D = messages(lang);
@@ -306,7 +317,10 @@ export function startPage(doc: Document): void {
     const shown = app.link();
     // A bad teaching key leaves the parts where they are (it is said below); the figure's keys
     // are still read, as when the page opens.
-    if (!split.error) teach.set(split.teach); // an exercise set may load its first question here
+    if (!split.error) {
+      params = split.teach;
+      app.follow(split.teach); // an exercise set may load its first question here
+    }
     // Only the teaching keys changed, or a question was just loaded: the figure stays.
     const figure = split.rest !== '' && split.rest !== shown && app.link() === shown;
     const parsed = figure ? parseLink(split.rest, messages(lang).link) : null;

@@ -1,4 +1,4 @@
-import type { Change } from './controller.ts';
+import type { Change } from '../model/controller.ts';
 
 /** What a redraw draws: everything, or one frame of a shift (the changed control points). */
 export interface Draw {

@@ -1,7 +1,9 @@
 import { elementSnippet, iframeSnippet, iframeSrc, shareLink } from '../formats/snippets.ts';
-import { type Lang, SHARE_CATALOGUES } from '../i18n/index.ts';
+import { formatTeachLink, type TeachLink } from '../formats/teachLink.ts';
+import { type Lang, SHARE_CATALOGUES } from '../i18n/all.ts';
 import { MAX_LINK } from '../model/limits.ts';
 import type { AppState } from '../model/state.ts';
+import { DEFAULT_PANELS, PANEL_IDS } from '../parts/registry.ts';
 import { createShareDialog, type ShareDialog } from '../view/share/shareDialog.ts';
 
 /** The teaching page's Share button, which the page renames when its language changes. */
@@ -22,15 +24,15 @@ export function shareBase(win: Window): string {
 /**
  * Adds the Share button to the teaching page's header (`where`, before its language switch). It opens the share dialog for the
  * figure shown at that moment (`state()`), in the page's language (`lang()`). The dialog's code
- * lives here, on the page: the element (knotshift-embed.js) never loads it. The link carries the
- * page's teaching keys (`teach()`: the why panel's step, the exercise set); the snippets do not,
- * since the element has no teaching parts.
+ * lives here, on the page: the element (knotshift-embed.js) never loads it. The link and the
+ * snippets carry where the parts stand (`params()`: the why section's step, the exercise set);
+ * a snippet writes each only when its part is chosen.
  */
 export function addShareButton(
   where: HTMLElement,
   state: () => AppState | null,
   lang: () => Lang,
-  teach: () => string = () => '',
+  params: () => TeachLink = () => ({ step: null, exercise: null }),
 ): ShareButton {
   const doc = where.ownerDocument;
   const win = doc.defaultView!;
@@ -52,7 +54,11 @@ export function addShareButton(
     const l = lang();
     if (dialog?.lang !== l) {
       dialog?.ui.destroy();
-      const ui = createShareDialog(doc, SHARE_CATALOGUES[l]);
+      const ui = createShareDialog(doc, SHARE_CATALOGUES[l], {
+        all: PANEL_IDS,
+        defaults: DEFAULT_PANELS,
+        params,
+      });
       // Focus goes back to the button that opened it (Escape, Close or the backdrop).
       ui.element.addEventListener('close', () => button.focus());
       // A click on the backdrop (outside the dialog's box; its target is the dialog) closes it.
@@ -75,7 +81,7 @@ export function addShareButton(
       const src = iframeSrc(base, s, c);
       const fits = src.length <= MAX_LINK;
       return {
-        link: tooLong(shareLink(win.location.href, s, c.lang, teach())),
+        link: tooLong(shareLink(win.location.href, s, c.lang, formatTeachLink(params()))),
         element: elementSnippet(base, s, c),
         iframe: fits ? iframeSnippet(base, s, c) : tooLong(src),
         preview: fits ? src : null,

@@ -1,17 +1,21 @@
 import { pickLang } from '../app/lang.ts';
 import { type Mounted, mountApp } from '../app/mount.ts';
-import { later, measure } from '../app/steps.ts';
 import { parseLinkParams, STATE_KEYS } from '../formats/link.ts';
-import { ALL_PANELS, type Panel, parsePanels } from '../formats/panels.ts';
+import { type Panel, parsePanels } from '../formats/panels.ts';
 import { fromPlain, type PlainState, toPlain } from '../formats/plainState.ts';
+import { splitTeachLink, type TeachLink } from '../formats/teachLink.ts';
 import { parseToolbar, type Toolbar } from '../formats/toolbar.ts';
 import type { Lang } from '../i18n/index.ts';
-import { type Messages, messages } from '../i18n/index.ts';
-import { STEP_KNOTS, STEP_TEXT } from '../model/limits.ts';
+import { loadLang, type Messages, messages } from '../i18n/index.ts';
+import { EXERCISE_SET_IDS } from '../model/exercises.ts';
+import { isBig, STEP_TEXT } from '../model/limits.ts';
 import { unsolvable } from '../model/model.ts';
 import { presetState } from '../model/presets.ts';
 import type { AppState } from '../model/state.ts';
+import { WHY_STEPS } from '../model/why.ts';
+import { DEFAULT_PANELS, PANEL_IDS } from '../parts/registry.ts';
 import { knotRange } from '../spline/index.ts';
+import { later, measure } from '../view/steps.ts';
 import { adoptStyles } from '../view/styles/index.ts';
 
 /** What the state attributes say: a state (the default with an error when they cannot be read). */
@@ -49,12 +53,18 @@ export class KnotShiftDemo extends HTMLElement {
     'readonly',
     'lang',
     'present',
+    'step',
+    'exercise',
   ];
   private app: Mounted | null = null;
   private lastGood: AppState | null = null;
   /** Cancels a read of big attributes (or a first mount) still waiting for its task. */
   private cancelLoad: (() => void) | null = null;
   private readonly root: ShadowRoot;
+  /** What the parts keep across this element's mountings (an exercise set's score). */
+  private readonly keep = new Map<string, unknown>();
+  /** Set while the widget writes `step`/`exercise` itself (a step chosen in the why part). */
+  private writing = false;
 
   constructor() {
     super();
@@ -82,7 +92,13 @@ export class KnotShiftDemo extends HTMLElement {
     if (!this.app || old === value) return;
     // Presentation mode is a class and a figure scale: no remount (the undo history stays).
     if (name === 'present') this.app.setPresent(value !== null);
-    else if ((STATE_ATTRIBUTES as readonly string[]).includes(name)) this.applyStateAttributes();
+    // Where the parts stand: they follow, with the undo history kept.
+    else if (name === 'step' || name === 'exercise') {
+      if (this.writing) return;
+      const p = this.paramsAttribute();
+      if (p.error) this.app.alert(p.error);
+      this.app.follow(p.params);
+    } else if ((STATE_ATTRIBUTES as readonly string[]).includes(name)) this.applyStateAttributes();
     else this.remount();
   }
 
@@ -175,11 +191,41 @@ export class KnotShiftDemo extends HTMLElement {
    * attribute's value to the property of the same name when the element has one. */
   private panelsAttribute(): { panels: Set<Panel>; error: string | null } {
     const text = this.getAttribute('panels');
-    if (text === null) return { panels: new Set(ALL_PANELS), error: null };
-    const r = parsePanels(text, this.strings().panels);
+    if (text === null) return { panels: new Set(DEFAULT_PANELS), error: null };
+    const r = parsePanels(text, PANEL_IDS, this.strings().panels);
     return r.ok
       ? { panels: r.panels, error: null }
-      : { panels: new Set(ALL_PANELS), error: r.error };
+      : { panels: new Set(DEFAULT_PANELS), error: r.error };
+  }
+
+  /** The `step` and `exercise` attributes; a bad one is left unset and said. */
+  private paramsAttribute(): { params: TeachLink; error: string | null } {
+    const text = (['step', 'exercise'] as const)
+      .map((k) => [k, this.getAttribute(k)] as const)
+      .filter(([, v]) => v !== null)
+      .map(([k, v]) => `${k}=${encodeURIComponent(v!)}`)
+      .join('&');
+    const r = splitTeachLink(
+      text,
+      { steps: WHY_STEPS, sets: EXERCISE_SET_IDS },
+      this.strings().partParams,
+    );
+    return { params: r.teach, error: r.error };
+  }
+
+  /** A part moved (a step chosen, a set started or left): the attributes say so, no remount. */
+  private paramsChanged(p: TeachLink): void {
+    this.writing = true;
+    try {
+      const set = (name: string, v: string | null) => {
+        if (v === null) this.removeAttribute(name);
+        else this.setAttribute(name, v);
+      };
+      set('step', p.step === null ? null : String(p.step));
+      set('exercise', p.exercise);
+    } finally {
+      this.writing = false;
+    }
   }
 
   /** The `toolbar` attribute: unset gives the widget's default; a bad value, that and a message. */
@@ -222,8 +268,24 @@ export class KnotShiftDemo extends HTMLElement {
     });
   }
 
-  private mount(state?: AppState, read?: Read, stepped = false): void {
-    const big = this.lastGood ? this.lastGood.knots.length / 2 >= STEP_KNOTS : this.bigAttributes();
+  private mount(state?: AppState, read?: Read, stepped = false, langTried = false): void {
+    // Another language's strings come first (a chunk of their own), then the widget in them;
+    // if they cannot be fetched, the widget speaks English.
+    const lang = langTried ? null : loadLang(this.widgetLang());
+    if (lang) {
+      let live = true;
+      this.cancelLoad = () => {
+        live = false;
+      };
+      const go = () => {
+        if (!live) return;
+        this.cancelLoad = null;
+        this.mount(state, read, stepped, true);
+      };
+      lang.then(go, go);
+      return;
+    }
+    const big = this.lastGood ? isBig(this.lastGood.knots.length / 2) : this.bigAttributes();
     if (!state && !read && !stepped && big) {
       this.mountInSteps();
       return;
@@ -231,6 +293,7 @@ export class KnotShiftDemo extends HTMLElement {
     const attr = read ?? this.attributeState();
     const { panels, error } = this.panelsAttribute();
     const bar = this.toolbarAttribute();
+    const params = this.paramsAttribute();
     const container = document.createElement('div');
     this.root.append(container);
     this.app = mountApp(container, state ?? this.lastGood ?? attr.state, {
@@ -246,8 +309,11 @@ export class KnotShiftDemo extends HTMLElement {
       copyLink: false,
       lang: this.widgetLang(),
       onState: (s) => this.changed(s),
+      params: params.params,
+      onParams: (p) => this.paramsChanged(p),
+      keep: this.keep,
     });
-    const problem = error ?? bar.error ?? (state ? null : attr.error);
+    const problem = error ?? bar.error ?? params.error ?? (state ? null : attr.error);
     if (problem) this.app.alert(problem);
     this.lastGood = this.app.controller.state;
   }
@@ -284,7 +350,7 @@ export class KnotShiftDemo extends HTMLElement {
     }
     const app = this.app;
     if (!app) return;
-    if (attr.state.knots.length / 2 >= STEP_KNOTS) app.load(attr.state);
+    if (isBig(attr.state.knots.length / 2)) app.load(attr.state);
     else if (app.controller.setState(attr.state)) app.alert('');
   }
 

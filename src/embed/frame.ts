@@ -5,13 +5,22 @@ import { readMessage, shouldPostHeight } from './messages.ts';
 
 /**
  * embed.html: the widget alone for an <iframe>, configured by its query string (the same keys as
- * the page's hash, plus lang, panels, toolbar and readonly). It posts its height and every change to the
+ * the page's hash, plus lang, panels, toolbar, readonly, present, step and exercise). It posts its height and every change to the
  * parent and accepts {type: "knotshift:set", state}. It works in <iframe sandbox="allow-scripts">
  * without same-origin: it touches no storage and no cookies.
  */
 const query = new URLSearchParams(location.search);
 const el = document.createElement('knot-shift-demo') as HTMLElement & { state: unknown };
-for (const name of [...STATE_KEYS, 'lang', 'panels', 'toolbar', 'readonly', 'present']) {
+for (const name of [
+  ...STATE_KEYS,
+  'lang',
+  'panels',
+  'toolbar',
+  'readonly',
+  'present',
+  'step',
+  'exercise',
+]) {
   const v = query.get(name);
   if (v !== null) el.setAttribute(name, v);
 }

@@ -1,6 +1,9 @@
 import type { Messages } from '../i18n/index.ts';
-import { type AppState, COMPARES, MODES } from '../model/state.ts';
-import { type Curve, ENDS, type End, minKnots } from '../spline/index.ts';
+import { type AppState, COMPARES, fewestKnots, MODES } from '../model/state.ts';
+
+export { fewestKnots } from '../model/state.ts';
+
+import { type Curve, ENDS, type End } from '../spline/index.ts';
 
 /** The sentences the three choices need (every format's strings carry them as `choice`). */
 export type ChoiceStrings = Messages['link']['choice'];
@@ -37,11 +40,6 @@ export function readChoices(
     out[key] = v;
   }
   return out as Pick<AppState, 'mode' | 'end' | 'compare'>;
-}
-
-/** The fewest knots a curve takes with its end condition (a closed curve has none). */
-export function fewestKnots(curve: Curve, end: End | undefined): number {
-  return curve === 'open' ? minKnots(curve, end ?? 'paper') : minKnots(curve);
 }
 
 /**

@@ -1,35 +1,29 @@
 import { en, type Messages } from '../i18n/index.ts';
-/** The parts of the widget a host page can choose with `panels=` (the element's attribute or embed.html). */
-export const ALL_PANELS = [
-  'figure',
-  'table1',
-  'table2',
-  'decay',
-  'differences',
-  'findings',
-  'errata',
-] as const;
 
-/** One choosable part of the widget. */
-export type Panel = (typeof ALL_PANELS)[number];
+/** One choosable part of the widget, by the id a host names in `panels=`. */
+export type Panel = string;
 
-/** Parses a comma list of panels; unknown or empty lists give one clear sentence in `strings`' language. */
+/**
+ * Parses a comma list of panels against the `known` ids (the part list's); an unknown name or an
+ * empty list gives one clear sentence in `strings`' language.
+ */
 export function parsePanels(
   text: string,
+  known: readonly string[],
   strings: Messages['panels'] = en.panels,
 ): { ok: true; panels: Set<Panel> } | { ok: false; error: string } {
   const names = text
     .split(',')
     .map((s) => s.trim())
     .filter((s) => s !== '');
-  if (names.length === 0) return { ok: false, error: strings.none(ALL_PANELS.join(', ')) };
+  if (names.length === 0) return { ok: false, error: strings.none(known.join(', ')) };
   const out = new Set<Panel>();
   for (const name of names) {
-    if (!(ALL_PANELS as readonly string[]).includes(name)) {
+    if (!known.includes(name)) {
       const shown = name.length > 30 ? `${name.slice(0, 30)}…` : name;
-      return { ok: false, error: strings.unknown(shown, ALL_PANELS.join(', ')) };
+      return { ok: false, error: strings.unknown(shown, known.join(', ')) };
     }
-    out.add(name as Panel);
+    out.add(name);
   }
   return { ok: true, panels: out };
 }

@@ -1,12 +1,20 @@
 import type { Lang } from '../i18n/index.ts';
 import type { AppState } from '../model/state.ts';
 import { formatLink } from './link.ts';
-import { ALL_PANELS, type Panel } from './panels.ts';
+import type { Panel } from './panels.ts';
+import type { TeachLink } from './teachLink.ts';
 import type { Toolbar } from './toolbar.ts';
 
 /** What a teacher chooses in the share dialog for the element and iframe snippets. */
 export interface ShareChoices {
+  /** The panels chosen, in the part list's order. */
   panels: ReadonlySet<Panel>;
+  /** What the element shows with no `panels=` (left out when the choice is that). */
+  defaults: readonly Panel[];
+  /** Every panel id in the part list's order (the order `panels=` is written in). */
+  all: readonly Panel[];
+  /** The why section's step and the exercise set, written where their part is chosen. */
+  params: TeachLink;
   toolbar: Toolbar;
   readonly: boolean;
   lang: Lang;
@@ -28,7 +36,7 @@ export function escapeHtml(text: string): string {
  * The element's attributes (embed.html's query keys) for a state and the choices, in order; a
  * null value is a boolean attribute. The state is written as formatLink writes it (every number
  * in full, shortest round-trip precision), so it reproduces the same control points exactly.
- * Defaults are left out: every panel, the toolbar a panel choice implies, no toolbar when read-only.
+ * Defaults are left out: the default panels, the toolbar a panel choice implies, no toolbar when read-only.
  */
 export function shareAttributes(state: AppState, c: ShareChoices): [string, string | null][] {
   const out: [string, string | null][] = [];
@@ -36,8 +44,12 @@ export function shareAttributes(state: AppState, c: ShareChoices): [string, stri
     const eq = part.indexOf('=');
     out.push([part.slice(0, eq), part.slice(eq + 1)]);
   }
-  const panels = ALL_PANELS.filter((p) => c.panels.has(p));
-  if (panels.length < ALL_PANELS.length) out.push(['panels', panels.join(',')]);
+  const panels = c.all.filter((p) => c.panels.has(p));
+  const isDefault = panels.length === c.defaults.length && c.defaults.every((p) => c.panels.has(p));
+  if (!isDefault) out.push(['panels', panels.join(',')]);
+  if (c.params.step !== null && c.panels.has('why')) out.push(['step', String(c.params.step)]);
+  if (c.params.exercise !== null && c.panels.has('exercise'))
+    out.push(['exercise', c.params.exercise]);
   const onlyFigure = panels.length === 1 && panels[0] === 'figure';
   if (c.readonly) out.push(['readonly', null]);
   else if (c.toolbar !== (onlyFigure ? 'minimal' : 'full')) out.push(['toolbar', c.toolbar]);

@@ -1,4 +1,4 @@
-import { enTeach, type TeachMessages } from '../i18n/index.ts';
+import { en, type Messages } from '../i18n/index.ts';
 
 /** The page's teaching keys in a link (issue 12), beside the figure's (link.ts): not state. */
 export const TEACH_KEYS = ['step', 'exercise'] as const;
@@ -25,7 +25,7 @@ const clip = (s: string) => (s.length > 30 ? `${s.slice(0, 30)}…` : s);
 export function splitTeachLink(
   text: string,
   choices: TeachChoices,
-  strings: TeachMessages['link'] = enTeach.link,
+  strings: Messages['partParams'] = en.partParams,
 ): { rest: string; teach: TeachLink; error: string | null } {
   const teach: TeachLink = { step: null, exercise: null };
   const kept: string[] = [];

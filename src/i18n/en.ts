@@ -539,6 +539,8 @@ export const en = {
   app: {
     copied: 'Link copied.',
     copyThis: (href: string) => `Copy this link: ${href}`,
+    partFailed: (name: string) =>
+      `The “${name}” part could not be loaded (is the network down?). The rest works; reload to try again.`,
     loading: (knots: number) => `Loading ${knots.toLocaleString('en')} knots…`,
     linkTooLong: (length: number, max: number) =>
       `This figure is too big for a link (${length.toLocaleString('en')} characters; browsers open at most ${max.toLocaleString('en')}). To share it, use “Save state” and open the file with “Load state…”.`,
@@ -593,6 +595,14 @@ export const en = {
     none: (known: string) => `panels must list at least one of ${known}.`,
     unknown: (name: string, known: string) => `Unknown panel "${name}" (known: ${known}).`,
   },
+  /** The sentences of a bad `step=` or `exercise=` (a link's, an attribute's, embed.html's query). */
+  partParams: {
+    badStep: (text: string, max: number) =>
+      `“step=${text}” is not a step: give a whole number from 1 to ${max}.`,
+    badExercise: (text: string, known: string) =>
+      `There is no exercise set “${text}”; the sets are: ${known}.`,
+    twice: (key: string) => `The link gives “${key}” twice.`,
+  },
   /** The `toolbar=` error sentence. */
   toolbarOption: {
     unknown: (value: string, known: string) => `toolbar must be one of ${known} (got "${value}").`,
@@ -636,6 +646,10 @@ export const enShare = {
     differences: 'Difference plot',
     findings: 'Findings',
     errata: 'Errata',
+    exercise: 'Exercises (predict, then reveal)',
+    why: 'Why √3 and 2 − √3?',
+    influence: 'Influence matrix',
+    magnify: 'Decay in the figure (Dᵢ labels, ×10)',
   } as Record<string, string>,
   toolbar: 'Toolbar',
   toolbarNames: { full: 'Full', minimal: 'Minimal', none: 'None' } as Record<string, string>,

@@ -1,8 +1,6 @@
-import { en, enPage, enShare, type Messages, type PageMessages, type ShareMessages } from './en.ts';
-import { ja, jaPage, jaShare } from './ja.ts';
+import { en, type Messages } from './en.ts';
 import type { Lang } from './lang.ts';
-import { enTeach, type TeachMessages } from './teach/en.ts';
-import { jaTeach } from './teach/ja.ts';
+import type { TeachMessages } from './teach/en.ts';
 
 export {
   en,
@@ -13,24 +11,55 @@ export {
   type Setting,
   type ShareMessages,
 } from './en.ts';
-export { ERRATA_JA, type ErratumTextJa, ja, jaPage, jaShare } from './ja.ts';
+export type { ErratumTextJa } from './ja.ts';
 export { joinSentences, type Lang, langOf, sentenceGap } from './lang.ts';
-export { enTeach, type TeachMessages } from './teach/en.ts';
-export { jaTeach } from './teach/ja.ts';
+export type { TeachMessages } from './teach/en.ts';
 
-/** Both catalogues, by language (the i18n test walks them side by side). */
-export const CATALOGUES: Readonly<Record<Lang, Messages>> = { en, ja };
+// English is in every bundle; Japanese is a chunk of its own, fetched the first time a widget
+// speaks it (loadLang). The teaching parts' strings come with the first teaching part a widget
+// shows (loadTeach), in either language. A bundle that carries them all (the teaching page)
+// hands them over with provideLang, and nothing is fetched.
+const widget: Partial<Record<Lang, Messages>> = { en };
+const teach: Partial<Record<Lang, TeachMessages>> = {};
+const pending: Partial<Record<string, Promise<unknown>>> = {};
 
-/** The widget's strings in `lang`. */
-export function messages(lang: Lang): Messages {
-  return CATALOGUES[lang];
+/** Fetches once; a failed fetch is forgotten, so a later mount tries again. */
+function once<T>(key: string, fetch: () => Promise<T>): Promise<T> {
+  const p = (pending[key] as Promise<T> | undefined) ?? fetch();
+  pending[key] = p;
+  p.catch(() => delete pending[key]);
+  return p;
 }
 
-/** The share dialog's words, by language (kept apart from the widget's catalogues: page only). */
-export const SHARE_CATALOGUES: Readonly<Record<Lang, ShareMessages>> = { en: enShare, ja: jaShare };
+/** The widget's strings in `lang`: English until that language has loaded (loadLang). */
+export function messages(lang: Lang): Messages {
+  return widget[lang] ?? en;
+}
 
-/** The teaching page's own words, by language (page only, as the share dialog's). */
-export const PAGE_CATALOGUES: Readonly<Record<Lang, PageMessages>> = { en: enPage, ja: jaPage };
+/** Hands over catalogues that a bundle already carries. */
+export function provideLang(lang: Lang, messages: Messages, teachMessages?: TeachMessages): void {
+  widget[lang] = messages;
+  if (teachMessages) teach[lang] = teachMessages;
+}
 
-/** The teaching parts' words (issue 12: why, influence, decay, exercises), by language: page only. */
-export const TEACH_CATALOGUES: Readonly<Record<Lang, TeachMessages>> = { en: enTeach, ja: jaTeach };
+/** Fetches `lang`'s widget strings once: null when messages(lang) speaks it already. */
+export function loadLang(lang: Lang): Promise<void> | null {
+  if (widget[lang]) return null;
+  return once(`widget-${lang}`, () => import('./ja.ts')).then((m) => {
+    widget[lang] = m.ja;
+  });
+}
+
+/** The teaching parts' strings in `lang`: at once when here, else fetched once. */
+export function loadTeach(lang: Lang): TeachMessages | Promise<TeachMessages> {
+  const here = teach[lang];
+  if (here) return here;
+  return once(`teach-${lang}`, () =>
+    lang === 'ja'
+      ? import('./teach/ja.ts').then((m) => m.jaTeach)
+      : import('./teach/en.ts').then((m) => m.enTeach),
+  ).then((t) => {
+    teach[lang] = t;
+    return t;
+  });
+}

@@ -546,6 +546,8 @@ export const ja: Messages = {
   app: {
     copied: 'リンクをコピーしました。',
     copyThis: (href) => `このリンクをコピーしてください：${href}`,
+    partFailed: (name) =>
+      `「${name}」を読み込めませんでした（ネットワークを確認してください）。ほかの部分は使えます。再読み込みでもう一度試せます。`,
     loading: (knots) => `${knots.toLocaleString('ja')} 個の節点を読み込んでいます…`,
     linkTooLong: (length, max) =>
       `この図はリンクにするには大きすぎます（${length.toLocaleString('ja')} 文字。ブラウザが開けるのは ${max.toLocaleString('ja')} 文字までです）。共有するには「状態を保存」で保存したファイルを「状態を読み込む…」で開いてください。`,
@@ -594,6 +596,12 @@ export const ja: Messages = {
     none: (known) => `panels には ${known} のうち少なくとも1つを指定してください。`,
     unknown: (name, known) => `パネル「${name}」はありません（使えるパネル：${known}）。`,
   },
+  partParams: {
+    badStep: (text, max) =>
+      `「step=${text}」は段階の番号ではありません。1から${max}までの整数を指定してください。`,
+    badExercise: (text, known) => `演習セット「${text}」はありません。あるのは ${known} です。`,
+    twice: (key) => `リンクに「${key}」が2回あります。`,
+  },
   toolbarOption: {
     unknown: (value, known) =>
       `toolbar には ${known} のいずれかを指定してください（指定された値：「${value}」）。`,
@@ -629,6 +637,10 @@ export const jaShare: ShareMessages = {
     differences: '差のグラフ',
     findings: '結論',
     errata: '正誤表',
+    exercise: '演習（予想してから確かめる）',
+    why: 'なぜ √3 と 2 − √3 か',
+    influence: '影響行列',
+    magnify: '図の中の減衰（Dᵢ のラベル、×10）',
   } as Record<string, string>,
   toolbar: 'ツールバー',
   toolbarNames: { full: 'すべて', minimal: '最小', none: 'なし' } as Record<string, string>,

@@ -1,4 +1,4 @@
-import { ERRATA_JA } from '../i18n/index.ts';
+import { ERRATA_JA } from '../i18n/ja.ts';
 import { errata } from '../spline/index.ts';
 
 /**

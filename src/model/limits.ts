@@ -24,3 +24,8 @@ export const STEP_TEXT = 100_000;
 
 /** What one task of a load may take, in ms: a stored figure expected to draw slower is not drawn unasked. */
 export const TASK_BUDGET = 1_000;
+
+/** Whether `knots` knots are many enough to be read, solved and drawn in tasks of their own. */
+export function isBig(knots: number): boolean {
+  return knots >= STEP_KNOTS;
+}

@@ -1,4 +1,4 @@
-import { type Curve, type End, nFromKnotCount } from '../spline/index.ts';
+import { type Curve, type End, minKnots, nFromKnotCount } from '../spline/index.ts';
 import { knotWeights, unitControlMove } from './controlMove.ts';
 
 /** What a drag moves: a knot point (the paper's case) or a control point (the local case). */
@@ -90,4 +90,9 @@ export function knotsAfter(s: AppState, out?: Float64Array): Float64Array {
     a[2 * j + 1] = a[2 * j + 1]! + s.d[1];
   }
   return a;
+}
+
+/** The fewest knots a curve takes with its end condition (a closed curve has none). */
+export function fewestKnots(curve: Curve, end: End | undefined): number {
+  return curve === 'open' ? minKnots(curve, end ?? 'paper') : minKnots(curve);
 }

@@ -1,5 +1,3 @@
-import type { Panel } from '../formats/panels.ts';
-
 /** The widget's containers; those of panels not chosen are null. */
 export interface Layout {
   toolbar: HTMLElement | null;
@@ -15,7 +13,14 @@ export interface Layout {
   findings: HTMLElement | null;
   errata: HTMLElement | null;
   lower: HTMLElement;
+  /** The panel ids the host chose. */
+  chosen: ReadonlySet<string>;
+  /** Every chosen panel's container by its id (the toolbar's as `toolbar`). */
+  slots: ReadonlyMap<string, HTMLElement>;
 }
+
+/** The teaching panels, in the order their sections stand under the plots. */
+const TEACH_SLOTS = ['exercise', 'why', 'influence'];
 
 /**
  * Builds the widget's skeleton into `root`: toolbar, alerts, figure (with its caption and the
@@ -24,7 +29,7 @@ export interface Layout {
  */
 export function buildLayout(
   root: HTMLElement,
-  panels: ReadonlySet<Panel>,
+  panels: ReadonlySet<string>,
   toolbar: boolean,
 ): Layout {
   const doc = root.ownerDocument;
@@ -34,7 +39,7 @@ export function buildLayout(
     if (part) e.setAttribute('part', part);
     return e;
   };
-  const has = (p: Panel) => panels.has(p);
+  const has = (p: string) => panels.has(p);
   root.classList.add('ks-app');
   const bar = toolbar && has('figure') ? el('div', 'ks-toolbar-box', 'toolbar') : null;
   const alert = el('div', 'ks-alert', 'alert');
@@ -82,6 +87,16 @@ export function buildLayout(
   }
   // One column where one part is shown: a lone figure or lone tables take the whole width.
   if (main.children.length < 2) main.classList.add('ks-main-single');
+  // The teaching sections, each in a slot of its own, between the plots and the findings.
+  const teach = TEACH_SLOTS.filter(has).map((name) => {
+    const slot = el('section', `ks-teach-slot ks-teach-${name}`, name);
+    return [name, slot] as const;
+  });
+  if (teach.length) {
+    const box = el('div', 'ks-teach');
+    box.append(...teach.map(([, slot]) => slot));
+    lower.append(box);
+  }
   const findings = has('findings') ? el('section', 'ks-findings-slot', 'findings') : null;
   const errata = has('errata') ? el('section', 'ks-errata-slot', 'errata') : null;
   lower.append(...[findings, errata].filter((t): t is HTMLElement => t !== null));
@@ -89,7 +104,21 @@ export function buildLayout(
   root.append(...[bar, alert, main, lower].filter((t): t is HTMLElement => t !== null));
   // Without the figure the live description and the status still say what the numbers are about.
   if (!figure) main.prepend(live, status);
+  const slots = new Map<string, HTMLElement>(teach);
+  for (const [name, slot] of Object.entries({
+    toolbar: bar,
+    figure,
+    table1,
+    table2,
+    decay,
+    differences,
+    findings,
+    errata,
+  }))
+    if (slot) slots.set(name, slot);
   return {
+    chosen: panels,
+    slots,
     toolbar: bar,
     alert,
     status,

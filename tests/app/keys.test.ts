@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { Controller } from '../../src/app/controller.ts';
 import { knotKeyHandler, STEP } from '../../src/app/keys.ts';
+import { Controller } from '../../src/model/controller.ts';
 import { presetState } from '../../src/model/presets.ts';
 
 /** A keydown as the knot sees it, recording what the handler did with it. */

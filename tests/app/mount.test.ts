@@ -1,9 +1,18 @@
 // @vitest-environment happy-dom
-import { describe, expect, it } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
 import { mountApp } from '../../src/app/mount.ts';
+import { provideAllLangs } from '../../src/i18n/all.ts';
 import { STEP_KNOTS } from '../../src/model/limits.ts';
 import { presetState } from '../../src/model/presets.ts';
 import { type AppState, sameState } from '../../src/model/state.ts';
+import { preloadParts } from '../../src/parts/registry.ts';
+
+// Both languages here, and every part's chunk loaded, so a mounting builds its parts at once.
+beforeAll(async () => {
+  provideAllLangs();
+  await preloadParts('en');
+  await preloadParts('ja');
+});
 
 /** Counts listeners added to and removed from `target` while `fn` runs. */
 function tally(target: EventTarget, fn: () => void): { added: string[]; removed: string[] } {
@@ -35,7 +44,7 @@ describe('mountApp', () => {
     let destroy = () => {};
     const onWindow = tally(window, () => {
       const onDocument = tally(document, () => {
-        const app = mountApp(root, presetState('fig2')!, { pageShortcuts: true });
+        const app = mountApp(root, presetState('fig2')!, { page: true });
         for (const id of [
           'figure',
           'findings-panel',

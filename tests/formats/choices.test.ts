@@ -6,6 +6,7 @@ import { parseStateJson, STATE_VERSION, stateToJson } from '../../src/formats/st
 import { ja } from '../../src/i18n/ja.ts';
 import { presetState } from '../../src/model/presets.ts';
 import { type AppState, sameState } from '../../src/model/state.ts';
+import { DEFAULT_PANELS, PANEL_IDS } from '../../src/parts/registry.ts';
 
 // Issue 11: mode, end and compare are state — in the link, the file (version 2), el.state,
 // the element's attributes and the snippets — and absent at their defaults.
@@ -136,6 +137,9 @@ describe('mode, end and compare in every format', () => {
   it('the share dialog’s snippets carry them (as attributes and query keys)', () => {
     const attrs = shareAttributes(chosen, {
       panels: new Set(['figure']),
+      defaults: DEFAULT_PANELS,
+      all: PANEL_IDS,
+      params: { step: null, exercise: null },
       toolbar: 'full',
       readonly: false,
       lang: 'en',

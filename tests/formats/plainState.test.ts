@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { parsePanels } from '../../src/formats/panels.ts';
 import { fromPlain, toPlain } from '../../src/formats/plainState.ts';
 import { presetState } from '../../src/model/presets.ts';
+import { PANEL_IDS } from '../../src/parts/registry.ts';
 
 describe('fromPlain / toPlain', () => {
   it('round-trips a state, and accepts flat knot arrays too', () => {
@@ -135,12 +136,15 @@ describe('fromPlain / toPlain', () => {
 
 describe('parsePanels', () => {
   it('reads a comma list and rejects unknown or empty ones', () => {
-    const r = parsePanels(' figure, table1 ,');
+    const r = parsePanels(' figure, table1 ,', PANEL_IDS);
     expect(r.ok && [...r.panels]).toEqual(['figure', 'table1']);
-    expect(parsePanels('figure,tabel1')).toEqual({
+    expect(parsePanels('figure,tabel1', PANEL_IDS)).toEqual({
       ok: false,
       error: expect.stringMatching(/Unknown panel "tabel1"/),
     });
-    expect(parsePanels(' , ')).toEqual({ ok: false, error: expect.stringMatching(/at least one/) });
+    expect(parsePanels(' , ', PANEL_IDS)).toEqual({
+      ok: false,
+      error: expect.stringMatching(/at least one/),
+    });
   });
 });

@@ -1,7 +1,6 @@
 // @vitest-environment happy-dom
 import { describe, expect, it } from 'vitest';
 import { parseLink } from '../../src/formats/link.ts';
-import { ALL_PANELS } from '../../src/formats/panels.ts';
 import {
   elementSnippet,
   escapeHtml,
@@ -13,9 +12,13 @@ import {
 } from '../../src/formats/snippets.ts';
 import { presetState } from '../../src/model/presets.ts';
 import type { AppState } from '../../src/model/state.ts';
+import { DEFAULT_PANELS, PANEL_IDS } from '../../src/parts/registry.ts';
 
 const all: ShareChoices = {
-  panels: new Set(ALL_PANELS),
+  panels: new Set(DEFAULT_PANELS),
+  defaults: DEFAULT_PANELS,
+  all: PANEL_IDS,
+  params: { step: null, exercise: null },
   toolbar: 'full',
   readonly: false,
   lang: 'en',

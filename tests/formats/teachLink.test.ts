@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { formatTeachLink, splitTeachLink } from '../../src/formats/teachLink.ts';
-import { jaTeach } from '../../src/i18n/index.ts';
+import { ja } from '../../src/i18n/all.ts';
 
 const choices = { steps: 4, sets: ['basics', 'closed'] };
 
@@ -27,7 +27,7 @@ describe('splitTeachLink', () => {
       expect(splitTeachLink(`step=${bad}`, choices).error).toContain('1 to 4');
     expect(splitTeachLink('exercise=nope', choices).error).toContain('basics, closed');
     expect(splitTeachLink('step=1&step=2', choices).error).toBe('The link gives “step” twice.');
-    expect(splitTeachLink('step=9', choices, jaTeach.link).error).toContain('1から4まで');
+    expect(splitTeachLink('step=9', choices, ja.partParams).error).toContain('1から4まで');
     // A bad teaching key keeps the good ones and the figure's keys.
     const r = splitTeachLink('k=4&step=9&exercise=closed', choices);
     expect(r.rest).toBe('k=4');

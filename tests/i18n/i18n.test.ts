@@ -1,6 +1,5 @@
 // @vitest-environment happy-dom
 import { describe, expect, it } from 'vitest';
-import { Controller, type Notice } from '../../src/app/controller.ts';
 import { pickLang } from '../../src/app/lang.ts';
 import { parseLink } from '../../src/formats/link.ts';
 import { parseStateJson, stateToJson } from '../../src/formats/stateFile.ts';
@@ -12,7 +11,8 @@ import {
   PAGE_CATALOGUES,
   SHARE_CATALOGUES,
   TEACH_CATALOGUES,
-} from '../../src/i18n/index.ts';
+} from '../../src/i18n/all.ts';
+import { Controller, type Notice } from '../../src/model/controller.ts';
 import { buildModel } from '../../src/model/model.ts';
 import { presetState } from '../../src/model/presets.ts';
 import { errata } from '../../src/spline/index.ts';
@@ -227,6 +227,10 @@ const SAMPLES: Record<string, unknown[][]> = {
   'panels.none': [['figure, table1']],
   'panels.unknown': [['plot', 'figure, table1']],
   'app.copyThis': [['http://127.0.0.1/#preset=fig2']],
+  'app.partFailed': [['why']],
+  'partParams.badStep': [['9', 4]],
+  'partParams.badExercise': [['nope', 'basics, closed']],
+  'partParams.twice': [['step']],
   'app.linkTooLong': [[1_234_567, 1_000_000]],
   'app.loading': [[100_000]],
   // Predict, then reveal (the exercise part).
@@ -271,9 +275,6 @@ const SAMPLES: Record<string, unknown[][]> = {
     [6, 5, 7],
     [0, 11, 1],
   ],
-  'teach.link.badStep': [['9', 4]],
-  'teach.link.badExercise': [['nope', 'basics']],
-  'teach.link.twice': [['step']],
   // The why panel (issue 12 §1).
   'teach.why.position': [[2, 4, 'The finite curve']],
   'teach.why.head': [

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { en } from '../../src/i18n/index.ts';
+import { en } from '../../src/i18n/all.ts';
 import { type Finding, findings } from '../../src/model/findings.ts';
 import { FORMULAS } from '../../src/model/formulas.ts';
 import { aboutSqrt3 } from '../../src/model/rules.ts';

@@ -256,17 +256,8 @@ const exercise = {
 
 // ----------------------------------------------------------------------------------------------
 
-/** The link's teaching keys (step=, exercise=; src/formats/teachLink.ts). */
-const link = {
-  badStep: (text: string, max: number) =>
-    `“step=${text}” is not a step: give a whole number from 1 to ${max}.`,
-  badExercise: (text: string, known: string) =>
-    `There is no exercise set “${text}”; the sets are: ${known}.`,
-  twice: (key: string) => `The link gives “${key}” twice.`,
-};
-
 /** Every string of the teaching parts, in English. */
-export const enTeach = { why, influence, decay, exercise, link };
+export const enTeach = { why, influence, decay, exercise };
 
 /** The shape of the teaching parts' strings in every language. */
 export type TeachMessages = typeof enTeach;

@@ -230,13 +230,5 @@ const exercise: T['exercise'] = {
 
 // ----------------------------------------------------------------------------------------------
 
-const link: T['link'] = {
-  badStep: (text: string, max: number) =>
-    `「step=${text}」は段階の番号ではありません。1から${max}までの整数を指定してください。`,
-  badExercise: (text: string, known: string) =>
-    `演習セット「${text}」はありません。あるのは ${known} です。`,
-  twice: (key: string) => `リンクに「${key}」が2回あります。`,
-};
-
 /** Every string of the teaching parts, in Japanese. */
-export const jaTeach: TeachMessages = { why, influence, decay, exercise, link };
+export const jaTeach: TeachMessages = { why, influence, decay, exercise };

@@ -2,6 +2,7 @@ import type { Selection } from 'd3-selection';
 import { curveBasisOpen, curveLinear } from 'd3-shape';
 import { hasMove, type Model } from '../../model/model.ts';
 import { segmentControlIndices } from '../../spline/index.ts';
+import { setChanged } from '../changed.ts';
 import {
   BAND_CORE,
   CLASSES,
@@ -11,7 +12,6 @@ import {
   encodeMark,
 } from '../encoding.ts';
 import { crossAt, plusAt } from '../marks.ts';
-import { setChanged } from '../plots/plotFrame.ts';
 import { controlWindow, isDense } from './dense.ts';
 import { controlPath, wholePath } from './paths.ts';
 import { PathWriter } from './pathWriter.ts';

@@ -1,6 +1,10 @@
 import { axisBottom, axisLeft } from 'd3-axis';
 import { format } from 'd3-format';
 import { type ScaleLinear, type ScaleLogarithmic, scaleLinear, scaleLog } from 'd3-scale';
+import { setChanged } from '../changed.ts';
+
+export { setChanged };
+
 import { type BaseType, type Selection, select } from 'd3-selection';
 
 /** A d3 selection of one element with no bound data, the unit every plot layer is built from. */
@@ -183,23 +187,6 @@ export function joinMarks(g: Sel, tag: string, pts: Pt[], id: string) {
   setChanged(marks, 'data-testid', (p) => `${id}-${p.i}`);
   setChanged(marks, 'data-value', (p) => String(p.v));
   return marks;
-}
-
-/**
- * Sets an attribute on each element of a selection only where its value changes. A drag frame
- * redraws the measured marks, which keep their places: unchanged attributes then cost nothing
- * (no style, layout or paint invalidation).
- */
-export function setChanged<E extends BaseType, T>(
-  sel: Selection<E, T, SVGGElement, unknown>,
-  name: string,
-  value: (d: T) => string,
-): void {
-  sel.each(function (d) {
-    const el = this as Element;
-    const v = value(d);
-    if (el.getAttribute(name) !== v) el.setAttribute(name, v);
-  });
 }
 
 /** Tick label of a power of ten: plain for 0.01 … 100, else "1e−6" with a true minus sign. */

@@ -1,5 +1,6 @@
-import { ALL_PANELS, type Panel } from '../../formats/panels.ts';
+import type { Panel } from '../../formats/panels.ts';
 import type { ShareChoices } from '../../formats/snippets.ts';
+import type { TeachLink } from '../../formats/teachLink.ts';
 import { TOOLBARS, type Toolbar } from '../../formats/toolbar.ts';
 import type { Lang, ShareMessages } from '../../i18n/index.ts';
 import { windowOf } from '../dom.ts';
@@ -34,7 +35,11 @@ const PREVIEW_DELAY_MS = 250;
  * status), and a live preview of the iframe snippet. It draws into `doc`; what it shows comes
  * from the `texts` function given to open().
  */
-export function createShareDialog(doc: Document, S: ShareMessages): ShareDialog {
+export function createShareDialog(
+  doc: Document,
+  S: ShareMessages,
+  panels: { all: readonly Panel[]; defaults: readonly Panel[]; params: () => TeachLink },
+): ShareDialog {
   const win = windowOf(doc);
   const el = <K extends keyof HTMLElementTagNameMap>(
     tag: K,
@@ -83,7 +88,7 @@ export function createShareDialog(doc: Document, S: ShareMessages): ShareDialog 
     return input;
   };
   const panelsBox = group(S.panels);
-  const panelInputs = ALL_PANELS.map((p) =>
+  const panelInputs = panels.all.map((p) =>
     check(panelsBox, 'checkbox', 'panel', p, S.panelNames[p] ?? p),
   );
   const panelNote = el('p', { class: 'share-note', role: 'status' });
@@ -174,7 +179,10 @@ export function createShareDialog(doc: Document, S: ShareMessages): ShareDialog 
   let timer = 0;
   let shown = '';
   const choices = (): ShareChoices => ({
-    panels: new Set(ALL_PANELS.filter((_, j) => panelInputs[j]!.checked)) as Set<Panel>,
+    panels: new Set(panels.all.filter((_, j) => panelInputs[j]!.checked)),
+    defaults: panels.defaults,
+    all: panels.all,
+    params: panels.params(),
     toolbar: (toolbarInputs.find((i) => i.checked)?.value ?? 'full') as Toolbar,
     readonly: readonlyInput.checked,
     lang: (langInputs.find((i) => i.checked)?.value ?? 'en') as Lang,
@@ -225,7 +233,7 @@ export function createShareDialog(doc: Document, S: ShareMessages): ShareDialog 
     element: dialog,
     open(fn, lang) {
       texts = fn;
-      for (const i of panelInputs) i.checked = true;
+      for (const i of panelInputs) i.checked = panels.defaults.includes(i.value);
       for (const i of toolbarInputs) i.checked = i.value === 'full';
       readonlyInput.checked = false;
       for (const i of langInputs) i.checked = i.value === lang;

@@ -1,6 +1,6 @@
 // @vitest-environment happy-dom
 import { describe, expect, it } from 'vitest';
-import { en, ja } from '../../../src/i18n/index.ts';
+import { en, ja } from '../../../src/i18n/all.ts';
 import { endsCompared } from '../../../src/model/ends.ts';
 import { buildModel } from '../../../src/model/model.ts';
 import { presetState } from '../../../src/model/presets.ts';

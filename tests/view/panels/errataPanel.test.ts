@@ -1,6 +1,6 @@
 // @vitest-environment happy-dom
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import { en } from '../../../src/i18n/index.ts';
+import { en } from '../../../src/i18n/all.ts';
 import { errata } from '../../../src/spline/index.ts';
 import {
   createErrataPanel,

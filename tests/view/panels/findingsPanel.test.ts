@@ -1,6 +1,6 @@
 // @vitest-environment happy-dom
 import { beforeEach, describe, expect, it } from 'vitest';
-import { en } from '../../../src/i18n/index.ts';
+import { en } from '../../../src/i18n/all.ts';
 import { FORMULAS } from '../../../src/model/formulas.ts';
 import { mathNode } from '../../../src/view/math.ts';
 import { createFindingsPanel, formatNumber } from '../../../src/view/panels/findingsPanel.ts';

@@ -1,6 +1,6 @@
 // @vitest-environment happy-dom
 import { describe, expect, it } from 'vitest';
-import { ja } from '../../../src/i18n/index.ts';
+import { ja } from '../../../src/i18n/all.ts';
 import { buildModel } from '../../../src/model/model.ts';
 import { presetState } from '../../../src/model/presets.ts';
 import { CHECK_PAPER, PAPER_COLUMN, Tables } from '../../../src/view/panels/tables.ts';

@@ -1,6 +1,6 @@
 // @vitest-environment happy-dom
 import { describe, expect, it } from 'vitest';
-import { en } from '../../../src/i18n/index.ts';
+import { en } from '../../../src/i18n/all.ts';
 import type { Curve } from '../../../src/spline/index.ts';
 import { paperMultipliers, shiftMultipliers } from '../../../src/spline/index.ts';
 import { createDecayPlot, type DecayPlotData } from '../../../src/view/plots/decayPlot.ts';

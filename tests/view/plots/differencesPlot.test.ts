@@ -1,7 +1,7 @@
 // @vitest-environment happy-dom
 
 import { describe, expect, it } from 'vitest';
-import { en } from '../../../src/i18n/index.ts';
+import { en } from '../../../src/i18n/all.ts';
 import { findings } from '../../../src/model/findings.ts';
 import type { Curve } from '../../../src/spline/index.ts';
 import { firstIndex, segmentCount, segmentDifferences } from '../../../src/spline/index.ts';

@@ -1,7 +1,8 @@
 // @vitest-environment happy-dom
 import { describe, expect, it } from 'vitest';
 import type { ShareChoices } from '../../../src/formats/snippets.ts';
-import { SHARE_CATALOGUES } from '../../../src/i18n/index.ts';
+import { SHARE_CATALOGUES } from '../../../src/i18n/all.ts';
+import { DEFAULT_PANELS, PANEL_IDS } from '../../../src/parts/registry.ts';
 import { createShareDialog } from '../../../src/view/share/shareDialog.ts';
 
 const S = SHARE_CATALOGUES.en;
@@ -9,7 +10,11 @@ const S = SHARE_CATALOGUES.en;
 /** A dialog whose texts just say which choices they were made for. */
 function dialog() {
   const seen: ShareChoices[] = [];
-  const ui = createShareDialog(document, S);
+  const ui = createShareDialog(document, S, {
+    all: PANEL_IDS,
+    defaults: DEFAULT_PANELS,
+    params: () => ({ step: null, exercise: null }),
+  });
   ui.open((c) => {
     seen.push(c);
     const said = `${[...c.panels].join(',')}|${c.toolbar}|${c.readonly}|${c.lang}|${c.title}`;

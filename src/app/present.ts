@@ -1,0 +1,45 @@
+import type { PartHost } from '../parts/part.ts';
+import type { Listeners } from './listeners.ts';
+
+/**
+ * Presentation mode: a class on the root (app.css: sizes from CSS variables) and a figure drawn
+ * at 1/scale of its box's width, then stretched to it, so labels, marks and lines grow alike.
+ * Escape leaves it (not an Escape that closes a dialog, a field or the Layers menu). Returns the
+ * setter; `byPerson` tells `onPresent`.
+ */
+export function presentation(
+  root: HTMLElement,
+  host: PartHost,
+  on: Listeners,
+  keys: EventTarget,
+  onPresent?: (on: boolean) => void,
+): (on: boolean, byPerson?: boolean) => void {
+  const win = host.win;
+  let present = false;
+  const figureScale = (): number => {
+    if (!present) return 1;
+    // Read on the figure's box: a phone's column sets a smaller scale there (app.css).
+    const box = host.layout.figure ?? root;
+    const v = Number.parseFloat(win.getComputedStyle(box).getPropertyValue('--_present-scale'));
+    return Number.isFinite(v) && v >= 1 ? v : 1;
+  };
+  const resize = () => {
+    const box = host.layout.figure;
+    if (host.figure && box) host.figure.resize((box.clientWidth || 600) / figureScale());
+  };
+  const set = (value: boolean, byPerson = false) => {
+    if (value === present) return;
+    present = value;
+    root.classList.toggle('ks-present', value);
+    resize();
+    if (byPerson) onPresent?.(value);
+  };
+  if (host.layout.figure) on.resize(host.layout.figure, resize, true);
+  on.listen(keys, 'keydown', (e) => {
+    const key = e as KeyboardEvent;
+    const from = key.target as Element | null;
+    if (from?.closest?.('dialog, input, textarea, select, details')) return;
+    if (present && key.key === 'Escape' && !key.defaultPrevented) set(false, true);
+  });
+  return set;
+}

@@ -1,0 +1,334 @@
+import type { TeachMessages } from '../../i18n/index.ts';
+import type { ExerciseGrade, ExerciseResponse } from '../../model/exerciseGrade.ts';
+import type { ExerciseKind } from '../../model/exercises.ts';
+import type { End } from '../../spline/index.ts';
+import { fixed, short } from '../../view/teach/format.ts';
+
+type S = TeachMessages['exercise'];
+
+/** A number for a sentence: fixed digits, a true minus sign. */
+const fmt = fixed;
+
+/** What the panel asks of its owner: the student's choices. */
+export interface ExercisePanelHandlers {
+  start(id: string): void;
+  leave(): void;
+  reveal(): void;
+  next(): void;
+  /** The sign buttons: the student's choice, kept until the reveal. */
+  sign(sign: 1 | -1): void;
+  /** Focus the guess marker on the figure. */
+  focusGuess(): void;
+}
+
+/** A question as the panel shows it (texts from the owner's model, numbers already chosen). */
+export interface QuestionView {
+  setName: string;
+  index: number;
+  total: number;
+  kind: ExerciseKind;
+  curve: 'open' | 'closed';
+  /** The open curve's end condition ('paper' for a closed one). */
+  end: End;
+  n: number;
+  k: number;
+  d: [number, number];
+  /** The control point (where, sign) asked about. */
+  i: number;
+  /** The segments' paper numbers, first and last (segment questions). */
+  segments: [number, number];
+}
+
+/**
+ * The exercises' section: the set picker and Start button, then one question at a time with its
+ * answer field (the guess marker lives on the figure), Reveal, the result with a short why, Next,
+ * and the score. It draws into the document it is given and keeps no state but its fields.
+ */
+export class ExercisePanel {
+  private readonly doc: Document;
+  private readonly body: HTMLElement;
+  private readonly scoreEl: HTMLElement;
+  private readonly result: HTMLElement;
+  private readonly alert: HTMLElement;
+  private input: HTMLInputElement | null = null;
+  private signButtons: HTMLButtonElement[] = [];
+  private guessButton: HTMLButtonElement | null = null;
+  private revealButton: HTMLButtonElement | null = null;
+  private nextButton: HTMLButtonElement | null = null;
+
+  constructor(
+    private readonly root: HTMLElement,
+    private readonly strings: S,
+    private readonly handlers: ExercisePanelHandlers,
+  ) {
+    this.doc = root.ownerDocument;
+    root.setAttribute('data-testid', 'exercise');
+    root.setAttribute('aria-labelledby', `${this.id('title')}`);
+    const h = this.el('h2', 'ks-exercise-title', strings.title);
+    h.id = this.id('title');
+    this.body = this.el('div', 'ks-exercise-body');
+    this.alert = this.el('p', 'ks-exercise-alert');
+    this.alert.setAttribute('role', 'alert');
+    this.alert.setAttribute('data-testid', 'exercise-alert');
+    this.result = this.el('div', 'ks-exercise-result');
+    this.result.setAttribute('aria-live', 'polite');
+    this.result.setAttribute('data-testid', 'exercise-result');
+    this.scoreEl = this.el('p', 'ks-exercise-score');
+    this.scoreEl.setAttribute('data-testid', 'exercise-score');
+    this.scoreEl.setAttribute('aria-live', 'polite');
+    root.append(h, this.body, this.alert, this.result, this.scoreEl);
+  }
+
+  private id(name: string): string {
+    return `ks-exercise-${name}`;
+  }
+
+  private el<K extends keyof HTMLElementTagNameMap>(
+    tag: K,
+    cls: string,
+    text?: string,
+  ): HTMLElementTagNameMap[K] {
+    const e = this.doc.createElement(tag);
+    e.className = cls;
+    if (text !== undefined) e.textContent = text;
+    return e;
+  }
+
+  private button(text: string, testid: string, fn: () => void): HTMLButtonElement {
+    const b = this.el('button', 'ks-exercise-button', text);
+    b.type = 'button';
+    b.setAttribute('data-testid', testid);
+    b.addEventListener('click', fn);
+    return b;
+  }
+
+  private reset(): void {
+    this.body.replaceChildren();
+    this.result.replaceChildren();
+    this.alert.textContent = '';
+    this.input = null;
+    this.signButtons = [];
+    this.guessButton = null;
+    this.revealButton = this.nextButton = null;
+  }
+
+  /** No exercise running: the intro, the set picker and Start. */
+  showIdle(sets: readonly { id: string; name: string }[], chosen: string): void {
+    this.reset();
+    this.scoreEl.hidden = true;
+    const S = this.strings;
+    const label = this.el('label', 'ks-exercise-label', S.setLabel);
+    const select = this.el('select', 'ks-exercise-set');
+    select.id = this.id('set');
+    select.setAttribute('data-testid', 'exercise-set');
+    label.htmlFor = select.id;
+    for (const s of sets) {
+      const o = this.el('option', '', s.name);
+      o.value = s.id;
+      o.selected = s.id === chosen;
+      select.append(o);
+    }
+    const start = this.button(S.start, 'exercise-start', () => this.handlers.start(select.value));
+    const row = this.el('p', 'ks-exercise-row');
+    row.append(label, select, start);
+    this.body.append(this.el('p', 'ks-exercise-intro', S.intro), row);
+  }
+
+  /** One question, unrevealed: what moves, what is asked, the answer field and Reveal. */
+  showQuestion(q: QuestionView, score: { correct: number; total: number }): void {
+    this.reset();
+    const S = this.strings;
+    const head = this.el('p', 'ks-exercise-progress', S.progress(q.setName, q.index, q.total));
+    const move = this.el(
+      'p',
+      'ks-exercise-move',
+      S.move(q.curve, q.n, q.k, short(q.d[0]), short(q.d[1]), q.end),
+    );
+    const ask = this.el('p', 'ks-exercise-ask');
+    ask.id = this.id('ask');
+    ask.textContent =
+      q.kind === 'where'
+        ? S.ask.where(q.i)
+        : q.kind === 'sign'
+          ? S.ask.sign(q.i)
+          : q.kind === 'segment'
+            ? S.ask.segment(q.k, q.curve === 'closed' && q.k === q.n ? 0 : q.k + 1)
+            : S.ask.distance(q.k);
+    const answer = this.el('div', 'ks-exercise-answer');
+    if (q.kind === 'where') {
+      this.guessButton = this.button(S.focusGuess, 'exercise-focus-guess', () =>
+        this.handlers.focusGuess(),
+      );
+      answer.append(this.guessButton);
+    } else if (q.kind === 'sign') {
+      const group = this.el('div', 'ks-exercise-signs');
+      group.setAttribute('role', 'group');
+      group.setAttribute('aria-label', S.signLabel);
+      group.setAttribute('data-testid', 'exercise-answer');
+      for (const [sign, text, id] of [
+        [1, S.plus, 'exercise-sign-plus'],
+        [-1, S.minus, 'exercise-sign-minus'],
+      ] as const) {
+        const b = this.button(text, id, () => {
+          for (const o of this.signButtons) o.setAttribute('aria-pressed', String(o === b));
+          this.alert.textContent = '';
+          this.handlers.sign(sign);
+        });
+        b.setAttribute('aria-pressed', 'false');
+        this.signButtons.push(b);
+        group.append(b);
+      }
+      answer.append(group);
+    } else {
+      const input = this.el('input', 'ks-exercise-input');
+      input.id = this.id('input');
+      input.type = 'text';
+      input.inputMode = q.kind === 'segment' ? 'numeric' : 'decimal';
+      input.autocomplete = 'off';
+      input.setAttribute('data-testid', 'exercise-answer');
+      input.setAttribute('aria-describedby', ask.id);
+      const label = this.el(
+        'label',
+        'ks-exercise-label',
+        q.kind === 'segment' ? S.segmentLabel(q.segments[0], q.segments[1]) : S.distanceLabel,
+      );
+      label.htmlFor = input.id;
+      input.addEventListener('keydown', (e) => {
+        if (e.key === 'Enter') {
+          e.preventDefault();
+          this.handlers.reveal();
+        }
+      });
+      this.input = input;
+      answer.append(label, input);
+    }
+    this.revealButton = this.button(S.reveal, 'exercise-reveal', () => this.handlers.reveal());
+    const leave = this.button(S.leave, 'exercise-leave', () => this.handlers.leave());
+    const buttons = this.el('p', 'ks-exercise-row');
+    buttons.append(this.revealButton, leave);
+    this.body.append(head, move, ask, answer, buttons);
+    this.setScore(score);
+  }
+
+  /** The text in the number field (segment and distance questions), or null. */
+  inputText(): string | null {
+    return this.input ? this.input.value : null;
+  }
+
+  /** Shows an answer given before (a question revealed before a re-mount) in its field or button. */
+  showAnswer(r: ExerciseResponse): void {
+    if (r.kind === 'sign')
+      for (const [j, b] of this.signButtons.entries())
+        b.setAttribute('aria-pressed', String((j === 0 ? 1 : -1) === r.sign));
+    else if (this.input && this.input.value.trim() === '')
+      this.input.value = String(
+        r.kind === 'segment' ? r.segment : r.kind === 'distance' ? r.value : '',
+      );
+  }
+
+  /** Says what is wrong with the answer given (it stays in its field). */
+  say(text: string): void {
+    this.alert.textContent = text;
+  }
+
+  /** The answer revealed: right or wrong, the error in numbers, the why; Next (or the score). */
+  showResult(
+    grade: ExerciseGrade,
+    label: string,
+    last: boolean,
+    score: { correct: number; total: number },
+  ): void {
+    const S = this.strings;
+    const a = grade.answer;
+    const lines: string[] = [grade.correct ? S.right : S.wrong];
+    if (a.kind === 'where') {
+      lines.push(
+        S.whereResult(
+          label,
+          fmt(a.after[0], 2),
+          fmt(a.after[1], 2),
+          fmt(grade.error, 2),
+          fmt(100 * grade.relative!, 1),
+        ),
+        S.whereWhy(a.k, a.i, fmt(a.m, 4), a.m < 0),
+      );
+    } else if (a.kind === 'sign') lines.push(S.signResult(a.i, fmt(a.m, 4)), S.signWhy);
+    else if (a.kind === 'segment') {
+      const p = a.path;
+      lines.push(
+        S.segmentResult(a.segment, fmt(100 * a.D, 2), fmt(100 * a.previous, 2)),
+        S.segmentWhy(
+          p.map((v) => `${fmt(100 * v, 1)} %`).join(S.separator),
+          fmt(p[1]! / p[0]!, 3),
+          fmt(a.D / a.previous, 3),
+        ),
+      );
+    } else {
+      const w = a.why;
+      const D = S.distanceWhy;
+      lines.push(
+        S.distanceResult(a.k, fmt(a.ratio, 4), fmt(grade.error, 4)),
+        w.place === 'paperEnd'
+          ? D.paperEnd(a.k, w.end, w.other)
+          : w.place === 'otherEnd'
+            ? D.otherEnd(a.k)
+            : D.inner(a.k, w.before, w.after),
+      );
+    }
+    this.alert.textContent = '';
+    const verdict = this.el(
+      'p',
+      grade.correct ? 'ks-exercise-right' : 'ks-exercise-wrong',
+      lines[0],
+    );
+    verdict.setAttribute('data-testid', 'exercise-verdict');
+    verdict.setAttribute('data-correct', String(grade.correct));
+    const detail = this.el('p', 'ks-exercise-detail', lines[1]);
+    detail.setAttribute('data-testid', 'exercise-error');
+    detail.setAttribute('data-error', String(grade.error));
+    if (grade.relative !== null) detail.setAttribute('data-relative', String(grade.relative));
+    const why = this.el('p', 'ks-exercise-why', lines[2]);
+    this.result.replaceChildren(verdict, detail, why);
+    if (this.input) this.input.readOnly = true;
+    for (const b of this.signButtons) b.disabled = true;
+    if (this.revealButton) this.revealButton.disabled = true;
+    this.nextButton = this.button(last ? S.finish : S.next, 'exercise-next', () =>
+      this.handlers.next(),
+    );
+    this.revealButton?.after(this.nextButton);
+    this.nextButton.focus();
+    this.setScore(score);
+  }
+
+  /** The set is done: the score, Start again and Leave. */
+  showDone(score: { correct: number; total: number }, again: () => void): void {
+    this.reset();
+    const S = this.strings;
+    const row = this.el('p', 'ks-exercise-row');
+    const restart = this.button(S.again, 'exercise-again', again);
+    row.append(
+      restart,
+      this.button(S.leave, 'exercise-leave', () => this.handlers.leave()),
+    );
+    this.body.append(this.el('p', 'ks-exercise-done', S.done(score.correct, score.total)), row);
+    this.setScore(score);
+    restart.focus();
+  }
+
+  /** The score line (hook exercise-score, data-correct / data-total). */
+  setScore(score: { correct: number; total: number }): void {
+    this.scoreEl.hidden = false;
+    this.scoreEl.textContent = this.strings.score(score.correct, score.total);
+    this.scoreEl.setAttribute('data-correct', String(score.correct));
+    this.scoreEl.setAttribute('data-total', String(score.total));
+  }
+
+  /** Focuses the question's own field or first button (after Next). */
+  focusAnswer(): void {
+    (this.input ?? this.signButtons[0] ?? this.guessButton)?.focus();
+  }
+
+  destroy(): void {
+    this.root.replaceChildren();
+  }
+}

@@ -1,0 +1,356 @@
+import type { TeachMessages } from '../../i18n/index.ts';
+import {
+  type ExerciseAnswer,
+  type ExerciseGrade,
+  type ExerciseResponse,
+  exerciseAnswer,
+  gradeExercise,
+} from '../../model/exerciseGrade.ts';
+import {
+  EXERCISE_SETS,
+  type ExerciseQuestion,
+  type ExerciseSet,
+  exerciseSet,
+  questionState,
+} from '../../model/exercises.ts';
+import { buildModel, type Model, unsolvable } from '../../model/model.ts';
+import { presetState } from '../../model/presets.ts';
+import { type AppState, sameState } from '../../model/state.ts';
+import { segmentCount } from '../../spline/index.ts';
+import type { Part, PartHost } from '../part.ts';
+import { ExercisePanel } from './exercisePanel.ts';
+import { GuessMarker } from './guessMarker.ts';
+
+/** The class on the widget's root while a question is open: exercise.css hides the answer's traces. */
+export const EXERCISE_OPEN = 'ks-exercise-open';
+
+/** The class on the widget's root while a set runs: its section stands beside the figure. */
+export const EXERCISE_RUN = 'ks-exercise-run';
+
+/**
+ * Where a set stands, in host.keep, so a remount (a language switch) goes on where it was. `result`
+ * is question `index`'s once revealed (counted in the score), so a new mounting shows it revealed
+ * instead of asking, and counting, it again; `index` = the set's length: the set is done.
+ */
+interface Progress {
+  set: ExerciseSet;
+  index: number;
+  correct: number;
+  total: number;
+  result: { response: ExerciseResponse; grade: ExerciseGrade } | null;
+}
+/** Where host.keep holds the set's progress. */
+const KEPT = 'exercise';
+
+/** An open question: its state, model and answer (computed from the model, never stored). */
+interface Open {
+  question: ExerciseQuestion;
+  state: AppState;
+  model: Model;
+  answer: ExerciseAnswer;
+  sign: 1 | -1 | null;
+  revealed: boolean;
+}
+
+/** A question's state and answer, or null when it does not fit (a bad setup, no such point). */
+function prepare(question: ExerciseQuestion): Omit<Open, 'sign' | 'revealed'> | null {
+  const state = questionState(question);
+  if (!state || unsolvable(state) !== null) return null;
+  const model = buildModel(state);
+  const answer = exerciseAnswer(question.kind, model);
+  return answer && { question, state, model, answer };
+}
+
+/**
+ * Predict, then reveal: the `exercise` part. A set (`exercise=ID`) runs its questions in turn:
+ * each loads its move into the widget with the answer hidden, takes the student's answer (the
+ * guess marker on the figure, ± buttons or a number), and reveals the answer on the figure with
+ * the error in numbers and a why. The score stays in this widget (host.keep survives a remount).
+ */
+export const createExercisePart = (
+  host: PartHost,
+  slots: ReadonlyMap<string, HTMLElement>,
+  strings: TeachMessages['exercise'],
+): Part => {
+  const root = slots.get('exercise')!;
+  const current = host.params;
+  const change = (exercise: string | null) => host.setParams({ exercise });
+  const keep = {
+    get: () => (host.keep.get(KEPT) as Progress | undefined) ?? null,
+    set: (p: Progress | null) => host.keep.set(KEPT, p),
+  };
+  const widget = host.layout.lower.parentElement ?? host.layout.lower;
+  const names = EXERCISE_SETS.map((s) => ({ id: s.id, name: strings.sets[s.id] ?? s.id }));
+  const nameOf = (set: ExerciseSet) => strings.sets[set.id] ?? set.id;
+  let progress: Progress | null = null;
+  let open: Open | null = null;
+  const marker = host.figure
+    ? new GuessMarker(
+        host.figure.element,
+        host.figure.scene,
+        { marker: strings.marker, truth: strings.truth },
+        { submit: () => reveal() },
+      )
+    : null;
+  const panel = new ExercisePanel(root, strings, {
+    start: (id) => {
+      change(id);
+      begin(id);
+      // The section moved beside the figure, which takes the focus from the Start button.
+      panel.focusAnswer();
+    },
+    leave: () => {
+      stop();
+      change(null);
+    },
+    reveal: () => reveal(),
+    next: () => next(),
+    sign: (s) => {
+      if (open) open.sign = s;
+    },
+    focusGuess: () => marker?.element.focus(),
+  });
+  // Save tables would give every m_i while a question is open: its button is off meanwhile (and
+  // given back as it was on the reveal, on leaving and on destroy).
+  let csvOff: HTMLButtonElement | null = null;
+  // The export menu comes in a chunk of its own: a question opened before it came turns its
+  // button off when it appears.
+  let waiting: MutationObserver | null = null;
+  const csvButton = () =>
+    host.layout.toolbar?.querySelector<HTMLButtonElement>('[data-testid="export-csv"]') ?? null;
+  const turnOff = (b: HTMLButtonElement) => {
+    if (b.disabled) return;
+    b.disabled = true;
+    csvOff = b;
+  };
+  const hide = (on: boolean) => {
+    widget.classList.toggle(EXERCISE_OPEN, on);
+    waiting?.disconnect();
+    waiting = null;
+    if (on && !csvOff) {
+      const b = csvButton();
+      const bar = host.layout.toolbar;
+      if (b) turnOff(b);
+      else if (bar && host.toolbar === 'full') {
+        const Observer = (host.win as Window & typeof globalThis).MutationObserver;
+        const seen = new Observer(() => {
+          const late = csvButton();
+          if (!late) return;
+          seen.disconnect();
+          waiting = null;
+          turnOff(late);
+        });
+        seen.observe(bar, { childList: true, subtree: true });
+        waiting = seen;
+      }
+    } else if (!on && csvOff) {
+      csvOff.disabled = false;
+      csvOff = null;
+    }
+  };
+  // While a set runs the section leaves its slot for the figure's side (the tables' column, or
+  // right under the figure in one column), so the question, the figure it is answered on and the
+  // result are in one screen; a comment keeps its place in the slots for when the set is left.
+  const home = root.ownerDocument.createComment('exercise');
+  root.after(home);
+  const run = (on: boolean) => {
+    widget.classList.toggle(EXERCISE_RUN, on);
+    const box = host.layout.figure;
+    const figurePanel = box?.closest<HTMLElement>('.ks-figure-panel');
+    const main = figurePanel?.parentElement;
+    if (!on) {
+      if (home.previousSibling !== root) home.before(root);
+    } else if (box && figurePanel && main) {
+      // One column (the figure as wide as its row): right under the figure itself, above its
+      // legend; two: the column beside the figure, where the tables were.
+      const single = figurePanel.offsetWidth >= main.clientWidth - 1;
+      const after = single ? box : figurePanel;
+      if (after.nextElementSibling !== root) after.after(root);
+    }
+  };
+  const score = () => ({ correct: progress?.correct ?? 0, total: progress?.total ?? 0 });
+  const label = strings.point;
+
+  /** Loads a question's move; the Example menu names its preset when it is the preset itself. */
+  const show = (o: Pick<Open, 'question' | 'state'>) => {
+    const id = o.question.setup.preset ?? null;
+    const preset = id && presetState(id);
+    host.load(o.state, preset && sameState(preset, o.state) ? id : null);
+  };
+
+  /** Opens question `index` of the set (skipping those that do not fit); `load` false on a re-mount. */
+  function ask(index: number, load = true): void {
+    const p = progress!;
+    let skipped: string | null = null;
+    for (let i = index; i < p.set.questions.length; i++) {
+      const ready = prepare(p.set.questions[i]!);
+      if (!ready) {
+        skipped ??= strings.noQuestion(nameOf(p.set), i + 1);
+        continue;
+      }
+      if (p.index !== i) p.result = null;
+      p.index = i;
+      open = { ...ready, sign: null, revealed: false };
+      if (load || !sameState(host.controller.state, ready.state)) show(ready);
+      run(true);
+      hide(true);
+      const a = ready.answer;
+      const m = ready.model;
+      const first = m.first;
+      panel.showQuestion(
+        {
+          setName: nameOf(p.set),
+          index: i + 1,
+          total: p.set.questions.length,
+          kind: a.kind,
+          curve: m.curve,
+          end: m.end,
+          n: m.n,
+          k: m.k!,
+          d: m.d,
+          i: a.kind === 'where' || a.kind === 'sign' ? a.i : m.k!,
+          segments: [first, first + segmentCount(m.n, m.curve) - 1],
+        },
+        score(),
+      );
+      if (skipped) panel.say(skipped);
+      if (a.kind === 'where') marker?.show(a.before, label(a.i));
+      else marker?.hide();
+      // Revealed before this mounting (a language switch): shown as it was, not asked again.
+      if (p.result) showRevealed(open, p.result.response, p.result.grade);
+      return;
+    }
+    done();
+  }
+
+  function begin(id: string): void {
+    const set = exerciseSet(id);
+    if (!set) return;
+    progress = { set, index: 0, correct: 0, total: 0, result: null };
+    keep.set(progress);
+    ask(0);
+  }
+
+  function stop(): void {
+    progress = null;
+    keep.set(null);
+    open = null;
+    hide(false);
+    run(false);
+    marker?.hide();
+    panel.showIdle(names, names[0]?.id ?? '');
+  }
+
+  function done(): void {
+    open = null;
+    run(true);
+    hide(false);
+    marker?.hide();
+    const p = progress!;
+    p.index = p.set.questions.length;
+    panel.showDone(score(), () => begin(p.set.id));
+  }
+
+  /** The student's answer, or null after saying what is missing or wrong (the field keeps it). */
+  function response(o: Open): ExerciseResponse | null {
+    const a = o.answer;
+    if (a.kind === 'where') {
+      const v = marker?.value();
+      return v ? { kind: 'where', x: v[0], y: v[1] } : null;
+    }
+    if (a.kind === 'sign') {
+      if (o.sign === null) panel.say(strings.pickSign);
+      return o.sign === null ? null : { kind: 'sign', sign: o.sign };
+    }
+    // A Japanese IME types full-width digits and points (１．２７): NFKC makes them ASCII.
+    const text = (panel.inputText() ?? '').normalize('NFKC').trim();
+    if (a.kind === 'segment') {
+      const first = o.model.first;
+      const last = first + segmentCount(o.model.n, o.model.curve) - 1;
+      const v = /^\d{1,6}$/.test(text) ? Number(text) : Number.NaN;
+      if (v >= first && v <= last) return { kind: 'segment', segment: v };
+      panel.say(strings.badSegment(text.slice(0, 30), first, last));
+      return null;
+    }
+    // A decimal comma reads as a point (a Japanese or European keyboard's habit).
+    const v = /^[+-]?(\d+([.,]\d*)?|[.,]\d+)$/.test(text)
+      ? Number(text.replace(',', '.'))
+      : Number.NaN;
+    if (Number.isFinite(v)) return { kind: 'distance', value: v };
+    panel.say(strings.badNumber(text.slice(0, 30)));
+    return null;
+  }
+
+  function reveal(): void {
+    const o = open;
+    const p = progress;
+    if (!o || !p || o.revealed) return;
+    const r = response(o);
+    if (!r) return;
+    // The answer is the question's move: a knot dragged meanwhile is put back to it.
+    if (!sameState(host.controller.state, o.state)) show(o);
+    const grade = gradeExercise(o.answer, r);
+    p.total++;
+    if (grade.correct) p.correct++;
+    p.result = { response: r, grade };
+    showRevealed(o, r, grade);
+  }
+
+  /** The question revealed: its answer on the figure and the result (already in the score). */
+  function showRevealed(o: Open, r: ExerciseResponse, grade: ExerciseGrade): void {
+    const p = progress!;
+    o.revealed = true;
+    hide(false);
+    if (o.answer.kind === 'where' && r.kind === 'where') {
+      marker?.show([r.x, r.y], label(o.answer.i));
+      marker?.reveal(o.answer.after);
+    }
+    panel.showAnswer(r);
+    const last = p.index + 1 >= p.set.questions.length;
+    const i = o.answer.kind === 'where' || o.answer.kind === 'sign' ? o.answer.i : 0;
+    panel.showResult(grade, label(i), last, score());
+  }
+
+  function next(): void {
+    if (!progress) return;
+    ask(progress.index + 1);
+    panel.focusAnswer();
+  }
+
+  // A set from the link (or the same set again after a language switch: where it stood).
+  // A finished set resumes into its score, a revealed question into its result.
+  let alive = true;
+  const kept = keep.get();
+  const resume = current.exercise && kept?.set.id === current.exercise ? kept : null;
+  if (resume) {
+    progress = resume;
+    if (resume.index < resume.set.questions.length) ask(resume.index, false);
+    else done();
+  } else if (current.exercise) {
+    const id = current.exercise;
+    panel.showIdle(names, id);
+    // After the mount: the question's load is the widget's next render (not if destroyed first).
+    host.win.queueMicrotask(() => {
+      if (alive) begin(id);
+    });
+  } else panel.showIdle(names, names[0]?.id ?? '');
+
+  return {
+    render: () => marker?.draw(),
+    drawn: () => marker?.draw(),
+    follow(link) {
+      if (link.exercise === (progress?.set.id ?? null)) return;
+      if (link.exercise) begin(link.exercise);
+      else stop();
+    },
+    destroy: () => {
+      alive = false;
+      waiting?.disconnect();
+      hide(false);
+      run(false);
+      home.remove();
+      marker?.destroy();
+      panel.destroy();
+    },
+  };
+};

@@ -1,0 +1,73 @@
+import { compareOf } from '../../model/state.ts';
+import { Figure } from '../../view/figure/figure.ts';
+import { fitViewButton } from '../../view/figure/zoom.ts';
+import { Legend } from '../../view/panels/legend.ts';
+import type { PartFactory } from '../part.ts';
+
+/**
+ * The figure of Figs. 2 and 3 and its legend: it takes the gestures (a drag of a knot, a double
+ * click on the curve) to the controller and draws the model. A drag frame redraws the window of
+ * control points the move changed (Figure.update), nothing else.
+ */
+export const createFigurePart: PartFactory = (host, slots) => {
+  const box = slots.get('figure');
+  if (!box) return { destroy() {} };
+  const { controller: c, strings: D, layout: L } = host;
+  const live = (k: number) =>
+    c.model.mode === 'control' ? D.announce.controlMoving(k) : D.announce.moving(k);
+  const figure = new Figure(
+    box,
+    {
+      shifting: () => c.shifting,
+      shiftStart: (k) => {
+        host.alert('');
+        c.beginShift(k);
+        // The numbers come on release (render); until then the words say what is going on.
+        L.live.textContent = live(k);
+      },
+      // The figure reports only the shifting knot's moves (it asks `shifting` first).
+      shift: (_k, dx, dy) => c.shiftBy(dx, dy),
+      shiftEnd: () => c.endShift(),
+      focusKnot: (k) => {
+        if (c.selected === k) return;
+        c.selected = k;
+        host.render();
+        figure.focusKnot(k);
+      },
+      keydown: (k, event) => host.knotKey(k, event),
+      insert: (segment, t) => c.insertOnSegment(segment, t),
+    },
+    D.figure,
+  );
+  host.figure = figure;
+  const legend = L.legend ? new Legend(L.legend, D.legend) : null;
+  // No toolbar (read-only): Fit view under the figure, since zoom and pan are not edits.
+  const fit =
+    host.toolbar === 'none'
+      ? fitViewButton(box, D.controls.fitView, D.controls.fitViewHelp, () => figure.fitView())
+      : null;
+  return {
+    render() {
+      const compare = compareOf(c.state);
+      const { layers, arrows } = host.display;
+      legend?.setCompare(compare);
+      figure.render(c.model, c.selected, {
+        compare,
+        arrows,
+        labels: layers.labels,
+        qLabels: layers['q-labels'],
+        polygons: layers.polygons,
+        band: layers.band,
+        before: layers.before,
+        readonly: host.readonly,
+      });
+    },
+    frame: (from, count) => figure.update(c.model, from, count),
+    destroy() {
+      fit?.remove();
+      legend?.destroy();
+      figure.destroy();
+      host.figure = null;
+    },
+  };
+};

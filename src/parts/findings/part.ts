@@ -1,0 +1,27 @@
+import { describeMove } from '../../model/announce.ts';
+import { createFindingsPanel } from '../../view/panels/findingsPanel.ts';
+import { adoptPartStyles } from '../../view/styles/index.ts';
+import css from '../../view/styles/panels.css?inline';
+import type { PartFactory } from '../part.ts';
+
+/** The paper's four findings, each checked against this curve's numbers. */
+export const createFindingsPart: PartFactory = (host, slots) => {
+  const box = slots.get('findings');
+  if (!box) return { destroy() {} };
+  adoptPartStyles(box, css, 0);
+  const { strings: D } = host;
+  const panel = createFindingsPanel(box, D.findingsPanel, D.findings);
+  return {
+    render() {
+      const m = host.controller.model;
+      panel.update(
+        m.curve,
+        m.n,
+        m.k,
+        m.mode === 'control' ? describeMove(m, D.announce) : null,
+        m.end,
+      );
+    },
+    destroy: () => panel.destroy(),
+  };
+};

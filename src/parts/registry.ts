@@ -1,0 +1,97 @@
+import { type Lang, loadTeach, type TeachMessages } from '../i18n/index.ts';
+import { createFigurePart } from './figure/part.ts';
+import { andThen, lazy } from './lazy.ts';
+import type { PartDef, PartFactory } from './part.ts';
+import { createToolbarPart } from './toolbar/part.ts';
+
+// A widget part in a chunk of its own is `lazy(() => import(…))`: fetched the first time a
+// widget shows it, at once for every widget after that.
+
+/** A teaching part: its chunk and its strings in the widget's language, fetched together. */
+const teaching = (fetch: () => Promise<(T: TeachMessages) => PartFactory>) => {
+  const get = lazy(fetch);
+  return (lang: Lang) => {
+    const make = get();
+    const strings = loadTeach(lang);
+    return andThen(make, (m) => andThen(strings, m));
+  };
+};
+
+/**
+ * Every part of the widget, in the order they are built, rendered and drawn into the figure.
+ * The figure comes first (the others may draw in it), its toolbar next. Adding a part is its
+ * folder and one line here.
+ */
+export const PARTS: readonly PartDef[] = [
+  { id: 'figure', panels: ['figure'], byDefault: true, load: () => createFigurePart },
+  { id: 'toolbar', panels: [], needsFigure: true, load: () => createToolbarPart },
+  {
+    id: 'tables',
+    panels: ['table1', 'table2'],
+    byDefault: true,
+    load: lazy(() => import('./tables/part.ts').then((m) => m.createTablesPart)),
+  },
+  {
+    id: 'decay',
+    panels: ['decay'],
+    byDefault: true,
+    load: lazy(() => import('./decay/part.ts').then((m) => m.createDecayPart)),
+  },
+  {
+    id: 'differences',
+    panels: ['differences'],
+    byDefault: true,
+    load: lazy(() => import('./differences/part.ts').then((m) => m.createDifferencesPart)),
+  },
+  {
+    id: 'findings',
+    panels: ['findings'],
+    byDefault: true,
+    load: lazy(() => import('./findings/part.ts').then((m) => m.createFindingsPart)),
+  },
+  {
+    id: 'errata',
+    panels: ['errata'],
+    byDefault: true,
+    load: lazy(() => import('./errata/part.ts').then((m) => m.createErrataPart)),
+  },
+  // The exercises first of the teaching parts: nearest the figure they are answered on.
+  {
+    id: 'exercise',
+    panels: ['exercise'],
+    later: true,
+    load: teaching(() => import('./exercise/index.ts').then((m) => m.make)),
+  },
+  {
+    id: 'why',
+    panels: ['why'],
+    later: true,
+    load: teaching(() => import('./why/index.ts').then((m) => m.make)),
+  },
+  {
+    id: 'influence',
+    panels: ['influence'],
+    later: true,
+    load: teaching(() => import('./influence/index.ts').then((m) => m.make)),
+  },
+  {
+    id: 'magnify',
+    panels: ['magnify'],
+    needsFigure: true,
+    later: true,
+    load: teaching(() => import('./magnify/index.ts').then((m) => m.make)),
+  },
+];
+
+/** Every id a host may name in `panels=`, in the list's order. */
+export const PANEL_IDS: readonly string[] = PARTS.flatMap((p) => p.panels);
+
+/** The panels shown when a host names none: the figure, the tables, the plots, findings, errata. */
+export const DEFAULT_PANELS: readonly string[] = PARTS.filter((p) => p.byDefault).flatMap(
+  (p) => p.panels,
+);
+
+/** Fetches every part's chunk and strings in `lang` now, so later mountings build at once. */
+export function preloadParts(lang: Lang): Promise<unknown> {
+  return Promise.all(PARTS.map((p) => p.load(lang)));
+}

@@ -1,0 +1,221 @@
+// @vitest-environment happy-dom
+import { interpolateRdBu } from 'd3-scale-chromatic';
+import { describe, expect, it } from 'vitest';
+import { TEACH_CATALOGUES } from '../../../src/i18n/all.ts';
+import { buildModel, type Model } from '../../../src/model/model.ts';
+import { presetState } from '../../../src/model/presets.ts';
+import type { AppState } from '../../../src/model/state.ts';
+import { createInfluencePart } from '../../../src/parts/influence/influenceMap.ts';
+import { influenceCellColour } from '../../../src/parts/influence/influenceScale.ts';
+import type { Part, PartHost } from '../../../src/parts/part.ts';
+import { shiftMultipliers } from '../../../src/spline/index.ts';
+import { denseMatrix, denseSolve } from '../../helpers.ts';
+import { denseAllMultipliers } from '../../spline/dense.ts';
+
+/** The part in a fresh section, on a host whose select() redraws it as the widget does. */
+function mount(state: AppState, lang: 'en' | 'ja' = 'en') {
+  const slot = document.createElement('section');
+  document.body.append(slot);
+  const selected: number[] = [];
+  const host = {
+    controller: { model: buildModel(state) as Model, selected: state.k },
+    select(k: number) {
+      selected.push(k);
+      host.controller.selected = k;
+      part.render();
+    },
+  };
+  // A test host: the map reads only the model and the selection, and selects through it.
+  const part = createInfluencePart(
+    host as unknown as PartHost,
+    new Map([['influence', slot]]),
+    TEACH_CATALOGUES[lang].influence,
+  ) as Required<Pick<Part, 'render'>> & Part;
+  part.render();
+  return {
+    slot,
+    host,
+    part,
+    selected,
+    map: slot.querySelector<SVGSVGElement>('[data-testid="influence-map"]')!,
+  };
+}
+
+const key = (el: Element, k: string) =>
+  el.dispatchEvent(new KeyboardEvent('keydown', { key: k, bubbles: true, cancelable: true }));
+
+describe('the influence map', () => {
+  it('draws every cell of Fig. 2 with the exact m_i as data-value, checked against a dense inverse', () => {
+    const { slot } = mount(presetState('fig2')!);
+    const cells = slot.querySelectorAll('[data-testid^="influence-"][data-value]');
+    expect(cells.length).toBe(11 * 13);
+    const dense = denseAllMultipliers(12, 'paper')!;
+    for (let k = 1; k <= 11; k++) {
+      const exact = shiftMultipliers(12, k, 'open');
+      for (let i = 0; i <= 12; i++) {
+        const cell = slot.querySelector(`[data-testid="influence-${k}-${i}"]`)!;
+        const v = Number(cell.getAttribute('data-value'));
+        expect(cell.getAttribute('data-value')).toBe(String(exact[i]));
+        expect(Math.abs(v - dense[i * 11 + k - 1]!)).toBeLessThan(1e-12);
+        expect(cell.getAttribute('fill')).toBe(influenceCellColour(v));
+      }
+    }
+    // The caption is computed from the cells: the band's ratio on row 6, the ends' m_1.
+    const caption = slot.querySelector('[data-testid="influence-caption"]')!.textContent!;
+    expect(caption).toContain('None of the 143 cells is zero');
+    expect(caption).toContain(`by −${(0.464098 / 1.732049).toFixed(4)}`);
+    expect(caption).toContain('P₁ moves its Q₁ by 1.268');
+    expect(slot.querySelector<HTMLElement>('[data-testid="influence-window"]')!.hidden).toBe(true);
+  });
+
+  it('colours up to the largest |m| and says it in the legend: √3 for Fig. 2, 5.43 not-a-knot', () => {
+    const legend = (slot: HTMLElement) =>
+      slot.querySelector('.ks-influence-bar-title')!.textContent!;
+    expect(legend(mount(presetState('fig2')!).slot)).toContain('10⁻⁶ … √3)');
+    const { slot } = mount({ ...presetState('fig2')!, end: 'not-a-knot' });
+    // The oracle: the dense inverse of not-a-knot's A; its largest |m| is m₀ of row P₂, −5.43.
+    const dense = denseAllMultipliers(12, 'not-a-knot')!;
+    const m0 = dense[0 * 11 + 2 - 1]!;
+    expect(Math.max(...[...dense].map(Math.abs))).toBe(Math.abs(m0));
+    expect(m0).toBeCloseTo(-5.4291, 4);
+    expect(legend(slot)).toContain('10⁻⁶ … 5.43)');
+    expect(slot.querySelector('[data-testid="influence-legend"]')!.getAttribute('aria-label')).toBe(
+      legend(slot),
+    );
+    // m₀ is the darkest red; the natural end's 2.27 and √3 are not (they were all the end colour).
+    const fill = (k: number, i: number) =>
+      slot.querySelector(`[data-testid="influence-${k}-${i}"]`)!.getAttribute('fill');
+    expect(fill(2, 0)).toBe(interpolateRdBu(0));
+    const interior = dense[6 * 11 + 6 - 1]!;
+    expect(interior).toBeCloseTo(Math.sqrt(3), 3);
+    expect(fill(6, 6)).not.toBe(interpolateRdBu(1));
+    expect(fill(6, 6)).toBe(influenceCellColour(interior, Math.abs(m0)));
+  });
+
+  it('marks the moved knot’s row, names it, and reads its values in the live line', () => {
+    const { slot, map } = mount(presetState('fig2')!);
+    const row6 = slot.querySelector('g.ks-influence-row[data-k="6"]')!;
+    expect(row6.getAttribute('aria-selected')).toBe('true');
+    expect(row6.getAttribute('aria-label')).toBe('Row P₆, the moved knot, selected');
+    expect(map.getAttribute('aria-activedescendant')).toBe(row6.id);
+    expect(map.getAttribute('role')).toBe('listbox');
+    expect(map.getAttribute('tabindex')).toBe('0');
+    expect(map.getAttribute('aria-label')).toContain('open curve with 11 knots');
+    const live = slot.querySelector('[data-testid="influence-live"]')!;
+    expect(live.getAttribute('aria-live')).toBe('polite');
+    expect(live.textContent).toContain('m₆ = 1.732');
+    expect(live.textContent).toContain('m₅ = −0.4641');
+  });
+
+  it('selects a knot by the arrow keys, Home and End, and by a click on a row', () => {
+    const { slot, map, selected, host } = mount(presetState('fig2')!);
+    expect(key(map, 'ArrowDown')).toBe(false); // handled: default prevented
+    key(map, 'ArrowDown');
+    key(map, 'ArrowUp');
+    key(map, 'Home');
+    key(map, 'ArrowUp'); // already the first knot: nothing to select
+    key(map, 'End');
+    expect(key(map, 'a')).toBe(true); // not the map's key
+    expect(selected).toEqual([7, 8, 7, 1, 11]);
+    expect(host.controller.selected).toBe(11);
+    expect(
+      slot.querySelector('g.ks-influence-row[data-k="11"]')!.getAttribute('aria-selected'),
+    ).toBe('true');
+    // The moved knot stays outlined; the selected row is the live line's.
+    expect(
+      slot.querySelector('g.ks-influence-row[data-k="6"]')!.classList.contains('ks-moved'),
+    ).toBe(true);
+    expect(slot.querySelector('[data-testid="influence-live"]')!.textContent).toMatch(/^Row P₁₁/);
+    slot
+      .querySelector('[data-testid="influence-3-9"]')!
+      .dispatchEvent(new MouseEvent('click', { bubbles: true }));
+    expect(selected.at(-1)).toBe(3);
+  });
+
+  it('redraws its cells only when n, the curve, the end or the window change — not for moved knots', () => {
+    const state = presetState('fig2')!;
+    const { slot, host, part } = mount(state);
+    const cell = slot.querySelector('[data-testid="influence-6-4"]')!;
+    cell.setAttribute('data-value', 'stale');
+    // A drag: other knots, the same n, curve and end: the cells are kept as they are.
+    const moved = state.knots.map((v, j) => v + (j % 3) * 7);
+    host.controller.model = buildModel({ ...state, knots: moved, d: [30, -20] });
+    part.render();
+    expect(cell.getAttribute('data-value')).toBe('stale');
+    // Natural ends: another matrix, drawn again.
+    host.controller.model = buildModel({ ...state, end: 'natural' });
+    part.render();
+    const natural = shiftMultipliers(12, 6, 'open', undefined, 'natural');
+    expect(slot.querySelector('[data-testid="influence-6-4"]')!.getAttribute('data-value')).toBe(
+      String(natural[4]),
+    );
+    expect(slot.querySelector('[data-testid="influence-caption"]')!.textContent).toContain(
+      'P₁ moves its Q₁ by 1',
+    );
+  });
+
+  it('shows the closed Fig. 3 whole, checked against the cyclic dense inverse, without ends', () => {
+    const { slot } = mount(presetState('fig3')!);
+    expect(slot.querySelectorAll('[data-testid^="influence-"][data-value]').length).toBe(12 * 12);
+    for (const k of [0, 6, 11]) {
+      const rhs = new Array<number>(12).fill(0);
+      rhs[k] = 6;
+      const m = denseSolve(denseMatrix(11, 'closed'), rhs);
+      for (let i = 0; i <= 11; i++) {
+        const v = Number(
+          slot.querySelector(`[data-testid="influence-${k}-${i}"]`)!.getAttribute('data-value'),
+        );
+        expect(Math.abs(v - m[i]!)).toBeLessThan(1e-12);
+      }
+    }
+    expect(slot.querySelector('[data-testid="influence-caption"]')!.textContent).toContain(
+      'A closed curve has no ends',
+    );
+  });
+
+  it('shows a window of 60 × 60 around the selected knot of a long curve and says which', () => {
+    const { slot, selected, map } = mount(presetState('wave-1000')!);
+    const cells = slot.querySelectorAll('[data-testid^="influence-"][data-value]');
+    expect(cells.length).toBe(3600);
+    expect(slot.querySelector('[data-testid="influence-470-470"]')).not.toBeNull();
+    expect(slot.querySelector('[data-testid="influence-529-529"]')).not.toBeNull();
+    expect(slot.querySelector('[data-testid="influence-469-470"]')).toBeNull();
+    const note = slot.querySelector<HTMLElement>('[data-testid="influence-window"]')!;
+    expect(note.hidden).toBe(false);
+    expect(note.textContent).toContain('P₄₇₀ … P₅₂₉');
+    expect(note.textContent).toContain('1000 knots');
+    // ↓ keeps the window while the selected row stays 5 rows inside it (no cell redrawn) …
+    const kept = slot.querySelector('[data-testid="influence-500-500"]')!;
+    kept.setAttribute('data-value', 'kept');
+    for (let j = 0; j < 24; j++) key(map, 'ArrowDown');
+    expect(selected.at(-1)).toBe(524);
+    expect(kept.getAttribute('data-value')).toBe('kept');
+    expect(note.textContent).toContain('P₄₇₀ … P₅₂₉');
+    // … and re-centres it on the row when it comes nearer the edge.
+    key(map, 'ArrowDown');
+    expect(note.textContent).toContain('P₄₉₅ … P₅₅₄');
+    expect(
+      slot.querySelector('[data-testid="influence-525-554"]')!.getAttribute('data-value'),
+    ).toBe(String(shiftMultipliers(1001, 525, 'open')[554]));
+    selected.length = 0;
+    // End: the window follows to the last 60 rows.
+    key(map, 'End');
+    expect(selected).toEqual([1000]);
+    expect(
+      slot.querySelector('[data-testid="influence-1000-1001"]')!.getAttribute('data-value'),
+    ).toBe(String(shiftMultipliers(1001, 1000, 'open')[1001]));
+    expect(slot.querySelector('[data-testid="influence-window"]')!.textContent).toContain(
+      'P₉₄₁ … P₁₀₀₀',
+    );
+  }, 30_000); // happy-dom takes seconds to draw the 3,600 cells of each of three windows
+
+  it('speaks Japanese with 、 and 。', () => {
+    const { slot } = mount(presetState('fig2')!, 'ja');
+    expect(slot.querySelector('h2')!.textContent).toBe('影響行列');
+    const live = slot.querySelector('[data-testid="influence-live"]')!.textContent!;
+    expect(live).toContain('m₅ = −0.4641、m₆ = 1.732');
+    expect(slot.querySelector('[data-testid="influence-caption"]')!.textContent).toContain(
+      '逆行列は密',
+    );
+  });
+});
