@@ -2,22 +2,18 @@
 // site (dist/, as a teacher hosts it) takes to open a big curve, against Fig. 2 in the same run and
 // against a JSXGraph board with as many points and its spline. For each load, in a fresh browser
 // context: the time from navigation start to the first frame with the curve drawn, the DOM's
-// elements (open shadow roots included), the JS heap after a GC, the longest task and the blocking
+// elements (the page's, open shadow roots included, and the figure's own), the JS heap after a
+// GC, the longest task and the blocking
 // time (Σ of each long task's part over 50 ms) until the page has been quiet for a second, and the
 // page's knotshift:parse/solve/draw measures where it records them. Then knot k = n/2 is dragged
 // with the mouse at once by 30 px, and every hooked control point is checked against
 // ctrl-before-i + m_i·ΔP. A program, not a test: the machine is shared and noisy, read the ratios.
 //
-// dist/ is always rebuilt first (`npm run build`, ~15 s), so the figures are of the code in the
+// dist/ is always rebuilt first (`npm run build`, ~30 s), so the figures are of the code in the
 // tree; --no-build measures dist/ as it is. The JSXGraph page (bench/jsxgraph.html) is built by
-// Vite into a temporary directory, so both sides are production bundles.
-import { execSync } from 'node:child_process';
-import { existsSync, mkdtempSync, rmSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import path from 'node:path';
-import { fileURLToPath } from 'node:url';
+// Vite into a temporary directory, so both sides are production bundles (bench/site.ts).
+// The targets (issue 14's times, issue 23's DOM and opening) print `ok` or `FAIL (value)`.
 import { type Browser, type CDPSession, chromium, type Page } from '@playwright/test';
-import { build, type PreviewServer, preview } from 'vite';
 import { CHROMIUM_ARGS, chromiumPath } from '../playwright.config.ts';
 import { presetState } from '../src/model/presets.ts';
 import { type Curve, firstIndex, nFromKnotCount, shiftMultipliers } from '../src/spline/index.ts';
@@ -30,8 +26,8 @@ import {
   whenQuiet,
 } from './loadProbe.ts';
 import { median } from './measure.ts';
+import { benchSite } from './site.ts';
 
-const ROOT = path.dirname(path.dirname(fileURLToPath(import.meta.url)));
 const arg = (name: string) => {
   const i = process.argv.indexOf(`--${name}`);
   return i < 0 ? undefined : process.argv[i + 1];
@@ -46,6 +42,23 @@ const QUIET = 1000; // the page is "open" once no long task ran for this long
 const PHASES = ['knotshift:parse', 'knotshift:solve', 'knotshift:draw'];
 const TOLERANCE = 1e-9; // model units, for ctrl-after-i against ctrl-before-i + m_i ΔP
 const DRAG: [number, number] = [18, -24]; // px, 30 px up and right
+
+// Issue 23's targets. The figure draws every knot's marks up to 2,000 knots (DENSE), a window of
+// them above; the tables, plots and teaching parts show windows around k. On 2026-12-23 (built
+// site, Fig. 2 → 100 → 1,000 → 10,000 knots): the figure held 155 → 770 → 7,068 → 235 elements,
+// the page 3,569 → 7,945 → 14,210 → 7,359, of which the influence part's window 247 → 3,856 → … →
+// 3,838. The constants bound those windows with some room (a part may grow a little), so that a
+// part drawing per knot (the figure below DENSE today) fails and a bounded window passes.
+/** The figure's DOM (its svg and everything in it), in elements, at any n. */
+const FIGURE_DOM = 1000;
+/** The page's DOM beyond Fig. 2's page measured in the same run, in elements, at any n. */
+const PAGE_EXTRA = 4500;
+/** From one knot count to the next bigger one, the most either DOM may grow, in elements. */
+const GROWTH = 100;
+/** Opening Fig. 2 or a 100-knot link: no task longer than this, in ms. */
+const OPEN_TASK = 200;
+/** Fig. 2's knotshift:draw, in ms. */
+const FIG2_DRAW = 100;
 
 /** One figure to open: its link (the hash), and what it holds, for the drag check. */
 interface Case {
@@ -85,6 +98,7 @@ function preset(id: string): Case {
 interface Load {
   drawn: number;
   elements: number;
+  figure: number;
   heap: number;
   longest: number;
   blocking: number;
@@ -131,6 +145,7 @@ async function figures(page: Page, cdp: CDPSession, since: number, deadline: num
   return {
     drawn: f.probe.drawn!,
     elements: f.elements,
+    figure: f.figure,
     heap: usedSize,
     longest: Math.max(0, ...tasks.map(([, d]) => d)),
     blocking: tasks.reduce((a, [, d]) => a + Math.max(0, d - 50), 0),
@@ -265,7 +280,7 @@ const phases = (m: Record<string, number>) =>
 
 function describe(who: string, id: string, r: number, l: Load): void {
   console.log(
-    `${who.padEnd(9)} ${id.padEnd(12)} #${r + 1}: drawn ${s(l.drawn).padStart(8)}, quiet ${s(l.quiet).padStart(8)}, DOM ${int(l.elements).padStart(8)}, heap ${mb(l.heap).padStart(9)}, longest task ${int(l.longest).padStart(7)} ms (${l.tasks} long, blocking ${int(l.blocking)} ms)${who === 'knotshift' ? `; ${phases(l.measures)}` : ''}`,
+    `${who.padEnd(9)} ${id.padEnd(12)} #${r + 1}: drawn ${s(l.drawn).padStart(8)}, quiet ${s(l.quiet).padStart(8)}, DOM ${int(l.elements).padStart(7)} (figure ${int(l.figure).padStart(6)}), heap ${mb(l.heap).padStart(9)}, longest task ${int(l.longest).padStart(7)} ms (${l.tasks} long, blocking ${int(l.blocking)} ms)${who === 'knotshift' ? `; ${phases(l.measures)}` : ''}`,
   );
 }
 
@@ -275,35 +290,7 @@ function describeDrag(c: Case, d: DragCheck): string {
   return `drag ${c.id}: knot-${c.k} by its ${d.how}, ${d.movedDuring ? 'moved during the drag' : 'did NOT move during the drag'}; busy ${s(d.busyAfterUp)} after pointerup; ΔP = (${d.dP.map((v) => v.toFixed(3)).join(', ')}); ${int(d.checked)} control points checked of ${int(d.hooks)} ctrl-after hooks (n + 1 = ${int(nFromKnotCount(c.count, c.curve) + 1)}), worst |Q − (Q₀ + mᵢΔP)| = ${err}${d.note ? ` — ${d.note}` : ''}`;
 }
 
-// Build: the site as a teacher hosts it, and the JSXGraph page as a production bundle beside it.
-if (!process.argv.includes('--no-build') || !existsSync(path.join(ROOT, 'dist/index.html'))) {
-  console.log('npm run build …');
-  execSync('npm run build', { cwd: ROOT, stdio: ['ignore', 'ignore', 'inherit'] });
-}
-const jsxDir = mkdtempSync(path.join(tmpdir(), 'knotshift-bench-load-'));
-await build({
-  configFile: false,
-  root: ROOT,
-  base: './',
-  logLevel: 'error',
-  build: {
-    outDir: jsxDir,
-    emptyOutDir: true,
-    target: 'es2022',
-    rolldownOptions: { input: path.join(ROOT, 'bench/jsxgraph.html') },
-  },
-});
-const serve = async (outDir?: string): Promise<[PreviewServer, string]> => {
-  const server = await preview({
-    ...(outDir ? { configFile: false, root: ROOT, build: { outDir } } : { root: ROOT }),
-    preview: { host: '127.0.0.1', port: 0, strictPort: true },
-    logLevel: 'error',
-  });
-  const { port } = server.httpServer.address() as { port: number };
-  return [server, `http://127.0.0.1:${port}`];
-};
-const [site, base] = await serve();
-const [jsxSite, jsxBase] = await serve(jsxDir);
+const { site: base, bench, close } = await benchSite(!process.argv.includes('--no-build'));
 const browser = await chromium.launch({ executablePath: chromiumPath(), args: CHROMIUM_ARGS });
 
 const cases: Case[] = [preset('fig2')];
@@ -316,7 +303,7 @@ const ks = new Map<string, Runs>(cases.map((c) => [c.id, { loads: [] }]));
 const jx = new Map<string, Runs>(cases.map((c) => [c.id, { loads: [] }]));
 // A warm-up load of each page, not counted: the first context of a browser pays for its start.
 await load(browser, `${base}/index.html?warm#preset=fig2`, 'knotshift', null);
-await load(browser, `${jsxBase}/bench/jsxgraph.html?n=100&warm`, 'jsxgraph', null);
+await load(browser, `${bench}/jsxgraph.html?n=100&warm`, 'jsxgraph', null);
 const started = Date.now();
 console.log(
   `${REPS} loads each (${REPS_100K} of 100,000 knots), a limit of ${LIMIT / 1000} s per load; quiet = no long task for ${QUIET} ms`,
@@ -331,7 +318,7 @@ for (let r = 0; r < REPS; r++) {
       const url =
         who === 'knotshift'
           ? `${base}/index.html?n=${c.count}&r=${r}#${c.hash}`
-          : `${jsxBase}/bench/jsxgraph.html?n=${c.count}&r=${r}`;
+          : `${bench}/jsxgraph.html?n=${c.count}&r=${r}`;
       const out = await load(browser, url, who, who === 'knotshift' && r === 0 ? c : null);
       if (out.load) {
         runs.loads.push(out.load);
@@ -359,14 +346,14 @@ const cell = (v: number, f: (v: number) => string, w: number) =>
   (Number.isNaN(v) ? '—' : f(v)).padStart(w);
 console.log(`\nmedians (Fig. 2 drawn in ${s(fig2)}); the ratio is to Fig. 2's time in this run`);
 console.log(
-  `${'figure'.padEnd(12)} ${'knots'.padStart(7)} | ${'knotshift'.padStart(9)} ${'× Fig. 2'.padStart(8)} ${'DOM'.padStart(8)} ${'heap'.padStart(9)} ${'longest'.padStart(9)} | ${'JSXGraph'.padStart(9)} ${'DOM'.padStart(8)} ${'heap'.padStart(9)} ${'longest'.padStart(9)}`,
+  `${'figure'.padEnd(12)} ${'knots'.padStart(7)} | ${'knotshift'.padStart(9)} ${'× Fig. 2'.padStart(8)} ${'DOM'.padStart(8)} ${'figure'.padStart(7)} ${'heap'.padStart(9)} ${'longest'.padStart(9)} | ${'JSXGraph'.padStart(9)} ${'DOM'.padStart(8)} ${'heap'.padStart(9)} ${'longest'.padStart(9)}`,
 );
 for (const c of cases) {
   const k = ks.get(c.id)!;
   const j = jx.get(c.id)!;
   const left = k.failed
-    ? k.failed.padStart(56)
-    : `${cell(med(k, 'drawn'), s, 9)} ${cell(med(k, 'drawn') / fig2, (v) => `${v.toFixed(1)}×`, 8)} ${cell(med(k, 'elements'), int, 8)} ${cell(med(k, 'heap'), mb, 9)} ${cell(med(k, 'longest'), (v) => `${int(v)} ms`, 9)}`;
+    ? k.failed.padStart(64)
+    : `${cell(med(k, 'drawn'), s, 9)} ${cell(med(k, 'drawn') / fig2, (v) => `${v.toFixed(1)}×`, 8)} ${cell(med(k, 'elements'), int, 8)} ${cell(med(k, 'figure'), int, 7)} ${cell(med(k, 'heap'), mb, 9)} ${cell(med(k, 'longest'), (v) => `${int(v)} ms`, 9)}`;
   const right = !c.jsxgraph
     ? ''
     : j.failed
@@ -375,11 +362,14 @@ for (const c of cases) {
   console.log(`${c.id.padEnd(12)} ${int(c.count).padStart(7)} | ${left} | ${right}`);
 }
 
-// The targets of issue 14.
-const verdict = (ok: boolean | null) => (ok === null ? 'n/a ' : ok ? 'pass' : 'FAIL');
+/** Prints one target: `ok (value)` when it holds, else `FAIL (value)` (or why there is none). */
+const target = (what: string, ok: boolean, shown: string) =>
+  console.log(`  ${what.padEnd(72)} ${ok ? 'ok' : 'FAIL'} (${shown})`);
+const opened = (k: Runs): boolean => !k.failed && k.loads.length > 0;
+
+// Issue 14's: big curves open in a time proportional to Fig. 2's, never locking the page, and
+// drag at once.
 console.log('\ntargets (issue 14)');
-const target = (what: string, ok: boolean | null, shown: string) =>
-  console.log(`  ${verdict(ok)}  ${what.padEnd(60)} ${shown}`);
 for (const [id, ratio] of [
   ['link-10000', 3],
   ['loop-10000', 3],
@@ -388,19 +378,17 @@ for (const [id, ratio] of [
   const k = ks.get(id);
   if (!k) continue;
   const t = med(k, 'drawn') / fig2;
-  const dom = med(k, 'elements');
   const longest = med(k, 'longest');
-  const opened = !k.failed && !Number.isNaN(t);
+  const open = opened(k) && !Number.isNaN(t);
   target(
     `${id}: drawn within ${ratio}× Fig. 2`,
-    opened && t <= ratio,
-    opened ? `${t.toFixed(1)}×` : k.failed!,
+    open && t <= ratio,
+    open ? `${t.toFixed(1)}×` : k.failed!,
   );
-  target(`${id}: at most 3,000 DOM elements`, opened && dom <= 3000, opened ? int(dom) : '—');
   target(
     `${id}: no task longer than 1 s`,
-    opened && longest <= 1000,
-    opened ? `${int(longest)} ms` : '—',
+    open && longest <= 1000,
+    open ? `${int(longest)} ms` : k.failed!,
   );
   const d = k.drag;
   const dragOk = d
@@ -408,14 +396,81 @@ for (const [id, ratio] of [
     : false;
   target(
     `${id}: knot dragged at once, its control points by mᵢΔP`,
-    opened ? dragOk : false,
+    open && dragOk,
     d
       ? `${d.how === 'no handle' ? 'no handle' : `${int(d.checked)} checked, worst ${Number.isNaN(d.worst) ? '—' : d.worst.toExponential(1)}`}${d.note ? `, ${d.note}` : ''}`
-      : (k.dragFailed ?? '—'),
+      : (k.dragFailed ?? k.failed ?? '—'),
   );
 }
+
+// Issue 23's: the DOM bounded by constants, not growing with n; opening the small figures fast.
+console.log('\ntargets (issue 23)');
+const fig2Runs = ks.get('fig2')!;
+const fig2Page = med(fig2Runs, 'elements');
+const dom = cases.filter((c) => c.id !== 'fig2');
+for (const c of dom) {
+  const k = ks.get(c.id)!;
+  const v = med(k, 'figure');
+  target(
+    `${c.id}: the figure's DOM ≤ ${int(FIGURE_DOM)} elements`,
+    opened(k) && v <= FIGURE_DOM,
+    opened(k) ? int(v) : k.failed!,
+  );
+}
+for (const c of dom) {
+  const k = ks.get(c.id)!;
+  const v = med(k, 'elements');
+  target(
+    `${c.id}: the page's DOM ≤ Fig. 2's page (${int(fig2Page)}) + ${int(PAGE_EXTRA)} elements`,
+    opened(k) && opened(fig2Runs) && v <= fig2Page + PAGE_EXTRA,
+    opened(k) ? `${int(v)}, +${int(v - fig2Page)}` : k.failed!,
+  );
+}
+// The links by knot count: each step up may add at most GROWTH elements to either DOM.
+const links = SIZES.map((n) => [n, ks.get(`link-${n}`)!] as const).sort((a, b) => a[0] - b[0]);
+for (const [key, what] of [
+  ['figure', "the figure's DOM"],
+  ['elements', "the page's DOM"],
+] as const) {
+  let worst = Number.NEGATIVE_INFINITY;
+  let where = '';
+  let all = links.length > 1;
+  for (let i = 1; i < links.length; i++) {
+    const [[n0, a], [n1, b]] = [links[i - 1]!, links[i]!];
+    if (!opened(a) || !opened(b)) {
+      all = false;
+      continue;
+    }
+    const step = med(b, key) - med(a, key);
+    if (step > worst) [worst, where] = [step, `${int(n0)} → ${int(n1)} knots`];
+  }
+  target(
+    `${what} does not grow with n: ≤ +${GROWTH} from one link size to the next`,
+    all && worst <= GROWTH,
+    where
+      ? `${worst >= 0 ? '+' : ''}${int(worst)}, ${where}${all ? '' : '; some did not open'}`
+      : 'not measured',
+  );
+}
+for (const id of ['fig2', 'link-100']) {
+  const k = ks.get(id);
+  if (!k) continue;
+  const v = med(k, 'longest');
+  target(
+    `${id}: opens with no task over ${OPEN_TASK} ms`,
+    opened(k) && v <= OPEN_TASK,
+    opened(k) ? `${int(v)} ms` : k.failed!,
+  );
+}
+const draws = fig2Runs.loads
+  .map((l) => l.measures['knotshift:draw'])
+  .filter((v) => v !== undefined);
+const draw = draws.length ? median(draws) : Number.NaN;
+target(
+  `fig2: knotshift:draw under ${FIG2_DRAW} ms`,
+  draw < FIG2_DRAW,
+  Number.isNaN(draw) ? 'no knotshift:draw measure' : `${int(draw)} ms`,
+);
 console.log(`\n${s(Date.now() - started)} of loads`);
 await browser.close();
-await site.close();
-await jsxSite.close();
-rmSync(jsxDir, { recursive: true, force: true });
+await close();

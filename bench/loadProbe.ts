@@ -68,9 +68,13 @@ export function whenQuiet([quietMs, since]: [number, number]): Promise<number> {
   });
 }
 
-/** Elements in the document, including those inside open shadow roots; and the phase measures. */
+/**
+ * Elements in the document, including those inside open shadow roots; those of the figure (the
+ * `svg[data-testid="figure"]`s, themselves included); and the phase measures.
+ */
 export function pageFigures(): {
   elements: number;
+  figure: number;
   measures: Record<string, number>;
   probe: Probe;
 } {
@@ -87,7 +91,14 @@ export function pageFigures(): {
     if (e.name.startsWith('knotshift:')) measures[e.name] = (measures[e.name] ?? 0) + e.duration;
   }
   const probe = (window as unknown as { __bench: Probe }).__bench;
-  return { elements: count(document), measures, probe };
+  const roots: (Document | ShadowRoot)[] = [document];
+  for (const host of document.querySelectorAll('knot-shift-demo'))
+    if (host.shadowRoot) roots.push(host.shadowRoot);
+  let figure = 0;
+  for (const r of roots)
+    for (const svg of r.querySelectorAll('svg[data-testid="figure"]'))
+      figure += 1 + svg.querySelectorAll('*').length;
+  return { elements: count(document), figure, measures, probe };
 }
 
 /** A knot's place on screen and its data-x/data-y, or why there is none. */
