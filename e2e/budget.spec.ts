@@ -3,12 +3,23 @@
 // local storage — with the largest input each accepts (100,000 knots at full precision, 3.7 M
 // characters; a link Chromium opens holds at most 2 MB, so the opened link has 3 decimals), and
 // a figure restored from storage never locks the page. A buffered 'longtask' observer, installed
-// before any script of the page (and of its frames), records every task over 50 ms. On the built
-// site (dist/, as a teacher hosts it; npm test builds it first). The big inputs of scripts are
-// made inside the page (window.__wave…), as a host's script would: a 100,000-pair argument sent
-// by the test harness would itself be deserialised in one long task of the page.
+// before any script of the page (and of its frames), records every task over 50 ms with its start.
+//
+// Issue 23: the tests measure the input, not the machine. Only the tasks the input under test
+// causes count: a test that first opens a page (Fig. 2, the course page) waits for it to be drawn
+// and quiet (`baseline`) — a cold load of Fig. 2 alone took over 1 s in 9 of about 72 loads on a
+// busy 2-core machine — and a document the input opens (a link, a revisit restoring from storage)
+// counts from its start, since its opening is the input. And a task is held to the budget by its
+// main-thread CPU time (a Chromium trace's thread time, `tdur`), not its wall time: with other
+// test runs on the two cores a 300 ms busy loop took 79 ms of CPU, so wall times measure the
+// neighbours. The observer's wall times are shown beside them. The second of CPU stays the budget:
+// a ReDoS in the link's reader or a 100,000-knot figure drawn in one task takes several (the
+// biggest task of a 100,000-knot link is about 0.35 s). On the built site (dist/, as a teacher
+// hosts it; npm test builds it first).
+// The big inputs of scripts are made inside the page (window.__wave…), as a host's script would: a
+// 100,000-pair argument sent by the test harness would itself be deserialised in one long task.
 import { writeFileSync } from 'node:fs';
-import { expect, type Frame, type Locator, type Page, test } from '@playwright/test';
+import { type Browser, expect, type Frame, type Locator, type Page, test } from '@playwright/test';
 import { PREVIEW_PORT } from '../playwright.config.ts';
 import { formatLink } from '../src/formats/link.ts';
 import { stateToJson } from '../src/formats/stateFile.ts';
@@ -17,10 +28,14 @@ import type { AppState } from '../src/model/state.ts';
 
 test.use({ baseURL: `http://127.0.0.1:${PREVIEW_PORT}` });
 
-/** The rule: no task longer than this, in ms. */
+/** The rule: no task of the input takes more of the main thread's CPU than this, in ms. */
 const LONGEST = 1000;
 /** How long drawing may take in all; a figure that freezes the page for minutes fails on this. */
 const DRAWN_WITHIN = 60_000;
+/** A baseline page is quiet once no long task has run in any frame for this long, in ms. */
+const QUIET = 1000;
+/** The longest wait for a baseline page to be quiet; then the mark is set anyway. */
+const QUIET_WITHIN = 20_000;
 
 /** The largest accepted figure: `count` knots on a wave, full precision (or `digits` decimals). */
 function bigState(count = MAX_KNOTS, digits?: number): AppState {
@@ -35,7 +50,10 @@ function bigState(count = MAX_KNOTS, digits?: number): AppState {
 
 /** What the init script gives every frame: its long tasks, and bigState's wave made in the page. */
 interface Helpers {
-  __longTasks: number[];
+  /** Every task over 50 ms: [startTime, duration], in ms of this frame's clock. */
+  __longTasks: [number, number][];
+  /** performance.now() when the baseline was quiet (`baseline`); unset in a document opened after. */
+  __since?: number;
   /** `count` knots of the wave as `x,y;x,y;…` (full precision, as formatLink writes them). */
   __waveKnots(count: number): string;
   /** The wave as a state given as data (el.state, postMessage). */
@@ -53,7 +71,7 @@ async function observeLongTasks(page: Page): Promise<void> {
     const w = window as unknown as Helpers;
     w.__longTasks = [];
     new PerformanceObserver((list) => {
-      for (const e of list.getEntries()) w.__longTasks.push(Math.round(e.duration));
+      for (const e of list.getEntries()) w.__longTasks.push([e.startTime, Math.round(e.duration)]);
     }).observe({ type: 'longtask', buffered: true });
     const x = (i: number) => i * 0.7310585786300049;
     const y = (i: number) => Math.sin(i / 40) * 12.345678901234567;
@@ -72,16 +90,107 @@ async function observeLongTasks(page: Page): Promise<void> {
   });
 }
 
-/** The long tasks of the page and all its frames so far, longest first. */
-async function longTasks(page: Page): Promise<number[]> {
-  const all: number[] = [];
+/**
+ * The long tasks of the page and all its frames so far, longest first: those the input caused
+ * (started at or after the frame's mark, all of them in a frame without one), and those before.
+ */
+async function longTasks(page: Page): Promise<{ input: number[]; before: number[] }> {
+  const input: number[] = [];
+  const before: number[] = [];
   for (const frame of page.frames()) {
     const tasks = await frame
-      .evaluate(() => (window as unknown as { __longTasks?: number[] }).__longTasks ?? [])
-      .catch(() => [] as number[]);
-    all.push(...tasks);
+      .evaluate(() => {
+        const w = window as unknown as Partial<Helpers>;
+        const since = w.__since ?? Number.NEGATIVE_INFINITY;
+        return (w.__longTasks ?? []).map(([start, ms]) => [start >= since ? 1 : 0, ms]);
+      })
+      .catch(() => [] as number[][]);
+    for (const [counted, ms] of tasks) (counted ? input : before).push(ms!);
   }
-  return all.sort((a, b) => b - a);
+  const longestFirst = (a: number, b: number) => b - a;
+  return { input: input.sort(longestFirst), before: before.sort(longestFirst) };
+}
+
+/**
+ * The baseline is drawn: waits until no frame has had a long task for QUIET ms (its saves, label
+ * passes and other idle work are done), then marks the time in every frame and starts the trace
+ * (startInput); only tasks that start later count. Call it once the baseline's figure is
+ * visible, right before the input.
+ */
+async function baseline(page: Page): Promise<void> {
+  /** Ms since the last long task ended, the least over the frames. */
+  const quietFor = async () => {
+    let least = Number.POSITIVE_INFINITY;
+    for (const frame of page.frames()) {
+      const ms = await frame
+        .evaluate(() => {
+          const tasks = (window as unknown as Partial<Helpers>).__longTasks ?? [];
+          return performance.now() - Math.max(0, ...tasks.map(([s, d]) => s + d));
+        })
+        .catch(() => Number.POSITIVE_INFINITY);
+      least = Math.min(least, ms);
+    }
+    return least;
+  };
+  const end = Date.now() + QUIET_WITHIN;
+  for (let q = await quietFor(); q < QUIET && Date.now() < end; q = await quietFor())
+    await page.waitForTimeout(Math.min(QUIET - q + 50, 500));
+  for (const frame of page.frames())
+    await frame
+      .evaluate(() => {
+        (window as unknown as Helpers).__since = performance.now();
+      })
+      .catch(() => {});
+  await startInput(page);
+}
+
+/** The browser tracing the input, between startInput and inputTasks (or the test's end). */
+let tracing: Browser | null = null;
+
+/** Starts the record of the input's tasks: a trace of every task of the browser's threads. */
+async function startInput(page: Page): Promise<void> {
+  const browser = page.context().browser()!;
+  await browser.startTracing(undefined, { categories: ['toplevel'] });
+  tracing = browser;
+}
+
+interface TraceEvent {
+  name: string;
+  ph: string;
+  pid: number;
+  tid: number;
+  /** Wall time and thread (CPU) time, in µs. */
+  dur?: number;
+  tdur?: number;
+  args?: { name?: string };
+}
+
+/**
+ * Ends the record: every task of a page's main thread (the page and its frames, whatever their
+ * process) over 50 ms of CPU since startInput, as CPU ms, longest first; and whether the trace had
+ * thread times (if not, wall times stand in).
+ */
+async function inputTasks(): Promise<{ cpu: number[]; threadTime: boolean }> {
+  const browser = tracing!;
+  tracing = null;
+  const { traceEvents } = JSON.parse((await browser.stopTracing()).toString()) as {
+    traceEvents: TraceEvent[];
+  };
+  const main = new Set(
+    traceEvents
+      .filter((e) => e.ph === 'M' && e.name === 'thread_name' && e.args?.name === 'CrRendererMain')
+      .map((e) => `${e.pid}:${e.tid}`),
+  );
+  const tasks = traceEvents.filter(
+    (e) =>
+      e.ph === 'X' && e.name === 'ThreadControllerImpl::RunTask' && main.has(`${e.pid}:${e.tid}`),
+  );
+  const threadTime = tasks.some((e) => e.tdur !== undefined);
+  const cpu = tasks
+    .map((e) => Math.round((threadTime ? (e.tdur ?? 0) : (e.dur ?? 0)) / 1000))
+    .filter((ms) => ms > 50)
+    .sort((a, b) => b - a);
+  return { cpu, threadTime };
 }
 
 /** Waits until the widget in `scope` shows `knots` knots, then for the tasks queued after it. */
@@ -110,23 +219,35 @@ async function phases(page: Page): Promise<string> {
   return all.join(', ');
 }
 
+/**
+ * No task the input caused took more than LONGEST ms of CPU; the failure names them, the wall
+ * times of the long tasks (the baseline's own shown apart) and the page's phases.
+ */
 async function expectNoLongTask(page: Page): Promise<void> {
-  const tasks = await longTasks(page);
-  const why = `long tasks (ms): ${tasks.join(', ')}; phases (ms): ${await phases(page)}`;
+  const { cpu, threadTime } = await inputTasks();
+  const { input, before } = await longTasks(page);
+  const why = `tasks of the input over 50 ms, ${threadTime ? 'CPU' : 'wall (no thread times in the trace)'} (ms): ${cpu.join(', ') || 'none'}; their long tasks, wall (ms): ${input.join(', ') || 'none'}; before the input, not counted: ${before.join(', ') || 'none'}; phases (ms): ${await phases(page)}`;
   console.log(`${test.info().title}: ${why}`);
-  expect(tasks[0] ?? 0, why).toBeLessThanOrEqual(LONGEST);
+  expect(cpu[0] ?? 0, why).toBeLessThanOrEqual(LONGEST);
 }
 
-// One at a time: two 100,000-knot loads side by side on a 2-core machine would measure each other.
-test.describe.configure({ mode: 'serial', timeout: DRAWN_WITHIN + 30_000 });
+// One at a time, in order: two 100,000-knot loads side by side on a 2-core machine would measure
+// each other (and one trace at a time per browser). Not 'serial': a failure does not skip the rest.
+test.describe.configure({ mode: 'default', timeout: DRAWN_WITHIN + 30_000 });
 
 test.beforeEach(async ({ page }) => observeLongTasks(page));
+// A test that failed before reading its trace leaves the browser tracing.
+test.afterEach(async () => {
+  if (tracing) await tracing.stopTracing().catch(() => {});
+  tracing = null;
+});
 
 test('link: a 100,000-knot link opens with no long task, measured as parse, solve and draw', async ({
   page,
 }) => {
   const link = formatLink(bigState(MAX_KNOTS, 3));
   expect(link.length).toBeLessThan(2 * 1024 * 1024 - 100); // Chromium opens up to 2 MiB
+  await startInput(page);
   await page.goto(`/#${link}`);
   await drawn(page, page, MAX_KNOTS);
   await expectNoLongTask(page);
@@ -146,6 +267,7 @@ test('link: a 3.7 M-character link through hashchange keeps the figure until it 
 }) => {
   await page.goto('/#preset=fig2');
   await expect(page.getByTestId('knot-6')).toBeVisible();
+  await baseline(page);
   const length = await page.evaluate((count) => {
     const link = `curve=open&knots=${(window as unknown as Helpers).__waveKnots(count)}&k=7`;
     location.hash = link;
@@ -166,6 +288,7 @@ function stateFile(name: string, s: AppState): string {
 test('state file: Load state… with 100,000 knots (4.5 MB)', async ({ page }) => {
   await page.goto('/#preset=fig2');
   await expect(page.getByTestId('knot-6')).toBeVisible();
+  await baseline(page);
   await page.getByTestId('import-json-file').setInputFiles(stateFile('big.json', bigState()));
   await drawn(page, page, MAX_KNOTS);
   await expectNoLongTask(page);
@@ -176,6 +299,7 @@ test('state file: a refused file of 100,001 knots is refused at once, the figure
 }) => {
   await page.goto('/#preset=fig2');
   await expect(page.getByTestId('knot-6')).toBeVisible();
+  await baseline(page);
   await page
     .getByTestId('import-json-file')
     .setInputFiles(stateFile('too-big.json', bigState(MAX_KNOTS + 1)));
@@ -187,6 +311,7 @@ test('state file: a refused file of 100,001 knots is refused at once, the figure
 test('element: attributes of 100,000 knots at connect, then changed', async ({ page }) => {
   await page.goto('/course.html');
   await expect(page.locator('#demo-en').getByTestId('knot-6')).toBeVisible();
+  await baseline(page);
   await page.evaluate((count) => {
     const el = document.createElement('knot-shift-demo');
     el.id = 'big';
@@ -212,6 +337,7 @@ test('element: el.state with 100,000 knots', async ({ page }) => {
   await page.goto('/course.html');
   const el = page.locator('#demo-en');
   await expect(el.getByTestId('knot-6')).toBeVisible();
+  await baseline(page);
   await page.evaluate((count) => {
     const el = document.getElementById('demo-en') as HTMLElement & { state: unknown };
     el.state = (window as unknown as Helpers).__wave(count);
@@ -234,6 +360,7 @@ test('postMessage: knotshift:set with 100,000 knots to the sandboxed embed.html'
   await page.goto('/course.html');
   const frame = page.frameLocator('#demo-frame');
   await expect(frame.getByTestId('knot-6')).toBeVisible();
+  await baseline(page);
   const replies = page.evaluate(
     () =>
       new Promise<string[]>((resolve) => {
@@ -269,6 +396,8 @@ async function store(page: Page, extra: Record<string, string>): Promise<void> {
     },
     [MAX_KNOTS, extra] as const,
   );
+  // Every visit after this is the input.
+  await baseline(page);
 }
 
 /** Opens the page without a link, so it restores from storage. */

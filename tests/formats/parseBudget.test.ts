@@ -36,6 +36,8 @@ function best<T>(f: () => T, runs = 3): { ms: number; value: T } {
 // The rule's own second: each reader takes tens of ms on a quiet machine, and still passes with
 // this machine's other work running (timings then grow several-fold).
 const BUDGET = 1000;
+/** Timed pairs for a relative assertion (odd, so that the median is one of them). */
+const PAIRS = 9;
 
 describe('the largest accepted input is read exactly, within the budget', () => {
   const s = biggest();
@@ -64,11 +66,25 @@ describe('the largest accepted input is read exactly, within the budget', () => 
   });
 
   it('the check that a state solves runs the two solves, not the whole model', () => {
-    // Every reader asks it; a whole buildModel (both sets of D_i) took ~150 ms at this size.
-    const check = best(() => unsolvable(s), 5);
-    const whole = best(() => buildModel(s), 5);
-    expect(check.value).toBeNull();
-    expect(check.ms).toBeLessThan(whole.ms / 2);
+    // Every reader asks it; a whole buildModel (both sets of D_i) takes ~100–200 ms at this size,
+    // the check a tenth to a third of that on a busy 2-core machine. Timed in pairs, check then
+    // whole, so the machine's noise of the moment hits both; the median of the pairs' ratios
+    // ignores a pair that a neighbour's burst landed on. A check that builds the whole model
+    // gives a ratio of about 1 and fails.
+    const ratios: number[] = [];
+    buildModel(s); // warm-up, not timed
+    for (let r = 0; r < PAIRS; r++) {
+      const check = best(() => unsolvable(s), 1);
+      const whole = best(() => buildModel(s), 1);
+      expect(check.value).toBeNull();
+      ratios.push(check.ms / whole.ms);
+    }
+    ratios.sort((a, b) => a - b);
+    const mid = ratios[PAIRS >> 1]!;
+    expect(
+      mid,
+      `check ÷ whole per pair: ${ratios.map((v) => v.toFixed(2)).join(', ')}`,
+    ).toBeLessThan(0.5);
   });
 });
 
