@@ -137,3 +137,8 @@ export function residual(
   }
   return worst;
 }
+
+/** The number a person reads in a shown text: the view writes its minus sign as U+2212. */
+export function shownNumber(text: string): number {
+  return Number(text.replace('\u2212', '-'));
+}

@@ -10,6 +10,7 @@ import { buildModel } from '../../src/model/model.ts';
 import { presetState } from '../../src/model/presets.ts';
 import { segmentDifferences, shiftMultipliers } from '../../src/spline/index.ts';
 import { Tables } from '../../src/view/panels/tables.ts';
+import { shownNumber } from '../helpers.ts';
 
 /** Open, n = 12 (11 knots) near (1000, 1000), knot 6 moved by |ΔP| = 1e−6. */
 function tinyMove() {
@@ -64,9 +65,9 @@ describe('measured values under cancellation (|ΔP| = 1e−6, coordinates near 1
     const { t1, t2, cells } = drawn(model);
     expect(cells.length).toBe(13 + 10);
     for (const c of cells) {
-      expect(c.shown, c.id).toMatch(new RegExp(`^-?\\d+\\.\\d{${decimals}}$`));
+      expect(c.shown, c.id).toMatch(new RegExp(`^−?\\d+\\.\\d{${decimals}}$`));
       // To the digits shown: within one unit of the last one.
-      expect(Math.abs(Number(c.shown) - c.exact), c.id).toBeLessThanOrEqual(10 ** -decimals);
+      expect(Math.abs(shownNumber(c.shown) - c.exact), c.id).toBeLessThanOrEqual(10 ** -decimals);
     }
     for (const el of [t1, t2]) {
       const note = el.querySelector('[data-testid="measured-precision"]')!;
@@ -80,8 +81,8 @@ describe('measured values under cancellation (|ΔP| = 1e−6, coordinates near 1
     expect(measuredDecimals(fig2)).toBe(6);
     const { t1, cells } = drawn(fig2);
     for (const c of cells) {
-      expect(c.shown).toMatch(/^-?\d+\.\d{6}$/);
-      expect(Math.abs(Number(c.shown) - c.exact), c.id).toBeLessThanOrEqual(1e-6);
+      expect(c.shown).toMatch(/^−?\d+\.\d{6}$/);
+      expect(Math.abs(shownNumber(c.shown) - c.exact), c.id).toBeLessThanOrEqual(1e-6);
     }
     expect(t1.querySelector('[data-testid="measured-precision"]')).toBeNull();
   });

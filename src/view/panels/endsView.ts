@@ -3,8 +3,9 @@ import { en, type Messages } from '../../i18n/index.ts';
 import { type EndsRow, endsCompared } from '../../model/ends.ts';
 import type { Model } from '../../model/model.ts';
 import { ENDS, openCentreLimit } from '../../spline/index.ts';
+import { fixedOrNone } from '../format.ts';
 
-const f4 = (v: number | null) => (v === null ? '—' : v.toFixed(4).replace('-', '−'));
+const f4 = (v: number | null) => fixedOrNone(v, 4);
 
 /**
  * "Ends compared" (issue 11): a disclosure under Table 1 that lays the three end conditions' m_i

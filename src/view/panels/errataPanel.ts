@@ -1,6 +1,6 @@
-import { format } from 'd3-format';
 import { en, type Messages } from '../../i18n/index.ts';
 import { type Erratum, type ErratumCheck, errata } from '../../spline/index.ts';
+import { scientific } from '../format.ts';
 import { mathNode } from '../math.ts';
 
 /** The errata panel; its checks run the first time it is shown (or on `runChecks`). */
@@ -16,14 +16,12 @@ export interface ErrataPanel {
 // Below this the corrected form agrees with the exact solve to rounding; above it what is left is
 // the paper's own approximation (it treats the eliminated diagonal as 2 + √3).
 const ROUNDING = 1e-9;
-const sci = format('.1e');
-
-/** An error size as `4.3e-1` (one decimal, scientific), `0` for none. */
+/** An error size as `4.3e−1` (one decimal, scientific), `0` for none. */
 export function formatError(x: number): string {
-  return x === 0 ? '0' : sci(x);
+  return x === 0 ? '0' : scientific(x, 1);
 }
 
-/** The check result in words: "printed off by 4.3e-1, corrected off by 1.7e-4 (the paper's own approximation)". */
+/** The check result in words: "printed off by 4.3e−1, corrected off by 1.7e−4 (the paper's own approximation)". */
 export function describeCheck(
   check: ErratumCheck,
   strings: Messages['errataPanel'] = en.errataPanel,

@@ -1,9 +1,9 @@
-import { format } from 'd3-format';
 import { en, type Messages } from '../../i18n/index.ts';
 import { sentenceGap } from '../../i18n/lang.ts';
 import { type Finding, findings } from '../../model/findings.ts';
 import { FORMULAS } from '../../model/formulas.ts';
 import type { Curve, End } from '../../spline/index.ts';
+import { fixed, scientific, significant } from '../format.ts';
 import { mathNode } from '../math.ts';
 
 /** The findings panel: call `update` whenever the curve, n or the moved knot changes. */
@@ -24,20 +24,16 @@ export interface FindingsPanel {
   destroy(): void;
 }
 
-const fixed = format('.4r');
-const scientific = format('.2e');
-
-/** A number for people: 4 significant digits, scientific below 0.001 (d3-format's minus sign). */
+/** A number for people: 4 significant digits, scientific below 0.001 and from 10⁴. */
 export function formatNumber(x: number): string {
   if (x === 0) return '0';
   const a = Math.abs(x);
-  return a < 1e-3 || a >= 1e4 ? scientific(x) : fixed(x);
+  return a < 1e-3 || a >= 1e4 ? scientific(x, 2) : significant(x, 4);
 }
 
 // `{name}` is a number; `_{…}` a subscript that may hold `{name}`s (see findings.ts en.findingsPanel).
 const TOKEN = /_\{((?:[^{}]|\{\w+\})*)\}|\{(\w+)\}/g;
 
-const precise = format('.7r');
 /** The centre finding's multipliers, shown to 7 significant digits. */
 const PRECISE = new Set(['mk', 'printed', 'limit', 'sqrt3']);
 
@@ -52,10 +48,11 @@ export function valueText(
   if (v === undefined) throw new Error(`finding ${finding.id}: no number for {${name}}`);
   // A number stated with the decimals of its source (the paper's "≈ 1.73"), not more.
   const decimals = finding.decimals[name];
-  if (typeof v === 'number' && decimals !== undefined) return format(`.${decimals}f`)(v);
+  if (typeof v === 'number' && decimals !== undefined) return fixed(v, decimals);
   // The end cases differ from the print in the 4th decimal (90/71 = 1.267606 against 3 − √3 =
   // 1.267949): four significant digits would show them equal, hiding the very point.
-  if (typeof v === 'number' && finding.id === 'centre' && PRECISE.has(name)) return precise(v);
+  if (typeof v === 'number' && finding.id === 'centre' && PRECISE.has(name))
+    return significant(v, 7);
   if (typeof v === 'number') return formatNumber(v);
   return v.length ? v.map(formatNumber).join(S.listSeparator) : S.emptyList;
 }

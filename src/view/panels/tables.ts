@@ -11,17 +11,19 @@ import {
 import type { Model } from '../../model/model.ts';
 import { round4, segmentControlIndices } from '../../spline/index.ts';
 import type { Compare } from '../figure/compare.ts';
+import { fixed, fixedOrNone, NONE, percent, scientific, significant } from '../format.ts';
+
+const f6 = (v: number | null | undefined) => fixedOrNone(v, 6);
+const f4 = (v: number | null | undefined) => fixedOrNone(v, 4);
+/** A size in a sentence: one decimal, scientific, no "+" in the exponent (1.2e−6). */
+const e1 = (v: number) => scientific(v, 1, { plus: false });
 
 /** Rows shown at most; longer tables show a window around k and summarise the rest. */
 export const TABLE_WINDOW = 12;
 
-const f6 = (v: number | null | undefined) => (v === null || v === undefined ? '—' : v.toFixed(6));
-const f4 = (v: number | null | undefined) => (v === null || v === undefined ? '—' : v.toFixed(4));
 const attr = (v: number | null | undefined) => (v === null || v === undefined ? '' : String(v));
 /** The largest |coordinate| of a buffer (the scale of the figure's rounding). */
 const maxAbs = (a: Float64Array) => a.reduce((m, v) => Math.max(m, Math.abs(v)), 0);
-/** Four decimals with a true minus sign, for sentences. */
-const f4s = (v: number) => v.toFixed(4).replace('-', '−');
 
 interface Row {
   /** Paper index (i for m, segment index for D). */
@@ -197,7 +199,6 @@ export class Tables {
     }
     if (note.dataset.decimals === String(decimals)) return;
     note.dataset.decimals = String(decimals);
-    const e1 = (v: number) => v.toExponential(1).replace('e+', 'e').replace('-', '−');
     const scale = Math.max(...[model.knotsBefore, model.knotsAfter].flatMap((a) => maxAbs(a)));
     note.textContent = this.strings.measuredDigits(
       decimals,
@@ -217,7 +218,7 @@ export class Tables {
     if (!tr) return;
     // The last cell: Table 2 has one column more ("from printed Table 1") than Table 1.
     const cell = tr.cells[tr.cells.length - 1]!;
-    const text = v === null || decimals < 0 ? '—' : v.toFixed(decimals);
+    const text = v === null || decimals < 0 ? NONE : fixed(v, decimals);
     if (cell.textContent === text && tr.hasAttribute('data-measured')) return;
     tr.setAttribute('data-measured', attr(v));
     cell.textContent = text;
@@ -302,7 +303,7 @@ export class Tables {
       } else if (pr !== null && round4(e) !== pr) {
         const slip = p !== null && round4(p) !== pr;
         // Seven decimals: the print, the exact value and the formula differ in the 4th–7th.
-        const f7 = (v: number) => v.toFixed(7);
+        const f7 = (v: number) => fixed(v, 7);
         const reason = this.strings.differs(
           f4(pr),
           f7(e),
@@ -336,7 +337,7 @@ export class Tables {
         .attr('class', 'ks-more')
         .append('td')
         .attr('colspan', columns)
-        .text(this.strings.more(hidden, outside.toExponential(1)));
+        .text(this.strings.more(hidden, scientific(outside, 1)));
     }
     // Table 1's rows run i = 0…n beside a knot count that differs from n: say why, once.
     if (kind === 'm')
@@ -367,8 +368,7 @@ export class Tables {
   private compareNote(model: Model): void {
     const f = compareFacts(model);
     if (!f) return;
-    const pct = (d: number) => (d === 1 ? '1' : `${(100 * d).toFixed(d < 1e-3 ? 3 : 1)} %`);
-    const e1 = (v: number) => v.toExponential(1).replace('e+', 'e').replace('-', '−');
+    const pct = (d: number) => (d === 1 ? '1' : percent(d, d < 1e-3 ? 3 : 1));
     select(this.table2)
       .append('p')
       .attr('class', 'ks-table-note')
@@ -381,7 +381,7 @@ export class Tables {
           f.segments,
           f.bChanged,
           f.third ? pct(f.third.d) : null,
-          f.crJump.jump.toPrecision(3),
+          significant(f.crJump.jump, 3),
           f.crJump.k,
           e1(f.bJump),
         ) + (model.curve === 'open' ? ` ${this.strings.crOpenEnds}` : ''),
@@ -401,7 +401,7 @@ export class Tables {
       .map((c) => (model.curve === 'open' ? Math.min(Math.max(c, 1), model.n - 1) : c))
       .filter((c, at, all) => all.indexOf(c) === at)
       .filter((c) => round4(model.exact!.m[c]!) !== table1[c])
-      .map((c) => S.slip(c, f4s(table1[c]!), f4s(round4(model.exact!.m[c]!))));
+      .map((c) => S.slip(c, f4(table1[c]!), f4(round4(model.exact!.m[c]!))));
     return S.fromTable1(f4(printed), f6(fromPrinted), f6(exact), slips);
   }
 }

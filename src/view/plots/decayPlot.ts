@@ -8,13 +8,13 @@ import {
 } from 'd3-shape';
 import { en, type Messages } from '../../i18n/index.ts';
 import { CLASSES, classNameOf, classOf } from '../encoding.ts';
+import { readable } from '../format.ts';
 import {
   createFrame,
   decayIndices,
   drawAxes,
   drawLegendAndCaption,
   el,
-  fmtValue,
   isClipped,
   joinMarks,
   type LegendEntry,
@@ -153,10 +153,10 @@ function ariaLabel(d: DecayPlotData, S: Messages['decayPlot']): string {
     (i, j) => i >= 0 && i <= d.n && (d.curve === 'open' || count > 2 * (j + 1)),
   );
   const values = near.map((i) => d.exact[i]!);
-  const ratio = values.length === 2 ? fmtValue(Math.abs(values[1]! / values[0]!)) : null;
+  const ratio = values.length === 2 ? readable(Math.abs(values[1]! / values[0]!)) : null;
   const signs = [d.exact[d.k]!, ...values].map(Math.sign);
   const flips = signs.length > 1 && signs.every((s, j) => j === 0 || s === -signs[j - 1]!);
-  const [head, peak] = [S.head(d.curve, d.n, d.k), fmtValue(d.exact[d.k]!, 4)];
-  const near2 = values.map((v) => fmtValue(v));
+  const [head, peak] = [S.head(d.curve, d.n, d.k), readable(d.exact[d.k]!, 4)];
+  const near2 = values.map((v) => readable(v));
   return S.aria(head, d.k, peak, near2, ratio, flips);
 }

@@ -2,13 +2,13 @@ import { symbol, symbolDiamond } from 'd3-shape';
 import { en, type Messages } from '../../i18n/index.ts';
 import { overshoots } from '../../model/rules.ts';
 import { CLASSES, classNameOf, classOf } from '../encoding.ts';
+import { readable } from '../format.ts';
 import {
   createFrame,
   differencesIndices,
   drawAxes,
   drawLegendAndCaption,
   el,
-  fmtValue,
   isClipped,
   joinMarks,
   type LegendEntry,
@@ -122,7 +122,7 @@ export function createDifferencesPlot(
     const overAll = Array.from(d.exact, (v, j) => ({ i: j + first, v })).filter((p) =>
       overshoots(p.v),
     );
-    const list = overAll.slice(0, 3).map((p) => S.overItem(p.i, fmtValue(p.v, 6)));
+    const list = overAll.slice(0, 3).map((p) => S.overItem(p.i, readable(p.v, 6)));
     if (list.length) lines.push(S.overNote(list.join(', ')));
     drawLegendAndCaption(frame, legend, lines);
     const aria = ariaLabel(d, S);
@@ -158,14 +158,14 @@ function ariaLabel(d: DifferencesPlotData, S: Messages['differencesPlot']): stri
   const away = above < far ? above + 1 : null;
   const adj = [d.k - 1, d.k].flatMap((i) => {
     const v = at(i);
-    return v === undefined ? [] : [`D_${closed ? (i + count) % count : i} = ${fmtValue(v, 4)}`];
+    return v === undefined ? [] : [`D_${closed ? (i + count) % count : i} = ${readable(v, 4)}`];
   });
   const step = closed || d.first + count - 1 - d.k >= d.k - d.first ? 1 : -1; // the longer side
   const from = step > 0 ? d.k + 1 : d.k - 2;
   // Only segments at distance 2, 3, 4: a short loop would bring back ones already listed.
   const then = [0, 1, 2].flatMap((t) => {
     const j = (closed ? (from + step * t + count) % count : from + step * t) - d.first;
-    return j >= 0 && j < count && dist(j) === t + 2 ? [fmtValue(d.exact[j]!)] : [];
+    return j >= 0 && j < count && dist(j) === t + 2 ? [readable(d.exact[j]!)] : [];
   });
   return S.aria(S.head(d.curve, d.n, d.k), adj, d.k, then, away);
 }

@@ -1,7 +1,7 @@
 import { axisBottom, axisLeft } from 'd3-axis';
-import { format } from 'd3-format';
 import { type ScaleLinear, type ScaleLogarithmic, scaleLinear, scaleLog } from 'd3-scale';
 import { type BaseType, type Selection, select } from 'd3-selection';
+import { scientific, significant } from '../format.ts';
 
 /** A d3 selection of one element with no bound data, the unit every plot layer is built from. */
 export type Sel<E extends BaseType = SVGGElement> = Selection<E, unknown, null, undefined>;
@@ -202,16 +202,10 @@ export function setChanged<E extends BaseType, T>(
   });
 }
 
-/** Tick label of a power of ten: plain for 0.01 … 100, else "1e−6" with a true minus sign. */
+/** Tick label of a power of ten: plain for 0.01 … 100, else "1e−6" (format.ts's minus sign). */
 export function tickLabel(v: number): string {
   const e = Math.round(Math.log10(v));
-  return format(e >= -2 && e <= 2 ? '~g' : '.0e')(v).replace('-', '−'); // d3 leaves e-6 as is
-}
-
-/** A value as a person reads it: significant digits, exponent form when tiny. */
-export function fmtValue(v: number, digits = 3): string {
-  const spec = Math.abs(v) < 1e-3 && v !== 0 ? `.${digits - 1}~e` : `.${digits}~r`;
-  return format(spec)(v).replace('e-', 'e−');
+  return e >= -2 && e <= 2 ? significant(v, 6, true) : scientific(v, 0);
 }
 
 /** Draws axes and grid, but only when the window or the domain changed (drag frames skip it). */

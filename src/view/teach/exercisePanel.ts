@@ -2,12 +2,9 @@ import type { TeachMessages } from '../../i18n/index.ts';
 import type { ExerciseGrade, ExerciseResponse } from '../../model/exerciseGrade.ts';
 import type { ExerciseKind } from '../../model/exercises.ts';
 import type { End } from '../../spline/index.ts';
-import { fixed, short } from './format.ts';
+import { fixed, percent, short } from '../format.ts';
 
 type S = TeachMessages['exercise'];
-
-/** A number for a sentence: fixed digits, a true minus sign. */
-const fmt = fixed;
 
 /** What the panel asks of its owner: the student's choices. */
 export interface ExercisePanelHandlers {
@@ -245,29 +242,29 @@ export class ExercisePanel {
       lines.push(
         S.whereResult(
           label,
-          fmt(a.after[0], 2),
-          fmt(a.after[1], 2),
-          fmt(grade.error, 2),
-          fmt(100 * grade.relative!, 1),
+          fixed(a.after[0], 2),
+          fixed(a.after[1], 2),
+          fixed(grade.error, 2),
+          fixed(100 * grade.relative!, 1),
         ),
-        S.whereWhy(a.k, a.i, fmt(a.m, 4), a.m < 0),
+        S.whereWhy(a.k, a.i, fixed(a.m, 4), a.m < 0),
       );
-    } else if (a.kind === 'sign') lines.push(S.signResult(a.i, fmt(a.m, 4)), S.signWhy);
+    } else if (a.kind === 'sign') lines.push(S.signResult(a.i, fixed(a.m, 4)), S.signWhy);
     else if (a.kind === 'segment') {
       const p = a.path;
       lines.push(
-        S.segmentResult(a.segment, fmt(100 * a.D, 2), fmt(100 * a.previous, 2)),
+        S.segmentResult(a.segment, fixed(100 * a.D, 2), fixed(100 * a.previous, 2)),
         S.segmentWhy(
-          p.map((v) => `${fmt(100 * v, 1)} %`).join(S.separator),
-          fmt(p[1]! / p[0]!, 3),
-          fmt(a.D / a.previous, 3),
+          p.map((v) => percent(v, 1)).join(S.separator),
+          fixed(p[1]! / p[0]!, 3),
+          fixed(a.D / a.previous, 3),
         ),
       );
     } else {
       const w = a.why;
       const D = S.distanceWhy;
       lines.push(
-        S.distanceResult(a.k, fmt(a.ratio, 4), fmt(grade.error, 4)),
+        S.distanceResult(a.k, fixed(a.ratio, 4), fixed(grade.error, 4)),
         w.place === 'paperEnd'
           ? D.paperEnd(a.k, w.end, w.other)
           : w.place === 'otherEnd'

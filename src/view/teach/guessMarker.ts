@@ -1,5 +1,5 @@
 import type { Scene } from '../figure/scene.ts';
-import { fixed } from './format.ts';
+import { fixed } from '../format.ts';
 
 const SVG = 'http://www.w3.org/2000/svg';
 
@@ -18,8 +18,6 @@ export interface GuessMarkerHandlers {
 
 /** Model units one arrow key moves the guess by (Shift: ×10). */
 export const GUESS_STEP = 0.25;
-
-const fmt = (v: number) => fixed(v, 2);
 
 /**
  * The student's guess of a control point, a ring of its own on top of the figure's `<svg>`:
@@ -120,7 +118,10 @@ export class GuessMarker {
     this.handle.setAttribute('transform', `translate(${px},${py})`);
     this.handle.setAttribute('data-x', String(x));
     this.handle.setAttribute('data-y', String(y));
-    this.handle.setAttribute('aria-label', this.strings.marker(this.label, fmt(x), fmt(y)));
+    this.handle.setAttribute(
+      'aria-label',
+      this.strings.marker(this.label, fixed(x, 2), fixed(y, 2)),
+    );
     const t = this.truePoint;
     this.line.style.display = this.truth.style.display = t ? '' : 'none';
     this.handle.classList.toggle('ks-guess-revealed', t !== null);
@@ -131,7 +132,10 @@ export class GuessMarker {
     this.truth.setAttribute('cy', String(ty));
     this.truth.setAttribute('data-x', String(t[0]));
     this.truth.setAttribute('data-y', String(t[1]));
-    this.truth.setAttribute('aria-label', this.strings.truth(this.label, fmt(t[0]), fmt(t[1])));
+    this.truth.setAttribute(
+      'aria-label',
+      this.strings.truth(this.label, fixed(t[0], 2), fixed(t[1], 2)),
+    );
     this.line.setAttribute('x1', String(px));
     this.line.setAttribute('y1', String(py));
     this.line.setAttribute('x2', String(tx));

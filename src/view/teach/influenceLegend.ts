@@ -2,7 +2,7 @@ import { axisBottom } from 'd3-axis';
 import { scaleLinear } from 'd3-scale';
 import { select } from 'd3-selection';
 import type { TeachMessages } from '../../i18n/index.ts';
-import { fmtValue } from '../plots/plotFrame.ts';
+import { MINUS, readable } from '../format.ts';
 import { GAP, rdBu, signedLogT, TOP_MIN } from './influenceScale.ts';
 
 /** Colour-bar ticks: 0 and ±10⁻⁶, ±10⁻⁴, ±10⁻², ±1 and the scale's ±top, at their place on it. */
@@ -16,13 +16,13 @@ const LABELLED = [-1, -1e-2, -1e-4, 0, 1e-4, 1e-2, 1];
 
 /** The scale's top in words: √3 when it is √3, else its value (5.43). */
 export function topText(top: number): string {
-  return top === TOP_MIN ? '√3' : fmtValue(top, 3);
+  return top === TOP_MIN ? '√3' : readable(top, 3);
 }
 
 /** A tick's words: −10⁻⁴, 0, 1. */
 function tickText(v: number): string {
   const a = Math.abs(v);
-  const sign = v < 0 ? '−' : '';
+  const sign = v < 0 ? MINUS : '';
   if (a === 0) return '0';
   if (a === 1) return `${sign}1`;
   const e = Math.round(Math.log10(a));

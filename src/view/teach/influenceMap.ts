@@ -14,7 +14,7 @@ import {
 import type { Model } from '../../model/model.ts';
 import { R } from '../../spline/constants.ts';
 import { knotCount, knotRange } from '../../spline/index.ts';
-import { fmtValue } from '../plots/plotFrame.ts';
+import { readable } from '../format.ts';
 import { drawInfluenceLegend } from './influenceLegend.ts';
 import { influenceCellColour, scaleTop } from './influenceScale.ts';
 
@@ -48,8 +48,8 @@ const READ = 3;
 const MARGIN = 5;
 let serial = 0;
 
-/** A number shown, to 4 significant figures (d3-format's minus sign, not a hyphen). */
-const num = (v: number, digits = 4) => fmtValue(v, digits);
+/** A number shown, to 4 significant figures unless told. */
+const num = (v: number, digits = 4) => readable(v, digits);
 
 /**
  * The row the map marks and moves from: the selected knot, else the moved one; null when neither

@@ -50,10 +50,10 @@ describe('createErrataPanel', () => {
     expect(check('eq7-exponent')).toBe(en.errataPanel.pending);
     panel.runChecks();
     expect(check('eq7-exponent')).toMatch(
-      /printed off by 4\.3e-1, corrected off by 1\.7e-4 \(the paper’s own approximation\)$/,
+      /printed off by 4\.3e−1, corrected off by 1\.7e−4 \(the paper’s own approximation\)$/,
     );
     expect(check('eq37-38-factor')).toMatch(
-      /corrected off by \d\.\de-1\d \(exact up to rounding\)$/,
+      /corrected off by \d\.\de−1\d \(exact up to rounding\)$/,
     );
     for (const e of errata) {
       // The oracle: every correction is closer to the exact solve than the print.
@@ -66,15 +66,15 @@ describe('createErrataPanel', () => {
   it('runs the checks at once without IntersectionObserver', () => {
     vi.stubGlobal('IntersectionObserver', undefined);
     createErrataPanel(container);
-    expect(check('k1-limit')).toMatch(/^m₁ of an open curve .*: printed off by 3\.4e-4/);
+    expect(check('k1-limit')).toMatch(/^m₁ of an open curve .*: printed off by 3\.4e−4/);
   });
 });
 
 describe('describeCheck', () => {
-  it('formats like “printed off by 4.3e-1, corrected off by 1.7e-4 (…)”', () => {
+  it('formats like “printed off by 4.3e−1, corrected off by 1.7e−4 (…)”', () => {
     const text = describeCheck({ measure: 'm', printedError: 0.431, correctedError: 1.72e-4 });
     expect(text).toBe(
-      'printed off by 4.3e-1, corrected off by 1.7e-4 (the paper’s own approximation)',
+      'printed off by 4.3e−1, corrected off by 1.7e−4 (the paper’s own approximation)',
     );
     expect(describeCheck({ measure: 'm', printedError: 1, correctedError: 0 })).toBe(
       'printed off by 1.0e+0, corrected off by 0 (exact up to rounding)',

@@ -68,7 +68,7 @@ describe('createFindingsPanel', () => {
   it('reports the overshoot of open n = 15, k = 2', () => {
     createFindingsPanel(container).update('open', 15, 2);
     expect(item('falloff').dataset.overshoots).toBe('true');
-    expect(text('falloff')).toContain('D1 = 1 + 4.00e-4 exceeds 1');
+    expect(text('falloff')).toContain('D1 = 1 + 4.00e−4 exceeds 1');
   });
 
   it('updates in place and drops numbers that no longer apply', () => {
@@ -108,7 +108,7 @@ describe('formatNumber', () => {
     expect(formatNumber(Math.sqrt(3))).toBe('1.732');
     expect(formatNumber(-0.26794919)).toBe('−0.2679');
     expect(formatNumber(0.0366398)).toBe('0.03664');
-    expect(formatNumber(1.2e-17)).toBe('1.20e-17');
+    expect(formatNumber(1.2e-17)).toBe('1.20e−17');
     expect(formatNumber(0)).toBe('0');
   });
 });

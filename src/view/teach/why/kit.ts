@@ -1,6 +1,5 @@
 import type { TeachMessages } from '../../../i18n/index.ts';
 import type { WhyNumbers } from '../../../model/why.ts';
-import { fixed, sci } from '../format.ts';
 import { type MathWriter, mathWriter } from '../mathml.ts';
 
 /** The panel's sentences (the `why` part of the teaching catalogue). */
@@ -8,10 +7,6 @@ export type WhyStrings = TeachMessages['why'];
 
 /** A table cell: plain text, or [text, data-testid, data-value] for the tests to read. */
 export type WhyCell = string | [string, string, number];
-
-/** A value as shown: fixed digits (6 unless told) and a true minus sign. */
-export const fx = (v: number, digits = 6) => fixed(v, digits);
-export { sci };
 
 /** The little builders every step shares, bound to one document and one catalogue. */
 export interface WhyKit {

@@ -1,6 +1,7 @@
 import { subscript } from '../../../i18n/en.ts';
 import { eliminationStage, type WhyNumbers } from '../../../model/why.ts';
-import { fx, type WhyKit } from './kit.ts';
+import { fixed } from '../../format.ts';
+import type { WhyKit } from './kit.ts';
 
 /** Milliseconds between two elimination steps while playing. */
 const PLAY_MS = 900;
@@ -98,7 +99,7 @@ export class WhyMatrix {
       m.forEach((row, r) => {
         row.forEach((v, c) => {
           const cell = cells[r]![c]!;
-          cell.textContent = v === 0 ? '0' : Number.isInteger(v) ? String(v) : fx(v, 4);
+          cell.textContent = v === 0 ? '0' : Number.isInteger(v) ? String(v) : fixed(v, 4);
           cell.classList.toggle('ks-why-zero', v === 0);
           cell.classList.toggle('ks-why-diag', c === r && r < this.stage + 1);
           if (c === r) cell.setAttribute('data-value', String(v));

@@ -1,7 +1,8 @@
 import type { Model } from '../../../model/model.ts';
 import type { WhyNumbers } from '../../../model/why.ts';
 import { R } from '../../../spline/constants.ts';
-import { fx, sci, type WhyKit, type WhyStep } from './kit.ts';
+import { fixed, sci } from '../../format.ts';
+import type { WhyKit, WhyStep } from './kit.ts';
 
 /** Step 1 live: its numbers, and the move line that follows a drag frame. */
 export interface WhyStep1 extends WhyStep {
@@ -53,7 +54,7 @@ export function buildStep1(kit: WhyKit, sec: HTMLElement): WhyStep1 {
         [s.indexCol, s.ratioCol, s.vsR],
         w.ratios.map((r) => [
           `${r.i} / ${r.from}`,
-          [fx(r.ratio), `why-ratio-${r.i}`, r.ratio],
+          [fixed(r.ratio, 6), `why-ratio-${r.i}`, r.ratio],
           sci(r.ratio - R),
         ]),
       );
@@ -61,7 +62,7 @@ export function buildStep1(kit: WhyKit, sec: HTMLElement): WhyStep1 {
         box,
         'p',
         'ks-why-mk',
-        s.s1Mk(fx(w.mk), fx(w.mkLimit), sci(w.mk - w.mkLimit)),
+        s.s1Mk(fixed(w.mk, 6), fixed(w.mkLimit, 6), sci(w.mk - w.mkLimit)),
       );
       p.setAttribute('data-testid', 'why-mk');
       p.setAttribute('data-value', String(w.mk));
@@ -76,7 +77,7 @@ export function buildStep1(kit: WhyKit, sec: HTMLElement): WhyStep1 {
       // is the paper's ends' for the derivation: under natural ends m_1 = 1, not 1.268.
       const mk = Math.abs(exact.m[k]!);
       const dp = Math.hypot(model.d[0], model.d[1]);
-      move.textContent = s.s1Move(fx(dp, 2), fx(mk * dp, 2));
+      move.textContent = s.s1Move(fixed(dp, 2), fixed(mk * dp, 2));
       move.setAttribute('data-value', String(mk * dp));
     },
   };

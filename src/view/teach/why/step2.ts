@@ -1,6 +1,7 @@
 import { WHY_MATRIX_MAX_N } from '../../../model/why.ts';
 import { R } from '../../../spline/constants.ts';
-import { fx, sci, type WhyKit, type WhyStep } from './kit.ts';
+import { fixed, sci } from '../../format.ts';
+import type { WhyKit, WhyStep } from './kit.ts';
 import type { WhyMatrix } from './matrix.ts';
 
 /** Step 2, the finite curve: the pivots a′ᵢᵢ, the bᵢ footnote, and the elimination on the matrix. */
@@ -40,7 +41,7 @@ export function buildStep2(kit: WhyKit, sec: HTMLElement, matrix: WhyMatrix): Wh
         box,
         s.footnoteCaption,
         ['i', s.ratioB, s.relError],
-        w.footnote.map((f) => [String(f.i), fx(f.ratio), sci(f.error)]),
+        w.footnote.map((f) => [String(f.i), fixed(f.ratio, 6), sci(f.error)]),
         w.footnote.map((f) => [`footnote-${f.i}`, f.error]),
       );
       const f4 = w.footnote.find((f) => f.i === 4)!;
@@ -49,7 +50,7 @@ export function buildStep2(kit: WhyKit, sec: HTMLElement, matrix: WhyMatrix): Wh
         box,
         'p',
         undefined,
-        s.s2Why(sci(f4.error), (f4.error / f5.error).toFixed(1)),
+        s.s2Why(sci(f4.error), fixed(f4.error / f5.error, 1)),
       );
       why.setAttribute('data-testid', 'why-fold');
       why.setAttribute('data-value', String(f4.error / f5.error));
@@ -69,8 +70,8 @@ export function buildStep2(kit: WhyKit, sec: HTMLElement, matrix: WhyMatrix): Wh
         ['i', s.pivotCol, s.paperCol, s.relError],
         shown.map((j) => [
           String(j + 1),
-          [fx(e.pivots[j]!), `why-pivot-${j + 1}`, e.pivots[j]!],
-          fx(e.approx[j]!),
+          [fixed(e.pivots[j]!, 6), `why-pivot-${j + 1}`, e.pivots[j]!],
+          fixed(e.approx[j]!, 6),
           sci(Math.abs(e.approx[j]! / e.pivots[j]! - 1)),
         ]),
       );
@@ -93,7 +94,7 @@ export function buildStep2(kit: WhyKit, sec: HTMLElement, matrix: WhyMatrix): Wh
         ['i', 'ΔP′ᵢ / ΔP′ᵢ₋₁', s.vsR],
         below.map((i) => {
           const q = e.rhs[i - 1]! / e.rhs[i - 2]!;
-          return [String(i), [fx(q), `why-rhs-${i}`, q], sci(q - R)];
+          return [String(i), [fixed(q, 6), `why-rhs-${i}`, q], sci(q - R)];
         }),
       );
       if (e.n > WHY_MATRIX_MAX_N) {

@@ -1,4 +1,5 @@
-import { fx, sci, type WhyCell, type WhyKit, type WhyStep } from './kit.ts';
+import { fixed, sci } from '../../format.ts';
+import type { WhyCell, WhyKit, WhyStep } from './kit.ts';
 
 /** Step 3, back substitution and the closed forms: ΔQ from the bottom up, and the end multipliers. */
 export function buildStep3(kit: WhyKit, sec: HTMLElement): WhyStep {
@@ -56,9 +57,9 @@ export function buildStep3(kit: WhyKit, sec: HTMLElement): WhyStep {
           const form = w.paper ? w.paper[i]! : null;
           return [
             String(i),
-            [fx(e.back[i]!), `why-back-${i}`, e.back[i]!],
-            [fx(ex), `why-exact-${i}`, ex],
-            form === null ? '—' : fx(form),
+            [fixed(e.back[i]!, 6), `why-back-${i}`, e.back[i]!],
+            [fixed(ex, 6), `why-exact-${i}`, ex],
+            form === null ? '—' : fixed(form, 6),
             form === null ? '—' : sci(form - ex),
           ];
         });
@@ -75,15 +76,15 @@ export function buildStep3(kit: WhyKit, sec: HTMLElement): WhyStep {
         [
           [
             '1',
-            `90/71 = ${fx(90 / 71)}`,
-            [fx(m1), 'why-end-1', m1],
-            [fx(limit1), 'why-limit-1', limit1],
+            `90/71 = ${fixed(90 / 71, 6)}`,
+            [fixed(m1, 6), 'why-end-1', m1],
+            [fixed(limit1, 6), 'why-limit-1', limit1],
           ],
           [
             '2',
-            `120/71 = ${fx(120 / 71)}`,
-            [fx(m2), 'why-end-2', m2],
-            [fx(limit2), 'why-limit-2', limit2],
+            `120/71 = ${fixed(120 / 71, 6)}`,
+            [fixed(m2, 6), 'why-end-2', m2],
+            [fixed(limit2, 6), 'why-limit-2', limit2],
           ],
         ],
       );

@@ -1,4 +1,5 @@
-import { fx, sci, type WhyCell, type WhyKit, type WhyStep } from './kit.ts';
+import { fixed, sci, short } from '../../format.ts';
+import type { WhyCell, WhyKit, WhyStep } from './kit.ts';
 
 /** Step 4, the closed curve: the circulant matrix, Rᵢ, m_k and the symmetry m_{k+j} = m_{k−j}. */
 export function buildStep4(kit: WhyKit, sec: HTMLElement, onFig3: () => void): WhyStep {
@@ -59,11 +60,7 @@ export function buildStep4(kit: WhyKit, sec: HTMLElement, onFig3: () => void): W
         [
           [
             'Rᵢ',
-            ...w.R.map((v, j): [string, string, number] => [
-              String(Number(v.toFixed(6))),
-              `why-R-${j + 1}`,
-              v,
-            ]),
+            ...w.R.map((v, j): [string, string, number] => [short(v, 6), `why-R-${j + 1}`, v]),
           ],
         ],
       );
@@ -79,8 +76,8 @@ export function buildStep4(kit: WhyKit, sec: HTMLElement, onFig3: () => void): W
         w.closedPairs.map((p, j) => {
           const row: WhyCell[] = [
             String(p.j),
-            [fx(p.plus), `why-plus-${p.j}`, p.plus],
-            [fx(p.minus), `why-minus-${p.j}`, p.minus],
+            [fixed(p.plus, 6), `why-plus-${p.j}`, p.plus],
+            [fixed(p.minus, 6), `why-minus-${p.j}`, p.minus],
             sci(p.plus - p.minus),
           ];
           const o = open?.[j];
@@ -90,7 +87,7 @@ export function buildStep4(kit: WhyKit, sec: HTMLElement, onFig3: () => void): W
         }),
       );
       if (w.curve === 'closed') {
-        const p = kit.add(box, 'p', undefined, s.s4Here(fx(w.mk)));
+        const p = kit.add(box, 'p', undefined, s.s4Here(fixed(w.mk, 6)));
         p.setAttribute('data-testid', 'why-closed-mk');
         p.setAttribute('data-value', String(w.mk));
         return;
