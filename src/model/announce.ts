@@ -1,8 +1,9 @@
 import { en, type Messages } from '../i18n/index.ts';
 import { joinSentences } from '../i18n/lang.ts';
+import { R } from '../spline/constants.ts';
 import { describeControlMove } from './announceControl.ts';
 import type { Model } from './model.ts';
-import { about, aboutSqrt3, RATIO } from './rules.ts';
+import { about, aboutSqrt3 } from './rules.ts';
 
 const signed = (v: number) => `${v >= 0 ? '+' : '−'}${Math.abs(v).toFixed(3)}`;
 
@@ -55,7 +56,7 @@ export function describeMove(model: Model, strings: Messages['announce'] = en.an
     // short loop a step is −1/5 or −2/7: the findings panel says why); else the steps themselves.
     const at = (i: number) => exact[((i % count) + count) % count]!;
     const regular = Array.from({ length: steps }, (_, s) => k + side * (s + 1)).every((i) =>
-      about(at(i) / at(i - side), RATIO),
+      about(at(i) / at(i - side), R),
     );
     const minus = (v: number) => v.toFixed(3).replace('-', '−');
     parts.push(

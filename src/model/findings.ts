@@ -1,4 +1,5 @@
 import { en, type Messages } from '../i18n/index.ts';
+import { R, SQRT3 } from '../spline/constants.ts';
 import {
   type Curve,
   differencesFromMultipliers,
@@ -16,7 +17,6 @@ import {
   endDistance,
   FOUR_PERCENT,
   overshoots,
-  RATIO,
 } from './rules.ts';
 
 /** The sentence templates of one language: `en.findings` or its twin. */
@@ -51,7 +51,6 @@ export interface Finding {
   erratum: string | null;
 }
 
-const SQRT3 = Math.sqrt(3);
 /** How many steps each side the ratio finding shows. */
 const STEPS = 3;
 /**
@@ -196,7 +195,7 @@ function ratio(curve: Curve, n: number, k: number, m: Float64Array, S: FindingSt
   const reach = curve === 'closed' ? Math.floor((count - 1) / 2) : Number.POSITIVE_INFINITY;
   const right: number[] = [];
   const left: number[] = [];
-  const values: Record<string, number | readonly number[]> = { expected: RATIO, right, left };
+  const values: Record<string, number | readonly number[]> = { expected: R, right, left };
   const indices: Record<string, number> = { k };
   const special: string[] = [];
   let regular = 0;
@@ -225,7 +224,7 @@ function ratio(curve: Curve, n: number, k: number, m: Float64Array, S: FindingSt
     }
   }
   const steps = [...right, ...left];
-  const worst = Math.max(0, ...steps.map((x) => Math.abs(x - RATIO)));
+  const worst = Math.max(0, ...steps.map((x) => Math.abs(x - R)));
   values.worst = worst;
   const s = S.ratio;
   const sentences: string[] = [];
@@ -240,7 +239,7 @@ function ratio(curve: Curve, n: number, k: number, m: Float64Array, S: FindingSt
     sentences,
     values,
     indices,
-    flags: { flips: steps.every((x) => x < 0), allAbout: steps.every((x) => about(x, RATIO)) },
+    flags: { flips: steps.every((x) => x < 0), allAbout: steps.every((x) => about(x, R)) },
     main: ['right', 'left'],
     formulas: regular > 0 ? ['ratio', 'decay'] : ['decay'],
   });

@@ -1,12 +1,8 @@
+import { SQRT3 } from '../spline/constants.ts';
 import type { Curve } from '../spline/index.ts';
 
 // The rules behind the findings' words — "about", "nearly", "overshoots" — in one place, so the
 // findings panel, the announcement and the plots say the same thing of the same curve.
-
-const SQRT3 = Math.sqrt(3);
-
-/** The step ratio the paper predicts, −(2 − √3) (Sec. 3.1: "about 1/4, alternating in sign"). */
-export const RATIO = -(2 - SQRT3);
 
 /** The one tolerance of every "about" and "nearly" a finding says: within 2 % (relative). */
 export const ABOUT = 0.02;

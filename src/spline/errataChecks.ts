@@ -1,14 +1,12 @@
 // The live checks behind each erratum (errata.ts lists the errata themselves): every check
 // recomputes the printed and the corrected form against the exact solve or the paper's own scheme.
-import { SQRT3 } from './constants.ts';
+import { R as r, SQRT3 as S } from './constants.ts';
 import type { ErratumCheck, FormulaScope } from './errata.ts';
 import type { Curve } from './indexing.ts';
 import { shiftMultipliers } from './multipliers.ts';
 import { paperMultipliers } from './paper.ts';
 import { linearSystem, schemeMultipliers } from './scheme.ts';
 
-const S = SQRT3;
-const r = S - 2; // the paper's (√3 − 2)
 const q = 7 - 4 * S; // (7 − 4√3) = (√3 − 2)², the ratio of App. 2's c_i
 
 export const range = (a: number, b: number) =>

@@ -1,4 +1,4 @@
-import { SQRT3 } from './constants.ts';
+import { R as r, SQRT3 as S } from './constants.ts';
 import { differencesFromMultipliers } from './differences.ts';
 import { assertCurve, assertK, assertN, type Curve } from './indexing.ts';
 
@@ -25,9 +25,6 @@ export interface AsPrinted {
   /** Eqs. (37), (38): without the factor 3. */
   eq37Factor?: boolean;
 }
-
-const S = SQRT3;
-const r = SQRT3 - 2; // the paper's (√3 − 2)
 
 /** `(√3 − 2)^e` for any integer e (negative exponents appear for small n). */
 const p = (e: number) => r ** e;

@@ -9,6 +9,7 @@ import {
   measuredNoise,
 } from '../../model/measured.ts';
 import type { Model } from '../../model/model.ts';
+import { SQRT3 } from '../../spline/constants.ts';
 import { round4, segmentControlIndices } from '../../spline/index.ts';
 import type { Compare } from '../figure/compare.ts';
 import { fixed, fixedOrNone, NONE, percent, scientific, significant } from '../format.ts';
@@ -310,7 +311,7 @@ export class Tables {
           p === null ? null : f7(p),
           slip,
           p === null ? '—' : f4(round4(p)),
-          Math.abs(pr - 1.7321) < 1e-9,
+          pr === round4(SQRT3),
         );
         cell
           .classed('ks-differs', true)

@@ -7,6 +7,7 @@ import {
   symbolTriangle,
 } from 'd3-shape';
 import { en, type Messages } from '../../i18n/index.ts';
+import { R, SQRT3 } from '../../spline/constants.ts';
 import { CLASSES, classNameOf, classOf } from '../encoding.ts';
 import { readable } from '../format.ts';
 import {
@@ -44,7 +45,6 @@ export interface DecayPlotData {
 /** The decay plot: `update` with the current move, `destroy` to remove it. */
 export type DecayPlot = Plot<DecayPlotData>;
 
-const SQRT3 = Math.sqrt(3);
 const r2 = (v: number) => Math.round(v * 100) / 100;
 
 /** d3's triangle mirrored in y: the drawing sink flips, so ▼ is exactly ▲ upside down. */
@@ -107,7 +107,7 @@ export function createDecayPlot(
       return d.curve === 'closed' ? Math.min(a, count - a) : a;
     };
     const free = y.copy().clamp(false); // the clip path, not the clamp, cuts the line at the edge
-    const refY = (i: number) => free(Math.max(SQRT3 * (2 - SQRT3) ** dist(i), lo * 1e-3));
+    const refY = (i: number) => free(Math.max(SQRT3 * (-R) ** dist(i), lo * 1e-3));
     ref.attr('d', line<number>((_, s) => x(s), refY).digits(2)(idx));
     const pts = points(d.exact, idx);
     joinMarks(exactG, 'path', pts, 'decay-point')
