@@ -1,3 +1,4 @@
+import { applyEndRows } from '../spline/ends.ts';
 import {
   type Curve,
   differencesFromMultipliers,
@@ -8,8 +9,8 @@ import {
 } from '../spline/index.ts';
 
 /**
- * Control mode, the local case (issue 11, part 1): the person drags control point Q_k by ΔQ_k
- * and the knots follow from the forward transform P_i = (Q_{i−1} + 4Q_i + Q_{i+1})/6.
+ * Control mode, the local case: the person drags control point Q_k by ΔQ_k and the knots follow
+ * from the forward transform P_i = (Q_{i−1} + 4Q_i + Q_{i+1})/6, no solve needed.
  */
 
 /** The handles of control mode (paper indices): open Q_1…Q_{n−1}, closed Q_0…Q_n. */
@@ -18,28 +19,9 @@ export function controlRange(n: number, curve: Curve): [number, number] {
 }
 
 /**
- * The end copies of an open curve, the one place that knows them: the rows of the end condition
- * that give Q_0 and Q_n from the handles, applied to a control move `m` (index 0…n) in place.
- * The paper's Q_0 = Q_1, Q_n = Q_{n−1}; natural Q_0 = 2Q_1 − Q_2; not-a-knot
- * Q_0 = 4Q_1 − 6Q_2 + 4Q_3 − Q_4 (issue 11's rows; each mirrored at the far end).
+ * ΔQ of a unit move of control point Q_k: 1 at k and, on an open curve, Q_0 and Q_n as the end
+ * condition's rows give them (spline/ends.ts, END_ROWS).
  */
-export function applyEnds(m: Float64Array, curve: Curve, end: End = 'paper'): Float64Array {
-  if (curve === 'closed') return m;
-  const n = m.length - 1;
-  const row: Record<End, number[]> = { paper: [1], natural: [2, -1], 'not-a-knot': [4, -6, 4, -1] };
-  const w = row[end];
-  let first = 0;
-  let last = 0;
-  for (let j = 0; j < w.length; j++) {
-    first += w[j]! * (m[1 + j] ?? 0);
-    last += w[j]! * (m[n - 1 - j] ?? 0);
-  }
-  m[0] = first;
-  m[n] = last;
-  return m;
-}
-
-/** ΔQ of a unit move of control point Q_k (1 at k, and the end copies that follow it). */
 export function unitControlMove(
   n: number,
   k: number,
@@ -51,7 +33,7 @@ export function unitControlMove(
     throw new RangeError(`control point Q_${k}: the handles are Q_${lo}…Q_${hi}`);
   const m = new Float64Array(n + 1);
   m[k] = 1;
-  return applyEnds(m, curve, end);
+  return curve === 'open' ? applyEndRows(m, end) : m;
 }
 
 /**

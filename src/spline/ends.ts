@@ -23,6 +23,37 @@ import type { End } from './indexing.ts';
  *   → (2 + √3)/6 ≈ 0.622008; m_0 = 6 − 4m_1 + 1/6 → (29 − 4√3)/6 ≈ 3.678.
  */
 
+/**
+ * Each end condition's row as the outer control point it gives from the ones inside:
+ * `Q_0 = Σ_j END_ROWS[end][j] · Q_{1+j}`, mirrored at the far end (Q_n from Q_{n−1}, Q_{n−2}, …).
+ * The paper's `Q_0 = Q_1`; natural `Q_0 − 2Q_1 + Q_2 = 0`; not-a-knot
+ * `Q_0 − 4Q_1 + 6Q_2 − 4Q_3 + Q_4 = 0`. The one place the rows are written.
+ */
+export const END_ROWS: Readonly<Record<End, readonly number[]>> = {
+  paper: [1],
+  natural: [2, -1],
+  'not-a-knot': [4, -6, 4, -1],
+};
+
+/** The outer value an end row gives from the inner ones, `inner(1)`, `inner(2)`, …. */
+function endRow(end: End, inner: (i: number) => number): number {
+  const w = END_ROWS[end];
+  let v = 0;
+  for (let j = 0; j < w.length; j++) v += w[j]! * inner(1 + j);
+  return v;
+}
+
+/**
+ * Sets Q_0 and Q_n of an open curve from its other control points by the end rows, in place:
+ * `q` holds one number per control point (0…n), e.g. a move ΔQ_i. Returns `q`.
+ */
+export function applyEndRows(q: Float64Array, end: End): Float64Array {
+  const n = q.length - 1;
+  q[0] = endRow(end, (i) => q[i] ?? 0);
+  q[n] = endRow(end, (i) => q[n - i] ?? 0);
+  return q;
+}
+
 /** The first pinned index a (the last is n − a). */
 const inset = (end: End): number => (end === 'natural' ? 1 : 2);
 
@@ -58,7 +89,7 @@ export function endMultiplier(n: number, k: number, i: number, end: End): number
   if (i > b) return endMultiplier(n, n - k, n - i, end);
   if (i >= a) return inside(end, a, b, k, i);
   const m2 = inside(end, a, b, k, 2);
-  if (end === 'natural') return 2 * inside(end, a, b, k, 1) - m2; // Q_0 = 2Q_1 − Q_2
+  if (end === 'natural') return endRow(end, (j) => (j === 2 ? m2 : inside(end, a, b, k, j)));
   const m1 = (k === 2 ? 6 : 0) - 4 * m2 - inside(end, a, b, k, 3); // row 2
   return i === 1 ? m1 : (k === 1 ? 6 : 0) - 4 * m1 - m2; // row 1
 }
@@ -90,7 +121,7 @@ function endRows(p: ArrayLike<number>, q: Float64Array, n: number, end: End, pin
     const P = (j: number) => p[at(j) - 2]!;
     const Q = (i: number) => q[at(i)]!;
     if (pin) q[at(inset(end))] = end === 'natural' ? P(1) : (8 * P(2) - P(1) - P(3)) / 6;
-    else if (end === 'natural') q[at(0)] = 2 * Q(1) - Q(2);
+    else if (end === 'natural') q[at(0)] = endRow(end, Q);
     else {
       q[at(1)] = 6 * P(2) - 4 * Q(2) - Q(3);
       q[at(0)] = 6 * P(1) - 4 * Q(1) - Q(2);

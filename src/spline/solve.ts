@@ -40,8 +40,7 @@ const WARMUP = 40;
  * The inverse transform, knots → control points (Sec. 3.1 for open, 3.2 for closed curves).
  * Open: knots `P_1 … P_{n−1}` give `Q_0 … Q_n` with `Q_0 = Q_1`, `Q_n = Q_{n−1}`; closed: knots
  * `P_0 … P_n` give `Q_0 … Q_n` of the cyclic system. An open curve may take another `end`
- * (natural: `Q_0 − 2Q_1 + Q_2 = 0`; not-a-knot: `Q_0 − 4Q_1 + 6Q_2 − 4Q_3 + Q_4 = 0`; each with its
- * mirror; see ends.ts). O(n), no allocation when `out` is given.
+ * (natural or not-a-knot; their rows are END_ROWS in ends.ts). O(n), no allocation when `out` is given.
  * A NaN or infinite coordinate throws a SplineError naming it; for a Float64Array input that is
  * detected after the sweep (a non-finite value never leaves the recurrences), so `out` may then
  * have been partly written.
@@ -136,7 +135,7 @@ function solveOpen(p: ArrayLike<number>, m: number, q: Float64Array): number {
     q[2 * j] = qx;
     q[2 * j + 1] = qy;
   }
-  // End conditions Q_0 = Q_1, Q_n = Q_{n−1}.
+  // The paper's end rows (END_ROWS.paper in ends.ts): Q_0 = Q_1, Q_n = Q_{n−1}.
   q[0] = q[2];
   q[1] = q[3];
   q[2 * m + 2] = q[2 * m];

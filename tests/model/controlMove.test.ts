@@ -1,6 +1,5 @@
 import { describe, expect, it } from 'vitest';
 import {
-  applyEnds,
   controlMove,
   controlRange,
   knotWeights,
@@ -61,16 +60,14 @@ describe('control mode: the move of Q_k', () => {
     expect(Array.from(unitControlMove(5, 0, 'closed'))).toEqual([1, 0, 0, 0, 0, 0]);
   });
 
-  it('applies the issue’s rows for the other end conditions (Q_0 from Q_1…Q_4)', () => {
-    const m = Float64Array.from([0, 1, 0, 0, 0, 0, 0]);
-    expect(Array.from(applyEnds(m.slice(), 'open', 'natural'))).toEqual([2, 1, 0, 0, 0, 0, 0]);
-    const m2 = Float64Array.from([0, 0, 1, 0, 0, 0, 0]);
-    expect(Array.from(applyEnds(m2.slice(), 'open', 'natural'))).toEqual([-1, 0, 1, 0, 0, 0, 0]);
+  it('takes the open ends’ copies from the end rows (Q_0 from Q_1…Q_4), none when closed', () => {
+    expect(Array.from(unitControlMove(6, 1, 'open', 'natural'))).toEqual([2, 1, 0, 0, 0, 0, 0]);
+    expect(Array.from(unitControlMove(6, 2, 'open', 'natural'))).toEqual([-1, 0, 1, 0, 0, 0, 0]);
     // n = 6: Q_2 is in both ends' rows (Q_n = 4Q_5 − 6Q_4 + 4Q_3 − Q_2).
-    expect(Array.from(applyEnds(m2.slice(), 'open', 'not-a-knot'))).toEqual([
+    expect(Array.from(unitControlMove(6, 2, 'open', 'not-a-knot'))).toEqual([
       -6, 0, 1, 0, 0, 0, -1,
     ]);
-    expect(Array.from(applyEnds(m2.slice(), 'closed', 'natural'))).toEqual(Array.from(m2));
+    expect(Array.from(unitControlMove(6, 2, 'closed', 'natural'))).toEqual([0, 0, 1, 0, 0, 0, 0]);
   });
 
   it('moves P_{k−1}, P_k, P_{k+1} by (1, 4, 1)/6 away from the ends, P_1 by 5/6 at the paper end', () => {

@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import { applyEndRows } from '../../src/spline/ends.ts';
 import {
   controlFromKnots,
   differencesFromMultipliers,
@@ -329,3 +330,30 @@ describe('end conditions of an open curve', () => {
 function big1(): number {
   return 100_000;
 }
+
+describe('END_ROWS', () => {
+  it('are the rows the solve satisfies: Q_0 and Q_n of every end follow from the inner points', () => {
+    const random = rng(21);
+    for (const end of ENDS)
+      for (const n of [6, 9, 40]) {
+        const q = controlFromKnots(randomKnots(n - 1, random, 100), 'open', undefined, end);
+        for (const s of [0, 1]) {
+          const xs = Float64Array.from({ length: n + 1 }, (_, i) => q[2 * i + s]!);
+          const outer = [xs[0]!, xs[n]!];
+          applyEndRows(xs, end);
+          expectClose([xs[0]!, xs[n]!], outer, 1e-9);
+        }
+      }
+  });
+
+  it('write Q_0 − 2Q_1 + Q_2 = 0 (natural) and Q_0 − 4Q_1 + 6Q_2 − 4Q_3 + Q_4 = 0 (not-a-knot)', () => {
+    const q = applyEndRows(Float64Array.from([0, 3, 5, 2, 7, 1, 0]), 'natural');
+    expect(q[0]! - 2 * q[1]! + q[2]!).toBe(0);
+    expect(q[6]! - 2 * q[5]! + q[4]!).toBe(0);
+    const r = applyEndRows(Float64Array.from([0, 3, 5, 2, 7, 1, 0]), 'not-a-knot');
+    expect(r[0]! - 4 * r[1]! + 6 * r[2]! - 4 * r[3]! + r[4]!).toBe(0);
+    expect(Array.from(applyEndRows(Float64Array.from([0, 3, 5, 0]), 'paper'))).toEqual([
+      3, 3, 5, 5,
+    ]);
+  });
+});
