@@ -2,9 +2,11 @@ import {
   differencesFromMultipliers,
   ENDS,
   type End,
+  type MoveResult,
   minKnots,
   shiftMultipliers,
 } from '../spline/index.ts';
+import { indexRun } from '../spline/moveKnot.ts';
 
 /** One row of the ends view: a paper index and its value under each end condition (null: too few knots). */
 export interface EndsRow {
@@ -32,9 +34,9 @@ export function endsCompared(n: number, k: number, reach = 4): EndsCompared {
     const m = shiftMultipliers(n, k, 'open', undefined, end);
     return { m, D: differencesFromMultipliers(m, 'open') };
   });
-  const rows = (lo: number, hi: number, value: (j: number, i: number) => number | null) => {
+  const rows = (run: MoveResult, value: (j: number, i: number) => number | null) => {
     const out: EndsRow[] = [];
-    for (let i = lo; i <= hi; i++) {
+    for (let i = run.from; i < run.from + run.count; i++) {
       const values = {} as Record<End, number | null>;
       ENDS.forEach((end, j) => {
         values[end] = value(j, i);
@@ -45,11 +47,10 @@ export function endsCompared(n: number, k: number, reach = 4): EndsCompared {
   };
   return {
     k,
-    m: rows(Math.max(0, k - reach), Math.min(n, k + reach), (j, i) => solved[j]?.m[i] ?? null),
+    m: rows(indexRun(0, n, k - reach, k + reach, 'clamp'), (j, i) => solved[j]?.m[i] ?? null),
     // Segment i is at array index i − 1 (open curve).
     D: rows(
-      Math.max(1, k - reach),
-      Math.min(n - 2, k + reach - 1),
+      indexRun(1, n - 2, k - reach, k + reach - 1, 'clamp'),
       (j, i) => solved[j]?.D[i - 1] ?? null,
     ),
   };

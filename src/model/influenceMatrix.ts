@@ -1,4 +1,5 @@
 import { type Curve, type End, knotRange, shiftMultipliers } from '../spline/index.ts';
+import { indexRun } from '../spline/moveKnot.ts';
 import { multiplierAt } from '../spline/multiplierAt.ts';
 
 /**
@@ -34,11 +35,11 @@ export interface InfluenceMatrix extends InfluenceWindow {
   width: number;
 }
 
-/** `size` consecutive indices of lo … hi centred on c, clamped inside (all of them if fewer). */
+/** `size` consecutive indices of lo … hi centred on c, slid inside (all of them if fewer). */
 function span(lo: number, hi: number, c: number, size: number): [number, number] {
-  if (hi - lo + 1 <= size) return [lo, hi];
-  const a = Math.max(lo, Math.min(hi - size + 1, Math.round(c) - Math.floor(size / 2)));
-  return [a, a + size - 1];
+  const from = Math.round(c) - Math.floor(size / 2);
+  const run = indexRun(lo, hi, from, from + size - 1, 'slide');
+  return [run.from, run.from + run.count - 1];
 }
 
 /**

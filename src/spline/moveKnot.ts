@@ -77,18 +77,46 @@ export function moveWindow(n: number, k: number, curve: Curve, end: End = 'paper
   assertCurveEnd(curve, end);
   if (end !== 'paper') assertN(n, curve, undefined, end);
   assertK(k, n, curve);
-  const total = n + 1;
   if (end !== 'paper') {
     const from = k - WINDOW <= 4 ? 0 : k - WINDOW;
     const to = k + WINDOW >= n - 4 ? n : k + WINDOW;
-    return { from, count: to - from + 1 };
+    return indexRun(0, n, from, to, 'clamp');
   }
-  if (curve === 'open') {
-    const from = Math.max(0, k - WINDOW);
-    return { from, count: Math.min(n, k + WINDOW) - from + 1 };
+  return indexRun(0, n, k - WINDOW, k + WINDOW, curve === 'closed' ? 'wrap' : 'clamp');
+}
+
+/** How indexRun fits a run into its range: round a loop, moved inside at full length, or cut. */
+export type RunFit = 'wrap' | 'slide' | 'clamp';
+
+/**
+ * The indices `from … to` fitted into `lo … hi`, the one computation of a window around an
+ * index (moveWindow's, the tables', the plots', the influence matrix's): all of `lo … hi` when
+ * the run is as long; else taken round the loop (`wrap`: a closed curve), moved back inside at
+ * its full length (`slide`), or cut at the ends (`clamp`, possibly to nothing). The result is the
+ * indices `lo + (from − lo + j) mod (hi − lo + 1)` for j < count.
+ */
+export function indexRun(
+  lo: number,
+  hi: number,
+  from: number,
+  to: number,
+  fit: RunFit,
+): MoveResult {
+  const total = hi - lo + 1;
+  const len = to - from + 1;
+  if (fit === 'clamp') {
+    const a = Math.max(lo, from);
+    return { from: a, count: Math.max(0, Math.min(hi, to) - a + 1) };
   }
-  if (total <= 2 * WINDOW + 1) return { from: 0, count: total };
-  return { from: (k - WINDOW + total) % total, count: 2 * WINDOW + 1 };
+  if (total <= len) return { from: lo, count: total };
+  if (fit === 'slide') return { from: Math.min(Math.max(from, lo), hi - len + 1), count: len };
+  return { from: lo + ((((from - lo) % total) + total) % total), count: len };
+}
+
+/** The indices of a run from indexRun, in order (wrapping round `lo … hi`). */
+export function runIndices(lo: number, hi: number, run: MoveResult): number[] {
+  const total = hi - lo + 1;
+  return Array.from({ length: run.count }, (_, j) => lo + ((run.from - lo + j) % total));
 }
 
 function addClosed(

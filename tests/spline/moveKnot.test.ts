@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { controlFromKnots, moveKnot } from '../../src/spline/index.ts';
+import { indexRun, type RunFit, runIndices } from '../../src/spline/moveKnot.ts';
 import { expectClose, maxAbs, randomKnots, rng } from '../helpers.ts';
 
 describe('moveKnot', () => {
@@ -48,4 +49,39 @@ describe('moveKnot', () => {
       }
     });
   }
+});
+
+describe('indexRun', () => {
+  // The oracle: walk from … to one index at a time and fit each as the mode says.
+  function walk(lo: number, hi: number, from: number, to: number, fit: RunFit): number[] {
+    const total = hi - lo + 1;
+    if (fit === 'clamp') {
+      const out: number[] = [];
+      for (let i = from; i <= to; i++) if (i >= lo && i <= hi) out.push(i);
+      return out;
+    }
+    if (to - from + 1 >= total) return Array.from({ length: total }, (_, j) => lo + j);
+    if (fit === 'wrap')
+      return Array.from(
+        { length: to - from + 1 },
+        (_, j) => lo + ((((from + j - lo) % total) + total) % total),
+      );
+    const shift = from < lo ? lo - from : to > hi ? hi - to : 0;
+    return Array.from({ length: to - from + 1 }, (_, j) => from + shift + j);
+  }
+
+  it('fits a run round a loop, slid inside, or cut, as a walk index by index does', () => {
+    for (const fit of ['wrap', 'slide', 'clamp'] as const)
+      for (const [lo, hi] of [
+        [0, 12],
+        [1, 10],
+        [3, 3],
+      ] as const)
+        for (let from = lo - 8; from <= hi + 4; from++)
+          for (const len of [1, 3, 7, 30]) {
+            const to = from + len - 1;
+            const got = runIndices(lo, hi, indexRun(lo, hi, from, to, fit));
+            expect(got, `${fit} ${lo}…${hi} ${from}…${to}`).toEqual(walk(lo, hi, from, to, fit));
+          }
+  });
 });

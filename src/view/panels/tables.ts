@@ -11,6 +11,7 @@ import {
 import type { Model } from '../../model/model.ts';
 import { SQRT3 } from '../../spline/constants.ts';
 import { round4, segmentControlIndices } from '../../spline/index.ts';
+import { indexRun, runIndices } from '../../spline/moveKnot.ts';
 import type { Compare } from '../figure/compare.ts';
 import { fixed, fixedOrNone, NONE, percent, scientific, significant } from '../format.ts';
 
@@ -423,23 +424,9 @@ function windowRows(
   cyclic: boolean,
   shift = 0,
 ): Row[] {
-  const all = total <= 2 * TABLE_WINDOW + 1;
-  const rows: Row[] = [];
-  if (all) {
-    for (let j = 0; j < total; j++) rows.push({ i: j + first, j });
-    return rows;
-  }
   const c = Math.round(centre + shift);
-  if (cyclic) {
-    for (let o = -TABLE_WINDOW; o <= TABLE_WINDOW; o++) {
-      const j = (((c + o) % total) + total) % total;
-      rows.push({ i: j + first, j });
-    }
-    return rows;
-  }
-  const lo = Math.max(0, Math.min(total - 2 * TABLE_WINDOW - 1, c - TABLE_WINDOW));
-  for (let j = lo; j <= lo + 2 * TABLE_WINDOW; j++) rows.push({ i: j + first, j });
-  return rows;
+  const run = indexRun(0, total - 1, c - TABLE_WINDOW, c + TABLE_WINDOW, cyclic ? 'wrap' : 'slide');
+  return runIndices(0, total - 1, run).map((j) => ({ i: j + first, j }));
 }
 
 /** The largest |value| outside the shown rows (what the summary row promises). */

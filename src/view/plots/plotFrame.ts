@@ -1,6 +1,7 @@
 import { axisBottom, axisLeft } from 'd3-axis';
 import { type ScaleLinear, type ScaleLogarithmic, scaleLinear, scaleLog } from 'd3-scale';
 import { type BaseType, type Selection, select } from 'd3-selection';
+import { indexRun, runIndices } from '../../spline/moveKnot.ts';
 import { scientific, significant } from '../format.ts';
 
 /** A d3 selection of one element with no bound data, the unit every plot layer is built from. */
@@ -117,13 +118,9 @@ export function plotLifecycle<D extends Model & { measured: Float64Array | null 
 }
 
 /** Paper indices `from … to` inside `[lo, hi]`: wrapped for a closed curve, else slid inside. */
-export function windowOf(lo: number, hi: number, from: number, to: number, wrap: boolean) {
-  const count = hi - lo + 1;
-  const len = to - from + 1;
-  if (count <= len) return Array.from({ length: count }, (_, s) => lo + s);
+function windowOf(lo: number, hi: number, from: number, to: number, wrap: boolean): number[] {
   // An open curve has nothing past its ends, so its window slides to keep its width.
-  const start = wrap ? from : Math.min(Math.max(from, lo), hi - len + 1);
-  return Array.from({ length: len }, (_, s) => lo + ((((start + s - lo) % count) + count) % count));
+  return runIndices(lo, hi, indexRun(lo, hi, from, to, wrap ? 'wrap' : 'slide'));
 }
 
 /** The control points (paper i) the decay plot shows for a move of knot k: k ± HALF. */

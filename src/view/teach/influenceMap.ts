@@ -14,6 +14,7 @@ import {
 import type { Model } from '../../model/model.ts';
 import { R } from '../../spline/constants.ts';
 import { knotCount, knotRange } from '../../spline/index.ts';
+import { indexRun } from '../../spline/moveKnot.ts';
 import { readable } from '../format.ts';
 import { drawInfluenceLegend } from './influenceLegend.ts';
 import { influenceCellColour, scaleTop } from './influenceScale.ts';
@@ -211,7 +212,8 @@ export function createInfluencePart(
 
   function liveLine(m: InfluenceMatrix, k: number): string {
     const shown: string[] = [];
-    for (let i = Math.max(m.cols[0], k - READ); i <= Math.min(m.cols[1], k + READ); i++)
+    const run = indexRun(m.cols[0], m.cols[1], k - READ, k + READ, 'clamp');
+    for (let i = run.from; i < run.from + run.count; i++)
       shown.push(`m${subscript(i)} = ${num(cellOf(m, k, i))}`);
     return S.live(k, shown.join(S.separator), m.width - shown.length);
   }
