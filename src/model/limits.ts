@@ -14,10 +14,18 @@ export const MAX_LINK = 1_000_000;
 /**
  * From this many knots a state that comes in from outside (a link, an attribute, `el.state`,
  * postMessage, a state file, storage) is loaded in steps: read in one task, solved and drawn in
- * a later one, with a "Loading…" status between, so no single task blocks the page for long
- * (issue 15: no accepted input may block the main thread for more than a second).
+ * a later one, with a "Loading…" status between, so that no accepted input blocks the main
+ * thread for more than a second (TASK_BUDGET).
  */
 export const STEP_KNOTS = 5_000;
+
+/**
+ * Whether a state of `knots` knots is big: loaded in steps, its drawing time kept, asked before
+ * it is restored (STEP_KNOTS or more). The one comparison with STEP_KNOTS.
+ */
+export function isBig(knots: number): boolean {
+  return knots >= STEP_KNOTS;
+}
 
 /** Attribute text from which the element reads its state in a later task (about STEP_KNOTS knots). */
 export const STEP_TEXT = 100_000;
