@@ -1,5 +1,6 @@
 import { en, type Messages } from '../../i18n/index.ts';
 import { type Erratum, type ErratumCheck, errata } from '../../spline/index.ts';
+import { el } from '../dom.ts';
 import { scientific } from '../format.ts';
 import { mathNode } from '../math.ts';
 
@@ -30,18 +31,6 @@ export function describeCheck(
     .replace('{printed}', formatError(check.printedError))
     .replace('{corrected}', formatError(check.correctedError));
   return text + (check.correctedError < ROUNDING ? strings.exact : strings.approximate);
-}
-
-function el<K extends keyof HTMLElementTagNameMap>(
-  doc: Document,
-  tag: K,
-  className: string,
-  text?: string,
-): HTMLElementTagNameMap[K] {
-  const node = doc.createElement(tag);
-  node.className = className;
-  if (text !== undefined) node.textContent = text;
-  return node;
 }
 
 function renderErratum(doc: Document, erratum: Erratum, S: Messages['errataPanel']): HTMLElement {

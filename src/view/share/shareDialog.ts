@@ -2,7 +2,7 @@ import { ALL_PANELS, type Panel } from '../../formats/panels.ts';
 import type { ShareChoices } from '../../formats/snippets.ts';
 import { TOOLBARS, type Toolbar } from '../../formats/toolbar.ts';
 import type { Lang, ShareMessages } from '../../i18n/index.ts';
-import { windowOf } from '../dom.ts';
+import { el, windowOf } from '../dom.ts';
 import { uniqueId } from '../marks.ts';
 
 /** The three things the dialog offers, each with its test hook. */
@@ -36,36 +36,26 @@ const PREVIEW_DELAY_MS = 250;
  */
 export function createShareDialog(doc: Document, S: ShareMessages): ShareDialog {
   const win = windowOf(doc);
-  const el = <K extends keyof HTMLElementTagNameMap>(
-    tag: K,
-    attrs: Record<string, string> = {},
-    text = '',
-  ): HTMLElementTagNameMap[K] => {
-    const e = doc.createElement(tag);
-    for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
-    if (text) e.textContent = text;
-    return e;
-  };
-  const dialog = el('dialog', { class: 'share-dialog', 'data-testid': 'share-dialog' });
+  const dialog = el(doc, 'dialog', { class: 'share-dialog', 'data-testid': 'share-dialog' });
   const headingId = uniqueId('share-title');
   dialog.setAttribute('aria-labelledby', headingId);
-  const head = el('div', { class: 'share-head' });
-  const close = el('button', { type: 'button', 'data-testid': 'share-close' }, S.close);
+  const head = el(doc, 'div', { class: 'share-head' });
+  const close = el(doc, 'button', { type: 'button', 'data-testid': 'share-close' }, S.close);
   close.addEventListener('click', () => dialog.close());
-  head.append(el('h2', { id: headingId }, S.title), close);
-  dialog.append(head, el('p', { class: 'share-intro' }, S.intro));
+  head.append(el(doc, 'h2', { id: headingId }, S.title), close);
+  dialog.append(head, el(doc, 'p', { class: 'share-intro' }, S.intro));
 
-  const body = el('div', { class: 'share-body' });
-  const left = el('div', { class: 'share-main' });
+  const body = el(doc, 'div', { class: 'share-body' });
+  const left = el(doc, 'div', { class: 'share-main' });
   body.append(left);
   dialog.append(body);
 
   // The choices.
-  const form = el('form', { class: 'share-choices', method: 'dialog' });
+  const form = el(doc, 'form', { class: 'share-choices', method: 'dialog' });
   form.addEventListener('submit', (e) => e.preventDefault());
   const group = (legend: string) => {
-    const fs = el('fieldset');
-    fs.append(el('legend', {}, legend));
+    const fs = el(doc, 'fieldset');
+    fs.append(el(doc, 'legend', {}, legend));
     form.append(fs);
     return fs;
   };
@@ -76,9 +66,9 @@ export function createShareDialog(doc: Document, S: ShareMessages): ShareDialog 
     value: string,
     text: string,
   ) => {
-    const label = el('label');
-    const input = el('input', { type, name, value, 'data-testid': `share-${name}-${value}` });
-    label.append(input, el('span', {}, text));
+    const label = el(doc, 'label');
+    const input = el(doc, 'input', { type, name, value, 'data-testid': `share-${name}-${value}` });
+    label.append(input, el(doc, 'span', {}, text));
     parent.append(label);
     return input;
   };
@@ -86,7 +76,7 @@ export function createShareDialog(doc: Document, S: ShareMessages): ShareDialog 
   const panelInputs = ALL_PANELS.map((p) =>
     check(panelsBox, 'checkbox', 'panel', p, S.panelNames[p] ?? p),
   );
-  const panelNote = el('p', { class: 'share-note', role: 'status' });
+  const panelNote = el(doc, 'p', { class: 'share-note', role: 'status' });
   panelsBox.append(panelNote);
   const toolbarBox = group(S.toolbar);
   const toolbarName = uniqueId('share-toolbar');
@@ -95,9 +85,9 @@ export function createShareDialog(doc: Document, S: ShareMessages): ShareDialog 
     input.name = toolbarName;
     return input;
   });
-  const readonlyLabel = el('label', { class: 'share-check' });
-  const readonlyInput = el('input', { type: 'checkbox', 'data-testid': 'share-readonly' });
-  readonlyLabel.append(readonlyInput, el('span', {}, S.readonly));
+  const readonlyLabel = el(doc, 'label', { class: 'share-check' });
+  const readonlyInput = el(doc, 'input', { type: 'checkbox', 'data-testid': 'share-readonly' });
+  readonlyLabel.append(readonlyInput, el(doc, 'span', {}, S.readonly));
   toolbarBox.append(readonlyLabel);
   const langBox = group(S.language);
   const langName = uniqueId('share-lang');
@@ -107,11 +97,11 @@ export function createShareDialog(doc: Document, S: ShareMessages): ShareDialog 
     input.parentElement!.lang = l;
     return input;
   });
-  const titleLabel = el('label', { class: 'share-title-field' });
-  const titleInput = el('input', { type: 'text', 'data-testid': 'share-title' });
-  titleLabel.append(el('span', {}, S.frameTitle), titleInput);
+  const titleLabel = el(doc, 'label', { class: 'share-title-field' });
+  const titleInput = el(doc, 'input', { type: 'text', 'data-testid': 'share-title' });
+  titleLabel.append(el(doc, 'span', {}, S.frameTitle), titleInput);
   form.append(titleLabel);
-  left.append(el('h3', {}, S.choices), form);
+  left.append(el(doc, 'h3', {}, S.choices), form);
 
   // The three texts, each with Copy and a status.
   const outputs = new Map<
@@ -123,18 +113,18 @@ export function createShareDialog(doc: Document, S: ShareMessages): ShareDialog 
     ['element', S.element, ''],
     ['iframe', S.iframe, ''],
   ] as const) {
-    const section = el('section', { class: 'share-output' });
+    const section = el(doc, 'section', { class: 'share-output' });
     const id = uniqueId(`share-${kind}`);
-    const row = el('div', { class: 'share-output-head' });
-    row.append(el('label', { for: id }, label));
-    const copy = el('button', { type: 'button', 'data-testid': `share-copy-${kind}` }, S.copy);
-    const status = el('span', {
+    const row = el(doc, 'div', { class: 'share-output-head' });
+    row.append(el(doc, 'label', { for: id }, label));
+    const copy = el(doc, 'button', { type: 'button', 'data-testid': `share-copy-${kind}` }, S.copy);
+    const status = el(doc, 'span', {
       class: 'share-status',
       role: 'status',
       'data-testid': `share-${kind}-status`,
     });
     row.append(copy, status);
-    const area = el('textarea', {
+    const area = el(doc, 'textarea', {
       id,
       readonly: '',
       spellcheck: 'false',
@@ -142,7 +132,7 @@ export function createShareDialog(doc: Document, S: ShareMessages): ShareDialog 
       'data-testid': `share-${kind}`,
     });
     section.append(row, area);
-    if (note) section.append(el('p', { class: 'share-note' }, note));
+    if (note) section.append(el(doc, 'p', { class: 'share-note' }, note));
     left.append(section);
     copy.addEventListener('click', async () => {
       const text = area.value;
@@ -160,13 +150,17 @@ export function createShareDialog(doc: Document, S: ShareMessages): ShareDialog 
   }
 
   // The live preview: the iframe snippet itself, sized by the height it reports.
-  const side = el('div', { class: 'share-preview' });
-  const frame = el('iframe', {
+  const side = el(doc, 'div', { class: 'share-preview' });
+  const frame = el(doc, 'iframe', {
     sandbox: 'allow-scripts',
     title: S.preview,
     'data-testid': 'share-preview',
   });
-  side.append(el('h3', {}, S.preview), el('p', { class: 'share-note' }, S.previewNote), frame);
+  side.append(
+    el(doc, 'h3', {}, S.preview),
+    el(doc, 'p', { class: 'share-note' }, S.previewNote),
+    frame,
+  );
   body.append(side);
   doc.body.append(dialog);
 

@@ -2,6 +2,7 @@ import type { TeachMessages } from '../../i18n/index.ts';
 import type { ExerciseGrade, ExerciseResponse } from '../../model/exerciseGrade.ts';
 import type { ExerciseKind } from '../../model/exercises.ts';
 import type { End } from '../../spline/index.ts';
+import { el } from '../dom.ts';
 import { fixed, percent, short } from '../format.ts';
 
 type S = TeachMessages['exercise'];
@@ -61,16 +62,16 @@ export class ExercisePanel {
     this.doc = root.ownerDocument;
     root.setAttribute('data-testid', 'exercise');
     root.setAttribute('aria-labelledby', `${this.id('title')}`);
-    const h = this.el('h2', 'ks-exercise-title', strings.title);
+    const h = el(this.doc, 'h2', 'ks-exercise-title', strings.title);
     h.id = this.id('title');
-    this.body = this.el('div', 'ks-exercise-body');
-    this.alert = this.el('p', 'ks-exercise-alert');
+    this.body = el(this.doc, 'div', 'ks-exercise-body');
+    this.alert = el(this.doc, 'p', 'ks-exercise-alert');
     this.alert.setAttribute('role', 'alert');
     this.alert.setAttribute('data-testid', 'exercise-alert');
-    this.result = this.el('div', 'ks-exercise-result');
+    this.result = el(this.doc, 'div', 'ks-exercise-result');
     this.result.setAttribute('aria-live', 'polite');
     this.result.setAttribute('data-testid', 'exercise-result');
-    this.scoreEl = this.el('p', 'ks-exercise-score');
+    this.scoreEl = el(this.doc, 'p', 'ks-exercise-score');
     this.scoreEl.setAttribute('data-testid', 'exercise-score');
     this.scoreEl.setAttribute('aria-live', 'polite');
     root.append(h, this.body, this.alert, this.result, this.scoreEl);
@@ -80,19 +81,8 @@ export class ExercisePanel {
     return `ks-exercise-${name}`;
   }
 
-  private el<K extends keyof HTMLElementTagNameMap>(
-    tag: K,
-    cls: string,
-    text?: string,
-  ): HTMLElementTagNameMap[K] {
-    const e = this.doc.createElement(tag);
-    e.className = cls;
-    if (text !== undefined) e.textContent = text;
-    return e;
-  }
-
   private button(text: string, testid: string, fn: () => void): HTMLButtonElement {
-    const b = this.el('button', 'ks-exercise-button', text);
+    const b = el(this.doc, 'button', 'ks-exercise-button', text);
     b.type = 'button';
     b.setAttribute('data-testid', testid);
     b.addEventListener('click', fn);
@@ -114,34 +104,35 @@ export class ExercisePanel {
     this.reset();
     this.scoreEl.hidden = true;
     const S = this.strings;
-    const label = this.el('label', 'ks-exercise-label', S.setLabel);
-    const select = this.el('select', 'ks-exercise-set');
+    const label = el(this.doc, 'label', 'ks-exercise-label', S.setLabel);
+    const select = el(this.doc, 'select', 'ks-exercise-set');
     select.id = this.id('set');
     select.setAttribute('data-testid', 'exercise-set');
     label.htmlFor = select.id;
     for (const s of sets) {
-      const o = this.el('option', '', s.name);
+      const o = el(this.doc, 'option', '', s.name);
       o.value = s.id;
       o.selected = s.id === chosen;
       select.append(o);
     }
     const start = this.button(S.start, 'exercise-start', () => this.handlers.start(select.value));
-    const row = this.el('p', 'ks-exercise-row');
+    const row = el(this.doc, 'p', 'ks-exercise-row');
     row.append(label, select, start);
-    this.body.append(this.el('p', 'ks-exercise-intro', S.intro), row);
+    this.body.append(el(this.doc, 'p', 'ks-exercise-intro', S.intro), row);
   }
 
   /** One question, unrevealed: what moves, what is asked, the answer field and Reveal. */
   showQuestion(q: QuestionView, score: { correct: number; total: number }): void {
     this.reset();
     const S = this.strings;
-    const head = this.el('p', 'ks-exercise-progress', S.progress(q.setName, q.index, q.total));
-    const move = this.el(
+    const head = el(this.doc, 'p', 'ks-exercise-progress', S.progress(q.setName, q.index, q.total));
+    const move = el(
+      this.doc,
       'p',
       'ks-exercise-move',
       S.move(q.curve, q.n, q.k, short(q.d[0]), short(q.d[1]), q.end),
     );
-    const ask = this.el('p', 'ks-exercise-ask');
+    const ask = el(this.doc, 'p', 'ks-exercise-ask');
     ask.id = this.id('ask');
     ask.textContent =
       q.kind === 'where'
@@ -151,14 +142,14 @@ export class ExercisePanel {
           : q.kind === 'segment'
             ? S.ask.segment(q.k, q.curve === 'closed' && q.k === q.n ? 0 : q.k + 1)
             : S.ask.distance(q.k);
-    const answer = this.el('div', 'ks-exercise-answer');
+    const answer = el(this.doc, 'div', 'ks-exercise-answer');
     if (q.kind === 'where') {
       this.guessButton = this.button(S.focusGuess, 'exercise-focus-guess', () =>
         this.handlers.focusGuess(),
       );
       answer.append(this.guessButton);
     } else if (q.kind === 'sign') {
-      const group = this.el('div', 'ks-exercise-signs');
+      const group = el(this.doc, 'div', 'ks-exercise-signs');
       group.setAttribute('role', 'group');
       group.setAttribute('aria-label', S.signLabel);
       group.setAttribute('data-testid', 'exercise-answer');
@@ -177,14 +168,15 @@ export class ExercisePanel {
       }
       answer.append(group);
     } else {
-      const input = this.el('input', 'ks-exercise-input');
+      const input = el(this.doc, 'input', 'ks-exercise-input');
       input.id = this.id('input');
       input.type = 'text';
       input.inputMode = q.kind === 'segment' ? 'numeric' : 'decimal';
       input.autocomplete = 'off';
       input.setAttribute('data-testid', 'exercise-answer');
       input.setAttribute('aria-describedby', ask.id);
-      const label = this.el(
+      const label = el(
+        this.doc,
         'label',
         'ks-exercise-label',
         q.kind === 'segment' ? S.segmentLabel(q.segments[0], q.segments[1]) : S.distanceLabel,
@@ -201,7 +193,7 @@ export class ExercisePanel {
     }
     this.revealButton = this.button(S.reveal, 'exercise-reveal', () => this.handlers.reveal());
     const leave = this.button(S.leave, 'exercise-leave', () => this.handlers.leave());
-    const buttons = this.el('p', 'ks-exercise-row');
+    const buttons = el(this.doc, 'p', 'ks-exercise-row');
     buttons.append(this.revealButton, leave);
     this.body.append(head, move, ask, answer, buttons);
     this.setScore(score);
@@ -273,18 +265,19 @@ export class ExercisePanel {
       );
     }
     this.alert.textContent = '';
-    const verdict = this.el(
+    const verdict = el(
+      this.doc,
       'p',
       grade.correct ? 'ks-exercise-right' : 'ks-exercise-wrong',
       lines[0],
     );
     verdict.setAttribute('data-testid', 'exercise-verdict');
     verdict.setAttribute('data-correct', String(grade.correct));
-    const detail = this.el('p', 'ks-exercise-detail', lines[1]);
+    const detail = el(this.doc, 'p', 'ks-exercise-detail', lines[1]);
     detail.setAttribute('data-testid', 'exercise-error');
     detail.setAttribute('data-error', String(grade.error));
     if (grade.relative !== null) detail.setAttribute('data-relative', String(grade.relative));
-    const why = this.el('p', 'ks-exercise-why', lines[2]);
+    const why = el(this.doc, 'p', 'ks-exercise-why', lines[2]);
     this.result.replaceChildren(verdict, detail, why);
     if (this.input) this.input.readOnly = true;
     for (const b of this.signButtons) b.disabled = true;
@@ -301,13 +294,16 @@ export class ExercisePanel {
   showDone(score: { correct: number; total: number }, again: () => void): void {
     this.reset();
     const S = this.strings;
-    const row = this.el('p', 'ks-exercise-row');
+    const row = el(this.doc, 'p', 'ks-exercise-row');
     const restart = this.button(S.again, 'exercise-again', again);
     row.append(
       restart,
       this.button(S.leave, 'exercise-leave', () => this.handlers.leave()),
     );
-    this.body.append(this.el('p', 'ks-exercise-done', S.done(score.correct, score.total)), row);
+    this.body.append(
+      el(this.doc, 'p', 'ks-exercise-done', S.done(score.correct, score.total)),
+      row,
+    );
     this.setScore(score);
     restart.focus();
   }

@@ -1,5 +1,6 @@
 import type { TeachMessages } from '../../../i18n/index.ts';
 import type { WhyNumbers } from '../../../model/why.ts';
+import { el } from '../../dom.ts';
 import { type MathWriter, mathWriter } from '../mathml.ts';
 
 /** The panel's sentences (the `why` part of the teaching catalogue). */
@@ -43,9 +44,7 @@ export function whyKit(doc: Document, s: WhyStrings): WhyKit {
     cls?: string,
     text?: string,
   ): HTMLElementTagNameMap[K] => {
-    const e = doc.createElement(tag);
-    if (cls) e.className = cls;
-    if (text !== undefined) e.textContent = text;
+    const e = el(doc, tag, cls, text);
     parent.append(e);
     return e;
   };
