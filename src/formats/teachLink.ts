@@ -1,8 +1,5 @@
 import { enTeach, type TeachMessages } from '../i18n/index.ts';
 
-/** The page's teaching keys in a link (issue 12), beside the figure's (link.ts): not state. */
-export const TEACH_KEYS = ['step', 'exercise'] as const;
-
 /** Where the teaching parts stand: the why panel's step (1…) and the exercise set, if any. */
 export interface TeachLink {
   step: number | null;

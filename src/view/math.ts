@@ -49,13 +49,6 @@ export function mathNode(tex: string, options: { display?: boolean; doc: Documen
   return node;
 }
 
-/** Replaces the children of `target` with the formula for `tex`, and returns the `<math>` node. */
-export function renderMath(target: Element, tex: string, display = false): Element {
-  const node = mathNode(tex, { display, doc: target.ownerDocument });
-  target.replaceChildren(node);
-  return node;
-}
-
 /**
  * Formulas too wide for their column scroll sideways; a scrollable region must be reachable by
  * keyboard, so those (and only those) get a tab stop. Call after layout changes.

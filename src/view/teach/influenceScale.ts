@@ -40,11 +40,6 @@ export function signedLogT(m: number, top: number = TOP_MIN): number {
   return 0.5 + (Math.sign(m) * (GAP + (1 - GAP) * u)) / 2;
 }
 
-/** The magnitude at a distance d (GAP … 1) from the centre: the inverse of signedLogT's log part. */
-export function magnitudeAt(d: number, top: number = TOP_MIN): number {
-  return 10 ** (LOG_MIN + ((d - GAP) / (1 - GAP)) * (Math.log10(top) - LOG_MIN));
-}
-
 /** ColorBrewer's RdBu, 11 classes (red → blue), as d3-scale-chromatic's interpolateRdBu ramps it. */
 const RDBU = [
   '67001f',

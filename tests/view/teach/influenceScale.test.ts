@@ -6,7 +6,6 @@ import {
   GAP,
   influenceCellColour,
   LOG_MIN,
-  magnitudeAt,
   rdBu,
   scaleTop,
   signedLogT,
@@ -84,6 +83,5 @@ describe('the influence matrix’s colour scale', () => {
       expect(t).toBeLessThanOrEqual(1);
       if (v !== 0 && Math.abs(v) < top) expect(Math.abs(t - 0.5)).toBeLessThan(0.5);
     }
-    expect(magnitudeAt(1, top)).toBeCloseTo(top, 10);
   });
 });
