@@ -62,6 +62,8 @@ for (const preset of ['fig2', 'fig3'])
     await open(page, `preset=${preset}&panels=figure`);
     expect(await visibleControls(page)).toEqual(MINIMAL);
     await open(page, `preset=${preset}&panels=figure&toolbar=full`);
+    // The export menu comes in a chunk of its own, with the full toolbar only.
+    await expect(page.getByTestId('export-csv')).toBeVisible();
     expect((await visibleControls(page)).length).toBe(preset === 'fig2' ? 23 : 20);
     await open(page, `preset=${preset}&panels=figure&toolbar=none`);
     expect(await visibleControls(page)).toEqual([]);

@@ -2,7 +2,7 @@ import { formatLink, parseLink } from '../formats/link.ts';
 import { formatTeachLink, splitTeachLink } from '../formats/teachLink.ts';
 import { type Lang, langOf, messages, PAGE_CATALOGUES, provideAllLangs } from '../i18n/all.ts';
 import { EXERCISE_SET_IDS } from '../model/exercises.ts';
-import { MAX_LINK, STEP_KNOTS } from '../model/limits.ts';
+import { isBig, MAX_LINK } from '../model/limits.ts';
 import { presetState, presets } from '../model/presets.ts';
 import { type AppState, sameState } from '../model/state.ts';
 import { WHY_STEPS } from '../model/why.ts';
@@ -150,7 +150,7 @@ export function startPage(doc: Document): void {
     };
     pendingSave?.cancel();
     pendingSave = null;
-    if (s.knots.length / 2 < STEP_KNOTS) write();
+    if (!isBig(s.knots.length / 2)) write();
     else pendingSave = { write, cancel: later(win, write) };
   }
   // A save still waiting is done before the page goes away.
@@ -182,11 +182,11 @@ export function startPage(doc: Document): void {
     const knots = state.knots.length / 2;
     const go = () => {
       cancelOpen = null;
-      if (knots >= STEP_KNOTS) markOpening(win, knots);
+      if (isBig(knots)) markOpening(win, knots);
       app = show(state, preset); // the mark goes when it is drawn (onDrawn)
       then?.();
     };
-    if (knots < STEP_KNOTS) go();
+    if (!isBig(knots)) go();
     else {
       app?.destroy();
       app = null;

@@ -1,5 +1,5 @@
 import { parseStateJson, stateToJson } from '../formats/stateFile.ts';
-import { STEP_KNOTS, TASK_BUDGET } from '../model/limits.ts';
+import { isBig, TASK_BUDGET } from '../model/limits.ts';
 import { unsolvable } from '../model/model.ts';
 import type { AppState } from '../model/state.ts';
 
@@ -104,7 +104,7 @@ export function loadCheckPaper(win: Window): boolean {
 
 /** Keeps how long drawing a big figure took (STEP_KNOTS knots or more; smaller ones say little). */
 export function saveDrawTime(win: Window, t: DrawTime): void {
-  if (t.knots >= STEP_KNOTS) put(win, DRAWN_KEY, JSON.stringify({ knots: t.knots, ms: t.ms }));
+  if (isBig(t.knots)) put(win, DRAWN_KEY, JSON.stringify({ knots: t.knots, ms: t.ms }));
 }
 
 /** The last kept draw time, or null. */
@@ -150,7 +150,7 @@ export function restorePlan(
   drawn: DrawTime | null,
   unfinished: number | null,
 ): RestorePlan {
-  if (knots < STEP_KNOTS) return { ask: false };
+  if (!isBig(knots)) return { ask: false };
   if (unfinished !== null) return { ask: true, why: 'unfinished' };
   if (!drawn) return { ask: true, why: 'big' };
   const ms = (drawn.ms * knots) / drawn.knots;

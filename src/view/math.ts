@@ -48,10 +48,3 @@ export function mathNode(tex: string, options: { display?: boolean; doc: Documen
   if (options.display) node.setAttribute('display', 'block');
   return node;
 }
-
-/** Replaces the children of `target` with the formula for `tex`, and returns the `<math>` node. */
-export function renderMath(target: Element, tex: string, display = false): Element {
-  const node = mathNode(tex, { display, doc: target.ownerDocument });
-  target.replaceChildren(node);
-  return node;
-}

@@ -14,7 +14,8 @@ import {
 import type { Model } from '../../model/model.ts';
 import { R } from '../../spline/constants.ts';
 import { knotCount, knotRange } from '../../spline/index.ts';
-import { fmtValue } from '../../view/plots/plotFrame.ts';
+import { indexRun } from '../../spline/moveKnot.ts';
+import { readable } from '../../view/format.ts';
 import type { Part, PartHost } from '../part.ts';
 import { drawInfluenceLegend } from './influenceLegend.ts';
 import { influenceCellColour, scaleTop } from './influenceScale.ts';
@@ -36,8 +37,8 @@ const READ = 3;
 const MARGIN = 5;
 let serial = 0;
 
-/** A number shown, to 4 significant figures (d3-format's minus sign, not a hyphen). */
-const num = (v: number, digits = 4) => fmtValue(v, digits);
+/** A number shown, to 4 significant figures unless told. */
+const num = (v: number, digits = 4) => readable(v, digits);
 
 /**
  * The row the map marks and moves from: the selected knot, else the moved one; null when neither
@@ -200,7 +201,8 @@ export function createInfluencePart(
 
   function liveLine(m: InfluenceMatrix, k: number): string {
     const shown: string[] = [];
-    for (let i = Math.max(m.cols[0], k - READ); i <= Math.min(m.cols[1], k + READ); i++)
+    const run = indexRun(m.cols[0], m.cols[1], k - READ, k + READ, 'clamp');
+    for (let i = run.from; i < run.from + run.count; i++)
       shown.push(`m${subscript(i)} = ${num(cellOf(m, k, i))}`);
     return S.live(k, shown.join(S.separator), m.width - shown.length);
   }

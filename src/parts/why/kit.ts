@@ -1,6 +1,6 @@
 import type { TeachMessages } from '../../i18n/index.ts';
 import type { WhyNumbers } from '../../model/why.ts';
-import { fixed, sci } from '../../view/teach/format.ts';
+import { el } from '../../view/dom.ts';
 import { type MathWriter, mathWriter } from './mathml.ts';
 
 /** The panel's sentences (the `why` part of the teaching catalogue). */
@@ -8,10 +8,6 @@ export type WhyStrings = TeachMessages['why'];
 
 /** A table cell: plain text, or [text, data-testid, data-value] for the tests to read. */
 export type WhyCell = string | [string, string, number];
-
-/** A value as shown: fixed digits (6 unless told) and a true minus sign. */
-export const fx = (v: number, digits = 6) => fixed(v, digits);
-export { sci };
 
 /** The little builders every step shares, bound to one document and one catalogue. */
 export interface WhyKit {
@@ -48,9 +44,7 @@ export function whyKit(doc: Document, s: WhyStrings): WhyKit {
     cls?: string,
     text?: string,
   ): HTMLElementTagNameMap[K] => {
-    const e = doc.createElement(tag);
-    if (cls) e.className = cls;
-    if (text !== undefined) e.textContent = text;
+    const e = el(doc, tag, cls, text);
     parent.append(e);
     return e;
   };

@@ -1,11 +1,12 @@
 import { axisBottom, axisLeft } from 'd3-axis';
-import { format } from 'd3-format';
 import { type ScaleLinear, type ScaleLogarithmic, scaleLinear, scaleLog } from 'd3-scale';
 import { setChanged } from '../changed.ts';
 
 export { setChanged };
 
 import { type BaseType, type Selection, select } from 'd3-selection';
+import { indexRun, runIndices } from '../../spline/moveKnot.ts';
+import { scientific, significant } from '../format.ts';
 
 /** A d3 selection of one element with no bound data, the unit every plot layer is built from. */
 export type Sel<E extends BaseType = SVGGElement> = Selection<E, unknown, null, undefined>;
@@ -121,13 +122,9 @@ export function plotLifecycle<D extends Model & { measured: Float64Array | null 
 }
 
 /** Paper indices `from … to` inside `[lo, hi]`: wrapped for a closed curve, else slid inside. */
-export function windowOf(lo: number, hi: number, from: number, to: number, wrap: boolean) {
-  const count = hi - lo + 1;
-  const len = to - from + 1;
-  if (count <= len) return Array.from({ length: count }, (_, s) => lo + s);
+function windowOf(lo: number, hi: number, from: number, to: number, wrap: boolean): number[] {
   // An open curve has nothing past its ends, so its window slides to keep its width.
-  const start = wrap ? from : Math.min(Math.max(from, lo), hi - len + 1);
-  return Array.from({ length: len }, (_, s) => lo + ((((start + s - lo) % count) + count) % count));
+  return runIndices(lo, hi, indexRun(lo, hi, from, to, wrap ? 'wrap' : 'slide'));
 }
 
 /** The control points (paper i) the decay plot shows for a move of knot k: k ± HALF. */
@@ -189,16 +186,10 @@ export function joinMarks(g: Sel, tag: string, pts: Pt[], id: string) {
   return marks;
 }
 
-/** Tick label of a power of ten: plain for 0.01 … 100, else "1e−6" with a true minus sign. */
+/** Tick label of a power of ten: plain for 0.01 … 100, else "1e−6" (format.ts's minus sign). */
 export function tickLabel(v: number): string {
   const e = Math.round(Math.log10(v));
-  return format(e >= -2 && e <= 2 ? '~g' : '.0e')(v).replace('-', '−'); // d3 leaves e-6 as is
-}
-
-/** A value as a person reads it: significant digits, exponent form when tiny. */
-export function fmtValue(v: number, digits = 3): string {
-  const spec = Math.abs(v) < 1e-3 && v !== 0 ? `.${digits - 1}~e` : `.${digits}~r`;
-  return format(spec)(v).replace('e-', 'e−');
+  return e >= -2 && e <= 2 ? significant(v, 6, true) : scientific(v, 0);
 }
 
 /** Draws axes and grid, but only when the window or the domain changed (drag frames skip it). */
