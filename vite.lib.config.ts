@@ -56,7 +56,15 @@ export default defineConfig(({ mode }) => {
       rolldownOptions: {
         output: {
           minify: true,
-          chunkFileNames: mode === 'spline' ? 'spline/[name]-[hash].js' : '[name]-[hash].js',
+          // The element's chunks in a folder of their own, each part's named after its folder
+          // (src/parts/<id>/), so npm run size and a host's network panel can tell them apart.
+          chunkFileNames:
+            mode === 'spline'
+              ? 'spline/[name]-[hash].js'
+              : (chunk: { facadeModuleId?: string | null }) => {
+                  const part = chunk.facadeModuleId?.match(/src\/parts\/([^/]+)\//)?.[1];
+                  return `chunks/${part ?? '[name]'}-[hash].js`;
+                },
         },
       },
     },

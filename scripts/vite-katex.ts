@@ -1,7 +1,7 @@
 import { fileURLToPath } from 'node:url';
 import katex from 'katex';
 import type { Plugin } from 'vite';
-import { TEX_SOURCES } from '../src/model/formulas.ts';
+import { TEX_SOURCES } from '../src/model/texSources.ts';
 
 /** The id the page imports the MathML table from: `import mathml from 'virtual:knotshift-math'`. */
 export const MATH_MODULE_ID = 'virtual:knotshift-math';
@@ -69,7 +69,7 @@ export function renderTable(sources: readonly string[]): Record<string, string> 
   return table;
 }
 
-const FORMULAS_MODULE = fileURLToPath(new URL('../src/model/formulas.ts', import.meta.url));
+const FORMULAS_MODULE = fileURLToPath(new URL('../src/model/texSources.ts', import.meta.url));
 
 /**
  * The virtual module's code. For the page's own formulas (`fromFormulas`) the TeX keys are not
@@ -115,7 +115,9 @@ export function knotshiftMath(options: KnotshiftMathOptions = {}): Plugin {
     load(id) {
       if (id !== RESOLVED_ID) return null;
       // Rendered once per build or server start; a bad formula fails the build here.
-      code ??= tableModule(sources, options.sources === undefined);
+      // The whole table with its keys: importing TEX_SOURCES instead would bring the Japanese
+      // errata texts (and the catalogue around them) into every chunk that shows a formula.
+      code ??= tableModule(sources, false);
       return code;
     },
   };

@@ -1,6 +1,6 @@
 /** Served by the Vite plugin in `scripts/vite-katex.ts`: TeX source → KaTeX-rendered MathML `<math>`. */
 declare module 'virtual:knotshift-math' {
-  /** The MathML of every TeX string in `TEX_SOURCES` (src/model/formulas.ts), keyed by the TeX. */
+  /** The MathML of every TeX string in `TEX_SOURCES` (src/model/texSources.ts), keyed by the TeX. */
   export const mathml: Readonly<Record<string, string>>;
   /** The same table as `mathml`. */
   const table: Readonly<Record<string, string>>;

@@ -1,6 +1,3 @@
-import { ERRATA_JA } from '../i18n/ja.ts';
-import { errata } from '../spline/index.ts';
-
 /**
  * The page's formulas as TeX, by name. Pure data: the Vite plugin `scripts/vite-katex.ts` renders
  * each to MathML at build time, so the browser ships no math engine. A formula the page shows must
@@ -39,15 +36,3 @@ export const FORMULAS = {
 
 /** The name of one page formula, a key of `FORMULAS`. */
 export type FormulaName = keyof typeof FORMULAS;
-
-/**
- * Every TeX string the build renders: the page formulas, each erratum's printed and corrected
- * form, and the Japanese forms of the errata whose TeX is prose (`\text{…}`).
- */
-export const TEX_SOURCES: readonly string[] = [
-  ...new Set([
-    ...Object.values(FORMULAS),
-    ...errata.flatMap((erratum) => [erratum.printed, erratum.corrected]),
-    ...Object.values(ERRATA_JA).flatMap((t) => [t.printed ?? [], t.corrected ?? []].flat()),
-  ]),
-];

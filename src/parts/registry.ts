@@ -2,7 +2,7 @@ import { type Lang, loadTeach, type TeachMessages } from '../i18n/index.ts';
 import { createFigurePart } from './figure/part.ts';
 import { andThen, lazy } from './lazy.ts';
 import type { PartDef, PartFactory } from './part.ts';
-import { createToolbarPart } from './toolbar/part.ts';
+import { createToolbarPart, loadExportMenu } from './toolbar/part.ts';
 
 // A widget part in a chunk of its own is `lazy(() => import(…))`: fetched the first time a
 // widget shows it, at once for every widget after that.
@@ -93,5 +93,5 @@ export const DEFAULT_PANELS: readonly string[] = PARTS.filter((p) => p.byDefault
 
 /** Fetches every part's chunk and strings in `lang` now, so later mountings build at once. */
 export function preloadParts(lang: Lang): Promise<unknown> {
-  return Promise.all(PARTS.map((p) => p.load(lang)));
+  return Promise.all([...PARTS.map((p) => p.load(lang)), loadExportMenu()]);
 }

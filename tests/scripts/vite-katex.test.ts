@@ -8,7 +8,8 @@ import {
   renderMathML,
   renderTable,
 } from '../../scripts/vite-katex.ts';
-import { FORMULAS, TEX_SOURCES } from '../../src/model/formulas.ts';
+import { FORMULAS } from '../../src/model/formulas.ts';
+import { TEX_SOURCES } from '../../src/model/texSources.ts';
 import { errata } from '../../src/spline/index.ts';
 
 const MATHML_NS = 'http://www.w3.org/1998/Math/MathML';

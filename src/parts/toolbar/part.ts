@@ -3,7 +3,11 @@ import { hasMove } from '../../model/model.ts';
 import { type PresetId, presets } from '../../model/presets.ts';
 import type { ExportMenu } from '../../view/export/menu.ts';
 import { Controls } from '../../view/toolbar/controls.ts';
+import { andThen, lazy } from '../lazy.ts';
 import type { PartFactory } from '../part.ts';
+
+/** The export menu's chunk: fetched by the first full toolbar, at once for the next ones. */
+export const loadExportMenu = lazy(() => import('./exportMenu.ts'));
 
 /**
  * The figure's toolbar (all of it, or Reset, Undo, Redo and the ΔQ arrows when `minimal`) and,
@@ -66,13 +70,14 @@ export const createToolbarPart: PartFactory = (host, slots) => {
   // The export menu comes in a chunk of its own (the full toolbar only).
   let menu: ExportMenu | null = null;
   let alive = true;
-  if (host.toolbar === 'full')
-    import('./exportMenu.ts').then(
-      (m) => {
-        if (alive) menu = m.addExportMenu(host, box);
-      },
-      () => alive && host.alert(D.app.partFailed(D.exportMenu.group)),
-    );
+  if (host.toolbar === 'full') {
+    const add = (m: typeof import('./exportMenu.ts')) => {
+      if (alive) menu = m.addExportMenu(host, box);
+    };
+    const got = andThen(loadExportMenu(), add);
+    if (got instanceof Promise)
+      got.catch(() => alive && host.alert(D.app.partFailed(D.exportMenu.group)));
+  }
 
   /** The toolbar shows the current state (also after a refused choice, which changed nothing). */
   function update(): void {
