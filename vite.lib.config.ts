@@ -1,4 +1,5 @@
-import { defineConfig, mergeConfig } from 'vite';
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { defineConfig, mergeConfig, type Plugin } from 'vite';
 import base from './vite.config.ts';
 
 /**
@@ -9,7 +10,68 @@ import base from './vite.config.ts';
  *   the paper's printed tables and errata (sharing a chunk with the math), and
  *   dist/spline/catmull-rom.js, the Catmull–Rom comparison.
  */
+/**
+ * The element's core: the modules a figure-only element runs (the entry and what it imports
+ * statically, after tree shaking). The embed build runs twice: the first pass writes their ids
+ * here, the second puts exactly those into one chunk, so such a page fetches two files instead
+ * of twenty — each file's gzip starts afresh, and twenty cost about 5 kB more than one.
+ */
+const CORE_PASS = '.vite/core-pass';
+/** The default element's parts in chunks (registry.ts, byDefault), and the export menu. */
+const DEFAULT_PARTS =
+  /src[\\/]parts[\\/](tables|decay|differences|findings|errata)[\\/]part\.ts$|exportMenu\.ts$/;
+const CORE_LIST = `${CORE_PASS}/core-modules.json`;
+
+/** Writes CORE_LIST: every module of the chunks the entry loads statically. */
+function listCore(): Plugin {
+  return {
+    name: 'knotshift-list-core',
+    generateBundle(_options, bundle) {
+      const chunks = new Map(
+        Object.values(bundle).flatMap((c) =>
+          c.type === 'chunk' ? [[c.fileName, c] as const] : [],
+        ),
+      );
+      const core = new Set<string>();
+      const walk = (file: string) => {
+        const c = chunks.get(file);
+        if (!c || core.has(file)) return;
+        core.add(file);
+        for (const i of c.imports) walk(i);
+      };
+      for (const c of chunks.values()) if (c.isEntry) walk(c.fileName);
+      const ids = [...core].flatMap((f) => chunks.get(f)!.moduleIds);
+      // What the default element's parts share beyond the core, in one chunk of its own too.
+      const uses = new Map<string, number>();
+      for (const c of chunks.values()) {
+        if (!DEFAULT_PARTS.test(c.facadeModuleId ?? '')) continue;
+        const seen = new Set<string>();
+        const visit = (file: string) => {
+          const d = chunks.get(file);
+          if (!d || core.has(file) || seen.has(file)) return;
+          seen.add(file);
+          for (const i of [...d.imports, ...d.dynamicImports]) if (i !== file) visit(i);
+        };
+        for (const i of c.imports) visit(i);
+        for (const f of seen)
+          for (const id of chunks.get(f)!.moduleIds) uses.set(id, (uses.get(id) ?? 0) + 1);
+      }
+      const shared = [...uses].filter(([, n]) => n >= 2).map(([id]) => id);
+      mkdirSync(CORE_PASS, { recursive: true });
+      writeFileSync(CORE_LIST, JSON.stringify({ core: ids, shared }));
+    },
+  };
+}
+
 export default defineConfig(({ mode }) => {
+  // First pass (KNOTSHIFT_CORE=list): list the core; second (the default): group it.
+  const listing = process.env.KNOTSHIFT_CORE === 'list';
+  const listed: { core: string[]; shared: string[] } | null =
+    mode === 'embed' && !listing && existsSync(CORE_LIST)
+      ? JSON.parse(readFileSync(CORE_LIST, 'utf8'))
+      : null;
+  const coreIds = listed && new Set(listed.core);
+  const sharedIds = listed && new Set(listed.shared);
   const lib = {
     embed: {
       entry: 'src/embed/index.ts',
@@ -35,11 +97,13 @@ export default defineConfig(({ mode }) => {
   if (!lib)
     throw new Error(`vite.lib.config.ts: --mode must be embed, frame or spline (got ${mode})`);
   return mergeConfig(base, {
+    plugins: listing ? [listCore()] : [],
     publicDir: false,
     build: {
       lib,
-      outDir: 'dist',
-      emptyOutDir: false,
+      // The listing pass writes its bundle aside: only its list of modules is kept.
+      outDir: listing ? CORE_PASS : 'dist',
+      emptyOutDir: listing,
       sourcemap: false,
       // Terser: 1.4 kB gzip smaller than the default (oxc) on the element, which is held to a
       // 96 kB ceiling (npm run size).
@@ -56,6 +120,16 @@ export default defineConfig(({ mode }) => {
       rolldownOptions: {
         output: {
           minify: true,
+          ...(coreIds
+            ? {
+                codeSplitting: {
+                  groups: [
+                    { name: 'core', test: (id: string) => coreIds.has(id), priority: 2 },
+                    { name: 'parts', test: (id: string) => sharedIds!.has(id), priority: 1 },
+                  ],
+                },
+              }
+            : {}),
           // The element's chunks in a folder of their own, each part's named after its folder
           // (src/parts/<id>/), so npm run size and a host's network panel can tell them apart.
           chunkFileNames:

@@ -2,8 +2,10 @@ import AxeBuilder from '@axe-core/playwright';
 import { expect, type Locator, type Page, test } from '@playwright/test';
 import { PREVIEW_PORT } from '../playwright.config.ts';
 import { en } from '../src/i18n/en.ts';
+import { enParts } from '../src/i18n/parts/en.ts';
 
-const { controls: CONTROLS, decayPlot: DECAY, figure: FIGURE, legend: LEGEND, tables: TABLES } = en;
+const { controls: CONTROLS, figure: FIGURE, legend: LEGEND } = en;
+const { decayPlot: DECAY, tables: TABLES } = enParts;
 
 import { points } from './helpers.ts';
 

@@ -1,4 +1,4 @@
-import { en, type Messages } from '../i18n/index.ts';
+import { enParts, type PartMessages } from '../i18n/parts/en.ts';
 import { MAX_KNOTS } from '../model/limits.ts';
 import { type AppState, choices } from '../model/state.ts';
 import { firstIndex, knotRange, minKnots, nFromKnotCount } from '../spline/index.ts';
@@ -39,7 +39,7 @@ export type ParsedState = { ok: true; state: AppState } | { ok: false; error: st
 
 class Reject extends Error {}
 
-type S = Messages['stateFile'];
+type S = PartMessages['stateFile'];
 
 const show = (v: unknown) => {
   const s = JSON.stringify(v) ?? String(v);
@@ -70,7 +70,7 @@ function pair(v: unknown, what: () => string, S: S): [number, number] {
  * format and version, known keys only, no prototype keys anywhere, shapes, finite numbers, the
  * knot count (minKnots…MAX_KNOTS), k in knotRange, and d only with k.
  */
-export function parseStateJson(text: string, strings: S = en.stateFile): ParsedState {
+export function parseStateJson(text: string, strings: S = enParts.stateFile): ParsedState {
   try {
     return { ok: true, state: read(text, strings) };
   } catch (e) {

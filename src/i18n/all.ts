@@ -2,6 +2,8 @@ import { en, enPage, enShare, type Messages, type PageMessages, type ShareMessag
 import { provideLang } from './index.ts';
 import { ja, jaPage, jaShare } from './ja.ts';
 import type { Lang } from './lang.ts';
+import { enParts } from './parts/en.ts';
+import { jaParts } from './parts/ja.ts';
 import { enTeach, type TeachMessages } from './teach/en.ts';
 import { jaTeach } from './teach/ja.ts';
 
@@ -9,6 +11,8 @@ import { jaTeach } from './teach/ja.ts';
 // The element imports index.ts alone and fetches Japanese when a widget asks for it.
 export * from './index.ts';
 export { ERRATA_JA, ja, jaPage, jaShare } from './ja.ts';
+export { enParts } from './parts/en.ts';
+export { jaParts } from './parts/ja.ts';
 export { enTeach } from './teach/en.ts';
 export { jaTeach } from './teach/ja.ts';
 
@@ -26,6 +30,6 @@ export const TEACH_CATALOGUES: Readonly<Record<Lang, TeachMessages>> = { en: enT
 
 /** Makes every language of this bundle speak at once (messages(lang) without loadLang). */
 export function provideAllLangs(): void {
-  provideLang('en', en, enTeach);
-  provideLang('ja', ja, jaTeach);
+  provideLang('en', en, { teach: enTeach, parts: enParts });
+  provideLang('ja', ja, { teach: jaTeach, parts: jaParts });
 }

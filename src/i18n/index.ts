@@ -1,5 +1,6 @@
 import { en, type Messages } from './en.ts';
 import type { Lang } from './lang.ts';
+import type { PartMessages } from './parts/en.ts';
 import type { TeachMessages } from './teach/en.ts';
 
 export {
@@ -13,14 +14,16 @@ export {
 } from './en.ts';
 export type { ErratumTextJa } from './ja.ts';
 export { joinSentences, type Lang, langOf, sentenceGap } from './lang.ts';
+export type { PartMessages } from './parts/en.ts';
 export type { TeachMessages } from './teach/en.ts';
 
 // English is in every bundle; Japanese is a chunk of its own, fetched the first time a widget
-// speaks it (loadLang). The teaching parts' strings come with the first teaching part a widget
-// shows (loadTeach), in either language. A bundle that carries them all (the teaching page)
+// speaks it (loadLang). The strings of the parts in chunks come with the first such part a
+// widget shows (loadParts, loadTeach), in either language. A bundle that carries them all (the teaching page)
 // hands them over with provideLang, and nothing is fetched.
 const widget: Partial<Record<Lang, Messages>> = { en };
 const teach: Partial<Record<Lang, TeachMessages>> = {};
+const parts: Partial<Record<Lang, PartMessages>> = {};
 const pending: Partial<Record<string, Promise<unknown>>> = {};
 
 /** Fetches once; a failed fetch is forgotten, so a later mount tries again. */
@@ -37,9 +40,16 @@ export function messages(lang: Lang): Messages {
 }
 
 /** Hands over catalogues that a bundle already carries. */
-export function provideLang(lang: Lang, messages: Messages, teachMessages?: TeachMessages): void {
+export function provideLang(
+  lang: Lang,
+  messages: Messages,
+  more?: { teach: TeachMessages; parts: PartMessages },
+): void {
   widget[lang] = messages;
-  if (teachMessages) teach[lang] = teachMessages;
+  if (more) {
+    teach[lang] = more.teach;
+    parts[lang] = more.parts;
+  }
 }
 
 /** Fetches `lang`'s widget strings once: null when messages(lang) speaks it already. */
@@ -61,5 +71,19 @@ export function loadTeach(lang: Lang): TeachMessages | Promise<TeachMessages> {
   ).then((t) => {
     teach[lang] = t;
     return t;
+  });
+}
+
+/** The strings of the parts in chunks (tables, plots, panels, export) in `lang`: at once when here, else fetched once. */
+export function loadParts(lang: Lang): PartMessages | Promise<PartMessages> {
+  const here = parts[lang];
+  if (here) return here;
+  return once(`parts-${lang}`, () =>
+    lang === 'ja'
+      ? import('./parts/ja.ts').then((m) => m.jaParts)
+      : import('./parts/en.ts').then((m) => m.enParts),
+  ).then((p) => {
+    parts[lang] = p;
+    return p;
   });
 }

@@ -1,4 +1,4 @@
-import { en, type Messages } from '../i18n/index.ts';
+import { enParts, type PartMessages } from '../i18n/parts/en.ts';
 import { R, SQRT3 } from '../spline/constants.ts';
 import {
   type Curve,
@@ -19,8 +19,8 @@ import {
   overshoots,
 } from './rules.ts';
 
-/** The sentence templates of one language: `en.findings` or its twin. */
-export type FindingStrings = Messages['findings'];
+/** The sentence templates of one language: `enParts.findings` or its twin. */
+export type FindingStrings = PartMessages['findings'];
 
 /** Which of the paper's four findings (NOTES.md, "Findings to demonstrate"). */
 export type FindingId = 'centre' | 'symmetry' | 'ratio' | 'falloff';
@@ -30,7 +30,7 @@ export interface Finding {
   id: FindingId;
   /** False when the curve is too small for the finding; `sentences` then say why. */
   applies: boolean;
-  /** Sentence templates from `en.findings`, to be filled with `values` and `indices`. */
+  /** Sentence templates from `enParts.findings`, to be filled with `values` and `indices`. */
   sentences: readonly string[];
   /** Real numbers at full precision, by placeholder name (lists for a run of steps). */
   values: Readonly<Record<string, number | readonly number[]>>;
@@ -76,7 +76,7 @@ export function findings(
   curve: Curve,
   n: number,
   k: number,
-  strings: FindingStrings = en.findings,
+  strings: FindingStrings = enParts.findings,
 ): Finding[] {
   const m = shiftMultipliers(n, k, curve); // validates curve, n and k
   const d = differencesFromMultipliers(m, curve);

@@ -1,11 +1,24 @@
-import { type Lang, loadTeach, type TeachMessages } from '../i18n/index.ts';
+import {
+  type Lang,
+  loadParts,
+  loadTeach,
+  type PartMessages,
+  type TeachMessages,
+} from '../i18n/index.ts';
 import { createFigurePart } from './figure/part.ts';
 import { andThen, lazy } from './lazy.ts';
 import type { PartDef, PartFactory } from './part.ts';
 import { createToolbarPart, loadExportMenu } from './toolbar/part.ts';
 
-// A widget part in a chunk of its own is `lazy(() => import(…))`: fetched the first time a
-// widget shows it, at once for every widget after that.
+/** A widget part in a chunk of its own, with its strings in the widget's language. */
+const widgetPart = (fetch: () => Promise<(P: PartMessages) => PartFactory>) => {
+  const get = lazy(fetch);
+  return (lang: Lang) => {
+    const make = get();
+    const strings = loadParts(lang);
+    return andThen(make, (m) => andThen(strings, m));
+  };
+};
 
 /** A teaching part: its chunk and its strings in the widget's language, fetched together. */
 const teaching = (fetch: () => Promise<(T: TeachMessages) => PartFactory>) => {
@@ -29,31 +42,31 @@ export const PARTS: readonly PartDef[] = [
     id: 'tables',
     panels: ['table1', 'table2'],
     byDefault: true,
-    load: lazy(() => import('./tables/part.ts').then((m) => m.createTablesPart)),
+    load: widgetPart(() => import('./tables/part.ts').then((m) => m.createTablesPart)),
   },
   {
     id: 'decay',
     panels: ['decay'],
     byDefault: true,
-    load: lazy(() => import('./decay/part.ts').then((m) => m.createDecayPart)),
+    load: widgetPart(() => import('./decay/part.ts').then((m) => m.createDecayPart)),
   },
   {
     id: 'differences',
     panels: ['differences'],
     byDefault: true,
-    load: lazy(() => import('./differences/part.ts').then((m) => m.createDifferencesPart)),
+    load: widgetPart(() => import('./differences/part.ts').then((m) => m.createDifferencesPart)),
   },
   {
     id: 'findings',
     panels: ['findings'],
     byDefault: true,
-    load: lazy(() => import('./findings/part.ts').then((m) => m.createFindingsPart)),
+    load: widgetPart(() => import('./findings/part.ts').then((m) => m.createFindingsPart)),
   },
   {
     id: 'errata',
     panels: ['errata'],
     byDefault: true,
-    load: lazy(() => import('./errata/part.ts').then((m) => m.createErrataPart)),
+    load: widgetPart(() => import('./errata/part.ts').then((m) => m.createErrataPart)),
   },
   // The exercises first of the teaching parts: nearest the figure they are answered on.
   {

@@ -7,6 +7,7 @@ import {
   CATALOGUES,
   ERRATA_JA,
   ja,
+  jaParts,
   joinSentences,
   PAGE_CATALOGUES,
   SHARE_CATALOGUES,
@@ -449,13 +450,13 @@ describe('the Japanese strings', () => {
 
   it('a state file is refused in Japanese, down to the number that is wrong', () => {
     const text = stateToJson(presetState('fig2')!).replace('[10, 55.32]', '["NaN", 55.32]');
-    const r = parseStateJson(text, ja.stateFile);
+    const r = parseStateJson(text, jaParts.stateFile);
     expect(r.ok).toBe(false);
     if (!r.ok)
       expect(r.error).toBe(
         '節点 1 の x が文字列 "NaN" になっています。JSON には NaN や Infinity はありません。',
       );
-    expect(parseStateJson('{', ja.stateFile)).toEqual({
+    expect(parseStateJson('{', jaParts.stateFile)).toEqual({
       ok: false,
       error: 'ファイルが正しい JSON ではありません。',
     });
@@ -497,7 +498,7 @@ describe('joinSentences', () => {
 });
 
 /** Samples whose arguments are themselves sentences: in Japanese, the Japanese ones. */
-const jaHead = JA.decayPlot.head('open', 12, 6);
+const jaHead = jaParts.decayPlot.head('open', 12, 6);
 const SAMPLES_JA: Record<string, unknown[][]> = {
   'decayPlot.aria': SAMPLES['decayPlot.aria']!.map(([, ...rest]) => [jaHead, ...rest]),
   'differencesPlot.aria': SAMPLES['differencesPlot.aria']!.map(([, ...rest]) => [jaHead, ...rest]),

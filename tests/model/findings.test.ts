@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { en } from '../../src/i18n/all.ts';
+import { enParts } from '../../src/i18n/all.ts';
 import { type Finding, findings } from '../../src/model/findings.ts';
 import { FORMULAS } from '../../src/model/formulas.ts';
 import { aboutSqrt3 } from '../../src/model/rules.ts';
@@ -177,23 +177,23 @@ describe('issue 13, part 4: sentences true for every curve', () => {
   it('names the −1/5 step into Q_1 (open) and across an odd loop, and why', () => {
     const open = get('open', 12, 3, 'ratio');
     expect(list(open, 'left')).toEqual([expect.closeTo(-5 / 19, 12), expect.closeTo(-1 / 5, 12)]);
-    expect(open.sentences).toContain(en.findings.ratio.first);
+    expect(open.sentences).toContain(enParts.findings.ratio.first);
     expect(open.indices.firstI).toBe(1);
     const loop = get('closed', 6, 3, 'ratio');
     expect(list(loop, 'right').map((x) => x.toFixed(4))).toEqual(['-0.2676', '-0.2632', '-0.2000']);
-    expect(loop.sentences).toContain(en.findings.ratio.far);
+    expect(loop.sentences).toContain(enParts.findings.ratio.far);
     expect([loop.indices.farI, loop.indices.farJ]).toEqual([6, 0]);
     expect(num(loop, 'farRatio')).toBeCloseTo(-0.2, 12);
     // An even loop: the step next to the point opposite k is −2/7.
     const even = get('closed', 3, 1, 'ratio');
     expect(num(even, 'nearOppositeRatio')).toBeCloseTo(-2 / 7, 12);
-    expect(even.sentences).not.toContain(en.findings.ratio.othersAbout);
+    expect(even.sentences).not.toContain(enParts.findings.ratio.othersAbout);
   });
 
   it('calls k = 2 not nearly symmetric (m_1 = −0.340 against m_3 = −0.455), k = 4 nearly', () => {
     const k2 = get('open', 20, 2, 'symmetry');
     expect(k2.flags.nearly).toBe(false);
-    expect(k2.sentences[0]).toBe(en.findings.symmetry.lopsided);
+    expect(k2.sentences[0]).toBe(enParts.findings.symmetry.lopsided);
     expect([num(k2, 'mleft'), num(k2, 'mright')].map((x) => x.toFixed(3))).toEqual([
       '-0.340',
       '-0.455',
@@ -208,21 +208,21 @@ describe('issue 13, part 4: sentences true for every curve', () => {
     expect(f.flags.overshoots).toBe(false);
     expect(num(f, 'excess')).toBeGreaterThan(4e-11);
     expect(num(f, 'excess')).toBeLessThan(6e-11);
-    expect(f.sentences).not.toContain(en.findings.falloff.overshoot);
+    expect(f.sentences).not.toContain(enParts.findings.falloff.overshoot);
     expect(get('open', 15, 2, 'falloff').flags.overshoots).toBe(true);
   });
 
   it('gives the paper’s “≈ 1.73” its two decimals, and 90/71 as a fraction', () => {
     const k3 = get('open', 12, 3, 'centre');
     expect(k3.decimals.printed).toBe(2);
-    expect(k3.sentences).toContain(en.findings.centre.printedDecimal);
+    expect(k3.sentences).toContain(enParts.findings.centre.printedDecimal);
     const k1 = get('open', 12, 1, 'centre');
     expect(k1.indices).toMatchObject({ pnum: 90, pden: 71 });
   });
 
   it('names the one third segment of a 5-segment loop once, with no “< 0.04” beside “not below”', () => {
     const f = get('closed', 4, 2, 'falloff');
-    expect(f.sentences[0]).toBe(en.findings.falloff.same);
+    expect(f.sentences[0]).toBe(enParts.findings.falloff.same);
     expect(f.indices.sright).toBeUndefined();
     expect(f.flags.below).toBe(false);
     expect(f.formulas).not.toContain('threeAway');

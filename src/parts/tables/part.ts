@@ -1,3 +1,4 @@
+import type { PartMessages } from '../../i18n/index.ts';
 import { compareOf } from '../../model/state.ts';
 import { EndsView } from '../../view/panels/endsView.ts';
 import { Tables } from '../../view/panels/tables.ts';
@@ -9,26 +10,30 @@ import type { PartFactory } from '../part.ts';
  * Tables 1 and 2 (mᵢ and Dᵢ, exact and as printed) and, under Table 1, the three end conditions
  * side by side. A drag frame refreshes the measured columns only.
  */
-export const createTablesPart: PartFactory = (host, slots) => {
-  const t1 = slots.get('table1') ?? null;
-  const t2 = slots.get('table2') ?? null;
-  adoptPartStyles((t1 ?? t2)!, css, 0);
-  const { controller: c, strings: D } = host;
-  const tables = new Tables(t1, t2, D.tables, {
-    checkPaper: host.checkPaper,
-    onCheckPaper: (on) => host.onCheckPaper(on),
-  });
-  const ends = t1 ? new EndsView(t1.parentElement ?? t1, D.ends) : null;
-  return {
-    render() {
-      tables.setCompare(compareOf(c.state));
-      tables.render(c.model);
-      ends?.render(c.model);
-    },
-    frame: () => tables.updateMeasured(c.model),
-    destroy() {
-      ends?.destroy();
-      tables.destroy();
-    },
+export const createTablesPart =
+  (P: PartMessages): PartFactory =>
+  (host, slots) => {
+    const t1 = slots.get('table1') ?? null;
+    const t2 = slots.get('table2') ?? null;
+    adoptPartStyles((t1 ?? t2)!, css, 0);
+    const { controller: c, strings: D } = host;
+    // A read-only widget's empty tables say the figure is fixed, not "drag a knot".
+    const words = host.readonly ? { ...P.tables, empty: D.readonly.tablesEmpty } : P.tables;
+    const tables = new Tables(t1, t2, words, {
+      checkPaper: host.checkPaper,
+      onCheckPaper: (on) => host.onCheckPaper(on),
+    });
+    const ends = t1 ? new EndsView(t1.parentElement ?? t1, D.ends) : null;
+    return {
+      render() {
+        tables.setCompare(compareOf(c.state));
+        tables.render(c.model);
+        ends?.render(c.model);
+      },
+      frame: () => tables.updateMeasured(c.model),
+      destroy() {
+        ends?.destroy();
+        tables.destroy();
+      },
+    };
   };
-};

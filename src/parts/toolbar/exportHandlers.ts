@@ -1,6 +1,6 @@
 import { tablesCsv } from '../../formats/csv.ts';
 import { parseStateJson, stateToJson } from '../../formats/stateFile.ts';
-import type { Messages } from '../../i18n/index.ts';
+import type { Messages, PartMessages } from '../../i18n/index.ts';
 import type { Controller } from '../../model/controller.ts';
 import { unsolvable } from '../../model/model.ts';
 import type { AppState } from '../../model/state.ts';
@@ -21,6 +21,7 @@ export function exportHandlers(
   figure: Figure,
   alert: (text: string) => void,
   strings: Messages,
+  parts: PartMessages,
   load: (state: AppState) => void,
 ): ExportHandlers {
   // The fitted view, whatever the person's zoom, so a saved figure shows the whole curve; it
@@ -28,25 +29,25 @@ export function exportHandlers(
   const svg = (caption = '') =>
     figure.fitted((el) =>
       exportSvg(el, controller.state, {
-        strings: strings.exportSvg,
+        strings: parts.exportSvg,
         legend: legendEntries(strings.legend, compareOf(controller.state)),
         caption,
       }),
     );
   return {
     svg,
-    png: (caption = '') => exportPng(svg(caption), figure.element.ownerDocument, strings.exportPng),
+    png: (caption = '') => exportPng(svg(caption), figure.element.ownerDocument, parts.exportPng),
     csv: () => tablesCsv(controller.model),
     json: () => stateToJson(controller.state),
     load: (text) => {
       const win = figure.element.ownerDocument.defaultView ?? window;
       const start = win.performance.now();
-      const parsed = parseStateJson(text, strings.stateFile);
+      const parsed = parseStateJson(text, parts.stateFile);
       // Readable is not enough: the curve must also solve (checked in a few ms).
       const problem = parsed.ok ? unsolvable(parsed.state) : null;
       measure(win, 'parse', start);
       if (!parsed.ok) {
-        alert(strings.exportMenu.loadFailed(parsed.error));
+        alert(parts.exportMenu.loadFailed(parsed.error));
         return false;
       }
       alert('');

@@ -1,3 +1,4 @@
+import { loadParts } from '../../i18n/index.ts';
 import { MAX_KNOTS } from '../../model/limits.ts';
 import { hasMove } from '../../model/model.ts';
 import { type PresetId, presets } from '../../model/presets.ts';
@@ -71,12 +72,13 @@ export const createToolbarPart: PartFactory = (host, slots) => {
   let menu: ExportMenu | null = null;
   let alive = true;
   if (host.toolbar === 'full') {
-    const add = (m: typeof import('./exportMenu.ts')) => {
-      if (alive) menu = m.addExportMenu(host, box);
-    };
-    const got = andThen(loadExportMenu(), add);
-    if (got instanceof Promise)
-      got.catch(() => alive && host.alert(D.app.partFailed(D.exportMenu.group)));
+    // Its code and its words (in the widget's language) come together.
+    const got = andThen(loadExportMenu(), (m) =>
+      andThen(loadParts(host.lang), (P) => {
+        if (alive) menu = m.addExportMenu(host, box, P);
+      }),
+    );
+    if (got instanceof Promise) got.catch(() => alive && host.alert(D.app.partFailed('export')));
   }
 
   /** The toolbar shows the current state (also after a refused choice, which changed nothing). */

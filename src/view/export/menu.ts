@@ -1,5 +1,5 @@
 import { MAX_STATE_TEXT } from '../../formats/stateFile.ts';
-import { en, type Messages } from '../../i18n/index.ts';
+import { enParts, type PartMessages } from '../../i18n/parts/en.ts';
 import { windowOf } from '../dom.ts';
 import { MAX_CAPTION } from './legendSvg.ts';
 
@@ -80,7 +80,7 @@ export function download(doc: Document, blob: Blob, filename: string): void {
 export function createExportMenu(
   container: HTMLElement,
   handlers: ExportHandlers,
-  strings: Messages['exportMenu'] = en.exportMenu,
+  strings: PartMessages['exportMenu'] = enParts.exportMenu,
 ): ExportMenu {
   const doc = container.ownerDocument;
   const element = doc.createElement('div');

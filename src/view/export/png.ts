@@ -1,4 +1,4 @@
-import { en, type Messages } from '../../i18n/index.ts';
+import { enParts, type PartMessages } from '../../i18n/parts/en.ts';
 import { windowOf } from '../dom.ts';
 
 /** The scale of the exported PNG: twice the figure's size, sharp on dense screens and slides. */
@@ -10,7 +10,7 @@ const VIOLATION_WAIT_MS = 50;
 /** The width and height (px) of an SVG document's root element, from its attributes. */
 export function svgSize(
   svgText: string,
-  strings: Messages['exportPng'] = en.exportPng,
+  strings: PartMessages['exportPng'] = enParts.exportPng,
 ): { width: number; height: number } {
   const tag = /<svg\b[^>]*>/.exec(svgText)?.[0] ?? '';
   const read = (name: string) => Number(new RegExp(`\\s${name}="([\\d.]+)`).exec(tag)?.[1]);
@@ -27,7 +27,7 @@ export function svgSize(
 export async function exportPng(
   svgText: string,
   doc: Document,
-  strings: Messages['exportPng'] = en.exportPng,
+  strings: PartMessages['exportPng'] = enParts.exportPng,
   scale = PNG_SCALE,
 ): Promise<Blob> {
   const { width, height } = svgSize(svgText, strings);

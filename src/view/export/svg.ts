@@ -1,5 +1,5 @@
 import { formatLink } from '../../formats/link.ts';
-import { en, type Messages } from '../../i18n/index.ts';
+import { enParts, type PartMessages } from '../../i18n/parts/en.ts';
 import type { AppState } from '../../model/state.ts';
 import { nFromKnotCount } from '../../spline/index.ts';
 import type { LegendData } from '../panels/legendEntries.ts';
@@ -124,7 +124,7 @@ export interface ExportSvgOptions {
    */
   styles?: 'computed' | 'table' | 'auto';
   /** The title and description, in the widget's language (English by default). */
-  strings?: Messages['exportSvg'];
+  strings?: PartMessages['exportSvg'];
   /** The figure's key to draw under it (legendEntries, in the widget's language); none by default. */
   legend?: LegendData;
   /** A caption under the key (plain text; newlines break lines, long lines wrap); needs `legend`. */
@@ -142,7 +142,7 @@ export function exportSvg(
   options: ExportSvgOptions = {},
 ): string {
   const styles = options.styles ?? 'auto';
-  const S = options.strings ?? en.exportSvg;
+  const S = options.strings ?? enParts.exportSvg;
   const win = svg.ownerDocument.defaultView;
   const computes = !!win && win.getComputedStyle(svg).getPropertyValue('stroke') !== '';
   const resolve =

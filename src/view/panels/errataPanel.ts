@@ -1,4 +1,4 @@
-import { en, type Messages } from '../../i18n/index.ts';
+import { enParts, type PartMessages } from '../../i18n/parts/en.ts';
 import { type Erratum, type ErratumCheck, errata } from '../../spline/index.ts';
 import { el } from '../dom.ts';
 import { scientific } from '../format.ts';
@@ -25,7 +25,7 @@ export function formatError(x: number): string {
 /** The check result in words: "printed off by 4.3e−1, corrected off by 1.7e−4 (the paper's own approximation)". */
 export function describeCheck(
   check: ErratumCheck,
-  strings: Messages['errataPanel'] = en.errataPanel,
+  strings: PartMessages['errataPanel'] = enParts.errataPanel,
 ): string {
   const text = strings.result
     .replace('{printed}', formatError(check.printedError))
@@ -33,7 +33,11 @@ export function describeCheck(
   return text + (check.correctedError < ROUNDING ? strings.exact : strings.approximate);
 }
 
-function renderErratum(doc: Document, erratum: Erratum, S: Messages['errataPanel']): HTMLElement {
+function renderErratum(
+  doc: Document,
+  erratum: Erratum,
+  S: PartMessages['errataPanel'],
+): HTMLElement {
   const li = el(doc, 'li', `ks-erratum ks-erratum--${erratum.kind}`);
   li.id = `erratum-${erratum.id}`;
   li.dataset.testid = `erratum-${erratum.id}`;
@@ -59,7 +63,7 @@ function renderErratum(doc: Document, erratum: Erratum, S: Messages['errataPanel
   return li;
 }
 
-function showCheck(li: HTMLElement, erratum: Erratum, S: Messages['errataPanel']): void {
+function showCheck(li: HTMLElement, erratum: Erratum, S: PartMessages['errataPanel']): void {
   const out = li.querySelector<HTMLElement>('.ks-erratum-check')!;
   out.classList.remove('ks-erratum-check--pending');
   try {
@@ -77,7 +81,7 @@ function showCheck(li: HTMLElement, erratum: Erratum, S: Messages['errataPanel']
 /** Builds the errata panel in `container`: every erratum with its printed and corrected form, worded by `strings`. */
 export function createErrataPanel(
   container: Element,
-  strings: Messages['errataPanel'] = en.errataPanel,
+  strings: PartMessages['errataPanel'] = enParts.errataPanel,
 ): ErrataPanel {
   const doc = container.ownerDocument;
   const element = el(doc, 'section', 'ks-panel ks-errata');

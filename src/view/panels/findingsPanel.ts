@@ -1,5 +1,5 @@
-import { en, type Messages } from '../../i18n/index.ts';
 import { sentenceGap } from '../../i18n/lang.ts';
+import { enParts, type PartMessages } from '../../i18n/parts/en.ts';
 import { type Finding, findings } from '../../model/findings.ts';
 import { FORMULAS } from '../../model/formulas.ts';
 import type { Curve, End } from '../../spline/index.ts';
@@ -31,7 +31,7 @@ export function formatNumber(x: number): string {
   return a < 1e-3 || a >= 1e4 ? scientific(x, 2) : significant(x, 4);
 }
 
-// `{name}` is a number; `_{…}` a subscript that may hold `{name}`s (see findings.ts en.findingsPanel).
+// `{name}` is a number; `_{…}` a subscript that may hold `{name}`s (see findings.ts enParts.findingsPanel).
 const TOKEN = /_\{((?:[^{}]|\{\w+\})*)\}|\{(\w+)\}/g;
 
 /** The centre finding's multipliers, shown to 7 significant digits. */
@@ -41,7 +41,7 @@ const PRECISE = new Set(['mk', 'printed', 'limit', 'sqrt3']);
 export function valueText(
   finding: Finding,
   name: string,
-  S: Messages['findingsPanel'] = en.findingsPanel,
+  S: PartMessages['findingsPanel'] = enParts.findingsPanel,
 ): string {
   if (name in finding.indices) return String(finding.indices[name]);
   const v = finding.values[name];
@@ -62,7 +62,7 @@ function fill(
   parent: Element,
   template: string,
   finding: Finding,
-  S: Messages['findingsPanel'],
+  S: PartMessages['findingsPanel'],
 ): void {
   const doc = parent.ownerDocument;
   let last = 0;
@@ -95,7 +95,7 @@ function kebab(name: string): string {
   return name.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`);
 }
 
-function renderItem(li: HTMLElement, finding: Finding, S: Messages['findingsPanel']): void {
+function renderItem(li: HTMLElement, finding: Finding, S: PartMessages['findingsPanel']): void {
   const doc = li.ownerDocument;
   li.className = finding.applies ? 'ks-finding' : 'ks-finding ks-finding--na';
   // Test hooks: data-value is the main number, data-value-<name> every number, data-<flag> yes/no.
@@ -160,8 +160,8 @@ function renderItem(li: HTMLElement, finding: Finding, S: Messages['findingsPane
  */
 export function createFindingsPanel(
   container: Element,
-  strings: Messages['findingsPanel'] = en.findingsPanel,
-  sentences: Messages['findings'] = en.findings,
+  strings: PartMessages['findingsPanel'] = enParts.findingsPanel,
+  sentences: PartMessages['findings'] = enParts.findings,
 ): FindingsPanel {
   const doc = container.ownerDocument;
   const element = doc.createElement('section');

@@ -1,5 +1,5 @@
 import { select } from 'd3-selection';
-import { en, type Messages } from '../../i18n/index.ts';
+import { enParts, type PartMessages } from '../../i18n/parts/en.ts';
 import { catmullRomD, compareFacts } from '../../model/compare.ts';
 import {
   MEASURED_DECIMALS,
@@ -80,7 +80,7 @@ export class Tables {
   constructor(
     table1: HTMLElement | null,
     table2: HTMLElement | null,
-    private readonly strings: Messages['tables'] = en.tables,
+    private readonly strings: PartMessages['tables'] = enParts.tables,
     options: TablesOptions = {},
   ) {
     // The detached one belongs to the given one's document, not to the global document.

@@ -6,7 +6,7 @@ import {
   symbolDiamond,
   symbolTriangle,
 } from 'd3-shape';
-import { en, type Messages } from '../../i18n/index.ts';
+import { enParts, type PartMessages } from '../../i18n/parts/en.ts';
 import { R, SQRT3 } from '../../spline/constants.ts';
 import { CLASSES, classNameOf, classOf } from '../encoding.ts';
 import { readable } from '../format.ts';
@@ -62,7 +62,7 @@ const triangleDown: SymbolType = {
 /** Creates the plot of |m_i| on a log axis, marker shape for the sign, in `container`, worded by `strings`. */
 export function createDecayPlot(
   container: HTMLElement,
-  strings: Messages['decayPlot'] = en.decayPlot,
+  strings: PartMessages['decayPlot'] = enParts.decayPlot,
 ): DecayPlot {
   const S = strings;
   const legend: LegendEntry[] = [
@@ -144,7 +144,7 @@ export function createDecayPlot(
 }
 
 /** The accessible summary: the peak, its next two neighbours and their ratio, from exact values. */
-function ariaLabel(d: DecayPlotData, S: Messages['decayPlot']): string {
+function ariaLabel(d: DecayPlotData, S: PartMessages['decayPlot']): string {
   const count = d.n + 1;
   const step = d.curve === 'closed' || d.n - d.k >= d.k ? 1 : -1; // the longer side
   const wrap = (i: number) => (d.curve === 'closed' ? (i + count) % count : i);

@@ -1,5 +1,5 @@
 import { symbol, symbolDiamond } from 'd3-shape';
-import { en, type Messages } from '../../i18n/index.ts';
+import { enParts, type PartMessages } from '../../i18n/parts/en.ts';
 import { overshoots } from '../../model/rules.ts';
 import { CLASSES, classNameOf, classOf } from '../encoding.ts';
 import { readable } from '../format.ts';
@@ -43,7 +43,7 @@ const r2 = (v: number) => Math.round(v * 100) / 100;
 /** Creates the bar chart of D_i on a log axis, with the paper's 4% line, in `container`, worded by `strings`. */
 export function createDifferencesPlot(
   container: HTMLElement,
-  strings: Messages['differencesPlot'] = en.differencesPlot,
+  strings: PartMessages['differencesPlot'] = enParts.differencesPlot,
 ): DifferencesPlot {
   const S = strings;
   const frame = createFrame(container, 'differences-plot', [S.xTitle, S.yTitle]);
@@ -142,7 +142,7 @@ export function createDifferencesPlot(
 }
 
 /** The accessible summary: the two segments at k, the next three outward, where D drops below 4%. */
-function ariaLabel(d: DifferencesPlotData, S: Messages['differencesPlot']): string {
+function ariaLabel(d: DifferencesPlotData, S: PartMessages['differencesPlot']): string {
   const count = d.exact.length;
   const closed = d.curve === 'closed';
   const at = (i: number) => d.exact[(closed ? (i + count) % count : i) - d.first];

@@ -1,6 +1,6 @@
 // @vitest-environment happy-dom
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import { en } from '../../../src/i18n/all.ts';
+import { enParts } from '../../../src/i18n/all.ts';
 import { errata } from '../../../src/spline/index.ts';
 import {
   createErrataPanel,
@@ -37,7 +37,7 @@ describe('createErrataPanel', () => {
       expect(tex).toEqual([e.printed, e.corrected]);
       expect(li.querySelector('dd.ks-erratum-printed math')).not.toBeNull();
       const minor = li.querySelector('.ks-erratum-kind--minor')?.textContent ?? null;
-      expect(minor).toBe(e.severity === 'minor' ? en.errataPanel.minor : null);
+      expect(minor).toBe(e.severity === 'minor' ? enParts.errataPanel.minor : null);
     }
     // The paper's five slips in intermediate steps (issue 13) are marked as such.
     expect(errata.filter((e) => e.severity === 'minor')).toHaveLength(5);
@@ -47,7 +47,7 @@ describe('createErrataPanel', () => {
   it('waits to be shown, then checks each erratum against the exact solve', () => {
     const panel = createErrataPanel(container);
     // happy-dom's IntersectionObserver never reports, so the checks are still pending.
-    expect(check('eq7-exponent')).toBe(en.errataPanel.pending);
+    expect(check('eq7-exponent')).toBe(enParts.errataPanel.pending);
     panel.runChecks();
     expect(check('eq7-exponent')).toMatch(
       /printed off by 4\.3e−1, corrected off by 1\.7e−4 \(the paper’s own approximation\)$/,

@@ -1,6 +1,6 @@
 // @vitest-environment happy-dom
 import { beforeEach, describe, expect, it } from 'vitest';
-import { en } from '../../../src/i18n/all.ts';
+import { enParts } from '../../../src/i18n/all.ts';
 import { FORMULAS } from '../../../src/model/formulas.ts';
 import { mathNode } from '../../../src/view/math.ts';
 import { createFindingsPanel, formatNumber } from '../../../src/view/panels/findingsPanel.ts';
@@ -26,7 +26,7 @@ describe('createFindingsPanel', () => {
     panel.update('open', 12, null);
     const prompt = container.querySelector<HTMLElement>('.ks-findings-prompt')!;
     expect(prompt.hidden).toBe(false);
-    expect(prompt.textContent).toBe(en.findingsPanel.prompt);
+    expect(prompt.textContent).toBe(enParts.findingsPanel.prompt);
     expect(container.querySelectorAll('[data-testid^="finding-"]')).toHaveLength(0);
   });
 

@@ -1,13 +1,13 @@
 // @vitest-environment happy-dom
 import { describe, expect, it } from 'vitest';
-import { ja } from '../../../src/i18n/all.ts';
+import { jaParts } from '../../../src/i18n/all.ts';
 import { buildModel } from '../../../src/model/model.ts';
 import { presetState } from '../../../src/model/presets.ts';
 import { CHECK_PAPER, PAPER_COLUMN, Tables } from '../../../src/view/panels/tables.ts';
 import { exact, printed } from '../../spline/tables.ts';
 
 /** Renders Table 2 of a preset into a detached element. */
-function table2(id: string, strings?: typeof ja.tables): HTMLElement {
+function table2(id: string, strings?: typeof jaParts.tables): HTMLElement {
   const el = document.createElement('div');
   new Tables(null, el, strings).render(buildModel(presetState(id)!));
   return el;
@@ -60,7 +60,9 @@ describe('Table 2: printed, from the printed Table 1, exact', () => {
     const closed = table2('fig3').querySelector('[data-testid="table2-provenance"]')!;
     expect(closed.textContent).toContain('6 of 6');
     expect(closed.textContent).toContain('5 of 6');
-    const jaNote = table2('fig2', ja.tables).querySelector('[data-testid="table2-provenance"]')!;
+    const jaNote = table2('fig2', jaParts.tables).querySelector(
+      '[data-testid="table2-provenance"]',
+    )!;
     expect(jaNote.textContent).toContain('16 個のうち 16 個');
   });
 

@@ -1,13 +1,13 @@
 // @vitest-environment happy-dom
 import { describe, expect, it } from 'vitest';
-import { en, ja } from '../../../src/i18n/all.ts';
+import { enParts, jaParts } from '../../../src/i18n/all.ts';
 import { buildModel } from '../../../src/model/model.ts';
 import { presetState } from '../../../src/model/presets.ts';
 import { catmullRomDifferences } from '../../../src/spline/index.ts';
 import { PAPER_COLUMN, Tables } from '../../../src/view/panels/tables.ts';
 
 /** Table 2 of a preset with the comparison given, in a detached element. */
-function table2(id: string, compare?: 'none' | 'catmull-rom', strings = en.tables) {
+function table2(id: string, compare?: 'none' | 'catmull-rom', strings = enParts.tables) {
   const el = document.createElement('div');
   const tables = new Tables(null, el, strings);
   const model = buildModel(presetState(id)!);
@@ -24,7 +24,7 @@ describe('Table 2 with the Catmull–Rom comparison', () => {
   it('has no such column, hook or paragraph unless it is on', () => {
     const { el } = table2('fig2');
     expect(rows(el).some((tr) => tr.hasAttribute('data-catmull-rom'))).toBe(false);
-    expect(el.textContent).not.toContain(en.tables.crHead);
+    expect(el.textContent).not.toContain(enParts.tables.crHead);
     expect(el.querySelector('[data-testid="compare-note"]')).toBeNull();
   });
 
@@ -32,8 +32,8 @@ describe('Table 2 with the Catmull–Rom comparison', () => {
     it(`${id}: a "Catmull–Rom Dᵢ" column beside the exact D, data-catmull-rom in full precision on every row`, () => {
       const { el, model } = table2(id, 'catmull-rom');
       const heads = [...el.querySelectorAll('thead th')];
-      expect(heads[1]!.textContent).toBe(en.tables.head2[1]);
-      expect(heads[2]!.textContent).toBe(en.tables.crHead);
+      expect(heads[1]!.textContent).toBe(enParts.tables.head2[1]);
+      expect(heads[2]!.textContent).toBe(enParts.tables.crHead);
       // The paper's columns keep their class, one place further right; measured stays last.
       expect(heads.map((h) => h.classList.contains(PAPER_COLUMN))).toEqual([
         false,
@@ -67,7 +67,7 @@ describe('Table 2 with the Catmull–Rom comparison', () => {
     expect(jump).toBeGreaterThan(0);
     expect(text).toContain(`largest jump here: ${jump.toPrecision(3)}, at P`);
     expect(Number(note.dataset.bJump)).toBeLessThan(1e-9 * jump);
-    const { el: jel } = table2('fig2', 'catmull-rom', ja.tables);
+    const { el: jel } = table2('fig2', 'catmull-rom', jaParts.tables);
     const jtext = jel.querySelector('[data-testid="compare-note"]')!.textContent!;
     expect(jtext).toContain('4 セグメント（1、1、7.4 %、7.4 %）');
     expect(jtext).toContain('全 10 セグメント');

@@ -1,6 +1,6 @@
 // @vitest-environment happy-dom
 import { describe, expect, it } from 'vitest';
-import { en } from '../../../src/i18n/all.ts';
+import { enParts } from '../../../src/i18n/all.ts';
 import type { Curve } from '../../../src/spline/index.ts';
 import { paperMultipliers, shiftMultipliers } from '../../../src/spline/index.ts';
 import { createDecayPlot, type DecayPlotData } from '../../../src/view/plots/decayPlot.ts';
@@ -171,12 +171,12 @@ describe('createDecayPlot', () => {
       Array.from(data.paper!, String),
     );
     const legend = svg.querySelector('.ks-legend')!.textContent;
-    for (const s of [en.decayPlot.exact, en.decayPlot.measured, en.decayPlot.paper])
+    for (const s of [enParts.decayPlot.exact, enParts.decayPlot.measured, enParts.decayPlot.paper])
       expect(legend).toContain(s);
     expect(legend).toContain('√3 (2−√3)|i−k|');
     const none = render('open', 4, 2).svg; // the paper has no formula for n < 5
     expect(none.querySelectorAll('[data-testid^="decay-paper-"]')).toHaveLength(0);
-    expect(none.querySelector('.ks-legend')!.textContent).not.toContain(en.decayPlot.paper);
+    expect(none.querySelector('.ks-legend')!.textContent).not.toContain(enParts.decayPlot.paper);
   });
 
   it('summarises itself in words with the numbers of the paper', () => {
@@ -202,7 +202,7 @@ describe('createDecayPlot', () => {
     expect(empty.textContent).toMatch(/^Move a knot to see/);
     expect(empty.getAttribute('display')).toBeNull();
     expect(markers(svg)).toHaveLength(0);
-    expect(svg.getAttribute('aria-label')).toBe(en.decayPlot.empty);
+    expect(svg.getAttribute('aria-label')).toBe(enParts.decayPlot.empty);
   });
 
   it('scales with its column and uses no inline styles (strict CSP)', () => {

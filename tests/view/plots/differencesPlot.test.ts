@@ -1,7 +1,7 @@
 // @vitest-environment happy-dom
 
 import { describe, expect, it } from 'vitest';
-import { en } from '../../../src/i18n/all.ts';
+import { enParts } from '../../../src/i18n/all.ts';
 import { findings } from '../../../src/model/findings.ts';
 import type { Curve } from '../../../src/spline/index.ts';
 import { firstIndex, segmentCount, segmentDifferences } from '../../../src/spline/index.ts';
@@ -157,7 +157,7 @@ describe('createDifferencesPlot', () => {
     plot.update(null);
     expect(svg.querySelector('.ks-empty')!.textContent).toMatch(/^Move a knot to see/);
     expect(bars(svg)).toHaveLength(0);
-    expect(svg.getAttribute('aria-label')).toBe(en.differencesPlot.empty);
+    expect(svg.getAttribute('aria-label')).toBe(enParts.differencesPlot.empty);
     plot.update(render('closed', 11, 6).data);
     expect(bars(svg)).toHaveLength(12);
   });
