@@ -47,18 +47,17 @@ for (const name of DEFAULT_CHUNKS) {
 }
 
 const budgets = [
-  // Targets (issue 21): 64 kB figure-only, 96 kB default. The ceilings hold what this build
-  // reached, so neither can grow while the targets are worked towards.
+  // The default element's target is 96 kB; its ceiling holds what this build reached, so it
+  // cannot grow while the target is worked towards.
   {
     what: 'a figure-only element (entry + static chunks)',
     files: figureOnly,
-    kB: 69.5,
-    target: 64,
+    kB: 64,
   },
   {
     what: 'the default element (with its parts and export menu)',
     files: byDefault,
-    kB: 102,
+    kB: 98.5,
     target: 96,
   },
   { what: 'embed.html, every part inline', files: new Set(['dist/embed.html']), kB: 170 },
