@@ -1,7 +1,7 @@
 // The live checks behind each erratum (errata.ts lists the errata themselves): every check
 // recomputes the printed and the corrected form against the exact solve or the paper's own scheme.
 import { R as r, SQRT3 as S } from './constants.ts';
-import type { ErratumCheck, FormulaScope } from './errata.ts';
+import type { ErratumCheck, FormulaScope } from './erratumCheck.ts';
 import type { Curve } from './indexing.ts';
 import { shiftMultipliers } from './multipliers.ts';
 import { paperMultipliers } from './paper.ts';

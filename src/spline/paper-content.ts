@@ -3,13 +3,8 @@
  * errata, each with a check against the exact solve, and the paper's own approximate elimination
  * that its closed forms transcribe (the package's `./spline/paper` entry).
  */
-export {
-  type Erratum,
-  type ErratumCheck,
-  type ErratumId,
-  errata,
-  type FormulaScope,
-} from './errata.ts';
+export { type Erratum, type ErratumId, errata } from './errata.ts';
+export type { ErratumCheck, FormulaScope } from './erratumCheck.ts';
 export {
   differencesFromPrinted,
   PRINTED_EXAMPLES,
