@@ -20,7 +20,7 @@ export type LinkStrings = Messages['link'];
 
 // A decimal number. No two quantifiers may compete for the same digits: `\d+\.?\d*` (the old
 // form) splits a run of n digits n ways and backtracks in O(n²) when the match fails, so a
-// 2 MB link of "1"s and an "x" froze the page; this form fails in one pass (issue 15).
+// 2 MB link of "1"s and an "x" froze the page; this form fails in one pass.
 const DECIMAL = /^[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:e[-+]?\d+)?$/i;
 
 /** A finite number from text, or null (rejects '', ' ', '0x10', '1e999', 'NaN', 'Infinity'). */
@@ -47,7 +47,7 @@ const clip = (s: string) => (s.length > 30 ? `${s.slice(0, 30)}…` : s);
  * Reads `x,y;x,y;…` (a trailing ';' allowed) into interleaved knots, or one sentence on what is
  * wrong: too many or too few knots (counted before any is read), else the first bad one. One
  * pass with indexOf, no split: splitting 100,000 knots into 300,000 strings and arrays took most
- * of a 3.7 M-character link's parse (issue 15).
+ * of a 3.7 M-character link's parse, which must stay within one task (TASK_BUDGET).
  */
 function readKnots(text: string, curve: Curve, S: LinkStrings): Float64Array | string {
   let count = 1;

@@ -84,7 +84,7 @@ const MAX_DEPTH = 32;
 
 /**
  * How deep `text` nests [ and { outside strings, counting up to just past `max`: a char-code
- * scan of a few ms at 10 MB. JSON.parse of 10 MB of "[" takes seconds (issue 15), so such a file
+ * scan of a few ms at 10 MB. JSON.parse of 10 MB of "[" takes seconds, longer than a task may block the page, so such a file
  * is refused before it is parsed.
  */
 function nestingDepth(text: string, max: number): number {
@@ -140,7 +140,7 @@ function read(text: string, S: S): AppState {
   }
   // JSON.parse only defines own properties; a prototype key anywhere is still refused. A walk
   // after the parse, not a reviver: a reviver is called for each of 300,000 values of a
-  // 100,000-knot file and tripled its parse time (~470 ms in Chromium; issue 15).
+  // 100,000-knot file and tripled its parse time (~470 ms in Chromium).
   const key = forbiddenKey(data);
   if (key !== null) throw new Reject(S.forbidden(key));
   if (typeof data !== 'object' || data === null || Array.isArray(data))

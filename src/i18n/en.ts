@@ -54,7 +54,7 @@ export const en = {
     control: (i: number, x: string, y: string) => `Control point Q${i}, x ${x}, y ${y}`,
     controlRole: 'draggable control point',
   },
-  /** The "Ends compared" view under Table 1 (issue 11). */
+  /** The "Ends compared" view under Table 1. */
   ends: {
     summary: 'Ends compared: m and D under the three end conditions',
     names: END_LABELS,
@@ -73,7 +73,7 @@ export const en = {
     empty: 'Drag a knot (or Tab to one and press an arrow key) to fill the tables.',
     head1: ['i', 'exact mᵢ', 'printed', 'paper formula', 'measured'],
     head2: ['i', 'exact Dᵢ', 'printed', 'from printed Table 1', 'paper formula', 'measured'],
-    /** Control mode (issue 11): this move of Q_k, and the knot move of P_k beside it. */
+    /** Control mode: this move of Q_k, and the knot move of P_k beside it. */
     caption1Control: (m: Setting & { n: number }) =>
       `Table 1 — ΔQᵢ = mᵢ ΔQₖ: moving control point Qₖ (${m.curve}, n = ${m.n}, k = ${m.k})`,
     caption2Control: (m: Setting & { n: number }) =>
@@ -202,7 +202,7 @@ export const en = {
       before: 'curve before the move',
       arrows: 'ΔQ arrows',
     },
-    /** The Drag switch (issue 11): what a drag moves. */
+    /** The Drag switch: what a drag moves. */
     drag: 'Drag',
     dragNames: { knot: 'knot points', control: 'control points' },
     fitView: 'Fit view',
@@ -412,7 +412,7 @@ export const en = {
         : `Neighbours: ${list} — step by step ${ratio} times the last.`,
     far: (seg: string, d: string) =>
       `In the third segment away (segment ${seg}) the curve moved at most ${d} of that.`,
-    /** Control mode (issue 11): the move of Q_k, and the knot move of P_k beside it. */
+    /** Control mode: the move of Q_k, and the knot move of P_k beside it. */
     controlNone:
       'No move yet: drag a control point (a + mark), or Tab to one and press an arrow key.',
     controlZero: (k: number) => `Control point Q${subscript(k)} is selected and has not moved.`,
@@ -681,7 +681,7 @@ export const enPage = {
   addressRefused:
     'The browser refused to put this figure in the address bar, so the address bar now holds none. It stays in this browser; to share it, use “Save state”.',
   unchanged: (error: string) => `This link could not be read: ${error} The figure is unchanged.`,
-  /** A stored figure that is not drawn unasked (issue 15): why, and the two ways on. */
+  /** A stored figure that is not drawn unasked (it would take longer than TASK_BUDGET): why, and the two ways on. */
   unread: (error: string) => `This link could not be read: ${error}`,
   restoreUnfinished: (knots: number) =>
     `The figure kept in this browser (${knots.toLocaleString('en')} knots) did not finish drawing last time, so it is not opened automatically.`,

@@ -6,7 +6,7 @@ import type { Model } from './model.ts';
 const percent = (v: number) => `${(v * 100).toFixed(1)} %`;
 
 /**
- * Control mode's words (issue 11), for the live region and the caption under the figure:
+ * Control mode's words, for the live region and the caption under the figure:
  * "Moving Q₄ changed 4 of 10 segments; moving knot P₄ as far as it just moved changes all 10, the
  * third one away by 3.7 %." The segments counted are the exact D_i that are not 0; the knots'
  * amounts are measured from the figure's knots before and after; the knot move's D_i are

@@ -26,7 +26,7 @@ export function maxDifference(D: Float64Array): number {
 }
 
 /**
- * The segments whose Dᵢ the figure shows (issue 12 §3): those within `window` of knot k on
+ * The segments whose Dᵢ the figure shows: those within `window` of knot k on
  * each side (segments k − window … k + window − 1, the knot sits between k − 1 and k; around
  * the loop on a closed curve), nearest first, each with Dᵢ / D_max of the current move. A
  * segment the move leaves exactly in place (Dᵢ = 0, control mode away from Q_k) gets none.

@@ -3,7 +3,7 @@ import { indexRun } from '../spline/moveKnot.ts';
 import { multiplierAt } from '../spline/multiplierAt.ts';
 
 /**
- * The influence matrix of a curve (issue 12 §2): row k is a unit move of knot P_k, column i is
+ * The influence matrix of a curve: row k is a unit move of knot P_k, column i is
  * control point Q_i, the cell is m_i (`ΔQ_i = m_i ΔP_k`, `m = 6 A⁻¹ e_k`, so the rows are the
  * columns of 6 A⁻¹). Paper indexing throughout (src/spline/indexing.ts); an open curve's columns
  * include Q_0 and Q_n (its end rows copy or extrapolate them).

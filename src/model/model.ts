@@ -207,7 +207,7 @@ export function hasMove(model: Pick<Model, 'k' | 'd'>): boolean {
  * buildModel would throw. Only the two solves and the checks of k and d can throw (the
  * multipliers and D_i depend on n and k alone), so it runs just those: a few ms at 100,000
  * knots, where a whole buildModel takes ~150 ms, and every reader of a link, a file or a
- * message asks this (issue 15).
+ * message asks this before anything is drawn, within the second a task may take (TASK_BUDGET).
  */
 export function unsolvable(s: AppState): string | null {
   try {

@@ -2,7 +2,7 @@ import { rpow, SQRT3 } from './constants.ts';
 import type { End } from './indexing.ts';
 
 /**
- * The open curve's other end conditions (issue 11): natural, `Q_0 − 2Q_1 + Q_2 = 0` (zero second
+ * The open curve's other end conditions, beside the paper's Q_0 = Q_1: natural, `Q_0 − 2Q_1 + Q_2 = 0` (zero second
  * derivative at P_1; mirrored at P_{n−1}), and not-a-knot, `Q_0 − 4Q_1 + 6Q_2 − 4Q_3 + Q_4 = 0`
  * (third derivative continuous at P_2; mirrored at P_{n−2}). With rows 1…n−1 of
  * `Q_{i−1} + 4Q_i + Q_{i+1} = 6P_i` each pins one control point:

@@ -1,4 +1,4 @@
-// The teaching parts' own strings (issue 12: why √3, the influence matrix, the decay in the
+// The teaching parts' own strings (why √3, the influence matrix, the decay in the
 // figure, the exercises): page only, like the share dialog's, so the element does not carry them.
 // One block per part, each its own const, so the parts can grow apart.
 import type { End } from '../../spline/index.ts';

@@ -8,7 +8,7 @@ import { fixedOrNone } from '../format.ts';
 const f4 = (v: number | null) => fixedOrNone(v, 4);
 
 /**
- * "Ends compared" (issue 11): a disclosure under Table 1 that lays the three end conditions' m_i
+ * "Ends compared": a disclosure under Table 1 that lays the three end conditions' m_i
  * and D_i side by side for the current open curve and move, near the moved knot. Computed only
  * while open (three O(n) solves); hidden for a closed curve or with no move.
  */

@@ -12,7 +12,7 @@ export interface FindingsPanel {
   readonly element: HTMLElement;
   /** Shows the findings for moving knot k (paper indexing), or the prompt when k is null. */
   /**
-   * `control`: control mode's words about the move of Q_k (issue 11), shown first; the paper's
+   * `control`: control mode's words about the move of Q_k, shown first; the paper's
    * findings below are then those of the knot move of P_k it is compared with.
    */
   /**

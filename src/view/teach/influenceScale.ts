@@ -1,7 +1,7 @@
 import { SQRT3 } from '../../spline/constants.ts';
 
 /**
- * The influence matrix's own colour scale (issue 12 §2), apart from the figure's single encoding
+ * The influence matrix's own colour scale, apart from the figure's single encoding
  * (src/view/encoding.ts): a signed log-magnitude scale. The sign picks the side of a diverging
  * scheme (positive blue, negative red), log₁₀|m| from 10⁻⁶ to the scale's top (the matrix's
  * largest |m|, at least √3) the distance from its pale centre. Every non-zero m keeps at least

@@ -22,7 +22,7 @@ export interface WhyPanelOptions {
 }
 
 /**
- * The "Why √3 and 2 − √3?" panel (issue 12 §1): a derivation in WHY_STEPS steps, one shown at a
+ * The "Why √3 and 2 − √3?" panel: a derivation in WHY_STEPS steps, one shown at a
  * time (Previous/Next, a step list with aria-current, ←/→ on the focused panel), each with its
  * formulas and the current curve's numbers from model/why.ts. Step 2 plays the forward
  * elimination on the matrix for n ≤ WHY_MATRIX_MAX_N. Draws into `container`'s document.

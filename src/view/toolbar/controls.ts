@@ -25,7 +25,7 @@ export interface ControlHandlers {
   end?(end: End): void;
   /** The Catmull–Rom comparison switched on or off. */
   compare?(compare: Compare): void;
-  /** What a drag moves: knot points or control points (issue 11). */
+  /** What a drag moves: knot points or control points. */
   mode?(mode: 'knot' | 'control'): void;
 }
 
@@ -120,7 +120,7 @@ export class Controls {
     if (h.mode) this.modeSwitch(g1, h.mode);
     const countLabel = g1.append('label');
     const countHead = countLabel.append('span').text(S.knots);
-    // The paper's n is not the knot count: beside it, the knots' indices and n (issue 10).
+    // The paper's n is not the knot count (n − 1 open, n + 1 closed): say both beside it.
     countHead.append('span').attr('class', 'ks-count-note').attr('data-testid', 'count-note');
     countLabel
       .append('input')
