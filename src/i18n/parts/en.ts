@@ -16,7 +16,7 @@ export const enParts = {
     empty: 'Drag a knot (or Tab to one and press an arrow key) to fill the tables.',
     head1: ['i', 'exact mᵢ', 'printed', 'paper formula', 'measured'],
     head2: ['i', 'exact Dᵢ', 'printed', 'from printed Table 1', 'paper formula', 'measured'],
-    /** Control mode (issue 11): this move of Q_k, and the knot move of P_k beside it. */
+    /** Control mode: this move of Q_k, and the knot move of P_k beside it. */
     caption1Control: (m: Setting & { n: number }) =>
       `Table 1 — ΔQᵢ = mᵢ ΔQₖ: moving control point Qₖ (${m.curve}, n = ${m.n}, k = ${m.k})`,
     caption2Control: (m: Setting & { n: number }) =>
