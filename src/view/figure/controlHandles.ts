@@ -2,7 +2,7 @@ import { select } from 'd3-selection';
 import type { Messages } from '../../i18n/index.ts';
 import type { Model } from '../../model/model.ts';
 import type { Marks } from './draw.ts';
-import type { FigureHandlers } from './figure.ts';
+import type { FigureHandlers } from './handlers.ts';
 
 const fmt = (v: number) => v.toFixed(2);
 

@@ -1,7 +1,7 @@
 import type { Model } from '../../model/model.ts';
 import { sampleCurve } from '../../spline/index.ts';
-import { TOUCH_RADIUS } from './knots.ts';
 import type { Scene } from './scene.ts';
+import { TOUCH_RADIUS } from './touch.ts';
 
 /** Parameter steps per segment of the pick: t = 1/20 … 19/20 (t = 0 and 1 are knots already). */
 export const PICK_STEPS = 20;

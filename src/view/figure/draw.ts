@@ -12,6 +12,7 @@ import {
 } from '../encoding.ts';
 import { crossAt, plusAt } from '../marks.ts';
 import { setChanged } from '../plots/plotFrame.ts';
+import { setAttr } from './attr.ts';
 import { controlWindow, isDense } from './dense.ts';
 import { controlPath, wholePath } from './paths.ts';
 import { PathWriter } from './pathWriter.ts';
@@ -266,17 +267,26 @@ export class Bands {
     // and over all of them a core of paper as wide as the curve's casing, so the dashed
     // after-curve reads on the darkest class too: the class shows on either side of it.
     const group = (cls: string) =>
-      layer.selectAll<SVGGElement, string>(`g.${cls}`).data([cls]).join('g').attr('class', cls);
+      layer
+        .selectAll<SVGGElement, string>(`g.${cls}`)
+        .data([cls])
+        .join((enter) => enter.append('g').attr('class', cls));
     const fills = group('ks-band-fills');
     const cores = group('ks-band-cores');
-    const d = (r: { i: number }) =>
-      // One segment alone: curveBasisOpen on its four control points draws exactly P_i(t).
-      controlPath(
-        scene,
-        model.controlAfter,
-        segmentControlIndices(count, model.curve, r.i),
-        curveBasisOpen,
-      );
+    // One segment alone: curveBasisOpen on its four control points draws exactly P_i(t). Each
+    // path once a draw, and written only where it changed (a drag frame moves the few near k).
+    const paths = new Map(
+      this.rows.rows.map((r) => [
+        r.i,
+        controlPath(
+          scene,
+          model.controlAfter,
+          segmentControlIndices(count, model.curve, r.i),
+          curveBasisOpen,
+        ),
+      ]),
+    );
+    const d = (r: { i: number }) => paths.get(r.i)!;
     const bands = fills
       .selectAll<SVGPathElement, { i: number; d: number }>('path')
       .data(this.rows.rows, (r) => r.i)
@@ -284,14 +294,15 @@ export class Bands {
     setChanged(bands, 'class', (r) => `ks-band ${classNameOf(classOf(r.d))}`);
     setChanged(bands, 'stroke', (r) => classOf(r.d).colour);
     setChanged(bands, 'stroke-width', (r) => String(classOf(r.d).band));
-    bands.attr('data-value', (r) => r.d).attr('d', d);
-    cores
+    setChanged(bands, 'data-value', (r) => String(r.d));
+    setChanged(bands, 'd', d);
+    const core = cores
       .selectAll<SVGPathElement, { i: number; d: number }>('path')
       .data(this.rows.rows, (r) => r.i)
-      .join('path')
-      .attr('class', 'ks-band-core')
-      .attr('stroke-width', BAND_CORE)
-      .attr('d', d);
+      .join('path');
+    setChanged(core, 'class', () => 'ks-band-core');
+    setChanged(core, 'stroke-width', () => String(BAND_CORE));
+    setChanged(core, 'd', d);
   }
 }
 
@@ -315,16 +326,17 @@ export function drawArrows(
   }
   const b = model.controlBefore;
   const a = model.controlAfter;
-  layer
+  const lines = layer
     .selectAll<SVGLineElement, number>('line')
     .data(rows, (i) => i)
-    .join('line')
-    .attr('class', 'ks-dq-arrow')
-    .attr('marker-end', `url(#${markerId})`)
-    .attr('x1', (i) => sx(b[2 * i]!))
-    .attr('y1', (i) => sy(b[2 * i + 1]!))
-    .attr('x2', (i) => sx(a[2 * i]!))
-    .attr('y2', (i) => sy(a[2 * i + 1]!));
+    .join((enter) =>
+      enter.append('line').attr('class', 'ks-dq-arrow').attr('marker-end', `url(#${markerId})`),
+    );
+  // A drag frame writes only the ends that moved (the before end never does).
+  setChanged(lines, 'x1', (i) => String(sx(b[2 * i]!)));
+  setChanged(lines, 'y1', (i) => String(sy(b[2 * i + 1]!)));
+  setChanged(lines, 'x2', (i) => String(sx(a[2 * i]!)));
+  setChanged(lines, 'y2', (i) => String(sy(a[2 * i + 1]!)));
 }
 
 /** Adds the ghost's two elements (the ΔP arrow, then the circle) to an empty ghost layer. */
@@ -344,13 +356,14 @@ export function drawGhost(model: Model, scene: Scene, layer: G): void {
   const y0 = scene.sy(model.knotsBefore[2 * j + 1]!);
   const x1 = scene.sx(model.knotsAfter[2 * j]!);
   const y1 = scene.sy(model.knotsAfter[2 * j + 1]!);
-  layer.select('.ks-ghost').attr('cx', x0).attr('cy', y0);
+  const ghost = layer.select<SVGCircleElement>('.ks-ghost').node()!;
+  setAttr(ghost, 'cx', x0);
+  setAttr(ghost, 'cy', y0);
   const len = Math.hypot(x1 - x0, y1 - y0);
   const back = Math.min(len, 9) / Math.max(len, 1e-9); // stop short of the knot's dot
-  layer
-    .select('.ks-dp-arrow')
-    .attr('x1', x0)
-    .attr('y1', y0)
-    .attr('x2', x1 - (x1 - x0) * back)
-    .attr('y2', y1 - (y1 - y0) * back);
+  const arrow = layer.select<SVGLineElement>('.ks-dp-arrow').node()!;
+  setAttr(arrow, 'x1', x0);
+  setAttr(arrow, 'y1', y0);
+  setAttr(arrow, 'x2', x1 - (x1 - x0) * back);
+  setAttr(arrow, 'y2', y1 - (y1 - y0) * back);
 }

@@ -2,7 +2,7 @@ import { type Selection, select } from 'd3-selection';
 import { en, type Messages } from '../../i18n/index.ts';
 import type { Model } from '../../model/model.ts';
 import { uniqueId } from '../marks.ts';
-import { CatmullRomCurves, type Compare } from './compare.ts';
+import { CatmullRomCurves } from './compare.ts';
 import { drawControlHandles } from './controlHandles.ts';
 import { nearestOnCurve } from './curvePick.ts';
 import { hookedControls } from './dense.ts';
@@ -16,64 +16,16 @@ import {
   type Layers,
   Marks,
 } from './draw.ts';
+import type { FigureHandlers } from './handlers.ts';
 import { Knots, nearestKnot } from './knots.ts';
 import { drawLabels, followLabels, type LabelScene } from './labelLayer.ts';
+import type { FigureOptions } from './options.ts';
 import { DragOverlay } from './overlay.ts';
 import { Scene } from './scene.ts';
 import { Zoom } from './zoom.ts';
 
-/**
- * What the figure asks of the page: the gestures it saw, in model units (y up). The controller
- * owns a gesture; the figure asks it through `shifting()` and keeps no copy of its own.
- */
-export interface FigureHandlers {
-  /** The knot whose shift is in progress (the controller owns the gesture), or null. */
-  shifting(): number | null;
-  /** A drag took knot k (the nearest to the pointer). */
-  shiftStart(k: number): void;
-  /** The drag of knot k moved by (dx, dy) model units, y up. */
-  shift(k: number, dx: number, dy: number): void;
-  /** The drag of knot k ended (the pointer was released). */
-  shiftEnd(k: number): void;
-  /** Knot k got the keyboard focus. */
-  focusKnot(k: number): void;
-  /** A key was pressed on knot k. */
-  keydown(k: number, event: KeyboardEvent): void;
-  /** A double click on the curve asks for a new knot on segment `segment` at parameter t. */
-  insert(segment: number, t: number): void;
-}
-
-const ignore = () => {};
-
-/** Handlers that ignore every gesture: for a figure that is only drawn (the CLI, tests). */
-export const NO_HANDLERS: FigureHandlers = {
-  shifting: () => null,
-  shiftStart: ignore,
-  shift: ignore,
-  shiftEnd: ignore,
-  focusKnot: ignore,
-  keydown: ignore,
-  insert: ignore,
-};
-
-/** Display options the person can toggle. */
-export interface FigureOptions {
-  arrows: boolean;
-  /** The knots' labels Pₖ. */
-  labels: boolean;
-  /** The control points' labels Qᵢ (default on). */
-  qLabels?: boolean;
-  /** The control polygons (default on). */
-  polygons?: boolean;
-  /** The bands of the segments that moved (default on). */
-  band?: boolean;
-  /** The curve before the move (default on). */
-  before?: boolean;
-  /** No dragging, no keyboard focus, no double-click insert: the state is only shown. */
-  readonly?: boolean;
-  /** A comparison curve through the same knots, before and after the move (default none). */
-  compare?: Compare;
-}
+export { type FigureHandlers, NO_HANDLERS } from './handlers.ts';
+export type { FigureOptions } from './options.ts';
 
 /** The interactive figure of Figs. 2 and 3: draws a Model, reports drags; never solves. */
 export class Figure {
@@ -172,6 +124,7 @@ export class Figure {
       knots: this.knots,
       marks: this.marks,
       markerId: this.markerId,
+      qLabels: this.qLabels,
     });
     this.root.on('dblclick', (event: MouseEvent) => this.onDoubleClick(event));
     // After the knots' drag, so a press on a knot is the drag's (it stops the event there).
@@ -199,7 +152,8 @@ export class Figure {
 
   /**
    * Draws everything from the model. The view is fitted here only when asked (the first render,
-   * fitView: a preset, link or file, the Fit view button), never after a move (issue 10, defect 2).
+   * fitView: a preset, link or file, the Fit view button), never after a move: the dragged knot
+   * must stay under the pointer.
    */
   render(model: Model, selected: number | null, options: FigureOptions): void {
     this.model = model;
@@ -257,7 +211,9 @@ export class Figure {
 
   /**
    * Redraws a drag step: control points `from…from+count−1` (cyclic) changed, and the moved knot
-   * with them; only the drag overlays are redrawn (see DragOverlay.step).
+   * with them. Only the drag overlays are redrawn (DragOverlay.step), and only the labels the
+   * move carries follow it (followLabels): O(window) a frame, whatever n is. Every label is placed
+   * afresh when the gesture ends (render).
    */
   update(model: Model, from: number, count: number): void {
     // Control mode: Q_k and three knots move, and every knot keeps its data-x / data-y current:
@@ -275,14 +231,12 @@ export class Figure {
       this.labelScene = followLabels(
         model,
         this.scene,
-        this.qLabels,
         this.labelScene,
         this.selected,
         wanted,
         from,
         count,
-        // The moved knot's label is on its copy in the overlay, the one that follows the pointer.
-        this.overlay.svgs[1].select<SVGTextElement>('.ks-knot.ks-moved text').node(),
+        (i) => this.overlay.qLabel(i),
       );
     this.drawn?.(model, true);
   }

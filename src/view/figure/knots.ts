@@ -4,12 +4,11 @@ import type { Messages } from '../../i18n/index.ts';
 import type { Model } from '../../model/model.ts';
 import { DENSE, isDense } from './dense.ts';
 import { type G, HalfPixels } from './draw.ts';
-import type { FigureHandlers, FigureOptions } from './figure.ts';
+import type { FigureHandlers } from './handlers.ts';
+import type { FigureOptions } from './options.ts';
 import { PathWriter } from './pathWriter.ts';
 import type { Scene } from './scene.ts';
-
-/** The pick radius around a knot or the curve, in px: a 44 px touch target. */
-export const TOUCH_RADIUS = 22;
+import { TOUCH_RADIUS } from './touch.ts';
 
 /** A dense figure's knot dot (as `.ks-knot-dot`, r = 5.5), relative to the M at its left edge. */
 const DOT = 'a5.5,5.5 0 1,0 11,0a5.5,5.5 0 1,0 -11,0';

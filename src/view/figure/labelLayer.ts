@@ -1,16 +1,20 @@
 import type { Model } from '../../model/model.ts';
 import { evaluate, segmentCount } from '../../spline/index.ts';
+import { setAttr } from './attr.ts';
 import type { G } from './draw.ts';
 import {
+  candidateCentre,
   type LabelRequest,
   type Obstacle,
   type Placement,
   placeLabels,
   pointObstacle,
   segmentObstacles,
+  settleLabels,
   textSize,
 } from './labels.ts';
 import type { Scene } from './scene.ts';
+import { work } from './work.ts';
 
 /** Up to this many knots every knot and control point is labelled; above it, a window around k. */
 export const LABEL_ALL = 40;
@@ -24,7 +28,7 @@ const SUB = '₀₁₂₃₄₅₆₇₈₉';
 /** A paper index as subscript digits: 12 → ₁₂. */
 export const subscript = (i: number) => [...String(i)].map((d) => SUB[Number(d)]).join('');
 
-/** What the label pass drew: its requests, obstacles and placements (for tests and issue 9). */
+/** What the label pass drew: its requests, obstacles and placements (the segment labels keep off them). */
 export interface LabelScene {
   labels: (LabelRequest & { text: string; kind: 'P' | 'Q'; index: number })[];
   obstacles: Obstacle[];
@@ -108,12 +112,16 @@ function writeP(t: SVGTextElement, l: LabelRequest & { text: string }, p: Placem
   t.setAttribute('dy', String(round(p.cy + 0.3 * P_SIZE - l.y)));
 }
 
-/** The requests and obstacles of the label pass (see drawLabels), without drawing. */
+/**
+ * The requests and obstacles of the label pass (see drawLabels), without drawing; with `samples`
+ * false, without the curves' samples (soft obstacles: a drag frame checks the hard ones only).
+ */
 export function gather(
   model: Model,
   scene: Scene,
   selected: number | null,
   options: LabelOptions,
+  samples = true,
 ): Omit<LabelScene, 'placed'> {
   const { sx, sy } = scene;
   const count = model.knotsAfter.length / 2;
@@ -187,10 +195,11 @@ export function gather(
       const w = closed ? ((s % total) + total) % total : s;
       if (w >= model.first && w < model.first + segments) segs.add(w);
     }
-  for (const q of model.k === null ? [qb] : [qb, qa])
+  for (const q of !samples ? [] : model.k === null ? [qb] : [qb, qa])
     for (const s of segs)
       for (let t = 0; t < 8; t++) {
         const p = evaluate(q, model.curve, s, t / 8);
+        work.values++;
         obstacles.push(pointObstacle(sx(p.x), sy(p.y), 1.5, false));
       }
 
@@ -256,41 +265,52 @@ export function gather(
 }
 
 /**
- * A drag frame: the pass runs again on the model as it is now (preferring each label's last
- * place), and the labels of control points `from…from+count−1` (cyclic), whose + marks move, are
- * written; the knots' labels keep theirs until the gesture ends. Returns the new placement, which
- * the gesture's end then prefers, so the last frame and the figure it leaves look the same.
+ * A drag frame. No label is placed afresh: the labels whose anchors the move carries, the moved
+ * knot's and those of control points `from…from+count−1` (cyclic), keep their candidate, so their
+ * offset from the anchor, and follow it; every other label stays where it is. A follower that now
+ * overlaps a mark or another label is placed again among its own candidates (settleLabels), the
+ * moved knot's excepted (it travels with the knot under the pointer). O(window) a frame: the
+ * anchors and hard obstacles near the centre, one check per follower. The gesture's end places
+ * them all afresh (render), each preferring its candidate here, so the figure it leaves matches
+ * the last frame but where the curves' samples (soft obstacles, not checked here) decide.
+ *
+ * A following Q label's `<text>` is `qText(i)`, written only where it moved; the moved knot's
+ * label is its knot's `<text>`, whose offset does not change.
  */
 export function followLabels(
   model: Model,
   scene: Scene,
-  layer: G,
   previous: LabelScene,
   selected: number | null,
   options: LabelOptions,
   from: number,
   count: number,
-  movedText: SVGTextElement | null,
+  qText: (i: number) => SVGTextElement | null,
 ): LabelScene {
-  const next = place(model, scene, selected, options, previous);
-  // The moved knot's label keeps its offset from the knot for the whole gesture: it travels with
-  // the knot under the pointer (and so does knot-{k}'s box, which holds it) instead of hopping.
-  const was = previous.labels.findIndex((l) => l.kind === 'P' && l.index === model.k);
-  const now = next.labels.findIndex((l) => l.kind === 'P' && l.index === model.k);
-  if (was >= 0 && now >= 0) {
-    const [l0, p0, l1] = [previous.labels[was]!, previous.placed[was]!, next.labels[now]!];
-    next.placed[now] = { ...p0, cx: p0.cx - l0.x + l1.x, cy: p0.cy - l0.y + l1.y };
-  }
+  const next = gather(model, scene, selected, options, false);
+  const last = new Map(previous.labels.map((l, j) => [l.text, previous.placed[j]!]));
   const total = model.n + 1;
-  next.labels.forEach((l, j) => {
-    const p = next.placed[j]!;
-    if (l.kind === 'P' && l.index === model.k && movedText) writeP(movedText, l, p);
-    if (l.kind !== 'Q' || (((l.index - from) % total) + total) % total >= count) return;
-    layer
-      .select(`[data-testid="q-label-${l.index}"]`)
-      .attr('visibility', p.shown ? null : 'hidden')
-      .attr('x', round(p.cx))
-      .attr('y', round(p.cy + 0.3 * Q_SIZE));
+  const moved: number[] = [];
+  const placed = next.labels.map((l, j): Placement => {
+    const p = last.get(l.text);
+    const follows =
+      l.kind === 'P' ? l.index === model.k : (((l.index - from) % total) + total) % total < count;
+    if (p && !follows) return p;
+    if (!(l.kind === 'P' && p)) moved.push(j);
+    const c = p?.candidate ?? 0;
+    const [cx, cy] = candidateCentre(l, c);
+    return { cx, cy, candidate: c, shown: p?.shown ?? true };
   });
-  return next;
+  const settled = settleLabels(next.labels, placed, moved, next.obstacles, {
+    bounds: { x0: 0, y0: 0, x1: scene.width, y1: scene.height },
+  });
+  for (const j of moved) {
+    const [l, p] = [next.labels[j]!, settled[j]!];
+    const t = l.kind === 'Q' ? qText(l.index) : null;
+    if (!t) continue;
+    setAttr(t, 'visibility', p.shown ? null : 'hidden');
+    setAttr(t, 'x', round(p.cx));
+    setAttr(t, 'y', round(p.cy + 0.3 * Q_SIZE));
+  }
+  return { ...next, placed: settled };
 }

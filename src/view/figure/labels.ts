@@ -11,6 +11,8 @@
  * its first candidate (the fixed offset), which it falls back to if need be.
  */
 
+import { work } from './work.ts';
+
 /** An axis-aligned box in px: left, top, right, bottom. */
 export interface Box {
   x0: number;
@@ -161,6 +163,7 @@ export function placeLabels(
 
   /** The cost of label i at candidate c, and its hard overlaps, against what is placed now. */
   const cost = (i: number, c: number): [number, number] => {
+    work.candidates++;
     const label = labels[i]!;
     const [cx, cy] = candidateCentre(label, c, radii);
     const b = boxAt(label, cx, cy);
@@ -244,4 +247,65 @@ export function textSize(text: string, size: number): { w: number; h: number } {
     else em += 0.6;
   }
   return { w: em * size + 2, h: 1.2 * size };
+}
+
+/**
+ * A drag frame's labels: each of `moved` (indices of labels whose anchor moved, at their last
+ * candidate) keeps its place unless its box now overlaps a hard obstacle, another shown label or
+ * the bounds; only those are placed again, among their own candidates, with every other label
+ * fixed, and dropped if none is free. A dropped one among them is shown again once its place is
+ * free. One check per moved label, and a label's candidates only where it collides: bounded by
+ * the labels drawn, never by n. Returns one Placement per label, in order.
+ */
+export function settleLabels(
+  labels: readonly LabelRequest[],
+  placed: readonly Placement[],
+  moved: readonly number[],
+  obstacles: readonly Obstacle[],
+  options: Pick<PlaceOptions, 'bounds' | 'radii'> = {},
+): Placement[] {
+  const out = placed.slice();
+  const { bounds } = options;
+  const boxes = placed.map((p, i) => (p.shown ? boxAt(labels[i]!, p.cx, p.cy) : null));
+  const collides = (i: number): boolean => {
+    work.candidates++;
+    const b = boxes[i]!;
+    if (bounds && (b.x0 < bounds.x0 || b.y0 < bounds.y0 || b.x1 > bounds.x1 || b.y1 > bounds.y1))
+      return true;
+    for (const o of obstacles) if (o.hard && overlapArea(b, o) > 0) return true;
+    return boxes.some((other, j) => j !== i && other !== null && overlapArea(b, other) > 0);
+  };
+  const bad: number[] = [];
+  const dropped: number[] = [];
+  for (const i of moved) {
+    const p = out[i]!;
+    if (!p.shown) dropped.push(i);
+    else if (collides(i)) bad.push(i);
+  }
+  /** Places labels `which` again among `radii`'s candidates, every other shown label fixed. */
+  const again = (which: number[], radii: readonly number[], drop: boolean) => {
+    if (which.length === 0) return;
+    const placing = new Set(which);
+    const fixed: Obstacle[] = [...obstacles];
+    boxes.forEach((b, j) => {
+      if (b && !placing.has(j)) fixed.push({ ...b, hard: true });
+    });
+    const next = placeLabels(
+      which.map((i) => labels[i]!),
+      fixed,
+      { bounds, radii, prefer: which.map((i) => out[i]!.candidate), rounds: 1, drop },
+    );
+    // The first ring's candidates have the same indices in the full set (c mod 8, radius 0).
+    which.forEach((i, j) => {
+      const p = next[j]!;
+      out[i] = p;
+      boxes[i] = p.shown ? boxAt(labels[i]!, p.cx, p.cy) : null;
+    });
+  };
+  // A label that now collides is placed again, and stays shown (it was shown at the move's start).
+  again(bad, options.radii ?? [2, 8, 16], false);
+  // A dropped label shows again where a place beside its anchor is free, as the gesture's end
+  // would show it: its nearest ring of candidates only, so a frame scores 8 a label, not 24.
+  again(dropped, [(options.radii ?? [2, 8, 16])[0]!], true);
+  return out;
 }

@@ -1,8 +1,10 @@
 import { type Selection, select } from 'd3-selection';
 import { curveBasisOpen, curveLinear } from 'd3-shape';
 import type { Model } from '../../model/model.ts';
-import { classOf, encodeMark } from '../encoding.ts';
+import { classNameOf, classOf, markStyle } from '../encoding.ts';
 import { plusAt } from '../marks.ts';
+import { setAttr } from './attr.ts';
+import { isDense } from './dense.ts';
 import {
   type Bands,
   buildGhost,
@@ -14,7 +16,7 @@ import {
 } from './draw.ts';
 import { type Knots, placeAt } from './knots.ts';
 import { controlPath, wholePath } from './paths.ts';
-import { dragPieces, type Pieces } from './pieces.ts';
+import { chunkRest, dragPieces, type Pieces } from './pieces.ts';
 import type { Scene } from './scene.ts';
 
 type Svg = Selection<SVGSVGElement, unknown, null, undefined>;
@@ -28,10 +30,14 @@ const NS = 'http://www.w3.org/2000/svg';
  */
 const HOOKS = ['data-testid', 'data-x', 'data-y'];
 
-/** What the figure shares with its overlay: its svg, layers, scales, bands, knots, marks and arrowhead. */
+/**
+ * What the figure shares with its overlay: its svg, layers (and the Q labels' layer), scales,
+ * bands, knots, marks and arrowhead.
+ */
 export interface OverlayParts {
   root: Svg;
   layers: Layers;
+  qLabels: G;
   scene: Scene;
   bands: Bands;
   knots: Knots;
@@ -50,9 +56,13 @@ export class DragOverlay {
   /** The underlay and overlay svgs (the figure sizes them with itself). */
   readonly svgs: [Svg, Svg];
   private readonly over: Record<
-    'bands' | 'polygon' | 'curve' | 'arrows' | 'marks' | 'ghost' | 'knots',
+    'bands' | 'polygon' | 'curve' | 'arrows' | 'marks' | 'ghost' | 'labels' | 'knots',
     G
   >;
+  /** The Q labels of the window's control points, moved into the overlay while it is lifted. */
+  private readonly qLifted = new Map<number, SVGTextElement>();
+  /** A dense figure's after-curve and polygon pieces hidden while lifted (their rest is drawn). */
+  private hiddenPieces: Element[] = [];
   /** The figure's after-curve and polygon without the window (shown while lifted). */
   private readonly rest: Record<'curve' | 'polygon', SVGPathElement>;
   /** The figure's moved knot and its copy while the copy holds its hooks (see HOOKS). */
@@ -84,6 +94,7 @@ export class DragOverlay {
       arrows: overLayer('dq-arrows'),
       marks: overLayer('marks'),
       ghost: overLayer('ghost-layer'),
+      labels: overLayer('q-labels'),
       knots: overLayer('knots'),
     };
     this.over.polygon.append('path').attr('class', 'ks-polygon ks-polygon-after');
@@ -113,11 +124,20 @@ export class DragOverlay {
       p === 'closed'
         ? wholePath(scene, q, 'closed', spline)
         : controlPath(scene, q, p, spline ? curveBasisOpen : curveLinear);
-    this.over.curve.select('path').attr('d', piece(lifted.pieces.localCurve, true));
-    this.over.polygon.select('path').attr('d', piece(lifted.pieces.localPolygon, false));
+    setAttr(
+      this.over.curve.select<SVGPathElement>('path').node()!,
+      'd',
+      piece(lifted.pieces.localCurve, true),
+    );
+    setAttr(
+      this.over.polygon.select<SVGPathElement>('path').node()!,
+      'd',
+      piece(lifted.pieces.localPolygon, false),
+    );
+    // Far from k a mark moves by far less than the 0.01 px it is written with: not written.
     const marks = this.over.marks.node()!.children;
     lifted.window.forEach((i, c) => {
-      marks[c]!.setAttribute('d', plusAt(scene.sx(q[2 * i]!), scene.sy(q[2 * i + 1]!)));
+      setAttr(marks[c]!, 'd', plusAt(scene.sx(q[2 * i]!), scene.sy(q[2 * i + 1]!)));
     });
     this.parts.bands.draw(model, scene, this.over.bands);
     drawArrows(model, scene, this.over.arrows, this.parts.markerId, arrows, lifted.window);
@@ -130,6 +150,11 @@ export class DragOverlay {
     copy?.setAttribute('data-y', String(ky));
   }
 
+  /** Control point i's label while it is lifted into the overlay (its mark moves), else null. */
+  qLabel(i: number): SVGTextElement | null {
+    return this.qLifted.get(i) ?? null;
+  }
+
   /**
    * Starts drawing a drag window in the overlays: the figure's after-curve and polygon become
    * their static rest (segments that the window does not touch), and what the window changes
@@ -139,20 +164,35 @@ export class DragOverlay {
     this.lower(); // another window of the same gesture: start from the figure as drawn
     const { root, layers, scene, knots, marks } = this.parts;
     const total = model.n + 1;
-    const pieces = dragPieces(total, model.curve, from, count);
+    const dense = isDense(model);
+    const pieces = dragPieces(total, model.curve, from, count, !dense);
     const window = Array.from({ length: count }, (_, c) => (from + c) % total);
     const q = model.controlAfter;
-    this.rest.curve.setAttribute(
-      'd',
-      pieces.restCurve.map((r) => controlPath(scene, q, r, curveBasisOpen)).join(''),
-    );
-    this.rest.polygon.setAttribute(
-      'd',
-      pieces.restPolygon.map((r) => controlPath(scene, q, r, curveLinear)).join(''),
-    );
-    for (const el of [this.rest.curve, this.rest.polygon]) el.setAttribute('visibility', 'visible');
-    for (const hook of ['.ks-curve-after', '.ks-polygon-after'] as const)
-      root.select(`${hook}:not(.ks-rest)`).attr('visibility', 'hidden');
+    const rests = { curve: pieces.restCurve, polygon: pieces.restPolygon };
+    for (const [which, hook, reach] of [
+      ['curve', '.ks-curve-after', 3],
+      ['polygon', '.ks-polygon-after', 1],
+    ] as const) {
+      const drawn = root.select<SVGElement>(`${hook}:not(.ks-rest)`);
+      if (dense) {
+        // Only the chunks the window reaches are hidden, and only their rest drawn: O(CHUNK).
+        const { touched, rest } = chunkRest(total, model.curve, reach, from, count);
+        const children = drawn.node()!.children;
+        for (const c of touched) {
+          const el = children[c];
+          if (!el) continue;
+          el.setAttribute('visibility', 'hidden');
+          this.hiddenPieces.push(el);
+        }
+        rests[which] = rest;
+      } else drawn.attr('visibility', 'hidden');
+      const shape = which === 'curve' ? curveBasisOpen : curveLinear;
+      this.rest[which].setAttribute(
+        'd',
+        rests[which].map((r) => controlPath(scene, q, r, shape)).join(''),
+      );
+      this.rest[which].setAttribute('visibility', 'visible');
+    }
     const inWindow = new Set(window);
     for (const i of window) marks.node('after', i)?.setAttribute('visibility', 'hidden');
     layers.arrows
@@ -163,12 +203,14 @@ export class DragOverlay {
     // The overlay's marks: one + per window control point, in its encoding class.
     const m = model.exact?.m;
     this.over.marks
-      .selectAll('path')
+      .selectAll<SVGPathElement, number>('path')
       .data(window)
       .join('path')
-      .attr('class', 'ks-ctrl ks-ctrl-after')
       .each(function (i) {
-        encodeMark(this as Element, classOf(m?.[i] ?? 0));
+        // One write per attribute (encodeMark toggles every class's name).
+        const c = classOf(m?.[i] ?? 0);
+        this.setAttribute('class', `ks-ctrl ks-ctrl-after ${classNameOf(c)}`);
+        for (const [k, v] of Object.entries(markStyle(c))) this.setAttribute(k, String(v));
       });
     // The knots the local curve passes, copied so it stays under them; the moved one follows the drag.
     const copies = this.over.knots.node()!;
@@ -199,6 +241,14 @@ export class DragOverlay {
       copies.append(copy);
     }
     knots.node(model.k!)?.classList.add('ks-lifted');
+    // The window's Q labels follow their + marks (followLabels): in the overlay, so the figure
+    // itself is not repainted on a frame.
+    for (const t of [...this.parts.qLabels.node()!.children] as SVGTextElement[]) {
+      const i = (select(t).datum() as { index?: number } | undefined)?.index;
+      if (i === undefined || !inWindow.has(i)) continue;
+      this.qLifted.set(i, t);
+      this.over.labels.node()!.append(t);
+    }
     for (const svg of this.svgs) svg.attr('visibility', 'visible');
     this.lifted = { from, count, window, pieces };
     return this.lifted;
@@ -231,6 +281,11 @@ export class DragOverlay {
     }
     for (const i of lifted.window)
       this.parts.marks.node('after', i)?.setAttribute('visibility', 'visible');
+    const home = this.parts.qLabels.node()!;
+    for (const t of this.qLifted.values()) home.append(t);
+    this.qLifted.clear();
+    for (const el of this.hiddenPieces) el.removeAttribute('visibility');
+    this.hiddenPieces = [];
     for (const svg of this.svgs) svg.attr('visibility', 'hidden');
     // Empty the overlays too: a child with visibility="visible" (the ghost, a selected knot's
     // ring) would still show inside a hidden <svg>.

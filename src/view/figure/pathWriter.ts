@@ -1,3 +1,5 @@
+import { work } from './work.ts';
+
 /**
  * A d3-path context that writes exactly the string d3-shape's own `line()` writes (3 decimals,
  * d3-shape's default `line.digits`), into a byte buffer instead of string appends: d3-path's
@@ -37,6 +39,7 @@ export class PathWriter {
   }
 
   bezierCurveTo(x1: number, y1: number, x2: number, y2: number, x: number, y: number): void {
+    work.points++;
     this.reserve(6 * MAX_NUMBER + 6);
     this.buf[this.length++] = 67; // C
     this.number(x1);
@@ -67,6 +70,7 @@ export class PathWriter {
 
   /** Appends a command letter and one point, `Lx,y`. */
   command(letter: number, x: number, y: number): void {
+    work.points++;
     this.reserve(2 * MAX_NUMBER + 2);
     this.buf[this.length++] = letter;
     this.number(x);

@@ -34,6 +34,7 @@ function split(
   from: number,
   count: number,
   reach: number,
+  withRest: boolean,
 ): { local: number[] | 'closed'; rest: number[][] } {
   const to = from + count - 1;
   if (closed) {
@@ -42,24 +43,34 @@ function split(
     if (touching >= total) return { local: 'closed', rest: [] };
     return {
       local: run(from - reach, to + reach, total, true),
-      rest: [run(to + 1, from - 1 + total, total, true)],
+      rest: withRest ? [run(to + 1, from - 1 + total, total, true)] : [],
     };
   }
   const last = total - 1 - reach; // the last segment's first index
   const lo = Math.max(0, from - reach);
   const hi = Math.min(last, to);
-  if (lo > hi) return { local: [], rest: last >= 0 ? [run(0, total - 1, total, false)] : [] };
+  if (lo > hi)
+    return { local: [], rest: last >= 0 && withRest ? [run(0, total - 1, total, false)] : [] };
   const rest: number[][] = [];
-  if (lo > 0) rest.push(run(0, lo - 1 + reach, total, false));
-  if (hi < last) rest.push(run(hi + 1, total - 1, total, false));
+  if (withRest && lo > 0) rest.push(run(0, lo - 1 + reach, total, false));
+  if (withRest && hi < last) rest.push(run(hi + 1, total - 1, total, false));
   return { local: run(lo, hi + reach, total, false), rest };
 }
 
-/** The local and static pieces of the after-curve and its control polygon for a drag window. */
-export function dragPieces(total: number, curve: Curve, from: number, count: number): Pieces {
+/**
+ * The local and static pieces of the after-curve and its control polygon for a drag window. With
+ * `withRest` false only the local pieces, O(window): the rest are O(n) lists of indices.
+ */
+export function dragPieces(
+  total: number,
+  curve: Curve,
+  from: number,
+  count: number,
+  withRest = true,
+): Pieces {
   const closed = curve === 'closed';
-  const c = split(total, closed, from, count, 3);
-  const p = split(total, closed, from, count, 1);
+  const c = split(total, closed, from, count, 3, withRest);
+  const p = split(total, closed, from, count, 1, withRest);
   return { localCurve: c.local, localPolygon: p.local, restCurve: c.rest, restPolygon: p.rest };
 }
 
@@ -82,4 +93,42 @@ export function chunks(total: number, curve: Curve, reach: number): number[][] {
     out.push(run(s, last + reach, total, closed));
   }
   return out;
+}
+
+/**
+ * A dense figure's drag window against its chunks (see `chunks`): the chunks that hold a segment
+ * the window changes (`touched`, at most a few), and those chunks' other segments as runs of
+ * control-point indices (`rest`). A drag hides the touched chunks and draws their rest once, so
+ * lifting a window costs O(CHUNK), not O(n); every other chunk stays as drawn.
+ */
+export function chunkRest(
+  total: number,
+  curve: Curve,
+  reach: number,
+  from: number,
+  count: number,
+): { touched: number[]; rest: number[][] } {
+  const closed = curve === 'closed';
+  const segments = closed ? total : total - reach;
+  // Segment s uses control points s…s+reach: it changes when one of them is in the window.
+  const local = new Set<number>();
+  for (let s = from - reach; s <= from + count - 1; s++) {
+    const w = closed ? ((s % total) + total) % total : s;
+    if (w >= 0 && w < segments) local.add(w);
+  }
+  const touched = [...new Set([...local].map((s) => Math.floor(s / CHUNK)))].sort((a, b) => a - b);
+  const rest: number[][] = [];
+  for (const c of touched) {
+    const hi = Math.min(segments, (c + 1) * CHUNK) - 1;
+    let start = -1;
+    for (let s = c * CHUNK; s <= hi + 1; s++) {
+      const inRest = s <= hi && !local.has(s);
+      if (inRest && start < 0) start = s;
+      if (!inRest && start >= 0) {
+        rest.push(run(start, s - 1 + reach, total, closed));
+        start = -1;
+      }
+    }
+  }
+  return { touched, rest };
 }

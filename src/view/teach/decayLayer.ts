@@ -7,6 +7,7 @@ import { magnify } from '../../model/magnify.ts';
 import type { Model } from '../../model/model.ts';
 import { evaluate } from '../../spline/index.ts';
 import { CLASSES, classNameOf, classOf, markStyle } from '../encoding.ts';
+import { setAttr } from '../figure/attr.ts';
 import type { LabelScene } from '../figure/labelLayer.ts';
 import {
   boxAt,
@@ -16,11 +17,13 @@ import {
   type Placement,
   placeLabels,
   pointObstacle,
+  settleLabels,
   textSize,
 } from '../figure/labels.ts';
 import { controlPath, wholePath } from '../figure/paths.ts';
 import { dragPieces } from '../figure/pieces.ts';
 import type { Scene } from '../figure/scene.ts';
+import { work } from '../figure/work.ts';
 import { plusAt } from '../marks.ts';
 
 /** What the layer reads of the figure: its svg, its scales and the P/Q label pass's boxes. */
@@ -47,6 +50,26 @@ const round = (v: number) => Math.round(v * 100) / 100;
 export type SegmentRequest = LabelRequest & { text: string; label: DecayLabel };
 
 /**
+ * Where segment `segment`'s label is anchored, in px: its middle (t = ½) on the curve drawn `q`,
+ * or on `fallback` (the true after-curve) when a magnified segment leaves the figure.
+ */
+function segmentAnchor(
+  model: Model,
+  scene: Scene,
+  q: Float64Array,
+  fallback: Float64Array,
+  segment: number,
+): [number, number] {
+  let p = evaluate(q, model.curve, segment, 0.5);
+  work.values++;
+  const [x, y] = [scene.sx(p.x), scene.sy(p.y)];
+  if (x >= 0 && y >= 0 && x <= scene.width && y <= scene.height) return [x, y];
+  p = evaluate(fallback, model.curve, segment, 0.5);
+  work.values++;
+  return [scene.sx(p.x), scene.sy(p.y)];
+}
+
+/**
  * The requests and obstacles of the segment labels (pure): each label anchored at its
  * segment's middle (t = ½) on the curve drawn (`q`; a magnified segment out of the figure: on
  * the true after-curve `fallback` instead), kept off everything the P/Q pass kept off and off
@@ -62,16 +85,12 @@ export function segmentRequests(
   fallback: Float64Array = q,
 ): { labels: SegmentRequest[]; obstacles: Obstacle[] } {
   const items = decayLabels(model);
-  const inside = (x: number, y: number) =>
-    x >= 0 && y >= 0 && x <= scene.width && y <= scene.height;
   const labels = items.map((label, rank): SegmentRequest => {
-    let p = evaluate(q, model.curve, label.segment, 0.5);
-    if (!inside(scene.sx(p.x), scene.sy(p.y)))
-      p = evaluate(fallback, model.curve, label.segment, 0.5);
+    const [x, y] = segmentAnchor(model, scene, q, fallback, label.segment);
     const text = percent(percentText(100 * label.ratio));
     return {
-      x: scene.sx(p.x),
-      y: scene.sy(p.y),
+      x,
+      y,
       ...textSize(text, SEG_SIZE),
       clear: 3,
       priority: 100 - rank,
@@ -94,29 +113,37 @@ export function segmentRequests(
 }
 
 /**
- * The decay drawn in the figure itself (issue 12 §3): each segment near the moved knot labelled
- * with its Dᵢ as a percentage of the move's largest, and, magnified ×M, the after-curve, its
- * polygon and the other control points' + marks at before + M·(after − before), in a layer of
- * its own; the figure's true after-curve and marks keep their hooks and data, hidden by a class
- * on the figure's box (teach.css), its knots stay true (the dragged one under the pointer).
+ * The decay drawn in the figure itself: each segment near the moved knot labelled with its Dᵢ as
+ * a percentage of the move's largest, and, magnified ×M, the after-curve, its polygon and the
+ * other control points' + marks at before + M·(after − before), in a layer of its own; the
+ * figure's true after-curve and marks keep their hooks and data, hidden by a class on the
+ * figure's box (teach.css), its knots stay true (the dragged one under the pointer).
+ *
+ * A drag frame's work is O(window), whatever n is: the magnified window (MAGNIFY_WINDOW each side
+ * of k) and the DECAY_WINDOW segment labels, which follow their segments without being placed
+ * again; both are drawn in the figure's overlay svg, so the figure itself is not repainted. The
+ * gesture's end (a render) places the labels afresh and draws the rest.
  */
 export class DecayLayer {
   private readonly box: HTMLElement | null;
+  /** The magnified rest (drawn at render) and the badge, in the figure. */
   private readonly mag: Selection<SVGGElement, unknown, null, undefined>;
+  /** The magnified window (curve, polygon, marks): in the overlay on a drag frame. */
+  private readonly local: Selection<SVGGElement, unknown, null, undefined>;
   private readonly segs: Selection<SVGGElement, unknown, null, undefined>;
   private factor = 1;
   private model: Model | null = null;
   /** The magnified control points, and what they were computed from (a new move: afresh). */
   private points: Float64Array | null = null;
   private pointsOf: { before: Float64Array; k: number; factor: number } | null = null;
-  /** The last placement's candidate of each segment, so labels keep their places in a drag. */
-  private prefer = new Map<number, number>();
+  /** The last placement of each segment's label (its anchor and box centre), by segment. */
+  private placed = new Map<number, { x: number; y: number; p: Placement }>();
   /**
-   * The scales (Scene.version) `prefer` was placed with: as the figure's own labels, the segment
+   * The scales (Scene.version) `placed` was placed with: as the figure's own labels, the segment
    * labels keep their places across moves, not across a refit, zoom or resize, so a figure drawn
    * at a size (an export's fitted view) places them as any other drawing of it does.
    */
-  private preferVersion = -1;
+  private placedVersion = -1;
   /** Control mode's dragged handle, kept visible while the other + marks are magnified. */
   private kept: SVGElement | null = null;
 
@@ -136,8 +163,7 @@ export class DecayLayer {
     // Under the figure's marks and knots (which stay on top and take the pointer); the labels
     // under the knots but over the curves and marks.
     this.mag = group('ks-mag', '.ks-marks').attr('aria-hidden', 'true');
-    for (const cls of ['ks-mag-rest', 'ks-mag-curve', 'ks-mag-polygon'])
-      this.mag.append('path').attr('class', cls);
+    this.mag.append('path').attr('class', 'ks-mag-rest');
     this.mag.append('g').attr('class', 'ks-mag-marks');
     this.mag
       .append('text')
@@ -145,6 +171,10 @@ export class DecayLayer {
       .attr('data-testid', 'magnify-badge')
       .attr('x', 10)
       .attr('y', 20);
+    this.local = group('ks-mag ks-mag-local', '.ks-marks').attr('aria-hidden', 'true');
+    for (const cls of ['ks-mag-curve', 'ks-mag-polygon'])
+      this.local.append('path').attr('class', cls);
+    this.local.append('g').attr('class', 'ks-mag-marks');
     this.segs = group('ks-seg-labels', '.ks-knots');
   }
 
@@ -158,27 +188,33 @@ export class DecayLayer {
   draw(model: Model, step: boolean): void {
     this.model = model;
     const on = this.factor !== 1 && model.k !== null;
-    this.box?.classList.toggle('ks-magnified', on);
+    if (this.box && this.box.classList.contains('ks-magnified') !== on)
+      this.box.classList.toggle('ks-magnified', on);
     // ×1 draws nothing of its own: hidden, so an export (which drops what is hidden) has no
     // empty paths of it.
-    this.mag.attr('visibility', on ? null : 'hidden');
+    for (const g of [this.mag, this.local]) setAttr(g.node()!, 'visibility', on ? null : 'hidden');
     this.keep(on && model.mode === 'control' ? model.k : null);
     const q = on ? this.drawMagnified(model, step) : model.controlAfter;
     if (!on) this.clearMagnified();
     this.lift(step);
+    if (step && this.follow(model, q, on)) return;
     this.drawLabels(model, q, on);
   }
 
   /**
    * A drag frame draws the moved window in the figure's overlay svg, over the figure: the labels
-   * go there too (under its knots) so the curve does not cross them mid-drag and the frame looks
-   * as the figure the gesture's end draws; a render puts them back in the figure.
+   * and the magnified window go there too (under its knots) so the curve does not cross them
+   * mid-drag, the frame looks as the figure the gesture's end draws, and the figure itself is not
+   * repainted; a render puts them back in the figure.
    */
   private lift(step: boolean): void {
-    const g = this.segs.node()!;
     const overlay = this.box?.querySelector<SVGSVGElement>(':scope > .ks-figure-overlay');
     const host = step && overlay ? overlay : this.figure.element;
-    if (g.parentNode !== host) host.insertBefore(g, host.querySelector(':scope > .ks-knots'));
+    for (const [g, before] of [
+      [this.local.node()!, '.ks-marks'],
+      [this.segs.node()!, '.ks-knots'],
+    ] as const)
+      if (g.parentNode !== host) host.insertBefore(g, host.querySelector(`:scope > ${before}`));
   }
 
   /** Removes the layer and the figure box's class. */
@@ -186,6 +222,7 @@ export class DecayLayer {
     this.keep(null);
     this.box?.classList.remove('ks-magnified');
     this.mag.remove();
+    this.local.remove();
     this.segs.remove();
     this.model = null;
   }
@@ -208,8 +245,11 @@ export class DecayLayer {
   }
 
   private clearMagnified(): void {
-    this.mag.selectAll('path').attr('d', null);
-    this.mag.select('.ks-mag-marks').selectAll('*').remove();
+    if (!this.points && !this.pointsOf) return;
+    for (const g of [this.mag, this.local]) {
+      g.selectAll('path').attr('d', null);
+      g.select('.ks-mag-marks').selectAll('*').remove();
+    }
     this.mag.select('.ks-mag-badge').text('');
     this.points = null;
     this.pointsOf = null;
@@ -238,7 +278,8 @@ export class DecayLayer {
     const from = closed ? (((k - W) % total) + total) % total : Math.max(0, k - W);
     const count = closed ? Math.min(2 * W + 1, total) : Math.min(total - 1, k + W) - from + 1;
     const window = Array.from({ length: count }, (_, c) => (from + c) % total);
-    const pieces = dragPieces(total, model.curve, from, count);
+    // The rest pieces are O(n) lists: only when the rest is drawn.
+    const pieces = dragPieces(total, model.curve, from, count, fresh);
     if (fresh) {
       this.points = magnify(
         model.controlBefore,
@@ -247,7 +288,11 @@ export class DecayLayer {
         this.points?.length === model.controlAfter.length ? this.points : undefined,
       );
       this.pointsOf = { before: model.controlBefore, k, factor: this.factor };
-    } else magnify(model.controlBefore, model.controlAfter, this.factor, this.points!, window);
+      work.values += total;
+    } else {
+      magnify(model.controlBefore, model.controlAfter, this.factor, this.points!, window);
+      work.values += count;
+    }
     const q = this.points!;
     const path = (p: number[] | 'closed', spline: boolean) =>
       p === 'closed'
@@ -277,49 +322,121 @@ export class DecayLayer {
       const rest = marksOf(
         Array.from({ length: total }, (_, i) => i).filter((i) => !inWindow.has(i)),
       );
-      this.markPaths('rest', rest);
+      this.markPaths(this.mag, rest);
       this.mag.select('.ks-mag-badge').text(this.strings.badge(this.factor));
     }
-    this.mag.select('.ks-mag-curve').attr('d', path(pieces.localCurve, true));
-    this.mag.select('.ks-mag-polygon').attr('d', path(pieces.localPolygon, false));
-    this.markPaths('local', marksOf(window));
+    setAttr(
+      this.local.select<SVGPathElement>('.ks-mag-curve').node()!,
+      'd',
+      path(pieces.localCurve, true),
+    );
+    setAttr(
+      this.local.select<SVGPathElement>('.ks-mag-polygon').node()!,
+      'd',
+      path(pieces.localPolygon, false),
+    );
+    this.markPaths(this.local, marksOf(window));
     return q;
   }
 
-  /** One path of + marks per encoding class (`which`: the window's or the rest's). */
-  private markPaths(which: 'local' | 'rest', d: string[]): void {
-    this.mag
-      .select('.ks-mag-marks')
-      .selectAll<SVGPathElement, string>(`path.ks-mag-${which}`)
+  /** One path of + marks per encoding class, in `layer` (the window's or the rest's). */
+  private markPaths(layer: Selection<SVGGElement, unknown, null, undefined>, d: string[]): void {
+    const which = layer === this.local ? 'local' : 'rest';
+    const paths = layer
+      .select<SVGGElement>('.ks-mag-marks')
+      .selectAll<SVGPathElement, string>('path')
       .data(d)
-      .join('path')
-      .attr('class', (_, c) => `ks-mag-mark ks-mag-${which} ${classNameOf(CLASSES[c]!)}`)
-      .attr('stroke', (_, c) => markStyle(CLASSES[c]!).stroke)
-      .attr('stroke-width', (_, c) => markStyle(CLASSES[c]!)['stroke-width'])
-      .attr('d', (s) => s || null);
+      .join((enter) =>
+        enter
+          .append('path')
+          .attr('class', (_, c) => `ks-mag-mark ks-mag-${which} ${classNameOf(CLASSES[c]!)}`)
+          .attr('stroke', (_, c) => markStyle(CLASSES[c]!).stroke)
+          .attr('stroke-width', (_, c) => markStyle(CLASSES[c]!)['stroke-width']),
+      );
+    paths.each(function (s) {
+      setAttr(this, 'd', s || null);
+    });
   }
 
-  /** The segment labels, placed off the P/Q labels and every mark (issue 7's placement). */
-  private drawLabels(model: Model, q: Float64Array, on: boolean): void {
+  /**
+   * A drag frame's segment labels: each keeps its candidate and follows its segment's middle, and
+   * one that now overlaps a mark or a label is placed again among its own candidates
+   * (settleLabels): O(DECAY_WINDOW), against the P/Q labels as they are in this frame. False when
+   * a label has no placement yet (a new move or scales): then they are placed (drawLabels).
+   */
+  private follow(model: Model, q: Float64Array, on: boolean): boolean {
+    const { scene } = this.figure;
+    if (this.placedVersion !== scene.version) return false;
+    const nodes = new Map<number, SVGTextElement>();
+    for (const t of this.segs.node()!.children as HTMLCollectionOf<SVGTextElement>)
+      nodes.set(Number(t.getAttribute('data-testid')!.slice('segment-label-'.length)), t);
+    const { labels, obstacles } = segmentRequests(
+      model,
+      scene,
+      q,
+      this.figure.labelScene,
+      this.strings.percent,
+      on ? this.markObstacles(model, q, false) : [],
+      model.controlAfter,
+    );
+    if (labels.length !== nodes.size || !labels.every((l) => this.placed.has(l.label.segment)))
+      return false;
+    const placed = labels.map((l): Placement => {
+      const { candidate, shown } = this.placed.get(l.label.segment)!.p;
+      const [cx, cy] = candidateCentre(l, candidate);
+      return { cx, cy, candidate, shown };
+    });
+    const settled = settleLabels(
+      labels,
+      placed,
+      labels.map((_, j) => j),
+      obstacles,
+      { bounds: { x0: 0, y0: 0, x1: scene.width, y1: scene.height } },
+    );
+    labels.forEach((l, j) => {
+      const p = settled[j]!;
+      this.placed.set(l.label.segment, { x: l.x, y: l.y, p });
+      const t = nodes.get(l.label.segment);
+      if (!t) return;
+      setAttr(t, 'data-shown', String(p.shown));
+      setAttr(t, 'visibility', p.shown ? null : 'hidden');
+      if (!p.shown) return;
+      setAttr(t, 'x', round(p.cx));
+      setAttr(t, 'y', round(p.cy + 0.3 * SEG_SIZE));
+    });
+    return true;
+  }
+
+  /**
+   * The magnified + marks near the labelled segments (hard obstacles) and, with `samples`, the
+   * magnified curve there (soft ones).
+   */
+  private markObstacles(model: Model, q: Float64Array, samples: boolean): Obstacle[] {
     const { scene } = this.figure;
     const extra: Obstacle[] = [];
     const items = decayLabels(model);
-    if (on && items.length) {
-      // The magnified + marks and curve near the labelled segments: hard and soft obstacles.
-      const total = model.n + 1;
-      const near = new Set<number>();
-      for (const { segment } of items)
-        for (let c = segment - 1; c <= segment + 2; c++)
-          near.add(model.curve === 'closed' ? ((c % total) + total) % total : c);
-      for (const i of near)
-        if (i >= 0 && i < total)
-          extra.push(pointObstacle(scene.sx(q[2 * i]!), scene.sy(q[2 * i + 1]!), 7.5));
+    const total = model.n + 1;
+    const near = new Set<number>();
+    for (const { segment } of items)
+      for (let c = segment - 1; c <= segment + 2; c++)
+        near.add(model.curve === 'closed' ? ((c % total) + total) % total : c);
+    for (const i of near)
+      if (i >= 0 && i < total)
+        extra.push(pointObstacle(scene.sx(q[2 * i]!), scene.sy(q[2 * i + 1]!), 7.5));
+    if (samples)
       for (const { segment } of items)
         for (let t = 0; t < 8; t++) {
           const p = evaluate(q, model.curve, segment, t / 8);
+          work.values++;
           extra.push(pointObstacle(scene.sx(p.x), scene.sy(p.y), 1.5, false));
         }
-    }
+    return extra;
+  }
+
+  /** The segment labels, placed off the P/Q labels and every mark. */
+  private drawLabels(model: Model, q: Float64Array, on: boolean): void {
+    const { scene } = this.figure;
+    const extra = on ? this.markObstacles(model, q, true) : [];
     const { labels, obstacles } = segmentRequests(
       model,
       scene,
@@ -329,14 +446,16 @@ export class DecayLayer {
       extra,
       model.controlAfter,
     );
-    if (this.preferVersion !== scene.version) this.prefer.clear();
-    this.preferVersion = scene.version;
+    if (this.placedVersion !== scene.version) this.placed.clear();
+    this.placedVersion = scene.version;
     const placed: Placement[] = placeLabels(labels, obstacles, {
       bounds: { x0: 0, y0: 0, x1: scene.width, y1: scene.height },
-      prefer: labels.map((l) => this.prefer.get(l.label.segment)),
+      prefer: labels.map((l) => this.placed.get(l.label.segment)?.p.candidate),
       rounds: 2,
     });
-    this.prefer = new Map(labels.map((l, j) => [l.label.segment, placed[j]!.candidate]));
+    this.placed = new Map(
+      labels.map((l, j) => [l.label.segment, { x: l.x, y: l.y, p: placed[j]! }]),
+    );
     const rows = labels.map((l, j) => ({ l, p: placed[j]! }));
     this.segs
       .selectAll<SVGTextElement, (typeof rows)[number]>('text')

@@ -4,8 +4,8 @@ import { buildModel, type Model } from '../../../src/model/model.ts';
 import { presetState } from '../../../src/model/presets.ts';
 import { evaluate, segmentCount } from '../../../src/spline/index.ts';
 import { nearestOnCurve, PICK_STEPS } from '../../../src/view/figure/curvePick.ts';
-import { TOUCH_RADIUS } from '../../../src/view/figure/knots.ts';
 import { Scene } from '../../../src/view/figure/scene.ts';
+import { TOUCH_RADIUS } from '../../../src/view/figure/touch.ts';
 
 /** The model's scene, fitted 720 px wide as the page draws it. */
 function fitted(model: Model): Scene {

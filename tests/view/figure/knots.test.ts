@@ -3,8 +3,9 @@ import { describe, expect, it } from 'vitest';
 import { buildModel } from '../../../src/model/model.ts';
 import { presetState } from '../../../src/model/presets.ts';
 import { Figure, NO_HANDLERS } from '../../../src/view/figure/figure.ts';
-import { nearestKnot, pickKnot, placeAt, TOUCH_RADIUS } from '../../../src/view/figure/knots.ts';
+import { nearestKnot, pickKnot, placeAt } from '../../../src/view/figure/knots.ts';
 import { Scene } from '../../../src/view/figure/scene.ts';
+import { TOUCH_RADIUS } from '../../../src/view/figure/touch.ts';
 
 describe('knot handles', () => {
   const model = buildModel(presetState('fig2')!);
