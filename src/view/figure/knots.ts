@@ -176,7 +176,7 @@ export class Knots {
    * The one drag behaviour, on the figure and made once. d3-drag keeps a touch gesture in its
    * behaviour and hears its touchmoves on the element it is on; on a handle replaced mid-gesture
    * (the drag's start redraws the figure) the first touch drag lost them, the browser scrolled
-   * the page and cancelled the pointer (issue 10). The figure's svg is never replaced.
+   * the page and cancelled the pointer. The figure's svg is never replaced.
    */
   private dragBehaviour() {
     const h = this.handlers;

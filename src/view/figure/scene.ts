@@ -36,7 +36,7 @@ export interface View {
  * the figure reads `sx` and `sy` from here at draw time, since a fit or a zoom replaces them.
  *
  * The view changes only when the person asks (zoom, pan, Fit view), a preset, link or file loads
- * (`invalidate`), or the figure is resized (issue 10, defect 2): never after a move, so the dragged
+ * (`invalidate`), or the figure is resized: never after a move, so the dragged
  * knot stays under the pointer. `sx`/`sy` are the fitted scales with the zoom `transform` on top
  * (`transform.rescaleX`): a zoom redraws at the new scales, marks and labels keep their px size.
  */
