@@ -1,7 +1,8 @@
 // The cross-engine tests, on the built site (dist/ served by vite preview): the teaching page
 // (Fig. 2 draws, a pointer drag moves every control point by m_i ΔP, a key moves a knot by one
 // unit), the course page (both elements and the sandboxed iframe render with no console error and
-// no CSP violation), embed.html's own policy in the sandboxed frame (no inline script, eval or other
+// no CSP violation; an element added there with the why and influence parts shows step 2 and
+// the exact m_i), embed.html's own policy in the sandboxed frame (no inline script, eval or other
 // origin; issue 15, defect 3) and the iframe's height settling (issue 15, defect 4).
 import { shiftMultipliers } from '../src/spline/index.ts';
 import type { EngineDriver } from './drivers.ts';
@@ -288,6 +289,37 @@ export const TESTS: EngineTest[] = [
         ),
       );
       near(y1, y0 + 1, 'course page knot 6 y after ArrowUp');
+      const problems = await recorded(d);
+      check(problems.length === 0, problems.join('; '));
+    },
+  },
+  {
+    name: 'course page: an element with panels="figure,why,influence" step="2" shows why step 2 and the exact m_i; no console error, no CSP violation',
+    async run(d, base) {
+      await d.goto(`${base}/course.html`, 1280, 900);
+      // Added by script to the course page (default-src 'self'): the teaching parts come as chunks.
+      const got = await d.run<{ shown: string | null; visible: boolean; rows: number[][] }>(
+        page(`
+        const el = document.createElement('knot-shift-demo');
+        el.id = 'demo-parts';
+        el.setAttribute('preset', 'fig2');
+        el.setAttribute('panels', 'figure,why,influence');
+        el.setAttribute('step', '2');
+        document.querySelector('main').append(el);
+        await until('why and influence drawn', () => within('#demo-parts', '[data-testid="influence-11-12"]') && within('#demo-parts', '[data-testid="why-step-2"]'));
+        await frames();
+        const s2 = within('#demo-parts', '[data-testid="why-step-2"]');
+        const rows = [1, 6].map((k) => Array.from({ length: 13 }, (_, i) => Number(within('#demo-parts', '[data-testid="influence-' + k + '-' + i + '"]').getAttribute('data-value'))));
+        return { shown: within('#demo-parts', '.ks-why-step:not([hidden])')?.getAttribute('data-testid') ?? null, visible: !s2.hidden && s2.getClientRects().length > 0, rows };`),
+      );
+      check(
+        got.shown === 'why-step-2' && got.visible,
+        `why shows ${got.shown} (visible: ${got.visible})`,
+      );
+      for (const [r, k] of [1, 6].entries()) {
+        const m = shiftMultipliers(12, k, 'open');
+        for (const [i, v] of got.rows[r]!.entries()) near(v, m[i]!, `influence-${k}-${i}`);
+      }
       const problems = await recorded(d);
       check(problems.length === 0, problems.join('; '));
     },
