@@ -101,6 +101,8 @@ for (const paper of [false, true]) {
   }) => {
     await page.setViewportSize({ width: 390, height: 844 });
     await open(page, '/?lang=ja#preset=fig2');
+    // The tables are a part in a chunk of their own: they come after the figure.
+    await expect(page.locator('.ks-table-box table')).toHaveCount(2);
     if (paper) await page.getByTestId('check-paper').check();
     const problems = await page.evaluate(() => {
       const out: string[] = [];

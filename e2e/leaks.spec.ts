@@ -82,6 +82,19 @@ test('mounting and removing <knot-shift-demo> 500 times leaves no listener and n
   await expect(page.locator('#demo-en').getByTestId('knot-6')).toBeVisible();
   const cdp = await page.context().newCDPSession(page);
   await cycle(page, PANEL_SETS.length * 2); // warm up: the first mount's caches and stylesheets
+  // The parts' chunks load after a mount, so the loop above removes its widgets before they come:
+  // one widget with every part, left until they have drawn, fills their caches (the formulas'
+  // parsed MathML) before the count.
+  await page.evaluate((panels) => {
+    const el = document.createElement('knot-shift-demo');
+    el.id = 'warm';
+    el.setAttribute('panels', panels);
+    document.body.append(el);
+  }, PANELS.join(','));
+  const warm = page.locator('#warm');
+  for (const id of ['errata-panel', 'findings-panel', 'influence-6-6', 'why'])
+    await expect(warm.getByTestId(id).first()).toBeVisible();
+  await page.evaluate(() => document.getElementById('warm')?.remove());
   const before = await counts(cdp);
   await cycle(page, 500);
   const after = await counts(cdp);

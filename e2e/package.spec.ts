@@ -1,5 +1,5 @@
 import { existsSync, readFileSync } from 'node:fs';
-import { resolve } from 'node:path';
+import { dirname, resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { expect, test } from '@playwright/test';
 import * as src from '../src/spline/index.ts';
@@ -44,11 +44,27 @@ test('./spline is the math alone: no d3, no DOM, and it computes what the source
   );
 });
 
-test('the element bundle is one self-contained module that defines <knot-shift-demo> and loads nothing else', () => {
+test('the element bundle defines <knot-shift-demo> and loads only its own chunks, beside it', () => {
   const text = readFileSync(pkg.exports['.']!.import, 'utf8');
-  expect(text).toContain('knot-shift-demo');
-  expect(text).not.toMatch(/\bimport\s*["'(]|from\s*["']/); // no imports of other files or URLs
-  expect(text).not.toMatch(/\beval\(|new Function\(/);
-  expect(text).not.toMatch(/https?:\/\/(?!www\.w3\.org)/); // no network addresses but XML namespaces
+  // The entry and everything it imports, statically or when a part is shown.
+  const files = [text];
+  for (let i = 0; i < files.length; i++)
+    for (const m of files[i]!.matchAll(
+      /\bimport\s*\(?\s*["']([^"']+)["']|from\s*["']([^"']+)["']/g,
+    )) {
+      const spec = m[1] ?? m[2]!;
+      // Relative to the entry's own URL (a CDN or a course site serves them as plain files).
+      expect(spec).toMatch(/^\.\/chunks\/[\w.-]+\.js$|^\.\/[\w.-]+\.js$/);
+      const file = resolve(
+        dirname(pkg.exports['.']!.import),
+        spec.replace(/^\.\/(chunks\/)?/, 'chunks/'),
+      );
+      const body = readFileSync(file, 'utf8');
+      if (!files.includes(body)) files.push(body);
+    }
+  const all = files.join('\n');
+  expect(all).toContain('knot-shift-demo');
+  expect(all).not.toMatch(/\beval\(|new Function\(/);
+  expect(all).not.toMatch(/https?:\/\/(?!www\.w3\.org)/); // no network addresses but XML namespaces
   expect(pkg.sideEffects).toContain('./dist/knotshift-embed.js');
 });

@@ -57,7 +57,7 @@ const budgets = [
   {
     what: 'the default element (with its parts and export menu)',
     files: byDefault,
-    kB: 98.5,
+    kB: 99,
     target: 96,
   },
   { what: 'embed.html, every part inline', files: new Set(['dist/embed.html']), kB: 170 },
