@@ -47,8 +47,6 @@ for (const name of DEFAULT_CHUNKS) {
 }
 
 const budgets = [
-  // The default element's target is 96 kB; its ceiling holds what this build reached, so it
-  // cannot grow while the target is worked towards.
   {
     what: 'a figure-only element (entry + static chunks)',
     files: figureOnly,
@@ -57,8 +55,7 @@ const budgets = [
   {
     what: 'the default element (with its parts and export menu)',
     files: byDefault,
-    kB: 99,
-    target: 96,
+    kB: 96,
   },
   { what: 'embed.html, every part inline', files: new Set(['dist/embed.html']), kB: 170 },
   { what: 'the math (./spline)', files: closure('dist/spline/index.js'), kB: 6.1 },

@@ -1,11 +1,15 @@
 import type { PartMessages } from '../../i18n/index.ts';
 import { createExportMenu, type ExportMenu } from '../../view/export/menu.ts';
+import { lazy } from '../lazy.ts';
 import type { PartHost } from '../part.ts';
-import { exportHandlers } from './exportHandlers.ts';
+
+/** The export's code (SVG, PNG, CSV, state files): fetched by the first click on the menu. */
+const loadHandlers = lazy(() => import('./exportHandlers.ts'));
 
 /**
  * The full toolbar's export menu (SVG, PNG, CSV, state files), in a chunk of its own: a figure
- * with the minimal toolbar never fetches it.
+ * with the minimal toolbar never fetches it, and the code that writes the files comes with the
+ * first click.
  */
 export function addExportMenu(
   host: PartHost,
@@ -16,7 +20,17 @@ export function addExportMenu(
   if (!figure) return null;
   return createExportMenu(
     box.querySelector<HTMLElement>('.ks-toolbar') ?? box,
-    exportHandlers(host.controller, figure, host.alert, host.strings, P, (s) => host.load(s)),
+    () =>
+      Promise.resolve(loadHandlers()).then(
+        (m) =>
+          m.exportHandlers(host.controller, figure, host.alert, host.strings, P, (s) =>
+            host.load(s),
+          ),
+        (e: unknown) => {
+          host.alert(host.strings.app.partFailed('export'));
+          throw e;
+        },
+      ),
     P.exportMenu,
   );
 }

@@ -79,30 +79,37 @@ export function download(doc: Document, blob: Blob, filename: string): void {
  */
 export function createExportMenu(
   container: HTMLElement,
-  handlers: ExportHandlers,
+  handlers: ExportHandlers | (() => Promise<ExportHandlers>),
   strings: PartMessages['exportMenu'] = enParts.exportMenu,
 ): ExportMenu {
   const doc = container.ownerDocument;
+  // The handlers, or their code fetched on the first click (the menu shows before it is needed).
+  let ready: ExportHandlers | null = typeof handlers === 'function' ? null : handlers;
+  const get = async (): Promise<ExportHandlers> => {
+    ready ??= await (handlers as () => Promise<ExportHandlers>)();
+    return ready;
+  };
   const element = doc.createElement('div');
   element.className = 'ks-group ks-group-export';
   element.setAttribute('role', 'group');
   element.setAttribute('aria-label', strings.group);
-  const fail = (message: string) => handlers.error?.(message);
+  const fail = (message: string) => ready?.error?.(message);
   const saved = () => {
-    if (downloadsMayBeBlocked(windowOf(doc))) handlers.status?.(strings.maybeNotSaved);
+    if (downloadsMayBeBlocked(windowOf(doc))) ready?.status?.(strings.maybeNotSaved);
   };
   const save = (text: string, type: string, name: string) => {
     download(doc, new (windowOf(doc).Blob)([text], { type }), name);
     saved();
   };
 
-  const button = (id: string, text: string, help: string, onClick: () => void) => {
+  const button = (id: string, text: string, help: string, onClick: () => unknown) => {
     const b = doc.createElement('button');
     b.type = 'button';
     b.textContent = text;
     b.title = help;
     b.setAttribute('data-testid', id);
-    b.addEventListener('click', onClick);
+    // A click whose code could not be fetched has been said (the loader's alert): nothing else.
+    b.addEventListener('click', () => void Promise.resolve(onClick()).catch(() => {}));
     element.append(b);
     return b;
   };
@@ -118,14 +125,14 @@ export function createExportMenu(
   caption.setAttribute('data-testid', 'export-caption');
   captionLabel.append(captionWord, caption);
   element.append(captionLabel);
-  button('export-svg', strings.svg, strings.svgHelp, () =>
-    save(handlers.svg(caption.value), 'image/svg+xml', FILENAMES.svg),
+  button('export-svg', strings.svg, strings.svgHelp, async () =>
+    save((await get()).svg(caption.value), 'image/svg+xml', FILENAMES.svg),
   );
   const png = button('export-png', strings.png, strings.pngHelp, async () => {
     png.disabled = true; // one PNG at a time: drawing a large figure takes a moment
     png.setAttribute('aria-busy', 'true');
     try {
-      download(doc, await handlers.png(caption.value), FILENAMES.png);
+      download(doc, await (await get()).png(caption.value), FILENAMES.png);
       saved();
     } catch (e) {
       fail(strings.pngFailed((e as Error).message));
@@ -134,11 +141,11 @@ export function createExportMenu(
       png.removeAttribute('aria-busy');
     }
   });
-  button('export-csv', strings.csv, strings.csvHelp, () =>
-    save(handlers.csv(), 'text/csv', FILENAMES.csv),
+  button('export-csv', strings.csv, strings.csvHelp, async () =>
+    save((await get()).csv(), 'text/csv', FILENAMES.csv),
   );
-  button('export-json', strings.json, strings.jsonHelp, () =>
-    save(handlers.json(), 'application/json', FILENAMES.json),
+  button('export-json', strings.json, strings.jsonHelp, async () =>
+    save((await get()).json(), 'application/json', FILENAMES.json),
   );
 
   const input = doc.createElement('input');
@@ -157,7 +164,7 @@ export function createExportMenu(
       fail(strings.readFailed);
       return;
     }
-    handlers.load(text);
+    (await get()).load(text);
   });
   button('import-json', strings.load, strings.loadHelp, () => input.click());
   element.append(input);
