@@ -1,5 +1,6 @@
 import type { Controller } from '../model/controller.ts';
 import { hasMove } from '../model/model.ts';
+import type { Listeners } from './listeners.ts';
 
 /** Arrow keys move a focused knot this far (model units); with Shift ten times as far. */
 export const STEP = 1;
@@ -53,4 +54,24 @@ export function shortcutHandler(
     after();
     event.preventDefault();
   };
+}
+
+/**
+ * Undo and redo by keys on the widget's root; on the teaching page (`page`) also with nothing
+ * focused, since the widget is the page. `after` runs after each (the figure refits if away).
+ */
+export function listenShortcuts(
+  on: Listeners,
+  root: HTMLElement,
+  page: boolean,
+  controller: Controller,
+  after: () => void,
+): void {
+  const onShortcut = shortcutHandler(controller, after);
+  const doc = root.ownerDocument;
+  on.listen(root, 'keydown', (e) => onShortcut(e as KeyboardEvent));
+  if (page)
+    on.listen(doc, 'keydown', (e) => {
+      if (e.target === doc.body || e.target === doc.documentElement) onShortcut(e as KeyboardEvent);
+    });
 }

@@ -1,90 +1,26 @@
 import { formatLink } from '../formats/link.ts';
-import type { Toolbar } from '../formats/toolbar.ts';
-import { type Lang, messages } from '../i18n/index.ts';
+import { messages } from '../i18n/index.ts';
 import { describeMove } from '../model/announce.ts';
 import { Controller } from '../model/controller.ts';
-import { isBig, MAX_LINK } from '../model/limits.ts';
+import { isBig } from '../model/limits.ts';
 import { type AppState, cloneState, sameState } from '../model/state.ts';
 import type { Display, PartHost, PartParams } from '../parts/part.ts';
 import { DEFAULT_PANELS } from '../parts/registry.ts';
 import { buildLayout } from '../view/layout.ts';
-import { focusOverflowingMath } from '../view/mathFocus.ts';
+import { mathChecker } from '../view/mathFocus.ts';
 import { later, measure } from '../view/steps.ts';
-import { linkUrl } from './address.ts';
-import { knotKeyHandler, shortcutHandler } from './keys.ts';
+import { copyLink } from './copyLink.ts';
+import { knotKeyHandler, listenShortcuts } from './keys.ts';
 import { endShiftOnLeave, Listeners } from './listeners.ts';
+import type { Mounted, MountOptions } from './mountOptions.ts';
 import { buildParts } from './partList.ts';
 import { presentation } from './present.ts';
 import { presetOfCurve } from './presetName.ts';
 import { readonlyWords } from './readonlyWords.ts';
 import { Redraw } from './redraw.ts';
+import { stateLoader } from './stateLoader.ts';
 
-/** Options of a mounted widget. */
-export interface MountOptions {
-  /** Called after every completed change with the new state (the page writes it to the URL). */
-  onState?(state: AppState): void;
-  /** The widget is the page (the teaching page): its shortcuts work with nothing focused, and a part may arrange the page. */
-  page?: boolean;
-  /** The preset the state came from, if any (shown in the menu until the first edit). */
-  preset?: string | null;
-  /** Which panels to show, by id (default: DEFAULT_PANELS). */
-  panels?: ReadonlySet<string>;
-  /** Show the state only: no dragging, no keys, no toolbar (whatever `toolbar` says). */
-  readonly?: boolean;
-  /**
-   * How much toolbar: every control (`full`), Reset, Undo, Redo and ΔQ arrows (`minimal`), or none.
-   * Default: `minimal` when the figure is the only panel, else `full`.
-   */
-  toolbar?: Toolbar;
-  /** Offer "Copy link" (the page, whose URL holds the state; default true). */
-  copyLink?: boolean;
-  /** The language of every string, label and announcement (default English; loaded already). */
-  lang?: Lang;
-  /** Called after every full render with its time in ms and the knot count (the page keeps it). */
-  onDrawn?(ms: number, knots: number): void;
-  /** Start in presentation mode: the figure full width and larger, large text, compact toolbar. */
-  present?: boolean;
-  /** Called when the person turns presentation mode on or off (button, Escape). */
-  onPresent?(on: boolean): void;
-  /** Show the tables' paper columns (printed, from printed Table 1, formula); default off. */
-  checkPaper?: boolean;
-  /** Called when the person turns "check the paper" on or off (the page remembers it). */
-  onCheckPaper?(on: boolean): void;
-  /** Where the parts stand at first: the why section's step, the exercise set. */
-  params?: PartParams;
-  /** A part moved (a step chosen, a set started): the page writes its link, the element its attributes. */
-  onParams?(params: PartParams): void;
-  /** Memory the parts keep across mountings of the same widget (an exercise set's score). */
-  keep?: Map<string, unknown>;
-}
-
-/** A mounted knotshift widget: the figure, its toolbar and its parts. */
-export interface Mounted {
-  controller: Controller;
-  /** Shows an error in the widget's alert region (empty text clears it). */
-  alert(text: string): void;
-  /** The current state as a link (without '#'). */
-  link(): string;
-  /**
-   * Sets a valid state from outside (a link, a file, a message): at once, or, from STEP_KNOTS
-   * knots, in a later task after a "Loading n knots…" status, so the task that read the input
-   * does not also solve and draw it. A newer load replaces one still waiting. `preset` is the
-   * preset it names (for the Example menu).
-   */
-  load(state: AppState, preset?: string | null): void;
-  /** The state a load is waiting to show, else null. */
-  readonly loading: AppState | null;
-  /** Turns presentation mode on or off (from outside: an attribute, the URL). */
-  setPresent(on: boolean): void;
-  /** Moves the parts to new params (a hashchange, an attribute). */
-  follow(params: Partial<PartParams>): void;
-  /** Where the parts stand now. */
-  readonly params: PartParams;
-  /** Resolves once every chosen part is built (parts in chunks load after the mount). */
-  readonly ready: Promise<void>;
-  /** Removes the widget and every listener it added outside its root. */
-  destroy(): void;
-}
+export type { Mounted, MountOptions } from './mountOptions.ts';
 
 /** Builds the widget into `root`: its parts from the list, wired to one Controller. */
 export function mountApp(
@@ -141,7 +77,7 @@ export function mountApp(
     render: () => render(),
     alert,
     knotKey: (k, event) => onKnotKey(k, event),
-    copyLink: () => void copyLink(),
+    copyLink: () => void copyLink(win, controller, D.app),
     canCopyLink: options.copyLink !== false,
     checkPaper: options.checkPaper ?? false,
     onCheckPaper: (value) => options.onCheckPaper?.(value),
@@ -150,17 +86,8 @@ export function mountApp(
   on.add(() => parts.destroy());
   let lastState = cloneState(controller.state);
 
-  // Which formulas overflow (and so get a tab stop) needs a layout: read in the next frame, where
-  // the browser lays out anyway, not forced in the task that rendered (100,000 knots: ~0.6 s).
-  let mathFrame = 0;
-  const checkMath = () => {
-    if (mathFrame) return;
-    mathFrame = win.requestAnimationFrame(() => {
-      mathFrame = 0;
-      focusOverflowingMath(L.lower);
-    });
-  };
-  on.add(() => win.cancelAnimationFrame(mathFrame));
+  const checkMath = mathChecker(win, L.lower);
+  on.add(() => checkMath.cancel());
 
   /** render(), timed for onDrawn. */
   function renderTimed(): number {
@@ -217,17 +144,8 @@ export function mountApp(
     (k) => host.figure?.focusKnot(k),
     () => alert(''),
   );
-  const onShortcut = shortcutHandler(controller, () => host.figure?.fitIfAway());
-  if (!readonly) {
-    on.listen(root, 'keydown', (e) => onShortcut(e as KeyboardEvent));
-    // On the teaching page the widget is the page: shortcuts also work with nothing focused.
-    if (options.page) {
-      on.listen(doc, 'keydown', (e) => {
-        if (e.target === doc.body || e.target === doc.documentElement)
-          onShortcut(e as KeyboardEvent);
-      });
-    }
-  }
+  if (!readonly)
+    listenShortcuts(on, root, options.page ?? false, controller, () => host.figure?.fitIfAway());
   // The figure's box, not its svg: during a drag knot-{k} is the overlay's copy, beside the svg.
   if (L.figure) endShiftOnLeave(on, L.figure, () => controller.endShift());
   const setPresent = presentation(root, host, on, options.page ? doc : root, options.onPresent);
@@ -251,47 +169,9 @@ export function mountApp(
     );
   }
 
-  let loading: { state: AppState; cancel: () => void } | null = null;
-  on.add(() => loading?.cancel());
-  function load(state: AppState, preset: string | null = null): void {
-    loading?.cancel();
-    loading = null;
-    // The preset it names shows in the Example menu from the first render of the new state.
-    const apply = () => {
-      const previous = host.preset;
-      host.preset = preset;
-      host.figure?.fitView(false); // a new figure is fitted, whatever the last one's scales
-      if (!controller.setState(state)) host.preset = previous;
-    };
-    const knots = state.knots.length / 2;
-    if (!isBig(knots)) {
-      apply();
-      return;
-    }
-    const text = D.app.loading(knots);
-    controller.notify('status', text);
-    const cancel = later(win, () => {
-      loading = null;
-      apply();
-      // The status said "Loading…"; unless the load said something else since, it is done.
-      if (L.status.textContent === text) L.status.textContent = '';
-    });
-    loading = { state, cancel };
-  }
-
-  async function copyLink(): Promise<void> {
-    const url = linkUrl(win, formatLink(controller.state));
-    if ('tooLong' in url) {
-      controller.notify('status', D.app.linkTooLong(url.tooLong, MAX_LINK));
-      return;
-    }
-    try {
-      await win.navigator.clipboard.writeText(url.href);
-      controller.notify('status', D.app.copied);
-    } catch {
-      controller.notify('status', D.app.copyThis(url.href));
-    }
-  }
+  const loader = stateLoader(controller, host, D.app.loading);
+  on.add(() => loader.cancel());
+  const load = loader.load;
 
   return {
     controller,
@@ -299,7 +179,7 @@ export function mountApp(
     link: () => formatLink(controller.state),
     load,
     get loading() {
-      return loading?.state ?? null;
+      return loader.waiting;
     },
     setPresent: (value) => setPresent(value),
     follow(patch) {

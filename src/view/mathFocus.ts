@@ -10,3 +10,20 @@ export function focusOverflowingMath(root: ParentNode): void {
     else el.removeAttribute('tabindex');
   }
 }
+
+/**
+ * Checks `root`'s formulas once a frame at most: which overflow needs a layout, read in the next
+ * frame, where the browser lays out anyway, not forced in the task that rendered (100,000 knots:
+ * about 0.6 s). Returns the trigger, with `cancel` for a frame still waiting.
+ */
+export function mathChecker(win: Window, root: ParentNode): (() => void) & { cancel(): void } {
+  let frame = 0;
+  const check = () => {
+    if (frame) return;
+    frame = win.requestAnimationFrame(() => {
+      frame = 0;
+      focusOverflowingMath(root);
+    });
+  };
+  return Object.assign(check, { cancel: () => win.cancelAnimationFrame(frame) });
+}
