@@ -294,11 +294,16 @@ export const TESTS: EngineTest[] = [
     },
   },
   {
-    name: 'course page: an element with panels="figure,why,influence" step="2" shows why step 2 and the exact m_i; no console error, no CSP violation',
+    name: 'course page: elements with panels="figure,why,influence" step="2" (why step 2, the exact m_i) and panels="figure,exercise" exercise="basics" (question 1); no console error, no CSP violation',
     async run(d, base) {
       await d.goto(`${base}/course.html`, 1280, 900);
       // Added by script to the course page (default-src 'self'): the teaching parts come as chunks.
-      const got = await d.run<{ shown: string | null; visible: boolean; rows: number[][] }>(
+      const got = await d.run<{
+        shown: string | null;
+        visible: boolean;
+        rows: number[][];
+        question: string;
+      }>(
         page(`
         const el = document.createElement('knot-shift-demo');
         el.id = 'demo-parts';
@@ -306,15 +311,27 @@ export const TESTS: EngineTest[] = [
         el.setAttribute('panels', 'figure,why,influence');
         el.setAttribute('step', '2');
         document.querySelector('main').append(el);
+        const ex = document.createElement('knot-shift-demo');
+        ex.id = 'demo-exercise';
+        ex.setAttribute('preset', 'fig2');
+        ex.setAttribute('panels', 'figure,exercise');
+        ex.setAttribute('exercise', 'basics');
+        document.querySelector('main').append(ex);
+        await until('the first question', () => within('#demo-exercise', '[data-testid="exercise-reveal"]'));
+        const question = within('#demo-exercise', '[data-testid="exercise"]').textContent;
         await until('why and influence drawn', () => within('#demo-parts', '[data-testid="influence-11-12"]') && within('#demo-parts', '[data-testid="why-step-2"]'));
         await frames();
         const s2 = within('#demo-parts', '[data-testid="why-step-2"]');
         const rows = [1, 6].map((k) => Array.from({ length: 13 }, (_, i) => Number(within('#demo-parts', '[data-testid="influence-' + k + '-' + i + '"]').getAttribute('data-value'))));
-        return { shown: within('#demo-parts', '.ks-why-step:not([hidden])')?.getAttribute('data-testid') ?? null, visible: !s2.hidden && s2.getClientRects().length > 0, rows };`),
+        return { shown: within('#demo-parts', '.ks-why-step:not([hidden])')?.getAttribute('data-testid') ?? null, visible: !s2.hidden && s2.getClientRects().length > 0, rows, question };`),
       );
       check(
         got.shown === 'why-step-2' && got.visible,
         `why shows ${got.shown} (visible: ${got.visible})`,
+      );
+      check(
+        got.question.includes('question 1 of 6'),
+        `the exercise part says: ${got.question.slice(0, 80)}`,
       );
       for (const [r, k] of [1, 6].entries()) {
         const m = shiftMultipliers(12, k, 'open');
