@@ -10,25 +10,25 @@ import { andThen, lazy } from './lazy.ts';
 import type { PartDef, PartFactory } from './part.ts';
 import { createToolbarPart, loadExportMenu } from './toolbar/part.ts';
 
-/** A widget part in a chunk of its own, with its strings in the widget's language. */
-const widgetPart = (fetch: () => Promise<(P: PartMessages) => PartFactory>) => {
+/**
+ * A part in a chunk of its own, built in the widget's language: its code and its strings
+ * (`strings`: the widget parts' or the teaching parts' catalogue) are fetched together, once.
+ */
+const withStrings = <S>(
+  strings: (lang: Lang) => S | Promise<S>,
+  fetch: () => Promise<(strings: S) => PartFactory>,
+) => {
   const get = lazy(fetch);
   return (lang: Lang) => {
     const make = get();
-    const strings = loadParts(lang);
-    return andThen(make, (m) => andThen(strings, m));
+    const words = strings(lang);
+    return andThen(make, (m) => andThen(words, m));
   };
 };
-
-/** A teaching part: its chunk and its strings in the widget's language, fetched together. */
-const teaching = (fetch: () => Promise<(T: TeachMessages) => PartFactory>) => {
-  const get = lazy(fetch);
-  return (lang: Lang) => {
-    const make = get();
-    const strings = loadTeach(lang);
-    return andThen(make, (m) => andThen(strings, m));
-  };
-};
+const widgetPart = (fetch: () => Promise<(P: PartMessages) => PartFactory>) =>
+  withStrings(loadParts, fetch);
+const teaching = (fetch: () => Promise<(T: TeachMessages) => PartFactory>) =>
+  withStrings(loadTeach, fetch);
 
 /**
  * Every part of the widget, in the order they are built, rendered and drawn into the figure.
