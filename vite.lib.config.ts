@@ -136,8 +136,15 @@ export default defineConfig(({ mode }) => {
             mode === 'spline'
               ? 'spline/[name]-[hash].js'
               : (chunk: { facadeModuleId?: string | null }) => {
-                  const part = chunk.facadeModuleId?.match(/src\/parts\/([^/]+)\//)?.[1];
-                  return `chunks/${part ?? '[name]'}-[hash].js`;
+                  // A part's own chunk is named after its folder; another chunk of its folder
+                  // (the toolbar's export menu, its handlers) after the folder and the file.
+                  const m = chunk.facadeModuleId?.match(/src\/parts\/([^/]+)\/([^/]+)\.ts$/);
+                  const name = !m
+                    ? '[name]'
+                    : /^(part|index)$/.test(m[2]!)
+                      ? m[1]
+                      : `${m[1]}-${m[2]}`;
+                  return `chunks/${name}-[hash].js`;
                 },
         },
       },

@@ -10,8 +10,15 @@ import { dirname, join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
 const ENTRY = 'dist/knotshift-embed.js';
-/** The default element's parts with a chunk of their own (registry.ts, byDefault); toolbar: the export menu. */
-const DEFAULT_CHUNKS = ['tables', 'decay', 'differences', 'findings', 'errata', 'toolbar'];
+/** The default element's parts with a chunk of their own (registry.ts, byDefault), and the export menu. */
+const DEFAULT_CHUNKS = [
+  'tables',
+  'decay',
+  'differences',
+  'findings',
+  'errata',
+  'toolbar-exportMenu',
+];
 
 for (const f of [ENTRY, 'dist/spline/index.js', 'dist/embed.html']) {
   if (!existsSync(f)) {
@@ -33,7 +40,9 @@ function closure(file, seen = new Set()) {
 const gz = (f) => gzipSync(readFileSync(f), { level: 9 }).length / 1000;
 const sum = (files) => [...files].reduce((s, f) => s + gz(f), 0);
 const chunks = readdirSync('dist/chunks').map((f) => join('dist/chunks', f));
-const chunkOf = (name) => chunks.find((f) => f.startsWith(`dist/chunks/${name}-`));
+// A part's chunk: its name, then the hash (8 characters of [\w-]) alone.
+const chunkOf = (name) =>
+  chunks.find((f) => new RegExp(`^dist/chunks/${name}-[\\w-]{8}\\.js$`).test(f));
 
 const figureOnly = closure(ENTRY);
 const byDefault = new Set(figureOnly);
