@@ -48,6 +48,8 @@ test('?present at 1024×768: ≥ 18 px text in the figure, tables, toolbar and c
   await page.goto('/?present#preset=fig2');
   await expect(page.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
   await expect(page.getByTestId('present')).toHaveAttribute('aria-pressed', 'true');
+  // The tables are a part in a chunk of its own: they come after the figure.
+  await expect(page.locator('.ks-table td').first()).toBeVisible();
   for (const [what, selector] of [
     ['knot labels', '.ks-knot-label'],
     ['tables', '.ks-table th, .ks-table td, .ks-table caption'],
