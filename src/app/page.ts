@@ -11,6 +11,7 @@ import { PANEL_IDS } from '../parts/registry.ts';
 import { later, measure } from '../view/steps.ts';
 import { adoptStyles } from '../view/styles/index.ts';
 import { replaceUrl, writeAddress } from './address.ts';
+import { idleWriter } from './idleWrite.ts';
 import { pickLang } from './lang.ts';
 import { type Mounted, mountApp } from './mount.ts';
 import { addShareButton, type ShareButton } from './share.ts';
@@ -76,7 +77,6 @@ export function startPage(doc: Document): void {
   let app: Mounted | null = null;
   /** Cancels an opening or a save still waiting for its task. */
   let cancelOpen: (() => void) | null = null;
-  let pendingSave: { write: () => void; cancel: () => void } | null = null;
   let share: ShareButton | null = null;
   // The link's teaching keys (issue 12: the why panel's step, the exercise set), beside the
   // figure's: the teaching parts keep them, and every address the page writes carries them.
@@ -141,22 +141,40 @@ export function startPage(doc: Document): void {
     });
   };
 
-  /** Storage and address bar; for a big figure in a later task (~200 ms at 100,000 knots). */
+  // Storage (and a big figure's address) is written when the page is idle, never in a frame or
+  // a gesture, and only the newest state: each write formats the whole figure.
+  const writer = idleWriter(win, () => (app?.controller.shifting ?? null) !== null);
+  /** Whether the page has said that storage refused a figure (said once, not on every edit). */
+  let saidFull = false;
+  /** Storage and address bar, after a change (a gesture's end, an edit, a load). */
   function persist(s: AppState): void {
-    const write = () => {
-      pendingSave = null;
-      saveState(win, s);
-      address(formatLink(s));
+    // A question's figure (an exercise set runs) never replaces the student's own.
+    const own = (app?.params ?? params).exercise === null;
+    const save = () => {
+      if (!own) return;
+      const r = saveState(win, s);
+      if (r === 'full' && !saidFull && app) {
+        saidFull = true;
+        app.controller.notify('status', PAGE_CATALOGUES[lang].notKept);
+      }
+      if (r === 'saved') saidFull = false;
     };
-    pendingSave?.cancel();
-    pendingSave = null;
-    if (!isBig(s.knots.length / 2)) write();
-    else pendingSave = { write, cancel: later(win, write) };
+    // A small figure's link goes into the address bar at once (it costs microseconds, and a
+    // person may copy the address right after a drag); a big one's waits with the save.
+    if (isBig(s.knots.length / 2)) {
+      writer.schedule(() => {
+        save();
+        address(formatLink(s));
+      });
+    } else {
+      address(formatLink(s));
+      writer.schedule(save);
+    }
   }
-  // A save still waiting is done before the page goes away.
-  win.addEventListener('pagehide', () => {
-    pendingSave?.cancel();
-    pendingSave?.write();
+  // A write still waiting is done before the page goes away.
+  win.addEventListener('pagehide', () => writer.flush());
+  win.addEventListener('visibilitychange', () => {
+    if (doc.visibilityState === 'hidden') writer.flush();
   });
 
   /** A quiet line in the widget's place while nothing is mounted yet. */

@@ -19,23 +19,27 @@ function storage(win: Window): Storage | null {
   }
 }
 
+/** A storage write refused for want of room (Firefox names it NS_ERROR_DOM_QUOTA_REACHED). */
+const isQuota = (e: unknown) =>
+  e instanceof DOMException &&
+  (e.name === 'QuotaExceededError' || e.name === 'NS_ERROR_DOM_QUOTA_REACHED');
+
+/** How a save went: written, no storage here or a refused write (nothing to say), or full (said). */
+export type Saved = 'saved' | 'unavailable' | 'full';
+
 /**
- * Saves the state (as a state file's JSON) where allowed; false where not, or when it does not
- * fit (then the older saved state is removed, so a reload never brings back a stale figure).
+ * Saves the state (as a state file's JSON) where allowed. When it does not fit (storage full, or
+ * the browser refuses the write), the copy saved before is left as it was: the last figure that
+ * could be kept is better than none, and the page says once that this one was not kept.
  */
-export function saveState(win: Window, state: AppState): boolean {
+export function saveState(win: Window, state: AppState): Saved {
   const s = storage(win);
-  if (!s) return false;
+  if (!s) return 'unavailable';
   try {
     s.setItem(STORAGE_KEY, stateToJson(state));
-    return true;
-  } catch {
-    try {
-      s.removeItem(STORAGE_KEY);
-    } catch {
-      // Nothing more to do: storage refuses even that.
-    }
-    return false;
+    return 'saved';
+  } catch (e) {
+    return isQuota(e) ? 'full' : 'unavailable';
   }
 }
 

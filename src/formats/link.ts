@@ -215,11 +215,27 @@ export function parseLinkParams(
   return { ok: true, state, preset: presetName };
 }
 
+/**
+ * Each knot list's text, kept while its array lives. A state's knots are never written once the
+ * state is made (a drag changes only k and d; an edit makes a new array), so the link of each
+ * change during a 100,000-knot session formats a few numbers instead of 200,000.
+ */
+const knotTexts = new WeakMap<Float64Array, string>();
+
+function knotList(knots: Float64Array): string {
+  let text = knotTexts.get(knots);
+  if (text === undefined) {
+    const pts: string[] = [];
+    for (let j = 0; j < knots.length; j += 2) pts.push(`${knots[j]},${knots[j + 1]}`);
+    text = pts.join(';');
+    knotTexts.set(knots, text);
+  }
+  return text;
+}
+
 /** Formats a state as a link (without '#'), full precision so a reload restores it exactly. */
 export function formatLink(s: AppState): string {
-  const pts: string[] = [];
-  for (let j = 0; j < s.knots.length; j += 2) pts.push(`${s.knots[j]},${s.knots[j + 1]}`);
-  let text = `curve=${s.curve}&knots=${pts.join(';')}`;
+  let text = `curve=${s.curve}&knots=${knotList(s.knots)}`;
   if (s.k !== null) text += `&k=${s.k}&d=${s.d[0]},${s.d[1]}`;
   for (const [key, value] of Object.entries(choices(s))) text += `&${key}=${value}`;
   return text;

@@ -17,12 +17,28 @@ const FORBIDDEN = new Set(['__proto__', 'constructor', 'prototype']);
 // JSON.stringify writes −0 as 0; "-0" keeps a round trip bit-exact.
 const num = (v: number) => (Object.is(v, -0) ? '-0' : JSON.stringify(v));
 
+/**
+ * A knot list's lines in a state file, kept while its array lives: a state's knots are never
+ * written once the state is made, so saving each change of a 100,000-knot figure (the page does,
+ * to storage) formats the list once, not on every change.
+ */
+const knotTexts = new WeakMap<Float64Array, string>();
+
+function knotLines(knots: Float64Array): string {
+  let text = knotTexts.get(knots);
+  if (text === undefined) {
+    const lines: string[] = [];
+    for (let j = 0; j < knots.length; j += 2)
+      lines.push(`    [${num(knots[j]!)}, ${num(knots[j + 1]!)}]`);
+    text = lines.join(',\n');
+    knotTexts.set(knots, text);
+  }
+  return text;
+}
+
 /** The state as a pretty JSON file, one knot per line, in paper order and full precision. */
 export function stateToJson(state: AppState): string {
-  const knots: string[] = [];
-  for (let j = 0; j < state.knots.length; j += 2) {
-    knots.push(`    [${num(state.knots[j]!)}, ${num(state.knots[j + 1]!)}]`);
-  }
+  const knots = knotLines(state.knots);
   const move =
     state.k === null
       ? '"k": null,\n  "d": null'
@@ -31,7 +47,7 @@ export function stateToJson(state: AppState): string {
   // The three choices, each always written: a file says what it shows without defaults to know.
   const c = { mode: 'knot', end: 'paper', compare: 'none', ...choices(state) };
   const chosen = `"mode": "${c.mode}",\n  "end": "${c.end}",\n  "compare": "${c.compare}"`;
-  return `{\n  ${head},\n  ${chosen},\n  "knots": [\n${knots.join(',\n')}\n  ],\n  ${move}\n}\n`;
+  return `{\n  ${head},\n  ${chosen},\n  "knots": [\n${knots}\n  ],\n  ${move}\n}\n`;
 }
 
 /** The result of reading a state file: a state, or one sentence on what is wrong. */

@@ -371,6 +371,9 @@ export const enPage = {
   fallbackSaved: (error: string) =>
     `This link could not be read: ${error} Showing your last figure instead.`,
   restored: 'Your last figure, kept in this browser. Choose Fig. 2 under Example to start over.',
+  /** Storage refused a figure (full): said once; the copy kept before stays. */
+  notKept:
+    'This browser’s storage is full, so this figure is not kept here; the last one kept stays. To keep this one, copy its link or use “Save state”.',
   addressTooLong: (length: number, max: number) =>
     `This figure is too big for a link (${length.toLocaleString('en')} characters; browsers open at most ${max.toLocaleString('en')}), so the address bar now holds none. It stays in this browser; to share it, use “Save state” and open the file with “Load state…”.`,
   addressRefused:

@@ -18,7 +18,10 @@ export const COMPARES: readonly Compare[] = ['none', 'catmull-rom'];
  */
 export interface AppState {
   curve: Curve;
-  /** Knots before the move, interleaved [x, y, …]. */
+  /**
+   * Knots before the move, interleaved [x, y, …]. Never written once the state is made (an edit
+   * makes a new array): the link and state-file writers keep each array's text.
+   */
   knots: Float64Array;
   /** The moved knot (paper index; in control mode the moved control point), or null. */
   k: number | null;

@@ -43,25 +43,26 @@ describe('the page’s saved state', () => {
   it('round-trips a state exactly', () => {
     const { win } = fakeWindow();
     const s = presetState('fig3')!;
-    expect(saveState(win, s)).toBe(true);
+    expect(saveState(win, s)).toBe('saved');
     expect(loadState(win)).toEqual(s);
   });
 
   it('is absent, not an error, where storage is not allowed (a sandboxed iframe)', () => {
     for (const fail of ['access', 'all'] as const) {
       const { win } = fakeWindow(fail);
-      expect(saveState(win, presetState('fig2')!)).toBe(false);
+      expect(saveState(win, presetState('fig2')!)).toBe('unavailable');
       expect(loadState(win)).toBeNull();
     }
   });
 
-  it('removes the older state when the new one does not fit', () => {
+  it('keeps the last state that fitted when the new one does not (storage full)', () => {
     const { win, data } = fakeWindow();
     saveState(win, presetState('fig2')!);
     const full = fakeWindow('set');
     full.data.set(STORAGE_KEY, data.get(STORAGE_KEY)!);
-    expect(saveState(full.win, presetState('fig3')!)).toBe(false);
-    expect(full.data.has(STORAGE_KEY)).toBe(false);
+    expect(saveState(full.win, presetState('fig3')!)).toBe('full');
+    expect(full.data.get(STORAGE_KEY)).toBe(data.get(STORAGE_KEY));
+    expect(loadState(full.win)).toEqual(presetState('fig2'));
   });
 
   it('ignores what is stored when it is not a valid, drawable state, and leaves it', () => {

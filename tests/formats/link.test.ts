@@ -138,3 +138,16 @@ describe('parseLinkParams (the element’s attributes, already decoded)', () => 
     });
   });
 });
+
+describe('formatLink keeps each knot list’s text (a drag at 100,000 knots formats only its move)', () => {
+  it('a move of the same knots, and new knots, each give their own link', () => {
+    const s = presetState('fig2')!;
+    const first = formatLink(s);
+    const moved = { ...s, k: 2, d: [0.5, -1] as [number, number] };
+    expect(formatLink(moved)).toBe(first.replace(/&k=[^&]*&d=[^&]*/, '&k=2&d=0.5,-1'));
+    const other = { ...s, knots: s.knots.map((v) => v + 1) };
+    const parsed = parseLink(formatLink(other));
+    expect(parsed.ok && Array.from(parsed.state.knots)).toEqual(Array.from(other.knots));
+    expect(formatLink(s)).toBe(first);
+  });
+});
