@@ -216,12 +216,7 @@ export class Figure {
    * afresh when the gesture ends (render).
    */
   update(model: Model, from: number, count: number): void {
-    // Control mode: Q_k and three knots move, and every knot keeps its data-x / data-y current:
-    // the whole figure is drawn (the overlay lifts one moved knot only).
-    if (model.mode === 'control') {
-      this.render(model, this.selected, this.options);
-      return;
-    }
+    // Control mode too: Q_k (and an end's copy of it) and the knots it carries are the window.
     this.model = model;
     this.overlay.step(model, from, count, this.options.arrows);
     this.crCurves.follow(model, this.scene);

@@ -65,8 +65,11 @@ export class DragOverlay {
   private hiddenPieces: Element[] = [];
   /** The figure's after-curve and polygon without the window (shown while lifted). */
   private readonly rest: Record<'curve' | 'polygon', SVGPathElement>;
-  /** The figure's moved knot and its copy while the copy holds its hooks (see HOOKS). */
-  private hooked: { knot: Element; copy: SVGGElement } | null = null;
+  /**
+   * The figure's moved knots and their copies while the copies hold their hooks (see HOOKS): the
+   * moved knot, or in control mode the knots the control point carries (P_{k−1}, P_k, P_{k+1}).
+   */
+  private hooked: { knot: Element; copy: SVGGElement; j: number }[] = [];
   /** The drag window drawn in the overlays, or null when the figure shows the whole model. */
   private lifted: { from: number; count: number; window: number[]; pieces: Pieces } | null = null;
 
@@ -142,12 +145,26 @@ export class DragOverlay {
     this.parts.bands.draw(model, scene, this.over.bands);
     drawArrows(model, scene, this.over.arrows, this.parts.markerId, arrows, lifted.window);
     drawGhost(model, scene, this.over.ghost);
-    const j = model.k - model.first;
-    const [kx, ky] = [model.knotsAfter[2 * j]!, model.knotsAfter[2 * j + 1]!];
-    const copy = this.hooked?.copy ?? knots.node(model.k);
-    if (this.hooked) placeAt(this.hooked.copy, scene.sx(kx), scene.sy(ky));
-    copy?.setAttribute('data-x', String(kx));
-    copy?.setAttribute('data-y', String(ky));
+    if (model.mode === 'control') {
+      // The handle keeps the focus in the figure (a hidden element would lose it): it moves there.
+      const k = model.k;
+      const mark = this.parts.marks.node('after', k);
+      if (mark) setAttr(mark, 'd', plusAt(scene.sx(q[2 * k]!), scene.sy(q[2 * k + 1]!)));
+    }
+    const a = model.knotsAfter;
+    if (!this.hooked.length) {
+      // Not lifted with hooks (no copy held them): the figure's own knot keeps them current.
+      const el = knots.node(model.k);
+      const j = model.k - model.first;
+      el?.setAttribute('data-x', String(a[2 * j]));
+      el?.setAttribute('data-y', String(a[2 * j + 1]));
+    }
+    for (const { copy, j } of this.hooked) {
+      const [x, y] = [a[2 * j]!, a[2 * j + 1]!];
+      placeAt(copy, scene.sx(x), scene.sy(y));
+      copy.setAttribute('data-x', String(x));
+      copy.setAttribute('data-y', String(y));
+    }
   }
 
   /** Control point i's label while it is lifted into the overlay (its mark moves), else null. */
@@ -194,7 +211,10 @@ export class DragOverlay {
       this.rest[which].setAttribute('visibility', 'visible');
     }
     const inWindow = new Set(window);
-    for (const i of window) marks.node('after', i)?.setAttribute('visibility', 'hidden');
+    // Control mode: the dragged handle stays in the figure (it has the focus), its copy hidden.
+    const handle = model.mode === 'control' ? model.k : null;
+    for (const i of window)
+      if (i !== handle) marks.node('after', i)?.setAttribute('visibility', 'hidden');
     layers.arrows
       .selectAll<SVGLineElement, number>('line')
       .attr('visibility', (i) => (inWindow.has(i) ? 'hidden' : null));
@@ -211,6 +231,7 @@ export class DragOverlay {
         const c = classOf(m?.[i] ?? 0);
         this.setAttribute('class', `ks-ctrl ks-ctrl-after ${classNameOf(c)}`);
         for (const [k, v] of Object.entries(markStyle(c))) this.setAttribute(k, String(v));
+        if (i === handle) this.setAttribute('visibility', 'hidden'); // (a fresh mark: lower empties them)
       });
     // The knots the local curve passes, copied so it stays under them; the moved one follows the drag.
     const copies = this.over.knots.node()!;
@@ -219,6 +240,10 @@ export class DragOverlay {
     // The local curve reaches three control points past the window on each side; so do the copies
     // (each knot once, also when the window wraps around a whole closed curve).
     const copied = new Set<number>();
+    // The knots that move: the dragged one, or those the dragged control point carries.
+    const carried = new Set(
+      model.mode === 'control' && model.control ? model.control.moved : [model.k! - model.first],
+    );
     for (let i = from - 3; i <= from + count + 2; i++) {
       const j =
         model.curve === 'closed'
@@ -229,18 +254,18 @@ export class DragOverlay {
       // A dense figure's knot without a handle is a dot of the figure's dots path: copied as a dot.
       const g = knots.node(j + model.first) ?? this.dot(model, j);
       const copy = g.cloneNode(true) as SVGGElement;
-      const moved = j + model.first === model.k;
+      const moved = carried.has(j);
       for (const a of [...copy.attributes])
         if (a.name !== 'class' && !(moved && HOOKS.includes(a.name))) copy.removeAttribute(a.name);
       if (moved) {
         // The hooks go with the drawn knot; its hit circle stays, so its box is the knot's box.
         for (const a of HOOKS) g.removeAttribute(a);
-        this.hooked = { knot: g, copy };
+        this.hooked.push({ knot: g, copy, j });
+        g.classList.add('ks-lifted');
         if (g.matches(':focus-visible')) copy.classList.add('ks-focus');
       } else copy.querySelector('.ks-knot-hit')?.remove();
       copies.append(copy);
     }
-    knots.node(model.k!)?.classList.add('ks-lifted');
     // The window's Q labels follow their + marks (followLabels): in the overlay, so the figure
     // itself is not repainted on a frame.
     for (const t of [...this.parts.qLabels.node()!.children] as SVGTextElement[]) {
@@ -274,11 +299,9 @@ export class DragOverlay {
     if (!lifted) return;
     this.lifted = null;
     const { layers } = this.parts;
-    if (this.hooked) {
-      const { knot, copy } = this.hooked;
+    for (const { knot, copy } of this.hooked)
       for (const a of HOOKS) knot.setAttribute(a, copy.getAttribute(a) ?? '');
-      this.hooked = null;
-    }
+    this.hooked = [];
     for (const i of lifted.window)
       this.parts.marks.node('after', i)?.setAttribute('visibility', 'visible');
     const home = this.parts.qLabels.node()!;

@@ -2,7 +2,7 @@
 import { describe, expect, it } from 'vitest';
 import { enTeach } from '../../../src/i18n/all.ts';
 import { buildModel, shiftKnot } from '../../../src/model/model.ts';
-import type { AppState } from '../../../src/model/state.ts';
+import type { AppState, Mode } from '../../../src/model/state.ts';
 import { DecayLayer } from '../../../src/parts/magnify/decayLayer.ts';
 import type { Curve } from '../../../src/spline/index.ts';
 import type { FigureHandlers } from '../../../src/view/figure/figure.ts';
@@ -42,7 +42,7 @@ interface Counts {
  * then `frames` drag frames of knot k; the counts of the first frame (which lifts the window into
  * the overlays) and the largest of each count over the frames after it.
  */
-function drag(count: number, curve: Curve, factor: number, frames = 6) {
+function drag(count: number, curve: Curve, factor: number, mode: Mode = 'knot', frames = 6) {
   const k = count >> 1;
   const gesture = { active: null as number | null };
   const handlers: FigureHandlers = { ...NO_HANDLERS, shifting: () => gesture.active };
@@ -50,7 +50,7 @@ function drag(count: number, curve: Curve, factor: number, frames = 6) {
   const layer = new DecayLayer(figure, enTeach.decay);
   figure.drawn = (m, step) => layer.draw(m, step);
   layer.setFactor(factor);
-  const model = buildModel(wave(count, curve, k));
+  const model = buildModel({ ...wave(count, curve, k), mode });
   gesture.active = k;
   figure.render(model, k, { arrows: true, labels: true });
   const observer = new MutationObserver(() => {});
@@ -94,12 +94,15 @@ const FIRST: Counts = { mutations: 680, candidates: 200, points: 4600, values: 8
 const SIZES = [100, 10_000, 100_000];
 
 describe("a drag frame's work is bounded by a constant, not by n", () => {
-  for (const [curve, factor] of [
-    ['open', 10],
-    ['closed', 1],
+  for (const [curve, factor, mode] of [
+    ['open', 10, 'knot'],
+    ['closed', 1, 'knot'],
+    // Control mode: Q_k and the three knots it carries (the figure once drew everything).
+    ['open', 1, 'control'],
+    ['closed', 10, 'control'],
   ] as const)
-    it(`${curve} curve, change ×${factor}: at ${SIZES.join(', ')} knots`, () => {
-      const runs = SIZES.map((n) => ({ n, ...drag(n, curve, factor) }));
+    it(`${curve} curve, ${mode} drag, change ×${factor}: at ${SIZES.join(', ')} knots`, () => {
+      const runs = SIZES.map((n) => ({ n, ...drag(n, curve, factor, mode) }));
       for (const r of runs)
         console.log(
           `${curve} ×${factor} ${r.n} knots: first ${JSON.stringify(r.first)} then ${JSON.stringify(r.steady)}`,
