@@ -100,23 +100,68 @@ describe('the Catmull–Rom comparison in the figure', () => {
     expect(box.querySelector('[data-testid="cr-before"]')!.getAttribute('d')).toMatch(/^M/);
   });
 
-  it('follows a drag frame by frame (figure.update), the before-curve staying', () => {
-    const state = presetState('fig2')!;
-    const model = buildModel(state);
-    const { box, figure } = mountFigure();
-    figure.render(model, state.k, on);
-    const d = (id: string) => box.querySelector(`[data-testid="${id}"]`)!.getAttribute('d');
-    const [b0, a0] = [d('cr-before'), d('cr-after')];
-    const { from, count } = shiftKnot(model, 0.7, -0.4);
-    figure.update(model, from, count);
-    expect(d('cr-before')).toBe(b0);
-    expect(d('cr-after')).not.toBe(a0);
-    // The frame's curve is the one a full render draws for the same knots.
-    const frame = d('cr-after');
-    resolveAfter(model);
-    figure.render(model, state.k, on);
-    expect(d('cr-after')).toBe(frame);
-  });
+  /** Each Bézier segment of path data d as text "x0,y0 C…" (its start point from the path). */
+  const pieces = (d: string): string[] => {
+    const out: string[] = [];
+    let at = '';
+    for (const [, cmd, args] of d.matchAll(/([MC])([^MCZ]*)/g)) {
+      const n = args!.split(',');
+      if (cmd === 'M') at = args!;
+      else {
+        out.push(`${at} C${args}`);
+        at = `${n[4]},${n[5]}`;
+      }
+    }
+    return out.sort();
+  };
+
+  // The paper's moves, and knots at and next to the ends (where the run stops at the end knot).
+  for (const [id, at] of [
+    ['fig2', null],
+    ['fig2', 1],
+    ['fig2', 2],
+    ['fig2', 10],
+    ['fig3', null],
+    ['fig3', 0],
+    ['letter-d', 9],
+  ] as const)
+    it(`follows a drag frame by frame (figure.update), ${id} knot ${at ?? 'moved'}: the segments the knot reaches only`, () => {
+      const state = presetState(id)!;
+      const k = at ?? state.k!;
+      const model = buildModel({ ...state, k, d: [0, 0] });
+      const { box, figure } = mountFigure();
+      figure.render(model, k, on);
+      const d = (id: string) => box.querySelector(`[data-testid="${id}"]`)!.getAttribute('d')!;
+      const [b0, a0] = [d('cr-before'), d('cr-after')];
+      const drawn = () =>
+        [...box.querySelectorAll('.ks-cr-after')].filter(
+          (p) => p.getAttribute('visibility') !== 'hidden',
+        );
+      for (const step of [1, 2, 3]) {
+        const { from, count } = shiftKnot(model, 0.7 * step, -0.4);
+        figure.update(model, from, count);
+        expect(d('cr-before')).toBe(b0);
+        // The hooked curve waits, hidden, for the gesture's end; the rest and the moved knot's
+        // four segments are drawn instead (rest written once, on the first frame).
+        if (step === 1) expect(d('cr-after')).toBe(a0);
+        const shown = drawn();
+        expect(shown).toHaveLength(2);
+        const local = pieces(shown[1]!.getAttribute('d')!);
+        expect(local.length).toBeLessThanOrEqual(4);
+        // Together they are, segment for segment and digit for digit, what a full render draws.
+        const frame = pieces(shown.map((p) => p.getAttribute('d')).join(''));
+        // The same knots after, drawn whole by a render at the same scales.
+        figure.render(model, k, on);
+        expect(frame).toEqual(pieces(d('cr-after')));
+        expect(drawn()).toHaveLength(1);
+      }
+      // The gesture's end draws the whole curve in the hooked path again.
+      resolveAfter(model);
+      figure.render(model, k, on);
+      expect(drawn()).toHaveLength(1);
+      expect(drawn()[0]!.getAttribute('data-testid')).toBe('cr-after');
+      expect(d('cr-after')).not.toBe(a0);
+    });
 
   it('goes into the exported SVG when on, and not when off', () => {
     const state = presetState('fig2')!;

@@ -2,7 +2,7 @@
 import { describe, expect, it } from 'vitest';
 import { enTeach } from '../../../src/i18n/all.ts';
 import { buildModel, shiftKnot } from '../../../src/model/model.ts';
-import type { AppState, Mode } from '../../../src/model/state.ts';
+import type { AppState, Compare, Mode } from '../../../src/model/state.ts';
 import { DecayLayer } from '../../../src/parts/magnify/decayLayer.ts';
 import type { Curve } from '../../../src/spline/index.ts';
 import type { FigureHandlers } from '../../../src/view/figure/figure.ts';
@@ -42,7 +42,14 @@ interface Counts {
  * then `frames` drag frames of knot k; the counts of the first frame (which lifts the window into
  * the overlays) and the largest of each count over the frames after it.
  */
-function drag(count: number, curve: Curve, factor: number, mode: Mode = 'knot', frames = 6) {
+function drag(
+  count: number,
+  curve: Curve,
+  factor: number,
+  mode: Mode = 'knot',
+  compare: Compare = 'none',
+  frames = 6,
+) {
   const k = count >> 1;
   const gesture = { active: null as number | null };
   const handlers: FigureHandlers = { ...NO_HANDLERS, shifting: () => gesture.active };
@@ -52,7 +59,7 @@ function drag(count: number, curve: Curve, factor: number, mode: Mode = 'knot', 
   layer.setFactor(factor);
   const model = buildModel({ ...wave(count, curve, k), mode });
   gesture.active = k;
-  figure.render(model, k, { arrows: true, labels: true });
+  figure.render(model, k, { arrows: true, labels: true, compare });
   const observer = new MutationObserver(() => {});
   observer.observe(box, { subtree: true, attributes: true, childList: true, characterData: true });
   const per: Counts[] = [];
@@ -123,4 +130,14 @@ describe("a drag frame's work is bounded by a constant, not by n", () => {
             mid![which][key] * 1.1 + 10,
           );
     }, 120_000);
+
+  it(`the Catmull–Rom comparison's after-curve follows in O(1) a frame: at ${SIZES.join(', ')} knots`, () => {
+    // Its first frame writes the segments the knot does not reach once (O(n), once a gesture);
+    // every frame after it, the four it reaches. Before, every frame wrote the whole curve.
+    const runs = SIZES.map((n) => ({ n, ...drag(n, 'open', 1, 'knot', 'catmull-rom') }));
+    for (const r of runs) console.log(`catmull-rom ${r.n} knots: then ${JSON.stringify(r.steady)}`);
+    for (const r of runs)
+      for (const key of Object.keys(STEADY) as (keyof Counts)[])
+        expect(r.steady[key], `${r.n} knots, ${key} a frame`).toBeLessThanOrEqual(STEADY[key]);
+  }, 120_000);
 });
