@@ -51,6 +51,8 @@ export class Controller {
   private readonly noticeListeners = new Set<(n: Notice) => void>();
   /** The state's mode, end condition and comparison (left out at their defaults); edits keep them. */
   private chosen: Pick<AppState, 'mode' | 'end' | 'compare'>;
+  /** While set, why the person's edits are refused (an exercise's question is open); else null. */
+  private heldFor: string | null = null;
 
   /** `strings` are the messages of `notify`, in the widget's language (English by default). */
   constructor(
@@ -89,6 +91,28 @@ export class Controller {
   /** The fewest knots the current curve takes (its kind and its end condition). */
   get fewest(): number {
     return fewestKnots(this.state.curve, this.chosen.end);
+  }
+
+  /**
+   * Holds the state: until `hold(null)` every edit of the person (a shift, commit, reset, undo,
+   * redo, the curve, mode, end condition, knot count, adding or removing a knot, a preset) is
+   * refused with `reason` as its one sentence and changes nothing; a state set from outside
+   * (`setState`: the question's own load) still goes through.
+   */
+  hold(reason: string | null): void {
+    this.heldFor = reason;
+  }
+
+  /** Why the person's edits are refused now, or null when they are not. */
+  get held(): string | null {
+    return this.heldFor;
+  }
+
+  /** True, after saying why, when the state is held (see `hold`). */
+  private refused(): boolean {
+    if (this.heldFor === null) return false;
+    this.notify('error', this.heldFor);
+    return true;
   }
 
   /** The knot whose shift is in progress (between beginShift and endShift), or null. */
@@ -155,6 +179,7 @@ export class Controller {
    * status says so; it is one undo step with this shift, so Undo brings that move back as it was.
    */
   beginShift(k: number): void {
+    if (this.refused()) return;
     if (this.gesture) this.endShift();
     const start = this.state;
     if (this.model.k !== k) {
@@ -202,6 +227,7 @@ export class Controller {
 
   /** Makes the moved curve the new "before" (no move in progress). */
   commit(): void {
+    if (this.refused()) return;
     // Nothing moved: nothing to commit (and no empty step in the undo history).
     if (!hasMove(this.model)) return;
     this.say();
@@ -216,6 +242,7 @@ export class Controller {
 
   /** Back to "before": the move is undone, the knot stays selected. */
   reset(): void {
+    if (this.refused()) return;
     if (this.model.k === null) return;
     this.endShift();
     this.say();
@@ -223,6 +250,7 @@ export class Controller {
   }
 
   undo(): void {
+    if (this.refused()) return;
     this.endShift();
     const s = this.history.undo(this.state);
     if (!s) return;
@@ -231,6 +259,7 @@ export class Controller {
   }
 
   redo(): void {
+    if (this.refused()) return;
     this.endShift();
     const s = this.history.redo(this.state);
     if (!s) return;
@@ -244,6 +273,7 @@ export class Controller {
    * mode goes back to knots).
    */
   loadPreset(id: string): boolean {
+    if (this.refused()) return false;
     const s = presetState(id);
     if (!s) return this.notify('error', this.strings.unknownPreset(id));
     const { end, compare } = this.chosen;
@@ -262,6 +292,7 @@ export class Controller {
    * numbers them P_1…, a closed one P_0…, so its number changes with the kind.
    */
   setCurve(curve: Curve): boolean {
+    if (this.refused()) return false;
     const from = this.state.curve;
     if (curve === from) return false;
     const knots = this.committedKnots();
@@ -287,6 +318,7 @@ export class Controller {
    * (committed, and said so), as switching open / closed does; the knot selected stays selected.
    */
   setMode(mode: Mode): boolean {
+    if (this.refused()) return false;
     if (mode === this.model.mode) return false;
     this.endShift();
     this.say(this.keptNote(), this.strings.modeSwitched(mode));
@@ -303,6 +335,7 @@ export class Controller {
 
   /** Resamples the visible curve with `count` knots. */
   setKnotCount(count: number): boolean {
+    if (this.refused()) return false;
     const min = this.fewest;
     if (!Number.isInteger(count) || count < min || count > MAX_KNOTS) {
       return this.notify('error', this.strings.countRange(min, MAX_KNOTS));
@@ -322,6 +355,7 @@ export class Controller {
 
   /** Adds a knot on the segment after the selected knot (or at the end of an open curve). */
   addKnot(where: 'after-selected' | 'start' | 'end' = 'after-selected'): boolean {
+    if (this.refused()) return false;
     const knots = this.committedKnots();
     const count = knots.length / 2;
     if (count >= MAX_KNOTS) return this.notify('error', this.strings.atMost(MAX_KNOTS));
@@ -346,6 +380,7 @@ export class Controller {
 
   /** Inserts a knot on segment `segment` (paper index) at parameter t, e.g. from a double click. */
   insertOnSegment(segment: number, t: number): void {
+    if (this.refused()) return;
     const knots = this.committedKnots();
     const { curve } = this.state;
     const slot = curve === 'open' ? segment - 1 : segment;
@@ -364,6 +399,7 @@ export class Controller {
 
   /** Removes the selected knot, keeping the fewest a curve needs. */
   removeSelected(): boolean {
+    if (this.refused()) return false;
     if (this.selected === null) return this.notify('error', this.strings.selectFirst);
     const { curve } = this.state;
     const knots = this.committedKnots();
@@ -384,6 +420,7 @@ export class Controller {
    * too few knots for it.
    */
   setEnd(end: End): boolean {
+    if (this.refused()) return false;
     if ((this.chosen.end ?? 'paper') === end) return false;
     const count = this.state.knots.length / 2;
     const fewest = fewestKnots('open', end);

@@ -75,7 +75,10 @@ export const createToolbarPart: PartFactory = (host, slots) => {
     // Its code and its words (in the widget's language) come together.
     const got = andThen(loadExportMenu(), (m) =>
       andThen(loadParts(host.lang), (P) => {
-        if (alive) menu = m.addExportMenu(host, box, P);
+        if (!alive) return;
+        menu = m.addExportMenu(host, box, P);
+        // Its buttons come after the toolbar's first update: a held state turns them off too.
+        if (c.held !== null) update();
       }),
     );
     if (got instanceof Promise) got.catch(() => alive && host.alert(D.app.partFailed('export')));
@@ -98,6 +101,7 @@ export const createToolbarPart: PartFactory = (host, slots) => {
         canRedo: c.canRedo,
         selected: c.selected,
         layers: { ...layers, arrows: host.display.arrows },
+        locked: c.held,
       },
       host.preset,
     );

@@ -52,11 +52,48 @@ export interface ControlState {
   compare?: Compare;
   /** What a drag moves (the Drag switch); absent: knot points. */
   mode?: 'knot' | 'control';
+  /** Why the state is held (an exercise's question is open): the controls that edit it are off. */
+  locked?: string | null;
 }
+
+/**
+ * The controls a held state turns off (`data-testid`s): everything that edits the state or starts
+ * from the moved curve, and every export that would carry the move out (Save SVG / PNG draw the
+ * after-curve, tables and state files give it in numbers, Copy link and Load state leave it).
+ */
+export const LOCKABLE = [
+  'preset',
+  'curve-open',
+  'curve-closed',
+  'end',
+  'mode-knot',
+  'mode-control',
+  'count-knots',
+  'add-knot',
+  'add-start',
+  'add-end',
+  'remove-knot',
+  'commit',
+  'reset',
+  'undo',
+  'redo',
+  'copy-link',
+  'export-svg',
+  'export-png',
+  'export-csv',
+  'export-json',
+  'import-json',
+] as const;
+/** Those whose enabled state `update` sets itself (a held state gives them back to it). */
+const OWN_STATE = new Set<string>(['commit', 'reset', 'undo', 'redo']);
 
 /** The toolbar above the figure: presets, curve kind, knot count, edits, move and history buttons. */
 export class Controls {
   private readonly root: HTMLElement;
+  /** The held state's sentence, shown at the toolbar's start (hook `toolbar-locked`). */
+  private readonly lockNote: HTMLElement;
+  /** The controls a held state turned off, with their own titles to give back. */
+  private readonly lockedBy = new Map<HTMLElement, string | null>();
 
   /** Removes the toolbar (its listeners go with its elements). */
   destroy(): void {
@@ -82,6 +119,13 @@ export class Controls {
       .attr('role', 'toolbar')
       .attr('aria-label', S.toolbar);
     this.root = bar.node()!;
+    this.lockNote = bar
+      .append('p')
+      .attr('class', 'ks-toolbar-locked')
+      .attr('id', uniqueId('ks-toolbar-locked'))
+      .attr('data-testid', 'toolbar-locked')
+      .property('hidden', true)
+      .node()!;
     const group = (cls: string) => bar.append('div').attr('class', `ks-group ${cls}`);
     if (minimal) {
       const move = group('ks-group-move');
@@ -276,6 +320,38 @@ export class Controls {
             : `[data-testid="layer-${name}"]`,
         ).property('checked', s.layers[name]);
     r.select('[data-testid="remove-knot"]').attr('title', this.strings.removeHelp(s.selected));
+    this.lock(s.locked ?? null);
+  }
+
+  /**
+   * Turns the LOCKABLE controls off with `reason` as their title and description (the sentence
+   * also stands at the toolbar's start), or, with null, gives them back as they were. Controls
+   * that came later (the export menu's chunk) are taken at the next update.
+   */
+  lock(reason: string | null): void {
+    const note = this.lockNote;
+    note.textContent = reason ?? '';
+    note.hidden = reason === null;
+    if (reason === null) {
+      for (const [e, title] of this.lockedBy) {
+        const id = e.getAttribute('data-testid') ?? '';
+        if (title === null) e.removeAttribute('title');
+        else e.setAttribute('title', title);
+        e.removeAttribute('aria-describedby');
+        if (!OWN_STATE.has(id)) (e as HTMLButtonElement).disabled = false;
+      }
+      this.lockedBy.clear();
+      return;
+    }
+    for (const id of LOCKABLE)
+      for (const e of this.root.querySelectorAll<HTMLElement>(`[data-testid="${id}"]`)) {
+        // A title set since (update's Remove knot help) is the one to give back.
+        const own = e.getAttribute('title');
+        if (!this.lockedBy.has(e) || own !== reason) this.lockedBy.set(e, own);
+        (e as HTMLButtonElement).disabled = true;
+        e.setAttribute('title', reason);
+        e.setAttribute('aria-describedby', note.id);
+      }
   }
 }
 
