@@ -1,10 +1,15 @@
 import type { ExerciseKind } from './exercises.ts';
 import type { Model } from './model.ts';
 
-/** The share of the move's largest D_i a segment must fall below ("first segment below 4 %"). */
+/** The share of the move's largest D_i a segment must fall below ("first segment below 4 %"), unless the question gives its own. */
 export const SEGMENT_LIMIT = 0.04;
 /** A guess of Q_{k+1}′ counts as right within this fraction of |ΔQ_{k+1}| of the true point. */
 export const WHERE_TOLERANCE = 0.2;
+/**
+ * …or within this many screen pixels of it at the figure's scale, whichever is more: on a phone
+ * |ΔQ_{k+1}| is 16–24 px, so 20 % of it (3–5 px) is less than a finger can place.
+ */
+export const WHERE_FLOOR_PX = 12;
 /** A guess of |ΔQ_k| / |ΔP| counts as right within this (absolute). */
 export const DISTANCE_TOLERANCE = 0.01;
 
@@ -31,6 +36,8 @@ export type ExerciseAnswer =
       previous: number;
       /** D_i / D_max from segment k on to the answer's, in order (the why's numbers). */
       path: number[];
+      /** The share of D_max asked below (SEGMENT_LIMIT unless the question gave its own). */
+      limit: number;
     }
   | { kind: 'distance'; k: number; ratio: number; why: DistanceWhy };
 
@@ -78,9 +85,13 @@ const segmentSlot = (model: Pick<Model, 'first'>, i: number) => i - model.first;
 /**
  * The answer of a question of `kind` from the model of its move, or null when the model has no
  * move, is in control mode, or the question does not fit the curve (Q_{k+2} past an open end, no
- * segment after k below 4 %).
+ * segment after k below `limit` of D_max, SEGMENT_LIMIT unless the question says).
  */
-export function exerciseAnswer(kind: ExerciseKind, model: Model): ExerciseAnswer | null {
+export function exerciseAnswer(
+  kind: ExerciseKind,
+  model: Model,
+  limit = SEGMENT_LIMIT,
+): ExerciseAnswer | null {
   const { k, exact } = model;
   if (k === null || !exact || model.mode !== 'knot') return null;
   if (kind === 'where') {
@@ -116,8 +127,8 @@ export function exerciseAnswer(kind: ExerciseKind, model: Model): ExerciseAnswer
       if (slot < 0 || slot >= count) return null;
       const D = Math.abs(exact.D[slot]!) / max;
       path.push(D);
-      if (D < SEGMENT_LIMIT)
-        return j === 0 ? null : { kind, segment: i, D, previous: path[j - 1]!, path };
+      if (D < limit)
+        return j === 0 ? null : { kind, segment: i, D, previous: path[j - 1]!, path, limit };
     }
     return null;
   }
@@ -130,12 +141,23 @@ export function exerciseAnswer(kind: ExerciseKind, model: Model): ExerciseAnswer
   return { kind, k, ratio: Math.abs(exact.m[k]!), why };
 }
 
-/** Grades a response against the answer (which the caller computed from the model). */
-export function gradeExercise(answer: ExerciseAnswer, response: ExerciseResponse): ExerciseGrade {
+/**
+ * Grades a response against the answer (which the caller computed from the model). A point is
+ * right within WHERE_TOLERANCE of the move or within WHERE_FLOOR_PX on screen, whichever is more:
+ * `pxPerUnit` is the figure's scale when the guess was placed (screen pixels per model unit; left
+ * out, the 20 % rule alone).
+ */
+export function gradeExercise(
+  answer: ExerciseAnswer,
+  response: ExerciseResponse,
+  pxPerUnit = 0,
+): ExerciseGrade {
   if (answer.kind === 'where' && response.kind === 'where') {
     const error = Math.hypot(response.x - answer.after[0], response.y - answer.after[1]);
     const relative = error / answer.moved;
-    return { correct: relative <= WHERE_TOLERANCE, answer, error, relative };
+    const floor = pxPerUnit > 0 && Number.isFinite(pxPerUnit) ? WHERE_FLOOR_PX / pxPerUnit : 0;
+    const correct = relative <= WHERE_TOLERANCE || error <= floor;
+    return { correct, answer, error, relative };
   }
   if (answer.kind === 'sign' && response.kind === 'sign') {
     const correct = response.sign === answer.sign;

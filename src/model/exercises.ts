@@ -33,6 +33,8 @@ export interface ExerciseSetup {
 export interface ExerciseQuestion {
   kind: ExerciseKind;
   setup: ExerciseSetup;
+  /** A segment question's share of D_max the segment must fall below; 4 % when left out. */
+  limit?: number;
 }
 
 /** A named sequence of questions (the link's `exercise=ID`). */
@@ -53,26 +55,60 @@ const wave: [number, number][] = [
   [94, 55],
 ];
 
-/** The built-in sets: `basics` on open curves, `closed` on closed ones. */
+/** Six knots round a closed curve of our own (n = 5): short enough that m₃ is 0.1333, not 0.124. */
+const hexagon: [number, number][] = [
+  [50, 80],
+  [76, 65],
+  [76, 35],
+  [50, 20],
+  [24, 35],
+  [24, 65],
+];
+
+/** Seven knots round a closed curve of our own (n = 6): its D_{k+2} is 3.86 %, not Fig. 3's 3.66 %. */
+const heptagon: [number, number][] = [
+  [50, 85],
+  [78, 72],
+  [85, 42],
+  [66, 18],
+  [34, 18],
+  [15, 42],
+  [22, 72],
+];
+
+/**
+ * The built-in sets: `basics` on open curves, `closed` on closed ones. The rule they keep: **no
+ * question is answered by an earlier reveal of its set.** A reveal shows its move whole (the
+ * panel's result and why, the live line, every control point before and after, every segment's
+ * Dᵢ), so each question's answer — Q_{k+1}′, m_{k+2}, the answer segment's Dᵢ / D_max, m_k — must be
+ * none of the points and numbers (to the digits shown) that the earlier questions' reveals showed:
+ * its move is not an earlier one's (another curve, n, end condition or knot), and where a long
+ * curve's numbers agree with another's to the digits shown, a short curve or one near its end.
+ * tests/parts/exercise/sets.test.ts walks each set and checks it.
+ */
 export const EXERCISE_SETS: readonly ExerciseSet[] = [
   {
     id: 'basics',
     questions: [
       { kind: 'where', setup: { preset: 'fig2' } },
-      { kind: 'sign', setup: { preset: 'fig2' } },
-      { kind: 'segment', setup: { preset: 'fig2' } },
+      // Two from the end of a curve of 8 knots: m₈ = 0.0910, not the 0.1243 inside Fig. 2.
+      { kind: 'sign', setup: { curve: 'open', knots: wave, k: 6, d: [0, 10] } },
+      // The first six of those knots (n = 7): segment 5 is the first below 4 %, with 3.86 %.
+      { kind: 'segment', setup: { curve: 'open', knots: wave.slice(0, 6), k: 3, d: [0, -8] } },
       { kind: 'distance', setup: { preset: 'fig2', k: 1, d: [0, 12] } },
       { kind: 'where', setup: { curve: 'open', knots: wave, k: 4, d: [6, -10] } },
-      // Not-a-knot ends near the end: D_max is 1.10 there, so the 4 % is of it, not of 1.
-      { kind: 'segment', setup: { preset: 'fig2', k: 2, end: 'not-a-knot' } },
+      // Not-a-knot ends, k = 2: D_max is 1.10 (segment 1). Segment 3 moves 10.52 % of |ΔP| but
+      // 9.57 % of D_max, so "below 10 % of the largest" is segment 3, "of |ΔP|" would be 4. (At 4 %
+      // the two rules give the same segment for every open curve and k: see the tests.)
+      { kind: 'segment', setup: { preset: 'fig2', k: 2, end: 'not-a-knot' }, limit: 0.1 },
     ],
   },
   {
     id: 'closed',
     questions: [
       { kind: 'where', setup: { preset: 'fig3' } },
-      { kind: 'sign', setup: { preset: 'fig3', k: 3, d: [8, 8] } },
-      { kind: 'segment', setup: { preset: 'fig3' } },
+      { kind: 'sign', setup: { curve: 'closed', knots: hexagon, k: 1, d: [8, 8] } },
+      { kind: 'segment', setup: { curve: 'closed', knots: heptagon, k: 2, d: [-6, 8] } },
       { kind: 'where', setup: { preset: 'circle' } },
     ],
   },

@@ -5,10 +5,11 @@ import {
   exerciseAnswer,
   gradeExercise,
   SEGMENT_LIMIT,
+  WHERE_FLOOR_PX,
   WHERE_TOLERANCE,
 } from '../../src/model/exerciseGrade.ts';
 import { type ExerciseKind, exerciseSet, questionState } from '../../src/model/exercises.ts';
-import { buildModel, type Model } from '../../src/model/model.ts';
+import { buildModel, type Model, unsolvable } from '../../src/model/model.ts';
 import { presetState } from '../../src/model/presets.ts';
 import { type AppState, knotsAfter } from '../../src/model/state.ts';
 import { denseControl, denseMultipliers, gaussSolve } from '../spline/dense.ts';
@@ -153,20 +154,23 @@ describe('the answers come from the solve', () => {
   });
 
   for (const end of ['not-a-knot', 'natural'] as const) {
-    it(`the first segment below 4 % of D_max, not of 1 (${end} ends, k = 2): the sampled D_i / D_max`, () => {
+    it(`the first segment below the question's share of D_max, not of 1 (${end} ends, k = 2): the sampled D_i / D_max`, () => {
       const q = exerciseSet('basics')!.questions.find((x) => x.setup.end === 'not-a-knot')!;
       const s = { ...questionState(q)!, end };
-      expect([q.kind, s.k]).toEqual(['segment', 2]);
-      const a = answer('segment', s);
-      if (a.kind !== 'segment') throw new Error(a.kind);
-      const dm = denseMultipliers(12, 2, end)!;
-      const sampled = Array.from({ length: 10 }, (_, j) => sampledD(dm, 'open', j + 1));
+      expect([q.kind, s.k, q.limit]).toEqual(['segment', 2, 0.1]);
+      const m = buildModel(s);
+      const a = exerciseAnswer('segment', m, q.limit);
+      if (a?.kind !== 'segment') throw new Error(String(a));
+      const count = m.n - 2;
+      const dm = denseMultipliers(m.n, 2, end)!;
+      const sampled = Array.from({ length: count }, (_, j) => sampledD(dm, 'open', j + 1));
       const max = Math.max(...sampled);
       // Not-a-knot: D_max is 1.10 (segment 1, the figure's 100 %); natural: 1.0065.
       expect(max).toBeCloseTo(end === 'not-a-knot' ? 1.1 : 1.0065, 3);
       const rel = sampled.map((v) => v / max);
-      const expected = rel.findIndex((v, j) => j + 1 > 2 && v < SEGMENT_LIMIT) + 1;
+      const expected = rel.findIndex((v, j) => j + 1 > 2 && v < q.limit!) + 1;
       expect(a.segment).toBe(expected);
+      expect(a.limit).toBe(q.limit);
       expect(a.D).toBeCloseTo(rel[expected - 1]!, 6);
       expect(a.previous).toBeCloseTo(rel[expected - 2]!, 6);
       expect(a.path.length).toBe(expected - 1);
@@ -174,6 +178,48 @@ describe('the answers come from the solve', () => {
         expect(v, `segment ${j + 2}`).toBeCloseTo(rel[j + 1]!, 6);
     });
   }
+
+  /** The first segment from k on whose D_i (of |ΔP|, not of D_max) is below `limit`, or null. */
+  const firstOfOne = (m: Model, limit: number): number | null => {
+    const D = m.exact!.D;
+    for (let i = m.k! + 1; i - m.first < D.length; i++)
+      if (Math.abs(D[i - m.first]!) < limit) return i;
+    return null;
+  };
+
+  it('issue 25 §17: basics’ not-a-knot question tells “of D_max” from “of |ΔP|”: the two rules give different segments', () => {
+    const q = exerciseSet('basics')!.questions.find((x) => x.setup.end === 'not-a-knot')!;
+    const m = buildModel(questionState(q)!);
+    const a = exerciseAnswer('segment', m, q.limit)!;
+    if (a.kind !== 'segment') throw new Error(a.kind);
+    const ofOne = firstOfOne(m, q.limit!);
+    expect(ofOne).not.toBeNull();
+    expect(a.segment).not.toBe(ofOne);
+    // The segment between: below the share of D_max, not below that share of |ΔP|.
+    const D = Math.abs(m.exact!.D[a.segment - m.first]!);
+    expect(a.D).toBeLessThan(q.limit!);
+    expect(D).toBeGreaterThanOrEqual(q.limit!);
+  });
+
+  it('…which no 4 % question could: at 4 % the rules agree for every open curve up to n = 30, every k and end', () => {
+    // Why the set asks for 10 % there: D_max is at most 1.10, and no Dᵢ falls in [4 %, 4.4 %).
+    const knots = (count: number) =>
+      Float64Array.from({ length: 2 * count }, (_, j) => (j % 2 ? 5 * Math.sin(j) : 10 * j));
+    let asked = 0;
+    for (const end of ['paper', 'natural', 'not-a-knot'] as const)
+      for (let count = 3; count <= 29; count++)
+        for (let k = 1; k <= count; k++) {
+          const s: AppState = { curve: 'open', knots: knots(count), k, d: [0, 10] };
+          if (end !== 'paper') s.end = end;
+          if (unsolvable(s) !== null) continue;
+          const m = buildModel(s);
+          const a = exerciseAnswer('segment', m);
+          if (a?.kind !== 'segment') continue;
+          asked++;
+          expect(firstOfOne(m, SEGMENT_LIMIT), `${end} n = ${m.n}, k = ${k}`).toBe(a.segment);
+        }
+    expect(asked).toBeGreaterThan(500);
+  });
 
   it('why m_k is what it is: the paper end’s row next to an open end, an inner row elsewhere', () => {
     const why = (s: AppState) => {
@@ -221,6 +267,32 @@ describe('grading', () => {
     expect(off(WHERE_TOLERANCE * 0.99).correct).toBe(true);
     expect(off(WHERE_TOLERANCE * 1.01).correct).toBe(false);
     expect(off(0.5).error).toBeCloseTo(0.5 * where.moved, 12);
+  });
+
+  it('a guess of Q_{k+1}′ on a small figure: right within 12 screen pixels, whatever 20 % is', () => {
+    const [x, y] = where.after;
+    // |ΔQ_7| = 14 × 0.4641 = 6.50 units; at 3 px per unit (a phone) 20 % of it is 3.9 px.
+    const phone = 3;
+    expect(WHERE_TOLERANCE * where.moved * phone).toBeLessThan(WHERE_FLOOR_PX);
+    const px = (p: number) => (r: number) =>
+      gradeExercise(where, { kind: 'where', x: x + r / p, y }, p);
+    expect(px(phone)(WHERE_FLOOR_PX * 0.99).correct).toBe(true);
+    expect(px(phone)(WHERE_FLOOR_PX * 1.01).correct).toBe(false);
+    // The error and its share are the same numbers with or without the floor.
+    const g = px(phone)(10);
+    expect(g.error).toBeCloseTo(10 / phone, 12);
+    expect(g.relative).toBeCloseTo(10 / phone / where.moved, 12);
+    expect(g.relative!).toBeGreaterThan(WHERE_TOLERANCE);
+    // On a large figure (40 px per unit) 20 % of the move is 52 px: that rule is the wider one.
+    const big = 40;
+    expect(px(big)(WHERE_TOLERANCE * where.moved * big * 0.99).correct).toBe(true);
+    expect(px(big)(WHERE_TOLERANCE * where.moved * big * 1.01).correct).toBe(false);
+    // No scale (or a bad one): the 20 % rule alone.
+    const near = { kind: 'where', x: x + 0.3 * where.moved, y } as const; // 1.95 units off
+    expect(gradeExercise(where, near, 1).correct).toBe(true); // 1.95 px at 1 px per unit
+    expect(gradeExercise(where, near).correct).toBe(false);
+    for (const bad of [0, Number.NaN, Number.POSITIVE_INFINITY, -1])
+      expect(gradeExercise(where, near, bad).correct, String(bad)).toBe(false);
   });
 
   it('a sign: right or wrong', () => {

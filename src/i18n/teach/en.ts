@@ -192,9 +192,9 @@ const exercise = {
     where: (i: number) =>
       `Where will control point Q${subscript(i)} go? Drag the ring on the figure to your guess, or focus it and use the arrow keys (Shift: ×10); Enter reveals.`,
     sign: (i: number) => `Which sign will the multiplier m${subscript(i)} have?`,
-    /** `next`: the knot after k (k + 1; a closed curve's P_n is followed by P_0). */
-    segment: (k: number, next: number) =>
-      `Going on from knot P${subscript(k)} towards P${subscript(next)} (the index increasing), which is the first segment whose difference Dᵢ is below 4 % of the largest?`,
+    /** `next`: the knot after k (k + 1; a closed curve's P_n is followed by P_0); `limit`: "4". */
+    segment: (k: number, next: number, limit: string) =>
+      `Going on from knot P${subscript(k)} towards P${subscript(next)} (the index increasing), which is the first segment whose difference Dᵢ is below ${limit} % of the largest? Segment i runs from knot Pᵢ to Pᵢ₊₁; the figure numbers them (a tap on a number picks it).`,
     distance: (k: number) =>
       `How far does control point Q${subscript(k)} move, as a multiple of |ΔP|? (Within ±0.01 counts.)`,
   },
@@ -213,25 +213,30 @@ const exercise = {
   next: 'Next question',
   finish: 'See the score',
   pickSign: 'Choose + or − first.',
+  /** Reveal asked with the guess ring where it started (on the point before the move). */
+  moveFirst: 'Move the ring to your guess first: drag it, or focus it and use the arrow keys.',
+  /** Why the toolbar's edits are off while a question is open (and what a refused key says). */
+  locked:
+    'While a question is open, the controls that would change or show the hidden move are off: reveal the answer or leave the exercises to use them.',
   badSegment: (text: string, first: number, last: number) =>
     `“${text}” is not a segment number: give a whole number from ${first} to ${last}.`,
   badNumber: (text: string) => `“${text}” is not a number: give one such as 1.5.`,
   right: 'Right.',
   wrong: 'Not quite.',
   whereResult: (label: string, x: string, y: string, error: string, percent: string) =>
-    `The true ${label} is (${x}, ${y}); your guess is ${error} units away, ${percent} % of how far it moved (within 20 % counts).`,
+    `The true ${label} is (${x}, ${y}); your guess is ${error} units away, ${percent} % of how far it moved (within 20 % of it, or 12 pixels on the screen, counts).`,
   whereWhy: (k: number, i: number, m: string, against: boolean) =>
     `Why: ΔQ${subscript(i)} = m${subscript(i)} ΔP with m${subscript(i)} = ${m}: ${against ? `the neighbour of the most-moved point Q${subscript(k)} moves against ΔP, by about 0.268 of |ΔQ${subscript(k)}| (the ratio √3 − 2 per step).` : 'here it moves with ΔP.'}`,
   signResult: (i: number, m: string) => `m${subscript(i)} = ${m}.`,
   signWhy:
     'Why: away from k each multiplier is about √3 − 2 ≈ −0.268 times the one before, so the signs alternate: +, −, +, − …',
-  segmentResult: (segment: number, D: string, previous: string) =>
-    `Segment ${segment} is the first below 4 %: D = ${D} % (the one before it, ${previous} %).`,
+  segmentResult: (segment: number, D: string, previous: string, limit: string) =>
+    `Segment ${segment} is the first below ${limit} %: D = ${D} % (the one before it, ${previous} %).`,
   /** `path`: the Dᵢ from segment k on, formatted ("100 %, 13.7 %, 3.7 %"); `first`, `then`: ratios. */
   /** Between the numbers of a list in a sentence. */
   separator: ', ',
-  segmentWhy: (path: string, first: string, then: string) =>
-    `Why: from segment k on the differences are ${path}. The first step is ×${first}, not 0.268: segment k holds the moved knot itself, the next only the ripple between two knots that stay put; after it each is about 2 − √3 ≈ 0.268 times the one before (here ×${then}), so they soon fall below 4 %.`,
+  segmentWhy: (path: string, first: string, then: string, limit: string) =>
+    `Why: from segment k on the differences are ${path}. The first step is ×${first}, not 0.268: segment k holds the moved knot itself, the next only the ripple between two knots that stay put; after it each is about 2 − √3 ≈ 0.268 times the one before (here ×${then}), so they soon fall below ${limit} %.`,
   distanceResult: (k: number, ratio: string, error: string) =>
     `|ΔQ${subscript(k)}| / |ΔP| = ${ratio}; your answer is ${error} off.`,
   /**

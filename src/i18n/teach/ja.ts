@@ -177,8 +177,8 @@ const exercise: T['exercise'] = {
     where: (i) =>
       `制御点 Q${subscript(i)} はどこへ動くでしょうか。図の上の輪を予想の位置までドラッグするか、輪にフォーカスして矢印キーで動かしてください（Shift で10倍）。Enter で確かめます。`,
     sign: (i) => `乗数 m${subscript(i)} の符号はどちらでしょうか。`,
-    segment: (k, next) =>
-      `節点 P${subscript(k)} から P${subscript(next)} の方へ（番号が増える向きに）進んで、相違量 Dᵢ が最大値の 4 % を初めて下回るのはどの曲線セグメントでしょうか。`,
+    segment: (k, next, limit) =>
+      `節点 P${subscript(k)} から P${subscript(next)} の方へ（番号が増える向きに）進んで、相違量 Dᵢ が最大値の ${limit} % を初めて下回るのはどの曲線セグメントでしょうか。曲線セグメント i は節点 Pᵢ から Pᵢ₊₁ までで、図に番号を示してあります（番号をタップすると選べます）。`,
     distance: (k) => `制御点 Q${subscript(k)} は |ΔP| の何倍動くでしょうか（±0.01 以内なら正解）。`,
   },
   point: (i) => `Q${subscript(i)}′`,
@@ -195,23 +195,27 @@ const exercise: T['exercise'] = {
   next: '次の問題',
   finish: '得点を見る',
   pickSign: 'まず ＋ か − を選んでください。',
+  moveFirst:
+    'まず輪を予想の位置へ動かしてください。ドラッグするか、輪にフォーカスして矢印キーで動かします。',
+  locked:
+    '問題に答えている間は、隠した移動を変えたり見せたりする操作は使えません。使うには、答えを確かめるか演習をやめてください。',
   badSegment: (text, first, last) =>
     `「${text}」は曲線セグメントの番号ではありません。${first}から${last}までの整数を指定してください。`,
   badNumber: (text) => `「${text}」は数ではありません。1.5 のように指定してください。`,
   right: '正解です。',
   wrong: '惜しい、不正解です。',
   whereResult: (label, x, y, error, percent) =>
-    `本当の ${label} は (${x}, ${y}) です。予想との距離は ${error} で、移動量の ${percent} % です（20 % 以内なら正解）。`,
+    `本当の ${label} は (${x}, ${y}) です。予想との距離は ${error} で、移動量の ${percent} % です（移動量の 20 % 以内、または画面上で 12 ピクセル以内なら正解）。`,
   whereWhy: (k, i, m, against) =>
     `理由。ΔQ${subscript(i)} = m${subscript(i)} ΔP で m${subscript(i)} = ${m} です。${against ? `最も動く Q${subscript(k)} の隣は ΔP と逆向きに、|ΔQ${subscript(k)}| の約 0.268 倍だけ動きます（1段ごとの比は √3 − 2）。` : 'ここでは ΔP と同じ向きに動きます。'}`,
   signResult: (i, m) => `m${subscript(i)} = ${m}。`,
   signWhy:
     '理由。k から離れるごとに乗数は前の約 √3 − 2 ≈ −0.268 倍になるので、符号は ＋、−、＋、− と交互に変わります。',
-  segmentResult: (segment, D, previous) =>
-    `4 % を初めて下回るのは曲線セグメント ${segment} で、D = ${D} % です（その前は ${previous} %）。`,
+  segmentResult: (segment, D, previous, limit) =>
+    `${limit} % を初めて下回るのは曲線セグメント ${segment} で、D = ${D} % です（その前は ${previous} %）。`,
   separator: '、',
-  segmentWhy: (path, first, then) =>
-    `理由。曲線セグメント k から先の相違量は ${path} です。最初の一歩は ×${first} で、0.268 ではありません。セグメント k は動かした節点そのものを含み、次のセグメントには動かない2つの節点の間の揺れしかないからです。その先は1つごとに前の約 2 − √3 ≈ 0.268 倍になり（ここでは ×${then}）、すぐに 4 % を下回ります。`,
+  segmentWhy: (path, first, then, limit) =>
+    `理由。曲線セグメント k から先の相違量は ${path} です。最初の一歩は ×${first} で、0.268 ではありません。セグメント k は動かした節点そのものを含み、次のセグメントには動かない2つの節点の間の揺れしかないからです。その先は1つごとに前の約 2 − √3 ≈ 0.268 倍になり（ここでは ×${then}）、すぐに ${limit} % を下回ります。`,
   distanceResult: (k, ratio, error) =>
     `|ΔQ${subscript(k)}| / |ΔP| = ${ratio} です。答えとの差は ${error} です。`,
   distanceWhy: {

@@ -3,7 +3,8 @@ import type { ExerciseGrade, ExerciseResponse } from '../../model/exerciseGrade.
 import type { ExerciseKind } from '../../model/exercises.ts';
 import type { End } from '../../spline/index.ts';
 import { el } from '../../view/dom.ts';
-import { fixed, percent, short } from '../../view/format.ts';
+import { fixed, short } from '../../view/format.ts';
+import { revealLines } from './revealText.ts';
 
 type S = TeachMessages['exercise'];
 
@@ -35,6 +36,8 @@ export interface QuestionView {
   i: number;
   /** The segments' paper numbers, first and last (segment questions). */
   segments: [number, number];
+  /** The share of D_max a segment question asks below (0.04: "4 %"). */
+  limit: number;
 }
 
 /**
@@ -140,7 +143,11 @@ export class ExercisePanel {
         : q.kind === 'sign'
           ? S.ask.sign(q.i)
           : q.kind === 'segment'
-            ? S.ask.segment(q.k, q.curve === 'closed' && q.k === q.n ? 0 : q.k + 1)
+            ? S.ask.segment(
+                q.k,
+                q.curve === 'closed' && q.k === q.n ? 0 : q.k + 1,
+                fixed(100 * q.limit, 0),
+              )
             : S.ask.distance(q.k);
     const answer = el(this.doc, 'div', 'ks-exercise-answer');
     if (q.kind === 'where') {
@@ -228,42 +235,7 @@ export class ExercisePanel {
     score: { correct: number; total: number },
   ): void {
     const S = this.strings;
-    const a = grade.answer;
-    const lines: string[] = [grade.correct ? S.right : S.wrong];
-    if (a.kind === 'where') {
-      lines.push(
-        S.whereResult(
-          label,
-          fixed(a.after[0], 2),
-          fixed(a.after[1], 2),
-          fixed(grade.error, 2),
-          fixed(100 * grade.relative!, 1),
-        ),
-        S.whereWhy(a.k, a.i, fixed(a.m, 4), a.m < 0),
-      );
-    } else if (a.kind === 'sign') lines.push(S.signResult(a.i, fixed(a.m, 4)), S.signWhy);
-    else if (a.kind === 'segment') {
-      const p = a.path;
-      lines.push(
-        S.segmentResult(a.segment, fixed(100 * a.D, 2), fixed(100 * a.previous, 2)),
-        S.segmentWhy(
-          p.map((v) => percent(v, 1)).join(S.separator),
-          fixed(p[1]! / p[0]!, 3),
-          fixed(a.D / a.previous, 3),
-        ),
-      );
-    } else {
-      const w = a.why;
-      const D = S.distanceWhy;
-      lines.push(
-        S.distanceResult(a.k, fixed(a.ratio, 4), fixed(grade.error, 4)),
-        w.place === 'paperEnd'
-          ? D.paperEnd(a.k, w.end, w.other)
-          : w.place === 'otherEnd'
-            ? D.otherEnd(a.k)
-            : D.inner(a.k, w.before, w.after),
-      );
-    }
+    const lines = revealLines(grade, label, S);
     this.alert.textContent = '';
     const verdict = el(
       this.doc,
@@ -316,9 +288,24 @@ export class ExercisePanel {
     this.scoreEl.setAttribute('data-total', String(score.total));
   }
 
-  /** Focuses the question's own field or first button (after Next). */
+  /**
+   * Focuses the question's own field or first button (after Next), without scrolling: the owner
+   * brings the figure and the question into view together.
+   */
   focusAnswer(): void {
-    (this.input ?? this.signButtons[0] ?? this.guessButton)?.focus();
+    (this.input ?? this.signButtons[0] ?? this.guessButton)?.focus({ preventScroll: true });
+  }
+
+  /** The question's part of the section (what moves, what is asked, the answer, the buttons). */
+  get question(): HTMLElement {
+    return this.body;
+  }
+
+  /** A segment picked on the figure goes into the number field (not once revealed). */
+  pick(segment: number): void {
+    if (!this.input || this.input.readOnly) return;
+    this.input.value = String(segment);
+    this.alert.textContent = '';
   }
 
   destroy(): void {

@@ -18,6 +18,11 @@ export interface GuessMarkerHandlers {
 
 /** Model units one arrow key moves the guess by (Shift: ×10). */
 export const GUESS_STEP = 0.25;
+/**
+ * Screen pixels a touch drag holds the ring above the finger, so the finger does not hide what it
+ * places (the ring's 9 px radius and the finger's pad under it).
+ */
+export const TOUCH_LIFT = 44;
 
 /**
  * The student's guess of a control point, a ring of its own on top of the figure's `<svg>`:
@@ -36,7 +41,10 @@ export class GuessMarker {
   private point: [number, number] | null = null;
   private truePoint: [number, number] | null = null;
   private label = '';
-  private drag: { id: number } | null = null;
+  /** A drag in progress: its pointer and how far above it (screen px) the ring is held. */
+  private drag: { id: number; lift: number } | null = null;
+  /** The guess was moved since `show` (a drag or a key): a reveal is graded only then. */
+  private touched = false;
   private readonly off: (() => void)[] = [];
 
   constructor(
@@ -80,6 +88,7 @@ export class GuessMarker {
     this.point = [point[0], point[1]];
     this.truePoint = null;
     this.label = label;
+    this.touched = false;
     this.draw();
   }
 
@@ -100,6 +109,18 @@ export class GuessMarker {
   /** The guess in model units, or null when hidden. */
   value(): [number, number] | null {
     return this.point && [this.point[0], this.point[1]];
+  }
+
+  /** Whether the student moved the guess since it was shown (by drag or keys). */
+  get moved(): boolean {
+    return this.touched;
+  }
+
+  /** Screen (CSS) pixels per model unit at the figure's current scale and drawn size. */
+  pxPerUnit(): number {
+    const rect = this.svg.getBoundingClientRect();
+    const drawn = (rect.width || this.scene.width) / (this.scene.width || 1);
+    return Math.abs(this.scene.sx(1) - this.scene.sx(0)) * drawn;
   }
 
   /** The marker's handle (to focus it). */
@@ -146,6 +167,7 @@ export class GuessMarker {
   private moveTo(x: number, y: number): void {
     if (!this.point || this.truePoint) return; // revealed: the guess is kept as it was
     this.point = [x, y];
+    this.touched = true;
     this.draw();
   }
 
@@ -183,14 +205,17 @@ export class GuessMarker {
     on(h, 'pointerdown', (e: PointerEvent) => {
       e.stopPropagation();
       if (e.button || this.truePoint) return;
-      this.drag = { id: e.pointerId };
+      // A finger covers the ring: on touch the ring goes above it at once and stays there.
+      const lift = e.pointerType === 'touch' ? TOUCH_LIFT : 0;
+      this.drag = { id: e.pointerId, lift };
       h.setPointerCapture?.(e.pointerId);
       h.focus({ preventScroll: true });
       h.classList.add('ks-guess-dragging');
+      if (lift) this.moveTo(...this.modelAt(e.clientX, e.clientY - lift));
     });
     on(h, 'pointermove', (e: PointerEvent) => {
       if (!this.drag || this.drag.id !== e.pointerId) return;
-      const [x, y] = this.modelAt(e.clientX, e.clientY);
+      const [x, y] = this.modelAt(e.clientX, e.clientY - this.drag.lift);
       this.moveTo(x, y);
     });
     const end = (e: PointerEvent) => {

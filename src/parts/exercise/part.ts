@@ -5,6 +5,7 @@ import {
   type ExerciseResponse,
   exerciseAnswer,
   gradeExercise,
+  SEGMENT_LIMIT,
 } from '../../model/exerciseGrade.ts';
 import {
   EXERCISE_SETS,
@@ -20,6 +21,8 @@ import { segmentCount } from '../../spline/index.ts';
 import type { Part, PartHost } from '../part.ts';
 import { ExercisePanel } from './exercisePanel.ts';
 import { GuessMarker } from './guessMarker.ts';
+import { bringIntoView } from './intoView.ts';
+import { SegmentNumbers } from './segmentNumbers.ts';
 
 /** The class on the widget's root while a question is open: exercise.css hides the answer's traces. */
 export const EXERCISE_OPEN = 'ks-exercise-open';
@@ -57,7 +60,7 @@ function prepare(question: ExerciseQuestion): Omit<Open, 'sign' | 'revealed'> | 
   const state = questionState(question);
   if (!state || unsolvable(state) !== null) return null;
   const model = buildModel(state);
-  const answer = exerciseAnswer(question.kind, model);
+  const answer = exerciseAnswer(question.kind, model, question.limit);
   return answer && { question, state, model, answer };
 }
 
@@ -92,12 +95,19 @@ export const createExercisePart = (
         { submit: () => reveal() },
       )
     : null;
+  // The segment question's numbers on the figure; a tap on one puts it in the answer field.
+  const numbers = host.figure
+    ? new SegmentNumbers(host.figure.element, host.figure.scene, {
+        pick: (segment) => panel.pick(segment),
+      })
+    : null;
   const panel = new ExercisePanel(root, strings, {
     start: (id) => {
       change(id);
       begin(id);
       // The section moved beside the figure, which takes the focus from the Start button.
       panel.focusAnswer();
+      intoView();
     },
     leave: () => {
       stop();
@@ -110,43 +120,23 @@ export const createExercisePart = (
     },
     focusGuess: () => marker?.element.focus(),
   });
-  // Save tables would give every m_i while a question is open: its button is off meanwhile (and
-  // given back as it was on the reveal, on leaving and on destroy).
-  let csvOff: HTMLButtonElement | null = null;
-  // The export menu comes in a chunk of its own: a question opened before it came turns its
-  // button off when it appears.
-  let waiting: MutationObserver | null = null;
-  const csvButton = () =>
-    host.layout.toolbar?.querySelector<HTMLButtonElement>('[data-testid="export-csv"]') ?? null;
-  const turnOff = (b: HTMLButtonElement) => {
-    if (b.disabled) return;
-    b.disabled = true;
-    csvOff = b;
-  };
+  // While a question is open the state is held: every control that would change the hidden move
+  // or start from the moved curve (Keep this move, the curve, the drag mode, the knot count, the
+  // edits, Undo / Redo, a preset, the exports that carry the move out) is off, and a key or a
+  // gesture that tries one is refused with this sentence (Controller.hold, the toolbar's lock).
+  // The reveal, leaving and the end of the set give them back (Next holds them again).
   const hide = (on: boolean) => {
     widget.classList.toggle(EXERCISE_OPEN, on);
-    waiting?.disconnect();
-    waiting = null;
-    if (on && !csvOff) {
-      const b = csvButton();
-      const bar = host.layout.toolbar;
-      if (b) turnOff(b);
-      else if (bar && host.toolbar === 'full') {
-        const Observer = (host.win as Window & typeof globalThis).MutationObserver;
-        const seen = new Observer(() => {
-          const late = csvButton();
-          if (!late) return;
-          seen.disconnect();
-          waiting = null;
-          turnOff(late);
-        });
-        seen.observe(bar, { childList: true, subtree: true });
-        waiting = seen;
-      }
-    } else if (!on && csvOff) {
-      csvOff.disabled = false;
-      csvOff = null;
-    }
+    const reason = on ? strings.locked : null;
+    if (host.controller.held === reason) return;
+    host.controller.hold(reason);
+    if (building) host.win.queueMicrotask(() => alive && host.render());
+    else host.render();
+  };
+  /** The figure and the question in view together (Start, Next), as far as the window allows. */
+  const intoView = () => {
+    const box = host.layout.figure;
+    if (box && open) bringIntoView(host.win, box, panel.question);
   };
   // While a set runs the section leaves its slot for the figure's side (the tables' column, or
   // right under the figure in one column), so the question, the figure it is answered on and the
@@ -210,12 +200,15 @@ export const createExercisePart = (
           d: m.d,
           i: a.kind === 'where' || a.kind === 'sign' ? a.i : m.k!,
           segments: [first, first + segmentCount(m.n, m.curve) - 1],
+          limit: a.kind === 'segment' ? a.limit : SEGMENT_LIMIT,
         },
         score(),
       );
       if (skipped) panel.say(skipped);
       if (a.kind === 'where') marker?.show(a.before, label(a.i));
       else marker?.hide();
+      if (a.kind === 'segment') numbers?.show(m);
+      else numbers?.hide();
       // Revealed before this mounting (a language switch): shown as it was, not asked again.
       if (p.result) showRevealed(open, p.result.response, p.result.grade);
       return;
@@ -238,6 +231,7 @@ export const createExercisePart = (
     hide(false);
     run(false);
     marker?.hide();
+    numbers?.hide();
     panel.showIdle(names, names[0]?.id ?? '');
   }
 
@@ -246,6 +240,7 @@ export const createExercisePart = (
     run(true);
     hide(false);
     marker?.hide();
+    numbers?.hide();
     const p = progress!;
     p.index = p.set.questions.length;
     panel.showDone(score(), () => begin(p.set.id));
@@ -256,7 +251,9 @@ export const createExercisePart = (
     const a = o.answer;
     if (a.kind === 'where') {
       const v = marker?.value();
-      return v ? { kind: 'where', x: v[0], y: v[1] } : null;
+      // The ring starts on Q_{k+1} itself: revealing from there would grade no prediction.
+      if (v && !marker!.moved) panel.say(strings.moveFirst);
+      return v && marker!.moved ? { kind: 'where', x: v[0], y: v[1] } : null;
     }
     if (a.kind === 'sign') {
       if (o.sign === null) panel.say(strings.pickSign);
@@ -287,9 +284,11 @@ export const createExercisePart = (
     if (!o || !p || o.revealed) return;
     const r = response(o);
     if (!r) return;
-    // The answer is the question's move: a knot dragged meanwhile is put back to it.
+    // The floor in screen pixels is the figure's scale as the guess was placed (before a reload).
+    const scale = marker?.pxPerUnit() ?? 0;
+    // The answer is the question's move: a state changed meanwhile (the comparison) is put back.
     if (!sameState(host.controller.state, o.state)) show(o);
-    const grade = gradeExercise(o.answer, r);
+    const grade = gradeExercise(o.answer, r, scale);
     p.total++;
     if (grade.correct) p.correct++;
     p.result = { response: r, grade };
@@ -301,6 +300,7 @@ export const createExercisePart = (
     const p = progress!;
     o.revealed = true;
     hide(false);
+    numbers?.hide();
     if (o.answer.kind === 'where' && r.kind === 'where') {
       marker?.show([r.x, r.y], label(o.answer.i));
       marker?.reveal(o.answer.after);
@@ -315,11 +315,13 @@ export const createExercisePart = (
     if (!progress) return;
     ask(progress.index + 1);
     panel.focusAnswer();
+    intoView();
   }
 
   // A set from the link (or the same set again after a language switch: where it stood).
   // A finished set resumes into its score, a revealed question into its result.
   let alive = true;
+  let building = true;
   const kept = keep.get();
   const resume = current.exercise && kept?.set.id === current.exercise ? kept : null;
   if (resume) {
@@ -334,10 +336,15 @@ export const createExercisePart = (
       if (alive) begin(id);
     });
   } else panel.showIdle(names, names[0]?.id ?? '');
+  building = false;
 
+  const draw = () => {
+    marker?.draw();
+    numbers?.draw();
+  };
   return {
-    render: () => marker?.draw(),
-    drawn: () => marker?.draw(),
+    render: draw,
+    drawn: draw,
     follow(link) {
       if (link.exercise === (progress?.set.id ?? null)) return;
       if (link.exercise) begin(link.exercise);
@@ -345,11 +352,12 @@ export const createExercisePart = (
     },
     destroy: () => {
       alive = false;
-      waiting?.disconnect();
-      hide(false);
+      widget.classList.remove(EXERCISE_OPEN);
+      host.controller.hold(null);
       run(false);
       home.remove();
       marker?.destroy();
+      numbers?.destroy();
       panel.destroy();
     },
   };

@@ -1,7 +1,7 @@
 // @vitest-environment happy-dom
 import { describe, expect, it, vi } from 'vitest';
 import { presetState } from '../../../src/model/presets.ts';
-import { GUESS_STEP, GuessMarker } from '../../../src/parts/exercise/guessMarker.ts';
+import { GUESS_STEP, GuessMarker, TOUCH_LIFT } from '../../../src/parts/exercise/guessMarker.ts';
 import { exportSvg } from '../../../src/view/export/svg.ts';
 import { Scene } from '../../../src/view/figure/scene.ts';
 
@@ -106,5 +106,64 @@ describe('the guess marker', () => {
     const root = new DOMParser().parseFromString(text, 'image/svg+xml').documentElement;
     expect(root.querySelectorAll('circle[r="22"]')).toHaveLength(0);
     expect(root.querySelectorAll('circle[r="9"]')).toHaveLength(1); // the ring is drawn
+  });
+
+  it('knows whether the student moved it since it was shown (a reveal needs a move)', () => {
+    const { marker } = setup();
+    marker.show([10, 20], 'Q₇′');
+    expect(marker.moved).toBe(false);
+    key(marker.element, 'Enter'); // Enter alone moves nothing
+    expect(marker.moved).toBe(false);
+    key(marker.element, 'ArrowRight');
+    key(marker.element, 'ArrowLeft');
+    expect(marker.moved).toBe(true); // moved and back: a guess "it stays" the student made
+    marker.show([10, 20], 'Q₈′');
+    expect(marker.moved).toBe(false);
+  });
+
+  /** The svg drawn at `scale` times its viewBox size, its top left corner at (0, 0). */
+  const drawnAt = (svg: SVGSVGElement, scene: Scene, scale: number) => {
+    svg.getBoundingClientRect = () =>
+      ({ left: 0, top: 0, width: scene.width * scale, height: scene.height * scale }) as DOMRect;
+  };
+
+  it('gives the figure’s scale in screen pixels per unit, as drawn', () => {
+    const { svg, scene, marker } = setup();
+    drawnAt(svg, scene, 1);
+    expect(marker.pxPerUnit()).toBeCloseTo(6, 12); // 600 px over 100 units
+    drawnAt(svg, scene, 0.5);
+    expect(marker.pxPerUnit()).toBeCloseTo(3, 12);
+    scene.sx.range([0, 1200]); // a zoom
+    expect(marker.pxPerUnit()).toBeCloseTo(6, 12);
+  });
+
+  it('on touch holds the ring above the finger, from the first touch to the last move', () => {
+    const { svg, scene, marker } = setup();
+    drawnAt(svg, scene, 1);
+    marker.show([10, 20], 'Q₇′'); // at (60, 480) on screen
+    const h = marker.element;
+    const pointer = (type: string, x: number, y: number, pointerType: string) =>
+      h.dispatchEvent(
+        new PointerEvent(type, {
+          clientX: x,
+          clientY: y,
+          pointerId: 1,
+          pointerType,
+          bubbles: true,
+        }),
+      );
+    const at = () => [scene.sx(marker.value()![0]), scene.sy(marker.value()![1])];
+    pointer('pointerdown', 62, 484, 'touch');
+    expect(at()[0]).toBeCloseTo(62, 9);
+    expect(at()[1]).toBeCloseTo(484 - TOUCH_LIFT, 9);
+    pointer('pointermove', 100, 400, 'touch');
+    expect(at()[0]).toBeCloseTo(100, 9);
+    expect(at()[1]).toBeCloseTo(400 - TOUCH_LIFT, 9);
+    pointer('pointerup', 100, 400, 'touch');
+    // A mouse is not in the way: the ring goes where the pointer is.
+    pointer('pointerdown', 100, 356, 'mouse');
+    pointer('pointermove', 120, 300, 'mouse');
+    expect(at()[0]).toBeCloseTo(120, 9);
+    expect(at()[1]).toBeCloseTo(300, 9);
   });
 });

@@ -2,7 +2,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { mountApp } from '../../../src/app/mount.ts';
 import type { TeachLink } from '../../../src/formats/teachLink.ts';
-import { type Lang, provideAllLangs } from '../../../src/i18n/all.ts';
+import { enTeach, type Lang, provideAllLangs } from '../../../src/i18n/all.ts';
 import { presetState } from '../../../src/model/presets.ts';
 import { PANEL_IDS, preloadParts } from '../../../src/parts/registry.ts';
 
@@ -45,11 +45,16 @@ function mount(teach: Teach, lang: Lang = 'en') {
     (get('exercise-answer') as HTMLInputElement).value = text;
     click('exercise-reveal');
   };
+  /** Moves the guess ring by one arrow key (a reveal grades only a moved guess). */
+  const nudge = (key = 'ArrowRight') =>
+    get('exercise-answer')!.dispatchEvent(
+      new KeyboardEvent('keydown', { key, bubbles: true, cancelable: true }),
+    );
   const destroy = () => {
     app.destroy();
     root.remove();
   };
-  return { root, app, get, click, score, type, destroy };
+  return { root, app, get, click, score, type, nudge, destroy };
 }
 
 /** A fresh set (Start from the idle section). */
@@ -62,20 +67,24 @@ function started(link: TeachLink = { step: null, exercise: null }) {
   return { teach, w };
 }
 
-/** Answers the basics set's questions in turn: the guess as placed, +, 8, 1.27, the guess, 4. */
+/** Answers the basics set's questions in turn: the guess nudged, +, 5, 1.27, the guess nudged, 3. */
 function answer(w: ReturnType<typeof mount>, index: number): void {
   if (index === 1) w.click('exercise-sign-plus');
-  if (index === 2) w.type('8');
+  if (index === 2) w.type('5');
   else if (index === 3) w.type('1.27');
-  else if (index === 5) w.type('4');
-  else w.click('exercise-reveal');
+  else if (index === 5) w.type('3');
+  else {
+    if (index === 0 || index === 4) w.nudge();
+    w.click('exercise-reveal');
+  }
 }
 
 describe('the exercise part', { timeout: 30_000 }, () => {
   it('a question revealed before a language switch stays revealed and is not counted again', () => {
     const { teach, w } = started();
     expect(w.get('exercise')!.textContent).toContain('question 1 of 6');
-    // The guess left where Q₇ was: Q₇′ moved further than 20 % of its move from there, so wrong.
+    // The guess a quarter unit from where Q₇ was: Q₇′ moved further than 20 % of its move, so wrong.
+    w.nudge();
     w.click('exercise-reveal');
     expect(w.score()).toEqual(['0', '1']);
     w.destroy();
@@ -100,7 +109,7 @@ describe('the exercise part', { timeout: 30_000 }, () => {
       w.click('exercise-next');
     }
     expect(w.get('exercise-again')).not.toBeNull();
-    // Q₇′ and Q₁₃′ at their old places are wrong; +, 8, 1.27 (m₁ = 1.2679) and 4 are right.
+    // Q₇′ and Q₅′ near their old places are wrong; +, 5, 1.27 (m₁ = 1.2679) and 3 are right.
     expect(w.score()).toEqual(['4', '6']);
     w.destroy();
     const ja = mount(teach, 'ja');
@@ -110,13 +119,13 @@ describe('the exercise part', { timeout: 30_000 }, () => {
     ja.destroy();
   });
 
-  it('takes a Japanese IME’s full-width digits: ８ and １．２７', () => {
+  it('takes a Japanese IME’s full-width digits: ５ and １．２７', () => {
     const { w } = started();
     answer(w, 0);
     w.click('exercise-next');
     answer(w, 1);
     w.click('exercise-next');
-    w.type('８');
+    w.type('５');
     expect(w.get('exercise-alert')!.textContent).toBe('');
     expect(w.get('exercise-verdict')?.dataset.correct).toBe('true');
     w.click('exercise-next');
@@ -131,6 +140,7 @@ describe('the exercise part', { timeout: 30_000 }, () => {
     const { w } = started();
     const csv = () => (w.get('export-csv') as HTMLButtonElement).disabled;
     expect(csv()).toBe(true);
+    w.nudge();
     w.click('exercise-reveal');
     expect(csv()).toBe(false);
     w.click('exercise-next');
@@ -139,9 +149,81 @@ describe('the exercise part', { timeout: 30_000 }, () => {
     expect(csv()).toBe(false);
     w.click('exercise-start');
     expect(csv()).toBe(true);
-    const bar = w.get('export-csv')!;
     w.destroy();
-    expect((bar as HTMLButtonElement).disabled).toBe(false);
+  });
+
+  it('holds the move while a question is open: the toolbar says why, keys and gestures are refused', () => {
+    const { w } = started();
+    const c = w.app.controller;
+    const locked = enTeach.exercise.locked;
+    const snapshot = () =>
+      JSON.stringify([...c.state.knots, c.state.k, ...c.state.d, c.state.curve]);
+    const before = snapshot();
+    expect(c.held).toBe(locked);
+    const note = w.get('toolbar-locked')!;
+    expect(note.hidden).toBe(false);
+    expect(note.textContent).toBe(locked);
+    for (const id of [
+      'commit',
+      'reset',
+      'undo',
+      'mode-control',
+      'curve-closed',
+      'count-knots',
+      'add-knot',
+      'remove-knot',
+      'preset',
+      'copy-link',
+      'export-svg',
+      'export-png',
+      'export-json',
+      'import-json',
+    ]) {
+      const e = w.get(id) as HTMLButtonElement;
+      expect(e.disabled, id).toBe(true);
+      expect(e.title, id).toBe(locked);
+      expect(e.getAttribute('aria-describedby'), id).toBe(note.id);
+    }
+    // Enter on the moved knot (Keep this move), Escape (Reset), Ctrl+Z and Ctrl+Y on the widget.
+    const press = (el: Element, key: string, ctrlKey = false) =>
+      el.dispatchEvent(
+        new KeyboardEvent('keydown', { key, ctrlKey, bubbles: true, cancelable: true }),
+      );
+    const knot = w.get('knot-6')!;
+    for (const key of ['Enter', 'Escape', 'ArrowUp']) press(knot, key);
+    press(w.root, 'z', true);
+    press(w.root, 'y', true);
+    expect(snapshot()).toBe(before);
+    expect(w.get('alert')!.textContent).toBe(locked);
+    // Revealing gives the toolbar back (Keep this move is then the student's to use).
+    w.nudge();
+    w.click('exercise-reveal');
+    expect(c.held).toBeNull();
+    expect(note.hidden).toBe(true);
+    expect((w.get('commit') as HTMLButtonElement).disabled).toBe(false);
+    expect((w.get('mode-control') as HTMLButtonElement).disabled).toBe(false);
+    expect(w.get('commit')!.title).not.toBe(locked);
+    // The next question holds it again; leaving lets it go.
+    w.click('exercise-next');
+    expect(c.held).toBe(locked);
+    w.click('exercise-leave');
+    expect(c.held).toBeNull();
+    expect((w.get('undo') as HTMLButtonElement).disabled).toBe(false);
+    w.destroy();
+  });
+
+  it('Reveal with the ring where it started says to move it first, and grades nothing', () => {
+    const { w } = started();
+    w.click('exercise-reveal');
+    expect(w.get('exercise-alert')!.textContent).toBe(enTeach.exercise.moveFirst);
+    expect(w.score()).toEqual(['0', '0']);
+    expect(w.get('exercise-verdict')).toBeNull();
+    w.nudge();
+    w.nudge('ArrowLeft'); // moved and back: the student's own guess "it stays"
+    w.click('exercise-reveal');
+    expect(w.get('exercise-verdict')?.dataset.correct).toBe('false');
+    expect(w.score()).toEqual(['0', '1']);
+    w.destroy();
   });
 
   it('a set from the link is not loaded into a widget destroyed before its first microtask', async () => {
