@@ -222,10 +222,13 @@ test('a strict-CSP course page: panels="figure,exercise" exercise="basics" opens
   await expect(demo.getByTestId('exercise-true')).toBeHidden();
   expect(await xy(demo, 'exercise-answer')).toEqual(await xy(demo, 'ctrl-before-7'));
 
+  // A reveal grades a guess the student moved (issue 25 §3): a quarter unit right, by a key.
+  await demo.getByTestId('exercise-answer').focus();
+  await page.keyboard.press('ArrowRight');
   await demo.getByTestId('exercise-reveal').click();
   await expect(demo.getByTestId('exercise-true')).toBeVisible();
   await expect(demo.getByTestId('curve-after')).toBeVisible();
-  // The guess left on Q₇ is wrong: Q₇ moves (m₇ = −0.464).
+  // The guess a quarter unit from Q₇ is wrong: Q₇ moves (m₇ = −0.464).
   await expect(demo.getByTestId('exercise-verdict')).toHaveAttribute('data-correct', 'false');
   await expect(demo.getByTestId('exercise-score')).toHaveAttribute('data-total', '1');
   const truth = await xy(demo, 'exercise-true');
@@ -236,6 +239,8 @@ test('a strict-CSP course page: panels="figure,exercise" exercise="basics" opens
   await teaching.goto(`${BASE}/index.html#exercise=basics`);
   await expect(teaching.getByTestId('exercise-reveal')).toBeVisible();
   await expect(teaching.getByTestId('exercise')).toContainText('question 1 of 6');
+  await teaching.getByTestId('exercise-answer').focus();
+  await teaching.keyboard.press('ArrowRight');
   expect(await xy(teaching, 'exercise-answer')).toEqual(await xy(demo, 'exercise-answer'));
   await teaching.getByTestId('exercise-reveal').click();
   await expect(teaching.getByTestId('exercise-true')).toBeVisible();

@@ -1,6 +1,6 @@
 import AxeBuilder from '@axe-core/playwright';
 import { expect, type Locator, type Page, test } from '@playwright/test';
-import { finger, type Pt, phonePage, points } from './helpers.ts';
+import { finger, mouseDrag, type Pt, phonePage, points, screenOf } from './helpers.ts';
 
 // Issue 12 §4, predict then reveal: a teacher's link `#exercise=basics` opens the first question
 // with its answer hidden; the student answers (the guess marker by mouse, touch or keys; ± buttons;
@@ -149,7 +149,11 @@ test('the guess by touch moves the ring without scrolling the page', async ({ br
   await touch('touchEnd', x, y + 40);
   const after = await modelOf(marker);
   expect(after[0]).toBeCloseTo(start[0], 1);
-  expect(after[1]).toBeLessThan(start[1] - 1); // down on screen is down in the model
+  // The ring is held 44 px above the finger (issue 25 §3): the finger ended 40 px below where
+  // the ring was, so the ring is 4 px above it — up on screen is up in the model.
+  expect(after[1]).toBeGreaterThan(start[1]);
+  const ring = await centre(page.locator('.ks-guess-ring'));
+  expect(ring[1]).toBeCloseTo(y + 40 - 44, 0);
   expect(await page.evaluate(() => window.scrollY)).toBe(scroll);
   await expectHidden(page);
   await page.getByTestId('exercise-reveal').tap();
@@ -162,10 +166,13 @@ test('the sign and the number questions: a clear sentence for a missing or bad a
 }) => {
   test.setTimeout(90_000);
   await openSet(page, '#exercise=basics');
-  // 1: where (put the guess on the true point with the keys' help: its hook says where).
+  // 1: where (a guess a quarter unit off Q₇: the ring must move before Reveal grades it).
+  await page.getByTestId('exercise-focus-guess').click();
+  await page.keyboard.press('ArrowRight');
   await page.getByTestId('exercise-reveal').click();
   await page.getByTestId('exercise-next').click();
-  // 2: the sign of m₈ (Fig. 2, k = 6): + (0.1243), and what the hooks say.
+  // 2: the sign of m₈ two knots from the end of a curve of 8 knots (k = 6): + (0.0910, not the
+  // 0.1243 inside Fig. 2, which question 1's reveal showed).
   const ex = page.getByTestId('exercise');
   await expect(ex).toContainText('question 2 of 6');
   await expect(ex).toContainText('m₈');
@@ -180,11 +187,12 @@ test('the sign and the number questions: a clear sentence for a missing or bad a
   await expect(page.getByTestId('exercise-sign-plus')).toHaveAttribute('aria-pressed', 'true');
   await page.getByTestId('exercise-reveal').click();
   await expect(page.getByTestId('exercise-verdict')).toHaveAttribute('data-correct', 'true');
-  await expect(page.getByTestId('exercise-error')).toContainText('m₈ = 0.1243');
+  await expect(page.getByTestId('exercise-error')).toContainText('m₈ = 0.0910');
   await expect(csv).toBeEnabled();
   await expect(page.getByTestId('exercise-score')).toHaveAttribute('data-correct', '1');
   await expect(page.getByTestId('exercise-score')).toHaveAttribute('data-total', '2');
-  // 3: the first segment below 4 %: 8 (Table 2(a): 3.66 %), typed; a bad one is said, kept.
+  // 3: the first segment below 4 % on six knots (n = 7, k = 3): 5 (3.86 %), typed; a bad one is
+  // said, kept.
   await page.getByTestId('exercise-next').click();
   await expect(ex).toContainText('question 3 of 6');
   const input = page.getByTestId('exercise-answer');
@@ -194,10 +202,10 @@ test('the sign and the number questions: a clear sentence for a missing or bad a
   await expect(page.getByTestId('exercise-alert')).toContainText('“eight” is not a segment number');
   await expect(input).toHaveValue('eight');
   await expect(page.getByTestId('exercise-score')).toHaveAttribute('data-total', '2');
-  await input.fill('8');
+  await input.fill('5');
   await input.press('Enter');
   await expect(page.getByTestId('exercise-verdict')).toHaveAttribute('data-correct', 'true');
-  await expect(page.getByTestId('exercise-error')).toContainText('D = 3.66 %');
+  await expect(page.getByTestId('exercise-error')).toContainText('D = 3.86 %');
   // 4: how far Q₁ moves for k = 1: m₁ = 1.2679 (≈ 90/71); the page loads that move.
   await page.getByTestId('exercise-next').click();
   await expect(ex).toContainText('question 4 of 6');
@@ -208,7 +216,7 @@ test('the sign and the number questions: a clear sentence for a missing or bad a
   await page.getByTestId('exercise-reveal').click();
   await expect(page.getByTestId('exercise-verdict')).toHaveAttribute('data-correct', 'false');
   await expect(page.getByTestId('exercise-error')).toContainText('= 1.2679');
-  // Right so far: 2 (the sign, the segment); wrong: the unmoved guess and 1.4.
+  // Right so far: 2 (the sign, the segment); wrong: the nudged guess and 1.4.
   await expect(page.getByTestId('exercise-score')).toHaveAttribute('data-correct', '2');
   await expect(page.getByTestId('exercise-score')).toHaveAttribute('data-total', '4');
   // 5, then the end: the score, and leaving drops exercise= from the address.
@@ -217,21 +225,24 @@ test('the sign and the number questions: a clear sentence for a missing or bad a
   // The keyboard goes on where the new answer is given: the way to the guess marker.
   await expect(page.getByTestId('exercise-focus-guess')).toBeFocused();
   await expect(page.getByTestId('curve-after')).toBeHidden();
+  await page.getByTestId('exercise-focus-guess').click();
+  await page.keyboard.press('ArrowRight');
   await page.getByTestId('exercise-reveal').click();
-  // 6: not-a-knot ends, k = 2: D_max = 1.10, so below 4 % of it is segment 4 (D = 2.56 %, not
-  // 2.82 % of 1), typed with a Japanese IME's full-width digit.
+  // 6: not-a-knot ends, k = 2: D_max = 1.10, so below 10 % of it is segment 3 (D = 9.57 % of
+  // D_max, 10.52 % of |ΔP|: "of 1" would give 4), typed with a Japanese IME's full-width digit.
   await page.getByTestId('exercise-next').click();
   await expect(ex).toContainText('question 6 of 6');
   await expect(ex).toContainText('towards P₃');
   await expect(ex).toContainText('An open curve with not-a-knot ends, n = 12');
+  await expect(ex).toContainText('below 10 % of the largest');
   await expect(csv).toBeDisabled();
-  await page.getByTestId('exercise-answer').fill('４');
+  await page.getByTestId('exercise-answer').fill('３');
   await page.getByTestId('exercise-reveal').click();
   await expect(page.getByTestId('exercise-verdict')).toHaveAttribute('data-correct', 'true');
   await expect(page.getByTestId('exercise-error')).toContainText(
-    'D = 2.56 % (the one before it, 9.57 %)',
+    'Segment 3 is the first below 10 %: D = 9.57 % (the one before it, 90.91 %)',
   );
-  await expect(ex).toContainText('90.9 %, 9.6 %, 2.6 %');
+  await expect(ex).toContainText('90.9 %, 9.6 %');
   await page.getByTestId('exercise-next').click();
   await expect(ex).toContainText('of 6 right');
   await expect(page.getByTestId('exercise-score')).toHaveAttribute('data-total', '6');
@@ -272,7 +283,243 @@ test('a hashchange to another set follows it; the Japanese page asks in Japanese
   await expect(ex).toContainText('全4問中の第1問');
   await expect(page.getByTestId('curve-after')).toBeHidden();
   await page.getByTestId('exercise-reveal').click();
+  // Not moved yet: the Japanese sentence, no grade.
+  await expect(page.getByTestId('exercise-alert')).toContainText(
+    'まず輪を予想の位置へ動かしてください',
+  );
+  await page.getByTestId('exercise-focus-guess').click();
+  await page.keyboard.press('ArrowRight');
+  await page.getByTestId('exercise-reveal').click();
   await expect(page.getByTestId('exercise-true')).toBeVisible();
   await expect(page.getByTestId('exercise-score')).toContainText('得点');
   await axeClean(page);
 });
+
+// Issue 25 §1: nothing in the toolbar, no key and no gesture answers the question. Every control
+// that would change the hidden move or start from the moved curve is off and says why; the keys
+// and gestures that would do the same are refused with that sentence; the state stays the question's.
+test('while a question is open no control, shortcut or gesture shows or changes the hidden move', async ({
+  page,
+}) => {
+  test.setTimeout(90_000);
+  await page.setViewportSize({ width: 1280, height: 800 });
+  await openSet(page, '#exercise=basics');
+  const locked = page.getByTestId('toolbar-locked');
+  await expect(locked).toBeVisible();
+  const reason = (await locked.textContent())!;
+  expect(reason).toContain('While a question is open');
+  const hash = new URL(page.url()).hash;
+  const knots = await points(page, 'knot-');
+  const before = await points(page, 'ctrl-before-');
+  const hidden = (await points(page, 'ctrl-after-')).get(7)!;
+  /** The question's state as it was, and no before-× where the hidden Q₇′ is. */
+  const unchanged = async (what: string) => {
+    expect(new URL(page.url()).hash, what).toBe(hash);
+    expect(await points(page, 'knot-'), what).toEqual(knots);
+    const now = await points(page, 'ctrl-before-');
+    expect(now, what).toEqual(before);
+    for (const [, p] of now)
+      expect(Math.hypot(p[0] - hidden[0], p[1] - hidden[1]), what).toBeGreaterThan(0.5);
+    await expectHidden(page);
+  };
+  const ids = [
+    'commit',
+    'reset',
+    'undo',
+    'redo',
+    'mode-control',
+    'mode-knot',
+    'curve-closed',
+    'curve-open',
+    'count-knots',
+    'add-knot',
+    'add-start',
+    'add-end',
+    'remove-knot',
+    'preset',
+    'end',
+    'copy-link',
+    'export-svg',
+    'export-png',
+    'export-csv',
+    'export-json',
+    'import-json',
+  ];
+  const describedBy = await locked.getAttribute('id');
+  for (const id of ids) {
+    const c = page.getByTestId(id);
+    await expect(c, id).toBeDisabled();
+    await expect(c, id).toHaveAttribute('title', reason);
+    await expect(c, id).toHaveAttribute('aria-describedby', describedBy!);
+    // A click on it (forced past Playwright's own check) does nothing.
+    if (await c.isVisible()) await c.click({ force: true, timeout: 2000 }).catch(() => {});
+    await unchanged(id);
+  }
+  // Looking stays: the arrows, the layers and Fit view.
+  await expect(page.getByTestId('show-arrows')).toBeEnabled();
+  await expect(page.getByTestId('fit-view')).toBeEnabled();
+
+  // Keys: Enter (Keep this move), Escape (Reset) and the arrows on the moved knot and another.
+  const alert = page.getByTestId('alert');
+  for (const k of [6, 3]) {
+    await page.getByTestId(`knot-${k}`).focus();
+    for (const key of ['Enter', 'Escape', 'ArrowUp', 'Shift+ArrowLeft']) {
+      await page.keyboard.press(key);
+      await unchanged(`${key} on knot ${k}`);
+      await expect(alert).toHaveText(reason);
+    }
+  }
+  // Undo / redo, on the widget and with nothing focused.
+  await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+  for (const key of ['Control+z', 'Control+Shift+z', 'Control+y']) {
+    await page.keyboard.press(key);
+    await unchanged(key);
+  }
+  // Gestures: a drag of another knot (it would keep the move as the new "before"), of the moved
+  // knot, and a double click on the curve (a knot added on the moved curve).
+  await mouseDrag(page, 3, 0, -40);
+  await unchanged('a drag of knot 3');
+  await mouseDrag(page, 6, 30, 0);
+  await unchanged('a drag of knot 6');
+  const [ax, ay] = await screenOf(page, 2);
+  const [bx, by] = await screenOf(page, 3);
+  await page.mouse.dblclick((ax + bx) / 2, (ay + by) / 2);
+  await unchanged('a double click on the curve');
+  await expect(alert).toHaveText(reason);
+
+  // Leaving is explicit: the Leave button, which gives every control back.
+  await expect(page.getByTestId('exercise-leave')).toHaveText('Leave exercises');
+  await page.getByTestId('exercise-leave').click();
+  await expect(locked).toBeHidden();
+  for (const id of [
+    'commit',
+    'mode-control',
+    'curve-closed',
+    'count-knots',
+    'add-knot',
+    'export-svg',
+  ])
+    await expect(page.getByTestId(id), id).toBeEnabled();
+  await page.getByTestId('commit').click();
+  // Kept: the move the question showed is now the "before" (the student's own choice now).
+  await expect
+    .poll(async () => (await points(page, 'ctrl-before-')).get(7)![1])
+    .toBeCloseTo(hidden[1], 6);
+});
+
+// Issue 25 §3: a phone. The ring is held above the finger, a guess within 12 screen pixels counts
+// (20 % of |ΔQ₇| is a few pixels there), Reveal without a move says so, and Next brings the figure
+// and the next question into view together (at once under reduced motion).
+test('on a phone: the ring above the finger, the 12 px floor, “move the ring first”, Next shows figure and question', async ({
+  browser,
+}) => {
+  test.setTimeout(90_000);
+  const { context, page } = await phonePage(browser);
+  await page.emulateMedia({ reducedMotion: 'reduce' });
+  const touch = await finger(page);
+  await openSet(page, '#exercise=basics');
+  // Reveal before moving the ring: a sentence, no grade.
+  await page.getByTestId('exercise-reveal').tap();
+  await expect(page.getByTestId('exercise-alert')).toHaveText(
+    'Move the ring to your guess first: drag it, or focus it and use the arrow keys.',
+  );
+  await expect(page.getByTestId('exercise-verdict')).toHaveCount(0);
+  await expect(page.getByTestId('exercise-score')).toHaveAttribute('data-total', '0');
+
+  const marker = page.getByTestId('exercise-answer');
+  await marker.scrollIntoViewIfNeeded();
+  const truth = await centre(page.getByTestId('ctrl-after-7'));
+  const ring = () => centre(page.locator('.ks-guess-ring'));
+  const [x, y] = await ring();
+  // The first touch lifts the ring above the finger (44 px), so the finger does not hide it.
+  await touch('touchStart', x, y);
+  const lifted = await ring();
+  expect(lifted[0]).toBeCloseTo(x, 0);
+  expect(y - lifted[1]).toBeGreaterThan(40);
+  expect(y - lifted[1]).toBeLessThan(48);
+  // Place it 9 px right of the true Q₇′: the finger 44 px below that, in steps.
+  const target: Pt = [truth[0] + 9, truth[1]];
+  for (let i = 1; i <= 8; i++)
+    await touch('touchMove', x + ((target[0] - x) * i) / 8, y + ((target[1] + 44 - y) * i) / 8);
+  await touch('touchEnd', target[0], target[1] + 44);
+  const placed = await ring();
+  expect(Math.hypot(placed[0] - target[0], placed[1] - target[1])).toBeLessThan(1.5);
+  await page.getByTestId('exercise-reveal').tap();
+  const error = page.getByTestId('exercise-error');
+  // More than 20 % of the move off, but within 12 px on this screen: right.
+  expect(Number(await error.getAttribute('data-relative'))).toBeGreaterThan(0.2);
+  await expect(page.getByTestId('exercise-verdict')).toHaveAttribute('data-correct', 'true');
+
+  // Scroll away, then Next: the figure and the question come into view together.
+  await page.evaluate(() => window.scrollTo(0, document.documentElement.scrollHeight));
+  await page.getByTestId('exercise-next').tap();
+  await expect(page.getByTestId('exercise')).toContainText('question 2 of 6');
+  const view = await page.evaluate(() => {
+    const r = (s: string) => document.querySelector(s)!.getBoundingClientRect();
+    const fig = r('[data-testid="figure"]');
+    const ask = r('.ks-exercise-ask');
+    const reveal = r('[data-testid="exercise-reveal"]');
+    return {
+      h: innerHeight,
+      fig: [fig.top, fig.bottom],
+      ask: [ask.top, ask.bottom],
+      reveal: [reveal.top, reveal.bottom],
+    };
+  });
+  expect(view.fig[0]).toBeGreaterThanOrEqual(-1);
+  expect(view.fig[1]).toBeLessThanOrEqual(view.h + 1);
+  expect(view.ask[0]).toBeGreaterThanOrEqual(0);
+  expect(view.ask[1]).toBeLessThanOrEqual(view.h);
+  await context.close();
+});
+
+/** Answers whatever question is open (any answer) and goes on to the next. */
+async function skip(page: Page): Promise<void> {
+  const ask = (await page.locator('.ks-exercise-ask').textContent()) ?? '';
+  if (ask.includes('control point Q') && ask.includes('go?')) {
+    await page.getByTestId('exercise-focus-guess').click();
+    await page.keyboard.press('ArrowRight');
+  } else if (ask.includes('sign')) await page.getByTestId('exercise-sign-plus').click();
+  else await page.getByTestId('exercise-answer').fill('1');
+  await page.getByTestId('exercise-reveal').click();
+  await page.getByTestId('exercise-next').click();
+}
+
+// Issue 25 §4: the segment question numbers the segments on the figure (Pᵢ → Pᵢ₊₁ is segment i),
+// every one alike, while it is open; a tap on a number answers; gone once revealed.
+for (const set of ['basics', 'closed'])
+  test(`${set}: the segment question numbers the segments on the figure while it is open`, async ({
+    page,
+  }) => {
+    test.setTimeout(90_000);
+    await page.setViewportSize({ width: 1280, height: 800 });
+    await openSet(page, `#exercise=${set}`);
+    const numbers = page.locator('[data-testid^="segment-number-"]');
+    await expect(numbers).toHaveCount(0);
+    for (let i = 0; i < 6; i++) {
+      const ask = (await page.locator('.ks-exercise-ask').textContent()) ?? '';
+      if (ask.includes('first segment')) break;
+      await skip(page);
+    }
+    await expect(page.locator('.ks-exercise-ask')).toContainText(
+      'Segment i runs from knot Pᵢ to Pᵢ₊₁',
+    );
+    const range = (await page.locator('label[for="ks-exercise-input"]').textContent())!;
+    const [, first, last] = /\((\d+) to (\d+)\)/.exec(range)!.map(Number);
+    const texts = await numbers.allTextContents();
+    expect(texts).toEqual(Array.from({ length: last! - first! + 1 }, (_, j) => String(first! + j)));
+    // All alike: the same size and look (none marks the answer).
+    const looks = await numbers.evaluateAll((gs) =>
+      gs.map((g) => {
+        const c = g.querySelector('circle')!;
+        return `${c.getAttribute('r')} ${getComputedStyle(c).fill} ${getComputedStyle(g).opacity}`;
+      }),
+    );
+    expect(new Set(looks).size).toBe(1);
+    // A tap (click) on one fills the answer field.
+    await page.getByTestId(`segment-number-${first! + 1}`).click();
+    await expect(page.getByTestId('exercise-answer')).toHaveValue(String(first! + 1));
+    await page.getByTestId('exercise-reveal').click();
+    await expect(page.getByTestId('exercise-verdict')).toBeVisible();
+    await expect(numbers).toHaveCount(0);
+  });
