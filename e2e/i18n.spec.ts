@@ -21,7 +21,8 @@ const ENGLISH = [
   ...Object.values(CONTROLS).filter(
     (v): v is string => typeof v === 'string' && v !== CONTROLS.compare,
   ),
-  ...Object.values(LEGEND),
+  ...Object.values(LEGEND).filter((v): v is string => typeof v === 'string'),
+  LEGEND.qLabel([]),
   FIGURE.title,
   TABLES.empty,
   TABLES.noPaper,

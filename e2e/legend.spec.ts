@@ -110,3 +110,16 @@ test('the Layers menu hides polygons, bands and the before-curve, and Save SVG l
   expect(svg).not.toMatch(/stroke-width="0\.8"/);
   expect(svg).toMatch(/stroke-width="1\.2"/);
 });
+
+test('the legend says "Q₀ = Q₁: two in one place" only where the figure draws them as one', async ({
+  page,
+}) => {
+  const qEntry = page.getByTestId('legend').locator('li > span', { hasText: 'control point Qᵢ' });
+  await page.goto('/#preset=fig2');
+  await expect(qEntry).toHaveText(/\(Q₀ = Q₁, Q₁₂ = Q₁₁: two in one place\)$/);
+  // Natural ends: Q₀ = 2Q₁ − Q₂ is not Q₁; the switch takes the words away.
+  await page.getByTestId('end').selectOption('natural');
+  await expect(qEntry).toHaveText('control point Qᵢ, row i of Table 1');
+  await page.goto('/#preset=fig3');
+  await expect(qEntry).toHaveText('control point Qᵢ, row i of Table 1');
+});

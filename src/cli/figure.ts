@@ -2,6 +2,7 @@ import { Window } from 'happy-dom';
 import { tablesCsv } from '../formats/csv.ts';
 import { parseLink } from '../formats/link.ts';
 import { stateToJson } from '../formats/stateFile.ts';
+import { doubledEnds } from '../model/doubledEnds.ts';
 import { buildModel } from '../model/model.ts';
 import type { AppState } from '../model/state.ts';
 import { exportSvg } from '../view/export/svg.ts';
@@ -48,10 +49,16 @@ export function figureSvg(
     win.document.body.append(box);
     const figure = new Figure(box as unknown as HTMLElement, NO_HANDLERS);
     figure.resize(width);
-    figure.render(buildModel(state), null, { arrows: false, labels: true });
+    const model = buildModel(state);
+    figure.render(model, null, { arrows: false, labels: true });
     return exportSvg(figure.element, state, {
       styles: 'table',
-      ...(key.legend ? { legend: legendEntries(), caption: key.caption ?? '' } : {}),
+      ...(key.legend
+        ? {
+            legend: legendEntries(undefined, 'none', doubledEnds(model)),
+            caption: key.caption ?? '',
+          }
+        : {}),
     });
   } finally {
     void win.happyDOM.close();

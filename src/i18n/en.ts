@@ -130,7 +130,9 @@ export const en = {
     knot: 'knot: a point on the curve (drag me)',
     ghost: 'moved knot’s old place, ΔP',
     coincide: '× under + (✱): a control point that moved less than a pixel',
-    qLabel: 'control point Qᵢ, row i of Table 1 (Q₀ = Q₁: two in one place)',
+    /** `same`: the pairs of control points drawn as one ([[0, 1], [12, 11]]), none: no words. */
+    qLabel: (same: readonly (readonly [number, number])[]) =>
+      `control point Qᵢ, row i of Table 1${same.length ? ` (${same.map(([a, b]) => `Q${subscript(a)} = Q${subscript(b)}`).join(', ')}: two in one place)` : ''}`,
     influence: 'how far it moved per unit ΔP: |mᵢ| for control points (+), Dᵢ for segments (band)',
     crBefore: 'Catmull–Rom, before',
     crAfter: 'Catmull–Rom, after',
@@ -169,7 +171,7 @@ export const en = {
     /** Near an open end: the paper's end copy moved too. */
     /** Near an open end under natural or not-a-knot ends: the end point follows from its row. */
     controlEndOther: (end: End, copy: number, factor: string, k: number, amount: string | null) =>
-      `Q${subscript(copy)} follows from the ${END_NAMES[end]} end condition, so it moved ${factor.replace('-', '−')} × ΔQ${amount === null ? '' : `; knot P${subscript(k)} moved ${amount} of ΔQ, not 4/6`}.`,
+      `Q${subscript(copy)} follows from the ${END_NAMES[end]} end condition, so it moved ${factor} × ΔQ${amount === null ? '' : `; knot P${subscript(k)} moved ${amount} of ΔQ, not 4/6`}.`,
     controlEnd: (copy: number, k: number, amount: string) =>
       `Q${subscript(copy)} = Q${subscript(k)} (the paper’s end condition), so Q${subscript(copy)} moved with it and knot P${subscript(k)} moved ${amount} of ΔQ, not 4/6.`,
   },

@@ -28,6 +28,14 @@ export const END_NAMES: Record<End, string> = {
   'not-a-knot': 'not-a-knot',
 };
 
+/**
+ * 日本語の文中の英字の語：日本語の文字と接する側に空白を置く（「は not-a-knot の」、
+ * 「自然端（natural）の」はそのまま）。
+ */
+export function spaced(word: string): string {
+  return `${/^[A-Za-z]/.test(word) ? ' ' : ''}${word}${/[A-Za-z]$/.test(word) ? ' ' : ''}`;
+}
+
 /** mode・end・compare の誤りの文（リンク、ファイル、要素で共通）。 */
 export const choice: Messages['link']['choice'] = {
   bad: (key, got, known) =>
@@ -225,7 +233,8 @@ export const ja: Messages = {
     knot: '節点：曲線が通る点（ドラッグできます）',
     ghost: '移動節点の元の位置、ΔP',
     coincide: '+ の下に ×（✱）：移動が 1 px 未満の制御点',
-    qLabel: '制御点 Qᵢ、表1 の i 行（Q₀ = Q₁：同じ位置の2点）',
+    qLabel: (same) =>
+      `制御点 Qᵢ、表1 の i 行${same.length ? `（${same.map(([a, b]) => `Q${subscript(a)} = Q${subscript(b)}`).join('、')}：同じ位置の2点）` : ''}`,
     influence: 'ΔP の単位量あたりの移動量：制御点（+）は |mᵢ|、曲線セグメント（帯）は Dᵢ',
     crBefore: 'Catmull–Rom 曲線（移動前）',
     crAfter: 'Catmull–Rom 曲線（移動後）',
@@ -249,12 +258,12 @@ export const ja: Messages = {
     controlMoving: (k) =>
       `制御点 Q${subscript(k)} を移動中です。ドラッグを終えると移動の結果を表示します。`,
     controlMoved: (k, changed, total, knotChanged) =>
-      `Q${subscript(k)} を動かすと ${total} 個のセグメントのうち ${changed} 個が変わりました。節点 P${subscript(k)} を同じだけ動かすと${knotChanged === total ? `${total} 個すべて` : `${total} 個のうち ${knotChanged} 個`}が変わり`,
+      `Q${subscript(k)} を動かすと ${total} 個のセグメントのうち ${changed} 個が変わりました。節点 P${subscript(k)} を同じだけ動かすと ${knotChanged === total ? `${total} 個すべて` : `${total} 個のうち ${knotChanged} 個`}が変わり`,
     controlAway: (away, percent) => `、${away} 番目に離れたセグメントは ${percent} 動きます。`,
     controlStop: 'ます。',
     controlKnots: (knots, amounts) => `節点 ${knots} は ΔQ の ${amounts} 倍動きました。`,
     controlEndOther: (end, copy, factor, k, amount) =>
-      `Q${subscript(copy)} は${END_NAMES[end]}の端点条件から決まるため、ΔQ の ${factor.replace('-', '−')} 倍動きました${amount === null ? '' : `。節点 P${subscript(k)} は 4/6 ではなく ΔQ の ${amount} 倍動きました`}。`,
+      `Q${subscript(copy)} は${spaced(END_NAMES[end])}の端点条件から決まるため、ΔQ の ${factor} 倍動きました${amount === null ? '' : `。節点 P${subscript(k)} は 4/6 ではなく ΔQ の ${amount} 倍動きました`}。`,
     controlEnd: (copy, k, amount) =>
       `論文の端の条件 Q${subscript(copy)} = Q${subscript(k)} により Q${subscript(copy)} も一緒に動き、節点 P${subscript(k)} は 4/6 ではなく ΔQ の ${amount} 倍動きました。`,
   },
@@ -275,7 +284,7 @@ export const ja: Messages = {
     closedNeeds: (min) =>
       `閉曲線には少なくとも ${min} 個の節点が必要です。先に節点を追加してください。`,
     endNeeds: (end, min) =>
-      `${END_NAMES[end]}の端点条件には少なくとも ${min} 個の節点が必要です。先に節点を追加してください。`,
+      `${spaced(END_NAMES[end]).trimStart()}の端点条件には少なくとも ${min} 個の節点が必要です。先に節点を追加してください。`,
     endSet: (end) => `端点条件：${END_NAMES[end]}。`,
     countRange: (min, max) => `節点数は ${min} から ${max} までの整数で指定してください。`,
     atMost: (max) => `節点は ${max} 個までです。`,

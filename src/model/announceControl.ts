@@ -2,15 +2,16 @@ import { subscript } from '../i18n/en.ts';
 import { en, type Messages } from '../i18n/index.ts';
 import { joinSentences } from '../i18n/lang.ts';
 import type { Model } from './model.ts';
+import { fixedText } from './numberText.ts';
 
-const percent = (v: number) => `${(v * 100).toFixed(1)} %`;
+const percent = (v: number) => `${fixedText(v * 100, 1)} %`;
 
 /**
  * Control mode's words, for the live region and the caption under the figure:
  * "Moving Q₄ changed 4 of 10 segments; moving knot P₄ as far as it just moved changes all 10, the
- * third one away by 3.7 %." The segments counted are the exact D_i that are not 0; the knots'
- * amounts are measured from the figure's knots before and after; the knot move's D_i are
- * segmentDifferences of P_k, as a fraction of its own move.
+ * third one away by 3.9 %." (Fig. 2, Q₄ moved; README quotes it). The segments counted are the
+ * exact D_i that are not 0; the knots' amounts are measured from the figure's knots before and
+ * after; the knot move's D_i are segmentDifferences of P_k, as a fraction of its own move.
  */
 export function describeControlMove(
   model: Model,
@@ -52,7 +53,7 @@ export function describeControlMove(
     first,
     S.controlKnots(
       slots.map((j) => `P${subscript(j + model.first)}`).join(', '),
-      slots.map((j) => amount(j).toFixed(3)).join(', '),
+      slots.map((j) => fixedText(amount(j), 3)).join(', '),
     ),
   ];
   // Near an open end the paper's copy Q_0 = Q_1 (or Q_n = Q_{n−1}) moved with Q_k; under
@@ -60,13 +61,17 @@ export function describeControlMove(
   if (model.curve === 'open' && model.end === 'paper') {
     const copy = c.m[0] !== 0 ? 0 : c.m[model.n] !== 0 ? model.n : -1;
     if (copy >= 0 && (k === 1 || k === model.n - 1))
-      parts.push(S.controlEnd(copy, k, amount(k - model.first).toFixed(3)));
+      parts.push(S.controlEnd(copy, k, fixedText(amount(k - model.first), 3)));
   } else if (model.curve === 'open') {
+    // Natural: Q_0 = 2Q_1 − Q_2 moves 2ΔQ (k = 1) or −ΔQ (k = 2); not-a-knot:
+    // Q_0 = 4Q_1 − 6Q_2 + 4Q_3 − Q_4 moves 4, −6, 4, −1 × ΔQ (k = 1 … 4); mirrored at Q_n.
     const mine = amount(k - model.first);
-    const odd = Math.abs(mine - 4 / 6) > 1e-9 ? mine.toFixed(3) : null;
+    let odd = Math.abs(mine - 4 / 6) > 1e-9 ? fixedText(mine, 3) : null;
     for (const copy of [0, model.n])
-      if (c.m[copy] !== 0)
-        parts.push(S.controlEndOther(model.end, copy, c.m[copy]!.toFixed(3), k, odd));
+      if (c.m[copy] !== 0) {
+        parts.push(S.controlEndOther(model.end, copy, fixedText(c.m[copy]!, 3), k, odd));
+        odd = null; // said once, when both ends move (a short curve)
+      }
   }
   return joinSentences(parts);
 }

@@ -176,7 +176,16 @@ const SAMPLES: Record<string, unknown[][]> = {
   'announce.controlEnd': [[0, 1, '0.833']],
   'announce.controlEndOther': [
     ['natural', 0, '2.000', 1, '1.000'],
-    ['not-a-knot', 12, '-6.000', 10, null],
+    ['not-a-knot', 12, '−6.000', 10, null],
+  ],
+  'legend.qLabel': [
+    [[]],
+    [
+      [
+        [0, 1],
+        [12, 11],
+      ],
+    ],
   ],
   'figure.control': [[4, '1.00', '−2.50']],
   'controller.keptControl': [[4, '2', '−1.5']],
@@ -283,8 +292,15 @@ const SAMPLES: Record<string, unknown[][]> = {
     ['closed', 11, 6],
   ],
   'teach.why.assumedK': [[6]],
-  'teach.why.s1Mk': [['1.732049', '1.732051', '−1.6e−6']],
-  'teach.why.s1Move': [['14.00', '24.25']],
+  'teach.why.s1Mk': [
+    ['1.732049', '1.732051', '−1.6e−6', false],
+    ['1.267949', '1.267949', '−3.0e−9', true],
+  ],
+  'teach.why.s1Move': [
+    ['14.00', '24.25', null],
+    ['14.00', '14.00', { end: 'natural', mk: '1.000000' }],
+    ['14.00', '8.71', { end: 'not-a-knot', mk: '0.622008' }],
+  ],
   'teach.why.matrixCaption': [[12, 6]],
   'teach.why.matrixTooBig': [[20, 12]],
   'teach.why.stage': [
@@ -295,10 +311,12 @@ const SAMPLES: Record<string, unknown[][]> = {
   'teach.why.hereCol': [[12]],
   'teach.why.closedCol': [[12]],
   'teach.why.s4Here': [['1.732051']],
-  'teach.why.s2Why': [['1.28e−3', '13.9']],
+  'teach.why.s2Why': [['1.28e−3', '3.43e−4', '13.9']],
   'teach.why.s4Open': [
-    [12, 6, true],
-    [12, 3, false],
+    [12, 6, 'middle', '0'],
+    [12, 5, 'nearly', '0.11'],
+    [12, 2, 'lopsided', '6.8'],
+    [12, 1, 'none', '0'],
   ],
   'teach.influence.mapLabel': [
     ['open', 11],
@@ -311,6 +329,19 @@ const SAMPLES: Record<string, unknown[][]> = {
   ],
   'teach.influence.full': [[143, '1.8e−6']],
   'teach.influence.zeros': [[12, 3600]],
+  'teach.influence.exactZeros': [
+    [20, 143, 'natural', [1, 11]],
+    [16, 143, 'not-a-knot', [2, 10]],
+    [1, 2, 'natural', [1]],
+  ],
+  'teach.influence.others': [['2.4e−6']],
+  'teach.influence.readout': [
+    [3, 8, '0.1243', null],
+    [2, 1, '0', 'exact'],
+    [1, 12, '0', 'underflow'],
+  ],
+  'teach.influence.profileTitle': [[6]],
+  'teach.influence.profileLabel': [[6, 0, 12]],
   'teach.influence.band': [[6, '−0.2679', '−0.2679']],
   'teach.influence.endsOpen': [
     [[1, '1.268'], [11, '1.268'], 6, '1.732'],
@@ -321,8 +352,11 @@ const SAMPLES: Record<string, unknown[][]> = {
   'teach.influence.window': [[470, 529, 470, 529, 1000]],
   'teach.influence.legend': [['√3'], ['5.43']],
   'teach.influence.live': [
-    [6, 'm₆ = 1.732', 6],
-    [1, 'm₁ = 1.268', 0],
+    [6, 'm₆ = 1.732', 6, [0, '0.001751']],
+    [4, 'm₄ = 1.723', 6, [0, '1.723']],
+    [1, 'm₁ = 1.268', 0, null],
+    [2, 'm₂ = 1', 1, [11, '0']],
+    [2, 'm₂ = 1', 3, [11, '0']],
   ],
   'teach.decay.factor': [[1], [10], [100]],
   'teach.decay.percent': [['14'], ['0.27']],

@@ -1,4 +1,7 @@
+import { readFileSync } from 'node:fs';
+import path from 'node:path';
 import { describe, expect, it } from 'vitest';
+import { en, subscript } from '../../src/i18n/en.ts';
 import { ja } from '../../src/i18n/ja.ts';
 import { describeMove } from '../../src/model/announce.ts';
 import { buildModel } from '../../src/model/model.ts';
@@ -81,5 +84,78 @@ describe('describeMove under not-a-knot ends', () => {
       }),
     );
     expect(text).not.toMatch(/Infinity|NaN/);
+  });
+});
+
+describe('control mode’s words under every end (issue 25 §16, §18)', () => {
+  const at = (end: 'paper' | 'natural' | 'not-a-knot', k: number, lang = en.announce) =>
+    describeMove(buildModel({ ...fig2(k, [2, 0]), end }), lang);
+
+  it('writes every number with U+2212, never a hyphen: not-a-knot Q₂ moves P₁ by −0.833 beside Q₀’s −6.000', () => {
+    const text = at('not-a-knot', 2);
+    expect(text).toContain('The knots P₁, P₂, P₃ moved −0.833, 0.667, 0.167 of ΔQ.');
+    expect(text).toContain('so it moved −6.000 × ΔQ');
+    for (const end of ['paper', 'natural', 'not-a-knot'] as const)
+      for (let k = 1; k <= 11; k++) {
+        expect(at(end, k), `${end} Q${k}`).not.toMatch(/-\d/);
+        expect(at(end, k, ja.announce), `${end} Q${k}`).not.toMatch(/-\d/);
+      }
+  });
+
+  it('says what Q₀ did and how many segments changed, as the README’s table has it', () => {
+    // The oracle: the end rows (Q₀ = Q₁; 2Q₁ − Q₂; 4Q₁ − 6Q₂ + 4Q₃ − Q₄) and the segments i = 1 … 10
+    // that hold a control point that moved (segment i uses Q_{i−1} … Q_{i+2}).
+    const rows: Record<string, number[]> = {
+      paper: [1],
+      natural: [2, -1],
+      'not-a-knot': [4, -6, 4, -1],
+    };
+    const readme = readFileSync(path.resolve(import.meta.dirname, '../../README.md'), 'utf8');
+    for (const end of ['paper', 'natural', 'not-a-knot'] as const)
+      for (let k = 1; k <= 6; k++) {
+        const q0 = rows[end][k - 1] ?? 0;
+        const moved = new Set([k, ...(q0 !== 0 ? [0] : [])]);
+        let changed = 0;
+        for (let i = 1; i <= 10; i++)
+          if ([i - 1, i, i + 1, i + 2].some((j) => moved.has(j))) changed++;
+        const text = at(end, k);
+        expect(text, `${end} Q${k}`).toContain(
+          `Moving Q${subscript(k)} changed ${changed} of 10 segments`,
+        );
+        if (end !== 'paper' && q0 !== 0)
+          expect(text, `${end} Q${k}`).toContain(
+            `so it moved ${q0.toFixed(3).replace('-', '\u2212')} × ΔQ`,
+          );
+        if (q0 === 0) expect(text, `${end} Q${k}`).not.toMatch(/Q₀/);
+      }
+    // Not-a-knot: Q₄ changes five, "exactly four" from Q₅ on.
+    expect(at('not-a-knot', 4)).toContain('Moving Q₄ changed 5 of 10 segments');
+    expect(at('not-a-knot', 5)).toContain('Moving Q₅ changed 4 of 10 segments');
+    expect(readme).toContain('Q₄: 1–5 (five); four from Q₅ on');
+    expect(readme).toContain('4, −6, 4, −1 for Q₁…Q₄');
+    expect(readme).toContain('2 for Q₁, −1 for Q₂');
+  });
+
+  it('the sentence the README and the code’s comment quote is what Fig. 2 says', () => {
+    const text = describeMove(buildModel(fig2(4, [0, 6])));
+    const quote =
+      'Moving Q₄ changed 4 of 10 segments; moving knot P₄ as far as it just moved changes all 10, the third one away by 3.9 %.';
+    expect(text).toContain(quote);
+    const readme = readFileSync(path.resolve(import.meta.dirname, '../../README.md'), 'utf8');
+    expect(readme.replace(/\s+/g, ' ')).toContain(quote);
+    const source = readFileSync(
+      path.resolve(import.meta.dirname, '../../src/model/announceControl.ts'),
+      'utf8',
+    );
+    expect(source.replace(/\s*\*\s*/g, ' ')).toContain(quote);
+  });
+
+  it('spaces Japanese around numbers and Latin words: 「動かすと 10 個」「は not-a-knot の」', () => {
+    const text = at('not-a-knot', 2, ja.announce);
+    expect(text).toContain('同じだけ動かすと 10 個すべて');
+    expect(text).toContain('Q₀ は not-a-knot の端点条件から');
+    expect(text).not.toMatch(/[ぁ-んァ-ヶ一-龯]not-a-knot|not-a-knot[ぁ-んァ-ヶ一-龯]/);
+    expect(text).not.toMatch(/[ぁ-んァ-ヶ一-龯]\d/);
+    expect(at('natural', 1, ja.announce)).toContain('Q₀ は自然端（natural）の端点条件から');
   });
 });

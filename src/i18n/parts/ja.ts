@@ -1,5 +1,5 @@
 import { subscript } from '../en.ts';
-import { choice, curveName, END_NAMES, erratum, setting } from '../ja.ts';
+import { choice, curveName, END_NAMES, erratum, setting, spaced } from '../ja.ts';
 import type { PartMessages } from './en.ts';
 
 // The Japanese strings of the parts in chunks (./en.ts has the English ones and the shape).
@@ -53,7 +53,7 @@ export const jaParts: PartMessages = {
       '開曲線の端では、d3 は最初の節点の前に2番目の節点があるもの（P₀ = P₂）として Catmull–Rom 曲線を描きます。最後の端も同様です。',
     nNote: (curve, n, end = 'paper') =>
       curve === 'open'
-        ? `n\u00a0=\u00a0${n} は論文の記号：制御点は Q₀ … Q${subscript(n)}（${end === 'paper' ? `端点条件で Q₀ = Q₁、Q${subscript(n)} = Q${subscript(n - 1)}` : `Q₀ と Q${subscript(n)} は${END_NAMES[end]}の端点条件から`}）、節点は P₁ … P${subscript(n - 1)} の n − 1 個です。`
+        ? `n\u00a0=\u00a0${n} は論文の記号：制御点は Q₀ … Q${subscript(n)}（${end === 'paper' ? `端点条件で Q₀ = Q₁、Q${subscript(n)} = Q${subscript(n - 1)}` : `Q₀ と Q${subscript(n)} は${spaced(END_NAMES[end])}の端点条件から`}）、節点は P₁ … P${subscript(n - 1)} の n − 1 個です。`
         : `n\u00a0=\u00a0${n} は論文の記号：制御点は Q₀ … Q${subscript(n)}、節点は P₀ … P${subscript(n)} の n + 1 個です。`,
   },
 

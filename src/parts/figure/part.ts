@@ -1,3 +1,4 @@
+import { doubledEnds } from '../../model/doubledEnds.ts';
 import { compareOf } from '../../model/state.ts';
 import { Figure } from '../../view/figure/figure.ts';
 import { fitViewButton } from '../../view/figure/zoom.ts';
@@ -51,6 +52,7 @@ export const createFigurePart: PartFactory = (host, slots) => {
       const compare = compareOf(c.state);
       const { layers, arrows } = host.display;
       legend?.setCompare(compare);
+      legend?.setSame(doubledEnds(c.model));
       figure.render(c.model, c.selected, {
         compare,
         arrows,

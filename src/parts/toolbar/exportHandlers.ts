@@ -2,6 +2,7 @@ import { tablesCsv } from '../../formats/csv.ts';
 import { parseStateJson, stateToJson } from '../../formats/stateFile.ts';
 import type { Messages, PartMessages } from '../../i18n/index.ts';
 import type { Controller } from '../../model/controller.ts';
+import { doubledEnds } from '../../model/doubledEnds.ts';
 import { unsolvable } from '../../model/model.ts';
 import type { AppState } from '../../model/state.ts';
 import { compareOf } from '../../model/state.ts';
@@ -30,7 +31,11 @@ export function exportHandlers(
     figure.fitted((el) =>
       exportSvg(el, controller.state, {
         strings: parts.exportSvg,
-        legend: legendEntries(strings.legend, compareOf(controller.state)),
+        legend: legendEntries(
+          strings.legend,
+          compareOf(controller.state),
+          doubledEnds(controller.model),
+        ),
         caption,
       }),
     );

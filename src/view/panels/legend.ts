@@ -46,6 +46,9 @@ function item(doc: Document, entry: LegendSwatch, testid: string): HTMLLIElement
 export class Legend {
   private readonly list: HTMLUListElement;
   private compared: Compare = 'none';
+  /** The Qᵢ entry's words, and the pairs of control points they name as one. */
+  private readonly qText: HTMLSpanElement | null;
+  private same = '';
 
   /** Builds the key into `container`, its words from `strings` (English by default). */
   constructor(
@@ -58,9 +61,23 @@ export class Legend {
       .attr('class', 'ks-figure-legend')
       .attr('data-testid', 'legend');
     const data = legendEntries(strings);
-    ul.node()!.append(...data.swatches.map((entry, j) => item(doc, entry, `legend-item-${j}`)));
+    const items = data.swatches.map((entry, j) => item(doc, entry, `legend-item-${j}`));
+    ul.node()!.append(...items);
+    const q = data.swatches.findIndex((entry) => entry.id === 'q-label');
+    this.qText = items[q]?.querySelector('span') ?? null;
     this.classes(ul, data.classes);
     this.list = ul.node()!;
+  }
+
+  /**
+   * Names the control points the figure draws as one in the Qᵢ entry ("Q₀ = Q₁: two in one
+   * place"), only those that are (model/doubledEnds.ts): none under natural or not-a-knot ends.
+   */
+  setSame(pairs: readonly (readonly [number, number])[]): void {
+    const same = pairs.join(';');
+    if (same === this.same || !this.qText) return;
+    this.same = same;
+    this.qText.textContent = this.strings.qLabel(pairs);
   }
 
   /** The encoding's key: one column per class, its + and band over its range. */

@@ -15,6 +15,8 @@ export type LegendShape = [
 export interface LegendSwatch {
   shapes: LegendShape[];
   label: string;
+  /** The entry whose words follow the figure (the Qᵢ labels'), for the panel to rewrite. */
+  id?: 'q-label';
 }
 
 /** What the figure's key says: the panel (legend.ts) and the exports (export/legendSvg.ts) draw this. */
@@ -118,11 +120,13 @@ export function compareSwatches(
 /**
  * The figure's key in one language: line styles, the paper's marks, what × and + in one place
  * mean, the Qᵢ labels, and the encoding's classes; one source for the legend panel and the saved
- * figures. With `compare` on, the comparison curve's entries follow the B-spline's two.
+ * figures. With `compare` on, the comparison curve's entries follow the B-spline's two; `same`
+ * are the control points the figure draws as one (doubledEnds), named in the Qᵢ entry only then.
  */
 export function legendEntries(
   strings: Messages['legend'] = en.legend,
   compare: Compare = 'none',
+  same: readonly (readonly [number, number])[] = [],
 ): LegendData {
   const S = strings;
   const at = 'translate(17,9)';
@@ -145,7 +149,8 @@ export function legendEntries(
       },
       {
         shapes: [['text', { class: 'ks-q-label', x: 17, y: 13, 'text-anchor': 'middle' }, 'Qᵢ']],
-        label: S.qLabel,
+        label: S.qLabel(same),
+        id: 'q-label',
       },
       { shapes: [['circle', { class: 'ks-knot-dot', cx: 17, cy: 9, r: 5 }]], label: S.knot },
       { shapes: [['circle', { class: 'ks-ghost', cx: 17, cy: 9, r: 5 }]], label: S.ghost },

@@ -1,6 +1,7 @@
 // @vitest-environment happy-dom
 import { describe, expect, it } from 'vitest';
 import { en, ja } from '../../../src/i18n/all.ts';
+import { doubledEnds } from '../../../src/model/doubledEnds.ts';
 import { buildModel } from '../../../src/model/model.ts';
 import { presetState } from '../../../src/model/presets.ts';
 import { exportSvg } from '../../../src/view/export/svg.ts';
@@ -54,5 +55,50 @@ describe('the Catmull–Rom entries of the key', () => {
     expect(dashes).toEqual(['10 3 2 3', '1 4']);
     const off = exportSvg(figure.element, state, { legend: plain });
     expect(off).not.toContain(en.legend.crBefore);
+  });
+});
+
+describe('the Qᵢ entry of the key (issue 25 §13)', () => {
+  /** The words of the Qᵢ entry (its swatch is an SVG text "Qᵢ" of its own). */
+  const qText = (box: HTMLElement) =>
+    [...box.querySelectorAll('li > span')].find((span) =>
+      span.textContent!.startsWith('control point Qᵢ'),
+    )!.textContent!;
+
+  it('says "Q₀ = Q₁: two in one place" only where the control points are one: the paper’s open ends', () => {
+    for (const [over, said] of [
+      [{}, true],
+      [{ end: 'natural' as const }, false],
+      [{ end: 'not-a-knot' as const }, false],
+      [{ preset: 'fig3' }, false],
+    ] as const) {
+      const { preset = 'fig2', ...rest } = over as { preset?: string };
+      const model = buildModel({ ...presetState(preset)!, ...rest });
+      const pairs = doubledEnds(model);
+      // The oracle: the control points themselves, before and after.
+      const at = (c: Float64Array, i: number) => `${c[2 * i]},${c[2 * i + 1]}`;
+      const same = (a: number, b: number) =>
+        at(model.controlBefore, a) === at(model.controlBefore, b) &&
+        at(model.controlAfter, a) === at(model.controlAfter, b);
+      expect(same(0, 1), `${preset} ${JSON.stringify(rest)}`).toBe(said);
+      expect(pairs.length > 0).toBe(said);
+      const box = document.createElement('div');
+      const legend = new Legend(box, en.legend);
+      legend.setSame(pairs);
+      expect(qText(box).includes('two in one place'), preset).toBe(said);
+      expect(qText(box).includes('Q₀ = Q₁'), preset).toBe(said);
+      if (said) expect(qText(box)).toContain('(Q₀ = Q₁, Q₁₂ = Q₁₁: two in one place)');
+      // The saved figure's key says the same.
+      const entry = legendEntries(en.legend, 'none', pairs).swatches.find(
+        (s) => s.id === 'q-label',
+      )!;
+      expect(entry.label).toBe(qText(box));
+      // And back: a switch to natural ends takes the words away.
+      legend.setSame([]);
+      expect(qText(box)).toBe('control point Qᵢ, row i of Table 1');
+    }
+    const box = document.createElement('div');
+    new Legend(box, ja.legend).setSame([[0, 1]]);
+    expect(box.textContent).toContain('（Q₀ = Q₁：同じ位置の2点）');
   });
 });
