@@ -1,5 +1,6 @@
 import AxeBuilder from '@axe-core/playwright';
 import { expect, type Page, test } from '@playwright/test';
+import { influenceCellColour } from '../src/parts/influence/influenceScale.ts';
 import { shiftMultipliers } from '../src/spline/index.ts';
 import { phonePage } from './helpers.ts';
 
@@ -92,15 +93,61 @@ test.describe('the influence matrix', () => {
       () => document.documentElement.scrollWidth - document.documentElement.clientWidth,
     );
     expect(overflow).toBeLessThanOrEqual(0);
-    // Readable: cells and labels no smaller than at 60 knots on a desktop.
+    // Readable: cells a finger's 24 px on a phone, labels no smaller than at 60 knots on a desktop.
     const box = (await target.boundingBox())!;
-    expect(box.width).toBeGreaterThanOrEqual(10);
+    expect(box.width).toBeGreaterThanOrEqual(24);
+    expect(box.height).toBeGreaterThanOrEqual(24);
+    // The tap reads the cell under the map.
+    await expect(page.getByTestId('cell-readout')).toHaveAttribute('data-k', '9');
+    await expect(page.getByTestId('cell-readout')).toHaveAttribute('data-i', '9');
+    // Wider than its box, the map scrolls inside a visible border, not the page.
+    const frame = await page.locator('.ks-influence-box').evaluate((e) => {
+      const s = getComputedStyle(e);
+      return {
+        border: s.borderTopWidth,
+        overflow: s.overflowX,
+        scroll: e.scrollWidth - e.clientWidth,
+      };
+    });
+    expect(frame.border).toBe('1px');
+    expect(frame.overflow).toBe('auto');
+    expect(frame.scroll).toBeGreaterThanOrEqual(0);
     const label = await page
       .locator('.ks-influence-axis text')
       .first()
       .evaluate((e) => Number.parseFloat(getComputedStyle(e).fontSize));
     expect(label).toBeGreaterThanOrEqual(11);
     await context.close();
+  });
+
+  test('reads a cell’s value: pointed at with the mouse, and by ← → on the focused map', async ({
+    page,
+  }) => {
+    await page.goto('/#preset=fig2');
+    await expect(page.getByTestId('influence-map')).toBeVisible();
+    const readout = page.getByTestId('cell-readout');
+    await expect(readout).toHaveText('Cell P₆, Q₆: m₆ = 1.732, so ΔQ₆ = 1.732 ΔP₆.');
+    await page.getByTestId('influence-4-7').hover();
+    const m = shiftMultipliers(12, 4, 'open');
+    await expect(readout).toHaveAttribute('data-value', String(m[7]));
+    await expect(readout).toContainText('Cell P₄, Q₇: m₇ = ');
+    // Pointing reads, it does not select: the figure still has knot 6.
+    expect(await figureSelected(page)).toEqual([6]);
+    await page.mouse.move(0, 0);
+    await expect(readout).toHaveAttribute('data-k', '6');
+    const map = page.getByTestId('influence-map');
+    await map.focus();
+    await page.keyboard.press('ArrowRight');
+    await expect(readout).toHaveText('Cell P₆, Q₇: m₇ = −0.4641, so ΔQ₇ = −0.4641 ΔP₆.');
+    await page.keyboard.press('ArrowDown');
+    await expect.poll(() => figureSelected(page)).toEqual([7]);
+    await expect(readout).toHaveAttribute('data-i', '7');
+    // The row's plot follows: |m_i| of row P₇ on a log axis.
+    await expect(page.getByTestId('influence-profile')).toHaveAttribute('data-k', '7');
+    await expect(page.getByTestId('profile-7')).toHaveAttribute(
+      'data-value',
+      String(shiftMultipliers(12, 7, 'open')[7]),
+    );
   });
 
   test('the 1000-knot preset shows the 60 × 60 window around k and says which', async ({
@@ -129,12 +176,22 @@ test.describe('the influence matrix', () => {
     for (let i = 0; i <= 12; i++) expect(await cell(page, 1, i)).toBe(m[i]);
     await expect(page.getByTestId('influence-caption')).toContainText('P₁ moves its Q₁ by 1,');
     // The colour scale reaches the largest |m| (natural: m₀ = 2.27 on row P₁), named in its legend.
-    await expect(page.getByTestId('influence-legend')).toHaveAttribute('aria-label', /… 2\.27\)$/);
+    await expect(page.getByTestId('influence-legend')).toHaveAttribute(
+      'aria-label',
+      /… 2\.27, its largest here\)$/,
+    );
     // Not-a-knot: m₀ = −5.43 on row P₂ is the darkest red (RdBu at 0), the legend says 5.43.
     await page.goto('/#preset=fig2&end=not-a-knot');
     expect(await cell(page, 2, 0)).toBeCloseTo(-5.4291, 4);
-    await expect(page.getByTestId('influence-2-0')).toHaveAttribute('fill', 'rgb(103, 0, 31)');
-    await expect(page.getByTestId('influence-legend')).toHaveAttribute('aria-label', /… 5\.43\)$/);
+    // The deepest red: m₀ is the top of the scale (influenceCellColour(−top, top)).
+    await expect(page.getByTestId('influence-2-0')).toHaveAttribute(
+      'fill',
+      influenceCellColour(-1, 1),
+    );
+    await expect(page.getByTestId('influence-legend')).toHaveAttribute(
+      'aria-label',
+      /… 5\.43, its largest here\)$/,
+    );
   });
 
   for (const [name, width, height] of [

@@ -10,13 +10,13 @@ import {
 } from '../spline/index.ts';
 import type { FormulaName } from './formulas.ts';
 import {
-  ABOUT,
   about,
   aboutSqrt3,
   END_CASES,
   endDistance,
   FOUR_PERCENT,
   overshoots,
+  symmetryGap,
 } from './rules.ts';
 
 /** The sentence templates of one language: `enParts.findings` or its twin. */
@@ -125,18 +125,13 @@ function symmetry(curve: Curve, n: number, k: number, m: Float64Array, S: Findin
   // Closed: cyclic, every Q has a partner across k. Open: Q_1 … Q_{n−1}, as Q_0 and Q_n are copies.
   const at = (i: number) => m[curve === 'closed' ? (i + count) % count : i]!;
   const reach = curve === 'closed' ? Math.floor(count / 2) : Math.min(k - 1, n - 1 - k);
-  let asym = 0;
-  let worst = 1;
-  for (let i = 1; i <= reach; i++) {
-    const gap = Math.abs(at(k - i) - at(k + i));
-    if (gap > asym) [asym, worst] = [gap, i];
-  }
+  // The stated rule for "nearly" (rules.ts, also the why panel's step 4): the largest gap is
+  // within ABOUT of m_k.
+  const { asym, worst, asymPct, nearly: near } = symmetryGap(at, k, reach);
   const middle = curve === 'open' && 2 * k === n;
   const exact = curve === 'closed' || middle;
-  // The stated rule for "nearly": the largest gap is within ABOUT of m_k. Near an open end it is
-  // not (k = 2: m_1 = −0.340 against m_3 = −0.455), because Q_0 = Q_1 holds the near side back.
-  const asymPct = (asym / m[k]!) * 100;
-  const nearly = exact || asymPct <= ABOUT * 100;
+  // With no pairs (k next to an open end) nothing is asymmetric: the formula stays the nearly one.
+  const nearly = exact || near || reach === 0;
   const s = S.symmetry;
   const sentence =
     curve === 'closed'

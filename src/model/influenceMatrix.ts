@@ -1,3 +1,4 @@
+import { pinnedMultiplier } from '../spline/ends.ts';
 import { type Curve, type End, knotRange, shiftMultipliers } from '../spline/index.ts';
 import { indexRun } from '../spline/moveKnot.ts';
 import { multiplierAt } from '../spline/multiplierAt.ts';
@@ -98,12 +99,30 @@ export function cellOf(m: InfluenceMatrix, k: number, i: number): number {
   return m.values[(k - m.rows[0]) * m.width + i - m.cols[0]]!;
 }
 
+/**
+ * Why cell (k, i) is 0, or null when it is not: 'exact' where the end condition makes it so (a
+ * pinned column, natural Q_1 = P_1 or not-a-knot Q_2 = (8P_2 − P_1 − P_3)/6 and their mirrors, on
+ * the row of a knot the pin does not use), else 'underflow' (a value too small for a double).
+ */
+export function zeroKind(m: InfluenceMatrix, k: number, i: number): 'exact' | 'underflow' | null {
+  if (cellOf(m, k, i) !== 0) return null;
+  return m.curve === 'open' && pinnedMultiplier(m.n, k, i, m.end) === 0 ? 'exact' : 'underflow';
+}
+
 /** What the caption says, computed from the shown cells. */
 export interface InfluenceSummary {
-  /** Cells shown, and how many of them are exactly zero (a full inverse: none). */
+  /** Cells shown, and how many of them are 0 (a full inverse with the paper's ends: none). */
   cells: number;
   zeros: number;
-  /** The smallest |m_i| shown. */
+  /**
+   * Of the zeros, those the end condition makes: cells of a pinned column (natural Q_1 = P_1,
+   * not-a-knot Q_2 = (8P_2 − P_1 − P_3)/6, and their mirrors) on a row of a knot the pin does not
+   * use — exact zeros, not rounding. The rest (`zeros − exact`) are values too small for a double.
+   */
+  exact: number;
+  /** The pinned columns shown that hold those exact zeros, ascending. */
+  pinned: number[];
+  /** The smallest non-zero |m_i| shown. */
   smallest: number;
   /** The row the ratio and the diagonal are read from. */
   row: number;
@@ -119,11 +138,22 @@ export interface InfluenceSummary {
 export function influenceSummary(m: InfluenceMatrix, row: number): InfluenceSummary {
   const k = Math.max(m.rows[0], Math.min(m.rows[1], row));
   let zeros = 0;
+  let exact = 0;
+  const pinned = new Set<number>();
   let smallest = Number.POSITIVE_INFINITY;
-  for (const v of m.values) {
-    if (v === 0) zeros++;
-    smallest = Math.min(smallest, Math.abs(v));
-  }
+  for (let r = m.rows[0]; r <= m.rows[1]; r++)
+    for (let i = m.cols[0]; i <= m.cols[1]; i++) {
+      const v = cellOf(m, r, i);
+      if (v !== 0) {
+        smallest = Math.min(smallest, Math.abs(v));
+        continue;
+      }
+      zeros++;
+      if (zeroKind(m, r, i) === 'exact') {
+        exact++;
+        pinned.add(i);
+      }
+    }
   const diagonal = cellOf(m, k, k);
   // Towards the longer side of the row: an end row's outer neighbour is its copy (Q_0 = Q_1).
   const next = k - m.cols[0] > m.cols[1] - k ? k - 1 : k + 1;
@@ -137,10 +167,34 @@ export function influenceSummary(m: InfluenceMatrix, row: number): InfluenceSumm
   return {
     cells: m.values.length,
     zeros,
+    exact,
+    pinned: [...pinned].sort((a, b) => a - b),
     smallest,
     row: k,
     diagonal,
     ratio: cellOf(m, k, next) / diagonal,
     ends,
   };
+}
+
+/** What the live line reads of one row: the cells near the diagonal and the rest in one number. */
+export interface RowReadout {
+  /** The cells read out, [i, m_i], i ascending (k ± reach, inside the window). */
+  shown: [number, number][];
+  /** How many of the row's shown cells are not read out. */
+  more: number;
+  /** The largest |m_i| among those, and its column (null when there are none). */
+  largest: [number, number] | null;
+}
+
+/** Row k's cells k − reach … k + reach, and the largest of the others in size (not signed). */
+export function rowReadout(m: InfluenceMatrix, k: number, reach: number): RowReadout {
+  const shown: [number, number][] = [];
+  let largest: [number, number] | null = null;
+  for (let i = m.cols[0]; i <= m.cols[1]; i++) {
+    const v = cellOf(m, k, i);
+    if (Math.abs(i - k) <= reach) shown.push([i, v]);
+    else if (largest === null || Math.abs(v) > Math.abs(largest[1])) largest = [i, v];
+  }
+  return { shown, more: m.width - shown.length, largest };
 }

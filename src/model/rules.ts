@@ -45,3 +45,32 @@ export function overshoots(d: number): boolean {
 
 /** The paper's "below about 4 %" three segments away (Sec. 4), as a bound on D. */
 export const FOUR_PERCENT = 0.04;
+
+/** How far a move is from symmetric about k: the largest gap of a pair m_{k−j}, m_{k+j}. */
+export interface SymmetryGap {
+  /** Pairs compared: j = 1 … reach (0: no knot has a partner across k). */
+  reach: number;
+  /** The largest |m_{k−j} − m_{k+j}|, and the j where it is (1 with no pairs). */
+  asym: number;
+  worst: number;
+  /** That gap as a percentage of m_k. */
+  asymPct: number;
+  /** "Nearly symmetric": the gap is within ABOUT of m_k (the findings' rule; false with no pairs). */
+  nearly: boolean;
+}
+
+/**
+ * The symmetry rule of the findings panel, for any multipliers `at(i)` (wrapped by the caller on
+ * a closed curve) and pairs j = 1 … reach: near an open end it fails (k = 2: m_1 = −0.340
+ * against m_3 = −0.455), because Q_0 = Q_1 holds the near side back.
+ */
+export function symmetryGap(at: (i: number) => number, k: number, reach: number): SymmetryGap {
+  let asym = 0;
+  let worst = 1;
+  for (let j = 1; j <= reach; j++) {
+    const gap = Math.abs(at(k - j) - at(k + j));
+    if (gap > asym) [asym, worst] = [gap, j];
+  }
+  const asymPct = (asym / at(k)) * 100;
+  return { reach, asym, worst, asymPct, nearly: reach > 0 && asymPct <= ABOUT * 100 };
+}

@@ -1,10 +1,11 @@
 import { SQRT3 } from '../spline/constants.ts';
-import type { Curve } from '../spline/indexing.ts';
+import type { Curve, End } from '../spline/indexing.ts';
 import { multiplierAt } from '../spline/multiplierAt.ts';
 import { openCentre, openCentreLimit } from '../spline/multipliers.ts';
 import { paperMultipliers } from '../spline/paper.ts';
 import { linearSystem } from '../spline/scheme.ts';
 import type { Model } from './model.ts';
+import { type SymmetryGap, symmetryGap } from './rules.ts';
 
 /** How many steps the "Why √3 and 2 − √3?" panel has (the link's step=1…WHY_STEPS). */
 export const WHY_STEPS = 4;
@@ -52,6 +53,9 @@ export interface WhyNumbers {
   assumedK: boolean;
   /** True when the curve's own end condition is not the paper's (the steps use the paper's). */
   otherEnds: boolean;
+  /** The curve's own end condition, and its own m_k (under `otherEnds` not the steps' `mk`). */
+  end: End;
+  ownMk: number;
   /** Step 1: ratios going away from k on both sides, m_k, and m_k's long-curve limit at this k. */
   ratios: WhyRatio[];
   mk: number;
@@ -72,8 +76,19 @@ export interface WhyNumbers {
   /** Step 4: m_{k±j} of a closed curve of this n and k (this one, if closed); R_1 … R_6. */
   closedPairs: WhyPair[];
   openPairs: WhyPair[] | null;
+  /**
+   * Step 4, an open curve: how far its pairs are from symmetric, over every pair (not only the
+   * five shown), by the findings' rule (rules.ts): what its sentence says.
+   */
+  openSymmetry: SymmetryGap | null;
   R: number[];
 }
+
+/**
+ * Pairs step 4 compares at most: beyond 600 steps from k the paper ends' |m_i| < 1.8 · 0.27^600
+ * underflows to 0, so no gap further out can be the largest; a 100,000-knot curve stays cheap.
+ */
+const SYMMETRY_REACH = 600;
 
 /** b_i, i = 1 … count: b_1 = 1, b_2 = 5, b_i = 4b_{i−1} − b_{i−2} (Appendix 1; 1, 5, 19, 71, …). */
 export function bSequence(count: number): number[] {
@@ -222,6 +237,8 @@ export function whyNumbers(model: Model): WhyNumbers {
     k,
     assumedK,
     otherEnds: model.end !== 'paper',
+    end: model.end,
+    ownMk: model.end === 'paper' ? m(k) : multiplierAt(n, k, k, curve, model.end),
     ratios: ratiosOf(m, n, k, curve, 4),
     mk: m(k),
     mkLimit: curve === 'open' ? openCentreLimit(Math.min(k, n - k)) : SQRT3,
@@ -241,6 +258,8 @@ export function whyNumbers(model: Model): WhyNumbers {
         : null,
     closedPairs: pairs(closed, n, k, 'closed', 5),
     openPairs: curve === 'open' ? pairs(m, n, k, 'open', 5) : null,
+    openSymmetry:
+      curve === 'open' ? symmetryGap(m, k, Math.min(k - 1, n - 1 - k, SYMMETRY_REACH)) : null,
     R: closedR(6),
   };
 }

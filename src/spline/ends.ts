@@ -63,6 +63,20 @@ function pinned(end: End, j: number, k: number): number {
   return k === j ? 4 / 3 : k === j - 1 || k === j + 1 ? -1 / 6 : 0;
 }
 
+/**
+ * The exact m_i of a column the end condition pins (natural Q_1 = P_1, not-a-knot
+ * Q_2 = (8P_2 − P_1 − P_3)/6, and their mirrors Q_{n−1}, Q_{n−2}) for a unit move of knot k, or
+ * null when column i is not pinned. Outside the pin's own knots it is exactly 0: not a value too
+ * small to represent but a zero of the end condition (the influence matrix's caption counts them).
+ */
+export function pinnedMultiplier(n: number, k: number, i: number, end: End): number | null {
+  if (end === 'paper') return null;
+  const a = inset(end);
+  if (i === a) return pinned(end, a, k);
+  if (i === n - a) return pinned(end, n - a, k);
+  return null;
+}
+
 /** m_i for a ≤ i ≤ b, from the closed forms above. */
 function inside(end: End, a: number, b: number, k: number, i: number): number {
   const w = 1 - rpow(2 * (b - a));

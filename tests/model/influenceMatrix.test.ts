@@ -6,6 +6,8 @@ import {
   influenceMatrix,
   influenceSummary,
   influenceWindow,
+  rowReadout,
+  zeroKind,
 } from '../../src/model/influenceMatrix.ts';
 import {
   type Curve,
@@ -225,5 +227,65 @@ describe('the caption’s numbers', () => {
     const s = influenceSummary(influenceMatrix(11, 'closed', 'paper', 6), 6);
     expect(s.ends).toBeNull();
     expect(s.diagonal).toBeCloseTo(1.732051, 6);
+  });
+});
+
+describe('the zeros, said truly (issue 25 §9)', () => {
+  it('are the end condition’s, exact: natural 20 of 143 (columns Q₁, Q₁₁), not-a-knot 16 (Q₂, Q₁₀), the paper’s none', () => {
+    for (const [end, zeros, pinned] of [
+      ['paper', 0, []],
+      ['natural', 20, [1, 11]],
+      ['not-a-knot', 16, [2, 10]],
+    ] as const) {
+      const m = influenceMatrix(12, 'open', end, 6);
+      const s = influenceSummary(m, 6);
+      expect(s.zeros, end).toBe(zeros);
+      expect(s.exact, end).toBe(zeros); // every zero is the end condition's, none rounding
+      expect(s.pinned, end).toEqual(pinned);
+      // The oracle: the dense solve puts exactly these cells at 0 (to its rounding), all others not.
+      for (let k = 1; k <= 11; k++)
+        for (let i = 0; i <= 12; i++) {
+          const dense = denseRow(12, k, 'open', end)(i);
+          const kind = zeroKind(m, k, i);
+          if (kind === 'exact') expect(Math.abs(dense), `${end} P${k} Q${i}`).toBeLessThan(1e-14);
+          else expect(Math.abs(dense), `${end} P${k} Q${i}`).toBeGreaterThan(1e-9);
+          expect(kind === null, `${end} P${k} Q${i}`).toBe(cellOf(m, k, i) !== 0);
+        }
+      // The smallest |m| is that of the non-zero cells.
+      const nonZero = [...m.values].filter((v) => v !== 0).map(Math.abs);
+      expect(s.smallest).toBe(Math.min(...nonZero));
+    }
+  });
+
+  it('are counted apart when a value is only too small for a double (a window far out)', () => {
+    // A hand-made window: one cell underflowed to 0 in an open paper-end matrix.
+    const m = influenceMatrix(12, 'open', 'paper', 6);
+    const values = Float64Array.from(m.values);
+    values[0] = 0;
+    const s = influenceSummary({ ...m, values }, 6);
+    expect([s.zeros, s.exact]).toEqual([1, 0]);
+    expect(zeroKind({ ...m, values }, 1, 0)).toBe('underflow');
+  });
+});
+
+describe('the live line’s hidden cells (issue 25 §10)', () => {
+  it('gives the largest in size, not "each smaller": not-a-knot n = 12, row P₄ hides m₀ = −m₄', () => {
+    const m = influenceMatrix(12, 'open', 'not-a-knot', 6);
+    const r = rowReadout(m, 4, 3);
+    expect(r.shown.map(([i]) => i)).toEqual([1, 2, 3, 4, 5, 6, 7]);
+    expect(r.more).toBe(6);
+    const dense = denseRow(12, 4, 'open', 'not-a-knot');
+    expect(r.largest![0]).toBe(0);
+    expect(r.largest![1]).toBeCloseTo(dense(0), 12);
+    expect(r.largest![1]).toBeCloseTo(-1.7231, 4);
+    expect(Math.abs(r.largest![1])).toBeCloseTo(Math.abs(dense(4)), 12); // m₀ = −m₄
+    // Larger in size than most shown cells: "each smaller in size" would be false.
+    expect(r.shown.filter(([, v]) => Math.abs(v) < Math.abs(r.largest![1])).length).toBeGreaterThan(
+      4,
+    );
+    // Every hidden cell is at most the largest.
+    for (let i = 0; i <= 12; i++)
+      if (Math.abs(i - 4) > 3)
+        expect(Math.abs(dense(i))).toBeLessThanOrEqual(Math.abs(r.largest![1]) + 1e-12);
   });
 });

@@ -1,4 +1,5 @@
 import { describe, expect, it, vi } from 'vitest';
+import { findings } from '../../src/model/findings.ts';
 import { buildModel } from '../../src/model/model.ts';
 import { presetState } from '../../src/model/presets.ts';
 import type { AppState } from '../../src/model/state.ts';
@@ -229,6 +230,40 @@ describe('whyNumbers of the current curve', () => {
     const w = whyNumbers(buildModel(state({ end: 'natural' })));
     expect(w.otherEnds).toBe(true);
     expect(w.mk).toBeCloseTo(denseMultipliers(12, 6, 'paper')![6]!, 12);
+  });
+
+  it('…and carries the curve’s own m_k beside it, for the move line (natural m₁ = 1, not 1.268)', () => {
+    for (const end of ['natural', 'not-a-knot'] as const) {
+      const w = whyNumbers(buildModel(state({ end, k: 1 })));
+      expect(w.end).toBe(end);
+      expect(w.mk).toBeCloseTo(denseMultipliers(12, 1, 'paper')![1]!, 12);
+      expect(w.ownMk).toBeCloseTo(denseMultipliers(12, 1, end)![1]!, 12);
+    }
+    expect(whyNumbers(buildModel(state({ end: 'natural', k: 1 }))).ownMk).toBeCloseTo(1, 12);
+    const paper = whyNumbers(buildModel(state({ k: 1 })));
+    expect(paper.ownMk).toBe(paper.mk);
+  });
+
+  it('step 4 measures an open curve’s pairs over all of them, by the findings’ rule: k = 2 is 6.8 % off, k = 1 has none', () => {
+    for (let k = 1; k <= 11; k++) {
+      const w = whyNumbers(buildModel(state({ k })));
+      const g = w.openSymmetry!;
+      const dense = denseMultipliers(12, k, 'paper')!;
+      const reach = Math.min(k - 1, 11 - k);
+      let gap = 0;
+      for (let j = 1; j <= reach; j++) gap = Math.max(gap, Math.abs(dense[k - j]! - dense[k + j]!));
+      expect(g.reach, `k=${k}`).toBe(reach);
+      expect(g.asymPct, `k=${k}`).toBeCloseTo((gap / dense[k]!) * 100, 9);
+      // The findings panel's words for the same curve: "not nearly" exactly where this says so.
+      const sym = findings('open', 12, k)[1]!;
+      if (reach > 0 && 2 * k !== 12)
+        expect(g.nearly, `k=${k}`).toBe(!sym.sentences.join(' ').includes('not nearly'));
+    }
+    const k2 = whyNumbers(buildModel(state({ k: 2 }))).openSymmetry!;
+    expect(k2.asymPct).toBeCloseTo(6.8, 1);
+    expect(k2.nearly).toBe(false);
+    expect(whyNumbers(buildModel(state({ k: 1 }))).openSymmetry!.reach).toBe(0);
+    expect(whyNumbers(buildModel(state({ preset: 'fig3' }))).openSymmetry).toBeNull();
   });
 
   it('step 3 on a closed curve: the exact column is the open system’s exact solve (a dense solve)', () => {

@@ -2,7 +2,16 @@
 // figure, the exercises): page only, like the share dialog's, so the element does not carry them.
 // One block per part, each its own const, so the parts can grow apart.
 import type { End } from '../../spline/index.ts';
-import { subscript } from '../en.ts';
+import { END_NAMES, subscript } from '../en.ts';
+
+/** A column an end condition pins, as its equation: natural Q₁ = P₁, not-a-knot Q₂ = (8P₂ − P₁ − P₃)/6. */
+export function pinText(end: End, i: number): string {
+  const [q, p] = [`Q${subscript(i)}`, (j: number) => `P${subscript(j)}`];
+  return end === 'natural' ? `${q} = ${p(i)}` : `${q} = (8${p(i)} − ${p(i - 1)} − ${p(i + 1)})/6`;
+}
+
+/** What step 4 says of an open curve's pairs m_{k±j}. */
+export type SymmetryKind = 'middle' | 'none' | 'nearly' | 'lopsided';
 
 /** The "Why √3 and 2 − √3?" panel (src/view/teach/whyPanel.ts). */
 const why = {
@@ -30,16 +39,18 @@ const why = {
     'Row i of the system reads ΔQᵢ₋₁ + 4ΔQᵢ + ΔQᵢ₊₁ = 6ΔPᵢ, and only ΔPₖ is not zero. So away from k:',
   s1Try: 'Try a geometric sequence ΔQᵢ = rⁱ. Dividing by rⁱ⁻¹ leaves a quadratic:',
   s1Root:
-    'Its roots multiply to 1: one grows, one decays. Far from k only the decaying one can be there, r = √3 − 2 ≈ −0.268: each step away shrinks |ΔQ| to about 0.268 and flips its sign.',
+    'Its roots multiply to 1: one grows, one decays. Far from k only the decaying one can be there, r = √3 − 2 ≈ −0.268: each step away shrinks |ΔQ| to about 0.268 times what it was and flips its sign.',
   s1Centre: 'On a long curve ΔQₖ₊ⱼ = ΔQₖ₋ⱼ = mₖ rʲ, so row k reads mₖr + 4mₖ + mₖr = 6:',
   s1Ratios: 'This curve’s ratios, going away from k, against r = √3 − 2:',
   ratioCol: 'mᵢ / mᵢ∓₁',
   vsR: 'minus r',
   indexCol: 'i / i ∓ 1',
-  s1Mk: (mk: string, limit: string, diff: string) =>
-    `This curve: mₖ = ${mk}; √3 = 1.7320508…; the long-curve value at this k is ${limit} (difference ${diff}).`,
-  s1Move: (dp: string, dq: string) =>
-    `Your move: |ΔPₖ| = ${dp}, so Qₖ moved |ΔQₖ| = mₖ |ΔPₖ| = ${dq}.`,
+  /** `paperEnds`: the curve has other ends, and these are the paper ends' numbers (said so). */
+  s1Mk: (mk: string, limit: string, diff: string, paperEnds: boolean) =>
+    `${paperEnds ? 'With the paper’s ends (Q₀ = Q₁), this n and k' : 'This curve'}: mₖ = ${mk}; √3 = 1.7320508…; the long-curve value at this k is ${limit} (difference ${diff}).`,
+  /** `own`: under another end condition, the curve's own end and mₖ, which the move used. */
+  s1Move: (dp: string, dq: string, own: { end: End; mk: string } | null) =>
+    `Your move: |ΔPₖ| = ${dp}, so Qₖ moved |ΔQₖ| = mₖ |ΔPₖ| = ${dq}${own ? `, with this curve’s own ${END_NAMES[own.end]} ends, whose mₖ is ${own.mk}` : ''}.`,
   // Step 2
   s2Intro:
     'A finite open curve has ends: the system over Q₁ … Qₙ₋₁ has 5 in its two corners (Q₀ = Q₁, Qₙ = Qₙ₋₁). Gaussian elimination, row by row, leaves these pivots (eqs. (4), (5)):',
@@ -50,8 +61,9 @@ const why = {
   footnoteCaption: 'Relative error of bᵢ₋₁/bᵢ against 2 − √3',
   ratioB: 'bᵢ₋₁ / bᵢ',
   relError: 'relative error',
-  s2Why: (err4: string, fold: string) =>
-    `At row 4 bᵢ₋₁/bᵢ is already within ${err4} of 2 − √3, and the error shrinks ${fold}-fold per row (by (2 + √3)²), so the paper takes every pivot from row 4 on as 2 + √3 (and the last as 3 + √3). That is why it treats k = 1, 2, 3 apart.`,
+  /** `err4`: the relative error at row 4, `dist4` its distance |b₃/b₄ − (2 − √3)|. */
+  s2Why: (err4: string, dist4: string, fold: string) =>
+    `At row 4 bᵢ₋₁/bᵢ is already within ${dist4} of 2 − √3 (a relative error of ${err4}), and the error shrinks ${fold}-fold per row (by (2 + √3)²), so the paper takes every pivot from row 4 on as 2 + √3 (and the last as 3 + √3). That is why it treats k = 1, 2, 3 apart.`,
   pivotsCaption: 'This curve’s pivots',
   pivotCol: 'a′ᵢᵢ',
   paperCol: 'the paper takes',
@@ -107,8 +119,20 @@ const why = {
   closedCol: (n: number) => `closed, n = ${n}`,
   openCol: 'this open curve',
   s4Here: (mk: string) => `This closed curve: mₖ = ${mk}.`,
-  s4Open: (n: number, k: number, middle: boolean) =>
-    `${middle ? 'This curve is open, and k is its middle knot: there the ends pull alike, so it is symmetric too.' : 'This curve is open: its pairs differ a little, as its two ends are not the same distance from k.'} A closed curve with n = ${n} and k = ${k} gives the closed columns, symmetric for every k.`,
+  /**
+   * An open curve's pairs: `middle` (2k = n, exact), `none` (k next to an end: no pairs),
+   * `nearly` or `lopsided` by the findings' rule, `pct` the largest gap as a percentage of mₖ.
+   */
+  s4Open: (n: number, k: number, kind: SymmetryKind, pct: string) =>
+    `${
+      kind === 'middle'
+        ? 'This curve is open, and k is its middle knot: there the ends pull alike, so it is symmetric too.'
+        : kind === 'none'
+          ? `This curve is open and P${subscript(k)} is next to its end: on that side there is only Q${subscript(2 * k < n ? 0 : n)}, the copy of Q${subscript(k)} (Q₀ = Q₁, Qₙ = Qₙ₋₁), so there is no pair to compare.`
+          : kind === 'nearly'
+            ? `This curve is open: its pairs differ by at most ${pct} % of mₖ, nearly symmetric, as its two ends are not the same distance from k.`
+            : `This curve is open: its pairs differ by up to ${pct} % of mₖ, not nearly symmetric, as its nearer end holds that side back.`
+    } A closed curve with n = ${n} and k = ${k} gives the closed columns, symmetric for every k.`,
   fig3: 'Show the paper’s Fig. 3 (closed)',
 };
 
@@ -118,15 +142,25 @@ const why = {
 const influence = {
   title: 'The influence matrix',
   intro:
-    'Row k is a unit move of knot Pₖ, column i is control point Qᵢ, and each cell is its multiplier mᵢ (ΔQᵢ = mᵢ ΔPₖ) for the curve shown. Click or tap a row to select that knot; on the focused map ↑ and ↓ go from row to row, Home and End to the first and last.',
+    'Row k is a unit move of knot Pₖ, column i is control point Qᵢ, and each cell is its multiplier mᵢ (ΔQᵢ = mᵢ ΔPₖ) for the curve shown. Click or tap a row to select that knot; on the focused map ↑ and ↓ go from row to row, Home and End to the first and last, ← and → along the row. Point at a cell or tap it to read its value under the map; the plot under the colour bar draws the selected row.',
   mapLabel: (curve: 'open' | 'closed', knots: number) =>
     `Influence matrix of the ${curve} curve with ${knots} knots: rows are knots, columns control points`,
   row: (k: number, moved: boolean, selected: boolean) =>
     `Row P${subscript(k)}${moved ? ', the moved knot' : ''}${selected ? ', selected' : ''}`,
   full: (cells: number, smallest: string) =>
     `None of the ${cells} cells is zero (the smallest |mᵢ| is ${smallest}): the inverse is full, so every knot moves every control point.`,
-  zeros: (zeros: number, cells: number) =>
-    `${zeros} of the ${cells} cells are zero to double precision (too far from the knot to be represented).`,
+  /**
+   * `exact` cells are zeros of the end condition, not rounding: it sets each column of `pinned`
+   * (natural Q₁ = P₁, not-a-knot Q₂ = (8P₂ − P₁ − P₃)/6, and their mirrors) from its own knots.
+   */
+  exactZeros: (exact: number, cells: number, end: End, pinned: number[]) =>
+    `${exact} of the ${cells} cells are exactly zero, not rounded: the ${END_NAMES[end]} end condition makes ${pinned.map((i) => pinText(end, i)).join(' and ')}, so no other knot moves ${pinned.map((i) => `Q${subscript(i)}`).join(' or ')}.`,
+  /** `count` cells are 0 only because their value is too small for a double. */
+  zeros: (count: number, cells: number) =>
+    `${count} of the ${cells} cells are zero to double precision (too far from the knot to be represented).`,
+  /** After the zeros: every other cell is not zero. */
+  others: (smallest: string) =>
+    `Every other cell is non-zero (the smallest |mᵢ| is ${smallest}): apart from those, every knot moves every control point.`,
   band: (k: number, ratio: string, r: string) =>
     `Along row P${subscript(k)} one step away from the diagonal multiplies m by ${ratio} (r = √3 − 2 = ${r}): a band that decays exponentially.`,
   endsOpen: (
@@ -147,11 +181,27 @@ const influence = {
   window: (r0: number, r1: number, c0: number, c1: number, knots: number) =>
     `A long curve (${knots} knots): shown are the rows P${subscript(r0)} … P${subscript(r1)} and the columns Q${subscript(c0)} … Q${subscript(c1)} around the selected knot.`,
   legend: (top: string) =>
-    `mᵢ: blue positive, red negative; the darker, the larger |mᵢ| (log scale, 10⁻⁶ … ${top})`,
-  live: (k: number, cells: string, more: number) =>
-    `Row P${subscript(k)}: ${cells}${more > 0 ? `; ${more} more cells, each smaller in size` : ''}.`,
+    `mᵢ: blue positive, red negative, grey exactly 0; the darker, the larger |mᵢ| (log scale, 10⁻⁴ … ${top}, its largest here)`,
+  /** `largest`: the largest |mᵢ| of the `more` cells not read out, and its column. */
+  live: (k: number, cells: string, more: number, largest: [number, string] | null) =>
+    `Row P${subscript(k)}: ${cells}${more > 0 && largest ? `; ${more} more ${more === 1 ? 'cell' : 'cells'}, ${largest[1] === '0' ? `${more === 1 ? 'zero' : 'all zero'}` : `the largest in size |m${subscript(largest[0])}| = ${largest[1]}`}` : ''}.`,
   separator: ', ',
   none: 'No knot is selected: click or tap a row to read its multipliers here.',
+  /** One cell's value; `zero`: an exact zero of the end condition, or one too small for a double. */
+  readout: (k: number, i: number, value: string, zero: 'exact' | 'underflow' | null) =>
+    `Cell P${subscript(k)}, Q${subscript(i)}: m${subscript(i)} = ${value}${
+      zero === 'exact'
+        ? ` exactly, by the end condition: P${subscript(k)} does not move Q${subscript(i)}`
+        : zero === 'underflow'
+          ? ' to double precision (too small to represent)'
+          : `, so ΔQ${subscript(i)} = ${value} ΔP${subscript(k)}`
+    }.`,
+  readoutHint: 'Point at a cell, tap it, or use ← and → on the focused map to read its value here.',
+  profileTitle: (k: number) =>
+    `Row P${subscript(k)} as a plot: |mᵢ| on a log scale against i (▲ positive, ▼ negative, ○ exactly 0)`,
+  profileLabel: (k: number, from: number, to: number) =>
+    `Plot of row P${subscript(k)}: |mᵢ| on a log scale for i = ${from} … ${to}`,
+  profileAxis: 'i',
 };
 
 // ----------------------------------------------------------------------------------------------

@@ -1,6 +1,7 @@
 // The teaching parts' strings in Japanese (keys: ./en.ts). One block per part, as there.
 import { subscript } from '../en.ts';
-import type { TeachMessages } from './en.ts';
+import { END_NAMES, spaced } from '../ja.ts';
+import { pinText, type TeachMessages } from './en.ts';
 
 type T = TeachMessages;
 
@@ -34,10 +35,10 @@ const why: T['why'] = {
   ratioCol: 'mᵢ / mᵢ∓₁ の比',
   vsR: '比 − r',
   indexCol: '番号 i / i ∓ 1',
-  s1Mk: (mk: string, limit: string, diff: string) =>
-    `この曲線では mₖ = ${mk}。√3 = 1.7320508… で、この k での長い曲線の値は ${limit}（差 ${diff}）。`,
-  s1Move: (dp: string, dq: string) =>
-    `あなたの移動量は |ΔPₖ| = ${dp} なので、Qₖ は |ΔQₖ| = mₖ |ΔPₖ| = ${dq} 動きました。`,
+  s1Mk: (mk, limit, diff, paperEnds) =>
+    `${paperEnds ? '論文の端点条件（Q₀ = Q₁）で同じ n と k の場合は' : 'この曲線では'} mₖ = ${mk}。√3 = 1.7320508… で、この k での長い曲線の値は ${limit}（差 ${diff}）。`,
+  s1Move: (dp, dq, own) =>
+    `あなたの移動量は |ΔPₖ| = ${dp} なので、Qₖ は |ΔQₖ| = mₖ |ΔPₖ| = ${dq} 動きました${own ? `（この曲線自身の${spaced(END_NAMES[own.end])}の端点条件での mₖ = ${own.mk} による）` : ''}。`,
   s2Intro:
     '有限の開曲線には端があり、Q₁ … Qₙ₋₁ についての連立方程式は両隅が 5 になります（Q₀ = Q₁、Qₙ = Qₙ₋₁）。Gauss の消去法で1行ずつ消去すると、対角項は次のとおりです（式(4)、(5)）。',
   s2B: 'ここで b₁ = 1、b₂ = 5 であり',
@@ -46,8 +47,8 @@ const why: T['why'] = {
   footnoteCaption: 'bᵢ₋₁/bᵢ の 2 − √3 に対する相対誤差',
   ratioB: 'bᵢ₋₁ / bᵢ の値',
   relError: '相対誤差',
-  s2Why: (err4: string, fold: string) =>
-    `第4行で bᵢ₋₁/bᵢ はすでに 2 − √3 との相対誤差が ${err4} で、誤差は1行ごとに ${fold} 分の1（(2 + √3)² 分の1）に減ります。そこで論文は第4行以降の対角項をすべて 2 + √3（最後の行は 3 + √3）とみなします。k = 1、2、3 を別に扱うのはこのためです。`,
+  s2Why: (err4, dist4, fold) =>
+    `第4行で bᵢ₋₁/bᵢ はすでに 2 − √3 との差が ${dist4}（相対誤差 ${err4}）で、誤差は1行ごとに ${fold} 分の1（(2 + √3)² 分の1）に減ります。そこで論文は第4行以降の対角項をすべて 2 + √3（最後の行は 3 + √3）とみなします。k = 1、2、3 を別に扱うのはこのためです。`,
   pivotsCaption: 'この曲線の対角項',
   pivotCol: '対角項 a′ᵢᵢ',
   paperCol: '論文のみなし値',
@@ -100,8 +101,16 @@ const why: T['why'] = {
   closedCol: (n: number) => `閉曲線（n = ${n}）`,
   openCol: 'この開曲線',
   s4Here: (mk: string) => `この閉曲線では mₖ = ${mk}。`,
-  s4Open: (n: number, k: number, middle: boolean) =>
-    `${middle ? 'この曲線は開曲線ですが、k が中央の節点なので両端の影響が等しく、やはり対称です。' : 'この曲線は開曲線で、k から両端までの距離が違うため対がわずかに異なります。'}閉曲線の列は n = ${n}、k = ${k} の閉曲線の値で、閉曲線は k がどこにあっても対称です。`,
+  s4Open: (n, k, kind, pct) =>
+    `${
+      kind === 'middle'
+        ? 'この曲線は開曲線ですが、k が中央の節点なので両端の影響が等しく、やはり対称です。'
+        : kind === 'none'
+          ? `この曲線は開曲線で、P${subscript(k)} は端の隣にあります。その側には Q${subscript(k)} の写しである Q${subscript(2 * k < n ? 0 : n)} しかない（Q₀ = Q₁、Qₙ = Qₙ₋₁）ので、比べる対はありません。`
+          : kind === 'nearly'
+            ? `この曲線は開曲線で、k から両端までの距離が違うため対は異なりますが、差は最大でも mₖ の ${pct} % で、ほぼ対称です。`
+            : `この曲線は開曲線で、近い方の端がその側を引き止めるため、対の差は mₖ の ${pct} % に達し、ほぼ対称とはいえません。`
+    }閉曲線の列は n = ${n}、k = ${k} の閉曲線の値で、閉曲線は k がどこにあっても対称です。`,
   fig3: '論文の図3（閉曲線）を表示する',
 };
 
@@ -110,15 +119,19 @@ const why: T['why'] = {
 const influence: T['influence'] = {
   title: '影響行列',
   intro:
-    '行 k は節点 Pₖ の単位移動、列 i は制御点 Qᵢ で、各セルはいま表示している曲線の係数 mᵢ（ΔQᵢ = mᵢ ΔPₖ）です。行をクリックまたはタップするとその節点を選択します。行列にフォーカスがあるときは ↑ と ↓ で行を移り、Home と End で最初と最後の行に移ります。',
+    '行 k は節点 Pₖ の単位移動、列 i は制御点 Qᵢ で、各セルはいま表示している曲線の係数 mᵢ（ΔQᵢ = mᵢ ΔPₖ）です。行をクリックまたはタップするとその節点を選択します。行列にフォーカスがあるときは ↑ と ↓ で行を移り、Home と End で最初と最後の行に、← と → で行の中を移ります。セルを指すかタップすると、その値を行列の下に表示します。カラーバーの下のグラフは選択した行を描きます。',
   mapLabel: (curve: 'open' | 'closed', knots: number) =>
     `${curve === 'open' ? '開曲線' : '閉曲線'}（節点 ${knots} 個）の影響行列。行が節点、列が制御点`,
   row: (k: number, moved: boolean, selected: boolean) =>
     `行 P${subscript(k)}${moved ? '（移動した節点）' : ''}${selected ? '（選択中）' : ''}`,
   full: (cells: number, smallest: string) =>
     `${cells} 個のセルのどれも 0 ではありません（|mᵢ| の最小は ${smallest}）。逆行列は密で、どの節点もすべての制御点を動かします。`,
-  zeros: (zeros: number, cells: number) =>
-    `${cells} 個のセルのうち ${zeros} 個は倍精度で 0 です（節点から遠すぎて表せません）。`,
+  exactZeros: (exact, cells, end, pinned) =>
+    `${cells} 個のセルのうち ${exact} 個は丸めではなく厳密に 0 です。${spaced(END_NAMES[end])}の端点条件により ${pinned.map((i) => pinText(end, i)).join('、')} となるので、ほかの節点は ${pinned.map((i) => `Q${subscript(i)}`).join(' と ')} を動かしません。`,
+  zeros: (count: number, cells: number) =>
+    `${cells} 個のセルのうち ${count} 個は倍精度で 0 です（節点から遠すぎて表せません）。`,
+  others: (smallest) =>
+    `ほかのセルはどれも 0 ではありません（|mᵢ| の最小は ${smallest}）。それらを除けば、どの節点もすべての制御点を動かします。`,
   band: (k: number, ratio: string, r: string) =>
     `行 P${subscript(k)} では対角から 1 つ離れるごとに m が ${ratio} 倍になります（r = √3 − 2 = ${r}）。指数的に減衰する帯です。`,
   endsOpen: (
@@ -139,11 +152,20 @@ const influence: T['influence'] = {
   window: (r0: number, r1: number, c0: number, c1: number, knots: number) =>
     `長い曲線（節点 ${knots} 個）なので、選択した節点のまわりの行 P${subscript(r0)} … P${subscript(r1)} と列 Q${subscript(c0)} … Q${subscript(c1)} を表示しています。`,
   legend: (top: string) =>
-    `mᵢ は青が正、赤が負。色が濃いほど |mᵢ| が大きい（対数目盛、10⁻⁶ … ${top}）`,
-  live: (k: number, cells: string, more: number) =>
-    `行 P${subscript(k)}。${cells}${more > 0 ? `。ほかに ${more} 個のセルがあり、どれもより小さい値です` : ''}。`,
+    `mᵢ は青が正、赤が負、灰色がちょうど 0。色が濃いほど |mᵢ| が大きい（対数目盛、10⁻⁴ … ${top}、${top} はここでの最大値）`,
+  live: (k, cells, more, largest) =>
+    `行 P${subscript(k)}。${cells}${more > 0 && largest ? `。ほかに ${more} 個のセルがあり、${largest[1] === '0' ? 'どれも 0 です' : `絶対値の最大は |m${subscript(largest[0])}| = ${largest[1]} です`}` : ''}。`,
   separator: '、',
   none: '節点が選択されていません。行をクリックまたはタップすると、その係数をここに表示します。',
+  readout: (k, i, value, zero) =>
+    `セル P${subscript(k)}、Q${subscript(i)}：m${subscript(i)} = ${value}${zero === 'exact' ? `（端点条件による厳密な 0 で、P${subscript(k)} は Q${subscript(i)} を動かしません）` : zero === 'underflow' ? '（倍精度で 0、小さすぎて表せません）' : `、つまり ΔQ${subscript(i)} = ${value} ΔP${subscript(k)}`}。`,
+  readoutHint:
+    'セルを指すかタップするか、行列にフォーカスを置いて ← と → を押すと、その値をここに表示します。',
+  profileTitle: (k) =>
+    `行 P${subscript(k)} のグラフ：i に対する |mᵢ|（対数目盛、▲ 正、▼ 負、○ ちょうど 0）`,
+  profileLabel: (k, from, to) =>
+    `行 P${subscript(k)} のグラフ：i = ${from} … ${to} の |mᵢ|（対数目盛）`,
+  profileAxis: '番号 i',
 };
 
 // ----------------------------------------------------------------------------------------------

@@ -8,37 +8,37 @@ import {
   type InfluenceMatrix,
   type InfluenceWindow,
   influenceCells,
-  influenceSummary,
   influenceWindow,
+  zeroKind,
 } from '../../model/influenceMatrix.ts';
 import type { Model } from '../../model/model.ts';
-import { R } from '../../spline/constants.ts';
 import { knotCount, knotRange } from '../../spline/index.ts';
-import { indexRun } from '../../spline/moveKnot.ts';
-import { readable } from '../../view/format.ts';
 import type { Part, PartHost } from '../part.ts';
 import { drawInfluenceLegend } from './influenceLegend.ts';
 import { influenceCellColour, scaleTop } from './influenceScale.ts';
+import { captionLines, liveLine, num } from './influenceWords.ts';
+import { createRowProfile } from './rowProfile.ts';
 
 type Strings = TeachMessages['influence'];
 /** One cell: its row k, its column i and m_i. */
 type Cell = [number, number, number];
 
-/** Room for the row labels (P₁₂₃₄₅₆) and the column labels above the cells. */
-const LEFT = 58;
+/** Room for the column labels above the cells, and after the last cell. */
 const TOP = 30;
-const PAD = 18;
-/** Cell sides in px: as large as the box allows, within these. */
+const PAD = 8;
+/** Room for the row labels: P and the knot index's subscript digits (P₁₂ 28 px, P₁₀₀₀ 40 px). */
+const leftFor = (n: number) => 16 + 6 * String(n).length;
+/**
+ * Cell sides in px: as large as the box allows, within these — at least a finger's 24 px in a box
+ * narrower than NARROW (a phone: the map then scrolls in its bordered box), 10 px on a desktop.
+ */
 const CELL_MIN = 10;
+const CELL_TOUCH = 24;
+const NARROW = 640;
 const CELL_MAX = 36;
-/** Cells either side of the diagonal that the live line reads out. */
-const READ = 3;
 /** A window of a long curve moves when the cursor comes this near its edge. */
 const MARGIN = 5;
 let serial = 0;
-
-/** A number shown, to 4 significant figures unless told. */
-const num = (v: number, digits = 4) => readable(v, digits);
 
 /**
  * The row the map marks and moves from: the selected knot, else the moved one; null when neither
@@ -52,8 +52,9 @@ function cursorOf(model: Model, selected: number | null): number | null {
 
 /**
  * Builds the influence matrix into `slot`: a focusable heat-map (a listbox of rows: click, tap,
- * ↑/↓, Home/End select that knot through `host.select`), its colour bar, a caption computed from
- * the cells and an aria-live line with the selected row's values.
+ * ↑/↓, Home/End select that knot through `host.select`; ←/→, a pointer or a tap read one cell in
+ * the readout line under it), its colour bar, the selected row's profile on a log axis, a caption
+ * computed from the cells and an aria-live line with the selected row's values.
  */
 export function createInfluencePart(
   host: PartHost,
@@ -83,7 +84,19 @@ export function createInfluencePart(
   live.className = 'ks-influence-live';
   live.dataset.testid = 'influence-live';
   live.setAttribute('aria-live', 'polite');
-  slot.append(h, intro, caption, windowNote, box, legendBox, live);
+  // The value of one cell: the one pointed at, else the keyboard's (← →) on the selected row.
+  const readout = doc.createElement('p');
+  readout.className = 'ks-cell-readout';
+  readout.dataset.testid = 'cell-readout';
+  readout.setAttribute('aria-live', 'polite');
+  readout.id = `${id}-readout`;
+  const profileBox = doc.createElement('div');
+  profileBox.className = 'ks-influence-profile-box';
+  const profileTitle = doc.createElement('p');
+  profileTitle.className = 'ks-influence-bar-title';
+  profileBox.append(profileTitle);
+  slot.append(h, intro, caption, windowNote, box, readout, legendBox, profileBox, live);
+  const profile = createRowProfile(profileBox, S);
   slot.setAttribute('aria-labelledby', h.id);
 
   const svg = select(box)
@@ -92,19 +105,28 @@ export function createInfluencePart(
     .attr('data-testid', 'influence-map')
     .attr('tabindex', 0)
     .attr('role', 'listbox')
-    .attr('aria-describedby', `${id}-live`);
+    .attr('aria-describedby', `${id}-live ${id}-readout`);
   live.id = `${id}-live`;
   const colAxis = svg.append('g').attr('class', 'ks-influence-axis');
   const rowAxis = svg.append('g').attr('class', 'ks-influence-axis');
   const rowsG = svg.append('g').attr('class', 'ks-influence-rows');
   const movedMark = svg.append('rect').attr('class', 'ks-influence-moved');
   const cursorMark = svg.append('rect').attr('class', 'ks-influence-cursor');
+  const cellMark = svg.append('rect').attr('class', 'ks-influence-cell-mark');
   const focusRing = svg.append('rect').attr('class', 'ks-influence-focus');
 
   let matrix: InfluenceMatrix | null = null;
   let key = '';
   let cell = CELL_MAX;
   let cursor: number | null = null;
+  /**
+   * The readout's cell: column `col` of row `colRow` (set by ← → and a click; on another row the
+   * diagonal), or the cell a mouse points at.
+   */
+  let col: number | null = null;
+  let colRow: number | null = null;
+  let hover: [number, number] | null = null;
+  let rowRoom = 28;
   let x = scaleBand<number>();
   let y = scaleBand<number>();
   /** The rows as drawn (kept: a selectAll would walk their 3,600 cells on every key press). */
@@ -114,16 +136,16 @@ export function createInfluencePart(
   function drawCells(m: InfluenceMatrix, top: number): void {
     const rows = range(m.rows[0], m.rows[1]);
     const cols = range(m.cols[0], m.cols[1]);
-    x = scaleBand(cols, [LEFT, LEFT + cols.length * cell]);
+    x = scaleBand(cols, [rowRoom, rowRoom + cols.length * cell]);
     y = scaleBand(rows, [TOP, TOP + rows.length * cell]);
     svg
-      .attr('width', LEFT + cols.length * cell + PAD)
+      .attr('width', rowRoom + cols.length * cell + PAD)
       .attr('height', TOP + rows.length * cell + PAD)
       .attr('aria-label', S.mapLabel(m.curve, knotCount(m.n, m.curve)));
     focusRing
       .attr('x', 1.5)
       .attr('y', 1.5)
-      .attr('width', LEFT + cols.length * cell + PAD - 3)
+      .attr('width', rowRoom + cols.length * cell + PAD - 3)
       .attr('height', TOP + rows.length * cell + PAD - 3);
     // Labels on every row and column while they fit, else on every 2nd, 5th, 10th, …
     const every = (room: number) => [1, 2, 5, 10, 20, 50].find((s) => s * cell >= room) ?? 100;
@@ -136,7 +158,7 @@ export function createInfluencePart(
         .tickFormat((i) => `Q${subscript(i)}`)
         .tickSizeOuter(0),
     );
-    rowAxis.attr('transform', `translate(${LEFT},0)`).call(
+    rowAxis.attr('transform', `translate(${rowRoom},0)`).call(
       axisLeft(y)
         .tickValues(rows.filter((k) => k % rowStep === 0))
         .tickFormat((k) => `P${subscript(k)}`)
@@ -155,7 +177,7 @@ export function createInfluencePart(
     const row = rowSel;
     row
       .select('rect.ks-influence-hit')
-      .attr('x', LEFT)
+      .attr('x', rowRoom)
       .attr('y', (k) => y(k)!)
       .attr('width', cols.length * cell)
       .attr('height', cell);
@@ -183,7 +205,7 @@ export function createInfluencePart(
       const shown = k !== null && k >= m.rows[0] && k <= m.rows[1];
       r.attr('display', shown ? null : 'none');
       if (shown)
-        r.attr('x', LEFT - 1)
+        r.attr('x', rowRoom - 1)
           .attr('y', y(k)! - 1)
           .attr('width', (m.cols[1] - m.cols[0] + 1) * cell + 2)
           .attr('height', cell + 2);
@@ -196,31 +218,49 @@ export function createInfluencePart(
       .classed('ks-moved', (k) => k === moved)
       .classed('ks-selected', (k) => k === cursor);
     svg.attr('aria-activedescendant', cursor !== null ? `${id}-row-${cursor}` : null);
-    live.textContent = cursor === null ? S.none : liveLine(m, cursor);
+    live.textContent = cursor === null ? S.none : liveLine(m, cursor, S);
   }
 
-  function liveLine(m: InfluenceMatrix, k: number): string {
-    const shown: string[] = [];
-    const run = indexRun(m.cols[0], m.cols[1], k - READ, k + READ, 'clamp');
-    for (let i = run.from; i < run.from + run.count; i++)
-      shown.push(`m${subscript(i)} = ${num(cellOf(m, k, i))}`);
-    return S.live(k, shown.join(S.separator), m.width - shown.length);
+  /** The cell the readout reads: the one pointed at, else (cursor, col or the diagonal). */
+  function readCell(m: InfluenceMatrix): [number, number] | null {
+    if (hover && !Number.isNaN(cellOf(m, hover[0], hover[1]))) return hover;
+    if (cursor === null) return null;
+    const i = col !== null && colRow === cursor ? col : cursor;
+    return [cursor, Math.max(m.cols[0], Math.min(m.cols[1], i))];
+  }
+
+  /** The readout line, the cell's mark and the profile's: cheap, on a pointer move or ← →. */
+  function drawReadout(m: InfluenceMatrix): void {
+    const at = readCell(m);
+    cellMark.attr('display', at ? null : 'none');
+    if (!at) {
+      readout.textContent = S.readoutHint;
+      readout.removeAttribute('data-value');
+      return;
+    }
+    const [k, i] = at;
+    const v = cellOf(m, k, i);
+    readout.textContent = S.readout(k, i, num(v), zeroKind(m, k, i));
+    readout.dataset.value = String(v);
+    readout.dataset.k = String(k);
+    readout.dataset.i = String(i);
+    cellMark
+      .attr('x', x(i)! - 1)
+      .attr('y', y(k)! - 1)
+      .attr('width', cell + 2)
+      .attr('height', cell + 2);
+    if (k === cursor) profile.mark(i);
+  }
+
+  /** The profile of the cursor's row (or, with none, the middle knot's). */
+  function drawProfile(m: InfluenceMatrix, k: number): void {
+    profileTitle.textContent = S.profileTitle(k);
+    const at = readCell(m);
+    profile.draw(m, k, at && at[0] === k ? at[1] : k, Math.max(240, Math.min(640, room)));
   }
 
   function drawCaption(m: InfluenceMatrix, row: number): void {
-    const s = influenceSummary(m, row);
-    const lines = [
-      s.zeros === 0 ? S.full(s.cells, num(s.smallest, 2)) : S.zeros(s.zeros, s.cells),
-      S.band(s.row, num(s.ratio), num(R)),
-      s.ends
-        ? S.endsOpen(
-            s.ends.first && [s.ends.first[0], num(s.ends.first[1])],
-            s.ends.last && [s.ends.last[0], num(s.ends.last[1])],
-            s.row,
-            num(s.diagonal),
-          )
-        : S.endsClosed(num(s.diagonal)),
-    ];
+    const lines = captionLines(m, row, S);
     caption.replaceChildren(
       ...lines.map((line) => {
         const p = doc.createElement('p');
@@ -242,15 +282,15 @@ export function createInfluencePart(
   let scrollLeft = 0;
   let revealed: number | null = null;
 
-  /** Keeps the cursor's row (and its diagonal cell) inside the box when the map scrolls. */
-  function reveal(k: number): void {
+  /** Keeps the cursor's row and cell (k, i) inside the box when the map scrolls. */
+  function reveal(k: number, i: number = k): void {
     const top = y(k);
-    const left = x(k) ?? LEFT;
+    const at = x(i) ?? rowRoom;
     if (top === undefined || roomH === 0) return;
     if (top < scrollTop + TOP) box.scrollTop = scrollTop = top - TOP;
     else if (top + cell > scrollTop + roomH) box.scrollTop = scrollTop = top + cell - roomH;
-    if (left < scrollLeft + LEFT || left + cell > scrollLeft + room)
-      box.scrollLeft = scrollLeft = Math.max(0, left - room / 2);
+    if (at < scrollLeft + rowRoom || at + cell > scrollLeft + room)
+      box.scrollLeft = scrollLeft = Math.max(0, at - room / 2);
   }
 
   /**
@@ -285,7 +325,9 @@ export function createInfluencePart(
       roomH = box.clientHeight;
     }
     const cols = w.cols[1] - w.cols[0] + 1;
-    const size = Math.max(CELL_MIN, Math.min(CELL_MAX, Math.floor((room - LEFT - PAD) / cols)));
+    rowRoom = leftFor(model.n);
+    const least = room < NARROW ? CELL_TOUCH : CELL_MIN;
+    const size = Math.max(least, Math.min(CELL_MAX, Math.floor((room - rowRoom - PAD) / cols)));
     // The multipliers depend on n, the curve and the end condition only (the knots' positions do
     // not enter A: a uniform spline), and the window on k: so the matrix is recomputed and its
     // cells redrawn only when one of those (or the box's width) changes — never on a drag frame,
@@ -303,6 +345,8 @@ export function createInfluencePart(
     if (!matrix) return;
     drawCaption(matrix, centre);
     drawMarks(model, matrix);
+    drawReadout(matrix);
+    drawProfile(matrix, Math.max(matrix.rows[0], Math.min(matrix.rows[1], centre)));
     if (cursor !== null && cursor !== revealed) reveal(cursor);
     revealed = cursor;
   }
@@ -310,6 +354,19 @@ export function createInfluencePart(
   const onKey = (e: KeyboardEvent) => {
     const model = host.controller.model;
     const [lo, hi] = knotRange(model.n, model.curve);
+    if ((e.key === 'ArrowLeft' || e.key === 'ArrowRight') && matrix && cursor !== null) {
+      // Along the row: the readout's cell, not a selection (the figure keeps its knot).
+      e.preventDefault();
+      e.stopPropagation();
+      hover = null;
+      const from = readCell(matrix)![1];
+      const step = e.key === 'ArrowLeft' ? -1 : 1;
+      col = Math.max(matrix.cols[0], Math.min(matrix.cols[1], from + step));
+      colRow = cursor;
+      drawReadout(matrix);
+      reveal(cursor, col);
+      return;
+    }
     const from = cursor ?? lo - 1;
     const to =
       e.key === 'ArrowUp'
@@ -326,14 +383,39 @@ export function createInfluencePart(
     e.stopPropagation();
     if (to !== cursor) host.select(to);
   };
+  /** The cell (k, i) under a pointer event, from its hook, or null. */
+  const cellAt = (e: Event): [number, number] | null => {
+    const hit = (e.target as Element).closest?.('rect.ks-influence-cell');
+    const m = hit?.getAttribute('data-testid')?.match(/^influence-(\d+)-(\d+)$/);
+    return m ? [Number(m[1]), Number(m[2])] : null;
+  };
   const onClick = (e: Event) => {
     const row = (e.target as Element).closest?.('g.ks-influence-row');
     const k = row ? Number(row.getAttribute('data-k')) : Number.NaN;
-    if (Number.isInteger(k)) host.select(k);
+    if (!Number.isInteger(k)) return;
+    const at = cellAt(e);
+    hover = null;
+    if (at) [colRow, col] = at;
+    if (k !== cursor) host.select(k);
+    else if (matrix) drawReadout(matrix);
+  };
+  const onPointerMove = (e: PointerEvent) => {
+    if (e.pointerType === 'touch') return; // a tap reads its cell by the click
+    const at = cellAt(e);
+    if (at?.[0] === hover?.[0] && at?.[1] === hover?.[1]) return;
+    hover = at;
+    if (matrix) drawReadout(matrix);
+  };
+  const onPointerLeave = () => {
+    if (hover === null) return;
+    hover = null;
+    if (matrix) drawReadout(matrix);
   };
   const el = svg.node()!;
   el.addEventListener('keydown', onKey);
   el.addEventListener('click', onClick);
+  el.addEventListener('pointermove', onPointerMove);
+  el.addEventListener('pointerleave', onPointerLeave);
   const onScroll = () => {
     scrollTop = box.scrollTop;
     scrollLeft = box.scrollLeft;
@@ -359,6 +441,8 @@ export function createInfluencePart(
       resize?.disconnect();
       el.removeEventListener('keydown', onKey);
       el.removeEventListener('click', onClick);
+      el.removeEventListener('pointermove', onPointerMove);
+      el.removeEventListener('pointerleave', onPointerLeave);
       box.removeEventListener('scroll', onScroll);
       slot.replaceChildren();
     },

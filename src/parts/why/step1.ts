@@ -62,7 +62,7 @@ export function buildStep1(kit: WhyKit, sec: HTMLElement): WhyStep1 {
         box,
         'p',
         'ks-why-mk',
-        s.s1Mk(fixed(w.mk, 6), fixed(w.mkLimit, 6), sci(w.mk - w.mkLimit)),
+        s.s1Mk(fixed(w.mk, 6), fixed(w.mkLimit, 6), sci(w.mk - w.mkLimit), w.otherEnds),
       );
       p.setAttribute('data-testid', 'why-mk');
       p.setAttribute('data-value', String(w.mk));
@@ -74,10 +74,13 @@ export function buildStep1(kit: WhyKit, sec: HTMLElement): WhyStep1 {
       move.hidden = !show;
       if (!show) return;
       // The curve's own m_k (its own ends; m is indexed by the paper's i = 0 … n), not w.mk, which
-      // is the paper's ends' for the derivation: under natural ends m_1 = 1, not 1.268.
-      const mk = Math.abs(exact.m[k]!);
+      // is the paper's ends' for the derivation: under natural ends m_1 = 1, not 1.268 — and then
+      // the line says which m_k it used.
+      const own = exact.m[k]!;
+      const mk = Math.abs(own);
       const dp = Math.hypot(model.d[0], model.d[1]);
-      move.textContent = s.s1Move(fixed(dp, 2), fixed(mk * dp, 2));
+      const other = model.end !== 'paper' ? { end: model.end, mk: fixed(own, 6) } : null;
+      move.textContent = s.s1Move(fixed(dp, 2), fixed(mk * dp, 2), other);
       move.setAttribute('data-value', String(mk * dp));
     },
   };

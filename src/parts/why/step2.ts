@@ -1,5 +1,5 @@
 import { WHY_MATRIX_MAX_N } from '../../model/why.ts';
-import { R } from '../../spline/constants.ts';
+import { R, SQRT3 } from '../../spline/constants.ts';
 import { fixed, sci } from '../../view/format.ts';
 import type { WhyKit, WhyStep } from './kit.ts';
 import type { WhyMatrix } from './matrix.ts';
@@ -50,7 +50,11 @@ export function buildStep2(kit: WhyKit, sec: HTMLElement, matrix: WhyMatrix): Wh
         box,
         'p',
         undefined,
-        s.s2Why(sci(f4.error), fixed(f4.error / f5.error, 1)),
+        s.s2Why(
+          sci(f4.error),
+          sci(Math.abs(f4.ratio - (2 - SQRT3))),
+          fixed(f4.error / f5.error, 1),
+        ),
       );
       why.setAttribute('data-testid', 'why-fold');
       why.setAttribute('data-value', String(f4.error / f5.error));

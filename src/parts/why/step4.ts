@@ -1,4 +1,5 @@
-import { fixed, sci, short } from '../../view/format.ts';
+import type { SymmetryKind } from '../../i18n/teach/en.ts';
+import { fixed, readable, sci, short } from '../../view/format.ts';
 import type { WhyCell, WhyKit, WhyStep } from './kit.ts';
 
 /** Step 4, the closed curve: the circulant matrix, Rᵢ, m_k and the symmetry m_{k+j} = m_{k−j}. */
@@ -93,9 +94,14 @@ export function buildStep4(kit: WhyKit, sec: HTMLElement, onFig3: () => void): W
         return;
       }
       // The middle knot of an open curve: as far from Q_0 as from Q_n (2k = n), not "no pair differs"
-      // (at k = 1 or n − 1 there are no pairs at all).
-      const middle = 2 * w.k === w.n;
-      kit.add(box, 'p', undefined, s.s4Open(w.n, w.k, middle));
+      // (at k = 1 or n − 1 there are no pairs at all); else the findings' rule on the largest gap.
+      const gap = w.openSymmetry!;
+      const kind: SymmetryKind =
+        2 * w.k === w.n ? 'middle' : gap.reach === 0 ? 'none' : gap.nearly ? 'nearly' : 'lopsided';
+      const p = kit.add(box, 'p', undefined, s.s4Open(w.n, w.k, kind, readable(gap.asymPct, 2)));
+      p.setAttribute('data-testid', 'why-open-symmetry');
+      p.setAttribute('data-value', String(gap.asymPct));
+      p.setAttribute('data-kind', kind);
       const b = kit.add(box, 'button', 'ks-why-fig3', s.fig3);
       b.type = 'button';
       b.setAttribute('data-testid', 'why-fig3');

@@ -1,5 +1,4 @@
 // @vitest-environment happy-dom
-import { interpolateRdBu } from 'd3-scale-chromatic';
 import { describe, expect, it } from 'vitest';
 import { TEACH_CATALOGUES } from '../../../src/i18n/all.ts';
 import { buildModel, type Model } from '../../../src/model/model.ts';
@@ -9,6 +8,7 @@ import { createInfluencePart } from '../../../src/parts/influence/influenceMap.t
 import { influenceCellColour } from '../../../src/parts/influence/influenceScale.ts';
 import type { Part, PartHost } from '../../../src/parts/part.ts';
 import { shiftMultipliers } from '../../../src/spline/index.ts';
+import { readable } from '../../../src/view/format.ts';
 import { denseMatrix, denseSolve } from '../../helpers.ts';
 import { denseAllMultipliers } from '../../spline/dense.ts';
 
@@ -68,28 +68,124 @@ describe('the influence map', () => {
     expect(slot.querySelector<HTMLElement>('[data-testid="influence-window"]')!.hidden).toBe(true);
   });
 
-  it('colours up to the largest |m| and says it in the legend: √3 for Fig. 2, 5.43 not-a-knot', () => {
+  it('colours up to the largest |m| and says it in the legend: 1.73 for Fig. 2, 5.43 not-a-knot', () => {
     const legend = (slot: HTMLElement) =>
       slot.querySelector('.ks-influence-bar-title')!.textContent!;
-    expect(legend(mount(presetState('fig2')!).slot)).toContain('10⁻⁶ … √3)');
+    const fig2 = mount(presetState('fig2')!).slot;
+    expect(legend(fig2)).toContain('10⁻⁴ … 1.73,');
+    // The bar's outer ticks are the top, labelled with it: not ±1.
+    const ticks = (slot: HTMLElement) =>
+      [...slot.querySelectorAll('[data-testid="influence-legend"] .tick text')]
+        .map((t) => t.textContent)
+        .filter(Boolean);
+    expect(ticks(fig2).at(-1)).toBe('1.73');
+    expect(ticks(fig2)[0]).toBe('−1.73');
+    expect(ticks(fig2)).not.toContain('1');
     const { slot } = mount({ ...presetState('fig2')!, end: 'not-a-knot' });
     // The oracle: the dense inverse of not-a-knot's A; its largest |m| is m₀ of row P₂, −5.43.
     const dense = denseAllMultipliers(12, 'not-a-knot')!;
     const m0 = dense[0 * 11 + 2 - 1]!;
     expect(Math.max(...[...dense].map(Math.abs))).toBe(Math.abs(m0));
     expect(m0).toBeCloseTo(-5.4291, 4);
-    expect(legend(slot)).toContain('10⁻⁶ … 5.43)');
+    expect(legend(slot)).toContain('10⁻⁴ … 5.43,');
+    expect(ticks(slot).at(-1)).toBe('5.43');
     expect(slot.querySelector('[data-testid="influence-legend"]')!.getAttribute('aria-label')).toBe(
       legend(slot),
     );
-    // m₀ is the darkest red; the natural end's 2.27 and √3 are not (they were all the end colour).
+    // m₀ is the deepest red, at the top of the scale; √3 on the diagonal is not.
     const fill = (k: number, i: number) =>
       slot.querySelector(`[data-testid="influence-${k}-${i}"]`)!.getAttribute('fill');
-    expect(fill(2, 0)).toBe(interpolateRdBu(0));
+    expect(fill(2, 0)).toBe(influenceCellColour(-1, 1));
     const interior = dense[6 * 11 + 6 - 1]!;
     expect(interior).toBeCloseTo(Math.sqrt(3), 3);
-    expect(fill(6, 6)).not.toBe(interpolateRdBu(1));
+    expect(fill(6, 6)).not.toBe(influenceCellColour(1, 1));
     expect(fill(6, 6)).toBe(influenceCellColour(interior, Math.abs(m0)));
+  });
+
+  it('reads a cell’s value under the map: pointed at, tapped, or by ← and → on the focused map', () => {
+    const { slot, map, selected } = mount(presetState('fig2')!);
+    const readout = slot.querySelector<HTMLElement>('[data-testid="cell-readout"]')!;
+    expect(readout.getAttribute('aria-live')).toBe('polite');
+    expect(map.getAttribute('aria-describedby')).toContain(readout.id);
+    // The selected row's diagonal to start with: m₆ of P₆.
+    expect(readout.textContent).toBe('Cell P₆, Q₆: m₆ = 1.732, so ΔQ₆ = 1.732 ΔP₆.');
+    expect(readout.dataset.value).toBe(String(shiftMultipliers(12, 6, 'open')[6]));
+    // ← → along the row, and the readout follows, through format.ts (U+2212).
+    expect(key(map, 'ArrowRight')).toBe(false);
+    expect(readout.textContent).toBe('Cell P₆, Q₇: m₇ = −0.4641, so ΔQ₇ = −0.4641 ΔP₆.');
+    key(map, 'ArrowRight');
+    key(map, 'ArrowRight');
+    expect(readout.dataset.i).toBe('9');
+    expect(Number(readout.dataset.value)).toBe(shiftMultipliers(12, 6, 'open')[9]);
+    expect(selected).toEqual([]); // reading is not selecting
+    for (let j = 0; j < 20; j++) key(map, 'ArrowLeft');
+    expect(readout.dataset.i).toBe('0'); // stops at the first column
+    // A mouse pointing at a cell reads it, without selecting; leaving goes back to the keys' cell.
+    const cell = slot.querySelector('[data-testid="influence-2-5"]')!;
+    cell.dispatchEvent(new PointerEvent('pointermove', { bubbles: true, pointerType: 'mouse' }));
+    expect(readout.dataset.k).toBe('2');
+    expect(readout.dataset.i).toBe('5');
+    expect(Number(readout.dataset.value)).toBe(shiftMultipliers(12, 2, 'open')[5]);
+    expect(selected).toEqual([]);
+    map.dispatchEvent(new PointerEvent('pointerleave', { pointerType: 'mouse' }));
+    expect(readout.dataset.k).toBe('6');
+    expect(readout.dataset.i).toBe('0');
+    // A tap (a click) selects the row and reads the cell tapped.
+    slot
+      .querySelector('[data-testid="influence-3-8"]')!
+      .dispatchEvent(new MouseEvent('click', { bubbles: true }));
+    expect(selected).toEqual([3]);
+    expect(readout.textContent).toBe(
+      `Cell P₃, Q₈: m₈ = ${readable(shiftMultipliers(12, 3, 'open')[8]!, 4)}, so ΔQ₈ = ${readable(shiftMultipliers(12, 3, 'open')[8]!, 4)} ΔP₃.`,
+    );
+    // Another row by ↓: its own diagonal.
+    key(map, 'ArrowDown');
+    expect(readout.dataset.k).toBe('4');
+    expect(readout.dataset.i).toBe('4');
+  });
+
+  it('says why a cell is 0 in the readout: natural ends pin Q₁ = P₁', () => {
+    const { slot, map } = mount({ ...presetState('fig2')!, end: 'natural', k: 2 });
+    const readout = slot.querySelector<HTMLElement>('[data-testid="cell-readout"]')!;
+    key(map, 'ArrowLeft'); // Q₁ of row P₂
+    expect(readout.dataset.value).toBe('0');
+    expect(readout.textContent).toBe(
+      'Cell P₂, Q₁: m₁ = 0 exactly, by the end condition: P₂ does not move Q₁.',
+    );
+  });
+
+  it('draws the selected row as a plot: |mᵢ| on a log axis, ▲ positive, ▼ negative, the read cell ringed', () => {
+    const { slot, map, host, part } = mount(presetState('fig2')!);
+    const plot = slot.querySelector<SVGSVGElement>('[data-testid="influence-profile"]')!;
+    expect(plot.getAttribute('data-k')).toBe('6');
+    const m = shiftMultipliers(12, 6, 'open');
+    const marks = [...plot.querySelectorAll('[data-testid^="profile-"]')];
+    expect(marks).toHaveLength(13);
+    for (const mark of marks) {
+      const i = Number(mark.getAttribute('data-testid')!.slice(8));
+      expect(Number(mark.getAttribute('data-value'))).toBe(m[i]);
+      expect(mark.getAttribute('class')).toBe(m[i]! > 0 ? 'ks-profile-plus' : 'ks-profile-minus');
+    }
+    // Log axis: the marks' heights fall by the same step for each factor of 10 in |m|.
+    const yOf = (i: number) =>
+      Number(
+        /translate\([^,]+,([^)]+)\)/.exec(
+          plot.querySelector(`[data-testid="profile-${i}"]`)!.getAttribute('transform')!,
+        )![1],
+      );
+    const perDecade = (i: number, j: number) =>
+      (yOf(i) - yOf(j)) / (Math.log10(Math.abs(m[j]!)) - Math.log10(Math.abs(m[i]!)));
+    expect(perDecade(7, 6)).toBeCloseTo(perDecade(10, 8), 6);
+    expect(perDecade(7, 6)).toBeGreaterThan(0);
+    // Its ticks are powers of ten, in the view's words.
+    const ticks = [...plot.querySelectorAll('.tick text')].map((t) => t.textContent);
+    expect(ticks).toContain('10⁰');
+    // Another row: the plot follows the selection.
+    host.controller.selected = 2;
+    part.render();
+    expect(plot.getAttribute('data-k')).toBe('2');
+    key(map, 'ArrowUp');
+    expect(plot.getAttribute('data-k')).toBe('1');
   });
 
   it('marks the moved knot’s row, names it, and reads its values in the live line', () => {

@@ -133,6 +133,52 @@ describe('the why panel', () => {
     expect(value('why-mk')).toBeCloseTo(denseMultipliers(12, 1, 'paper')![1]!, 12);
   });
 
+  it('says which m_k is which under other ends: the paper ends’ above, the curve’s own in the move line', () => {
+    const { panel, hook } = mount();
+    panel.render(buildModel({ ...presetState('fig2')!, end: 'natural', k: 1, d: [3, 4] }));
+    expect(hook('why-mk')!.textContent).toMatch(
+      /^With the paper’s ends \(Q₀ = Q₁\), this n and k: mₖ = 1\.26/,
+    );
+    expect(hook('why-move')!.textContent).toBe(
+      'Your move: |ΔPₖ| = 5.00, so Qₖ moved |ΔQₖ| = mₖ |ΔPₖ| = 5.00, with this curve’s own natural ends, whose mₖ is 1.000000.',
+    );
+    // With the paper's own ends neither says so.
+    panel.render(buildModel({ ...presetState('fig2')!, k: 1, d: [3, 4] }));
+    expect(hook('why-mk')!.textContent).toMatch(/^This curve: mₖ = 1\.26/);
+    expect(hook('why-move')!.textContent).not.toContain('own');
+  });
+
+  it('step 1 says 0.268 times; step 2 the distance from 2 − √3 (3.44e−4) and the relative error (1.28e−3) apart', () => {
+    const { panel, box, hook } = mount();
+    panel.render(buildModel(presetState('fig2')!));
+    expect(box.textContent).toContain('to about 0.268 times what it was');
+    const b3b4 = 19 / 71;
+    const dist = Math.abs(b3b4 - (2 - S3));
+    expect(dist.toPrecision(3)).toBe('0.000344');
+    expect((dist / (2 - S3)).toPrecision(3)).toBe('0.00128');
+    expect(hook('why-fold')!.textContent).toContain(
+      'within 3.44e−4 of 2 − √3 (a relative error of 1.28e−3)',
+    );
+  });
+
+  it('step 4 says how far an open curve’s pairs differ, by the findings’ rule, and that k = 1 has none', () => {
+    const { panel, hook } = mount(4);
+    const said = (k: number) => {
+      panel.render(buildModel({ ...presetState('fig2')!, k }));
+      return hook('why-open-symmetry')!;
+    };
+    // k = 2: 6.8 % of m₂, which the findings panel calls "not nearly symmetric".
+    expect(said(2).getAttribute('data-kind')).toBe('lopsided');
+    expect(said(2).textContent).toContain('differ by up to 6.8 % of mₖ, not nearly symmetric');
+    expect(said(2).textContent).not.toContain('a little');
+    expect(said(1).getAttribute('data-kind')).toBe('none');
+    expect(said(1).textContent).toContain('there is no pair to compare');
+    expect(said(11).getAttribute('data-kind')).toBe('none');
+    expect(said(6).getAttribute('data-kind')).toBe('middle');
+    expect(said(5).getAttribute('data-kind')).toBe('nearly');
+    expect(said(5).textContent).toMatch(/differ by at most [\d.e−]+ % of mₖ, nearly symmetric/);
+  });
+
   it('step 3 shows the end multipliers of this n and their limits, 3 − √3 and √3 − (2√3 − 3)(2 − √3)²', () => {
     const { panel, value } = mount(3);
     panel.render(buildModel(presetState('fig2')!));
