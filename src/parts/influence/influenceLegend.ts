@@ -17,14 +17,15 @@ export function barTicks(top: number): number[] {
 }
 
 /**
- * The ticks that carry a label: 0, the top, and every other decade from 10^LOG_MIN — none within
- * 0.6 of a decade below the top, where its label would run into the top's (√3 against 1).
+ * The ticks that carry a label: 0, the top, and every other decade above 10^LOG_MIN (whose label
+ * would run into 0's across the gap; the title names it) — none within 0.6 of a decade below the
+ * top, where its label would run into the top's (√3 against 1).
  */
 export function labelled(v: number, top: number): boolean {
   const a = Math.abs(v);
   if (a === 0 || a === top) return true;
   const e = Math.round(Math.log10(a));
-  return (e - LOG_MIN) % 2 === 0 && Math.log10(top) - e >= 0.6;
+  return e > LOG_MIN && (e - LOG_MIN) % 2 === 0 && Math.log10(top) - e >= 0.6;
 }
 
 /** The scale's top in words: √3 when it is √3, else its value (5.43). */

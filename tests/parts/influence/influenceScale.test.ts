@@ -155,7 +155,8 @@ describe('the influence matrix’s colour scale', () => {
       expect(labelled(1, top)).toBe(Math.log10(top) >= 0.6);
     }
     expect(tickText(-1e-4, 2)).toBe('\u221210⁻⁴');
-    expect(labelled(1e-4, 1.73)).toBe(true);
+    expect(labelled(1e-2, 1.73)).toBe(true);
+    expect(labelled(1e-4, 1.73)).toBe(false); // the floor: its label would meet 0's
     expect(labelled(1e-3, 1.73)).toBe(false);
   });
 });
