@@ -1,7 +1,7 @@
 import { formatLink, parseLink } from '../formats/link.ts';
 import { formatTeachLink, splitTeachLink } from '../formats/teachLink.ts';
 import { type Lang, langOf, messages, PAGE_CATALOGUES, provideAllLangs } from '../i18n/all.ts';
-import { EXERCISE_SET_IDS } from '../model/exercises.ts';
+import { EXERCISE_SET_IDS } from '../model/exerciseIds.ts';
 import { isBig, MAX_LINK } from '../model/limits.ts';
 import { presetState, presets } from '../model/presets.ts';
 import { type AppState, sameState } from '../model/state.ts';

@@ -7,7 +7,7 @@ import { splitTeachLink, type TeachLink } from '../formats/teachLink.ts';
 import { parseToolbar, type Toolbar } from '../formats/toolbar.ts';
 import type { Lang } from '../i18n/index.ts';
 import { loadLang, type Messages, messages } from '../i18n/index.ts';
-import { EXERCISE_SET_IDS } from '../model/exercises.ts';
+import { EXERCISE_SET_IDS } from '../model/exerciseIds.ts';
 import { isBig, STEP_TEXT } from '../model/limits.ts';
 import { unsolvable } from '../model/model.ts';
 import { presetState } from '../model/presets.ts';

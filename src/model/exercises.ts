@@ -114,8 +114,7 @@ export const EXERCISE_SETS: readonly ExerciseSet[] = [
   },
 ];
 
-/** The built-in exercise sets' ids (the link's exercise=ID). */
-export const EXERCISE_SET_IDS: readonly string[] = EXERCISE_SETS.map((s) => s.id);
+export { EXERCISE_SET_IDS } from './exerciseIds.ts';
 
 /** The built-in set with this id, or null. */
 export function exerciseSet(id: string): ExerciseSet | null {

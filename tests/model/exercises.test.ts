@@ -15,7 +15,7 @@ describe('the exercise sets (data a teacher could write)', () => {
     expect(JSON.parse(JSON.stringify(EXERCISE_SETS))).toEqual(EXERCISE_SETS);
   });
 
-  it('have unique ids, and EXERCISE_SET_IDS (the link reader’s list) is derived from them', () => {
+  it('have unique ids, and EXERCISE_SET_IDS (the link reader’s list, a module of its own) names exactly them, in order', () => {
     expect(EXERCISE_SET_IDS).toEqual(EXERCISE_SETS.map((s) => s.id));
     expect(new Set(EXERCISE_SET_IDS).size).toBe(EXERCISE_SET_IDS.length);
     expect(EXERCISE_SET_IDS).toEqual(expect.arrayContaining(['basics', 'closed']));

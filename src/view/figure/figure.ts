@@ -2,7 +2,7 @@ import { type Selection, select } from 'd3-selection';
 import { en, type Messages } from '../../i18n/index.ts';
 import type { Model } from '../../model/model.ts';
 import { uniqueId } from '../marks.ts';
-import { CatmullRomCurves } from './compare.ts';
+import type { CatmullRomCurves } from './compare.ts';
 import { drawControlHandles } from './controlHandles.ts';
 import { nearestOnCurve } from './curvePick.ts';
 import { hookedControls } from './dense.ts';
@@ -25,6 +25,26 @@ import { Scene } from './scene.ts';
 import { Zoom } from './zoom.ts';
 
 export { type FigureHandlers, NO_HANDLERS } from './handlers.ts';
+
+type CompareModule = typeof import('./compare.ts');
+let compareModule: CompareModule | null = null;
+let comparing: Promise<CompareModule> | null = null;
+
+/**
+ * The Catmull–Rom comparison's drawing, a chunk of its own (most figures never show it): a render
+ * that asks for it fetches it and draws it when it comes; a caller that needs it drawn at once (an
+ * export, a test) waits for this first.
+ */
+export function loadCompare(): Promise<CompareModule> {
+  comparing ??= import('./compare.ts').then(
+    (m) => (compareModule = m),
+    (e: unknown) => {
+      comparing = null; // a later render asks again
+      throw e;
+    },
+  );
+  return comparing;
+}
 export type { FigureOptions } from './options.ts';
 
 /** The interactive figure of Figs. 2 and 3: draws a Model, reports drags; never solves. */
@@ -36,7 +56,8 @@ export class Figure {
   readonly scene = new Scene();
   private readonly bands = new Bands();
   private readonly curves = new Curves();
-  private readonly crCurves: CatmullRomCurves;
+  /** The comparison's curves, once its chunk is here and one was asked for. */
+  private crCurves: CatmullRomCurves | null = null;
   private readonly marks: Marks;
   private readonly knots: Knots;
   private readonly overlay: DragOverlay;
@@ -102,7 +123,6 @@ export class Figure {
     curve(this.layers.polygons, 'ks-polygon ks-polygon-before');
     curve(this.layers.polygons, 'ks-polygon ks-polygon-after');
     this.marks = new Marks(this.layers.marks);
-    this.crCurves = new CatmullRomCurves(this.layers.curves);
     this.box = container;
     this.qLabels = this.root.insert<SVGGElement>('g', '.ks-knots').attr('class', 'ks-q-labels');
     buildGhost(this.layers.ghost, this.markerId);
@@ -171,7 +191,16 @@ export class Figure {
         .attr('height', scene.height);
     this.overlay.lower();
     this.curves.draw(model, scene, layers);
-    this.crCurves.draw(model, scene, options.compare ?? 'none');
+    const compare = options.compare ?? 'none';
+    if (compare !== 'none' && !this.crCurves) {
+      if (compareModule) this.crCurves = new compareModule.CatmullRomCurves(this.layers.curves);
+      else
+        loadCompare().then(
+          () => this.model && this.render(this.model, this.selected, this.options),
+          () => {}, // not drawn; the next render asks again
+        );
+    }
+    this.crCurves?.draw(model, scene, compare);
     const handled = this.knots.draw(model, selected, options);
     const hooked = hookedControls(model, selected, handled);
     this.marks.draw(model, scene, hooked);
@@ -219,7 +248,7 @@ export class Figure {
     // Control mode too: Q_k (and an end's copy of it) and the knots it carries are the window.
     this.model = model;
     this.overlay.step(model, from, count, this.options.arrows);
-    this.crCurves.follow(model, this.scene);
+    this.crCurves?.follow(model, this.scene);
     const o = this.options;
     const wanted = { labels: o.labels, qLabels: o.qLabels ?? true, arrows: o.arrows };
     if (this.labelScene)

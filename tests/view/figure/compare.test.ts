@@ -1,10 +1,11 @@
 // @vitest-environment happy-dom
 import { curveCatmullRom, curveCatmullRomClosed, line } from 'd3-shape';
-import { describe, expect, it } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
 import { buildModel, type Model, resolveAfter, shiftKnot } from '../../../src/model/model.ts';
 import { presetState } from '../../../src/model/presets.ts';
 import { type Curve, catmullRomBezier, toTuples } from '../../../src/spline/index.ts';
 import { exportSvg } from '../../../src/view/export/svg.ts';
+import { loadCompare } from '../../../src/view/figure/figure.ts';
 import { expectClose } from '../../helpers.ts';
 import { mountFigure } from './mount.ts';
 
@@ -36,6 +37,9 @@ function segments(d: string, curve: Curve): number[] {
 const on = { arrows: false, labels: true, compare: 'catmull-rom' } as const;
 
 describe('the Catmull–Rom comparison in the figure', () => {
+  // The comparison's drawing is a chunk of its own: here before the first render asks for it.
+  beforeAll(() => loadCompare());
+
   it('is not drawn unless asked for', () => {
     const { box, figure } = mountFigure();
     figure.render(buildModel(presetState('fig2')!), 6, { arrows: false, labels: true });

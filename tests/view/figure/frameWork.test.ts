@@ -1,11 +1,11 @@
 // @vitest-environment happy-dom
-import { describe, expect, it } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
 import { enTeach } from '../../../src/i18n/all.ts';
 import { buildModel, shiftKnot } from '../../../src/model/model.ts';
 import type { AppState, Compare, Mode } from '../../../src/model/state.ts';
 import { DecayLayer } from '../../../src/parts/magnify/decayLayer.ts';
 import type { Curve } from '../../../src/spline/index.ts';
-import type { FigureHandlers } from '../../../src/view/figure/figure.ts';
+import { type FigureHandlers, loadCompare } from '../../../src/view/figure/figure.ts';
 import { resetWork, work } from '../../../src/view/figure/work.ts';
 import { NO_HANDLERS } from '../handlers.ts';
 import { mountFigure } from './mount.ts';
@@ -101,6 +101,9 @@ const FIRST: Counts = { mutations: 680, candidates: 200, points: 4600, values: 8
 const SIZES = [100, 10_000, 100_000];
 
 describe("a drag frame's work is bounded by a constant, not by n", () => {
+  // The comparison's drawing is a chunk of its own: here before the first render asks for it.
+  beforeAll(() => loadCompare());
+
   for (const [curve, factor, mode] of [
     ['open', 10, 'knot'],
     ['closed', 1, 'knot'],
