@@ -27,6 +27,13 @@ export interface Notice {
   text: string;
 }
 
+/** A shift in progress: its knot, the state before it, and whether it is still only a press. */
+interface Gesture {
+  k: number;
+  start: AppState;
+  pending: boolean;
+}
+
 /** A displacement for a sentence: at most two decimals, a real minus sign ("−12.5", "14"). */
 const amount = (v: number) => String(Math.round(v * 100) / 100 + 0).replace('-', '−');
 
@@ -45,8 +52,11 @@ export class Controller {
   /** The knot the person last touched or focused (paper index), for add / remove. */
   selected: number | null;
   private readonly history = new History();
-  /** The shift in progress (a drag or a key press): its knot and the state before it, for undo. */
-  private gesture: { k: number; start: AppState } | null = null;
+  /**
+   * The shift in progress (a drag or a key press): its knot, the state before it (for undo), and
+   * whether it is still only a press on another knot than the moved one (nothing changed yet).
+   */
+  private gesture: Gesture | null = null;
   private readonly listeners = new Set<(c: Change) => void>();
   private readonly noticeListeners = new Set<(n: Notice) => void>();
   /** The state's mode, end condition and comparison (left out at their defaults); edits keep them. */
@@ -151,35 +161,52 @@ export class Controller {
   }
 
   /**
-   * Starts shifting knot k (a drag or a key press). Another knot's move is committed first and the
-   * status says so; it is one undo step with this shift, so Undo brings that move back as it was.
+   * Starts shifting knot k (a drag or a key press). Nothing changes until the knot really moves
+   * (shiftBy with a non-zero step): a press, click or tap that never moves only selects k, so
+   * the move shown stays as it is and no undo step is recorded. On the first real step another
+   * knot's move is committed and the status says so; it is one undo step with this shift, so
+   * Undo brings that move back as it was.
    */
   beginShift(k: number): void {
     if (this.gesture) this.endShift();
-    const start = this.state;
-    if (this.model.k !== k) {
-      // A new move: earlier words go; a move in progress on another knot is kept, in words.
-      const kept = this.keptNote();
-      this.say(kept);
-      if (kept !== null)
-        this.replace(
-          { ...this.chosen, curve: start.curve, knots: this.committedKnots(), k: null, d: [0, 0] },
-          false,
-        );
-    }
-    this.gesture = { k, start };
+    const other = this.model.k !== k;
+    this.gesture = { k, start: this.state, pending: other };
     this.selected = k;
-    if (this.model.k !== k) {
-      // A new move of k (ΔP = 0, so the after-curve is the before-curve): only its multipliers change.
-      setMovedKnot(this.model, k);
-      this.model.d = [0, 0];
-      this.emit({ kind: 'full' });
-    }
+    // Only the selection and the words change ("Moving knot k…"): a redraw, no new state.
+    if (other) this.emit({ kind: 'full' });
+  }
+
+  /**
+   * The first real step of a shift of another knot than the moved one: the move in progress is
+   * kept (in words), and k becomes the moved knot with ΔP = 0, so only its multipliers change.
+   */
+  private startMove(gesture: Gesture): void {
+    gesture.pending = false;
+    const kept = this.keptNote();
+    this.say(kept);
+    if (kept !== null)
+      this.replace(
+        {
+          ...this.chosen,
+          curve: gesture.start.curve,
+          knots: this.committedKnots(),
+          k: null,
+          d: [0, 0],
+        },
+        false,
+      );
+    setMovedKnot(this.model, gesture.k);
+    this.model.d = [0, 0];
+    this.emit({ kind: 'full' });
   }
 
   /** Shifts the knot of the gesture in progress further by (dx, dy) model units: O(1) with moveKnot. */
   shiftBy(dx: number, dy: number): void {
-    if (!this.gesture || !Number.isFinite(dx) || !Number.isFinite(dy)) return;
+    const gesture = this.gesture;
+    if (!gesture || !Number.isFinite(dx) || !Number.isFinite(dy)) return;
+    // A step of nothing is no move: it must not start one (a press that never moves).
+    if (dx === 0 && dy === 0) return;
+    if (gesture.pending) this.startMove(gesture);
     this.emit({ kind: 'shift', ...shiftKnot(this.model, dx, dy) });
   }
 
@@ -188,8 +215,11 @@ export class Controller {
     const gesture = this.gesture;
     if (!gesture) return;
     this.gesture = null;
-    resolveAfter(this.model);
-    if (!sameState(gesture.start, this.state)) this.history.push(gesture.start);
+    // A press that never moved changed nothing: no re-solve, no undo step; a redraw for the words.
+    if (!gesture.pending) {
+      resolveAfter(this.model);
+      if (!sameState(gesture.start, this.state)) this.history.push(gesture.start);
+    }
     this.emit({ kind: 'full' });
   }
 

@@ -24,11 +24,55 @@ describe('Controller', () => {
     expect(c.state.d).toEqual([1, 14]);
     expect(Array.from(c.state.knots)).toEqual(Array.from(base)); // "before" unchanged
     c.beginShift(3);
+    expect(c.state.k).toBe(6); // a press is no move: nothing is committed yet
+    c.shiftBy(0, 2);
     expect(c.state.k).toBe(3);
     expect(c.state.knots[2 * 5 + 1]).toBe(base[2 * 5 + 1]! + 14); // knot 6 committed
-    c.shiftBy(0, 2);
     c.endShift();
     expectClose(c.model.controlAfter, controlFromKnots(c.model.knotsAfter, 'open'), 1e-12);
+  });
+
+  it('a press on a knot that never moves changes no state and records no undo step (issue 25)', () => {
+    // Tap P_3 of Fig. 2: the paper's move of knot 6 must stay the move shown, not become "before".
+    const c = new Controller(fig2());
+    const changes: string[] = [];
+    c.onChange((ch) => changes.push(ch.kind));
+    const snapshot = () => JSON.stringify([...c.state.knots, c.state.k, ...c.state.d]);
+    const s0 = snapshot();
+    const after0 = c.model.controlAfter.slice();
+    for (const k of [3, 6, 1]) {
+      c.beginShift(k);
+      expect(c.shifting).toBe(k);
+      c.shiftBy(0, 0); // a pointer event that did not move
+      c.endShift();
+      expect(c.selected).toBe(k); // selected, as a click selects
+      expect(snapshot()).toBe(s0);
+      expect(c.state).toMatchObject({ k: 6, d: [0, 14] });
+      expect(Array.from(c.model.controlAfter)).toEqual(Array.from(after0));
+      expect(c.canUndo).toBe(false);
+      expect(c.canRedo).toBe(false);
+    }
+    expect(changes.every((kind) => kind === 'full')).toBe(true);
+    // A real move afterwards is one undo step back to the paper's move.
+    c.beginShift(3);
+    c.shiftBy(0, 1);
+    c.endShift();
+    expect(c.state.k).toBe(3);
+    c.undo();
+    expect(snapshot()).toBe(s0);
+  });
+
+  it('selecting a knot (focus, keyboard) changes no state; a reset move stays reset on a press', () => {
+    const c = new Controller(fig2());
+    const s0 = JSON.stringify(c.state, (_, v) => (v instanceof Float64Array ? [...v] : v));
+    c.selected = 4; // what a focus does
+    expect(JSON.stringify(c.state, (_, v) => (v instanceof Float64Array ? [...v] : v))).toBe(s0);
+    c.reset();
+    const undoable = c.canUndo;
+    c.beginShift(8);
+    c.endShift();
+    expect(c.state).toMatchObject({ k: 6, d: [0, 0] });
+    expect(c.canUndo).toBe(undoable);
   });
 
   it('undoes and redoes gestures, commits and resets', () => {
@@ -147,10 +191,11 @@ describe('Controller', () => {
       const { c, status } = withStatus();
       const pending = c.state;
       c.beginShift(3);
+      expect(status.text).toBe(''); // a press only selects: nothing kept yet
+      c.shiftBy(0, 2);
       expect(status.text).toBe(
         'Kept the move of knot 6 by (0, 14) as the new “before”; Undo brings it back.',
       );
-      c.shiftBy(0, 2);
       c.endShift();
       expect(status.text).toMatch(/^Kept the move of knot 6/); // the release does not wipe it
       c.undo();

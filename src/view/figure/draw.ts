@@ -244,7 +244,10 @@ export class Marks {
   }
 }
 
-/** Under the after-curve, each segment that moved noticeably, drawn in its D_i's encoding class. */
+/**
+ * Under the after-curve, each segment that moved noticeably, drawn in its D_i's encoding class;
+ * none while nothing moved (ΔP = 0: a knot selected or reset, D_i of a move not made).
+ */
 export class Bands {
   /** The segments that move noticeably depend on k alone: found once per move, not per frame. */
   private rows: { of: Float64Array | undefined; rows: { i: number; d: number }[] } = {
@@ -262,6 +265,8 @@ export class Bands {
           if (D[j]! > 2e-3) rows.push({ i: j + model.first, d: D[j]! });
       this.rows = { of: D, rows };
     }
+    // Found with the multipliers (at a render), drawn once the knot moves (a drag frame: O(rows)).
+    const rows = hasMove(model) ? this.rows.rows : [];
     const count = model.n + 1;
     // Each band in its class's colour and width, fully opaque (what the legend's swatch shows),
     // and over all of them a core of paper as wide as the curve's casing, so the dashed
@@ -276,7 +281,7 @@ export class Bands {
     // One segment alone: curveBasisOpen on its four control points draws exactly P_i(t). Each
     // path once a draw, and written only where it changed (a drag frame moves the few near k).
     const paths = new Map(
-      this.rows.rows.map((r) => [
+      rows.map((r) => [
         r.i,
         controlPath(
           scene,
@@ -289,7 +294,7 @@ export class Bands {
     const d = (r: { i: number }) => paths.get(r.i)!;
     const bands = fills
       .selectAll<SVGPathElement, { i: number; d: number }>('path')
-      .data(this.rows.rows, (r) => r.i)
+      .data(rows, (r) => r.i)
       .join('path');
     setChanged(bands, 'class', (r) => `ks-band ${classNameOf(classOf(r.d))}`);
     setChanged(bands, 'stroke', (r) => classOf(r.d).colour);
@@ -298,7 +303,7 @@ export class Bands {
     setChanged(bands, 'd', d);
     const core = cores
       .selectAll<SVGPathElement, { i: number; d: number }>('path')
-      .data(this.rows.rows, (r) => r.i)
+      .data(rows, (r) => r.i)
       .join('path');
     setChanged(core, 'class', () => 'ks-band-core');
     setChanged(core, 'stroke-width', () => String(BAND_CORE));

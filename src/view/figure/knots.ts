@@ -72,6 +72,24 @@ export function nearestControl(model: Model, scene: Scene, px: number, py: numbe
   return nearestPoint(model.controlAfter, lo, hi, scene, px, py, model.k ?? -1);
 }
 
+/**
+ * A knot's drag: the knot (paper index), its place in px when pressed, and the pointer's move
+ * held back while it is within the slop (null once the knot follows the pointer).
+ */
+interface Grab {
+  k: number;
+  x: number;
+  y: number;
+  held: [number, number] | null;
+}
+
+/**
+ * How far (px) a pointer may wander from its press before the press becomes a move: a click or
+ * a tap selects a knot and changes nothing (a finger's tap wanders more than a mouse's click).
+ */
+export const MOUSE_SLOP = 3;
+export const TOUCH_SLOP = 6;
+
 /** Within this many px of the moved (or selected) knot's centre, a drag takes that knot: its dot. */
 const DOT_PICK = 6;
 
@@ -182,13 +200,14 @@ export class Knots {
     const h = this.handlers;
     const { scene } = this;
     const model = () => this.model!;
-    const place = (k: number) => ({
+    const place = (k: number): Grab => ({
       k,
       x: scene.sx(model().knotsAfter[2 * (k - model().first)]!),
       y: scene.sy(model().knotsAfter[2 * (k - model().first) + 1]!),
+      held: [0, 0],
     });
     return (
-      drag<SVGSVGElement, unknown, { k: number; x: number; y: number } | null>()
+      drag<SVGSVGElement, unknown, Grab | null>()
         .container(this.svg)
         .touchable(() => true)
         // One gesture at a time, and the controller says whether one is in progress.
@@ -216,10 +235,20 @@ export class Knots {
         // After the controller ended the gesture (pointercancel, blur), d3-drag's late events are
         // not this gesture's: ignored.
         .on('drag', (event) => {
-          const k = event.subject!.k;
-          if (h.shifting() !== k) return;
+          const grab = event.subject!;
+          if (h.shifting() !== grab.k) return;
+          // A press is a selection until the pointer leaves its slop; then the knot jumps to
+          // under it (the steps held back at once) and follows every step.
+          let [dx, dy] = [event.dx as number, event.dy as number];
+          if (grab.held) {
+            grab.held = [grab.held[0] + dx, grab.held[1] + dy];
+            const slop = event.identifier === 'mouse' ? MOUSE_SLOP : TOUCH_SLOP;
+            if (Math.hypot(...grab.held) < slop) return;
+            [dx, dy] = grab.held;
+            grab.held = null;
+          }
           const s = scene.sx(1) - scene.sx(0);
-          h.shift(k, event.dx / s, -event.dy / s);
+          h.shift(grab.k, dx / s, -dy / s);
         })
         .on('end', (event) => {
           const k = event.subject!.k;
