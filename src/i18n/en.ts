@@ -53,6 +53,10 @@ export const en = {
     /** Control mode's handles, the + marks. */
     control: (i: number, x: string, y: string) => `Control point Q${i}, x ${x}, y ${y}`,
     controlRole: 'draggable control point',
+    /** On the figure, while a moved control point is out of view (an arrow at the edge points to it). */
+    offView: 'Fit view',
+    offViewHelp:
+      'A moved control point is out of view (the arrow at the edge points to it): show the whole curve again.',
   },
   /** The "Ends compared" view under Table 1 (issue 11). */
   ends: {

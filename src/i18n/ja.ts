@@ -154,6 +154,9 @@ export const ja: Messages = {
       'ドラッグするか、矢印キーで動かします（Shift キーで 10 単位）。Enter キーで確定、Escape キーでリセットします。',
     control: (i, x, y) => `制御点 Q${i}、x ${x}、y ${y}`,
     controlRole: 'ドラッグできる制御点',
+    offView: '全体を表示',
+    offViewHelp:
+      '動いた制御点が図の外に出ています（図の端の三角の印がその向きを指します）。曲線全体を表示し直します。',
   },
   ends: {
     summary: '端点条件の比較：3つの端点条件での m と D',

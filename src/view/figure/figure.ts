@@ -16,6 +16,7 @@ import {
   type Layers,
   Marks,
 } from './draw.ts';
+import { EdgeMarkers } from './edgeMarkers.ts';
 import type { FigureHandlers } from './handlers.ts';
 import { Knots, nearestKnot } from './knots.ts';
 import { drawLabels, followLabels, type LabelScene } from './labelLayer.ts';
@@ -41,6 +42,8 @@ export class Figure {
   private readonly knots: Knots;
   private readonly overlay: DragOverlay;
   private readonly zoom: Zoom;
+  /** Arrows at the edge to moved control points out of view, and Fit view on the figure. */
+  private readonly edges: EdgeMarkers;
   private readonly markerId = uniqueId('ks-arrow');
   private readonly helpId = uniqueId('ks-help');
   private readonly qLabels: G;
@@ -126,6 +129,7 @@ export class Figure {
       markerId: this.markerId,
       qLabels: this.qLabels,
     });
+    this.edges = new EdgeMarkers(container, strings, () => this.fitView());
     this.root.on('dblclick', (event: MouseEvent) => this.onDoubleClick(event));
     // After the knots' drag, so a press on a knot is the drag's (it stops the event there).
     this.zoom = new Zoom(this.element, {
@@ -169,6 +173,7 @@ export class Figure {
         .attr('viewBox', `0 0 ${scene.width} ${scene.height}`)
         .attr('width', scene.width)
         .attr('height', scene.height);
+    this.edges.size(scene.width, scene.height);
     this.overlay.lower();
     this.curves.draw(model, scene, layers);
     this.crCurves.draw(model, scene, options.compare ?? 'none');
@@ -206,6 +211,7 @@ export class Figure {
       this.labelVersion === scene.version ? this.labelScene : null,
     );
     this.labelVersion = scene.version;
+    this.edges.draw(model, scene);
     this.drawn?.(model, false);
   }
 
@@ -238,6 +244,8 @@ export class Figure {
         count,
         (i) => this.overlay.qLabel(i),
       );
+    // Only the move's window can newly leave the view: O(MAX_MARKERS) a frame.
+    this.edges.draw(model, this.scene);
     this.drawn?.(model, true);
   }
 
@@ -280,6 +288,7 @@ export class Figure {
   destroy(): void {
     this.zoom.cancel();
     for (const svg of [this.root, ...this.overlay.svgs]) svg.remove();
+    this.edges.destroy();
     this.model = null;
   }
 

@@ -19,6 +19,37 @@ export function bounds(model: Model): [number, number, number, number] {
   return [x0, x1, y0, y1];
 }
 
+/**
+ * A typical move of a knot, in model units: the mean distance between neighbouring knots (a
+ * person drags a knot about as far as to its neighbour). O(n), at a fit only.
+ */
+export function typicalMove(model: Pick<Model, 'knotsBefore'>): number {
+  const a = model.knotsBefore;
+  const count = a.length / 2;
+  if (count < 2) return 0;
+  let sum = 0;
+  for (let j = 1; j < count; j++)
+    sum += Math.hypot(a[2 * j]! - a[2 * j - 2]!, a[2 * j + 1]! - a[2 * j - 1]!);
+  return sum / (count - 1);
+}
+
+/** The room of a fit around the content is at most this share of its larger side (2 knots: not 1.7×). */
+export const ROOM_SHARE = 0.25;
+
+/**
+ * What a fit frames, [x0, x1, y0, y1] in model units: every knot and control point before and
+ * after the move (`bounds`), with room on each side for the control points of a further move:
+ * √3 (the moved knot's own multiplier, m_k ≈ √3) times a typical move, at most ROOM_SHARE of the
+ * content's larger side. A move never refits the view, so the room is what lets Q_k follow a
+ * drag of a typical size without leaving the figure.
+ */
+export function fitExtent(model: Model): [number, number, number, number] {
+  const [x0, x1, y0, y1] = bounds(model);
+  const side = Math.max(x1 - x0, y1 - y0);
+  const room = Math.min(Math.sqrt(3) * typicalMove(model), ROOM_SHARE * side);
+  return [x0 - room, x1 + room, y0 - room, y1 + room];
+}
+
 /** The padding of a fitted view, px: the knots' rings and labels stay inside the frame. */
 export const FIT_PAD = 28;
 
@@ -101,9 +132,12 @@ export class Scene {
     return this.stale;
   }
 
-  /** Equal-unit scales that fit every knot and control point, before and after the move, y up; no zoom. */
+  /**
+   * Equal-unit scales that fit every knot and control point, before and after the move, with
+   * room for a further move (fitExtent), y up; no zoom.
+   */
   fit(model: Model): void {
-    this.fitted = bounds(model);
+    this.fitted = fitExtent(model);
     this.stale = false;
     this.frame(this.fitted);
     this.transform = zoomIdentity;

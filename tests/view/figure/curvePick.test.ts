@@ -36,7 +36,8 @@ describe(`the double-click pick (fast-check, seed ${SEED})`, () => {
     const model = buildModel(presetState('fig2')!);
     const scene = fitted(model);
     const p = evaluate(model.controlAfter, 'open', 5, 0.35);
-    expect(nearestOnCurve(model, scene, scene.sx(p.x), scene.sy(p.y) + 3)).toEqual({
+    // 1 px off the curve (samples lie about 2.5 px apart along it, with the fit's room).
+    expect(nearestOnCurve(model, scene, scene.sx(p.x), scene.sy(p.y) + 1)).toEqual({
       segment: 5,
       t: 0.35,
     });

@@ -1,8 +1,15 @@
 import { zoomIdentity } from 'd3-zoom';
 import { describe, expect, it } from 'vitest';
-import { buildModel } from '../../../src/model/model.ts';
+import { buildModel, shiftKnot } from '../../../src/model/model.ts';
 import { presetState, presets } from '../../../src/model/presets.ts';
-import { bounds, FIT_PAD, Scene } from '../../../src/view/figure/scene.ts';
+import {
+  bounds,
+  FIT_PAD,
+  fitExtent,
+  ROOM_SHARE,
+  Scene,
+  typicalMove,
+} from '../../../src/view/figure/scene.ts';
 
 describe('scene', () => {
   const model = buildModel(presetState('fig3')!);
@@ -18,7 +25,7 @@ describe('scene', () => {
     });
     expect(scene.isAway(far)).toBe(true);
     // Panned so that only a sliver of the fitted curve shows: not away.
-    scene.zoomTo(zoomIdentity.translate(-(scene.width - 40), 0));
+    scene.zoomTo(zoomIdentity.translate(-(scene.sx(bounds(model)[1]) - 10), 0));
     expect(scene.isAway(model)).toBe(false);
   });
 
@@ -148,5 +155,67 @@ describe('scene', () => {
     const scene = new Scene();
     scene.resize(100);
     expect(scene.width).toBe(240);
+  });
+
+  it('fits with room for a further move: √3 × the mean knot spacing each side (issue 25)', () => {
+    const fig2 = buildModel(presetState('fig2')!);
+    // Fig. 2: knots 8 apart in x on a sine: the mean spacing of its 11 knots.
+    const k = fig2.knotsBefore;
+    let sum = 0;
+    for (let j = 1; j < 11; j++)
+      sum += Math.hypot(k[2 * j]! - k[2 * j - 2]!, k[2 * j + 1]! - k[2 * j - 1]!);
+    expect(typicalMove(fig2)).toBeCloseTo(sum / 10, 12);
+    const [x0, x1, y0, y1] = bounds(fig2);
+    const room = Math.sqrt(3) * (sum / 10);
+    expect(fitExtent(fig2)).toEqual([x0 - room, x1 + room, y0 - room, y1 + room]);
+    // Two knots: the room is at most ROOM_SHARE of the content's larger side.
+    const two = buildModel({
+      curve: 'open',
+      knots: Float64Array.from([0, 0, 100, 0]),
+      k: null,
+      d: [0, 0],
+    });
+    const [a0, a1] = bounds(two);
+    expect(fitExtent(two)[0]).toBeCloseTo(a0 - ROOM_SHARE * (a1 - a0), 9);
+  });
+
+  it('after a fit, a further move of any knot by room / √3, any way, keeps every control point in view', () => {
+    for (const id of ['fig2', 'fig3', 'zigzag', 'letter-s', 'circle']) {
+      const state = presetState(id)!;
+      const base = buildModel(state);
+      // The room's move: a typical move (the mean spacing) unless the room is capped.
+      const t = (bounds(base)[0] - fitExtent(base)[0]) / Math.sqrt(3);
+      expect(t).toBeGreaterThan(0);
+      expect(t).toBeLessThanOrEqual(typicalMove(base) * (1 + 1e-12));
+      for (const width of [360, 720]) {
+        const scene = new Scene();
+        scene.resize(width);
+        scene.fit(base);
+        const first = base.first;
+        const count = base.knotsBefore.length / 2;
+        for (let j = 0; j < count; j++)
+          for (const [ux, uy] of [
+            [0, 1],
+            [0, -1],
+            [1, 0],
+            [-1, 0],
+          ] as const) {
+            // The preset's move kept as "before", then knot j moved a typical move.
+            const after = buildModel({
+              ...state,
+              knots: base.knotsAfter.slice(),
+              k: j + first,
+              d: [0, 0],
+            });
+            shiftKnot(after, t * ux, t * uy);
+            const q = after.controlAfter;
+            for (let i = 0; i < q.length; i += 2) {
+              const [x, y] = [scene.sx(q[i]!), scene.sy(q[i + 1]!)];
+              const where = `${id} @${width}, P${j + first} by (${ux}, ${uy}) t: Q${i / 2} at (${x.toFixed(1)}, ${y.toFixed(1)})`;
+              expect(x >= 0 && x <= scene.width && y >= 0 && y <= scene.height, where).toBe(true);
+            }
+          }
+      }
+    }
   });
 });
