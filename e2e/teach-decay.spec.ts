@@ -1,38 +1,93 @@
 import { readFileSync } from 'node:fs';
 import AxeBuilder from '@axe-core/playwright';
 import { expect, type Page, test } from '@playwright/test';
-import { finger, knotAt, phonePage, screenOf, settle } from './helpers.ts';
+import { evaluate } from '../src/spline/index.ts';
+import { finger, knotAt, type Pt, phonePage, screenOf, settle } from './helpers.ts';
 
 // Issue 12 §3: the decay in the figure itself. On the page's first preset (the paper's Fig. 2,
 // knot 6 moved): the segments' Dᵢ labels, the ×1 / ×10 / ×100 magnifier (by mouse, touch and
 // keyboard; the dragged knot stays under the pointer and every hook keeps its true values) and
 // the decay plot beside the figure at 1440 × 900.
 
-/** Every number of a path's d attribute, in order. */
-async function pathNumbers(page: Page, selector: string): Promise<number[]> {
-  const d = (await page.locator(selector).first().getAttribute('d')) ?? '';
-  return (d.match(/-?\d+(?:\.\d+)?(?:e-?\d+)?/g) ?? []).map(Number);
+/** The Béziers of a path d3's curveBasisOpen wrote (M, then one C per segment), in the svg's px. */
+function beziers(d: string): Pt[][] {
+  const nums = (d.match(/-?\d+(?:\.\d+)?(?:e-?\d+)?/g) ?? []).map(Number);
+  const out: Pt[][] = [];
+  for (let at = 2; at + 6 <= nums.length; at += 6)
+    out.push([-2, 0, 2, 4].map((o) => [nums[at + o]!, nums[at + o + 1]!] as Pt));
+  return out;
+}
+
+/** A Bézier's point at t. */
+function bezierAt(p: Pt[], t: number): Pt {
+  const w = [(1 - t) ** 3, 3 * t * (1 - t) ** 2, 3 * t * t * (1 - t), t ** 3];
+  return [0, 1].map((c) => w.reduce((sum, wj, j) => sum + wj * p[j]![c]!, 0)) as Pt;
 }
 
 /**
- * The magnified curve is before + M·(after − before), compared number by number on the three
- * paths d3's curveBasisOpen writes (the same commands: each Bézier point is linear in the Q).
- * Returns the largest |Δ| in px and the largest |after − before| (so a test sees it is not 0).
+ * Fig. 2's magnified curve (k = 6, open n = 12), against the rule read from the hooks: Q_5, Q_6,
+ * Q_7 true, every other control point before + f·ΔQ with f = M, but no farther from its place
+ * than the farthest true move (max |ΔQ|), the curve drawn from them (d3's curveBasisOpen: one
+ * Bézier per segment, each evaluate() of that segment, in px from two knots' hooks and dots).
+ * Returns the largest miss in px and the largest true |ΔQ| in px (so a test sees it is not 0).
  */
 async function magnifiedMiss(page: Page, factor: number): Promise<[number, number]> {
-  const before = await pathNumbers(page, '[data-testid="curve-before"]');
-  const after = await pathNumbers(page, '[data-testid="curve-after"]');
-  const mag = await pathNumbers(page, '.ks-mag-curve');
-  expect(mag.length).toBe(after.length);
-  expect(before.length).toBe(after.length);
-  let miss = 0;
-  let change = 0;
-  mag.forEach((v, c) => {
-    const expected = before[c]! + factor * (after[c]! - before[c]!);
-    miss = Math.max(miss, Math.abs(v - expected));
-    change = Math.max(change, Math.abs(after[c]! - before[c]!));
+  const got = await page.evaluate(() => {
+    const pts = (p: string) =>
+      [...document.querySelectorAll(`[data-testid^="${p}"]`)]
+        .map((el) => [
+          Number(el.getAttribute('data-testid')!.slice(p.length)),
+          Number(el.getAttribute('data-x')),
+          Number(el.getAttribute('data-y')),
+        ])
+        .sort((a, b) => a[0]! - b[0]!);
+    const dot = (k: number) => {
+      const g = document.querySelector(`[data-testid="knot-${k}"]`)!;
+      const c = g.querySelector('.ks-knot-dot')!;
+      return ['data-x', 'data-y']
+        .map((a) => Number(g.getAttribute(a)))
+        .concat(['cx', 'cy'].map((a) => Number(c.getAttribute(a))));
+    };
+    return {
+      before: pts('ctrl-before-'),
+      after: pts('ctrl-after-'),
+      a: dot(1),
+      b: dot(11),
+      d: document.querySelector('.ks-mag-curve')!.getAttribute('d') ?? '',
+    };
   });
-  return [miss, change];
+  const k = 6;
+  const total = got.before.length;
+  expect(total).toBe(13);
+  const [ax, ay, acx, acy] = got.a as [number, number, number, number];
+  const s = (got.b[2]! - acx) / (got.b[0]! - ax);
+  const dq = got.after.map((q, i) =>
+    Math.hypot(q[1]! - got.before[i]![1]!, q[2]! - got.before[i]![2]!),
+  );
+  const largest = Math.max(...dq);
+  const q = new Float64Array(2 * total);
+  for (let i = 0; i < total; i++) {
+    const twin = Math.min(Math.max(i, 1), total - 2); // Q_0 = Q_1, Q_n = Q_{n−1}
+    const f =
+      Math.abs(twin - k) <= 1
+        ? 1
+        : dq[i]! > 0
+          ? Math.max(1, Math.min(factor, largest / dq[i]!))
+          : 1;
+    for (const c of [1, 2])
+      q[2 * i + c - 1] = got.before[i]![c]! + f * (got.after[i]![c]! - got.before[i]![c]!);
+  }
+  const drawn = beziers(got.d);
+  expect(drawn).toHaveLength(10);
+  let miss = 0;
+  drawn.forEach((p, j) => {
+    for (const t of [0, 0.25, 0.5, 0.8, 1]) {
+      const e = evaluate(q, 'open', j + 1, t);
+      const [bx, by] = bezierAt(p, t);
+      miss = Math.max(miss, Math.hypot(bx - (acx + s * (e.x - ax)), by - (acy - s * (e.y - ay))));
+    }
+  });
+  return [miss, largest * s];
 }
 
 /** Each label's id (segment index), data-value, text and whether it is shown. */
@@ -121,7 +176,7 @@ test('Fig. 2: the segments show Dᵢ / D_max of Table 2, clear of the P and Q la
   expect(overlaps).toEqual([]);
 });
 
-test('×10 by keyboard draws before + 10·ΔQ; curve-after and the knots keep their true data', async ({
+test('×10 by keyboard draws the change ×10 beyond k ± 1; curve-after and the knots keep their true data', async ({
   page,
 }) => {
   await open(page);
@@ -135,8 +190,8 @@ test('×10 by keyboard draws before + 10·ΔQ; curve-after and the knots keep th
   await expect(page.getByTestId('magnify-badge')).toHaveText('change ×10');
   await expect(page.getByTestId('magnify-note')).toContainText('×10');
   const [miss, change] = await magnifiedMiss(page, 10);
-  expect(change).toBeGreaterThan(10); // knot 6 moved 14 units: tens of px
-  expect(miss).toBeLessThan(0.1); // the paths' rounding (2 decimals), times 11
+  expect(change).toBeGreaterThan(10); // knot 6 moved 14 units: Q_6 tens of px
+  expect(miss).toBeLessThan(0.1); // the paths' and hooks' rounding
   // The true figure is there, unseen, with its true hooks.
   expect(await page.getByTestId('curve-after').getAttribute('d')).toBe(trueD);
   await expect(page.getByTestId('curve-after')).toBeHidden();
@@ -152,6 +207,64 @@ test('×10 by keyboard draws before + 10·ΔQ; curve-after and the knots keep th
   await expect(page.getByTestId('curve-after')).toBeVisible();
   await expect(page.getByTestId('magnify-badge')).toHaveText('');
 });
+
+for (const [name, width, height] of [
+  ['desktop', 1280, 800],
+  ['phone', 390, 844],
+] as const)
+  test(`×100 (${name}): every drawn segment meets the figure, each % label is anchored on its own drawn segment`, async ({
+    page,
+  }) => {
+    await open(page, width, height);
+    await page.getByTestId('magnify-100').check();
+    await expect(page.getByTestId('magnify-badge')).toHaveText('change ×100');
+    const got = await page.evaluate(() => {
+      const svg = document.querySelector<SVGSVGElement>('[data-testid="figure"]')!;
+      const [, , w, h] = svg.getAttribute('viewBox')!.split(' ').map(Number);
+      return {
+        w: w!,
+        h: h!,
+        d: document.querySelector('.ks-mag-curve')!.getAttribute('d') ?? '',
+        labels: [...document.querySelectorAll('.ks-seg-label')].map((el) => ({
+          i: Number(el.getAttribute('data-testid')!.slice('segment-label-'.length)),
+          x: Number(el.getAttribute('data-anchor-x')),
+          y: Number(el.getAttribute('data-anchor-y')),
+        })),
+      };
+    });
+    // Fig. 2's n = 12: one Bézier per segment 1 … 10, in order.
+    const drawn = beziers(got.d);
+    expect(drawn).toHaveLength(10);
+    const outside: number[] = [];
+    drawn.forEach((p, j) => {
+      const pts = Array.from({ length: 41 }, (_, s) => bezierAt(p, s / 40));
+      const xs = pts.map((v) => v[0]);
+      const ys = pts.map((v) => v[1]);
+      if (
+        Math.max(...xs) < 0 ||
+        Math.min(...xs) > got.w ||
+        Math.max(...ys) < 0 ||
+        Math.min(...ys) > got.h
+      )
+        outside.push(j + 1);
+    });
+    expect(outside).toEqual([]);
+    expect(got.labels.map((l) => l.i).sort((a, b) => a - b)).toEqual([
+      1, 2, 3, 4, 5, 6, 7, 8, 9, 10,
+    ]);
+    for (const l of got.labels) {
+      // At t = ½ of its own segment as drawn: d3's Bézier of a B-spline segment keeps its t.
+      const mid = bezierAt(drawn[l.i - 1]!, 0.5);
+      expect(Math.hypot(l.x - mid[0], l.y - mid[1]), `label ${l.i}`).toBeLessThan(0.05);
+    }
+    // The magnified curve goes through the moved knot (Q_5, Q_6, Q_7 true): segment 6 starts there.
+    const knot = await page.evaluate(() => {
+      const c = document.querySelector('[data-testid="knot-6"] .ks-knot-dot')!;
+      return [Number(c.getAttribute('cx')), Number(c.getAttribute('cy'))];
+    });
+    const start = drawn[5]![0]!;
+    expect(Math.hypot(start[0] - knot[0]!, start[1] - knot[1]!)).toBeLessThan(0.05);
+  });
 
 test('a mouse drag with ×10: the knot stays under the pointer, every number stays true', async ({
   page,

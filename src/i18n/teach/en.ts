@@ -169,7 +169,7 @@ const decay = {
   note: (m: number) =>
     m === 1
       ? 'On each segment: its largest move Dᵢ as a percentage of the largest of this move. The figure is true to scale.'
-      : `The after-curve and its control points (green) show the change ×${m}, not to scale; the knots stay where they are, and every number is the true one.`,
+      : `The after-curve and its control points (green) show the change ×${m} beyond the moved knot’s neighbours, not to scale: Qₖ₋₁, Qₖ and Qₖ₊₁ are drawn true, so the curve still passes through the moved knot, and no control point is drawn farther from its place than Qₖ truly moved. The knots stay where they are, and every number is the true one.`,
 };
 
 // ----------------------------------------------------------------------------------------------

@@ -3,8 +3,8 @@ import { type Selection, select } from 'd3-selection';
 import { curveBasisOpen, curveLinear } from 'd3-shape';
 import type { TeachMessages } from '../../i18n/index.ts';
 import { type DecayLabel, decayLabels } from '../../model/decayLabels.ts';
-import { magnify } from '../../model/magnify.ts';
-import type { Model } from '../../model/model.ts';
+import { magnifyMove } from '../../model/magnify.ts';
+import { hasMove, type Model } from '../../model/model.ts';
 import { evaluate } from '../../spline/index.ts';
 import { CLASSES, classNameOf, classOf, markStyle } from '../../view/encoding.ts';
 import { setAttr } from '../../view/figure/attr.ts';
@@ -50,30 +50,24 @@ const round = (v: number) => Math.round(v * 100) / 100;
 export type SegmentRequest = LabelRequest & { text: string; label: DecayLabel };
 
 /**
- * Where segment `segment`'s label is anchored, in px: its middle (t = ½) on the curve drawn `q`,
- * or on `fallback` (the true after-curve) when a magnified segment leaves the figure.
+ * Where segment `segment`'s label is anchored, in px: its middle (t = ½) on the curve drawn
+ * (`q`: the true after-curve, or the magnified one), so a label stays on its own drawn segment.
  */
 function segmentAnchor(
   model: Model,
   scene: Scene,
   q: Float64Array,
-  fallback: Float64Array,
   segment: number,
 ): [number, number] {
-  let p = evaluate(q, model.curve, segment, 0.5);
-  work.values++;
-  const [x, y] = [scene.sx(p.x), scene.sy(p.y)];
-  if (x >= 0 && y >= 0 && x <= scene.width && y <= scene.height) return [x, y];
-  p = evaluate(fallback, model.curve, segment, 0.5);
+  const p = evaluate(q, model.curve, segment, 0.5);
   work.values++;
   return [scene.sx(p.x), scene.sy(p.y)];
 }
 
 /**
  * The requests and obstacles of the segment labels (pure): each label anchored at its
- * segment's middle (t = ½) on the curve drawn (`q`; a magnified segment out of the figure: on
- * the true after-curve `fallback` instead), kept off everything the P/Q pass kept off and off
- * the labels that pass placed, and off `extra` (the magnified marks and curve).
+ * segment's middle (t = ½) on the curve drawn (`q`), kept off everything the P/Q pass kept off
+ * and off the labels that pass placed, and off `extra` (the magnified marks and curve).
  */
 export function segmentRequests(
   model: Model,
@@ -82,11 +76,10 @@ export function segmentRequests(
   labelScene: LabelScene | null,
   percent: (value: string) => string,
   extra: Obstacle[] = [],
-  fallback: Float64Array = q,
 ): { labels: SegmentRequest[]; obstacles: Obstacle[] } {
   const items = decayLabels(model);
   const labels = items.map((label, rank): SegmentRequest => {
-    const [x, y] = segmentAnchor(model, scene, q, fallback, label.segment);
+    const [x, y] = segmentAnchor(model, scene, q, label.segment);
     const text = percent(percentText(100 * label.ratio));
     return {
       x,
@@ -115,7 +108,8 @@ export function segmentRequests(
 /**
  * The decay drawn in the figure itself: each segment near the moved knot labelled with its Dᵢ as
  * a percentage of the move's largest, and, magnified ×M, the after-curve, its polygon and the
- * other control points' + marks at before + M·(after − before), in a layer of its own; the
+ * other control points' + marks at before + fᵢ·(after − before) (fᵢ = pointFactor: 1 for
+ * Q_{k−1} … Q_{k+1}, M beyond, clamped to the largest true move), in a layer of its own; the
  * figure's true after-curve and marks keep their hooks and data, hidden by a class on the
  * figure's box (magnify.css), its knots stay true (the dragged one under the pointer).
  *
@@ -194,6 +188,9 @@ export class DecayLayer {
     // empty paths of it.
     for (const g of [this.mag, this.local]) setAttr(g.node()!, 'visibility', on ? null : 'hidden');
     this.keep(on && model.mode === 'control' ? model.k : null);
+    // ΔP = 0 (a knot selected or reset): the labels are placed, ready for the first frame of a
+    // drag, but none is shown: there is no move whose Dᵢ they could give.
+    setAttr(this.segs.node()!, 'visibility', hasMove(model) ? null : 'hidden');
     const q = on ? this.drawMagnified(model, step) : model.controlAfter;
     if (!on) this.clearMagnified();
     this.lift(step);
@@ -281,16 +278,15 @@ export class DecayLayer {
     // The rest pieces are O(n) lists: only when the rest is drawn.
     const pieces = dragPieces(total, model.curve, from, count, fresh);
     if (fresh) {
-      this.points = magnify(
-        model.controlBefore,
-        model.controlAfter,
+      this.points = magnifyMove(
+        model,
         this.factor,
         this.points?.length === model.controlAfter.length ? this.points : undefined,
       );
       this.pointsOf = { before: model.controlBefore, k, factor: this.factor };
       work.values += total;
     } else {
-      magnify(model.controlBefore, model.controlAfter, this.factor, this.points!, window);
+      magnifyMove(model, this.factor, this.points!, window);
       work.values += count;
     }
     const q = this.points!;
@@ -377,7 +373,6 @@ export class DecayLayer {
       this.figure.labelScene,
       this.strings.percent,
       on ? this.markObstacles(model, q, false) : [],
-      model.controlAfter,
     );
     if (labels.length !== nodes.size || !labels.every((l) => this.placed.has(l.label.segment)))
       return false;
@@ -444,7 +439,6 @@ export class DecayLayer {
       this.figure.labelScene,
       this.strings.percent,
       extra,
-      model.controlAfter,
     );
     if (this.placedVersion !== scene.version) this.placed.clear();
     this.placedVersion = scene.version;
@@ -467,6 +461,10 @@ export class DecayLayer {
       .attr('data-value', (d) => String(d.l.label.value))
       .attr('data-ratio', (d) => String(d.l.label.ratio))
       .attr('data-shown', (d) => String(d.p.shown))
+      // Where the label is anchored on its drawn segment (px, at t = ½), as placed here (a
+      // render); a drag frame moves the label with it and writes no more than its place.
+      .attr('data-anchor-x', (d) => round(d.l.x))
+      .attr('data-anchor-y', (d) => round(d.l.y))
       .attr('visibility', (d) => (d.p.shown ? null : 'hidden'))
       .attr('x', (d) => round(d.p.cx))
       .attr('y', (d) => round(d.p.cy + 0.3 * SEG_SIZE))

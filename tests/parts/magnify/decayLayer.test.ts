@@ -2,7 +2,7 @@
 import { describe, expect, it } from 'vitest';
 import { parseLink } from '../../../src/formats/link.ts';
 import { enTeach } from '../../../src/i18n/all.ts';
-import { magnify } from '../../../src/model/magnify.ts';
+import { magnifyMove } from '../../../src/model/magnify.ts';
 import { buildModel, type Model, shiftKnot } from '../../../src/model/model.ts';
 import { presetState } from '../../../src/model/presets.ts';
 import type { AppState } from '../../../src/model/state.ts';
@@ -90,7 +90,7 @@ describe('the segment labels', () => {
 });
 
 describe('magnify the change', () => {
-  it('×10 draws before + 10·(after − before); the true curve and marks keep their data', () => {
+  it('×10 draws Q_{k±1} and Q_k true, the rest before + 10·(after − before); the true curve and marks keep their data', () => {
     const { box, figure, layer, model, q } = setup(presetState('fig2')!);
     const trueD = q('[data-testid="curve-after"]')[0]!.getAttribute('d');
     const hooks = () =>
@@ -101,9 +101,12 @@ describe('magnify the change', () => {
     const before = hooks();
     layer.setFactor(10);
     expect(box.classList.contains('ks-magnified')).toBe(true);
-    // The oracle, from the model's arrays: Q + 10·ΔQ, ΔQ = after − before, each coordinate.
+    // The oracle, from the model's arrays: Q + 10·ΔQ, ΔQ = after − before, each coordinate, but
+    // Q_5, Q_6, Q_7 (k ± 1) true. At ×10 no point passes |ΔQ_6|: 10 × 0.124 < √3.
     const q0 = model.controlBefore;
-    const expected = model.controlAfter.map((a, c) => q0[c]! + 10 * (a - q0[c]!));
+    const expected = model.controlAfter.map((a, c) =>
+      Math.abs((c >> 1) - 6) <= 1 ? a : q0[c]! + 10 * (a - q0[c]!),
+    );
     expect(
       Math.max(...expected.map((v, c) => Math.abs(v - model.controlAfter[c]!))),
     ).toBeGreaterThan(1);
@@ -149,7 +152,7 @@ describe('magnify the change', () => {
     const rest = q('.ks-mag-rest')[0]!.getAttribute('d');
     const { from, count } = shiftKnot(model as Model, 0.5, 0.25);
     figure.update(model, from, count);
-    const full = magnify(model.controlBefore, model.controlAfter, 100);
+    const full = magnifyMove(model, 100);
     const got = layer.magnified!;
     for (let i = 200 - MAGNIFY_WINDOW; i <= 200 + MAGNIFY_WINDOW; i++) {
       expect(got[2 * i]).toBe(full[2 * i]);
@@ -185,4 +188,71 @@ describe('magnify the change', () => {
     layer.setFactor(1);
     expect(handle.style.getPropertyValue('visibility')).toBe('');
   });
+});
+
+/** The Béziers of a path d3's curveBasisOpen wrote (M, then one C per segment): [p0, p1, p2, p3] each. */
+function beziers(d: string): [number, number][][] {
+  const nums = (d.match(/-?\d+(\.\d+)?(e-?\d+)?/g) ?? []).map(Number);
+  const out: [number, number][][] = [];
+  for (let at = 2; at + 6 <= nums.length; at += 6) {
+    const p: [number, number][] = [];
+    for (const o of [-2, 0, 2, 4]) p.push([nums[at + o]!, nums[at + o + 1]!]);
+    out.push(p);
+  }
+  return out;
+}
+
+/** A Bézier's point at t. */
+function bezierAt(p: [number, number][], t: number): [number, number] {
+  const w = [(1 - t) ** 3, 3 * t * (1 - t) ** 2, 3 * t * t * (1 - t), t ** 3];
+  return [0, 1].map((c) => w.reduce((sum, wj, j) => sum + wj * p[j]![c]!, 0)) as [number, number];
+}
+
+describe('looking is not moving; the magnified curve stays in the figure (issue 25)', () => {
+  it('with ΔP = 0 the segment labels are placed but none is shown; the first drag frame shows them', () => {
+    const { box, figure, model, q } = setup({ ...presetState('fig2')!, d: [0, 0] });
+    const group = box.querySelector('.ks-seg-labels')!;
+    expect(q('.ks-seg-label').length).toBeGreaterThan(0);
+    expect(group.getAttribute('visibility')).toBe('hidden');
+    expect(box.querySelectorAll('.ks-figure path.ks-band')).toHaveLength(0);
+    const { from, count } = shiftKnot(model, 0, 3);
+    figure.update(model, from, count);
+    expect(group.getAttribute('visibility')).toBeNull();
+    expect(box.querySelectorAll('.ks-figure-underlay path.ks-band').length).toBeGreaterThan(0);
+  });
+
+  for (const preset of ['fig2', 'zigzag'])
+    it(`${preset} ×100: every drawn segment meets the figure, each label sits on its own drawn segment`, () => {
+      const { figure, layer, model, q } = setup(presetState(preset)!, 390);
+      layer.setFactor(100);
+      const { width, height } = figure.scene;
+      // n + 1 control points: the window is the whole curve, one C per segment 1 … n − 2.
+      const drawn = beziers(q('.ks-mag-curve')[0]!.getAttribute('d')!);
+      expect(drawn).toHaveLength(model.n - 2);
+      drawn.forEach((p, j) => {
+        const pts = Array.from({ length: 41 }, (_, s) => bezierAt(p, s / 40));
+        const xs = pts.map((v) => v[0]);
+        const ys = pts.map((v) => v[1]);
+        const meets =
+          Math.max(...xs) >= 0 &&
+          Math.min(...xs) <= width &&
+          Math.max(...ys) >= 0 &&
+          Math.min(...ys) <= height;
+        expect(meets, `segment ${j + 1}`).toBe(true);
+      });
+      const labels = q('.ks-seg-label');
+      expect(labels.length).toBeGreaterThan(4);
+      for (const el of labels) {
+        const i = Number(el.getAttribute('data-testid')!.slice('segment-label-'.length));
+        const anchor = [
+          Number(el.getAttribute('data-anchor-x')),
+          Number(el.getAttribute('data-anchor-y')),
+        ];
+        const mid = bezierAt(drawn[i - 1]!, 0.5);
+        expect(Math.hypot(anchor[0]! - mid[0], anchor[1]! - mid[1]), `label ${i}`).toBeLessThan(
+          0.05,
+        );
+      }
+      figure.destroy();
+    });
 });
