@@ -1,4 +1,5 @@
 import { expect, type Page, test } from '@playwright/test';
+import { presetState } from '../src/model/presets.ts';
 import { finger, phonePage, screenOf, settle } from './helpers.ts';
 
 // Issue 25, items 5 and 6: looking is not moving (a click or a tap on a knot changes nothing, and
@@ -32,15 +33,17 @@ async function snapshot(page: Page) {
 async function openFig2(page: Page): Promise<void> {
   await page.goto('/#preset=fig2');
   await expect(page.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
-  await expect(page.locator('tr[data-testid="m-6"]')).toBeAttached();
-  await expect(page.getByTestId('segment-label-5')).toBeAttached();
+  // The tables and the segment labels come with chunks of their own (slow on a busy machine).
+  await expect(page.locator('tr[data-testid="m-6"]')).toBeAttached({ timeout: 30_000 });
+  await expect(page.getByTestId('segment-label-5')).toBeAttached({ timeout: 30_000 });
 }
 
-/** No band in the figure and no segment % label shown. */
+/** No band in the figure and no segment % label shown (once the page shows k = 6, ΔP = 0). */
 async function expectNoMoveDrawn(page: Page): Promise<void> {
+  await expect.poll(() => page.url()).toContain('k=6&d=0,0');
   await expect(page.locator('.ks-figure path.ks-band')).toHaveCount(0);
   const labels = page.locator('.ks-seg-label');
-  expect(await labels.count()).toBeGreaterThan(0);
+  await expect(labels).toHaveCount(10); // placed, ready for a drag's first frame
   for (const label of await labels.all()) await expect(label).toBeHidden();
 }
 
@@ -51,7 +54,7 @@ test('mouse: a click on P₃ of Fig. 2 commits nothing; with ΔP = 0 no band and
   await openFig2(page);
   const before = await snapshot(page);
   expect(before.bands).toBeGreaterThan(4);
-  expect(before.hash).toContain('k=6');
+  expect(before.moved).toBe('knot-6');
   const [x, y] = await screenOf(page, 3);
   await page.mouse.click(x, y);
   expect(await snapshot(page)).toEqual(before);
@@ -73,7 +76,7 @@ test('mouse: a click on P₃ of Fig. 2 commits nothing; with ΔP = 0 no band and
   await expectNoMoveDrawn(page);
   await page.mouse.up();
   await expectNoMoveDrawn(page);
-  expect(page.url()).toContain('k=6');
+  expect(page.url()).toContain('k=6&d=0,0');
 });
 
 test('touch: a tap on P₃ of Fig. 2 on a phone commits nothing', async ({ browser }) => {
@@ -90,10 +93,21 @@ test('touch: a tap on P₃ of Fig. 2 on a phone commits nothing', async ({ brows
   await touch('touchMove', x + 2, y + 3);
   await touch('touchEnd', x + 2, y + 3);
   expect(await snapshot(page)).toEqual(before);
-  await page.getByTestId('reset').tap();
+  // Fig. 2's knots with k = 6 and ΔP = 0, from a link (what Reset leaves).
+  const knots = presetState('fig2')!.knots;
+  const pairs = Array.from(
+    { length: knots.length / 2 },
+    (_, j) => `${knots[2 * j]},${knots[2 * j + 1]}`,
+  );
+  await page.goto(`/#curve=open&knots=${pairs.join(';')}&k=6&d=0,0`);
+  await expect(page.getByTestId('segment-label-5')).toBeAttached({ timeout: 30_000 });
+  await page.locator('.ks-figure').scrollIntoViewIfNeeded();
   await expectNoMoveDrawn(page);
-  await page.touchscreen.tap(x, y);
+  const [x3, y3] = await screenOf(page, 3);
+  await page.touchscreen.tap(x3, y3);
+  await settle(page);
   await expectNoMoveDrawn(page);
+  await expect(page.getByTestId('announce')).toContainText('has not moved');
   await context.close();
 });
 

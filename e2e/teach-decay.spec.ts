@@ -124,7 +124,8 @@ async function open(page: Page, width = 1280, height = 800): Promise<void> {
   await page.setViewportSize({ width, height });
   await page.goto('/#preset=fig2');
   await expect(page.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
-  await expect(page.getByTestId('segment-label-5')).toBeAttached();
+  // The magnify part is a chunk of its own: slow to come on a busy machine.
+  await expect(page.getByTestId('segment-label-5')).toBeAttached({ timeout: 30_000 });
 }
 
 test('Fig. 2: the segments show Dᵢ / D_max of Table 2, clear of the P and Q labels', async ({
