@@ -57,7 +57,10 @@ for (const device of DEVICES) {
       expect(ids.length).toBeGreaterThan(4);
       const failures: string[] = [];
       for (const k of ids) {
-        await page.reload();
+        // A fresh page of the preset: a reload would load the address the last drag wrote (its
+        // move kept, the last knot moved next to this one and taking the touch on its dot).
+        await page.goto('about:blank');
+        await page.goto(`/#preset=${preset}`);
         await page.locator('.ks-figure').scrollIntoViewIfNeeded();
         await settle(page);
         const s = await pxPerUnit(page, ids[0]!, ids[Math.floor(ids.length / 2)]!);

@@ -33,21 +33,32 @@ export function typicalMove(model: Pick<Model, 'knotsBefore'>): number {
   return sum / (count - 1);
 }
 
-/** The room of a fit around the content is at most this share of its larger side (2 knots: not 1.7×). */
-export const ROOM_SHARE = 0.25;
+/**
+ * The room of a fit is at most this share of the content's larger side: a few knots far apart
+ * (2 knots: √3 × their distance) must not squash the curve into a band of the figure.
+ */
+export const ROOM_SHARE = 0.15;
 
 /**
  * What a fit frames, [x0, x1, y0, y1] in model units: every knot and control point before and
- * after the move (`bounds`), with room on each side for the control points of a further move:
+ * after the move (`bounds`), with room above and below for the control points of a further move:
  * √3 (the moved knot's own multiplier, m_k ≈ √3) times a typical move, at most ROOM_SHARE of the
- * content's larger side. A move never refits the view, so the room is what lets Q_k follow a
- * drag of a typical size without leaving the figure.
+ * content's larger side. Above and below only, and at the content's own scale: the figure's
+ * width is its container's, its height follows the content (up to 640 px), so the room costs
+ * height, never scale (room at the sides would shrink and crowd every figure). A move never
+ * refits the view: a control point that leaves it anyway gets an edge marker (edgeMarkers.ts).
  */
 export function fitExtent(model: Model): [number, number, number, number] {
   const [x0, x1, y0, y1] = bounds(model);
+  const room = fitRoom(model);
+  return [x0, x1, y0 - room, y1 + room];
+}
+
+/** The room (model units) a fit leaves above and below the content (see fitExtent). */
+export function fitRoom(model: Model): number {
+  const [x0, x1, y0, y1] = bounds(model);
   const side = Math.max(x1 - x0, y1 - y0);
-  const room = Math.min(Math.sqrt(3) * typicalMove(model), ROOM_SHARE * side);
-  return [x0 - room, x1 + room, y0 - room, y1 + room];
+  return Math.min(Math.sqrt(3) * typicalMove(model), ROOM_SHARE * side);
 }
 
 /** The padding of a fitted view, px: the knots' rings and labels stay inside the frame. */
@@ -58,6 +69,7 @@ export interface View {
   width: number;
   height: number;
   fitted: [number, number, number, number] | null;
+  room: number;
   stale: boolean;
   transform: ZoomTransform;
 }
@@ -89,6 +101,8 @@ export class Scene {
   private fy = scaleLinear();
   /** The content bounds the view was last fitted to (a resize fits them again), or none yet. */
   private fitted: [number, number, number, number] | null = null;
+  /** The room above and below the fitted content (fitRoom), model units. */
+  private room = 0;
   /** Whether the next render fits the content (nothing fitted yet, a load, Fit view). */
   private stale = true;
 
@@ -134,10 +148,11 @@ export class Scene {
 
   /**
    * Equal-unit scales that fit every knot and control point, before and after the move, with
-   * room for a further move (fitExtent), y up; no zoom.
+   * room above and below for a further move (fitExtent), y up; no zoom.
    */
   fit(model: Model): void {
-    this.fitted = fitExtent(model);
+    this.fitted = bounds(model);
+    this.room = fitRoom(model);
     this.stale = false;
     this.frame(this.fitted);
     this.transform = zoomIdentity;
@@ -152,14 +167,15 @@ export class Scene {
 
   /** The view as it is, to restore later (an export draws the fitted view, then the person's again). */
   snapshot(): View {
-    const { width, height, fitted, stale, transform } = this;
-    return { width, height, fitted, stale, transform };
+    const { width, height, fitted, room, stale, transform } = this;
+    return { width, height, fitted, room, stale, transform };
   }
 
   /** Restores a snapshot. */
   restore(v: View): void {
     this.width = v.width;
     this.fitted = v.fitted;
+    this.room = v.room;
     this.stale = v.stale;
     if (v.fitted) this.frame(v.fitted);
     this.height = v.height;
@@ -167,16 +183,21 @@ export class Scene {
     this.rescale();
   }
 
-  /** The fitted scales and height for content bounds at the current width. */
+  /**
+   * The fitted scales and height for content bounds at the current width: the scale the content
+   * alone gets, and a height that adds the room above and below at that scale, as far as the
+   * 640 px a figure may be tall allows (the room costs height, never scale).
+   */
   private frame([x0, x1, y0, y1]: [number, number, number, number]): void {
     const pad = FIT_PAD;
     const w = Math.max(x1 - x0, 1e-9);
     const h = Math.max(y1 - y0, 1e-9);
     const aspect = Math.min(1.1, Math.max(0.5, h / w));
-    this.height = Math.round(
+    const height = Math.round(
       Math.min(640, Math.max(240, (this.width - 2 * pad) * aspect + 2 * pad)),
     );
-    const s = Math.min((this.width - 2 * pad) / w, (this.height - 2 * pad) / h);
+    const s = Math.min((this.width - 2 * pad) / w, (height - 2 * pad) / h);
+    this.height = Math.round(Math.min(640, Math.max(height, s * (h + 2 * this.room) + 2 * pad)));
     const cx = (this.width - s * w) / 2;
     const cy = (this.height - s * h) / 2;
     this.fx = scaleLinear()

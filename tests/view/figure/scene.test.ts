@@ -157,7 +157,7 @@ describe('scene', () => {
     expect(scene.width).toBe(240);
   });
 
-  it('fits with room for a further move: √3 × the mean knot spacing each side (issue 25)', () => {
+  it('fits with room above and below for a further move: √3 × the mean knot spacing, capped (issue 25)', () => {
     const fig2 = buildModel(presetState('fig2')!);
     // Fig. 2: knots 8 apart in x on a sine: the mean spacing of its 11 knots.
     const k = fig2.knotsBefore;
@@ -166,8 +166,19 @@ describe('scene', () => {
       sum += Math.hypot(k[2 * j]! - k[2 * j - 2]!, k[2 * j + 1]! - k[2 * j - 1]!);
     expect(typicalMove(fig2)).toBeCloseTo(sum / 10, 12);
     const [x0, x1, y0, y1] = bounds(fig2);
-    const room = Math.sqrt(3) * (sum / 10);
-    expect(fitExtent(fig2)).toEqual([x0 - room, x1 + room, y0 - room, y1 + room]);
+    // √3 × the spacing (14.7), at most ROOM_SHARE of the larger side (80 wide: 12).
+    const room = Math.min(Math.sqrt(3) * (sum / 10), ROOM_SHARE * (x1 - x0));
+    expect(room).toBeGreaterThan(10);
+    expect(fitExtent(fig2)).toEqual([x0, x1, y0 - room, y1 + room]);
+    // The room costs height, not scale: Fig. 2 at 360 px has the px per unit it had without it.
+    const scene = new Scene();
+    scene.resize(360);
+    scene.fit(fig2);
+    const s = scene.sx(1) - scene.sx(0);
+    expect(Math.abs(s / ((360 - 2 * FIT_PAD) / (x1 - x0)) - 1)).toBeLessThan(0.005);
+    // …and the room shows: above the content's top and below its bottom, room × s px each.
+    expect(scene.sy(y1)).toBeGreaterThanOrEqual(FIT_PAD + room * s - 1);
+    expect(scene.height - scene.sy(y0)).toBeGreaterThanOrEqual(FIT_PAD + room * s - 1);
     // Two knots: the room is at most ROOM_SHARE of the content's larger side.
     const two = buildModel({
       curve: 'open',
@@ -175,30 +186,32 @@ describe('scene', () => {
       k: null,
       d: [0, 0],
     });
-    const [a0, a1] = bounds(two);
-    expect(fitExtent(two)[0]).toBeCloseTo(a0 - ROOM_SHARE * (a1 - a0), 9);
+    const [a0, a1, a2] = bounds(two);
+    expect(fitExtent(two)[2]).toBeCloseTo(a2 - ROOM_SHARE * (a1 - a0), 9);
   });
 
-  it('after a fit, a further move of any knot by room / √3, any way, keeps every control point in view', () => {
+  it('after a fit, a further move of any knot by room / √3, up or down, keeps every control point in view', () => {
     for (const id of ['fig2', 'fig3', 'zigzag', 'letter-s', 'circle']) {
       const state = presetState(id)!;
       const base = buildModel(state);
       // The room's move: a typical move (the mean spacing) unless the room is capped.
-      const t = (bounds(base)[0] - fitExtent(base)[0]) / Math.sqrt(3);
+      const t = (bounds(base)[2] - fitExtent(base)[2]) / Math.sqrt(3);
       expect(t).toBeGreaterThan(0);
       expect(t).toBeLessThanOrEqual(typicalMove(base) * (1 + 1e-12));
       for (const width of [360, 720]) {
         const scene = new Scene();
         scene.resize(width);
         scene.fit(base);
+        // The room costs height: where the figure reaches its 640 px it gets what fits (a phone's
+        // width never does here), and a point beyond it gets an edge marker instead.
+        if (width === 360) expect(scene.height, id).toBeLessThan(640);
+        if (scene.height >= 640) continue;
         const first = base.first;
         const count = base.knotsBefore.length / 2;
         for (let j = 0; j < count; j++)
           for (const [ux, uy] of [
             [0, 1],
             [0, -1],
-            [1, 0],
-            [-1, 0],
           ] as const) {
             // The preset's move kept as "before", then knot j moved a typical move.
             const after = buildModel({
