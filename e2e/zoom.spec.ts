@@ -145,7 +145,9 @@ test.describe('desktop 1280×800', () => {
   }) => {
     await open(page);
     const v0 = await viewOf(page);
-    const p = await emptySpot(page);
+    // Whole px: Chromium delivers the wheel's pointer rounded, and the zoom (×2.3) would scale
+    // the rounding of a fractional spot by 1.3 (up to 0.9 px).
+    const p = (await emptySpot(page)).map(Math.round) as Pt;
     const m = toModel(v0, p);
     const dot0 = (await page.getByTestId('knot-1').locator('.ks-knot-dot').boundingBox())!;
     await page.mouse.move(p[0], p[1]);
