@@ -1,4 +1,5 @@
 import type { PartHost } from '../parts/part.ts';
+import { MAX_HEIGHT } from '../view/figure/scene.ts';
 import type { Listeners } from './listeners.ts';
 
 /**
@@ -25,7 +26,12 @@ export function presentation(
   };
   const resize = () => {
     const box = host.layout.figure;
-    if (host.figure && box) host.figure.resize((box.clientWidth || 600) / figureScale());
+    if (!host.figure || !box) return;
+    const scale = figureScale();
+    // On a projector the whole figure is on the first screen: as tall as the room under its top.
+    const top = box.getBoundingClientRect().top + win.scrollY;
+    const room = present ? (win.innerHeight - top - 8) / scale : MAX_HEIGHT;
+    host.figure.resize((box.clientWidth || 600) / scale, room);
   };
   const set = (value: boolean, byPerson = false) => {
     if (value === present) return;

@@ -166,10 +166,10 @@ export class Figure {
     });
   }
 
-  /** Sets the pixel size (from the container's width) and redraws. */
-  resize(width: number): void {
+  /** Sets the pixel size (from the container's width; at most `maxHeight` tall) and redraws. */
+  resize(width: number, maxHeight?: number): void {
     const version = this.scene.version;
-    this.scene.resize(width);
+    this.scene.resize(width, maxHeight);
     if (this.scene.version !== version) this.zoom.set(this.scene.transform);
     if (this.model) this.render(this.model, this.selected, this.options);
   }

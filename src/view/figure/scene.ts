@@ -61,6 +61,10 @@ export function fitRoom(model: Model): number {
   return Math.min(Math.sqrt(3) * typicalMove(model), ROOM_SHARE * side);
 }
 
+/** The tallest a figure is drawn, and the least, px. */
+export const MAX_HEIGHT = 640;
+const MIN_HEIGHT = 240;
+
 /** The padding of a fitted view, px: the knots' rings and labels stay inside the frame. */
 export const FIT_PAD = 28;
 
@@ -92,6 +96,8 @@ export class Scene {
   width = 600;
   /** The figure's height in px (set by fit, from the content's aspect). */
   height = 420;
+  /** The tallest the figure may be, px: 640, or what a projector's first screen has room for. */
+  maxHeight = MAX_HEIGHT;
   /** Counts the scale changes: what was drawn with other scales (a different version) must be redrawn. */
   version = 0;
   /** The zoom and pan on top of the fitted view, in px (identity: the fitted view). */
@@ -112,9 +118,11 @@ export class Scene {
    * to the fit: a narrower phone or window still shows what it showed, only smaller (px per unit
    * kept instead would crop a fitted curve on every narrowing).
    */
-  resize(width: number): void {
+  resize(width: number, maxHeight = this.maxHeight): void {
     const w = Math.max(240, Math.round(width));
-    if (w === this.width) return;
+    const tallest = Math.max(MIN_HEIGHT, Math.min(MAX_HEIGHT, Math.round(maxHeight)));
+    if (w === this.width && tallest === this.maxHeight) return;
+    this.maxHeight = tallest;
     const centre = [this.sx.invert(this.width / 2), this.sy.invert(this.height / 2)] as const;
     this.width = w;
     if (!this.fitted || this.stale) return;
@@ -193,11 +201,12 @@ export class Scene {
     const w = Math.max(x1 - x0, 1e-9);
     const h = Math.max(y1 - y0, 1e-9);
     const aspect = Math.min(1.1, Math.max(0.5, h / w));
+    const most = this.maxHeight;
     const height = Math.round(
-      Math.min(640, Math.max(240, (this.width - 2 * pad) * aspect + 2 * pad)),
+      Math.min(most, Math.max(MIN_HEIGHT, (this.width - 2 * pad) * aspect + 2 * pad)),
     );
     const s = Math.min((this.width - 2 * pad) / w, (height - 2 * pad) / h);
-    this.height = Math.round(Math.min(640, Math.max(height, s * (h + 2 * this.room) + 2 * pad)));
+    this.height = Math.round(Math.min(most, Math.max(height, s * (h + 2 * this.room) + 2 * pad)));
     const cx = (this.width - s * w) / 2;
     const cy = (this.height - s * h) / 2;
     this.fx = scaleLinear()
