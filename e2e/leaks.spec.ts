@@ -96,8 +96,21 @@ test('mounting and removing <knot-shift-demo> 500 times leaves no listener and n
     await expect(warm.getByTestId(id).first()).toBeVisible();
   await page.evaluate(() => document.getElementById('warm')?.remove());
   const before = await counts(cdp);
+  const timings = () =>
+    page.evaluate(() => ({
+      marks: performance.getEntriesByType('mark').length,
+      measures: performance.getEntriesByType('measure').length,
+    }));
+  const timedBefore = await timings();
   await cycle(page, 500);
   const after = await counts(cdp);
+  // Issue 25, item 24: each mount added three measures, never cleared (1,500 more here).
+  const timedAfter = await timings();
+  console.log(
+    `performance entries before: ${JSON.stringify(timedBefore)}; after: ${JSON.stringify(timedAfter)}`,
+  );
+  expect(timedAfter.marks).toBeLessThanOrEqual(timedBefore.marks);
+  expect(timedAfter.measures).toBeLessThanOrEqual(timedBefore.measures);
   console.log(`before: ${JSON.stringify(before)}; after 500 mounts: ${JSON.stringify(after)}`);
   expect(after.window).toBe(before.window);
   expect(after.document).toBe(before.document);

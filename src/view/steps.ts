@@ -29,14 +29,18 @@ export type Phase = 'parse' | 'solve' | 'draw';
 
 /**
  * Adds a `performance.measure` entry `knotshift:{phase}` from `start` (a performance.now()) to
- * now, for benchmarks and the browser's performance panel; returns its length in ms. Cheap, and
+ * now, for benchmarks and the browser's performance panel; returns its length in ms. Only each
+ * phase's latest entry stays in the timeline (every mount added three, 6,066 after 2,000 mounts
+ * and never cleared); a PerformanceObserver and a recorded profile still see each one. Cheap, and
  * silent where the browser has no User Timing.
  */
 export function measure(win: Window, phase: Phase, start: number): number {
   const perf = win.performance;
   const end = perf.now();
+  const name = `knotshift:${phase}`;
   try {
-    perf.measure(`knotshift:${phase}`, { start, end });
+    perf.clearMeasures(name);
+    perf.measure(name, { start, end });
   } catch {
     // No User Timing Level 3 here: the time is still returned.
   }
