@@ -30,6 +30,8 @@ test.use({ baseURL: `http://127.0.0.1:${PREVIEW_PORT}` });
 
 /** The rule: no task of the input takes more of the main thread's CPU than this, in ms. */
 const LONGEST = 1000;
+/** A refused input's rule (issue 25, item 21): it is refused at once, no task over this, in ms. */
+const REFUSED = 200;
 /** How long drawing may take in all; a figure that freezes the page for minutes fails on this. */
 const DRAWN_WITHIN = 60_000;
 /** A baseline page is quiet once no long task has run in any frame for this long, in ms. */
@@ -220,15 +222,15 @@ async function phases(page: Page): Promise<string> {
 }
 
 /**
- * No task the input caused took more than LONGEST ms of CPU; the failure names them, the wall
+ * No task the input caused took more than `longest` ms of CPU; the failure names them, the wall
  * times of the long tasks (the baseline's own shown apart) and the page's phases.
  */
-async function expectNoLongTask(page: Page): Promise<void> {
+async function expectNoLongTask(page: Page, longest = LONGEST): Promise<void> {
   const { cpu, threadTime } = await inputTasks();
   const { input, before } = await longTasks(page);
   const why = `tasks of the input over 50 ms, ${threadTime ? 'CPU' : 'wall (no thread times in the trace)'} (ms): ${cpu.join(', ') || 'none'}; their long tasks, wall (ms): ${input.join(', ') || 'none'}; before the input, not counted: ${before.join(', ') || 'none'}; phases (ms): ${await phases(page)}`;
   console.log(`${test.info().title}: ${why}`);
-  expect(cpu[0] ?? 0, why).toBeLessThanOrEqual(LONGEST);
+  expect(cpu[0] ?? 0, why).toBeLessThanOrEqual(longest);
 }
 
 // One at a time, in order: two 100,000-knot loads side by side on a 2-core machine would measure
@@ -305,7 +307,7 @@ test('state file: a refused file of 100,001 knots is refused at once, the figure
     .setInputFiles(stateFile('too-big.json', bigState(MAX_KNOTS + 1)));
   await expect(page.getByTestId('alert')).toContainText('Too many knots: 100001');
   await expect(page.getByTestId('count-knots')).toHaveValue('11');
-  await expectNoLongTask(page);
+  await expectNoLongTask(page, REFUSED);
 });
 
 test('element: attributes of 100,000 knots at connect, then changed', async ({ page }) => {
@@ -462,4 +464,72 @@ test('storage: a stored 100,000-knot figure that drew in time opens unasked, in 
   await revisit(page);
   await drawn(page, page, MAX_KNOTS);
   await expectNoLongTask(page);
+});
+
+/**
+ * A state file of `count` distinct unknown top-level keys after its format and version, each
+ * `"q000000":0` (issue 25, item 21: 800,000 of them are 9.6 MB, under the 10 MB limit).
+ */
+function manyKeys(count: number): string {
+  const parts = ['{"format": "knotshift-state", "version": 2'];
+  for (let i = 0; i < count; i++) parts.push(`"q${String(i).padStart(6, '0')}":0`);
+  return `${parts.join(',')}}`;
+}
+
+const UNKNOWN_KEY = 'Unknown key "q000000" in the file';
+
+test('state file: a file of 800,000 distinct keys (9.6 MB) is refused at once, the figure kept', async ({
+  page,
+}) => {
+  // It blocked the page for 1.7–1.8 s before "Unknown key" (issue 25, item 21).
+  await page.goto('/#preset=fig2');
+  await expect(page.getByTestId('knot-6')).toBeVisible();
+  const path = test.info().outputPath('many-keys.json');
+  writeFileSync(path, manyKeys(800_000));
+  await baseline(page);
+  await page.getByTestId('import-json-file').setInputFiles(path);
+  await expect(page.getByTestId('alert')).toContainText(UNKNOWN_KEY);
+  await expect(page.getByTestId('count-knots')).toHaveValue('11');
+  await expectNoLongTask(page, REFUSED);
+});
+
+test('state file: a 10 MB file of 1,400,000 short knots is refused at once, the figure kept', async ({
+  page,
+}) => {
+  // The most knots a file under the size limit holds: each [0,0] in 6 characters.
+  const path = test.info().outputPath('many-knots.json');
+  const head = '{"format": "knotshift-state", "version": 2, "curve": "open", "knots": [';
+  writeFileSync(path, `${head}${Array(1_400_000).fill('[0,0]').join(',')}]}`);
+  await page.goto('/#preset=fig2');
+  await expect(page.getByTestId('knot-6')).toBeVisible();
+  await baseline(page);
+  await page.getByTestId('import-json-file').setInputFiles(path);
+  await expect(page.getByTestId('alert')).toContainText('Too many knots: 1400000');
+  await expect(page.getByTestId('count-knots')).toHaveValue('11');
+  await expectNoLongTask(page, REFUSED);
+});
+
+test('storage: a stored file of 390,000 distinct keys (4.7 MB) is passed over on every visit', async ({
+  page,
+}) => {
+  await page.goto('/#preset=fig2');
+  await expect(page.getByTestId('knot-6')).toBeVisible();
+  // Made in the page: a 4.7 MB argument would itself be deserialised in one long task.
+  const length = await page.evaluate((count) => {
+    const parts = ['{"format": "knotshift-state", "version": 2'];
+    for (let i = 0; i < count; i++) parts.push(`"q${String(i).padStart(6, '0')}":0`);
+    const text = `${parts.join(',')}}`;
+    localStorage.setItem('knotshift:state', text);
+    return text.length;
+  }, 390_000);
+  expect(length).toBeGreaterThan(4_500_000);
+  await baseline(page);
+  for (let visit = 0; visit < 2; visit++) {
+    // Every visit opens Fig. 2 as if nothing were stored; what is stored is left as it was.
+    await revisit(page);
+    await expect(page.getByTestId('knot-6')).toBeVisible();
+    await expect(page.getByTestId('count-knots')).toHaveValue('11');
+  }
+  expect(await page.evaluate(() => localStorage.getItem('knotshift:state')?.length)).toBe(length);
+  await expectNoLongTask(page, REFUSED);
 });

@@ -370,6 +370,12 @@ const cases: Case[] = [
   ],
   [
     'json',
+    'more than 64 keys (one key again and again; JSON.parse keeps the last)',
+    () => entry.json(`${json({}).slice(0, -1)}${',"k":null'.repeat(100)}}`),
+    /^The file has more than 64 keys; a state file has only format, version, curve, knots, k, d, mode, end, compare\.$/,
+  ],
+  [
+    'json',
     'constructor',
     () => entry.json(`{"constructor":1,${json({}).slice(1)}`),
     /forbidden key "constructor"/,

@@ -97,30 +97,72 @@ export function parseStateJson(text: string, strings: S = enParts.stateFile): Pa
 
 /** The deepest nesting read; a state file has 3 (object, knots, pair). */
 const MAX_DEPTH = 32;
+/** The most keys read, counted over every object in the file; a state file has at most 9. */
+export const MAX_KEYS = 64;
+
+/** A top-level key read by prescan, its escapes (if any) decoded: refused unless a state file's. */
+function checkKey(raw: string, escaped: boolean, S: S): void {
+  let key = raw;
+  if (escaped) {
+    try {
+      key = JSON.parse(`"${raw}"`) as string;
+    } catch {
+      throw new Reject(S.notJson);
+    }
+  }
+  if (FORBIDDEN.has(key)) throw new Reject(S.forbidden(key));
+  if (!KEYS.includes(key)) throw new Reject(S.unknownKey(show(key), KEYS.join(', ')));
+}
 
 /**
- * How deep `text` nests [ and { outside strings, counting up to just past `max`: a char-code
- * scan of a few ms at 10 MB. JSON.parse of 10 MB of "[" takes seconds, longer than a task may block the page, so such a file
- * is refused before it is parsed.
+ * One char-code pass over `text` (a few ms at 10 MB) that refuses, before JSON.parse, what the
+ * parse and the walk after it would take seconds to refuse: nesting deeper than MAX_DEPTH
+ * (JSON.parse of 10 MB of "[" takes seconds), a top-level key that is not a state file's (a
+ * 9.5 MB file of 800,000 distinct keys blocked the page for 1.7 s before "Unknown key"; the scan
+ * stops at its first key), and more than MAX_KEYS keys in all (one key a million times, or a
+ * nested object of many). Whatever comes first in the text is said; the rest is JSON.parse's.
  */
-function nestingDepth(text: string, max: number): number {
+function prescan(text: string, S: S): void {
   let depth = 0;
-  let deepest = 0;
   let inString = false;
+  let first = true;
+  let topObject = false;
+  // The next string at depth 1 is a key of the top-level object (after its "{" or a ",").
+  let expectKey = false;
+  let keyStart = -1;
+  let escaped = false;
+  let keys = 0;
   for (let i = 0; i < text.length; i++) {
     const c = text.charCodeAt(i);
     if (inString) {
       // A backslash escapes the next character; a quote ends the string.
-      if (c === 92) i++;
-      else if (c === 34) inString = false;
-    } else if (c === 34) inString = true;
-    else if (c === 91 || c === 123) {
-      depth++;
-      if (depth > deepest) deepest = depth;
-      if (deepest > max) return deepest;
+      if (c === 92) {
+        i++;
+        escaped = true;
+      } else if (c === 34) {
+        inString = false;
+        if (keyStart >= 0) checkKey(text.slice(keyStart, i), escaped, S);
+        keyStart = -1;
+      }
+      continue;
+    }
+    // Digits (most of a file) and JSON's whitespace (space, tab, line feed, carriage return)
+    // change nothing here.
+    if ((c >= 48 && c <= 57) || c === 32 || c === 10 || c === 13 || c === 9) continue;
+    if (first) topObject = c === 123;
+    first = false;
+    if (c === 34) {
+      inString = true;
+      escaped = false;
+      if (expectKey) keyStart = i + 1;
+    } else if (c === 91 || c === 123) {
+      if (++depth > MAX_DEPTH) throw new Reject(S.tooDeep(MAX_DEPTH));
     } else if (c === 93 || c === 125) depth--;
+    // Outside strings a colon follows each key of each object.
+    else if (c === 58 && ++keys > MAX_KEYS)
+      throw new Reject(S.tooManyKeys(MAX_KEYS, KEYS.join(', ')));
+    expectKey = topObject && depth === 1 && (c === 123 || c === 44);
   }
-  return deepest;
 }
 
 /**
@@ -147,7 +189,7 @@ function forbiddenKey(v: unknown): string | null {
 
 function read(text: string, S: S): AppState {
   if (text.length > MAX_STATE_TEXT) throw new Reject(S.tooLarge(MAX_STATE_TEXT / 1024 / 1024));
-  if (nestingDepth(text, MAX_DEPTH) > MAX_DEPTH) throw new Reject(S.tooDeep(MAX_DEPTH));
+  prescan(text, S);
   let data: unknown;
   try {
     data = JSON.parse(text);
@@ -161,10 +203,8 @@ function read(text: string, S: S): AppState {
   if (key !== null) throw new Reject(S.forbidden(key));
   if (typeof data !== 'object' || data === null || Array.isArray(data))
     throw new Reject(S.notObject);
+  // Its keys are a state file's: prescan read them all.
   const o = data as Record<string, unknown>;
-  for (const key of Object.keys(o)) {
-    if (!KEYS.includes(key)) throw new Reject(S.unknownKey(show(key), KEYS.join(', ')));
-  }
   if (o.format !== STATE_FORMAT) throw new Reject(S.notState(STATE_FORMAT));
   if (o.version !== 1 && o.version !== STATE_VERSION)
     throw new Reject(S.version(show(o.version), STATE_VERSION));

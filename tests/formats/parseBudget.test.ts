@@ -3,10 +3,11 @@
 // budget is the rule's second, far above what the readers take; the e2e suite
 // (e2e/budget.spec.ts) holds the whole load, in the browser, to no task over 1 s.
 import fc from 'fast-check';
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
+import { loadState, STORAGE_KEY } from '../../src/app/storage.ts';
 import { formatLink, parseLink } from '../../src/formats/link.ts';
 import { fromPlain, toPlain } from '../../src/formats/plainState.ts';
-import { parseStateJson, stateToJson } from '../../src/formats/stateFile.ts';
+import { MAX_STATE_TEXT, parseStateJson, stateToJson } from '../../src/formats/stateFile.ts';
 import { MAX_KNOTS, MAX_TEXT } from '../../src/model/limits.ts';
 import { buildModel, unsolvable } from '../../src/model/model.ts';
 import { type AppState, sameState } from '../../src/model/state.ts';
@@ -141,5 +142,82 @@ describe('long adversarial strings are refused within the budget, never thrown',
       }),
       { seed: 15, numRuns: 40 },
     );
+  });
+});
+
+/**
+ * A state file of `count` distinct unknown top-level keys after its format and version, each
+ * `"q000000":0` (issue 25, item 21: 800,000 of them are 9.6 MB, under the 10 MB limit).
+ */
+function manyKeys(count: number): string {
+  const parts = ['{"format": "knotshift-state", "version": 2'];
+  for (let i = 0; i < count; i++) parts.push(`"q${String(i).padStart(6, '0')}":0`);
+  return `${parts.join(',')}}`;
+}
+
+describe('a file of many keys is refused before it is parsed (issue 25, item 21)', () => {
+  const text = manyKeys(800_000);
+  const unknown =
+    'Unknown key "q000000" in the file (known: format, version, curve, knots, k, d, mode, end, compare).';
+
+  it('800,000 distinct keys (9.6 MB): the first unknown one is said, and JSON.parse never sees the text', () => {
+    expect(text.length).toBeGreaterThan(9_000_000);
+    expect(text.length).toBeLessThanOrEqual(MAX_STATE_TEXT);
+    // The work counted: a parse of the whole text (seconds of a page's main thread) is not done.
+    const parse = vi.spyOn(JSON, 'parse');
+    try {
+      expect(parseStateJson(text)).toEqual({ ok: false, error: unknown });
+      expect(parse.mock.calls.filter(([t]) => t.length > 1000)).toEqual([]);
+    } finally {
+      parse.mockRestore();
+    }
+  });
+
+  it('…and is refused in a small part of the time the largest accepted file takes to read', () => {
+    // Timed in interleaved pairs (refused, then accepted) as above; a reader that parses and
+    // walks the 800,000 keys before refusing takes several times as long as the accepted
+    // 4.5 MB file (1.7 s against about 0.1 s in Chromium), a ratio far above 1.
+    const accepted = stateToJson(biggest());
+    parseStateJson(accepted); // warm-up, not timed
+    const ratios: number[] = [];
+    for (let r = 0; r < PAIRS; r++) {
+      const refused = best(() => parseStateJson(text), 1);
+      const read = best(() => parseStateJson(accepted), 1);
+      expect([refused.value.ok, read.value.ok]).toEqual([false, true]);
+      ratios.push(refused.ms / read.ms);
+    }
+    ratios.sort((a, b) => a - b);
+    const mid = ratios[PAIRS >> 1]!;
+    expect(
+      mid,
+      `refused ÷ accepted per pair: ${ratios.map((v) => v.toFixed(3)).join(', ')}`,
+    ).toBeLessThan(0.25);
+  }, 60_000);
+
+  it('the same file in local storage (4.7 MB, 390,000 keys) is passed over on every visit, unparsed', () => {
+    const stored = manyKeys(390_000);
+    const win = {
+      localStorage: { getItem: (key: string) => (key === STORAGE_KEY ? stored : null) },
+    } as unknown as Window;
+    const parse = vi.spyOn(JSON, 'parse');
+    try {
+      expect(loadState(win)).toBeNull();
+      expect(parse.mock.calls.filter(([t]) => t.length > 1000)).toEqual([]);
+    } finally {
+      parse.mockRestore();
+    }
+  });
+
+  it('a known key repeated a million times is refused as too many keys, unparsed', () => {
+    const repeated = `{${Array(1_000_000).fill('"k":1').join(',')}}`;
+    expect(repeated.length).toBeLessThanOrEqual(MAX_STATE_TEXT);
+    const parse = vi.spyOn(JSON, 'parse');
+    try {
+      const r = parseStateJson(repeated);
+      expect(!r.ok && r.error).toMatch(/^The file has more than 64 keys/);
+      expect(parse).not.toHaveBeenCalled();
+    } finally {
+      parse.mockRestore();
+    }
   });
 });

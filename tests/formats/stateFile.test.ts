@@ -81,6 +81,22 @@ describe('stateToJson / parseStateJson', () => {
     ],
     ['__proto__ at the top', '{"__proto__": {"polluted": 1}}', /forbidden key "__proto__"/],
     [
+      'an escaped unknown key',
+      file('"\\u0063olour": "red"'),
+      /Unknown key "colour" in the file \(known: format, version/,
+    ],
+    ['an escaped __proto__', '{"\\u005f_proto__": {}}', /forbidden key "__proto__"/],
+    [
+      'one key a hundred times',
+      file(Array(100).fill('"k": null').join(', ')),
+      /^The file has more than 64 keys; a state file has only format, version, curve, knots, k, d, mode, end, compare\.$/,
+    ],
+    [
+      'an object of many keys',
+      file(`"d": {${Array.from({ length: 1000 }, (_, i) => `"x${i}": 0`).join(', ')}}`),
+      /The file has more than 64 keys/,
+    ],
+    [
       'constructor nested',
       file('"knots": [{"constructor": 1}, [1, 2]]'),
       /forbidden key "constructor"/,
@@ -166,6 +182,11 @@ describe('stateToJson / parseStateJson', () => {
     });
     expect(({} as Record<string, unknown>).polluted).toBeUndefined();
     expect(Object.prototype).not.toHaveProperty('polluted');
+  });
+
+  it('reads escaped known keys as the keys they spell', () => {
+    const r = parseStateJson(file('"\\u006b": 2').replace('"format"', '"\\u0066ormat"'));
+    expect(r.ok && r.state.k).toBe(2);
   });
 
   it('accepts k with no d (no move yet) and explicit nulls', () => {

@@ -232,6 +232,8 @@ export const enParts = {
     tooDeep: (max: number) =>
       `The file nests arrays or objects more than ${max} levels deep; a state file has 3.`,
     notObject: 'The file must hold one JSON object.',
+    tooManyKeys: (max: number, known: string) =>
+      `The file has more than ${max} keys; a state file has only ${known}.`,
     unknownKey: (key: string, known: string) => `Unknown key ${key} in the file (known: ${known}).`,
     notState: (format: string) =>
       `This is not a knotshift state file (format must be "${format}").`,

@@ -164,6 +164,8 @@ export const jaParts: PartMessages = {
     tooDeep: (max) =>
       `ファイルの配列やオブジェクトの入れ子が ${max} 段を超えています（状態ファイルは 3 段です）。`,
     notObject: 'ファイルには JSON オブジェクトを一つだけ書いてください。',
+    tooManyKeys: (max, known) =>
+      `ファイルのキーが ${max} 個を超えています。状態ファイルのキーは ${known} だけです。`,
     unknownKey: (key, known) => `ファイルに不明なキー ${key} があります（使えるキー：${known}）。`,
     notState: (format) =>
       `knotshift の状態ファイルではありません（format は "${format}" である必要があります）。`,
