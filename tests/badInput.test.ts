@@ -465,6 +465,12 @@ const cases: Case[] = [
     () => entry.cli('figure', '--link', TEN_MB),
     /^knotshift: The link is too long/,
   ],
+  [
+    'cli',
+    'figure: a caption with a control character',
+    () => entry.cli('figure', '--preset', 'fig2', '--legend', '--caption', 'Fig.\u0001 1'),
+    /^knotshift: --caption cannot hold the character U\+0001: XML forbids it, so the SVG would not open$/,
+  ],
   // The spline API: a typed SplineError naming the argument
   [
     'spline',

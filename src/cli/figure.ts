@@ -6,6 +6,7 @@ import { doubledEnds } from '../model/doubledEnds.ts';
 import { buildModel } from '../model/model.ts';
 import type { AppState } from '../model/state.ts';
 import { exportSvg } from '../view/export/svg.ts';
+import { xmlForbidden } from '../view/export/xmlText.ts';
 import { Figure, NO_HANDLERS } from '../view/figure/figure.ts';
 import { legendEntries } from '../view/panels/legendEntries.ts';
 import { integerFlag, parseFlags, UsageError } from './args.ts';
@@ -102,5 +103,10 @@ export function figureCommand(argv: string[]): string {
   const caption = flags.get('caption');
   if (caption !== undefined && !flags.has('legend'))
     throw new UsageError('--caption goes under the key: add --legend');
+  const code = caption === undefined ? null : xmlForbidden(caption);
+  if (code !== null)
+    throw new UsageError(
+      `--caption cannot hold the character ${code}: XML forbids it, so the SVG would not open`,
+    );
   return figureSvg(state, width, { legend: flags.has('legend'), caption });
 }

@@ -182,4 +182,28 @@ describe('knotshift figure --legend --caption', () => {
     ]);
     expect(cli('figure', '--preset', 'fig2', '--legend=yes').status).toBe(2);
   });
+  it('refuses a caption with a control character XML forbids, writing nothing', () => {
+    // Issue 25, item 22: it exited 0 with an SVG that does not open.
+    for (const [ch, code] of [
+      ['\u0001', 'U+0001'],
+      ['\u001b', 'U+001B'],
+      ['\ufffe', 'U+FFFE'],
+      ['\ud800', 'U+D800'],
+    ]) {
+      const r = cli('figure', '--preset', 'fig2', '--legend', '--caption', `Fig.${ch} 1`);
+      expect([r.status, r.stdout, r.stderr]).toEqual([
+        2,
+        '',
+        `knotshift: --caption cannot hold the character ${code}: XML forbids it, so the SVG would not open\n`,
+      ]);
+    }
+    // Tab, newline and a character beyond U+FFFF are XML's: kept.
+    const ok = cli('figure', '--preset', 'fig2', '--legend', '--caption', 'a\tb\n😀');
+    expect(ok.status).toBe(0);
+    expect(
+      [...parse(ok.stdout).root.querySelectorAll('#ks-export-caption text')].map(
+        (t) => t.textContent,
+      ),
+    ).toEqual(['a b', '😀']);
+  });
 });

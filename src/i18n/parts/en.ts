@@ -221,6 +221,9 @@ export const enParts = {
       'If no file was saved: this widget runs in a sandboxed frame, and browsers save files from one only when its sandbox attribute has allow-downloads.',
     readFailed: 'The file could not be read.',
     loadFailed: (why: string) => `This file could not be loaded: ${why} The figure is unchanged.`,
+    /** A caption with a code point XML forbids (an SVG with one does not open): it is left out. */
+    captionRefused: (code: string) =>
+      `A caption cannot hold the character ${code} (XML forbids it, so an SVG file with it would not open); it was left out.`,
   },
 
   /** Why a state file (JSON) cannot be loaded: one sentence each, quoted in the load alert. */

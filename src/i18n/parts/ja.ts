@@ -154,6 +154,8 @@ export const jaParts: PartMessages = {
       'ファイルが保存されなかった場合：このウィジェットはサンドボックス化されたフレームの中で動いており、ブラウザはその sandbox 属性に allow-downloads があるときにだけファイルを保存します。',
     readFailed: 'ファイルを読めませんでした。',
     loadFailed: (why: string) => `このファイルは読み込めません：${why}図は変わっていません。`,
+    captionRefused: (code: string) =>
+      `キャプションには文字 ${code} を入れられません（XML で使えない文字で、入っていると SVG ファイルが開けません）。取り除きました。`,
   },
 
   stateFile: {

@@ -2,6 +2,7 @@ import { MAX_STATE_TEXT } from '../../formats/stateFile.ts';
 import { enParts, type PartMessages } from '../../i18n/parts/en.ts';
 import { windowOf } from '../dom.ts';
 import { MAX_CAPTION } from './legendSvg.ts';
+import { dropXmlForbidden, xmlForbidden } from './xmlText.ts';
 
 /** What the export menu asks of the page; each returns the file's content, built on demand. */
 export interface ExportHandlers {
@@ -125,6 +126,21 @@ export function createExportMenu(
   caption.setAttribute('data-testid', 'export-caption');
   captionLabel.append(captionWord, caption);
   element.append(captionLabel);
+  // A control character (typed, pasted) would make an SVG that does not open: refused where it
+  // is entered, with one sentence; the rest of the text stays, and so does the caret.
+  caption.addEventListener('input', () => {
+    const code = xmlForbidden(caption.value);
+    if (code === null) return;
+    const end = caption.selectionEnd ?? caption.value.length;
+    const before = dropXmlForbidden(caption.value.slice(0, end));
+    caption.value = before + dropXmlForbidden(caption.value.slice(end));
+    caption.setSelectionRange(before.length, before.length);
+    // Handlers that could not be fetched have been said (the loader's alert): nothing else.
+    get().then(
+      (h) => h.error?.(strings.captionRefused(code)),
+      () => {},
+    );
+  });
   button('export-svg', strings.svg, strings.svgHelp, async () =>
     save((await get()).svg(caption.value), 'image/svg+xml', FILENAMES.svg),
   );

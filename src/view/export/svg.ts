@@ -5,6 +5,7 @@ import { nFromKnotCount } from '../../spline/index.ts';
 import type { LegendData } from '../panels/legendEntries.ts';
 import { FIGURE_STYLE, TOKENS } from './figureStyle.ts';
 import { legendBlock } from './legendSvg.ts';
+import { dropXmlForbidden } from './xmlText.ts';
 
 /** Resolved presentation properties of one element, by SVG property name. */
 export type Style = Readonly<Record<string, string>>;
@@ -262,8 +263,14 @@ function contextPaint(node: Node, user: Style): void {
   for (const c of node.children) if (typeof c !== 'string') contextPaint(c, user);
 }
 
+// Escaped, and without the code points XML forbids (a caption's U+0001 would make a file that
+// does not open): the caption field and the CLI refuse them, this drops any that came otherwise.
 const xml = (s: string) =>
-  s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
+  dropXmlForbidden(s)
+    .replace(/&/g, '&amp;')
+    .replace(/</g, '&lt;')
+    .replace(/>/g, '&gt;')
+    .replace(/"/g, '&quot;');
 
 /** XML text of a node tree, one element per line (reviewable diffs, like Plot's snapshots). */
 function serialise(node: Node): string {
