@@ -3,6 +3,7 @@
 import { readFileSync } from 'node:fs';
 import { expect, type Page, test } from '@playwright/test';
 import { figureSvg } from '../src/cli/figure.ts';
+import { stateToJson } from '../src/formats/stateFile.ts';
 import { presetState } from '../src/model/presets.ts';
 
 /** Clicks an export button and returns the downloaded file's bytes. */
@@ -78,4 +79,24 @@ test('Save PNG draws a caption set with a control character around the field', a
   const png = await save(page, 'export-png');
   expect(png.subarray(1, 4).toString('latin1')).toBe('PNG');
   await expect(page.getByTestId('alert')).toHaveText('');
+});
+
+test('a state file of a closed curve with an end condition loads without it, saying so', async ({
+  page,
+}) => {
+  const text = stateToJson(presetState('fig3')!).replace('"end": "paper"', '"end": "natural"');
+  await page.getByTestId('import-json-file').setInputFiles({
+    name: 'closed-natural.json',
+    mimeType: 'application/json',
+    buffer: Buffer.from(text),
+  });
+  // The export code is a chunk fetched on its first use (the dev server transforms it then).
+  await expect(page.getByTestId('knot-0')).toBeVisible({ timeout: 20_000 }); // Fig. 3: P₀
+  await expect(page.getByTestId('alert')).toHaveText(
+    'The file’s end condition "natural" was left out: an end condition applies to open curves only.',
+  );
+  // Dropped, not kept: the address holds no end, and Save state writes the paper's.
+  await expect.poll(() => page.evaluate(() => location.hash)).not.toContain('end=');
+  const saved = (await save(page, 'export-json')).toString('utf8');
+  expect(saved).toContain('"end": "paper"');
 });

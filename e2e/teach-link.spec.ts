@@ -101,3 +101,37 @@ test('a bad teaching key in a hashchange is said, and the figure keys beside it 
   await expect(page.getByTestId('alert')).toContainText('“step=0” is not a step');
   await expect(page.getByTestId('knot-0')).toBeVisible(); // Fig. 3 (closed) was read
 });
+
+// Issue 25, item 23: bad teaching keys that said nothing.
+test('a set given twice in a fresh profile starts the first and says so, after its question loads', async ({
+  page,
+}) => {
+  await page.goto('/#exercise=basics&exercise=closed');
+  await expect(page.getByTestId('exercise-reveal')).toBeVisible();
+  await settle(page);
+  await page.waitForTimeout(300);
+  await expect(page.getByTestId('alert')).toContainText('The link gives “exercise” twice.');
+  await expect(page.getByTestId('exercise')).toContainText('question 1 of');
+  await expect(page.getByTestId('knot-0')).toHaveCount(0); // basics: an open curve
+  // In Japanese too.
+  await page.goto('/?lang=ja#exercise=basics&exercise=closed');
+  await expect(page.getByTestId('exercise-reveal')).toBeVisible();
+  await page.waitForTimeout(300);
+  await expect(page.getByTestId('alert')).toContainText('リンクに「exercise」が2回あります。');
+});
+
+test('a hashchange that opens a set says that the broken figure keys beside it were not read', async ({
+  page,
+}) => {
+  await page.goto('/#preset=fig2');
+  await expect(page.getByTestId('exercise-start')).toBeVisible();
+  await page.evaluate(() => {
+    location.hash = 'curve=open&knots=1,1;2,x&exercise=closed';
+  });
+  // The closed set's first question: a closed curve, with P₀.
+  await expect(page.getByTestId('knot-0')).toBeVisible();
+  await expect(page.getByTestId('exercise-reveal')).toBeVisible();
+  await expect(page.getByTestId('alert')).toHaveText(
+    'The link’s figure could not be read: Knot 2 must be two finite numbers "x,y" (got "2,x"). The question’s own figure is shown.',
+  );
+});

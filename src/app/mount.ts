@@ -68,7 +68,7 @@ export function mountApp(
       controller.selected = k;
       render();
     },
-    load: (state, preset) => load(state, preset),
+    load: (state, preset, note) => load(state, preset, note),
     keep: options.keep ?? new Map(),
     page: options.page ?? false,
     toolbar,

@@ -54,9 +54,9 @@ export interface Mounted {
    * Sets a valid state from outside (a link, a file, a message): at once, or, from STEP_KNOTS
    * knots, in a later task after a "Loading n knots…" status, so the task that read the input
    * does not also solve and draw it. A newer load replaces one still waiting. `preset` is the
-   * preset it names (for the Example menu).
+   * preset it names (for the Example menu); `note` a sentence said once it is shown.
    */
-  load(state: AppState, preset?: string | null): void;
+  load(state: AppState, preset?: string | null, note?: string | null): void;
   /** The state a load is waiting to show, else null. */
   readonly loading: AppState | null;
   /** Turns presentation mode on or off (from outside: an attribute, the URL). */

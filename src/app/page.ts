@@ -339,12 +339,16 @@ export function startPage(doc: Document): void {
       params = split.teach;
       app.follow(split.teach); // an exercise set may load its first question here
     }
-    // Only the teaching keys changed, or a question was just loaded: the figure stays.
-    const figure = split.rest !== '' && split.rest !== shown && app.link() === shown;
+    // Only the teaching keys changed: the figure stays. A question just loaded stays too, but
+    // the figure's keys are still read, so that broken ones are said.
+    const question = app.link() !== shown;
+    const figure = split.rest !== '' && split.rest !== shown;
     const parsed = figure ? parseLink(split.rest, messages(lang).link) : null;
-    if (parsed?.ok) app.load(parsed.state, parsed.preset);
+    if (parsed?.ok && !question) app.load(parsed.state, parsed.preset);
     // After the load, which clears the alert line when it says what it opened.
-    if (parsed && !parsed.ok) app.alert(PAGE_CATALOGUES[lang].unchanged(parsed.error));
-    else if (split.error) app.alert(PAGE_CATALOGUES[lang].unread(split.error));
+    const P = PAGE_CATALOGUES[lang];
+    if (parsed && !parsed.ok)
+      app.alert(question ? P.questionShown(parsed.error) : P.unchanged(parsed.error));
+    else if (split.error) app.alert(P.unread(split.error));
   });
 }

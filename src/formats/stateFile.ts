@@ -1,6 +1,6 @@
 import { enParts, type PartMessages } from '../i18n/parts/en.ts';
 import { MAX_KNOTS } from '../model/limits.ts';
-import { type AppState, choices } from '../model/state.ts';
+import { type AppState, choices, endOf } from '../model/state.ts';
 import { firstIndex, knotRange, minKnots, nFromKnotCount } from '../spline/index.ts';
 import { CHOICE_KEYS, endTooFew, readChoices } from './choices.ts';
 
@@ -45,13 +45,19 @@ export function stateToJson(state: AppState): string {
       : `"k": ${state.k},\n  "d": [${num(state.d[0])}, ${num(state.d[1])}]`;
   const head = `"format": "${STATE_FORMAT}",\n  "version": ${STATE_VERSION},\n  "curve": "${state.curve}"`;
   // The three choices, each always written: a file says what it shows without defaults to know.
-  const c = { mode: 'knot', end: 'paper', compare: 'none', ...choices(state) };
+  // The end in force: a closed curve has none (the paper's is written), whatever an open curve
+  // of the same knots would have.
+  const c = { mode: 'knot', compare: 'none', ...choices(state), end: endOf(state) };
   const chosen = `"mode": "${c.mode}",\n  "end": "${c.end}",\n  "compare": "${c.compare}"`;
   return `{\n  ${head},\n  ${chosen},\n  "knots": [\n${knots}\n  ],\n  ${move}\n}\n`;
 }
 
-/** The result of reading a state file: a state, or one sentence on what is wrong. */
-export type ParsedState = { ok: true; state: AppState } | { ok: false; error: string };
+/**
+ * The result of reading a state file: a state (with `note`, one sentence on a key it read and
+ * left out, or null), or one sentence on what is wrong.
+ */
+export type ParsedState =
+  { ok: true; state: AppState; note: string | null } | { ok: false; error: string };
 
 class Reject extends Error {}
 
@@ -88,7 +94,7 @@ function pair(v: unknown, what: () => string, S: S): [number, number] {
  */
 export function parseStateJson(text: string, strings: S = enParts.stateFile): ParsedState {
   try {
-    return { ok: true, state: read(text, strings) };
+    return { ok: true, ...read(text, strings) };
   } catch (e) {
     if (e instanceof Reject) return { ok: false, error: e.message };
     throw e;
@@ -187,7 +193,7 @@ function forbiddenKey(v: unknown): string | null {
   return null;
 }
 
-function read(text: string, S: S): AppState {
+function read(text: string, S: S): { state: AppState; note: string | null } {
   if (text.length > MAX_STATE_TEXT) throw new Reject(S.tooLarge(MAX_STATE_TEXT / 1024 / 1024));
   prescan(text, S);
   let data: unknown;
@@ -228,6 +234,12 @@ function read(text: string, S: S): AppState {
   const state: AppState = { curve, knots, k: null, d: [0, 0] };
   const chosen = readChoices((key) => o[key], S.choice);
   if (typeof chosen === 'string') throw new Reject(chosen);
+  // An end condition other than the paper's on a closed curve means nothing: said, and dropped.
+  let note: string | null = null;
+  if (curve === 'closed' && chosen.end !== undefined && chosen.end !== 'paper') {
+    note = S.endOpenOnly(chosen.end);
+    delete chosen.end;
+  }
   // Written at their defaults, kept out of the state (as a link leaves them out).
   Object.assign(state, choices({ ...state, ...chosen }));
   const few = endTooFew(curve, state.end, count, S.choice);
@@ -241,5 +253,5 @@ function read(text: string, S: S): AppState {
   } else if (o.d !== undefined && o.d !== null) {
     throw new Reject(S.dNeedsK);
   }
-  return state;
+  return { state, note };
 }

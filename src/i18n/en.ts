@@ -381,6 +381,9 @@ export const enPage = {
   addressRefused:
     'The browser refused to put this figure in the address bar, so the address bar now holds none. It stays in this browser; to share it, use “Save state”.',
   unchanged: (error: string) => `This link could not be read: ${error} The figure is unchanged.`,
+  /** A link that opened an exercise set, with figure keys beside it that could not be read. */
+  questionShown: (error: string) =>
+    `The link’s figure could not be read: ${error} The question’s own figure is shown.`,
   /** A stored figure that is not drawn unasked (issue 15): why, and the two ways on. */
   unread: (error: string) => `This link could not be read: ${error}`,
   restoreUnfinished: (knots: number) =>

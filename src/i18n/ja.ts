@@ -443,6 +443,7 @@ export const jaPage: PageMessages = {
   addressRefused:
     'ブラウザがこの図をアドレスバーに入れることを拒否したため、アドレスバーには図を入れていません。図はこのブラウザに保存されています。共有するには「状態を保存」を使ってください。',
   unchanged: (error) => `このリンクは読み込めませんでした：${error}図はそのままです。`,
+  questionShown: (error) => `リンクの図は読み込めませんでした：${error}問題の図を表示しています。`,
   unread: (error) => `このリンクは読み込めませんでした：${error}`,
   restoreUnfinished: (knots) =>
     `このブラウザに保存された図（節点 ${knots.toLocaleString('ja')} 個）は前回描き終わらなかったため、自動では開きません。`,

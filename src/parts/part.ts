@@ -28,8 +28,11 @@ export interface PartHost {
   setParams(patch: Partial<PartParams>): void;
   /** Selects knot k (control mode: control point k) as a click on it does, and redraws. */
   select(k: number): void;
-  /** Shows a new state, fitted, as a link or a file does; `preset` is the preset it names. */
-  load(state: AppState, preset?: string | null): void;
+  /**
+   * Shows a new state, fitted, as a link or a file does; `preset` is the preset it names, `note` a
+   * sentence said once it is shown (what the file's reader left out).
+   */
+  load(state: AppState, preset?: string | null, note?: string | null): void;
   /** Memory that outlives one mounting of this widget (a language switch, a new attribute). */
   readonly keep: Map<string, unknown>;
   /** The widget is the whole page (the teaching page): a part may arrange the page around it. */

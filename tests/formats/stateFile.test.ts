@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { MAX_STATE_TEXT, parseStateJson, stateToJson } from '../../src/formats/stateFile.ts';
+import { jaParts } from '../../src/i18n/parts/ja.ts';
 import { MAX_KNOTS } from '../../src/model/limits.ts';
 import { presetState, presets } from '../../src/model/presets.ts';
 import type { AppState } from '../../src/model/state.ts';
@@ -192,5 +193,42 @@ describe('stateToJson / parseStateJson', () => {
   it('accepts k with no d (no move yet) and explicit nulls', () => {
     expect(read(file('"k": 2')).d).toEqual([0, 0]);
     expect(read(file('"k": null, "d": null')).k).toBeNull();
+  });
+});
+
+// Issue 25, item 23: an end condition applies to open curves only.
+describe('a closed curve with an end condition', () => {
+  const closed = presetState('fig3')!;
+
+  it('loads without it, and says so in one sentence', () => {
+    const text = stateToJson(closed).replace('"end": "paper"', '"end": "natural"');
+    expect(text).toContain('"curve": "closed"');
+    const r = parseStateJson(text);
+    expect(r.ok).toBe(true);
+    if (!r.ok) return;
+    expect(r.state.end).toBeUndefined();
+    expectSame(r.state, closed);
+    expect(r.note).toBe(
+      'The file’s end condition "natural" was left out: an end condition applies to open curves only.',
+    );
+    const ja = parseStateJson(text.replace('"natural"', '"not-a-knot"'), jaParts.stateFile);
+    expect(ja.ok && ja.note).toBe(
+      'ファイルの端点条件 "not-a-knot" は読み込みませんでした。端点条件は開曲線にだけあります。',
+    );
+  });
+
+  it('the paper’s end, as every file writes it, says nothing; an open curve keeps its end', () => {
+    const r = parseStateJson(stateToJson(closed));
+    expect(r.ok && r.note).toBeNull();
+    const open = parseStateJson(stateToJson({ ...presetState('fig2')!, end: 'natural' }));
+    expect(open.ok && [open.state.end, open.note]).toEqual(['natural', null]);
+  });
+
+  it('a closed curve that remembers an open one’s end is written with the end in force', () => {
+    // Switching an open curve with natural ends to closed keeps the choice for the way back.
+    const text = stateToJson({ ...closed, end: 'natural' });
+    expect(text).toContain('"end": "paper"');
+    const r = parseStateJson(text);
+    expect(r.ok && r.note).toBeNull();
   });
 });

@@ -237,6 +237,9 @@ export const enParts = {
     notObject: 'The file must hold one JSON object.',
     tooManyKeys: (max: number, known: string) =>
       `The file has more than ${max} keys; a state file has only ${known}.`,
+    /** Not a failure: the file loads without its end condition. */
+    endOpenOnly: (end: string) =>
+      `The file’s end condition "${end}" was left out: an end condition applies to open curves only.`,
     unknownKey: (key: string, known: string) => `Unknown key ${key} in the file (known: ${known}).`,
     notState: (format: string) =>
       `This is not a knotshift state file (format must be "${format}").`,

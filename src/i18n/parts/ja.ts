@@ -168,6 +168,8 @@ export const jaParts: PartMessages = {
     notObject: 'ファイルには JSON オブジェクトを一つだけ書いてください。',
     tooManyKeys: (max, known) =>
       `ファイルのキーが ${max} 個を超えています。状態ファイルのキーは ${known} だけです。`,
+    endOpenOnly: (end) =>
+      `ファイルの端点条件 "${end}" は読み込みませんでした。端点条件は開曲線にだけあります。`,
     unknownKey: (key, known) => `ファイルに不明なキー ${key} があります（使えるキー：${known}）。`,
     notState: (format) =>
       `knotshift の状態ファイルではありません（format は "${format}" である必要があります）。`,

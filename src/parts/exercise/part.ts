@@ -332,8 +332,12 @@ export const createExercisePart = (
     const id = current.exercise;
     panel.showIdle(names, id);
     // After the mount: the question's load is the widget's next render (not if destroyed first).
+    // What the link's reading said (a key given twice) outlives the load, which clears it.
     host.win.queueMicrotask(() => {
-      if (alive) begin(id);
+      if (!alive) return;
+      const said = host.layout.alert.textContent ?? '';
+      begin(id);
+      if (said && !host.layout.alert.textContent) host.alert(said);
     });
   } else panel.showIdle(names, names[0]?.id ?? '');
   building = false;

@@ -23,7 +23,7 @@ export function exportHandlers(
   alert: (text: string) => void,
   strings: Messages,
   parts: PartMessages,
-  load: (state: AppState) => void,
+  load: (state: AppState, note: string | null) => void,
 ): ExportHandlers {
   // The fitted view, whatever the person's zoom, so a saved figure shows the whole curve; it
   // carries the key the legend panel shows (the same entries and colours) and a caption.
@@ -58,8 +58,9 @@ export function exportHandlers(
       alert('');
       // The controller refuses it at once, saying why, and keeps the figure.
       if (problem) return controller.setState(parsed.state);
-      // A big file is solved and drawn in a later task, after a "Loading…" status (issue 15).
-      load(parsed.state);
+      // A big file is solved and drawn in a later task, after a "Loading…" status (issue 15); a
+      // key the file gave and the reader left out is said once it is shown.
+      load(parsed.state, parsed.note);
       return true;
     },
     error: (message) => alert(message),

@@ -23,8 +23,8 @@ export function addExportMenu(
     () =>
       Promise.resolve(loadHandlers()).then(
         (m) =>
-          m.exportHandlers(host.controller, figure, host.alert, host.strings, P, (s) =>
-            host.load(s),
+          m.exportHandlers(host.controller, figure, host.alert, host.strings, P, (s, note) =>
+            host.load(s, null, note),
           ),
         (e: unknown) => {
           host.alert(host.strings.app.partFailed('export'));
