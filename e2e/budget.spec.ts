@@ -488,7 +488,8 @@ test('state file: a file of 800,000 distinct keys (9.6 MB) is refused at once, t
   writeFileSync(path, manyKeys(800_000));
   await baseline(page);
   await page.getByTestId('import-json-file').setInputFiles(path);
-  await expect(page.getByTestId('alert')).toContainText(UNKNOWN_KEY);
+  // The file is read 1 MB a task, on a busy machine in seconds of wall time.
+  await expect(page.getByTestId('alert')).toContainText(UNKNOWN_KEY, { timeout: 20_000 });
   await expect(page.getByTestId('count-knots')).toHaveValue('11');
   await expectNoLongTask(page, REFUSED);
 });
@@ -504,7 +505,9 @@ test('state file: a 10 MB file of 1,400,000 short knots is refused at once, the 
   await expect(page.getByTestId('knot-6')).toBeVisible();
   await baseline(page);
   await page.getByTestId('import-json-file').setInputFiles(path);
-  await expect(page.getByTestId('alert')).toContainText('Too many knots: 1400000');
+  await expect(page.getByTestId('alert')).toContainText('Too many knots: 1400000', {
+    timeout: 20_000,
+  });
   await expect(page.getByTestId('count-knots')).toHaveValue('11');
   await expectNoLongTask(page, REFUSED);
 });

@@ -47,6 +47,26 @@ export const FILENAMES = {
 /** The longest file read, in bytes: a larger one is cut, and the parser rejects it as too long. */
 export const MAX_FILE_BYTES = MAX_STATE_TEXT + 1;
 
+/**
+ * The bytes read from a chosen file per task: the browser hands a file over in the task that
+ * reads it, and a 9.6 MB file read at once was one task of 140–210 ms of CPU in Chromium (before
+ * a byte of it was parsed); read 1 MB at a time, each piece is a task of its own.
+ */
+export const READ_CHUNK = 1024 * 1024;
+
+/** The first `max` bytes of `file` as UTF-8 text (as Blob.text() reads it), READ_CHUNK at a time. */
+export async function readText(file: Blob, max: number): Promise<string> {
+  const decoder = new TextDecoder();
+  const end = Math.min(file.size, max);
+  let text = '';
+  for (let at = 0; at < end; at += READ_CHUNK) {
+    const bytes = await file.slice(at, Math.min(at + READ_CHUNK, end)).arrayBuffer();
+    // stream: a character cut at the end of one piece is completed by the next.
+    text += decoder.decode(bytes, { stream: true });
+  }
+  return text + decoder.decode();
+}
+
 /** How long a download's blob: URL lives; some browsers fetch it after the click returns. */
 const REVOKE_AFTER_MS = 10_000;
 
@@ -175,7 +195,7 @@ export function createExportMenu(
     if (!file) return;
     let text: string;
     try {
-      text = await file.slice(0, MAX_FILE_BYTES).text();
+      text = await readText(file, MAX_FILE_BYTES);
     } catch {
       fail(strings.readFailed);
       return;

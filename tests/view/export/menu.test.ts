@@ -2,7 +2,12 @@
 import { describe, expect, it } from 'vitest';
 import { enParts } from '../../../src/i18n/parts/en.ts';
 import { jaParts } from '../../../src/i18n/parts/ja.ts';
-import { createExportMenu, type ExportHandlers } from '../../../src/view/export/menu.ts';
+import {
+  createExportMenu,
+  type ExportHandlers,
+  READ_CHUNK,
+  readText,
+} from '../../../src/view/export/menu.ts';
 
 /** The menu with handlers that record what they were asked to say. */
 function menu(strings = enParts.exportMenu) {
@@ -62,5 +67,26 @@ describe('the caption field', () => {
     expect(ja.said).toEqual([
       'キャプションには文字 U+0007 を入れられません（XML で使えない文字で、入っていると SVG ファイルが開けません）。取り除きました。',
     ]);
+  });
+});
+
+// Issue 25, item 21: a 9.6 MB state file read at once was one task of up to 210 ms of CPU.
+describe('reading a chosen file', () => {
+  it('reads it a piece at a time, the text as Blob.text() gives it, a character cut between pieces whole', async () => {
+    // "節" is three bytes in UTF-8; the first piece ends inside the one that straddles its end.
+    const text = `${'a'.repeat(READ_CHUNK - 1)}節点${'b'.repeat(2 * READ_CHUNK)}\u{1F600}`;
+    const file = new Blob([text]);
+    const pieces: number[] = [];
+    const counted = {
+      size: file.size,
+      slice: (a: number, b: number) => {
+        pieces.push(b - a);
+        return file.slice(a, b);
+      },
+    } as unknown as Blob;
+    expect(await readText(counted, Number.POSITIVE_INFINITY)).toBe(await file.text());
+    expect(pieces).toEqual([READ_CHUNK, READ_CHUNK, READ_CHUNK, file.size - 3 * READ_CHUNK]);
+    // Only the first `max` bytes, as before.
+    expect(await readText(file, 10)).toBe('a'.repeat(10));
   });
 });
