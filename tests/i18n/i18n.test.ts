@@ -86,6 +86,7 @@ const SAMPLES: Record<string, unknown[][]> = {
   'exportMenu.pngFailed': [['no canvas']],
   'share.tooLong': [[1_200_000, 1_000_000]],
   'exportMenu.loadFailed': [['not JSON.']],
+  'exportMenu.captionRefused': [['U+0001']],
   'exportSvg.title': [
     [{ curve: 'open', knots: new Float64Array(4), k: 6, d: [0, 14] }, 12],
     [{ curve: 'closed', knots: new Float64Array(6), k: null, d: [0, 0] }, 11],
@@ -216,6 +217,8 @@ const SAMPLES: Record<string, unknown[][]> = {
   'plainState.badK': [[1, 11]],
   'stateFile.tooLarge': [[10]],
   'stateFile.tooDeep': [[32]],
+  'stateFile.tooManyKeys': [[64, 'format, version, curve']],
+  'stateFile.endOpenOnly': [['natural']],
   'stateFile.forbidden': [['__proto__']],
   'stateFile.unknownKey': [['"foo"', 'format, version, curve']],
   'stateFile.notState': [['knotshift-state']],
@@ -369,6 +372,7 @@ const SAMPLES: Record<string, unknown[][]> = {
   'page.fallback': [['The link has no knots.']],
   'page.fallbackSaved': [['The link has no knots.']],
   'page.unchanged': [['The link has no knots.']],
+  'page.questionShown': [['The link has no knots.']],
   'page.unread': [['The link has no knots.']],
   'element.unchanged': [['The link has no knots.']],
   'tables.nNote': [
