@@ -183,9 +183,14 @@ async function inputTasks(): Promise<{ cpu: number[]; threadTime: boolean }> {
       .filter((e) => e.ph === 'M' && e.name === 'thread_name' && e.args?.name === 'CrRendererMain')
       .map((e) => `${e.pid}:${e.tid}`),
   );
+  // A promise's continuation after a file read runs in a microtask checkpoint of its own, not
+  // under RunTask: counted too (a 3.5 s JSON.parse there was invisible to RunTask alone).
   const tasks = traceEvents.filter(
     (e) =>
-      e.ph === 'X' && e.name === 'ThreadControllerImpl::RunTask' && main.has(`${e.pid}:${e.tid}`),
+      e.ph === 'X' &&
+      (e.name === 'ThreadControllerImpl::RunTask' ||
+        e.name === 'BlinkScheduler_PerformMicrotaskCheckpoint') &&
+      main.has(`${e.pid}:${e.tid}`),
   );
   const threadTime = tasks.some((e) => e.tdur !== undefined);
   const cpu = tasks
