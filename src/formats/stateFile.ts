@@ -107,7 +107,7 @@ const MAX_DEPTH = 32;
 export const MAX_KEYS = 64;
 
 /** A top-level key read by prescan, its escapes (if any) decoded: refused unless a state file's. */
-function checkKey(raw: string, escaped: boolean, S: S): void {
+function checkKey(raw: string, escaped: boolean, S: S): string {
   let key = raw;
   if (escaped) {
     try {
@@ -118,6 +118,7 @@ function checkKey(raw: string, escaped: boolean, S: S): void {
   }
   if (FORBIDDEN.has(key)) throw new Reject(S.forbidden(key));
   if (!KEYS.includes(key)) throw new Reject(S.unknownKey(show(key), KEYS.join(', ')));
+  return key;
 }
 
 /**
@@ -138,6 +139,10 @@ function prescan(text: string, S: S): void {
   let keyStart = -1;
   let escaped = false;
   let keys = 0;
+  // The top-level key whose value is being read, and the commas between the knots' elements
+  // (a 10 MB file of 1,400,000 knots took 590 ms of CPU to parse before "Too many knots").
+  let topKey: string | null = null;
+  let knotCommas = 0;
   for (let i = 0; i < text.length; i++) {
     const c = text.charCodeAt(i);
     if (inString) {
@@ -147,7 +152,10 @@ function prescan(text: string, S: S): void {
         escaped = true;
       } else if (c === 34) {
         inString = false;
-        if (keyStart >= 0) checkKey(text.slice(keyStart, i), escaped, S);
+        if (keyStart >= 0) {
+          topKey = checkKey(text.slice(keyStart, i), escaped, S);
+          if (topKey === 'knots') knotCommas = 0; // a repeated key: JSON.parse keeps the last
+        }
         keyStart = -1;
       }
       continue;
@@ -167,8 +175,10 @@ function prescan(text: string, S: S): void {
     // Outside strings a colon follows each key of each object.
     else if (c === 58 && ++keys > MAX_KEYS)
       throw new Reject(S.tooManyKeys(MAX_KEYS, KEYS.join(', ')));
+    else if (c === 44 && depth === 2 && topKey === 'knots') knotCommas++;
     expectKey = topObject && depth === 1 && (c === 123 || c === 44);
   }
+  if (knotCommas + 1 > MAX_KNOTS) throw new Reject(S.tooMany(knotCommas + 1, MAX_KNOTS));
 }
 
 /**

@@ -208,6 +208,22 @@ describe('a file of many keys is refused before it is parsed (issue 25, item 21)
     }
   });
 
+  it('a 10 MB file of 1,400,000 knots is refused as too many knots, unparsed', () => {
+    const head = '{"format": "knotshift-state", "version": 2, "curve": "open", "knots": [';
+    const many = `${head}${Array(1_400_000).fill('[0,0]').join(',')}], "k": null}`;
+    expect(many.length).toBeLessThanOrEqual(MAX_STATE_TEXT);
+    const parse = vi.spyOn(JSON, 'parse');
+    try {
+      expect(parseStateJson(many)).toEqual({
+        ok: false,
+        error: `Too many knots: 1400000 (at most ${MAX_KNOTS}).`,
+      });
+      expect(parse).not.toHaveBeenCalled();
+    } finally {
+      parse.mockRestore();
+    }
+  });
+
   it('a known key repeated a million times is refused as too many keys, unparsed', () => {
     const repeated = `{${Array(1_000_000).fill('"k":1').join(',')}}`;
     expect(repeated.length).toBeLessThanOrEqual(MAX_STATE_TEXT);
