@@ -370,6 +370,12 @@ const cases: Case[] = [
   ],
   [
     'json',
+    'more than 64 keys (one key again and again; JSON.parse keeps the last)',
+    () => entry.json(`${json({}).slice(0, -1)}${',"k":null'.repeat(100)}}`),
+    /^The file has more than 64 keys; a state file has only format, version, curve, knots, k, d, mode, end, compare\.$/,
+  ],
+  [
+    'json',
     'constructor',
     () => entry.json(`{"constructor":1,${json({}).slice(1)}`),
     /forbidden key "constructor"/,
@@ -458,6 +464,12 @@ const cases: Case[] = [
     'figure: a 10 MB link',
     () => entry.cli('figure', '--link', TEN_MB),
     /^knotshift: The link is too long/,
+  ],
+  [
+    'cli',
+    'figure: a caption with a control character',
+    () => entry.cli('figure', '--preset', 'fig2', '--legend', '--caption', 'Fig.\u0001 1'),
+    /^knotshift: --caption cannot hold the character U\+0001: XML forbids it, so the SVG would not open$/,
   ],
   // The spline API: a typed SplineError naming the argument
   [

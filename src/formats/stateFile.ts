@@ -1,6 +1,6 @@
 import { enParts, type PartMessages } from '../i18n/parts/en.ts';
 import { MAX_KNOTS } from '../model/limits.ts';
-import { type AppState, choices } from '../model/state.ts';
+import { type AppState, choices, endOf } from '../model/state.ts';
 import { firstIndex, knotRange, minKnots, nFromKnotCount } from '../spline/index.ts';
 import { CHOICE_KEYS, endTooFew, readChoices } from './choices.ts';
 
@@ -45,13 +45,19 @@ export function stateToJson(state: AppState): string {
       : `"k": ${state.k},\n  "d": [${num(state.d[0])}, ${num(state.d[1])}]`;
   const head = `"format": "${STATE_FORMAT}",\n  "version": ${STATE_VERSION},\n  "curve": "${state.curve}"`;
   // The three choices, each always written: a file says what it shows without defaults to know.
-  const c = { mode: 'knot', end: 'paper', compare: 'none', ...choices(state) };
+  // The end in force: a closed curve has none (the paper's is written), whatever an open curve
+  // of the same knots would have.
+  const c = { mode: 'knot', compare: 'none', ...choices(state), end: endOf(state) };
   const chosen = `"mode": "${c.mode}",\n  "end": "${c.end}",\n  "compare": "${c.compare}"`;
   return `{\n  ${head},\n  ${chosen},\n  "knots": [\n${knots}\n  ],\n  ${move}\n}\n`;
 }
 
-/** The result of reading a state file: a state, or one sentence on what is wrong. */
-export type ParsedState = { ok: true; state: AppState } | { ok: false; error: string };
+/**
+ * The result of reading a state file: a state (with `note`, one sentence on a key it read and
+ * left out, or null), or one sentence on what is wrong.
+ */
+export type ParsedState =
+  { ok: true; state: AppState; note: string | null } | { ok: false; error: string };
 
 class Reject extends Error {}
 
@@ -88,7 +94,7 @@ function pair(v: unknown, what: () => string, S: S): [number, number] {
  */
 export function parseStateJson(text: string, strings: S = enParts.stateFile): ParsedState {
   try {
-    return { ok: true, state: read(text, strings) };
+    return { ok: true, ...read(text, strings) };
   } catch (e) {
     if (e instanceof Reject) return { ok: false, error: e.message };
     throw e;
@@ -97,30 +103,82 @@ export function parseStateJson(text: string, strings: S = enParts.stateFile): Pa
 
 /** The deepest nesting read; a state file has 3 (object, knots, pair). */
 const MAX_DEPTH = 32;
+/** The most keys read, counted over every object in the file; a state file has at most 9. */
+export const MAX_KEYS = 64;
+
+/** A top-level key read by prescan, its escapes (if any) decoded: refused unless a state file's. */
+function checkKey(raw: string, escaped: boolean, S: S): string {
+  let key = raw;
+  if (escaped) {
+    try {
+      key = JSON.parse(`"${raw}"`) as string;
+    } catch {
+      throw new Reject(S.notJson);
+    }
+  }
+  if (FORBIDDEN.has(key)) throw new Reject(S.forbidden(key));
+  if (!KEYS.includes(key)) throw new Reject(S.unknownKey(show(key), KEYS.join(', ')));
+  return key;
+}
 
 /**
- * How deep `text` nests [ and { outside strings, counting up to just past `max`: a char-code
- * scan of a few ms at 10 MB. JSON.parse of 10 MB of "[" takes seconds, longer than a task may block the page, so such a file
- * is refused before it is parsed.
+ * One char-code pass over `text` (a few ms at 10 MB) that refuses, before JSON.parse, what the
+ * parse and the walk after it would take seconds to refuse: nesting deeper than MAX_DEPTH
+ * (JSON.parse of 10 MB of "[" takes seconds), a top-level key that is not a state file's (a
+ * 9.5 MB file of 800,000 distinct keys blocked the page for 1.7 s before "Unknown key"; the scan
+ * stops at its first key), and more than MAX_KEYS keys in all (one key a million times, or a
+ * nested object of many). Whatever comes first in the text is said; the rest is JSON.parse's.
  */
-function nestingDepth(text: string, max: number): number {
+function prescan(text: string, S: S): void {
   let depth = 0;
-  let deepest = 0;
   let inString = false;
+  let first = true;
+  let topObject = false;
+  // The next string at depth 1 is a key of the top-level object (after its "{" or a ",").
+  let expectKey = false;
+  let keyStart = -1;
+  let escaped = false;
+  let keys = 0;
+  // The top-level key whose value is being read, and the commas between the knots' elements
+  // (a 10 MB file of 1,400,000 knots took 590 ms of CPU to parse before "Too many knots").
+  let topKey: string | null = null;
+  let knotCommas = 0;
   for (let i = 0; i < text.length; i++) {
     const c = text.charCodeAt(i);
     if (inString) {
       // A backslash escapes the next character; a quote ends the string.
-      if (c === 92) i++;
-      else if (c === 34) inString = false;
-    } else if (c === 34) inString = true;
-    else if (c === 91 || c === 123) {
-      depth++;
-      if (depth > deepest) deepest = depth;
-      if (deepest > max) return deepest;
+      if (c === 92) {
+        i++;
+        escaped = true;
+      } else if (c === 34) {
+        inString = false;
+        if (keyStart >= 0) {
+          topKey = checkKey(text.slice(keyStart, i), escaped, S);
+          if (topKey === 'knots') knotCommas = 0; // a repeated key: JSON.parse keeps the last
+        }
+        keyStart = -1;
+      }
+      continue;
+    }
+    // Digits (most of a file) and JSON's whitespace (space, tab, line feed, carriage return)
+    // change nothing here.
+    if ((c >= 48 && c <= 57) || c === 32 || c === 10 || c === 13 || c === 9) continue;
+    if (first) topObject = c === 123;
+    first = false;
+    if (c === 34) {
+      inString = true;
+      escaped = false;
+      if (expectKey) keyStart = i + 1;
+    } else if (c === 91 || c === 123) {
+      if (++depth > MAX_DEPTH) throw new Reject(S.tooDeep(MAX_DEPTH));
     } else if (c === 93 || c === 125) depth--;
+    // Outside strings a colon follows each key of each object.
+    else if (c === 58 && ++keys > MAX_KEYS)
+      throw new Reject(S.tooManyKeys(MAX_KEYS, KEYS.join(', ')));
+    else if (c === 44 && depth === 2 && topKey === 'knots') knotCommas++;
+    expectKey = topObject && depth === 1 && (c === 123 || c === 44);
   }
-  return deepest;
+  if (knotCommas + 1 > MAX_KNOTS) throw new Reject(S.tooMany(knotCommas + 1, MAX_KNOTS));
 }
 
 /**
@@ -145,9 +203,9 @@ function forbiddenKey(v: unknown): string | null {
   return null;
 }
 
-function read(text: string, S: S): AppState {
+function read(text: string, S: S): { state: AppState; note: string | null } {
   if (text.length > MAX_STATE_TEXT) throw new Reject(S.tooLarge(MAX_STATE_TEXT / 1024 / 1024));
-  if (nestingDepth(text, MAX_DEPTH) > MAX_DEPTH) throw new Reject(S.tooDeep(MAX_DEPTH));
+  prescan(text, S);
   let data: unknown;
   try {
     data = JSON.parse(text);
@@ -161,10 +219,8 @@ function read(text: string, S: S): AppState {
   if (key !== null) throw new Reject(S.forbidden(key));
   if (typeof data !== 'object' || data === null || Array.isArray(data))
     throw new Reject(S.notObject);
+  // Its keys are a state file's: prescan read them all.
   const o = data as Record<string, unknown>;
-  for (const key of Object.keys(o)) {
-    if (!KEYS.includes(key)) throw new Reject(S.unknownKey(show(key), KEYS.join(', ')));
-  }
   if (o.format !== STATE_FORMAT) throw new Reject(S.notState(STATE_FORMAT));
   if (o.version !== 1 && o.version !== STATE_VERSION)
     throw new Reject(S.version(show(o.version), STATE_VERSION));
@@ -188,6 +244,12 @@ function read(text: string, S: S): AppState {
   const state: AppState = { curve, knots, k: null, d: [0, 0] };
   const chosen = readChoices((key) => o[key], S.choice);
   if (typeof chosen === 'string') throw new Reject(chosen);
+  // An end condition other than the paper's on a closed curve means nothing: said, and dropped.
+  let note: string | null = null;
+  if (curve === 'closed' && chosen.end !== undefined && chosen.end !== 'paper') {
+    note = S.endOpenOnly(chosen.end);
+    delete chosen.end;
+  }
   // Written at their defaults, kept out of the state (as a link leaves them out).
   Object.assign(state, choices({ ...state, ...chosen }));
   const few = endTooFew(curve, state.end, count, S.choice);
@@ -201,5 +263,5 @@ function read(text: string, S: S): AppState {
   } else if (o.d !== undefined && o.d !== null) {
     throw new Reject(S.dNeedsK);
   }
-  return state;
+  return { state, note };
 }

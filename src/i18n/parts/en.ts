@@ -221,6 +221,9 @@ export const enParts = {
       'If no file was saved: this widget runs in a sandboxed frame, and browsers save files from one only when its sandbox attribute has allow-downloads.',
     readFailed: 'The file could not be read.',
     loadFailed: (why: string) => `This file could not be loaded: ${why} The figure is unchanged.`,
+    /** A caption with a code point XML forbids (an SVG with one does not open): it is left out. */
+    captionRefused: (code: string) =>
+      `A caption cannot hold the character ${code} (XML forbids it, so an SVG file with it would not open); it was left out.`,
   },
 
   /** Why a state file (JSON) cannot be loaded: one sentence each, quoted in the load alert. */
@@ -232,6 +235,11 @@ export const enParts = {
     tooDeep: (max: number) =>
       `The file nests arrays or objects more than ${max} levels deep; a state file has 3.`,
     notObject: 'The file must hold one JSON object.',
+    tooManyKeys: (max: number, known: string) =>
+      `The file has more than ${max} keys; a state file has only ${known}.`,
+    /** Not a failure: the file loads without its end condition. */
+    endOpenOnly: (end: string) =>
+      `The file’s end condition "${end}" was left out: an end condition applies to open curves only.`,
     unknownKey: (key: string, known: string) => `Unknown key ${key} in the file (known: ${known}).`,
     notState: (format: string) =>
       `This is not a knotshift state file (format must be "${format}").`,

@@ -154,6 +154,8 @@ export const jaParts: PartMessages = {
       'ファイルが保存されなかった場合：このウィジェットはサンドボックス化されたフレームの中で動いており、ブラウザはその sandbox 属性に allow-downloads があるときにだけファイルを保存します。',
     readFailed: 'ファイルを読めませんでした。',
     loadFailed: (why: string) => `このファイルは読み込めません：${why}図は変わっていません。`,
+    captionRefused: (code: string) =>
+      `キャプションには文字 ${code} を入れられません（XML で使えない文字で、入っていると SVG ファイルが開けません）。取り除きました。`,
   },
 
   stateFile: {
@@ -164,6 +166,10 @@ export const jaParts: PartMessages = {
     tooDeep: (max) =>
       `ファイルの配列やオブジェクトの入れ子が ${max} 段を超えています（状態ファイルは 3 段です）。`,
     notObject: 'ファイルには JSON オブジェクトを一つだけ書いてください。',
+    tooManyKeys: (max, known) =>
+      `ファイルのキーが ${max} 個を超えています。状態ファイルのキーは ${known} だけです。`,
+    endOpenOnly: (end) =>
+      `ファイルの端点条件 "${end}" は読み込みませんでした。端点条件は開曲線にだけあります。`,
     unknownKey: (key, known) => `ファイルに不明なキー ${key} があります（使えるキー：${known}）。`,
     notState: (format) =>
       `knotshift の状態ファイルではありません（format は "${format}" である必要があります）。`,
