@@ -64,7 +64,11 @@ const budgets = [
   {
     what: 'the default element (with its parts and export menu)',
     files: byDefault,
-    kB: 96,
+    // 96 until issue 25, whose fixes are in the figure and the toolbar every element shows: the
+    // toolbar's lock during a question, the fit's room and the press slop, the state file's scan
+    // before parsing, the caption's check. The comparison's and edge markers' drawings and the
+    // exercise sets left the core for it; the figure-only ceiling (64) is the one that holds.
+    kB: 98,
   },
   { what: 'embed.html, every part inline', files: new Set(['dist/embed.html']), kB: 170 },
   { what: 'the math (./spline)', files: closure('dist/spline/index.js'), kB: 6.1 },

@@ -16,7 +16,8 @@ import {
   type Layers,
   Marks,
 } from './draw.ts';
-import { EdgeMarkers } from './edgeMarkers.ts';
+import type { EdgeMarkers } from './edgeMarkers.ts';
+import { edgeMarks } from './edgeMarks.ts';
 import type { FigureHandlers } from './handlers.ts';
 import { Knots, nearestKnot } from './knots.ts';
 import { drawLabels, followLabels, type LabelScene } from './labelLayer.ts';
@@ -26,6 +27,25 @@ import { Scene } from './scene.ts';
 import { Zoom } from './zoom.ts';
 
 export { type FigureHandlers, NO_HANDLERS } from './handlers.ts';
+
+type EdgeModule = typeof import('./edgeMarkers.ts');
+let edgeModule: EdgeModule | null = null;
+let edging: Promise<EdgeModule> | null = null;
+
+/**
+ * The edge markers' drawing, a chunk of its own: fetched the first time a moved control point
+ * leaves the view (edgeMarks says when, in the core); a caller that needs it at once waits.
+ */
+export function loadEdgeMarkers(): Promise<EdgeModule> {
+  edging ??= import('./edgeMarkers.ts').then(
+    (m) => (edgeModule = m),
+    (e: unknown) => {
+      edging = null;
+      throw e;
+    },
+  );
+  return edging;
+}
 
 type CompareModule = typeof import('./compare.ts');
 let compareModule: CompareModule | null = null;
@@ -64,7 +84,7 @@ export class Figure {
   private readonly overlay: DragOverlay;
   private readonly zoom: Zoom;
   /** Arrows at the edge to moved control points out of view, and Fit view on the figure. */
-  private readonly edges: EdgeMarkers;
+  private edges: EdgeMarkers | null = null;
   private readonly markerId = uniqueId('ks-arrow');
   private readonly helpId = uniqueId('ks-help');
   private readonly qLabels: G;
@@ -149,7 +169,6 @@ export class Figure {
       markerId: this.markerId,
       qLabels: this.qLabels,
     });
-    this.edges = new EdgeMarkers(container, strings, () => this.fitView());
     this.root.on('dblclick', (event: MouseEvent) => this.onDoubleClick(event));
     // After the knots' drag, so a press on a knot is the drag's (it stops the event there).
     this.zoom = new Zoom(this.element, {
@@ -193,7 +212,7 @@ export class Figure {
         .attr('viewBox', `0 0 ${scene.width} ${scene.height}`)
         .attr('width', scene.width)
         .attr('height', scene.height);
-    this.edges.size(scene.width, scene.height);
+    this.edges?.size(scene.width, scene.height);
     this.overlay.lower();
     this.curves.draw(model, scene, layers);
     const compare = options.compare ?? 'none';
@@ -240,7 +259,7 @@ export class Figure {
       this.labelVersion === scene.version ? this.labelScene : null,
     );
     this.labelVersion = scene.version;
-    this.edges.draw(model, scene);
+    this.drawEdges(model, scene);
     this.drawn?.(model, false);
   }
 
@@ -269,7 +288,7 @@ export class Figure {
         (i) => this.overlay.qLabel(i),
       );
     // Only the move's window can newly leave the view: O(MAX_MARKERS) a frame.
-    this.edges.draw(model, this.scene);
+    this.drawEdges(model, this.scene);
     this.drawn?.(model, true);
   }
 
@@ -308,11 +327,30 @@ export class Figure {
     if (this.model && this.scene.isAway(this.model)) this.fitView();
   }
 
+  /** The edge markers of the move: made (their chunk fetched) the first time one is needed. */
+  private drawEdges(model: Model, scene: Scene): void {
+    if (this.edges) {
+      this.edges.draw(model, scene);
+      return;
+    }
+    if (edgeMarks(model, scene).length === 0) return;
+    if (!edgeModule) {
+      loadEdgeMarkers().then(
+        () => this.model && this.drawEdges(this.model, this.scene),
+        () => {}, // no markers; Fit view in the toolbar still brings the point back
+      );
+      return;
+    }
+    this.edges = new edgeModule.EdgeMarkers(this.box, this.strings, () => this.fitView());
+    this.edges.size(scene.width, scene.height);
+    this.edges.draw(model, scene);
+  }
+
   /** Removes the figure and its drag layers (their listeners go with them). */
   destroy(): void {
     this.zoom.cancel();
     for (const svg of [this.root, ...this.overlay.svgs]) svg.remove();
-    this.edges.destroy();
+    this.edges?.destroy();
     this.model = null;
   }
 

@@ -5,7 +5,7 @@ import { buildModel, type Model } from '../../../src/model/model.ts';
 import { presetState } from '../../../src/model/presets.ts';
 import type { AppState } from '../../../src/model/state.ts';
 import { evaluate } from '../../../src/spline/index.ts';
-import type { FigureHandlers } from '../../../src/view/figure/figure.ts';
+import { type FigureHandlers, loadEdgeMarkers } from '../../../src/view/figure/figure.ts';
 import { NO_HANDLERS } from '../handlers.ts';
 import { mountFigure } from './mount.ts';
 
@@ -167,8 +167,8 @@ describe('Figure: looking is not moving, moved control points stay findable (iss
     const h = controllerLike();
     const { box, figure } = mount(h.handlers, document);
     figure.render(buildModel(fig2()), 6, { arrows: false, labels: true });
-    const button = box.querySelector<HTMLButtonElement>('[data-testid="fit-figure"]')!;
-    expect(button.hidden).toBe(true);
+    // Nothing out of view: no markers, no button (their drawing is not even fetched).
+    expect(box.querySelector('[data-testid="fit-figure"]')).toBeNull();
     expect(box.querySelector('[data-testid^="edge-marker-"]')).toBeNull();
     // A drag far up: the view stays, Q_6 (and its neighbours) leave it.
     h.gesture.active = 6;
@@ -176,6 +176,9 @@ describe('Figure: looking is not moving, moved control points stay findable (iss
     figure.render(far, 6, { arrows: false, labels: true });
     h.gesture.active = null;
     figure.render(far, 6, { arrows: false, labels: true });
+    // The first marker fetches the markers' chunk, then draws.
+    await loadEdgeMarkers();
+    const button = box.querySelector<HTMLButtonElement>('[data-testid="fit-figure"]')!;
     const { sx, sy, width, height } = figure.scene;
     const q6 = [sx(far.controlAfter[12]!), sy(far.controlAfter[13]!)] as const;
     expect(q6[1]).toBeLessThan(0);
