@@ -1,7 +1,7 @@
 import { expect, test } from '@playwright/test';
 import { shiftMultipliers, WINDOW } from '../src/spline/index.ts';
 import { DENSE } from '../src/view/figure/dense.ts';
-import { expectRel, mouseDrag, points, settle } from './helpers.ts';
+import { expectRel, idle, mouseDrag, points, settle } from './helpers.ts';
 
 for (const [preset, curve, count, k] of [
   ['wave-1000', 'open', 1000, 500],
@@ -27,6 +27,7 @@ for (const [preset, curve, count, k] of [
     await page.getByTestId('reset').click();
     await mouseDrag(page, k, 25, -15, 6);
     await settle(page);
+    await idle(page); // a big figure's address is written when the page is idle
     // At 10,000 knots they sit a fraction of a pixel apart: the drag takes the nearest one,
     // which the link names.
     const moved = Number(/[#&]k=(\d+)/.exec(page.url())![1]);

@@ -1,7 +1,7 @@
 import { expect, type Page, test } from '@playwright/test';
 import { PREVIEW_PORT } from '../playwright.config.ts';
 import { shiftMultipliers, WINDOW } from '../src/spline/index.ts';
-import { expectRel, knotAt, mouseDrag, points, settle } from './helpers.ts';
+import { expectRel, idle, knotAt, mouseDrag, points, settle } from './helpers.ts';
 
 // Big curves (issue 14): README promises links of up to 100,000 knots. Above DENSE (2,000) knots
 // the figure draws the knots and marks as a few paths; handles and hooks exist only for the knots
@@ -31,7 +31,9 @@ async function expectBoundedDom(page: Page): Promise<void> {
     ),
   ]);
   expect(all - teach).toBeLessThanOrEqual(3000);
-  expect(teach).toBeLessThanOrEqual(5000);
+  // The influence map's 60 × 60 window is most of it; its row plot (one mark per shown column,
+  // ≤ 60, and an axis) came with issue 25.
+  expect(teach).toBeLessThanOrEqual(5500);
 }
 
 /** Every hooked control point moved by m_i ΔP (ΔP read off the moved knot's hooks). */
@@ -140,6 +142,7 @@ test('the first touch on a knot with no handle (a dense figure) drags it and doe
   await touch('touchEnd', x, y - 32);
   await settle(page);
   expect(await page.evaluate(() => window.scrollY)).toBe(scrolled);
+  await idle(page); // a big figure's address is written when the page is idle
   const moved = Number(/[#&]k=(\d+)/.exec(page.url())![1]);
   expect(before).not.toContain(`knot-${moved}`);
   const [, dy] = /[#&]d=([-\d.e]+),([-\d.e]+)/.exec(page.url())!.slice(1).map(Number);

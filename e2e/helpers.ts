@@ -96,3 +96,13 @@ export async function finger(
       touchPoints: type === 'touchEnd' ? [] : [{ x, y, id: 1, radiusX: 5, radiusY: 5, force: 1 }],
     });
 }
+
+/**
+ * Waits until the page has been idle once: what a change leaves for idle time (a big figure's
+ * address, the saved figure) is written by then (app/idleWrite.ts; its callbacks run first).
+ */
+export async function idle(page: Page): Promise<void> {
+  await page.evaluate(
+    () => new Promise((r) => requestIdleCallback(() => r(null), { timeout: 5000 })),
+  );
+}
