@@ -93,6 +93,10 @@ test('touch 390×844: the first touch on ctrl-after-4 drags Q₄ with the finger
   const { context, page } = await phonePage(browser);
   const touch = await finger(page);
   await controlMode(page);
+  // Only a scroll the touch makes counts: not the browser's scroll anchoring, which moves the page
+  // when a part below arrives (its chunk) and the layout around the anchor changes (once in a
+  // clean-clone run on a busy machine: 38 px).
+  await page.addStyleTag({ content: 'html, body { overflow-anchor: none; }' });
   await page.locator('.ks-figure').scrollIntoViewIfNeeded();
   await settle(page);
   const knots0 = await points(page, 'knot-');
