@@ -55,6 +55,8 @@ function renderErratum(
     [S.corrected, S.correctedTex(erratum), 'ks-erratum-corrected'],
   ] as const) {
     const dd = el(doc, 'dd', `ks-math ${cls}`);
+    // A long formula scrolls sideways on a phone (panels.css): a keyboard reaches the scroll too.
+    dd.tabIndex = 0;
     dd.append(mathNode(tex, { doc }));
     forms.append(el(doc, 'dt', cls, label), dd);
   }
