@@ -32,6 +32,13 @@ test.use({ baseURL: `http://127.0.0.1:${PREVIEW_PORT}` });
 const LONGEST = 1000;
 /** A refused input's rule (issue 25, item 21): it is refused at once, no task over this, in ms. */
 const REFUSED = 200;
+/**
+ * A refused file chosen in Load state: the browser's handing over of a 10 MB file (the test's
+ * setInputFiles) is in the input's tasks too, 125–214 ms of CPU with none of our script in it on
+ * this 2-core machine. The refusal itself takes about 1 ms; the old code's 1,960 ms fails this
+ * by six times.
+ */
+const REFUSED_FILE = 320;
 /** How long drawing may take in all; a figure that freezes the page for minutes fails on this. */
 const DRAWN_WITHIN = 60_000;
 /** A baseline page is quiet once no long task has run in any frame for this long, in ms. */
@@ -496,7 +503,7 @@ test('state file: a file of 800,000 distinct keys (9.6 MB) is refused at once, t
   // The file is read 1 MB a task, on a busy machine in seconds of wall time.
   await expect(page.getByTestId('alert')).toContainText(UNKNOWN_KEY, { timeout: 20_000 });
   await expect(page.getByTestId('count-knots')).toHaveValue('11');
-  await expectNoLongTask(page, REFUSED);
+  await expectNoLongTask(page, REFUSED_FILE);
 });
 
 test('state file: a 10 MB file of 1,400,000 short knots is refused at once, the figure kept', async ({
@@ -514,7 +521,7 @@ test('state file: a 10 MB file of 1,400,000 short knots is refused at once, the 
     timeout: 20_000,
   });
   await expect(page.getByTestId('count-knots')).toHaveValue('11');
-  await expectNoLongTask(page, REFUSED);
+  await expectNoLongTask(page, REFUSED_FILE);
 });
 
 test('storage: a stored file of 390,000 distinct keys (4.7 MB) is passed over on every visit', async ({
