@@ -2,6 +2,7 @@ import { type Selection, select } from 'd3-selection';
 import { en, type Messages } from '../../i18n/index.ts';
 import type { Model } from '../../model/model.ts';
 import { uniqueId } from '../marks.ts';
+import { chunk } from './chunk.ts';
 import type { CatmullRomCurves } from './compare.ts';
 import { drawControlHandles } from './controlHandles.ts';
 import { nearestOnCurve } from './curvePick.ts';
@@ -28,44 +29,15 @@ import { Zoom } from './zoom.ts';
 
 export { type FigureHandlers, NO_HANDLERS } from './handlers.ts';
 
-type EdgeModule = typeof import('./edgeMarkers.ts');
-let edgeModule: EdgeModule | null = null;
-let edging: Promise<EdgeModule> | null = null;
+/** The edge markers' drawing: fetched the first time a moved control point leaves the view. */
+const edgeChunk = chunk(() => import('./edgeMarkers.ts'));
+/** The Catmull–Rom comparison's drawing (most figures never show it): fetched when asked for. */
+const compareChunk = chunk(() => import('./compare.ts'));
 
-/**
- * The edge markers' drawing, a chunk of its own: fetched the first time a moved control point
- * leaves the view (edgeMarks says when, in the core); a caller that needs it at once waits.
- */
-export function loadEdgeMarkers(): Promise<EdgeModule> {
-  edging ??= import('./edgeMarkers.ts').then(
-    (m) => (edgeModule = m),
-    (e: unknown) => {
-      edging = null;
-      throw e;
-    },
-  );
-  return edging;
-}
-
-type CompareModule = typeof import('./compare.ts');
-let compareModule: CompareModule | null = null;
-let comparing: Promise<CompareModule> | null = null;
-
-/**
- * The Catmull–Rom comparison's drawing, a chunk of its own (most figures never show it): a render
- * that asks for it fetches it and draws it when it comes; a caller that needs it drawn at once (an
- * export, a test) waits for this first.
- */
-export function loadCompare(): Promise<CompareModule> {
-  comparing ??= import('./compare.ts').then(
-    (m) => (compareModule = m),
-    (e: unknown) => {
-      comparing = null; // a later render asks again
-      throw e;
-    },
-  );
-  return comparing;
-}
+/** The edge markers' chunk, for a caller that needs them drawn at once (a test). */
+export const loadEdgeMarkers = () => edgeChunk.load();
+/** The comparison's chunk, for a caller that needs it drawn at once (an export, a test). */
+export const loadCompare = () => compareChunk.load();
 export type { FigureOptions } from './options.ts';
 
 /** The interactive figure of Figs. 2 and 3: draws a Model, reports drags; never solves. */
@@ -217,7 +189,8 @@ export class Figure {
     this.curves.draw(model, scene, layers);
     const compare = options.compare ?? 'none';
     if (compare !== 'none' && !this.crCurves) {
-      if (compareModule) this.crCurves = new compareModule.CatmullRomCurves(this.layers.curves);
+      const m = compareChunk.here;
+      if (m) this.crCurves = new m.CatmullRomCurves(this.layers.curves);
       else
         loadCompare().then(
           () => this.model && this.render(this.model, this.selected, this.options),
@@ -334,14 +307,15 @@ export class Figure {
       return;
     }
     if (edgeMarks(model, scene).length === 0) return;
-    if (!edgeModule) {
+    const m = edgeChunk.here;
+    if (!m) {
       loadEdgeMarkers().then(
         () => this.model && this.drawEdges(this.model, this.scene),
         () => {}, // no markers; Fit view in the toolbar still brings the point back
       );
       return;
     }
-    this.edges = new edgeModule.EdgeMarkers(this.box, this.strings, () => this.fitView());
+    this.edges = new m.EdgeMarkers(this.box, this.strings, () => this.fitView());
     this.edges.size(scene.width, scene.height);
     this.edges.draw(model, scene);
   }
