@@ -1,5 +1,5 @@
 import { expect, type Page, test } from '@playwright/test';
-import { mouseDrag, settle } from './helpers.ts';
+import { idle, mouseDrag, settle } from './helpers.ts';
 
 // What the teaching page keeps in this browser (issue 25, items 19 and 20; issue 23, item 4): a
 // student's own figure is never replaced by an exercise's, a full storage keeps the last figure it
@@ -15,7 +15,10 @@ test('an #exercise= link never replaces the student’s own saved figure', async
   await page.goto('/#preset=fig3');
   await mouseDrag(page, 6, 13, 7);
   await settle(page);
-  await expect.poll(async () => (await stored(page))?.knots.length).toBe(12);
+  // The drag is in the link at once; storage is written when the page is next idle.
+  await expect.poll(() => page.url(), { timeout: 15_000 }).toContain('k=6');
+  await idle(page);
+  await expect.poll(async () => (await stored(page))?.knots.length, { timeout: 15_000 }).toBe(12);
   const own = await stored(page);
   await page.goto('/?visit#exercise=basics');
   await expect(page.getByTestId('exercise-reveal')).toBeVisible();
