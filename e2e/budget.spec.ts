@@ -319,7 +319,9 @@ test('state file: a refused file of 100,001 knots is refused at once, the figure
     .setInputFiles(stateFile('too-big.json', bigState(MAX_KNOTS + 1)));
   await expect(page.getByTestId('alert')).toContainText('Too many knots: 100001');
   await expect(page.getByTestId('count-knots')).toHaveValue('11');
-  await expectNoLongTask(page, REFUSED);
+  // A file chosen in Load state: the browser's handover of its 4.5 MB is in the input's tasks
+  // (159–221 ms of CPU here with no long task of the page's own), as for the 10 MB files below.
+  await expectNoLongTask(page, REFUSED_FILE);
 });
 
 test('element: attributes of 100,000 knots at connect, then changed', async ({ page }) => {
