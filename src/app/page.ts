@@ -13,6 +13,7 @@ import { adoptStyles } from '../view/styles/index.ts';
 import { replaceUrl, writeAddress } from './address.ts';
 import { idleWriter } from './idleWrite.ts';
 import { pickLang } from './lang.ts';
+import { handOverLongLink, takeLongLink } from './longLink.ts';
 import { type Mounted, mountApp } from './mount.ts';
 import { addShareButton, type ShareButton } from './share.ts';
 import {
@@ -49,6 +50,10 @@ function splitHash(hash: string, lang: Lang) {
  */
 export function startPage(doc: Document): void {
   const win = doc.defaultView!;
+  // A very long link is first handed over to a short navigation (longLink.ts), then read back.
+  if (handOverLongLink(win)) return;
+  const handed = takeLongLink(win);
+  const startHash = handed ?? win.location.hash;
   const root = doc.getElementById('app')!;
   // The page carries both languages: nothing to fetch on a switch.
   provideAllLangs();
@@ -80,7 +85,7 @@ export function startPage(doc: Document): void {
   let share: ShareButton | null = null;
   // The link's teaching keys (issue 12: the why panel's step, the exercise set), beside the
   // figure's: the teaching parts keep them, and every address the page writes carries them.
-  const hashStart = win.location.hash.length > 1 ? splitHash(win.location.hash, lang) : null;
+  const hashStart = startHash.length > 1 ? splitHash(startHash, lang) : null;
   // Where the parts stand (the link's step= and exercise=), across mountings (a language switch).
   let params: PartParams = hashStart?.teach ?? { step: null, exercise: null };
   // What the parts keep across mountings (an exercise set's score).
