@@ -76,6 +76,7 @@ export function mountApp(
     preset: presetOfCurve(initial, options.preset ?? null),
     render: () => render(),
     alert,
+    exercised: (detail) => options.onExercise?.(detail),
     knotKey: (k, event) => onKnotKey(k, event),
     copyLink: () => void copyLink(win, controller, D.app),
     canCopyLink: options.copyLink !== false,

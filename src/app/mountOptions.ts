@@ -1,6 +1,7 @@
 import type { Toolbar } from '../formats/toolbar.ts';
 import type { Lang } from '../i18n/index.ts';
 import type { Controller } from '../model/controller.ts';
+import type { KnotShiftExerciseDetail } from '../model/exerciseEvent.ts';
 import type { AppState } from '../model/state.ts';
 import type { PartParams } from '../parts/part.ts';
 
@@ -39,6 +40,8 @@ export interface MountOptions {
   params?: PartParams;
   /** A part moved (a step chosen, a set started): the page writes its link, the element its attributes. */
   onParams?(params: PartParams): void;
+  /** An exercise was revealed or a set ended (the element fires `knotshift-exercise`). */
+  onExercise?(detail: KnotShiftExerciseDetail): void;
   /** Memory the parts keep across mountings of the same widget (an exercise set's score). */
   keep?: Map<string, unknown>;
 }

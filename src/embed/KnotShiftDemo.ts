@@ -311,6 +311,10 @@ export class KnotShiftDemo extends HTMLElement {
       onState: (s) => this.changed(s),
       params: params.params,
       onParams: (p) => this.paramsChanged(p),
+      onExercise: (detail) =>
+        this.dispatchEvent(
+          new CustomEvent('knotshift-exercise', { detail, bubbles: true, composed: true }),
+        ),
       keep: this.keep,
     });
     const problem = error ?? bar.error ?? params.error ?? (state ? null : attr.error);

@@ -1,12 +1,13 @@
 import { STATE_KEYS } from '../formats/link.ts';
+import type { KnotShiftExerciseDetail } from '../model/exerciseEvent.ts';
 import type { KnotShiftChangeDetail } from './KnotShiftDemo.ts';
 import './index.ts';
 import { readMessage, shouldPostHeight } from './messages.ts';
 
 /**
  * embed.html: the widget alone for an <iframe>, configured by its query string (the same keys as
- * the page's hash, plus lang, panels, toolbar, readonly, present, step and exercise). It posts its height and every change to the
- * parent and accepts {type: "knotshift:set", state}. It works in <iframe sandbox="allow-scripts">
+ * the page's hash, plus lang, panels, toolbar, readonly, present, step and exercise). It posts its height, every change and every
+ * revealed exercise (knotshift:exercise) to the parent and accepts {type: "knotshift:set", state}. It works in <iframe sandbox="allow-scripts">
  * without same-origin: it touches no storage and no cookies.
  */
 const query = new URLSearchParams(location.search);
@@ -42,6 +43,11 @@ postHeight();
 
 el.addEventListener('knotshift-change', (e) => {
   post({ type: 'knotshift:change', state: (e as CustomEvent<KnotShiftChangeDetail>).detail.state });
+});
+
+// A revealed question or the end of a set, for the parent's gradebook (the element's event).
+el.addEventListener('knotshift-exercise', (e) => {
+  post({ type: 'knotshift:exercise', ...(e as CustomEvent<KnotShiftExerciseDetail>).detail });
 });
 
 window.addEventListener('message', (event: MessageEvent) => {

@@ -4,5 +4,6 @@ import { KnotShiftDemo } from './KnotShiftDemo.ts';
 if (!customElements.get('knot-shift-demo')) customElements.define('knot-shift-demo', KnotShiftDemo);
 
 export type { PlainState } from '../formats/plainState.ts';
+export type { KnotShiftExerciseDetail } from '../model/exerciseEvent.ts';
 export type { KnotShiftChangeDetail } from './KnotShiftDemo.ts';
 export { KnotShiftDemo };

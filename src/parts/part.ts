@@ -2,6 +2,7 @@ import type { TeachLink } from '../formats/teachLink.ts';
 import type { Toolbar } from '../formats/toolbar.ts';
 import type { Lang, Messages } from '../i18n/index.ts';
 import type { Controller } from '../model/controller.ts';
+import type { KnotShiftExerciseDetail } from '../model/exerciseEvent.ts';
 import type { Model } from '../model/model.ts';
 import type { AppState } from '../model/state.ts';
 import type { Figure } from '../view/figure/figure.ts';
@@ -47,6 +48,8 @@ export interface PartHost {
   render(): void;
   /** Shows an error in the widget's alert line; '' clears it. */
   alert(text: string): void;
+  /** An exercise was revealed, or a set ended: the element fires `knotshift-exercise` with it. */
+  exercised(detail: KnotShiftExerciseDetail): void;
   /** A key pressed on knot k (the arrows move it, Escape resets). */
   knotKey(k: number, event: KeyboardEvent): void;
   /** Copies the state's link (the page), or says why it cannot. */

@@ -1,4 +1,5 @@
 import type { TeachMessages } from '../../i18n/index.ts';
+import type { KnotShiftExerciseDetail } from '../../model/exerciseEvent.ts';
 import {
   type ExerciseAnswer,
   type ExerciseGrade,
@@ -64,11 +65,24 @@ function prepare(question: ExerciseQuestion): Omit<Open, 'sign' | 'revealed'> | 
   return answer && { question, state, model, answer };
 }
 
+/** The student's answer and the model's, as `knotshift-exercise` carries them. */
+function values(
+  a: ExerciseAnswer,
+  r: ExerciseResponse,
+): Pick<KnotShiftExerciseDetail, 'answer' | 'truth'> {
+  if (a.kind === 'where' && r.kind === 'where') return { answer: [r.x, r.y], truth: [...a.after] };
+  if (a.kind === 'sign' && r.kind === 'sign') return { answer: r.sign, truth: a.sign };
+  if (a.kind === 'segment' && r.kind === 'segment') return { answer: r.segment, truth: a.segment };
+  if (a.kind === 'distance' && r.kind === 'distance') return { answer: r.value, truth: a.ratio };
+  return { answer: null, truth: null };
+}
+
 /**
  * Predict, then reveal: the `exercise` part. A set (`exercise=ID`) runs its questions in turn:
  * each loads its move into the widget with the answer hidden, takes the student's answer (the
  * guess marker on the figure, ± buttons or a number), and reveals the answer on the figure with
- * the error in numbers and a why. The score stays in this widget (host.keep survives a remount).
+ * the error in numbers and a why. The score stays in this widget (host.keep survives a remount);
+ * each reveal and the set's end go to host.exercised (the element's `knotshift-exercise`).
  */
 export const createExercisePart = (
   host: PartHost,
@@ -235,7 +249,8 @@ export const createExercisePart = (
     panel.showIdle(names, names[0]?.id ?? '');
   }
 
-  function done(): void {
+  /** The set ended (after its last question; not again on a remount that resumes into it). */
+  function done(tell = true): void {
     open = null;
     run(true);
     hide(false);
@@ -244,6 +259,11 @@ export const createExercisePart = (
     const p = progress!;
     p.index = p.set.questions.length;
     panel.showDone(score(), () => begin(p.set.id));
+    const of = p.set.questions.length;
+    if (tell) {
+      const none = { kind: null, answer: null, truth: null, correct: null };
+      host.exercised({ set: p.set.id, question: of, of, ...none, score: score(), done: true });
+    }
   }
 
   /** The student's answer, or null after saying what is missing or wrong (the field keeps it). */
@@ -293,6 +313,16 @@ export const createExercisePart = (
     if (grade.correct) p.correct++;
     p.result = { response: r, grade };
     showRevealed(o, r, grade);
+    host.exercised({
+      set: p.set.id,
+      question: p.index + 1,
+      of: p.set.questions.length,
+      kind: o.answer.kind,
+      ...values(o.answer, r),
+      correct: grade.correct,
+      score: score(),
+      done: false,
+    });
   }
 
   /** The question revealed: its answer on the figure and the result (already in the score). */
@@ -327,7 +357,7 @@ export const createExercisePart = (
   if (resume) {
     progress = resume;
     if (resume.index < resume.set.questions.length) ask(resume.index, false);
-    else done();
+    else done(false);
   } else if (current.exercise) {
     const id = current.exercise;
     panel.showIdle(names, id);
