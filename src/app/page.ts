@@ -149,7 +149,8 @@ export function startPage(doc: Document): void {
   /** Storage and address bar, after a change (a gesture's end, an edit, a load). */
   function persist(s: AppState): void {
     // A question's figure (an exercise set runs) never replaces the student's own.
-    const own = (app?.params ?? params).exercise === null;
+    const p = app?.params ?? params;
+    const own = p.exercise === null && !p.set;
     const save = () => {
       if (!own) return;
       const r = saveState(win, s);

@@ -55,6 +55,8 @@ export class KnotShiftDemo extends HTMLElement {
     'present',
     'step',
     'exercise',
+    'exercise-set',
+    'exercise-src',
   ];
   private app: Mounted | null = null;
   private lastGood: AppState | null = null;
@@ -93,7 +95,7 @@ export class KnotShiftDemo extends HTMLElement {
     // Presentation mode is a class and a figure scale: no remount (the undo history stays).
     if (name === 'present') this.app.setPresent(value !== null);
     // Where the parts stand: they follow, with the undo history kept.
-    else if (name === 'step' || name === 'exercise') {
+    else if (name === 'step' || name.startsWith('exercise')) {
       if (this.writing) return;
       const p = this.paramsAttribute();
       if (p.error) this.app.alert(p.error);
@@ -198,7 +200,7 @@ export class KnotShiftDemo extends HTMLElement {
       : { panels: new Set(DEFAULT_PANELS), error: r.error };
   }
 
-  /** The `step` and `exercise` attributes; a bad one is left unset and said. */
+  /** The `step`, `exercise`, `exercise-set` and `exercise-src` attributes; a bad one is left unset and said. */
   private paramsAttribute(): { params: TeachLink; error: string | null } {
     const text = (['step', 'exercise'] as const)
       .map((k) => [k, this.getAttribute(k)] as const)
@@ -210,7 +212,13 @@ export class KnotShiftDemo extends HTMLElement {
       { steps: WHY_STEPS, sets: EXERCISE_SET_IDS },
       this.strings().partParams,
     );
-    return { params: r.teach, error: r.error };
+    // A teacher's set, checked by the exercise part (its reader is in that part's chunk).
+    const params = {
+      ...r.teach,
+      set: this.getAttribute('exercise-set'),
+      src: this.getAttribute('exercise-src'),
+    };
+    return { params, error: r.error };
   }
 
   /** A part moved (a step chosen, a set started or left): the attributes say so, no remount. */

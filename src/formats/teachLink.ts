@@ -1,9 +1,15 @@
 import { en, type Messages } from '../i18n/index.ts';
 
-/** Where the teaching parts stand: the why panel's step (1…) and the exercise set, if any. */
+/**
+ * Where the teaching parts stand: the why panel's step (1…) and the exercise set, if any; `set` a
+ * teacher's exercise set (JSON text, or the link's base64url of it) and `src` its URL, read by the
+ * exercise part's chunk (src/formats/exerciseSet.ts), not here.
+ */
 export interface TeachLink {
   step: number | null;
   exercise: string | null;
+  set?: string | null;
+  src?: string | null;
 }
 
 /** What the page may name: how many steps the why panel has, and the exercise sets' ids. */
@@ -15,7 +21,7 @@ export interface TeachChoices {
 const clip = (s: string) => (s.length > 30 ? `${s.slice(0, 30)}…` : s);
 
 /**
- * Takes `step=N` and `exercise=ID` out of a link (hash or query, '#'/'?' allowed): the rest goes
+ * Takes `step=N`, `exercise=ID` and `exercise-set=…` out of a link (hash or query, '#'/'?' allowed): the rest goes
  * to parseLink, which refuses keys it does not know. The first bad value is one sentence in
  * `strings`' language (the good keys are still read); the figure's keys are left as they were.
  */
@@ -31,6 +37,13 @@ export function splitTeachLink(
   for (const part of text.replace(/^[#?]/, '').split('&')) {
     const eq = part.indexOf('=');
     const key = eq < 0 ? part : part.slice(0, eq);
+    if (key === 'exercise-set') {
+      // Checked by the exercise part, where the set's reader is.
+      if (seen.has(key)) error ??= strings.twice(key);
+      else teach.set = eq < 0 ? '' : part.slice(eq + 1);
+      seen.add(key);
+      continue;
+    }
     if (key !== 'step' && key !== 'exercise') {
       if (part !== '') kept.push(part);
       continue;
@@ -61,5 +74,6 @@ export function formatTeachLink(teach: TeachLink): string {
   let text = '';
   if (teach.step !== null) text += `&step=${teach.step}`;
   if (teach.exercise !== null) text += `&exercise=${encodeURIComponent(teach.exercise)}`;
+  if (teach.set) text += `&exercise-set=${encodeURIComponent(teach.set)}`;
   return text;
 }

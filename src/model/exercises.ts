@@ -35,12 +35,58 @@ export interface ExerciseQuestion {
   setup: ExerciseSetup;
   /** A segment question's share of D_max the segment must fall below; 4 % when left out. */
   limit?: number;
+  /** The teacher's own words, shown above the question. */
+  words?: string;
 }
 
-/** A named sequence of questions (the link's `exercise=ID`). */
+/** A named sequence of questions (the link's `exercise=ID`, or a teacher's set). */
 export interface ExerciseSet {
   id: string;
+  /** The name shown (a teacher's set); a built-in set is named in the reader's language. */
+  title?: string;
   questions: ExerciseQuestion[];
+  /** The score (per cent) that passes, for a gradebook (SCORM's mastery score); none: completed. */
+  mastery?: number;
+}
+
+/** The `format` of an exercise set file. */
+export const EXERCISE_FORMAT = 'knotshift-exercises';
+/** The exercise set file version written and read. */
+export const EXERCISE_VERSION = 1;
+
+/**
+ * A question as an exercise set file writes it (README, "Exercise sets"): the kind, the starting
+ * figure (a preset, or a curve and its knots; either with an end condition), the move (k, d =
+ * ΔP_k; a preset's own when left out), and optionally a segment question's limit and words.
+ */
+export interface ExerciseQuestionFile {
+  kind: ExerciseKind;
+  figure: { preset: string; end?: End } | { curve: Curve; knots: [number, number][]; end?: End };
+  k?: number;
+  d?: [number, number];
+  limit?: number;
+  words?: string;
+}
+
+/** An exercise set file (JSON): the two built-in sets are written in it, and so are a teacher's. */
+export interface ExerciseSetFile {
+  format?: typeof EXERCISE_FORMAT;
+  version: typeof EXERCISE_VERSION;
+  id?: string;
+  title: string;
+  mastery?: number;
+  questions: ExerciseQuestionFile[];
+}
+
+/** A file's question as the exercise part asks it (the file read and checked already). */
+export function questionOfFile(q: ExerciseQuestionFile): ExerciseQuestion {
+  const setup: ExerciseSetup = { ...q.figure };
+  if (q.k !== undefined) setup.k = q.k;
+  if (q.d !== undefined) setup.d = q.d;
+  const out: ExerciseQuestion = { kind: q.kind, setup };
+  if (q.limit !== undefined) out.limit = q.limit;
+  if (q.words !== undefined) out.words = q.words;
+  return out;
 }
 
 /** A few knots of an open curve of our own (not a preset), so the sets are not all Fig. 2. */
@@ -84,35 +130,52 @@ const heptagon: [number, number][] = [
  * none of the points and numbers (to the digits shown) that the earlier questions' reveals showed:
  * its move is not an earlier one's (another curve, n, end condition or knot), and where a long
  * curve's numbers agree with another's to the digits shown, a short curve or one near its end.
- * tests/parts/exercise/sets.test.ts walks each set and checks it.
+ * tests/parts/exercise/sets.test.ts walks each set and checks it. They are written in the exercise
+ * set file format a teacher writes (ExerciseSetFile).
  */
-export const EXERCISE_SETS: readonly ExerciseSet[] = [
+export const EXERCISE_SET_FILES: readonly ExerciseSetFile[] = [
   {
+    format: EXERCISE_FORMAT,
+    version: 1,
     id: 'basics',
+    title: 'Basics: open curves',
     questions: [
-      { kind: 'where', setup: { preset: 'fig2' } },
+      { kind: 'where', figure: { preset: 'fig2' } },
       // Two from the end of a curve of 8 knots: m₈ = 0.0910, not the 0.1243 inside Fig. 2.
-      { kind: 'sign', setup: { curve: 'open', knots: wave, k: 6, d: [0, 10] } },
+      { kind: 'sign', figure: { curve: 'open', knots: wave }, k: 6, d: [0, 10] },
       // The first six of those knots (n = 7): segment 5 is the first below 4 %, with 3.86 %.
-      { kind: 'segment', setup: { curve: 'open', knots: wave.slice(0, 6), k: 3, d: [0, -8] } },
-      { kind: 'distance', setup: { preset: 'fig2', k: 1, d: [0, 12] } },
-      { kind: 'where', setup: { curve: 'open', knots: wave, k: 4, d: [6, -10] } },
+      { kind: 'segment', figure: { curve: 'open', knots: wave.slice(0, 6) }, k: 3, d: [0, -8] },
+      { kind: 'distance', figure: { preset: 'fig2' }, k: 1, d: [0, 12] },
+      { kind: 'where', figure: { curve: 'open', knots: wave }, k: 4, d: [6, -10] },
       // Not-a-knot ends, k = 2: D_max is 1.10 (segment 1). Segment 3 moves 10.52 % of |ΔP| but
       // 9.57 % of D_max, so "below 10 % of the largest" is segment 3, "of |ΔP|" would be 4. (At 4 %
       // the two rules give the same segment for every open curve and k: see the tests.)
-      { kind: 'segment', setup: { preset: 'fig2', k: 2, end: 'not-a-knot' }, limit: 0.1 },
+      { kind: 'segment', figure: { preset: 'fig2', end: 'not-a-knot' }, k: 2, limit: 0.1 },
     ],
   },
   {
+    format: EXERCISE_FORMAT,
+    version: 1,
     id: 'closed',
+    title: 'Closed curves',
     questions: [
-      { kind: 'where', setup: { preset: 'fig3' } },
-      { kind: 'sign', setup: { curve: 'closed', knots: hexagon, k: 1, d: [8, 8] } },
-      { kind: 'segment', setup: { curve: 'closed', knots: heptagon, k: 2, d: [-6, 8] } },
-      { kind: 'where', setup: { preset: 'circle' } },
+      { kind: 'where', figure: { preset: 'fig3' } },
+      { kind: 'sign', figure: { curve: 'closed', knots: hexagon }, k: 1, d: [8, 8] },
+      { kind: 'segment', figure: { curve: 'closed', knots: heptagon }, k: 2, d: [-6, 8] },
+      { kind: 'where', figure: { preset: 'circle' } },
     ],
   },
 ];
+
+/**
+ * The built-in sets as the part asks them: EXERCISE_SET_FILES converted without the file checks
+ * (the exercise part reads the files through the same reader as a teacher's, and the tests check
+ * that both agree).
+ */
+export const EXERCISE_SETS: readonly ExerciseSet[] = EXERCISE_SET_FILES.map((f) => ({
+  id: f.id!,
+  questions: f.questions.map(questionOfFile),
+}));
 
 export { EXERCISE_SET_IDS } from './exerciseIds.ts';
 

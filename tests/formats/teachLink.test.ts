@@ -54,3 +54,15 @@ describe('splitTeachLink', () => {
     expect(formatTeachLink({ step: null, exercise: null })).toBe('');
   });
 });
+
+describe('exercise-set=', () => {
+  it('is taken out as it is (the exercise part reads it) and written back after the other keys', () => {
+    const r = splitTeachLink('#preset=fig2&exercise-set=eyJ2ZXJzaW9uIjoxfQ&k=4', choices);
+    expect(r.rest).toBe('preset=fig2&k=4');
+    expect(r.teach.set).toBe('eyJ2ZXJzaW9uIjoxfQ');
+    expect(formatTeachLink(r.teach)).toBe('&exercise-set=eyJ2ZXJzaW9uIjoxfQ');
+    expect(splitTeachLink('exercise-set=a&exercise-set=b', choices).error).toBe(
+      'The link gives “exercise-set” twice.',
+    );
+  });
+});

@@ -307,6 +307,77 @@ const exercise = {
     `Done: ${correct} of ${total} right. Start again, try the other set, or leave to explore the figure.`,
   noQuestion: (set: string, i: number) =>
     `Question ${i} of the set “${set}” does not fit its curve and is skipped.`,
+  /** The exercise set file's sentences (src/formats/exerciseSet.ts): one per problem found. */
+  file: {
+    /** Where a problem is: the set itself, or question `i` (from 1). */
+    set: 'the exercise set',
+    question: (i: number) => `question ${i}`,
+    tooLong: (length: string, max: string) =>
+      `The exercise set is ${length} characters long; the most read is ${max}.`,
+    notJson: 'The exercise set is not JSON: check its brackets, commas and quotes.',
+    notObject:
+      'The exercise set must be a JSON object: { "version": 1, "title": …, "questions": […] }.',
+    badFormat: (got: string) =>
+      `The exercise set’s format must be "knotshift-exercises" (got ${got}).`,
+    badVersion: (got: string) => `The exercise set’s version must be 1 (got ${got}).`,
+    badTitle: (max: number, got: string) =>
+      `The exercise set needs a title: a text of 1 to ${max} characters (got ${got}).`,
+    badId: (got: string) =>
+      `The exercise set’s id must be 1 to 40 letters, digits, - or _ (got ${got}).`,
+    badMastery: (got: string) =>
+      `The exercise set’s mastery must be a per cent from 0 to 100 (got ${got}).`,
+    badQuestions: (max: number, got: string) =>
+      `The exercise set needs a list of 1 to ${max} questions in "questions" (got ${got}).`,
+    unknownKey: (where: string, key: string, known: string) =>
+      `${where}: there is no field “${key}”; the fields are ${known}.`,
+    notQuestion: (where: string) => `${where} must be an object: { "kind": …, "figure": … }.`,
+    badKind: (where: string, got: string, known: string) =>
+      `${where}: kind must be one of ${known} (got ${got}).`,
+    badFigure: (where: string) =>
+      `${where}: figure must be { "preset": NAME } or { "curve": "open" or "closed", "knots": [[x, y], …] }.`,
+    presetAndKnots: (where: string) =>
+      `${where}: the figure gives a preset and knots; give one of them.`,
+    unknownPreset: (where: string, got: string, known: string) =>
+      `${where}: there is no preset ${got}; the presets are ${known}.`,
+    badCurve: (where: string, got: string) =>
+      `${where}: curve must be "open" or "closed" (got ${got}).`,
+    badKnots: (where: string, min: number, max: number, got: string) =>
+      `${where}: knots must be a list of ${min} to ${max} points [x, y] (got ${got}).`,
+    badKnot: (where: string, j: number, got: string) =>
+      `${where}: knot ${j} must be [x, y], two finite numbers (got ${got}).`,
+    badEnd: (where: string, got: string, known: string) =>
+      `${where}: end must be one of ${known} (got ${got}).`,
+    tooFewForEnd: (where: string, end: string, min: number, count: number) =>
+      `${where}: ${end} ends need at least ${min} knots (the figure has ${count}).`,
+    noMove: (where: string) =>
+      `${where}: a figure of its own needs its move: k (the knot) and d (ΔP, [dx, dy]).`,
+    badK: (where: string, lo: number, hi: number, got: string) =>
+      `${where}: k must be a knot of the curve, ${lo}…${hi} (got ${got}).`,
+    badD: (where: string, got: string) =>
+      `${where}: d must be ΔP as [dx, dy], two finite numbers, not both 0 (got ${got}).`,
+    badLimit: (where: string, got: string) =>
+      `${where}: limit must be a share between 0 and 1 of the largest Dᵢ, such as 0.04 (got ${got}).`,
+    limitNotSegment: (where: string) => `${where}: only a segment question takes a limit.`,
+    badWords: (where: string, max: number) =>
+      `${where}: words must be a text of at most ${max} characters.`,
+    unsolvable: (where: string, why: string) => `${where}: the figure cannot be solved (${why}).`,
+    noAnswer: {
+      where: (where: string) =>
+        `${where}: a where question needs Q_{k+1} on the curve: choose another k (or a closed curve).`,
+      sign: (where: string) =>
+        `${where}: a sign question needs Q_{k+2} on the curve: choose a k further from the end.`,
+      segment: (where: string, limit: string) =>
+        `${where}: no segment after knot k falls below ${limit} % of the largest Dᵢ: choose another k, or a larger limit.`,
+      distance: (where: string) => `${where}: this move has no answer.`,
+    },
+    /** A warning, not a refusal: the set still runs. */
+    repeats: (where: string, earlier: number) =>
+      `${where} asks about the same move as question ${earlier}, whose reveal already shows its answer.`,
+    fetchFailed: (url: string, why: string) =>
+      `The exercise set ${url} could not be fetched (${why}).`,
+    otherOrigin: (url: string) =>
+      `The exercise set must come from this page’s own site; ${url} is on another.`,
+  },
 };
 
 // ----------------------------------------------------------------------------------------------

@@ -252,6 +252,70 @@ const exercise: T['exercise'] = {
   done: (correct, total) =>
     `終了です。${total}問中 ${correct}問正解でした。最初からやり直すか、別のセットを選ぶか、演習をやめて図を自由に動かしてください。`,
   noQuestion: (set, i) => `セット「${set}」の第${i}問は曲線に合わないので飛ばします。`,
+  file: {
+    set: '問題セット',
+    question: (i) => `第${i}問`,
+    tooLong: (length, max) => `問題セットは${length}文字あります。読めるのは${max}文字までです。`,
+    notJson: '問題セットが JSON ではありません。括弧、カンマ、引用符を確かめてください。',
+    notObject:
+      '問題セットは JSON のオブジェクト { "version": 1, "title": …, "questions": […] } にしてください。',
+    badFormat: (got) =>
+      `問題セットの format は "knotshift-exercises" にしてください（${got} とあります）。`,
+    badVersion: (got) => `問題セットの version は 1 にしてください（${got} とあります）。`,
+    badTitle: (max, got) =>
+      `問題セットには title（1〜${max}文字の文字列）が必要です（${got} とあります）。`,
+    badId: (got) =>
+      `問題セットの id は英数字・-・_ の1〜40文字にしてください（${got} とあります）。`,
+    badMastery: (got) =>
+      `問題セットの mastery は0〜100のパーセントにしてください（${got} とあります）。`,
+    badQuestions: (max, got) =>
+      `問題セットの "questions" には1〜${max}問のリストが必要です（${got} とあります）。`,
+    unknownKey: (where, key, known) =>
+      `${where}：「${key}」という項目はありません。項目は ${known} です。`,
+    notQuestion: (where) => `${where}はオブジェクト { "kind": …, "figure": … } にしてください。`,
+    badKind: (where, got, known) =>
+      `${where}：kind は ${known} のどれかにしてください（${got} とあります）。`,
+    badFigure: (where) =>
+      `${where}：figure は { "preset": 名前 } か { "curve": "open" または "closed", "knots": [[x, y], …] } にしてください。`,
+    presetAndKnots: (where) =>
+      `${where}：figure に preset と knots の両方があります。どちらか一方にしてください。`,
+    unknownPreset: (where, got, known) =>
+      `${where}：プリセット ${got} はありません。プリセットは ${known} です。`,
+    badCurve: (where, got) =>
+      `${where}：curve は "open" か "closed" にしてください（${got} とあります）。`,
+    badKnots: (where, min, max, got) =>
+      `${where}：knots は${min}〜${max}個の点 [x, y] のリストにしてください（${got} とあります）。`,
+    badKnot: (where, j, got) =>
+      `${where}：節点 ${j} は有限の数2つの [x, y] にしてください（${got} とあります）。`,
+    badEnd: (where, got, known) =>
+      `${where}：end は ${known} のどれかにしてください（${got} とあります）。`,
+    tooFewForEnd: (where, end, min, count) =>
+      `${where}：${end} の端には節点が${min}個以上必要です（この図は${count}個です）。`,
+    noMove: (where) => `${where}：独自の図には移動 k（節点）と d（ΔP、[dx, dy]）が必要です。`,
+    badK: (where, lo, hi, got) =>
+      `${where}：k は曲線の節点 ${lo}…${hi} にしてください（${got} とあります）。`,
+    badD: (where, got) =>
+      `${where}：d は ΔP を [dx, dy]（有限の数2つ、両方0ではない）で書いてください（${got} とあります）。`,
+    badLimit: (where, got) =>
+      `${where}：limit は最大の Dᵢ に対する0と1の間の割合（例 0.04）にしてください（${got} とあります）。`,
+    limitNotSegment: (where) => `${where}：limit を取るのは区間の問題だけです。`,
+    badWords: (where, max) => `${where}：words は${max}文字までの文字列にしてください。`,
+    unsolvable: (where, why) => `${where}：この図は解けません（${why}）。`,
+    noAnswer: {
+      where: (where) =>
+        `${where}：位置の問題には曲線上の Q_{k+1} が必要です。別の k（または閉曲線）を選んでください。`,
+      sign: (where) =>
+        `${where}：符号の問題には曲線上の Q_{k+2} が必要です。端から離れた k を選んでください。`,
+      segment: (where, limit) =>
+        `${where}：節点 k の後に、最大の Dᵢ の ${limit} % を下回る区間がありません。別の k か大きい limit を選んでください。`,
+      distance: (where) => `${where}：この移動には答えがありません。`,
+    },
+    repeats: (where, earlier) =>
+      `${where}は第${earlier}問と同じ移動を問うので、第${earlier}問の答え合わせで答えが見えてしまいます。`,
+    fetchFailed: (url, why) => `問題セット ${url} を取得できませんでした（${why}）。`,
+    otherOrigin: (url) =>
+      `問題セットはこのページと同じサイトから読み込んでください。${url} は別のサイトです。`,
+  },
 };
 
 // ----------------------------------------------------------------------------------------------

@@ -38,6 +38,8 @@ export interface QuestionView {
   segments: [number, number];
   /** The share of D_max a segment question asks below (0.04: "4 %"). */
   limit: number;
+  /** The teacher's own words for this question, if any. */
+  words?: string | undefined;
 }
 
 /**
@@ -202,7 +204,14 @@ export class ExercisePanel {
     const leave = this.button(S.leave, 'exercise-leave', () => this.handlers.leave());
     const buttons = el(this.doc, 'p', 'ks-exercise-row');
     buttons.append(this.revealButton, leave);
-    this.body.append(head, move, ask, answer, buttons);
+    this.body.append(head);
+    // The teacher's own words (text, never markup), between the heading and the move.
+    if (q.words) {
+      const words = el(this.doc, 'p', 'ks-exercise-words', q.words);
+      words.setAttribute('data-testid', 'exercise-words');
+      this.body.append(words);
+    }
+    this.body.append(move, ask, answer, buttons);
     this.setScore(score);
   }
 

@@ -1,3 +1,4 @@
+import { readExerciseSet, setText } from '../../formats/exerciseSet.ts';
 import type { TeachMessages } from '../../i18n/index.ts';
 import type { KnotShiftExerciseDetail } from '../../model/exerciseEvent.ts';
 import {
@@ -9,10 +10,9 @@ import {
   SEGMENT_LIMIT,
 } from '../../model/exerciseGrade.ts';
 import {
-  EXERCISE_SETS,
+  EXERCISE_SET_FILES,
   type ExerciseQuestion,
   type ExerciseSet,
-  exerciseSet,
   questionState,
 } from '../../model/exercises.ts';
 import { buildModel, type Model, unsolvable } from '../../model/model.ts';
@@ -91,14 +91,34 @@ export const createExercisePart = (
 ): Part => {
   const root = slots.get('exercise')!;
   const current = host.params;
-  const change = (exercise: string | null) => host.setParams({ exercise });
+  // A teacher's set is given by exercise-set / exercise-src, not by exercise=: only a built-in
+  // set's id goes into the link or the attribute.
+  const change = (id: string | null) =>
+    host.setParams({ exercise: id !== null && id === teacher?.id ? null : id });
   const keep = {
     get: () => (host.keep.get(KEPT) as Progress | undefined) ?? null,
     set: (p: Progress | null) => host.keep.set(KEPT, p),
   };
   const widget = host.layout.lower.parentElement ?? host.layout.lower;
-  const names = EXERCISE_SETS.map((s) => ({ id: s.id, name: strings.sets[s.id] ?? s.id }));
-  const nameOf = (set: ExerciseSet) => strings.sets[set.id] ?? set.id;
+  /** A teacher's set (exercise-set, exercise-src) once read, offered first and started at once. */
+  let teacher: ExerciseSet | null = null;
+  const builtIn = EXERCISE_SET_FILES.map((f) => ({
+    id: f.id!,
+    name: strings.sets[f.id!] ?? f.id!,
+  }));
+  const names = () =>
+    (teacher ? [{ id: teacher.id, name: teacher.title ?? teacher.id }] : []).concat(builtIn);
+  const nameOf = (set: ExerciseSet) => set.title ?? strings.sets[set.id] ?? set.id;
+  /** The set of this id: the teacher's, else a built-in one read through the same reader. */
+  const exerciseSet = (id: string): ExerciseSet | null => {
+    if (teacher?.id === id) return teacher;
+    const file = EXERCISE_SET_FILES.find((f) => f.id === id);
+    const r = file && readExerciseSet(file, strings.file);
+    if (!r?.ok) return null;
+    // A built-in set is named in the reader's language (strings.sets), not by its file's title.
+    const { title: _, ...set } = r.set;
+    return set;
+  };
   let progress: Progress | null = null;
   let open: Open | null = null;
   const marker = host.figure
@@ -215,6 +235,7 @@ export const createExercisePart = (
           i: a.kind === 'where' || a.kind === 'sign' ? a.i : m.k!,
           segments: [first, first + segmentCount(m.n, m.curve) - 1],
           limit: a.kind === 'segment' ? a.limit : SEGMENT_LIMIT,
+          words: ready.question.words,
         },
         score(),
       );
@@ -246,7 +267,7 @@ export const createExercisePart = (
     run(false);
     marker?.hide();
     numbers?.hide();
-    panel.showIdle(names, names[0]?.id ?? '');
+    panel.showIdle(names(), names()[0]?.id ?? '');
   }
 
   /** The set ended (after its last question; not again on a remount that resumes into it). */
@@ -353,23 +374,88 @@ export const createExercisePart = (
   let alive = true;
   let building = true;
   const kept = keep.get();
-  const resume = current.exercise && kept?.set.id === current.exercise ? kept : null;
-  if (resume) {
-    progress = resume;
-    if (resume.index < resume.set.questions.length) ask(resume.index, false);
-    else done(false);
-  } else if (current.exercise) {
-    const id = current.exercise;
-    panel.showIdle(names, id);
-    // After the mount: the question's load is the widget's next render (not if destroyed first).
-    // What the link's reading said (a key given twice) outlives the load, which clears it.
+  /** Starts set `id` after the mount (its load is the widget's next render), keeping what the
+   * link's reading said (a key given twice), which the load would clear. */
+  const startSoon = (id: string) =>
     host.win.queueMicrotask(() => {
       if (!alive) return;
       const said = host.layout.alert.textContent ?? '';
       begin(id);
       if (said && !host.layout.alert.textContent) host.alert(said);
     });
-  } else panel.showIdle(names, names[0]?.id ?? '');
+  /**
+   * A teacher's set, read and checked: started (or resumed, after a language switch), or its one
+   * sentence in the section's alert line with the figure as it was. Warnings (a move asked twice)
+   * go to the console, for the teacher: the set still runs.
+   */
+  const useTeacher = (text: string, resumeFrom: Progress | null) => {
+    const r = readExerciseSet(setText(text), strings.file);
+    if (!r.ok) {
+      teacher = null;
+      if (!progress) panel.showIdle(names(), names()[0]?.id ?? '');
+      panel.say(r.error);
+      return;
+    }
+    for (const w of r.warnings) console.warn(`knotshift: ${w}`);
+    teacher = r.set;
+    if (resumeFrom?.set.id === teacher.id) {
+      progress = resumeFrom;
+      if (resumeFrom.index < resumeFrom.set.questions.length) ask(resumeFrom.index, false);
+      else done(false);
+    } else {
+      panel.showIdle(names(), teacher.id);
+      startSoon(teacher.id);
+    }
+  };
+  /** exercise-set, else exercise-src (fetched: the page's own origin only), else nothing. */
+  const loadTeacher = (params: typeof current, resumeFrom: Progress | null): boolean => {
+    if (params.set) {
+      useTeacher(params.set, resumeFrom);
+      return true;
+    }
+    if (!params.src) return false;
+    const say = (text: string) => {
+      if (!progress) panel.showIdle(names(), names()[0]?.id ?? '');
+      panel.say(text);
+    };
+    const doc = root.ownerDocument;
+    let url: URL;
+    try {
+      url = new URL(params.src, doc.baseURI);
+    } catch {
+      url = new URL('invalid:');
+    }
+    const shown = params.src.length > 60 ? `${params.src.slice(0, 60)}…` : params.src;
+    if (url.origin !== host.win.location.origin) {
+      say(strings.file.otherOrigin(shown));
+      return true;
+    }
+    panel.showIdle(names(), names()[0]?.id ?? '');
+    host.win
+      .fetch(url, { credentials: 'same-origin' })
+      .then(async (res) => {
+        if (!res.ok) throw new Error(`HTTP ${res.status}`);
+        return res.text();
+      })
+      .then(
+        (text) => alive && useTeacher(text, resumeFrom),
+        (e: unknown) => alive && say(strings.file.fetchFailed(shown, (e as Error).message)),
+      );
+    return true;
+  };
+  // The teacher's set as given at first (host.params is the host's, changed before follow()).
+  let given = { set: current.set ?? null, src: current.src ?? null };
+  const resume = current.exercise && kept?.set.id === current.exercise ? kept : null;
+  if (resume) {
+    progress = resume;
+    if (resume.index < resume.set.questions.length) ask(resume.index, false);
+    else done(false);
+  } else if (loadTeacher(current, kept)) {
+    // started, resumed or refused in loadTeacher
+  } else if (current.exercise) {
+    panel.showIdle(names(), current.exercise);
+    startSoon(current.exercise);
+  } else panel.showIdle(names(), names()[0]?.id ?? '');
   building = false;
 
   const draw = () => {
@@ -380,9 +466,15 @@ export const createExercisePart = (
     render: draw,
     drawn: draw,
     follow(link) {
+      if ((link.set ?? null) !== given.set || (link.src ?? null) !== given.src) {
+        given = { set: link.set ?? null, src: link.src ?? null };
+        teacher = null;
+        if (progress && !link.exercise) stop();
+        if (loadTeacher(link, null)) return;
+      }
       if (link.exercise === (progress?.set.id ?? null)) return;
       if (link.exercise) begin(link.exercise);
-      else stop();
+      else if (!teacher || progress?.set.id !== teacher.id) stop();
     },
     destroy: () => {
       alive = false;

@@ -249,3 +249,55 @@ describe('the exercise part', { timeout: 30_000 }, () => {
     again.destroy();
   });
 });
+
+describe('a teacher’s set (exercise-set)', () => {
+  const knots: [number, number][] = [
+    [10, 30],
+    [25, 55],
+    [40, 35],
+    [55, 60],
+    [70, 38],
+    [85, 52],
+  ];
+  const set = {
+    version: 1,
+    id: 'wave',
+    title: 'A wave of six',
+    questions: [
+      { kind: 'where', figure: { curve: 'open', knots }, k: 3, d: [0, 10], words: 'Look at Q₄.' },
+      { kind: 'sign', figure: { curve: 'open', knots }, k: 2, d: [5, 5] },
+    ],
+  };
+  const tick = () => new Promise((r) => setTimeout(r, 0));
+
+  it('starts at once on its own figure, with the words; the link keeps no exercise=', async () => {
+    const teach = createTeach({ step: null, exercise: null, set: JSON.stringify(set) });
+    const w = mount(teach);
+    await tick();
+    expect(w.get('exercise')!.textContent).toContain('A wave of six: question 1 of 2');
+    expect(w.get('exercise-words')!.textContent).toBe('Look at Q₄.');
+    expect(w.app.controller.state.knots).toEqual(Float64Array.from(knots.flat()));
+    expect(w.app.controller.state.k).toBe(3);
+    w.nudge();
+    w.click('exercise-reveal');
+    expect(w.score()).toEqual(['0', '1']);
+    expect(teach.params.exercise).toBe(null);
+    w.destroy();
+  });
+
+  it('a bad set: one sentence in the section’s alert line, the figure as it was, the built-in sets still offered', async () => {
+    const bad = { ...set, questions: [{ ...set.questions[0], k: 14 }] };
+    const w = mount(createTeach({ step: null, exercise: null, set: JSON.stringify(bad) }));
+    await tick();
+    expect(w.get('exercise-alert')!.textContent).toBe(
+      'question 1: k must be a knot of the curve, 1…6 (got 14).',
+    );
+    expect(w.app.controller.state.knots).toEqual(presetState('fig2')!.knots);
+    expect(w.get('curve-after')!.getAttribute('d')).toMatch(/^M/);
+    expect([...(w.get('exercise-set') as HTMLSelectElement).options].map((o) => o.value)).toEqual([
+      'basics',
+      'closed',
+    ]);
+    w.destroy();
+  });
+});
