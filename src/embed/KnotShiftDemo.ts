@@ -57,6 +57,7 @@ export class KnotShiftDemo extends HTMLElement {
     'exercise',
     'exercise-set',
     'exercise-src',
+    'lock',
   ];
   private app: Mounted | null = null;
   private lastGood: AppState | null = null;
@@ -200,9 +201,9 @@ export class KnotShiftDemo extends HTMLElement {
       : { panels: new Set(DEFAULT_PANELS), error: r.error };
   }
 
-  /** The `step`, `exercise`, `exercise-set` and `exercise-src` attributes; a bad one is left unset and said. */
+  /** The `step`, `exercise`, `lock`, `exercise-set` and `exercise-src` attributes; a bad one is left unset and said. */
   private paramsAttribute(): { params: TeachLink; error: string | null } {
-    const text = (['step', 'exercise'] as const)
+    const text = (['step', 'exercise', 'lock'] as const)
       .map((k) => [k, this.getAttribute(k)] as const)
       .filter(([, v]) => v !== null)
       .map(([k, v]) => `${k}=${encodeURIComponent(v!)}`)
@@ -319,10 +320,7 @@ export class KnotShiftDemo extends HTMLElement {
       onState: (s) => this.changed(s),
       params: params.params,
       onParams: (p) => this.paramsChanged(p),
-      onExercise: (detail) =>
-        this.dispatchEvent(
-          new CustomEvent('knotshift-exercise', { detail, bubbles: true, composed: true }),
-        ),
+      onExercise: (detail) => this.fire('knotshift-exercise', detail),
       keep: this.keep,
     });
     const problem = error ?? bar.error ?? params.error ?? (state ? null : attr.error);
@@ -374,8 +372,11 @@ export class KnotShiftDemo extends HTMLElement {
       controlBefore: m ? pairs(m.controlBefore) : [],
       controlAfter: m ? pairs(m.controlAfter) : [],
     };
-    this.dispatchEvent(
-      new CustomEvent('knotshift-change', { detail, bubbles: true, composed: true }),
-    );
+    this.fire('knotshift-change', detail);
+  }
+
+  /** Fires one of the element's events, bubbling and composed (a listener on the page hears it). */
+  private fire(name: string, detail: unknown): void {
+    this.dispatchEvent(new CustomEvent(name, { detail, bubbles: true, composed: true }));
   }
 }

@@ -10,6 +10,8 @@ export interface TeachLink {
   exercise: string | null;
   set?: string | null;
   src?: string | null;
+  /** The toolbar choices whose controls are hidden (`lock=`, a comma list: src/formats/toolbar.ts). */
+  lock?: string | null;
 }
 
 /** What the page may name: how many steps the why panel has, and the exercise sets' ids. */
@@ -18,10 +20,12 @@ export interface TeachChoices {
   sets: readonly string[];
 }
 
+const TEACH_KEYS = ['step', 'exercise', 'exercise-set', 'lock'];
+
 const clip = (s: string) => (s.length > 30 ? `${s.slice(0, 30)}…` : s);
 
 /**
- * Takes `step=N`, `exercise=ID` and `exercise-set=…` out of a link (hash or query, '#'/'?' allowed): the rest goes
+ * Takes `step=N`, `exercise=ID`, `exercise-set=…` and `lock=…` out of a link (hash or query, '#'/'?' allowed): the rest goes
  * to parseLink, which refuses keys it does not know. The first bad value is one sentence in
  * `strings`' language (the good keys are still read); the figure's keys are left as they were.
  */
@@ -37,14 +41,7 @@ export function splitTeachLink(
   for (const part of text.replace(/^[#?]/, '').split('&')) {
     const eq = part.indexOf('=');
     const key = eq < 0 ? part : part.slice(0, eq);
-    if (key === 'exercise-set') {
-      // Checked by the exercise part, where the set's reader is.
-      if (seen.has(key)) error ??= strings.twice(key);
-      else teach.set = eq < 0 ? '' : part.slice(eq + 1);
-      seen.add(key);
-      continue;
-    }
-    if (key !== 'step' && key !== 'exercise') {
+    if (!TEACH_KEYS.includes(key)) {
       if (part !== '') kept.push(part);
       continue;
     }
@@ -57,6 +54,9 @@ export function splitTeachLink(
     // The first problem is said; the other teaching keys are still read.
     let problem: string | null = null;
     if (seen.has(key)) problem = strings.twice(key);
+    // Checked where they are used: the set by the exercise part, the lock by the toolbar.
+    else if (key === 'lock') teach.lock = value;
+    else if (key === 'exercise-set') teach.set = value;
     else if (key === 'step') {
       const n = /^\d{1,3}$/.test(value) ? Number(value) : Number.NaN;
       if (n >= 1 && n <= choices.steps) teach.step = n;
@@ -75,5 +75,6 @@ export function formatTeachLink(teach: TeachLink): string {
   if (teach.step !== null) text += `&step=${teach.step}`;
   if (teach.exercise !== null) text += `&exercise=${encodeURIComponent(teach.exercise)}`;
   if (teach.set) text += `&exercise-set=${encodeURIComponent(teach.set)}`;
+  if (teach.lock) text += `&lock=${encodeURIComponent(teach.lock)}`;
   return text;
 }

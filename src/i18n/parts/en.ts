@@ -7,6 +7,8 @@ import { choice, END_NAMES, type Setting, subscript } from '../en.ts';
 
 /** Every string of the parts in chunks, in English. */
 export const enParts = {
+  /** A bad `lock=` (src/parts/toolbar/lock.ts). */
+  lock: (value: string, known: string) => `lock takes a comma list of ${known} (got "${value}").`,
   /** Visible strings of the tables. */
   tables: {
     caption1: (m: Setting & { n: number }) =>

@@ -6,6 +6,8 @@ import type { PartMessages } from './en.ts';
 
 /** Every string of the parts in chunks, in Japanese. */
 export const jaParts: PartMessages = {
+  lock: (value, known) =>
+    `lock には ${known} をカンマで区切って指定してください（指定された値：「${value}」）。`,
   tables: {
     caption1: (m) => `表1 — ΔQᵢ = mᵢ ΔPₖ${setting(m)}`,
     caption2: (m) => `表2 — 曲線セグメントの相違量 Dᵢ${setting(m)}`,

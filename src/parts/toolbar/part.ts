@@ -68,6 +68,20 @@ export const createToolbarPart: PartFactory = (host, slots) => {
     host.toolbar === 'minimal',
   );
   if (!host.canCopyLink) controls.hide('copy-link');
+  // `lock=` (a lesson about one choice): its code and words come in a chunk of their own.
+  let locked = false;
+  const lock = (text: string | null | undefined) => {
+    if (!text && !locked) return;
+    locked = true;
+    import('./lock.ts').then(
+      (m) =>
+        andThen(loadParts(host.lang), (P) => {
+          if (alive) m.applyLock(box, text ?? '', P.lock, host.alert);
+        }),
+      () => alive && host.alert(D.app.partFailed('lock')),
+    );
+  };
+  lock(host.params.lock);
   // The export menu comes in a chunk of its own (the full toolbar only).
   let menu: ExportMenu | null = null;
   let alive = true;
@@ -108,6 +122,7 @@ export const createToolbarPart: PartFactory = (host, slots) => {
   }
   return {
     render: update,
+    follow: (p) => lock(p.lock),
     destroy() {
       alive = false;
       menu?.destroy();
