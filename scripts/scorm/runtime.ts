@@ -105,7 +105,9 @@ export function startScorm(win: Window, frame: HTMLIFrameElement, status: HTMLEl
     api.LMSSetValue('cmi.core.score.min', '0');
     api.LMSSetValue('cmi.core.score.max', '100');
     api.LMSSetValue('cmi.core.score.raw', String(raw));
-    if (d.done)
+    // The last question's reveal ends the set for the gradebook (a student may close the page
+    // before the score screen); the end itself (done) says it again.
+    if (d.done || (d as { question?: number }).question === d.of)
       api.LMSSetValue(
         'cmi.core.lesson_status',
         mastery === null ? 'completed' : raw >= mastery ? 'passed' : 'failed',
