@@ -4,6 +4,7 @@
 // no CSP violation; an element added there with the why and influence parts shows step 2 and
 // the exact m_i), embed.html's own policy in the sandboxed frame (no inline script, eval or other
 // origin; issue 15, defect 3) and the iframe's height settling (issue 15, defect 4).
+import { readFileSync } from 'node:fs';
 import { shiftMultipliers } from '../src/spline/index.ts';
 import type { EngineDriver } from './drivers.ts';
 
@@ -50,6 +51,9 @@ function near(actual: number, expected: number, what: string): void {
   check(Math.abs(actual - expected) <= 1e-9 * scale, `${what}: ${actual}, expected ${expected}`);
 }
 type Pts = Record<string, [number, number]>;
+
+/** scorm-again's SCORM 1.2 runtime (a classic script defining Scorm12API), the LMS stand-in. */
+const SCORM12 = readFileSync('node_modules/scorm-again/dist/scorm12.min.js', 'utf8');
 
 /** Every control point moved by m_i·ΔP from `before` to `after` (fig2: open, n = 12, k = 6). */
 function expectMove(before: Pts, after: Pts, d: [number, number]): void {
@@ -339,6 +343,46 @@ export const TESTS: EngineTest[] = [
       }
       const problems = await recorded(d);
       check(problems.length === 0, problems.join('; '));
+    },
+  },
+  {
+    // The score values themselves are checked in Chromium (e2e/scorm.spec.ts, which answers a
+    // whole set); here each engine runs the SCO's API search and its session under a real runtime.
+    name: "SCORM package (dist/scorm/, the zip's SCO): alone it says the score is not recorded; under scorm-again's Scorm12API it finds the API through window.parent, initializes, is incomplete, commits, and finishes when left",
+    async run(d, base) {
+      await d.goto(`${base}/scorm/index.html`, 1280, 900);
+      const got = await d.run<{ alone: string; calls: string[]; status: string; said: string }>(
+        page(`
+        const alone = await until('the status line', () => document.querySelector('[data-testid="scorm-status"]')?.textContent);
+        (0, eval)(${JSON.stringify(SCORM12)});
+        window.API = new Scorm12API({ logLevel: 5, autocommit: false });
+        const calls = [];
+        for (const n of ['LMSInitialize', 'LMSSetValue', 'LMSCommit', 'LMSFinish'])
+          window.API.on(n, (k) => calls.push(n + (typeof k === 'string' ? ' ' + k : '')));
+        const f = document.createElement('iframe');
+        f.style.width = '1200px';
+        f.style.height = '800px';
+        f.src = 'index.html';
+        document.body.append(f);
+        const said = await until('the SCO’s status', () => f.contentDocument?.querySelector('[data-testid="scorm-status"]')?.textContent);
+        await until('its first commit', () => calls.includes('LMSCommit'));
+        const status = window.API.LMSGetValue('cmi.core.lesson_status');
+        f.src = 'about:blank';
+        await until('LMSFinish', () => calls.includes('LMSFinish'));
+        return { alone, calls, status, said };`),
+      );
+      check(got.alone.includes('not being recorded'), `alone, the SCO says: ${got.alone}`);
+      check(
+        got.said.includes('recorded in your course'),
+        `under the LMS, the SCO says: ${got.said}`,
+      );
+      check(got.calls[0] === 'LMSInitialize', `calls: ${got.calls.join(', ')}`);
+      check(got.status === 'incomplete', `lesson_status: ${got.status}`);
+      check(got.calls.at(-1) === 'LMSFinish', `calls: ${got.calls.join(', ')}`);
+      check(
+        got.calls.includes('LMSSetValue cmi.core.session_time'),
+        `calls: ${got.calls.join(', ')}`,
+      );
     },
   },
   {
