@@ -50,6 +50,9 @@ export function shareAttributes(state: AppState, c: ShareChoices): [string, stri
   if (c.params.step !== null && c.panels.has('why')) out.push(['step', String(c.params.step)]);
   if (c.params.exercise !== null && c.panels.has('exercise'))
     out.push(['exercise', c.params.exercise]);
+  // A teacher's set (the link's base64url, which the element's attribute reads too) and the lock.
+  if (c.params.set && c.panels.has('exercise')) out.push(['exercise-set', c.params.set]);
+  if (c.params.lock && !c.readonly) out.push(['lock', c.params.lock]);
   const onlyFigure = panels.length === 1 && panels[0] === 'figure';
   if (c.readonly) out.push(['readonly', null]);
   else if (c.toolbar !== (onlyFigure ? 'minimal' : 'full')) out.push(['toolbar', c.toolbar]);

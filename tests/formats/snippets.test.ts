@@ -66,6 +66,18 @@ describe('share snippets', () => {
     expect(query.get('knots')).toContain('1e+21');
   });
 
+  it('carry a teacher’s set (with the exercise panel) and the lock (not when read-only)', () => {
+    const fig2 = presetState('fig2')!;
+    const params = { step: null, exercise: null, set: 'eyJ2ZXJzaW9uIjoxfQ', lock: 'mode,end' };
+    const attrs = (c: Partial<ShareChoices>) =>
+      new Map(shareAttributes(fig2, { ...all, params, ...c }));
+    const shown = attrs({ panels: new Set(['figure', 'exercise']) });
+    expect(shown.get('exercise-set')).toBe('eyJ2ZXJzaW9uIjoxfQ');
+    expect(shown.get('lock')).toBe('mode,end');
+    expect(attrs({}).has('exercise-set')).toBe(false);
+    expect(attrs({ readonly: true }).has('lock')).toBe(false);
+  });
+
   it('leave out defaults and say what differs: panels, toolbar, readonly, lang', () => {
     const fig2 = presetState('fig2')!;
     const names = (c: Partial<ShareChoices>) =>
