@@ -17,8 +17,7 @@ function waveLink(count: number): string {
 /** The URL the document was navigated to (what the compositor copies), and what is stored. */
 const documentUrl = (page: import('@playwright/test').Page) =>
   page.evaluate(() => ({
-    navigated: (performance.getEntriesByType('navigation')[0] as PerformanceNavigationTiming)
-      .name,
+    navigated: (performance.getEntriesByType('navigation')[0] as PerformanceNavigationTiming).name,
     stored: Object.keys(sessionStorage).filter((k) => k.startsWith('knotshift:link:')),
   }));
 
