@@ -68,6 +68,9 @@ function d3Redirects(): Plugin {
 }
 
 export default defineConfig({
+  // Relative URLs in every built page and bundle, so dist/ works from any folder it is copied to
+  // (a GitHub Pages project site, https://school.example/knotshift/): no '/assets/…' from the root.
+  base: './',
   // TeX → MathML at build time (virtual:knotshift-math), so KaTeX never reaches the browser.
   plugins: [knotshiftMath(), devBundles(), d3Redirects()],
   // Pre-bundled packages per checkout, not in node_modules/.vite: worktrees share one node_modules
