@@ -67,12 +67,38 @@ function d3Redirects(): Plugin {
   };
 }
 
+/**
+ * The built teaching page's Content-Security-Policy, as strict as course.html's: its own files, and
+ * blob: images for Save PNG (drawn from a blob: SVG). Build only: the dev server injects styles
+ * inline for hot reloading, which this policy refuses.
+ */
+export const PAGE_POLICY =
+  "default-src 'self'; img-src 'self' blob:; base-uri 'self'; form-action 'none'";
+
+function pagePolicy(): Plugin {
+  return {
+    name: 'knotshift-page-policy',
+    apply: 'build',
+    // Right after <meta charset>, before every script and stylesheet it governs.
+    transformIndexHtml(html) {
+      const charset = '<meta charset="utf-8" />';
+      if (!html.includes(charset))
+        throw new Error(`knotshift-page-policy: no ${charset} in the page`);
+      return html.replace(
+        charset,
+        () =>
+          `${charset}\n    <meta http-equiv="Content-Security-Policy" content="${PAGE_POLICY}" />`,
+      );
+    },
+  };
+}
+
 export default defineConfig({
   // Relative URLs in every built page and bundle, so dist/ works from any folder it is copied to
   // (a GitHub Pages project site, https://school.example/knotshift/): no '/assets/…' from the root.
   base: './',
   // TeX → MathML at build time (virtual:knotshift-math), so KaTeX never reaches the browser.
-  plugins: [knotshiftMath(), devBundles(), d3Redirects()],
+  plugins: [knotshiftMath(), devBundles(), d3Redirects(), pagePolicy()],
   // Pre-bundled packages per checkout, not in node_modules/.vite: worktrees share one node_modules
   // (a symlink), and a dev server re-optimizing there breaks the imports of every other one.
   cacheDir: '.vite',

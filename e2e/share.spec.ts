@@ -129,7 +129,7 @@ test('the link, the element and the iframe each reproduce the dragged figure’s
   expect(s.link.startsWith(`${BASE}/?lang=en#curve=open&knots=`)).toBe(true);
   expect(s.element).toMatch(
     new RegExp(
-      `^<script type="module" src="${BASE}/knotshift-embed.js"></script>\\n<knot-shift-demo `,
+      `^<script type="module" src="${BASE}/knotshift-embed.js" crossorigin integrity="sha384-[\\w+/]{64}"></script>\\n<knot-shift-demo `,
     ),
   );
   expect(s.iframe).toContain(`src="${BASE}/embed.html?curve=open&amp;knots=`);

@@ -23,6 +23,8 @@ export interface StaticSite {
   url: string;
   origin: string;
   missing: string[];
+  /** Pages of the test's own (path → HTML), served at any path, read at each request. */
+  pages: Record<string, string>;
   close(): Promise<void>;
 }
 
@@ -36,8 +38,15 @@ export async function serveStatic(
     throw new Error(`serveStatic: the folder must start and end with '/' (got ${folder})`);
   const root = resolve(dir);
   const missing: string[] = [];
+  const pages: Record<string, string> = {};
   const server = createServer(async (req, res) => {
     const path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
+    const page = pages[path];
+    if (page !== undefined) {
+      res.writeHead(200, { 'Content-Type': TYPES['.html'] });
+      res.end(page);
+      return;
+    }
     const rel = path.startsWith(folder) ? path.slice(folder.length) || 'index.html' : null;
     const file =
       rel === null ? '' : normalize(join(root, rel.endsWith('/') ? `${rel}index.html` : rel));
@@ -63,6 +72,12 @@ export async function serveStatic(
     origin,
     url: `${origin}${folder}`,
     missing,
-    close: () => new Promise((ok) => server.close(() => ok())),
+    pages,
+    close: () =>
+      new Promise((ok) => {
+        server.close(() => ok());
+        // A browser keeps its connections open; close() alone would wait for them.
+        server.closeAllConnections();
+      }),
   };
 }

@@ -23,6 +23,7 @@ function watch(page: Page): string[] {
       problems.push(`off the folder: ${url}`);
   });
   page.on('pageerror', (e) => problems.push(`error: ${e.message}`));
+  page.on('console', (m) => m.type() === 'error' && problems.push(`console: ${m.text()}`));
   return problems;
 }
 
@@ -32,6 +33,12 @@ test('index.html from a folder draws Fig. 2 with no 404, and Share and Copy link
 }) => {
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
   const problems = watch(page);
+  await page.addInitScript(() =>
+    document.addEventListener('securitypolicyviolation', (e) => {
+      const w = window as unknown as { csp?: string[] };
+      w.csp = [...(w.csp ?? []), `${e.violatedDirective} ${e.blockedURI}`];
+    }),
+  );
   await page.goto(`${site.url}#preset=fig2`);
   await expect(page.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
   await expect(page.locator('[data-testid^="ctrl-after-"]')).toHaveCount(13);
@@ -68,6 +75,13 @@ test('index.html from a folder draws Fig. 2 with no 404, and Share and Copy link
   await expect(pasted.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
   await expect(pasted.getByTestId('m-6')).toBeVisible();
   expect(pastedProblems).toEqual([]);
+  // The built page has a Content-Security-Policy of its own (default-src 'self'), which nothing above broke.
+  expect(await page.evaluate(() => (window as unknown as { csp?: string[] }).csp ?? [])).toEqual(
+    [],
+  );
+  expect(
+    await page.locator('meta[http-equiv="Content-Security-Policy"]').getAttribute('content'),
+  ).toMatch(/^default-src 'self'; /);
   expect(problems).toEqual([]);
   expect(site.missing).toEqual([]);
 });

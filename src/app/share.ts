@@ -21,6 +21,17 @@ export function shareBase(win: Window): string {
   return new URL('.', win.location.href).href;
 }
 
+/** The name of the meta element in which the build gives knotshift-embed.js's SRI hash. */
+export const INTEGRITY_META = 'knotshift-embed-integrity';
+
+/**
+ * knotshift-embed.js's integrity (`sha384-…`) as `npm run build` wrote it into the built page
+ * (scripts/integrity.ts), or null on the dev server, whose bundle is not a file of its own.
+ */
+export function embedIntegrity(doc: Document): string | null {
+  return doc.querySelector<HTMLMetaElement>(`meta[name="${INTEGRITY_META}"]`)?.content ?? null;
+}
+
 /**
  * Adds the Share button to the teaching page's header (`where`, before its language switch). It opens the share dialog for the
  * figure shown at that moment (`state()`), in the page's language (`lang()`). The dialog's code
@@ -75,6 +86,7 @@ export function addShareButton(
     }
     const S = SHARE_CATALOGUES[l];
     const base = shareBase(win);
+    const integrity = embedIntegrity(doc);
     const tooLong = (text: string) =>
       text.length > MAX_LINK ? { none: S.tooLong(text.length, MAX_LINK) } : text;
     dialog.ui.open((c) => {
@@ -82,7 +94,7 @@ export function addShareButton(
       const fits = src.length <= MAX_LINK;
       return {
         link: tooLong(shareLink(win.location.href, s, c.lang, formatTeachLink(params()))),
-        element: elementSnippet(base, s, c),
+        element: elementSnippet(base, s, c, integrity),
         iframe: fits ? iframeSnippet(base, s, c) : tooLong(src),
         preview: fits ? src : null,
       };

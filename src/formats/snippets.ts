@@ -60,13 +60,31 @@ export function shareAttributes(state: AppState, c: ShareChoices): [string, stri
 /** A query value %-encoded, keeping the knots' ',' and ';' readable (URLSearchParams reads both). */
 const queryValue = (v: string) => encodeURIComponent(v).replace(/%2C/gi, ',').replace(/%3B/gi, ';');
 
-/** The `<script>` and `<knot-shift-demo>` lines for a page beside `base` + knotshift-embed.js. */
-export function elementSnippet(base: string, state: AppState, c: ShareChoices): string {
+/** A Subresource Integrity value as the build writes it: `sha384-` and 64 base64 characters. */
+const SRI = /^sha384-[A-Za-z0-9+/]{64}$/;
+
+/**
+ * The `<script>` and `<knot-shift-demo>` lines for a page beside `base` + knotshift-embed.js. The
+ * script is fetched with CORS (`crossorigin`: a module from another origin always is, and the host
+ * must send Access-Control-Allow-Origin); `integrity` (the built file's sha384, absent in
+ * development) makes the browser refuse any other file at that URL.
+ */
+export function elementSnippet(
+  base: string,
+  state: AppState,
+  c: ShareChoices,
+  integrity: string | null = null,
+): string {
+  if (integrity !== null && !SRI.test(integrity))
+    throw new Error(
+      `elementSnippet: integrity must be sha384-<64 base64 characters> (got ${integrity})`,
+    );
   const attrs = shareAttributes(state, c)
     .map(([k, v]) => (v === null ? ` ${k}` : ` ${k}="${escapeHtml(v)}"`))
     .join('');
   const script = escapeHtml(new URL('knotshift-embed.js', base).href);
-  return `<script type="module" src="${script}"></script>\n<knot-shift-demo${attrs}></knot-shift-demo>`;
+  const sri = integrity === null ? '' : ` integrity="${integrity}"`;
+  return `<script type="module" src="${script}" crossorigin${sri}></script>\n<knot-shift-demo${attrs}></knot-shift-demo>`;
 }
 
 /** embed.html's URL (next to `base`) for a state and the choices. */

@@ -90,6 +90,25 @@ describe('share snippets', () => {
     expect(names({ readonly: true, toolbar: 'minimal' })).toEqual(['readonly', 'lang=en']);
   });
 
+  it('load the element with CORS, and with the build’s integrity when there is one', () => {
+    const base = 'https://school.example/knotshift/';
+    const script = (html: string) => html.split('\n')[0];
+    expect(script(elementSnippet(base, odd, all))).toBe(
+      '<script type="module" src="https://school.example/knotshift/knotshift-embed.js" crossorigin></script>',
+    );
+    const sri = `sha384-${'Ab+/'.repeat(16)}`;
+    expect(script(elementSnippet(base, odd, all, sri))).toBe(
+      `<script type="module" src="https://school.example/knotshift/knotshift-embed.js" crossorigin integrity="${sri}"></script>`,
+    );
+    // A value that is not an SRI hash is refused, not written into the snippet.
+    expect(() => elementSnippet(base, odd, all, 'sha384-x" onload="alert(1)')).toThrow(
+      /integrity must be sha384-/,
+    );
+    expect(() => elementSnippet(base, odd, all, `sha256-${'A'.repeat(43)}=`)).toThrow(
+      /integrity must be sha384-/,
+    );
+  });
+
   it('stay inert whatever the base URL and the title hold', () => {
     const base = 'https://x.example/a"b<c>&d/';
     const title = `"><script>alert(1)</script><img src=x onerror=alert(2)>&'`;
