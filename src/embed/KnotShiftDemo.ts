@@ -7,6 +7,7 @@ import { splitTeachLink, type TeachLink } from '../formats/teachLink.ts';
 import { parseToolbar, type Toolbar } from '../formats/toolbar.ts';
 import type { Lang } from '../i18n/index.ts';
 import { loadLang, type Messages, messages } from '../i18n/index.ts';
+import type { KnotShiftExerciseDetail } from '../model/exerciseEvent.ts';
 import { EXERCISE_SET_IDS } from '../model/exerciseIds.ts';
 import { isBig, STEP_TEXT } from '../model/limits.ts';
 import { unsolvable } from '../model/model.ts';
@@ -17,6 +18,7 @@ import { DEFAULT_PANELS, PANEL_IDS } from '../parts/registry.ts';
 import { knotRange } from '../spline/index.ts';
 import { later, measure } from '../view/steps.ts';
 import { adoptStyles } from '../view/styles/index.ts';
+import { type Reflected, reflectAttributes } from './attributes.ts';
 
 /** What the state attributes say: a state (the default with an error when they cannot be read). */
 type Read = { state: AppState; preset: string | null; error: string | null };
@@ -35,27 +37,63 @@ export interface KnotShiftChangeDetail {
   controlAfter: [number, number][];
 }
 
+/** The element's own events, with their `detail` (for `addEventListener`'s types). */
+export interface KnotShiftDemoEventMap extends HTMLElementEventMap {
+  /** After every completed change. */
+  'knotshift-change': CustomEvent<KnotShiftChangeDetail>;
+  /** A question of an exercise set revealed, or the set's end. */
+  'knotshift-exercise': CustomEvent<KnotShiftExerciseDetail>;
+}
+
+/** Every attribute the element reads; each is also a property that reflects it (attributes.ts). */
+const ATTRIBUTES = [
+  ...STATE_ATTRIBUTES,
+  'panels',
+  'toolbar',
+  'readonly',
+  'lang',
+  'present',
+  'step',
+  'exercise',
+] as const;
+
+/** The element's typed events and its attributes as properties (defined by reflectAttributes). */
+export interface KnotShiftDemo extends Reflected<(typeof ATTRIBUTES)[number]> {
+  addEventListener<K extends keyof KnotShiftDemoEventMap>(
+    type: K,
+    listener: (this: KnotShiftDemo, ev: KnotShiftDemoEventMap[K]) => unknown,
+    options?: boolean | AddEventListenerOptions,
+  ): void;
+  addEventListener(
+    type: string,
+    listener: EventListenerOrEventListenerObject,
+    options?: boolean | AddEventListenerOptions,
+  ): void;
+  removeEventListener<K extends keyof KnotShiftDemoEventMap>(
+    type: K,
+    listener: (this: KnotShiftDemo, ev: KnotShiftDemoEventMap[K]) => unknown,
+    options?: boolean | EventListenerOptions,
+  ): void;
+  removeEventListener(
+    type: string,
+    listener: EventListenerOrEventListenerObject,
+    options?: boolean | EventListenerOptions,
+  ): void;
+}
+
 const pairs = (a: Float64Array) => toPlain({ curve: 'open', knots: a, k: null, d: [0, 0] }).knots;
 
 /**
  * `<knot-shift-demo>`: the teaching widget as a custom element with an open shadow root, for
  * course pages. Attributes `curve`, `knots`, `k`, `d`, `preset`, `mode`, `end`, `compare` (as in the URL hash), `panels`
  * (comma list), `toolbar` (none | minimal | full), `readonly`, `lang`, `present` (presentation mode). Invalid attributes show a message inside and keep the last
- * good state. Each element has its own state, undo history, keyboard focus and language (`lang`,
+ * good state. Each attribute is also a property that reflects it (`el.panels`, `el.readonly`). Each element has its own state, undo history, keyboard focus and language (`lang`,
  * else the nearest ancestor's or the document's, else the browser's). Errors thrown by its
  * JavaScript API stay English: they are for the host page's developer, not for the reader.
  */
+// biome-ignore lint/suspicious/noUnsafeDeclarationMerging: the interface above adds types only; reflectAttributes defines its properties below the class
 export class KnotShiftDemo extends HTMLElement {
-  static readonly observedAttributes = [
-    ...STATE_ATTRIBUTES,
-    'panels',
-    'toolbar',
-    'readonly',
-    'lang',
-    'present',
-    'step',
-    'exercise',
-  ];
+  static readonly observedAttributes = ATTRIBUTES;
   private app: Mounted | null = null;
   private lastGood: AppState | null = null;
   /** Cancels a read of big attributes (or a first mount) still waiting for its task. */
@@ -367,3 +405,5 @@ export class KnotShiftDemo extends HTMLElement {
     );
   }
 }
+
+reflectAttributes(KnotShiftDemo.prototype, ATTRIBUTES);

@@ -10,10 +10,9 @@ import { CHOICE_KEYS, endTooFew, readChoices } from './choices.ts';
 export type Parsed =
   { ok: true; state: AppState; preset: string | null } | { ok: false; error: string };
 
-const KEYS = ['curve', 'knots', 'k', 'd', 'preset', ...CHOICE_KEYS];
-
 /** The keys that describe the figure (the element's state attributes, embed.html's query). */
-export const STATE_KEYS: readonly string[] = KEYS;
+export const STATE_KEYS = ['curve', 'knots', 'k', 'd', 'preset', ...CHOICE_KEYS] as const;
+const KEYS: readonly string[] = STATE_KEYS;
 
 /** The link's error sentences of one language: `en.link` or its twin. */
 export type LinkStrings = Messages['link'];
