@@ -1,6 +1,7 @@
 import { fileURLToPath } from 'node:url';
 import { defineConfig, type Plugin } from 'vite';
 import { knotshiftMath } from './scripts/vite-katex.ts';
+import { licenceList } from './scripts/vite-licences.ts';
 
 /**
  * In development, serve the two bundles that public/course.html and public/embed.html load
@@ -98,7 +99,7 @@ export default defineConfig({
   // (a GitHub Pages project site, https://school.example/knotshift/): no '/assets/…' from the root.
   base: './',
   // TeX → MathML at build time (virtual:knotshift-math), so KaTeX never reaches the browser.
-  plugins: [knotshiftMath(), devBundles(), d3Redirects(), pagePolicy()],
+  plugins: [knotshiftMath(), devBundles(), d3Redirects(), pagePolicy(), licenceList()],
   // Pre-bundled packages per checkout, not in node_modules/.vite: worktrees share one node_modules
   // (a symlink), and a dev server re-optimizing there breaks the imports of every other one.
   cacheDir: '.vite',

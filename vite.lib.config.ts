@@ -63,7 +63,34 @@ function listCore(): Plugin {
   };
 }
 
+/**
+ * The package's `knotshift` command for Node: src/cli/bin.ts with everything it imports inside
+ * (happy-dom, which draws the figure's SVG, and d3), so it needs no dependency at run time.
+ */
+function cliBuild() {
+  return mergeConfig(base, {
+    publicDir: false,
+    ssr: { noExternal: true, target: 'node' },
+    build: {
+      ssr: 'src/cli/bin.ts',
+      outDir: 'dist/cli',
+      emptyOutDir: true,
+      target: 'node20',
+      sourcemap: false,
+      minify: true,
+      rolldownOptions: {
+        output: {
+          entryFileNames: 'knotshift.js',
+          banner: '#!/usr/bin/env node',
+          codeSplitting: false,
+        },
+      },
+    },
+  });
+}
+
 export default defineConfig(({ mode }) => {
+  if (mode === 'cli') return cliBuild();
   // First pass (KNOTSHIFT_CORE=list): list the core; second (the default): group it.
   const listing = process.env.KNOTSHIFT_CORE === 'list';
   const listed: { core: string[]; shared: string[] } | null =
@@ -93,9 +120,17 @@ export default defineConfig(({ mode }) => {
       formats: ['es' as const],
       fileName: (_format: string, name: string) => `spline/${name}.js`,
     },
+    // `require('knotshift/spline')`: the math alone as one CommonJS file.
+    'spline-cjs': {
+      entry: 'src/spline/math.ts',
+      formats: ['cjs' as const],
+      fileName: () => 'spline/index.cjs',
+    },
   }[mode];
   if (!lib)
-    throw new Error(`vite.lib.config.ts: --mode must be embed, frame or spline (got ${mode})`);
+    throw new Error(
+      `vite.lib.config.ts: --mode must be embed, frame, spline, spline-cjs or cli (got ${mode})`,
+    );
   return mergeConfig(base, {
     plugins: listing ? [listCore()] : [],
     publicDir: false,

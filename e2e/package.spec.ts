@@ -5,9 +5,16 @@ import { expect, test } from '@playwright/test';
 import * as src from '../src/spline/index.ts';
 
 // The built package (npm test builds dist/ before these run), used as a consumer would.
-const pkg = JSON.parse(readFileSync('package.json', 'utf8')) as {
-  exports: Record<string, { types: string; import: string }>;
+const raw = JSON.parse(readFileSync('package.json', 'utf8')) as {
+  exports: Record<string, { types: string; import?: string; default?: string }>;
   sideEffects: string[];
+};
+// The file a browser's bundler gets (`import`, or the root's `default`: the element).
+const pkg = {
+  ...raw,
+  exports: Object.fromEntries(
+    Object.entries(raw.exports).map(([k, e]) => [k, { ...e, import: (e.import ?? e.default)! }]),
+  ),
 };
 
 test('every package export resolves to a built file with its types', () => {

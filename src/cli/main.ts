@@ -54,11 +54,3 @@ export function run(argv: string[], out: (s: string) => void, err: (s: string) =
     throw e;
   }
 }
-
-if (import.meta.url === `file://${process.argv[1]}`) {
-  process.exitCode = run(
-    process.argv.slice(2),
-    (s) => process.stdout.write(s),
-    (s) => process.stderr.write(s),
-  );
-}
