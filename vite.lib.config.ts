@@ -6,6 +6,8 @@ import base from './vite.config.ts';
  * Library bundles, one per mode (`vite build -c vite.lib.config.ts --mode embed|frame|spline`):
  * - embed:  dist/knotshift-embed.js, the <knot-shift-demo> element, one ES module with d3 inside;
  * - frame:  dist/knotshift-frame.js, embed.html's classic script (the element plus postMessage);
+ * - testing: dist/testing/index.js, the Playwright helper (knotshift/testing);
+ * - spline-cjs: dist/spline/index.cjs; cli: dist/cli/knotshift.js (the package's bin);
  * - spline: dist/spline/index.js, the math alone (no d3, no DOM), and dist/spline/paper.js,
  *   the paper's printed tables and errata (sharing a chunk with the math), and
  *   dist/spline/catmull-rom.js, the Catmull–Rom comparison.
@@ -120,6 +122,12 @@ export default defineConfig(({ mode }) => {
       formats: ['es' as const],
       fileName: (_format: string, name: string) => `spline/${name}.js`,
     },
+    // knotshift/testing: the Playwright helper (it imports only types from @playwright/test).
+    testing: {
+      entry: 'src/testing/index.ts',
+      formats: ['es' as const],
+      fileName: () => 'testing/index.js',
+    },
     // `require('knotshift/spline')`: the math alone as one CommonJS file.
     'spline-cjs': {
       entry: 'src/spline/math.ts',
@@ -129,7 +137,7 @@ export default defineConfig(({ mode }) => {
   }[mode];
   if (!lib)
     throw new Error(
-      `vite.lib.config.ts: --mode must be embed, frame, spline, spline-cjs or cli (got ${mode})`,
+      `vite.lib.config.ts: --mode must be embed, frame, spline, spline-cjs, testing or cli (got ${mode})`,
     );
   return mergeConfig(base, {
     plugins: listing ? [listCore()] : [],

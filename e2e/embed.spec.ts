@@ -1,6 +1,7 @@
 import { expect, type Page, test } from '@playwright/test';
 import { PREVIEW_PORT } from '../playwright.config.ts';
 import { shiftMultipliers } from '../src/spline/index.ts';
+import { knotshift } from '../src/testing/index.ts';
 import { expectRel } from './helpers.ts';
 
 const BASE = `http://127.0.0.1:${PREVIEW_PORT}`;
@@ -31,11 +32,6 @@ async function openCourse(page: Page) {
     /^M/,
   );
   return problems;
-}
-
-async function knotOf(page: Page, host: string, k: number): Promise<[number, number]> {
-  const el = page.locator(host).getByTestId(`knot-${k}`);
-  return [Number(await el.getAttribute('data-x')), Number(await el.getAttribute('data-y'))];
 }
 
 test('the course page runs under default-src self: no CSP violation, no console error, no request off the origin', async ({
@@ -83,23 +79,17 @@ test('a host page themes the element with --ks-* on it or on an ancestor; defaul
 
 test('two elements on one page are independent: state, undo and focus', async ({ page }) => {
   await openCourse(page);
-  const ja0 = await knotOf(page, '#demo-ja', 6);
-  const box = (await page
-    .locator('#demo-en')
-    .getByTestId('knot-6')
-    .locator('.ks-knot-dot')
-    .boundingBox())!;
-  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
-  await page.mouse.down();
-  await page.mouse.move(box.x + 30, box.y - 30, { steps: 8 });
-  await page.mouse.up();
-  expect(await knotOf(page, '#demo-ja', 6)).toEqual(ja0);
-  await expect(page.locator('#demo-en').getByTestId('undo')).toBeEnabled();
-  await expect(page.locator('#demo-ja').getByTestId('undo')).toBeDisabled();
-  await page.locator('#demo-en').getByTestId('knot-6').focus();
+  const en = knotshift(page, '#demo-en');
+  const ja = knotshift(page, '#demo-ja');
+  const ja0 = await ja.knotAt(6);
+  await en.dragKnot(6, 3, 3, { steps: 8 });
+  expect(await ja.knotAt(6)).toEqual(ja0);
+  await expect(en.root.getByTestId('undo')).toBeEnabled();
+  await expect(ja.root.getByTestId('undo')).toBeDisabled();
+  await en.knot(6).focus();
   await page.keyboard.press('Control+z');
-  await expect(page.locator('#demo-en').getByTestId('undo')).toBeDisabled();
-  expect(await knotOf(page, '#demo-ja', 6)).toEqual(ja0);
+  await expect(en.root.getByTestId('undo')).toBeDisabled();
+  expect(await ja.knotAt(6)).toEqual(ja0);
 });
 
 test('knotshift-change fires with the new state and control points; attributes re-render; bad ones keep the state', async ({

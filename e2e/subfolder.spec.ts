@@ -1,4 +1,5 @@
 import { expect, type Page, test } from '@playwright/test';
+import { knotshift } from '../src/testing/index.ts';
 import { type StaticSite, serveStatic } from './staticServer.ts';
 
 // dist/ copied into a folder of a site (README's https://school.example/knotshift/, a GitHub Pages
@@ -73,7 +74,7 @@ test('index.html from a folder draws Fig. 2 with no 404, and Share and Copy link
   );
   await pasted.goto(`${site.origin}/course/pasted.html`);
   await expect(pasted.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
-  await expect(pasted.getByTestId('m-6')).toBeVisible();
+  await knotshift(pasted).waitForPart('table1'); // a lazy chunk, from the folder
   expect(pastedProblems).toEqual([]);
   // The built page has a Content-Security-Policy of its own (default-src 'self'), which nothing above broke.
   expect(await page.evaluate(() => (window as unknown as { csp?: string[] }).csp ?? [])).toEqual(
@@ -97,7 +98,7 @@ test('course.html and embed.html from a folder draw, with no 404', async ({ page
   );
   await page.goto(`${site.url}embed.html?preset=fig2&panels=figure,table1`);
   await expect(page.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
-  await expect(page.getByTestId('m-6')).toBeVisible();
+  await knotshift(page).waitForPart('table1');
   expect(problems).toEqual([]);
   expect(site.missing).toEqual([]);
 });

@@ -69,6 +69,8 @@ test('the tarball holds the element, its chunks, the math, their types, the CLI 
     'dist/spline/index.js',
     'dist/spline/index.cjs',
     'dist/cli/knotshift.js',
+    'dist/testing/index.js',
+    'dist/types/testing/index.d.ts',
     'dist/types/embed/index.d.ts',
     'dist/types/spline/math.d.ts',
   ])
@@ -100,6 +102,10 @@ test('in Node: the root imports with no DOM and defines nothing; spline imports 
       'commonjs',
     ).trim(),
   ).toBe(m6);
+  // The Playwright helper needs nothing at run time (its Playwright imports are types).
+  expect(
+    node("const t = await import('knotshift/testing'); console.log(typeof t.knotshift);").trim(),
+  ).toBe('function');
   // With a DOM (happy-dom, as a test runner gives one) the same import defines the element.
   const happy = join(ROOT, 'node_modules/happy-dom/lib/index.js');
   expect(

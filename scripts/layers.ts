@@ -13,6 +13,8 @@ export const LAYERS = ['spline', 'i18n', 'model', 'formats', 'view', 'parts', 'a
 const ALLOWED: Record<string, { layers: string[]; packages: string[] }> = {
   spline: { layers: [], packages: [] },
   cli: { layers: ['spline', 'i18n', 'model', 'formats', 'view'], packages: ['happy-dom'] },
+  // knotshift/testing drives the widget from outside: the pure layers' types, and Playwright's.
+  testing: { layers: ['spline', 'i18n', 'model', 'formats'], packages: ['@playwright/test'] },
 };
 // The DOM-free layers may not draw: no d3 module that touches the document, no DOM shim.
 const DOM_PACKAGES = [
@@ -37,8 +39,8 @@ export function check(src: string): string[] {
   const problems: string[] = [];
   for (const file of files(src)) {
     const layer = path.relative(src, file).split(path.sep)[0];
-    if (!LAYERS.includes(layer) && layer !== 'cli') continue;
-    const own = layer === 'cli' ? -1 : LAYERS.indexOf(layer);
+    if (!LAYERS.includes(layer) && !(layer in ALLOWED)) continue;
+    const own = LAYERS.indexOf(layer); // -1 for cli and testing, whose ALLOWED says all
     const allowed = ALLOWED[layer]?.layers ?? LAYERS.slice(0, own + 1);
     const info = ts.preProcessFile(readFileSync(file, 'utf8'), true, true);
     for (const { fileName: spec } of info.importedFiles) {

@@ -11,6 +11,7 @@ const BUILDS: Record<string, string> = {
   frame: 'knotshift-frame.js and embed.html (the iframe page)',
   spline: 'spline/ (the math, ES modules)',
   'spline-cjs': 'spline/index.cjs (the math, CommonJS)',
+  testing: 'testing/ (the Playwright helper)',
   cli: 'cli/knotshift.js (the command line)',
   site: 'index.html and assets/ (the teaching page)',
 };
