@@ -32,6 +32,9 @@ export default defineConfig({
   use: {
     baseURL: `http://127.0.0.1:${PORT}`,
     trace: 'off',
+    // The built teaching page registers a service worker (offline use, scripts/sw.ts); a test's
+    // page.route() does not see what a service worker fetches, so only e2e/offline.spec.ts allows one.
+    serviceWorkers: 'block',
     launchOptions: {
       executablePath: chromiumPath(),
       args: CHROMIUM_ARGS,

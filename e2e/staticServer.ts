@@ -23,7 +23,8 @@ export interface StaticSite {
   url: string;
   origin: string;
   missing: string[];
-  /** Pages of the test's own (path → HTML), served at any path, read at each request. */
+  /** Files of the test's own (path → text, typed by its extension, else HTML), served at any
+   * path before dist/'s, read at each request (a page on this origin, a changed file). */
   pages: Record<string, string>;
   close(): Promise<void>;
 }
@@ -43,7 +44,7 @@ export async function serveStatic(
     const path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
     const page = pages[path];
     if (page !== undefined) {
-      res.writeHead(200, { 'Content-Type': TYPES['.html'] });
+      res.writeHead(200, { 'Content-Type': TYPES[extname(path)] ?? TYPES['.html'], ...headers });
       res.end(page);
       return;
     }

@@ -12,3 +12,8 @@ declare module '*.css?inline' {
   const css: string;
   export default css;
 }
+
+/** Vite replaces `import.meta.env.PROD` when it builds: true in a build, false on the dev server. */
+interface ImportMeta {
+  readonly env: { readonly PROD: boolean };
+}

@@ -398,6 +398,9 @@ export const enPage = {
     `The figure kept in this browser has ${knots.toLocaleString('en')} knots, too many to open without asking.`,
   openAnyway: 'Open it anyway',
   startOver: 'Start over with Fig. 2',
+  /** A new build has been downloaded for offline use and waits for a reload (src/app/update.ts). */
+  updateReady: 'A new version of this page is ready.',
+  updateReload: 'Reload',
 };
 
 /** The shape of the teaching page's strings in every language. */

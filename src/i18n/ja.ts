@@ -456,4 +456,6 @@ export const jaPage: PageMessages = {
     `このブラウザに保存された図は節点が ${knots.toLocaleString('ja')} 個あり、確認せずに開くには多すぎます。`,
   openAnyway: 'それでも開く',
   startOver: '図2からやり直す',
+  updateReady: 'このページの新しい版があります。',
+  updateReload: '再読み込み',
 };
