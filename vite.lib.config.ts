@@ -6,6 +6,8 @@ import base from './vite.config.ts';
  * Library bundles, one per mode (`vite build -c vite.lib.config.ts --mode embed|frame|spline`):
  * - embed:  dist/knotshift-embed.js, the <knot-shift-demo> element, one ES module with d3 inside;
  * - frame:  dist/knotshift-frame.js, embed.html's classic script (the element plus postMessage);
+ * - testing: dist/testing/index.js, the Playwright helper (knotshift/testing);
+ * - spline-cjs: dist/spline/index.cjs; cli: dist/cli/knotshift.js (the package's bin);
  * - spline: dist/spline/index.js, the math alone (no d3, no DOM), and dist/spline/paper.js,
  *   the paper's printed tables and errata (sharing a chunk with the math), and
  *   dist/spline/catmull-rom.js, the Catmull–Rom comparison.
@@ -63,7 +65,34 @@ function listCore(): Plugin {
   };
 }
 
+/**
+ * The package's `knotshift` command for Node: src/cli/bin.ts with everything it imports inside
+ * (happy-dom, which draws the figure's SVG, and d3), so it needs no dependency at run time.
+ */
+function cliBuild() {
+  return mergeConfig(base, {
+    publicDir: false,
+    ssr: { noExternal: true, target: 'node' },
+    build: {
+      ssr: 'src/cli/bin.ts',
+      outDir: 'dist/cli',
+      emptyOutDir: true,
+      target: 'node20',
+      sourcemap: false,
+      minify: true,
+      rolldownOptions: {
+        output: {
+          entryFileNames: 'knotshift.js',
+          banner: '#!/usr/bin/env node',
+          codeSplitting: false,
+        },
+      },
+    },
+  });
+}
+
 export default defineConfig(({ mode }) => {
+  if (mode === 'cli') return cliBuild();
   // First pass (KNOTSHIFT_CORE=list): list the core; second (the default): group it.
   const listing = process.env.KNOTSHIFT_CORE === 'list';
   const listed: { core: string[]; shared: string[] } | null =
@@ -93,9 +122,23 @@ export default defineConfig(({ mode }) => {
       formats: ['es' as const],
       fileName: (_format: string, name: string) => `spline/${name}.js`,
     },
+    // knotshift/testing: the Playwright helper (it imports only types from @playwright/test).
+    testing: {
+      entry: 'src/testing/index.ts',
+      formats: ['es' as const],
+      fileName: () => 'testing/index.js',
+    },
+    // `require('knotshift/spline')`: the math alone as one CommonJS file.
+    'spline-cjs': {
+      entry: 'src/spline/math.ts',
+      formats: ['cjs' as const],
+      fileName: () => 'spline/index.cjs',
+    },
   }[mode];
   if (!lib)
-    throw new Error(`vite.lib.config.ts: --mode must be embed, frame or spline (got ${mode})`);
+    throw new Error(
+      `vite.lib.config.ts: --mode must be embed, frame, spline, spline-cjs, testing or cli (got ${mode})`,
+    );
   return mergeConfig(base, {
     plugins: listing ? [listCore()] : [],
     publicDir: false,
