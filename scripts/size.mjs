@@ -68,7 +68,10 @@ const budgets = [
     // toolbar's lock during a question, the fit's room and the press slop, the state file's scan
     // before parsing, the caption's check. The comparison's and edge markers' drawings and the
     // exercise sets left the core for it; the figure-only ceiling (64) is the one that holds.
-    kB: 98,
+    // 98.5 from issues 26 and 28 (+0.37 kB together): every attribute a property that reflects
+    // it, the exercise event and the teacher's set, lock and source attributes, all needed when
+    // the element is defined; the lock's parser and the set's reader are chunks of their own.
+    kB: 98.5,
   },
   { what: 'embed.html, every part inline', files: new Set(['dist/embed.html']), kB: 170 },
   { what: 'the math (./spline)', files: closure('dist/spline/index.js'), kB: 6.1 },
