@@ -386,15 +386,23 @@ export const TESTS: EngineTest[] = [
     },
   },
   {
-    name: "embed.html's own policy refuses inline script, eval and other origins in the sandboxed frame",
+    name: "embed.html's own policy refuses inline script, eval and other origins in the sandboxed frame, and so does the teaching page's",
     async run(d, base) {
       const other = base.replace('127.0.0.1', 'localhost');
-      // The probe can see each of them: the teaching page has no policy, so all four run there.
-      await openTeaching(d, base);
+      // The probe can see each of them: the SCORM launch page has no policy (an LMS serves it in
+      // a frame of its own), so all four run there.
+      await d.goto(`${base}/scorm/index.html`, 1280, 900);
       const open = await d.run<Probe>(probePolicy(other));
       check(
         open.inline && open.eval && open.function && open.otherOrigin,
         `the probe on a page without a policy: ${JSON.stringify(open)}`,
+      );
+      // The teaching page's own policy (issue 28: default-src 'self') refuses all four.
+      await openTeaching(d, base);
+      const teaching = await d.run<Probe>(probePolicy(other));
+      check(
+        !teaching.inline && !teaching.eval && !teaching.function && !teaching.otherOrigin,
+        `the teaching page let through: ${JSON.stringify(teaching)}`,
       );
       await openCourse(d, base, 1280);
       const framed = await d.run<Probe>(probePolicy(other), '#demo-frame');
