@@ -2,7 +2,7 @@ import { replaceUrl } from './address.ts';
 
 /**
  * A link longer than this (characters of the hash) is handed over to a short navigation: about
- * 4,000 knots at four decimals. Below it the cost below is under 0.1 ms a frame.
+ * 4,000 knots at four decimals. Below it, the cost described below is under 0.1 ms a frame.
  */
 export const HANDOVER_OVER = 64 * 1024;
 /** The query key of a handed-over link, and its session storage key's prefix. */
@@ -14,8 +14,8 @@ const KEY = 'knotshift:link:';
  * compositor, for as long as the document lives (a `history.replaceState` later does not change
  * it). With a 100,000-knot link (1.7 MB) that was 1.3 ms per task, three tasks a drag frame, and
  * the commit each frame waits for took 3.1 ms instead of 0.5 (a Chromium trace of 200 drag moves,
- * `TileManager::CreateRasterTask`; the same figure opened from a state file: 0.011 ms a task). So a page opened with such a link puts the hash in session storage
- * and navigates once to its own address without it (`?knotshift-link=id`); `takeLongLink` then
+ * `TileManager::CreateRasterTask`; the same figure opened from a state file: 0.011 ms a task).
+ * So a page opened with such a link puts the hash in session storage and navigates once to its own address without it (`?knotshift-link=id`); `takeLongLink` then
  * reads it back and writes the whole link into the address bar again, where the browser only
  * shows it. Returns true when it has navigated: the caller does nothing more.
  *
