@@ -15,9 +15,9 @@ const KEY = 'knotshift:link:';
  * it). With a 100,000-knot link (1.7 MB) that was 1.3 ms per task, three tasks a drag frame, and
  * the commit each frame waits for took 3.1 ms instead of 0.5 (a Chromium trace of 200 drag moves,
  * `TileManager::CreateRasterTask`; the same figure opened from a state file: 0.011 ms a task).
- * So a page opened with such a link puts the hash in session storage and navigates once to its own address without it (`?knotshift-link=id`); `takeLongLink` then
- * reads it back and writes the whole link into the address bar again, where the browser only
- * shows it. Returns true when it has navigated: the caller does nothing more.
+ * So a page opened with such a link puts the hash in session storage and navigates once to its
+ * own address without it (`?knotshift-link=id`); `takeLongLink` then reads it back and writes the
+ * whole link into the address bar again, where the browser only shows it. Returns true when it has navigated: the caller does nothing more.
  *
  * Without session storage (or when it is full) nothing is handed over: the link opens as it is.
  */
