@@ -17,7 +17,8 @@ const KEY = 'knotshift:link:';
  * `TileManager::CreateRasterTask`; the same figure opened from a state file: 0.011 ms a task).
  * So a page opened with such a link puts the hash in session storage and navigates once to its
  * own address without it (`?knotshift-link=id`); `takeLongLink` then reads it back and writes the
- * whole link into the address bar again, where the browser only shows it. Returns true when it has navigated: the caller does nothing more.
+ * whole link into the address bar again, where the browser only shows it. Returns true when it
+ * has navigated: the caller does nothing more.
  *
  * Without session storage (or when it is full) nothing is handed over: the link opens as it is.
  */
