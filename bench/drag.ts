@@ -14,6 +14,7 @@
 // slow frames. The empty page gives the floor of both.
 import { type Browser, chromium, type Page } from '@playwright/test';
 import { CHROMIUM_ARGS, chromiumPath } from '../playwright.config.ts';
+import { cdpMouse } from './input.ts';
 import { median, percentile } from './measure.ts';
 import { benchSite } from './site.ts';
 
@@ -70,38 +71,20 @@ async function instrument(page: Page): Promise<void> {
   });
 }
 
-/**
- * One drag of MOVES moves from (x, y), sent as the browser's own input (CDP
- * `Input.dispatchMouseEvent`) on every page alike. Not `page.mouse`: with a button held,
- * Playwright wraps each move in two script evaluations with a user gesture (its HTML
- * drag-and-drop interception, `setupDragListeners` / `__cleanupDrag`), work no person's drag
- * does; each is a user activation, which made the browser process copy the page's address: with
- * a 100,000-knot link there (1.7 MB) that cost 4.3 ms of the browser's CPU per evaluation, two a
- * move, on a 2-core machine where the page's own frames wait for that CPU.
- */
+/** One drag of MOVES moves from (x, y), sent as the browser's own input (cdpMouse) on every page alike. */
 async function drag(page: Page, x: number, y: number, budget = DRAG_BUDGET): Promise<Latencies> {
   await instrument(page);
-  const cdp = await page.context().newCDPSession(page);
-  const send = (type: 'mouseMoved' | 'mousePressed' | 'mouseReleased', px: number, py: number) =>
-    cdp.send('Input.dispatchMouseEvent', {
-      type,
-      x: px,
-      y: py,
-      button: 'left',
-      buttons: type === 'mouseReleased' ? 0 : 1,
-      clickCount: type === 'mouseMoved' ? 0 : 1,
-    });
-  await cdp.send('Input.dispatchMouseEvent', { type: 'mouseMoved', x, y, button: 'none' });
-  await send('mousePressed', x, y);
+  const mouse = await cdpMouse(page);
+  await mouse.down(x, y);
   // A budget, so a board taking seconds per frame (JSXGraph at 100,000) ends with fewer frames.
   const end = Date.now() + budget;
   let [px, py] = [x, y];
   for (let s = 1; s <= MOVES && Date.now() < end; s++) {
     [px, py] = [x + (s % 60) * 0.5, y - s * 0.3];
-    await send('mouseMoved', px, py);
+    await mouse.move(px, py);
   }
-  await send('mouseReleased', px, py);
-  await cdp.detach();
+  await mouse.up(px, py);
+  await mouse.detach();
   await page.waitForTimeout(100);
   return page.evaluate(() => {
     const l = (window as unknown as { latencies: Latencies }).latencies;

@@ -5,6 +5,7 @@
 import { chromium } from '@playwright/test';
 import { createServer } from 'vite';
 import { CHROMIUM_ARGS, chromiumPath } from '../playwright.config.ts';
+import { cdpMouse } from './input.ts';
 
 const arg = process.argv[2];
 const n = arg === undefined ? 1000 : Number(arg);
@@ -58,25 +59,15 @@ const metrics = async () =>
   Object.fromEntries(
     (await cdp.send('Performance.getMetrics')).metrics.map((m) => [m.name, m.value]),
   ) as Record<string, number>;
-// The moves as the browser's own input, as bench:drag sends them (not page.mouse, whose
-// drag-and-drop interception adds two script evaluations a move to what is profiled).
-const send = (type: 'mouseMoved' | 'mousePressed' | 'mouseReleased', px: number, py: number) =>
-  cdp.send('Input.dispatchMouseEvent', {
-    type,
-    x: px,
-    y: py,
-    button: 'left',
-    buttons: type === 'mouseReleased' ? 0 : 1,
-    clickCount: type === 'mouseMoved' ? 0 : 1,
-  });
-await cdp.send('Input.dispatchMouseEvent', { type: 'mouseMoved', x, y, button: 'none' });
-await send('mousePressed', x, y);
+// The moves as the browser's own input, as bench:drag sends them (input.ts).
+const mouse = await cdpMouse(page);
+await mouse.down(x, y);
 const before = await metrics();
 await cdp.send('Profiler.start');
-for (let s = 1; s <= MOVES; s++) await send('mouseMoved', x + (s % 60) * 0.5, y - s * 0.3);
+for (let s = 1; s <= MOVES; s++) await mouse.move(x + (s % 60) * 0.5, y - s * 0.3);
 const { profile } = (await cdp.send('Profiler.stop')) as { profile: Profile };
 const after = await metrics();
-await send('mouseReleased', x, y);
+await mouse.up(x, y);
 
 const d = (k: string) => ((after[k] ?? 0) - (before[k] ?? 0)) * 1000;
 const task = d('TaskDuration');

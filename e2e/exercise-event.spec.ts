@@ -1,6 +1,7 @@
 import { expect, type Locator, type Page, test } from '@playwright/test';
 import { PREVIEW_PORT } from '../playwright.config.ts';
 import { answerOne, type Scope } from './exerciseRun.ts';
+import { hostPage } from './helpers.ts';
 
 // Issue 26 §1: the element fires `knotshift-exercise` on every reveal and at the end of a set, and
 // embed.html posts it to its parent as `knotshift:exercise`. The oracle is the exercise part
@@ -22,16 +23,7 @@ interface Detail {
 }
 
 /** Serves a page of the built site's origin at `path` (a course page as a teacher writes it). */
-async function host(page: Page, path: string, body: string): Promise<void> {
-  await page.route(`${BASE}${path}`, (route) =>
-    route.fulfill({
-      status: 200,
-      contentType: 'text/html; charset=utf-8',
-      body: `<!doctype html><html lang="en"><head><meta charset="utf-8" /><title>host</title>
-<script type="module" src="/knotshift-embed.js"></script></head><body>${body}</body></html>`,
-    }),
-  );
-}
+const host = (page: Page, path: string, body: string) => hostPage(page, `${BASE}${path}`, body);
 
 const hook = (scope: Scope, id: string): Locator => scope.getByTestId(id);
 

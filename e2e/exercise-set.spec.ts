@@ -2,6 +2,7 @@ import { expect, type FrameLocator, type Locator, type Page, test } from '@playw
 import { PREVIEW_PORT } from '../playwright.config.ts';
 import { encodeSetLink } from '../src/formats/exerciseSet.ts';
 import type { ExerciseSetFile } from '../src/model/exercises.ts';
+import { hostPage } from './helpers.ts';
 
 // Issue 26 §4: a teacher's exercise set (JSON) of three questions of three kinds on a figure of
 // their own runs in the element (exercise-set, exercise-src), in embed.html and on the page (the
@@ -32,21 +33,17 @@ const SET: ExerciseSetFile = {
 };
 const attr = (text: string) => text.replace(/&/g, '&amp;').replace(/'/g, '&#39;');
 
-async function host(page: Page, path: string, body: string): Promise<void> {
-  await page.route(`${BASE}${path}`, (route) =>
-    route.fulfill({
-      status: 200,
-      contentType: 'text/html; charset=utf-8',
-      body: `<!doctype html><html lang="en"><head><meta charset="utf-8" /><title>host</title>
-<script type="module" src="/knotshift-embed.js"></script></head><body>${body}
+const host = (page: Page, path: string, body: string) =>
+  hostPage(
+    page,
+    `${BASE}${path}`,
+    `${body}
 <script>
   window.events = [];
   addEventListener('knotshift-exercise', (e) => events.push(e.detail));
   addEventListener('message', (e) => e.data?.type === 'knotshift:exercise' && events.push(e.data));
-</script></body></html>`,
-    }),
+</script>`,
   );
-}
 
 type Scope = Page | FrameLocator | Locator;
 const events = (page: Page) =>

@@ -106,3 +106,18 @@ export async function idle(page: Page): Promise<void> {
     () => new Promise((r) => requestIdleCallback(() => r(null), { timeout: 5000 })),
   );
 }
+
+/**
+ * Serves a page at `url` (on the built site's origin: a course page as a teacher writes it) that
+ * loads the element and holds `body`.
+ */
+export async function hostPage(page: Page, url: string, body: string): Promise<void> {
+  await page.route(url, (route) =>
+    route.fulfill({
+      status: 200,
+      contentType: 'text/html; charset=utf-8',
+      body: `<!doctype html><html lang="en"><head><meta charset="utf-8" /><title>host</title>
+<script type="module" src="/knotshift-embed.js"></script></head><body>${body}</body></html>`,
+    }),
+  );
+}

@@ -1,5 +1,6 @@
 import { expect, type Locator, type Page, test } from '@playwright/test';
 import { PREVIEW_PORT } from '../playwright.config.ts';
+import { hostPage } from './helpers.ts';
 
 // Issue 26 §6: `lock` (attribute) / `lock=` (the page's and embed.html's link) hides the toolbar
 // controls of the named choices, so a lesson shows only the choice it is about.
@@ -29,16 +30,7 @@ async function expectLocked(scope: Page | Locator, locked: string[]): Promise<vo
     await expect(scope.getByTestId(id)).toBeVisible();
 }
 
-async function host(page: Page, path: string, body: string): Promise<void> {
-  await page.route(`${BASE}${path}`, (route) =>
-    route.fulfill({
-      status: 200,
-      contentType: 'text/html; charset=utf-8',
-      body: `<!doctype html><html lang="en"><head><meta charset="utf-8" /><title>host</title>
-<script type="module" src="/knotshift-embed.js"></script></head><body>${body}</body></html>`,
-    }),
-  );
-}
+const host = (page: Page, path: string, body: string) => hostPage(page, `${BASE}${path}`, body);
 
 test('the element’s lock hides exactly the named choices’ controls; a new lock follows; a bad one is said', async ({
   page,
