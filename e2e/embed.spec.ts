@@ -213,6 +213,42 @@ test('the iframe reports its height and answers knotshift:set', async ({ page })
   await expect(frame.locator('g.ks-knot')).toHaveCount(4);
 });
 
+test('a drag holds the widget’s height: at the course page’s end the frame does not jump under the pointer', async ({
+  page,
+}) => {
+  // The line under the figure said “Moving knot 6…” in one line where the move's sentence had
+  // taken three: the frame reported a height 20 px less on press, and a page scrolled to its end
+  // scrolled up 20 px under the pointer (CI met it: the knot landed 4.3 model units off).
+  await openCourse(page);
+  const heights: number[] = [];
+  await page.exposeFunction('frameHeight', (h: number) => heights.push(h));
+  await page.evaluate(() => {
+    const f = document.getElementById('demo-frame')!;
+    new ResizeObserver(() =>
+      (window as unknown as { frameHeight(h: number): void }).frameHeight(f.offsetHeight),
+    ).observe(f);
+    window.scrollTo(0, document.documentElement.scrollHeight);
+  });
+  const frame = page.frame({ url: /\/embed\.html\?/ })!;
+  const dot = frame.getByTestId('knot-6').locator('.ks-knot-dot');
+  await dot.scrollIntoViewIfNeeded();
+  await expect.poll(() => heights.length).toBeGreaterThan(0);
+  const scrollY = await page.evaluate(() => window.scrollY);
+  const before = heights.length;
+  const b = (await dot.boundingBox())!;
+  const [x, y] = [Math.round(b.x + b.width / 2), Math.round(b.y + b.height / 2)];
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x + 20, y - 20, { steps: 8 });
+  const during = (await dot.boundingBox())!;
+  expect(heights.slice(before), 'the frame’s height during the drag').toEqual([]);
+  expect(await page.evaluate(() => window.scrollY)).toBe(scrollY);
+  // The dot is under the pointer still (it moved 20 px each way, to within the rounding).
+  expect(Math.abs(during.x + during.width / 2 - (x + 20))).toBeLessThan(1.5);
+  expect(Math.abs(during.y + during.height / 2 - (y - 20))).toBeLessThan(1.5);
+  await page.mouse.up();
+});
+
 test('under default-src self, Save PNG names the CSP as the reason; a normal page gives no sandbox remark', async ({
   page,
 }) => {

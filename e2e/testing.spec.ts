@@ -4,7 +4,7 @@ import { expect, test } from '@playwright/test';
 import { PREVIEW_PORT } from '../playwright.config.ts';
 import { shiftMultipliers } from '../src/spline/index.ts';
 import type * as Testing from '../src/testing/index.ts';
-import { expectRel } from './helpers.ts';
+import { expectRel, hostPage } from './helpers.ts';
 
 // knotshift/testing (issue 28, item 9) as a tester gets it: the built dist/testing/index.js (npm
 // test builds dist/ first), on the teaching page, an element of the course page and embed.html in
@@ -19,8 +19,11 @@ test.beforeAll(async () => {
   )) as typeof Testing);
 });
 
-/** The figure's model units per CSS pixel are about 0.1 here: a drag lands within a pixel. */
-const TOL = 0.15;
+/**
+ * dragKnot rounds a move to whole pixels: within half a pixel on each axis. The figures here draw
+ * 4.5 (the frame's) to about 10 CSS pixels per model unit.
+ */
+const TOL = 0.5 / 4.5 + 1e-9;
 
 test('on the teaching page: dragKnot moves knot k by (dx, dy) model units; rows and parts', async ({
   page,
@@ -76,4 +79,34 @@ test('on an element and in a frame: the state, the knot and every control point 
   const f1 = await framed.state();
   expect(Math.abs(f1.d[0] - f0.d[0] - 1)).toBeLessThan(TOL);
   expect(Math.abs(f1.d[1] - f0.d[1] - 1)).toBeLessThan(TOL);
+});
+
+test('dragKnot waits for a page still laying out: content growing above the widget does not bend the drag', async ({
+  page,
+}) => {
+  // A course page whose banner grows for 1.5 s, as a lazy part of a widget above this one does
+  // (CI met it on course.html: the frame's dy came out 4.3 model units short).
+  await hostPage(
+    page,
+    `${BASE}/shifting.html`,
+    `<div id="banner" style="height:0"></div>
+<knot-shift-demo preset="fig2" panels="figure,table1"></knot-shift-demo>`,
+  );
+  await page.goto(`${BASE}/shifting.html`);
+  const w = knotshift(page);
+  await w.waitForPart('table1');
+  const s0 = await w.state();
+  await page.evaluate(() => {
+    const banner = document.getElementById('banner')!;
+    let h = 0;
+    const grow = setInterval(() => {
+      h += 2;
+      banner.style.height = `${h}px`;
+      if (h >= 60) clearInterval(grow);
+    }, 50);
+  });
+  await w.dragKnot(6, 2, -2);
+  const s1 = await w.state();
+  expect(Math.abs(s1.d[0] - s0.d[0] - 2)).toBeLessThan(TOL);
+  expect(Math.abs(s1.d[1] - s0.d[1] + 2)).toBeLessThan(TOL);
 });

@@ -105,6 +105,7 @@ export function mountApp(
     checkMath();
     const m = controller.model;
     const k = controller.shifting;
+    if (k === null) L.live.style.minHeight = '';
     L.live.textContent =
       k === null
         ? describeMove(m, D.announce)

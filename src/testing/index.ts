@@ -39,7 +39,11 @@ export interface KnotShift {
   knot(k: number): Locator;
   /** Knot k's position in model units (its `data-x`, `data-y`). */
   knotAt(k: number): Promise<Pt>;
-  /** Drags knot k by (dx, dy) model units with the mouse, in `steps` moves, and releases it. */
+  /**
+   * Drags knot k by (dx, dy) model units with the mouse, in `steps` moves, and releases it. The
+   * move is rounded to whole CSS pixels, as a mouse moves (Chromium's mouse events carry whole
+   * pixels): the knot lands within half a pixel of (dx, dy) on each axis.
+   */
   dragKnot(k: number, dx: number, dy: number, options?: { steps?: number }): Promise<void>;
   /** Every control point Q_0…Q_n before or after the move, in model units (read after a release). */
   controlPoints(which?: 'before' | 'after'): Promise<Pt[]>;
@@ -86,6 +90,17 @@ export function knotshift(where: Page | Frame | Locator, selector?: string): Kno
     return Math.hypot(b[0] - a[0], b[1] - a[1]) / best.d;
   };
   const dot = (el: Locator) => el.locator('.ks-knot-dot');
+  /** The centre of `el` once two reads 100 ms apart agree to a tenth of a pixel (3 s at most). */
+  const settled = async (el: Locator): Promise<Pt> => {
+    let at = await centre(el);
+    for (let t = 0; t < 30; t++) {
+      await page.waitForTimeout(100);
+      const next = await centre(el);
+      if (Math.hypot(next[0] - at[0], next[1] - at[1]) < 0.1) return next;
+      at = next;
+    }
+    throw new Error('knotshift: the knot kept moving on screen for 3 s; cannot start a drag');
+  };
 
   return {
     root,
@@ -99,12 +114,20 @@ export function knotshift(where: Page | Frame | Locator, selector?: string): Kno
       // frames, which Playwright's scroll waits on.
       if ('frameElement' in where) await (await where.frameElement()).scrollIntoViewIfNeeded();
       await dot(knot(k)).scrollIntoViewIfNeeded();
+      // A page still laying out moves the knot under a drag that has begun: a part scrolled into
+      // the viewport is laid out for the first time at the next frames (content-visibility), and
+      // a lazy part of a widget above grows. Start once two frames have passed and the knot has
+      // stayed put.
+      await page.evaluate(
+        () => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))),
+      );
+      const [x, y] = await settled(dot(knot(k)));
       const s = await scale(k);
-      const [x, y] = await centre(dot(knot(k)));
       await page.mouse.move(x, y);
       await page.mouse.down();
       // Model y is up, screen y down.
-      await page.mouse.move(x + dx * s, y - dy * s, { steps: options.steps ?? 12 });
+      const [px, py] = [Math.round(dx * s), Math.round(-dy * s)];
+      await page.mouse.move(x + px, y + py, { steps: options.steps ?? 12 });
       await page.mouse.up();
     },
     async controlPoints(which = 'after') {

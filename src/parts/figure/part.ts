@@ -23,7 +23,11 @@ export const createFigurePart: PartFactory = (host, slots) => {
       shiftStart: (k) => {
         host.alert('');
         c.beginShift(k);
-        // The numbers come on release (render); until then the words say what is going on.
+        // The numbers come on release (render); until then the words say what is going on, in
+        // the height the numbers had: a shorter line would pull the page up under the pointer
+        // (everything below the figure, and the figure itself when the page is scrolled to its
+        // end). Render lets go of the height when the move ends.
+        L.live.style.minHeight = `${L.live.getBoundingClientRect().height}px`;
         L.live.textContent = live(k);
       },
       // The figure reports only the shifting knot's moves (it asks `shifting` first).
