@@ -205,11 +205,11 @@ describe('the link form', () => {
   });
 });
 
-describe('the README', () => {
+describe('docs/exercises.md', () => {
   it('shows a set the reader accepts, with no warning', async () => {
     const { readFileSync } = await import('node:fs');
-    const readme = readFileSync(new URL('../../README.md', import.meta.url), 'utf8');
-    const from = readme.indexOf('#### Exercise sets written by a teacher');
+    const readme = readFileSync(new URL('../../docs/exercises.md', import.meta.url), 'utf8');
+    const from = readme.indexOf('### Exercise sets written by a teacher');
     const block = /```json\n([\s\S]*?)```/.exec(readme.slice(from))![1]!;
     const r = readExerciseSet(block, S);
     if (!r.ok) throw new Error(r.error);

@@ -102,7 +102,7 @@ describe('control mode’s words under every end (issue 25 §16, §18)', () => {
       }
   });
 
-  it('says what Q₀ did and how many segments changed, as the README’s table has it', () => {
+  it('says what Q₀ did and how many segments changed, as docs/page.md’s table has it', () => {
     // The oracle: the end rows (Q₀ = Q₁; 2Q₁ − Q₂; 4Q₁ − 6Q₂ + 4Q₃ − Q₄) and the segments i = 1 … 10
     // that hold a control point that moved (segment i uses Q_{i−1} … Q_{i+2}).
     const rows: Record<string, number[]> = {
@@ -110,7 +110,7 @@ describe('control mode’s words under every end (issue 25 §16, §18)', () => {
       natural: [2, -1],
       'not-a-knot': [4, -6, 4, -1],
     };
-    const readme = readFileSync(path.resolve(import.meta.dirname, '../../README.md'), 'utf8');
+    const readme = readFileSync(path.resolve(import.meta.dirname, '../../docs/page.md'), 'utf8');
     for (const end of ['paper', 'natural', 'not-a-knot'] as const)
       for (let k = 1; k <= 6; k++) {
         const q0 = rows[end][k - 1] ?? 0;
@@ -136,12 +136,12 @@ describe('control mode’s words under every end (issue 25 §16, §18)', () => {
     expect(readme).toContain('2 for Q₁, −1 for Q₂');
   });
 
-  it('the sentence the README and the code’s comment quote is what Fig. 2 says', () => {
+  it('the sentence docs/page.md and the code’s comment quote is what Fig. 2 says', () => {
     const text = describeMove(buildModel(fig2(4, [0, 6])));
     const quote =
       'Moving Q₄ changed 4 of 10 segments; moving knot P₄ as far as it just moved changes all 10, the third one away by 3.9 %.';
     expect(text).toContain(quote);
-    const readme = readFileSync(path.resolve(import.meta.dirname, '../../README.md'), 'utf8');
+    const readme = readFileSync(path.resolve(import.meta.dirname, '../../docs/page.md'), 'utf8');
     expect(readme.replace(/\s+/g, ' ')).toContain(quote);
     const source = readFileSync(
       path.resolve(import.meta.dirname, '../../src/model/announceControl.ts'),

@@ -30,7 +30,10 @@ describe('design tokens (tokens.css)', () => {
   it('declares each token once, as a private copy of the same name with its default', () => {
     const rules = parseRules(tokensCss);
     expect(rules.length).toBe(1);
-    const names = rules[0]!.declarations.map(([p, v]) => [p, /^var\((--ks-[\w-]+),/.exec(v)?.[1]]);
+    const names = rules[0]!.declarations.map(([p, v]) => [
+      p,
+      /^var\(\s*(--ks-[\w-]+),/.exec(v)?.[1],
+    ]);
     for (const [p, ks] of names) expect(ks, p).toBe(`--ks-${p!.slice(3)}`);
     expect(new Set(names.map((n) => n[1])).size).toBe(names.length);
     expect(tokens.size).toBeGreaterThanOrEqual(16);
@@ -60,8 +63,8 @@ describe('design tokens (tokens.css)', () => {
     }
   });
 
-  it('has every variable the README tells a host page to theme', () => {
-    const readme = read('README.md');
+  it('has every variable docs/theme.md tells a host page to theme', () => {
+    const readme = read('docs/theme.md');
     const documented = [...readme.matchAll(/`(--ks-[\w-]+)`/g)].map((m) => m[1]!);
     expect(documented.length).toBeGreaterThan(0);
     for (const d of documented) expect(tokens.has(d), d).toBe(true);
