@@ -130,6 +130,58 @@ test('touch: tapping the step list and Next works on a phone', async ({ browser 
   await context.close();
 });
 
+test('on a phone: what is wider than the screen scrolls in a box that shows it; “…” for the rows left out; 10⁻³, not e−3', async ({
+  browser,
+}) => {
+  const context = await browser.newContext({
+    hasTouch: true,
+    isMobile: true,
+    viewport: { width: 390, height: 844 },
+  });
+  const page = await context.newPage();
+  // A 40-knot open curve: its pivot table leaves rows out.
+  const knots = Array.from({ length: 40 }, (_, i) => `${i * 10},${i % 2 ? 10 : 0}`).join(';');
+  await page.goto(`/#curve=open&knots=${knots}&k=6&d=0,5&step=2`);
+  await expect(page.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
+  await expect(page.getByTestId('why')).toBeVisible();
+  await expect(shown(page)).toHaveAttribute('data-testid', 'why-step-2');
+  const report = await page.evaluate(() => {
+    const why = document.querySelector('[data-testid="why"]')!;
+    const out = { unclipped: [] as string[], wide: [] as string[], bare: [] as string[] };
+    for (const e of why.querySelectorAll('*')) {
+      const r = e.getBoundingClientRect();
+      if (r.width === 0 || r.right <= window.innerWidth + 0.5) continue;
+      let a = e.parentElement;
+      while (a && a !== why && getComputedStyle(a).overflowX === 'visible') a = a.parentElement;
+      if (!a || a === why) out.unclipped.push(`${e.tagName}.${e.getAttribute('class')}`);
+    }
+    for (const e of why.querySelectorAll<HTMLElement>('*')) {
+      const s = getComputedStyle(e);
+      if (s.overflowX !== 'auto' || e.scrollWidth <= e.clientWidth + 1) continue;
+      out.wide.push(e.className);
+      // The scroll shadows: covers that scroll with the content over shadows that stay.
+      if (!/local/.test(s.backgroundAttachment) || !/scroll/.test(s.backgroundAttachment))
+        out.bare.push(e.className);
+    }
+    return out;
+  });
+  expect(report.unclipped, 'nothing runs off the screen unclipped').toEqual([]);
+  expect(report.wide.length, 'a phone has boxes that scroll').toBeGreaterThan(0);
+  expect(report.bare, 'each shows that it scrolls').toEqual([]);
+  // The pivots: rows 1–8, a row of “…”, the last row.
+  const pivots = page.locator('table:has([data-testid="why-pivot-1"])');
+  const heads = await pivots.locator('tbody th').allTextContents();
+  const last = Number(heads.at(-1));
+  expect(last).toBeGreaterThan(30);
+  expect(heads).toEqual(['1', '2', '3', '4', '5', '6', '7', '8', '…', String(last)]);
+  await expect(pivots.getByTestId(`why-pivot-${last}`)).toHaveCount(1);
+  await expect(pivots.locator('tbody tr').nth(8).locator('td')).toHaveText(['…', '…', '…']);
+  const text = (await page.getByTestId('why-step-2').textContent()) ?? '';
+  expect(text).toMatch(/\d × 10⁻[¹²³⁴⁵⁶⁷⁸⁹][⁰¹²³⁴⁵⁶⁷⁸⁹]*/);
+  expect(text).not.toMatch(/\de[−+-]?\d/);
+  await context.close();
+});
+
 for (const step of [1, 2, 3, 4]) {
   test(`step ${step} has no serious or critical accessibility violation`, async ({ page }) => {
     await open(page, `&step=${step}`);

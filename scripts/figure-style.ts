@@ -103,9 +103,10 @@ export function tokenDefaults(tokensCss: string): Map<string, string> {
   const out = new Map<string, string>();
   for (const rule of parseRules(tokensCss))
     for (const [prop, value] of rule.declarations) {
-      const m = /^var\((--ks-[\w-]+),\s*([\s\S]+)\)$/.exec(value);
+      // A long default is wrapped over lines (the formatter does so): one space between items.
+      const m = /^var\(\s*(--ks-[\w-]+),\s*([\s\S]+?)\s*\)$/.exec(value);
       if (!prop.startsWith('--_') || !m) throw new Error(`tokens.css: ${prop}: ${value}`);
-      out.set(m[1]!, m[2]!.trim());
+      out.set(m[1]!, m[2]!.replace(/\s+/g, ' '));
     }
   return out;
 }
@@ -139,7 +140,8 @@ const INHERITED = [
 const PROPS = [...INHERITED, 'opacity', 'display'];
 
 /** `font: [style] [weight] size[/line-height] family` as longhands (the shorthand resets them). */
-function expandFont(value: string): [string, string][] {
+function expandFont(font: string): [string, string][] {
+  const value = font.replace(/\s+/g, ' ').trim();
   const m =
     /^((?:(?:normal|italic|oblique|bold|bolder|lighter|\d{3})\s+)*)([\d.]+[a-z%]*)(?:\s*\/\s*[\d.]+[a-z%]*)?\s+(.+)$/.exec(
       value,

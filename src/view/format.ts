@@ -55,15 +55,39 @@ export function scientific(v: number, decimals: number, o: ScientificOptions = {
   return o.plus === false ? s.replace('e+', 'e') : s;
 }
 
-/** A small value's size, 3 significant figures, no exponent "+", and 0 as "0": 1.28e−3, 2.54e2. */
+const SUPERSCRIPT = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+
+/**
+ * Scientific notation as it is printed, for a reader: `timesTen(0.00128, 2)` is "1.28 × 10⁻³",
+ * `timesTen(254, 2)` "2.54 × 10²", and an exponent 0 is left out ("3.14"). Exports and CSV keep
+ * `scientific`'s plain form, which programs read.
+ */
+export function timesTen(v: number, decimals: number, trim = false): string {
+  const [mantissa, exponent] = scientific(v, decimals, { trim, plus: false }).split('e') as [
+    string,
+    string,
+  ];
+  if (exponent === '0') return mantissa;
+  const sup = exponent.replace(MINUS, '⁻').replace(/\d/g, (d) => SUPERSCRIPT[Number(d)]!);
+  return `${mantissa} × 10${sup}`;
+}
+
+/** A small value's size, 3 significant figures, and 0 as "0": 1.28 × 10⁻³, 2.54 × 10². */
 export function sci(v: number): string {
-  return v === 0 ? '0' : scientific(v, 2, { plus: false });
+  return v === 0 ? '0' : timesTen(v, 2);
 }
 
 /** A value as a person reads it: `digits` significant digits, exponent form below 10⁻³. */
 export function readable(v: number, digits = 3): string {
   return Math.abs(v) < 1e-3 && v !== 0
     ? scientific(v, digits - 1, { trim: true })
+    : significant(v, digits, true);
+}
+
+/** `readable` as printed for a reader: 3 significant digits, × 10ⁿ below 10⁻³ (1.2 × 10⁻⁵). */
+export function printed(v: number, digits = 3): string {
+  return Math.abs(v) < 1e-3 && v !== 0
+    ? timesTen(v, digits - 1, true)
     : significant(v, digits, true);
 }
 

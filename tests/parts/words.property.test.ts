@@ -69,14 +69,32 @@ function stateOf(c: Case, k: number | null, seed = 25): AppState {
   return { curve: c.curve, knots, k, d: k === null ? [0, 0] : [3, 4], end: c.end };
 }
 
+const SUP = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+/** "1.28 × 10⁻³" (the why section's printed form) as "1.28e−3". */
+const plainExp = (text: string) =>
+  text.replace(
+    / × 10(⁻?)([⁰¹²³⁴⁵⁶⁷⁸⁹]+)/,
+    (_, minus: string, digits: string) =>
+      `e${minus ? '−' : ''}${[...digits].map((c) => SUP.indexOf(c)).join('')}`,
+  );
+/** "3.44e-4" (toExponential) as the why section prints it: "3.44 × 10⁻⁴". */
+const printedExp = (text: string) =>
+  text
+    .replace(
+      /e([-+]?)(\d+)$/,
+      (_, sign: string, digits: string) =>
+        ` × 10${sign === '-' ? '⁻' : ''}${[...digits].map((d) => SUP[Number(d)]).join('')}`,
+    )
+    .replace('-', '−');
+
 /** A shown number back to a value, and half a unit in its last digit (U+2212, "1.2e−3"). */
 function shown(text: string): { v: number; half: number } {
-  const t = text.replace(/\u2212/g, '-');
+  const t = plainExp(text).replace(/\u2212/g, '-');
   const [mant, exp] = t.split('e');
   const decimals = mant!.includes('.') ? mant!.split('.')[1]!.length : 0;
   return { v: Number(t), half: 0.5 * 10 ** (-decimals + (exp ? Number(exp) : 0)) };
 }
-const NUM = '(−?[0-9]+(?:\\.[0-9]+)?(?:e−?[0-9]+)?)';
+const NUM = '(−?[0-9]+(?:\\.[0-9]+)?(?:e−?[0-9]+| × 10⁻?[⁰¹²³⁴⁵⁶⁷⁸⁹]+)?)';
 /** Does the text `s` show the value `v`, to the digits it shows? */
 function shows(s: string, v: number, where: string): void {
   const { v: read, half } = shown(s);
@@ -325,10 +343,12 @@ describe('the teaching parts’ words, for every curve with n ≤ 40 (sampled), 
           // Step 2: the distance and the relative error of b₃/b₄ against 2 − √3, each named.
           const fold = hook('why-fold')!.textContent!;
           const dist = Math.abs(19 / 71 - (2 - S3));
-          expect(fold, where).toContain(dist.toExponential(2).replace('-', '−'));
-          expect(fold, where).toContain((dist / (2 - S3)).toExponential(2).replace('-', '−'));
+          expect(fold, where).toContain(printedExp(dist.toExponential(2)));
+          expect(fold, where).toContain(printedExp((dist / (2 - S3)).toExponential(2)));
           if (lang === 'en') {
-            expect(fold).toMatch(/within 3\.44e−4 of 2 − √3 \(a relative error of 1\.28e−3\)/);
+            expect(fold).toMatch(
+              /within 3\.44 × 10⁻⁴ of 2 − √3 \(a relative error of 1\.28 × 10⁻³\)/,
+            );
             expect(hook('why-step-1')!.textContent).toContain('0.268 times');
           }
           // Step 4, an open curve: the kind by the rule restated — exact in the middle, none

@@ -9,6 +9,7 @@ import {
   scientific,
   short,
   significant,
+  timesTen,
 } from '../../src/view/format.ts';
 
 describe('the view’s numbers', () => {
@@ -40,11 +41,26 @@ describe('the view’s numbers', () => {
     expect(fixedOrNone(-0.26794919, 4)).toBe('−0.2679');
   });
 
-  it('sci: three significant figures, e without +, true minus', () => {
-    expect(sci(0.00128)).toBe('1.28e−3');
-    expect(sci(-6.61e-6)).toBe('−6.61e−6');
-    expect(sci(254)).toBe('2.54e2');
+  it('sci: three significant figures, as printed: × 10 and a superscript exponent, true minus', () => {
+    expect(sci(0.00128)).toBe('1.28 × 10⁻³');
+    expect(sci(-6.61e-6)).toBe('−6.61 × 10⁻⁶');
+    expect(sci(254)).toBe('2.54 × 10²');
+    expect(sci(1.5e-12)).toBe('1.50 × 10⁻¹²');
+    expect(sci(Math.PI)).toBe('3.14');
     expect(sci(0)).toBe('0');
+  });
+
+  it('timesTen reads back as the number scientific writes (every exponent, both signs)', () => {
+    const SUP = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+    for (let e = -30; e <= 30; e++)
+      for (const v of [1.234 * 10 ** e, -9.876 * 10 ** e]) {
+        const m = /^(−?[\d.]+)(?: × 10(⁻?)([⁰¹²³⁴⁵⁶⁷⁸⁹]+))?$/.exec(timesTen(v, 3))!;
+        expect(m, timesTen(v, 3)).not.toBeNull();
+        const exp = m[3] ? Number([...m[3]].map((c) => SUP.indexOf(c)).join('')) : 0;
+        const back = Number(m[1]!.replace('−', '-')) * 10 ** ((m[2] ? -1 : 1) * exp);
+        const plain = Number(scientific(v, 3).replaceAll('−', '-'));
+        expect(Math.abs(back / plain - 1), timesTen(v, 3)).toBeLessThan(1e-12);
+      }
   });
 
   it('scientific: d3-format’s e+ unless told, trailing zeros on request', () => {

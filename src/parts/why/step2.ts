@@ -1,7 +1,7 @@
 import { WHY_MATRIX_MAX_N } from '../../model/why.ts';
 import { R, SQRT3 } from '../../spline/constants.ts';
 import { fixed, sci } from '../../view/format.ts';
-import type { WhyKit, WhyStep } from './kit.ts';
+import type { WhyCell, WhyKit, WhyStep } from './kit.ts';
 import type { WhyMatrix } from './matrix.ts';
 
 /** Step 2, the finite curve: the pivots a′ᵢᵢ, the bᵢ footnote, and the elimination on the matrix. */
@@ -68,17 +68,15 @@ export function buildStep2(kit: WhyKit, sec: HTMLElement, matrix: WhyMatrix): Wh
       // The pivots: the first rows and the last (a long curve's middle rows are all 2 + √3).
       const size = e.pivots.length;
       const shown = size <= 10 ? e.pivots.map((_, j) => j) : [0, 1, 2, 3, 4, 5, 6, 7, size - 1];
-      kit.table(
-        box,
-        s.pivotsCaption,
-        ['i', s.pivotCol, s.paperCol, s.relError],
-        shown.map((j) => [
-          String(j + 1),
-          [fixed(e.pivots[j]!, 6), `why-pivot-${j + 1}`, e.pivots[j]!],
-          fixed(e.approx[j]!, 6),
-          sci(Math.abs(e.approx[j]! / e.pivots[j]! - 1)),
-        ]),
-      );
+      const rows = shown.map((j): WhyCell[] => [
+        String(j + 1),
+        [fixed(e.pivots[j]!, 6), `why-pivot-${j + 1}`, e.pivots[j]!],
+        fixed(e.approx[j]!, 6),
+        sci(Math.abs(e.approx[j]! / e.pivots[j]! - 1)),
+      ]);
+      // The rows left out, said by a row of their own: "…" in every column.
+      if (shown.length < size) rows.splice(shown.length - 1, 0, ['…', '…', '…', '…']);
+      kit.table(box, s.pivotsCaption, ['i', s.pivotCol, s.paperCol, s.relError], rows);
       kit.add(box, 'p', undefined, s.s2Rhs);
       kit.formula(
         box,

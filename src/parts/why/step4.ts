@@ -1,5 +1,5 @@
 import type { SymmetryKind } from '../../i18n/teach/en.ts';
-import { fixed, readable, sci, short } from '../../view/format.ts';
+import { fixed, printed, sci, short } from '../../view/format.ts';
 import type { WhyCell, WhyKit, WhyStep } from './kit.ts';
 
 /** Step 4, the closed curve: the circulant matrix, Rᵢ, m_k and the symmetry m_{k+j} = m_{k−j}. */
@@ -98,7 +98,7 @@ export function buildStep4(kit: WhyKit, sec: HTMLElement, onFig3: () => void): W
       const gap = w.openSymmetry!;
       const kind: SymmetryKind =
         2 * w.k === w.n ? 'middle' : gap.reach === 0 ? 'none' : gap.nearly ? 'nearly' : 'lopsided';
-      const p = kit.add(box, 'p', undefined, s.s4Open(w.n, w.k, kind, readable(gap.asymPct, 2)));
+      const p = kit.add(box, 'p', undefined, s.s4Open(w.n, w.k, kind, printed(gap.asymPct, 2)));
       p.setAttribute('data-testid', 'why-open-symmetry');
       p.setAttribute('data-value', String(gap.asymPct));
       p.setAttribute('data-kind', kind);

@@ -13,7 +13,8 @@ export const TOKENS: Readonly<Record<string, string>> = {
   '--ks-differs': '#fff3c4',
   '--ks-compare': '#a3457f',
   '--ks-font': 'system-ui, -apple-system, "Segoe UI", Roboto, "Noto Sans JP", sans-serif',
-  '--ks-math-font': '"STIX Two Math", "Cambria Math", "Latin Modern Math", serif',
+  '--ks-math-font':
+    '"STIX Two Math", "Latin Modern Math", "Cambria Math", "DejaVu Math TeX Gyre", math, serif',
   '--ks-accent-soft': '#fbe6d2',
   '--ks-bar': '#cfcfcf',
   '--ks-bg': '#ffffff',
@@ -72,7 +73,8 @@ export const FIGURE_STYLE: readonly (readonly [
       'font-style': 'normal',
       'font-weight': '400',
       'font-size': '12px',
-      'font-family': '"STIX Two Math", "Cambria Math", "Latin Modern Math", serif',
+      'font-family':
+        '"STIX Two Math", "Latin Modern Math", "Cambria Math", "DejaVu Math TeX Gyre", math, serif',
       fill: '#6b6b70',
       'paint-order': 'stroke',
       stroke: '#ffffff',
@@ -86,7 +88,8 @@ export const FIGURE_STYLE: readonly (readonly [
       'font-style': 'normal',
       'font-weight': '400',
       'font-size': '11px',
-      'font-family': '"STIX Two Math", "Cambria Math", "Latin Modern Math", serif',
+      'font-family':
+        '"STIX Two Math", "Latin Modern Math", "Cambria Math", "DejaVu Math TeX Gyre", math, serif',
       fill: '#1d1d1f',
       'paint-order': 'stroke',
       stroke: '#ffffff',
@@ -101,7 +104,8 @@ export const FIGURE_STYLE: readonly (readonly [
       'font-style': 'normal',
       'font-weight': '400',
       'font-size': '11px',
-      'font-family': '"STIX Two Math", "Cambria Math", "Latin Modern Math", serif',
+      'font-family':
+        '"STIX Two Math", "Latin Modern Math", "Cambria Math", "DejaVu Math TeX Gyre", math, serif',
       fill: '#c84f00',
       'text-anchor': 'middle',
       'paint-order': 'stroke',

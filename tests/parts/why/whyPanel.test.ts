@@ -43,7 +43,7 @@ describe('the why panel', () => {
     expect(value('why-end-1')).toBeCloseTo(denseMultipliers(12, 1, 'paper')![1]!, 12);
     // Why row 4 on: the footnote's error falls by (2 + √3)² per row.
     expect(value('why-fold')).toBeCloseTo((2 + S3) ** 2, 1);
-    expect(hook('why-fold')!.textContent).toContain('1.28e−3');
+    expect(hook('why-fold')!.textContent).toContain('1.28 × 10⁻³');
     for (let s = 1; s <= WHY_STEPS; s++) expect(hook(`why-step-${s}`)).not.toBeNull();
   });
 
@@ -148,7 +148,7 @@ describe('the why panel', () => {
     expect(hook('why-move')!.textContent).not.toContain('own');
   });
 
-  it('step 1 says 0.268 times; step 2 the distance from 2 − √3 (3.44e−4) and the relative error (1.28e−3) apart', () => {
+  it('step 1 says 0.268 times; step 2 the distance from 2 − √3 (3.44 × 10⁻⁴) and the relative error (1.28 × 10⁻³) apart', () => {
     const { panel, box, hook } = mount();
     panel.render(buildModel(presetState('fig2')!));
     expect(box.textContent).toContain('to about 0.268 times what it was');
@@ -157,7 +157,7 @@ describe('the why panel', () => {
     expect(dist.toPrecision(3)).toBe('0.000344');
     expect((dist / (2 - S3)).toPrecision(3)).toBe('0.00128');
     expect(hook('why-fold')!.textContent).toContain(
-      'within 3.44e−4 of 2 − √3 (a relative error of 1.28e−3)',
+      'within 3.44 × 10⁻⁴ of 2 − √3 (a relative error of 1.28 × 10⁻³)',
     );
   });
 
@@ -176,7 +176,9 @@ describe('the why panel', () => {
     expect(said(11).getAttribute('data-kind')).toBe('none');
     expect(said(6).getAttribute('data-kind')).toBe('middle');
     expect(said(5).getAttribute('data-kind')).toBe('nearly');
-    expect(said(5).textContent).toMatch(/differ by at most [\d.e−]+ % of mₖ, nearly symmetric/);
+    expect(said(5).textContent).toMatch(
+      /differ by at most [\d.]+(?: × 10[⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+)? % of mₖ, nearly symmetric/,
+    );
   });
 
   it('step 3 shows the end multipliers of this n and their limits, 3 − √3 and √3 − (2√3 − 3)(2 − √3)²', () => {
