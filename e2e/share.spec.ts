@@ -182,8 +182,10 @@ test('Japanese, read-only and toolbar choices reach every snippet and the previe
   const app = await movedFigure(page);
   await page.getByTestId('share').click();
   await page.getByTestId('share-lang-ja').check();
-  await page.getByTestId('share-panel-decay').uncheck();
-  await page.getByTestId('share-panel-errata').uncheck();
+  // It starts with the figure and Table 1; a teacher adds three more parts.
+  await page.getByTestId('share-panel-table2').check();
+  await page.getByTestId('share-panel-differences').check();
+  await page.getByTestId('share-panel-findings').check();
   await page.getByTestId('share-toolbar-none').check();
   let s = await snippets(page);
   expect(s.element).toContain(
@@ -284,7 +286,9 @@ test('a hostile iframe title stays inert text in the snippet and the pasted page
   const hostile = `fig2"><script>window.pwned=1</script><img src=x onerror="window.pwned=2">&amp;'`;
   await page.getByTestId('share-title').fill(hostile);
   const s = await snippets(page);
-  expect(s.iframe).not.toContain('<script');
+  // One script, the snippet's own sizing lines after the iframe; the title reaches neither.
+  expect(s.iframe.match(/<script/g)).toHaveLength(1);
+  expect(s.iframe).toMatch(/<\/iframe>\n<script>\(function\(\)\{var f=/);
   expect(s.iframe).not.toContain('<img');
   const p = await pasted(browser, s.iframe, 'course-hostile.html');
   await expect(p.frameLocator('iframe').getByTestId('curve-after')).toHaveAttribute('d', /^M/);
@@ -293,7 +297,65 @@ test('a hostile iframe title stays inert text in the snippet and the pasted page
     elements: [...document.body.querySelectorAll('*')].map((e) => e.localName),
     title: document.querySelector('iframe')!.title,
   }));
-  expect(dom).toEqual({ pwned: null, elements: ['iframe'], title: hostile });
+  expect(dom).toEqual({ pwned: null, elements: ['iframe', 'script'], title: hostile });
+});
+
+/** A course page of `width` px with a column of at most 700 px holding `body`. */
+async function column(browser: Browser, body: string, name: string, width: number) {
+  const page = await (await browser.newContext({ viewport: { width, height: 900 } })).newPage();
+  await page.route(`${BASE}/${name}`, (route) =>
+    route.fulfill({
+      contentType: 'text/html',
+      body: `<!doctype html><html><head><meta charset="utf-8"><title>course</title><meta name="viewport" content="width=device-width"></head><body style="margin:0"><main style="max-width:700px;margin:0 auto;padding:0 12px">${body}</main></body></html>`,
+    }),
+  );
+  await page.goto(`${BASE}/${name}`);
+  return page;
+}
+
+test('embeds that fit a course page: the iframe snippet is as tall as its content, the element’s ≤ 1,600 px, neither wider than a 390 px column', async ({
+  page,
+  browser,
+}) => {
+  await page.goto(`${BASE}/#preset=fig2`);
+  await expect(page.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
+  await page.getByTestId('share').click();
+  const s = await snippets(page);
+  // The dialog starts with what a column holds: the figure and Table 1, the minimal toolbar.
+  expect(s.element).toContain(' panels="figure,table1" toolbar="minimal"');
+  for (const width of [1024, 390]) {
+    const framed = await column(browser, s.iframe, `fit-frame-${width}.html`, width);
+    const frame = framed.frameLocator('iframe');
+    await expect(frame.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
+    await expect(frame.getByTestId('m-6')).toBeVisible();
+    // The snippet's script gave it its content's height: no scroll inside the frame.
+    const inner = framed.frames().find((f) => f.url().includes('/embed.html?'))!;
+    await expect
+      .poll(async () => {
+        const box = (await framed.locator('iframe').boundingBox())!;
+        const content = await inner.evaluate(() => document.documentElement.scrollHeight);
+        return Math.abs(box.height - content);
+      })
+      .toBeLessThanOrEqual(1);
+    expect(await inner.evaluate(() => document.documentElement.scrollWidth <= innerWidth)).toBe(
+      true,
+    );
+    expect(await framed.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(
+      width,
+    );
+    await framed.context().close();
+
+    const element = await column(browser, s.element, `fit-element-${width}.html`, width);
+    const demo = element.locator('knot-shift-demo');
+    await expect(demo.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
+    await expect(demo.getByTestId('m-6')).toBeVisible();
+    const box = (await demo.boundingBox())!;
+    expect(box.height, `element at ${width}`).toBeLessThanOrEqual(1600);
+    expect(await element.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(
+      width,
+    );
+    await element.context().close();
+  }
 });
 
 test('the element bundle does not carry the share dialog', () => {

@@ -98,15 +98,38 @@ export function iframeSrc(base: string, state: AppState, c: ShareChoices): strin
   return `${new URL('embed.html', base).href}?${query}`;
 }
 
+/** What the share dialog starts with: the figure and Table 1, the minimal toolbar (issue 22). */
+export const SNIPPET_PANELS: readonly Panel[] = ['figure', 'table1'];
+export const SNIPPET_TOOLBAR: Toolbar = 'minimal';
+
+/** FNV-1a of `text` as 8 hex digits: a name for one snippet's frame, the same for the same src. */
+function frameName(text: string): string {
+  let h = 0x811c9dc5;
+  for (let i = 0; i < text.length; i++) h = Math.imul(h ^ text.charCodeAt(i), 0x01000193);
+  return `ks-${(h >>> 0).toString(16).padStart(8, '0')}`;
+}
+
 /**
  * An `<iframe>` of embed.html for hosts that allow only iframes: sandboxed (scripts, and downloads
- * for the Save buttons), its height an estimate (a host script may follow `knotshift:resize`).
+ * for the Save buttons), no border, the column's width, and a few lines of script that give it
+ * the height its page reports (`knotshift:resize`, from that frame only: the frame is named by
+ * a hash of its src, so two snippets on a page each size their own). Where a host strips the
+ * script, the frame keeps its estimated height and scrolls inside.
  */
 export function iframeSnippet(base: string, state: AppState, c: ShareChoices): string {
+  const src = iframeSrc(base, state, c);
   const height = c.panels.size === 1 ? 620 : 1200;
+  const name = frameName(src);
+  const script =
+    `(function(){var f=document.querySelector('iframe[data-knotshift-frame="${name}"]');` +
+    `if(f)addEventListener('message',function(e){var d=e.data;` +
+    `if(e.source===f.contentWindow&&d&&d.type==='knotshift:resize'&&isFinite(d.height))` +
+    `f.style.height=Math.ceil(d.height)+'px'})})()`;
   return (
     `<iframe title="${escapeHtml(c.title)}" sandbox="allow-scripts allow-downloads" ` +
-    `width="100%" height="${height}" src="${escapeHtml(iframeSrc(base, state, c))}"></iframe>`
+    `data-knotshift-frame="${name}" width="100%" height="${height}" ` +
+    `style="border:0;display:block;max-width:100%" src="${escapeHtml(src)}"></iframe>\n` +
+    `<script>${script}</script>`
   );
 }
 

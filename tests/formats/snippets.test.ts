@@ -133,7 +133,14 @@ describe('share snippets', () => {
       'script',
       'knot-shift-demo',
       'iframe',
+      'script',
     ]);
+    // The iframe's script is ours, character for character: the title never reaches it.
+    const sizing = doc.querySelectorAll('script')[1]!;
+    expect(sizing.textContent).not.toContain('alert');
+    expect(sizing.textContent).toMatch(
+      /^\(function\(\)\{var f=document\.querySelector\('iframe\[data-knotshift-frame="ks-[0-9a-f]{8}"\]'\);/,
+    );
     const frame = doc.querySelector('iframe')!;
     expect(frame.getAttribute('title')).toBe(title);
     expect(frame.getAttribute('sandbox')).toBe('allow-scripts allow-downloads');

@@ -1,5 +1,5 @@
 import type { Panel } from '../../formats/panels.ts';
-import type { ShareChoices } from '../../formats/snippets.ts';
+import { type ShareChoices, SNIPPET_PANELS, SNIPPET_TOOLBAR } from '../../formats/snippets.ts';
 import type { TeachLink } from '../../formats/teachLink.ts';
 import { TOOLBARS, type Toolbar } from '../../formats/toolbar.ts';
 import type { Lang, ShareMessages } from '../../i18n/index.ts';
@@ -227,8 +227,14 @@ export function createShareDialog(
     element: dialog,
     open(fn, lang) {
       texts = fn;
-      for (const i of panelInputs) i.checked = panels.defaults.includes(i.value);
-      for (const i of toolbarInputs) i.checked = i.value === 'full';
+      // A snippet a course page's column holds: the figure and Table 1 with the minimal toolbar,
+      // and the part the page is on (the why section at its step, the exercises of its set).
+      const at = panels.params();
+      const start = new Set<Panel>(SNIPPET_PANELS);
+      if (at.step !== null) start.add('why');
+      if (at.exercise !== null || at.set) start.add('exercise');
+      for (const i of panelInputs) i.checked = start.has(i.value as Panel);
+      for (const i of toolbarInputs) i.checked = i.value === SNIPPET_TOOLBAR;
       readonlyInput.checked = false;
       for (const i of langInputs) i.checked = i.value === lang;
       titleInput.value = S.defaultFrameTitle;

@@ -1,6 +1,7 @@
 // @vitest-environment happy-dom
 import { describe, expect, it } from 'vitest';
 import type { ShareChoices } from '../../../src/formats/snippets.ts';
+import type { TeachLink } from '../../../src/formats/teachLink.ts';
 import { SHARE_CATALOGUES } from '../../../src/i18n/all.ts';
 import { DEFAULT_PANELS, PANEL_IDS } from '../../../src/parts/registry.ts';
 import { createShareDialog } from '../../../src/view/share/shareDialog.ts';
@@ -8,12 +9,12 @@ import { createShareDialog } from '../../../src/view/share/shareDialog.ts';
 const S = SHARE_CATALOGUES.en;
 
 /** A dialog whose texts just say which choices they were made for. */
-function dialog() {
+function dialog(params: TeachLink = { step: null, exercise: null }) {
   const seen: ShareChoices[] = [];
   const ui = createShareDialog(document, S, {
     all: PANEL_IDS,
     defaults: DEFAULT_PANELS,
-    params: () => ({ step: null, exercise: null }),
+    params: () => params,
   });
   ui.open((c) => {
     seen.push(c);
@@ -35,21 +36,31 @@ function dialog() {
 }
 
 describe('the share dialog', () => {
-  it('opens with every part, the full toolbar and the page’s language, and labels itself', () => {
+  it('opens with the figure and Table 1, the minimal toolbar and the page’s language, and labels itself', () => {
     const { ui, seen, q } = dialog();
     expect(ui.element.localName).toBe('dialog');
     const heading = ui.element.querySelector(`#${ui.element.getAttribute('aria-labelledby')}`);
     expect(heading?.textContent).toBe(S.title);
     expect(seen.at(-1)!.lang).toBe('ja');
-    expect(seen.at(-1)!.panels.size).toBe(7);
+    // What a course page's column holds (issue 22): not the element's seven default parts.
+    expect([...seen.at(-1)!.panels]).toEqual(['figure', 'table1']);
     expect(q<HTMLTextAreaElement>('share-link').value).toBe(
-      `link figure,table1,table2,decay,differences,findings,errata|full|false|ja|${S.defaultFrameTitle}`,
+      `link figure,table1|minimal|false|ja|${S.defaultFrameTitle}`,
     );
     // A text it cannot give says why, and its Copy is off.
     expect(q<HTMLTextAreaElement>('share-iframe').value).toBe('too long');
     expect(q<HTMLButtonElement>('share-copy-iframe').disabled).toBe(true);
     expect(q<HTMLButtonElement>('share-copy-link').disabled).toBe(false);
     ui.destroy();
+  });
+
+  it('opened on a why step or an exercise set, starts with that part too', () => {
+    const why = dialog({ step: 3, exercise: null });
+    expect([...why.seen.at(-1)!.panels].sort()).toEqual(['figure', 'table1', 'why']);
+    why.ui.destroy();
+    const set = dialog({ step: null, exercise: 'basics' });
+    expect([...set.seen.at(-1)!.panels].sort()).toEqual(['exercise', 'figure', 'table1']);
+    set.ui.destroy();
   });
 
   it('follows the choices; keeps one part; read-only turns the toolbar choice off', () => {
