@@ -351,6 +351,7 @@ test('embeds that fit a course page: the iframe snippet is as tall as its conten
     await expect(demo.getByTestId('m-6')).toBeVisible();
     const box = (await demo.boundingBox())!;
     expect(box.height, `element at ${width}`).toBeLessThanOrEqual(1600);
+    console.log(`element at ${width}: ${Math.round(box.height)} px tall`);
     expect(await element.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(
       width,
     );
