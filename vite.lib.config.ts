@@ -8,6 +8,9 @@ import base from './vite.config.ts';
  * - frame:  dist/knotshift-frame.js, embed.html's classic script (the element plus postMessage);
  * - testing: dist/testing/index.js, the Playwright helper (knotshift/testing);
  * - spline-cjs: dist/spline/index.cjs; cli: dist/cli/knotshift.js (the package's bin);
+ * - widget: python/src/knotshift/static/knotshift-widget.js, the notebook widget's front end
+ *   (src/embed/anywidget.ts): the element with every part inline, one file (anywidget imports it
+ *   from a blob URL, where the element's lazy chunks would not resolve);
  * - spline: dist/spline/index.js, the math alone (no d3, no DOM), and dist/spline/paper.js,
  *   the paper's printed tables and errata (sharing a chunk with the math), and
  *   dist/spline/catmull-rom.js, the Catmull–Rom comparison.
@@ -23,6 +26,8 @@ const CORE_PASS = '.vite/core-pass';
 const DEFAULT_PARTS =
   /src[\\/]parts[\\/](tables|decay|differences|findings|errata)[\\/]part\.ts$|exportMenu\.ts$/;
 const CORE_LIST = `${CORE_PASS}/core-modules.json`;
+/** Where the widget build writes the Python package's ES module (a build product, git-ignored). */
+const WIDGET_DIR = 'python/src/knotshift/static';
 
 /** Writes CORE_LIST: every module of the chunks the entry loads statically. */
 function listCore(): Plugin {
@@ -128,6 +133,11 @@ export default defineConfig(({ mode }) => {
       formats: ['es' as const],
       fileName: () => 'testing/index.js',
     },
+    widget: {
+      entry: 'src/embed/anywidget.ts',
+      formats: ['es' as const],
+      fileName: () => 'knotshift-widget.js',
+    },
     // `require('knotshift/spline')`: the math alone as one CommonJS file.
     'spline-cjs': {
       entry: 'src/spline/math.ts',
@@ -137,7 +147,7 @@ export default defineConfig(({ mode }) => {
   }[mode];
   if (!lib)
     throw new Error(
-      `vite.lib.config.ts: --mode must be embed, frame, spline, spline-cjs, testing or cli (got ${mode})`,
+      `vite.lib.config.ts: --mode must be embed, frame, widget, spline, spline-cjs, testing or cli (got ${mode})`,
     );
   return mergeConfig(base, {
     plugins: listing ? [listCore()] : [],
@@ -145,8 +155,8 @@ export default defineConfig(({ mode }) => {
     build: {
       lib,
       // The listing pass writes its bundle aside: only its list of modules is kept.
-      outDir: listing ? CORE_PASS : 'dist',
-      emptyOutDir: listing,
+      outDir: listing ? CORE_PASS : mode === 'widget' ? WIDGET_DIR : 'dist',
+      emptyOutDir: listing || mode === 'widget',
       sourcemap: false,
       // Terser: 1.4 kB gzip smaller than the default (oxc) on the element, which is held to a
       // 96 kB ceiling (npm run size).
@@ -163,6 +173,7 @@ export default defineConfig(({ mode }) => {
       rolldownOptions: {
         output: {
           minify: true,
+          ...(mode === 'widget' ? { codeSplitting: false } : {}),
           ...(coreIds
             ? {
                 codeSplitting: {
