@@ -3,7 +3,7 @@ import type { PlainState } from '../src/formats/plainState.ts';
 import { knotshift } from '../src/testing/index.ts';
 
 // The notebook scripts/notebook.ts writes: 0 shows `w = KnotShift(preset="fig2")`, 1 prints the
-// kernel's k and d as JSON, 2 assigns w.state with d = [-12, 20].
+// kernel's k and d as JSON, 2 assigns w.state with d = [-12, 20], 3 shows w again (a second view).
 const URL = process.env.JUPYTER_URL;
 const TOKEN = process.env.JUPYTER_TOKEN;
 const SET_D: [number, number] = [-12, 20];
@@ -25,9 +25,11 @@ async function kernelMove(page: Page, before: string): Promise<{ k: number; d: [
   return JSON.parse(text.slice(text.indexOf('{')));
 }
 
-const elementState = (page: Page): Promise<PlainState> =>
+/** The state of the i-th widget on the page, as its element tells it. */
+const elementState = (page: Page, i = 0): Promise<PlainState> =>
   page
     .locator('knot-shift-demo')
+    .nth(i)
     .evaluate((el) => (el as HTMLElement & { state: PlainState }).state);
 
 test('a notebook cell shows the widget; a drag reaches the kernel; a kernel-side set redraws', async ({
@@ -40,7 +42,7 @@ test('a notebook cell shows the widget; a drag reaches the kernel; a kernel-side
     if (m.type() === 'error' && /knotshift|anywidget/i.test(m.text())) errors.push(m.text());
   });
   await page.goto(`${URL}/lab/tree/widget.ipynb?token=${TOKEN}`);
-  await expect(page.locator('.jp-Notebook .jp-Cell')).toHaveCount(3);
+  await expect(page.locator('.jp-Notebook .jp-Cell')).toHaveCount(4);
   // A cell run before the kernel is up is not run at all.
   await expect(page.locator('#jp-main-statusbar')).toContainText('Idle');
 
@@ -83,5 +85,22 @@ test('a notebook cell shows the widget; a drag reaches the kernel; a kernel-side
   // The errata's two-digit numbers inside the output area, which clips what overflows it.
   await page.getByText('App. 2, back substitution').scrollIntoViewIfNeeded();
   await page.screenshot({ path: 'test-results/notebook-errata.png' });
+
+  // A second view of the same widget starts from the kernel's state, and both follow a drag.
+  await runCell(page, 3);
+  const views = page.locator('knot-shift-demo');
+  await expect(views).toHaveCount(2);
+  const second2 = knotshift(page, 'knot-shift-demo >> nth=1');
+  await expect.poll(() => second2.knotAt(6)).toEqual(await ks.knotAt(6));
+  await second2.dragKnot(6, -5, 5);
+  const now = await views
+    .nth(1)
+    .evaluate((el) => (el as HTMLElement & { state: PlainState }).state);
+  await expect.poll(() => elementState(page).then((s) => s.d)).toEqual(now.d);
+
+  // The cell run again: a new widget (its module evaluated again) defines no element twice.
+  await runCell(page, 0);
+  await expect(views).toHaveCount(2);
+  await expect.poll(() => elementState(page).then((s) => s.d)).toEqual([0, 14]);
   expect(errors).toEqual([]);
 });

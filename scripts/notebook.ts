@@ -127,6 +127,7 @@ writeFileSync(
       cell('from knotshift import KnotShift\nw = KnotShift(preset="fig2")\nw'),
       cell('import json\nprint("kernel:", json.dumps({"k": w.state["k"], "d": w.state["d"]}))'),
       cell('w.state = {**w.state, "d": [-12.0, 20.0]}\nprint("set")'),
+      cell('w'),
     ],
     metadata: {
       kernelspec: { name: 'python3', display_name: 'Python 3 (ipykernel)', language: 'python' },
