@@ -8,6 +8,8 @@ import { CHROMIUM_ARGS, chromiumPath } from './playwright.config.ts';
  */
 export default defineConfig({
   testDir: 'e2e-notebook',
+  // Its own folder: a run empties it, and npm test runs this after the other end-to-end tests.
+  outputDir: 'test-results/notebook',
   timeout: 180_000,
   expect: { timeout: 60_000 },
   workers: 1,

@@ -53,7 +53,7 @@ test('a notebook cell shows the widget; a drag reaches the kernel; a kernel-side
   const box = (await page.locator('knot-shift-demo').boundingBox())!;
   expect(box.width).toBeGreaterThan(600);
   expect(box.height).toBeGreaterThan(300);
-  await page.screenshot({ path: 'test-results/notebook-widget.png' });
+  await page.screenshot({ path: 'test-results/notebook/widget.png' });
 
   // The kernel learned the drawn state (Fig. 2: knot 6 moved by (0, 14)).
   const first = await kernelMove(page, '');
@@ -81,10 +81,10 @@ test('a notebook cell shows the widget; a drag reaches the kernel; a kernel-side
     .toEqual(want.map((v) => Math.round(v * 1e6) / 1e6));
   expect((await elementState(page)).d).toEqual(SET_D);
   await ks.knot(6).scrollIntoViewIfNeeded();
-  await page.screenshot({ path: 'test-results/notebook-set.png' });
+  await page.screenshot({ path: 'test-results/notebook/set.png' });
   // The errata's two-digit numbers inside the output area, which clips what overflows it.
   await page.getByText('App. 2, back substitution').scrollIntoViewIfNeeded();
-  await page.screenshot({ path: 'test-results/notebook-errata.png' });
+  await page.screenshot({ path: 'test-results/notebook/errata.png' });
 
   // A second view of the same widget starts from the kernel's state, and both follow a drag.
   await runCell(page, 3);
