@@ -69,6 +69,9 @@ export function render({ model, el }: { model: WidgetModel; el: HTMLElement }): 
   for (const [event, f] of watchers) model.on(event, f);
   model.on('change:state', fromKernel);
   el.classList.add('knotshift-widget');
+  // The element draws on its own light paper: its form controls too, in a dark notebook theme
+  // (JupyterLab Dark sets color-scheme: dark, which the shadow tree inherits).
+  el.style.colorScheme = 'light';
   el.append(demo);
   // A widget made without a state (a preset, or nothing): the kernel learns the drawn one.
   send(demo.state);

@@ -58,7 +58,13 @@ function show(values: Record<string, unknown>) {
 
 describe('the notebook widget front end', () => {
   it('makes the element with the attribute traits and tells the kernel the drawn state', () => {
-    const { model, demo } = show({ preset: 'fig3', panels: 'figure', lang: null, exercise: null });
+    const { model, el, demo } = show({
+      preset: 'fig3',
+      panels: 'figure',
+      lang: null,
+      exercise: null,
+    });
+    expect(el.style.colorScheme).toBe('light');
     expect(demo.getAttribute('preset')).toBe('fig3');
     expect(demo.getAttribute('panels')).toBe('figure');
     expect(demo.hasAttribute('lang')).toBe(false);
