@@ -53,11 +53,11 @@ describe('README and docs/', () => {
     },
   );
 
-  it('README: the two commands, the ways to use it, and a link to every docs page', () => {
+  it('README: the two commands, the four ways to use it, and a link to every docs page', () => {
     const readme = read('README.md');
     expect(readme).toContain('```sh\nnpm ci && npm start\n```');
     expect(readme).toContain('```sh\nnpm ci && npm test\n```');
-    for (const way of ['The teaching page', 'A course page', 'The package'])
+    for (const way of ['The teaching page', 'A course page', 'The package', 'The notebook'])
       expect(readme).toContain(`### ${way}\n`);
     for (const p of docPages(join(ROOT, 'docs')))
       expect(readme, p.file).toContain(`](docs/${p.file}`);
