@@ -1,5 +1,6 @@
 import { fileURLToPath } from 'node:url';
 import { defineConfig, type Plugin } from 'vite';
+import { scormRuntime } from './scripts/scormRuntime.ts';
 import { knotshiftMath } from './scripts/vite-katex.ts';
 import { licenceList } from './scripts/vite-licences.ts';
 
@@ -99,7 +100,14 @@ export default defineConfig({
   // (a GitHub Pages project site, https://school.example/knotshift/): no '/assets/…' from the root.
   base: './',
   // TeX → MathML at build time (virtual:knotshift-math), so KaTeX never reaches the browser.
-  plugins: [knotshiftMath(), devBundles(), d3Redirects(), pagePolicy(), licenceList()],
+  plugins: [
+    knotshiftMath(),
+    scormRuntime(),
+    devBundles(),
+    d3Redirects(),
+    pagePolicy(),
+    licenceList(),
+  ],
   // Pre-bundled packages per checkout, not in node_modules/.vite: worktrees share one node_modules
   // (a symlink), and a dev server re-optimizing there breaks the imports of every other one.
   cacheDir: '.vite',

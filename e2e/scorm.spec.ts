@@ -2,65 +2,15 @@ import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { expect, type FrameLocator, type Page, test } from '@playwright/test';
+import { expect, type FrameLocator, test } from '@playwright/test';
 import { strFromU8, unzipSync } from 'fflate';
-import { PREVIEW_PORT } from '../playwright.config.ts';
 import { answerOne } from './exerciseRun.ts';
+import { calls, cmi, lms } from './scormHost.ts';
 
 // Issue 26 §2: dist/knotshift-scorm.zip (npm run build) under a real SCORM 1.2 runtime, the
 // scorm-again package's Scorm12API in a host page standing in for the LMS: the SCO finds the API,
 // initializes, reports each question (raw = the part's score in per cent, min 0, max 100), commits
 // after each, sets lesson_status at the end and finishes when left. Without an API it still runs.
-
-const BASE = `http://127.0.0.1:${PREVIEW_PORT}`;
-const SCORM12 = readFileSync('node_modules/scorm-again/dist/scorm12.js', 'utf8');
-
-/** Serves a package's files under /lms/sco/ and an LMS page at /lms/host.html that launches it. */
-async function lms(page: Page, zip: Uint8Array, withApi = true, mastery: number | null = null) {
-  const files = unzipSync(zip);
-  await page.route(`${BASE}/lms/sco/**`, (route) => {
-    const name = new URL(route.request().url()).pathname.replace('/lms/sco/', '');
-    const body = files[name];
-    if (!body) return route.fulfill({ status: 404, body: '' });
-    return route.fulfill({
-      status: 200,
-      contentType: name.endsWith('.xml') ? 'application/xml' : 'text/html; charset=utf-8',
-      body: Buffer.from(body),
-    });
-  });
-  await page.route(`${BASE}/lms/scorm12.js`, (route) =>
-    route.fulfill({ status: 200, contentType: 'text/javascript', body: SCORM12 }),
-  );
-  const api = withApi
-    ? `<script src="/lms/scorm12.js"></script>
-<script>
-  window.API = new Scorm12API({ logLevel: 5, autocommit: false });
-  ${mastery === null ? '' : `window.API.loadFromJSON({ student_data: { mastery_score: '${mastery}' } });`}
-  window.calls = [];
-  for (const name of ['LMSInitialize', 'LMSSetValue', 'LMSCommit', 'LMSFinish'])
-    window.API.on(name, (key, value) => window.calls.push([name, key ?? null, value ?? null]));
-</script>`
-    : '';
-  await page.route(`${BASE}/lms/host.html`, (route) =>
-    route.fulfill({
-      status: 200,
-      contentType: 'text/html; charset=utf-8',
-      body: `<!doctype html><html lang="en"><head><meta charset="utf-8" /><title>LMS</title>${api}</head>
-<body><iframe id="sco" style="width: 1280px; height: 1000px" src="/lms/sco/index.html"></iframe></body></html>`,
-    }),
-  );
-  await page.setViewportSize({ width: 1300, height: 1000 });
-  await page.goto(`${BASE}/lms/host.html`);
-  return { files };
-}
-
-type Call = [string, string | null, string | null];
-const calls = (page: Page) => page.evaluate(() => (window as unknown as { calls: Call[] }).calls);
-const cmi = (page: Page, key: string) =>
-  page.evaluate(
-    (k) => (window as unknown as { API: { LMSGetValue(k: string): string } }).API.LMSGetValue(k),
-    key,
-  );
 
 /** Answers every question of the set in the SCO's frame; returns the part's own final score. */
 async function runAll(widget: FrameLocator, of: number) {

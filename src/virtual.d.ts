@@ -17,3 +17,9 @@ declare module '*.css?inline' {
 interface ImportMeta {
   readonly env: { readonly PROD: boolean };
 }
+
+/** Served by `scripts/scormRuntime.ts`: the SCORM launch page's script, as the build inlines it. */
+declare module 'virtual:knotshift-scorm-runtime' {
+  const runtime: string;
+  export default runtime;
+}
