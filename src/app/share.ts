@@ -5,6 +5,7 @@ import { MAX_LINK } from '../model/limits.ts';
 import type { AppState } from '../model/state.ts';
 import { DEFAULT_PANELS, PANEL_IDS } from '../parts/registry.ts';
 import { createShareDialog, type ShareDialog } from '../view/share/shareDialog.ts';
+import type { Authoring, DraftStore } from './authoring.ts';
 
 /** The teaching page's Share button, which the page renames when its language changes. */
 export interface ShareButton {
@@ -53,6 +54,30 @@ export function addShareButton(
   button.setAttribute('data-testid', 'share');
   button.setAttribute('aria-haspopup', 'dialog');
   let dialog: { lang: Lang; ui: ShareDialog } | null = null;
+  // The teacher's set in the making outlives the dialog: they close it to move a knot, then add.
+  const store: DraftStore = { draft: null };
+  let authoring: Authoring | null = null;
+  /** Loads the authoring view's chunk (the first time) and mounts it in the dialog's place for it. */
+  const author = async (host: HTMLElement, l: Lang, ui: ShareDialog) => {
+    ui.author.button.disabled = true;
+    try {
+      const { mountAuthoring } = await import('./authoring.ts');
+      authoring?.destroy();
+      ui.author.button.hidden = true;
+      authoring = mountAuthoring(host, {
+        lang: l,
+        state,
+        base: shareBase(win),
+        integrity: embedIntegrity(doc),
+        store,
+      });
+    } catch {
+      ui.author.button.disabled = false;
+      host.append(
+        Object.assign(doc.createElement('p'), { textContent: SHARE_CATALOGUES[l].authorFailed }),
+      );
+    }
+  };
   const setLang = (l: Lang) => {
     const S = SHARE_CATALOGUES[l];
     button.textContent = S.open;
@@ -65,11 +90,14 @@ export function addShareButton(
     const l = lang();
     if (dialog?.lang !== l) {
       dialog?.ui.destroy();
-      const ui = createShareDialog(doc, SHARE_CATALOGUES[l], {
-        all: PANEL_IDS,
-        defaults: DEFAULT_PANELS,
-        params,
-      });
+      authoring?.destroy();
+      authoring = null;
+      const ui: ShareDialog = createShareDialog(
+        doc,
+        SHARE_CATALOGUES[l],
+        { all: PANEL_IDS, defaults: DEFAULT_PANELS, params },
+        (host) => void author(host, l, ui),
+      );
       // Focus goes back to the button that opened it (Escape, Close or the backdrop).
       ui.element.addEventListener('close', () => button.focus());
       // A click on the backdrop (outside the dialog's box; its target is the dialog) closes it.
@@ -99,6 +127,9 @@ export function addShareButton(
         preview: fits ? src : null,
       };
     }, l);
+    // Back from moving a knot: the authoring view shows the new move (a set in the making reopens it).
+    if (authoring) authoring.refresh();
+    else if (store.draft?.questions.length) void author(dialog.ui.author.host, l, dialog.ui);
   });
   // Before the language switch, which keeps its place at the header's end.
   where.insertBefore(button, where.querySelector('.lang-switch'));

@@ -21,6 +21,8 @@ export interface ShareTexts {
 /** The open share dialog's handle. */
 export interface ShareDialog {
   element: HTMLDialogElement;
+  /** The authoring view's place (its heading and the button that opens it), below the snippets. */
+  author: { host: HTMLElement; button: HTMLButtonElement };
   /** Shows it as a modal for the current figure, in the page's language. */
   open(texts: (c: ShareChoices) => ShareTexts, lang: Lang): void;
   destroy(): void;
@@ -32,13 +34,15 @@ const PREVIEW_DELAY_MS = 250;
 /**
  * The share dialog: a modal `<dialog>` with choices (parts, toolbar, read-only, language, the
  * iframe's title), the link and the two snippets (each read-only, with a Copy button and a
- * status), and a live preview of the iframe snippet. It draws into `doc`; what it shows comes
+ * status), a live preview of the iframe snippet, and the place of the authoring view (`onAuthor`
+ * is called with it when its button is pressed). It draws into `doc`; what it shows comes
  * from the `texts` function given to open().
  */
 export function createShareDialog(
   doc: Document,
   S: ShareMessages,
   panels: { all: readonly Panel[]; defaults: readonly Panel[]; params: () => TeachLink },
+  onAuthor: (host: HTMLElement) => void = () => {},
 ): ShareDialog {
   const win = windowOf(doc);
   const dialog = el(doc, 'dialog', { class: 'share-dialog', 'data-testid': 'share-dialog' });
@@ -154,6 +158,18 @@ export function createShareDialog(
     outputs.set(kind, { area, copy, status });
   }
 
+  // Questions of the teacher's own: the authoring view, a chunk loaded when first asked for.
+  const authorHost = el(doc, 'section', { class: 'share-author', 'data-testid': 'share-author' });
+  const authorButton = el(
+    doc,
+    'button',
+    { type: 'button', class: 'share-author-open', 'data-testid': 'author-open' },
+    S.authorOpen,
+  );
+  authorHost.append(el(doc, 'h3', {}, S.authorHeading), authorButton);
+  authorButton.addEventListener('click', () => onAuthor(authorHost));
+  left.append(authorHost);
+
   // The live preview: the iframe snippet itself, sized by the height it reports.
   const side = el(doc, 'div', { class: 'share-preview' });
   const frame = el(doc, 'iframe', {
@@ -225,6 +241,7 @@ export function createShareDialog(
 
   return {
     element: dialog,
+    author: { host: authorHost, button: authorButton },
     open(fn, lang) {
       texts = fn;
       for (const i of panelInputs) i.checked = panels.defaults.includes(i.value);
