@@ -1,6 +1,6 @@
 import { fileURLToPath } from 'node:url';
 import { defineConfig, type Plugin } from 'vite';
-import { scormRuntime } from './scripts/scormRuntime.ts';
+import { scormRuntime } from './scripts/vite-scorm.ts';
 import { knotshiftMath } from './scripts/vite-katex.ts';
 import { licenceList } from './scripts/vite-licences.ts';
 

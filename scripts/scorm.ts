@@ -10,7 +10,7 @@ import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { type ScormOptions, scormPackage } from '../src/formats/scormPackage.ts';
-import { runtimeScript } from './scormRuntime.ts';
+import { runtimeScript } from './vite-scorm.ts';
 
 /**
  * The package's files: manifest, launch page and the built embed.html from `dist` (the same

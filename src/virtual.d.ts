@@ -18,7 +18,7 @@ interface ImportMeta {
   readonly env: { readonly PROD: boolean };
 }
 
-/** Served by `scripts/scormRuntime.ts`: the SCORM launch page's script, as the build inlines it. */
+/** Served by `scripts/vite-scorm.ts`: the SCORM launch page's script, as the build inlines it. */
 declare module 'virtual:knotshift-scorm-runtime' {
   const runtime: string;
   export default runtime;

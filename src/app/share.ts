@@ -1,6 +1,7 @@
 import { elementSnippet, iframeSnippet, iframeSrc, shareLink } from '../formats/snippets.ts';
 import { formatTeachLink, type TeachLink } from '../formats/teachLink.ts';
 import { type Lang, SHARE_CATALOGUES } from '../i18n/all.ts';
+import { AUTHOR_OPEN } from '../i18n/author/open.ts';
 import { MAX_LINK } from '../model/limits.ts';
 import type { AppState } from '../model/state.ts';
 import { DEFAULT_PANELS, PANEL_IDS } from '../parts/registry.ts';
@@ -73,9 +74,7 @@ export function addShareButton(
       });
     } catch {
       ui.author.button.disabled = false;
-      host.append(
-        Object.assign(doc.createElement('p'), { textContent: SHARE_CATALOGUES[l].authorFailed }),
-      );
+      host.append(Object.assign(doc.createElement('p'), { textContent: AUTHOR_OPEN[l].failed }));
     }
   };
   const setLang = (l: Lang) => {
@@ -97,6 +96,7 @@ export function addShareButton(
         SHARE_CATALOGUES[l],
         { all: PANEL_IDS, defaults: DEFAULT_PANELS, params },
         (host) => void author(host, l, ui),
+        AUTHOR_OPEN[l],
       );
       // Focus goes back to the button that opened it (Escape, Close or the backdrop).
       ui.element.addEventListener('close', () => button.focus());

@@ -357,9 +357,6 @@ export const enShare = {
   onePanel: 'Keep at least one part.',
   preview: 'Preview',
   previewNote: 'The iframe snippet as a course page will show it.',
-  authorHeading: 'Questions of your own',
-  authorOpen: 'Make a question from this figure',
-  authorFailed: 'The question maker could not be loaded: reload the page and try again.',
 };
 
 /** The shape of the share dialog's words in every language. */

@@ -425,9 +425,6 @@ export const jaShare: ShareMessages = {
   onePanel: '少なくとも一つの部分を残してください。',
   preview: 'プレビュー',
   previewNote: '授業のページでの iframe の見え方です。',
-  authorHeading: '自分の問題',
-  authorOpen: 'この図から問題を作る',
-  authorFailed: '問題作成を読み込めませんでした。ページを再読み込みして、もう一度試してください。',
 };
 
 /** ページ本体の文（src/app/page.ts）。要素には含めない。 */

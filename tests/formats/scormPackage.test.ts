@@ -5,7 +5,7 @@ import runtime from 'virtual:knotshift-scorm-runtime';
 import { strFromU8, strToU8, unzipSync } from 'fflate';
 import { describe, expect, it } from 'vitest';
 import { buildScorm } from '../../scripts/scorm.ts';
-import { runtimeScript } from '../../scripts/scormRuntime.ts';
+import { runtimeScript } from '../../scripts/vite-scorm.ts';
 import { scormPackage } from '../../src/formats/scormPackage.ts';
 
 // The SCORM package as the authoring view builds it in the browser (src/formats/scormPackage.ts,

@@ -1,4 +1,5 @@
 // @vitest-environment happy-dom
+
 import { describe, expect, it } from 'vitest';
 import { pickLang } from '../../src/app/lang.ts';
 import { parseLink } from '../../src/formats/link.ts';
@@ -13,6 +14,9 @@ import {
   SHARE_CATALOGUES,
   TEACH_CATALOGUES,
 } from '../../src/i18n/all.ts';
+import { enAuthor } from '../../src/i18n/author/en.ts';
+import { jaAuthor } from '../../src/i18n/author/ja.ts';
+import { AUTHOR_OPEN } from '../../src/i18n/author/open.ts';
 import { Controller, type Notice } from '../../src/model/controller.ts';
 import { buildModel } from '../../src/model/model.ts';
 import { presetState } from '../../src/model/presets.ts';
@@ -44,6 +48,8 @@ const NEUTRAL = new Set([
   'teach.decay.percent',
   // The guessed point's name, Qᵢ′.
   'teach.exercise.point',
+  // The authoring view's short name of a distance question: a formula alone.
+  'author.shortKinds.distance',
 ]);
 
 const model = buildModel(presetState('fig2')!);
@@ -85,6 +91,21 @@ const SAMPLES: Record<string, unknown[][]> = {
   'controls.removeHelp': [[null], [6]],
   'exportMenu.pngFailed': [['no canvas']],
   'share.tooLong': [[1_200_000, 1_000_000]],
+  'author.current': [
+    ['open', 11, 6, '0', '14'],
+    ['closed', 12, 0, '-2.5', '3'],
+  ],
+  'author.added': [[2]],
+  'author.sameMove': [[3, 1]],
+  'author.refused': [['question 2: k must be a knot of the curve, 1…11 (got 40).']],
+  'author.summary': [['Sign of mₖ₊₂', 'open', 11, 3, '0', '5.17']],
+  'author.upHelp': [[2]],
+  'author.downHelp': [[2]],
+  'author.removeHelp': [[2]],
+  'author.moved': [[3, 2]],
+  'author.removed': [[3]],
+  'author.saved': [['lesson-3.json']],
+  'author.scormFailed': [['embed.html: HTTP 404']],
   'exportMenu.loadFailed': [['not JSON.']],
   'exportMenu.captionRefused': [['U+0001']],
   'exportSvg.title': [
@@ -477,6 +498,13 @@ describe('the Japanese strings', () => {
   it('of the share dialog (a catalogue of its own, page only) have the English keys too', () => {
     const problems: string[] = [];
     compare(SHARE_CATALOGUES.en, SHARE_CATALOGUES.ja, 'share', problems);
+    expect(problems).toEqual([]);
+  });
+
+  it('of the authoring view (its chunk’s catalogue, and its button’s) have the English keys too', () => {
+    const problems: string[] = [];
+    compare(enAuthor, jaAuthor, 'author', problems);
+    compare(AUTHOR_OPEN.en, AUTHOR_OPEN.ja, 'authorOpen', problems);
     expect(problems).toEqual([]);
   });
 

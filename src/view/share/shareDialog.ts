@@ -2,6 +2,7 @@ import type { Panel } from '../../formats/panels.ts';
 import type { ShareChoices } from '../../formats/snippets.ts';
 import type { TeachLink } from '../../formats/teachLink.ts';
 import { TOOLBARS, type Toolbar } from '../../formats/toolbar.ts';
+import { AUTHOR_OPEN, type AuthorOpenMessages } from '../../i18n/author/open.ts';
 import type { Lang, ShareMessages } from '../../i18n/index.ts';
 import { el, windowOf } from '../dom.ts';
 import { uniqueId } from '../marks.ts';
@@ -43,6 +44,7 @@ export function createShareDialog(
   S: ShareMessages,
   panels: { all: readonly Panel[]; defaults: readonly Panel[]; params: () => TeachLink },
   onAuthor: (host: HTMLElement) => void = () => {},
+  W: AuthorOpenMessages = AUTHOR_OPEN.en,
 ): ShareDialog {
   const win = windowOf(doc);
   const dialog = el(doc, 'dialog', { class: 'share-dialog', 'data-testid': 'share-dialog' });
@@ -164,9 +166,9 @@ export function createShareDialog(
     doc,
     'button',
     { type: 'button', class: 'share-author-open', 'data-testid': 'author-open' },
-    S.authorOpen,
+    W.open,
   );
-  authorHost.append(el(doc, 'h3', {}, S.authorHeading), authorButton);
+  authorHost.append(el(doc, 'h3', {}, W.heading), authorButton);
   authorButton.addEventListener('click', () => onAuthor(authorHost));
   left.append(authorHost);
 
