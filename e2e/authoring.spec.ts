@@ -102,7 +102,13 @@ test('make → copy → paste → answer: a set of three kinds from the figure, 
   await page.getByTestId('author-words').fill('');
   await add(page, 'sign', 'Question 2 added.');
   await moveThenReopen(page, 9, 30, 20);
-  await add(page, 'distance', 'Question 3 added.');
+  // By keyboard: the kind, then Tab past the words to Add, and Enter.
+  await page.getByTestId('author-kind').selectOption('distance');
+  await page.getByTestId('author-words').focus();
+  await page.keyboard.press('Tab');
+  await expect(page.getByTestId('author-add')).toBeFocused();
+  await page.keyboard.press('Enter');
+  await expect(page.getByTestId('author-status')).toHaveText('Question 3 added.');
   // A move whose kind has no answer is refused with the reader's sentence naming the question.
   await moveThenReopen(page, 11, 0, 30);
   await add(page, 'sign', /^Not added: question 4: a sign question needs Q_\{k\+2\} on the curve/);
@@ -137,6 +143,16 @@ test('make → copy → paste → answer: a set of three kinds from the figure, 
   await expect(preview.getByTestId('exercise-words')).toHaveText('Watch the neighbour.');
   const first = await answerOne(preview, 1);
   expect(first.kind).toBe('where');
+  // The preview is the iframe snippet's own page.
+  const src = (await page.getByTestId('author-preview').getAttribute('src'))!;
+  expect(await page.getByTestId('author-iframe').inputValue()).toContain(
+    `src="${src.replace(/&/g, '&amp;')}"`,
+  );
+  // The link opens the teaching page running the set.
+  const linked = await (await browser.newContext()).newPage();
+  await linked.goto(await page.getByTestId('author-link').inputValue());
+  await expect(linked.getByTestId('exercise')).toContainText(`${TITLE}: question 1 of 3`);
+  await linked.context().close();
   // What a teacher sees (looked at by a person, not compared): the list, and the preview answered.
   await page.getByTestId('author-list').scrollIntoViewIfNeeded();
   await page.screenshot({ path: test.info().outputPath('authoring-1280-list.png') });
