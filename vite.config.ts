@@ -1,8 +1,8 @@
 import { fileURLToPath } from 'node:url';
 import { defineConfig, type Plugin } from 'vite';
-import { scormRuntime } from './scripts/vite-scorm.ts';
 import { knotshiftMath } from './scripts/vite-katex.ts';
 import { licenceList } from './scripts/vite-licences.ts';
+import { scormRuntime } from './scripts/vite-scorm.ts';
 
 /**
  * In development, serve the two bundles that public/course.html and public/embed.html load
