@@ -272,3 +272,22 @@ test('on a phone (390×844) the authoring view fits and works; a bad title is on
   await page.screenshot({ path: test.info().outputPath('authoring-390-copy.png') });
   await context.close();
 });
+
+test('on the development server the SCORM button says the package needs the built site; the set stays', async ({
+  page,
+}) => {
+  test.setTimeout(60_000);
+  // baseURL: the dev server, whose embed.html loads its script from a file of its own.
+  await page.goto('/#preset=fig2');
+  await expect(page.getByTestId('curve-after')).toHaveAttribute('d', /^M/, { timeout: 30_000 });
+  await page.getByTestId('share').click();
+  await page.getByTestId('author-open').click();
+  await page.getByTestId('author-add').click();
+  await expect(page.getByTestId('author-status')).toHaveText('Question 1 added.');
+  await page.getByTestId('author-scorm').click();
+  await expect(page.getByTestId('author-status')).toHaveText(
+    'The SCORM package holds this site’s embed.html as one self-contained file, which only the built site has: run npm run build and open the built page.',
+  );
+  await expect(page.getByTestId('author-list').locator('li')).toHaveCount(1);
+  await expect(page.getByTestId('author-element')).toHaveValue(/exercise-set=/);
+});
