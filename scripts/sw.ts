@@ -18,6 +18,7 @@ export const PRECACHE = [
   'docs/*.html',
   'docs/docs.css',
   'docs/docs.js',
+  'docs/*.json',
   'favicon.svg',
   'icon-*.png',
   'manifest.webmanifest',

@@ -46,6 +46,7 @@ const ORDER = [
   'README.md',
   'page.md',
   'exercises.md',
+  'authoring.md',
   'state.md',
   'embedding.md',
   'theme.md',

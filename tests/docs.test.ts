@@ -91,6 +91,14 @@ describe('README and docs/', () => {
     expect(theme).not.toMatch(/\sstyle="/);
   });
 
+  it('the live set of docs/authoring.md is the JSON docs/exercises.md shows', () => {
+    const text = read('docs/exercises.md');
+    const from = text.indexOf('### Exercise sets written by a teacher');
+    const block = /```json\n([\s\S]*?)```/.exec(text.slice(from))![1]!;
+    expect(JSON.parse(read('public/docs/three-questions.json'))).toEqual(JSON.parse(block));
+    expect(read('docs/authoring.md')).toContain('exercise-src="three-questions.json"');
+  });
+
   it('siteHref: Markdown pages become the built ones, anything else stays', () => {
     expect(siteHref('embedding.md#the-iframe-embedhtml')).toBe(
       'embedding.html#the-iframe-embedhtml',
