@@ -93,16 +93,27 @@ for (const device of DEVICES) {
     await page.goto('/#preset=fig2');
     await settle(page);
     const { width, height } = device.viewport;
-    // A point below the figure (the panels' text), not on a control.
-    const [x, y] = [Math.round(width * 0.9), height - 60];
-    const outside = await page.evaluate(
-      ([x, y]) => {
-        const el = document.elementFromPoint(x!, y!);
-        return !!el && !el.closest('.ks-figure-box, button, input, select, a, summary');
+    // The figure's bottom at mid-screen (at 820 × 1180 the figure reaches the screen's bottom).
+    await page.evaluate((h) => {
+      const f = document.querySelector('.ks-figure-box')!.getBoundingClientRect();
+      window.scrollBy(0, Math.max(0, f.bottom - h / 2));
+    }, height);
+    await settle(page);
+    // A point near the screen's bottom outside the figure (the panels' text), not on a control.
+    const x = Math.round(width * 0.9);
+    const y = await page.evaluate(
+      ([x, height]) => {
+        for (let y = height! - 20; y > height! / 2; y -= 20) {
+          const el = document.elementFromPoint(x!, y);
+          if (el && !el.closest('.ks-figure-box, button, input, select, a, summary, label'))
+            return y;
+        }
+        return null;
       },
-      [x, y],
+      [x, height],
     );
-    expect(outside).toBe(true);
+    expect(y, 'a point outside the figure in the lower half of the screen').not.toBeNull();
+    if (y === null) return;
     const scroll0 = await page.evaluate(() => window.scrollY);
     await touch('touchStart', x, y);
     for (let i = 1; i <= 10; i++) await touch('touchMove', x, y - 30 * i);
@@ -164,3 +175,37 @@ for (const input of ['mouse', 'touch'] as const) {
     await context.close();
   });
 }
+
+// The full toolbar's export group comes in a chunk of its own after the figure is drawn; where
+// it is a row of its own above the figure, that row is held from the start (toolbar.css), so a
+// first touch lands on the knot it aims at (CI met knot 1 of letter-s 11 px off at 820 × 1180).
+for (const [width, height] of [
+  [820, 1180],
+  [1024, 768],
+] as const)
+  for (const lang of ['en', 'ja'])
+    test(`${width}×${height} ${lang}: the figure does not move once drawn, as the toolbar's lazy export group arrives`, async ({
+      browser,
+    }) => {
+      const page = await browser.newPage({ viewport: { width, height } });
+      await page.addInitScript(() => {
+        const tops: number[] = [];
+        (window as unknown as { figureTops: number[] }).figureTops = tops;
+        const t0 = performance.now();
+        const tick = () => {
+          const f = document.querySelector('[data-testid="figure"]');
+          const top = f && Math.round(f.getBoundingClientRect().top + window.scrollY);
+          if (top !== null && top !== tops.at(-1)) tops.push(top);
+          if (performance.now() - t0 < 8000) setTimeout(tick, 10);
+        };
+        tick();
+      });
+      await page.goto(`/?lang=${lang}#preset=letter-s`);
+      await expect(page.getByTestId('export-svg')).toBeVisible({ timeout: 15_000 });
+      await page.waitForTimeout(500);
+      const tops = await page.evaluate(
+        () => (window as unknown as { figureTops: number[] }).figureTops,
+      );
+      expect(tops.length, `the figure's top: ${tops.join(' → ')}`).toBe(1);
+      await page.close();
+    });

@@ -19,7 +19,7 @@ export function addExportMenu(
   const figure = host.figure;
   if (!figure) return null;
   return createExportMenu(
-    box.querySelector<HTMLElement>('.ks-toolbar') ?? box,
+    box,
     () =>
       Promise.resolve(loadHandlers()).then(
         (m) =>

@@ -86,11 +86,17 @@ export const createToolbarPart: PartFactory = (host, slots) => {
   let menu: ExportMenu | null = null;
   let alive = true;
   if (host.toolbar === 'full') {
+    // Its place is held from the start (toolbar.css): the menu arrives after the figure is drawn,
+    // and a row appearing above the figure then would move a knot from under a first touch.
+    const bar = box.querySelector<HTMLElement>('.ks-toolbar') ?? box;
+    const slot = bar.ownerDocument.createElement('div');
+    slot.className = 'ks-export-slot';
+    bar.append(slot);
     // Its code and its words (in the widget's language) come together.
     const got = andThen(loadExportMenu(), (m) =>
       andThen(loadParts(host.lang), (P) => {
         if (!alive) return;
-        menu = m.addExportMenu(host, box, P);
+        menu = m.addExportMenu(host, slot, P);
         // Its buttons come after the toolbar's first update: a held state turns them off too.
         if (c.held !== null) update();
       }),
