@@ -94,11 +94,11 @@ for (const device of DEVICES) {
     await settle(page);
     const { width, height } = device.viewport;
     // The figure's bottom at mid-screen (at 820 × 1180 the figure reaches the screen's bottom).
+    // An instant scroll, read back at once (elementFromPoint below lays the page out itself).
     await page.evaluate((h) => {
       const f = document.querySelector('.ks-figure-box')!.getBoundingClientRect();
-      window.scrollBy(0, Math.max(0, f.bottom - h / 2));
+      window.scrollBy({ top: Math.max(0, f.bottom - h / 2), behavior: 'instant' });
     }, height);
-    await settle(page);
     // A point near the screen's bottom outside the figure (the panels' text), not on a control.
     const x = Math.round(width * 0.9);
     const y = await page.evaluate(
