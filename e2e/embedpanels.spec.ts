@@ -43,13 +43,17 @@ test('panels=figure: the figure alone takes the whole width', async ({ page }) =
   expect((await page.getByTestId('figure').boundingBox())!.width).toBeGreaterThan(0.9 * host.width);
 });
 
-test('panels=figure,findings: the findings’ column is the whole width (the panel keeps its own line length)', async ({
+test('panels=figure,findings: the findings beside the figure, to the right edge, none left empty', async ({
   page,
 }) => {
   await open(page, 'preset=fig2&panels=figure,findings');
-  const width = (await page.locator('knot-shift-demo').boundingBox())!.width;
-  const slot = page.locator('knot-shift-demo').locator('.ks-findings-slot');
-  expect((await slot.boundingBox())!.width).toBeGreaterThan(0.9 * width);
+  const host = (await page.locator('knot-shift-demo').boundingBox())!;
+  const figure = (await page.getByTestId('figure').boundingBox())!;
+  const slot = (await page.locator('knot-shift-demo').locator('.ks-findings-slot').boundingBox())!;
+  // Beside the figure, which stays in view as they are read (issue 22), not under it.
+  expect(slot.x).toBeGreaterThan(figure.x + figure.width - 1);
+  expect(slot.y).toBeLessThan(figure.y + figure.height / 2);
+  expect(slot.x + slot.width).toBeGreaterThan(host.x + 0.95 * host.width);
 });
 
 /** A minimal toolbar's controls, in order. */

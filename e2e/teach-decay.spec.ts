@@ -329,10 +329,11 @@ test('at 1440 × 900 the decay plot is beside the figure, in the first screen', 
   expect(plot.x + plot.width).toBeLessThanOrEqual(1440);
   expect(plot.x).toBeGreaterThanOrEqual(figure.x + figure.width); // beside, not over it
   await expect(page.locator('[part="decay"] svg').first()).toBeVisible();
-  // The differences plot under the figure, not in a half-empty row of its own.
+  // The differences plot in the same column, under it (the figure's column is the figure's,
+  // which stays in view as the parts beside it are read: issue 22).
   const differences = (await page.locator('[part="differences"]').boundingBox())!;
-  expect(differences.y).toBeGreaterThanOrEqual(figure.y + figure.height);
-  expect(differences.x).toBeLessThan(figure.x + figure.width);
+  expect(differences.y).toBeGreaterThanOrEqual(plot.y + plot.height);
+  expect(differences.x).toBeGreaterThanOrEqual(figure.x + figure.width);
   // Narrower: back under the tables, in its own row with the differences plot, as before.
   await page.setViewportSize({ width: 1280, height: 800 });
   await expect(page.locator('.ks-plots > [part="decay"]')).toBeAttached();

@@ -71,7 +71,10 @@ const budgets = [
     // 98.5 from issues 26 and 28 (+0.37 kB together): every attribute a property that reflects
     // it, the exercise event and the teacher's set, lock and source attributes, all needed when
     // the element is defined; the lock's parser and the set's reader are chunks of their own.
-    kB: 98.5,
+    // 99 from issue 22 (+0.5 kB): the figure kept in view beside or above the parts (the
+    // layout's rules), the lesson's attributes and the loader of its chunk (the lesson itself,
+    // its strings and styles are a chunk of their own, fetched when presentation mode goes on).
+    kB: 99,
   },
   { what: 'embed.html, every part inline', files: new Set(['dist/embed.html']), kB: 170 },
   { what: 'the math (./spline)', files: closure('dist/spline/index.js'), kB: 6.1 },

@@ -11,6 +11,7 @@ import { mathChecker } from '../view/mathFocus.ts';
 import { later, measure } from '../view/steps.ts';
 import { copyLink } from './copyLink.ts';
 import { knotKeyHandler, listenShortcuts } from './keys.ts';
+import type { Lesson } from './lesson.ts';
 import { endShiftOnLeave, Listeners } from './listeners.ts';
 import type { Mounted, MountOptions } from './mountOptions.ts';
 import { buildParts } from './partList.ts';
@@ -150,7 +151,38 @@ export function mountApp(
     listenShortcuts(on, root, options.page ?? false, controller, () => host.figure?.fitIfAway());
   // The figure's box, not its svg: during a drag knot-{k} is the overlay's copy, beside the svg.
   if (L.figure) endShiftOnLeave(on, L.figure, () => controller.endShift());
-  const setPresent = presentation(root, host, on, options.page ? doc : root, options.onPresent);
+  // The lesson a clicker steps through while presenting: a chunk of its own (with its strings),
+  // loaded the first time presentation mode goes on.
+  let lesson: Promise<Lesson> | null = null;
+  const startLesson = (value: boolean) => {
+    if (!value && !lesson) return;
+    lesson ??= import('./lesson.ts').then((m) =>
+      m.createLesson(
+        host,
+        root,
+        !!options.page,
+        (patch) => {
+          Object.assign(params, patch);
+          parts.follow({ ...params });
+        },
+        on,
+      ),
+    );
+    lesson.then(
+      (l) => root.isConnected && l.present(value),
+      () => {
+        lesson = null; // not loaded: the next presentation asks again
+      },
+    );
+  };
+  const setPresent = presentation(
+    root,
+    host,
+    on,
+    options.page ? doc : root,
+    options.onPresent,
+    startLesson,
+  );
   setPresent(options.present ?? false);
   on.resize(L.lower, checkMath);
 
@@ -187,6 +219,7 @@ export function mountApp(
     follow(patch) {
       Object.assign(params, patch);
       parts.follow({ ...params });
+      void lesson?.then((l) => l.follow({ ...params }));
     },
     get params() {
       return { ...params };

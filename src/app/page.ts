@@ -342,8 +342,9 @@ export function startPage(doc: Document): void {
     // A bad teaching key leaves the parts where they are (it is said below); the figure's keys
     // are still read, as when the page opens.
     if (!split.error) {
-      params = split.teach;
-      app.follow(split.teach); // an exercise set may load its first question here
+      // A link without the lesson's keys starts the lesson afresh (every step, the first).
+      params = { lesson: null, lessonSteps: null, ...split.teach };
+      app.follow(params); // an exercise set may load its first question here
     }
     // Only the teaching keys changed: the figure stays. A question just loaded stays too, but
     // the figure's keys are still read, so that broken ones are said.

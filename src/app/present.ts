@@ -2,6 +2,9 @@ import type { PartHost } from '../parts/part.ts';
 import { MAX_HEIGHT } from '../view/figure/scene.ts';
 import type { Listeners } from './listeners.ts';
 
+/** The lesson bar's height (its min-height in lesson.css, with its margin): kept clear. */
+const LESSON_ROOM = 72;
+
 /**
  * Presentation mode: a class on the root (app.css: sizes from CSS variables) and a figure drawn
  * at 1/scale of its box's width, then stretched to it, so labels, marks and lines grow alike.
@@ -14,6 +17,8 @@ export function presentation(
   on: Listeners,
   keys: EventTarget,
   onPresent?: (on: boolean) => void,
+  /** Every change, however it came (the lesson's bar comes and goes with it). */
+  changed?: (on: boolean) => void,
 ): (on: boolean, byPerson?: boolean) => void {
   const win = host.win;
   let present = false;
@@ -30,7 +35,8 @@ export function presentation(
     const scale = figureScale();
     // On a projector the whole figure is on the first screen: as tall as the room under its top.
     const top = box.getBoundingClientRect().top + win.scrollY;
-    const room = present ? (win.innerHeight - top - 8) / scale : MAX_HEIGHT;
+    // …above the lesson's bar, held at the screen's bottom (lesson.css).
+    const room = present ? (win.innerHeight - top - 8 - LESSON_ROOM) / scale : MAX_HEIGHT;
     host.figure.resize((box.clientWidth || 600) / scale, room);
   };
   const set = (value: boolean, byPerson = false) => {
@@ -38,6 +44,7 @@ export function presentation(
     present = value;
     root.classList.toggle('ks-present', value);
     resize();
+    changed?.(value);
     if (byPerson) onPresent?.(value);
   };
   if (host.layout.figure) on.resize(host.layout.figure, resize, true);

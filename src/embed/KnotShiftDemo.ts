@@ -58,6 +58,8 @@ const ATTRIBUTES = [
   'exercise-set',
   'exercise-src',
   'lock',
+  'lesson',
+  'lesson-steps',
 ] as const;
 
 /** The element's typed events and its attributes as properties (defined by reflectAttributes). */
@@ -134,7 +136,7 @@ export class KnotShiftDemo extends HTMLElement {
     // Presentation mode is a class and a figure scale: no remount (the undo history stays).
     if (name === 'present') this.app.setPresent(value !== null);
     // Where the parts stand: they follow, with the undo history kept.
-    else if (name === 'step' || name.startsWith('exercise')) {
+    else if (name === 'step' || name.startsWith('exercise') || name.startsWith('lesson')) {
       if (this.writing) return;
       const p = this.paramsAttribute();
       if (p.error) this.app.alert(p.error);
@@ -239,9 +241,9 @@ export class KnotShiftDemo extends HTMLElement {
       : { panels: new Set(DEFAULT_PANELS), error: r.error };
   }
 
-  /** The `step`, `exercise`, `lock`, `exercise-set` and `exercise-src` attributes; a bad one is left unset and said. */
+  /** The `step`, `exercise`, `lock`, `lesson`, `lesson-steps`, `exercise-set` and `exercise-src` attributes; a bad one is left unset and said. */
   private paramsAttribute(): { params: TeachLink; error: string | null } {
-    const text = (['step', 'exercise', 'lock'] as const)
+    const text = (['step', 'exercise', 'lock', 'lesson', 'lesson-steps'] as const)
       .map((k) => [k, this.getAttribute(k)] as const)
       .filter(([, v]) => v !== null)
       .map(([k, v]) => `${k}=${encodeURIComponent(v!)}`)
@@ -270,6 +272,7 @@ export class KnotShiftDemo extends HTMLElement {
       };
       set('step', p.step === null ? null : String(p.step));
       set('exercise', p.exercise);
+      if (p.lesson !== undefined) set('lesson', p.lesson === null ? null : String(p.lesson));
     } finally {
       this.writing = false;
     }

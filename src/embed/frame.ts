@@ -6,7 +6,7 @@ import { readMessage, shouldPostHeight } from './messages.ts';
 
 /**
  * embed.html: the widget alone for an <iframe>, configured by its query string (the same keys as
- * the page's hash, plus lang, panels, toolbar, readonly, present, step, exercise, exercise-set and lock). It posts its height, every change and every
+ * the page's hash, plus lang, panels, toolbar, readonly, present, step, exercise, exercise-set, lock, lesson and lesson-steps). It posts its height, every change and every
  * revealed exercise (knotshift:exercise) to the parent and accepts {type: "knotshift:set", state}. It works in <iframe sandbox="allow-scripts">
  * without same-origin: it touches no storage and no cookies.
  */
@@ -23,6 +23,8 @@ for (const name of [
   'exercise',
   'exercise-set',
   'lock',
+  'lesson',
+  'lesson-steps',
 ]) {
   const v = query.get(name);
   if (v !== null) el.setAttribute(name, v);

@@ -1,4 +1,5 @@
 import { en, type Messages } from '../i18n/index.ts';
+import type { MagnifyFactor } from '../model/magnify.ts';
 
 /**
  * Where the teaching parts stand: the why panel's step (1…) and the exercise set, if any; `set` a
@@ -12,6 +13,14 @@ export interface TeachLink {
   src?: string | null;
   /** The toolbar choices whose controls are hidden (`lock=`, a comma list: src/formats/toolbar.ts). */
   lock?: string | null;
+  /**
+   * Presentation mode's lesson step (0-based, `lesson=`; NaN when not a number, said by the
+   * lesson), and the steps it has (`lesson-steps=`).
+   */
+  lesson?: number | null;
+  lessonSteps?: string | null;
+  /** The magnifier's factor a lesson step asks for (not a link key: the person's switch is). */
+  magnify?: MagnifyFactor | null;
 }
 
 /** What the page may name: how many steps the why panel has, and the exercise sets' ids. */
@@ -20,12 +29,12 @@ export interface TeachChoices {
   sets: readonly string[];
 }
 
-const TEACH_KEYS = ['step', 'exercise', 'exercise-set', 'lock'];
+const TEACH_KEYS = ['step', 'exercise', 'exercise-set', 'lock', 'lesson', 'lesson-steps'];
 
 const clip = (s: string) => (s.length > 30 ? `${s.slice(0, 30)}…` : s);
 
 /**
- * Takes `step=N`, `exercise=ID`, `exercise-set=…` and `lock=…` out of a link (hash or query, '#'/'?' allowed): the rest goes
+ * Takes `step=N`, `exercise=ID`, `exercise-set=…`, `lock=…`, `lesson=N` and `lesson-steps=…` out of a link (hash or query, '#'/'?' allowed): the rest goes
  * to parseLink, which refuses keys it does not know. The first bad value is one sentence in
  * `strings`' language (the good keys are still read); the figure's keys are left as they were.
  */
@@ -57,6 +66,9 @@ export function splitTeachLink(
     // Checked where they are used: the set by the exercise part, the lock by the toolbar.
     else if (key === 'lock') teach.lock = value;
     else if (key === 'exercise-set') teach.set = value;
+    // Both checked by the lesson, which comes in a chunk of its own with presentation mode.
+    else if (key === 'lesson') teach.lesson = /^\d{1,3}$/.test(value) ? Number(value) : Number.NaN;
+    else if (key === 'lesson-steps') teach.lessonSteps = value;
     else if (key === 'step') {
       const n = /^\d{1,3}$/.test(value) ? Number(value) : Number.NaN;
       if (n >= 1 && n <= choices.steps) teach.step = n;
@@ -76,5 +88,7 @@ export function formatTeachLink(teach: TeachLink): string {
   if (teach.exercise !== null) text += `&exercise=${encodeURIComponent(teach.exercise)}`;
   if (teach.set) text += `&exercise-set=${encodeURIComponent(teach.set)}`;
   if (teach.lock) text += `&lock=${encodeURIComponent(teach.lock)}`;
+  if (teach.lessonSteps) text += `&lesson-steps=${encodeURIComponent(teach.lessonSteps)}`;
+  if (teach.lesson != null && teach.lesson >= 0) text += `&lesson=${teach.lesson}`;
   return text;
 }

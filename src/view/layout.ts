@@ -61,7 +61,11 @@ export function buildLayout(
     // The status line under the caption, not above the figure: a sentence that appears as a
     // gesture starts ("Kept the move of knot 6…") and wraps must not push the figure down under
     // the finger (on a phone it did, by a line, mid-drag).
-    panel.append(figure, live, status, legend);
+    // The figure and the sentences under it stay in view together while the parts beside or
+    // below it are read (issue 22): this box is sticky (app.css), the legend scrolls on.
+    const stick = el('div', 'ks-figure-stick');
+    stick.append(figure, live, status);
+    panel.append(stick, legend);
     main.append(panel);
   }
   const table1 = has('table1') ? el('div', 'ks-table-box', 'table1') : null;
@@ -101,7 +105,13 @@ export function buildLayout(
   const errata = has('errata') ? el('section', 'ks-errata-slot', 'errata') : null;
   lower.append(...[findings, errata].filter((t): t is HTMLElement => t !== null));
   if (!findings || !errata) lower.classList.add('ks-lower-single');
-  root.append(...[bar, alert, main, lower].filter((t): t is HTMLElement => t !== null));
+  // Main and lower in one box: from 980 px the figure takes its left column for the whole
+  // widget's height and the tables, plots and teaching parts stand beside it (app.css).
+  const body = el('div', 'ks-body');
+  body.append(main, lower);
+  if (figure && (main.children.length > 1 || lower.children.length > 0))
+    body.classList.add('ks-follow');
+  root.append(...[bar, alert, body].filter((t): t is HTMLElement => t !== null));
   // Without the figure the live description and the status still say what the numbers are about.
   if (!figure) main.prepend(live, status);
   const slots = new Map<string, HTMLElement>(teach);

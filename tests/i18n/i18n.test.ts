@@ -269,6 +269,11 @@ const SAMPLES: Record<string, unknown[][]> = {
   'app.loading': [[100_000]],
   // Predict, then reveal (the exercise part).
   'teach.exercise.progress': [['Basics', 2, 5]],
+  'teach.lesson.position': [[2, 9, 'x10']],
+  'teach.lesson.badSteps': [
+    ['nope', 'move, x10'],
+    ['', 'move, x10'],
+  ],
   'teach.exercise.move': [
     ['open', 12, 6, '0', '14', 'paper'],
     ['closed', 11, 6, '−12', '6', 'paper'],

@@ -382,8 +382,35 @@ const exercise = {
 
 // ----------------------------------------------------------------------------------------------
 
+/** Presentation mode's lesson, which a clicker steps through (PageDown, →, Space; PageUp, ←). */
+const lesson = {
+  lesson: 'Lesson',
+  prev: 'Previous step',
+  next: 'Next step',
+  fullscreen: 'Full screen',
+  fullscreenHelp: 'Full screen (F); Escape leaves it.',
+  position: (step: number, of: number, name: string) => `Step ${step} of ${of}: ${name}`,
+  keys: 'PageDown, → or Space: next step; PageUp or ←: back; F: full screen.',
+  badStep: '“lesson=” takes a step number (0, 1, 2 …): the lesson starts at its first step.',
+  badSteps: (text: string, known: string) =>
+    text === ''
+      ? `“lesson-steps” names no step; the steps are: ${known}.`
+      : `There is no lesson step “${text}”; the steps are: ${known}.`,
+  steps: {
+    move: 'the paper’s move',
+    x10: 'the change ×10',
+    x100: 'the change ×100',
+    why1: 'why, step 1: away from the moved knot',
+    why2: 'why, step 2: forward elimination',
+    why3: 'why, step 3: back substitution',
+    why4: 'why, step 4: the closed curve',
+    influence: 'the influence map',
+    exercise: 'predict, then reveal',
+  } as Record<string, string>,
+};
+
 /** Every string of the teaching parts, in English. */
-export const enTeach = { why, influence, decay, exercise };
+export const enTeach = { why, influence, decay, exercise, lesson };
 
 /** The shape of the teaching parts' strings in every language. */
 export type TeachMessages = typeof enTeach;

@@ -320,5 +320,32 @@ const exercise: T['exercise'] = {
 
 // ----------------------------------------------------------------------------------------------
 
+/** 授業（プレゼン表示で、クリッカーで進める段階）。 */
+const lesson: TeachMessages['lesson'] = {
+  lesson: '授業',
+  prev: '前の段階',
+  next: '次の段階',
+  fullscreen: '全画面',
+  fullscreenHelp: '全画面表示（F キー）。Escape キーで戻ります。',
+  position: (step, of, name) => `段階 ${step} / ${of}：${name}`,
+  keys: 'PageDown・→・スペース：次の段階、PageUp・←：前の段階、F：全画面。',
+  badStep: '「lesson=」には段階の番号（0, 1, 2 …）を指定してください。最初の段階から始めます。',
+  badSteps: (text, known) =>
+    text === ''
+      ? `「lesson-steps」に段階がありません。段階は ${known} です。`
+      : `授業の段階「${text}」はありません。段階は ${known} です。`,
+  steps: {
+    move: '論文の移動',
+    x10: '変化を10倍',
+    x100: '変化を100倍',
+    why1: 'なぜ（1）動かした節点から離れると',
+    why2: 'なぜ（2）前進消去',
+    why3: 'なぜ（3）後退代入',
+    why4: 'なぜ（4）閉曲線',
+    influence: '影響の表',
+    exercise: '予想してから確かめる',
+  },
+};
+
 /** Every string of the teaching parts, in Japanese. */
-export const jaTeach: TeachMessages = { why, influence, decay, exercise };
+export const jaTeach: TeachMessages = { why, influence, decay, exercise, lesson };

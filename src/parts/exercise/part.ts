@@ -99,7 +99,7 @@ export const createExercisePart = (
     get: () => (host.keep.get(KEPT) as Progress | undefined) ?? null,
     set: (p: Progress | null) => host.keep.set(KEPT, p),
   };
-  const widget = host.layout.lower.parentElement ?? host.layout.lower;
+  const widget = host.layout.lower.closest<HTMLElement>('.ks-app') ?? host.layout.lower;
   /** A teacher's set (exercise-set, exercise-src) once read, offered first and started at once. */
   let teacher: ExerciseSet | null = null;
   const builtIn = EXERCISE_SET_FILES.map((f) => ({
@@ -187,7 +187,9 @@ export const createExercisePart = (
     } else if (box && figurePanel && main) {
       // One column (the figure as wide as its row): right under the figure itself, above its
       // legend; two: the column beside the figure, where the tables were.
-      const single = figurePanel.offsetWidth >= main.clientWidth - 1;
+      // (The widget's body is the figure's row from 980 px: main is then display: contents.)
+      const row = figurePanel.closest('.ks-body')?.clientWidth || widget.clientWidth;
+      const single = figurePanel.offsetWidth >= row - 1;
       const after = single ? box : figurePanel;
       if (after.nextElementSibling !== root) after.after(root);
     }

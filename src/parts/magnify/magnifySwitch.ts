@@ -5,6 +5,8 @@ import { uniqueId } from '../../view/marks.ts';
 /** The magnifier's radio group and the sentence under it. */
 export interface MagnifySwitch {
   element: HTMLElement;
+  /** Shows factor m as chosen (a lesson step), without calling onChange. */
+  show(m: MagnifyFactor): void;
 }
 
 /**
@@ -55,5 +57,5 @@ export function magnifySwitch(
   };
   show(factor);
   element.append(set, note);
-  return { element };
+  return { element, show };
 }

@@ -17,12 +17,21 @@ export function createMagnifyPart(host: PartHost, strings: TeachMessages['decay'
   const box = layout.figure;
   if (!figure || !box) return { destroy() {} };
   const layer = new DecayLayer(figure, strings);
-  const sw = magnifySwitch(box.ownerDocument, strings, 1, (m) => layer.setFactor(m));
+  const start = host.params.magnify ?? 1;
+  const sw = magnifySwitch(box.ownerDocument, strings, start, (m) => layer.setFactor(m));
+  if (start !== 1) layer.setFactor(start);
   box.after(sw.element);
   // Only the teaching page is arranged around the figure; a course page's column stays its own.
   const beside = host.page ? decayBeside(host) : () => {};
   return {
     drawn: (model, step) => layer.draw(model, step),
+    // A lesson step sets the factor (presentation mode's clicker): as the person's choice would.
+    follow(params) {
+      const m = params.magnify;
+      if (m == null) return;
+      sw.show(m);
+      layer.setFactor(m);
+    },
     destroy() {
       layer.destroy();
       sw.element.remove();

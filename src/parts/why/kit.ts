@@ -59,6 +59,9 @@ export function whyKit(doc: Document, s: WhyStrings): WhyKit {
     },
     table(parent, caption, head, rows, rowHooks) {
       const t = add(parent, 'table', 'ks-why-table');
+      // It scrolls sideways where its column is narrow (a phone, beside the figure): the keys
+      // scroll it once it has the focus.
+      t.tabIndex = 0;
       add(t, 'caption', undefined, caption);
       const hr = add(add(t, 'thead'), 'tr');
       for (const h of head) add(hr, 'th', undefined, h).setAttribute('scope', 'col');
