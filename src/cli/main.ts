@@ -1,13 +1,21 @@
-import { ENDS, type End, SplineError } from '../spline/index.ts';
+import { ENDS, type End, nFromKnotCount, SplineError } from '../spline/index.ts';
 import { integerFlag, parseFlags, UsageError } from './args.ts';
+import { CURVE_USAGE, curveCommand } from './curve.ts';
+import { DEGREE_FLAGS, degreeFlag, knotsFlag, seamFlag, spacingFlag } from './degreeFlags.ts';
+import { degreeTableData } from './degreeTable.ts';
 import { FIGURE_USAGE, figureCommand } from './figure.ts';
 import { type Format, formatTable, tableData } from './table.ts';
 
 const USAGE = `usage: knotshift table --curve open|closed --n N --k K [--format md|csv|json]
-                      [--end paper|natural|not-a-knot]
+                      [--end paper|natural|not-a-knot] [--degree 2|3|4|5]
+                      [--knots 'x,y;…' [--spacing uniform|chord|centripetal]] [--seam mid|scipy]
   Prints Tables 1 (multipliers m_i) and 2 (segment differences D_i) of Yamasaki & Aizawa (1987)
   for a move of knot k: exact values, the paper's corrected closed forms, and the print where it exists.
   --end picks an open curve's end condition (default paper; the others have no paper or printed values).
+  --degree (default 3) and --spacing (with --knots, which then give n) go beyond the paper: its
+  columns are empty unless the degree is 3 and the spacing uniform; --seam places a closed
+  even-degree curve's knots (mid-points, the default, or scipy's).
+${CURVE_USAGE}
 ${FIGURE_USAGE}`;
 
 /** Runs the CLI; returns the exit status. Output goes through the given writers (testable). */
@@ -27,9 +35,15 @@ export function run(argv: string[], out: (s: string) => void, err: (s: string) =
       out(figureCommand(rest));
       return 0;
     }
+    if (command === 'curve') {
+      out(curveCommand(rest));
+      return 0;
+    }
     if (command !== 'table')
-      throw new UsageError(`unknown command ${JSON.stringify(command)} (try: table, figure)`);
-    const flags = parseFlags(rest, ['curve', 'n', 'k', 'format', 'end']);
+      throw new UsageError(
+        `unknown command ${JSON.stringify(command)} (try: table, figure) or curve`,
+      );
+    const flags = parseFlags(rest, ['curve', 'n', 'k', 'format', 'end', ...DEGREE_FLAGS]);
     const curve = flags.get('curve') ?? 'open';
     if (curve !== 'open' && curve !== 'closed') {
       throw new UsageError(`--curve must be open or closed (got ${JSON.stringify(curve)})`);
@@ -42,9 +56,35 @@ export function run(argv: string[], out: (s: string) => void, err: (s: string) =
     if (!ENDS.includes(end)) {
       throw new UsageError(`--end must be ${ENDS.join(', ')} (got ${JSON.stringify(end)})`);
     }
-    const n = integerFlag(flags, 'n');
+    const degree = degreeFlag(flags);
+    const spacing = spacingFlag(flags);
+    const seam = seamFlag(flags);
+    const knots = flags.has('knots') ? knotsFlag(flags) : null;
+    const n = knots ? nFromKnotCount(knots.length / 2, curve) : integerFlag(flags, 'n');
+    if (knots && flags.has('n') && integerFlag(flags, 'n') !== n)
+      throw new UsageError(`--n must match --knots: ${knots.length / 2} knots make n = ${n}`);
     if (n > 1_000_000) throw new UsageError(`--n must be at most 1000000 (got ${n})`);
-    out(formatTable(tableData(curve, n, integerFlag(flags, 'k'), end), format));
+    const k = integerFlag(flags, 'k');
+    const paper = degree === 3 && spacing === 'uniform';
+    if (!paper && n > 100_000)
+      throw new UsageError(`--n must be at most 100000 beyond the paper's curve (got ${n})`);
+    out(
+      formatTable(
+        paper
+          ? tableData(curve, n, k, end)
+          : degreeTableData(
+              curve,
+              n,
+              k,
+              degree,
+              spacing,
+              knots,
+              flags.get('end') as End | undefined,
+              seam,
+            ),
+        format,
+      ),
+    );
     return 0;
   } catch (e) {
     if (e instanceof UsageError || e instanceof SplineError) {

@@ -1,4 +1,5 @@
 import { csvFormatRows } from 'd3-dsv';
+import type { Degree, Seam, Spacing } from '../spline/degrees.ts';
 import {
   type Curve,
   type End,
@@ -19,11 +20,18 @@ export interface TableRow {
 
 /**
  * The data of Tables 1 and 2 for any n and k (the CLI's JSON contract). With an end other than
- * the paper's, `paper` is null on every row: the paper has formulas for its own ends only.
+ * the paper's, or a degree other than 3, or a spacing other than uniform, `paper` is null on
+ * every row: the paper has formulas for its own curve only.
  */
 export interface TableData {
   curve: Curve;
   end: End;
+  /** The B-spline's degree: 3 is the paper's. */
+  degree: Degree;
+  /** The knots' parameters: uniform is the paper's. */
+  spacing: Spacing;
+  /** A closed curve of even degree: where its knots go (mid-points, or scipy's). */
+  seam?: Seam;
   n: number;
   k: number;
   multipliers: TableRow[];
@@ -41,6 +49,8 @@ export function tableData(curve: Curve, n: number, k: number, end: End = 'paper'
   return {
     curve,
     end,
+    degree: 3,
+    spacing: 'uniform',
     n,
     k,
     multipliers: Array.from(m, (exact, i) => ({ i, exact, paper: pm ? pm[i]! : null })),
@@ -56,7 +66,8 @@ const fixed = (v: number | null | undefined, digits = 6) =>
 /** Renders the tables as JSON (full precision), CSV (full precision) or Markdown (6 decimals, plus the print). */
 export function formatTable(t: TableData, format: Format): string {
   if (format === 'json') return `${JSON.stringify(t, null, 2)}\n`;
-  const printed = t.end === 'paper' ? printedTable(t.n, t.k, t.curve) : null;
+  const own = t.degree === 3 && t.spacing === 'uniform';
+  const printed = t.end === 'paper' && own ? printedTable(t.n, t.k, t.curve) : null;
   const first = firstIndex(t.curve);
   if (format === 'csv') {
     const rows: (string | number)[][] = [['table', 'i', 'exact', 'paper', 'printed']];
@@ -67,7 +78,13 @@ export function formatTable(t: TableData, format: Format): string {
       rows.push(['D', r.i, r.exact, cell(r.paper), cell(printed?.segments[r.i - first])]);
     return `${csvFormatRows(rows.map((r) => r.map(String)))}\n`;
   }
-  const ends = t.end === 'paper' ? '' : `, ${t.end} ends (the paper's columns do not apply)`;
+  const beyond = [
+    ...(t.degree === 3 ? [] : [`degree ${t.degree}`]),
+    ...(t.spacing === 'uniform' ? [] : [`${t.spacing} spacing`]),
+    ...(t.seam === undefined ? [] : [`${t.seam} knots`]),
+    ...(t.end === 'paper' || t.curve === 'closed' ? [] : [`${t.end} ends`]),
+  ];
+  const ends = beyond.length ? `, ${beyond.join(', ')} (the paper's columns do not apply)` : '';
   const head = `${t.curve} curve${ends}, n = ${t.n}, k = ${t.k}`;
   const lines = [
     `Table 1 — multipliers m_i (ΔQ_i = m_i ΔP_k), ${head}`,

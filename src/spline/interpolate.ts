@@ -116,7 +116,12 @@ export function interpolate(spec: SplineSpec): DegreeSpline {
   if (!SEAMS.includes(seam)) throw new SplineError('seam', '"mid" or "scipy"', showValue(seam));
   const end = resolveEnd(degree, curve, spacing, spec.end);
   const min = minKnotsDegree(degree, curve, end);
-  assertPoints(knots, 'knots', min, `the fewest for degree ${degree}`);
+  assertPoints(
+    knots,
+    'knots',
+    min,
+    `the fewest for ${curve === 'open' ? `an open curve of degree ${degree} with ${end} ends` : `a closed curve of degree ${degree}`}`,
+  );
   const count = knots.length / 2;
   const params = knotParameters(knots, curve, spacing);
   if (degree === 3 && spacing === 'uniform') {
