@@ -8,6 +8,7 @@ import base from './vite.config.ts';
  * - frame:  dist/knotshift-frame.js, embed.html's classic script (the element plus postMessage);
  * - testing: dist/testing/index.js, the Playwright helper (knotshift/testing);
  * - spline-cjs: dist/spline/index.cjs; cli: dist/cli/knotshift.js (the package's bin);
+ * - spline-degrees: dist/spline/degrees.js, degree 2–5 and other spacings, self-contained;
  * - widget: python/src/knotshift/static/knotshift-widget.js, the notebook widget's front end
  *   (src/embed/anywidget.ts): the element with every part inline, one file (anywidget imports it
  *   from a blob URL, where the element's lazy chunks would not resolve);
@@ -138,6 +139,13 @@ export default defineConfig(({ mode }) => {
       formats: ['es' as const],
       fileName: () => 'knotshift-widget.js',
     },
+    // knotshift/spline/degrees: degree 2–5 and chord/centripetal spacing (issue 27), one file
+    // with the cubic code it reuses inside, so the ./spline math and its chunks are untouched.
+    'spline-degrees': {
+      entry: 'src/spline/degrees.ts',
+      formats: ['es' as const],
+      fileName: () => 'spline/degrees.js',
+    },
     // `require('knotshift/spline')`: the math alone as one CommonJS file.
     'spline-cjs': {
       entry: 'src/spline/math.ts',
@@ -147,7 +155,7 @@ export default defineConfig(({ mode }) => {
   }[mode];
   if (!lib)
     throw new Error(
-      `vite.lib.config.ts: --mode must be embed, frame, widget, spline, spline-cjs, testing or cli (got ${mode})`,
+      `vite.lib.config.ts: --mode must be embed, frame, widget, spline, spline-degrees, spline-cjs, testing or cli (got ${mode})`,
     );
   return mergeConfig(base, {
     plugins: listing ? [listCore()] : [],
@@ -173,7 +181,7 @@ export default defineConfig(({ mode }) => {
       rolldownOptions: {
         output: {
           minify: true,
-          ...(mode === 'widget' ? { codeSplitting: false } : {}),
+          ...(mode === 'widget' || mode === 'spline-degrees' ? { codeSplitting: false } : {}),
           ...(coreIds
             ? {
                 codeSplitting: {

@@ -4,7 +4,7 @@
 // - a figure-only element (panels="figure", English): the entry and its static imports;
 // - the default element: that, the default parts' chunks and the full toolbar's export menu;
 // - embed.html: one self-contained file (a sandboxed iframe cannot fetch chunks), every part inline;
-// - the math (./spline).
+// - the math (./spline), and the degrees beyond it (./spline/degrees).
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { gzipSync } from 'node:zlib';
@@ -20,7 +20,7 @@ const DEFAULT_CHUNKS = [
   'toolbar-exportMenu',
 ];
 
-for (const f of [ENTRY, 'dist/spline/index.js', 'dist/embed.html']) {
+for (const f of [ENTRY, 'dist/spline/index.js', 'dist/spline/degrees.js', 'dist/embed.html']) {
   if (!existsSync(f)) {
     console.error(`size: ${f} is missing — run npm run build first`);
     process.exit(2);
@@ -75,6 +75,12 @@ const budgets = [
   },
   { what: 'embed.html, every part inline', files: new Set(['dist/embed.html']), kB: 170 },
   { what: 'the math (./spline)', files: closure('dist/spline/index.js'), kB: 6.1 },
+  // Issue 27's degrees and spacings, one self-contained file (8.1 kB when it came in).
+  {
+    what: 'degree 2–5 and spacings (./spline/degrees)',
+    files: closure('dist/spline/degrees.js'),
+    kB: 9,
+  },
 ];
 
 let failed = false;
