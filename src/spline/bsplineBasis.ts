@@ -24,6 +24,36 @@ export function findSpan(t: ArrayLike<number>, lo: number, hi: number, x: number
   return a;
 }
 
+/** Scratch for basisValues (degree ≤ 5): no allocation per point. */
+const LEFT = new Float64Array(8);
+const RIGHT = new Float64Array(8);
+
+/**
+ * The values of the degree + 1 basis functions `B_{span−degree} … B_span` at x, written into
+ * `out[0 … degree]` (A2.2): the hot path of sampling and collocation, allocation-free.
+ */
+export function basisValues(
+  t: ArrayLike<number>,
+  degree: number,
+  span: number,
+  x: number,
+  out: Float64Array,
+): Float64Array {
+  out[0] = 1;
+  for (let j = 1; j <= degree; j++) {
+    LEFT[j] = x - t[span + 1 - j]!;
+    RIGHT[j] = t[span + j]! - x;
+    let saved = 0;
+    for (let r = 0; r < j; r++) {
+      const temp = out[r]! / (RIGHT[r + 1]! + LEFT[j - r]!);
+      out[r] = saved + RIGHT[r + 1]! * temp;
+      saved = LEFT[j - r]! * temp;
+    }
+    out[j] = saved;
+  }
+  return out;
+}
+
 /**
  * The nu-th derivatives (nu = 0: the values) of the degree + 1 basis functions
  * `B_{span−degree} … B_span` at x, written into `out[0 … degree]`.

@@ -16,9 +16,10 @@ function assertDelta(name: string, v: unknown): asserts v is number {
  * `m_i (dx, dy)` to the control points within `degreeWindow(degree)` of k, **in place** in
  * `spline.control`, and returns which (array indices `(from + j) mod size`, j < count). O(1)
  * whatever the count: the paper's path is moveKnot itself (WINDOW = 32); a circulant closed
- * curve takes the closed form; an open curve solves a stretch of 4W + 1 knots around k, the true
- * ends where they are near (a cut end 2W away changes the window by less than λ^{3W}), and a
- * window that comes within 2·degree of an end reaches it. Even-degree closed curves with scipy's
+ * curve takes the closed form, and so does an open one 2W or more from both ends (the bi-infinite
+ * row; an end's reflection changes the window by under λ^{3W}); nearer an end it solves a stretch
+ * of up to 4W + 1 knots round k with the curve's own ends (a cut end 2W away changes the window
+ * by under λ^{3W} too), and a window that comes within 2·degree of an end reaches it. Even-degree closed curves with scipy's
  * seam have no circulant: their column is a full solve, O(count). The caller moves its own knot.
  * A non-uniform curve's move is not linear: use respline.
  */
@@ -58,17 +59,25 @@ export function moveKnotDegree(
     for (let i = 0; i < size; i++) add(i, m[i]!);
     return { from: 0, count: size };
   }
-  // Open: the stretch of knots a … b (array indices) around k, with the curve's own ends where near.
+  // Open: control index of knot j (array index) is j − shift.
   const j = k - 1;
-  const a = Math.max(0, j - 2 * W);
-  const b = Math.min(spline.count - 1, j + 2 * W);
-  const part = a === 0 && b === spline.count - 1 ? spline : stretch(spline, b - a + 1);
-  const m = splineMultipliers(part, j - a + 1);
-  const shift = spline.firstLabel - 1; // control index of knot j is j − shift
+  const shift = spline.firstLabel - 1;
   let from = j - shift - W;
   let to = j - shift + W;
   if (from <= 2 * spline.degree) from = 0;
   if (to >= size - 1 - 2 * spline.degree) to = size - 1;
+  if (j >= 2 * W && j <= spline.count - 1 - 2 * W) {
+    // 2W or more from both ends: the bi-infinite inverse row, whose difference from the curve's
+    // own column is an end's reflection, under λ^{3W} in the window. No solve.
+    for (let i = from; i <= to; i++)
+      add(i, cardinalMultiplier(spline.degree, Number.POSITIVE_INFINITY, Math.abs(i + shift - j)));
+    return { from, count: to - from + 1 };
+  }
+  // Near an end: the stretch of knots a … b round k, with the curve's own ends where near.
+  const a = Math.max(0, j - 2 * W);
+  const b = Math.min(spline.count - 1, j + 2 * W);
+  const part = a === 0 && b === spline.count - 1 ? spline : stretch(spline, b - a + 1);
+  const m = splineMultipliers(part, j - a + 1);
   for (let i = from; i <= to; i++) add(i, m[i - a]!);
   return { from, count: to - from + 1 };
 }

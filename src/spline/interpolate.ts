@@ -1,5 +1,5 @@
 import { band, factorBand, setEntry, solveBand } from './bandSolve.ts';
-import { basisDerivatives, findSpan } from './bsplineBasis.ts';
+import { basisDerivatives, basisValues, findSpan } from './bsplineBasis.ts';
 import { cyclicSolver } from './cyclicSolve.ts';
 import { assertDegree, type Degree, SEAMS, type Seam } from './degree.ts';
 import { SplineError, showValue } from './errors.ts';
@@ -222,7 +222,8 @@ function buildOpen(x: Float64Array, degree: Degree, end: End): Built {
   const w = new Float64Array(degree + 1);
   const row = (r: number, at: number, nu: number) => {
     const span = findSpan(t, degree, size, at);
-    basisDerivatives(t, degree, span, at, nu, w);
+    if (nu === 0) basisValues(t, degree, span, at, w);
+    else basisDerivatives(t, degree, span, at, nu, w);
     for (let j = 0; j <= degree; j++) if (w[j] !== 0) setEntry(a, r, span - degree + j, w[j]!);
   };
   for (let r = 0; r < orders.length; r++) row(r, x[0]!, orders[r]!);
@@ -251,7 +252,7 @@ function buildClosed(x: Float64Array, degree: Degree, seam: Seam): Built {
   const w = new Float64Array(width);
   for (let i = 0; i < N; i++) {
     const span = findSpan(t, E, E + N, x[i]!);
-    basisDerivatives(t, degree, span, x[i]!, 0, w);
+    basisValues(t, degree, span, x[i]!, w);
     start[i] = span - degree - tOffset;
     values.set(w, i * width);
   }

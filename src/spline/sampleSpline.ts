@@ -1,7 +1,10 @@
-import { basisDerivatives, findSpan } from './bsplineBasis.ts';
+import { basisValues, findSpan } from './bsplineBasis.ts';
 import { SplineError, showValue } from './errors.ts';
 import type { DegreeSpline } from './interpolate.ts';
 import { cyclicMargin } from './knotVectors.ts';
+
+/** Scratch basis values (degree ≤ 5). */
+const W = new Float64Array(6);
 
 /**
  * The curve's point at parameter x (de Boor; a closed curve's x taken round its loop), from any
@@ -16,13 +19,13 @@ export function splinePoint(
   dim = 2,
 ): Float64Array {
   const { degree: d, t } = spline;
-  const w = new Float64Array(d + 1);
+  const w = W;
   out.fill(0, 0, dim);
   if (spline.curve === 'open') {
     const size = t.length - d - 1;
     const at = Math.min(Math.max(x, t[d]!), t[size]!);
     const span = findSpan(t, d, size, at);
-    basisDerivatives(t, d, span, at, 0, w);
+    basisValues(t, d, span, at, w);
     for (let j = 0; j <= d; j++)
       for (let c = 0; c < dim; c++) out[c]! += w[j]! * control[dim * (span - d + j) + c]!;
     return out;
@@ -34,7 +37,7 @@ export function splinePoint(
   let at = lo + ((((x - lo) % period) + period) % period);
   if (at >= t[E + N]!) at = lo;
   const span = findSpan(t, E, E + N, at);
-  basisDerivatives(t, d, span, at, 0, w);
+  basisValues(t, d, span, at, w);
   for (let j = 0; j <= d; j++) {
     const label = (((span - d + j - spline.tOffset) % N) + N) % N;
     for (let c = 0; c < dim; c++) out[c]! += w[j]! * control[dim * label + c]!;

@@ -4,8 +4,10 @@ import {
   controlFromKnots,
   nFromKnotCount,
   SplineError,
+  sampleCurve,
   shiftMultipliers,
 } from '../../src/spline/index.ts';
+import { expectClose, randomKnots, rng } from '../helpers.ts';
 import { fixture, knotsOf, relativeError, specOf } from './scipyFixture.ts';
 
 describe('interpolate', () => {
@@ -47,6 +49,22 @@ describe('interpolate', () => {
     );
     expect(interpolate({ degree: 3, curve: 'open', knots }).end).toBe('paper');
     expect(shiftMultipliers(nFromKnotCount(12, 'open'), 6, 'open')).toHaveLength(14);
+  });
+
+  it('samples the paper’s curve as sampleCurve does (its segments at equal steps)', () => {
+    const random = rng(3);
+    for (const curve of ['open', 'closed'] as const)
+      for (const end of curve === 'open'
+        ? (['paper', 'natural', 'not-a-knot'] as const)
+        : (['paper'] as const)) {
+        const knots = randomKnots(9, random, 4);
+        const s = interpolate({ degree: 3, curve, knots, end });
+        const per = 8;
+        const segments = curve === 'open' ? 8 : 9;
+        const ours = sampleSpline(s, segments * per + 1);
+        const theirs = sampleCurve(s.control, curve, per);
+        expectClose(ours.subarray(0, theirs.length), theirs, 1e-14);
+      }
   });
 
   it('rejects what it cannot build, naming the argument', () => {
