@@ -15,6 +15,8 @@ const ALLOWED: Record<string, { layers: string[]; packages: string[] }> = {
   cli: { layers: ['spline', 'i18n', 'model', 'formats', 'view'], packages: ['happy-dom'] },
   // knotshift/testing drives the widget from outside: the pure layers' types, and Playwright's.
   testing: { layers: ['spline', 'i18n', 'model', 'formats'], packages: ['@playwright/test'] },
+  // The live classroom's server (npm run classroom): the pure layers, never the pages' code.
+  server: { layers: ['spline', 'i18n', 'model', 'formats'], packages: [] },
 };
 // The DOM-free layers may not draw: no d3 module that touches the document, no DOM shim.
 const DOM_PACKAGES = [

@@ -83,12 +83,15 @@ export class GuessMarker {
     this.listen();
   }
 
-  /** Shows the marker at a model point, guessing the point named `label` (e.g. "Q₇′"). */
-  show(point: [number, number], label: string): void {
+  /**
+   * Shows the marker at a model point, guessing the point named `label` (e.g. "Q₇′"); `moved` when
+   * the point is a guess already made (a classroom answer shown again after a reconnect).
+   */
+  show(point: [number, number], label: string, moved = false): void {
     this.point = [point[0], point[1]];
     this.truePoint = null;
     this.label = label;
-    this.touched = false;
+    this.touched = moved;
     this.draw();
   }
 
