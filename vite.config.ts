@@ -96,6 +96,31 @@ function pagePolicy(): Plugin {
   };
 }
 
+/**
+ * The site's pages: the teaching page and the live classroom's teacher page (docs/classroom.md).
+ * Only for the site's build: the library builds (vite.lib.config.ts, which extends this config)
+ * have entries of their own.
+ */
+function sitePages(): Plugin {
+  return {
+    name: 'knotshift-site-pages',
+    apply: 'build',
+    config(config) {
+      if (config.build?.lib) return;
+      return {
+        build: {
+          rolldownOptions: {
+            input: {
+              index: fileURLToPath(new URL('./index.html', import.meta.url)),
+              classroom: fileURLToPath(new URL('./classroom.html', import.meta.url)),
+            },
+          },
+        },
+      };
+    },
+  };
+}
+
 export default defineConfig({
   // Relative URLs in every built page and bundle, so dist/ works from any folder it is copied to
   // (a GitHub Pages project site, https://school.example/knotshift/): no '/assets/…' from the root.
@@ -109,13 +134,14 @@ export default defineConfig({
     pagePolicy(),
     licenceList(),
     docsSite(),
+    sitePages(),
   ],
   // Pre-bundled packages per checkout, not in node_modules/.vite: worktrees share one node_modules
   // (a symlink), and a dev server re-optimizing there breaks the imports of every other one.
   cacheDir: '.vite',
   // Scan only the real entries (public/*.html load the built bundles, not sources) and the test
   // hosts, whose packages (reveal.js, React) would otherwise be found late and reload the page.
-  optimizeDeps: { entries: ['index.html', 'bench/*.html', 'e2e/hosts/*.html'] },
+  optimizeDeps: { entries: ['index.html', 'classroom.html', 'bench/*.html', 'e2e/hosts/*.html'] },
   // The sandboxed iframe of embed.html has an opaque origin; in development its module imports
   // are cross-origin requests (the built page uses a classic script and needs no CORS).
   server: { host: '127.0.0.1', port: 5173, strictPort: false, cors: { origin: '*' } },

@@ -50,6 +50,12 @@ function splitHash(hash: string, lang: Lang) {
  */
 export function startPage(doc: Document): void {
   const win = doc.defaultView!;
+  // A live classroom's student (#room=CODE, docs/classroom.md): the room's code, a chunk of its
+  // own, fetched only here.
+  if (/^#room=/.test(win.location.hash)) {
+    void import('./room/student.ts').then((m) => m.startStudent(doc, win.location.hash));
+    return;
+  }
   // A very long link is first handed over to a short navigation (longLink.ts), then read back.
   if (handOverLongLink(win)) return;
   const handed = takeLongLink(win);

@@ -283,6 +283,7 @@ const SAMPLES: Record<string, unknown[][]> = {
   ],
   'teach.exercise.ask.distance': [[1]],
   'teach.exercise.point': [[7]],
+  'teach.exercise.room.distanceTruth': [[1, '1.2679']],
   'teach.exercise.marker': [['Q₇′', '58.00', '35.23']],
   'teach.exercise.truth': [['Q₇′', '58.01', '28.73']],
   'teach.exercise.segmentLabel': [[1, 10]],

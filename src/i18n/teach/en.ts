@@ -307,6 +307,15 @@ const exercise = {
     `Done: ${correct} of ${total} right. Start again, try the other set, or leave to explore the figure.`,
   noQuestion: (set: string, i: number) =>
     `Question ${i} of the set “${set}” does not fit its curve and is skipped.`,
+  /** The live classroom (docs/classroom.md): a room's questions, paced by the teacher. */
+  room: {
+    send: 'Send',
+    sent: 'Sent. You can change your answer and send it again until your teacher reveals it.',
+    waiting: 'Waiting for your teacher to open a question.',
+    over: 'The set is over. Your teacher may start another.',
+    unanswered: 'You sent no answer to this question.',
+    distanceTruth: (k: number, ratio: string) => `|ΔQ${subscript(k)}| / |ΔP| = ${ratio}.`,
+  },
   /** The exercise set file's sentences (src/formats/exerciseSet.ts): one per problem found. */
   file: {
     /** Where a problem is: the set itself, or question `i` (from 1). */

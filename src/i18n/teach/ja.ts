@@ -252,6 +252,14 @@ const exercise: T['exercise'] = {
   done: (correct, total) =>
     `終了です。${total}問中 ${correct}問正解でした。最初からやり直すか、別のセットを選ぶか、演習をやめて図を自由に動かしてください。`,
   noQuestion: (set, i) => `セット「${set}」の第${i}問は曲線に合わないので飛ばします。`,
+  room: {
+    send: '送信',
+    sent: '送信しました。先生が答えを明かすまでは、答えを変えて送り直せます。',
+    waiting: '先生が問題を出すのを待っています。',
+    over: 'このセットは終わりました。先生が次のセットを始めるかもしれません。',
+    unanswered: 'この問題には答えを送っていません。',
+    distanceTruth: (k, ratio) => `答えは |ΔQ${subscript(k)}| / |ΔP| = ${ratio} です。`,
+  },
   file: {
     set: '問題セット',
     question: (i) => `第${i}問`,

@@ -126,8 +126,16 @@ export class ExercisePanel {
     this.body.append(el(this.doc, 'p', 'ks-exercise-intro', S.intro), row);
   }
 
-  /** One question, unrevealed: what moves, what is asked, the answer field and Reveal. */
-  showQuestion(q: QuestionView, score: { correct: number; total: number }): void {
+  /**
+   * One question, unrevealed: what moves, what is asked, the answer field and Reveal. In a room
+   * of the live classroom (`room`), a student's Send in place of Reveal and Leave, and on the
+   * teacher's projector the question alone; no score in either.
+   */
+  showQuestion(
+    q: QuestionView,
+    score: { correct: number; total: number },
+    room: 'student' | 'teacher' | null = null,
+  ): void {
     this.reset();
     const S = this.strings;
     const head = el(this.doc, 'p', 'ks-exercise-progress', S.progress(q.setName, q.index, q.total));
@@ -200,10 +208,12 @@ export class ExercisePanel {
       this.input = input;
       answer.append(label, input);
     }
-    this.revealButton = this.button(S.reveal, 'exercise-reveal', () => this.handlers.reveal());
-    const leave = this.button(S.leave, 'exercise-leave', () => this.handlers.leave());
+    this.revealButton = room
+      ? this.button(S.room.send, 'room-send', () => this.handlers.reveal())
+      : this.button(S.reveal, 'exercise-reveal', () => this.handlers.reveal());
     const buttons = el(this.doc, 'p', 'ks-exercise-row');
-    buttons.append(this.revealButton, leave);
+    buttons.append(this.revealButton);
+    if (!room) buttons.append(this.button(S.leave, 'exercise-leave', () => this.handlers.leave()));
     this.body.append(head);
     // The teacher's own words (text, never markup), between the heading and the move.
     if (q.words) {
@@ -211,8 +221,42 @@ export class ExercisePanel {
       words.setAttribute('data-testid', 'exercise-words');
       this.body.append(words);
     }
-    this.body.append(move, ask, answer, buttons);
-    this.setScore(score);
+    if (room === 'teacher') this.body.append(move, ask);
+    else this.body.append(move, ask, answer, buttons);
+    if (room) this.scoreEl.hidden = true;
+    else this.setScore(score);
+  }
+
+  /** No question open in the room: `text` says what the room waits for. */
+  showWaiting(text: string): void {
+    this.reset();
+    this.scoreEl.hidden = true;
+    const p = el(this.doc, 'p', 'ks-exercise-intro', text);
+    p.setAttribute('data-testid', 'room-waiting');
+    this.body.append(p);
+  }
+
+  /** A quiet line under the answer (the room kept the answer sent). */
+  note(text: string): void {
+    this.alert.textContent = '';
+    const p = el(this.doc, 'p', 'ks-exercise-detail', text);
+    p.setAttribute('data-testid', 'room-sent');
+    this.result.replaceChildren(p);
+  }
+
+  /** The room's reveal without an answer to grade: `verdict` (none on the projector), the truth, the why. */
+  showTruth(verdict: string | null, truth: string, why: string): void {
+    this.alert.textContent = '';
+    const lines = [verdict, truth, why]
+      .filter((t): t is string => t !== null)
+      .map((t, j) =>
+        el(this.doc, 'p', j === 0 && verdict ? 'ks-exercise-wrong' : 'ks-exercise-detail', t),
+      );
+    lines[verdict ? 1 : 0]?.setAttribute('data-testid', 'exercise-error');
+    this.result.replaceChildren(...lines);
+    if (this.input) this.input.readOnly = true;
+    for (const b of this.signButtons) b.disabled = true;
+    if (this.revealButton) this.revealButton.disabled = true;
   }
 
   /** The text in the number field (segment and distance questions), or null. */
@@ -242,6 +286,8 @@ export class ExercisePanel {
     label: string,
     last: boolean,
     score: { correct: number; total: number },
+    /** Offer Next (a room's teacher paces it instead: no Next, no score). */
+    next = true,
   ): void {
     const S = this.strings;
     const lines = revealLines(grade, label, S);
@@ -263,6 +309,7 @@ export class ExercisePanel {
     if (this.input) this.input.readOnly = true;
     for (const b of this.signButtons) b.disabled = true;
     if (this.revealButton) this.revealButton.disabled = true;
+    if (!next) return;
     this.nextButton = this.button(last ? S.finish : S.next, 'exercise-next', () =>
       this.handlers.next(),
     );

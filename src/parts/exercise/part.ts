@@ -10,6 +10,12 @@ import {
   SEGMENT_LIMIT,
 } from '../../model/exerciseGrade.ts';
 import {
+  EXERCISE_REMOTE,
+  type ExerciseRemote,
+  type ExerciseRemoteView,
+  type RemoteQuestion,
+} from '../../model/exerciseRemote.ts';
+import {
   EXERCISE_SET_FILES,
   type ExerciseQuestion,
   type ExerciseSet,
@@ -19,10 +25,13 @@ import { buildModel, type Model, unsolvable } from '../../model/model.ts';
 import { presetState } from '../../model/presets.ts';
 import { type AppState, sameState } from '../../model/state.ts';
 import { segmentCount } from '../../spline/index.ts';
+import { fixed } from '../../view/format.ts';
 import type { Part, PartHost } from '../part.ts';
+import { ClassCloud } from './classCloud.ts';
 import { ExercisePanel } from './exercisePanel.ts';
 import { GuessMarker } from './guessMarker.ts';
 import { bringIntoView } from './intoView.ts';
+import { revealLines } from './revealText.ts';
 import { SegmentNumbers } from './segmentNumbers.ts';
 
 /** The class on the widget's root while a question is open: exercise.css hides the answer's traces. */
@@ -63,6 +72,14 @@ function prepare(question: ExerciseQuestion): Omit<Open, 'sign' | 'revealed'> | 
   const model = buildModel(state);
   const answer = exerciseAnswer(question.kind, model, question.limit);
   return answer && { question, state, model, answer };
+}
+
+/** The response that is the answer itself (to read the reveal's lines for the truth alone). */
+function truthResponse(a: ExerciseAnswer): ExerciseResponse {
+  if (a.kind === 'where') return { kind: 'where', x: a.after[0], y: a.after[1] };
+  if (a.kind === 'sign') return { kind: 'sign', sign: a.sign };
+  if (a.kind === 'segment') return { kind: 'segment', segment: a.segment };
+  return { kind: 'distance', value: a.ratio };
 }
 
 /** The student's answer and the model's, as `knotshift-exercise` carries them. */
@@ -121,14 +138,21 @@ export const createExercisePart = (
   };
   let progress: Progress | null = null;
   let open: Open | null = null;
+  // A room of the live classroom (docs/classroom.md) asks its questions here instead of a set.
+  const remote = (host.keep.get(EXERCISE_REMOTE) as ExerciseRemote | undefined) ?? null;
+  /** The room's question now shown. */
+  let remoteAt: RemoteQuestion | null = null;
+  const submit = () => (remote ? send() : reveal());
   const marker = host.figure
     ? new GuessMarker(
         host.figure.element,
         host.figure.scene,
         { marker: strings.marker, truth: strings.truth },
-        { submit: () => reveal() },
+        { submit },
       )
     : null;
+  const cloud =
+    host.figure && remote ? new ClassCloud(host.figure.element, host.figure.scene) : null;
   // The segment question's numbers on the figure; a tap on one puts it in the answer field.
   const numbers = host.figure
     ? new SegmentNumbers(host.figure.element, host.figure.scene, {
@@ -147,7 +171,7 @@ export const createExercisePart = (
       stop();
       change(null);
     },
-    reveal: () => reveal(),
+    reveal: submit,
     next: () => next(),
     sign: (s) => {
       if (open) open.sign = s;
@@ -202,6 +226,33 @@ export const createExercisePart = (
     host.load(o.state, preset && sameState(preset, o.state) ? id : null);
   };
 
+  /** A question as the panel shows it: question `i` (from 0) of `total` in the set `setName`. */
+  function questionView(
+    ready: Omit<Open, 'sign' | 'revealed'>,
+    setName: string,
+    i: number,
+    total: number,
+  ) {
+    const a = ready.answer;
+    const m = ready.model;
+    const first = m.first;
+    return {
+      setName,
+      index: i + 1,
+      total,
+      kind: a.kind,
+      curve: m.curve,
+      end: m.end,
+      n: m.n,
+      k: m.k!,
+      d: m.d,
+      i: a.kind === 'where' || a.kind === 'sign' ? a.i : m.k!,
+      segments: [first, first + segmentCount(m.n, m.curve) - 1] as [number, number],
+      limit: a.kind === 'segment' ? a.limit : SEGMENT_LIMIT,
+      words: ready.question.words,
+    };
+  }
+
   /** Opens question `index` of the set (skipping those that do not fit); `load` false on a re-mount. */
   function ask(index: number, load = true): void {
     const p = progress!;
@@ -220,25 +271,7 @@ export const createExercisePart = (
       hide(true);
       const a = ready.answer;
       const m = ready.model;
-      const first = m.first;
-      panel.showQuestion(
-        {
-          setName: nameOf(p.set),
-          index: i + 1,
-          total: p.set.questions.length,
-          kind: a.kind,
-          curve: m.curve,
-          end: m.end,
-          n: m.n,
-          k: m.k!,
-          d: m.d,
-          i: a.kind === 'where' || a.kind === 'sign' ? a.i : m.k!,
-          segments: [first, first + segmentCount(m.n, m.curve) - 1],
-          limit: a.kind === 'segment' ? a.limit : SEGMENT_LIMIT,
-          words: ready.question.words,
-        },
-        score(),
-      );
+      panel.showQuestion(questionView(ready, nameOf(p.set), i, p.set.questions.length), score());
       if (skipped) panel.say(skipped);
       if (a.kind === 'where') marker?.show(a.before, label(a.i));
       else marker?.hide();
@@ -369,6 +402,120 @@ export const createExercisePart = (
     intoView();
   }
 
+  // ---- The live classroom: a room's questions, paced by its teacher -----------------------------
+
+  const R = strings.room;
+  const sameQuestion = (a: RemoteQuestion | null, b: RemoteQuestion) =>
+    a !== null && a.set === b.set && a.index === b.index;
+
+  /** The room's question `q` open on the figure; `sent`, the student's answer kept already. */
+  function askRemote(q: RemoteQuestion, sent: ExerciseResponse | null): void {
+    const ready = prepare(q.question);
+    remoteAt = q;
+    if (!ready) {
+      open = null;
+      idleRemote(strings.noQuestion(nameOf({ id: q.set, questions: [] }), q.index + 1));
+      return;
+    }
+    open = { ...ready, sign: sent?.kind === 'sign' ? sent.sign : null, revealed: false };
+    if (!sameState(host.controller.state, ready.state)) show(ready);
+    run(true);
+    hide(true);
+    const a = ready.answer;
+    const role = remote!.role;
+    panel.showQuestion(
+      questionView(ready, nameOf({ id: q.set, questions: [] }), q.index, q.total),
+      score(),
+      role,
+    );
+    if (a.kind === 'where' && role === 'student')
+      marker?.show(
+        sent?.kind === 'where' ? [sent.x, sent.y] : a.before,
+        label(a.i),
+        sent?.kind === 'where',
+      );
+    else marker?.hide();
+    if (a.kind === 'segment' && role === 'student') numbers?.show(ready.model);
+    else numbers?.hide();
+    cloud?.reveal(null);
+    if (role === 'teacher' && a.kind !== 'where') cloud?.hide();
+    if (sent) {
+      panel.showAnswer(sent);
+      panel.note(R.sent);
+    }
+  }
+
+  /** No question open: the figure as it is, and why. */
+  function idleRemote(text: string): void {
+    open = null;
+    hide(false);
+    marker?.hide();
+    numbers?.hide();
+    cloud?.hide();
+    panel.showWaiting(text);
+  }
+
+  /** The student's answer to the room (Send; a second send replaces the first until the reveal). */
+  function send(): void {
+    const o = open;
+    if (!o || o.revealed || !remoteAt || remote?.role !== 'student') return;
+    const r = response(o);
+    if (!r) return;
+    remote.send(remoteAt.index, r, marker?.pxPerUnit() ?? 0);
+  }
+
+  /** The room revealed question `q`: the truth on the figure, and the student's result. */
+  function revealRemote(q: RemoteQuestion, sent: ExerciseResponse | null): void {
+    if (!open || !sameQuestion(remoteAt, q) || open.revealed) askRemote(q, sent);
+    const o = open;
+    if (!o) return;
+    o.revealed = true;
+    hide(false);
+    numbers?.hide();
+    const a = o.answer;
+    const i = a.kind === 'where' || a.kind === 'sign' ? a.i : 0;
+    if (sent && sent.kind === a.kind && remote!.role === 'student') {
+      const grade = gradeExercise(a, sent, marker?.pxPerUnit() ?? 0);
+      if (a.kind === 'where' && sent.kind === 'where') {
+        marker?.show([sent.x, sent.y], label(a.i), true);
+        marker?.reveal(a.after);
+      }
+      panel.showAnswer(sent);
+      panel.showResult(grade, label(i), true, score(), false);
+      return;
+    }
+    // No answer of this student's (or the teacher's projector): the truth and its why.
+    marker?.hide();
+    if (a.kind === 'where') cloud?.reveal(a.after);
+    const lines = revealLines(gradeExercise(a, truthResponse(a), 0), label(i), strings);
+    const truth =
+      a.kind === 'where'
+        ? strings.truth(label(a.i), fixed(a.after[0], 2), fixed(a.after[1], 2))
+        : a.kind === 'distance'
+          ? R.distanceTruth(a.k, fixed(a.ratio, 4))
+          : lines[1];
+    panel.showTruth(remote!.role === 'student' ? R.unanswered : null, truth, lines[2]);
+  }
+
+  const remoteView: ExerciseRemoteView = {
+    idle: (text) => {
+      remoteAt = null;
+      idleRemote(text);
+    },
+    ask: (q, sent) => {
+      // The same question again (a reconnect): the answer being given stays as it is.
+      if (open && !open.revealed && sameQuestion(remoteAt, q)) {
+        if (sent) panel.note(R.sent);
+        return;
+      }
+      askRemote(q, sent);
+    },
+    reveal: revealRemote,
+    cloud: (points) => {
+      if (open?.answer.kind === 'where') cloud?.show(points);
+    },
+  };
+
   // A set from the link (or the same set again after a language switch: where it stood).
   // A finished set resumes into its score, a revealed question into its result.
   let alive = true;
@@ -446,7 +593,10 @@ export const createExercisePart = (
   // The teacher's set as given at first (host.params is the host's, changed before follow()).
   let given = { set: current.set ?? null, src: current.src ?? null };
   const resume = current.exercise && kept?.set.id === current.exercise ? kept : null;
-  if (resume) {
+  if (remote) {
+    panel.showWaiting(R.waiting);
+    remote.attach(remoteView);
+  } else if (resume) {
     progress = resume;
     if (resume.index < resume.set.questions.length) ask(resume.index, false);
     else done(false);
@@ -461,11 +611,13 @@ export const createExercisePart = (
   const draw = () => {
     marker?.draw();
     numbers?.draw();
+    cloud?.draw();
   };
   return {
     render: draw,
     drawn: draw,
     follow(link) {
+      if (remote) return;
       if ((link.set ?? null) !== given.set || (link.src ?? null) !== given.src) {
         given = { set: link.set ?? null, src: link.src ?? null };
         teacher = null;
@@ -478,6 +630,8 @@ export const createExercisePart = (
     },
     destroy: () => {
       alive = false;
+      remote?.detach(remoteView);
+      cloud?.destroy();
       widget.classList.remove(EXERCISE_OPEN);
       host.controller.hold(null);
       run(false);
