@@ -74,7 +74,18 @@ function httpApp(classroom: Classroom, site: string | null): Hono {
     c.header('Cache-Control', 'no-store');
     return c.body(csv);
   });
-  app.get('/api/health', (c) => c.json({ ok: true, ...classroom.counts }));
+  // What the process holds now (the bench reads it): rooms and sockets in memory, and its memory.
+  app.get('/api/health', (c) => {
+    const m = process.memoryUsage();
+    const cpu = process.cpuUsage();
+    return c.json({
+      ok: true,
+      ...classroom.counts,
+      rss: m.rss,
+      heapUsed: m.heapUsed,
+      cpuMs: (cpu.user + cpu.system) / 1000,
+    });
+  });
   if (site) {
     app.use('/*', serveStatic({ root: site }));
     app.get('/', (c) => c.redirect('/classroom.html'));

@@ -3,9 +3,9 @@ import type { RoomPhase } from '../formats/classroom.ts';
 import type { ExerciseKind } from '../model/exercises.ts';
 import type { AnswerRow, RoomRow, Store, StudentRow } from './store.ts';
 
-// The classroom's store in SQLite (better-sqlite3 12.x), WAL mode, synchronous=FULL: a call that
-// returns has committed, and an answer it kept survives a kill -9 of the process (and a power
-// cut). The SQL is plain enough to run on Postgres as written (docs/classroom.md).
+// The classroom's store in SQLite (better-sqlite3 12.x), WAL mode, synchronous=FULL: a promise
+// that resolved has committed, and an answer it kept survives a kill -9 of the process (and a
+// power cut). The SQL is plain enough to run on Postgres as written (docs/classroom.md).
 
 const SCHEMA = `
 CREATE TABLE IF NOT EXISTS rooms (
@@ -140,19 +140,36 @@ export function openSqliteStore(file: string): Store {
       return { id, n, nick: nick ?? '' };
     },
   );
-  const put = db.transaction((code: string, r: AnswerRow) => {
-    q.putAnswer.run(
-      code,
-      r.set,
-      r.index,
-      r.student,
-      r.kind,
-      JSON.stringify(r.answer),
-      r.correct ? 1 : 0,
-      r.at,
-    );
-    q.touch.run(r.at, code);
+  const put = db.transaction((rows: readonly { code: string; row: AnswerRow }[]) => {
+    for (const { code, row: r } of rows) {
+      q.putAnswer.run(
+        code,
+        r.set,
+        r.index,
+        r.student,
+        r.kind,
+        JSON.stringify(r.answer),
+        r.correct ? 1 : 0,
+        r.at,
+      );
+      q.touch.run(r.at, code);
+    }
   });
+  // Group commit: the answers that arrive in one turn of the event loop go in one transaction
+  // (one fsync for a class answering at once, not one each); each promise resolves once it has
+  // committed, and rejects with it when it has not.
+  let batch: { code: string; row: AnswerRow; done(): void; fail(e: unknown): void }[] = [];
+  const flush = () => {
+    const rows = batch;
+    batch = [];
+    try {
+      put(rows);
+    } catch (e) {
+      for (const r of rows) r.fail(e);
+      return;
+    }
+    for (const r of rows) r.done();
+  };
   return {
     createRoom: async (row) => q.insertRoom.run(row).changes === 1,
     room: async (code) => {
@@ -165,9 +182,11 @@ export function openSqliteStore(file: string): Store {
     roomCount: async () => q.roomCount.get()!.c,
     joinStudent: async (code, id, nick, now) => join(code, id, nick, now),
     students: async (code) => q.students.all(code),
-    putAnswer: async (code, row) => {
-      put(code, row);
-    },
+    putAnswer: (code, row) =>
+      new Promise<void>((done, fail) => {
+        if (batch.length === 0) setImmediate(flush);
+        batch.push({ code, row, done, fail });
+      }),
     answers: async (code, question) =>
       (question
         ? q.answersOne.all(code, question.set, question.index)
