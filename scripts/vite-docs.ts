@@ -47,6 +47,7 @@ const ORDER = [
   'page.md',
   'exercises.md',
   'authoring.md',
+  'classroom.md',
   'state.md',
   'embedding.md',
   'theme.md',

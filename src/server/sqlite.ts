@@ -164,8 +164,17 @@ export function openSqliteStore(file: string): Store {
     batch = [];
     try {
       put(rows);
-    } catch (e) {
-      for (const r of rows) r.fail(e);
+    } catch {
+      // One bad row (its room removed meanwhile) must not cost the others: each on its own.
+      for (const r of rows) {
+        try {
+          put([r]);
+        } catch (e) {
+          r.fail(e);
+          continue;
+        }
+        r.done();
+      }
       return;
     }
     for (const r of rows) r.done();

@@ -17,6 +17,8 @@ import type { ExerciseResponse } from '../../model/exerciseGrade.ts';
 import { EXERCISE_REMOTE } from '../../model/exerciseRemote.ts';
 import { presetState } from '../../model/presets.ts';
 import { adoptStyles } from '../../view/styles/index.ts';
+// The room bar's look (a file of the chunk, linked when it loads: the page's policy allows it).
+import '../../view/styles/classroom.css';
 import { replaceUrl } from '../address.ts';
 import { pickLang } from '../lang.ts';
 import { type Mounted, mountApp } from '../mount.ts';

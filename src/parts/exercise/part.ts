@@ -595,7 +595,8 @@ export const createExercisePart = (
   const resume = current.exercise && kept?.set.id === current.exercise ? kept : null;
   if (remote) {
     panel.showWaiting(R.waiting);
-    remote.attach(remoteView);
+    // After the mount, as a set from the link starts: the room's question is the next load.
+    host.win.queueMicrotask(() => alive && remote.attach(remoteView));
   } else if (resume) {
     progress = resume;
     if (resume.index < resume.set.questions.length) ask(resume.index, false);
