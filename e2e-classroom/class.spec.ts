@@ -1,3 +1,4 @@
+import AxeBuilder from '@axe-core/playwright';
 import { expect, test } from '@playwright/test';
 import { answer, students, teacherRoom } from './helpers.ts';
 import { type ClassroomServer, freshDb, startClassroom } from './server.ts';
@@ -54,6 +55,10 @@ test('a teacher and 12 phones run the basics set: live counts, the cloud and bar
     for (const [j, p] of phones.entries()) kind = await answer(p.page, j);
     kinds.push(kind);
     await expect(t.getByTestId('room-answered')).toHaveAttribute('data-value', String(PHONES));
+    // The projector and a phone with a question open and answered: no accessibility violation.
+    if (q === 0)
+      for (const page of [t, phones[2]!.page])
+        expect((await new AxeBuilder({ page }).analyze()).violations).toEqual([]);
     if (kind === 'where')
       await expect(t.getByTestId('room-cloud')).toHaveAttribute('data-count', String(PHONES));
     else {

@@ -109,8 +109,11 @@ export function startStudent(doc: Document, hash: string): void {
     doc.title = code ? c.roomLabel(code) : c.title;
     label.textContent = c.nickLabel;
     save.textContent = c.nickSave;
+    bar.setAttribute('aria-label', code ? c.roomLabel(code) : c.title);
     const intro = doc.getElementById('page-intro');
     if (intro) intro.textContent = PAGE_CATALOGUES[lang].intro;
+    const knot = doc.getElementById('page-knot');
+    if (knot) knot.textContent = PAGE_CATALOGUES[lang].knot;
     const legend = doc.querySelector('.lang-switch legend');
     if (legend) legend.textContent = PAGE_CATALOGUES[lang].languages;
     for (const b of doc.querySelectorAll<HTMLButtonElement>('.lang-switch [data-lang]'))
