@@ -54,13 +54,30 @@ async function main(): Promise<void> {
       process.exit(1);
     }
   }
-  const store = openSqliteStore(args.db);
-  const running = await startServer({
-    store,
-    site: path.relative(process.cwd(), site) || '.',
-    port: args.port,
-    host: args.host,
-  });
+  let store: ReturnType<typeof openSqliteStore>;
+  try {
+    store = openSqliteStore(args.db);
+  } catch (e) {
+    console.error(`classroom: cannot open the store ${args.db}: ${(e as Error).message}`);
+    process.exit(1);
+  }
+  let running: Awaited<ReturnType<typeof startServer>>;
+  try {
+    running = await startServer({
+      store,
+      site: path.relative(process.cwd(), site) || '.',
+      port: args.port,
+      host: args.host,
+    });
+  } catch (e) {
+    const err = e as NodeJS.ErrnoException;
+    console.error(
+      err.code === 'EADDRINUSE'
+        ? `classroom: port ${args.port} on ${args.host} is in use: pick another with --port`
+        : `classroom: cannot listen on ${args.host}:${args.port}: ${err.message}`,
+    );
+    process.exit(1);
+  }
   const shown = args.host === '0.0.0.0' || args.host === '::' ? lanAddress() : args.host;
   // The first line is read by the tests and the bench: keep its shape.
   console.log(`classroom: teacher page http://${shown}:${running.port}/classroom.html`);
