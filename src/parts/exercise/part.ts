@@ -405,6 +405,8 @@ export const createExercisePart = (
   // ---- The live classroom: a room's questions, paced by its teacher -----------------------------
 
   const R = strings.room;
+  /** A room's set is a built-in one, named in the reader's language. */
+  const roomSetName = (id: string) => strings.sets[id] ?? id;
   const sameQuestion = (a: RemoteQuestion | null, b: RemoteQuestion) =>
     a !== null && a.set === b.set && a.index === b.index;
 
@@ -414,7 +416,7 @@ export const createExercisePart = (
     remoteAt = q;
     if (!ready) {
       open = null;
-      idleRemote(strings.noQuestion(nameOf({ id: q.set, questions: [] }), q.index + 1));
+      idleRemote(strings.noQuestion(roomSetName(q.set), q.index + 1));
       return;
     }
     open = { ...ready, sign: sent?.kind === 'sign' ? sent.sign : null, revealed: false };
@@ -423,11 +425,7 @@ export const createExercisePart = (
     hide(true);
     const a = ready.answer;
     const role = remote!.role;
-    panel.showQuestion(
-      questionView(ready, nameOf({ id: q.set, questions: [] }), q.index, q.total),
-      score(),
-      role,
-    );
+    panel.showQuestion(questionView(ready, roomSetName(q.set), q.index, q.total), score(), role);
     if (a.kind === 'where' && role === 'student')
       marker?.show(
         sent?.kind === 'where' ? [sent.x, sent.y] : a.before,
