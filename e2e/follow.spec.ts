@@ -126,3 +126,34 @@ test('at a middle width (a tablet) the figure does not dock', async ({ page }) =
   await read(page, 'why-step-2', 'start');
   expect((await inView(page)).px).toBe(0);
 });
+
+test('the section nav jumps to each part, the figure in view beside it; in both languages', async ({
+  page,
+}) => {
+  for (const [lang, size] of [
+    ['en', SIZES[0]],
+    ['ja', SIZES[1]],
+  ] as const) {
+    await page.setViewportSize({ width: size.width, height: size.height });
+    await page.goto(`/?lang=${lang}#preset=fig2`);
+    await expect(page.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
+    const nav = page.locator('nav.page-sections');
+    await expect(nav.getByRole('button')).toHaveCount(6);
+    for (const [id, target] of [
+      ['why', '[part="why"]'],
+      ['influence', '[part="influence"]'],
+      ['exercise', '[part="exercise"]'],
+      ['tables', '.ks-tables'],
+      ['paper', '[part="findings"]'],
+    ] as const) {
+      await page.evaluate(() => scrollTo({ top: 0, behavior: 'instant' as ScrollBehavior }));
+      await nav.getByTestId(`section-${id}`).click();
+      await expect(page.locator(target)).toBeFocused();
+      await expect(page.locator(target)).toBeInViewport();
+      const seen = await inView(page);
+      const where = `${lang} ${size.name}: ${id} ${JSON.stringify(seen)}`;
+      if (size.name === 'projector') expect(seen.share, where).toBeGreaterThanOrEqual(0.6);
+      else expect(seen.px, where).toBeGreaterThanOrEqual(160);
+    }
+  }
+});

@@ -85,9 +85,10 @@ export async function createLesson(
     where.className = 'ks-lesson-step';
     where.dataset.testid = 'lesson-step';
     where.setAttribute('aria-live', 'polite');
-    const full = button('lesson-fullscreen', '⛶', S.fullscreenHelp, () => toggleFullscreen());
+    const full = button('lesson-fullscreen', S.fullscreen, S.fullscreenHelp, () =>
+      toggleFullscreen(),
+    );
     full.setAttribute('aria-pressed', 'false');
-    full.append(doc.createTextNode(` ${S.fullscreen}`));
     nav.title = S.keys;
     nav.append(
       button('lesson-prev', '←', S.prev, () => go(index - 1)),

@@ -15,6 +15,7 @@ import { idleWriter } from './idleWrite.ts';
 import { pickLang } from './lang.ts';
 import { handOverLongLink, takeLongLink } from './longLink.ts';
 import { type Mounted, mountApp } from './mount.ts';
+import { sectionNav } from './sectionNav.ts';
 import { addShareButton, type ShareButton } from './share.ts';
 import {
   loadCheckPaper,
@@ -115,6 +116,10 @@ export function startPage(doc: Document): void {
     if (intro) intro.textContent = S.intro;
     const knot = doc.getElementById('page-knot');
     if (knot) knot.textContent = S.knot;
+    // The section nav beside the title, in this language (a switch builds it again): in the
+    // title's row, so it pushes nothing down.
+    doc.querySelector('.page-sections')?.remove();
+    doc.querySelector('.page-title h1')?.after(sectionNav(doc, root, S.sections));
     if (presentButton) {
       presentButton.textContent = messages(lang).present.button;
       presentButton.title = messages(lang).present.help;

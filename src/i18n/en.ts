@@ -373,6 +373,16 @@ export const enPage = {
   languages: 'Language',
   /** Under the title: what "knot" means on this page (the paper's knot point). */
   knot: 'A knot here is a point the curve passes through (the paper’s “knot point”), not a knot value of a knot vector.',
+  /** The header's jumps to the page's sections (issue 22). */
+  sections: {
+    label: 'Sections',
+    figure: 'Figure',
+    why: 'Why',
+    influence: 'Influence',
+    exercise: 'Predict',
+    tables: 'Tables',
+    paper: 'The paper',
+  },
   fallback: (error: string) => `This link could not be read: ${error} Showing Fig. 2 instead.`,
   fallbackSaved: (error: string) =>
     `This link could not be read: ${error} Showing your last figure instead.`,

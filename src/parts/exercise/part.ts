@@ -212,8 +212,9 @@ export const createExercisePart = (
       // One column (the figure as wide as its row): right under the figure itself, above its
       // legend; two: the column beside the figure, where the tables were.
       // (The widget's body is the figure's row from 980 px: main is then display: contents.)
+      // Measured on the figure's box: on a phone its panel is display: contents (app.css).
       const row = figurePanel.closest('.ks-body')?.clientWidth || widget.clientWidth;
-      const single = figurePanel.offsetWidth >= row - 1;
+      const single = box.offsetWidth >= row - 40;
       const after = single ? box : figurePanel;
       if (after.nextElementSibling !== root) after.after(root);
     }
