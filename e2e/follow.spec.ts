@@ -149,7 +149,7 @@ test('the section nav jumps to each part, the figure in view beside it; in both 
       await page.evaluate(() => scrollTo({ top: 0, behavior: 'instant' as ScrollBehavior }));
       await nav.getByTestId(`section-${id}`).click();
       await expect(page.locator(target)).toBeFocused();
-      await expect(page.locator(target)).toBeInViewport();
+      await expect(page.locator(target), `${lang} ${id}`).toBeInViewport();
       const seen = await inView(page);
       const where = `${lang} ${size.name}: ${id} ${JSON.stringify(seen)}`;
       if (size.name === 'projector') expect(seen.share, where).toBeGreaterThanOrEqual(0.6);

@@ -141,6 +141,7 @@ const SAMPLES: Record<string, unknown[][]> = {
   // The first erratum has prose TeX, so even its forms differ; the errata test below does the rest.
   'errataPanel.where': [[errata[0]]],
   'errataPanel.note': [[errata[0]]],
+  'errataPanel.show': [[7]],
   'errataPanel.measure': [[errata[0], 'max |m(k−i) − m(k+i)|']],
   'errataPanel.printedTex': [[errata[0]]],
   'errataPanel.correctedTex': [[errata[0]]],

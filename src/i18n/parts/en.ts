@@ -181,6 +181,8 @@ export const enParts = {
     heading: 'Errata: each printed formula checked against an exact solve',
     intro:
       'Each check recomputes the printed and the corrected form against the exact solution of the linear system.',
+    /** The summary of the collapsed list (it starts closed: issue 22). */
+    show: (n: number) => `The ${n} errata, each with its check`,
     printed: 'Printed',
     corrected: 'Corrected',
     kind: { misprint: 'misprint', approximation: 'approximation' },

@@ -119,6 +119,7 @@ export const jaParts: PartMessages = {
   errataPanel: {
     heading: '正誤表：印刷された式を一つずつ厳密解と照合',
     intro: '各検算では、印刷された式と訂正した式を、連立一次方程式の厳密解と比べて計算し直します。',
+    show: (n) => `${n}件の誤りと、その検算`,
     printed: '印刷',
     corrected: '訂正',
     kind: { misprint: '誤植', approximation: '近似' },

@@ -91,10 +91,15 @@ export function createErrataPanel(
   const list = el(doc, 'ol', 'ks-errata-list');
   const items = errata.map((erratum) => [renderErratum(doc, erratum, strings), erratum] as const);
   for (const [li] of items) list.append(li);
+  // The list starts collapsed (on a phone it is 4,300 px long): the heading and the intro say
+  // what it is, one click opens it; print and a link to an erratum open it.
+  const more = el(doc, 'details', 'ks-errata-more');
+  more.dataset.testid = 'errata-more';
+  more.append(el(doc, 'summary', 'ks-errata-summary', strings.show(items.length)), list);
   element.append(
     el(doc, 'h2', 'ks-panel-heading', strings.heading),
     el(doc, 'p', 'ks-errata-intro', strings.intro),
-    list,
+    more,
   );
   container.append(element);
 
@@ -111,6 +116,16 @@ export function createErrataPanel(
     view?.removeEventListener('beforeprint', runChecks);
     print?.removeEventListener('change', onPrint);
   };
+  // Paper shows every erratum: the list opens for a print (and stays open after it).
+  const openForPrint = () => {
+    more.open = true;
+  };
+  const onPrintOpen = () => {
+    if (print?.matches) openForPrint();
+  };
+  view?.addEventListener('beforeprint', openForPrint);
+  print?.addEventListener('change', onPrintOpen);
+  onPrintOpen();
   const runChecks = () => {
     if (done) return;
     done = true;
@@ -134,6 +149,8 @@ export function createErrataPanel(
     runChecks,
     destroy() {
       stopWaiting();
+      view?.removeEventListener('beforeprint', openForPrint);
+      print?.removeEventListener('change', onPrintOpen);
       element.remove();
     },
   };

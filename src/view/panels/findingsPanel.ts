@@ -128,6 +128,9 @@ function renderItem(li: HTMLElement, finding: Finding, S: PartMessages['findings
       const target = root.getElementById?.(`erratum-${finding.erratum}`);
       if (!target) return;
       event.preventDefault();
+      // The errata's list starts collapsed: the link opens it.
+      const list = target.closest('details');
+      if (list) list.open = true;
       target.tabIndex = -1;
       target.scrollIntoView?.({ block: 'start' });
       target.focus({ preventScroll: true });
