@@ -86,6 +86,11 @@ test('the keys are not the lesson’s while a knot is moved by keys or a field h
   await expect(step(page)).toHaveAttribute('data-step', '2');
   await page.keyboard.press('PageDown');
   await expect(step(page)).toHaveAttribute('data-step', '3');
+  // Space on the focused Next button is its click: one step, not two.
+  await page.keyboard.press(' ');
+  await expect(step(page)).toHaveAttribute('data-step', '4');
+  await page.waitForTimeout(300);
+  await expect(step(page)).toHaveAttribute('data-step', '4');
 });
 
 test('F toggles full screen (the Fullscreen API’s events), and the button does too', async ({

@@ -9,6 +9,7 @@ import {
 import type { PartHost, PartParams } from '../parts/part.ts';
 import { adoptPartStyles } from '../view/styles/index.ts';
 import css from '../view/styles/lesson.css?inline';
+import { jumpTo } from './jumpTo.ts';
 import type { Listeners } from './listeners.ts';
 
 /** The lesson's controls while presenting. */
@@ -44,7 +45,6 @@ export async function createLesson(
   const screen = page
     ? doc.documentElement
     : (((root.getRootNode() as ShadowRoot).host as Element | undefined) ?? root);
-  const win = host.win;
   let presenting = false;
   let steps: LessonStep[] = [];
   let index = 0;
@@ -125,8 +125,7 @@ export async function createLesson(
     show();
     if (!scroll) return;
     const target = v.panel === 'figure' ? root : host.layout.slots.get(v.panel);
-    const reduced = win.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
-    target?.scrollIntoView({ block: 'start', behavior: reduced ? 'instant' : 'smooth' });
+    if (target) jumpTo(target);
   };
 
   const toggleFullscreen = () => {
@@ -154,9 +153,10 @@ export async function createLesson(
     const onButton = from?.closest?.('button, a, [role="tab"]') != null;
     const forward = key.key === 'PageDown' || key.key === 'ArrowRight' || key.key === ' ';
     const back = key.key === 'PageUp' || key.key === 'ArrowLeft';
-    // A focused button's Space clicks it, and a panel's arrows are its own (the why steps).
+    // A focused button's Space clicks it (the lesson's own buttons too: one step, not two), and
+    // another button's arrows are its panel's (the why steps).
     if (onButton && key.key !== 'PageDown' && key.key !== 'PageUp') {
-      if (!from?.closest?.('.ks-lesson')) return;
+      if (key.key === ' ' || !from?.closest?.('.ks-lesson')) return;
     }
     if (!onButton && inRoot && (key.key === 'ArrowRight' || key.key === 'ArrowLeft')) {
       if (from !== root && from?.closest?.('[tabindex]')) return;

@@ -1,4 +1,5 @@
 import type { PageMessages } from '../i18n/en.ts';
+import { jumpTo } from './jumpTo.ts';
 
 /** Each section of the page and the widget's slot it jumps to. */
 const SECTIONS = [
@@ -32,19 +33,7 @@ export function sectionNav(
     b.addEventListener('click', () => {
       const target = app.querySelector<HTMLElement>(selector);
       if (!target) return;
-      // At once, then again whenever it has moved, for a few frames: the parts on the way are
-      // laid out only as they come near the screen (content-visibility, app.css), so a jump
-      // lands short or long until they have their sizes.
-      let top = Number.NaN;
-      const jump = (frames: number) => {
-        const now = target.getBoundingClientRect().top;
-        if (Math.abs(now - top) > 1 || Number.isNaN(top)) {
-          target.scrollIntoView({ block: 'start' });
-          top = target.getBoundingClientRect().top;
-        }
-        if (frames > 0) doc.defaultView?.requestAnimationFrame(() => jump(frames - 1));
-      };
-      jump(20);
+      jumpTo(target);
       // The focus goes with the eyes: a keyboard reader continues from there.
       if (!target.hasAttribute('tabindex')) target.tabIndex = -1;
       target.focus({ preventScroll: true });
