@@ -74,7 +74,9 @@ const budgets = [
     // 99 from issue 22 (+0.5 kB): the figure kept in view beside or above the parts (the
     // layout's rules), the lesson's attributes and the loader of its chunk (the lesson itself,
     // its strings and styles are a chunk of their own, fetched when presentation mode goes on).
-    kB: 99,
+    // 99.5 then (99.02): the errata, a default part, start collapsed, and print and a finding's
+    // link open them.
+    kB: 99.5,
   },
   { what: 'embed.html, every part inline', files: new Set(['dist/embed.html']), kB: 170 },
   { what: 'the math (./spline)', files: closure('dist/spline/index.js'), kB: 6.1 },
