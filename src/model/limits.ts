@@ -32,3 +32,9 @@ export const STEP_TEXT = 100_000;
 
 /** What one task of a load may take, in ms: a stored figure expected to draw slower is not drawn unasked. */
 export const TASK_BUDGET = 1_000;
+
+/**
+ * How many steps the "Why √3 and 2 − √3?" panel has (the link's step=1…WHY_STEPS): here, not in
+ * why.ts, so the element's core that checks `step=` does not carry the derivation's model.
+ */
+export const WHY_STEPS = 4;

@@ -7,8 +7,7 @@ import { linearSystem } from '../spline/scheme.ts';
 import type { Model } from './model.ts';
 import { type SymmetryGap, symmetryGap } from './rules.ts';
 
-/** How many steps the "Why √3 and 2 − √3?" panel has (the link's step=1…WHY_STEPS). */
-export const WHY_STEPS = 4;
+export { WHY_STEPS } from './limits.ts';
 
 /** The largest n whose elimination is drawn as a matrix (n − 1 unknowns: Fig. 2's n = 12 fits). */
 export const WHY_MATRIX_MAX_N = 12;

@@ -1,8 +1,14 @@
 import { en, type Messages } from '../../i18n/index.ts';
 import { BAND_CORE, CLASSES, classNameOf, type EncodingClass, markStyle } from '../encoding.ts';
-import { TOKENS } from '../export/figureStyle.ts';
 import type { Compare } from '../figure/compare.ts';
 import { CROSS, PLUS } from '../marks.ts';
+
+/**
+ * The legend's paper and muted ink: tokens.css's defaults (tests/view/panels hold them to the
+ * generated TOKENS). Not read from figureStyle.ts, which the element's core would then carry
+ * whole (its figure rules are the export's).
+ */
+export const LEGEND_INK = { paper: '#ffffff', muted: '#6b6b70' } as const;
 
 /** One shape of a swatch: its tag, its attributes in a 34 × 18 box (class, geometry), its text. */
 export type LegendShape = [
@@ -85,7 +91,7 @@ export function classCell(c: EncodingClass): LegendShape[] {
               class: 'ks-band-swatch-core',
               y: 26 - BAND_CORE / 2,
               height: BAND_CORE,
-              fill: TOKENS['--ks-paper']!,
+              fill: LEGEND_INK.paper,
             },
           ],
         ] as LegendShape[])
@@ -98,7 +104,7 @@ export function classCell(c: EncodingClass): LegendShape[] {
         y: 47,
         'text-anchor': 'middle',
         'font-size': 10,
-        fill: TOKENS['--ks-muted']!,
+        fill: LEGEND_INK.muted,
       },
       c.label,
     ],

@@ -4,9 +4,10 @@ import { en, ja } from '../../../src/i18n/all.ts';
 import { doubledEnds } from '../../../src/model/doubledEnds.ts';
 import { buildModel } from '../../../src/model/model.ts';
 import { presetState } from '../../../src/model/presets.ts';
+import { TOKENS } from '../../../src/view/export/figureStyle.ts';
 import { exportSvg } from '../../../src/view/export/svg.ts';
 import { Legend } from '../../../src/view/panels/legend.ts';
-import { legendEntries } from '../../../src/view/panels/legendEntries.ts';
+import { LEGEND_INK, legendEntries } from '../../../src/view/panels/legendEntries.ts';
 import { mountFigure } from '../figure/mount.ts';
 
 describe('the Catmull–Rom entries of the key', () => {
@@ -100,5 +101,11 @@ describe('the Qᵢ entry of the key (issue 25 §13)', () => {
     const box = document.createElement('div');
     new Legend(box, ja.legend).setSame([[0, 1]]);
     expect(box.textContent).toContain('（Q₀ = Q₁：同じ位置の2点）');
+  });
+});
+
+describe('the legend’s ink', () => {
+  it('is tokens.css’s paper and muted default, as the generated TOKENS has them', () => {
+    expect(LEGEND_INK).toEqual({ paper: TOKENS['--ks-paper'], muted: TOKENS['--ks-muted'] });
   });
 });
