@@ -1,6 +1,6 @@
 import { expect, test } from '@playwright/test';
 import { controlFromKnots } from '../src/spline/index.ts';
-import { expectRel, knotAt, mouseDrag, points, screenOf, settle } from './helpers.ts';
+import { expectRel, knotAt, mouseDrag, points, screenOf, settle, tool } from './helpers.ts';
 
 /** The drawn knots (current positions) as a flat array in paper order. */
 async function drawnKnots(page: import('@playwright/test').Page): Promise<number[]> {
@@ -43,7 +43,7 @@ test('commit, reset, undo and redo by buttons and keys', async ({ page }) => {
   expect(await knotAt(page, 6)).toEqual(base);
   await page.keyboard.press('Control+z');
   expect(await knotAt(page, 6)).toEqual(moved);
-  await page.getByTestId('commit').click();
+  await (await tool(page, 'commit')).click();
   await expect(page.getByTestId('commit')).toBeDisabled();
   const committed = await points(page, 'ctrl-before-');
   const after = await points(page, 'ctrl-after-');
@@ -54,7 +54,7 @@ test('commit, reset, undo and redo by buttons and keys', async ({ page }) => {
 test('add and remove a knot; the minimum is enforced and explained', async ({ page }) => {
   await page.goto('/#curve=open&knots=0,0;10,10;20,0');
   await page.getByTestId('knot-2').focus();
-  await page.getByTestId('add-knot').click();
+  await (await tool(page, 'add-knot')).click();
   await expect(page.locator('g.ks-knot')).toHaveCount(4);
   await expect(page.getByTestId('status')).toContainText('Added knot 3');
   const knots = await drawnKnots(page);
@@ -68,20 +68,20 @@ test('add and remove a knot; the minimum is enforced and explained', async ({ pa
   expectRel(knots[5]!, mid[1]!, 1e-9, 'y');
   for (const k of [3, 2]) {
     await page.getByTestId(`knot-${k}`).focus();
-    await page.getByTestId('remove-knot').click();
+    await (await tool(page, 'remove-knot')).click();
   }
   await expect(page.locator('g.ks-knot')).toHaveCount(2);
   await page.getByTestId('knot-1').focus();
-  await page.getByTestId('remove-knot').click();
+  await (await tool(page, 'remove-knot')).click();
   await expect(page.getByTestId('alert')).toContainText('at least 2 knots');
   await expect(page.locator('g.ks-knot')).toHaveCount(2);
 });
 
 test('switching open / closed keeps the knots and renumbers them from P_0', async ({ page }) => {
   await page.goto('/#preset=fig2');
-  await page.getByTestId('commit').click();
+  await (await tool(page, 'commit')).click();
   const open = await drawnKnots(page);
-  await page.getByTestId('curve-closed').check();
+  await (await tool(page, 'curve-closed')).check();
   await expect(page.getByTestId('knot-0')).toBeVisible();
   expect(await drawnKnots(page)).toEqual(open);
   await expect(page.locator('[data-testid^="ctrl-before-"]')).toHaveCount(11);
@@ -95,7 +95,7 @@ test('copy link, then reload: the same figure, exactly', async ({ page, context 
   await settle(page);
   const knots = await drawnKnots(page);
   const after = await points(page, 'ctrl-after-');
-  await page.getByTestId('copy-link').click();
+  await (await tool(page, 'copy-link')).click();
   await expect(page.getByTestId('status')).toContainText('Link copied');
   const link = await page.evaluate(() => navigator.clipboard.readText());
   expect(link).toContain('#curve=closed&knots=');
@@ -132,10 +132,10 @@ test('an invalid link shows a clear alert and falls back to Fig. 2', async ({ pa
 
 test('open curves extend at either end; closed curves hide those buttons', async ({ page }) => {
   await page.goto('/#curve=open&knots=0,0;10,10;20,0');
-  await page.getByTestId('add-start').click();
-  await page.getByTestId('add-end').click();
+  await (await tool(page, 'add-start')).click();
+  await (await tool(page, 'add-end')).click();
   expect(await drawnKnots(page)).toEqual([-5, -5, 0, 0, 10, 10, 20, 0, 25, -5]);
-  await page.getByTestId('curve-closed').check();
+  await (await tool(page, 'curve-closed')).check();
   await expect(page.getByTestId('add-start')).toBeHidden();
   await expect(page.getByTestId('add-end')).toBeHidden();
 });

@@ -1,6 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { expect, type Page, test } from '@playwright/test';
 import { csvParse } from 'd3-dsv';
+import { tool } from './helpers.ts';
 
 // Issue 10: one column policy for Tables 1 and 2 — exact and measured for a student, the paper's
 // columns (printed, from printed Table 1, formula) on "check the paper"; the CSV keeps them all.
@@ -73,7 +74,7 @@ test('Save tables keeps every column while the tables show two', async ({ page }
   await expect(page.getByTestId('check-paper')).not.toBeChecked();
   const [download] = await Promise.all([
     page.waitForEvent('download'),
-    page.getByTestId('export-csv').click(),
+    (await tool(page, 'export-csv')).click(),
   ]);
   const rows = csvParse(readFileSync((await download.path())!, 'utf8'));
   expect(rows.columns).toEqual([

@@ -1,5 +1,5 @@
 import { expect, type Page, test } from '@playwright/test';
-import { finger, knotAt, type Pt, phonePage, points, screenOf, settle } from './helpers.ts';
+import { finger, knotAt, type Pt, phonePage, points, screenOf, settle, tool } from './helpers.ts';
 
 // Control mode (issue 11, part 1): drag a control point Q_k; the knots follow the forward
 // transform P_i = (Q_{i−1} + 4Q_i + Q_{i+1})/6 and only the four segments that use Q_k change.
@@ -13,7 +13,7 @@ async function markOf(page: Page, i: number): Promise<Pt> {
 /** Fig. 2 in control mode (its knot move kept as the new "before"). */
 async function controlMode(page: Page): Promise<void> {
   await page.goto('/#preset=fig2');
-  await page.getByTestId('mode-control').check();
+  await (await tool(page, 'mode-control')).check();
   await expect(page.getByTestId('ctrl-after-4')).toHaveAttribute('tabindex', '0');
   await expect(page.getByTestId('ctrl-after-4')).toBeVisible();
   await expect(page.getByTestId('knot-4')).not.toHaveAttribute('tabindex', /.*/);

@@ -2,7 +2,7 @@ import { expect, type Page, test } from '@playwright/test';
 import { PREVIEW_PORT } from '../playwright.config.ts';
 import { shiftMultipliers } from '../src/spline/index.ts';
 import { knotshift } from '../src/testing/index.ts';
-import { expectRel } from './helpers.ts';
+import { expectRel, tool } from './helpers.ts';
 
 const BASE = `http://127.0.0.1:${PREVIEW_PORT}`;
 
@@ -255,11 +255,11 @@ test('under default-src self, Save PNG names the CSP as the reason; a normal pag
   await page.goto(`${BASE}/course.html`);
   const demo = page.locator('#demo-en');
   await expect(demo.getByTestId('knot-6')).toBeVisible();
-  await demo.getByTestId('export-png').click();
+  await (await tool(demo, 'export-png')).click();
   await expect(demo.locator('.ks-alert')).toContainText('Content-Security-Policy');
   await expect(demo.locator('.ks-alert')).toContainText('img-src blob:');
   const download = page.waitForEvent('download');
-  await demo.getByTestId('export-svg').click();
+  await (await tool(demo, 'export-svg')).click();
   await download;
   await expect(demo.locator('.ks-status')).not.toContainText('sandbox');
 });
@@ -270,6 +270,6 @@ test('in a frame sandboxed without allow-downloads, a Save says that nothing may
   await page.goto(`${BASE}/course.html`);
   const frame = page.frameLocator('#demo-frame');
   await expect(frame.getByTestId('knot-6')).toBeVisible();
-  await frame.getByTestId('export-svg').click();
+  await (await tool(frame, 'export-svg')).click();
   await expect(frame.locator('.ks-status')).toContainText('allow-downloads');
 });

@@ -11,7 +11,7 @@ const open = async (page: Page, query: string) => {
 const visibleControls = (page: Page) =>
   page
     .locator('knot-shift-demo')
-    .locator('.ks-toolbar-box :is(button, input, select)')
+    .locator(':is(.ks-toolbar-box, .ks-figure-tools) :is(button, input, select)')
     .filter({ visible: true })
     .evaluateAll((els) => els.map((e) => e.getAttribute('data-testid') ?? e.textContent));
 
@@ -57,7 +57,7 @@ test('panels=figure,findings: the findings beside the figure, to the right edge,
 });
 
 /** A minimal toolbar's controls, in order. */
-const MINIMAL = ['reset', 'undo', 'redo', 'show-arrows', 'fit-view'];
+const MINIMAL = ['reset', 'undo', 'redo', 'fit-view', 'show-arrows'];
 
 for (const preset of ['fig2', 'fig3'])
   test(`panels=figure (${preset}): a minimal toolbar, toolbar=full every control, toolbar=none nothing`, async ({
@@ -66,9 +66,19 @@ for (const preset of ['fig2', 'fig3'])
     await open(page, `preset=${preset}&panels=figure`);
     expect(await visibleControls(page)).toEqual(MINIMAL);
     await open(page, `preset=${preset}&panels=figure&toolbar=full`);
-    // The export menu comes in a chunk of its own, with the full toolbar only.
-    await expect(page.getByTestId('export-csv')).toBeVisible();
-    expect((await visibleControls(page)).length).toBe(preset === 'fig2' ? 23 : 20);
+    // The full toolbar's menus come in a chunk of their own, with the full toolbar only; the
+    // figure's bar is the minimal toolbar's, and each menu opens with one click (issue 22).
+    const demo = page.locator('knot-shift-demo');
+    await expect(demo.getByTestId('export-csv')).toBeAttached();
+    const row = ['preset', 'menu-edit', 'menu-export', 'show-arrows', 'compare'];
+    const bar = MINIMAL.slice(0, 4);
+    expect(await visibleControls(page)).toEqual([...row, ...bar]);
+    await demo.getByTestId('menu-edit').click();
+    const edits = (await visibleControls(page)).filter((id) => ![...row, ...bar].includes(id!));
+    expect(edits.length).toBe(preset === 'fig2' ? 11 : 8);
+    await demo.getByTestId('menu-export').click();
+    const files = (await visibleControls(page)).filter((id) => ![...row, ...bar].includes(id!));
+    expect(files).toEqual(['export-svg', 'export-png', 'export-csv', 'export-json', 'import-json']);
     await open(page, `preset=${preset}&panels=figure&toolbar=none`);
     expect(await visibleControls(page)).toEqual([]);
     await open(page, `preset=${preset}&toolbar=minimal`);
@@ -92,5 +102,5 @@ test('a bad toolbar value says so and keeps the default', async ({ page }) => {
   await expect(page.getByTestId('alert')).toHaveText(
     'toolbar must be one of none, minimal, full (got "some").',
   );
-  expect(await visibleControls(page)).toEqual(['reset', 'undo', 'redo', 'show-arrows', 'fit-view']);
+  expect(await visibleControls(page)).toEqual(MINIMAL);
 });

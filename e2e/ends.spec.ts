@@ -1,7 +1,7 @@
 // Issue 11, part 2 in the page: the end condition is state (link, menu, undo), the same move
 // under another condition, every number from the model against its own oracle.
 import { expect, test } from '@playwright/test';
-import { knotAt, points } from './helpers.ts';
+import { knotAt, points, tool } from './helpers.ts';
 
 test('a link with end=natural opens with Q₁ = P₁ and Qₙ₋₁ = Pₙ₋₁; the Ends menu says so', async ({
   page,
@@ -29,7 +29,7 @@ test('switching Ends keeps the knots and the move, changes the control points, a
   await page.goto('/#preset=fig2');
   const paper = await points(page, 'ctrl-after-');
   const knot6 = await knotAt(page, 6);
-  await page.getByTestId('end').selectOption('not-a-knot');
+  await (await tool(page, 'end')).selectOption('not-a-knot');
   await expect(page).toHaveURL(/&end=not-a-knot/);
   await expect(page.getByTestId('status')).toHaveText(/End condition: not-a-knot\./);
   expect(await knotAt(page, 6)).toEqual(knot6); // the same move
@@ -51,7 +51,7 @@ test('the Ends menu is hidden for a closed curve, and a too-short curve refuses 
   await page.goto('/#curve=closed&knots=0,0;10,0;10,10;0,10');
   await expect(page.getByTestId('end')).toBeHidden();
   await page.goto('/#curve=open&knots=0,0;10,5;20,0');
-  await page.getByTestId('end').selectOption('not-a-knot');
+  await (await tool(page, 'end')).selectOption('not-a-knot');
   await expect(page.getByTestId('alert')).toHaveText(
     /not-a-knot end condition needs at least \d+ knots/,
   );

@@ -2,13 +2,13 @@ import { spawnSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { expect, type Page, test } from '@playwright/test';
 import { csvParse } from 'd3-dsv';
-import { mouseDrag, settle } from './helpers.ts';
+import { mouseDrag, settle, tool } from './helpers.ts';
 
 /** Clicks an export button and returns the downloaded file's name and bytes. */
 async function save(page: Page, testid: string): Promise<{ name: string; bytes: Buffer }> {
   const [download] = await Promise.all([
     page.waitForEvent('download'),
-    page.getByTestId(testid).click(),
+    tool(page, testid).then((b) => b.click()),
   ]);
   return { name: download.suggestedFilename(), bytes: readFileSync((await download.path())!) };
 }
@@ -40,7 +40,7 @@ test.beforeEach(async ({ page }) => {
 
 test('the export buttons are at least 44 px tall', async ({ page }) => {
   for (const id of ['export-svg', 'export-png', 'export-csv', 'export-json', 'import-json']) {
-    const box = await page.getByTestId(id).boundingBox();
+    const box = await (await tool(page, id)).boundingBox();
     expect(box!.height, id).toBeGreaterThanOrEqual(44);
   }
 });
@@ -123,7 +123,7 @@ test('Save PNG downloads a PNG twice the SVG size (the figure and its key), with
   expect(bytes.subarray(12, 16).toString('latin1')).toBe('IHDR');
   expect([bytes.readUInt32BE(16), bytes.readUInt32BE(20)]).toEqual([2 * width, 2 * (height + key)]);
   // A caption of two lines makes it taller still, by the caption's lines.
-  await page.getByTestId('export-caption').fill('Figure 1.\nThe second line.');
+  await (await tool(page, 'export-caption')).fill('Figure 1.\nThe second line.');
   const captioned = await save(page, 'export-png');
   expect(captioned.bytes.readUInt32BE(20)).toBe(2 * (height + key + 8 + 2 * 19));
   // Not a blank canvas: a fair share of the pixels is ink.
@@ -145,7 +145,7 @@ test('Save SVG carries the legend’s entries and colours and the caption typed,
   page,
 }) => {
   const caption = 'Figure 1: "moving P6" <b>&</b> its control point\n図１、節点 P6 の移動。';
-  await page.getByTestId('export-caption').fill(caption);
+  await (await tool(page, 'export-caption')).fill(caption);
   const svg = (await save(page, 'export-svg')).bytes.toString('utf8');
   const parsed = await page.evaluate((text) => {
     const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
@@ -229,7 +229,7 @@ test('Save state and Load state restore the figure; a broken file changes nothin
   await expect(page.locator('[data-testid^="knot-"]')).toHaveCount(12);
   const [chooser] = await Promise.all([
     page.waitForEvent('filechooser'),
-    page.getByTestId('import-json').click(),
+    (await tool(page, 'import-json')).click(),
   ]);
   await chooser.setFiles({
     name: 'knotshift-state.json',

@@ -1,4 +1,12 @@
-import { type Browser, type BrowserContext, expect, type Page } from '@playwright/test';
+import {
+  type Browser,
+  type BrowserContext,
+  expect,
+  type Frame,
+  type FrameLocator,
+  type Locator,
+  type Page,
+} from '@playwright/test';
 
 export type Pt = [number, number];
 
@@ -120,4 +128,23 @@ export async function hostPage(page: Page, url: string, body: string): Promise<v
 <script type="module" src="/knotshift-embed.js"></script></head><body>${body}</body></html>`,
     }),
   );
+}
+
+/**
+ * A control that may sit in one of the toolbar's menus (Edit curve, Save & share): its locator,
+ * after opening its menu with a click on the menu's button if the menu is closed, as a person
+ * would. `root` is the page, a frame or the widget's locator.
+ */
+export async function tool(
+  root: Page | Frame | Locator | FrameLocator,
+  id: string,
+): Promise<Locator> {
+  const control = root.getByTestId(id);
+  await control.first().waitFor({ state: 'attached' });
+  const panel = root.locator(`.ks-menu-panel:has([data-testid="${id}"])`).first();
+  if ((await panel.count()) > 0 && (await panel.isHidden())) {
+    const menu = await panel.getAttribute('id');
+    await root.locator(`[aria-controls="${menu}"]`).first().click();
+  }
+  return control;
 }

@@ -7,7 +7,7 @@ import { enParts } from '../src/i18n/parts/en.ts';
 const { controls: CONTROLS, figure: FIGURE, legend: LEGEND } = en;
 const { decayPlot: DECAY, tables: TABLES } = enParts;
 
-import { points } from './helpers.ts';
+import { points, tool } from './helpers.ts';
 
 const JAPANESE = /[\u3000-\u30ff\u3400-\u9fff\uff01-\uff5e]/;
 
@@ -96,7 +96,7 @@ test('the teaching page switched to 日本語 speaks Japanese everywhere, the fi
   await expect(page.getByTestId('knot-6')).toHaveAttribute('aria-label', /^節点 P6、x /);
 
   // A message from the controller: the edit keeps the move in progress, and says so.
-  await page.getByTestId('add-knot').click();
+  await (await tool(page, 'add-knot')).click();
   await expect(page.getByTestId('status')).toHaveText(
     '節点 6 の移動 (0, 15) を確定し、新しい「移動前」にしました。「元に戻す」で戻せます。節点 7 を追加しました。',
   );

@@ -1,4 +1,5 @@
 import { expect, type Page, test } from '@playwright/test';
+import { tool } from './helpers.ts';
 
 // Issue 10, defect 5: the legend promises what is drawn. Every +, band, bar and decay mark is
 // drawn (getComputedStyle, the browser's cascade) in the colour of the legend's swatch for the
@@ -99,7 +100,7 @@ test('the Layers menu hides polygons, bands and the before-curve, and Save SVG l
   await page.getByTestId('figure').screenshot({ path: 'e2e/screenshots/layers-off-fig2.png' });
   const [download] = await Promise.all([
     page.waitForEvent('download'),
-    page.getByTestId('export-svg').click(),
+    (await tool(page, 'export-svg')).click(),
   ]);
   const { readFileSync } = await import('node:fs');
   const svg = readFileSync((await download.path())!, 'utf8');
@@ -118,7 +119,7 @@ test('the legend says "Q₀ = Q₁: two in one place" only where the figure draw
   await page.goto('/#preset=fig2');
   await expect(qEntry).toHaveText(/\(Q₀ = Q₁, Q₁₂ = Q₁₁: two in one place\)$/);
   // Natural ends: Q₀ = 2Q₁ − Q₂ is not Q₁; the switch takes the words away.
-  await page.getByTestId('end').selectOption('natural');
+  await (await tool(page, 'end')).selectOption('natural');
   await expect(qEntry).toHaveText('control point Qᵢ, row i of Table 1');
   await page.goto('/#preset=fig3');
   await expect(qEntry).toHaveText('control point Qᵢ, row i of Table 1');

@@ -1,6 +1,6 @@
 import { expect, type Locator, type Page, test } from '@playwright/test';
 import { PREVIEW_PORT } from '../playwright.config.ts';
-import { hostPage } from './helpers.ts';
+import { hostPage, tool } from './helpers.ts';
 
 // Issue 26 §6: `lock` (attribute) / `lock=` (the page's and embed.html's link) hides the toolbar
 // controls of the named choices, so a lesson shows only the choice it is about.
@@ -19,6 +19,8 @@ const CONTROLS: Record<string, string[]> = {
 
 async function expectLocked(scope: Page | Locator, locked: string[]): Promise<void> {
   await expect(scope.getByTestId('knot-6')).toBeVisible();
+  // The locked choices' controls are in the Edit curve menu: open, they show or stay hidden.
+  await tool(scope, 'count-knots');
   const hidden = new Set(locked.flatMap((n) => CONTROLS[n]!));
   for (const ids of Object.values(CONTROLS))
     for (const id of ids) {
@@ -79,6 +81,7 @@ test('lock= in the page’s link and in embed.html’s query', async ({ page }) 
   await page.goto(`${BASE}/lock-frame.html`);
   const frame = page.frameLocator('#f');
   await expect(frame.getByTestId('knot-6')).toBeVisible();
+  await tool(frame, 'mode');
   await expect(frame.getByTestId('end')).toBeHidden();
   await expect(frame.getByTestId('mode')).toBeVisible();
 });

@@ -1,4 +1,5 @@
 import { expect, test } from '@playwright/test';
+import { tool } from './helpers.ts';
 
 /** A state file of `count` knots on a wave, each coordinate at full precision (≈ 40 characters a knot). */
 function bigState(count: number): string {
@@ -45,7 +46,7 @@ test('a figure too big for a link drops the hash, says so and points to Save sta
   expect(new URL(page.url()).hash).toBe('');
   expect(errors).toEqual([]);
 
-  await page.getByTestId('copy-link').click();
+  await (await tool(page, 'copy-link')).click();
   await expect(status).toContainText('too big for a link');
   expect(await status.textContent()).not.toContain('#curve=');
 });

@@ -5,12 +5,13 @@ import { expect, type Page, test } from '@playwright/test';
 import { figureSvg } from '../src/cli/figure.ts';
 import { stateToJson } from '../src/formats/stateFile.ts';
 import { presetState } from '../src/model/presets.ts';
+import { tool } from './helpers.ts';
 
 /** Clicks an export button and returns the downloaded file's bytes. */
 async function save(page: Page, testid: string): Promise<Buffer> {
   const [download] = await Promise.all([
     page.waitForEvent('download'),
-    page.getByTestId(testid).click(),
+    tool(page, testid).then((b) => b.click()),
   ]);
   return readFileSync((await download.path())!);
 }
@@ -45,7 +46,7 @@ test.beforeEach(async ({ page }) => {
 test('the caption field refuses a control character with its sentence, and Save SVG opens', async ({
   page,
 }) => {
-  const field = page.getByTestId('export-caption');
+  const field = await tool(page, 'export-caption');
   await field.fill('Figure\u0001 1\u001b');
   await expect(page.getByTestId('alert')).toHaveText(
     'A caption cannot hold the character U+0001 (XML forbids it, so an SVG file with it would not open); it was left out.',

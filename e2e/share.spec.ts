@@ -359,6 +359,49 @@ test('embeds that fit a course page: the iframe snippet is as tall as its conten
   }
 });
 
+test('a teacher picks the lesson’s steps: the pasted element opens in presentation mode with those steps, and the link too', async ({
+  page,
+  browser,
+}) => {
+  await page.goto(`${BASE}/#preset=fig2`);
+  await expect(page.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
+  await page.getByTestId('share').click();
+  // The teaching parts the steps need, and presentation mode.
+  for (const p of ['why', 'influence', 'magnify'])
+    await page.getByTestId(`share-panel-${p}`).check();
+  await page.getByTestId('share-present').check();
+  for (const step of ['x10', 'x100', 'why1', 'why3', 'why4', 'exercise'])
+    await page.getByTestId(`share-step-${step}`).uncheck();
+  const s = await snippets(page);
+  expect(s.element).toContain(' present lesson-steps="move,why2,influence"');
+  expect(s.iframe).toContain('&amp;present&amp;lesson-steps=move,why2,influence');
+  const link = new URL(s.link);
+  expect(link.searchParams.has('present')).toBe(true);
+  expect(link.hash).toContain('lesson-steps=move%2Cwhy2%2Cinfluence');
+  // Untick every step: the first stays, and the dialog says why.
+  for (const step of ['move', 'why2', 'influence'])
+    await page.getByTestId(`share-step-${step}`).uncheck();
+  await expect(page.getByTestId('share-step-move')).toBeChecked();
+  for (const step of ['why2', 'influence']) await page.getByTestId(`share-step-${step}`).check();
+
+  // Pasted into a course page: a clicker (PageDown) goes through the three steps.
+  const element = await column(browser, s.element, 'lesson-element.html', 1024);
+  const demo = element.locator('knot-shift-demo');
+  const step = demo.getByTestId('lesson-step');
+  await expect(step).toHaveAttribute('data-of', '3');
+  await expect(step).toHaveAttribute('data-step', '0');
+  await element.locator('body').click({ position: { x: 2, y: 2 } });
+  await element.keyboard.press('PageDown');
+  await expect(step).toHaveAttribute('data-step', '1');
+  await expect(demo.getByTestId('why-step-2')).toBeInViewport();
+  await element.context().close();
+  // The link opens the page in presentation mode with the same lesson.
+  const linked = await browser.newPage({ viewport: { width: 1024, height: 768 } });
+  await linked.goto(s.link);
+  await expect(linked.getByTestId('lesson-step')).toHaveAttribute('data-of', '3');
+  await linked.close();
+});
+
 test('the element bundle does not carry the share dialog', () => {
   const bundle = readFileSync('dist/knotshift-embed.js', 'utf8');
   expect(bundle).not.toContain('share-dialog');

@@ -1,5 +1,5 @@
 import { expect, type Page, test } from '@playwright/test';
-import { idle, mouseDrag, settle } from './helpers.ts';
+import { idle, mouseDrag, settle, tool } from './helpers.ts';
 
 // What the teaching page keeps in this browser (issue 25, items 19 and 20; issue 23, item 4): a
 // student's own figure is never replaced by an exercise's, a full storage keeps the last figure it
@@ -58,7 +58,7 @@ test('storage full: the last figure kept stays, and the page says once that this
   await page.getByTestId('preset').selectOption('wave-1000');
   await expect(page.getByTestId('status')).toContainText('storage is full');
   // Said once: the next edit, which does not fit either, says only its own sentence.
-  await page.getByTestId('end').selectOption('not-a-knot');
+  await (await tool(page, 'end')).selectOption('not-a-knot');
   await settle(page);
   await idle();
   await expect(page.getByTestId('status')).not.toContainText('storage is full');

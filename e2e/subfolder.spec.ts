@@ -1,5 +1,6 @@
 import { expect, type Page, test } from '@playwright/test';
 import { knotshift } from '../src/testing/index.ts';
+import { tool } from './helpers.ts';
 import { type StaticSite, serveStatic } from './staticServer.ts';
 
 // dist/ copied into a folder of a site (README's https://school.example/knotshift/, a GitHub Pages
@@ -59,7 +60,7 @@ test('index.html from a folder draws Fig. 2 with no 404, and Share and Copy link
   expect(iframe).toContain(`src="${site.url}embed.html?curve=open&amp;knots=`);
   await page.getByTestId('share-close').click();
 
-  await page.getByTestId('copy-link').click();
+  await (await tool(page, 'copy-link')).click();
   const copied = await page.evaluate(() => navigator.clipboard.readText());
   expect(copied.startsWith(`${site.url}#curve=open&knots=`), copied).toBe(true);
 

@@ -2,7 +2,7 @@ import { readFileSync } from 'node:fs';
 import AxeBuilder from '@axe-core/playwright';
 import { expect, type Page, test } from '@playwright/test';
 import { evaluate } from '../src/spline/index.ts';
-import { finger, knotAt, type Pt, phonePage, screenOf, settle } from './helpers.ts';
+import { finger, knotAt, type Pt, phonePage, screenOf, settle, tool } from './helpers.ts';
 
 // Issue 12 §3: the decay in the figure itself. On the page's first preset (the paper's Fig. 2,
 // knot 6 moved): the segments' Dᵢ labels, the ×1 / ×10 / ×100 magnifier (by mouse, touch and
@@ -367,7 +367,7 @@ test('Save SVG draws what is shown: the segment labels, and ×10’s magnified c
   const saveSvg = async () => {
     const [download] = await Promise.all([
       page.waitForEvent('download'),
-      page.getByTestId('export-svg').click(),
+      (await tool(page, 'export-svg')).click(),
     ]);
     return readFileSync((await download.path())!, 'utf8');
   };

@@ -1,6 +1,6 @@
 import AxeBuilder from '@axe-core/playwright';
 import { expect, type Locator, type Page, test } from '@playwright/test';
-import { finger, mouseDrag, type Pt, phonePage, points, screenOf } from './helpers.ts';
+import { finger, mouseDrag, type Pt, phonePage, points, screenOf, tool } from './helpers.ts';
 
 // Issue 12 §4, predict then reveal: a teacher's link `#exercise=basics` opens the first question
 // with its answer hidden; the student answers (the guess marker by mouse, touch or keys; ± buttons;
@@ -400,7 +400,7 @@ test('while a question is open no control, shortcut or gesture shows or changes 
     'export-svg',
   ])
     await expect(page.getByTestId(id), id).toBeEnabled();
-  await page.getByTestId('commit').click();
+  await (await tool(page, 'commit')).click();
   // Kept: the move the question showed is now the "before" (the student's own choice now).
   await expect
     .poll(async () => (await points(page, 'ctrl-before-')).get(7)![1])

@@ -176,8 +176,8 @@ for (const input of ['mouse', 'touch'] as const) {
   });
 }
 
-// The full toolbar's export group comes in a chunk of its own after the figure is drawn; where
-// it is a row of its own above the figure, that row is held from the start (toolbar.css), so a
+// The full toolbar's menus and export group come in a chunk of their own after the figure is
+// drawn; the toolbar's row above the figure is held from the start (toolbar.css), so a
 // first touch lands on the knot it aims at (CI met knot 1 of letter-s 11 px off at 820 × 1180).
 for (const [width, height] of [
   [820, 1180],
@@ -201,7 +201,7 @@ for (const [width, height] of [
         tick();
       });
       await page.goto(`/?lang=${lang}#preset=letter-s`);
-      await expect(page.getByTestId('export-svg')).toBeVisible({ timeout: 15_000 });
+      await expect(page.getByTestId('export-svg')).toBeAttached({ timeout: 15_000 });
       await page.waitForTimeout(500);
       const tops = await page.evaluate(
         () => (window as unknown as { figureTops: number[] }).figureTops,

@@ -1,5 +1,5 @@
 import { expect, test } from '@playwright/test';
-import { knotAt, screenOf, settle } from './helpers.ts';
+import { knotAt, screenOf, settle, tool } from './helpers.ts';
 
 // issue 10, defects 4 and 7: what the page says follows what it shows, in a real browser.
 test.beforeEach(async ({ page }) => {
@@ -44,7 +44,7 @@ test('grabbing another knot says it kept the move, and Undo brings that move bac
 test('open → closed keeps the same knot selected and says what it kept', async ({ page }) => {
   const p4 = await knotAt(page, 4);
   await page.getByTestId('knot-4').focus(); // selects P_4 of the open curve
-  await page.getByTestId('curve-closed').check();
+  await (await tool(page, 'curve-closed')).check();
   await expect(page.getByTestId('status')).toHaveText(
     'Kept the move of knot 6 by (0, 14) as the new “before”; Undo brings it back. Switched to a closed curve through the same knots.',
   );
@@ -56,13 +56,13 @@ test('open → closed keeps the same knot selected and says what it kept', async
 test('the knot count replaces “Removed knot 7.”; resampled knots make a short, exact link', async ({
   page,
 }) => {
-  await page.getByTestId('commit').click();
+  await (await tool(page, 'commit')).click();
   await page.getByTestId('knot-7').focus();
-  await page.getByTestId('remove-knot').click();
+  await (await tool(page, 'remove-knot')).click();
   await expect(page.getByTestId('status')).toHaveText('Removed knot 7.');
   for (const count of [5, 3, 2]) {
-    await page.getByTestId('count-knots').fill(String(count));
-    await page.getByTestId('count-knots').press('Enter');
+    await (await tool(page, 'count-knots')).fill(String(count));
+    await (await tool(page, 'count-knots')).press('Enter');
     await expect(page.getByTestId('status')).toHaveText(`Resampled the curve with ${count} knots.`);
     const hash = decodeURIComponent(new URL(page.url()).hash);
     expect(hash).toMatch(/knots=/);
@@ -143,8 +143,8 @@ test('beside “Knots 11” the toolbar says P₁ … P₁₁, n = 12, and Table
   await expect(page.getByTestId('n-note')).toHaveText(
     'n = 11 is the paper’s: control points Q₀ … Q₁₁, n + 1 knots P₀ … P₁₁.',
   );
-  await page.getByTestId('count-knots').fill('5');
-  await page.getByTestId('count-knots').press('Enter');
+  await (await tool(page, 'count-knots')).fill('5');
+  await (await tool(page, 'count-knots')).press('Enter');
   await expect(note).toHaveText('P₀ … P₄, n = 4');
 });
 

@@ -1,7 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { type CDPSession, expect, type Page, test } from '@playwright/test';
 import { PREVIEW_PORT } from '../playwright.config.ts';
-import { knotAt, type Pt, screenOf, settle } from './helpers.ts';
+import { knotAt, type Pt, screenOf, settle, tool } from './helpers.ts';
 
 // Issue 10, defect 2: the view never jumps. It changes only when the person asks (wheel, pan,
 // pinch, Fit view), or a preset, link or file loads, or the figure is resized.
@@ -131,12 +131,16 @@ test.describe('desktop 1280×800', () => {
     const v0 = await viewOf(page);
     const p = await emptySpot(page);
     const y0 = await page.evaluate(() => window.scrollY);
+    const top = () => page.getByTestId('figure').evaluate((f) => f.getBoundingClientRect().top);
+    const t0 = await top();
     await page.mouse.move(p[0], p[1]);
     await page.mouse.wheel(0, 200);
     await expect.poll(() => page.evaluate(() => window.scrollY)).toBeGreaterThan(y0 + 50);
     await settle(page);
-    const dy = (await page.evaluate(() => window.scrollY)) - y0;
-    // The page moved under a still view: the same scale and place, shifted up by the scroll.
+    // The page moved under a still view: the same scale and place in the figure, which went up
+    // with the page (or less, where it sticks at the screen's top beside the parts: issue 22).
+    const dy = t0 - (await top());
+    expect(dy).toBeGreaterThan(0);
     expectSameView(await viewOf(page), { ...v0, oy: v0.oy - dy }, 'after a plain wheel');
   });
 
@@ -228,7 +232,7 @@ test.describe('desktop 1280×800', () => {
     const saveSvg = async () => {
       const [download] = await Promise.all([
         page.waitForEvent('download'),
-        page.getByTestId('export-svg').click(),
+        (await tool(page, 'export-svg')).click(),
       ]);
       return readFileSync((await download.path())!, 'utf8');
     };

@@ -76,7 +76,12 @@ const budgets = [
     // its strings and styles are a chunk of their own, fetched when presentation mode goes on).
     // 99.5 then (99.02): the errata, a default part, start collapsed, and print and a finding's
     // link open them.
-    kB: 99.5,
+    // 100 from issue 22's first screen (99.70): the line that says what to do, the bar on the
+    // figure (Reset, Undo, Redo, Fit view and the magnifier's switch, drawn before its part
+    // comes so the bar keeps its size), the two menus. The full toolbar's controls left the core
+    // for the export menu's chunk, and the derivation's model and the export's figure style
+    // left it too: the figure-only element went from 63.96 to 61.84 kB.
+    kB: 100,
   },
   { what: 'embed.html, every part inline', files: new Set(['dist/embed.html']), kB: 170 },
   { what: 'the math (./spline)', files: closure('dist/spline/index.js'), kB: 6.1 },

@@ -1,6 +1,6 @@
 import { elementSnippet, iframeSnippet, iframeSrc, shareLink } from '../formats/snippets.ts';
 import { formatTeachLink, type TeachLink } from '../formats/teachLink.ts';
-import { type Lang, SHARE_CATALOGUES } from '../i18n/all.ts';
+import { type Lang, SHARE_CATALOGUES, TEACH_CATALOGUES } from '../i18n/all.ts';
 import { AUTHOR_OPEN } from '../i18n/author/open.ts';
 import { MAX_LINK } from '../model/limits.ts';
 import type { AppState } from '../model/state.ts';
@@ -94,7 +94,13 @@ export function addShareButton(
       const ui: ShareDialog = createShareDialog(
         doc,
         SHARE_CATALOGUES[l],
-        { all: PANEL_IDS, defaults: DEFAULT_PANELS, params },
+        {
+          all: PANEL_IDS,
+          defaults: DEFAULT_PANELS,
+          params,
+          steps: TEACH_CATALOGUES[l].lesson.steps,
+          present: () => new URLSearchParams(win.location.search).has('present'),
+        },
         (host) => void author(host, l, ui),
         AUTHOR_OPEN[l],
       );
@@ -121,7 +127,15 @@ export function addShareButton(
       const src = iframeSrc(base, s, c);
       const fits = src.length <= MAX_LINK;
       return {
-        link: tooLong(shareLink(win.location.href, s, c.lang, formatTeachLink(params()))),
+        link: tooLong(
+          shareLink(
+            win.location.href,
+            s,
+            c.lang,
+            formatTeachLink({ ...params(), lessonSteps: c.lessonSteps?.join(',') ?? null }),
+            c.present,
+          ),
+        ),
         element: elementSnippet(base, s, c, integrity),
         iframe: fits ? iframeSnippet(base, s, c) : tooLong(src),
         preview: fits ? src : null,

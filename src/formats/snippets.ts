@@ -20,6 +20,10 @@ export interface ShareChoices {
   lang: Lang;
   /** The iframe's accessible name (its `title`). */
   title: string;
+  /** Opens in presentation mode (`present`), where a clicker steps through the lesson. */
+  present?: boolean;
+  /** The lesson's steps kept (`lesson-steps=`, in the lesson's order); absent or null: all. */
+  lessonSteps?: readonly string[] | null;
 }
 
 /** Text made safe inside an HTML attribute value in double quotes, or inside an element. */
@@ -53,6 +57,8 @@ export function shareAttributes(state: AppState, c: ShareChoices): [string, stri
   // A teacher's set (the link's base64url, which the element's attribute reads too) and the lock.
   if (c.params.set && c.panels.has('exercise')) out.push(['exercise-set', c.params.set]);
   if (c.params.lock && !c.readonly) out.push(['lock', c.params.lock]);
+  if (c.present) out.push(['present', null]);
+  if (c.lessonSteps) out.push(['lesson-steps', c.lessonSteps.join(',')]);
   const onlyFigure = panels.length === 1 && panels[0] === 'figure';
   if (c.readonly) out.push(['readonly', null]);
   else if (c.toolbar !== (onlyFigure ? 'minimal' : 'full')) out.push(['toolbar', c.toolbar]);
@@ -138,11 +144,19 @@ export function iframeSnippet(base: string, state: AppState, c: ShareChoices): s
  * in its hash, exactly as the page writes its own address; `teach` is the page's teaching keys
  * (`&step=…&exercise=…`, formatTeachLink), so a teacher's link opens at the same step.
  */
-export function shareLink(page: string, state: AppState, lang: Lang, teach = ''): string {
+export function shareLink(
+  page: string,
+  state: AppState,
+  lang: Lang,
+  teach = '',
+  present = false,
+): string {
   const url = new URL(page);
   url.hash = '';
   url.searchParams.set('lang', lang);
-  // The page's own view state is not the figure's: a shared link opens as a page does.
-  url.searchParams.delete('present');
+  // The page's own view state is not the figure's: a shared link opens as a page does, in
+  // presentation mode only when the teacher asks for it.
+  if (present) url.searchParams.set('present', '');
+  else url.searchParams.delete('present');
   return `${url.href}#${formatLink(state)}${teach}`;
 }

@@ -71,6 +71,15 @@ export const en = {
   /** Visible strings of the toolbar. */
   controls: {
     toolbar: 'Figure controls',
+    figureBar: 'Move and view',
+    editMenu: 'Edit curve',
+    magnify: 'Magnify',
+    exportMenu: 'Save & share',
+    /** The one line over the figure that says what to do (issue 22). */
+    instruction: (mode: 'knot' | 'control', k: number | null) =>
+      mode === 'control'
+        ? `Drag ${k === null ? 'a' : `the orange`} control point${k === null ? '' : ` Q${subscript(k)}`} (or any other): only the segments near it change.`
+        : `Drag ${k === null ? 'a knot on the curve' : `the orange knot P${subscript(k)}`} (or any other): every control point moves.`,
     example: 'Example',
     custom: 'Your curve',
     curve: 'Curve',
@@ -342,6 +351,11 @@ export const enShare = {
   toolbarNames: { full: 'Full', minimal: 'Minimal', none: 'None' } as Record<string, string>,
   readonly: 'Read-only (no dragging)',
   language: 'Language',
+  lesson: 'Presentation (a clicker steps through it)',
+  present: 'Open in presentation mode',
+  lessonNote:
+    'PageDown, → or Space go to the next step, PageUp or ← back; unticked steps are left out.',
+  oneStep: 'Keep at least one step.',
   frameTitle: 'Title of the iframe (read by screen readers)',
   defaultFrameTitle: 'knotshift: moving one knot of a uniform cubic B-spline',
   link: 'Link to this page',

@@ -177,6 +177,14 @@ export const ja: Messages = {
   },
   controls: {
     toolbar: '図の操作',
+    figureBar: '移動と表示',
+    editMenu: '曲線の編集',
+    magnify: '変化を拡大',
+    exportMenu: '保存と共有',
+    instruction: (mode, k) =>
+      mode === 'control'
+        ? `${k === null ? '制御点' : `オレンジの制御点 Q${subscript(k)}`}（ほかのどれでも）をドラッグすると、近くの区間だけが変わります。`
+        : `${k === null ? '曲線上の節点' : `オレンジの節点 P${subscript(k)}`}（ほかのどれでも）をドラッグすると、すべての制御点が動きます。`,
     example: '例題',
     custom: '編集した曲線',
     curve: '曲線',
@@ -411,6 +419,11 @@ export const jaShare: ShareMessages = {
   toolbarNames: { full: 'すべて', minimal: '最小', none: 'なし' } as Record<string, string>,
   readonly: '表示のみ（ドラッグできない）',
   language: '言語',
+  lesson: 'プレゼン表示（クリッカーで順に進む）',
+  present: 'プレゼン表示で開く',
+  lessonNote:
+    'PageDown・→・Space で次の段階へ、PageUp・← で前へ。チェックを外した段階は省かれます。',
+  oneStep: '段階を一つ以上残してください。',
   frameTitle: 'iframe の題名（スクリーンリーダーが読み上げます）',
   defaultFrameTitle: 'knotshift：一様3次Bスプラインの節点を一つ動かす',
   link: 'このページへのリンク',

@@ -4,6 +4,8 @@ export interface Layout {
   alert: HTMLElement;
   status: HTMLElement;
   figure: HTMLElement | null;
+  /** Over the figure, with a toolbar: the line that says what to do and the figure's own bar. */
+  figureBar: HTMLElement | null;
   live: HTMLElement;
   legend: HTMLElement | null;
   table1: HTMLElement | null;
@@ -53,6 +55,7 @@ export function buildLayout(
   live.setAttribute('aria-live', 'polite');
   live.setAttribute('data-testid', 'announce');
   let figure: HTMLElement | null = null;
+  let figureBar: HTMLElement | null = null;
   let legend: HTMLElement | null = null;
   if (has('figure')) {
     const panel = el('section', 'ks-figure-panel', 'figure');
@@ -64,6 +67,10 @@ export function buildLayout(
     // The figure and the sentences under it stay in view together while the parts beside or
     // below it are read (issue 22): this box is sticky (app.css), the legend scrolls on.
     const stick = el('div', 'ks-figure-stick');
+    if (bar) {
+      figureBar = el('div', 'ks-figure-tools', 'figure-tools');
+      stick.append(figureBar);
+    }
     stick.append(figure, live, status);
     panel.append(stick, legend);
     main.append(panel);
@@ -133,6 +140,7 @@ export function buildLayout(
     alert,
     status,
     figure,
+    figureBar,
     live,
     legend,
     table1,

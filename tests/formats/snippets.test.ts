@@ -153,3 +153,31 @@ describe('share snippets', () => {
     );
   });
 });
+
+describe('the share dialog’s lesson (issue 22 §3)', () => {
+  const fig2 = presetState('fig2')!;
+  it('writes present and the steps kept on the element and in the iframe’s query', () => {
+    const c: ShareChoices = { ...all, present: true, lessonSteps: ['move', 'why2', 'exercise'] };
+    const attrs = new Map(shareAttributes(fig2, c));
+    expect(attrs.get('present')).toBeNull();
+    expect(attrs.get('lesson-steps')).toBe('move,why2,exercise');
+    expect(elementSnippet('https://s.example/ks/', fig2, c)).toMatch(
+      / present lesson-steps="move,why2,exercise"/,
+    );
+    const q = new URL(iframeSrc('https://s.example/ks/', fig2, c)).searchParams;
+    expect(q.has('present')).toBe(true);
+    expect(q.get('lesson-steps')).toBe('move,why2,exercise');
+  });
+  it('leaves both out when the lesson is the whole one and not asked for', () => {
+    const attrs = new Map(shareAttributes(fig2, { ...all, present: false, lessonSteps: null }));
+    expect(attrs.has('present')).toBe(false);
+    expect(attrs.has('lesson-steps')).toBe(false);
+  });
+  it('opens the link in presentation mode only when asked', () => {
+    const page = 'https://school.example/ks/index.html?present';
+    expect(new URL(shareLink(page, fig2, 'en')).searchParams.has('present')).toBe(false);
+    const on = new URL(shareLink(page, fig2, 'en', '&lesson-steps=move%2Cx10', true));
+    expect(on.searchParams.has('present')).toBe(true);
+    expect(on.hash).toContain('&lesson-steps=move%2Cx10');
+  });
+});

@@ -450,6 +450,12 @@ const SAMPLES: Record<string, unknown[][]> = {
     ['open', 12],
     ['closed', 11],
   ],
+  'controls.instruction': [
+    ['knot', 6],
+    ['knot', null],
+    ['control', 4],
+    ['control', null],
+  ],
 };
 
 const JAPANESE = /[\u3000-\u30ff\u3400-\u9fff\uff01-\uff5e]/;

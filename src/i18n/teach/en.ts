@@ -208,7 +208,7 @@ const influence = {
 
 /** The decay in the figure: the segments' Dᵢ labels and the magnifier (src/view/teach/). */
 const decay = {
-  magnify: 'Magnify the change',
+  magnify: 'Magnify',
   /** A radio button's label: the factor the change is drawn at. */
   factor: (m: number) => `×${m}`,
   /** A segment's label: its Dᵢ as a percentage of the move's largest (the number is formatted). */

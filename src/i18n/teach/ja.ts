@@ -171,7 +171,7 @@ const influence: T['influence'] = {
 // ----------------------------------------------------------------------------------------------
 
 const decay: T['decay'] = {
-  magnify: '変化を拡大する',
+  magnify: '変化を拡大',
   factor: (m: number) => `×${m}`,
   percent: (value: string) => `${value} %`,
   badge: (m: number) => `変化 ×${m}`,

@@ -18,8 +18,17 @@ export function createMagnifyPart(host: PartHost, strings: TeachMessages['decay'
   if (!figure || !box) return { destroy() {} };
   const layer = new DecayLayer(figure, strings);
   const start = host.params.magnify ?? 1;
-  const sw = magnifySwitch(box.ownerDocument, strings, start, (m) => layer.setFactor(m));
-  if (start !== 1) layer.setFactor(start);
+  // On the figure's bar, with Reset and Fit view, where the toolbar drew it (issue 22); its
+  // sentence under the figure. Without a toolbar, both under the figure.
+  const drawn = host.layout.figureBar?.querySelector<HTMLFieldSetElement>('.ks-magnify-switch');
+  const sw = magnifySwitch(
+    box.ownerDocument,
+    strings,
+    start,
+    (m) => layer.setFactor(m),
+    drawn ?? null,
+  );
+  if (sw.factor !== 1) layer.setFactor(sw.factor);
   box.after(sw.element);
   // Only the teaching page is arranged around the figure; a course page's column stays its own.
   const beside = host.page ? decayBeside(host) : () => {};

@@ -1,6 +1,9 @@
 import type { PartMessages } from '../../i18n/index.ts';
 import { createExportMenu, type ExportMenu } from '../../view/export/menu.ts';
 import { lazy } from '../lazy.ts';
+
+export { addFullControls } from '../../view/toolbar/fullControls.ts';
+
 import type { PartHost } from '../part.ts';
 
 /** The export's code (SVG, PNG, CSV, state files): fetched by the first click on the menu. */

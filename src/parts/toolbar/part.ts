@@ -3,7 +3,7 @@ import { MAX_KNOTS } from '../../model/limits.ts';
 import { hasMove } from '../../model/model.ts';
 import { type PresetId, presets } from '../../model/presets.ts';
 import type { ExportMenu } from '../../view/export/menu.ts';
-import { Controls } from '../../view/toolbar/controls.ts';
+import { type ControlHandlers, Controls } from '../../view/toolbar/controls.ts';
 import { andThen, lazy } from '../lazy.ts';
 import type { PartFactory } from '../part.ts';
 
@@ -26,46 +26,48 @@ export const createToolbarPart: PartFactory = (host, slots) => {
     stress: p.stress ?? false,
   }));
   const layers = host.display.layers;
+  const handlers: ControlHandlers = {
+    preset: (id) => {
+      figure.fitView(false); // a new figure is fitted, whatever the last one's scales
+      if (c.loadPreset(id)) host.preset = id;
+      host.render();
+    },
+    curve: (curve) => c.setCurve(curve) || update(),
+    end: (e) => c.setEnd(e) || update(),
+    compare: (compare) => c.setCompare(compare),
+    knotCount: (n) => c.setKnotCount(n),
+    addKnot: (where) => c.addKnot(where),
+    removeKnot: () => c.removeSelected(),
+    commit: () => c.commit(),
+    reset: () => c.reset(),
+    undo: () => {
+      c.undo();
+      figure.fitIfAway();
+    },
+    redo: () => {
+      c.redo();
+      figure.fitIfAway();
+    },
+    copyLink: () => host.copyLink(),
+    arrows: (on) => {
+      host.display.arrows = on;
+      host.render();
+    },
+    fitView: () => figure.fitView(),
+    mode: (m) => c.setMode(m),
+    layer: (name, on) => {
+      if (name === 'arrows') host.display.arrows = on;
+      else layers[name] = on;
+      host.render();
+    },
+  };
   const controls = new Controls(
     box,
-    labelled,
-    {
-      preset: (id) => {
-        figure.fitView(false); // a new figure is fitted, whatever the last one's scales
-        if (c.loadPreset(id)) host.preset = id;
-        host.render();
-      },
-      curve: (curve) => c.setCurve(curve) || update(),
-      end: (e) => c.setEnd(e) || update(),
-      compare: (compare) => c.setCompare(compare),
-      knotCount: (n) => c.setKnotCount(n),
-      addKnot: (where) => c.addKnot(where),
-      removeKnot: () => c.removeSelected(),
-      commit: () => c.commit(),
-      reset: () => c.reset(),
-      undo: () => {
-        c.undo();
-        figure.fitIfAway();
-      },
-      redo: () => {
-        c.redo();
-        figure.fitIfAway();
-      },
-      copyLink: () => host.copyLink(),
-      arrows: (on) => {
-        host.display.arrows = on;
-        host.render();
-      },
-      fitView: () => figure.fitView(),
-      mode: (m) => c.setMode(m),
-      layer: (name, on) => {
-        if (name === 'arrows') host.display.arrows = on;
-        else layers[name] = on;
-        host.render();
-      },
-    },
+    handlers,
     D.controls,
     host.toolbar === 'minimal',
+    host.layout.figureBar,
+    host.layout.chosen.has('magnify'),
   );
   if (!host.canCopyLink) controls.hide('copy-link');
   // `lock=` (a lesson about one choice): its code and words come in a chunk of their own.
@@ -81,24 +83,22 @@ export const createToolbarPart: PartFactory = (host, slots) => {
       () => alive && host.alert(D.app.partFailed('lock')),
     );
   };
-  lock(host.params.lock);
-  // The export menu comes in a chunk of its own (the full toolbar only).
+  // The full toolbar's examples, menus and layers, and its export group, come in a chunk of
+  // their own: a figure with the minimal toolbar fetches neither. The row's height is held from
+  // the start (toolbar.css), so the figure does not move under a first touch when they arrive.
   let menu: ExportMenu | null = null;
   let alive = true;
   if (host.toolbar === 'full') {
-    // Its place is held from the start (toolbar.css): the menu arrives after the figure is drawn,
-    // and a row appearing above the figure then would move a knot from under a first touch.
-    const bar = box.querySelector<HTMLElement>('.ks-toolbar') ?? box;
-    const slot = bar.ownerDocument.createElement('div');
-    slot.className = 'ks-export-slot';
-    bar.append(slot);
     // Its code and its words (in the widget's language) come together.
     const got = andThen(loadExportMenu(), (m) =>
       andThen(loadParts(host.lang), (P) => {
         if (!alive) return;
+        const slot = m.addFullControls(controls.root, labelled, handlers, D.controls);
+        if (!host.canCopyLink) controls.hide('copy-link');
         menu = m.addExportMenu(host, slot, P);
-        // Its buttons come after the toolbar's first update: a held state turns them off too.
-        if (c.held !== null) update();
+        // Their state (and a held state's turning off) at once, and lock= (its controls are these).
+        update();
+        lock(host.params.lock);
       }),
     );
     if (got instanceof Promise) got.catch(() => alive && host.alert(D.app.partFailed('export')));
@@ -120,6 +120,7 @@ export const createToolbarPart: PartFactory = (host, slots) => {
         canUndo: c.canUndo,
         canRedo: c.canRedo,
         selected: c.selected,
+        moved: m.k,
         layers: { ...layers, arrows: host.display.arrows },
         locked: c.held,
       },

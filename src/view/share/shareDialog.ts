@@ -4,6 +4,7 @@ import type { TeachLink } from '../../formats/teachLink.ts';
 import { TOOLBARS, type Toolbar } from '../../formats/toolbar.ts';
 import { AUTHOR_OPEN, type AuthorOpenMessages } from '../../i18n/author/open.ts';
 import type { Lang, ShareMessages } from '../../i18n/index.ts';
+import { LESSON_STEPS, parseLessonSteps } from '../../model/lesson.ts';
 import { el, windowOf } from '../dom.ts';
 import { uniqueId } from '../marks.ts';
 
@@ -42,7 +43,15 @@ const PREVIEW_DELAY_MS = 250;
 export function createShareDialog(
   doc: Document,
   S: ShareMessages,
-  panels: { all: readonly Panel[]; defaults: readonly Panel[]; params: () => TeachLink },
+  panels: {
+    all: readonly Panel[];
+    defaults: readonly Panel[];
+    params: () => TeachLink;
+    /** The lesson's steps' names, in the dialog's language (the teaching parts' words). */
+    steps?: Readonly<Record<string, string>>;
+    /** Whether the page is in presentation mode now (the choice starts so). */
+    present?: () => boolean;
+  },
   onAuthor: (host: HTMLElement) => void = () => {},
   W: AuthorOpenMessages = AUTHOR_OPEN.en,
 ): ShareDialog {
@@ -108,6 +117,17 @@ export function createShareDialog(
     input.parentElement!.lang = l;
     return input;
   });
+  // Presentation mode's lesson (issue 22 §3): open in it, and which steps a clicker goes through.
+  const lessonBox = group(S.lesson);
+  const presentLabel = el(doc, 'label', { class: 'share-check' });
+  const presentInput = el(doc, 'input', { type: 'checkbox', 'data-testid': 'share-present' });
+  presentLabel.append(presentInput, el(doc, 'span', {}, S.present));
+  lessonBox.append(presentLabel, el(doc, 'p', { class: 'share-note' }, S.lessonNote));
+  const stepInputs = LESSON_STEPS.map((s) =>
+    check(lessonBox, 'checkbox', 'step', s, panels.steps?.[s] ?? s),
+  );
+  const stepNote = el(doc, 'p', { class: 'share-note', role: 'status' });
+  lessonBox.append(stepNote);
   const titleLabel = el(doc, 'label', { class: 'share-title-field' });
   const titleInput = el(doc, 'input', { type: 'text', 'data-testid': 'share-title' });
   titleLabel.append(el(doc, 'span', {}, S.frameTitle), titleInput);
@@ -199,6 +219,10 @@ export function createShareDialog(
     readonly: readonlyInput.checked,
     lang: (langInputs.find((i) => i.checked)?.value ?? 'en') as Lang,
     title: titleInput.value,
+    present: presentInput.checked,
+    lessonSteps: stepInputs.every((i) => i.checked)
+      ? null
+      : stepInputs.filter((i) => i.checked).map((i) => i.value),
   });
   const update = (now = false) => {
     if (!texts) return;
@@ -206,6 +230,11 @@ export function createShareDialog(
     if (!panelInputs.some((i) => i.checked)) {
       panelInputs[0]!.checked = true;
       panelNote.textContent = S.onePanel;
+    }
+    // A lesson needs one step at least: the first stays checked.
+    if (!stepInputs.some((i) => i.checked)) {
+      stepInputs[0]!.checked = true;
+      stepNote.textContent = S.oneStep;
     }
     for (const i of toolbarInputs) i.disabled = readonlyInput.checked;
     const t = texts(choices());
@@ -227,6 +256,7 @@ export function createShareDialog(
   };
   form.addEventListener('input', () => {
     panelNote.textContent = '';
+    stepNote.textContent = '';
     update();
   });
   form.addEventListener('change', () => update());
@@ -255,6 +285,12 @@ export function createShareDialog(
       for (const i of panelInputs) i.checked = start.has(i.value as Panel);
       for (const i of toolbarInputs) i.checked = i.value === SNIPPET_TOOLBAR;
       readonlyInput.checked = false;
+      // The page's lesson as it stands: in presentation mode, with the steps its link keeps.
+      const kept = at.lessonSteps ? parseLessonSteps(at.lessonSteps).steps : [];
+      presentInput.checked = panels.present?.() ?? false;
+      for (const i of stepInputs)
+        i.checked = kept.length === 0 || kept.includes(i.value as (typeof kept)[number]);
+      stepNote.textContent = '';
       for (const i of langInputs) i.checked = i.value === lang;
       titleInput.value = S.defaultFrameTitle;
       panelNote.textContent = '';

@@ -1,7 +1,8 @@
-import { select } from 'd3-selection';
+import { select, selectAll } from 'd3-selection';
 import { en, type Messages } from '../../i18n/index.ts';
+import { MAGNIFY_FACTORS } from '../../model/magnify.ts';
 import type { Compare } from '../../model/state.ts';
-import { type Curve, ENDS, type End, nFromKnotCount } from '../../spline/index.ts';
+import { type Curve, type End, nFromKnotCount } from '../../spline/index.ts';
 import { uniqueId } from '../marks.ts';
 
 /** What the toolbar asks of the page. */
@@ -44,6 +45,8 @@ export interface ControlState {
   canUndo: boolean;
   canRedo: boolean;
   selected: number | null;
+  /** The moved knot's (control mode: control point's) paper index, drawn in orange; or null. */
+  moved?: number | null;
   /** Which layers are on (the Layers menu's boxes; the ΔQ arrows box follows `arrows`). */
   layers?: Record<LayerName, boolean>;
   /** The end condition in force (an open curve's; the menu is hidden for a closed one). */
@@ -89,15 +92,22 @@ const OWN_STATE = new Set<string>(['commit', 'reset', 'undo', 'redo']);
 
 /** The toolbar above the figure: presets, curve kind, knot count, edits, move and history buttons. */
 export class Controls {
-  private readonly root: HTMLElement;
+  /** The toolbar's row (the full toolbar's chunk adds its controls to it). */
+  readonly root: HTMLElement;
   /** The held state's sentence, shown at the toolbar's start (hook `toolbar-locked`). */
   private readonly lockNote: HTMLElement;
+  /** The one line that says what to do (hook `instruction`). */
+  private readonly hint: HTMLElement;
+  /** The bar on the figure: Reset, Undo, Redo, Fit view (hook `figure-bar`'s buttons). */
+  readonly bar: HTMLElement;
   /** The controls a held state turned off, with their own titles to give back. */
   private readonly lockedBy = new Map<HTMLElement, string | null>();
 
   /** Removes the toolbar (its listeners go with its elements). */
   destroy(): void {
     this.root.remove();
+    this.hint.remove();
+    this.bar.remove();
   }
 
   /**
@@ -107,10 +117,11 @@ export class Controls {
    */
   constructor(
     container: HTMLElement,
-    presets: readonly { id: string; label: string; stress?: boolean }[],
     h: ControlHandlers,
     private readonly strings: Messages['controls'] = en.controls,
     minimal = false,
+    figureBar: HTMLElement | null = null,
+    magnify = false,
   ) {
     const S = strings;
     const bar = select(container)
@@ -126,161 +137,59 @@ export class Controls {
       .attr('data-testid', 'toolbar-locked')
       .property('hidden', true)
       .node()!;
-    const group = (cls: string) => bar.append('div').attr('class', `ks-group ${cls}`);
-    if (minimal) {
-      const move = group('ks-group-move');
-      this.button(move, 'reset', S.reset, S.resetHelp, () => h.reset());
-      this.button(move, 'undo', S.undo, 'Ctrl+Z / ⌘Z', () => h.undo());
-      this.button(move, 'redo', S.redo, 'Ctrl+Shift+Z / ⌘⇧Z', () => h.redo());
-      const view = group('ks-group-view');
-      this.arrowsBox(view, h);
-      this.fitViewButton(view, h);
-      return;
-    }
-    const g1 = group('ks-group-shape');
-    const presetLabel = g1.append('label');
-    presetLabel.append('span').text(S.example);
-    const sel = presetLabel.append('select').attr('data-testid', 'preset');
-    sel.append('option').attr('value', '').text(S.custom).property('disabled', true);
-    // A stress preset's option is hidden (not a student's example) unless it is the figure shown.
-    for (const p of presets)
-      sel
-        .append('option')
-        .attr('value', p.id)
-        .text(p.label)
-        .classed('ks-stress', p.stress ?? false)
-        .property('hidden', p.stress ?? false);
-    sel.on('change', (e: Event) => h.preset((e.target as HTMLSelectElement).value));
-    radios(g1, 'ks-curve-kind', S.curve, 'curve', ['open', 'closed'], S, (c) => h.curve(c));
-    const onEnd = h.end;
-    if (onEnd) {
-      // An open curve's end condition (hidden for a closed curve, which has no ends).
-      const endLabel = g1.append('label').attr('class', 'ks-end');
-      endLabel.append('span').text(S.end);
-      const endSel = endLabel.append('select').attr('data-testid', 'end').attr('title', S.endHelp);
-      for (const e of ENDS) endSel.append('option').attr('value', e).text(S.ends[e]);
-      endSel.on('change', (e: Event) => onEnd((e.target as HTMLSelectElement).value as End));
-    }
-    if (h.mode) this.modeSwitch(g1, h.mode);
-    const countLabel = g1.append('label');
-    const countHead = countLabel.append('span').text(S.knots);
-    // The paper's n is not the knot count (n − 1 open, n + 1 closed): say both beside it.
-    countHead.append('span').attr('class', 'ks-count-note').attr('data-testid', 'count-note');
-    countLabel
-      .append('input')
-      .attr('type', 'number')
-      .attr('inputmode', 'numeric')
-      .attr('step', 1)
-      .attr('data-testid', 'count-knots')
-      .on('change', (e: Event) => h.knotCount(Number((e.target as HTMLInputElement).value)));
-    const g2 = group('ks-group-edit');
-    this.button(g2, 'add-knot', S.add, S.addHelp, () => h.addKnot('after-selected'));
-    this.button(g2, 'add-start', S.addStart, S.addStartHelp, () => h.addKnot('start'));
-    this.button(g2, 'add-end', S.addEnd, S.addEndHelp, () => h.addKnot('end'));
-    this.button(g2, 'remove-knot', S.remove, '', () => h.removeKnot());
-    const g3 = group('ks-group-move');
-    this.button(g3, 'commit', S.commit, S.commitHelp, () => h.commit());
-    this.button(g3, 'reset', S.reset, S.resetHelp, () => h.reset());
-    this.button(g3, 'undo', S.undo, 'Ctrl+Z / ⌘Z', () => h.undo());
-    this.button(g3, 'redo', S.redo, 'Ctrl+Shift+Z / ⌘⇧Z', () => h.redo());
-    const g4 = group('ks-group-view');
-    this.button(g4, 'copy-link', S.copy, '', () => h.copyLink());
-    this.arrowsBox(g4, h);
-    const onCompare = h.compare;
-    if (onCompare) {
-      const cl = g4.append('label').attr('class', 'ks-check').attr('title', S.compareHelp);
-      cl.append('input')
-        .attr('type', 'checkbox')
-        .attr('data-testid', 'compare')
-        .on('change', (e: Event) =>
-          onCompare((e.target as HTMLInputElement).checked ? 'catmull-rom' : 'none'),
-        );
-      cl.append('span').text(S.compare);
-    }
-    this.layersMenu(g4, h);
-    this.fitViewButton(g4, h);
-  }
-
-  /** The Drag switch: knot points (the paper's case) or control points (the local case). */
-  private modeSwitch(
-    parent: ReturnType<typeof select<HTMLDivElement, unknown>>,
-    onMode: (mode: 'knot' | 'control') => void,
-  ) {
-    const S = this.strings;
-    radios(parent, 'ks-mode', S.drag, 'mode', ['knot', 'control'], S.dragNames, onMode).attr(
-      'data-testid',
-      'mode',
-    );
-  }
-
-  private fitViewButton(
-    parent: ReturnType<typeof select<HTMLDivElement, unknown>>,
-    h: ControlHandlers,
-  ) {
+    // What a student uses while looking (issue 22): one line that says what to do, then Reset,
+    // Undo, Redo and Fit view on the figure itself (the magnifier joins them); without a place
+    // on the figure, at the toolbar's start.
+    const onFigure = figureBar ? select(figureBar) : bar;
+    this.hint = onFigure
+      .append('p')
+      .attr('class', 'ks-instruction')
+      .attr('data-testid', 'instruction')
+      .node()!;
+    const move = onFigure
+      .append('div')
+      .attr('class', 'ks-figure-bar ks-group ks-group-move')
+      .attr('role', figureBar ? 'toolbar' : null)
+      .attr('aria-label', figureBar ? S.figureBar : null);
+    this.bar = move.node()!;
+    button(move, 'reset', S.reset, S.resetHelp, () => h.reset());
+    button(move, 'undo', S.undo, 'Ctrl+Z / ⌘Z', () => h.undo());
+    button(move, 'redo', S.redo, 'Ctrl+Shift+Z / ⌘⇧Z', () => h.redo());
     const fit = h.fitView;
-    if (fit) this.button(parent, 'fit-view', this.strings.fitView, this.strings.fitViewHelp, fit);
-  }
-
-  /** The Layers menu: a disclosure of one checkbox per layer of the figure. */
-  private layersMenu(
-    parent: ReturnType<typeof select<HTMLDivElement, unknown>>,
-    h: ControlHandlers,
-  ) {
-    const S = this.strings;
-    const menu = parent.append('details').attr('class', 'ks-layers');
-    menu.append('summary').attr('data-testid', 'layers').text(S.layers);
-    const list = menu.append('div').attr('class', 'ks-layers-list');
-    for (const name of LAYERS) {
-      const l = list.append('label').attr('class', 'ks-check');
-      l.append('input')
-        .attr('type', 'checkbox')
-        .attr('data-testid', `layer-${name}`)
-        .property('checked', name !== 'arrows')
-        .on('change', (e: Event) => {
-          const on = (e.target as HTMLInputElement).checked;
-          if (name === 'arrows') h.arrows(on);
-          else h.layer?.(name, on);
-        });
-      l.append('span').text(S.layerNames[name]);
+    if (fit) button(move, 'fit-view', S.fitView, S.fitViewHelp, fit);
+    // The magnifier's switch, which its part (a chunk) wires: here from the start, so the bar
+    // does not grow under a first touch when the part arrives.
+    if (magnify) {
+      const set = move
+        .append('fieldset')
+        .attr('class', 'ks-magnify-switch')
+        .attr('data-testid', 'magnify');
+      set.append('legend').text(S.magnify);
+      const name = uniqueId('ks-magnify');
+      for (const m of MAGNIFY_FACTORS) {
+        const l = set.append('label');
+        l.append('input')
+          .attr('type', 'radio')
+          .attr('name', name)
+          .attr('value', m)
+          .attr('data-testid', `magnify-${m}`)
+          .property('checked', m === 1);
+        l.append('span').text(`×${m}`);
+      }
     }
-  }
-
-  private arrowsBox(
-    parent: ReturnType<typeof select<HTMLDivElement, unknown>>,
-    h: ControlHandlers,
-  ) {
-    const al = parent.append('label').attr('class', 'ks-check');
-    al.append('input')
-      .attr('type', 'checkbox')
-      .attr('data-testid', 'show-arrows')
-      .on('change', (e: Event) => h.arrows((e.target as HTMLInputElement).checked));
-    al.append('span').text(this.strings.arrows);
-  }
-
-  private button(
-    parent: ReturnType<typeof select<HTMLDivElement, unknown>>,
-    id: string,
-    text: string,
-    help: string,
-    onClick: () => void,
-  ): void {
-    parent
-      .append('button')
-      .attr('type', 'button')
-      .attr('data-testid', id)
-      .attr('title', help || null)
-      .text(text)
-      .on('click', onClick);
+    // The full toolbar's examples, menus and layers come in a chunk of their own (fullControls.ts).
+    if (minimal) arrowsBox(move, h, S);
   }
 
   /** Hides a control for good (e.g. "Copy link" inside an embedded widget, which has no URL of its own). */
   hide(testId: string): void {
-    select(this.root).select(`[data-testid="${testId}"]`).property('hidden', true);
+    selectAll([this.root, this.bar]).select(`[data-testid="${testId}"]`).property('hidden', true);
   }
 
   /** Shows the current state: enabled buttons, curve kind, count, preset. */
   update(s: ControlState, presetId: string | null): void {
-    const r = select(this.root);
+    const r = selectAll([this.root, this.bar]);
+    this.hint.textContent = this.strings.instruction(s.mode ?? 'knot', s.moved ?? null);
     r.selectAll<HTMLOptionElement, unknown>('[data-testid="preset"] option.ks-stress').property(
       'hidden',
       function () {
@@ -344,7 +253,9 @@ export class Controls {
       return;
     }
     for (const id of LOCKABLE)
-      for (const e of this.root.querySelectorAll<HTMLElement>(`[data-testid="${id}"]`)) {
+      for (const e of [this.root, this.bar].flatMap((r) => [
+        ...r.querySelectorAll<HTMLElement>(`[data-testid="${id}"]`),
+      ])) {
         // A title set since (update's Remove knot help) is the one to give back.
         const own = e.getAttribute('title');
         if (!this.lockedBy.has(e) || own !== reason) this.lockedBy.set(e, own);
@@ -355,31 +266,33 @@ export class Controls {
   }
 }
 
-/**
- * A fieldset of radio buttons (`{prefix}-{value}` test ids) under `legend`, each labelled
- * `names[value]`, calling `on(value)` when chosen: the toolbar's Curve and Drag switches.
- */
-function radios<T extends string>(
+/** A button (`id` its hook) that calls `onClick`. */
+export function button(
   parent: ReturnType<typeof select<HTMLDivElement, unknown>>,
-  cls: string,
-  legend: string,
-  prefix: string,
-  values: readonly T[],
-  names: Record<T, string>,
-  on: (value: T) => void,
+  id: string,
+  text: string,
+  help: string,
+  onClick: () => void,
+): void {
+  parent
+    .append('button')
+    .attr('type', 'button')
+    .attr('data-testid', id)
+    .attr('title', help || null)
+    .text(text)
+    .on('click', onClick);
+}
+
+/** The ΔQ arrows' box. */
+export function arrowsBox(
+  parent: ReturnType<typeof select<HTMLDivElement, unknown>>,
+  h: ControlHandlers,
+  S: Messages['controls'],
 ) {
-  const fs = parent.append('fieldset').attr('class', cls);
-  fs.append('legend').text(legend);
-  const name = uniqueId(cls);
-  for (const v of values) {
-    const l = fs.append('label');
-    l.append('input')
-      .attr('type', 'radio')
-      .attr('name', name)
-      .attr('value', v)
-      .attr('data-testid', `${prefix}-${v}`)
-      .on('change', () => on(v));
-    l.append('span').text(names[v]);
-  }
-  return fs;
+  const al = parent.append('label').attr('class', 'ks-check');
+  al.append('input')
+    .attr('type', 'checkbox')
+    .attr('data-testid', 'show-arrows')
+    .on('change', (e: Event) => h.arrows((e.target as HTMLInputElement).checked));
+  al.append('span').text(S.arrows);
 }

@@ -3,6 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { en } from '../../../src/i18n/index.ts';
 import { createExportMenu } from '../../../src/view/export/menu.ts';
 import { type ControlState, Controls, LOCKABLE } from '../../../src/view/toolbar/controls.ts';
+import { addFullControls } from '../../../src/view/toolbar/fullControls.ts';
 
 // Issue 25 §1: a held state (an exercise's question is open) turns off every control that would
 // change the hidden move or carry it out, each with the reason as its title and description, and
@@ -42,8 +43,14 @@ const state = (locked: string | null): ControlState => ({
 function toolbar() {
   const box = document.createElement('div');
   document.body.append(box);
-  const controls = new Controls(box, [{ id: 'fig2', label: 'Fig. 2' }], handlers, en.controls);
-  createExportMenu(box.querySelector<HTMLElement>('.ks-toolbar')!, {
+  const controls = new Controls(box, handlers, en.controls);
+  const files = addFullControls(
+    controls.root,
+    [{ id: 'fig2', label: 'Fig. 2' }],
+    handlers,
+    en.controls,
+  );
+  createExportMenu(files, {
     svg: () => '',
     png: async () => new Blob(),
     csv: () => '',
