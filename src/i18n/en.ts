@@ -336,6 +336,7 @@ export const enShare = {
     exercise: 'Exercises (predict, then reveal)',
     why: 'Why √3 and 2 − √3?',
     influence: 'Influence matrix',
+    degrees: 'Compare degrees (2, 3, 5)',
     magnify: 'Decay in the figure (Dᵢ labels, ×10)',
   } as Record<string, string>,
   toolbar: 'Toolbar',

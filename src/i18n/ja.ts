@@ -405,6 +405,7 @@ export const jaShare: ShareMessages = {
     exercise: '演習（予想してから確かめる）',
     why: 'なぜ √3 と 2 − √3 か',
     influence: '影響行列',
+    degrees: '次数の比較（2、3、5）',
     magnify: '図の中の減衰（Dᵢ のラベル、×10）',
   } as Record<string, string>,
   toolbar: 'ツールバー',

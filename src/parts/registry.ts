@@ -87,6 +87,13 @@ export const PARTS: readonly PartDef[] = [
     later: true,
     load: teaching(() => import('./influence/index.ts').then((m) => m.make)),
   },
+  // Beyond the paper (issue 27): its own chunk, with knotshift/spline/degrees inside.
+  {
+    id: 'degrees',
+    panels: ['degrees'],
+    later: true,
+    load: teaching(() => import('./degrees/index.ts').then((m) => m.make)),
+  },
   {
     id: 'magnify',
     panels: ['magnify'],

@@ -19,8 +19,8 @@ export interface Layout {
   slots: ReadonlyMap<string, HTMLElement>;
 }
 
-/** The teaching panels, in the order their sections stand under the plots. */
-const TEACH_SLOTS = ['exercise', 'why', 'influence'];
+/** The teaching panels (issue 27 added the degrees' comparison), in the order their sections stand under the plots. */
+const TEACH_SLOTS = ['exercise', 'why', 'influence', 'degrees'];
 
 /**
  * Builds the widget's skeleton into `root`: toolbar, alerts, figure (with its caption and the

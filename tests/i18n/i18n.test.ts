@@ -392,6 +392,18 @@ const SAMPLES: Record<string, unknown[][]> = {
     [2, false, false],
   ],
   'teach.influence.full': [[143, '1.8e−6']],
+  'teach.degrees.panel': [[2], [3], [5]],
+  'teach.degrees.ratio': [['−0.172']],
+  'teach.degrees.changed': [
+    [4, 10],
+    [1, 1],
+  ],
+  'teach.degrees.ends': [['not-a-knot'], ['paper'], ['natural']],
+  'teach.degrees.tooFew': [[5, 6]],
+  'teach.degrees.label': [
+    [5, '9 of 10 segments changed by more than 1 %'],
+    [2, ''],
+  ],
   'teach.influence.zeros': [[12, 3600]],
   'teach.influence.exactZeros': [
     [20, 143, 'natural', [1, 11]],
@@ -649,7 +661,7 @@ describe('one Japanese punctuation style', () => {
     expect(found).toEqual([]);
   });
 
-  it('spells 一様3次Bスプライン one way wherever a spline is named', () => {
+  it('spells 一様3次Bスプライン (other degrees: 次数 … の一様Bスプライン) one way wherever a spline is named', () => {
     const splines = all.filter(([, text]) => /スプライン/.test(text));
     expect(splines.length).toBeGreaterThan(0);
     // Each スプライン follows 一様3次B (not 3次式, ３次, 三次, B-スプライン, ユニフォームな …).
@@ -657,9 +669,11 @@ describe('one Japanese punctuation style', () => {
       text
         .split('スプライン')
         .slice(0, -1)
-        .every((before) => before.endsWith('一様3次B'));
+        // Beyond the paper (issue 27), other degrees: 次数 2、3、5 の一様Bスプライン.
+        .every((before) => before.endsWith('一様3次B') || /次数[^。]*の一様B$/.test(before));
     for (const [path, text] of splines) expect(oneSpelling(text), `${path}: ${text}`).toBe(true);
     expect(oneSpelling('ユニフォームな3次式Bスプライン')).toBe(false);
+    expect(oneSpelling('次数 2 の一様な B スプライン')).toBe(false);
   });
 
   it('catches the other style (the check itself can fail)', () => {

@@ -418,8 +418,27 @@ const lesson = {
   } as Record<string, string>,
 };
 
+/** The "Compare degrees" view (src/parts/degrees, issue 27): degree 2, 3 and 5 side by side. */
+const degrees = {
+  title: 'Compare degrees',
+  intro:
+    'The same knots and the same move as in the figure, as B-splines of degree 2, 3 (the paper’s) and 5 through the knots, uniform spacing. A higher degree is smoother and less local: each step away from the moved knot keeps more of the change.',
+  none: 'Move a knot in the figure to see how far its change spreads at each degree.',
+  control:
+    'This view compares a knot’s move: choose “Drag: knot points” and move a knot to compare degrees.',
+  panel: (d: number) => (d === 3 ? 'Degree 3 (the paper’s)' : `Degree ${d}`),
+  ratio: (r: string) => `ratio per step ${r}`,
+  changed: (count: number, of: number) =>
+    `${count} of ${of} segment${of === 1 ? '' : 's'} changed by more than 1 %`,
+  ends: (end: End) => `open ends: ${END_NAMES[end]}`,
+  tooFew: (d: number, fewest: number) => `Degree ${d} needs at least ${fewest} knots.`,
+  label: (d: number, changed: string) =>
+    `Degree ${d}: the curve before (solid) and after the move (dashed)${changed ? `; ${changed}` : ''}.`,
+  key: 'Solid: before the move; dashed: after; shaded: segments that moved more than 1 % of |ΔPₖ|.',
+};
+
 /** Every string of the teaching parts, in English. */
-export const enTeach = { why, influence, decay, exercise, lesson };
+export const enTeach = { why, influence, decay, exercise, lesson, degrees };
 
 /** The shape of the teaching parts' strings in every language. */
 export type TeachMessages = typeof enTeach;

@@ -356,4 +356,21 @@ const lesson: TeachMessages['lesson'] = {
 };
 
 /** Every string of the teaching parts, in Japanese. */
-export const jaTeach: TeachMessages = { why, influence, decay, exercise, lesson };
+const degrees: T['degrees'] = {
+  title: '次数の比較',
+  intro:
+    '図と同じ節点、同じ移動を、節点を通る次数 2、3（論文の次数）、5 の一様Bスプラインで描きます。次数が高いほど滑らかで、局所性は弱くなります。移動した節点から一歩離れるごとに、変化がより多く残ります。',
+  none: '図の節点を動かすと、次数ごとに変化がどこまで広がるかを比べられます。',
+  control:
+    'この比較は節点の移動についてです。「ドラッグ：節点」を選んで節点を動かすと、次数を比べられます。',
+  panel: (d) => (d === 3 ? '次数 3（論文）' : `次数 ${d}`),
+  ratio: (r) => `1 歩ごとの比 ${r}`,
+  changed: (count, of) => `${of} 区間のうち ${count} 区間が 1 % を超えて変化`,
+  ends: (end) => `開曲線の端：${END_NAMES[end]}`,
+  tooFew: (d, fewest) => `次数 ${d} には節点が ${fewest} 個以上必要です。`,
+  label: (d, changed) =>
+    `次数 ${d}：移動前（実線）と移動後（破線）の曲線${changed ? `。${changed}` : ''}。`,
+  key: '実線：移動前、破線：移動後、網掛け：|ΔPₖ| の 1 % を超えて動いた区間。',
+};
+
+export const jaTeach: TeachMessages = { why, influence, decay, exercise, lesson, degrees };
