@@ -36,6 +36,7 @@ const NOT_SHOWN = [
   'ja',
   'magnify',
   'decay',
+  'degrees',
 ];
 
 /**

@@ -59,9 +59,9 @@ const budgets = [
   {
     what: 'a figure-only element (entry + static chunks)',
     files: figureOnly,
+    kB: 64.1,
     // 64.1 from issue 27 (64.01): the Compare degrees part's entry in the part list and its slot
     // (its code, strings and knotshift/spline/degrees are a chunk fetched only when it is shown).
-    kB: 64.1,
   },
   {
     what: 'the default element (with its parts and export menu)',

@@ -135,3 +135,65 @@ export function compareDegrees(
 
 /** True for a degree the curve has knots enough for. */
 export const hasPanel = (p: DegreePanel | TooFew): p is DegreePanel => 'before' in p;
+
+/** From this many knots on, the view compares a stretch round the knot, not the whole curve. */
+export const LONG = 161;
+/** The stretch's half-width in knots: past degreeWindow(5) = 45, where a cut changes D_i by < 1e-16. */
+export const HALF = 60;
+
+/** The knots the view compares: the whole curve, or on a long one the stretch round a knot. */
+export interface Stretch {
+  knots: Float64Array;
+  curve: Curve;
+  /** The end condition of the stretch (a closed curve's stretch is open: a cut each side). */
+  end: End;
+  /** The moved knot in the stretch's own paper indexing, or null. */
+  k: number | null;
+  /** The paper indices of its first and last knot on the curve, and the curve's knot count; null: all. */
+  shown: { from: number; to: number; of: number } | null;
+}
+
+/**
+ * What the view compares for a curve of `knots`: all of it, or from LONG knots on the 2·HALF + 1
+ * knots round `k` (or round `centre` with no move), so a settled change costs O(1), not O(n), on
+ * a 100,000-knot curve. The cut is HALF knots from k: the multipliers have decayed below 1e-16
+ * by then at every degree (degreeWindow), so D_i > 1 % and the count are those of the whole
+ * curve. An open curve's stretch keeps the curve's own end where it reaches one.
+ */
+export function comparedStretch(
+  knots: Float64Array,
+  curve: Curve,
+  end: End,
+  k: number | null,
+  centre: number,
+): Stretch {
+  const count = knots.length / 2;
+  if (count < LONG) return { knots, curve, end, k, shown: null };
+  const first = curve === 'open' ? 1 : 0;
+  const at = k ?? centre;
+  let from = at - HALF;
+  let to = at + HALF;
+  if (curve === 'open') {
+    from = Math.max(first, from);
+    to = Math.min(first + count - 1, to);
+  }
+  const out = new Float64Array(2 * (to - from + 1));
+  for (let p = from; p <= to; p++) {
+    const slot = (((p - first) % count) + count) % count;
+    out[2 * (p - from)] = knots[2 * slot]!;
+    out[2 * (p - from) + 1] = knots[2 * slot + 1]!;
+  }
+  const wrap = (p: number) => (((p % count) + count) % count) + first;
+  return {
+    knots: out,
+    curve: 'open',
+    // A closed curve's stretch has two cuts: the paper's end there, like any other far away.
+    end: curve === 'open' ? end : 'paper',
+    k: k === null ? null : k - from + 1,
+    shown: {
+      from: curve === 'open' ? from : wrap(from),
+      to: curve === 'open' ? to : wrap(to),
+      of: count,
+    },
+  };
+}

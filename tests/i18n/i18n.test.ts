@@ -400,6 +400,7 @@ const SAMPLES: Record<string, unknown[][]> = {
   ],
   'teach.degrees.ends': [['not-a-knot'], ['paper'], ['natural']],
   'teach.degrees.tooFew': [[5, 6]],
+  'teach.degrees.stretch': [[940, 1060, 100000]],
   'teach.degrees.label': [
     [5, '9 of 10 segments changed by more than 1 %'],
     [2, ''],

@@ -4,7 +4,10 @@ import {
   COMPARED_DEGREES,
   compareDegrees,
   comparedEnd,
+  comparedStretch,
+  HALF,
   hasPanel,
+  LONG,
 } from '../../src/model/degreeCompare.ts';
 import { buildModel } from '../../src/model/model.ts';
 import { presetState } from '../../src/model/presets.ts';
@@ -120,5 +123,56 @@ describe('compareDegrees', () => {
     expect(comparedEnd(5, 'open', 'paper')).toBe('not-a-knot');
     expect(comparedEnd(2, 'closed', 'paper')).toBe('paper');
     expect(COMPARED_DEGREES).toEqual([2, 3, 5]);
+  });
+
+  describe('on a long curve, the stretch round the knot', () => {
+    /** D_i and counts of the whole curve against those of its stretch, degree by degree. */
+    function expectSame(curve: Curve, knots: Float64Array, end: End, k: number) {
+      const d: [number, number] = [0.3, 0.2];
+      const whole = compareDegrees(knots, curve, end, k, d);
+      const st = comparedStretch(knots, curve, end, k, 0);
+      expect(st.knots.length / 2).toBeLessThanOrEqual(2 * HALF + 1);
+      const part = compareDegrees(st.knots, st.curve, st.end, st.k, d);
+      for (let j = 0; j < 3; j++) {
+        const [a, b] = [whole.panels[j]!, part.panels[j]!];
+        if (!hasPanel(a) || !hasPanel(b)) throw new Error('no panel');
+        expect(b.changed, `degree ${a.degree}`).toBe(a.changed);
+        // The stretch's D_i equal the curve's at the same segments (to a cut's λ^HALF effect).
+        const from = st.shown!.from;
+        const seg = (i: number) =>
+          curve === 'open' ? from - 1 + i : (from + i) % (knots.length / 2);
+        let worst = 0;
+        for (let i = 0; i < b.D!.length; i++)
+          worst = Math.max(worst, Math.abs(b.D![i]! - a.D![seg(i)]!));
+        expect(worst, `degree ${a.degree}`).toBeLessThan(1e-6);
+      }
+    }
+    const wave = (count: number) =>
+      Float64Array.from({ length: 2 * count }, (_, j) =>
+        j % 2 === 0 ? j / 2 : Math.sin(0.7 * (j / 2)) + 0.2 * Math.cos(1.9 * (j / 2)),
+      );
+
+    it('a closed curve of 400 knots, knot 3 (the stretch wraps round P_0)', () => {
+      const st = comparedStretch(wave(400), 'closed', 'paper', 3, 0);
+      expect(st.shown).toEqual({ from: 343, to: 63, of: 400 });
+      expect(st.k).toBe(HALF + 1);
+      expectSame('closed', wave(400), 'paper', 3);
+    });
+
+    it('an open curve of 300 knots, near its end and in the middle, every end condition', () => {
+      for (const end of ['paper', 'natural', 'not-a-knot'] as End[])
+        for (const k of [2, 150, 299]) expectSame('open', wave(300), end, k);
+      expect(comparedStretch(wave(300), 'open', 'paper', 2, 0).shown).toEqual({
+        from: 1,
+        to: 62,
+        of: 300,
+      });
+    });
+
+    it('a curve of fewer than LONG knots is compared whole', () => {
+      const st = comparedStretch(wave(LONG - 1), 'open', 'natural', 5, 0);
+      expect(st.shown).toBeNull();
+      expect(st.end).toBe('natural');
+    });
   });
 });

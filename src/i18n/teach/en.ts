@@ -432,6 +432,8 @@ const degrees = {
     `${count} of ${of} segment${of === 1 ? '' : 's'} changed by more than 1 %`,
   ends: (end: End) => `open ends: ${END_NAMES[end]}`,
   tooFew: (d: number, fewest: number) => `Degree ${d} needs at least ${fewest} knots.`,
+  stretch: (from: number, to: number, of: number) =>
+    `A long curve: knots P${subscript(from)} … P${subscript(to)} of ${of.toLocaleString('en')} round the knot, cut where no degree’s change reaches (below 1e−16).`,
   label: (d: number, changed: string) =>
     `Degree ${d}: the curve before (solid) and after the move (dashed)${changed ? `; ${changed}` : ''}.`,
   key: 'Solid: before the move; dashed: after; shaded: segments that moved more than 1 % of |ΔPₖ|.',

@@ -368,6 +368,8 @@ const degrees: T['degrees'] = {
   changed: (count, of) => `${of} 区間のうち ${count} 区間が 1 % を超えて変化`,
   ends: (end) => `開曲線の端：${END_NAMES[end]}`,
   tooFew: (d, fewest) => `次数 ${d} には節点が ${fewest} 個以上必要です。`,
+  stretch: (from, to, of) =>
+    `長い曲線：${of.toLocaleString('ja')} 個の節点のうち、節点の周りの P${subscript(from)} … P${subscript(to)} を比べます（どの次数の変化も 1e−16 未満になる所で切っています）。`,
   label: (d, changed) =>
     `次数 ${d}：移動前（実線）と移動後（破線）の曲線${changed ? `。${changed}` : ''}。`,
   key: '実線：移動前、破線：移動後、網掛け：|ΔPₖ| の 1 % を超えて動いた区間。',

@@ -2,11 +2,14 @@ import type { TeachMessages } from '../../i18n/index.ts';
 import {
   CHANGED,
   compareDegrees,
+  comparedStretch,
   type DegreeComparison,
   type DegreePanel,
   hasPanel,
+  LONG,
 } from '../../model/degreeCompare.ts';
 import type { Model } from '../../model/model.ts';
+import { knotRange } from '../../spline/index.ts';
 import { fixed } from '../../view/format.ts';
 import type { Part, PartHost } from '../part.ts';
 
@@ -66,12 +69,15 @@ export function createDegreesPart(
   note.className = 'ks-degrees-note';
   note.dataset.testid = 'degrees-note';
   note.setAttribute('aria-live', 'polite');
+  const stretchNote = doc.createElement('p');
+  stretchNote.className = 'ks-degrees-note';
+  stretchNote.dataset.testid = 'degrees-stretch';
   const grid = doc.createElement('div');
   grid.className = 'ks-degrees-grid';
   const key = doc.createElement('p');
   key.className = 'ks-degrees-key';
   key.textContent = S.key;
-  slot.append(h, intro, note, grid, key);
+  slot.append(h, intro, note, stretchNote, grid, key);
   slot.setAttribute('aria-labelledby', h.id);
 
   let shown = '';
@@ -161,10 +167,20 @@ export function createDegreesPart(
     return fig;
   }
 
-  function draw(model: Model): void {
+  /** The knot a long curve's stretch is centred on with no move: the selected, else the middle. */
+  function centreOf(model: Model): number {
+    const [lo, hi] = knotRange(model.n, model.curve);
+    const s = host.controller.selected;
+    return s !== null && s >= lo && s <= hi ? s : Math.round((lo + hi) / 2);
+  }
+
+  function draw(model: Model, centre: number): void {
     const knot = model.mode === 'knot';
     const k = knot ? model.k : null;
-    const c = compareDegrees(model.knotsBefore, model.curve, model.end, k, model.d);
+    const st = comparedStretch(model.knotsBefore, model.curve, model.end, k, centre);
+    const c = compareDegrees(st.knots, st.curve, st.end, st.k, model.d);
+    stretchNote.hidden = st.shown === null;
+    stretchNote.textContent = st.shown ? S.stretch(st.shown.from, st.shown.to, st.shown.of) : '';
     note.textContent = !knot ? S.control : k === null ? S.none : '';
     note.hidden = note.textContent === '';
     const box = boundsOf(c);
@@ -185,11 +201,14 @@ export function createDegreesPart(
       const m = host.controller.model;
       // The knots array is never written once made (state.ts): with k, d, the curve, the end and
       // the mode it says whether anything this view shows changed (a selection does not).
-      const next = [m.curve, m.end, m.mode, m.k, m.d[0], m.d[1], m.knotsBefore.length].join(' ');
-      if (next === shown && knotsOf === m.knotsBefore) return;
-      shown = next;
+      // A long curve's stretch with no move follows the selection too.
+      const moved = m.mode === 'knot' ? m.k : null;
+      const centre = m.knotsBefore.length / 2 >= LONG && moved === null ? centreOf(m) : 0;
+      const next = [m.curve, m.end, m.mode, m.k, m.d[0], m.d[1], m.knotsBefore.length, centre];
+      if (next.join(' ') === shown && knotsOf === m.knotsBefore) return;
+      shown = next.join(' ');
       knotsOf = m.knotsBefore;
-      draw(m);
+      draw(m, centre);
     },
     destroy: () => slot.replaceChildren(),
   };

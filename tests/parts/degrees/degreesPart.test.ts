@@ -95,4 +95,24 @@ describe('the Compare degrees view', () => {
     );
     expect(slot.querySelector('[data-testid="degrees-2-changed"]')).not.toBeNull();
   });
+
+  it('on a 100,000-knot curve compares the stretch round the moved knot, and says so', () => {
+    const count = 100_000;
+    const knots = Float64Array.from({ length: 2 * count }, (_, j) =>
+      j % 2 === 0 ? j / 2 : Math.sin(0.5 * (j / 2)),
+    );
+    const { slot } = mount({ curve: 'open', knots, k: 50_000, d: [0, 1] });
+    // O(1) in n: each curve is the stretch's 120 segments of 12 samples, not the 99,999 segments.
+    const path = slot.querySelector('[data-testid="degrees-5-after"]')!.getAttribute('d')!;
+    expect(pointsOf(path)).toHaveLength(2 * (120 * 12 + 1));
+    expect(slot.querySelector('[data-testid="degrees-stretch"]')!.textContent).toBe(
+      TEACH_CATALOGUES.en.degrees.stretch(49_940, 50_060, count),
+    );
+    for (const d of [2, 3, 5])
+      expect(
+        Number(
+          slot.querySelector(`[data-testid="degrees-${d}-changed"]`)!.getAttribute('data-value'),
+        ),
+      ).toBeGreaterThan(0);
+  });
 });
