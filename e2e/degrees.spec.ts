@@ -102,7 +102,7 @@ test('the element on a course page: panels="figure,degrees" in Japanese fetches 
   const s = parseLink('preset=fig3');
   if (!s.ok) throw new Error(s.error);
   await expectPanels(demo, s.state);
-  await expect(demo.getByTestId('degrees-5-changed')).toContainText('区間が 1 % を超えて変化');
+  await expect(demo.getByTestId('degrees-5-changed')).toContainText('区間が 1\u00a0% を超えて変化');
   expect(fetched.some((p) => /^\/chunks\/degrees-[\w-]+\.js$/.test(p))).toBe(true);
   // Only the parts asked for.
   await expect(demo.locator('.ks-tables')).toHaveCount(0);

@@ -429,7 +429,7 @@ const degrees = {
   panel: (d: number) => (d === 3 ? 'Degree 3 (the paper’s)' : `Degree ${d}`),
   ratio: (r: string) => `ratio per step ${r}`,
   changed: (count: number, of: number) =>
-    `${count} of ${of} segment${of === 1 ? '' : 's'} changed by more than 1 %`,
+    `${count} of ${of} segment${of === 1 ? '' : 's'} changed by more than 1\u00a0%`,
   ends: (end: End) => `open ends: ${END_NAMES[end]}`,
   tooFew: (d: number, fewest: number) => `Degree ${d} needs at least ${fewest} knots.`,
   stretch: (from: number, to: number, of: number) =>

@@ -365,7 +365,7 @@ const degrees: T['degrees'] = {
     'この比較は節点の移動についてです。「ドラッグ：節点」を選んで節点を動かすと、次数を比べられます。',
   panel: (d) => (d === 3 ? '次数 3（論文）' : `次数 ${d}`),
   ratio: (r) => `1 歩ごとの比 ${r}`,
-  changed: (count, of) => `${of} 区間のうち ${count} 区間が 1 % を超えて変化`,
+  changed: (count, of) => `${of} 区間のうち ${count} 区間が 1\u00a0% を超えて変化`,
   ends: (end) => `開曲線の端：${END_NAMES[end]}`,
   tooFew: (d, fewest) => `次数 ${d} には節点が ${fewest} 個以上必要です。`,
   stretch: (from, to, of) =>

@@ -29,14 +29,17 @@ function pathOf(p: ArrayLike<number>, from = 0, to = p.length / 2 - 1): string {
 }
 const round = (v: number) => Math.round(v * 1000) / 1000;
 
-/** The box round every panel's curves and control points, so the three share one scale. */
+/**
+ * The box round every panel's curves, so the three share one scale. Not the control points: a
+ * quintic's swing far out (not-a-knot ends) and would shrink the curves; the svg clips them.
+ */
 function boundsOf(c: DegreeComparison): [number, number, number, number] {
   let x0 = Infinity;
   let y0 = Infinity;
   let x1 = -Infinity;
   let y1 = -Infinity;
   for (const p of c.panels.filter(hasPanel))
-    for (const a of [p.before, p.after, p.controlBefore, p.controlAfter])
+    for (const a of [p.before, p.after])
       for (let j = 0; j < a.length; j += 2) {
         x0 = Math.min(x0, a[j]!);
         x1 = Math.max(x1, a[j]!);

@@ -57,7 +57,7 @@ describe('the Compare degrees view', () => {
       const changed = D.filter((v) => v > 0.01).length;
       const count = fig.querySelector(`[data-testid="degrees-${degree}-changed"]`)!;
       expect(count.getAttribute('data-value')).toBe(String(changed));
-      expect(count.textContent).toBe(`${changed} of 10 segments changed by more than 1 %`);
+      expect(count.textContent).toBe(`${changed} of 10 segments changed by more than 1\u00a0%`);
       expect(fig.querySelectorAll('.ks-degrees-changed')).toHaveLength(changed);
       expect(fig.textContent).toContain(fixed(DECAY_RATIOS[degree][0]!, 3));
     }
