@@ -1,3 +1,4 @@
+import { select } from 'd3-selection';
 import {
   line,
   type SymbolType,
@@ -9,7 +10,8 @@ import {
 import { enParts, type PartMessages } from '../../i18n/parts/en.ts';
 import { R, SQRT3 } from '../../spline/constants.ts';
 import { CLASSES, classNameOf, classOf } from '../encoding.ts';
-import { readable } from '../format.ts';
+import { fixed, readable } from '../format.ts';
+import type { DegreeLine } from './degreeLines.ts';
 import {
   createFrame,
   decayIndices,
@@ -74,7 +76,24 @@ export function createDecayPlot(
   const paperEntry: LegendEntry = { cls: 'ks-paper', d: 'M-5,0H5', label: S.paper };
   const frame = createFrame(container, 'decay-plot', [S.xTitle, S.yTitle]);
   const band = el(frame.clipped, 'rect', { class: 'ks-k-band', height: PLOT.h });
+  const degreeG = el(frame.clipped, 'g', { class: 'ks-degree-lines' });
   const ref = el(frame.clipped, 'path', { class: 'ks-ref' });
+  // Beyond the paper (issue 27): each degree's line, on a switch under the plot; its numbers come
+  // from knotshift/spline/degrees in a chunk of their own, fetched the first time it is turned on.
+  let degreeModule: typeof import('./degreeLines.ts') | null = null;
+  let last: DecayPlotData | null = null;
+  const toggle = el<HTMLLabelElement>(select(container), 'label', { class: 'ks-degree-toggle' });
+  const box = el<HTMLInputElement>(toggle, 'input', { type: 'checkbox' });
+  box.attr('data-testid', 'decay-degrees');
+  toggle.append('span').text(S.degreeToggle);
+  box.on('change', () => {
+    if (box.property('checked') && !degreeModule)
+      void import('./degreeLines.ts').then((m) => {
+        degreeModule = m;
+        if (last) drawStatic(last);
+      });
+    else if (last) drawStatic(last);
+  });
   const kLabel = el(frame.marks, 'text', { class: 'ks-k-label', y: -8, 'text-anchor': 'middle' });
   const paperG = el(frame.marks, 'g');
   const exactG = el(frame.marks, 'g');
@@ -87,6 +106,7 @@ export function createDecayPlot(
   const cls = (base: string, p: Pt) => (isClipped(y, p.v) ? `${base} ks-clipped` : base);
 
   function drawStatic(d: DecayPlotData): void {
+    last = d;
     const count = d.n + 1;
     idx = decayIndices(d.curve, d.n, d.k);
     x = slotScale(idx.length);
@@ -109,6 +129,31 @@ export function createDecayPlot(
     const free = y.copy().clamp(false); // the clip path, not the clamp, cuts the line at the edge
     const refY = (i: number) => free(Math.max(SQRT3 * (-R) ** dist(i), lo * 1e-3));
     ref.attr('d', line<number>((_, s) => x(s), refY).digits(2)(idx));
+    const degrees =
+      box.property('checked') && degreeModule
+        ? degreeModule.degreeLines(d.curve, count, d.k, idx)
+        : [];
+    const lineOf = (l: DegreeLine) =>
+      line<number>(
+        (_, s) => x(s),
+        (_, s) => free(Math.max(l.values[s]!, lo * 1e-3)),
+      ).digits(2)(idx);
+    degreeG
+      .selectAll<SVGPathElement, DegreeLine>('path')
+      .data(degrees, (l) => l.degree)
+      .join('path')
+      .attr(
+        'class',
+        (l) => `ks-degree-line ks-degree-${l.degree}${l.degree === 3 ? ' ks-current' : ''}`,
+      )
+      .attr('data-testid', (l) => `decay-degree-${l.degree}`)
+      .attr('data-ratio', (l) => String(l.ratio))
+      .attr('d', lineOf);
+    const degreeEntries: LegendEntry[] = degrees.map((l) => ({
+      cls: `ks-degree-line ks-degree-${l.degree}${l.degree === 3 ? ' ks-current' : ''}`,
+      d: 'M-6,0H6',
+      label: S.degreeLine(l.degree, fixed(l.ratio, 3)),
+    }));
     const pts = points(d.exact, idx);
     joinMarks(exactG, 'path', pts, 'decay-point')
       .attr('transform', at)
@@ -124,11 +169,15 @@ export function createDecayPlot(
       .attr('x1', r2(-side * 0.75))
       .attr('x2', r2(side * 0.75));
     const lines = [S.curve(d.curve, d.n, d.k)];
+    const measured = measuredRatio(d);
+    if (degrees.length && measured)
+      lines.push(S.degreeRatio(...measured, fixed(degrees[1]!.ratio, 4)));
     if (d.curve === 'closed') lines.push(S.cyclic);
     if (idx.length < count) lines.push(S.window(idx[0]!, idx.at(-1)!, d.n));
     const clipped = pts.filter((p) => isClipped(y, p.v)).length;
     if (clipped > 0) lines.push(S.clipped(clipped, tickLabel(lo)));
-    drawLegendAndCaption(frame, d.paper ? [...legend, paperEntry] : legend, lines);
+    const entries = d.paper ? [...legend, paperEntry] : legend;
+    drawLegendAndCaption(frame, [...entries, ...degreeEntries], lines);
     frame.svg.attr('aria-label', ariaLabel(d, S));
   }
 
@@ -141,6 +190,19 @@ export function createDecayPlot(
   }
 
   return plotLifecycle(frame, S.empty, [paperG, exactG, measuredG], drawStatic, drawMeasured);
+}
+
+/**
+ * This curve's own ratio per step two steps out on the longer side, m_{k±2} / m_{k±1} (it is
+ * the degree's ratio far from the ends): the indices and the ratio, or null where there is none.
+ */
+function measuredRatio(d: DecayPlotData): [number, number, string] | null {
+  const count = d.n + 1;
+  const step = d.curve === 'closed' || d.n - d.k >= d.k ? 1 : -1;
+  const wrap = (i: number) => (d.curve === 'closed' ? (i + count) % count : i);
+  const [a, b] = [wrap(d.k + step), wrap(d.k + 2 * step)];
+  if (b < 0 || b > d.n || (d.curve === 'closed' && count <= 4) || d.exact[a] === 0) return null;
+  return [b, a, fixed(d.exact[b]! / d.exact[a]!, 4)];
 }
 
 /** The accessible summary: the peak, its next two neighbours and their ratio, from exact values. */

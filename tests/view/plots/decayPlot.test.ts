@@ -1,8 +1,10 @@
 // @vitest-environment happy-dom
 import { describe, expect, it } from 'vitest';
 import { enParts } from '../../../src/i18n/all.ts';
+import { DECAY_RATIOS, uniformMultipliers } from '../../../src/spline/degrees.ts';
 import type { Curve } from '../../../src/spline/index.ts';
 import { paperMultipliers, shiftMultipliers } from '../../../src/spline/index.ts';
+import { fixed } from '../../../src/view/format.ts';
 import { createDecayPlot, type DecayPlotData } from '../../../src/view/plots/decayPlot.ts';
 
 /** A plot in a fresh div, and its data for the given curve (no measured values unless asked). */
@@ -210,5 +212,64 @@ describe('createDecayPlot', () => {
     expect(svg.getAttribute('width')).toBe('100%');
     expect(svg.getAttribute('viewBox')).toMatch(/^0 0 380 \d+/);
     expect(svg.querySelectorAll('[style]')).toHaveLength(0);
+  });
+});
+
+describe('the other degrees’ lines (issue 27)', () => {
+  /** Turns the switch on and waits for its chunk and the redraw. */
+  async function degreesOn(div: Element) {
+    const box = div.querySelector<HTMLInputElement>('[data-testid="decay-degrees"]')!;
+    expect(div.querySelectorAll('.ks-degree-line')).toHaveLength(0);
+    box.checked = true;
+    box.dispatchEvent(new Event('change'));
+    await expect
+      .poll(() => div.querySelectorAll('path.ks-degree-line[data-testid]').length)
+      .toBe(4);
+  }
+
+  it('draws degree 2–5 with the library’s ratios; on a closed curve they pass through its exact multipliers', async () => {
+    const { svg, data } = render('closed', 11, 6);
+    const div = svg.parentElement!.parentElement!;
+    await degreesOn(div);
+    // The plot's log scale, read off two exact markers: y = a + b log10 |m|.
+    const [y0, y1] = [marker(svg, 6), marker(svg, 3)].map((m) => xy(m)[1]);
+    const [v0, v1] = [6, 3].map((i) => Math.log10(Math.abs(data.exact[i]!)));
+    const b = (y1! - y0!) / (v1! - v0!);
+    const a = y0! - b * v0!;
+    for (const degree of [2, 3, 4, 5] as const) {
+      const path = svg.querySelector(`[data-testid="decay-degree-${degree}"]`)!;
+      expect(Number(path.getAttribute('data-ratio'))).toBe(DECAY_RATIOS[degree][0]);
+      // The oracle: the library's own column solve of a uniform closed curve of 12 knots.
+      const { m } = uniformMultipliers(degree, 'closed', 12, 6);
+      const ys = vertices(path.getAttribute('d')!).map(([, y]) => y);
+      expect(ys).toHaveLength(12);
+      ys.forEach((y, i) => {
+        expect(
+          Math.abs(y - (a + b * Math.log10(Math.abs(m[i]!)))),
+          `${degree}, i = ${i}`,
+        ).toBeLessThan(0.02);
+      });
+    }
+    expect(svg.querySelector('[data-testid="decay-degree-3"]')!.getAttribute('class')).toContain(
+      'ks-current',
+    );
+    // This curve's own ratio in the caption, against degree 3's.
+    expect(svg.querySelector('.ks-caption')!.textContent).toContain(
+      `m₈ / m₇ = ${fixed(data.exact[8]! / data.exact[7]!, 4)}; degree 3’s ratio ${fixed(DECAY_RATIOS[3][0]!, 4)}`,
+    );
+    expect(svg.querySelector('.ks-legend')!.textContent).toContain('degree 5, ratio −0.431');
+  });
+
+  it('on an open curve degree 3’s line is the paper’s reference √3 (2 − √3)^|i−k|, and off removes them', async () => {
+    const { svg } = render('open', 12, 6);
+    const div = svg.parentElement!.parentElement!;
+    await degreesOn(div);
+    const ref = svg.querySelector('path.ks-ref')!.getAttribute('d');
+    expect(svg.querySelector('[data-testid="decay-degree-3"]')!.getAttribute('d')).toBe(ref);
+    const box = div.querySelector<HTMLInputElement>('[data-testid="decay-degrees"]')!;
+    box.checked = false;
+    box.dispatchEvent(new Event('change'));
+    expect(svg.querySelectorAll('.ks-degree-lines path')).toHaveLength(0);
+    expect(svg.querySelector('.ks-legend')!.textContent).not.toContain('degree 5');
   });
 });
