@@ -114,11 +114,6 @@ const SAMPLES: Record<string, unknown[][]> = {
   ],
   'exportSvg.desc': [['curve=open&knots=0,0;1,1']],
   'decayPlot.k': [[6]],
-  'decayPlot.degreeLine': [
-    [3, '−0.268'],
-    [5, '−0.431'],
-  ],
-  'decayPlot.degreeRatio': [[8, 7, '−0.2679', '−0.2679']],
   'decayPlot.curve': [
     ['open', 12, 6],
     ['closed', 11, 6],

@@ -122,12 +122,8 @@ export const enParts = {
     window: (a: number, b: number, n: number) => `i = ${a} … ${b} of 0 … ${n}`,
     clipped: (count: number, lo: string) => `${count} values below ${lo} sit on the bottom edge`,
     empty: 'Move a knot to see the multipliers mᵢ.',
-    /** Beyond the paper (issue 27): each degree's line, on a switch under the plot. */
+    /** Beyond the paper (issue 27): each degree's line (d = 2…5: λ = …), on a switch under the plot. */
     degreeToggle: 'Other degrees: each one’s line far from the ends (degree 2–5)',
-    degreeLine: (d: number, ratio: string) =>
-      d === 3 ? `degree 3 (this curve), ratio ${ratio}` : `degree ${d}, ratio ${ratio}`,
-    degreeRatio: (i: number, j: number, value: string, limit: string) =>
-      `This curve: m${subscript(i)} / m${subscript(j)} = ${value}; degree 3’s ratio ${limit}`,
     head: (curve: Curve, n: number, k: number) => `${curve} curve, n = ${n}, k = ${k}`,
     aria: (
       head: string,

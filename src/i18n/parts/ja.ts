@@ -74,10 +74,6 @@ export const jaParts: PartMessages = {
     clipped: (count, lo) => `${lo} 未満の ${count} 個の値は下端に描いています`,
     empty: '節点を動かすと、係数 mᵢ が表示されます。',
     degreeToggle: 'ほかの次数：端から遠い所での各次数の線（次数 2〜5）',
-    degreeLine: (d, ratio) =>
-      d === 3 ? `次数 3（この曲線）、比 ${ratio}` : `次数 ${d}、比 ${ratio}`,
-    degreeRatio: (i, j, value, limit) =>
-      `この曲線：m${subscript(i)} / m${subscript(j)} = ${value}、次数 3 の比 ${limit}`,
     head: (curve, n, k) => `${curveName(curve)}、n = ${n}、k = ${k}`,
     aria: (head, k, mk, near, ratio, flips) =>
       `対数目盛で表した係数 |m_i|（${head}）：m_${k} = ${mk}` +

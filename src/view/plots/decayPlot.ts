@@ -10,8 +10,7 @@ import {
 import { enParts, type PartMessages } from '../../i18n/parts/en.ts';
 import { R, SQRT3 } from '../../spline/constants.ts';
 import { CLASSES, classNameOf, classOf } from '../encoding.ts';
-import { fixed, readable } from '../format.ts';
-import type { DegreeLine } from './degreeLines.ts';
+import { readable } from '../format.ts';
 import {
   createFrame,
   decayIndices,
@@ -131,29 +130,9 @@ export function createDecayPlot(
     ref.attr('d', line<number>((_, s) => x(s), refY).digits(2)(idx));
     const degrees =
       box.property('checked') && degreeModule
-        ? degreeModule.degreeLines(d.curve, count, d.k, idx)
-        : [];
-    const lineOf = (l: DegreeLine) =>
-      line<number>(
-        (_, s) => x(s),
-        (_, s) => free(Math.max(l.values[s]!, lo * 1e-3)),
-      ).digits(2)(idx);
-    degreeG
-      .selectAll<SVGPathElement, DegreeLine>('path')
-      .data(degrees, (l) => l.degree)
-      .join('path')
-      .attr(
-        'class',
-        (l) => `ks-degree-line ks-degree-${l.degree}${l.degree === 3 ? ' ks-current' : ''}`,
-      )
-      .attr('data-testid', (l) => `decay-degree-${l.degree}`)
-      .attr('data-ratio', (l) => String(l.ratio))
-      .attr('d', lineOf);
-    const degreeEntries: LegendEntry[] = degrees.map((l) => ({
-      cls: `ks-degree-line ks-degree-${l.degree}${l.degree === 3 ? ' ks-current' : ''}`,
-      d: 'M-6,0H6',
-      label: S.degreeLine(l.degree, fixed(l.ratio, 3)),
-    }));
+        ? degreeModule.drawDegreeLines(degreeG, d, idx, x, (v) => free(Math.max(v, lo * 1e-3)))
+        : null;
+    if (!degrees) degreeG.selectAll('*').remove();
     const pts = points(d.exact, idx);
     joinMarks(exactG, 'path', pts, 'decay-point')
       .attr('transform', at)
@@ -169,15 +148,13 @@ export function createDecayPlot(
       .attr('x1', r2(-side * 0.75))
       .attr('x2', r2(side * 0.75));
     const lines = [S.curve(d.curve, d.n, d.k)];
-    const measured = measuredRatio(d);
-    if (degrees.length && measured)
-      lines.push(S.degreeRatio(...measured, fixed(degrees[1]!.ratio, 4)));
+    if (degrees?.caption) lines.push(degrees.caption);
     if (d.curve === 'closed') lines.push(S.cyclic);
     if (idx.length < count) lines.push(S.window(idx[0]!, idx.at(-1)!, d.n));
     const clipped = pts.filter((p) => isClipped(y, p.v)).length;
     if (clipped > 0) lines.push(S.clipped(clipped, tickLabel(lo)));
     const entries = d.paper ? [...legend, paperEntry] : legend;
-    drawLegendAndCaption(frame, [...entries, ...degreeEntries], lines);
+    drawLegendAndCaption(frame, degrees ? [...entries, ...degrees.entries] : entries, lines);
     frame.svg.attr('aria-label', ariaLabel(d, S));
   }
 
@@ -190,19 +167,6 @@ export function createDecayPlot(
   }
 
   return plotLifecycle(frame, S.empty, [paperG, exactG, measuredG], drawStatic, drawMeasured);
-}
-
-/**
- * This curve's own ratio per step two steps out on the longer side, m_{k±2} / m_{k±1} (it is
- * the degree's ratio far from the ends): the indices and the ratio, or null where there is none.
- */
-function measuredRatio(d: DecayPlotData): [number, number, string] | null {
-  const count = d.n + 1;
-  const step = d.curve === 'closed' || d.n - d.k >= d.k ? 1 : -1;
-  const wrap = (i: number) => (d.curve === 'closed' ? (i + count) % count : i);
-  const [a, b] = [wrap(d.k + step), wrap(d.k + 2 * step)];
-  if (b < 0 || b > d.n || (d.curve === 'closed' && count <= 4) || d.exact[a] === 0) return null;
-  return [b, a, fixed(d.exact[b]! / d.exact[a]!, 4)];
 }
 
 /** The accessible summary: the peak, its next two neighbours and their ratio, from exact values. */

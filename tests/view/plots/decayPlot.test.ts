@@ -255,9 +255,9 @@ describe('the other degrees’ lines (issue 27)', () => {
     );
     // This curve's own ratio in the caption, against degree 3's.
     expect(svg.querySelector('.ks-caption')!.textContent).toContain(
-      `m₈ / m₇ = ${fixed(data.exact[8]! / data.exact[7]!, 4)}; degree 3’s ratio ${fixed(DECAY_RATIOS[3][0]!, 4)}`,
+      `m₈ / m₇ = ${fixed(data.exact[8]! / data.exact[7]!, 4)} (λ₃ = ${fixed(DECAY_RATIOS[3][0]!, 4)})`,
     );
-    expect(svg.querySelector('.ks-legend')!.textContent).toContain('degree 5, ratio −0.431');
+    expect(svg.querySelector('.ks-legend')!.textContent).toContain('d = 5: λ = −0.431');
   });
 
   it('on an open curve degree 3’s line is the paper’s reference √3 (2 − √3)^|i−k|, and off removes them', async () => {
@@ -270,6 +270,6 @@ describe('the other degrees’ lines (issue 27)', () => {
     box.checked = false;
     box.dispatchEvent(new Event('change'));
     expect(svg.querySelectorAll('.ks-degree-lines path')).toHaveLength(0);
-    expect(svg.querySelector('.ks-legend')!.textContent).not.toContain('degree 5');
+    expect(svg.querySelector('.ks-legend')!.textContent).not.toContain('d = 5');
   });
 });
