@@ -3,7 +3,7 @@ import { PREVIEW_PORT } from '../playwright.config.ts';
 import { parseLink } from '../src/formats/link.ts';
 import { compareDegrees, hasPanel } from '../src/model/degreeCompare.ts';
 import type { AppState } from '../src/model/state.ts';
-import { interpolate, sampleSpline } from '../src/spline/degrees.ts';
+import { DECAY_RATIOS, DEGREES, interpolate, sampleSpline } from '../src/spline/degrees.ts';
 import { hostPage, mouseDrag, settle } from './helpers.ts';
 
 // Issue 27, the page: the "Compare degrees" view (panels=degrees) draws the figure's knots and
@@ -107,4 +107,27 @@ test('the element on a course page: panels="figure,degrees" in Japanese fetches 
   // Only the parts asked for.
   await expect(demo.locator('.ks-tables')).toHaveCount(0);
   await expect(demo.locator('[part="influence"]')).toHaveCount(0);
+});
+
+test('the decay plot’s switch fetches the degree lines and draws degree 2–5 with the library’s ratios', async ({
+  page,
+}) => {
+  const fetched: string[] = [];
+  page.on('request', (r) => fetched.push(new URL(r.url()).pathname));
+  await page.goto('/#preset=fig3');
+  const plot = page.getByTestId('decay-plot');
+  await expect(plot.locator('[data-testid^="decay-point-"]').first()).toBeAttached();
+  await expect(plot.locator('.ks-degree-line')).toHaveCount(0);
+  expect(fetched.some((p) => p.includes('degreeLines'))).toBe(false);
+  await page.getByTestId('decay-degrees').check();
+  for (const d of DEGREES)
+    await expect(plot.getByTestId(`decay-degree-${d}`)).toHaveAttribute(
+      'data-ratio',
+      String(DECAY_RATIOS[d][0]),
+    );
+  expect(fetched.some((p) => p.includes('degreeLines'))).toBe(true);
+  await expect(plot.getByTestId('decay-degree-3')).toHaveClass(/ks-current/);
+  await expect(plot.locator('.ks-legend')).toContainText('d = 5: λ = −0.431');
+  await page.getByTestId('decay-degrees').uncheck();
+  await expect(plot.locator('.ks-degree-lines path')).toHaveCount(0);
 });

@@ -81,6 +81,12 @@ export function createDecayPlot(
   // from knotshift/spline/degrees in a chunk of their own, fetched the first time it is turned on.
   let degreeModule: typeof import('./degreeLines.ts') | null = null;
   let last: DecayPlotData | null = null;
+  /** The switch changed the lines, and so perhaps the axis: every mark again, measured ones too. */
+  const redraw = () => {
+    if (!last) return;
+    drawStatic(last);
+    drawMeasured(last.measured);
+  };
   const toggle = el<HTMLLabelElement>(select(container), 'label', { class: 'ks-degree-toggle' });
   const box = el<HTMLInputElement>(toggle, 'input', { type: 'checkbox' });
   box.attr('data-testid', 'decay-degrees');
@@ -89,9 +95,9 @@ export function createDecayPlot(
     if (box.property('checked') && !degreeModule)
       void import('./degreeLines.ts').then((m) => {
         degreeModule = m;
-        if (last) drawStatic(last);
+        redraw();
       });
-    else if (last) drawStatic(last);
+    else redraw();
   });
   const kLabel = el(frame.marks, 'text', { class: 'ks-k-label', y: -8, 'text-anchor': 'middle' });
   const paperG = el(frame.marks, 'g');
@@ -110,6 +116,12 @@ export function createDecayPlot(
     idx = decayIndices(d.curve, d.n, d.k);
     x = slotScale(idx.length);
     const values = idx.flatMap((i) => [Math.abs(d.exact[i]!), Math.abs(d.paper?.[i] ?? 0)]);
+    // The other degrees' lines, when on: their peak (quintic 2.84 at k) stays inside the axis.
+    const others =
+      box.property('checked') && degreeModule
+        ? degreeModule.degreeLines(d.curve, count, d.k, idx)
+        : null;
+    if (others) values.push(...others.map((l) => Math.max(...l.values)));
     y = logScale(values, 1.6);
     const lo = y.domain()[0]!;
     drawAxes(frame, idx, x, y);
@@ -129,8 +141,10 @@ export function createDecayPlot(
     const refY = (i: number) => free(Math.max(SQRT3 * (-R) ** dist(i), lo * 1e-3));
     ref.attr('d', line<number>((_, s) => x(s), refY).digits(2)(idx));
     const degrees =
-      box.property('checked') && degreeModule
-        ? degreeModule.drawDegreeLines(degreeG, d, idx, x, (v) => free(Math.max(v, lo * 1e-3)))
+      others && degreeModule
+        ? degreeModule.drawDegreeLines(degreeG, d, others, idx, x, (v) =>
+            free(Math.max(v, lo * 1e-3)),
+          )
         : null;
     if (!degrees) degreeG.selectAll('*').remove();
     const pts = points(d.exact, idx);

@@ -53,7 +53,7 @@ export function measuredRatio(d: DecayPlotData): [number, number, number] | null
 }
 
 /**
- * Draws the lines into `g` (x of a slot, y of a value on the plot's log axis) and returns their
+ * Draws the lines (`degreeLines`) into `g` (x of a slot, y of a value on the plot's log axis) and returns their
  * legend entries and the caption's line: `d = 2: λ = −0.172` and `m₈ / m₇ = −0.2679 (λ₃ = …)`,
  * notation that reads the same in every language. This file is a chunk of its own, fetched when
  * the plot's switch is first turned on, so the default element does not carry it.
@@ -61,11 +61,11 @@ export function measuredRatio(d: DecayPlotData): [number, number, number] | null
 export function drawDegreeLines(
   g: Sel,
   d: DecayPlotData,
+  all: DegreeLine[],
   idx: readonly number[],
   x: (slot: number) => number,
   y: (v: number) => number,
 ): { entries: LegendEntry[]; caption: string | null } {
-  const all = degreeLines(d.curve, d.n + 1, d.k, idx);
   const cls = (l: DegreeLine) =>
     `ks-degree-line ks-degree-${l.degree}${l.degree === 3 ? ' ks-current' : ''}`;
   g.selectAll<SVGPathElement, DegreeLine>('path')

@@ -228,9 +228,14 @@ describe('the other degrees’ lines (issue 27)', () => {
   }
 
   it('draws degree 2–5 with the library’s ratios; on a closed curve they pass through its exact multipliers', async () => {
-    const { svg, data } = render('closed', 11, 6);
+    const { svg, data } = render('closed', 11, 6, true);
     const div = svg.parentElement!.parentElement!;
     await degreesOn(div);
+    // The axis grew for the quintic's peak: the measured rings moved with the exact marks.
+    for (let i = 0; i <= 11; i++) {
+      const ring = svg.querySelector(`[data-testid="decay-measured-${i}"]`)!;
+      expect(Math.abs(xy(ring)[1] - xy(marker(svg, i))[1]), `ring ${i}`).toBeLessThan(1);
+    }
     // The plot's log scale, read off two exact markers: y = a + b log10 |m|.
     const [y0, y1] = [marker(svg, 6), marker(svg, 3)].map((m) => xy(m)[1]);
     const [v0, v1] = [6, 3].map((i) => Math.log10(Math.abs(data.exact[i]!)));
