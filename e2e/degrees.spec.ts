@@ -1,3 +1,4 @@
+import AxeBuilder from '@axe-core/playwright';
 import { expect, type Locator, type Page, test } from '@playwright/test';
 import { PREVIEW_PORT } from '../playwright.config.ts';
 import { parseLink } from '../src/formats/link.ts';
@@ -130,4 +131,20 @@ test('the decay plot’s switch fetches the degree lines and draws degree 2–5 
   await expect(plot.locator('.ks-legend')).toContainText('d = 5: λ = −0.431');
   await page.getByTestId('decay-degrees').uncheck();
   await expect(plot.locator('.ks-degree-lines path')).toHaveCount(0);
+});
+
+test('while an exercise question is open the comparison is out of sight (it would show the move); axe finds nothing serious in it', async ({
+  page,
+}) => {
+  await page.goto('/#preset=fig2');
+  const view = page.locator('[part="degrees"]');
+  await expect(view.getByTestId('degrees-5-changed')).toBeAttached();
+  const results = await new AxeBuilder({ page }).include('[part="degrees"]').analyze();
+  const bad = results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
+  expect(bad.map((v) => v.id)).toEqual([]);
+  await page.goto('about:blank');
+  await page.goto('/#exercise=basics');
+  await expect(page.getByTestId('exercise-reveal')).toBeVisible();
+  await expect(view).toBeHidden();
+  await expect(page.getByTestId('decay-degrees')).toBeHidden();
 });
