@@ -3,7 +3,9 @@ import { subscript } from '../../i18n/en.ts';
 import { DEGREES, type Degree } from '../../spline/degree.ts';
 import { cardinalMultiplier, DECAY_RATIOS } from '../../spline/eulerFrobenius.ts';
 import { fixed } from '../format.ts';
+import { adoptPartStyles } from '../styles/index.ts';
 import type { DecayPlotData } from './decayPlot.ts';
+import css from './degreeLines.css?inline';
 import type { LegendEntry, Sel } from './plotFrame.ts';
 
 /** One degree's line on the decay plot: |m| at each index shown, and its ratio per step. */
@@ -66,6 +68,7 @@ export function drawDegreeLines(
   x: (slot: number) => number,
   y: (v: number) => number,
 ): { entries: LegendEntry[]; caption: string | null } {
+  adoptPartStyles(g.node()!, css, 5);
   const cls = (l: DegreeLine) =>
     `ks-degree-line ks-degree-${l.degree}${l.degree === 3 ? ' ks-current' : ''}`;
   g.selectAll<SVGPathElement, DegreeLine>('path')
