@@ -81,23 +81,17 @@ export function createDecayPlot(
   // from knotshift/spline/degrees in a chunk of their own, fetched the first time it is turned on.
   let degreeModule: typeof import('./degreeLines.ts') | null = null;
   let last: DecayPlotData | null = null;
-  /** The switch changed the lines, and so perhaps the axis: every mark again, measured ones too. */
-  const redraw = () => {
-    if (!last) return;
-    drawStatic(last);
-    drawMeasured(last.measured);
-  };
   const toggle = el<HTMLLabelElement>(select(container), 'label', { class: 'ks-degree-toggle' });
   const box = el<HTMLInputElement>(toggle, 'input', { type: 'checkbox' });
   box.attr('data-testid', 'decay-degrees');
   toggle.append('span').text(S.degreeToggle);
-  box.on('change', () => {
-    if (box.property('checked') && !degreeModule)
-      void import('./degreeLines.ts').then((m) => {
-        degreeModule = m;
-        redraw();
-      });
-    else redraw();
+  box.on('change', async () => {
+    degreeModule ??= await import('./degreeLines.ts');
+    // The lines, and so perhaps the axis, changed: every mark again, the measured ones too.
+    if (last) {
+      drawStatic(last);
+      drawMeasured(last.measured);
+    }
   });
   const kLabel = el(frame.marks, 'text', { class: 'ks-k-label', y: -8, 'text-anchor': 'middle' });
   const paperG = el(frame.marks, 'g');
