@@ -1,3 +1,4 @@
+import { select } from 'd3-selection';
 import {
   line,
   type SymbolType,
@@ -74,7 +75,24 @@ export function createDecayPlot(
   const paperEntry: LegendEntry = { cls: 'ks-paper', d: 'M-5,0H5', label: S.paper };
   const frame = createFrame(container, 'decay-plot', [S.xTitle, S.yTitle]);
   const band = el(frame.clipped, 'rect', { class: 'ks-k-band', height: PLOT.h });
+  const degreeG = el(frame.clipped, 'g', { class: 'ks-degree-lines' });
   const ref = el(frame.clipped, 'path', { class: 'ks-ref' });
+  // Beyond the paper (issue 27): each degree's line, on a switch under the plot; its numbers come
+  // from knotshift/spline/degrees in a chunk of their own, fetched the first time it is turned on.
+  let degreeModule: typeof import('./degreeLines.ts') | null = null;
+  let last: DecayPlotData | null = null;
+  const toggle = el<HTMLLabelElement>(select(container), 'label', { class: 'ks-degree-toggle' });
+  const box = el<HTMLInputElement>(toggle, 'input', { type: 'checkbox' });
+  box.attr('data-testid', 'decay-degrees');
+  toggle.append('span').text(S.degreeToggle);
+  box.on('change', async () => {
+    degreeModule ??= await import('./degreeLines.ts');
+    // The lines, and so perhaps the axis, changed: every mark again, the measured ones too.
+    if (last) {
+      drawStatic(last);
+      drawMeasured(last.measured);
+    }
+  });
   const kLabel = el(frame.marks, 'text', { class: 'ks-k-label', y: -8, 'text-anchor': 'middle' });
   const paperG = el(frame.marks, 'g');
   const exactG = el(frame.marks, 'g');
@@ -87,10 +105,17 @@ export function createDecayPlot(
   const cls = (base: string, p: Pt) => (isClipped(y, p.v) ? `${base} ks-clipped` : base);
 
   function drawStatic(d: DecayPlotData): void {
+    last = d;
     const count = d.n + 1;
     idx = decayIndices(d.curve, d.n, d.k);
     x = slotScale(idx.length);
     const values = idx.flatMap((i) => [Math.abs(d.exact[i]!), Math.abs(d.paper?.[i] ?? 0)]);
+    // The other degrees' lines, when on: their peak (quintic 2.84 at k) stays inside the axis.
+    const others =
+      box.property('checked') && degreeModule
+        ? degreeModule.degreeLines(d.curve, count, d.k, idx)
+        : null;
+    if (others) values.push(...others.map((l) => Math.max(...l.values)));
     y = logScale(values, 1.6);
     const lo = y.domain()[0]!;
     drawAxes(frame, idx, x, y);
@@ -109,6 +134,13 @@ export function createDecayPlot(
     const free = y.copy().clamp(false); // the clip path, not the clamp, cuts the line at the edge
     const refY = (i: number) => free(Math.max(SQRT3 * (-R) ** dist(i), lo * 1e-3));
     ref.attr('d', line<number>((_, s) => x(s), refY).digits(2)(idx));
+    const degrees =
+      others && degreeModule
+        ? degreeModule.drawDegreeLines(degreeG, d, others, idx, x, (v) =>
+            free(Math.max(v, lo * 1e-3)),
+          )
+        : null;
+    if (!degrees) degreeG.selectAll('*').remove();
     const pts = points(d.exact, idx);
     joinMarks(exactG, 'path', pts, 'decay-point')
       .attr('transform', at)
@@ -124,11 +156,13 @@ export function createDecayPlot(
       .attr('x1', r2(-side * 0.75))
       .attr('x2', r2(side * 0.75));
     const lines = [S.curve(d.curve, d.n, d.k)];
+    if (degrees?.caption) lines.push(degrees.caption);
     if (d.curve === 'closed') lines.push(S.cyclic);
     if (idx.length < count) lines.push(S.window(idx[0]!, idx.at(-1)!, d.n));
     const clipped = pts.filter((p) => isClipped(y, p.v)).length;
     if (clipped > 0) lines.push(S.clipped(clipped, tickLabel(lo)));
-    drawLegendAndCaption(frame, d.paper ? [...legend, paperEntry] : legend, lines);
+    const entries = d.paper ? [...legend, paperEntry] : legend;
+    drawLegendAndCaption(frame, degrees ? [...entries, ...degrees.entries] : entries, lines);
     frame.svg.attr('aria-label', ariaLabel(d, S));
   }
 
