@@ -59,9 +59,10 @@ const budgets = [
   {
     what: 'a figure-only element (entry + static chunks)',
     files: figureOnly,
-    kB: 64.1,
-    // 64.1 from issue 27 (64.01): the Compare degrees part's entry in the part list and its slot
-    // (its code, strings and knotshift/spline/degrees are a chunk fetched only when it is shown).
+    kB: 64,
+    // The brief's ceiling, which holds: issue 22 took the full toolbar's controls, the
+    // derivation's model and the export's figure style out of the core (63.96 → 61.85 kB),
+    // so issue 27's Compare degrees entry and slot fit under it.
   },
   {
     what: 'the default element (with its parts and export menu)',
@@ -83,7 +84,9 @@ const budgets = [
     // comes so the bar keeps its size), the two menus. The full toolbar's controls left the core
     // for the export menu's chunk, and the derivation's model and the export's figure style
     // left it too: the figure-only element went from 63.96 to 61.84 kB.
-    kB: 100,
+    // 100.5 with issue 27 (100.20): the decay plot's Other degrees switch and the loader of
+    // its lines' chunk (the lines, their colours and the degrees' math are that chunk).
+    kB: 100.5,
   },
   { what: 'embed.html, every part inline', files: new Set(['dist/embed.html']), kB: 170 },
   { what: 'the math (./spline)', files: closure('dist/spline/index.js'), kB: 6.1 },
