@@ -128,3 +128,14 @@ test('a figure-only element: the bar on the figure is its whole toolbar', async 
   expect(ids).toEqual(['reset', 'undo', 'redo', 'fit-view', 'show-arrows']);
   await expect(page.getByTestId('menu-edit')).toHaveCount(0);
 });
+
+test('while an exercise’s question is open the line does not ask for a drag; it comes back after', async ({
+  page,
+}) => {
+  await page.goto('/#preset=fig2&exercise=basics');
+  await expect(page.getByTestId('toolbar-locked')).toBeVisible();
+  await expect(page.getByTestId('instruction')).toBeHidden();
+  await page.getByRole('button', { name: 'Leave exercises' }).click();
+  await expect(page.getByTestId('toolbar-locked')).toBeHidden();
+  await expect(page.getByTestId('instruction')).toBeVisible();
+});

@@ -160,22 +160,11 @@ export class Controls {
     // The magnifier's switch, which its part (a chunk) wires: here from the start, so the bar
     // does not grow under a first touch when the part arrives.
     if (magnify) {
-      const set = move
-        .append('fieldset')
-        .attr('class', 'ks-magnify-switch')
-        .attr('data-testid', 'magnify');
-      set.append('legend').text(S.magnify);
-      const name = uniqueId('ks-magnify');
-      for (const m of MAGNIFY_FACTORS) {
-        const l = set.append('label');
-        l.append('input')
-          .attr('type', 'radio')
-          .attr('name', name)
-          .attr('value', m)
-          .attr('data-testid', `magnify-${m}`)
-          .property('checked', m === 1);
-        l.append('span').text(`×${m}`);
-      }
+      const names = { 1: '×1', 10: '×10', 100: '×100' };
+      radios(move, 'ks-magnify-switch', S.magnify, 'magnify', MAGNIFY_FACTORS, names, () => {})
+        .attr('data-testid', 'magnify')
+        .select('input')
+        .property('checked', true);
     }
     // The full toolbar's examples, menus and layers come in a chunk of their own (fullControls.ts).
     if (minimal) arrowsBox(move, h, S);
@@ -190,6 +179,8 @@ export class Controls {
   update(s: ControlState, presetId: string | null): void {
     const r = selectAll([this.root, this.bar]);
     this.hint.textContent = this.strings.instruction(s.mode ?? 'knot', s.moved ?? null);
+    // A held state (an exercise's question is open) has its own instructions: no drag to ask for.
+    this.hint.hidden = (s.locked ?? null) !== null;
     r.selectAll<HTMLOptionElement, unknown>('[data-testid="preset"] option.ks-stress').property(
       'hidden',
       function () {
@@ -295,4 +286,33 @@ export function arrowsBox(
     .attr('data-testid', 'show-arrows')
     .on('change', (e: Event) => h.arrows((e.target as HTMLInputElement).checked));
   al.append('span').text(S.arrows);
+}
+
+/**
+ * A fieldset of radio buttons (`{prefix}-{value}` test ids) under `legend`, each labelled
+ * `names[value]`, calling `on(value)` when chosen: the toolbar's Curve and Drag switches.
+ */
+export function radios<T extends string | number>(
+  parent: ReturnType<typeof select<HTMLDivElement, unknown>>,
+  cls: string,
+  legend: string,
+  prefix: string,
+  values: readonly T[],
+  names: Record<T, string>,
+  on: (value: T) => void,
+) {
+  const fs = parent.append('fieldset').attr('class', cls);
+  fs.append('legend').text(legend);
+  const name = uniqueId(cls);
+  for (const v of values) {
+    const l = fs.append('label');
+    l.append('input')
+      .attr('type', 'radio')
+      .attr('name', name)
+      .attr('value', v)
+      .attr('data-testid', `${prefix}-${v}`)
+      .on('change', () => on(v));
+    l.append('span').text(names[v]);
+  }
+  return fs;
 }

@@ -2,7 +2,7 @@ import { select } from 'd3-selection';
 import type { Messages } from '../../i18n/index.ts';
 import { ENDS, type End } from '../../spline/index.ts';
 import { uniqueId } from '../marks.ts';
-import { arrowsBox, button, type ControlHandlers, LAYERS } from './controls.ts';
+import { arrowsBox, button, type ControlHandlers, LAYERS, radios } from './controls.ts';
 
 /**
  * The full toolbar's own controls, in a chunk of their own (a figure with the minimal toolbar
@@ -109,35 +109,6 @@ function layersMenu(
       });
     l.append('span').text(S.layerNames[name]);
   }
-}
-
-/**
- * A fieldset of radio buttons (`{prefix}-{value}` test ids) under `legend`, each labelled
- * `names[value]`, calling `on(value)` when chosen: the toolbar's Curve and Drag switches.
- */
-function radios<T extends string>(
-  parent: ReturnType<typeof select<HTMLDivElement, unknown>>,
-  cls: string,
-  legend: string,
-  prefix: string,
-  values: readonly T[],
-  names: Record<T, string>,
-  on: (value: T) => void,
-) {
-  const fs = parent.append('fieldset').attr('class', cls);
-  fs.append('legend').text(legend);
-  const name = uniqueId(cls);
-  for (const v of values) {
-    const l = fs.append('label');
-    l.append('input')
-      .attr('type', 'radio')
-      .attr('name', name)
-      .attr('value', v)
-      .attr('data-testid', `${prefix}-${v}`)
-      .on('change', () => on(v));
-    l.append('span').text(names[v]);
-  }
-  return fs;
 }
 
 /**
