@@ -109,12 +109,22 @@ export function createDegreesPart(
     svg.setAttribute('role', 'img');
     const changedText = p.changed === null ? '' : S.changed(p.changed, c.segments);
     svg.setAttribute('aria-label', S.label(p.degree, changedText));
-    if (p.D && p.perSegment > 0)
+    // The changed segments' bands in one path, a subpath each: the DOM stays a few elements a
+    // panel whatever the knots (e2e/dense.spec.ts bounds the teaching parts' elements).
+    if (p.D && p.perSegment > 0) {
+      let bands = '';
+      let count = 0;
       for (let i = 0; i < p.D.length; i++)
         if (p.D[i]! > CHANGED) {
-          const band = el('path', 'ks-degrees-changed', svg);
-          band.setAttribute('d', pathOf(p.after, i * p.perSegment, (i + 1) * p.perSegment));
+          bands += pathOf(p.after, i * p.perSegment, (i + 1) * p.perSegment);
+          count++;
         }
+      if (count > 0) {
+        const band = el('path', 'ks-degrees-changed', svg);
+        band.setAttribute('d', bands);
+        band.dataset.count = String(count);
+      }
+    }
     if (c.k !== null) {
       const poly = c.curve === 'closed' ? 'Z' : '';
       el('path', 'ks-degrees-polygon', svg).setAttribute('d', pathOf(p.controlAfter) + poly);
@@ -130,13 +140,14 @@ export function createDegreesPart(
     const r = round(0.012 * Math.max(x1 - x0, y1 - y0));
     const step = p.perSegment;
     if (step > 0) {
+      // The knots as one path of round dots (a zero-length subpath each, round caps).
       const knots = c.curve === 'open' ? c.segments + 1 : c.segments;
-      for (let j = 0; j < knots; j++) {
-        const dot = el('circle', 'ks-degrees-knot', svg);
-        dot.setAttribute('cx', String(round(p.before[2 * j * step]!)));
-        dot.setAttribute('cy', String(round(-p.before[2 * j * step + 1]!)));
-        dot.setAttribute('r', String(r));
-      }
+      let dots = '';
+      for (let j = 0; j < knots; j++)
+        dots += `M${round(p.before[2 * j * step]!)},${round(-p.before[2 * j * step + 1]!)}h0`;
+      const all = el('path', 'ks-degrees-knots', svg);
+      all.setAttribute('d', dots);
+      all.dataset.count = String(knots);
       if (c.k !== null) {
         const j = c.curve === 'open' ? c.k - 1 : c.k;
         const dot = el('circle', 'ks-degrees-moved', svg);

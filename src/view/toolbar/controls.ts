@@ -111,9 +111,11 @@ export class Controls {
   }
 
   /**
-   * `presets` come with their labels, `strings` are the toolbar's own, in the widget's language.
-   * A `minimal` toolbar (a lesson's figure alone) has only the move's and the history's buttons
-   * and the ΔQ arrows: Reset, Undo, Redo; no examples, curve, knot count or edits.
+   * `strings` are the toolbar's own, in the widget's language. The line that says what to do and
+   * the figure's bar (Reset, Undo, Redo, Fit view; the magnifier's switch with `magnify`) go into
+   * `figureBar` (the toolbar's row without one). A `minimal` toolbar (a lesson's figure alone)
+   * adds the ΔQ arrows to the bar and no more; the full toolbar's examples, menus and layers
+   * come later, in a chunk (addFullControls, fullControls.ts), into `root`.
    */
   constructor(
     container: HTMLElement,
@@ -178,7 +180,8 @@ export class Controls {
   /** Shows the current state: enabled buttons, curve kind, count, preset. */
   update(s: ControlState, presetId: string | null): void {
     const r = selectAll([this.root, this.bar]);
-    this.hint.textContent = this.strings.instruction(s.mode ?? 'knot', s.moved ?? null);
+    const hint = this.strings.instruction(s.mode ?? 'knot', s.moved ?? null);
+    if (this.hint.textContent !== hint) this.hint.textContent = hint;
     // A held state (an exercise's question is open) has its own instructions: no drag to ask for.
     this.hint.hidden = (s.locked ?? null) !== null;
     r.selectAll<HTMLOptionElement, unknown>('[data-testid="preset"] option.ks-stress').property(

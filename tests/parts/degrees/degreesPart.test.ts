@@ -58,7 +58,13 @@ describe('the Compare degrees view', () => {
       const count = fig.querySelector(`[data-testid="degrees-${degree}-changed"]`)!;
       expect(count.getAttribute('data-value')).toBe(String(changed));
       expect(count.textContent).toBe(`${changed} of 10 segments changed by more than 1\u00a0%`);
-      expect(fig.querySelectorAll('.ks-degrees-changed')).toHaveLength(changed);
+      // One band path, a subpath per changed segment; one path of dots, one per knot.
+      const bands = fig.querySelector('.ks-degrees-changed')!;
+      expect(bands.getAttribute('d')!.match(/M/g)).toHaveLength(changed);
+      expect(bands.getAttribute('data-count')).toBe(String(changed));
+      expect(fig.querySelector('.ks-degrees-knots')!.getAttribute('d')!.match(/h0/g)).toHaveLength(
+        11,
+      );
       expect(fig.textContent).toContain(fixed(DECAY_RATIOS[degree][0]!, 3));
     }
   });
