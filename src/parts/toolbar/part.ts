@@ -69,7 +69,6 @@ export const createToolbarPart: PartFactory = (host, slots) => {
     host.layout.figureBar,
     host.layout.chosen.has('magnify'),
   );
-  if (!host.canCopyLink) controls.hide('copy-link');
   // `lock=` (a lesson about one choice): its code and words come in a chunk of their own.
   let locked = false;
   const lock = (text: string | null | undefined) => {
