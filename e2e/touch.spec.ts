@@ -93,6 +93,16 @@ for (const device of DEVICES) {
     await page.goto('/#preset=fig2');
     await settle(page);
     const { width, height } = device.viewport;
+    // The parts under the figure arrive lazily (on a busy CI the page was still 1,409 px tall, so
+    // the scroll below stopped at its end and the swipe had nowhere to go): wait for the room.
+    await expect
+      .poll(() =>
+        page.evaluate((h) => {
+          const f = document.querySelector('.ks-figure-box')!.getBoundingClientRect();
+          return document.documentElement.scrollHeight - (scrollY + f.bottom - h / 2) - h;
+        }, height),
+      )
+      .toBeGreaterThan(400);
     // The figure's bottom at mid-screen (at 820 × 1180 the figure reaches the screen's bottom).
     // An instant scroll, read back at once (elementFromPoint below lays the page out itself).
     await page.evaluate((h) => {
