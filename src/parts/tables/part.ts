@@ -1,5 +1,6 @@
 import type { PartMessages } from '../../i18n/index.ts';
 import { compareOf } from '../../model/state.ts';
+import { idleWriter } from '../../view/idleWrite.ts';
 import { EndsView } from '../../view/panels/endsView.ts';
 import { Tables } from '../../view/panels/tables.ts';
 import { adoptPartStyles } from '../../view/styles/index.ts';
@@ -8,7 +9,7 @@ import type { PartFactory } from '../part.ts';
 
 /**
  * Tables 1 and 2 (mᵢ and Dᵢ, exact and as printed) and, under Table 1, the three end conditions
- * side by side. A drag frame refreshes the measured columns only.
+ * side by side. A drag frame asks for the measured columns only, refreshed when the page is idle.
  */
 export const createTablesPart =
   (P: PartMessages): PartFactory =>
@@ -24,14 +25,19 @@ export const createTablesPart =
       onCheckPaper: (on) => host.onCheckPaper(on),
     });
     const ends = t1 ? new EndsView(t1.parentElement ?? t1, D.ends) : null;
+    const measured = idleWriter(host.win, () => false);
     return {
       render() {
+        measured.cancel();
         tables.setCompare(compareOf(c.state));
         tables.render(c.model);
         ends?.render(c.model);
       },
-      frame: () => tables.updateMeasured(c.model),
+      // The measured columns change only in their last digits during a drag (Q′ − Q is linear
+      // in ΔP): refreshed when the page is idle, never inside a frame (issue 23).
+      frame: () => measured.schedule(() => tables.updateMeasured(c.model)),
       destroy() {
+        measured.cancel();
         ends?.destroy();
         tables.destroy();
       },

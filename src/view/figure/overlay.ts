@@ -1,7 +1,7 @@
 import { type Selection, select } from 'd3-selection';
 import { curveBasisOpen, curveLinear } from 'd3-shape';
 import type { Model } from '../../model/model.ts';
-import { classNameOf, classOf, markStyle } from '../encoding.ts';
+import { classNameOf, classOf, type EncodingClass, markStyle } from '../encoding.ts';
 import { plusAt } from '../marks.ts';
 import { setAttr } from './attr.ts';
 import { isDense } from './dense.ts';
@@ -71,7 +71,14 @@ export class DragOverlay {
    */
   private hooked: { knot: Element; copy: SVGGElement; j: number }[] = [];
   /** The drag window drawn in the overlays, or null when the figure shows the whole model. */
-  private lifted: { from: number; count: number; window: number[]; pieces: Pieces } | null = null;
+  private lifted: {
+    from: number;
+    count: number;
+    window: number[];
+    pieces: Pieces;
+    /** The window's control points drawn in the overlay, by encoding class (the handle left out). */
+    byClass: number[][];
+  } | null = null;
 
   /** Adds the two svgs around the figure's own (already in `container`) and the rest paths to its layers. */
   constructor(
@@ -137,10 +144,14 @@ export class DragOverlay {
       'd',
       piece(lifted.pieces.localPolygon, false),
     );
-    // Far from k a mark moves by far less than the 0.01 px it is written with: not written.
+    // One path per encoding class (a few elements to restyle, lay out and paint, not one per
+    // control point); far from k a class's marks move by far less than the 0.01 px they are
+    // written with, so its path data is unchanged and not written.
     const marks = this.over.marks.node()!.children;
-    lifted.window.forEach((i, c) => {
-      setAttr(marks[c]!, 'd', plusAt(scene.sx(q[2 * i]!), scene.sy(q[2 * i + 1]!)));
+    lifted.byClass.forEach((idx, c) => {
+      let d = '';
+      for (const i of idx) d += plusAt(scene.sx(q[2 * i]!), scene.sy(q[2 * i + 1]!));
+      setAttr(marks[c]!, 'd', d);
     });
     this.parts.bands.draw(model, scene, this.over.bands);
     drawArrows(model, scene, this.over.arrows, this.parts.markerId, arrows, lifted.window);
@@ -220,19 +231,29 @@ export class DragOverlay {
       .attr('visibility', (i) => (inWindow.has(i) ? 'hidden' : null));
     layers.bands.attr('visibility', 'hidden');
     layers.ghost.attr('visibility', 'hidden');
-    // The overlay's marks: one + per window control point, in its encoding class.
+    // The overlay's marks: the window's + marks, one path per encoding class (|mᵢ| is fixed for
+    // the gesture). Control mode's handle stays in the figure.
     const m = model.exact?.m;
+    const groups = new Map<EncodingClass, number[]>();
+    for (const i of window) {
+      if (i === handle) continue;
+      const c = classOf(m?.[i] ?? 0);
+      const g = groups.get(c);
+      if (g) g.push(i);
+      else groups.set(c, [i]);
+    }
+    const classes = [...groups.keys()];
     this.over.marks
-      .selectAll<SVGPathElement, number>('path')
-      .data(window)
+      .selectAll<SVGPathElement, EncodingClass>('path')
+      .data(classes)
       .join('path')
-      .each(function (i) {
+      .each(function (c) {
         // One write per attribute (encodeMark toggles every class's name).
-        const c = classOf(m?.[i] ?? 0);
         this.setAttribute('class', `ks-ctrl ks-ctrl-after ${classNameOf(c)}`);
+        this.setAttribute('data-marks', String(groups.get(c)!.length));
         for (const [k, v] of Object.entries(markStyle(c))) this.setAttribute(k, String(v));
-        if (i === handle) this.setAttribute('visibility', 'hidden'); // (a fresh mark: lower empties them)
       });
+    const byClass = classes.map((c) => groups.get(c)!);
     // The knots the local curve passes, copied so it stays under them; the moved one follows the drag.
     const copies = this.over.knots.node()!;
     copies.replaceChildren();
@@ -275,7 +296,7 @@ export class DragOverlay {
       this.over.labels.node()!.append(t);
     }
     for (const svg of this.svgs) svg.attr('visibility', 'visible');
-    this.lifted = { from, count, window, pieces };
+    this.lifted = { from, count, window, pieces, byClass };
     return this.lifted;
   }
 

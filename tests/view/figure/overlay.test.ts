@@ -25,7 +25,12 @@ describe('a drag frame in the overlays', () => {
     const { model, figure, q } = setup();
     const { from, count } = shiftKnot(model, 0.5, 0.25);
     figure.update(model, from, count);
-    expect(q('.ks-figure-overlay .ks-ctrl-after')).toHaveLength(count);
+    // The window's + marks, one path per encoding class: every control point of it once.
+    const marks = q('.ks-figure-overlay .ks-ctrl-after');
+    expect(marks.length).toBeLessThanOrEqual(5);
+    const drawn = marks.map((e) => (e.getAttribute('d') ?? '').split('M').length - 1);
+    expect(drawn.reduce((a, b) => a + b, 0)).toBe(2 * count);
+    expect(marks.map((e) => 2 * Number(e.getAttribute('data-marks')))).toEqual(drawn);
     expect(q('.ks-figure-overlay .ks-knot.ks-moved')).toHaveLength(1);
     expect(q('.ks-figure .ks-knot.ks-lifted')).toHaveLength(1);
     expect(q('.ks-figure .ks-rest').every((e) => e.getAttribute('visibility') === 'visible')).toBe(

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { IDLE_TIMEOUT, idleWriter } from '../../src/app/idleWrite.ts';
+import { IDLE_TIMEOUT, idleWriter } from '../../src/view/idleWrite.ts';
 
 /** A window whose idle callbacks run when the test says the page is idle. */
 function idleWindow() {

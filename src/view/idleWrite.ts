@@ -1,4 +1,4 @@
-import { later } from '../view/steps.ts';
+import { later } from './steps.ts';
 
 /** The longest a write waits for an idle moment (ms) before it is run at the next chance. */
 export const IDLE_TIMEOUT = 1000;
