@@ -120,6 +120,14 @@ test('the decay plot’s switch fetches the degree lines and draws degree 2–5 
   await expect(plot.locator('[data-testid^="decay-point-"]').first()).toBeAttached();
   await expect(plot.locator('.ks-degree-line')).toHaveCount(0);
   expect(fetched.some((p) => p.includes('degreeLines'))).toBe(false);
+  // As big as the toolbar's boxes, in a row a finger finds (it was a 13 px box).
+  const box = (await page.getByTestId('decay-degrees').boundingBox())!;
+  const row = (await page.locator('.ks-degree-toggle').boundingBox())!;
+  expect(Math.min(box.width, box.height)).toBeGreaterThanOrEqual(20);
+  expect(row.height).toBeGreaterThanOrEqual(44);
+  await page.locator('.ks-degree-toggle span').click(); // the words toggle it too
+  await expect(page.getByTestId('decay-degrees')).toBeChecked();
+  await page.getByTestId('decay-degrees').uncheck();
   await page.getByTestId('decay-degrees').check();
   for (const d of DEGREES)
     await expect(plot.getByTestId(`decay-degree-${d}`)).toHaveAttribute(
