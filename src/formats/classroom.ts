@@ -1,3 +1,4 @@
+import { type ChoiceKind, EXERCISE_CHOICES } from '../model/exerciseChoice.ts';
 import type { ExerciseAnswer, ExerciseResponse } from '../model/exerciseGrade.ts';
 import type { ExerciseKind, ExerciseQuestion } from '../model/exercises.ts';
 
@@ -50,7 +51,8 @@ export type RoomTruth =
   | { kind: 'where'; point: [number, number] }
   | { kind: 'sign'; sign: 1 | -1 }
   | { kind: 'segment'; segment: number }
-  | { kind: 'distance'; value: number };
+  | { kind: 'distance'; value: number }
+  | { kind: ChoiceKind; choice: string };
 
 /** The room as a page sees it: its phase and the open question (never its answer before the reveal). */
 export interface RoomFrame {
@@ -82,6 +84,8 @@ export interface ClassFrame {
   signs: [number, number];
   segments: Record<string, number>;
   values: number[];
+  /** degree, spacing: count by choice (EXERCISE_CHOICES), every choice present, 0 when none. */
+  choices: Record<string, number>;
   /** After the reveal: how many answers were right. */
   correct: number | null;
   /** The students' nicknames, as they typed them (the teacher's page shows them as text). */
@@ -185,7 +189,14 @@ function response(v: unknown): ExerciseResponse {
     only(v, ['kind', 'value'], w);
     return { kind, value: num(v, 'value', w, -FAR, FAR) };
   }
-  throw new Bad(`${w}.kind: not where, sign, segment or distance`);
+  if (kind === 'degree' || kind === 'spacing') {
+    only(v, ['kind', 'choice'], w);
+    const choice = str(v, 'choice', 16, w);
+    if (!EXERCISE_CHOICES[kind].includes(choice))
+      throw new Bad(`${w}.choice: not ${EXERCISE_CHOICES[kind].join(', ')}`);
+    return { kind, choice };
+  }
+  throw new Bad(`${w}.kind: not where, sign, segment, distance, degree or spacing`);
 }
 
 /**
@@ -265,7 +276,8 @@ export function truthOf(a: ExerciseAnswer): RoomTruth {
   if (a.kind === 'where') return { kind: 'where', point: [a.after[0], a.after[1]] };
   if (a.kind === 'sign') return { kind: 'sign', sign: a.sign };
   if (a.kind === 'segment') return { kind: 'segment', segment: a.segment };
-  return { kind: 'distance', value: a.ratio };
+  if (a.kind === 'distance') return { kind: 'distance', value: a.ratio };
+  return { kind: a.kind, choice: a.choice };
 }
 
 /** One row of a room's results. */
@@ -282,10 +294,11 @@ export interface ResultRow {
   at: number;
 }
 
-/** An answer as one CSV cell: x y for a point, + or − for a sign, else the number. */
+/** An answer as one CSV cell: x y for a point, + or − for a sign, the choice, else the number. */
 function answerCell(r: ExerciseResponse): string {
   if (r.kind === 'where') return `${r.x} ${r.y}`;
   if (r.kind === 'sign') return r.sign > 0 ? '+' : '-';
+  if ('choice' in r) return r.choice;
   return String(r.kind === 'segment' ? r.segment : r.value);
 }
 

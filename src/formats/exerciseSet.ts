@@ -1,4 +1,5 @@
 import type { TeachMessages } from '../i18n/index.ts';
+import { degreeCounts, LOCAL_ASKS, spacingVerdict } from '../model/exerciseChoice.ts';
 import { exerciseAnswer, SEGMENT_LIMIT } from '../model/exerciseGrade.ts';
 import {
   EXERCISE_FORMAT,
@@ -11,7 +12,7 @@ import {
   questionState,
 } from '../model/exercises.ts';
 import { MAX_KNOTS } from '../model/limits.ts';
-import { buildModel, unsolvable } from '../model/model.ts';
+import { buildModel, type Model, unsolvable } from '../model/model.ts';
 import { presets } from '../model/presets.ts';
 import { fewestKnots, sameState } from '../model/state.ts';
 import { ENDS, knotRange, minKnots, nFromKnotCount } from '../spline/index.ts';
@@ -39,7 +40,7 @@ class Reject extends Error {}
 const LESSON_PRESETS = presets.filter((p) => !p.stress && p.knots.length / 2 <= MAX_SET_KNOTS);
 
 const SET_KEYS = ['format', 'version', 'id', 'title', 'mastery', 'questions'];
-const QUESTION_KEYS = ['kind', 'figure', 'k', 'd', 'limit', 'words'];
+const QUESTION_KEYS = ['kind', 'figure', 'k', 'd', 'limit', 'local', 'words'];
 const FIGURE_KEYS = ['preset', 'curve', 'knots', 'end'];
 
 const show = (v: unknown) => {
@@ -132,6 +133,12 @@ function readQuestion(v: unknown, where: string, S: S): ExerciseQuestionFile {
       throw new Reject(S.badLimit(where, show(v.limit)));
     q.limit = v.limit;
   }
+  if (v.local !== undefined) {
+    if (kind !== 'degree') throw new Reject(S.localNotDegree(where));
+    if (!(LOCAL_ASKS as readonly unknown[]).includes(v.local))
+      throw new Reject(S.badLocal(where, show(v.local)));
+    q.local = v.local as (typeof LOCAL_ASKS)[number];
+  }
   if (v.words !== undefined) {
     if (typeof v.words !== 'string' || v.words.length > MAX_WORDS)
       throw new Reject(S.badWords(where, MAX_WORDS));
@@ -142,13 +149,31 @@ function readQuestion(v: unknown, where: string, S: S): ExerciseQuestionFile {
   const state = questionState(questionOfFile(q))!;
   const problem = unsolvable(state);
   if (problem) throw new Reject(S.unsolvable(where, problem));
-  if (!exerciseAnswer(q.kind, buildModel(state), q.limit)) {
-    const limit = String(Math.round(100 * (q.limit ?? SEGMENT_LIMIT) * 100) / 100);
-    throw new Reject(
-      q.kind === 'segment' ? S.noAnswer.segment(where, limit) : S.noAnswer[q.kind](where),
-    );
-  }
+  const model = buildModel(state);
+  if (!exerciseAnswer(q.kind, model, q.limit, q.local, true))
+    throw new Reject(noAnswer(q, model, where, S));
   return q;
+}
+
+/** Why question `q`'s move has no answer, in one sentence naming the question. */
+function noAnswer(q: ExerciseQuestionFile, model: Model, where: string, S: S): string {
+  const N = S.noAnswer;
+  if (q.kind === 'segment')
+    return N.segment(where, String(Math.round(100 * (q.limit ?? SEGMENT_LIMIT) * 100) / 100));
+  if (q.kind === 'degree') {
+    const counts = degreeCounts(model);
+    if (!Array.isArray(counts)) return N.degreeFew(where, counts.degree, counts.fewest);
+    const list = counts.map((c): [number, number] => [c.degree, c.changed]);
+    return N.degreeTie(where, q.local ?? 'most', list);
+  }
+  if (q.kind === 'spacing') {
+    const v = spacingVerdict(model, true);
+    const off = (x: number) => x.toFixed(3);
+    if ('problem' in v && v.problem === 'end') return N.spacingEnd(where, off(v.worst));
+    if ('problem' in v && v.problem === 'close') return N.spacingClose(where, off(v.worst));
+    return N.spacingSteps(where);
+  }
+  return N[q.kind](where);
 }
 
 /** The file's top level and each question, in order; the first problem found is thrown. */

@@ -1,3 +1,11 @@
+import {
+  type ChoiceKind,
+  type DegreeAnswer,
+  degreeAnswer,
+  type LocalAsk,
+  type SpacingAnswer,
+  spacingAnswer,
+} from './exerciseChoice.ts';
 import type { ExerciseKind } from './exercises.ts';
 import type { Model } from './model.ts';
 
@@ -39,7 +47,9 @@ export type ExerciseAnswer =
       /** The share of D_max asked below (SEGMENT_LIMIT unless the question gave its own). */
       limit: number;
     }
-  | { kind: 'distance'; k: number; ratio: number; why: DistanceWhy };
+  | { kind: 'distance'; k: number; ratio: number; why: DistanceWhy }
+  | DegreeAnswer
+  | SpacingAnswer;
 
 /**
  * Which row explains m_k: an open end's with the paper's Q_0 = Q_1 (`end` the doubled control
@@ -51,18 +61,22 @@ export type DistanceWhy =
   | { place: 'otherEnd' }
   | { place: 'inner'; before: number; after: number };
 
-/** What the student answered: a point (model units), a sign, or a number. */
+/**
+ * What the student answered: a point (model units), a sign, a number, or one of a choice
+ * question's choices (EXERCISE_CHOICES: a degree "2", "3", "5"; "stays" or "varies").
+ */
 export type ExerciseResponse =
   | { kind: 'where'; x: number; y: number }
   | { kind: 'sign'; sign: 1 | -1 }
   | { kind: 'segment'; segment: number }
-  | { kind: 'distance'; value: number };
+  | { kind: 'distance'; value: number }
+  | { kind: ChoiceKind; choice: string };
 
 /** How far off the response was: right or wrong, and for a point or a number the error. */
 export interface ExerciseGrade {
   correct: boolean;
   answer: ExerciseAnswer;
-  /** where: distance from the true point (model units); distance: |value − ratio|; else 0 or 1. */
+  /** where: distance from the true point (model units); distance: |value − ratio|; else 0 or 1 (right, wrong). */
   error: number;
   /** where: error / |ΔQ_{k+1}|; otherwise null. */
   relative: number | null;
@@ -85,15 +99,21 @@ const segmentSlot = (model: Pick<Model, 'first'>, i: number) => i - model.first;
 /**
  * The answer of a question of `kind` from the model of its move, or null when the model has no
  * move, is in control mode, or the question does not fit the curve (Q_{k+2} past an open end, no
- * segment after k below `limit` of D_max, SEGMENT_LIMIT unless the question says).
+ * segment after k below `limit` of D_max, SEGMENT_LIMIT unless the question says; two degrees
+ * tied for the most or least `local`; no two chord steps each side of k). `strict` (the set
+ * file's check) also refuses a spacing question too close to its tolerance to call.
  */
 export function exerciseAnswer(
   kind: ExerciseKind,
   model: Model,
   limit = SEGMENT_LIMIT,
+  local: LocalAsk = 'most',
+  strict = false,
 ): ExerciseAnswer | null {
   const { k, exact } = model;
   if (k === null || !exact || model.mode !== 'knot') return null;
+  if (kind === 'degree') return degreeAnswer(model, local);
+  if (kind === 'spacing') return spacingAnswer(model, strict);
   if (kind === 'where') {
     const i = controlIndex(model, k, 1);
     if (i === null) return null;
@@ -170,6 +190,10 @@ export function gradeExercise(
   if (answer.kind === 'distance' && response.kind === 'distance') {
     const error = Math.abs(response.value - answer.ratio);
     return { correct: error <= DISTANCE_TOLERANCE, answer, error, relative: null };
+  }
+  if ((answer.kind === 'degree' || answer.kind === 'spacing') && response.kind === answer.kind) {
+    const correct = response.choice === answer.choice;
+    return { correct, answer, error: correct ? 0 : 1, relative: null };
   }
   throw new Error(`gradeExercise(): a ${response.kind} response to a ${answer.kind} question`);
 }

@@ -4,4 +4,4 @@
  * element's core checks the attribute, the exercise part's chunk brings the questions.
  * tests/model/exercises.test.ts checks this list against the sets.
  */
-export const EXERCISE_SET_IDS: readonly string[] = ['basics', 'closed'];
+export const EXERCISE_SET_IDS: readonly string[] = ['basics', 'closed', 'beyond'];

@@ -1,15 +1,25 @@
 import type { Curve, End } from '../spline/index.ts';
+import type { LocalAsk } from './exerciseChoice.ts';
 import { presetState } from './presets.ts';
 import type { AppState } from './state.ts';
 
 /**
  * What a question asks, of the move it sets up (knot k by ΔP): where Q_{k+1} goes, the sign of
- * m_{k+2}, the first segment after k whose D_i is below 4 %, and |ΔQ_k| / |ΔP|.
+ * m_{k+2}, the first segment after k whose D_i is below 4 %, |ΔQ_k| / |ΔP|; beyond the paper
+ * (issue 27, src/model/exerciseChoice.ts), which of degree 2, 3 and 5 is the most (or least)
+ * local, and whether chord-length spacing keeps the ratio √3 − 2 per step.
  */
-export type ExerciseKind = 'where' | 'sign' | 'segment' | 'distance';
+export type ExerciseKind = 'where' | 'sign' | 'segment' | 'distance' | 'degree' | 'spacing';
 
 /** The kinds, in the order a set usually asks them. */
-export const EXERCISE_KINDS: readonly ExerciseKind[] = ['where', 'sign', 'segment', 'distance'];
+export const EXERCISE_KINDS: readonly ExerciseKind[] = [
+  'where',
+  'sign',
+  'segment',
+  'distance',
+  'degree',
+  'spacing',
+];
 
 /**
  * A question's move: a preset's knots (its own k and ΔP unless given) or knots of its own, in
@@ -35,6 +45,8 @@ export interface ExerciseQuestion {
   setup: ExerciseSetup;
   /** A segment question's share of D_max the segment must fall below; 4 % when left out. */
   limit?: number;
+  /** A degree question asks for the most local degree or the least; `most` when left out. */
+  local?: LocalAsk;
   /** The teacher's own words, shown above the question. */
   words?: string;
 }
@@ -57,7 +69,8 @@ export const EXERCISE_VERSION = 1;
 /**
  * A question as an exercise set file writes it (README, "Exercise sets"): the kind, the starting
  * figure (a preset, or a curve and its knots; either with an end condition), the move (k, d =
- * ΔP_k; a preset's own when left out), and optionally a segment question's limit and words.
+ * ΔP_k; a preset's own when left out), and optionally a segment question's limit, a degree
+ * question's `local` (most or least) and words.
  */
 export interface ExerciseQuestionFile {
   kind: ExerciseKind;
@@ -65,6 +78,7 @@ export interface ExerciseQuestionFile {
   k?: number;
   d?: [number, number];
   limit?: number;
+  local?: LocalAsk;
   words?: string;
 }
 
@@ -85,6 +99,7 @@ export function questionOfFile(q: ExerciseQuestionFile): ExerciseQuestion {
   if (q.d !== undefined) setup.d = q.d;
   const out: ExerciseQuestion = { kind: q.kind, setup };
   if (q.limit !== undefined) out.limit = q.limit;
+  if (q.local !== undefined) out.local = q.local;
   if (q.words !== undefined) out.words = q.words;
   return out;
 }
@@ -123,13 +138,17 @@ const heptagon: [number, number][] = [
 ];
 
 /**
- * The built-in sets: `basics` on open curves, `closed` on closed ones. The rule they keep: **no
+ * The built-in sets: `basics` on open curves, `closed` on closed ones, `beyond` (issue 27) the
+ * degree and spacing questions beyond the paper. The rule they keep: **no
  * question is answered by an earlier reveal of its set.** A reveal shows its move whole (the
  * panel's result and why, the live line, every control point before and after, every segment's
  * Dᵢ), so each question's answer — Q_{k+1}′, m_{k+2}, the answer segment's Dᵢ / D_max, m_k — must be
  * none of the points and numbers (to the digits shown) that the earlier questions' reveals showed:
  * its move is not an earlier one's (another curve, n, end condition or knot), and where a long
  * curve's numbers agree with another's to the digits shown, a short curve or one near its end.
+ * A choice question (degree, spacing) has a choice, not a number, for its answer: no earlier
+ * question of its kind (and, for degree, asking the same most or least local) was revealed with
+ * the same choice, so a student cannot copy the earlier answer.
  * tests/parts/exercise/sets.test.ts walks each set and checks it. They are written in the exercise
  * set file format a teacher writes (ExerciseSetFile).
  */
@@ -163,6 +182,23 @@ export const EXERCISE_SET_FILES: readonly ExerciseSetFile[] = [
       { kind: 'sign', figure: { curve: 'closed', knots: hexagon }, k: 1, d: [8, 8] },
       { kind: 'segment', figure: { curve: 'closed', knots: heptagon }, k: 2, d: [-6, 8] },
       { kind: 'where', figure: { preset: 'circle' } },
+    ],
+  },
+  {
+    format: EXERCISE_FORMAT,
+    version: 1,
+    id: 'beyond',
+    title: 'Beyond the paper: degrees and spacing',
+    questions: [
+      // Fig. 2's move at degree 2, 3 and 5: 6, 6 and 10 segments move more than 1 %. (Far from
+      // the ends degree 2 and 3 both change 6 at 1 %, so "most local" has no single answer here.)
+      { kind: 'degree', figure: { preset: 'fig2' }, local: 'least' },
+      // The letter S's chords are uneven: its chord ratios near P₅ are −0.258 … −0.326.
+      { kind: 'spacing', figure: { preset: 'letter-s' } },
+      // The zigzag's nine knots, P₅: the ends are near enough that degree 2 changes 6, 3 and 5 each 8.
+      { kind: 'degree', figure: { preset: 'zigzag' }, local: 'most' },
+      // Eight knots round a circle: equal chords, so chord spacing is uniform spacing (−0.268).
+      { kind: 'spacing', figure: { preset: 'circle' } },
     ],
   },
 ];

@@ -9,6 +9,7 @@ import {
   type ServerMessage,
   truthOf,
 } from '../formats/classroom.ts';
+import { EXERCISE_CHOICES } from '../model/exerciseChoice.ts';
 import { type ExerciseAnswer, exerciseAnswer, gradeExercise } from '../model/exerciseGrade.ts';
 import { type ExerciseSet, exerciseSet, questionState } from '../model/exercises.ts';
 import { buildModel, unsolvable } from '../model/model.ts';
@@ -50,7 +51,7 @@ function answerOf(set: ExerciseSet, index: number): ExerciseAnswer | null {
   const q = set.questions[index];
   const state = q && questionState(q);
   if (!q || !state || unsolvable(state) !== null) return null;
-  return exerciseAnswer(q.kind, buildModel(state), q.limit);
+  return exerciseAnswer(q.kind, buildModel(state), q.limit, q.local);
 }
 
 /** What a refused action says. */
@@ -363,10 +364,14 @@ export class Classroom {
       signs: [0, 0],
       segments: {},
       values: [],
+      choices: {},
       correct: null,
       nicks: [...hub.nicks.values()],
     };
     if (!open) return frame;
+    const kind = frame.kind;
+    if (kind === 'degree' || kind === 'spacing')
+      for (const c of EXERCISE_CHOICES[kind]) frame.choices[c] = 0;
     let correct = 0;
     for (const a of hub.answers.values()) {
       if (a.correct) correct++;
@@ -375,7 +380,8 @@ export class Classroom {
       else if (v.kind === 'sign') frame.signs[v.sign > 0 ? 0 : 1]++;
       else if (v.kind === 'segment')
         frame.segments[v.segment] = (frame.segments[v.segment] ?? 0) + 1;
-      else frame.values.push(v.value);
+      else if (v.kind === 'distance') frame.values.push(v.value);
+      else frame.choices[v.choice] = (frame.choices[v.choice] ?? 0) + 1;
     }
     if (r.phase === 'revealed') frame.correct = correct;
     return frame;

@@ -99,7 +99,7 @@ describe('readExerciseSet', () => {
   it('an unknown kind, broken JSON and 10 MB of text: one sentence each', () => {
     const kind = error(withQuestion(1, { kind: 'colour' }));
     expect(kind).toBe(
-      'question 2: kind must be one of where, sign, segment, distance (got "colour").',
+      'question 2: kind must be one of where, sign, segment, distance, degree, spacing (got "colour").',
     );
     const json = error(`${text.slice(0, 100)},}`);
     expect(json).toBe(S.notJson);
@@ -215,5 +215,118 @@ describe('docs/exercises.md', () => {
     if (!r.ok) throw new Error(r.error);
     expect(r.warnings).toEqual([]);
     expect(r.set.questions.map((q) => q.kind)).toEqual(['where', 'sign', 'segment']);
+  });
+});
+
+describe('readExerciseSet: the choice questions beyond the paper (degree, spacing)', () => {
+  const set = (...questions: Record<string, unknown>[]) => ({
+    version: 1,
+    title: 'Beyond',
+    questions,
+  });
+  const zigzag = { preset: 'zigzag' };
+
+  it('reads degree (with local) and spacing questions, and writes them back as read', () => {
+    const file = set(
+      { kind: 'degree', figure: { preset: 'fig2' }, local: 'least' },
+      { kind: 'degree', figure: zigzag },
+      { kind: 'spacing', figure: { preset: 'circle' }, words: 'Equal chords.' },
+    );
+    const r = readExerciseSet(JSON.stringify(file), S);
+    expect(r.ok).toBe(true);
+    if (!r.ok) return;
+    expect(r.file.questions).toEqual(file.questions);
+    expect(r.set.questions.map((q) => [q.kind, q.local])).toEqual([
+      ['degree', 'least'],
+      ['degree', undefined],
+      ['spacing', undefined],
+    ]);
+    // The file as written reads to the same set again.
+    const again = readExerciseSet(JSON.stringify(r.file), S);
+    expect(again.ok && again.file).toEqual(r.file);
+  });
+
+  it('refuses local where it does not belong, or not most / least', () => {
+    const notDegree = error(set({ kind: 'spacing', figure: zigzag, local: 'most' }));
+    expect(notDegree).toBe('question 1: only a degree question takes local.');
+    const bad = error(set({ kind: 'degree', figure: zigzag, local: 'very' }));
+    expect(bad).toBe(
+      'question 1: local must be "most" or "least" (the most or the least local degree; got "very").',
+    );
+    const number = error(set({ kind: 'degree', figure: zigzag, local: 3 }));
+    expect(number).toMatch(/got 3\)\.$/);
+    // A limit is a segment question's only.
+    expect(error(set({ kind: 'degree', figure: zigzag, limit: 0.1 }))).toBe(
+      S.limitNotSegment('question 1'),
+    );
+    for (const e of [notDegree, bad, number]) oneSentence(e);
+  });
+
+  it('refuses a degree question with no single answer, naming every degree’s count', () => {
+    // Fig. 2's k = 6, far from the ends: degree 2 and 3 both change 6 segments, degree 5 ten.
+    const tie = error(set({ kind: 'degree', figure: { preset: 'fig2' } }));
+    expect(tie).toBe(
+      'question 1: two degrees tie for the most local (segments changed by more than 1 %: degree 2: 6, degree 3: 6, degree 5: 10), so the question has no single answer: ask for the least local ("local": "least"), or move a knot nearer an open end.',
+    );
+    oneSentence(tie);
+    // Five knots: degree 5 (not-a-knot) needs six.
+    const few = error(
+      set({
+        kind: 'degree',
+        figure: { curve: 'open', knots: knots.slice(0, 5) },
+        k: 3,
+        d: [0, 5],
+        local: 'least',
+      }),
+    );
+    expect(few).toBe('question 1: degree 5 needs at least 6 knots; give the figure more.');
+    oneSentence(few);
+  });
+
+  it('refuses a spacing question without two steps each side, too near an end, or too close to call', () => {
+    const steps = error(set({ kind: 'spacing', figure: { preset: 'fig2' }, k: 2 }));
+    expect(steps).toBe(S.noAnswer.spacingSteps('question 1'));
+    // Two knots coincide: no chord to measure.
+    const same = error(
+      set({
+        kind: 'spacing',
+        figure: {
+          curve: 'closed',
+          knots: [
+            [0, 0],
+            [10, 0],
+            [10, 0],
+            [10, 10],
+            [0, 10],
+            [-5, 5],
+          ],
+        },
+        k: 3,
+        d: [1, 1],
+      }),
+    );
+    expect(same).toBe(S.noAnswer.spacingSteps('question 1'));
+    // Fig. 2's k = 3: the natural end is two steps away, where even uniform spacing is off.
+    const end = error(set({ kind: 'spacing', figure: { preset: 'fig2' }, k: 3 }));
+    expect(end).toMatch(
+      /^question 1: k is so near an end that even uniform spacing’s ratios there are up to 0\.\d{3} from −0\.268/,
+    );
+    // Fig. 3's chords vary a little: its ratios are 0.026 from −0.268, too near ±0.02.
+    const close = error(set({ kind: 'spacing', figure: { preset: 'fig3' } }));
+    expect(close).toBe(
+      'question 1: the chord ratios are at most 0.026 from −0.268, too near the tolerance 0.02 to call: choose knots whose chords are clearly equal or clearly uneven.',
+    );
+    for (const e of [steps, same, end, close]) oneSentence(e);
+  });
+
+  it('names the new kinds in an unknown kind’s sentence, in Japanese too', () => {
+    expect(error(set({ kind: 'degrees', figure: zigzag }))).toBe(
+      'question 1: kind must be one of where, sign, segment, distance, degree, spacing (got "degrees").',
+    );
+    const ja = error(
+      set({ kind: 'spacing', figure: zigzag, local: 'most' }),
+      jaTeach.exercise.file,
+    );
+    expect(ja).toBe('第1問：local を取るのは次数の問題だけです。');
   });
 });

@@ -48,6 +48,8 @@ const NEUTRAL = new Set([
   'teach.decay.percent',
   // The guessed point's name, Qᵢ′.
   'teach.exercise.point',
+  // A measured ratio, mᵢ₊₁/mᵢ = −0.258 (the spacing question's reveal).
+  'teach.exercise.ratioItem',
   // The authoring view's short name of a distance question: a formula alone.
   'author.shortKinds.distance',
 ]);
@@ -288,6 +290,49 @@ const SAMPLES: Record<string, unknown[][]> = {
     [11, 0],
   ],
   'teach.exercise.ask.distance': [[1]],
+  'teach.exercise.ask.degree': [['most'], ['least']],
+  'teach.exercise.ask.spacing': [[5]],
+  'teach.exercise.choices.degree': [['2'], ['3'], ['5']],
+  'teach.exercise.choices.spacing': [['stays'], ['varies']],
+  'teach.exercise.degreeCount': [[2, 6]],
+  'teach.exercise.degreeResult': [
+    ['5', 'least', 'degree 2: 6, degree 3: 6, degree 5: 10', 10],
+    ['2', 'most', 'degree 2: 6, degree 3: 8, degree 5: 8', 8],
+  ],
+  'teach.exercise.degreeRatio': [[3, '−0.268']],
+  'teach.exercise.degreeWhy': [['−0.172 at degree 2, −0.268 at degree 3, −0.431 at degree 5']],
+  'teach.exercise.ratioItem': [[6, 5, '−0.258']],
+  'teach.exercise.spacingResult': [
+    [false, 'm₆/m₅ = −0.258, m₇/m₆ = −0.326', '0.058', '0.02'],
+    [true, 'm₃/m₂ = −0.268, m₄/m₃ = −0.269', '0.001', '0.02'],
+  ],
+  'teach.exercise.spacingWhy': [[true], [false]],
+  'teach.exercise.file.localNotDegree': [['question 1']],
+  'teach.exercise.file.badLocal': [['question 1', '"very"']],
+  'teach.exercise.file.noAnswer.degreeTie': [
+    [
+      'question 1',
+      'most',
+      [
+        [2, 6],
+        [3, 6],
+        [5, 10],
+      ],
+    ],
+    [
+      'question 1',
+      'least',
+      [
+        [2, 6],
+        [3, 8],
+        [5, 8],
+      ],
+    ],
+  ],
+  'teach.exercise.file.noAnswer.degreeFew': [['question 1', 5, 6]],
+  'teach.exercise.file.noAnswer.spacingSteps': [['question 1']],
+  'teach.exercise.file.noAnswer.spacingEnd': [['question 1', '0.123']],
+  'teach.exercise.file.noAnswer.spacingClose': [['question 1', '0.026']],
   'teach.exercise.point': [[7]],
   'teach.exercise.room.distanceTruth': [[1, '1.2679']],
   'teach.exercise.marker': [['Q₇′', '58.00', '35.23']],

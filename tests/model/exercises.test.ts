@@ -57,7 +57,7 @@ describe('the exercise sets (data a teacher could write)', () => {
         expect(unsolvable(s!), where).toBeNull();
         expect(s!.k, where).not.toBeNull();
         expect(Math.hypot(...s!.d), where).toBeGreaterThan(0);
-        expect(exerciseAnswer(q.kind, buildModel(s!)), where).not.toBeNull();
+        expect(exerciseAnswer(q.kind, buildModel(s!), q.limit, q.local), where).not.toBeNull();
       });
   });
 

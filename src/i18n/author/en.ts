@@ -4,7 +4,7 @@ import type { Curve } from '../../spline/index.ts';
 import { subscript } from '../en.ts';
 
 /** The kinds of question (src/model/exercises.ts's ExerciseKind). */
-type Kind = 'where' | 'sign' | 'segment' | 'distance';
+type Kind = 'where' | 'sign' | 'segment' | 'distance' | 'degree' | 'spacing';
 
 /** The authoring view's strings, in English. */
 export const enAuthor = {
@@ -24,6 +24,8 @@ export const enAuthor = {
     sign: 'The sign of mₖ₊₂',
     segment: 'First segment with Dᵢ below 4 %',
     distance: 'How far Qₖ moves, per |ΔP|',
+    degree: 'Which degree (2, 3, 5) is the most or least local',
+    spacing: 'Does chord spacing keep the ratio −0.268',
   } as Record<Kind, string>,
   /** A question's kind, short, in the list. */
   shortKinds: {
@@ -31,6 +33,8 @@ export const enAuthor = {
     sign: 'Sign of mₖ₊₂',
     segment: 'First segment below 4 %',
     distance: '|ΔQₖ| / |ΔP|',
+    degree: 'Most or least local degree',
+    spacing: 'Chord spacing’s ratio',
   } as Record<Kind, string>,
   words: 'Your words above the question (optional)',
   add: 'Add the question',

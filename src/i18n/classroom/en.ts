@@ -77,6 +77,9 @@ export const enClassroom = {
     minus: '−',
     segment: (i: number) => `segment ${i}`,
     bin: (from: string, to: string) => `${from} to ${to}`,
+    /** A choice question's bars (issue 27): a degree, or whether the ratio stays. */
+    degree: (d: string) => `degree ${d}`,
+    spacing: (c: string): string => (c === 'stays' ? 'stays −0.268' : 'varies'),
     truth: 'the answer',
     label: 'The class’s answers',
   },

@@ -67,6 +67,8 @@ export const jaClassroom: ClassroomMessages = {
     minus: '−',
     segment: (i) => `区間 ${i}`,
     bin: (from, to) => `${from}〜${to}`,
+    degree: (d) => `${d} 次`,
+    spacing: (c) => (c === 'stays' ? '−0.268 のまま' : '変わる'),
     truth: '答え',
     label: 'クラスの答え',
   },

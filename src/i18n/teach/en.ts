@@ -231,7 +231,11 @@ const exercise = {
     'Test your understanding: the page sets up a move and hides what it does; you predict, then reveal the answer on the figure. The score stays on this page: nothing is sent or stored.',
   setLabel: 'Exercise set',
   /** The built-in sets' names, by id (src/model/exercises.ts); an unnamed set shows its id. */
-  sets: { basics: 'Basics: open curves', closed: 'Closed curves' } as Record<string, string>,
+  sets: {
+    basics: 'Basics: open curves',
+    closed: 'Closed curves',
+    beyond: 'Beyond the paper: degrees and spacing',
+  } as Record<string, string>,
   start: 'Start exercises',
   leave: 'Leave exercises',
   again: 'Start again',
@@ -247,7 +251,20 @@ const exercise = {
       `Going on from knot P${subscript(k)} towards P${subscript(next)} (the index increasing), which is the first segment whose difference Dᵢ is below ${limit} % of the largest? Segment i runs from knot Pᵢ to Pᵢ₊₁; the figure numbers them (a tap on a number picks it).`,
     distance: (k: number) =>
       `How far does control point Q${subscript(k)} move, as a multiple of |ΔP|? (Within ±0.01 counts.)`,
+    /** Beyond the paper (issue 27): degree 2, 3 and 5 through the same knots, the same move. */
+    degree: (local: 'most' | 'least') =>
+      `Draw this curve as a B-spline of degree 2, 3 (the paper’s) or 5 through the same knots, uniform spacing, and make the same move. Which degree is the ${local === 'most' ? 'most local: the move changes the fewest' : 'least local: the move changes the most'} segments by more than 1 % of |ΔP|?`,
+    spacing: (k: number) =>
+      `Give the knots chord-length parameters (steps as long as the chords |Pᵢ₊₁ − Pᵢ|) instead of the paper’s equal steps. Near P${subscript(k)}, does the ratio between successive ΔQ stay about √3 − 2 ≈ −0.268 (every ratio within ±0.02), or does it vary?`,
   },
+  /** The choice questions' radio groups: the group's name and each choice's words. */
+  choiceLabel: { degree: 'The degree', spacing: 'The ratio per step' },
+  choices: {
+    degree: (d: string): string => (d === '3' ? 'Degree 3 (the paper’s)' : `Degree ${d}`),
+    spacing: (c: string): string =>
+      c === 'stays' ? 'It stays about −0.268' : 'It varies from step to step',
+  },
+  pickChoice: 'Choose one of the answers first.',
   /** The point guessed, after the move (maths only: the same in every language). */
   point: (i: number) => `Q${subscript(i)}′`,
   focusGuess: 'Go to the guess marker',
@@ -302,6 +319,23 @@ const exercise = {
     inner: (k: number, before: number, after: number) =>
       `Why: row P${subscript(k)} is ΔQ${subscript(before)} + 4ΔQ${subscript(k)} + ΔQ${subscript(after)} = 6ΔP; with both neighbours ≈ (√3 − 2)ΔQ${subscript(k)} that gives 2√3 ΔQ${subscript(k)} = 6ΔP, so m${subscript(k)} ≈ √3 ≈ 1.732.`,
   },
+  /** One degree's count in degreeResult's list (joined with `separator`). */
+  degreeCount: (d: number, changed: number) => `degree ${d}: ${changed}`,
+  degreeResult: (d: string, local: 'most' | 'least', counts: string, segments: number) =>
+    `Degree ${d} is the ${local} local. Segments (of ${segments}) that moved more than 1 % of |ΔP|: ${counts}.`,
+  /** One degree's ratio per step in degreeWhy's list. */
+  degreeRatio: (d: number, ratio: string) => `${ratio} at degree ${d}`,
+  degreeWhy: (ratios: string) =>
+    `Why: each step away from the moved knot multiplies the change by the degree’s own ratio (a root of its Euler–Frobenius polynomial): ${ratios}. A higher degree is smoother and keeps more of the change at each step, so it is less local; near an open end the end condition changes the counts.`,
+  /** One measured ratio in spacingResult's list (maths only: the same in every language). */
+  ratioItem: (to: number, from: number, ratio: string) =>
+    `m${subscript(to)}/m${subscript(from)} = ${ratio}`,
+  spacingResult: (stays: boolean, ratios: string, worst: string, tolerance: string) =>
+    `With chord spacing the ratios near the knot are ${ratios}: at most ${worst} from √3 − 2 ≈ −0.268, ${stays ? `within ±${tolerance}: it stays` : `beyond ±${tolerance}: it varies`}.`,
+  spacingWhy: (stays: boolean): string =>
+    stays
+      ? 'Why: these knots’ chords are equal, so chord-length parameters are equal steps — the paper’s uniform spacing — and each step is √3 − 2 again. (The multipliers are the linear response at the knots’ own parameters; natural ends, as the paper’s end has no chord-spaced twin.)'
+      : 'Why: with chords of different lengths the parameter steps differ, so each knot’s row of the system differs and so does the ratio; √3 − 2 belongs to equal steps. (The multipliers are the linear response at the knots’ own parameters; a real move also changes the parameters. Natural ends, as the paper’s end has no chord-spaced twin.)',
   score: (correct: number, total: number) => `Score: ${correct} of ${total}`,
   done: (correct: number, total: number) =>
     `Done: ${correct} of ${total} right. Start again, try the other set, or leave to explore the figure.`,
@@ -367,6 +401,9 @@ const exercise = {
     badLimit: (where: string, got: string) =>
       `${where}: limit must be a share between 0 and 1 of the largest Dᵢ, such as 0.04 (got ${got}).`,
     limitNotSegment: (where: string) => `${where}: only a segment question takes a limit.`,
+    localNotDegree: (where: string) => `${where}: only a degree question takes local.`,
+    badLocal: (where: string, got: string) =>
+      `${where}: local must be "most" or "least" (the most or the least local degree; got ${got}).`,
     badWords: (where: string, max: number) =>
       `${where}: words must be a text of at most ${max} characters.`,
     unsolvable: (where: string, why: string) => `${where}: the figure cannot be solved (${why}).`,
@@ -378,6 +415,17 @@ const exercise = {
       segment: (where: string, limit: string) =>
         `${where}: no segment after knot k falls below ${limit} % of the largest Dᵢ: choose another k, or a larger limit.`,
       distance: (where: string) => `${where}: this move has no answer.`,
+      /** `counts`: each degree and its segments changed, [[2, 6], [3, 6], [5, 10]]. */
+      degreeTie: (where: string, local: 'most' | 'least', counts: readonly [number, number][]) =>
+        `${where}: two degrees tie for the ${local} local (segments changed by more than 1 %: ${counts.map(([d, c]) => `degree ${d}: ${c}`).join(', ')}), so the question has no single answer: ask for the ${local === 'most' ? 'least' : 'most'} local ("local": "${local === 'most' ? 'least' : 'most'}"), or move a knot nearer an open end.`,
+      degreeFew: (where: string, degree: number, fewest: number) =>
+        `${where}: degree ${degree} needs at least ${fewest} knots; give the figure more.`,
+      spacingSteps: (where: string) =>
+        `${where}: a spacing question measures two steps each side of k: choose a k with two knots each side before an open end (a closed curve needs 6 knots), and no two neighbouring knots in the same place.`,
+      spacingEnd: (where: string, off: string) =>
+        `${where}: k is so near an end that even uniform spacing’s ratios there are up to ${off} from −0.268: choose a k further from the end, so the question is about the spacing.`,
+      spacingClose: (where: string, worst: string) =>
+        `${where}: the chord ratios are at most ${worst} from −0.268, too near the tolerance 0.02 to call: choose knots whose chords are clearly equal or clearly uneven.`,
     },
     /** A warning, not a refusal: the set still runs. */
     repeats: (where: string, earlier: number) =>

@@ -188,7 +188,7 @@ const exercise: T['exercise'] = {
   intro:
     '理解を確かめましょう。ページが移動を用意し、その結果を隠します。予想してから、答えを図の上で確かめてください。得点はこのページの中だけにあり、どこにも送られず保存もされません。',
   setLabel: '演習セット',
-  sets: { basics: '基本（開曲線）', closed: '閉曲線' },
+  sets: { basics: '基本（開曲線）', closed: '閉曲線', beyond: '論文の先へ：次数とパラメータ' },
   start: '演習を始める',
   leave: '演習をやめる',
   again: '最初から',
@@ -202,7 +202,17 @@ const exercise: T['exercise'] = {
     segment: (k, next, limit) =>
       `節点 P${subscript(k)} から P${subscript(next)} の方へ（番号が増える向きに）進んで、相違量 Dᵢ が最大値の ${limit} % を初めて下回るのはどの曲線セグメントでしょうか。曲線セグメント i は節点 Pᵢ から Pᵢ₊₁ までで、図に番号を示してあります（番号をタップすると選べます）。`,
     distance: (k) => `制御点 Q${subscript(k)} は |ΔP| の何倍動くでしょうか（±0.01 以内なら正解）。`,
+    degree: (local) =>
+      `この曲線を、同じ節点を通る次数 2、3（論文）、5 の一様Bスプラインで描き、同じ移動をします。${local === 'most' ? '最も局所的な次数、つまり |ΔP| の 1 % を超えて動く曲線セグメントが最も少ない' : '最も局所的でない次数、つまり |ΔP| の 1 % を超えて動く曲線セグメントが最も多い'}のはどれでしょうか。`,
+    spacing: (k) =>
+      `節点のパラメータを、論文の等間隔ではなく弦長（|Pᵢ₊₁ − Pᵢ| に比例する間隔）にします。P${subscript(k)} の近くで、隣り合う ΔQ の比は √3 − 2 ≈ −0.268 のまま（どの比も ±0.02 以内）でしょうか、それとも変わるでしょうか。`,
   },
+  choiceLabel: { degree: '次数', spacing: '1 段ごとの比' },
+  choices: {
+    degree: (d) => (d === '3' ? '3 次（論文）' : `${d} 次`),
+    spacing: (c) => (c === 'stays' ? '約 −0.268 のまま' : '段ごとに変わる'),
+  },
+  pickChoice: 'まず答えを一つ選んでください。',
   point: (i) => `Q${subscript(i)}′`,
   focusGuess: '予想の輪へ移動',
   marker: (label, x, y) =>
@@ -248,6 +258,19 @@ const exercise: T['exercise'] = {
     inner: (k, before, after) =>
       `理由。行 P${subscript(k)} は ΔQ${subscript(before)} + 4ΔQ${subscript(k)} + ΔQ${subscript(after)} = 6ΔP です。両隣を ≈ (√3 − 2)ΔQ${subscript(k)} とおくと 2√3 ΔQ${subscript(k)} = 6ΔP となり、m${subscript(k)} ≈ √3 ≈ 1.732 です。`,
   },
+  degreeCount: (d, changed) => `${d} 次：${changed}`,
+  degreeResult: (d, local, counts, segments) =>
+    `${local === 'most' ? '最も局所的' : '最も局所的でない'}のは ${d} 次です。|ΔP| の 1 % を超えて動いた曲線セグメント（全 ${segments}）：${counts}。`,
+  degreeRatio: (d, ratio) => `${d} 次 ${ratio}`,
+  degreeWhy: (ratios) =>
+    `理由：移動した節点から 1 段離れるごとに、変化は次数ごとの比（オイラー・フロベニウス多項式の根）倍になります：${ratios}。次数が高いほど曲線はなめらかで、1 段ごとに残る変化が大きく、局所性は低くなります。開曲線の端の近くでは端の条件が数を変えます。`,
+  ratioItem: (to, from, ratio) => `m${subscript(to)}/m${subscript(from)} = ${ratio}`,
+  spacingResult: (stays, ratios, worst, tolerance) =>
+    `弦長パラメータでは、節点の近くの比は ${ratios} です。√3 − 2 ≈ −0.268 との差は最大 ${worst} で、${stays ? `±${tolerance} 以内：比は保たれます` : `±${tolerance} を超えます：比は変わります`}。`,
+  spacingWhy: (stays) =>
+    stays
+      ? '理由：この節点の弦はすべて同じ長さなので、弦長パラメータは等間隔、つまり論文の一様パラメータと同じになり、1 段ごとの比も √3 − 2 のままです（乗数は節点自身のパラメータでの線形応答。論文の端には弦長版がないので自然端）。'
+      : '理由：弦の長さがまちまちだとパラメータの間隔が違い、連立方程式の各行も節点ごとに違うので、比も変わります。√3 − 2 は等間隔のときの値です（乗数は節点自身のパラメータでの線形応答で、実際の移動ではパラメータも変わります。論文の端には弦長版がないので自然端）。',
   score: (correct, total) => `得点 ${total}問中 ${correct}問正解`,
   done: (correct, total) =>
     `終了です。${total}問中 ${correct}問正解でした。最初からやり直すか、別のセットを選ぶか、演習をやめて図を自由に動かしてください。`,
@@ -307,6 +330,9 @@ const exercise: T['exercise'] = {
     badLimit: (where, got) =>
       `${where}：limit は最大の Dᵢ に対する0と1の間の割合（例 0.04）にしてください（${got} とあります）。`,
     limitNotSegment: (where) => `${where}：limit を取るのは区間の問題だけです。`,
+    localNotDegree: (where) => `${where}：local を取るのは次数の問題だけです。`,
+    badLocal: (where, got) =>
+      `${where}：local は "most"（最も局所的）か "least"（最も局所的でない）にしてください（${got} とあります）。`,
     badWords: (where, max) => `${where}：words は${max}文字までの文字列にしてください。`,
     unsolvable: (where, why) => `${where}：この図は解けません（${why}）。`,
     noAnswer: {
@@ -317,6 +343,16 @@ const exercise: T['exercise'] = {
       segment: (where, limit) =>
         `${where}：節点 k の後に、最大の Dᵢ の ${limit} % を下回る区間がありません。別の k か大きい limit を選んでください。`,
       distance: (where) => `${where}：この移動には答えがありません。`,
+      degreeTie: (where, local, counts) =>
+        `${where}：${local === 'most' ? '最も局所的' : '最も局所的でない'}次数が二つ並び（1 % を超えて動いた曲線セグメント：${counts.map(([d, c]) => `${d} 次：${c}`).join('、')}）、答えが一つに決まりません。"local": "${local === 'most' ? 'least' : 'most'}" で逆を問うか、開曲線の端に近い節点を動かしてください。`,
+      degreeFew: (where, degree, fewest) =>
+        `${where}：${degree} 次には節点が ${fewest} 個以上必要です。図の節点を増やしてください。`,
+      spacingSteps: (where) =>
+        `${where}：パラメータの問題は k の両側で 2 段ずつ比を測ります。開曲線の端まで両側に節点が 2 個ずつある k を選んでください（閉曲線は節点 6 個以上）。隣り合う節点が同じ位置にあってもいけません。`,
+      spacingEnd: (where, off) =>
+        `${where}：k が端に近すぎて、一様パラメータでもそこでの比が −0.268 から最大 ${off} ずれます。パラメータの問題になるよう、端から離れた k を選んでください。`,
+      spacingClose: (where, worst) =>
+        `${where}：弦長パラメータでの比と −0.268 の差は最大 ${worst} で、許容差 0.02 に近すぎて判定できません。弦がはっきり等しいか、はっきり不ぞろいな節点を選んでください。`,
     },
     repeats: (where, earlier) =>
       `${where}は第${earlier}問と同じ移動を問うので、第${earlier}問の答え合わせで答えが見えてしまいます。`,

@@ -1,4 +1,5 @@
 import type { TeachMessages } from '../../i18n/index.ts';
+import { EXERCISE_CHOICES, type LocalAsk } from '../../model/exerciseChoice.ts';
 import type { ExerciseGrade, ExerciseResponse } from '../../model/exerciseGrade.ts';
 import type { ExerciseKind } from '../../model/exercises.ts';
 import type { End } from '../../spline/index.ts';
@@ -16,6 +17,8 @@ export interface ExercisePanelHandlers {
   next(): void;
   /** The sign buttons: the student's choice, kept until the reveal. */
   sign(sign: 1 | -1): void;
+  /** A choice question's radio buttons: the choice picked (EXERCISE_CHOICES), kept until the reveal. */
+  choose(choice: string): void;
   /** Focus the guess marker on the figure. */
   focusGuess(): void;
 }
@@ -38,6 +41,8 @@ export interface QuestionView {
   segments: [number, number];
   /** The share of D_max a segment question asks below (0.04: "4 %"). */
   limit: number;
+  /** A degree question asks for the most local degree or the least. */
+  local: LocalAsk;
   /** The teacher's own words for this question, if any. */
   words?: string | undefined;
 }
@@ -55,6 +60,7 @@ export class ExercisePanel {
   private readonly alert: HTMLElement;
   private input: HTMLInputElement | null = null;
   private signButtons: HTMLButtonElement[] = [];
+  private radios: HTMLInputElement[] = [];
   private guessButton: HTMLButtonElement | null = null;
   private revealButton: HTMLButtonElement | null = null;
   private nextButton: HTMLButtonElement | null = null;
@@ -100,6 +106,7 @@ export class ExercisePanel {
     this.alert.textContent = '';
     this.input = null;
     this.signButtons = [];
+    this.radios = [];
     this.guessButton = null;
     this.revealButton = this.nextButton = null;
   }
@@ -158,7 +165,11 @@ export class ExercisePanel {
                 q.curve === 'closed' && q.k === q.n ? 0 : q.k + 1,
                 fixed(100 * q.limit, 0),
               )
-            : S.ask.distance(q.k);
+            : q.kind === 'distance'
+              ? S.ask.distance(q.k)
+              : q.kind === 'degree'
+                ? S.ask.degree(q.local)
+                : S.ask.spacing(q.k);
     const answer = el(this.doc, 'div', 'ks-exercise-answer');
     if (q.kind === 'where') {
       this.guessButton = this.button(S.focusGuess, 'exercise-focus-guess', () =>
@@ -184,6 +195,8 @@ export class ExercisePanel {
         group.append(b);
       }
       answer.append(group);
+    } else if (q.kind === 'degree' || q.kind === 'spacing') {
+      answer.append(this.choiceGroup(q.kind, ask.id));
     } else {
       const input = el(this.doc, 'input', 'ks-exercise-input');
       input.id = this.id('input');
@@ -227,6 +240,42 @@ export class ExercisePanel {
     else this.setScore(score);
   }
 
+  /**
+   * A choice question's radio group (a fieldset: its legend names it, arrow keys move between the
+   * choices, Enter reveals). Every choice is drawn alike and none is checked: nothing in the
+   * document says which is the answer, which the part computes and keeps to itself.
+   */
+  private choiceGroup(kind: 'degree' | 'spacing', askId: string): HTMLElement {
+    const S = this.strings;
+    const group = el(this.doc, 'fieldset', 'ks-exercise-choices');
+    group.setAttribute('data-testid', 'exercise-answer');
+    group.setAttribute('aria-describedby', askId);
+    group.append(el(this.doc, 'legend', 'ks-exercise-label', S.choiceLabel[kind]));
+    for (const choice of EXERCISE_CHOICES[kind]) {
+      const label = el(this.doc, 'label', 'ks-exercise-choice');
+      const input = el(this.doc, 'input', '');
+      input.type = 'radio';
+      input.name = this.id(`choice-${kind}`);
+      input.value = choice;
+      input.setAttribute('data-testid', `exercise-choice-${choice}`);
+      input.addEventListener('change', () => {
+        if (!input.checked) return;
+        this.alert.textContent = '';
+        this.handlers.choose(choice);
+      });
+      input.addEventListener('keydown', (e) => {
+        if (e.key === 'Enter') {
+          e.preventDefault();
+          this.handlers.reveal();
+        }
+      });
+      label.append(input, el(this.doc, 'span', '', S.choices[kind](choice)));
+      this.radios.push(input);
+      group.append(label);
+    }
+    return group;
+  }
+
   /** No question open in the room: `text` says what the room waits for. */
   showWaiting(text: string): void {
     this.reset();
@@ -256,6 +305,7 @@ export class ExercisePanel {
     this.result.replaceChildren(...lines);
     if (this.input) this.input.readOnly = true;
     for (const b of this.signButtons) b.disabled = true;
+    for (const r of this.radios) r.disabled = true;
     if (this.revealButton) this.revealButton.disabled = true;
   }
 
@@ -266,7 +316,8 @@ export class ExercisePanel {
 
   /** Shows an answer given before (a question revealed before a re-mount) in its field or button. */
   showAnswer(r: ExerciseResponse): void {
-    if (r.kind === 'sign')
+    if ('choice' in r) for (const input of this.radios) input.checked = input.value === r.choice;
+    else if (r.kind === 'sign')
       for (const [j, b] of this.signButtons.entries())
         b.setAttribute('aria-pressed', String((j === 0 ? 1 : -1) === r.sign));
     else if (this.input && this.input.value.trim() === '')
@@ -308,6 +359,7 @@ export class ExercisePanel {
     this.result.replaceChildren(verdict, detail, why);
     if (this.input) this.input.readOnly = true;
     for (const b of this.signButtons) b.disabled = true;
+    for (const r of this.radios) r.disabled = true;
     if (this.revealButton) this.revealButton.disabled = true;
     if (!next) return;
     this.nextButton = this.button(last ? S.finish : S.next, 'exercise-next', () =>
@@ -349,7 +401,9 @@ export class ExercisePanel {
    * brings the figure and the question into view together.
    */
   focusAnswer(): void {
-    (this.input ?? this.signButtons[0] ?? this.guessButton)?.focus({ preventScroll: true });
+    (this.input ?? this.signButtons[0] ?? this.radios[0] ?? this.guessButton)?.focus({
+      preventScroll: true,
+    });
   }
 
   /** The question's part of the section (what moves, what is asked, the answer, the buttons). */

@@ -62,15 +62,17 @@ interface Open {
   model: Model;
   answer: ExerciseAnswer;
   sign: 1 | -1 | null;
+  /** A choice question's choice picked so far (EXERCISE_CHOICES), kept until the reveal. */
+  choice: string | null;
   revealed: boolean;
 }
 
 /** A question's state and answer, or null when it does not fit (a bad setup, no such point). */
-function prepare(question: ExerciseQuestion): Omit<Open, 'sign' | 'revealed'> | null {
+function prepare(question: ExerciseQuestion): Omit<Open, 'sign' | 'choice' | 'revealed'> | null {
   const state = questionState(question);
   if (!state || unsolvable(state) !== null) return null;
   const model = buildModel(state);
-  const answer = exerciseAnswer(question.kind, model, question.limit);
+  const answer = exerciseAnswer(question.kind, model, question.limit, question.local);
   return answer && { question, state, model, answer };
 }
 
@@ -79,7 +81,8 @@ function truthResponse(a: ExerciseAnswer): ExerciseResponse {
   if (a.kind === 'where') return { kind: 'where', x: a.after[0], y: a.after[1] };
   if (a.kind === 'sign') return { kind: 'sign', sign: a.sign };
   if (a.kind === 'segment') return { kind: 'segment', segment: a.segment };
-  return { kind: 'distance', value: a.ratio };
+  if (a.kind === 'distance') return { kind: 'distance', value: a.ratio };
+  return { kind: a.kind, choice: a.choice };
 }
 
 /** The student's answer and the model's, as `knotshift-exercise` carries them. */
@@ -91,6 +94,10 @@ function values(
   if (a.kind === 'sign' && r.kind === 'sign') return { answer: r.sign, truth: a.sign };
   if (a.kind === 'segment' && r.kind === 'segment') return { answer: r.segment, truth: a.segment };
   if (a.kind === 'distance' && r.kind === 'distance') return { answer: r.value, truth: a.ratio };
+  // A degree as the number it is (2, 3, 5); the spacing's "stays" or "varies" as text.
+  if (a.kind === 'degree' && r.kind === 'degree')
+    return { answer: Number(r.choice), truth: Number(a.choice) };
+  if (a.kind === 'spacing' && r.kind === 'spacing') return { answer: r.choice, truth: a.choice };
   return { answer: null, truth: null };
 }
 
@@ -176,6 +183,9 @@ export const createExercisePart = (
     sign: (s) => {
       if (open) open.sign = s;
     },
+    choose: (c) => {
+      if (open) open.choice = c;
+    },
     focusGuess: () => marker?.element.focus(),
   });
   // While a question is open the state is held: every control that would change the hidden move
@@ -231,7 +241,7 @@ export const createExercisePart = (
 
   /** A question as the panel shows it: question `i` (from 0) of `total` in the set `setName`. */
   function questionView(
-    ready: Omit<Open, 'sign' | 'revealed'>,
+    ready: Omit<Open, 'sign' | 'choice' | 'revealed'>,
     setName: string,
     i: number,
     total: number,
@@ -252,6 +262,7 @@ export const createExercisePart = (
       i: a.kind === 'where' || a.kind === 'sign' ? a.i : m.k!,
       segments: [first, first + segmentCount(m.n, m.curve) - 1] as [number, number],
       limit: a.kind === 'segment' ? a.limit : SEGMENT_LIMIT,
+      local: a.kind === 'degree' ? a.local : ('most' as const),
       words: ready.question.words,
     };
   }
@@ -268,7 +279,7 @@ export const createExercisePart = (
       }
       if (p.index !== i) p.result = null;
       p.index = i;
-      open = { ...ready, sign: null, revealed: false };
+      open = { ...ready, sign: null, choice: null, revealed: false };
       if (load || !sameState(host.controller.state, ready.state)) show(ready);
       run(true);
       hide(true);
@@ -335,6 +346,10 @@ export const createExercisePart = (
     if (a.kind === 'sign') {
       if (o.sign === null) panel.say(strings.pickSign);
       return o.sign === null ? null : { kind: 'sign', sign: o.sign };
+    }
+    if (a.kind === 'degree' || a.kind === 'spacing') {
+      if (o.choice === null) panel.say(strings.pickChoice);
+      return o.choice === null ? null : { kind: a.kind, choice: o.choice };
     }
     // A Japanese IME types full-width digits and points (１．２７): NFKC makes them ASCII.
     const text = (panel.inputText() ?? '').normalize('NFKC').trim();
@@ -422,7 +437,12 @@ export const createExercisePart = (
       idleRemote(strings.noQuestion(roomSetName(q.set), q.index + 1));
       return;
     }
-    open = { ...ready, sign: sent?.kind === 'sign' ? sent.sign : null, revealed: false };
+    open = {
+      ...ready,
+      sign: sent?.kind === 'sign' ? sent.sign : null,
+      choice: sent && 'choice' in sent ? sent.choice : null,
+      revealed: false,
+    };
     if (!sameState(host.controller.state, ready.state)) show(ready);
     run(true);
     hide(true);

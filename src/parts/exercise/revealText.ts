@@ -45,6 +45,30 @@ export function revealLines(
       ),
     ];
   }
+  if (a.kind === 'degree')
+    return [
+      verdict,
+      S.degreeResult(
+        a.choice,
+        a.local,
+        a.degrees.map((d) => S.degreeCount(d.degree, d.changed)).join(S.separator),
+        a.segments,
+      ),
+      S.degreeWhy(
+        a.degrees.map((d) => S.degreeRatio(d.degree, fixed(d.ratio, 3))).join(S.separator),
+      ),
+    ];
+  if (a.kind === 'spacing')
+    return [
+      verdict,
+      S.spacingResult(
+        a.choice === 'stays',
+        a.ratios.map((r) => S.ratioItem(r.to, r.from, fixed(r.ratio, 3))).join(S.separator),
+        fixed(a.worst, 3),
+        fixed(a.tolerance, 2),
+      ),
+      S.spacingWhy(a.choice === 'stays'),
+    ];
   const w = a.why;
   const D = S.distanceWhy;
   return [

@@ -15,8 +15,8 @@ export interface Bar {
 }
 
 /**
- * The class's answers as bars: the two signs, the segments answered (and the true one), or a
- * histogram of the numbers in BINS equal bins over their range (and the truth's). A point
+ * The class's answers as bars: the two signs, the segments answered (and the true one), a choice
+ * question's choices (every one, in the server's order), or a histogram of the numbers in BINS equal bins over their range (and the truth's). A point
  * question has none: its guesses are a cloud on the figure.
  */
 export function classBars(
@@ -43,6 +43,16 @@ export function classBars(
         count: frame.segments[i] ?? 0,
         truth: i === t,
       }));
+  }
+  if (frame.kind === 'degree' || frame.kind === 'spacing') {
+    const kind = frame.kind;
+    const t = truth && 'choice' in truth ? truth.choice : null;
+    return Object.entries(frame.choices).map(([key, count]) => ({
+      key,
+      label: kind === 'degree' ? C.degree(key) : C.spacing(key),
+      count,
+      truth: key === t,
+    }));
   }
   if (frame.kind === 'distance') {
     const t = truth?.kind === 'distance' ? truth.value : null;

@@ -297,6 +297,7 @@ describe('a teacher’s set (exercise-set)', () => {
     expect([...(w.get('exercise-set') as HTMLSelectElement).options].map((o) => o.value)).toEqual([
       'basics',
       'closed',
+      'beyond',
     ]);
     w.destroy();
   });

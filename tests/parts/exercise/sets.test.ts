@@ -31,7 +31,17 @@ interface Shown {
 interface Revealed {
   points: [number, number][];
   numbers: Shown[];
+  /** A choice question's kind (and a degree question's most / least) with the choice revealed. */
+  choices: string[];
 }
+
+/** A choice question's key in `choices`: its kind, a degree question's ask, and the choice. */
+const choiceKey = (a: ExerciseAnswer) =>
+  a.kind === 'degree'
+    ? `degree/${a.local}/${a.choice}`
+    : a.kind === 'spacing'
+      ? `spacing/${a.choice}`
+      : '';
 
 /** Every number in a text (U+2212 read as a minus), with its printed decimals. */
 function numbersIn(text: string): Shown[] {
@@ -46,7 +56,8 @@ function rightResponse(a: ExerciseAnswer): ExerciseResponse {
   if (a.kind === 'where') return { kind: 'where', x: a.after[0], y: a.after[1] };
   if (a.kind === 'sign') return { kind: 'sign', sign: a.sign };
   if (a.kind === 'segment') return { kind: 'segment', segment: a.segment };
-  return { kind: 'distance', value: a.ratio };
+  if (a.kind === 'distance') return { kind: 'distance', value: a.ratio };
+  return { kind: a.kind, choice: a.choice };
 }
 
 /** What question `answer` of `model` shows once revealed, in both languages. */
@@ -66,7 +77,7 @@ function revealed(model: Model, answer: ExerciseAnswer): Revealed {
   const points: [number, number][] = [];
   for (const c of [model.controlBefore, model.controlAfter])
     for (let j = 0; j < c.length; j += 2) points.push([c[j]!, c[j + 1]!]);
-  return { points, numbers };
+  return { points, numbers, choices: choiceKey(answer) ? [choiceKey(answer)] : [] };
 }
 
 /** `value` printed with `decimals` decimals is the number shown. */
@@ -87,6 +98,11 @@ function answeredBy(answer: ExerciseAnswer, shown: Revealed): string | null {
     const s = shown.numbers.find((s) => s.decimals > 0 && printedAs(100 * answer.D, s));
     return s ? `its D = ${100 * answer.D} % was shown as ${s.value}` : null;
   }
+  // A choice question: an earlier one of its kind (and ask) revealed the same choice.
+  if (answer.kind === 'degree' || answer.kind === 'spacing')
+    return shown.choices.includes(choiceKey(answer))
+      ? `an earlier ${answer.kind} question's reveal was ${answer.choice} too`
+      : null;
   const s = shown.numbers.find(
     (s) => gradeExercise(answer, { kind: 'distance', value: Math.abs(s.value) }).correct,
   );
@@ -96,15 +112,16 @@ function answeredBy(answer: ExerciseAnswer, shown: Revealed): string | null {
 /** For each question of a set after the first, what answers it from the earlier reveals. */
 function leaks(set: ExerciseSet): string[] {
   const out: string[] = [];
-  const shown: Revealed = { points: [], numbers: [] };
+  const shown: Revealed = { points: [], numbers: [], choices: [] };
   set.questions.forEach((q, j) => {
     const model = buildModel(questionState(q)!);
-    const answer = exerciseAnswer(q.kind, model, q.limit)!;
+    const answer = exerciseAnswer(q.kind, model, q.limit, q.local)!;
     const why = answeredBy(answer, shown);
     if (why) out.push(`${set.id} #${j + 1} (${q.kind}): ${why}`);
     const r = revealed(model, answer);
     shown.points.push(...r.points);
     shown.numbers.push(...r.numbers);
+    shown.choices.push(...r.choices);
   });
   return out;
 }

@@ -16,6 +16,7 @@ const frame = (p: Partial<ClassFrame>): ClassFrame => ({
   signs: [0, 0],
   segments: {},
   values: [],
+  choices: {},
   correct: null,
   nicks: [],
   ...p,
