@@ -117,6 +117,38 @@ describe('readClientMessage', () => {
     expect(error({ type: 'next' })).toMatch(/next\.secret: not a string/);
   });
 
+  it('reads a choice answer (degree, spacing) only with one of its kind’s choices', () => {
+    for (const choice of ['2', '3', '5'])
+      expect(ok({ type: 'answer', question: 0, answer: { kind: 'degree', choice } })).toEqual({
+        type: 'answer',
+        question: 0,
+        answer: { kind: 'degree', choice },
+        scale: 0,
+      });
+    for (const choice of ['stays', 'varies'])
+      expect(
+        ok({ type: 'answer', question: 3, answer: { kind: 'spacing', choice } }),
+      ).toMatchObject({
+        answer: { kind: 'spacing', choice },
+      });
+    // Another kind's choice, a number for a degree, none, an unknown one, a field too many.
+    const answer = (a: unknown) => error({ type: 'answer', question: 0, answer: a });
+    expect(answer({ kind: 'degree', choice: 'stays' })).toBe('answer.choice: not 2, 3, 5');
+    expect(answer({ kind: 'spacing', choice: '3' })).toBe('answer.choice: not stays, varies');
+    expect(answer({ kind: 'degree', choice: 5 })).toBe('answer.choice: not a string');
+    expect(answer({ kind: 'degree' })).toBe('answer.choice: not a string');
+    expect(answer({ kind: 'degree', choice: '4' })).toBe('answer.choice: not 2, 3, 5');
+    expect(answer({ kind: 'spacing', choice: 'stays', why: 'x' })).toBe(
+      'answer: unknown field "why"',
+    );
+    expect(answer({ kind: 'degree', choice: 'x'.repeat(100) })).toBe(
+      'answer.choice: longer than 16 characters',
+    );
+    expect(answer({ kind: 'choice', choice: '2' })).toBe(
+      'answer.kind: not where, sign, segment, distance, degree or spacing',
+    );
+  });
+
   it('refuses a frame over MAX_MESSAGE bytes, counting UTF-8 bytes', () => {
     const nick = 'あ'.repeat(Math.ceil(MAX_MESSAGE / 3));
     expect(error({ type: 'nick', nick })).toMatch(/longer than 4096 bytes/);
@@ -152,11 +184,21 @@ describe('formatResultsCsv', () => {
         correct: false,
         at: 1000,
       },
+      {
+        set: 'beyond',
+        question: 2,
+        kind: 'spacing',
+        student: 's1',
+        answer: { kind: 'spacing', choice: 'varies' },
+        correct: true,
+        at: 2000,
+      },
     ]);
     expect(csv.split('\r\n')).toEqual([
       'set,question,kind,student,answer,correct,time',
       'basics,1,where,s1,1.5 2,1,1970-01-01T00:00:00.000Z',
       '"a,""b""",2,sign,s2,-,0,1970-01-01T00:00:01.000Z',
+      'beyond,2,spacing,s1,varies,1,1970-01-01T00:00:02.000Z',
       '',
     ]);
   });

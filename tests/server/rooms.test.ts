@@ -240,3 +240,112 @@ describe('a room', () => {
     expect(await store.room(room)).toBeNull();
   });
 });
+
+describe('a room asking the set beyond (choice questions)', () => {
+  it('validates each choice answer on the server, counts them per choice for the teacher, grades at the reveal', async () => {
+    const { c, room, teacher, join, act } = await classroom();
+    const students = await Promise.all([1, 2, 3, 4].map(join));
+    await act(teacher, { type: 'set', set: 'beyond', secret: SECRET });
+    await act(teacher, { type: 'next', secret: SECRET });
+    const open = students[0]!.last('room') as RoomFrame;
+    expect(open).toMatchObject({ phase: 'question', index: 0, total: 4, truth: null });
+    expect(open.question).toMatchObject({ kind: 'degree', local: 'least' });
+    // Nothing of the answer in the student's frame before the reveal.
+    expect(JSON.stringify(open)).not.toMatch(/choice|changed/);
+    // Before anyone answers, every choice is there with 0.
+    expect((teacher.last('class') as ClassFrame).choices).toEqual({ '2': 0, '3': 0, '5': 0 });
+    const [a, b, d, e] = students as [
+      typeof teacher,
+      typeof teacher,
+      typeof teacher,
+      typeof teacher,
+    ];
+    const degree = (choice: string) =>
+      ({ type: 'answer', question: 0, answer: { kind: 'degree', choice }, scale: 0 }) as const;
+    await act(a, degree('5'));
+    await act(b, degree('2'));
+    await act(d, degree('5'));
+    // A spacing answer to a degree question is the wrong kind; not counted.
+    await act(e, {
+      type: 'answer',
+      question: 0,
+      answer: { kind: 'spacing', choice: 'stays' },
+      scale: 0,
+    });
+    expect(e.last('error').code).toBe('wrong-kind');
+    await tick();
+    const counted = teacher.last('class') as ClassFrame;
+    expect(counted).toMatchObject({ kind: 'degree', answered: 3, correct: null });
+    expect(counted.choices).toEqual({ '2': 1, '3': 0, '5': 2 });
+    await act(teacher, { type: 'reveal', secret: SECRET });
+    expect((a.last('room') as RoomFrame).truth).toEqual({ kind: 'degree', choice: '5' });
+    expect((teacher.last('class') as ClassFrame).correct).toBe(2);
+    // Question 2: the chord ratio of the letter S varies.
+    await act(teacher, { type: 'next', secret: SECRET });
+    await act(a, {
+      type: 'answer',
+      question: 1,
+      answer: { kind: 'spacing', choice: 'stays' },
+      scale: 0,
+    });
+    await act(b, {
+      type: 'answer',
+      question: 1,
+      answer: { kind: 'spacing', choice: 'varies' },
+      scale: 0,
+    });
+    await tick();
+    expect((teacher.last('class') as ClassFrame).choices).toEqual({ stays: 1, varies: 1 });
+    await act(teacher, { type: 'reveal', secret: SECRET });
+    expect((b.last('room') as RoomFrame).truth).toEqual({ kind: 'spacing', choice: 'varies' });
+    expect((teacher.last('class') as ClassFrame).correct).toBe(1);
+    const csv = (await c.exportCsv(room, SECRET))!.trim().split('\r\n');
+    // One row per answer (ordered by time, here all at once): sorted to compare.
+    expect(
+      csv
+        .slice(1)
+        .map((r) => r.split(',').slice(0, 6).join(','))
+        .sort(),
+    ).toEqual([
+      'beyond,1,degree,s1,5,1',
+      'beyond,1,degree,s2,2,0',
+      'beyond,1,degree,s3,5,1',
+      'beyond,2,spacing,s1,stays,0',
+      'beyond,2,spacing,s2,varies,1',
+    ]);
+  });
+
+  it('keeps a choice answer across a restart of the server (the same store)', async () => {
+    const dir = mkdtempSync(path.join(tmpdir(), 'knotshift-beyond-'));
+    try {
+      const file = path.join(dir, 'rooms.db');
+      const first = await classroom(openSqliteStore(file));
+      const a = await first.join(1);
+      await first.act(first.teacher, { type: 'set', set: 'beyond', secret: SECRET });
+      await first.act(first.teacher, { type: 'next', secret: SECRET });
+      await first.act(a, {
+        type: 'answer',
+        question: 0,
+        answer: { kind: 'degree', choice: '3' },
+        scale: 0,
+      });
+      expect(a.last('ack')).toMatchObject({ question: 0, answered: 1 });
+      await first.store.close();
+      const again = new Classroom(openSqliteStore(file), { now: () => 1_000_000 });
+      const t = session();
+      await again.handle(t, { type: 'join', room: first.room, role: 'teacher', secret: SECRET });
+      expect((t.last('class') as ClassFrame).choices).toEqual({ '2': 0, '3': 1, '5': 0 });
+      const s = session();
+      await again.handle(s, {
+        type: 'join',
+        room: first.room,
+        role: 'student',
+        student: id(1),
+        nick: '',
+      });
+      expect((s.last('room') as RoomFrame).yours).toEqual({ kind: 'degree', choice: '3' });
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
+  });
+});

@@ -97,3 +97,20 @@ describe('the join QR code', () => {
     expect(svg.querySelector('path')!.getAttribute('d')!.split('M').length - 1).toBe(dark);
   });
 });
+
+describe('classBars: a choice question', () => {
+  it('draws every choice in the server’s order, the true one marked at the reveal', () => {
+    const f = frame({ kind: 'degree', choices: { '2': 4, '3': 0, '5': 9 } });
+    expect(classBars(f, null, C).map((b) => [b.key, b.label, b.count, b.truth])).toEqual([
+      ['2', 'degree 2', 4, false],
+      ['3', 'degree 3', 0, false],
+      ['5', 'degree 5', 9, false],
+    ]);
+    const s = frame({ kind: 'spacing', choices: { stays: 3, varies: 5 } });
+    const bars = classBars(s, { kind: 'spacing', choice: 'varies' }, C);
+    expect(bars.map((b) => [b.label, b.truth])).toEqual([
+      ['stays −0.268', false],
+      ['varies', true],
+    ]);
+  });
+});
