@@ -68,6 +68,8 @@ export interface SpacingAnswer {
   /** The largest |ratio − (√3 − 2)|. */
   worst: number;
   tolerance: number;
+  /** The chord-spaced cubic's open ends (chordEnd), null for a closed curve. */
+  end: 'natural' | 'not-a-knot' | null;
 }
 
 /** A degree the curve has too few knots for (the fewest it needs). */
@@ -197,7 +199,9 @@ export function spacingVerdict(model: Model, strict = false): SpacingAnswer | Sp
     if (Math.abs(worst - SPACING_TOLERANCE) < SPACING_MARGIN) return { problem: 'close', worst };
   }
   const choice = worst <= SPACING_TOLERANCE ? 'stays' : 'varies';
-  return { kind: 'spacing', choice, k: model.k!, ratios, worst, tolerance: SPACING_TOLERANCE };
+  const end =
+    chordEnd(model) === 'not-a-knot' ? 'not-a-knot' : model.curve === 'open' ? 'natural' : null;
+  return { kind: 'spacing', choice, k: model.k!, ratios, worst, tolerance: SPACING_TOLERANCE, end };
 }
 
 /** The spacing question's answer (spacingVerdict), or null when it does not fit. */

@@ -303,10 +303,14 @@ const SAMPLES: Record<string, unknown[][]> = {
   'teach.exercise.degreeWhy': [['−0.172 at degree 2, −0.268 at degree 3, −0.431 at degree 5']],
   'teach.exercise.ratioItem': [[6, 5, '−0.258']],
   'teach.exercise.spacingResult': [
-    [false, 'm₆/m₅ = −0.258, m₇/m₆ = −0.326', '0.058', '0.02'],
-    [true, 'm₃/m₂ = −0.268, m₄/m₃ = −0.269', '0.001', '0.02'],
+    [5, false, 'm₆/m₅ = −0.258, m₇/m₆ = −0.326', '0.058', '0.02'],
+    [2, true, 'm₃/m₂ = −0.268, m₄/m₃ = −0.269', '0.001', '0.02'],
   ],
-  'teach.exercise.spacingWhy': [[true], [false]],
+  'teach.exercise.spacingWhy': [
+    [true, null],
+    [false, 'natural'],
+    [true, 'not-a-knot'],
+  ],
   'teach.exercise.file.localNotDegree': [['question 1']],
   'teach.exercise.file.badLocal': [['question 1', '"very"']],
   'teach.exercise.file.noAnswer.degreeTie': [

@@ -265,6 +265,8 @@ const exercise = {
       c === 'stays' ? 'It stays about −0.268' : 'It varies from step to step',
   },
   pickChoice: 'Choose one of the answers first.',
+  /** Beside the true choice once revealed. */
+  theAnswer: '✓ the answer',
   /** The point guessed, after the move (maths only: the same in every language). */
   point: (i: number) => `Q${subscript(i)}′`,
   focusGuess: 'Go to the guess marker',
@@ -330,12 +332,15 @@ const exercise = {
   /** One measured ratio in spacingResult's list (maths only: the same in every language). */
   ratioItem: (to: number, from: number, ratio: string) =>
     `m${subscript(to)}/m${subscript(from)} = ${ratio}`,
-  spacingResult: (stays: boolean, ratios: string, worst: string, tolerance: string) =>
-    `With chord spacing the ratios near the knot are ${ratios}: at most ${worst} from √3 − 2 ≈ −0.268, ${stays ? `within ±${tolerance}: it stays` : `beyond ±${tolerance}: it varies`}.`,
-  spacingWhy: (stays: boolean): string =>
-    stays
-      ? 'Why: these knots’ chords are equal, so chord-length parameters are equal steps — the paper’s uniform spacing — and each step is √3 − 2 again. (The multipliers are the linear response at the knots’ own parameters; natural ends, as the paper’s end has no chord-spaced twin.)'
-      : 'Why: with chords of different lengths the parameter steps differ, so each knot’s row of the system differs and so does the ratio; √3 − 2 belongs to equal steps. (The multipliers are the linear response at the knots’ own parameters; a real move also changes the parameters. Natural ends, as the paper’s end has no chord-spaced twin.)',
+  spacingResult: (k: number, stays: boolean, ratios: string, worst: string, tolerance: string) =>
+    `With chord spacing the ratios near P${subscript(k)} are ${ratios}: at most ${worst} from √3 − 2 ≈ −0.268, ${stays ? `within ±${tolerance}: it stays` : `beyond ±${tolerance}: it varies`}.`,
+  /** `end`: the chord-spaced cubic's open ends (natural for the paper's end), null when closed. */
+  spacingWhy: (stays: boolean, end: 'natural' | 'not-a-knot' | null): string =>
+    `${
+      stays
+        ? 'Why: these knots’ chords are equal, so chord-length parameters are equal steps — the paper’s uniform spacing — and each step is √3 − 2 again.'
+        : 'Why: with chords of different lengths the parameter steps differ, so each knot’s row of the system differs and so does the ratio; √3 − 2 belongs to equal steps.'
+    } (The multipliers are the linear response at the knots’ own parameters${stays ? '' : '; a real move also changes the parameters'}${end === 'natural' ? '; natural ends, as the paper’s end has no chord-spaced twin' : end === 'not-a-knot' ? '; not-a-knot ends' : ''}.)`,
   score: (correct: number, total: number) => `Score: ${correct} of ${total}`,
   done: (correct: number, total: number) =>
     `Done: ${correct} of ${total} right. Start again, try the other set, or leave to explore the figure.`,

@@ -213,6 +213,7 @@ const exercise: T['exercise'] = {
     spacing: (c) => (c === 'stays' ? '約 −0.268 のまま' : '段ごとに変わる'),
   },
   pickChoice: 'まず答えを一つ選んでください。',
+  theAnswer: '✓ 答え',
   point: (i) => `Q${subscript(i)}′`,
   focusGuess: '予想の輪へ移動',
   marker: (label, x, y) =>
@@ -260,17 +261,19 @@ const exercise: T['exercise'] = {
   },
   degreeCount: (d, changed) => `${d} 次：${changed}`,
   degreeResult: (d, local, counts, segments) =>
-    `${local === 'most' ? '最も局所的' : '最も局所的でない'}のは ${d} 次です。|ΔP| の 1 % を超えて動いた曲線セグメント（全 ${segments}）：${counts}。`,
+    `${local === 'most' ? '最も局所的な' : '最も局所的でない'}のは ${d} 次です。|ΔP| の 1 % を超えて動いた曲線セグメント（全 ${segments}）：${counts}。`,
   degreeRatio: (d, ratio) => `${d} 次 ${ratio}`,
   degreeWhy: (ratios) =>
     `理由：移動した節点から 1 段離れるごとに、変化は次数ごとの比（オイラー・フロベニウス多項式の根）倍になります：${ratios}。次数が高いほど曲線はなめらかで、1 段ごとに残る変化が大きく、局所性は低くなります。開曲線の端の近くでは端の条件が数を変えます。`,
   ratioItem: (to, from, ratio) => `m${subscript(to)}/m${subscript(from)} = ${ratio}`,
-  spacingResult: (stays, ratios, worst, tolerance) =>
-    `弦長パラメータでは、節点の近くの比は ${ratios} です。√3 − 2 ≈ −0.268 との差は最大 ${worst} で、${stays ? `±${tolerance} 以内：比は保たれます` : `±${tolerance} を超えます：比は変わります`}。`,
-  spacingWhy: (stays) =>
-    stays
-      ? '理由：この節点の弦はすべて同じ長さなので、弦長パラメータは等間隔、つまり論文の一様パラメータと同じになり、1 段ごとの比も √3 − 2 のままです（乗数は節点自身のパラメータでの線形応答。論文の端には弦長版がないので自然端）。'
-      : '理由：弦の長さがまちまちだとパラメータの間隔が違い、連立方程式の各行も節点ごとに違うので、比も変わります。√3 − 2 は等間隔のときの値です（乗数は節点自身のパラメータでの線形応答で、実際の移動ではパラメータも変わります。論文の端には弦長版がないので自然端）。',
+  spacingResult: (k, stays, ratios, worst, tolerance) =>
+    `弦長パラメータでは、P${subscript(k)} の近くの比は ${ratios} です。√3 − 2 ≈ −0.268 との差は最大 ${worst} で、${stays ? `±${tolerance} 以内：比は保たれます` : `±${tolerance} を超えます：比は変わります`}。`,
+  spacingWhy: (stays, end) =>
+    `${
+      stays
+        ? '理由：この節点の弦はすべて同じ長さなので、弦長パラメータは等間隔、つまり論文の一様パラメータと同じになり、1 段ごとの比も √3 − 2 のままです'
+        : '理由：弦の長さがまちまちだとパラメータの間隔が違い、連立方程式の各行も節点ごとに違うので、比も変わります。√3 − 2 は等間隔のときの値です'
+    }（乗数は節点自身のパラメータでの線形応答${stays ? '' : 'で、実際の移動ではパラメータも変わります'}${end === 'natural' ? '。論文の端には弦長版がないので自然端' : end === 'not-a-knot' ? '。not-a-knot 端' : ''}）。`,
   score: (correct, total) => `得点 ${total}問中 ${correct}問正解`,
   done: (correct, total) =>
     `終了です。${total}問中 ${correct}問正解でした。最初からやり直すか、別のセットを選ぶか、演習をやめて図を自由に動かしてください。`,

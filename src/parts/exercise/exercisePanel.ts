@@ -276,6 +276,17 @@ export class ExercisePanel {
     return group;
   }
 
+  /** After the reveal: the true choice's row marked (hook exercise-choice-true), beside the one picked. */
+  markChoice(choice: string): void {
+    for (const input of this.radios) {
+      if (input.value !== choice) continue;
+      const row = input.closest('label')!;
+      row.classList.add('ks-exercise-choice-true');
+      row.setAttribute('data-testid', 'exercise-choice-true');
+      row.append(el(this.doc, 'span', 'ks-exercise-choice-mark', this.strings.theAnswer));
+    }
+  }
+
   /** No question open in the room: `text` says what the room waits for. */
   showWaiting(text: string): void {
     this.reset();
@@ -360,6 +371,7 @@ export class ExercisePanel {
     if (this.input) this.input.readOnly = true;
     for (const b of this.signButtons) b.disabled = true;
     for (const r of this.radios) r.disabled = true;
+    if ('choice' in grade.answer) this.markChoice(grade.answer.choice);
     if (this.revealButton) this.revealButton.disabled = true;
     if (!next) return;
     this.nextButton = this.button(last ? S.finish : S.next, 'exercise-next', () =>

@@ -516,6 +516,7 @@ export const createExercisePart = (
           ? R.distanceTruth(a.k, fixed(a.ratio, 4))
           : lines[1];
     panel.showTruth(remote!.role === 'student' ? R.unanswered : null, truth, lines[2]);
+    if ('choice' in a) panel.markChoice(a.choice);
   }
 
   const remoteView: ExerciseRemoteView = {

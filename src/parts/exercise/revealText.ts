@@ -62,12 +62,13 @@ export function revealLines(
     return [
       verdict,
       S.spacingResult(
+        a.k,
         a.choice === 'stays',
         a.ratios.map((r) => S.ratioItem(r.to, r.from, fixed(r.ratio, 3))).join(S.separator),
         fixed(a.worst, 3),
         fixed(a.tolerance, 2),
       ),
-      S.spacingWhy(a.choice === 'stays'),
+      S.spacingWhy(a.choice === 'stays', a.end),
     ];
   const w = a.why;
   const D = S.distanceWhy;
