@@ -144,3 +144,52 @@ describe('the exercise part in a room', () => {
     }
   });
 });
+
+describe('the exercise part in a room asking the set beyond', () => {
+  const beyond = exerciseSet('beyond')!;
+  const beyondFrame = (
+    index: number,
+    phase: RoomFrame['phase'],
+    yours: ExerciseResponse | null = null,
+  ): RoomFrame => ({
+    ...frame(index, phase, yours),
+    set: 'beyond',
+    total: beyond.questions.length,
+    question: beyond.questions[index]!,
+  });
+  const radio = (root: HTMLElement, choice: string) =>
+    root.querySelector<HTMLInputElement>(`[data-testid="exercise-choice-${choice}"]`)!;
+
+  it('a student picks a choice and sends it; a reload shows it again; the reveal grades it and marks the true one', async () => {
+    const { remote, get, root, sent, app } = await mount('student');
+    remote.update(beyondFrame(0, 'question'));
+    expect(root.querySelectorAll('[data-testid^="exercise-choice-"]')).toHaveLength(3);
+    get('room-send')!.click();
+    expect(get('exercise-alert')?.textContent).toBe(enTeach.exercise.pickChoice);
+    expect(sent).toEqual([]);
+    radio(root, '3').checked = true;
+    radio(root, '3').dispatchEvent(new Event('change'));
+    get('room-send')!.click();
+    expect(sent.map(([i, a]) => [i, a])).toEqual([[0, { kind: 'degree', choice: '3' }]]);
+    // Nothing of the answer in the part before the reveal.
+    expect(root.querySelector('[data-testid="exercise-choice-true"]')).toBeNull();
+    expect(get('exercise')!.textContent).not.toMatch(/Degree 5 is the least local|degree 5: 10/);
+    remote.update(beyondFrame(0, 'revealed', { kind: 'degree', choice: '3' }));
+    expect(get('exercise-verdict')?.dataset.correct).toBe('false');
+    expect(radio(root, '3').checked).toBe(true);
+    expect(get('exercise-choice-true')?.textContent).toBe('Degree 5✓ the answer');
+    app.destroy();
+  });
+
+  it('shows a kept choice after a reload, and the truth with its mark to a student who sent none', async () => {
+    const { remote, root, get, app } = await mount('student');
+    remote.update(beyondFrame(1, 'question', { kind: 'spacing', choice: 'stays' }));
+    expect(radio(root, 'stays').checked).toBe(true);
+    expect(radio(root, 'varies').checked).toBe(false);
+    remote.update(beyondFrame(3, 'revealed'));
+    expect(get('exercise-verdict')).toBeNull();
+    expect(get('exercise-error')?.textContent).toMatch(/within ±0\.02: it stays\.$/);
+    expect(get('exercise-choice-true')?.textContent).toMatch(/^It stays about −0\.268/);
+    app.destroy();
+  });
+});
