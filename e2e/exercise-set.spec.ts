@@ -143,7 +143,7 @@ test('a bad set is one sentence naming the question and the field, and the figur
     ],
     [
       `exercise-set='${attr(JSON.stringify({ ...SET, questions: [{ ...SET.questions[1]!, kind: 'colour' }] }))}'`,
-      'question 1: kind must be one of where, sign, segment, distance (got "colour").',
+      'question 1: kind must be one of where, sign, segment, distance, degree, spacing (got "colour").',
     ],
     [
       `exercise-set='{"version": 1, "title": "x", "questions": [}'`,
