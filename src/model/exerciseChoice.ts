@@ -18,6 +18,7 @@ export const EXERCISE_CHOICES: Readonly<Record<ChoiceKind, readonly string[]>> =
 
 /** A degree question asks for the most local degree (fewest segments changed) or the least. */
 export type LocalAsk = 'most' | 'least';
+/** The asks a set file's `local` may give. */
 export const LOCAL_ASKS: readonly LocalAsk[] = ['most', 'least'];
 
 /** The paper's ratio per step, √3 − 2 ≈ −0.268, that a spacing question compares against. */
