@@ -1,6 +1,5 @@
 import type { PartMessages } from '../../i18n/index.ts';
 import { compareOf } from '../../model/state.ts';
-import { idleWriter } from '../../view/idleWrite.ts';
 import { EndsView } from '../../view/panels/endsView.ts';
 import { Tables } from '../../view/panels/tables.ts';
 import { adoptPartStyles } from '../../view/styles/index.ts';
@@ -25,19 +24,31 @@ export const createTablesPart =
       onCheckPaper: (on) => host.onCheckPaper(on),
     });
     const ends = t1 ? new EndsView(t1.parentElement ?? t1, D.ends) : null;
-    const measured = idleWriter(host.win, () => false);
+    // The measured columns change only in their last digits during a drag (Q′ − Q is linear in
+    // ΔP): refreshed when the page is idle (a task where there is no requestIdleCallback), never
+    // inside a frame (issue 23); a render drops a refresh still waiting.
+    const win = host.win;
+    let waiting = 0;
+    const drop = () => {
+      if (waiting) (win.cancelIdleCallback ?? win.clearTimeout).call(win, waiting);
+      waiting = 0;
+    };
+    const refresh = () => {
+      waiting = 0;
+      tables.updateMeasured(c.model);
+    };
     return {
       render() {
-        measured.cancel();
+        drop();
         tables.setCompare(compareOf(c.state));
         tables.render(c.model);
         ends?.render(c.model);
       },
-      // The measured columns change only in their last digits during a drag (Q′ − Q is linear
-      // in ΔP): refreshed when the page is idle, never inside a frame (issue 23).
-      frame: () => measured.schedule(() => tables.updateMeasured(c.model)),
+      frame() {
+        waiting ||= (win.requestIdleCallback ?? win.setTimeout).call(win, refresh) as number;
+      },
       destroy() {
-        measured.cancel();
+        drop();
         ends?.destroy();
         tables.destroy();
       },
