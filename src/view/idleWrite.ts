@@ -3,6 +3,16 @@ import { later } from './steps.ts';
 /** The longest a write waits for an idle moment (ms) before it is run at the next chance. */
 export const IDLE_TIMEOUT = 1000;
 
+/**
+ * Runs `fn` once the page is idle (`requestIdleCallback`, at most IDLE_TIMEOUT later), else in a
+ * task after the next frame. Returns a cancel.
+ */
+export function whenIdle(win: Window, fn: () => void): () => void {
+  if (typeof win.requestIdleCallback !== 'function') return later(win, fn);
+  const id = win.requestIdleCallback(fn, { timeout: IDLE_TIMEOUT });
+  return () => win.cancelIdleCallback(id);
+}
+
 /** One write that waits for the page to be idle: the newest replaces any still waiting. */
 export interface IdleWriter {
   /** Waits to run `write`; a write still waiting is dropped (only the newest state matters). */
@@ -36,10 +46,7 @@ export function idleWriter(win: Window, busy: () => boolean): IdleWriter {
     write();
   };
   const arm = () => {
-    if (typeof win.requestIdleCallback === 'function') {
-      const id = win.requestIdleCallback(run, { timeout: IDLE_TIMEOUT });
-      disarm = () => win.cancelIdleCallback(id);
-    } else disarm = later(win, run);
+    disarm = whenIdle(win, run);
   };
   const drop = () => {
     disarm?.();

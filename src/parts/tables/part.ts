@@ -1,5 +1,6 @@
 import type { PartMessages } from '../../i18n/index.ts';
 import { compareOf } from '../../model/state.ts';
+import { whenIdle } from '../../view/idleWrite.ts';
 import { EndsView } from '../../view/panels/endsView.ts';
 import { Tables } from '../../view/panels/tables.ts';
 import { adoptPartStyles } from '../../view/styles/index.ts';
@@ -25,17 +26,12 @@ export const createTablesPart =
     });
     const ends = t1 ? new EndsView(t1.parentElement ?? t1, D.ends) : null;
     // The measured columns change only in their last digits during a drag (Q′ − Q is linear in
-    // ΔP): refreshed when the page is idle (a task where there is no requestIdleCallback), never
-    // inside a frame (issue 23); a render drops a refresh still waiting.
-    const win = host.win;
-    let waiting = 0;
+    // ΔP): refreshed when the page is idle, never inside a frame (issue 23); a render drops a
+    // refresh still waiting.
+    let waiting: (() => void) | null = null;
     const drop = () => {
-      if (waiting) (win.cancelIdleCallback ?? win.clearTimeout).call(win, waiting);
-      waiting = 0;
-    };
-    const refresh = () => {
-      waiting = 0;
-      tables.updateMeasured(c.model);
+      waiting?.();
+      waiting = null;
     };
     return {
       render() {
@@ -45,7 +41,10 @@ export const createTablesPart =
         ends?.render(c.model);
       },
       frame() {
-        waiting ||= (win.requestIdleCallback ?? win.setTimeout).call(win, refresh) as number;
+        waiting ??= whenIdle(host.win, () => {
+          waiting = null;
+          tables.updateMeasured(c.model);
+        });
       },
       destroy() {
         drop();
