@@ -43,12 +43,12 @@ const PHASES = ['knotshift:parse', 'knotshift:solve', 'knotshift:draw'];
 const TOLERANCE = 1e-9; // model units, for ctrl-after-i against ctrl-before-i + m_i ΔP
 const DRAG: [number, number] = [18, -24]; // px, 30 px up and right
 
-// Issue 23's targets. The figure draws every knot's marks up to 2,000 knots (DENSE), a window of
-// them above; the tables, plots and teaching parts show windows around k. On 2026-12-23 (built
+// Issue 23's targets. The figure draws every knot's marks up to 100 knots (DENSE; 2,000 until
+// 2026-12-24, when the 1,000-knot figure held 7,050 elements), a window of them above; the tables, plots and teaching parts show windows around k. On 2026-12-23 (built
 // site, Fig. 2 → 100 → 1,000 → 10,000 knots): the figure held 155 → 770 → 7,068 → 235 elements,
 // the page 3,569 → 7,945 → 14,210 → 7,359, of which the influence part's window 247 → 3,856 → … →
 // 3,838. The constants bound those windows with some room (a part may grow a little), so that a
-// part drawing per knot (the figure below DENSE today) fails and a bounded window passes.
+// part drawing per knot (as the figure did below DENSE = 2,000) fails and a bounded window passes.
 /** The figure's DOM (its svg and everything in it), in elements, at any n. */
 const FIGURE_DOM = 1000;
 /** The page's DOM beyond Fig. 2's page measured in the same run, in elements, at any n. */

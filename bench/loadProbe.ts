@@ -39,7 +39,7 @@ export function installProbe(kind: 'knotshift' | 'jsxgraph'): void {
           const el =
             document.querySelector(sel) ??
             document.querySelector('knot-shift-demo')?.shadowRoot?.querySelector(sel);
-          // A path, or (above 2,000 knots) a <g> of pieces.
+          // A path, or (above 100 knots: DENSE) a <g> of pieces.
           return Boolean(el?.getAttribute('d') || el?.querySelector('path')?.getAttribute('d'));
         };
   // rAF runs in the frame that paints: its time is when the curve first reaches the screen.

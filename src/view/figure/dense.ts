@@ -6,8 +6,10 @@ import { moveWindow } from '../../spline/index.ts';
  * their test hooks. Above it the figure is dense: the knots and marks are drawn as a few paths,
  * and handles and hooked marks exist only for the knots that matter at the moment (see
  * `Knots.handled`) and for the control points of moveKnot's window around them (`hookedControls`).
+ * 100 (the figure then holds at most about 750 elements, issue 23's bound of 1,000 at any n);
+ * it was 2,000, and a 1,000-knot figure held 7,050 elements.
  */
-export const DENSE = 2000;
+export const DENSE = 100;
 
 /** Does the model have more knots than DENSE? */
 export function isDense(model: Model): boolean {

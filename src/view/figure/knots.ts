@@ -13,6 +13,9 @@ import { TOUCH_RADIUS } from './touch.ts';
 /** A dense figure's knot dot (as `.ks-knot-dot`, r = 5.5), relative to the M at its left edge. */
 const DOT = 'a5.5,5.5 0 1,0 11,0a5.5,5.5 0 1,0 -11,0';
 
+/** A dense figure's dot at (x, y) px, as path data for a `.ks-knot-dots` path. */
+export const dotAt = (x: number, y: number): string => `M${x - 5.5},${y}${DOT}`;
+
 const fmt = (v: number) => v.toFixed(2);
 
 /**

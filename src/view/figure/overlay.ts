@@ -14,7 +14,7 @@ import {
   type Layers,
   type Marks,
 } from './draw.ts';
-import { type Knots, placeAt } from './knots.ts';
+import { dotAt, type Knots, placeAt } from './knots.ts';
 import { controlPath, wholePath } from './paths.ts';
 import { chunkRest, dragPieces, type Pieces } from './pieces.ts';
 import type { Scene } from './scene.ts';
@@ -261,6 +261,7 @@ export class DragOverlay {
     // The local curve reaches three control points past the window on each side; so do the copies
     // (each knot once, also when the window wraps around a whole closed curve).
     const copied = new Set<number>();
+    let dots = '';
     // The knots that move: the dragged one, or those the dragged control point carries.
     const carried = new Set(
       model.mode === 'control' && model.control ? model.control.moved : [model.k! - model.first],
@@ -272,8 +273,15 @@ export class DragOverlay {
           : i - model.first;
       if (j < 0 || j >= count0 || copied.has(j)) continue;
       copied.add(j);
-      // A dense figure's knot without a handle is a dot of the figure's dots path: copied as a dot.
-      const g = knots.node(j + model.first) ?? this.dot(model, j);
+      const g = knots.node(j + model.first);
+      if (!g) {
+        // A dense figure's knot without a handle is a dot of the figure's dots path, and is
+        // copied as one: a dot of the overlay's (as drawn there, no halo of its own).
+        const x = model.knotsAfter[2 * j]!;
+        const y = model.knotsAfter[2 * j + 1]!;
+        dots += dotAt(scene.sx(x), scene.sy(y));
+        continue;
+      }
       const copy = g.cloneNode(true) as SVGGElement;
       const moved = carried.has(j);
       for (const a of [...copy.attributes])
@@ -287,6 +295,12 @@ export class DragOverlay {
       } else copy.querySelector('.ks-knot-hit')?.remove();
       copies.append(copy);
     }
+    if (dots) {
+      const path = copies.ownerDocument.createElementNS(NS, 'path');
+      path.setAttribute('class', 'ks-knot-dots');
+      path.setAttribute('d', dots);
+      copies.prepend(path);
+    }
     // The window's Q labels follow their + marks (followLabels): in the overlay, so the figure
     // itself is not repainted on a frame.
     for (const t of [...this.parts.qLabels.node()!.children] as SVGTextElement[]) {
@@ -298,20 +312,6 @@ export class DragOverlay {
     for (const svg of this.svgs) svg.attr('visibility', 'visible');
     this.lifted = { from, count, window, pieces, byClass };
     return this.lifted;
-  }
-
-  /** A knot drawn as a dot only (a dense figure's knot without a handle), at knot slot j. */
-  private dot(model: Model, j: number): SVGGElement {
-    const doc = this.parts.root.node()!.ownerDocument;
-    const g = doc.createElementNS(NS, 'g');
-    g.setAttribute('class', 'ks-knot');
-    const dot = doc.createElementNS(NS, 'circle');
-    dot.setAttribute('class', 'ks-knot-dot');
-    dot.setAttribute('r', '5.5');
-    g.append(dot);
-    const { sx, sy } = this.parts.scene;
-    placeAt(g, sx(model.knotsAfter[2 * j]!), sy(model.knotsAfter[2 * j + 1]!));
-    return g;
   }
 
   /** Ends a lift (render draws the whole model again in the figure); nothing when none is lifted. */
