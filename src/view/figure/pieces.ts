@@ -74,8 +74,13 @@ export function dragPieces(
   return { localCurve: c.local, localPolygon: p.local, restCurve: c.rest, restPolygon: p.rest };
 }
 
-/** Segments (or polygon edges) per piece of a dense figure's curves: see `chunks`. */
-export const CHUNK = 2048;
+/**
+ * Segments (or polygon edges) per piece of a dense figure's curves: see `chunks`. A trade of the
+ * figure's DOM (four curves of n / CHUNK pieces) against a drag's first frame (it draws the rest
+ * of the pieces the window reaches, O(CHUNK)). 2,048 until issue 23's bound on the DOM's growth
+ * (+100 elements from 10,000 to 100,000 knots; it was +176).
+ */
+export const CHUNK = 4096;
 
 /**
  * A dense figure's curve (`reach` 3) or polygon (`reach` 1) through control points 0…total−1 in

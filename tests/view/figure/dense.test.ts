@@ -32,8 +32,8 @@ const ids = (box: Element, prefix: string) =>
 const subpaths = (el: Element | null) => (el?.getAttribute('d')?.match(/M/g) ?? []).length;
 
 describe('a dense figure (over DENSE knots)', () => {
-  it('keeps the same number of elements at 3,000 and 30,000 knots', () => {
-    const sizes = [3000, 30_000].map((count) => {
+  it('keeps the same number of elements at 3,000, 30,000 and 100,000 knots', () => {
+    const sizes = [3000, 30_000, 100_000].map((count) => {
       const { box, figure } = mount();
       const model = buildModel(wave(count, 'open', count >> 1));
       figure.render(model, count >> 1, { arrows: true, labels: true });
@@ -43,7 +43,10 @@ describe('a dense figure (over DENSE knots)', () => {
     });
     // Only the curves' pieces of CHUNK segments (four curves and polygons) grow, a few dozen.
     expect(sizes[1]! - sizes[0]!).toBeLessThanOrEqual(4 * Math.ceil(30_000 / CHUNK));
-    expect(sizes[1]).toBeLessThan(300);
+    // From 10,000 to 100,000 knots (issue 23's bench:load steps) at most +100 elements: pieces of
+    // 2,048 segments gave +176.
+    expect(sizes[2]! - sizes[0]!).toBeLessThanOrEqual(100);
+    expect(Math.max(...sizes)).toBeLessThan(300);
   });
 
   it('gives handles to the moved and selected knots and their neighbours, and dots to the rest', () => {

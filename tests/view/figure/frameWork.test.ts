@@ -94,9 +94,10 @@ function drag(
 const STEADY: Counts = { mutations: 80, candidates: 200, points: 300, values: 80 };
 /**
  * The first frame also lifts the window into the overlays (its marks and knots are copied); a
- * dense figure redraws the chunks of CHUNK segments the window reaches. Best: 620, 171, 4,226, 59.
+ * dense figure redraws the chunks of CHUNK segments the window reaches. Best: 620, 171, 8,322, 59
+ * (points 4,226 with CHUNK = 2,048, before the figure's DOM was bounded at 100,000 knots).
  */
-const FIRST: Counts = { mutations: 680, candidates: 200, points: 4600, values: 80 };
+const FIRST: Counts = { mutations: 680, candidates: 200, points: 8700, values: 80 };
 
 const SIZES = [100, 10_000, 100_000];
 
