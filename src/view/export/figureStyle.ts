@@ -82,6 +82,7 @@ export const FIGURE_STYLE: readonly (readonly [
       'stroke-linejoin': 'round',
     },
   ],
+  ['.ks-knot-dots', { fill: '#1d1d1f' }],
   [
     '.ks-q-label',
     {
