@@ -51,8 +51,16 @@ const DRAG: [number, number] = [18, -24]; // px, 30 px up and right
 // part drawing per knot (as the figure did below DENSE = 2,000) fails and a bounded window passes.
 /** The figure's DOM (its svg and everything in it), in elements, at any n. */
 const FIGURE_DOM = 1000;
-/** The page's DOM beyond Fig. 2's page measured in the same run, in elements, at any n. */
-const PAGE_EXTRA = 4500;
+/**
+ * The page's DOM beyond Fig. 2's page measured in the same run, in elements, at any n. 4,500 until
+ * 2026-12-24, which left 644 elements beside the influence window and was used up by the parts
+ * since (100 knots: +4,683). What the page may hold beyond Fig. 2 by design: the influence map's
+ * cells, each with its hook (issue 12: the whole matrix up to 60 knots, 60 × 61 cells and 60 rows,
+ * about 3,800 elements), the figure below DENSE (about 750) and the tables' and plots' windows
+ * (about 450). A part drawing per knot still fails it at 1,000 knots, and the growth bound below
+ * at any step.
+ */
+const PAGE_EXTRA = 5000;
 /** From one knot count to the next bigger one, the most either DOM may grow, in elements. */
 const GROWTH = 100;
 /** Opening Fig. 2 or a 100-knot link: no task longer than this, in ms. */
