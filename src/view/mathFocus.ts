@@ -5,10 +5,16 @@
  * keyboard, so those (and only those) get a tab stop. Call after layout changes.
  */
 export function focusOverflowingMath(root: ParentNode): void {
-  for (const el of root.querySelectorAll<HTMLElement>('.ks-math')) {
-    if (el.scrollWidth > el.clientWidth + 1) el.setAttribute('tabindex', '0');
+  // Every width read first, then only the changed tab stops written: a write between two reads
+  // makes the next read lay the page out again (on Fig. 2's first frame, three or four forced
+  // layouts of the whole page in one animation frame).
+  const all = [...root.querySelectorAll<HTMLElement>('.ks-math')];
+  const wide = all.map((el) => el.scrollWidth > el.clientWidth + 1);
+  all.forEach((el, i) => {
+    if (wide[i] === el.hasAttribute('tabindex')) return;
+    if (wide[i]) el.setAttribute('tabindex', '0');
     else el.removeAttribute('tabindex');
-  }
+  });
 }
 
 /**
