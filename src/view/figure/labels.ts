@@ -61,6 +61,8 @@ export interface PlaceOptions {
    * labels do not jump about after every move (and a drag's frames match its end).
    */
   prefer?: readonly (number | undefined)[];
+  /** Look obstacles up in a grid (ObstacleGrid): default, when there are many; false scans all. */
+  grid?: boolean;
 }
 
 /** The 8 directions, in the order a reader expects a label: above, right, below, left, then diagonals. */
@@ -119,6 +121,57 @@ export function segmentObstacles(
   );
 }
 
+/**
+ * The obstacles in a uniform grid of CELL px squares, so a candidate box meets only the obstacles
+ * of the cells it covers, not all of them (Fig. 2's first placement: 24 candidates × 34 labels ×
+ * 5 rounds against every curve sample was most of its first render). `near` gives their indices
+ * in ascending order, each once: the same obstacles, summed in the same order, as a full scan.
+ */
+export class ObstacleGrid {
+  private readonly cells = new Map<number, number[]>();
+  private readonly stamp: Uint32Array;
+  private query = 0;
+  private readonly found: number[] = [];
+
+  constructor(readonly obstacles: readonly Obstacle[]) {
+    this.stamp = new Uint32Array(obstacles.length);
+    obstacles.forEach((o, i) => {
+      for (let gx = cellOf(o.x0); gx <= cellOf(o.x1); gx++)
+        for (let gy = cellOf(o.y0); gy <= cellOf(o.y1); gy++) {
+          const key = cellKey(gx, gy);
+          const list = this.cells.get(key);
+          if (list) list.push(i);
+          else this.cells.set(key, [i]);
+        }
+    });
+  }
+
+  /** The indices of the obstacles in the cells `b` covers (a superset of those it overlaps), ascending. */
+  near(b: Box): readonly number[] {
+    const found = this.found;
+    found.length = 0;
+    const q = ++this.query;
+    for (let gx = cellOf(b.x0); gx <= cellOf(b.x1); gx++)
+      for (let gy = cellOf(b.y0); gy <= cellOf(b.y1); gy++) {
+        const list = this.cells.get(cellKey(gx, gy));
+        if (!list) continue;
+        for (const i of list)
+          if (this.stamp[i] !== q) {
+            this.stamp[i] = q;
+            found.push(i);
+          }
+      }
+    return found.sort((a, b) => a - b);
+  }
+}
+
+const CELL = 32;
+const cellOf = (v: number) => Math.floor(v / CELL);
+/** A cell's key: cells within ±2²⁰ of the origin (a figure is a few thousand px). */
+const cellKey = (gx: number, gy: number) => (gx + 1048576) * 2097152 + (gy + 1048576);
+/** Below this many obstacles × labels a full scan is as quick as building the grid. */
+const GRID_FROM = 2000;
+
 /** Costs: a hard overlap outweighs any area, so a placement with fewer overlaps always wins. */
 const OVERLAP = 1e6;
 const SOFT = 0.3;
@@ -161,6 +214,11 @@ export function placeLabels(
   const out: (Placement | null)[] = labels.map(() => null);
   const boxes: (Box | null)[] = labels.map(() => null);
 
+  const grid =
+    (options.grid ?? obstacles.length * labels.length >= GRID_FROM)
+      ? new ObstacleGrid(obstacles)
+      : null;
+
   /** The cost of label i at candidate c, and its hard overlaps, against what is placed now. */
   const cost = (i: number, c: number): [number, number] => {
     work.candidates++;
@@ -171,13 +229,14 @@ export function placeLabels(
     let area = 0;
     if (bounds && (b.x0 < bounds.x0 || b.y0 < bounds.y0 || b.x1 > bounds.x1 || b.y1 > bounds.y1))
       hard++;
-    // A figure's obstacles are a few hundred (O(window) on a big curve): no index needed.
-    for (const o of obstacles) {
+    const meet = (o: Obstacle) => {
       const a = overlapArea(b, o);
-      if (a <= 0) continue;
+      if (a <= 0) return;
       if (o.hard) hard++;
       area += o.hard ? a : SOFT * a;
-    }
+    };
+    if (grid) for (const j of grid.near(b)) meet(obstacles[j]!);
+    else for (const o of obstacles) meet(o);
     boxes.forEach((other, j) => {
       if (j === i || !other || !out[j]?.shown) return;
       const a = overlapArea(b, other);

@@ -9,6 +9,7 @@ import {
   countOverlaps,
   type LabelRequest,
   type Obstacle,
+  ObstacleGrid,
   overlapArea,
   placeLabels,
   pointObstacle,
@@ -103,5 +104,60 @@ describe('placeLabels', () => {
     expect(p!.shown).toBe(true);
     expect(p!.candidate).not.toBe(0);
     expect(overlapArea(boxAt(label, p!.cx, p!.cy), pointObstacle(ax, ay, 6))).toBe(0);
+  });
+});
+
+describe('ObstacleGrid', () => {
+  const box = fc
+    .record({
+      x: fc.double({ min: -100, max: 900, noNaN: true }),
+      y: fc.double({ min: -100, max: 600, noNaN: true }),
+      w: fc.double({ min: 0, max: 120, noNaN: true }),
+      h: fc.double({ min: 0, max: 80, noNaN: true }),
+    })
+    .map(({ x, y, w, h }) => ({ x0: x, y0: y, x1: x + w, y1: y + h }));
+  const obstacle = fc.tuple(box, fc.boolean()).map(([b, hard]) => ({ ...b, hard }));
+
+  it('finds every obstacle a box overlaps, each once, in ascending order', () => {
+    fc.assert(
+      fc.property(
+        fc.array(obstacle, { maxLength: 200 }),
+        fc.array(box, { maxLength: 20 }),
+        (obs, queries) => {
+          const grid = new ObstacleGrid(obs);
+          for (const q of queries) {
+            const near = [...grid.near(q)];
+            expect(near).toEqual([...new Set(near)].sort((a, b) => a - b));
+            obs.forEach((o, i) => {
+              if (overlapArea(q, o) > 0) expect(near).toContain(i);
+            });
+          }
+        },
+      ),
+      { numRuns: 300 },
+    );
+  });
+
+  it('places labels exactly as a scan of every obstacle does', () => {
+    const label = fc.record({
+      x: fc.double({ min: 0, max: 700, noNaN: true }),
+      y: fc.double({ min: 0, max: 400, noNaN: true }),
+      w: fc.double({ min: 8, max: 60, noNaN: true }),
+      h: fc.double({ min: 8, max: 20, noNaN: true }),
+      priority: fc.integer({ min: 0, max: 5 }),
+    });
+    fc.assert(
+      fc.property(
+        fc.array(label, { maxLength: 30 }),
+        fc.array(obstacle, { maxLength: 150 }),
+        (ls, obs) => {
+          const bounds = { x0: 0, y0: 0, x1: 720, y1: 480 };
+          expect(placeLabels(ls, obs, { bounds, grid: true })).toEqual(
+            placeLabels(ls, obs, { bounds, grid: false }),
+          );
+        },
+      ),
+      { numRuns: 200 },
+    );
   });
 });
