@@ -40,6 +40,14 @@ function dense(count: number, f: (t: number) => [number, number]): Float64Array 
   return a;
 }
 
+/** The stress presets' knots, made when first asked for: not on every page load. */
+const made = new Map<string, Float64Array>();
+const once = (id: string, make: () => Float64Array): Float64Array => {
+  let a = made.get(id);
+  if (!a) made.set(id, (a = make()));
+  return a;
+};
+
 /** Knots from a list of points. */
 const points = (p: [number, number][]) => Float64Array.from(p.flat());
 
@@ -132,7 +140,11 @@ export const presets: readonly Preset[] = [
     id: 'wave-1000',
     label: en.presets['wave-1000'],
     curve: 'open',
-    knots: dense(1000, (t) => [100 * t, 50 + 18 * Math.sin(40 * t) * Math.cos(3 * t)]),
+    get knots() {
+      return once('wave-1000', () =>
+        dense(1000, (t) => [100 * t, 50 + 18 * Math.sin(40 * t) * Math.cos(3 * t)]),
+      );
+    },
     k: 500,
     d: [0, 6],
     stress: true,
@@ -141,11 +153,15 @@ export const presets: readonly Preset[] = [
     id: 'loop-10000',
     label: en.presets['loop-10000'],
     curve: 'closed',
-    knots: dense(10000, (t) => {
-      const a = 2 * Math.PI * t;
-      const r = 38 + 4 * Math.sin(7 * a);
-      return [50 + r * Math.cos(a), 50 + r * Math.sin(a)];
-    }),
+    get knots() {
+      return once('loop-10000', () =>
+        dense(10000, (t) => {
+          const a = 2 * Math.PI * t;
+          const r = 38 + 4 * Math.sin(7 * a);
+          return [50 + r * Math.cos(a), 50 + r * Math.sin(a)];
+        }),
+      );
+    },
     k: 2500,
     d: [4, 4],
     stress: true,
