@@ -347,8 +347,8 @@ const cases: Case[] = [
   [
     'json',
     'another version',
-    () => entry.json(json({ version: 3 })),
-    /^The file is version 3; this page reads versions 1 to 2\.$/,
+    () => entry.json(json({ version: 4 })),
+    /^The file is version 4; this page reads versions 1 to 3\.$/,
   ],
   [
     'json',
@@ -372,7 +372,7 @@ const cases: Case[] = [
     'json',
     'more than 64 keys (one key again and again; JSON.parse keeps the last)',
     () => entry.json(`${json({}).slice(0, -1)}${',"k":null'.repeat(100)}}`),
-    /^The file has more than 64 keys; a state file has only format, version, curve, knots, k, d, mode, end, compare\.$/,
+    /^The file has more than 64 keys; a state file has only format, version, curve, knots, k, d, mode, end, compare, degree, spacing\.$/,
   ],
   [
     'json',

@@ -89,7 +89,7 @@ const pairs = (a: Float64Array) => toPlain({ curve: 'open', knots: a, k: null, d
 
 /**
  * `<knot-shift-demo>`: the teaching widget as a custom element with an open shadow root, for
- * course pages. Attributes `curve`, `knots`, `k`, `d`, `preset`, `mode`, `end`, `compare` (as in the URL hash), `panels`
+ * course pages. Attributes `curve`, `knots`, `k`, `d`, `preset`, `mode`, `end`, `compare`, `degree`, `spacing` (as in the URL hash), `panels`
  * (comma list), `toolbar` (none | minimal | full), `readonly`, `lang`, `present` (presentation mode). Invalid attributes show a message inside and keep the last
  * good state. Each attribute is also a property that reflects it (`el.panels`, `el.readonly`). Each element has its own state, undo history, keyboard focus and language (`lang`,
  * else the nearest ancestor's or the document's, else the browser's). Errors thrown by its

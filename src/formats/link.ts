@@ -4,7 +4,7 @@ import { unsolvable } from '../model/model.ts';
 import { presetState, presets } from '../model/presets.ts';
 import { type AppState, choices } from '../model/state.ts';
 import { type Curve, firstIndex, knotRange, minKnots, nFromKnotCount } from '../spline/index.ts';
-import { CHOICE_KEYS, endTooFew, readChoices } from './choices.ts';
+import { CHOICE_KEYS, degreeProblem, endTooFew, readChoices } from './choices.ts';
 
 /** The result of parsing a link: a state, or one clear sentence on what is wrong. */
 export type Parsed =
@@ -115,7 +115,8 @@ function numAt(text: string, a: number, b: number): number | null {
 /**
  * Parses the page's link syntax (URL hash without '#', or a query string):
  * `curve=open|closed&knots=x,y;x,y;…&k=K&d=dx,dy`, or `preset=NAME` (optionally with k and d),
- * and optionally `mode=knot|control`, `end=paper|natural|not-a-knot`, `compare=none|catmull-rom`.
+ * and optionally `mode=knot|control`, `end=paper|natural|not-a-knot`, `compare=none|catmull-rom`,
+ * `degree=2|3|4|5` and `spacing=uniform|chord|centripetal` (issue 27; absent: 3 and uniform).
  * Knots are in paper order (open P_1…P_{n−1}, closed P_0…P_n), model units. Errors are in the
  * language of `strings` (English by default).
  */
@@ -143,7 +144,7 @@ export function parseLink(text: string, strings: LinkStrings = en.link): Parsed 
 
 /**
  * Reads a link's keys, already decoded (`curve`, `knots`, `k`, `d`, `preset`, `mode`, `end`,
- * `compare`; any other is refused): what parseLink does after splitting and decoding. The element reads its attributes
+ * `compare`, `degree`, `spacing`; any other is refused): what parseLink does after splitting and decoding. The element reads its attributes
  * with it directly: %-encoding them for parseLink would make a 3.7 M-character knots attribute
  * 4.1 M characters long (every ',' and ';' three), over MAX_TEXT.
  */
@@ -185,6 +186,8 @@ export function parseLinkParams(
   Object.assign(state, chosen);
   const few = endTooFew(state.curve, state.end, state.knots.length / 2, S.choice);
   if (few) return { ok: false, error: few };
+  const beyond = degreeProblem(state, S.choice);
+  if (beyond) return { ok: false, error: beyond };
   const kText = params.get('k');
   const dText = params.get('d');
   if (kText !== undefined) {

@@ -1,6 +1,13 @@
 import { en, type Messages } from '../i18n/index.ts';
 import { MAX_KNOTS } from '../model/limits.ts';
-import { type AppState, type Compare, choices, type Mode } from '../model/state.ts';
+import {
+  type AppState,
+  type Compare,
+  choices,
+  type Degree,
+  type Mode,
+  type Spacing,
+} from '../model/state.ts';
 import {
   type Curve,
   type End,
@@ -9,7 +16,7 @@ import {
   minKnots,
   nFromKnotCount,
 } from '../spline/index.ts';
-import { endTooFew, readChoices } from './choices.ts';
+import { degreeProblem, endTooFew, readChoices } from './choices.ts';
 
 /** The state as plain data for a host page: JSON-friendly, knots as [x, y] pairs in paper order. */
 export interface PlainState {
@@ -23,9 +30,13 @@ export interface PlainState {
   end?: End;
   /** The comparison curve; absent: 'none'. */
   compare?: Compare;
+  /** The degree; absent: 3. */
+  degree?: Degree;
+  /** The parameter spacing; absent: 'uniform'. */
+  spacing?: Spacing;
 }
 
-const KEYS = new Set(['curve', 'knots', 'k', 'd', 'mode', 'end', 'compare']);
+const KEYS = new Set(['curve', 'knots', 'k', 'd', 'mode', 'end', 'compare', 'degree', 'spacing']);
 
 /** The state as plain data (a copy). */
 export function toPlain(s: AppState): PlainState {
@@ -38,7 +49,7 @@ const finite = (v: unknown): v is number => typeof v === 'number' && Number.isFi
 
 /**
  * Validates a state given as data (the element's `state` setter, postMessage, a JSON file):
- * `{curve, knots, k?, d?, mode?, end?, compare?}` with knots as [x, y] pairs or a flat
+ * `{curve, knots, k?, d?, mode?, end?, compare?, degree?, spacing?}` with knots as [x, y] pairs or a flat
  * [x0, y0, …] array. Returns the
  * state, or one sentence (in the language of `strings`) saying what is wrong; never throws and
  * never touches the input.
@@ -77,6 +88,8 @@ export function fromPlain(
   if (typeof chosen === 'string') return chosen;
   const few = endTooFew(curve, chosen.end, count, S.choice);
   if (few) return few;
+  const beyond = degreeProblem({ curve, knots, ...chosen }, S.choice);
+  if (beyond) return beyond;
   const n = nFromKnotCount(count, curve);
   const [lo, hi] = knotRange(n, curve);
   const k = v.k ?? null;

@@ -1,13 +1,13 @@
 import { enParts, type PartMessages } from '../i18n/parts/en.ts';
 import { MAX_KNOTS } from '../model/limits.ts';
-import { type AppState, choices, endOf } from '../model/state.ts';
+import { type AppState, choices, degreeOf, endOf, spacingOf } from '../model/state.ts';
 import { firstIndex, knotRange, minKnots, nFromKnotCount } from '../spline/index.ts';
-import { CHOICE_KEYS, endTooFew, readChoices } from './choices.ts';
+import { CHOICE_KEYS, DEGREE_KEYS, degreeProblem, endTooFew, readChoices } from './choices.ts';
 
 /** The `format` of a saved state file. */
 export const STATE_FORMAT = 'knotshift-state';
-/** The file version this page writes (2: mode, end and compare); it reads 1 and 2. */
-export const STATE_VERSION = 2;
+/** The file version this page writes (2: mode, end and compare; 3: degree and spacing); it reads 1–3. */
+export const STATE_VERSION = 3;
 /** The longest state file read, in characters: 10 MB (100,000 full-precision knots take 5). */
 export const MAX_STATE_TEXT = 10 * 1024 * 1024;
 
@@ -44,11 +44,13 @@ export function stateToJson(state: AppState): string {
       ? '"k": null,\n  "d": null'
       : `"k": ${state.k},\n  "d": [${num(state.d[0])}, ${num(state.d[1])}]`;
   const head = `"format": "${STATE_FORMAT}",\n  "version": ${STATE_VERSION},\n  "curve": "${state.curve}"`;
-  // The three choices, each always written: a file says what it shows without defaults to know.
+  // The choices, each always written: a file says what it shows without defaults to know.
   // The end in force: a closed curve has none (the paper's is written), whatever an open curve
   // of the same knots would have.
   const c = { mode: 'knot', compare: 'none', ...choices(state), end: endOf(state) };
-  const chosen = `"mode": "${c.mode}",\n  "end": "${c.end}",\n  "compare": "${c.compare}"`;
+  const chosen =
+    `"mode": "${c.mode}",\n  "end": "${c.end}",\n  "compare": "${c.compare}",\n  ` +
+    `"degree": ${degreeOf(state)},\n  "spacing": "${spacingOf(state)}"`;
   return `{\n  ${head},\n  ${chosen},\n  "knots": [\n${knots}\n  ],\n  ${move}\n}\n`;
 }
 
@@ -103,7 +105,7 @@ export function parseStateJson(text: string, strings: S = enParts.stateFile): Pa
 
 /** The deepest nesting read; a state file has 3 (object, knots, pair). */
 const MAX_DEPTH = 32;
-/** The most keys read, counted over every object in the file; a state file has at most 9. */
+/** The most keys read, counted over every object in the file; a state file has at most 11. */
 export const MAX_KEYS = 64;
 
 /** A top-level key read by prescan, its escapes (if any) decoded: refused unless a state file's. */
@@ -222,12 +224,15 @@ function read(text: string, S: S): { state: AppState; note: string | null } {
   // Its keys are a state file's: prescan read them all.
   const o = data as Record<string, unknown>;
   if (o.format !== STATE_FORMAT) throw new Reject(S.notState(STATE_FORMAT));
-  if (o.version !== 1 && o.version !== STATE_VERSION)
+  if (o.version !== 1 && o.version !== 2 && o.version !== STATE_VERSION)
     throw new Reject(S.version(show(o.version), STATE_VERSION));
-  // Version 1 had no choices: such a file loads with the defaults.
-  if (o.version === 1)
-    for (const key of CHOICE_KEYS)
-      if (key in o) throw new Reject(S.unknownKey(show(key), KEYS.slice(0, 6).join(', ')));
+  // Version 1 had no choices, version 2 no degree and spacing: such a file loads with the
+  // defaults, and a key its version did not have is refused as unknown to it.
+  const unknown: readonly string[] =
+    o.version === 1 ? CHOICE_KEYS : o.version === 2 ? DEGREE_KEYS : [];
+  const versionKeys = KEYS.filter((key) => !unknown.includes(key));
+  for (const key of unknown)
+    if (key in o) throw new Reject(S.unknownKey(show(key), versionKeys.join(', ')));
   const curve = o.curve;
   if (curve !== 'open' && curve !== 'closed') throw new Reject(S.badCurve(show(curve)));
   if (!Array.isArray(o.knots)) throw new Reject(S.knotsArray);
@@ -254,6 +259,8 @@ function read(text: string, S: S): { state: AppState; note: string | null } {
   Object.assign(state, choices({ ...state, ...chosen }));
   const few = endTooFew(curve, state.end, count, S.choice);
   if (few) throw new Reject(few);
+  const beyond = degreeProblem(state, S.choice);
+  if (beyond) throw new Reject(beyond);
   if (o.k !== undefined && o.k !== null) {
     const [lo, hi] = knotRange(nFromKnotCount(count, curve), curve);
     if (typeof o.k !== 'number' || !Number.isInteger(o.k) || o.k < lo || o.k > hi)

@@ -1,4 +1,5 @@
 import type { Curve, End } from '../spline/index.ts';
+import type { Spacing } from '../spline/spacing.ts';
 
 /**
  * Every sentence, label and message the widget, the page and the element show, in English: one
@@ -34,12 +35,25 @@ const ordinal = (i: number): string => ['first', 'second', 'third'][i - 1] ?? `$
 export const subscript = (i: number): string =>
   String(i).replace(/\d/g, (c) => SUBSCRIPTS[Number(c)]!);
 
-/** The link's, the file's and the element's sentences on mode, end and compare. */
+/** The parameter spacings' names (issue 27). */
+const SPACING_NAMES: Record<Spacing, string> = {
+  uniform: 'uniform',
+  chord: 'chord-length',
+  centripetal: 'centripetal',
+};
+
+/** The link's, the file's and the element's sentences on mode, end, compare, degree and spacing. */
 export const choice = {
   bad: (key: string, got: string, known: string) =>
     `${key} must be one of ${known} (got "${got}").`,
   tooFewForEnd: (end: string, min: number, count: number) =>
     `The ${end} end condition needs at least ${min} knots (this curve has ${count}).`,
+  tooFewForDegree: (degree: number, min: number, count: number) =>
+    `Degree ${degree} needs at least ${min} knots (this curve has ${count}).`,
+  controlCubicOnly:
+    'Dragging control points (mode=control) is for the uniform cubic: choose degree 3 and uniform spacing, or drag knots.',
+  equalNeighbours: (spacing: string, a: number, b: number) =>
+    `${spacing} spacing needs distinct neighbouring knots (P${a} and P${b} are the same point).`,
 };
 
 export const en = {
@@ -92,6 +106,14 @@ export const en = {
     compare: 'Catmull–Rom',
     compareHelp:
       'Also draw the Catmull–Rom spline through the same knots, before and after the move.',
+    degree: 'Degree',
+    degreeHelp:
+      "The B-spline's degree: the paper's is 3 (cubic). Other degrees interpolate at the same knots (scipy's not-a-knot ends on an open curve).",
+    degrees: (d: number) => (d === 3 ? '3 (paper)' : String(d)),
+    spacing: 'Spacing',
+    spacingHelp:
+      "The knots' parameters: uniform (the paper's), chord length or centripetal (recomputed when a knot moves, as a CAD tool does).",
+    spacings: SPACING_NAMES,
     knots: 'Knots',
     add: 'Add knot',
     addStart: 'Add at start',
@@ -208,6 +230,15 @@ export const en = {
     endNeeds: (end: End, min: number) =>
       `The ${END_NAMES[end]} end condition needs at least ${min} knots; add a knot first.`,
     endSet: (end: End) => `End condition: ${END_NAMES[end]}.`,
+    controlCubicOnly:
+      'Dragging control points is for the uniform cubic: switch Drag to knots first, or choose degree 3 and uniform spacing.',
+    degreeNeeds: (degree: number, min: number) =>
+      `Degree ${degree} needs at least ${min} knots; add a knot first.`,
+    degreeSet: (degree: number) =>
+      degree === 3 ? 'Degree 3, the paper’s cubic.' : `Degree ${degree}.`,
+    spacingNeeds: (spacing: Spacing, a: number, b: number) =>
+      `${SPACING_NAMES[spacing]} spacing needs distinct neighbouring knots: P${a} and P${b} are the same point.`,
+    spacingSet: (spacing: Spacing) => `Spacing: ${SPACING_NAMES[spacing]}.`,
     countRange: (min: number, max: number) =>
       `The number of knots must be a whole number from ${min} to ${max}.`,
     atMost: (max: number) => `At most ${max} knots.`,

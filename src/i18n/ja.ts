@@ -36,12 +36,21 @@ export function spaced(word: string): string {
   return `${/^[A-Za-z]/.test(word) ? ' ' : ''}${word}${/[A-Za-z]$/.test(word) ? ' ' : ''}`;
 }
 
-/** mode・end・compare の誤りの文（リンク、ファイル、要素で共通）。 */
+/** mode・end・compare・degree・spacing の誤りの文（リンク、ファイル、要素で共通）。 */
+/** The parameter spacings' names (issue 27). */
+const SPACING_JA = { uniform: '一様', chord: '弦長', centripetal: '求心' } as const;
+
 export const choice: Messages['link']['choice'] = {
   bad: (key, got, known) =>
     `${key} には ${known} のいずれかを指定してください（指定値は「${got}」）。`,
   tooFewForEnd: (end, min, count) =>
     `端点条件 ${end} には少なくとも ${min} 個の節点が必要です（この曲線は ${count} 個）。`,
+  tooFewForDegree: (degree, min, count) =>
+    `次数 ${degree} には少なくとも ${min} 個の節点が必要です（この曲線は ${count} 個）。`,
+  controlCubicOnly:
+    '制御点のドラッグ（mode=control）は一様 3 次だけです。次数 3・一様パラメータにするか、節点をドラッグしてください。',
+  equalNeighbours: (spacing, a, b) =>
+    `${spacing} のパラメータ間隔には隣り合う節点が異なる点である必要があります（P${a} と P${b} が同じ点です）。`,
 };
 
 // No-break spaces keep "k = 6" on one line: Japanese text may otherwise break anywhere.
@@ -195,6 +204,14 @@ export const ja: Messages = {
     ends: END_LABELS,
     compare: 'Catmull–Rom',
     compareHelp: '同じ節点を通る Catmull–Rom 曲線も、移動の前後で描きます。',
+    degree: '次数',
+    degreeHelp:
+      '次数：論文は 3（一様3次Bスプライン）。他の次数も同じ節点を補間します（開曲線の端は scipy の not-a-knot）。',
+    degrees: (d) => (d === 3 ? '3（論文）' : `${d} 次`),
+    spacing: 'パラメータ',
+    spacingHelp:
+      '節点のパラメータ：一様（論文）、弦長、求心。弦長と求心は節点を動かすと計算し直します（CAD と同じ）。',
+    spacings: SPACING_JA,
     knots: '節点数',
     add: '節点を追加',
     addStart: '先頭に追加',
@@ -297,6 +314,14 @@ export const ja: Messages = {
     endNeeds: (end, min) =>
       `${spaced(END_NAMES[end]).trimStart()}の端点条件には少なくとも ${min} 個の節点が必要です。先に節点を追加してください。`,
     endSet: (end) => `端点条件：${END_NAMES[end]}。`,
+    controlCubicOnly:
+      '制御点のドラッグは一様 3 次だけです。先にドラッグを節点にするか、次数 3・一様パラメータにしてください。',
+    degreeNeeds: (degree, min) =>
+      `次数 ${degree} には少なくとも ${min} 個の節点が必要です。先に節点を追加してください。`,
+    degreeSet: (degree) => (degree === 3 ? '次数 3（論文の 3 次）。' : `次数 ${degree}。`),
+    spacingNeeds: (spacing, a, b) =>
+      `${SPACING_JA[spacing]}のパラメータには隣り合う節点が異なる点である必要があります（P${a} と P${b} が同じ点です）。`,
+    spacingSet: (spacing) => `パラメータ：${SPACING_JA[spacing]}。`,
     countRange: (min, max) => `節点数は ${min} から ${max} までの整数で指定してください。`,
     atMost: (max) => `節点は ${max} 個までです。`,
     added: (k) => `節点 ${k} を追加しました。`,

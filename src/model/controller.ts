@@ -8,14 +8,22 @@ import { buildModel, hasMove, type Model, resolveAfter, setMovedKnot, shiftKnot 
 import { presetState } from './presets.ts';
 import {
   type AppState,
+  type Choices,
   type Compare,
   choices,
   cloneState,
+  type Degree,
+  degreeOf,
+  equalNeighbours,
   fewestKnots,
+  fewestKnotsAt,
+  isPaperCubic,
   knotSlot,
   knotsAfter,
   type Mode,
+  type Spacing,
   sameState,
+  spacingOf,
 } from './state.ts';
 
 /** What changed, so the view can redraw only that: everything, or a drag step's control points. */
@@ -59,8 +67,8 @@ export class Controller {
   private gesture: Gesture | null = null;
   private readonly listeners = new Set<(c: Change) => void>();
   private readonly noticeListeners = new Set<(n: Notice) => void>();
-  /** The state's mode, end condition and comparison (left out at their defaults); edits keep them. */
-  private chosen: Pick<AppState, 'mode' | 'end' | 'compare'>;
+  /** The state's mode, end condition, comparison, degree and spacing (left out at their defaults); edits keep them. */
+  private chosen: Choices;
   /** While set, why the person's edits are refused (an exercise's question is open); else null. */
   private heldFor: string | null = null;
 
@@ -100,7 +108,8 @@ export class Controller {
 
   /** The fewest knots the current curve takes (its kind and its end condition). */
   get fewest(): number {
-    return fewestKnots(this.state.curve, this.chosen.end);
+    const { curve } = this.state;
+    return fewestKnotsAt(curve, this.chosen.end, degreeOf(this.chosen), spacingOf(this.chosen));
   }
 
   /**
@@ -299,16 +308,20 @@ export class Controller {
 
   /**
    * Loads a preset by id; an unknown id is reported and changes nothing. The toolbar's end
-   * condition and comparison stay as chosen (a preset is a figure and a knot move, so the drag
-   * mode goes back to knots).
+   * condition, comparison, degree and spacing stay as chosen (a preset is a figure and a knot
+   * move, so the drag mode goes back to knots); a degree the preset has too few knots for goes
+   * back to 3.
    */
   loadPreset(id: string): boolean {
     if (this.refused()) return false;
     const s = presetState(id);
     if (!s) return this.notify('error', this.strings.unknownPreset(id));
-    const { end, compare } = this.chosen;
-    const kept = choices({ ...s, end, compare });
+    const { end, compare, degree, spacing } = this.chosen;
+    const kept = choices({ ...s, end, compare, degree, spacing });
     if (s.curve === 'open' && s.knots.length / 2 < fewestKnots('open', end)) delete kept.end;
+    const count = s.knots.length / 2;
+    if (count < fewestKnotsAt(s.curve, kept.end, degreeOf(kept), spacingOf(kept)))
+      delete kept.degree;
     return this.setState({ ...s, ...kept });
   }
 
@@ -328,6 +341,9 @@ export class Controller {
     const knots = this.committedKnots();
     if (knots.length / 2 < fewestKnots(curve, undefined))
       return this.notify('error', this.strings.closedNeeds(fewestKnots(curve, undefined)));
+    const atDegree = fewestKnotsAt(curve, undefined, degreeOf(this.chosen), spacingOf(this.chosen));
+    if (knots.length / 2 < atDegree)
+      return this.notify('error', this.strings.degreeNeeds(degreeOf(this.chosen), atDegree));
     // An open curve too short for the end condition kept from before gets the paper's ends
     // (a closed curve's Ends menu is hidden, so that condition could not be changed there).
     let chosen = this.chosen;
@@ -350,6 +366,8 @@ export class Controller {
   setMode(mode: Mode): boolean {
     if (this.refused()) return false;
     if (mode === this.model.mode) return false;
+    if (mode === 'control' && !isPaperCubic(this.chosen))
+      return this.notify('error', this.strings.controlCubicOnly);
     this.endShift();
     this.say(this.keptNote(), this.strings.modeSwitched(mode));
     const { curve } = this.state;
@@ -463,7 +481,7 @@ export class Controller {
   }
 
   /** The current state with one choice changed (a default one left out, as everywhere). */
-  private withChoice(patch: Pick<AppState, 'mode' | 'end' | 'compare'>): AppState {
+  private withChoice(patch: Choices): AppState {
     const { curve, knots, k, d } = this.state;
     return { curve, knots: knots.slice(), k, d, ...choices({ ...this.state, ...patch }) };
   }
@@ -474,6 +492,52 @@ export class Controller {
     this.endShift();
     this.say();
     this.replace(this.withChoice({ compare }));
+    return true;
+  }
+
+  /**
+   * Sets the B-spline's degree (issue 27), keeping the knots and the move: the same move at
+   * another degree. Refused (with a sentence) when the curve has too few knots for it.
+   */
+  setDegree(degree: Degree): boolean {
+    if (this.refused()) return false;
+    if (degreeOf(this.chosen) === degree) return false;
+    if (degree !== 3 && this.model.mode === 'control')
+      return this.notify('error', this.strings.controlCubicOnly);
+    const { curve, knots } = this.state;
+    const fewest = fewestKnotsAt(curve, this.chosen.end, degree, spacingOf(this.chosen));
+    if (knots.length / 2 < fewest)
+      return this.notify('error', this.strings.degreeNeeds(degree, fewest));
+    this.endShift();
+    this.say(this.strings.degreeSet(degree));
+    this.replace(this.withChoice({ degree }));
+    return true;
+  }
+
+  /**
+   * Sets the knots' parameter spacing (issue 27), keeping the knots and the move. Refused (with
+   * a sentence) when two neighbouring knots are one point, which chord lengths cannot measure.
+   */
+  setSpacing(spacing: Spacing): boolean {
+    if (this.refused()) return false;
+    if (spacingOf(this.chosen) === spacing) return false;
+    if (spacing !== 'uniform' && this.model.mode === 'control')
+      return this.notify('error', this.strings.controlCubicOnly);
+    const { curve, knots } = this.state;
+    const same = spacing === 'uniform' ? null : equalNeighbours(knots, curve);
+    if (same) {
+      const first = curve === 'open' ? 1 : 0;
+      return this.notify(
+        'error',
+        this.strings.spacingNeeds(spacing, same[0] + first, same[1] + first),
+      );
+    }
+    const fewest = fewestKnotsAt(curve, this.chosen.end, degreeOf(this.chosen), spacing);
+    if (knots.length / 2 < fewest)
+      return this.notify('error', this.strings.degreeNeeds(degreeOf(this.chosen), fewest));
+    this.endShift();
+    this.say(this.strings.spacingSet(spacing));
+    this.replace(this.withChoice({ spacing }));
     return true;
   }
 }

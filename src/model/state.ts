@@ -1,4 +1,8 @@
+// Types only: the element does not load the degree library until a degree is chosen (the lists
+// below are the library's DEGREES and SPACINGS, tested equal in tests/model/state.test.ts).
+import type { Degree } from '../spline/degree.ts';
 import { type Curve, type End, minKnots, nFromKnotCount } from '../spline/index.ts';
+import type { Spacing } from '../spline/spacing.ts';
 import { knotWeights, unitControlMove } from './controlMove.ts';
 
 /** What a drag moves: a knot point (the paper's case) or a control point (the local case). */
@@ -6,6 +10,13 @@ export type Mode = 'knot' | 'control';
 
 /** A comparison curve through the same knots: none, or the uniform Catmull–Rom spline. */
 export type Compare = 'none' | 'catmull-rom';
+
+export type { Degree, Spacing };
+
+/** The degrees a state may have (issue 27), lowest first: the library's DEGREES. */
+export const DEGREES: readonly Degree[] = [2, 3, 4, 5];
+/** The spacings a state may have, the paper's first: the library's SPACINGS. */
+export const SPACINGS: readonly Spacing[] = ['uniform', 'chord', 'centripetal'];
 
 export const MODES: readonly Mode[] = ['knot', 'control'];
 export const COMPARES: readonly Compare[] = ['none', 'catmull-rom'];
@@ -33,7 +44,14 @@ export interface AppState {
   end?: End;
   /** The comparison curve; absent: 'none'. */
   compare?: Compare;
+  /** The B-spline's degree (issue 27); absent: 3, the paper's. */
+  degree?: Degree;
+  /** The knots' parameter spacing (issue 27); absent: 'uniform', the paper's. */
+  spacing?: Spacing;
 }
+
+/** The choices a state leaves out at their defaults. */
+export type Choices = Pick<AppState, 'mode' | 'end' | 'compare' | 'degree' | 'spacing'>;
 
 /** The state's mode, default 'knot'. */
 export const modeOf = (s: Pick<AppState, 'mode'>): Mode => s.mode ?? 'knot';
@@ -43,12 +61,22 @@ export const endOf = (s: Pick<AppState, 'end' | 'curve'>): End =>
 /** The state's comparison curve, default 'none'. */
 export const compareOf = (s: Pick<AppState, 'compare'>): Compare => s.compare ?? 'none';
 
-/** The three choices, written only where they differ from the defaults. */
-export function choices(s: AppState): Pick<AppState, 'mode' | 'end' | 'compare'> {
-  const out: Pick<AppState, 'mode' | 'end' | 'compare'> = {};
+/** The state's degree, default 3 (the paper's cubic). */
+export const degreeOf = (s: Pick<AppState, 'degree'>): Degree => s.degree ?? 3;
+/** The state's parameter spacing, default 'uniform' (the paper's). */
+export const spacingOf = (s: Pick<AppState, 'spacing'>): Spacing => s.spacing ?? 'uniform';
+/** True when the state is the paper's own case: degree 3, uniform spacing. */
+export const isPaperCubic = (s: Pick<AppState, 'degree' | 'spacing'>): boolean =>
+  degreeOf(s) === 3 && spacingOf(s) === 'uniform';
+
+/** The choices, written only where they differ from the defaults. */
+export function choices(s: AppState): Choices {
+  const out: Choices = {};
   if (modeOf(s) !== 'knot') out.mode = modeOf(s);
   if (s.end !== undefined && s.end !== 'paper') out.end = s.end;
   if (compareOf(s) !== 'none') out.compare = compareOf(s);
+  if (degreeOf(s) !== 3) out.degree = degreeOf(s);
+  if (spacingOf(s) !== 'uniform') out.spacing = spacingOf(s);
   return out;
 }
 
@@ -61,6 +89,7 @@ export function cloneState(s: AppState): AppState {
 export function sameState(a: AppState, b: AppState): boolean {
   if (a.curve !== b.curve || a.k !== b.k || a.d[0] !== b.d[0] || a.d[1] !== b.d[1]) return false;
   if (modeOf(a) !== modeOf(b) || compareOf(a) !== compareOf(b)) return false;
+  if (degreeOf(a) !== degreeOf(b) || spacingOf(a) !== spacingOf(b)) return false;
   if ((a.end ?? 'paper') !== (b.end ?? 'paper')) return false;
   if (a.knots.length !== b.knots.length) return false;
   for (let i = 0; i < a.knots.length; i++) if (a.knots[i] !== b.knots[i]) return false;
@@ -98,4 +127,35 @@ export function knotsAfter(s: AppState, out?: Float64Array): Float64Array {
 /** The fewest knots a curve takes with its end condition (a closed curve has none). */
 export function fewestKnots(curve: Curve, end: End | undefined): number {
   return curve === 'open' ? minKnots(curve, end ?? 'paper') : minKnots(curve);
+}
+
+/**
+ * The fewest knots a curve takes at a degree other than the paper's (interpolate.ts's
+ * minKnotsDegree, without its module: the element does not load it until a degree is chosen).
+ * An open curve beyond the uniform cubic has scipy's not-a-knot ends (natural ones when the
+ * state asks for them and the degree is odd); at degree 3 uniform this is fewestKnots.
+ */
+export function fewestKnotsAt(
+  curve: Curve,
+  end: End | undefined,
+  degree: Degree,
+  spacing: Spacing,
+): number {
+  if (degree === 3 && spacing === 'uniform') return fewestKnots(curve, end);
+  if (curve === 'closed') return 3;
+  return end === 'natural' && degree % 2 === 1 ? 2 : degree + 1;
+}
+
+/**
+ * The first pair of equal neighbouring knots (array slots j, j + 1, cyclic when closed), which
+ * chord and centripetal spacing cannot measure, or null. Uniform spacing needs no such check.
+ */
+export function equalNeighbours(knots: Float64Array, curve: Curve): [number, number] | null {
+  const count = knots.length / 2;
+  const last = curve === 'closed' ? count : count - 1;
+  for (let j = 0; j < last; j++) {
+    const b = (j + 1) % count;
+    if (knots[2 * j] === knots[2 * b] && knots[2 * j + 1] === knots[2 * b + 1]) return [j, b];
+  }
+  return null;
 }

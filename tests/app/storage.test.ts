@@ -73,7 +73,7 @@ describe('the page’s saved state', () => {
     for (const bad of [
       'not json',
       '{"__proto__":{"k":1},"format":"knotshift-state"}',
-      stateToJson(presetState('fig2')!).replace('"version": 2', '"version": 99'),
+      stateToJson(presetState('fig2')!).replace('"version": 3', '"version": 99'),
       stateToJson(huge),
     ]) {
       const { win, data } = fakeWindow();

@@ -89,11 +89,11 @@ describe('mode, end and compare in every format', () => {
     expect(r.ok && r.state.end).toBe('not-a-knot');
   });
 
-  it('a state file is version 2 and writes all three; it reads them back', () => {
+  it('a state file is version 3 and writes all five; it reads them back', () => {
     const text = stateToJson(chosen);
-    expect(STATE_VERSION).toBe(2);
+    expect(STATE_VERSION).toBe(3);
     expect(text).toMatch(
-      /"version": 2,\n {2}"curve": "open",\n {2}"mode": "control",\n {2}"end": "natural",\n {2}"compare": "catmull-rom"/,
+      /"version": 3,\n {2}"curve": "open",\n {2}"mode": "control",\n {2}"end": "natural",\n {2}"compare": "catmull-rom",\n {2}"degree": 3,\n {2}"spacing": "uniform"/,
     );
     const r = parseStateJson(text);
     expect(r.ok && sameState(r.state, chosen)).toBe(true);
@@ -104,8 +104,11 @@ describe('mode, end and compare in every format', () => {
 
   it('a version 1 file still loads, with the defaults; one naming a choice is refused', () => {
     const v1 = stateToJson(fig2)
-      .replace('"version": 2', '"version": 1')
-      .replace(/ {2}"mode": "knot",\n {2}"end": "paper",\n {2}"compare": "none",\n/, '');
+      .replace('"version": 3', '"version": 1')
+      .replace(
+        / {2}"mode": "knot",\n {2}"end": "paper",\n {2}"compare": "none",\n {2}"degree": 3,\n {2}"spacing": "uniform",\n/,
+        '',
+      );
     expect(v1).not.toMatch(/mode|compare/);
     const r = parseStateJson(v1);
     expect(r.ok && r.state).toEqual(fig2);

@@ -158,7 +158,7 @@ function manyKeys(count: number): string {
 describe('a file of many keys is refused before it is parsed (issue 25, item 21)', () => {
   const text = manyKeys(800_000);
   const unknown =
-    'Unknown key "q000000" in the file (known: format, version, curve, knots, k, d, mode, end, compare).';
+    'Unknown key "q000000" in the file (known: format, version, curve, knots, k, d, mode, end, compare, degree, spacing).';
 
   it('800,000 distinct keys (9.6 MB): the first unknown one is said, and JSON.parse never sees the text', () => {
     expect(text.length).toBeGreaterThan(9_000_000);

@@ -28,10 +28,10 @@ describe('stateToJson / parseStateJson', () => {
       const s = presetState(p.id)!;
       const text = stateToJson(s);
       const data = JSON.parse(text);
-      expect(data).toMatchObject({ format: 'knotshift-state', version: 2, curve: s.curve, k: s.k });
+      expect(data).toMatchObject({ format: 'knotshift-state', version: 3, curve: s.curve, k: s.k });
       expect(data.knots[0]).toEqual([s.knots[0], s.knots[1]]);
       // One knot per line.
-      expect(text.split('\n')[8]).toMatch(/^ {4}\[-?[\d.e+-]+, -?[\d.e+-]+\],$/);
+      expect(text.split('\n')[10]).toMatch(/^ {4}\[-?[\d.e+-]+, -?[\d.e+-]+\],$/);
       expectSame(read(text), s);
     }
   });
@@ -73,12 +73,12 @@ describe('stateToJson / parseStateJson', () => {
       /not a knotshift state file \(format must be "knotshift-state"\)/,
     ],
     ['no format', '{"version": 1, "curve": "open", "knots": []}', /not a knotshift state file/],
-    ['wrong version', file('"version": 3'), /version 3; this page reads versions 1 to 2/],
+    ['wrong version', file('"version": 4'), /version 4; this page reads versions 1 to 3/],
     ['version as text', file('"version": "1"'), /version "1"/],
     [
       'unknown key',
       file('"colour": "red"'),
-      /Unknown key "colour" in the file \(known: format, version, curve, knots, k, d, mode, end, compare\)/,
+      /Unknown key "colour" in the file \(known: format, version, curve, knots, k, d, mode, end, compare, degree, spacing\)/,
     ],
     ['__proto__ at the top', '{"__proto__": {"polluted": 1}}', /forbidden key "__proto__"/],
     [
@@ -90,7 +90,7 @@ describe('stateToJson / parseStateJson', () => {
     [
       'one key a hundred times',
       file(Array(100).fill('"k": null').join(', ')),
-      /^The file has more than 64 keys; a state file has only format, version, curve, knots, k, d, mode, end, compare\.$/,
+      /^The file has more than 64 keys; a state file has only format, version, curve, knots, k, d, mode, end, compare, degree, spacing\.$/,
     ],
     [
       'an object of many keys',

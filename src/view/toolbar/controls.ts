@@ -1,7 +1,7 @@
 import { select, selectAll } from 'd3-selection';
 import { en, type Messages } from '../../i18n/index.ts';
 import { MAGNIFY_FACTORS } from '../../model/magnify.ts';
-import type { Compare } from '../../model/state.ts';
+import type { Compare, Degree, Spacing } from '../../model/state.ts';
 import { type Curve, type End, nFromKnotCount } from '../../spline/index.ts';
 import { uniqueId } from '../marks.ts';
 
@@ -28,6 +28,10 @@ export interface ControlHandlers {
   compare?(compare: Compare): void;
   /** What a drag moves: knot points or control points. */
   mode?(mode: 'knot' | 'control'): void;
+  /** The B-spline's degree chosen (issue 27). */
+  degree?(degree: Degree): void;
+  /** The knots' parameter spacing chosen (issue 27). */
+  spacing?(spacing: Spacing): void;
 }
 
 /** The figure's layers the Layers menu switches, in its order (`layer-…` test ids). */
@@ -55,6 +59,10 @@ export interface ControlState {
   compare?: Compare;
   /** What a drag moves (the Drag switch); absent: knot points. */
   mode?: 'knot' | 'control';
+  /** The degree; absent: 3. */
+  degree?: Degree;
+  /** The parameter spacing; absent: uniform. */
+  spacing?: Spacing;
   /** Why the state is held (an exercise's question is open): the controls that edit it are off. */
   locked?: string | null;
 }
@@ -69,6 +77,8 @@ export const LOCKABLE = [
   'curve-open',
   'curve-closed',
   'end',
+  'degree',
+  'spacing',
   'mode-knot',
   'mode-control',
   'count-knots',
@@ -210,6 +220,8 @@ export class Controls {
     );
     r.select('.ks-end').property('hidden', s.curve !== 'open');
     r.select('[data-testid="end"]').property('value', s.end ?? 'paper');
+    r.select('[data-testid="degree"]').property('value', String(s.degree ?? 3));
+    r.select('[data-testid="spacing"]').property('value', s.spacing ?? 'uniform');
     r.select('[data-testid="compare"]').property('checked', (s.compare ?? 'none') !== 'none');
     r.select('[data-testid="commit"]').property('disabled', !s.hasMove);
     r.select('[data-testid="reset"]').property('disabled', !s.hasMove);

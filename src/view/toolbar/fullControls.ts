@@ -1,12 +1,13 @@
 import { select } from 'd3-selection';
 import type { Messages } from '../../i18n/index.ts';
+import { DEGREES, type Degree, SPACINGS, type Spacing } from '../../model/state.ts';
 import { ENDS, type End } from '../../spline/index.ts';
 import { uniqueId } from '../marks.ts';
 import { arrowsBox, button, type ControlHandlers, LAYERS, radios } from './controls.ts';
 
 /**
  * The full toolbar's own controls, in a chunk of their own (a figure with the minimal toolbar
- * never fetches them): the examples, the Edit curve menu (curve, ends, drag, knot count, edits,
+ * never fetches them): the examples, the Edit curve menu (curve, ends, degree, spacing, drag, knot count, edits,
  * Keep this move), the Save & share menu (Copy link; the export group joins it), Layers, the ΔQ
  * arrows and Catmull–Rom, appended to the toolbar's row `root`. Returns the Save & share panel.
  */
@@ -44,6 +45,25 @@ export function addFullControls(
     const endSel = endLabel.append('select').attr('data-testid', 'end').attr('title', S.endHelp);
     for (const e of ENDS) endSel.append('option').attr('value', e).text(S.ends[e]);
     endSel.on('change', (e: Event) => onEnd((e.target as HTMLSelectElement).value as End));
+  }
+  const onDegree = h.degree;
+  if (onDegree) {
+    // Issue 27: the degree and the spacing, beyond the paper's uniform cubic (3, uniform).
+    const l = g1.append('label').attr('class', 'ks-degree');
+    l.append('span').text(S.degree);
+    const dSel = l.append('select').attr('data-testid', 'degree').attr('title', S.degreeHelp);
+    for (const d of DEGREES) dSel.append('option').attr('value', d).text(S.degrees(d));
+    dSel.on('change', (e: Event) =>
+      onDegree(Number((e.target as HTMLSelectElement).value) as Degree),
+    );
+  }
+  const onSpacing = h.spacing;
+  if (onSpacing) {
+    const l = g1.append('label').attr('class', 'ks-spacing');
+    l.append('span').text(S.spacing);
+    const pSel = l.append('select').attr('data-testid', 'spacing').attr('title', S.spacingHelp);
+    for (const p of SPACINGS) pSel.append('option').attr('value', p).text(S.spacings[p]);
+    pSel.on('change', (e: Event) => onSpacing((e.target as HTMLSelectElement).value as Spacing));
   }
   if (h.mode)
     radios(g1, 'ks-mode', S.drag, 'mode', ['knot', 'control'], S.dragNames, h.mode).attr(

@@ -26,6 +26,8 @@ const handlers = {
   end: noop,
   compare: noop,
   mode: noop,
+  degree: noop,
+  spacing: noop,
   layer: noop,
 };
 const state = (locked: string | null): ControlState => ({
