@@ -36,7 +36,7 @@ export const subscript = (i: number): string =>
   String(i).replace(/\d/g, (c) => SUBSCRIPTS[Number(c)]!);
 
 /** The parameter spacings' names (issue 27). */
-const SPACING_NAMES: Record<Spacing, string> = {
+export const SPACING_NAMES: Record<Spacing, string> = {
   uniform: 'uniform',
   chord: 'chord-length',
   centripetal: 'centripetal',
@@ -71,6 +71,9 @@ export const en = {
     offView: 'Fit view',
     offViewHelp:
       'A moved control point is out of view (the arrow at the edge points to it): show the whole curve again.',
+    /** Beyond the uniform cubic (issue 27): under the figure, what it draws and what it does not. */
+    beyondNote: (degree: number, spacing: Spacing, end: End | null) =>
+      `Degree ${degree}, ${SPACING_NAMES[spacing]} spacing${end ? `, ${END_NAMES[end]} ends` : ''}: the figure draws this B-spline, re-solved through the moved knots. The tables, plots and panels below are the paper's uniform cubic.`,
   },
   /** The "Ends compared" view under Table 1 (issue 11). */
   ends: {

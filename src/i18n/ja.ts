@@ -38,7 +38,7 @@ export function spaced(word: string): string {
 
 /** mode・end・compare・degree・spacing の誤りの文（リンク、ファイル、要素で共通）。 */
 /** The parameter spacings' names (issue 27). */
-const SPACING_JA = { uniform: '一様', chord: '弦長', centripetal: '求心' } as const;
+export const SPACING_JA = { uniform: '一様', chord: '弦長', centripetal: '求心' } as const;
 
 export const choice: Messages['link']['choice'] = {
   bad: (key, got, known) =>
@@ -174,6 +174,8 @@ export const ja: Messages = {
     offView: '全体を表示',
     offViewHelp:
       '動いた制御点が図の外に出ています（図の端の三角の印がその向きを指します）。曲線全体を表示し直します。',
+    beyondNote: (degree, spacing, end) =>
+      `次数 ${degree}、${SPACING_JA[spacing]}パラメータ${end ? `、端点条件 ${END_NAMES[end]}` : ''}：図はこの曲線を、動かした節点から解き直して描きます。下の表・グラフ・解説は論文の一様3次Bスプラインのものです。`,
   },
   ends: {
     summary: '端点条件の比較：3つの端点条件での m と D',

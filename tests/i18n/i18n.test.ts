@@ -62,6 +62,10 @@ const head = 'open curve, n = 12, k = 6';
 const SAMPLES: Record<string, unknown[][]> = {
   'figure.knot': [[6, '10.00', '50.00']],
   'tables.caption1': [[model], [closedModel]],
+  'tables.degreeNote': [
+    [5, 'chord', '2.1889', '−0.4306'],
+    [2, 'uniform', '1.4142', '−0.1716'],
+  ],
   'tables.caption2': [[model], [closedModel]],
   'tables.caption1Control': [[model], [closedModel]],
   'tables.caption2Control': [[model], [closedModel]],
@@ -172,6 +176,10 @@ const SAMPLES: Record<string, unknown[][]> = {
   'controller.spacingNeeds': [['chord', 2, 3]],
   'controller.spacingSet': [['uniform'], ['chord'], ['centripetal']],
   'controls.degrees': [[3], [5]],
+  'figure.beyondNote': [
+    [5, 'chord', 'not-a-knot'],
+    [2, 'uniform', null],
+  ],
   'ends.note': [[1, '1.2679', '1.0000', '0.6220', '1.2679']],
   'ends.mCaption': [[6]],
   'ends.dCaption': [[6]],

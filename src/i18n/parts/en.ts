@@ -1,5 +1,6 @@
 import type { Curve, End, Erratum } from '../../spline/index.ts';
-import { choice, END_NAMES, type Setting, subscript } from '../en.ts';
+import type { Spacing } from '../../spline/spacing.ts';
+import { choice, END_NAMES, type Setting, SPACING_NAMES, subscript } from '../en.ts';
 
 // The strings of the widget's parts that come in chunks of their own (the tables, the plots,
 // the findings and errata panels, the export menu): they come with the first such part a
@@ -11,6 +12,13 @@ export const enParts = {
   lock: (value: string, known: string) => `lock takes a comma list of ${known} (got "${value}").`,
   /** Visible strings of the tables. */
   tables: {
+    /**
+     * Beyond the uniform cubic (issue 27), above Table 1: these tables are the cubic's, and the
+     * figure's degree has its own limit (mₖ far from the ends, and the ratio λ per step).
+     */
+    degreeNote: (degree: number, spacing: Spacing, mk: string, lambda: string) =>
+      `The figure is degree ${degree} with ${SPACING_NAMES[spacing]} spacing; Tables 1 and 2 are the paper's uniform cubic (mₖ → √3, ratio √3 − 2). At degree ${degree}, uniform, far from the ends mₖ → ${mk} and each step multiplies |ΔQ| by λ = ${lambda}` +
+      (spacing === 'uniform' ? '.' : '; with this spacing the ratio varies from knot to knot.'),
     caption1: (m: Setting & { n: number }) =>
       `Table 1 — ΔQᵢ = mᵢ ΔPₖ (${m.curve}, n = ${m.n}, k = ${m.k})`,
     caption2: (m: Setting & { n: number }) =>

@@ -1,5 +1,5 @@
 import { subscript } from '../en.ts';
-import { choice, curveName, END_NAMES, erratum, setting, spaced } from '../ja.ts';
+import { choice, curveName, END_NAMES, erratum, SPACING_JA, setting, spaced } from '../ja.ts';
 import type { PartMessages } from './en.ts';
 
 // The Japanese strings of the parts in chunks (./en.ts has the English ones and the shape).
@@ -9,6 +9,9 @@ export const jaParts: PartMessages = {
   lock: (value, known) =>
     `lock には ${known} をカンマで区切って指定してください（指定された値：「${value}」）。`,
   tables: {
+    degreeNote: (degree, spacing, mk, lambda) =>
+      `図は次数 ${degree}・${SPACING_JA[spacing]}パラメータです。表 1・表 2 は論文の一様3次Bスプラインのものです（mₖ → √3、比 √3 − 2）。次数 ${degree}（一様）では端から遠いと mₖ → ${mk}、一つ離れるごとに |ΔQ| が λ = ${lambda} 倍になります` +
+      (spacing === 'uniform' ? '。' : '。このパラメータでは比は節点ごとに変わります。'),
     caption1: (m) => `表1 — ΔQᵢ = mᵢ ΔPₖ${setting(m)}`,
     caption2: (m) => `表2 — 曲線セグメントの相違量 Dᵢ${setting(m)}`,
     empty:

@@ -1,9 +1,14 @@
 import { doubledEnds } from '../../model/doubledEnds.ts';
-import { compareOf } from '../../model/state.ts';
+import { compareOf, isPaperCubic } from '../../model/state.ts';
+import { chunk } from '../../view/figure/chunk.ts';
 import { Figure } from '../../view/figure/figure.ts';
 import { fitViewButton } from '../../view/figure/zoom.ts';
 import { Legend } from '../../view/panels/legend.ts';
 import type { PartFactory } from '../part.ts';
+import type { BeyondLayer } from './beyond.ts';
+
+/** The layer beyond the uniform cubic (issue 27): fetched the first time a state asks for it. */
+const beyondChunk = chunk(() => import('./beyond.ts'));
 
 /**
  * The figure of Figs. 2 and 3 and its legend: it takes the gestures (a drag of a knot, a double
@@ -51,6 +56,25 @@ export const createFigurePart: PartFactory = (host, slots) => {
     host.toolbar === 'none'
       ? fitViewButton(box, D.controls.fitView, D.controls.fitViewHelp, () => figure.fitView())
       : null;
+  let beyond: BeyondLayer | null = null;
+  let alive = true;
+  /** Draws (or turns off) the beyond layer for the state shown; fetches its chunk first if need be. */
+  const drawBeyond = () => {
+    const s = c.state;
+    const on = !isPaperCubic(s);
+    if (!on) return void beyond?.render(null);
+    const m = beyondChunk.here;
+    if (!m) {
+      beyondChunk.load().then(
+        () => alive && drawBeyond(),
+        () => alive && host.alert(D.app.partFailed('figure')),
+      );
+      return;
+    }
+    beyond ??= new m.BeyondLayer(box, figure, D.figure, L.legend);
+    const problem = beyond.render(s);
+    if (problem) host.alert(D.controller.invalid(problem));
+  };
   return {
     render() {
       const compare = compareOf(c.state);
@@ -67,9 +91,19 @@ export const createFigurePart: PartFactory = (host, slots) => {
         before: layers.before,
         readonly: host.readonly,
       });
+      drawBeyond();
     },
-    frame: (from, count) => figure.update(c.model, from, count),
+    frame: (from, count) => {
+      figure.update(c.model, from, count);
+      beyond?.frame(c.model);
+    },
+    // A zoom or a resize redraws the figure by itself: the beyond layer follows its scales.
+    drawn: (_m, step) => {
+      if (!step) beyond?.rescaled();
+    },
     destroy() {
+      alive = false;
+      beyond?.destroy();
       fit?.remove();
       legend?.destroy();
       figure.destroy();

@@ -1,5 +1,6 @@
 import type { PartMessages } from '../../i18n/index.ts';
-import { compareOf } from '../../model/state.ts';
+import { compareOf, degreeOf, isPaperCubic, spacingOf } from '../../model/state.ts';
+import { fixed } from '../../view/format.ts';
 import { whenIdle } from '../../view/idleWrite.ts';
 import { EndsView } from '../../view/panels/endsView.ts';
 import { Tables } from '../../view/panels/tables.ts';
@@ -25,6 +26,36 @@ export const createTablesPart =
       onCheckPaper: (on) => host.onCheckPaper(on),
     });
     const ends = t1 ? new EndsView(t1.parentElement ?? t1, D.ends) : null;
+    // Beyond the uniform cubic (issue 27): one line above Table 1 says its numbers are the
+    // cubic's and gives the figure's degree its own limit (mₖ and λ, Euler–Frobenius), from a
+    // chunk fetched the first time a state asks for it.
+    const note = t1 ? t1.ownerDocument.createElement('p') : null;
+    if (note && t1) {
+      note.className = 'ks-cubic-only';
+      note.dataset.testid = 'table1-degree';
+      note.hidden = true;
+      t1.before(note);
+    }
+    let alive = true;
+    const degreeNote = () => {
+      if (!note) return;
+      const s = c.state;
+      note.hidden = isPaperCubic(s);
+      if (note.hidden) return;
+      import('../../spline/eulerFrobenius.ts').then(
+        ({ cardinalMultiplier, DECAY_RATIOS }) => {
+          if (!alive || isPaperCubic(c.state)) return;
+          const d = degreeOf(c.state);
+          note.textContent = P.tables.degreeNote(
+            d,
+            spacingOf(c.state),
+            fixed(cardinalMultiplier(d, Number.POSITIVE_INFINITY, 0), 4),
+            fixed(DECAY_RATIOS[d][0]!, 4),
+          );
+        },
+        () => {},
+      );
+    };
     // The measured columns change only in their last digits during a drag (Q′ − Q is linear in
     // ΔP): refreshed when the page is idle, never inside a frame (issue 23); a render drops a
     // refresh still waiting.
@@ -39,6 +70,7 @@ export const createTablesPart =
         tables.setCompare(compareOf(c.state));
         tables.render(c.model);
         ends?.render(c.model);
+        degreeNote();
       },
       frame() {
         waiting ??= whenIdle(host.win, () => {
@@ -47,6 +79,8 @@ export const createTablesPart =
         });
       },
       destroy() {
+        alive = false;
+        note?.remove();
         drop();
         ends?.destroy();
         tables.destroy();

@@ -328,6 +328,14 @@ export class Figure {
     this.model = null;
   }
 
+  /**
+   * A layer of the figure's own for a part to draw in (`ks-NAME`), above the curves and under
+   * the ΔQ arrows, marks and knots; so a drag's knot stays on top of it.
+   */
+  addLayer(name: string): G {
+    return this.root.insert<SVGGElement>('g', '.ks-dq-arrows').attr('class', `ks-${name}`);
+  }
+
   /** Focuses knot k (after a redraw, so keyboard users keep their place), giving it a handle. */
   focusKnot(k: number): void {
     if (this.model?.mode === 'control') this.marks.node('after', k)?.focus({ preventScroll: true });
