@@ -181,3 +181,32 @@ describe('fileName', () => {
     expect(fileName('私の問題', 'knotshift-exercises')).toBe('knotshift-exercises');
   });
 });
+
+describe('issue 27’s kinds from the authoring view', () => {
+  it('a degree question (the zigzag) and a spacing one (the circle) are added, and read back', () => {
+    let draft: Draft = emptyDraft('Beyond');
+    for (const [kind, id] of [
+      ['degree', 'zigzag'],
+      ['spacing', 'circle'],
+    ] as const) {
+      const q = questionFromState(presetState(id)!, kind, '', A);
+      expect(q.ok, kind).toBe(true);
+      if (!q.ok) return;
+      const added = addQuestion(draft, q.question, S, A);
+      expect(added.ok && added.draft.questions.at(-1)!.kind, kind).toBe(kind);
+      if (added.ok) draft = added.draft;
+    }
+    const r = readExerciseSet(draftFile(draft), S);
+    expect(r.ok && r.set.questions.map((q) => q.kind)).toEqual(['degree', 'spacing']);
+  });
+
+  it('a degree question with no single answer (Fig. 2: degrees 2 and 3 tie) is refused in words', () => {
+    const q = questionFromState(fig2, 'degree', '', A);
+    expect(q.ok).toBe(true);
+    if (!q.ok) return;
+    const added = addQuestion(emptyDraft('x'), q.question, S, A);
+    expect(!added.ok && added.error).toMatch(
+      /^Not added: question 1: two degrees tie for the most local/,
+    );
+  });
+});

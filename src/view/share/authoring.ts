@@ -1,5 +1,5 @@
 import type { AuthorMessages } from '../../i18n/author/en.ts';
-import type { ExerciseKind } from '../../model/exercises.ts';
+import { EXERCISE_KINDS, type ExerciseKind } from '../../model/exercises.ts';
 import { el, windowOf } from '../dom.ts';
 import { uniqueId } from '../marks.ts';
 
@@ -42,7 +42,8 @@ export interface AuthoringView {
   destroy(): void;
 }
 
-const KINDS: readonly ExerciseKind[] = ['where', 'sign', 'segment', 'distance'];
+// Every kind a set may ask (issue 27 added degree and spacing; their questions' checks are the reader's).
+const KINDS: readonly ExerciseKind[] = EXERCISE_KINDS;
 
 /**
  * The share dialog's authoring view, drawn into `host`: the figure's move, a kind and words, Add;

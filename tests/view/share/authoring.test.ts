@@ -46,6 +46,22 @@ function view() {
 }
 
 describe('the authoring view', () => {
+  it('offers every kind a set may ask, issue 27’s degree and spacing too, each in words', () => {
+    const { ui, q } = view();
+    const options = [...q<HTMLSelectElement>('author-kind').options];
+    expect(options.map((o) => o.value)).toEqual([
+      'where',
+      'sign',
+      'segment',
+      'distance',
+      'degree',
+      'spacing',
+    ]);
+    for (const o of options) expect(o.textContent).toBe(A.kinds[o.value as keyof typeof A.kinds]);
+    q<HTMLSelectElement>('author-kind').value = 'spacing';
+    ui.destroy();
+  });
+
   it('with no question: the outputs say why, their buttons are off, the preview hidden', () => {
     const { ui, q } = view();
     ui.render(model([]));
