@@ -106,7 +106,7 @@ export class Controller {
     return { curve: m.curve, knots: m.knotsBefore, k: m.k, d: [m.d[0], m.d[1]], ...this.chosen };
   }
 
-  /** The fewest knots the current curve takes (its kind and its end condition). */
+  /** The fewest knots the current curve takes (its kind, its end condition and its degree). */
   get fewest(): number {
     const { curve } = this.state;
     return fewestKnotsAt(curve, this.chosen.end, degreeOf(this.chosen), spacingOf(this.chosen));
