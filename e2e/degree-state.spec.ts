@@ -78,6 +78,7 @@ test('1280×800: degree 5 and chord spacing from the toolbar, in the link, after
   await expect(page.getByTestId('beyond-after')).toBeHidden();
   await expect(page.getByTestId('table1-degree')).toBeHidden();
   await expect(page.getByTestId('beyond-note')).toBeHidden();
+  await expect(page.getByTestId('cubic-only-findings')).toBeHidden();
   await page.getByTestId('redo').click();
   await page.getByTestId('redo').click();
   await expect(page).toHaveURL(/&degree=5&spacing=chord$/);
@@ -103,6 +104,11 @@ test('1280×800: a mouse drag and the arrow keys re-solve the after-curve; axe p
   await expect(page.getByTestId('beyond-note')).toHaveText(
     /^Degree 5, chord-length spacing, not-a-knot ends: .*uniform cubic\.$/,
   );
+  // Each part that is only about the uniform cubic says so in one line.
+  for (const part of ['findings', 'errata', 'why', 'influence'])
+    await expect(page.getByTestId(`cubic-only-${part}`), part).toHaveText(
+      "This section is about the paper's uniform cubic; the figure shows degree 5 with chord-length spacing.",
+    );
   const before = await d(page, 'beyond-after');
   const [x, y] = await screenOf(page, 4);
   await page.mouse.move(x, y);

@@ -267,6 +267,9 @@ export const en = {
   },
   /** The widget's own messages. */
   app: {
+    /** Issue 27: first in a part that is only about the uniform cubic, while the figure is not it. */
+    cubicOnly: (degree: number, spacing: Spacing) =>
+      `This section is about the paper's uniform cubic; the figure shows degree ${degree} with ${SPACING_NAMES[spacing]} spacing.`,
     copied: 'Link copied.',
     copyThis: (href: string) => `Copy this link: ${href}`,
     partFailed: (name: string) =>

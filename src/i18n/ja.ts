@@ -344,6 +344,8 @@ export const ja: Messages = {
         : '節点をドラッグします。すべての制御点が動きます。',
   },
   app: {
+    cubicOnly: (degree, spacing) =>
+      `この節は論文の一様3次Bスプラインについてです。図は次数 ${degree}・${SPACING_JA[spacing]}パラメータです。`,
     copied: 'リンクをコピーしました。',
     copyThis: (href) => `このリンクをコピーしてください：${href}`,
     partFailed: (name) =>

@@ -176,6 +176,10 @@ const SAMPLES: Record<string, unknown[][]> = {
   'controller.spacingNeeds': [['chord', 2, 3]],
   'controller.spacingSet': [['uniform'], ['chord'], ['centripetal']],
   'controls.degrees': [[3], [5]],
+  'app.cubicOnly': [
+    [5, 'chord'],
+    [3, 'centripetal'],
+  ],
   'figure.beyondNote': [
     [5, 'chord', 'not-a-knot'],
     [2, 'uniform', null],

@@ -111,7 +111,12 @@ function influence(lang: Lang) {
   const slot = document.createElement('section');
   document.body.append(slot);
   const host = {
-    controller: { model: null as unknown as Model, selected: null as number | null },
+    // The paper's cubic: the cubic-only line stays hidden.
+    controller: {
+      model: null as unknown as Model,
+      selected: null as number | null,
+      state: { curve: 'open', knots: new Float64Array(4), k: null, d: [0, 0] },
+    },
     select(k: number) {
       host.controller.selected = k;
       part.render();

@@ -3,6 +3,7 @@ import { describeMove } from '../../model/announce.ts';
 import { createFindingsPanel } from '../../view/panels/findingsPanel.ts';
 import { adoptPartStyles } from '../../view/styles/index.ts';
 import css from '../../view/styles/panels.css?inline';
+import { cubicOnlyLine } from '../cubicOnly.ts';
 import type { PartFactory } from '../part.ts';
 
 /** The paper's four findings, each checked against this curve's numbers. */
@@ -18,8 +19,10 @@ export const createFindingsPart =
       ? { ...P.findingsPanel, prompt: D.readonly.findingsPrompt }
       : P.findingsPanel;
     const panel = createFindingsPanel(box, words, P.findings);
+    const line = cubicOnlyLine(host, box);
     return {
       render() {
+        line.update();
         const m = host.controller.model;
         panel.update(
           m.curve,
@@ -29,6 +32,9 @@ export const createFindingsPart =
           m.end,
         );
       },
-      destroy: () => panel.destroy(),
+      destroy: () => {
+        line.remove();
+        panel.destroy();
+      },
     };
   };

@@ -13,6 +13,7 @@ import {
 } from '../../model/influenceMatrix.ts';
 import type { Model } from '../../model/model.ts';
 import { knotCount, knotRange } from '../../spline/index.ts';
+import { cubicOnlyLine } from '../cubicOnly.ts';
 import type { Part, PartHost } from '../part.ts';
 import { drawInfluenceLegend } from './influenceLegend.ts';
 import { influenceCellColour, scaleTop } from './influenceScale.ts';
@@ -435,9 +436,14 @@ export function createInfluencePart(
     : null;
   resize?.observe(box);
 
+  const line = cubicOnlyLine(host, slot);
   return {
-    render,
+    render: () => {
+      line.update();
+      render();
+    },
     destroy: () => {
+      line.remove();
       resize?.disconnect();
       el.removeEventListener('keydown', onKey);
       el.removeEventListener('click', onClick);

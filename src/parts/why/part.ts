@@ -1,5 +1,6 @@
 import type { TeachMessages } from '../../i18n/index.ts';
 import { presetState } from '../../model/presets.ts';
+import { cubicOnlyLine } from '../cubicOnly.ts';
 import type { Part, PartHost } from '../part.ts';
 import { WhyPanel } from './whyPanel.ts';
 
@@ -14,6 +15,7 @@ export function createWhyPart(
   strings: TeachMessages['why'],
 ): Part {
   const reduced = host.win.matchMedia?.('(prefers-reduced-motion: reduce)');
+  const line = cubicOnlyLine(host, slots.get('why')!);
   const panel = new WhyPanel(slots.get('why')!, {
     strings,
     step: host.params.step ?? 1,
@@ -25,9 +27,15 @@ export function createWhyPart(
     reducedMotion: () => reduced?.matches ?? false,
   });
   return {
-    render: () => panel.render(host.controller.model),
+    render: () => {
+      line.update();
+      panel.render(host.controller.model);
+    },
     frame: () => panel.frame(host.controller.model),
-    destroy: () => panel.destroy(),
+    destroy: () => {
+      line.remove();
+      panel.destroy();
+    },
     follow: (params) => panel.setStep(params.step ?? 1),
   };
 }

@@ -1,6 +1,8 @@
 // @vitest-environment happy-dom
 import { describe, expect, it } from 'vitest';
 import { TEACH_CATALOGUES } from '../../../src/i18n/all.ts';
+import { en } from '../../../src/i18n/en.ts';
+import { ja } from '../../../src/i18n/ja.ts';
 import { buildModel, type Model } from '../../../src/model/model.ts';
 import { presetState } from '../../../src/model/presets.ts';
 import type { AppState } from '../../../src/model/state.ts';
@@ -18,14 +20,16 @@ function mount(state: AppState, lang: 'en' | 'ja' = 'en') {
   document.body.append(slot);
   const selected: number[] = [];
   const host = {
-    controller: { model: buildModel(state) as Model, selected: state.k },
+    controller: { model: buildModel(state) as Model, selected: state.k, state },
+    strings: lang === 'en' ? en : ja,
     select(k: number) {
       selected.push(k);
       host.controller.selected = k;
       part.render();
     },
   };
-  // A test host: the map reads only the model and the selection, and selects through it.
+  // A test host: the map reads the model, the selection and (for its cubic-only line) the
+  // state's degree and spacing, and selects through it.
   const part = createInfluencePart(
     host as unknown as PartHost,
     new Map([['influence', slot]]),
@@ -45,6 +49,27 @@ const key = (el: Element, k: string) =>
   el.dispatchEvent(new KeyboardEvent('keydown', { key: k, bubbles: true, cancelable: true }));
 
 describe('the influence map', () => {
+  it('says in one line, before its slot, that it is about the uniform cubic when the state is not', () => {
+    const fig2 = presetState('fig2')!;
+    for (const [state, shown] of [
+      [fig2, false],
+      [{ ...fig2, degree: 4 as const }, true],
+      [{ ...fig2, spacing: 'centripetal' as const }, true],
+    ] as const) {
+      const { slot, part } = mount(state);
+      part.render();
+      const line = slot.previousElementSibling as HTMLElement;
+      expect(line.dataset.testid).toBe('cubic-only-part');
+      expect(line.hidden).toBe(!shown);
+      if (shown)
+        expect(line.textContent).toMatch(
+          /^This section is about the paper's uniform cubic; the figure shows degree [34] with /,
+        );
+      part.destroy();
+      expect(line.isConnected).toBe(false);
+    }
+  });
+
   it('draws every cell of Fig. 2 with the exact m_i as data-value, checked against a dense inverse', () => {
     const { slot } = mount(presetState('fig2')!);
     const cells = slot.querySelectorAll('[data-testid^="influence-"][data-value]');
