@@ -86,19 +86,20 @@ const budgets = [
     // left it too: the figure-only element went from 63.96 to 61.84 kB.
     // 100.5 with issue 27 (100.20): the decay plot's Other degrees switch and the loader of
     // its lines' chunk (the lines, their colours and the degrees' math are that chunk).
-    // 102.3 with issue 27's degree and spacing as state (102.29, +1.89 kB): in every format a
+    // 102.55 with issue 27's degree and spacing as state (102.53, +2.13 kB): in every format a
     // link, a file and an attribute are read by (link, state file v3, el.state, their refusals'
     // sentences in the core's catalogue), the controller's setDegree / setSpacing and their
     // sentences, the toolbar's two menus (the export menu's chunk, +0.18), the figure's loader of
-    // its beyond layer and the line above Table 1 (+0.21). The layer itself (curves, control
+    // its beyond layer, the line above Table 1 (+0.21) and the one line each part that is only
+    // about the uniform cubic shows then (+0.24). The layer itself (curves, control
     // points, the note under the figure, its styles) and the degree library are chunks fetched
     // when a state first asks for another degree or spacing; state.ts keeps its own lists of
     // degrees and spacings so that the core does not carry the library's modules.
-    kB: 102.3,
+    kB: 102.55,
   },
-  // 170 until issue 27's degree and spacing as state (174.58): the default element's +1.89 kB
+  // 170 until issue 27's degree and spacing as state (174.82): the default element's +2.13 kB
   // and, inline here as every part is, the beyond layer's chunk (2.4 kB).
-  { what: 'embed.html, every part inline', files: new Set(['dist/embed.html']), kB: 174.6 },
+  { what: 'embed.html, every part inline', files: new Set(['dist/embed.html']), kB: 174.85 },
   { what: 'the math (./spline)', files: closure('dist/spline/index.js'), kB: 6.1 },
   // Issue 27's degrees and spacings, one self-contained file (8.1 kB when it came in).
   {
