@@ -95,11 +95,15 @@ const budgets = [
     // points, the note under the figure, its styles) and the degree library are chunks fetched
     // when a state first asks for another degree or spacing; state.ts keeps its own lists of
     // degrees and spacings so that the core does not carry the library's modules.
-    kB: 102.55,
+    // 103 with issue 23's load fixes in the core (102.97, +0.44 kB): label placement's grid of
+    // obstacles (Fig. 2's placeLabels halved), the formulas' tab stops read by a ResizeObserver
+    // instead of a forced layout, a drag's copied dots as one path.
+    kB: 103,
   },
   // 170 until issue 27's degree and spacing as state (174.82): the default element's +2.13 kB
   // and, inline here as every part is, the beyond layer's chunk (2.4 kB).
-  { what: 'embed.html, every part inline', files: new Set(['dist/embed.html']), kB: 174.85 },
+  // 175.3 with issue 23's load fixes (175.25): the default element's +0.44 kB.
+  { what: 'embed.html, every part inline', files: new Set(['dist/embed.html']), kB: 175.3 },
   { what: 'the math (./spline)', files: closure('dist/spline/index.js'), kB: 6.1 },
   // Issue 27's degrees and spacings, one self-contained file (8.1 kB when it came in).
   {

@@ -43,8 +43,8 @@ function dense(count: number, f: (t: number) => [number, number]): Float64Array 
 /** The stress presets' knots, made when first asked for: not on every page load. */
 const made = new Map<string, Float64Array>();
 const once = (id: string, make: () => Float64Array): Float64Array => {
-  let a = made.get(id);
-  if (!a) made.set(id, (a = make()));
+  const a = made.get(id) ?? make();
+  made.set(id, a);
   return a;
 };
 

@@ -26,22 +26,12 @@ function setStops(all: HTMLElement[]): void {
  * Keeps `root`'s formulas' tab stops true. The trigger (call it after a render or a resize) has a
  * ResizeObserver look at every formula after the next layout, where the widths are known: no
  * layout forced for them (Fig. 2's first frame laid the page out once more for them, 19–40 ms),
- * and a formula's size changes are seen too. `cancel` stops. Without ResizeObserver the check
- * runs in the next animation frame.
+ * and a formula's size changes are seen too. `cancel` stops.
  */
 export function mathChecker(win: Window, root: ParentNode): (() => void) & { cancel(): void } {
   const RO = (win as Window & typeof globalThis).ResizeObserver;
-  if (!RO) {
-    let frame = 0;
-    const check = () => {
-      if (frame) return;
-      frame = win.requestAnimationFrame(() => {
-        frame = 0;
-        focusOverflowingMath(root);
-      });
-    };
-    return Object.assign(check, { cancel: () => win.cancelAnimationFrame(frame) });
-  }
+  // No ResizeObserver (a DOM without layout): no widths to read.
+  if (!RO) return Object.assign(() => {}, { cancel() {} });
   const observer = new RO((entries) => {
     setStops(entries.map((e) => e.target as HTMLElement).filter((el) => el.isConnected));
   });
