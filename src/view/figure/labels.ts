@@ -122,53 +122,45 @@ export function segmentObstacles(
 }
 
 /**
- * The obstacles in a uniform grid of CELL px squares, so a candidate box meets only the obstacles
- * of the cells it covers, not all of them (Fig. 2's first placement: 24 candidates × 34 labels ×
- * 5 rounds against every curve sample was most of its first render). `near` gives their indices
- * in ascending order, each once: the same obstacles, summed in the same order, as a full scan.
+ * The obstacles in columns CELL px wide, so a candidate box meets only those of the columns it
+ * spans, not all of them (Fig. 2's first placement: 24 candidates × 34 labels × 5 rounds against
+ * every curve sample was most of its first render). `near` gives their indices in ascending
+ * order, each once: the same obstacles, summed in the same order, as a full scan. An obstacle
+ * over many columns, far out or not finite is met by every query; a box like it meets them all.
  */
 export class ObstacleGrid {
-  private readonly cells = new Map<number, number[]>();
-  private readonly stamp: Uint32Array;
-  private query = 0;
-  private readonly found: number[] = [];
+  private readonly cols = new Map<number, number[]>();
+  private readonly wide: number[] = [];
 
   constructor(readonly obstacles: readonly Obstacle[]) {
-    this.stamp = new Uint32Array(obstacles.length);
     obstacles.forEach((o, i) => {
-      for (let gx = cellOf(o.x0); gx <= cellOf(o.x1); gx++)
-        for (let gy = cellOf(o.y0); gy <= cellOf(o.y1); gy++) {
-          const key = cellKey(gx, gy);
-          const list = this.cells.get(key);
+      const [a, z] = span(o);
+      if (!(z - a < 8)) this.wide.push(i);
+      else
+        for (let c = a; c <= z; c++) {
+          const list = this.cols.get(c);
           if (list) list.push(i);
-          else this.cells.set(key, [i]);
+          else this.cols.set(c, [i]);
         }
     });
   }
 
-  /** The indices of the obstacles in the cells `b` covers (a superset of those it overlaps), ascending. */
-  near(b: Box): readonly number[] {
-    const found = this.found;
-    found.length = 0;
-    const q = ++this.query;
-    for (let gx = cellOf(b.x0); gx <= cellOf(b.x1); gx++)
-      for (let gy = cellOf(b.y0); gy <= cellOf(b.y1); gy++) {
-        const list = this.cells.get(cellKey(gx, gy));
-        if (!list) continue;
-        for (const i of list)
-          if (this.stamp[i] !== q) {
-            this.stamp[i] = q;
-            found.push(i);
-          }
-      }
-    return found.sort((a, b) => a - b);
+  /** The indices of the obstacles in the columns `b` spans (a superset of those it overlaps), ascending. */
+  near(b: Box): number[] {
+    const [a, z] = span(b);
+    if (!(z - a < 64)) return this.obstacles.map((_, i) => i);
+    const found = new Set(this.wide);
+    for (let c = a; c <= z; c++) for (const i of this.cols.get(c) ?? []) found.add(i);
+    return [...found].sort((x, y) => x - y);
   }
 }
 
 const CELL = 32;
-const cellOf = (v: number) => Math.floor(v / CELL);
-/** A cell's key: cells within ±2²⁰ of the origin (a figure is a few thousand px). */
-const cellKey = (gx: number, gy: number) => (gx + 1048576) * 2097152 + (gy + 1048576);
+/** A box's first and last column; NaN for one not finite or beyond ±2²⁰ columns (met by all). */
+const span = (b: Box): [number, number] => {
+  const [a, z] = [Math.floor(b.x0 / CELL), Math.floor(b.x1 / CELL)];
+  return Math.abs(a) < 2 ** 20 && Math.abs(z) < 2 ** 20 ? [a, z] : [Number.NaN, Number.NaN];
+};
 /** Below this many obstacles × labels a full scan is as quick as building the grid. */
 const GRID_FROM = 2000;
 

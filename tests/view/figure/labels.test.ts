@@ -160,4 +160,26 @@ describe('ObstacleGrid', () => {
       { numRuns: 200 },
     );
   });
+
+  it('meets obstacles and boxes too wide for its cells, or not finite, as a scan does (and ends)', () => {
+    const obs: Obstacle[] = [
+      { x0: 10, y0: 10, x1: 20, y1: 20, hard: true },
+      { x0: -1e9, y0: 0, x1: 1e9, y1: 5, hard: false },
+      { x0: 0, y0: 0, x1: Number.POSITIVE_INFINITY, y1: 30, hard: true },
+      { x0: Number.NaN, y0: 0, x1: 5, y1: 5, hard: true },
+      { x0: 1e300, y0: 1e300, x1: 1e300, y1: 1e300, hard: true },
+    ];
+    const grid = new ObstacleGrid(obs);
+    // The wide, infinite, NaN and far obstacles are met by every query (a scan meets them too).
+    expect([...grid.near({ x0: 12, y0: 2, x1: 18, y1: 12 })]).toEqual([0, 1, 2, 3, 4]);
+    expect([...grid.near({ x0: 300, y0: 300, x1: 310, y1: 310 })]).toEqual([1, 2, 3, 4]);
+    expect([...grid.near({ x0: -5e8, y0: 0, x1: 5e8, y1: 1 })]).toEqual([0, 1, 2, 3, 4]);
+    expect([...grid.near({ x0: 0, y0: 0, x1: Number.POSITIVE_INFINITY, y1: 1 })]).toEqual([
+      0, 1, 2, 3, 4,
+    ]);
+    const labels = [{ x: 15, y: 40, w: 20, h: 12, priority: 1 }];
+    expect(placeLabels(labels, obs, { grid: true })).toEqual(
+      placeLabels(labels, obs, { grid: false }),
+    );
+  });
 });
