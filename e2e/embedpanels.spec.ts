@@ -75,7 +75,10 @@ for (const preset of ['fig2', 'fig3'])
     expect(await visibleControls(page)).toEqual([...row, ...bar]);
     await demo.getByTestId('menu-edit').click();
     const edits = (await visibleControls(page)).filter((id) => ![...row, ...bar].includes(id!));
-    expect(edits.length).toBe(preset === 'fig2' ? 11 : 8);
+    // Issue 27 added the Degree and Spacing menus (fig2's open curve also has its Ends menu).
+    expect(edits).toContain('degree');
+    expect(edits).toContain('spacing');
+    expect(edits.length).toBe(preset === 'fig2' ? 13 : 10);
     await demo.getByTestId('menu-export').click();
     const files = (await visibleControls(page)).filter((id) => ![...row, ...bar].includes(id!));
     expect(files).toEqual(['export-svg', 'export-png', 'export-csv', 'export-json', 'import-json']);
