@@ -1,5 +1,5 @@
 import { expect, type Page, test } from '@playwright/test';
-import { screenOf, settle } from './helpers.ts';
+import { idle, screenOf, settle } from './helpers.ts';
 
 // Issue 10: presentation mode, for a teacher at a 1024×768 projector.
 
@@ -161,7 +161,20 @@ test('in presentation mode a dragged knot stays under the pointer (the figure is
   await page.goto('/?present#preset=fig2');
   await expect(page.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
   await expect(page.locator('.ks-app')).toHaveClass(/ks-present/);
-  const [x, y] = await screenOf(page, 4);
+  // The parts come in chunks and the figure is sized to the room under its top: a person grabs
+  // the knot where the page has come to rest (twice on 2026-12-24, on a busy machine, the knot
+  // ended 44 px off the height where the drag began).
+  await idle(page);
+  let at = await screenOf(page, 4);
+  await expect
+    .poll(async () => {
+      const was = at;
+      await page.waitForTimeout(150);
+      at = await screenOf(page, 4);
+      return Math.hypot(at[0] - was[0], at[1] - was[1]);
+    })
+    .toBeLessThan(0.5);
+  const [x, y] = at;
   const x0 = Number(await page.getByTestId('knot-4').getAttribute('data-x'));
   await page.mouse.move(x, y);
   await page.mouse.down();
