@@ -37,34 +37,58 @@ export function addFullControls(
   const edit = menu(bar, 'ks-menu-edit', 'menu-edit', S.editMenu);
   const g1 = group(edit, 'ks-group-shape');
   radios(g1, 'ks-curve-kind', S.curve, 'curve', ['open', 'closed'], S, (c) => h.curve(c));
-  const onEnd = h.end;
-  if (onEnd) {
-    // An open curve's end condition (hidden for a closed curve, which has no ends).
-    const endLabel = g1.append('label').attr('class', 'ks-end');
-    endLabel.append('span').text(S.end);
-    const endSel = endLabel.append('select').attr('data-testid', 'end').attr('title', S.endHelp);
-    for (const e of ENDS) endSel.append('option').attr('value', e).text(S.ends[e]);
-    endSel.on('change', (e: Event) => onEnd((e.target as HTMLSelectElement).value as End));
-  }
-  const onDegree = h.degree;
-  if (onDegree) {
-    // Issue 27: the degree and the spacing, beyond the paper's uniform cubic (3, uniform).
-    const l = g1.append('label').attr('class', 'ks-degree');
-    l.append('span').text(S.degree);
-    const dSel = l.append('select').attr('data-testid', 'degree').attr('title', S.degreeHelp);
-    for (const d of DEGREES) dSel.append('option').attr('value', d).text(S.degrees(d));
-    dSel.on('change', (e: Event) =>
-      onDegree(Number((e.target as HTMLSelectElement).value) as Degree),
+  /** A labelled menu of `values` in g1 (hook `id`); a choice goes to `on`, read by `parse`. */
+  const choice = <T>(
+    cls: string,
+    label: string,
+    id: string,
+    help: string,
+    values: readonly T[],
+    text: (v: T) => string,
+    parse: (value: string) => T,
+    on: (v: T) => void,
+  ) => {
+    const l = g1.append('label').attr('class', cls);
+    l.append('span').text(label);
+    const sel = l.append('select').attr('data-testid', id).attr('title', help);
+    for (const v of values) sel.append('option').attr('value', String(v)).text(text(v));
+    sel.on('change', (e: Event) => on(parse((e.target as HTMLSelectElement).value)));
+  };
+  // An open curve's end condition (hidden for a closed curve, which has no ends).
+  if (h.end)
+    choice(
+      'ks-end',
+      S.end,
+      'end',
+      S.endHelp,
+      ENDS,
+      (e) => S.ends[e],
+      (v) => v as End,
+      h.end,
     );
-  }
-  const onSpacing = h.spacing;
-  if (onSpacing) {
-    const l = g1.append('label').attr('class', 'ks-spacing');
-    l.append('span').text(S.spacing);
-    const pSel = l.append('select').attr('data-testid', 'spacing').attr('title', S.spacingHelp);
-    for (const p of SPACINGS) pSel.append('option').attr('value', p).text(S.spacings[p]);
-    pSel.on('change', (e: Event) => onSpacing((e.target as HTMLSelectElement).value as Spacing));
-  }
+  // Issue 27: the degree and the spacing, beyond the paper's uniform cubic (3, uniform).
+  if (h.degree)
+    choice(
+      'ks-degree',
+      S.degree,
+      'degree',
+      S.degreeHelp,
+      DEGREES,
+      S.degrees,
+      (v) => Number(v) as Degree,
+      h.degree,
+    );
+  if (h.spacing)
+    choice(
+      'ks-spacing',
+      S.spacing,
+      'spacing',
+      S.spacingHelp,
+      SPACINGS,
+      (p) => S.spacings[p],
+      (v) => v as Spacing,
+      h.spacing,
+    );
   if (h.mode)
     radios(g1, 'ks-mode', S.drag, 'mode', ['knot', 'control'], S.dragNames, h.mode).attr(
       'data-testid',
