@@ -102,13 +102,26 @@ test('1280×800: a mouse drag and the arrow keys re-solve the after-curve; axe p
     /degree 5 with chord-length spacing; .*mₖ → 2\.8422 .*λ = −0\.4306; with this spacing the ratio varies/,
   );
   await expect(page.getByTestId('beyond-note')).toHaveText(
-    /^Degree 5, chord-length spacing, not-a-knot ends: .*uniform cubic\.$/,
+    /^Degree 5, chord-length spacing, not-a-knot ends: .*say so\.$/,
   );
-  // Each part that is only about the uniform cubic says so in one line.
-  for (const part of ['findings', 'errata', 'why', 'influence'])
+  // Each part that is only about the uniform cubic says so in one line; the findings are
+  // restated for this degree and spacing instead (their numbers: tests/model/degreeFindings).
+  for (const part of ['errata', 'why', 'influence'])
     await expect(page.getByTestId(`cubic-only-${part}`), part).toHaveText(
       "This section is about the paper's uniform cubic; the figure shows degree 5 with chord-length spacing.",
     );
+  await expect(page.getByTestId('cubic-only-findings')).toBeHidden();
+  const findings = page.getByTestId('findings-panel');
+  await expect(findings.getByRole('heading')).toHaveText(
+    /restated for degree 5 with chord-length spacing/,
+  );
+  await expect(findings.getByTestId('finding-degree-ratio')).toContainText(
+    'With chord-length spacing the ratio is not one number',
+  );
+  await expect(findings.getByTestId('finding-degree-reach')).toContainText(
+    'So degree 5 is less local than the cubic',
+  );
+  await expect(findings.getByTestId('finding-centre')).toHaveCount(0);
   const before = await d(page, 'beyond-after');
   const [x, y] = await screenOf(page, 4);
   await page.mouse.move(x, y);
@@ -122,11 +135,23 @@ test('1280×800: a mouse drag and the arrow keys re-solve the after-curve; axe p
   await expect(page).toHaveURL(/&k=4&/);
   const dragged = await d(page, 'beyond-after');
   expect(dragged).not.toBe(before);
+  // The caption speaks of the re-solved degree-5 curve the figure draws, not the cubic's √3 and
+  // −0.268 (its numbers against scipy and respline: tests/model/announceBeyond.test.ts).
+  const caption = page.getByTestId('announce');
+  await expect(caption).toContainText(
+    /^Knot 4 moved [\d.]+ units; its control point moved [\d.]+ units, [\d.]+ times as far\. Neighbours: .* step by step /,
+  );
+  await expect(caption).not.toContainText('√3');
   expect(await worstKnotMiss(page, 'beyond-after')).toBeLessThan(1.5);
   await page.getByTestId('knot-4').focus();
   await page.keyboard.press('ArrowUp');
   await expect.poll(() => d(page, 'beyond-after')).not.toBe(dragged);
   expect(await worstKnotMiss(page, 'beyond-after')).toBeLessThan(1.5);
+  // The Ends menu shows the ends the curve is solved with; the paper's Q₀ = Q₁ is the cubic's.
+  await tool(page, 'end');
+  await expect(page.getByTestId('end')).toHaveValue('not-a-knot');
+  await expect(page.locator('[data-testid="end"] option[value="paper"]')).toBeDisabled();
+  await expect(page.locator('[data-testid="end"] option[value="natural"]')).toBeEnabled();
   await tool(page, 'degree');
   const results = await new AxeBuilder({ page }).analyze();
   const bad = results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');

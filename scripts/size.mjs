@@ -98,12 +98,23 @@ const budgets = [
     // 103 with issue 23's load fixes in the core (102.97, +0.44 kB): label placement's grid of
     // obstacles (Fig. 2's placeLabels halved), the formulas' tab stops read by a ResizeObserver
     // instead of a forced layout, a drag's copied dots as one path.
-    kB: 103,
+    // 103.7 with issue 27's findings and caption at the degree (103.65, +0.73 kB): the Ends
+    // menu's options that a degree has not, disabled with the reason (two sentences in the core's
+    // catalogue); the findings panel's restated heading and list and the part's loader of its
+    // restatement; the caption's loader of its words beyond the cubic. The restatement (its
+    // model, its sentences in both languages) and the caption's describer are chunks fetched when
+    // a state first leaves the paper's cubic. The full toolbar's own words (13 entries) and the
+    // "Ends compared" view's left the core's catalogue for the parts' (which come with their
+    // chunks), so the figure-only element went from 63.86 to 63.69.
+    kB: 103.7,
   },
   // 170 until issue 27's degree and spacing as state (174.82): the default element's +2.13 kB
   // and, inline here as every part is, the beyond layer's chunk (2.4 kB).
   // 175.3 with issue 23's load fixes (175.25): the default element's +0.44 kB.
-  { what: 'embed.html, every part inline', files: new Set(['dist/embed.html']), kB: 175.3 },
+  // 179.9 with issue 27's findings and caption at the degree (179.87): the default element's
+  // +0.73 kB and, inline here, the restatement's chunk (3.47 kB: its model and both languages'
+  // sentences) and the caption's describer (0.79 kB).
+  { what: 'embed.html, every part inline', files: new Set(['dist/embed.html']), kB: 179.9 },
   { what: 'the math (./spline)', files: closure('dist/spline/index.js'), kB: 6.1 },
   // Issue 27's degrees and spacings, one self-contained file (8.1 kB when it came in).
   {

@@ -3,9 +3,10 @@ import { messages } from '../i18n/index.ts';
 import { describeMove } from '../model/announce.ts';
 import { Controller } from '../model/controller.ts';
 import { isBig } from '../model/limits.ts';
-import { type AppState, cloneState, sameState } from '../model/state.ts';
+import { type AppState, cloneState, isPaperCubic, sameState } from '../model/state.ts';
 import type { Display, PartHost, PartParams } from '../parts/part.ts';
 import { DEFAULT_PANELS } from '../parts/registry.ts';
+import { chunk } from '../view/figure/chunk.ts';
 import { buildLayout } from '../view/layout.ts';
 import { mathChecker } from '../view/mathFocus.ts';
 import { later, measure } from '../view/steps.ts';
@@ -22,6 +23,9 @@ import { Redraw } from './redraw.ts';
 import { stateLoader } from './stateLoader.ts';
 
 export type { Mounted, MountOptions } from './mountOptions.ts';
+
+/** The caption's words beyond the paper's uniform cubic (issue 27), fetched when first needed. */
+const beyondWords = chunk(() => import('../model/announceBeyond.ts'));
 
 /** Builds the widget into `root`: its parts from the list, wired to one Controller. */
 export function mountApp(
@@ -100,19 +104,35 @@ export function mountApp(
   }
 
   let drawn = false;
+  /** Counts captions: one beyond the cubic that comes after a newer caption is dropped. */
+  let captions = 0;
+  on.add(() => void captions++);
   function render(): void {
     drawn = true;
     parts.render();
     checkMath();
     const m = controller.model;
     const k = controller.shifting;
-    if (k === null) L.live.style.minHeight = '';
-    L.live.textContent =
-      k === null
-        ? describeMove(m, D.announce)
-        : m.mode === 'control'
-          ? D.announce.controlMoving(k)
-          : D.announce.moving(k);
+    const s = controller.state;
+    const ask = ++captions;
+    if (k !== null)
+      L.live.textContent =
+        m.mode === 'control' ? D.announce.controlMoving(k) : D.announce.moving(k);
+    else if (isPaperCubic(s) || m.mode === 'control') {
+      L.live.style.minHeight = '';
+      L.live.textContent = describeMove(m, D.announce);
+    } else {
+      // The curve the figure draws at this degree and spacing, not the cubic model's numbers;
+      // the moving words keep their height until the sentence comes.
+      const say = (w: typeof import('../model/announceBeyond.ts')) => {
+        if (ask !== captions) return;
+        L.live.style.minHeight = '';
+        L.live.textContent = w.describeBeyondMove(s, D.announce) ?? '';
+      };
+      const here = beyondWords.here;
+      if (here) say(here);
+      else beyondWords.load().then(say, () => {});
+    }
   }
 
   const redraw = new Redraw(

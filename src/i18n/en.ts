@@ -21,7 +21,7 @@ export const END_NAMES: Record<End, string> = {
 };
 
 /** The end conditions in the Ends menu and the Ends compared view's heads. */
-const END_LABELS: Record<End, string> = {
+export const END_LABELS: Record<End, string> = {
   paper: 'paper (Q₀ = Q₁)',
   natural: 'natural',
   'not-a-knot': 'not-a-knot',
@@ -73,23 +73,12 @@ export const en = {
       'A moved control point is out of view (the arrow at the edge points to it): show the whole curve again.',
     /** Beyond the uniform cubic (issue 27): under the figure, what it draws and what it does not. */
     beyondNote: (degree: number, spacing: Spacing, end: End | null) =>
-      `Degree ${degree}, ${SPACING_NAMES[spacing]} spacing${end ? `, ${END_NAMES[end]} ends` : ''}: the figure draws this B-spline, re-solved through the moved knots. The tables, plots and panels below are the paper's uniform cubic.`,
-  },
-  /** The "Ends compared" view under Table 1 (issue 11). */
-  ends: {
-    summary: 'Ends compared: m and D under the three end conditions',
-    names: END_LABELS,
-    note: (k: number, paper: string, natural: string, notAKnot: string, limit: string) =>
-      `For a move of knot P${subscript(k)}: m${subscript(k)} = ${paper} with the paper's ends, ${natural} natural, ${notAKnot} not-a-knot. ` +
-      `At k = 1 the paper's end gives 3 − √3 = ${limit} on a long curve; the natural end gives exactly 1 (Q₁ = P₁).`,
-    mCaption: (k: number) => `Multipliers mᵢ near k = ${k}`,
-    dCaption: (k: number) => `Segment differences Dᵢ near k = ${k}`,
+      `Degree ${degree}, ${SPACING_NAMES[spacing]} spacing${end ? `, ${END_NAMES[end]} ends` : ''}: the figure draws this B-spline, re-solved through the moved knots. The findings below are restated for it; the sections that stay the paper's uniform cubic say so.`,
   },
   /** Visible strings of the toolbar. */
   controls: {
     toolbar: 'Figure controls',
     figureBar: 'Move and view',
-    editMenu: 'Edit curve',
     magnify: 'Magnify',
     exportMenu: 'Save & share',
     /** The one line over the figure that says what to do (issue 22). */
@@ -103,32 +92,21 @@ export const en = {
     open: 'open',
     closed: 'closed',
     end: 'Ends',
-    endHelp:
-      "The open curve's end condition: the paper's (Q₀ = Q₁), natural (no curvature at the end knots) or not-a-knot.",
     ends: END_LABELS,
+    endUnavailable: (end: End): string =>
+      end === 'paper'
+        ? 'The paper’s ends (Q₀ = Q₁) belong to its uniform cubic: at this degree and spacing the curve is solved with not-a-knot ends, or natural ones at an odd degree.'
+        : 'An even degree has no natural ends: the curve is solved with not-a-knot ends.',
     compare: 'Catmull–Rom',
-    compareHelp:
-      'Also draw the Catmull–Rom spline through the same knots, before and after the move.',
     degree: 'Degree',
-    degreeHelp:
-      "The B-spline's degree: the paper's is 3 (cubic). Other degrees interpolate at the same knots (scipy's not-a-knot ends on an open curve).",
     degrees: (d: number) => (d === 3 ? '3 (paper)' : String(d)),
     spacing: 'Spacing',
-    spacingHelp:
-      "The knots' parameters: uniform (the paper's), chord length or centripetal (recomputed when a knot moves, as a CAD tool does).",
     spacings: SPACING_NAMES,
     knots: 'Knots',
     add: 'Add knot',
-    addStart: 'Add at start',
-    addStartHelp: 'Extends the open curve before its first knot.',
-    addEnd: 'Add at end',
-    addEndHelp: 'Extends the open curve after its last knot.',
-    addHelp:
-      'Adds a knot on the segment after the selected knot (double-click the curve to add one there).',
     remove: 'Remove knot',
     removeHelp: (k: number | null) => (k === null ? 'Select a knot first.' : `Removes knot P${k}.`),
     commit: 'Keep this move',
-    commitHelp: 'Makes the moved curve the new “before” (Enter on a knot).',
     reset: 'Reset',
     resetHelp: 'Back to “before” (Escape on a knot).',
     undo: 'Undo',
@@ -136,17 +114,8 @@ export const en = {
     copy: 'Copy link',
     arrows: 'ΔQ arrows',
     layers: 'Layers',
-    layerNames: {
-      polygons: 'control polygons',
-      labels: 'knot labels Pₖ',
-      'q-labels': 'control point labels Qᵢ',
-      band: 'bands (Dᵢ)',
-      before: 'curve before the move',
-      arrows: 'ΔQ arrows',
-    },
     /** The Drag switch (issue 11): what a drag moves. */
     drag: 'Drag',
-    dragNames: { knot: 'knot points', control: 'control points' },
     fitView: 'Fit view',
     fitViewHelp:
       'Shows the whole curve again (zoom with Ctrl + mouse wheel, a trackpad pinch or two fingers; pan by pressing on empty space or with two fingers).',

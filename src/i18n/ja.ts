@@ -15,7 +15,7 @@ import {
 export const curveName = (curve: Curve) => (curve === 'open' ? '開曲線' : '閉曲線');
 
 /** 端点メニューと比較表の見出し。 */
-const END_LABELS: Record<End, string> = {
+export const END_LABELS: Record<End, string> = {
   paper: '論文（Q₀ = Q₁）',
   natural: '自然端',
   'not-a-knot': 'not-a-knot',
@@ -175,21 +175,11 @@ export const ja: Messages = {
     offViewHelp:
       '動いた制御点が図の外に出ています（図の端の三角の印がその向きを指します）。曲線全体を表示し直します。',
     beyondNote: (degree, spacing, end) =>
-      `次数 ${degree}、${SPACING_JA[spacing]}パラメータ${end ? `、端点条件 ${END_NAMES[end]}` : ''}：図はこの曲線を、動かした節点から解き直して描きます。下の表・グラフ・解説は論文の一様3次Bスプラインのものです。`,
-  },
-  ends: {
-    summary: '端点条件の比較：3つの端点条件での m と D',
-    names: END_LABELS,
-    note: (k, paper, natural, notAKnot, limit) =>
-      `節点 P${subscript(k)} の移動では、m${subscript(k)} は論文の端点条件で ${paper}、自然端で ${natural}、not-a-knot で ${notAKnot} です。` +
-      `k = 1 のとき、論文の端点条件では長い曲線で 3 − √3 = ${limit} に、自然端ではちょうど 1（Q₁ = P₁）になります。`,
-    mCaption: (k) => `k = ${k} 付近の係数 mᵢ`,
-    dCaption: (k) => `k = ${k} 付近の相違量 Dᵢ`,
+      `次数 ${degree}、${SPACING_JA[spacing]}パラメータ${end ? `、端点条件 ${END_NAMES[end]}` : ''}：図はこの曲線を、動かした節点から解き直して描きます。下の「論文の結論」はこの曲線について言い直し、論文の一様3次Bスプラインのままの節はその旨を示します。`,
   },
   controls: {
     toolbar: '図の操作',
     figureBar: '移動と表示',
-    editMenu: '曲線の編集',
     magnify: '変化を拡大',
     exportMenu: '保存と共有',
     instruction: (mode, k) =>
@@ -202,30 +192,21 @@ export const ja: Messages = {
     open: '開曲線',
     closed: '閉曲線',
     end: '端点',
-    endHelp: '開曲線の端点条件：論文の条件（Q₀ = Q₁）、自然端（端の節点で曲率 0）、not-a-knot。',
     ends: END_LABELS,
+    endUnavailable: (end: End) =>
+      end === 'paper'
+        ? '論文の端点条件（Q₀ = Q₁）は一様3次のものです。この次数と間隔では not-a-knot（奇数次なら自然端も選べます）で解きます。'
+        : '偶数次には自然端がありません。not-a-knot で解きます。',
     compare: 'Catmull–Rom',
-    compareHelp: '同じ節点を通る Catmull–Rom 曲線も、移動の前後で描きます。',
     degree: '次数',
-    degreeHelp:
-      '次数：論文は 3（一様3次Bスプライン）。他の次数も同じ節点を補間します（開曲線の端は scipy の not-a-knot）。',
     degrees: (d) => (d === 3 ? '3（論文）' : `${d} 次`),
     spacing: 'パラメータ',
-    spacingHelp:
-      '節点のパラメータ：一様（論文）、弦長、求心。弦長と求心は節点を動かすと計算し直します（CAD と同じ）。',
     spacings: SPACING_JA,
     knots: '節点数',
     add: '節点を追加',
-    addStart: '先頭に追加',
-    addStartHelp: '開曲線の最初の節点の前に節点を追加します。',
-    addEnd: '末尾に追加',
-    addEndHelp: '開曲線の最後の節点の後に節点を追加します。',
-    addHelp:
-      '選択した節点の次の曲線セグメント上に節点を追加します（曲線をダブルクリックすると、その位置に追加します）。',
     remove: '節点を削除',
     removeHelp: (k) => (k === null ? '先に節点を選択してください。' : `節点 P${k} を削除します。`),
     commit: 'この移動を残す',
-    commitHelp: '移動後の曲線を新しい「移動前」にします（節点上で Enter キー）。',
     reset: 'リセット',
     resetHelp: '「移動前」に戻します（節点上で Escape キー）。',
     undo: '元に戻す',
@@ -233,16 +214,7 @@ export const ja: Messages = {
     copy: 'リンクをコピー',
     arrows: 'ΔQ の矢印',
     layers: 'レイヤー',
-    layerNames: {
-      polygons: '制御多角形',
-      labels: '節点ラベル Pₖ',
-      'q-labels': '制御点ラベル Qᵢ',
-      band: '帯（Dᵢ）',
-      before: '移動前の曲線',
-      arrows: 'ΔQ の矢印',
-    },
     drag: 'ドラッグ',
-    dragNames: { knot: '節点', control: '制御点' },
     fitView: '全体を表示',
     fitViewHelp:
       '曲線全体を表示し直します。拡大・縮小は Ctrl + ホイール、トラックパッドのピンチか2本の指で、移動は空いた所を押したまま動かすか2本の指で行います。',

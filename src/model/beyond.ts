@@ -13,10 +13,9 @@ import {
   type AppState,
   type Degree,
   degreeOf,
-  endOf,
-  isPaperCubic,
   knotsAfter,
   type Spacing,
+  solvedEnd,
   spacingOf,
 } from './state.ts';
 
@@ -73,17 +72,8 @@ export function beyondSamples(curve: Curve, count: number): number {
   return SAMPLES_PER_SEGMENT * (curve === 'open' ? count - 1 : count) + 1;
 }
 
-/**
- * The end an open curve is solved with beyond the paper's case: scipy's not-a-knot, or natural
- * when the state asks for natural ends and the degree is odd (even degrees have none); the
- * paper's cubic keeps the state's own end. A closed curve has none.
- */
-export function beyondEnd(s: AppState): End | undefined {
-  if (s.curve === 'closed') return undefined;
-  const e = endOf(s);
-  if (isPaperCubic(s)) return e;
-  return e === 'natural' && degreeOf(s) % 2 === 1 ? 'natural' : 'not-a-knot';
-}
+/** The end an open curve is solved with (state.ts's solvedEnd: not-a-knot where the degree has not the state's). */
+export const beyondEnd = solvedEnd;
 
 /** The spline spec of a state's knots before the move. */
 export function beyondSpec(s: AppState, knots: Float64Array = s.knots): SplineSpec {

@@ -23,7 +23,15 @@ import {
 export type FindingStrings = PartMessages['findings'];
 
 /** Which of the paper's four findings (NOTES.md, "Findings to demonstrate"). */
-export type FindingId = 'centre' | 'symmetry' | 'ratio' | 'falloff';
+export type FindingId =
+  | 'centre'
+  | 'symmetry'
+  | 'ratio'
+  | 'falloff'
+  /** Issue 27: the findings restated at another degree or spacing (degreeFindings.ts). */
+  | 'degree-centre'
+  | 'degree-ratio'
+  | 'degree-reach';
 
 /** One finding stated with the live numbers of the current curve: data for a panel, no DOM. */
 export interface Finding {

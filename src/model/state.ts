@@ -69,6 +69,30 @@ export const spacingOf = (s: Pick<AppState, 'spacing'>): Spacing => s.spacing ??
 export const isPaperCubic = (s: Pick<AppState, 'degree' | 'spacing'>): boolean =>
   degreeOf(s) === 3 && spacingOf(s) === 'uniform';
 
+/**
+ * The ends an open curve can be solved with at the state's degree and spacing: all three for the
+ * paper's uniform cubic; beyond it scipy's not-a-knot and, for odd degree, natural (the paper's
+ * Q₀ = Q₁ is the uniform cubic's own; an even degree has no natural ends). Empty when closed.
+ */
+export function endsFor(s: Pick<AppState, 'curve' | 'degree' | 'spacing'>): readonly End[] {
+  if (s.curve === 'closed') return [];
+  if (isPaperCubic(s)) return ['paper', 'natural', 'not-a-knot'];
+  return degreeOf(s) % 2 === 1 ? ['natural', 'not-a-knot'] : ['not-a-knot'];
+}
+
+/**
+ * The end an open curve is solved with: the state's own where the degree and spacing allow it,
+ * else not-a-knot (the state keeps its choice, which comes back with the paper's cubic).
+ * Undefined for a closed curve, which has none.
+ */
+export function solvedEnd(
+  s: Pick<AppState, 'curve' | 'end' | 'degree' | 'spacing'>,
+): End | undefined {
+  if (s.curve === 'closed') return undefined;
+  const e = endOf(s);
+  return endsFor(s).includes(e) ? e : 'not-a-knot';
+}
+
 /** The choices, written only where they differ from the defaults. */
 export function choices(s: AppState): Choices {
   const out: Choices = {};

@@ -9,7 +9,7 @@ import type { PartHost } from './part.ts';
 export function cubicOnlyLine(
   host: PartHost,
   slot: HTMLElement,
-): { update(): void; remove(): void } {
+): { update(): void; hide(): void; remove(): void } {
   const line = slot.ownerDocument.createElement('p');
   line.className = 'ks-cubic-only';
   line.dataset.testid = `cubic-only-${slot.getAttribute('part') ?? 'part'}`;
@@ -20,6 +20,10 @@ export function cubicOnlyLine(
       const s = host.controller.state;
       line.hidden = isPaperCubic(s);
       if (!line.hidden) line.textContent = host.strings.app.cubicOnly(degreeOf(s), spacingOf(s));
+    },
+    /** Hides the line until the next update (the part shows the curve's own numbers after all). */
+    hide: () => {
+      line.hidden = true;
     },
     remove: () => line.remove(),
   };

@@ -68,10 +68,31 @@ export function multiplierDifferences(spline: DegreeSpline, m: ArrayLike<number>
 }
 
 /**
- * The segment differences of a move that re-solves the curve: `D_i = max_s |after_i(s) −
- * before_i(s)| / scale`, each segment at the same fraction s of its own parameter interval
- * (before's and after's parameters differ when the spacing is not uniform).
+ * One segment's difference of a move that re-solves the curve: `max_s |after(s) − before(s)| /
+ * scale` on segment i (array index: from knot i to i + 1), at the same fraction s of each one's
+ * own parameter interval (before's and after's parameters differ when the spacing is not
+ * uniform). O(degree²) per evaluation: what a sentence about one segment needs.
  */
+export function curveDifference(
+  before: DegreeSpline,
+  after: DegreeSpline,
+  scale: number,
+  i: number,
+  p: Float64Array = new Float64Array(2),
+  q: Float64Array = new Float64Array(2),
+): number {
+  const a = before.params[i]!;
+  const h = before.params[i + 1]! - a;
+  const a2 = after.params[i]!;
+  const h2 = after.params[i + 1]! - a2;
+  return maxOnUnit((s) => {
+    splinePoint(before, a + s * h, p);
+    splinePoint(after, a2 + s * h2, q);
+    return Math.hypot(q[0]! - p[0]!, q[1]! - p[1]!) / scale;
+  });
+}
+
+/** Every segment's curveDifference, array index i the segment from knot i to i + 1. */
 export function curveDifferences(
   before: DegreeSpline,
   after: DegreeSpline,
@@ -80,16 +101,6 @@ export function curveDifferences(
   const out = new Float64Array(segmentTotal(before));
   const p = new Float64Array(2);
   const q = new Float64Array(2);
-  for (let i = 0; i < out.length; i++) {
-    const a = before.params[i]!;
-    const h = before.params[i + 1]! - a;
-    const a2 = after.params[i]!;
-    const h2 = after.params[i + 1]! - a2;
-    out[i] = maxOnUnit((s) => {
-      splinePoint(before, a + s * h, p);
-      splinePoint(after, a2 + s * h2, q);
-      return Math.hypot(q[0]! - p[0]!, q[1]! - p[1]!) / scale;
-    });
-  }
+  for (let i = 0; i < out.length; i++) out[i] = curveDifference(before, after, scale, i, p, q);
   return out;
 }

@@ -7,6 +7,7 @@ import { parseStateJson, stateToJson } from '../../src/formats/stateFile.ts';
 import {
   CATALOGUES,
   ERRATA_JA,
+  enParts,
   ja,
   jaParts,
   joinSentences,
@@ -17,6 +18,8 @@ import {
 import { enAuthor } from '../../src/i18n/author/en.ts';
 import { jaAuthor } from '../../src/i18n/author/ja.ts';
 import { AUTHOR_OPEN } from '../../src/i18n/author/open.ts';
+import { enDegreeFindings } from '../../src/i18n/degrees/en.ts';
+import { jaDegreeFindings } from '../../src/i18n/degrees/ja.ts';
 import { Controller, type Notice } from '../../src/model/controller.ts';
 import { buildModel } from '../../src/model/model.ts';
 import { presetState } from '../../src/model/presets.ts';
@@ -176,6 +179,7 @@ const SAMPLES: Record<string, unknown[][]> = {
   'controller.spacingNeeds': [['chord', 2, 3]],
   'controller.spacingSet': [['uniform'], ['chord'], ['centripetal']],
   'controls.degrees': [[3], [5]],
+  'controls.endUnavailable': [['paper'], ['natural']],
   'app.cubicOnly': [
     [5, 'chord'],
     [3, 'centripetal'],
@@ -184,6 +188,14 @@ const SAMPLES: Record<string, unknown[][]> = {
     [5, 'chord', 'not-a-knot'],
     [2, 'uniform', null],
   ],
+  'degreeFindings.ratio.spacing': [['chord'], ['centripetal']],
+  lock: [['quiz', 'end, degree, spacing']],
+  'findingsPanel.headingDegree': [
+    [5, 'chord'],
+    [2, 'uniform'],
+  ],
+  'stateFile.choice.tooFewForDegree': [[5, 6, 4]],
+  'stateFile.choice.equalNeighbours': [['chord', 2, 3]],
   'ends.note': [[1, '1.2679', '1.0000', '0.6220', '1.2679']],
   'ends.mCaption': [[6]],
   'ends.dCaption': [[6]],
@@ -604,6 +616,18 @@ describe('the Japanese strings', () => {
     expect(problems).toEqual([]);
   });
 
+  it('of the parts in chunks (tables, plots, panels, export) have the English keys too', () => {
+    const problems: string[] = [];
+    compare(enParts, jaParts, '', problems);
+    expect(problems).toEqual([]);
+  });
+
+  it('of the restated findings (issue 27: their chunk’s catalogue) have the English keys too', () => {
+    const problems: string[] = [];
+    compare(enDegreeFindings, jaDegreeFindings, 'degreeFindings', problems);
+    expect(problems).toEqual([]);
+  });
+
   it('of the teaching page (a catalogue of its own, page only) have the English keys too', () => {
     const problems: string[] = [];
     compare(PAGE_CATALOGUES.en, PAGE_CATALOGUES.ja, 'page', problems);
@@ -727,6 +751,8 @@ describe('one Japanese punctuation style', () => {
     ...strings(ERRATA_JA, 'errata'),
     ...strings(PAGE_CATALOGUES.ja, 'page'),
     ...strings(TEACH_CATALOGUES.ja, 'teach'),
+    ...strings(jaParts),
+    ...strings(jaDegreeFindings, 'degreeFindings'),
   ];
 
   it('walks every string (the functions through their sample arguments)', () => {

@@ -1,6 +1,6 @@
 import type { Curve, End, Erratum } from '../../spline/index.ts';
 import type { Spacing } from '../../spline/spacing.ts';
-import { choice, END_NAMES, type Setting, SPACING_NAMES, subscript } from '../en.ts';
+import { choice, END_LABELS, END_NAMES, type Setting, SPACING_NAMES, subscript } from '../en.ts';
 
 // The strings of the widget's parts that come in chunks of their own (the tables, the plots,
 // the findings and errata panels, the export menu): they come with the first such part a
@@ -10,6 +10,47 @@ import { choice, END_NAMES, type Setting, SPACING_NAMES, subscript } from '../en
 export const enParts = {
   /** A bad `lock=` (src/parts/toolbar/lock.ts). */
   lock: (value: string, known: string) => `lock takes a comma list of ${known} (got "${value}").`,
+  /** The "Ends compared" view under Table 1 (issue 11). */
+  ends: {
+    summary: 'Ends compared: m and D under the three end conditions',
+    names: END_LABELS,
+    note: (k: number, paper: string, natural: string, notAKnot: string, limit: string) =>
+      `For a move of knot P${subscript(k)}: m${subscript(k)} = ${paper} with the paper's ends, ${natural} natural, ${notAKnot} not-a-knot. ` +
+      `At k = 1 the paper's end gives 3 − √3 = ${limit} on a long curve; the natural end gives exactly 1 (Q₁ = P₁).`,
+    mCaption: (k: number) => `Multipliers mᵢ near k = ${k}`,
+    dCaption: (k: number) => `Segment differences Dᵢ near k = ${k}`,
+  },
+  /**
+   * The full toolbar's own controls (view/toolbar/fullControls.ts, the export menu's chunk): they
+   * come with it, so a figure-only element carries none of these words.
+   */
+  fullControls: {
+    editMenu: 'Edit curve',
+    endHelp:
+      "The open curve's end condition: the paper's (Q₀ = Q₁), natural (no curvature at the end knots) or not-a-knot.",
+    compareHelp:
+      'Also draw the Catmull–Rom spline through the same knots, before and after the move.',
+    degreeHelp:
+      "The B-spline's degree: the paper's is 3 (cubic). Other degrees interpolate at the same knots (scipy's not-a-knot ends on an open curve).",
+    spacingHelp:
+      "The knots' parameters: uniform (the paper's), chord length or centripetal (recomputed when a knot moves, as a CAD tool does).",
+    addStart: 'Add at start',
+    addStartHelp: 'Extends the open curve before its first knot.',
+    addEnd: 'Add at end',
+    addEndHelp: 'Extends the open curve after its last knot.',
+    addHelp:
+      'Adds a knot on the segment after the selected knot (double-click the curve to add one there).',
+    commitHelp: 'Makes the moved curve the new “before” (Enter on a knot).',
+    layerNames: {
+      polygons: 'control polygons',
+      labels: 'knot labels Pₖ',
+      'q-labels': 'control point labels Qᵢ',
+      band: 'bands (Dᵢ)',
+      before: 'curve before the move',
+      arrows: 'ΔQ arrows',
+    },
+    dragNames: { knot: 'knot points', control: 'control points' },
+  },
   /** Visible strings of the tables. */
   tables: {
     /**
@@ -184,6 +225,9 @@ export const enParts = {
     listSeparator: ', ',
     emptyList: '—',
     erratumLink: 'See the erratum.',
+    /** Issue 27: the heading while the curve is another degree or spacing (the findings restated). */
+    headingDegree: (degree: number, spacing: Spacing): string =>
+      `What the paper found, restated for degree ${degree} with ${SPACING_NAMES[spacing]} spacing — with this curve’s numbers`,
   },
 
   /** The errata panel. The errata's own texts come from src/spline in English: here they pass through. */

@@ -1,5 +1,14 @@
 import { subscript } from '../en.ts';
-import { choice, curveName, END_NAMES, erratum, SPACING_JA, setting, spaced } from '../ja.ts';
+import {
+  choice,
+  curveName,
+  END_LABELS,
+  END_NAMES,
+  erratum,
+  SPACING_JA,
+  setting,
+  spaced,
+} from '../ja.ts';
 import type { PartMessages } from './en.ts';
 
 // The Japanese strings of the parts in chunks (./en.ts has the English ones and the shape).
@@ -8,6 +17,40 @@ import type { PartMessages } from './en.ts';
 export const jaParts: PartMessages = {
   lock: (value, known) =>
     `lock には ${known} をカンマで区切って指定してください（指定された値：「${value}」）。`,
+  ends: {
+    summary: '端点条件の比較：3つの端点条件での m と D',
+    names: END_LABELS,
+    note: (k, paper, natural, notAKnot, limit) =>
+      `節点 P${subscript(k)} の移動では、m${subscript(k)} は論文の端点条件で ${paper}、自然端で ${natural}、not-a-knot で ${notAKnot} です。` +
+      `k = 1 のとき、論文の端点条件では長い曲線で 3 − √3 = ${limit} に、自然端ではちょうど 1（Q₁ = P₁）になります。`,
+    mCaption: (k) => `k = ${k} 付近の係数 mᵢ`,
+    dCaption: (k) => `k = ${k} 付近の相違量 Dᵢ`,
+  },
+  fullControls: {
+    editMenu: '曲線の編集',
+    endHelp: '開曲線の端点条件：論文の条件（Q₀ = Q₁）、自然端（端の節点で曲率 0）、not-a-knot。',
+    compareHelp: '同じ節点を通る Catmull–Rom 曲線も、移動の前後で描きます。',
+    degreeHelp:
+      '次数：論文は 3（一様3次Bスプライン）。他の次数も同じ節点を補間します（開曲線の端は scipy の not-a-knot）。',
+    spacingHelp:
+      '節点のパラメータ：一様（論文）、弦長、求心。弦長と求心は節点を動かすと計算し直します（CAD と同じ）。',
+    addStart: '先頭に追加',
+    addStartHelp: '開曲線の最初の節点の前に節点を追加します。',
+    addEnd: '末尾に追加',
+    addEndHelp: '開曲線の最後の節点の後に節点を追加します。',
+    addHelp:
+      '選択した節点の次の曲線セグメント上に節点を追加します（曲線をダブルクリックすると、その位置に追加します）。',
+    commitHelp: '移動後の曲線を新しい「移動前」にします（節点上で Enter キー）。',
+    layerNames: {
+      polygons: '制御多角形',
+      labels: '節点ラベル Pₖ',
+      'q-labels': '制御点ラベル Qᵢ',
+      band: '帯（Dᵢ）',
+      before: '移動前の曲線',
+      arrows: 'ΔQ の矢印',
+    },
+    dragNames: { knot: '節点', control: '制御点' },
+  },
   tables: {
     degreeNote: (degree, spacing, mk, lambda) =>
       `図は次数 ${degree}・${SPACING_JA[spacing]}パラメータです。表 1・表 2 は論文の一様3次Bスプラインのものです（mₖ → √3、比 √3 − 2）。次数 ${degree}（一様）では端から遠いと mₖ → ${mk}、一つ離れるごとに |ΔQ| が λ = ${lambda} 倍になります` +
@@ -118,6 +161,8 @@ export const jaParts: PartMessages = {
     listSeparator: ', ',
     emptyList: '—',
     erratumLink: '正誤表を参照してください。',
+    headingDegree: (degree, spacing) =>
+      `論文の結論を次数 ${degree}・${SPACING_JA[spacing]}パラメータで言い直すと（この曲線の数値で）`,
   },
 
   errataPanel: {

@@ -25,7 +25,7 @@ export const createTablesPart =
       checkPaper: host.checkPaper,
       onCheckPaper: (on) => host.onCheckPaper(on),
     });
-    const ends = t1 ? new EndsView(t1.parentElement ?? t1, D.ends) : null;
+    const ends = t1 ? new EndsView(t1.parentElement ?? t1, P.ends) : null;
     // Beyond the uniform cubic (issue 27): one line above Table 1 says its numbers are the
     // cubic's and gives the figure's degree its own limit (mₖ and λ, Euler–Frobenius), from a
     // chunk fetched the first time a state asks for it.

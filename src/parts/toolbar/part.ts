@@ -2,6 +2,7 @@ import { loadParts } from '../../i18n/index.ts';
 import { MAX_KNOTS } from '../../model/limits.ts';
 import { hasMove } from '../../model/model.ts';
 import { type PresetId, presets } from '../../model/presets.ts';
+import { endsFor, solvedEnd } from '../../model/state.ts';
 import type { ExportMenu } from '../../view/export/menu.ts';
 import { type ControlHandlers, Controls } from '../../view/toolbar/controls.ts';
 import { andThen, lazy } from '../lazy.ts';
@@ -94,7 +95,10 @@ export const createToolbarPart: PartFactory = (host, slots) => {
     const got = andThen(loadExportMenu(), (m) =>
       andThen(loadParts(host.lang), (P) => {
         if (!alive) return;
-        const slot = m.addFullControls(controls.root, labelled, handlers, D.controls);
+        const slot = m.addFullControls(controls.root, labelled, handlers, {
+          ...D.controls,
+          ...P.fullControls,
+        });
         if (!host.canCopyLink) controls.hide('copy-link');
         menu = m.addExportMenu(host, slot, P);
         // Their state (and a held state's turning off) at once, and lock= (its controls are these).
@@ -113,7 +117,8 @@ export const createToolbarPart: PartFactory = (host, slots) => {
         curve: m.curve,
         knotCount: m.knotsBefore.length / 2,
         minKnots: c.fewest,
-        end: c.state.end,
+        end: solvedEnd(c.state),
+        ends: endsFor(c.state),
         compare: c.state.compare,
         degree: c.state.degree,
         spacing: c.state.spacing,

@@ -1,5 +1,5 @@
 import { select } from 'd3-selection';
-import { en, type Messages } from '../../i18n/index.ts';
+import { enParts, type PartMessages } from '../../i18n/parts/en.ts';
 import { type EndsRow, endsCompared } from '../../model/ends.ts';
 import type { Model } from '../../model/model.ts';
 import { ENDS, openCentreLimit } from '../../spline/index.ts';
@@ -18,7 +18,7 @@ export class EndsView {
 
   constructor(
     container: HTMLElement,
-    private readonly strings: Messages['ends'] = en.ends,
+    private readonly strings: PartMessages['ends'] = enParts.ends,
   ) {
     const d = select(container)
       .append('details')

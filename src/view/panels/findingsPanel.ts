@@ -19,9 +19,26 @@ export interface FindingsPanel {
    * `end`: the open curve's end condition; the paper's findings are for its own ends, so under
    * another the panel says so instead of numbers that would not be this figure's.
    */
-  update(curve: Curve, n: number, k: number | null, control?: string | null, end?: End): void;
+  /**
+   * `restated`: beyond the paper's uniform cubic (issue 27), the findings restated at the curve's
+   * degree and spacing (degreeFindings.ts), shown under their own heading instead of the paper's.
+   */
+  update(
+    curve: Curve,
+    n: number,
+    k: number | null,
+    control?: string | null,
+    end?: End,
+    restated?: Restated | null,
+  ): void;
   /** Removes the panel. */
   destroy(): void;
+}
+
+/** The findings at another degree or spacing, with the heading that says so. */
+export interface Restated {
+  heading: string;
+  findings: readonly Finding[];
 }
 
 /** A number for people: 4 significant digits, scientific below 0.001 and from 10⁴. */
@@ -185,7 +202,37 @@ export function createFindingsPanel(
   return {
     element,
     destroy: () => element.remove(),
-    update(curve, n, k, control = null, end = 'paper') {
+    update(curve, n, k, control = null, end = 'paper', restated = null) {
+      const title = restated?.heading ?? strings.heading;
+      if (heading.textContent !== title) heading.textContent = title;
+      // The items shown are the paper's four or the restated ones: the others go.
+      const shown = (found: readonly Finding[]) => {
+        const ids = new Set<string>(found.map((f) => f.id));
+        for (const [id, li] of items)
+          if (id !== 'control' && !ids.has(id)) {
+            li.remove();
+            items.delete(id);
+          }
+        for (const finding of found) {
+          let li = items.get(finding.id);
+          if (!li) {
+            li = doc.createElement('li');
+            li.dataset.testid = `finding-${finding.id}`;
+            items.set(finding.id, li);
+            list.append(li);
+          }
+          renderItem(li, finding, strings);
+        }
+      };
+      if (restated) {
+        prompt.textContent = strings.prompt;
+        prompt.hidden = k !== null;
+        list.hidden = k === null;
+        items.get('control')?.remove();
+        items.delete('control');
+        if (k !== null) shown(restated.findings);
+        return;
+      }
       const other = curve === 'open' && end !== 'paper';
       prompt.textContent = other ? strings.otherEnd : strings.prompt;
       prompt.hidden = k !== null && !other;
@@ -202,16 +249,7 @@ export function createFindingsPanel(
         first.textContent = control;
       } else first?.remove();
       if (k === null) return;
-      for (const finding of findings(curve, n, k, sentences)) {
-        let li = items.get(finding.id);
-        if (!li) {
-          li = doc.createElement('li');
-          li.dataset.testid = `finding-${finding.id}`;
-          items.set(finding.id, li);
-          list.append(li);
-        }
-        renderItem(li, finding, strings);
-      }
+      shown(findings(curve, n, k, sentences));
     },
   };
 }

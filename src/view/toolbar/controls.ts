@@ -53,8 +53,10 @@ export interface ControlState {
   moved?: number | null;
   /** Which layers are on (the Layers menu's boxes; the ΔQ arrows box follows `arrows`). */
   layers?: Record<LayerName, boolean>;
-  /** The end condition in force (an open curve's; the menu is hidden for a closed one). */
+  /** The end condition the curve is solved with (an open curve's; the menu is hidden for a closed one). */
   end?: End;
+  /** The ends this degree and spacing can have (state.ts's endsFor); absent: all three. */
+  ends?: readonly End[];
   /** The comparison curve. */
   compare?: Compare;
   /** What a drag moves (the Drag switch); absent: knot points. */
@@ -219,6 +221,15 @@ export class Controls {
       s.curve !== 'open',
     );
     r.select('.ks-end').property('hidden', s.curve !== 'open');
+    // Beyond the paper's uniform cubic some ends do not exist: off, with the reason as their title.
+    const ends = s.ends;
+    const unavailable = this.strings.endUnavailable;
+    r.selectAll<HTMLOptionElement, unknown>('[data-testid="end"] option').each(function () {
+      const off = ends !== undefined && !ends.includes(this.value as End);
+      if (this.disabled !== off) this.disabled = off;
+      if (off) this.title = unavailable(this.value as End);
+      else this.removeAttribute('title');
+    });
     r.select('[data-testid="end"]').property('value', s.end ?? 'paper');
     r.select('[data-testid="degree"]').property('value', String(s.degree ?? 3));
     r.select('[data-testid="spacing"]').property('value', s.spacing ?? 'uniform');

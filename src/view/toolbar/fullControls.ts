@@ -1,9 +1,12 @@
 import { select } from 'd3-selection';
-import type { Messages } from '../../i18n/index.ts';
+import type { Messages, PartMessages } from '../../i18n/index.ts';
 import { DEGREES, type Degree, SPACINGS, type Spacing } from '../../model/state.ts';
 import { ENDS, type End } from '../../spline/index.ts';
 import { uniqueId } from '../marks.ts';
 import { arrowsBox, button, type ControlHandlers, LAYERS, radios } from './controls.ts';
+
+/** The toolbar's words and the full toolbar's own (which come with this chunk, PartMessages). */
+export type FullControlWords = Messages['controls'] & PartMessages['fullControls'];
 
 /**
  * The full toolbar's own controls, in a chunk of their own (a figure with the minimal toolbar
@@ -15,7 +18,7 @@ export function addFullControls(
   root: HTMLElement,
   presets: readonly { id: string; label: string; stress?: boolean }[],
   h: ControlHandlers,
-  S: Messages['controls'],
+  S: FullControlWords,
 ): HTMLElement {
   const bar = select(root as HTMLDivElement);
   const group = (parent: typeof bar, cls: string) =>
@@ -135,7 +138,7 @@ export function addFullControls(
 function layersMenu(
   parent: ReturnType<typeof select<HTMLDivElement, unknown>>,
   h: ControlHandlers,
-  S: Messages['controls'],
+  S: FullControlWords,
 ) {
   const menu = parent.append('details').attr('class', 'ks-layers');
   menu.append('summary').attr('data-testid', 'layers').text(S.layers);

@@ -1,6 +1,7 @@
 // @vitest-environment happy-dom
 import { describe, expect, it } from 'vitest';
-import { en, ja } from '../../../src/i18n/all.ts';
+import { enParts } from '../../../src/i18n/parts/en.ts';
+import { jaParts } from '../../../src/i18n/parts/ja.ts';
 import { endsCompared } from '../../../src/model/ends.ts';
 import { buildModel } from '../../../src/model/model.ts';
 import { presetState } from '../../../src/model/presets.ts';
@@ -43,7 +44,7 @@ describe('endsCompared: the three end conditions near k', () => {
 });
 
 describe('EndsView', () => {
-  const mount = (strings = en.ends) => {
+  const mount = (strings = enParts.ends) => {
     const el = document.createElement('section');
     const view = new EndsView(el, strings);
     return { el, view, details: el.querySelector('details')! };
@@ -67,7 +68,7 @@ describe('EndsView', () => {
   });
 
   it('is hidden for a closed curve and with no move', () => {
-    const { view, details } = mount(ja.ends);
+    const { view, details } = mount(jaParts.ends);
     view.render(buildModel(presetState('fig3')!));
     expect(details.hidden).toBe(true);
     view.render(buildModel({ ...presetState('fig2')!, k: null, d: [0, 0] }));

@@ -1,6 +1,7 @@
 // @vitest-environment happy-dom
 import { describe, expect, it } from 'vitest';
 import { en } from '../../../src/i18n/index.ts';
+import { enParts } from '../../../src/i18n/parts/en.ts';
 import { createExportMenu } from '../../../src/view/export/menu.ts';
 import { type ControlState, Controls, LOCKABLE } from '../../../src/view/toolbar/controls.ts';
 import { addFullControls } from '../../../src/view/toolbar/fullControls.ts';
@@ -46,12 +47,10 @@ function toolbar() {
   const box = document.createElement('div');
   document.body.append(box);
   const controls = new Controls(box, handlers, en.controls);
-  const files = addFullControls(
-    controls.root,
-    [{ id: 'fig2', label: 'Fig. 2' }],
-    handlers,
-    en.controls,
-  );
+  const files = addFullControls(controls.root, [{ id: 'fig2', label: 'Fig. 2' }], handlers, {
+    ...en.controls,
+    ...enParts.fullControls,
+  });
   createExportMenu(files, {
     svg: () => '',
     png: async () => new Blob(),
