@@ -66,6 +66,34 @@ describe('share snippets', () => {
     expect(query.get('knots')).toContain('1e+21');
   });
 
+  it('carry the degree, spacing and ends (issue 27) in the link, the attributes and the iframe', () => {
+    const s: AppState = { ...presetState('fig2')!, degree: 5, spacing: 'chord', end: 'natural' };
+    const want = { degree: 5, spacing: 'chord', end: 'natural' };
+    const read = (text: string) => {
+      const r = parseLink(text);
+      if (!r.ok) throw new Error(r.error);
+      return { degree: r.state.degree, spacing: r.state.spacing, end: r.state.end };
+    };
+    const link = shareLink('https://school.example/ks/', s, 'en');
+    expect(read(link.slice(link.indexOf('#')))).toEqual(want);
+    const attrs = shareAttributes(s, all);
+    const figureKeys = attrs.filter(([k]) => k !== 'lang');
+    expect(read(figureKeys.map(([k, v]) => `${k}=${v}`).join('&'))).toEqual(want);
+    expect(elementSnippet('https://school.example/ks/', s, all)).toMatch(
+      /degree="5"[^>]*spacing="chord"/,
+    );
+    const query = new URL(iframeSrc('https://school.example/ks/', s, all)).searchParams;
+    expect([query.get('degree'), query.get('spacing'), query.get('end')]).toEqual([
+      '5',
+      'chord',
+      'natural',
+    ]);
+    // The paper's cubic leaves them out, as an old link never had them.
+    const paper = shareAttributes(presetState('fig2')!, all).map(([k]) => k);
+    expect(paper).not.toContain('degree');
+    expect(paper).not.toContain('spacing');
+  });
+
   it('carry a teacher’s set (with the exercise panel) and the lock (not when read-only)', () => {
     const fig2 = presetState('fig2')!;
     const params = { step: null, exercise: null, set: 'eyJ2ZXJzaW9uIjoxfQ', lock: 'mode,end' };
