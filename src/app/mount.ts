@@ -88,6 +88,10 @@ export function mountApp(
     checkPaper: options.checkPaper ?? false,
     onCheckPaper: (value) => options.onCheckPaper?.(value),
   };
+  // The figure's width before the parts fill the page: read now, it lays out the page's frame
+  // alone; read after, every part's new DOM (issue 23: Fig. 2's opening task). The observer
+  // sizes it again if the parts' content moved it.
+  const openWidth = L.figure?.clientWidth;
   const parts = buildParts(host, lang, (name) => alert(D.app.partFailed(name)));
   on.add(() => parts.destroy());
   let lastState = cloneState(controller.state);
@@ -202,6 +206,7 @@ export function mountApp(
     options.page ? doc : root,
     options.onPresent,
     startLesson,
+    openWidth,
   );
   setPresent(options.present ?? false);
   on.resize(L.lower, checkMath);

@@ -19,6 +19,11 @@ export function presentation(
   onPresent?: (on: boolean) => void,
   /** Every change, however it came (the lesson's bar comes and goes with it). */
   changed?: (on: boolean) => void,
+  /**
+   * The figure box's width read before the parts were built (mount.ts): the first size, so that
+   * the task that opens the widget does not lay out every part's new DOM to read it (issue 23).
+   */
+  openWidth?: number,
 ): (on: boolean, byPerson?: boolean) => void {
   const win = host.win;
   let present = false;
@@ -29,15 +34,17 @@ export function presentation(
     const v = Number.parseFloat(win.getComputedStyle(box).getPropertyValue('--_present-scale'));
     return Number.isFinite(v) && v >= 1 ? v : 1;
   };
-  const resize = () => {
+  const resize = (width?: number) => {
     const box = host.layout.figure;
     if (!host.figure || !box) return;
     const scale = figureScale();
-    // On a projector the whole figure is on the first screen: as tall as the room under its top.
-    const top = box.getBoundingClientRect().top + win.scrollY;
-    // …above the lesson's bar, held at the screen's bottom (lesson.css).
-    const room = present ? (win.innerHeight - top - 8 - LESSON_ROOM) / scale : MAX_HEIGHT;
-    host.figure.resize((box.clientWidth || 600) / scale, room);
+    // On a projector the whole figure is on the first screen: as tall as the room under its top,
+    // above the lesson's bar, held at the screen's bottom (lesson.css).
+    const room = present
+      ? (win.innerHeight - (box.getBoundingClientRect().top + win.scrollY) - 8 - LESSON_ROOM) /
+        scale
+      : MAX_HEIGHT;
+    host.figure.resize(((present ? undefined : width) ?? (box.clientWidth || 600)) / scale, room);
   };
   const set = (value: boolean, byPerson = false) => {
     if (value === present) return;
@@ -47,7 +54,10 @@ export function presentation(
     changed?.(value);
     if (byPerson) onPresent?.(value);
   };
-  if (host.layout.figure) on.resize(host.layout.figure, resize, true);
+  if (host.layout.figure) {
+    on.resize(host.layout.figure, () => resize());
+    resize(openWidth || undefined);
+  }
   on.listen(keys, 'keydown', (e) => {
     const key = e as KeyboardEvent;
     const from = key.target as Element | null;
