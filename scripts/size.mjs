@@ -106,9 +106,8 @@ const budgets = [
     // a state first leaves the paper's cubic. The full toolbar's own words (13 entries) and the
     // "Ends compared" view's left the core's catalogue for the parts' (which come with their
     // chunks), so the figure-only element went from 63.86 to 63.69.
-    // 103.8 with issue 23's opening (103.78, +0.13 kB; the figure-only element 63.81): the parts
-    // off the first screen drawn each in a task after the one that drew the figure, and the
-    // figure's first width read before the parts fill the page.
+    // 103.8 with issue 23's opening (103.71, +0.06 kB; the figure-only element 63.73): the
+    // figure's first width read before the parts fill the page (no forced layout of their DOM).
     kB: 103.8,
   },
   // 170 until issue 27's degree and spacing as state (174.82): the default element's +2.13 kB
@@ -117,7 +116,7 @@ const budgets = [
   // 179.9 with issue 27's findings and caption at the degree (179.87): the default element's
   // +0.73 kB and, inline here, the restatement's chunk (3.47 kB: its model and both languages'
   // sentences) and the caption's describer (0.79 kB).
-  // 180 with issue 23's opening (179.96): the default element's +0.13 kB.
+  // 180 with issue 23's opening (179.90): the default element's +0.06 kB.
   { what: 'embed.html, every part inline', files: new Set(['dist/embed.html']), kB: 180 },
   { what: 'the math (./spline)', files: closure('dist/spline/index.js'), kB: 6.1 },
   // Issue 27's degrees and spacings, one self-contained file (8.1 kB when it came in).

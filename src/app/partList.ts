@@ -7,11 +7,7 @@ import { later } from '../view/steps.ts';
 
 /** The parts of one mounted widget: built from the list, and driven through the one contract. */
 export interface PartList {
-  /**
-   * Every part's render, in the list's order. The first one draws the first screen's parts (the
-   * figure, the toolbar) at once and each other part in a task of its own after it; from
-   * STEP_KNOTS knots only the `later` parts wait, each in a task of its own, at every render.
-   */
+  /** Every part's render, in the list's order (from STEP_KNOTS knots a `later` part in a task of its own). */
   render(): void;
   /** Every part's frame (a drag step's window of control points). */
   frame(from: number, count: number): void;
@@ -52,21 +48,6 @@ export function buildParts(host: PartHost, lang: Lang, failed: (name: string) =>
   let drawn = false;
   let alive = true;
   let cancel: (() => void) | null = null;
-  /** Whether the widget's first render came (the parts off the first screen wait for a later task). */
-  let opened = false;
-  /** The parts whose render waits for a later task, one to a task. */
-  let queue: Part[] = [];
-  /** Whether the last render was a big curve's (its later parts keep their tasks during a drag). */
-  let big = false;
-  /** Draws the opening's waiting parts now: a drag frame must find them drawn. */
-  const flush = () => {
-    if (big || !queue.length) return;
-    cancel?.();
-    cancel = null;
-    const waiting = queue;
-    queue = [];
-    for (const p of waiting) p.render?.();
-  };
   const drawInFigure = (step: boolean) => {
     const m = host.controller.model;
     for (const p of parts) p?.drawn?.(m, step);
@@ -108,21 +89,16 @@ export function buildParts(host: PartHost, lang: Lang, failed: (name: string) =>
       drawn = true;
       cancel?.();
       cancel = null;
-      big = isBig(host.controller.model.knotsBefore.length / 2);
-      const first = !opened;
-      opened = true;
-      queue = [];
+      const big = isBig(host.controller.model.knotsBefore.length / 2);
+      const queue: Part[] = [];
       chosen.forEach(({ def }, i) => {
         const p = parts[i];
         if (!p) return;
-        if (big ? def.later : first && !def.firstScreen) queue.push(p);
+        if (big && def.later) queue.push(p);
         else p.render?.();
       });
-      // Each waiting part in a task of its own after the one that drew the figure: opening the
-      // widget never blocks the page for all of them at once (a big curve's opening waits for
-      // its later parts alone, which never add to a task near one second at 100,000 knots). A
-      // render before they are all drawn (a move) draws every part and ends the wait; a small
-      // curve's drag frame draws the opening's waiting parts first.
+      // A big curve: each later part in a task of its own after the widget's, so none adds to
+      // the task that drew the figure (no task of a 100,000-knot load near one second).
       const next = () => {
         cancel = null;
         queue.shift()?.render?.();
@@ -131,7 +107,6 @@ export function buildParts(host: PartHost, lang: Lang, failed: (name: string) =>
       if (queue.length) cancel = later(host.win, next);
     },
     frame(from, count) {
-      flush();
       for (const p of parts) p?.frame?.(from, count);
     },
     follow(params) {
@@ -140,7 +115,6 @@ export function buildParts(host: PartHost, lang: Lang, failed: (name: string) =>
     destroy() {
       alive = false;
       cancel?.();
-      queue = [];
       // Last built first: a part drawn in the figure goes before the figure.
       for (const p of [...parts].reverse()) p?.destroy();
       parts.fill(null);

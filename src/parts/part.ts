@@ -106,12 +106,6 @@ export interface PartDef {
   readonly needsFigure?: boolean;
   /** From STEP_KNOTS knots on, rendered in a task of its own after the widget's. */
   readonly later?: boolean;
-  /**
-   * Drawn in the task that opens the widget (the figure and its toolbar: what a person sees
-   * first). Every other part's first render comes in the tasks after it (issue 23: no task of
-   * Fig. 2's opening over 200 ms); later renders are all in one task, as before.
-   */
-  readonly firstScreen?: boolean;
   /** Its factory in `lang`: synchronously when loaded, else a promise of it. */
   load(lang: Lang): PartFactory | Promise<PartFactory>;
 }

@@ -36,20 +36,8 @@ const teaching = (fetch: () => Promise<(T: TeachMessages) => PartFactory>) =>
  * folder and one line here.
  */
 export const PARTS: readonly PartDef[] = [
-  {
-    id: 'figure',
-    panels: ['figure'],
-    byDefault: true,
-    firstScreen: true,
-    load: () => createFigurePart,
-  },
-  {
-    id: 'toolbar',
-    panels: [],
-    needsFigure: true,
-    firstScreen: true,
-    load: () => createToolbarPart,
-  },
+  { id: 'figure', panels: ['figure'], byDefault: true, load: () => createFigurePart },
+  { id: 'toolbar', panels: [], needsFigure: true, load: () => createToolbarPart },
   {
     id: 'tables',
     panels: ['table1', 'table2'],

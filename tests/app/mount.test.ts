@@ -65,25 +65,6 @@ describe('mountApp', () => {
   });
 });
 
-describe('the opening task (issue 23)', () => {
-  it('draws the figure at once and the other parts in the tasks after it', async () => {
-    const root = document.createElement('div');
-    document.body.append(root);
-    // Every chunk is loaded (beforeAll): without the split every part would draw in this task.
-    const app = mountApp(root, presetState('fig2')!, { page: true });
-    const rows = () => root.querySelectorAll('tr[data-testid^="m-"]').length;
-    expect(root.querySelector('[data-testid="knot-6"]')).not.toBeNull();
-    expect(rows()).toBe(0);
-    await new Promise((r) => setTimeout(r, 300));
-    expect(rows()).toBeGreaterThan(5);
-    // After the opening a render draws every part in its own task, as before.
-    app.controller.shiftOnce(6, 1, 0);
-    await new Promise((r) => setTimeout(r, 100));
-    expect(rows()).toBeGreaterThan(5);
-    app.destroy();
-  });
-});
-
 describe('mountApp words (issue 10, defect 4: nothing stale)', () => {
   const mount = (preset = 'fig2') => {
     const root = document.createElement('div');
