@@ -282,10 +282,10 @@ test.describe('desktop 1280×800', () => {
     page,
   }) => {
     await open(page);
-    const ids = await page
-      .getByTestId('preset')
-      .locator('option:not([hidden]):not([disabled])')
-      .evaluateAll((os) => os.map((o) => (o as HTMLOptionElement).value));
+    // The Example menu comes with the full toolbar's chunk: wait for it (evaluateAll does not).
+    const options = page.getByTestId('preset').locator('option:not([hidden]):not([disabled])');
+    await expect(options.first()).toBeAttached();
+    const ids = await options.evaluateAll((os) => os.map((o) => (o as HTMLOptionElement).value));
     expect(ids.length).toBeGreaterThan(4);
     for (const id of ids) {
       await page.getByTestId('preset').selectOption(id);
