@@ -13,6 +13,8 @@ for (const preset of ['fig2', 'fig3']) {
       await page.setViewportSize({ width, height });
       await page.goto(`/#preset=${preset}`);
       await expect(page.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
+      // The parts below the figure draw in the tasks after it (issue 23): the whole page.
+      await expect(page.locator('.ks-app:not([data-parts-drawn])')).toHaveCount(0);
       const results = await new AxeBuilder({ page }).analyze();
       const bad = results.violations.filter(
         (v) => v.impact === 'serious' || v.impact === 'critical',
@@ -33,6 +35,7 @@ for (const path of [
   }) => {
     await page.goto(`http://127.0.0.1:${PREVIEW_PORT}${path}`);
     await expect(page.getByTestId('curve-after').first()).toHaveAttribute('d', /^M/);
+    await expect(page.locator('.ks-app:not([data-parts-drawn])')).toHaveCount(0);
     const results = await new AxeBuilder({ page }).analyze();
     const bad = results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
     expect(bad.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`)).toEqual(

@@ -127,6 +127,8 @@ test('the language is kept in the query: a reload stays Japanese, EN switches ba
 test('the Japanese page has no serious or critical accessibility violation', async ({ page }) => {
   await page.goto('/?lang=ja#preset=fig3');
   await expect(page.getByTestId('curve-after')).toHaveAttribute('d', /^M/);
+  // The parts below the figure draw in the tasks after it (issue 23): the whole page.
+  await expect(page.locator('.ks-app:not([data-parts-drawn])')).toHaveCount(0);
   const results = await new AxeBuilder({ page }).analyze();
   const bad = results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
   expect(bad.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`)).toEqual(

@@ -108,7 +108,10 @@ const budgets = [
     // chunks), so the figure-only element went from 63.86 to 63.69.
     // 103.8 with issue 23's opening (103.71, +0.06 kB; the figure-only element 63.73): the
     // figure's first width read before the parts fill the page (no forced layout of their DOM).
-    kB: 103.8,
+    // 103.9 with issue 23's ordered opening (103.83, +0.12 kB; the figure-only element 63.85):
+    // the parts below the figure drawn one to a task, top to bottom, their chunks asked for once
+    // the figure could paint, and the widget's data-parts-drawn once they all are.
+    kB: 103.9,
   },
   // 170 until issue 27's degree and spacing as state (174.82): the default element's +2.13 kB
   // and, inline here as every part is, the beyond layer's chunk (2.4 kB).
@@ -117,7 +120,8 @@ const budgets = [
   // +0.73 kB and, inline here, the restatement's chunk (3.47 kB: its model and both languages'
   // sentences) and the caption's describer (0.79 kB).
   // 180 with issue 23's opening (179.90): the default element's +0.06 kB.
-  { what: 'embed.html, every part inline', files: new Set(['dist/embed.html']), kB: 180 },
+  // 180.3 with issue 23's ordered opening (180.18): the default element's +0.12 kB.
+  { what: 'embed.html, every part inline', files: new Set(['dist/embed.html']), kB: 180.3 },
   { what: 'the math (./spline)', files: closure('dist/spline/index.js'), kB: 6.1 },
   // Issue 27's degrees and spacings, one self-contained file (8.1 kB when it came in).
   {

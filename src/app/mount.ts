@@ -94,6 +94,11 @@ export function mountApp(
   const openWidth = L.figure?.clientWidth;
   const parts = buildParts(host, lang, (name) => alert(D.app.partFailed(name)));
   on.add(() => parts.destroy());
+  // Every part built and drawn (they draw after the figure, one to a task): a host or a test
+  // that reads the whole widget waits for this attribute.
+  // (A destroyed list never resolves it.)
+  void parts.ready.then(() => root.setAttribute('data-parts-drawn', ''));
+  on.add(() => root.removeAttribute('data-parts-drawn'));
   let lastState = cloneState(controller.state);
 
   const checkMath = mathChecker(win, L.lower);

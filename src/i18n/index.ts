@@ -60,6 +60,11 @@ export function loadLang(lang: Lang): Promise<void> | null {
   });
 }
 
+/** Whether `lang`'s strings of `kind` are here (loadTeach or loadParts returns them at once); fetches nothing. */
+export function stringsHere(kind: 'teach' | 'parts', lang: Lang): boolean {
+  return (kind === 'teach' ? teach : parts)[lang] !== undefined;
+}
+
 /** The teaching parts' strings in `lang`: at once when here, else fetched once. */
 export function loadTeach(lang: Lang): TeachMessages | Promise<TeachMessages> {
   const here = teach[lang];

@@ -106,6 +106,17 @@ export interface PartDef {
   readonly needsFigure?: boolean;
   /** From STEP_KNOTS knots on, rendered in a task of its own after the widget's. */
   readonly later?: boolean;
+  /**
+   * Drawn in the task that opens the widget (the figure and its toolbar: what a person sees
+   * first). Every other part's first render comes in the tasks after it, top to bottom (issue 23:
+   * no task of Fig. 2's opening over 200 ms); later renders draw every part in one task.
+   */
+  readonly firstScreen?: boolean;
   /** Its factory in `lang`: synchronously when loaded, else a promise of it. */
   load(lang: Lang): PartFactory | Promise<PartFactory>;
+  /**
+   * Whether `load(lang)` returns the factory at once (its chunk and strings came); asks for
+   * nothing. Absent: a part in the core bundle, always here.
+   */
+  here?(lang: Lang): boolean;
 }

@@ -3,6 +3,7 @@ import {
   loadParts,
   loadTeach,
   type PartMessages,
+  stringsHere,
   type TeachMessages,
 } from '../i18n/index.ts';
 import { createFigurePart } from './figure/part.ts';
@@ -15,20 +16,24 @@ import { createToolbarPart, loadExportMenu } from './toolbar/part.ts';
  * (`strings`: the widget parts' or the teaching parts' catalogue) are fetched together, once.
  */
 const withStrings = <S>(
+  kind: 'parts' | 'teach',
   strings: (lang: Lang) => S | Promise<S>,
   fetch: () => Promise<(strings: S) => PartFactory>,
-) => {
+): Pick<PartDef, 'load' | 'here'> => {
   const get = lazy(fetch);
-  return (lang: Lang) => {
-    const make = get();
-    const words = strings(lang);
-    return andThen(make, (m) => andThen(words, m));
+  return {
+    load: (lang: Lang) => {
+      const make = get();
+      const words = strings(lang);
+      return andThen(make, (m) => andThen(words, m));
+    },
+    here: (lang: Lang) => get.here() && stringsHere(kind, lang),
   };
 };
 const widgetPart = (fetch: () => Promise<(P: PartMessages) => PartFactory>) =>
-  withStrings(loadParts, fetch);
+  withStrings('parts', loadParts, fetch);
 const teaching = (fetch: () => Promise<(T: TeachMessages) => PartFactory>) =>
-  withStrings(loadTeach, fetch);
+  withStrings('teach', loadTeach, fetch);
 
 /**
  * Every part of the widget, in the order they are built, rendered and drawn into the figure.
@@ -36,70 +41,82 @@ const teaching = (fetch: () => Promise<(T: TeachMessages) => PartFactory>) =>
  * folder and one line here.
  */
 export const PARTS: readonly PartDef[] = [
-  { id: 'figure', panels: ['figure'], byDefault: true, load: () => createFigurePart },
-  { id: 'toolbar', panels: [], needsFigure: true, load: () => createToolbarPart },
+  {
+    id: 'figure',
+    panels: ['figure'],
+    byDefault: true,
+    firstScreen: true,
+    load: () => createFigurePart,
+  },
+  {
+    id: 'toolbar',
+    panels: [],
+    needsFigure: true,
+    firstScreen: true,
+    load: () => createToolbarPart,
+  },
   {
     id: 'tables',
     panels: ['table1', 'table2'],
     byDefault: true,
-    load: widgetPart(() => import('./tables/part.ts').then((m) => m.createTablesPart)),
+    ...widgetPart(() => import('./tables/part.ts').then((m) => m.createTablesPart)),
   },
   {
     id: 'decay',
     panels: ['decay'],
     byDefault: true,
-    load: widgetPart(() => import('./decay/part.ts').then((m) => m.createDecayPart)),
+    ...widgetPart(() => import('./decay/part.ts').then((m) => m.createDecayPart)),
   },
   {
     id: 'differences',
     panels: ['differences'],
     byDefault: true,
-    load: widgetPart(() => import('./differences/part.ts').then((m) => m.createDifferencesPart)),
+    ...widgetPart(() => import('./differences/part.ts').then((m) => m.createDifferencesPart)),
   },
   {
     id: 'findings',
     panels: ['findings'],
     byDefault: true,
-    load: widgetPart(() => import('./findings/part.ts').then((m) => m.createFindingsPart)),
+    ...widgetPart(() => import('./findings/part.ts').then((m) => m.createFindingsPart)),
   },
   {
     id: 'errata',
     panels: ['errata'],
     byDefault: true,
-    load: widgetPart(() => import('./errata/part.ts').then((m) => m.createErrataPart)),
+    ...widgetPart(() => import('./errata/part.ts').then((m) => m.createErrataPart)),
   },
   // The exercises first of the teaching parts: nearest the figure they are answered on.
   {
     id: 'exercise',
     panels: ['exercise'],
     later: true,
-    load: teaching(() => import('./exercise/index.ts').then((m) => m.make)),
+    ...teaching(() => import('./exercise/index.ts').then((m) => m.make)),
   },
   {
     id: 'why',
     panels: ['why'],
     later: true,
-    load: teaching(() => import('./why/index.ts').then((m) => m.make)),
+    ...teaching(() => import('./why/index.ts').then((m) => m.make)),
   },
   {
     id: 'influence',
     panels: ['influence'],
     later: true,
-    load: teaching(() => import('./influence/index.ts').then((m) => m.make)),
+    ...teaching(() => import('./influence/index.ts').then((m) => m.make)),
   },
   // Beyond the paper (issue 27): its own chunk, with knotshift/spline/degrees inside.
   {
     id: 'degrees',
     panels: ['degrees'],
     later: true,
-    load: teaching(() => import('./degrees/index.ts').then((m) => m.make)),
+    ...teaching(() => import('./degrees/index.ts').then((m) => m.make)),
   },
   {
     id: 'magnify',
     panels: ['magnify'],
     needsFigure: true,
     later: true,
-    load: teaching(() => import('./magnify/index.ts').then((m) => m.make)),
+    ...teaching(() => import('./magnify/index.ts').then((m) => m.make)),
   },
 ];
 

@@ -104,8 +104,6 @@ export function createInfluencePart(
     .append('svg')
     .attr('class', 'ks-influence-map')
     .attr('data-testid', 'influence-map')
-    .attr('tabindex', 0)
-    .attr('role', 'listbox')
     .attr('aria-describedby', `${id}-live ${id}-readout`);
   live.id = `${id}-live`;
   const colAxis = svg.append('g').attr('class', 'ks-influence-axis');
@@ -142,6 +140,10 @@ export function createInfluencePart(
     svg
       .attr('width', rowRoom + cols.length * cell + PAD)
       .attr('height', TOP + rows.length * cell + PAD)
+      // A listbox and a tab stop from its first drawing on, named with it (the part draws in a task after its
+      // build: an empty, nameless listbox would be read meanwhile).
+      .attr('role', 'listbox')
+      .attr('tabindex', 0)
       .attr('aria-label', S.mapLabel(m.curve, knotCount(m.n, m.curve)));
     focusRing
       .attr('x', 1.5)
@@ -426,7 +428,9 @@ export function createInfluencePart(
   const resize = Observer
     ? new Observer((entries) => {
         const r = entries[0]?.contentRect;
-        if (!r || r.width === 0) return;
+        // Before the first render (the opening draws each part in a task of its own, issue 23)
+        // the box is not drawn yet: its first render measures it, once.
+        if (!r || r.width === 0 || room === 0) return;
         roomH = r.height;
         if (Math.abs(r.width - room) > 1) {
           room = r.width;

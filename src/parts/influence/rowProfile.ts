@@ -54,7 +54,6 @@ export function createRowProfile(parent: HTMLElement, S: Strings): RowProfile {
     .append('svg')
     .attr('class', 'ks-influence-profile')
     .attr('data-testid', 'influence-profile')
-    .attr('role', 'img')
     .attr('height', HEIGHT);
   const xAxis = svg.append('g').attr('class', 'ks-influence-axis');
   const yAxis = svg.append('g').attr('class', 'ks-influence-axis');
@@ -83,6 +82,9 @@ export function createRowProfile(parent: HTMLElement, S: Strings): RowProfile {
       svg
         .attr('width', W)
         .attr('data-k', k)
+        // An image from its first drawing on, named with it (the part draws in a task after its
+        // build: an empty image without a name would be read meanwhile).
+        .attr('role', 'img')
         .attr('aria-label', S.profileLabel(k, m.cols[0], m.cols[1]));
       const count = m.cols[1] - m.cols[0] + 1;
       xAxis.attr('transform', `translate(0,${HEIGHT - M.bottom})`).call(

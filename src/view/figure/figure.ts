@@ -157,10 +157,14 @@ export class Figure {
     });
   }
 
-  /** Sets the pixel size (from the container's width; at most `maxHeight` tall) and redraws. */
+  /**
+   * Sets the pixel size (from the container's width; at most `maxHeight` tall) and redraws; the
+   * size it has already redraws nothing (issue 23: the ResizeObserver's first call after the
+   * opening drew Fig. 2 a second time, labels and all).
+   */
   resize(width: number, maxHeight?: number): void {
     const version = this.scene.version;
-    this.scene.resize(width, maxHeight);
+    if (!this.scene.resize(width, maxHeight)) return;
     if (this.scene.version !== version) this.zoom.set(this.scene.transform);
     if (this.model) this.render(this.model, this.selected, this.options);
   }

@@ -116,21 +116,23 @@ export class Scene {
    * Sets the width in px (from the container's width). A fitted view is fitted again to the same
    * content bounds at the new width, keeping the model point at its centre and the zoom relative
    * to the fit: a narrower phone or window still shows what it showed, only smaller (px per unit
-   * kept instead would crop a fitted curve on every narrowing).
+   * kept instead would crop a fitted curve on every narrowing). Returns whether anything changed
+   * (the same size again, as a ResizeObserver's first call, changes nothing).
    */
-  resize(width: number, maxHeight = this.maxHeight): void {
+  resize(width: number, maxHeight = this.maxHeight): boolean {
     const w = Math.max(240, Math.round(width));
     const tallest = Math.max(MIN_HEIGHT, Math.min(MAX_HEIGHT, Math.round(maxHeight)));
-    if (w === this.width && tallest === this.maxHeight) return;
+    if (w === this.width && tallest === this.maxHeight) return false;
     this.maxHeight = tallest;
     const centre = [this.sx.invert(this.width / 2), this.sy.invert(this.height / 2)] as const;
     this.width = w;
-    if (!this.fitted || this.stale) return;
+    if (!this.fitted || this.stale) return true;
     const { k } = this.transform;
     this.frame(this.fitted);
     const [bx, by] = [this.fx(centre[0]), this.fy(centre[1])];
     this.transform = zoomIdentity.translate(w / 2 - k * bx, this.height / 2 - k * by).scale(k);
     this.rescale();
+    return true;
   }
 
   /** Makes the next render fit the content (a preset, a link, a file, Fit view). */
