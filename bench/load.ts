@@ -105,6 +105,8 @@ function preset(id: string): Case {
 
 interface Load {
   drawn: number;
+  /** knotshift: every part drawn (NaN for JSXGraph, or never). */
+  whole: number;
   elements: number;
   figure: number;
   heap: number;
@@ -152,6 +154,7 @@ async function figures(page: Page, cdp: CDPSession, since: number, deadline: num
   const tasks = f.probe.tasks.filter(([s]) => s < quiet);
   return {
     drawn: f.probe.drawn!,
+    whole: f.probe.whole ?? Number.NaN,
     elements: f.elements,
     figure: f.figure,
     heap: usedSize,
@@ -288,7 +291,7 @@ const phases = (m: Record<string, number>) =>
 
 function describe(who: string, id: string, r: number, l: Load): void {
   console.log(
-    `${who.padEnd(9)} ${id.padEnd(12)} #${r + 1}: drawn ${s(l.drawn).padStart(8)}, quiet ${s(l.quiet).padStart(8)}, DOM ${int(l.elements).padStart(7)} (figure ${int(l.figure).padStart(6)}), heap ${mb(l.heap).padStart(9)}, longest task ${int(l.longest).padStart(7)} ms (${l.tasks} long, blocking ${int(l.blocking)} ms)${who === 'knotshift' ? `; ${phases(l.measures)}` : ''}`,
+    `${who.padEnd(9)} ${id.padEnd(12)} #${r + 1}: drawn ${s(l.drawn).padStart(8)}${Number.isNaN(l.whole) ? '' : `, all parts ${s(l.whole)}`}, quiet ${s(l.quiet).padStart(8)}, DOM ${int(l.elements).padStart(7)} (figure ${int(l.figure).padStart(6)}), heap ${mb(l.heap).padStart(9)}, longest task ${int(l.longest).padStart(7)} ms (${l.tasks} long, blocking ${int(l.blocking)} ms)${who === 'knotshift' ? `; ${phases(l.measures)}` : ''}`,
   );
 }
 
@@ -369,6 +372,13 @@ for (const c of cases) {
       : `${cell(med(j, 'drawn'), s, 9)} ${cell(med(j, 'elements'), int, 8)} ${cell(med(j, 'heap'), mb, 9)} ${cell(med(j, 'longest'), (v) => `${int(v)} ms`, 9)}`;
   console.log(`${c.id.padEnd(12)} ${int(c.count).padStart(7)} | ${left} | ${right}`);
 }
+// The figure and its toolbar draw in the opening task, the parts below it one to a task after.
+console.log(
+  `every part drawn (median): ${cases
+    .filter((c) => !ks.get(c.id)!.failed)
+    .map((c) => `${c.id} ${s(med(ks.get(c.id)!, 'whole'))}`)
+    .join(', ')}`,
+);
 
 /** Prints one target: `ok (value)` when it holds, else `FAIL (value)` (or why there is none). */
 const target = (what: string, ok: boolean, shown: string) =>

@@ -5,6 +5,11 @@
 export interface Probe {
   /** performance.now() of the first frame with the curve (knotshift) or the board (JSXGraph). */
   drawn?: number;
+  /**
+   * knotshift: performance.now() of the first frame in which every widget has drawn all its parts
+   * (each root `.ks-app` has `data-parts-drawn`: the parts below the figure draw after it).
+   */
+  whole?: number;
   /** Every long task: [startTime, duration] in ms. */
   tasks: [number, number][];
   /** performance.now() of the last pointerdown, and of the last pointerup. */
@@ -42,10 +47,23 @@ export function installProbe(kind: 'knotshift' | 'jsxgraph'): void {
           // A path, or (above 100 knots: DENSE) a <g> of pieces.
           return Boolean(el?.getAttribute('d') || el?.querySelector('path')?.getAttribute('d'));
         };
+  const whole = () => {
+    const apps = [
+      ...document.querySelectorAll('.ks-app'),
+      ...[...document.querySelectorAll('knot-shift-demo')].flatMap((e) => [
+        ...(e.shadowRoot?.querySelectorAll('.ks-app') ?? []),
+      ]),
+    ];
+    return apps.length > 0 && apps.every((a) => a.hasAttribute('data-parts-drawn'));
+  };
   // rAF runs in the frame that paints: its time is when the curve first reaches the screen.
   const poll = () => {
-    if (ready()) b.drawn = performance.now();
-    else requestAnimationFrame(poll);
+    const now = performance.now();
+    if (b.drawn === undefined && ready()) b.drawn = now;
+    if (kind === 'knotshift' && b.whole === undefined && b.drawn !== undefined && whole())
+      b.whole = now;
+    if (b.drawn === undefined || (kind === 'knotshift' && b.whole === undefined && now < 60_000))
+      requestAnimationFrame(poll);
   };
   requestAnimationFrame(poll);
 }
