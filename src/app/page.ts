@@ -211,6 +211,8 @@ export function startPage(doc: Document): void {
    * "Loading n knots…" line, and marked in storage until it is drawn, so that a visit after a
    * page that froze or was closed meanwhile asks before opening it again.
    */
+  /** While the page's own script runs (its first figure waits for a task of its own). */
+  let starting = true;
   const open = (state: AppState, preset: string | null, then?: () => void): void => {
     cancelOpen?.();
     cancelOpen = null;
@@ -221,8 +223,13 @@ export function startPage(doc: Document): void {
       app = show(state, preset); // the mark goes when it is drawn (onDrawn)
       then?.();
     };
-    if (!isBig(knots)) go();
-    else {
+    if (!isBig(knots) && !starting) go();
+    else if (!isBig(knots)) {
+      // The page's first figure in a task after the one that evaluated the page's modules, so
+      // the two never make one long task (issue 23: a 100-knot link's opening, 286 ms).
+      const timer = win.setTimeout(go, 0);
+      cancelOpen = () => win.clearTimeout(timer);
+    } else {
       app?.destroy();
       app = null;
       placeholder(messages(lang).app.loading(knots));
@@ -326,6 +333,7 @@ export function startPage(doc: Document): void {
   else if (saved && plan?.ask) ask(saved, plan, linkError);
   else if (saved) open(saved, presetOf(saved), noticed);
   else open(presetState('fig2')!, 'fig2', noticed);
+  starting = false;
 
   for (const b of doc.querySelectorAll<HTMLButtonElement>('.lang-switch [data-lang]')) {
     b.addEventListener('click', () => {
