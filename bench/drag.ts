@@ -177,7 +177,17 @@ for (let round = 1; round <= ROUNDS; round++) {
       await skip('knotshift', n, `the page did not open in ${OPEN_TIMEOUT / 1000} s`);
       continue;
     }
-    // Let the rest of the opening finish: this runs only once the page is free, then waits.
+    // Let the rest of the opening finish: the parts below the figure draw one to a task after it
+    // (issue 23) until the widget's root has data-parts-drawn; then once the page is free, a wait.
+    try {
+      await page.locator('.ks-app[data-parts-drawn]').waitFor({
+        state: 'attached',
+        timeout: OPEN_TIMEOUT,
+      });
+    } catch {
+      await skip('knotshift', n, `its parts were not all drawn in ${OPEN_TIMEOUT / 1000} s`);
+      continue;
+    }
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => setTimeout(r, 500))));
     const box = (await dot.boundingBox())!;
     record('knotshift', n, await drag(page, box.x + box.width / 2, box.y + box.height / 2));
