@@ -206,13 +206,14 @@ export function startPage(doc: Document): void {
     return p;
   };
 
+  /** While the page's own script runs (its first figure waits for a task of its own). */
+  let starting = true;
   /**
    * Mounts `state`, then `then()`; a big one (STEP_KNOTS knots or more) in a later task, after a
    * "Loading n knots…" line, and marked in storage until it is drawn, so that a visit after a
-   * page that froze or was closed meanwhile asks before opening it again.
+   * page that froze or was closed meanwhile asks before opening it again. The page's first
+   * figure, small, comes in the task after the one that runs the page's script.
    */
-  /** While the page's own script runs (its first figure waits for a task of its own). */
-  let starting = true;
   const open = (state: AppState, preset: string | null, then?: () => void): void => {
     cancelOpen?.();
     cancelOpen = null;
