@@ -21,8 +21,6 @@ import { captionLines, liveLine, num } from './influenceWords.ts';
 import { createRowProfile } from './rowProfile.ts';
 
 type Strings = TeachMessages['influence'];
-/** One cell: its row k, its column i and m_i. */
-type Cell = [number, number, number];
 
 /** Room for the column labels above the cells, and after the last cell. */
 const TOP = 30;
@@ -40,6 +38,7 @@ const CELL_MAX = 36;
 /** A window of a long curve moves when the cursor comes this near its edge. */
 const MARGIN = 5;
 let serial = 0;
+const SVG = 'http://www.w3.org/2000/svg';
 
 /**
  * The row the map marks and moves from: the selected knot, else the moved one; null when neither
@@ -176,29 +175,35 @@ export function createInfluencePart(
         return g;
       })
       .attr('id', (k) => `${id}-row-${k}`)
-      .attr('data-k', (k) => k);
-    const row = rowSel;
-    row
+      .attr('data-k', (k) => k)
+      .attr('transform', (k) => `translate(0,${y(k)})`);
+    rowSel
       .select('rect.ks-influence-hit')
       .attr('x', rowRoom)
-      .attr('y', (k) => y(k)!)
       .attr('width', cols.length * cell)
       .attr('height', cell);
-    row
-      .selectAll<SVGRectElement, Cell>('rect.ks-influence-cell')
-      .data(
-        (k): Cell[] => cols.map((i) => [k, i, cellOf(m, k, i)]),
-        (d) => d[1],
-      )
-      .join('rect')
-      .attr('class', 'ks-influence-cell')
-      .attr('data-testid', ([k, i]) => `influence-${k}-${i}`)
-      .attr('data-value', ([, , v]) => String(v))
-      .attr('x', ([, i]) => x(i)!)
-      .attr('y', ([k]) => y(k)!)
-      .attr('width', cell)
-      .attr('height', cell)
-      .attr('fill', ([, , v]) => influenceCellColour(v, top));
+    // The cells, 3,600 at a long curve's window: written straight to the DOM, with no y of their
+    // own (the row's is its group's transform), since a d3 join of them was a third of the
+    // 100-knot opening's longest task (issue 23). Nothing reads their bound data: a pointer reads
+    // its cell from the test id, so a new window or cell size replaces them all.
+    const xs = cols.map((i) => String(x(i)));
+    const side = String(cell);
+    rowSel.each(function (k) {
+      const cells = doc.createDocumentFragment();
+      cols.forEach((i, j) => {
+        const v = cellOf(m, k, i);
+        const r = doc.createElementNS(SVG, 'rect');
+        r.setAttribute('class', 'ks-influence-cell');
+        r.setAttribute('data-testid', `influence-${k}-${i}`);
+        r.setAttribute('data-value', String(v));
+        r.setAttribute('x', xs[j]!);
+        r.setAttribute('width', side);
+        r.setAttribute('height', side);
+        r.setAttribute('fill', influenceCellColour(v, top));
+        cells.append(r);
+      });
+      this.replaceChildren(this.firstChild!, cells);
+    });
   }
 
   /** The marks, the live line and the rows' names: cheap, on every render. */
@@ -284,12 +289,24 @@ export function createInfluencePart(
   let scrollTop = 0;
   let scrollLeft = 0;
   let revealed: number | null = null;
+  let revealFrame = 0;
+  const win = doc.defaultView;
 
-  /** Keeps the cursor's row and cell (k, i) inside the box when the map scrolls. */
-  function reveal(k: number, i: number = k): void {
+  /**
+   * Keeps the cursor's row and cell (k, i) inside the box when the map scrolls; `centre` puts
+   * them in its middle (the cells were just drawn: a new window has no earlier scroll to keep).
+   */
+  function reveal(k: number, i: number = k, centre = false): void {
     const top = y(k);
     const at = x(i) ?? rowRoom;
     if (top === undefined || roomH === 0) return;
+    if (centre) {
+      box.scrollTop = Math.max(0, top + cell / 2 - roomH / 2);
+      box.scrollLeft = Math.max(0, at + cell / 2 - room / 2);
+      scrollTop = box.scrollTop;
+      scrollLeft = box.scrollLeft;
+      return;
+    }
     if (top < scrollTop + TOP) box.scrollTop = scrollTop = top - TOP;
     else if (top + cell > scrollTop + roomH) box.scrollTop = scrollTop = top + cell - roomH;
     if (at < scrollLeft + rowRoom || at + cell > scrollLeft + room)
@@ -336,7 +353,8 @@ export function createInfluencePart(
     // cells redrawn only when one of those (or the box's width) changes — never on a drag frame,
     // which moves knots and nothing else (the part has no frame).
     const next = `${model.curve} ${model.n} ${model.end} ${w.rows[0]} ${w.cols[0]} ${Math.round(room)}`;
-    if (next !== key) {
+    const drew = next !== key;
+    if (drew) {
       key = next;
       cell = size;
       matrix = influenceCells(model.n, model.curve, model.end, w);
@@ -350,6 +368,22 @@ export function createInfluencePart(
     drawMarks(model, matrix);
     drawReadout(matrix);
     drawProfile(matrix, Math.max(matrix.rows[0], Math.min(matrix.rows[1], centre)));
+    if (drew) {
+      // Fresh cells are not laid out yet: scrolling to them now would lay out their thousands
+      // of rects inside this task (38 ms of the 100-knot opening's, issue 23), and the box's
+      // height read before them is stale. The frame that lays them out anyway measures the box
+      // and scrolls, before it paints.
+      win?.cancelAnimationFrame(revealFrame);
+      revealFrame =
+        win?.requestAnimationFrame(() => {
+          revealFrame = 0;
+          roomH = box.clientHeight;
+          if (cursor !== null) reveal(cursor, cursor, true);
+          revealed = cursor;
+        }) ?? 0;
+      return;
+    }
+    if (revealFrame) return; // the frame above scrolls to the cursor as it is then
     if (cursor !== null && cursor !== revealed) reveal(cursor);
     revealed = cursor;
   }
@@ -449,6 +483,7 @@ export function createInfluencePart(
     destroy: () => {
       line.remove();
       resize?.disconnect();
+      if (revealFrame) win?.cancelAnimationFrame(revealFrame);
       el.removeEventListener('keydown', onKey);
       el.removeEventListener('click', onClick);
       el.removeEventListener('pointermove', onPointerMove);

@@ -330,6 +330,36 @@ describe('the influence map', () => {
     );
   }, 30_000); // happy-dom takes seconds to draw the 3,600 cells of each of three windows
 
+  it('scrolls a newly drawn window to the selected cell in the frame that lays it out, not in the task that draws it', async () => {
+    // Issue 23: scrolling in the drawing task laid out the window's 3,600 fresh cells there
+    // (38 ms of the 100-knot opening's longest task), with a box height read before them.
+    const sized = (name: 'clientWidth' | 'clientHeight', px: number) => {
+      let proto: object | null = HTMLElement.prototype;
+      while (proto && !Object.getOwnPropertyDescriptor(proto, name))
+        proto = Object.getPrototypeOf(proto);
+      const own = Object.getOwnPropertyDescriptor(proto!, name)!;
+      Object.defineProperty(proto!, name, {
+        configurable: true,
+        get(this: Element) {
+          return this.classList.contains('ks-influence-box') ? px : own.get!.call(this);
+        },
+      });
+      return () => Object.defineProperty(proto!, name, own);
+    };
+    const restore = [sized('clientWidth', 400), sized('clientHeight', 300)];
+    try {
+      const { slot } = mount(presetState('wave-1000')!);
+      const box = slot.querySelector<HTMLElement>('.ks-influence-box')!;
+      expect([box.scrollTop, box.scrollLeft]).toEqual([0, 0]);
+      await new Promise((done) => requestAnimationFrame(done));
+      // 24 px cells (a box under 640 px), rows and columns 470 … 529: cell (500, 500) has its
+      // top at 30 + 30 · 24 = 750 and its left at 40 + 30 · 24 = 760; its centre goes to the box's.
+      expect([box.scrollTop, box.scrollLeft]).toEqual([750 + 12 - 150, 760 + 12 - 200]);
+    } finally {
+      for (const r of restore) r();
+    }
+  }, 30_000);
+
   it('speaks Japanese with 、 and 。', () => {
     const { slot } = mount(presetState('fig2')!, 'ja');
     expect(slot.querySelector('h2')!.textContent).toBe('影響行列');
