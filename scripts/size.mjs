@@ -111,7 +111,10 @@ const budgets = [
     // 103.9 with issue 23's ordered opening (103.83, +0.12 kB; the figure-only element 63.85):
     // the parts below the figure drawn one to a task, top to bottom, their chunks asked for once
     // the figure could paint, and the widget's data-parts-drawn once they all are.
-    kB: 103.9,
+    // 104 with issue 23's long-curve opening (103.96, +0.13 kB; the figure-only element 63.98):
+    // a long curve's labels placed in the task after its figure's first drawing (core), and the
+    // influence map's 3,600 cells written straight to the DOM, not through a d3 join (its chunk).
+    kB: 104,
   },
   // 170 until issue 27's degree and spacing as state (174.82): the default element's +2.13 kB
   // and, inline here as every part is, the beyond layer's chunk (2.4 kB).
@@ -121,7 +124,9 @@ const budgets = [
   // sentences) and the caption's describer (0.79 kB).
   // 180 with issue 23's opening (179.90): the default element's +0.06 kB.
   // 180.3 with issue 23's ordered opening (180.18): the default element's +0.12 kB.
-  { what: 'embed.html, every part inline', files: new Set(['dist/embed.html']), kB: 180.3 },
+  // 180.4 with issue 23's long-curve opening (180.38): the default element's +0.13 kB and the
+  // influence map's.
+  { what: 'embed.html, every part inline', files: new Set(['dist/embed.html']), kB: 180.4 },
   { what: 'the math (./spline)', files: closure('dist/spline/index.js'), kB: 6.1 },
   // Issue 27's degrees and spacings, one self-contained file (8.1 kB when it came in).
   {

@@ -4,6 +4,7 @@
 // arriving above it once drawn.
 import { beforeAll, describe, expect, it } from 'vitest';
 import { mountApp } from '../../src/app/mount.ts';
+import { parseLink } from '../../src/formats/link.ts';
 import { provideAllLangs } from '../../src/i18n/all.ts';
 import { presetState } from '../../src/model/presets.ts';
 import { PANEL_IDS, preloadParts } from '../../src/parts/registry.ts';
@@ -66,6 +67,46 @@ describe('the opening (issue 23)', () => {
     expect(has('tr[data-testid^="m-"]')).toBe(false);
     app.controller.shiftOnce(6, 1, 0);
     for (const [name, css] of MARKS) expect(has(css), name).toBe(true);
+    app.destroy();
+  });
+
+  it('a long curve’s figure places its labels in a task after the one that draws it; Fig. 2’s in the same', async () => {
+    // At a 100-knot link the label pass was a third of the opening's longest task.
+    const knots = Array.from({ length: 100 }, (_, j) => `${j},${50 + 18 * Math.sin(j / 8)}`);
+    const link = parseLink(`knots=${knots.join(';')}&k=50&d=0,4`);
+    if (!link.ok) throw new Error(link.error);
+    const labelled = (root: Element) =>
+      [...root.querySelectorAll('[data-testid="figure"] :is(.ks-knot-label, .ks-q-label)')].filter(
+        (t) => t.textContent,
+      ).length;
+    for (const [state, soon] of [
+      [presetState('fig2')!, true],
+      [link.state, false],
+    ] as const) {
+      const root = document.createElement('div');
+      document.body.append(root);
+      const app = mountApp(root, state, { page: true, panels: new Set(['figure']) });
+      expect(root.querySelector('[data-testid="knot-6"]')).not.toBeNull();
+      expect(labelled(root) > 0).toBe(soon);
+      await app.ready;
+      await new Promise((r) => setTimeout(r, 150));
+      // All of Fig. 2's; the window's around k of the long curve (those that fit).
+      expect(labelled(root)).toBeGreaterThan(soon ? 20 : 0);
+      if (!soon)
+        expect(root.querySelector('[data-testid="knot-50"] text')!.textContent).toBe('P50');
+      app.destroy();
+    }
+  });
+
+  it('a drag frame before a long curve’s labels are placed leaves them to its release', () => {
+    const knots = Array.from({ length: 100 }, (_, j) => `${j},${(j * 7) % 5}`).join(';');
+    const link = parseLink(`knots=${knots}&k=50&d=0,1`);
+    if (!link.ok) throw new Error(link.error);
+    const root = document.createElement('div');
+    document.body.append(root);
+    const app = mountApp(root, link.state, { page: true, panels: new Set(['figure']) });
+    app.controller.shiftOnce(50, 1, 0);
+    expect(root.querySelector('[data-testid="q-label-50"]')).not.toBeNull();
     app.destroy();
   });
 

@@ -2,6 +2,7 @@ import { doubledEnds } from '../../model/doubledEnds.ts';
 import { compareOf, isPaperCubic } from '../../model/state.ts';
 import { chunk } from '../../view/figure/chunk.ts';
 import { Figure } from '../../view/figure/figure.ts';
+import { LABEL_ALL } from '../../view/figure/labelLayer.ts';
 import { fitViewButton } from '../../view/figure/zoom.ts';
 import { Legend } from '../../view/panels/legend.ts';
 import type { PartFactory } from '../part.ts';
@@ -58,6 +59,7 @@ export const createFigurePart: PartFactory = (host, slots) => {
       : null;
   let beyond: BeyondLayer | null = null;
   let alive = true;
+  let first = true;
   /** Draws (or turns off) the beyond layer for the state shown; fetches its chunk first if need be. */
   const drawBeyond = () => {
     const s = c.state;
@@ -81,16 +83,23 @@ export const createFigurePart: PartFactory = (host, slots) => {
       const { layers, arrows } = host.display;
       legend?.setCompare(compare);
       legend?.setSame(doubledEnds(c.model));
-      figure.render(c.model, c.selected, {
-        compare,
-        arrows,
-        labels: layers.labels,
-        qLabels: layers['q-labels'],
-        polygons: layers.polygons,
-        band: layers.band,
-        before: layers.before,
-        readonly: host.readonly,
-      });
+      figure.render(
+        c.model,
+        c.selected,
+        {
+          compare,
+          arrows,
+          labels: layers.labels,
+          qLabels: layers['q-labels'],
+          polygons: layers.polygons,
+          band: layers.band,
+          before: layers.before,
+          readonly: host.readonly,
+        },
+        // A long curve's first drawing: its labels in the task after it (issue 23).
+        first && c.model.knotsAfter.length > 2 * LABEL_ALL,
+      );
+      first = false;
       drawBeyond();
     },
     frame: (from, count) => {

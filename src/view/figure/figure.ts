@@ -2,6 +2,7 @@ import { type Selection, select } from 'd3-selection';
 import { en, type Messages } from '../../i18n/index.ts';
 import type { Model } from '../../model/model.ts';
 import { uniqueId } from '../marks.ts';
+import { later } from '../steps.ts';
 import { chunk } from './chunk.ts';
 import type { CatmullRomCurves } from './compare.ts';
 import { drawControlHandles } from './controlHandles.ts';
@@ -65,6 +66,8 @@ export class Figure {
   labelScene: LabelScene | null = null;
   /** The scales (Scene.version) the labels were placed with: a refit places them afresh. */
   private labelVersion = -1;
+  /** Cancels a label pass still waiting for its task (render's `labelsLater`). */
+  private cancelLabels: (() => void) | null = null;
   private model: Model | null = null;
   /** Called after each render and drag step (the page's teaching layers draw on top then). */
   drawn: ((model: Model, step: boolean) => void) | null = null;
@@ -172,9 +175,11 @@ export class Figure {
   /**
    * Draws everything from the model. The view is fitted here only when asked (the first render,
    * fitView: a preset, link or file, the Fit view button), never after a move: the dragged knot
-   * must stay under the pointer.
+   * must stay under the pointer. With `labelsLater` the labels are placed in a task after this
+   * one, once the rest could paint (a big figure's opening, issue 23), unless a render or a drag
+   * frame comes first.
    */
-  render(model: Model, selected: number | null, options: FigureOptions): void {
+  render(model: Model, selected: number | null, options: FigureOptions, labelsLater = false): void {
     this.model = model;
     this.selected = selected;
     this.options = options;
@@ -224,18 +229,25 @@ export class Figure {
       ['ks-hide-before', options.before],
     ] as const)
       this.box.classList.toggle(cls, on === false);
-    this.labelScene = drawLabels(
-      model,
-      scene,
-      this.qLabels,
-      (k) => this.knots.node(k)?.querySelector('text') ?? null,
-      selected,
-      { labels: options.labels, qLabels: options.qLabels ?? true, arrows: options.arrows },
-      // Labels keep their places across moves, not across a refit or resize: so a figure drawn
-      // at a size places them as any other drawing of it does (the CLI's export, a reload).
-      this.labelVersion === scene.version ? this.labelScene : null,
-    );
-    this.labelVersion = scene.version;
+    this.cancelLabels?.();
+    const place = () => {
+      this.cancelLabels = null;
+      this.labelScene = drawLabels(
+        model,
+        scene,
+        this.qLabels,
+        (k) => this.knots.node(k)?.querySelector('text') ?? null,
+        selected,
+        { labels: options.labels, qLabels: options.qLabels ?? true, arrows: options.arrows },
+        // Labels keep their places across moves, not across a refit or resize: so a figure drawn
+        // at a size places them as any other drawing of it does (the CLI's export, a reload).
+        this.labelVersion === scene.version ? this.labelScene : null,
+      );
+      this.labelVersion = scene.version;
+    };
+    const win = labelsLater && this.element.ownerDocument.defaultView;
+    if (win) this.cancelLabels = later(win, place);
+    else place();
     this.drawEdges(model, scene);
     this.drawn?.(model, false);
   }
@@ -247,6 +259,7 @@ export class Figure {
    * afresh when the gesture ends (render).
    */
   update(model: Model, from: number, count: number): void {
+    this.cancelLabels?.(); // the gesture's end places them
     // Control mode too: Q_k (and an end's copy of it) and the knots it carries are the window.
     this.model = model;
     this.overlay.step(model, from, count, this.options.arrows);
@@ -326,6 +339,7 @@ export class Figure {
 
   /** Removes the figure and its drag layers (their listeners go with them). */
   destroy(): void {
+    this.cancelLabels?.();
     this.zoom.cancel();
     for (const svg of [this.root, ...this.overlay.svgs]) svg.remove();
     this.edges?.destroy();
