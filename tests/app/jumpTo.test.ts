@@ -42,4 +42,21 @@ describe('jumpTo', () => {
     expect(a.scrolls()).toBe(soFar);
     expect(b.scrolls()).toBe(11);
   });
+
+  it('stops at the person’s next wheel, touch, press or key: it would pull the page back under them', async () => {
+    for (const input of [
+      new WheelEvent('wheel', { deltaY: -100 }),
+      new Event('touchstart'),
+      new Event('pointerdown'),
+      new KeyboardEvent('keydown', { key: 'PageUp' }),
+    ]) {
+      const a = drifting();
+      jumpTo(a.el, 10);
+      await frames(2);
+      const soFar = a.scrolls();
+      window.dispatchEvent(input);
+      await frames(12);
+      expect(a.scrolls(), input.type).toBe(soFar);
+    }
+  });
 });
