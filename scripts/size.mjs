@@ -126,7 +126,8 @@ const budgets = [
   // 180.3 with issue 23's ordered opening (180.18): the default element's +0.12 kB.
   // 180.4 with issue 23's long-curve opening (180.38): the default element's +0.13 kB and the
   // influence map's.
-  { what: 'embed.html, every part inline', files: new Set(['dist/embed.html']), kB: 180.4 },
+  // 180.5 with jumpTo's end at the person's input (180.45): inline here with the lesson's jumps.
+  { what: 'embed.html, every part inline', files: new Set(['dist/embed.html']), kB: 180.5 },
   { what: 'the math (./spline)', files: closure('dist/spline/index.js'), kB: 6.1 },
   // Issue 27's degrees and spacings, one self-contained file (8.1 kB when it came in).
   {
